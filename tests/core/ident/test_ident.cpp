@@ -174,6 +174,23 @@ bool haveFlights()
     return QDir(ARDRONE_FLIGHT_DATA_DIR).exists("height_step_0_5_1_0.mat");
 }
 
+/// The four real flights with their windows, to be fitted with `structure`.
+ident::IdentificationRequest realFlightRequest(const std::string& structure)
+{
+    ident::IdentificationRequest request;
+    request.flights = realFlights();
+    request.structure = ident::parseStructure(structure);
+    return request;
+}
+
+/// QSKIP (in the calling test function) when the shared folder with the flights is absent.
+#define ARDRONE_SKIP_WITHOUT_FLIGHTS()                                                             \
+    do {                                                                                           \
+        if (!haveFlights())                                                                        \
+            QSKIP("the real flights are not in " ARDRONE_FLIGHT_DATA_DIR                           \
+                  " (the shared folder is absent)");                                               \
+    } while (false)
+
 } // namespace
 
 class TestIdent : public QObject {
@@ -369,12 +386,8 @@ private slots:
     }
     void realFlightsReachTheTfestAnchor()
     {
-        if (!haveFlights())
-            QSKIP("the real flights are not in " ARDRONE_FLIGHT_DATA_DIR
-                  " (the shared folder is absent)");
-        ident::IdentificationRequest request;
-        request.flights = realFlights();
-        request.structure = ident::parseStructure("tf:2,0");
+        ARDRONE_SKIP_WITHOUT_FLIGHTS();
+        ident::IdentificationRequest request = realFlightRequest("tf:2,0");
         const ident::IdentificationResult plain = ident::identify(request);
         request.structure = ident::parseStructure("tf:2,0,delay");
         const ident::IdentificationResult delayed = ident::identify(request);
@@ -389,24 +402,16 @@ private slots:
     }
     void realFlightsBestStructureReachesNinetyPercent()
     {
-        if (!haveFlights())
-            QSKIP("the real flights are not in " ARDRONE_FLIGHT_DATA_DIR
-                  " (the shared folder is absent)");
-        ident::IdentificationRequest request;
-        request.flights = realFlights();
-        request.structure = ident::parseStructure("tf:4,1,delay");
+        ARDRONE_SKIP_WITHOUT_FLIGHTS();
+        ident::IdentificationRequest request = realFlightRequest("tf:4,1,delay");
         const ident::IdentificationResult best = ident::identify(request);
         for (const ident::FlightIdentification& f : best.flights)
             QVERIFY2(f.fitPercent >= 90.0, f.name.c_str());
     }
     void realFlightsCrossValidateTheInnerLoop()
     {
-        if (!haveFlights())
-            QSKIP("the real flights are not in " ARDRONE_FLIGHT_DATA_DIR
-                  " (the shared folder is absent)");
-        ident::IdentificationRequest request;
-        request.flights = realFlights();
-        request.structure = ident::parseStructure("inner-loop");
+        ARDRONE_SKIP_WITHOUT_FLIGHTS();
+        ident::IdentificationRequest request = realFlightRequest("inner-loop");
         request.crossValidate = true;
         const ident::IdentificationResult r = ident::identify(request);
         QCOMPARE(r.crossValidation.size(), std::size_t(4));
