@@ -61,6 +61,19 @@ std::string DroneEmulator::configValue(const std::string& key) const
     return {};
 }
 
+void DroneEmulator::reboot()
+{
+    m_phase = FlightPhase::Landed;
+    setGround();
+    m_gaz = 0.0;
+    m_demoMode = false;
+    m_commandAck = false;
+    m_sequenceKnown = false;
+    m_lastRefEmergency = false;
+    m_watchdogFired = false;
+    m_configValues.clear();
+}
+
 void DroneEmulator::receiveAtDatagram(std::string_view datagram, double now)
 {
     advanceTo(now);

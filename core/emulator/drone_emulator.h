@@ -57,6 +57,9 @@ public:
     /// A client pinged the navdata port: the stream starts in bootstrap mode.
     void navdataRequested() { m_streaming = true; }
     bool streaming() const { return m_streaming; }
+    /// Power cycle (battery swap, crash): landed, configuration forgotten, back in bootstrap
+    /// mode, any AT sequence number accepted again; the clock and the stream keep running.
+    void reboot();
 
     /// Handles one AT datagram that arrived at `now` [s] (advances to `now` first).
     void receiveAtDatagram(std::string_view datagram, double now);

@@ -92,6 +92,26 @@ private slots:
         QVERIFY(drone.droneState().flying());
     }
 
+    void rebootLandsForgetsTheConfigurationAndAcceptsAnySequence()
+    {
+        DroneEmulator drone;
+        protocol::AtCommandEncoder encoder;
+        drone.navdataRequested();
+        drone.receiveAtDatagram(encoder.config("general:navdata_demo", "TRUE"), 0.0);
+        takeOffAndHover(drone, encoder, 1.0);
+        drone.reboot();
+        QCOMPARE(int(drone.phase()), int(FlightPhase::Landed));
+        ARDRONE_COMPARE_NEAR(drone.height(), 0.0, 1e-12);
+        QCOMPARE(drone.configValue("general:navdata_demo"), std::string());
+        const auto packet = decode(drone.nextNavdataPacket());
+        QVERIFY(packet.state.bootstrap());
+        QVERIFY(!packet.demo.has_value());
+        // The encoder's sequence is far past 2; after the reboot a low number is new again.
+        const std::uint64_t before = drone.counters().atCommands;
+        drone.receiveAtDatagram("AT*FTRIM=2\r", drone.time());
+        QCOMPARE(drone.counters().atCommands, before + 1);
+    }
+
     void gazFollowsTheKitModel()
     {
         DroneEmulator drone;
