@@ -6,6 +6,7 @@
 #include "widgets/plot/plot_widget.h"
 #include "widgets/plot/root_locus_plot.h"
 
+#include <QAction>
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
@@ -13,6 +14,11 @@
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QLineEdit>
+#include <QListWidget>
+#include <QPixmap>
+#include <QPushButton>
+#include <QScrollArea>
 #include <QSignalBlocker>
 #include <QSlider>
 #include <QSplitter>
@@ -27,6 +33,7 @@ namespace {
 /// The k_p slider is logarithmic: this many steps per decade.
 constexpr int kSliderStepsPerDecade = 200;
 constexpr double kMinKp = 1e-3;
+constexpr double kMaxKp = 1e5;
 /// Step-response window: this many time constants of the slowest closed-loop pole [s].
 constexpr double kStepTimeConstants = 8.0;
 constexpr double kMinStepDuration = 2.0;  ///< [s]
@@ -34,6 +41,13 @@ constexpr double kMaxStepDuration = 60.0; ///< [s]
 constexpr int kStepSamples = 1500;
 /// The default locus view spans this many times the dominant points' distance from 0.
 constexpr double kViewMargin = 1.6;
+/// The pole-zero map's view: this much room around the points (fraction of their extent).
+constexpr double kPoleZeroMargin = 0.15;
+/// In exact-delay mode the closed-loop poles and the step use Pade of this order for e^(-s tau).
+constexpr int kExactStandInOrder = 10;
+constexpr int kMaxPadeOrder = 10;
+/// The current loop on the pole-zero map (the same colour as its marks on the locus).
+const QColor kCurrentColor(220, 0, 120);
 
 QString complexText(std::complex<double> z)
 {
@@ -59,6 +73,13 @@ std::vector<RootLocusPlot::Curve> curvesOf(const std::vector<rlocus::Branch>& br
     return curves;
 }
 
+QIcon colorIcon(const QColor& color)
+{
+    QPixmap pixmap(12, 12);
+    pixmap.fill(color);
+    return QIcon(pixmap);
+}
+
 } // namespace
 
 RootLocusPanel::RootLocusPanel(QWidget* parent) : QWidget(parent)
@@ -66,10 +87,14 @@ RootLocusPanel::RootLocusPanel(QWidget* parent) : QWidget(parent)
     auto* outer = new QHBoxLayout(this);
     outer->setContentsMargins(4, 4, 4, 4);
 
-    auto* controls = new QWidget(this);
-    controls->setMaximumWidth(360);
+    auto* scroll = new QScrollArea(this);
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    scroll->setMaximumWidth(380);
+    auto* controls = new QWidget(scroll);
     auto* controlsLayout = new QVBoxLayout(controls);
-    controlsLayout->setContentsMargins(0, 0, 0, 0);
+    controlsLayout->setContentsMargins(0, 0, 6, 0);
 
     auto* loopBox = new QGroupBox(tr("Loop"), controls);
     auto* loopForm = new QFormLayout(loopBox);
@@ -77,56 +102,74 @@ RootLocusPanel::RootLocusPanel(QWidget* parent) : QWidget(parent)
     m_loop->addItem(tr("Scheme 1 (Fig. 2), vary k_p"), QStringLiteral("scheme1"));
     m_loop->addItem(tr("Scheme 2 (Fig. 3), vary k_p"), QStringLiteral("scheme2"));
     m_loop->addItem(tr("Kit: k_p H(s) e^(−sτ)"), QStringLiteral("kit"));
-    m_loop->setToolTip(tr("Which height loop the locus is drawn for"));
-    loopForm->addRow(tr("Loop:"), m_loop);
+    m_loop->setToolTip(tr("The height loop whose root locus in k_p is drawn: scheme 1 (Fig. 2, "
+                          "cascaded), scheme 2 (Fig. 3, PD) or the kit's identified model ssH "
+                          "with the communication delay"));
+    loopForm->addRow(tr("&Loop:"), m_loop);
     m_kd = new QDoubleSpinBox(loopBox);
-    m_kd->setRange(1e-3, 1e3);
-    m_kd->setDecimals(4);
-    m_kd->setValue(height::defaultInnerGain(height::defaultMass()));
+    m_kd->setRange(0.0, 1e3);
+    m_kd->setDecimals(5);
+    m_kd->setSingleStep(0.05);
+    m_kd->setSpecialValueText(tr("default (m · 5.82)"));
+    m_kd->setValue(0.0);
     m_kd->setSuffix(QStringLiteral(" N s/m"));
-    m_kd->setToolTip(tr("Fixed inner (scheme 1) or derivative (scheme 2) gain k_d [N s/m]"));
-    loopForm->addRow(tr("k_d:"), m_kd);
+    m_kd->setToolTip(tr("Fixed inner gain (scheme 1) or derivative gain (scheme 2) k_d [N s/m] "
+                        "while k_p varies; 0 = the default m · 5.81998 N s/m"));
+    loopForm->addRow(tr("k_&d:"), m_kd);
     m_mass = new QDoubleSpinBox(loopBox);
     m_mass->setRange(1e-3, 100.0);
     m_mass->setDecimals(4);
     m_mass->setValue(height::defaultMass());
     m_mass->setSuffix(QStringLiteral(" kg"));
-    m_mass->setToolTip(tr("Mass m [kg] (follows the Model panel)"));
-    loopForm->addRow(tr("m:"), m_mass);
+    m_mass->setToolTip(tr("Mass m [kg] of the schemes' plant 1/(m s²); follows the Model panel"));
+    loopForm->addRow(tr("&m:"), m_mass);
     m_delay = new QDoubleSpinBox(loopBox);
     m_delay->setRange(0.0, 2.0);
-    m_delay->setDecimals(3);
-    m_delay->setSingleStep(0.065);
+    m_delay->setDecimals(4);
+    m_delay->setSingleStep(height::kKitSampleTime);
     m_delay->setValue(height::kKitDelay);
     m_delay->setSuffix(QStringLiteral(" s"));
-    m_delay->setToolTip(tr("Loop delay τ [s] of the kit loop (4 Ts = 0.26 s)"));
-    loopForm->addRow(tr("Delay τ:"), m_delay);
+    m_delay->setToolTip(tr("Loop delay τ [s] of the kit loop (4 Ts = 0.26 s; arrows step by "
+                           "Ts = 0.065 s); 0 = no delay"));
+    loopForm->addRow(tr("Dela&y τ:"), m_delay);
     m_pade = new QComboBox(loopBox);
-    for (int order = 1; order <= 5; ++order)
+    m_pade->addItem(tr("Exact e^(−sτ)"), 0);
+    for (int order = 1; order <= kMaxPadeOrder; ++order)
         m_pade->addItem(tr("Pade order %1").arg(order), order);
-    m_pade->setCurrentIndex(height::kDefaultPadeOrder - 1);
-    m_pade->setToolTip(tr("Rational approximation of e^(−sτ) used for the locus and the step"));
-    loopForm->addRow(tr("Delay model:"), m_pade);
-    m_exactOverlay = new QCheckBox(tr("Overlay the exact-delay locus"), loopBox);
+    m_pade->setCurrentIndex(m_pade->findData(height::kDefaultPadeOrder));
+    m_pade->setToolTip(tr("Rational approximation of e^(−sτ) used for the locus, the poles and "
+                          "the step; 'Exact' draws the exact-delay locus (poles and step then "
+                          "use Pade order %1)")
+                           .arg(kExactStandInOrder));
+    loopForm->addRow(tr("Delay &model:"), m_pade);
+    m_exactOverlay = new QCheckBox(tr("Overlay the &exact-delay locus"), loopBox);
     m_exactOverlay->setChecked(true);
+    m_exactOverlay->setToolTip(tr("Draw the locus of the exact delay e^(−sτ) (grey, dashed) over "
+                                  "the Pade one, to see where the approximation holds"));
     loopForm->addRow(QString(), m_exactOverlay);
     m_kMax = new QDoubleSpinBox(loopBox);
-    m_kMax->setRange(0.01, 1e5);
-    m_kMax->setDecimals(2);
-    m_kMax->setValue(10.0);
-    m_kMax->setToolTip(tr("Largest gain drawn on the locus"));
-    loopForm->addRow(tr("k_p max:"), m_kMax);
+    m_kMax->setRange(0.0, kMaxKp);
+    m_kMax->setDecimals(3);
+    m_kMax->setSpecialValueText(tr("automatic"));
+    m_kMax->setValue(0.0);
+    m_kMax->setToolTip(tr("Largest gain k_p drawn on the locus (same unit as k_p); 0 = automatic "
+                          "(three times the stability-limit gain, at least 10)"));
+    loopForm->addRow(tr("k_p ma&x:"), m_kMax);
     controlsLayout->addWidget(loopBox);
 
     auto* gainBox = new QGroupBox(tr("Gain k_p"), controls);
     auto* gainLayout = new QVBoxLayout(gainBox);
     m_kp = new QDoubleSpinBox(gainBox);
-    m_kp->setRange(kMinKp, 1e5);
+    m_kp->setRange(kMinKp, kMaxKp);
     m_kp->setDecimals(4);
     m_kp->setValue(1.0);
-    m_kp->setToolTip(tr("Proportional height gain k_p; click or drag on the locus to set it"));
+    m_kp->setToolTip(tr("Proportional height gain k_p [1/s] (scheme 2: [N/m]); also set by "
+                        "clicking or dragging along the locus"));
     m_kpSlider = new QSlider(Qt::Horizontal, gainBox);
-    m_kpSlider->setToolTip(tr("k_p on a logarithmic scale"));
+    m_kpSlider->setSingleStep(1);
+    m_kpSlider->setPageStep(kSliderStepsPerDecade / 10);
+    m_kpSlider->setToolTip(tr("k_p on a logarithmic scale from 0.001 to k_p max (arrow keys: "
+                              "fine, Page Up/Down: coarse)"));
     gainLayout->addWidget(m_kp);
     gainLayout->addWidget(m_kpSlider);
     controlsLayout->addWidget(gainBox);
@@ -134,24 +177,69 @@ RootLocusPanel::RootLocusPanel(QWidget* parent) : QWidget(parent)
     auto* designBox =
         new QGroupBox(tr("Design requirements (shaded where poles must not be)"), controls);
     auto* designForm = new QFormLayout(designBox);
-    m_overshootOn = new QCheckBox(tr("Overshoot ≤"), designBox);
+    m_overshootOn = new QCheckBox(tr("&Overshoot ≤"), designBox);
+    m_overshootOn->setToolTip(tr("Shade the s-plane region whose pole pairs overshoot more than "
+                                 "the limit (damping below the matching ζ)"));
     m_overshoot = new QDoubleSpinBox(designBox);
     m_overshoot->setRange(0.1, 99.0);
+    m_overshoot->setDecimals(2);
     m_overshoot->setValue(10.0);
     m_overshoot->setSuffix(QStringLiteral(" %"));
-    m_overshoot->setToolTip(tr("Percent overshoot of a pole pair: sets the minimum damping"));
+    m_overshoot->setToolTip(tr("Largest percent overshoot [%] of a pole pair: sets the minimum "
+                               "damping ζ"));
     designForm->addRow(m_overshootOn, m_overshoot);
-    m_settlingOn = new QCheckBox(tr("Settling time ≤"), designBox);
+    m_settlingOn = new QCheckBox(tr("&Settling time ≤"), designBox);
+    m_settlingOn->setToolTip(tr("Shade the region right of −4/t_s, whose poles settle slower "
+                                "than the limit"));
     m_settling = new QDoubleSpinBox(designBox);
     m_settling->setRange(0.05, 100.0);
-    m_settling->setValue(3.0);
+    m_settling->setDecimals(3);
+    m_settling->setValue(2.0);
     m_settling->setSuffix(QStringLiteral(" s"));
-    m_settling->setToolTip(tr("2 % settling time: poles left of −4/t_s"));
+    m_settling->setToolTip(tr("Longest 2 % settling time t_s [s]: poles must lie left of −4/t_s"));
     designForm->addRow(m_settlingOn, m_settling);
-    m_grid = new QCheckBox(tr("Damping and natural-frequency grid"), designBox);
+    m_grid = new QCheckBox(tr("Damping and natural-frequency &grid"), designBox);
     m_grid->setChecked(true);
+    m_grid->setToolTip(tr("Rays of constant damping ζ and circles of constant natural frequency "
+                          "ω_n [rad/s] on the locus and the pole-zero map"));
     designForm->addRow(m_grid);
     controlsLayout->addWidget(designBox);
+
+    auto* pzBox = new QGroupBox(tr("Pole-zero map (closed loop)"), controls);
+    auto* pzLayout = new QVBoxLayout(pzBox);
+    m_pzAdd = new QPushButton(tr("&Add to pole-zero map"), pzBox);
+    m_pzAdd->setToolTip(tr("Keep the current loop at the current k_p on the pole-zero map, in "
+                           "its own colour, to compare loops and gains"));
+    pzLayout->addWidget(m_pzAdd);
+    m_pzEntry = new QLineEdit(pzBox);
+    m_pzEntry->setPlaceholderText(tr("or type e.g. kit:3.2:3 and press Enter"));
+    m_pzEntry->setClearButtonEnabled(true);
+    m_pzEntry->setToolTip(tr("Add a loop by text: kit:k_p[:Pade order[:τ in s]] or "
+                             "scheme1:k_p[:k_d in N s/m] (scheme2 likewise); Enter adds it"));
+    pzLayout->addWidget(m_pzEntry);
+    m_pzList = new QListWidget(pzBox);
+    m_pzList->setMaximumHeight(110);
+    m_pzList->setToolTip(tr("Loops overlaid on the pole-zero map (x poles, o zeros); Delete "
+                            "removes the selected one"));
+    pzLayout->addWidget(m_pzList);
+    auto* pzButtons = new QHBoxLayout;
+    m_pzRemove = new QPushButton(tr("&Remove"), pzBox);
+    m_pzRemove->setToolTip(tr("Remove the selected loop from the pole-zero map (Delete)"));
+    m_pzClear = new QPushButton(tr("C&lear"), pzBox);
+    m_pzClear->setToolTip(tr("Remove every added loop (the current loop stays)"));
+    pzButtons->addWidget(m_pzRemove);
+    pzButtons->addWidget(m_pzClear);
+    pzLayout->addLayout(pzButtons);
+    m_pzMessage = new QLabel(pzBox);
+    m_pzMessage->setWordWrap(true);
+    m_pzMessage->setStyleSheet(QStringLiteral("color: #d00000"));
+    m_pzMessage->setVisible(false);
+    pzLayout->addWidget(m_pzMessage);
+    controlsLayout->addWidget(pzBox);
+    auto* deleteAction = new QAction(tr("Remove"), m_pzList);
+    deleteAction->setShortcut(QKeySequence::Delete);
+    deleteAction->setShortcutContext(Qt::WidgetShortcut);
+    m_pzList->addAction(deleteAction);
 
     m_loopText = new QLabel(controls);
     m_loopText->setWordWrap(true);
@@ -162,23 +250,33 @@ RootLocusPanel::RootLocusPanel(QWidget* parent) : QWidget(parent)
     m_readout->setTextInteractionFlags(Qt::TextSelectableByMouse);
     controlsLayout->addWidget(m_readout);
     controlsLayout->addStretch(1);
-    outer->addWidget(controls);
+    scroll->setWidget(controls);
+    outer->addWidget(scroll);
 
     auto* plots = new QSplitter(Qt::Horizontal, this);
     m_locusPlot = new RootLocusPlot(plots);
     m_locusPlot->setTitle(tr("Root locus in k_p"));
-    m_stepPlot = new PlotWidget(plots);
+    auto* rightPlots = new QSplitter(Qt::Vertical, plots);
+    m_stepPlot = new PlotWidget(rightPlots);
     m_stepPlot->setTitle(tr("Closed-loop step response"));
     m_stepPlot->setAxisLabels({tr("Time t"), QStringLiteral("s")},
                               {tr("Height h"), QStringLiteral("m")});
     m_stepPlot->setLegendAlignment(Qt::AlignBottom | Qt::AlignRight);
+    m_poleZeroPlot = new RootLocusPlot(rightPlots);
+    m_poleZeroPlot->setTitle(tr("Closed-loop pole-zero map"));
+    m_poleZeroPlot->setLegendAlignment(Qt::AlignTop | Qt::AlignLeft);
+    rightPlots->addWidget(m_stepPlot);
+    rightPlots->addWidget(m_poleZeroPlot);
     plots->addWidget(m_locusPlot);
-    plots->addWidget(m_stepPlot);
+    plots->addWidget(rightPlots);
     plots->setStretchFactor(0, 3);
     plots->setStretchFactor(1, 2);
     outer->addWidget(plots, 1);
 
-    const auto rebuild = [this] { rebuildLocus(); };
+    const auto rebuild = [this] {
+        rebuildLocus();
+        edited();
+    };
     connect(m_loop, qOverload<int>(&QComboBox::currentIndexChanged), this, rebuild);
     connect(m_kd, qOverload<double>(&QDoubleSpinBox::valueChanged), this, rebuild);
     connect(m_mass, qOverload<double>(&QDoubleSpinBox::valueChanged), this, rebuild);
@@ -186,68 +284,212 @@ RootLocusPanel::RootLocusPanel(QWidget* parent) : QWidget(parent)
     connect(m_pade, qOverload<int>(&QComboBox::currentIndexChanged), this, rebuild);
     connect(m_exactOverlay, &QCheckBox::toggled, this, rebuild);
     connect(m_kMax, qOverload<double>(&QDoubleSpinBox::valueChanged), this, rebuild);
-    connect(m_kp, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this] {
-        syncSlider();
-        updateGain();
-        emit kpChanged(m_kp->value());
+    connect(m_kp, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this](double kp) {
+        if (m_syncing)
+            return;
+        setKpValue(kp);
+        edited();
     });
     connect(m_kpSlider, &QSlider::valueChanged, this, [this](int position) {
         if (m_syncing)
             return;
-        m_kp->setValue(std::pow(10.0, double(position) / kSliderStepsPerDecade));
+        setKpValue(std::pow(10.0, double(position) / kSliderStepsPerDecade));
+        edited();
     });
-    connect(m_overshootOn, &QCheckBox::toggled, this, &RootLocusPanel::updateRequirements);
-    connect(m_settlingOn, &QCheckBox::toggled, this, &RootLocusPanel::updateRequirements);
-    connect(m_overshoot, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
-            &RootLocusPanel::updateRequirements);
-    connect(m_settling, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
-            &RootLocusPanel::updateRequirements);
-    connect(m_grid, &QCheckBox::toggled, m_locusPlot, &RootLocusPlot::setGridVisible);
+    const auto requirements = [this] {
+        updateRequirements();
+        edited();
+    };
+    connect(m_overshootOn, &QCheckBox::toggled, this, requirements);
+    connect(m_settlingOn, &QCheckBox::toggled, this, requirements);
+    connect(m_overshoot, qOverload<double>(&QDoubleSpinBox::valueChanged), this, requirements);
+    connect(m_settling, qOverload<double>(&QDoubleSpinBox::valueChanged), this, requirements);
+    connect(m_grid, &QCheckBox::toggled, this, [this](bool on) {
+        m_locusPlot->setGridVisible(on);
+        m_poleZeroPlot->setGridVisible(on);
+        edited();
+    });
     connect(m_locusPlot, &RootLocusPlot::pointPicked, this, &RootLocusPanel::pickPoint);
+    connect(m_pzAdd, &QPushButton::clicked, this, [this] {
+        if (addCurrentToPoleZeroMap())
+            edited();
+    });
+    connect(m_pzEntry, &QLineEdit::returnPressed, this, [this] {
+        if (addPoleZeroEntry(m_pzEntry->text().trimmed())) {
+            m_pzEntry->clear();
+            edited();
+        }
+    });
+    const auto removeSelected = [this] {
+        const int row = m_pzList->currentRow();
+        if (row < 0)
+            return;
+        removePoleZeroEntry(row);
+        edited();
+    };
+    connect(m_pzRemove, &QPushButton::clicked, this, removeSelected);
+    connect(deleteAction, &QAction::triggered, this, removeSelected);
+    connect(m_pzClear, &QPushButton::clicked, this, [this] {
+        if (m_pzItems.empty())
+            return;
+        clearPoleZeroMap();
+        edited();
+    });
+    connect(m_pzList, &QListWidget::currentRowChanged, this,
+            [this](int row) { m_pzRemove->setEnabled(row >= 0); });
 
+    m_quiet = true;
     setLoop(QStringLiteral("kit"));
     rebuildLocus();
+    refreshPoleZeroList();
+    m_quiet = false;
 }
 
 double RootLocusPanel::kp() const
 {
-    return m_kp->value();
+    return m_kpValue;
 }
 
 void RootLocusPanel::setKp(double kp)
 {
-    m_kp->setValue(kp);
+    const bool quiet = m_quiet;
+    m_quiet = true;
+    setKpValue(kp);
+    m_quiet = quiet;
 }
 
 void RootLocusPanel::setLoop(const QString& name)
 {
     const int index = m_loop->findData(name);
-    if (index >= 0)
-        m_loop->setCurrentIndex(index);
+    if (index < 0)
+        return;
+    const bool quiet = m_quiet;
+    m_quiet = true;
+    m_loop->setCurrentIndex(index);
+    m_quiet = quiet;
 }
 
 void RootLocusPanel::setMass(double mass)
 {
+    const bool quiet = m_quiet;
+    m_quiet = true;
     m_mass->setValue(mass);
+    m_quiet = quiet;
 }
 
 void RootLocusPanel::setPadeOrder(int order)
 {
     const int index = m_pade->findData(order);
-    if (index >= 0)
-        m_pade->setCurrentIndex(index);
+    if (index < 0)
+        return;
+    const bool quiet = m_quiet;
+    m_quiet = true;
+    m_pade->setCurrentIndex(index);
+    m_quiet = quiet;
+}
+
+void RootLocusPanel::edited()
+{
+    if (!m_quiet)
+        emit userEdited();
+}
+
+io::RootLocusWorkspace RootLocusPanel::workspaceState() const
+{
+    io::RootLocusWorkspace state;
+    state.loop = m_loop->currentData().toString().toStdString();
+    state.kp = m_kpValue;
+    state.kd = m_kd->value();
+    state.delay = m_delay->value();
+    state.padeOrder = m_pade->currentData().toInt();
+    state.exactOverlay = m_exactOverlay->isChecked();
+    state.kMax = m_kMax->value();
+    state.overshootRequirement = m_overshootOn->isChecked();
+    state.maxOvershootPercent = m_overshoot->value();
+    state.settlingRequirement = m_settlingOn->isChecked();
+    state.maxSettlingTime = m_settling->value();
+    state.grid = m_grid->isChecked();
+    for (const PoleZeroItem& item : m_pzItems)
+        state.poleZeroLoops.push_back(item.text);
+    return state;
+}
+
+void RootLocusPanel::restoreWorkspaceState(const io::RootLocusWorkspace& state)
+{
+    const bool quiet = m_quiet;
+    m_quiet = true;
+    {
+        const QSignalBlocker b1(m_loop), b2(m_kd), b3(m_delay), b4(m_pade), b5(m_exactOverlay),
+            b6(m_kMax), b7(m_kp), b8(m_kpSlider), b9(m_overshootOn), b10(m_overshoot),
+            b11(m_settlingOn), b12(m_settling), b13(m_grid);
+        const int loop = m_loop->findData(QString::fromStdString(state.loop));
+        if (loop >= 0)
+            m_loop->setCurrentIndex(loop);
+        m_kd->setValue(state.kd);
+        m_delay->setValue(state.delay);
+        const int pade = m_pade->findData(state.padeOrder);
+        if (pade >= 0)
+            m_pade->setCurrentIndex(pade);
+        m_exactOverlay->setChecked(state.exactOverlay);
+        m_kMax->setValue(state.kMax);
+        if (std::isfinite(state.kp) && state.kp > 0.0)
+            m_kpValue = state.kp;
+        m_kp->setValue(m_kpValue);
+        m_overshootOn->setChecked(state.overshootRequirement);
+        m_overshoot->setValue(state.maxOvershootPercent);
+        m_settlingOn->setChecked(state.settlingRequirement);
+        m_settling->setValue(state.maxSettlingTime);
+        m_grid->setChecked(state.grid);
+    }
+    m_locusPlot->setGridVisible(state.grid);
+    m_poleZeroPlot->setGridVisible(state.grid);
+    m_pzItems.clear();
+    m_nextPzColor = 0;
+    QStringList refused;
+    for (const std::string& text : state.poleZeroLoops) {
+        QString error;
+        if (!addPoleZeroText(text, &error))
+            refused << error;
+    }
+    updateRequirements();
+    rebuildLocus();
+    refreshPoleZeroList();
+    m_pzMessage->setText(refused.isEmpty()
+                             ? QString()
+                             : tr("Left out of the pole-zero map: %1").arg(refused.join("; ")));
+    m_pzMessage->setVisible(!refused.isEmpty());
+    m_quiet = quiet;
+}
+
+bool RootLocusPanel::exactDelay() const
+{
+    return m_loop->currentData().toString() == QLatin1String("kit") && m_delay->value() > 0.0 &&
+           m_pade->currentData().toInt() == 0;
 }
 
 height::HeightLoopConfig RootLocusPanel::config() const
 {
     height::HeightLoopConfig config;
     config.loop = height::parseLoopKind(m_loop->currentData().toString().toStdString());
-    config.kp = m_kp->value();
-    config.kd = m_kd->value();
+    config.kp = m_kpValue;
     config.mass = m_mass->value();
+    config.kd = m_kd->value() > 0.0 ? m_kd->value() : height::defaultInnerGain(config.mass);
     config.delay = config.loop == height::LoopKind::Kit ? m_delay->value() : 0.0;
-    config.padeOrder = m_pade->currentData().toInt();
+    config.padeOrder = exactDelay() ? kExactStandInOrder : m_pade->currentData().toInt();
     return config;
+}
+
+void RootLocusPanel::setKpValue(double kp)
+{
+    if (!(std::isfinite(kp) && kp > 0.0))
+        return;
+    m_kpValue = kp;
+    m_syncing = true;
+    m_kp->setValue(kp);
+    m_syncing = false;
+    syncSlider();
+    updateGain();
+    emit kpChanged(kp);
 }
 
 void RootLocusPanel::syncSlider()
@@ -255,9 +497,9 @@ void RootLocusPanel::syncSlider()
     m_syncing = true;
     m_kpSlider->setRange(
         static_cast<int>(std::floor(std::log10(kMinKp) * kSliderStepsPerDecade)),
-        static_cast<int>(std::ceil(std::log10(m_kMax->value()) * kSliderStepsPerDecade)));
+        static_cast<int>(std::ceil(std::log10(m_kMaxUsed) * kSliderStepsPerDecade)));
     m_kpSlider->setValue(
-        static_cast<int>(std::lround(std::log10(m_kp->value()) * kSliderStepsPerDecade)));
+        static_cast<int>(std::lround(std::log10(m_kpValue) * kSliderStepsPerDecade)));
     m_syncing = false;
 }
 
@@ -265,31 +507,45 @@ void RootLocusPanel::rebuildLocus()
 {
     const height::HeightLoopConfig c = config();
     const bool kit = c.loop == height::LoopKind::Kit;
+    const bool delayed = kit && c.delay > 0.0;
+    const bool exact = exactDelay();
     m_kd->setEnabled(!kit);
     m_mass->setEnabled(!kit);
     m_delay->setEnabled(kit);
-    m_pade->setEnabled(kit && c.delay > 0.0);
-    m_exactOverlay->setEnabled(kit && c.delay > 0.0);
+    m_pade->setEnabled(delayed);
+    m_exactOverlay->setEnabled(delayed && !exact);
+    m_pzAdd->setEnabled(!exact);
+    m_pzAdd->setToolTip(exact ? tr("The exact delay has infinitely many poles: choose a Pade "
+                                   "order to add this loop to the pole-zero map")
+                              : tr("Keep the current loop at the current k_p on the pole-zero "
+                                   "map, in its own colour, to compare loops and gains"));
     m_locusPlot->clearLocus();
     try {
-        m_loopData = kit ? height::kitLocus(c.delay, c.delay > 0.0 ? c.padeOrder : 1)
+        m_loopData = kit ? height::kitLocus(c.delay, delayed ? c.padeOrder : 1)
                      : c.loop == height::LoopKind::Scheme1 ? height::scheme1LocusInKp(c.kd, c.mass)
                                                            : height::scheme2LocusInKp(c.kd, c.mass);
+        m_kMaxUsed = m_kMax->value() > 0.0
+                         ? m_kMax->value()
+                         : rlocus::automaticGainLimit(m_loopData.num, m_loopData.den);
         rlocus::RootLocusOptions options;
-        options.kMax = m_kMax->value();
+        options.kMax = m_kMaxUsed;
         m_locus = rlocus::rootLocus(m_loopData.num, m_loopData.den, options);
-        const QString approx =
-            kit && c.delay > 0.0 ? tr(" with Pade(%1)").arg(c.padeOrder) : QString();
-        m_locusPlot->addBranches(curvesOf(m_locus.branches), tr("locus") + approx);
-        if (kit && c.delay > 0.0 && m_exactOverlay->isChecked()) {
-            const height::LocusLoop exact = height::kitLocus(c.delay, 0);
+        if (!exact) {
+            const QString approx = delayed ? tr(" with Pade(%1)").arg(c.padeOrder) : QString();
+            m_locusPlot->addBranches(curvesOf(m_locus.branches), tr("locus") + approx);
+        }
+        if (delayed && (exact || m_exactOverlay->isChecked())) {
+            const height::LocusLoop exactLoop = height::kitLocus(c.delay, 0);
             rlocus::DelayLocusOptions delayOptions;
-            delayOptions.kMax = m_kMax->value();
+            delayOptions.kMax = m_kMaxUsed;
             delayOptions.padeOrders = {};
             const rlocus::DelayLocus delayed =
-                rlocus::delayRootLocus(exact.num, exact.den, exact.delay, delayOptions);
-            m_locusPlot->addBranches(curvesOf(delayed.branches), tr("exact delay"),
-                                     QColor(128, 128, 128), Qt::DashLine);
+                rlocus::delayRootLocus(exactLoop.num, exactLoop.den, exactLoop.delay, delayOptions);
+            if (exact)
+                m_locusPlot->addBranches(curvesOf(delayed.branches), tr("locus, exact delay"));
+            else
+                m_locusPlot->addBranches(curvesOf(delayed.branches), tr("exact delay"),
+                                         QColor(128, 128, 128), Qt::DashLine);
         }
         m_locusPlot->addPoles(m_locus.poles, tr("open-loop poles"));
         m_locusPlot->addZeros(m_locus.zeros, tr("open-loop zeros"));
@@ -317,17 +573,21 @@ void RootLocusPanel::rebuildLocus()
             m_locusPlot->setAsymptotes(m_locus.asymptotes.centroid, m_locus.asymptotes.anglesDeg);
         else
             m_locusPlot->setAsymptotes(std::nullopt, {});
-        m_loopText->setText(
-            tr("<b>%1</b><br>Characteristic equation: <tt>%2</tt>")
-                .arg(QString::fromStdString(m_loopData.description).toHtmlEscaped(),
-                     QString::fromStdString(m_loopData.characteristic).toHtmlEscaped()));
+        QString text = tr("<b>%1</b><br>Characteristic equation: <tt>%2</tt>")
+                           .arg(QString::fromStdString(m_loopData.description).toHtmlEscaped(),
+                                QString::fromStdString(m_loopData.characteristic).toHtmlEscaped());
+        if (m_kMax->value() <= 0.0)
+            text += tr("<br>k_p drawn up to %1 (automatic)").arg(m_kMaxUsed, 0, 'g', 4);
+        m_loopText->setText(text);
     } catch (const std::exception& error) {
         m_loopText->setText(QStringLiteral("<span style='color:#d00000'>%1</span>")
                                 .arg(QString::fromUtf8(error.what()).toHtmlEscaped()));
         m_locus = {};
     }
+    recomputePoleZeroItems();
     syncSlider();
     updateGain();
+    redrawPoleZeroMap(true);
     m_locusPlot->resetView();
 }
 
@@ -335,12 +595,12 @@ void RootLocusPanel::updateRequirements()
 {
     std::optional<double> zeta;
     std::optional<double> sigma;
-    if (m_overshootOn->isChecked()) {
+    if (m_overshootOn->isChecked())
         zeta = lti::dampingForOvershoot(m_overshoot->value());
-    }
     if (m_settlingOn->isChecked())
         sigma = lti::realPartForSettlingTime(m_settling->value());
     m_locusPlot->setRequirements(zeta, sigma);
+    m_poleZeroPlot->setRequirements(zeta, sigma);
 }
 
 void RootLocusPanel::pickPoint(std::complex<double> s, bool finished)
@@ -351,7 +611,8 @@ void RootLocusPanel::pickPoint(std::complex<double> s, bool finished)
     const rlocus::GainAtPoint gain = rlocus::gainAt(m_locus, s);
     if (gain.branch < 0 || !(gain.nearestK > 0.0))
         return;
-    m_kp->setValue(std::max(kMinKp, gain.nearestK));
+    setKpValue(std::max(kMinKp, gain.nearestK));
+    edited();
 }
 
 void RootLocusPanel::updateGain()
@@ -366,6 +627,10 @@ void RootLocusPanel::updateGain()
         QString text =
             tr("<b>k_p = %1</b><br>Closed-loop poles (damping ζ, natural frequency ω_n):")
                 .arg(c.kp, 0, 'g', 5);
+        if (exactDelay())
+            text += tr("<br><i>(poles and step with Pade order %1 standing in for the exact "
+                       "delay)</i>")
+                        .arg(kExactStandInOrder);
         double slowest = 0.0;
         for (const lti::DampingInfo& info : lti::damping(poles)) {
             if (info.pole.imag() < -1e-12)
@@ -398,9 +663,180 @@ void RootLocusPanel::updateGain()
         m_stepPlot->clearOverlays();
         m_stepPlot->addHorizontalLine(1.0);
         m_stepPlot->resetView();
+
+        m_currentMap = rlocus::closedLoopPoleZero(c);
+        rlocus::PoleZeroEntry entry;
+        entry.loop = c.loop;
+        entry.kp = c.kp;
+        entry.kd = c.loop == height::LoopKind::Kit ? 0.0 : m_kd->value();
+        entry.padeOrder = c.padeOrder;
+        entry.delay = c.delay;
+        m_currentLabel = tr("now: %1").arg(QString::fromStdString(rlocus::poleZeroLabel(entry)));
+        if (exactDelay())
+            m_currentLabel += tr(" (≈ exact)");
     } catch (const std::exception& error) {
         m_readout->setText(QStringLiteral("<span style='color:#d00000'>%1</span>")
                                .arg(QString::fromUtf8(error.what()).toHtmlEscaped()));
+        m_currentMap = {};
+        m_currentLabel.clear();
+    }
+    redrawPoleZeroMap(false);
+}
+
+// ---- pole-zero map ----
+
+bool RootLocusPanel::addPoleZeroText(const std::string& text, QString* error)
+{
+    try {
+        PoleZeroItem item;
+        item.entry = rlocus::parsePoleZeroEntry(text);
+        item.text = text;
+        item.map = rlocus::closedLoopPoleZero(rlocus::poleZeroConfig(item.entry, m_mass->value()));
+        item.color = m_poleZeroPlot->theme().seriesColor(m_nextPzColor++);
+        m_pzItems.push_back(std::move(item));
+        return true;
+    } catch (const std::exception& e) {
+        const QString message = QString::fromUtf8(e.what());
+        if (error)
+            *error =
+                message.startsWith(QLatin1String("pole-zero entry"))
+                    ? message
+                    : tr("pole-zero entry '%1': %2").arg(QString::fromStdString(text), message);
+        return false;
+    }
+}
+
+bool RootLocusPanel::addPoleZeroEntry(const QString& entry, QString* error)
+{
+    QString message;
+    const bool ok = addPoleZeroText(entry.toStdString(), &message);
+    m_pzMessage->setText(message);
+    m_pzMessage->setVisible(!ok);
+    if (error)
+        *error = message;
+    if (ok) {
+        refreshPoleZeroList();
+        redrawPoleZeroMap(true);
+    }
+    return ok;
+}
+
+bool RootLocusPanel::addCurrentToPoleZeroMap()
+{
+    if (exactDelay() || m_locus.branches.empty())
+        return false;
+    const height::HeightLoopConfig c = config();
+    rlocus::PoleZeroEntry entry;
+    entry.loop = c.loop;
+    entry.kp = c.kp;
+    if (c.loop == height::LoopKind::Kit) {
+        entry.delay = c.delay;
+        entry.padeOrder = c.padeOrder;
+    } else {
+        entry.kd = m_kd->value();
+    }
+    return addPoleZeroEntry(QString::fromStdString(rlocus::formatPoleZeroEntry(entry)));
+}
+
+void RootLocusPanel::removePoleZeroEntry(int index)
+{
+    if (index < 0 || index >= static_cast<int>(m_pzItems.size()))
+        return;
+    m_pzItems.erase(m_pzItems.begin() + index);
+    refreshPoleZeroList();
+    redrawPoleZeroMap(true);
+}
+
+void RootLocusPanel::clearPoleZeroMap()
+{
+    m_pzItems.clear();
+    m_nextPzColor = 0;
+    refreshPoleZeroList();
+    redrawPoleZeroMap(true);
+}
+
+QStringList RootLocusPanel::poleZeroEntries() const
+{
+    QStringList entries;
+    for (const PoleZeroItem& item : m_pzItems)
+        entries << QString::fromStdString(item.text);
+    return entries;
+}
+
+height::HeightLoopConfig RootLocusPanel::poleZeroEntryConfig(int index) const
+{
+    return rlocus::poleZeroConfig(m_pzItems.at(static_cast<std::size_t>(index)).entry,
+                                  m_mass->value());
+}
+
+QString RootLocusPanel::poleZeroMessage() const
+{
+    return m_pzMessage->isVisible() ? m_pzMessage->text() : QString();
+}
+
+void RootLocusPanel::recomputePoleZeroItems()
+{
+    // The schemes' entries with the default k_d follow the mass.
+    for (PoleZeroItem& item : m_pzItems) {
+        try {
+            item.map =
+                rlocus::closedLoopPoleZero(rlocus::poleZeroConfig(item.entry, m_mass->value()));
+        } catch (const std::exception&) {
+            item.map = {};
+        }
+    }
+}
+
+void RootLocusPanel::refreshPoleZeroList()
+{
+    const QSignalBlocker blocker(m_pzList);
+    m_pzList->clear();
+    for (const PoleZeroItem& item : m_pzItems) {
+        auto* row = new QListWidgetItem(colorIcon(item.color),
+                                        QString::fromStdString(rlocus::poleZeroLabel(item.entry)),
+                                        m_pzList);
+        row->setToolTip(
+            tr("Entry '%1' (saved with the workspace)").arg(QString::fromStdString(item.text)));
+    }
+    m_pzRemove->setEnabled(m_pzList->currentRow() >= 0);
+    m_pzClear->setEnabled(!m_pzItems.empty());
+}
+
+void RootLocusPanel::redrawPoleZeroMap(bool refit)
+{
+    m_poleZeroPlot->clearLocus();
+    double reMin = 0.0, reMax = 0.0, imMax = 0.0;
+    const auto extend = [&](const std::vector<std::complex<double>>& points) {
+        for (const auto& z : points) {
+            reMin = std::min(reMin, z.real());
+            reMax = std::max(reMax, z.real());
+            imMax = std::max(imMax, std::abs(z.imag()));
+        }
+    };
+    for (const PoleZeroItem& item : m_pzItems) {
+        m_poleZeroPlot->addPoleZeroSet(item.map.poles, item.map.zeros,
+                                       QString::fromStdString(rlocus::poleZeroLabel(item.entry)),
+                                       item.color);
+        extend(item.map.poles);
+        extend(item.map.zeros);
+    }
+    if (!m_currentLabel.isEmpty()) {
+        m_poleZeroPlot->addPoleZeroSet(m_currentMap.poles, m_currentMap.zeros, m_currentLabel,
+                                       kCurrentColor, 13.0);
+        extend(m_currentMap.poles);
+        extend(m_currentMap.zeros);
+    }
+    const double span = std::max({reMax - reMin, 2.0 * imMax, 1.0});
+    const double margin = kPoleZeroMargin * span;
+    // Refit when asked or when a point left the home view (no jumping while the gain moves).
+    const bool inside = m_pzHomeValid && reMin >= m_pzHomeX.first && reMax <= m_pzHomeX.second &&
+                        imMax <= m_pzHomeY.second;
+    if (refit || !inside) {
+        m_pzHomeX = {reMin - margin, std::max(reMax, 0.0) + margin};
+        m_pzHomeY = {-imMax - margin, imMax + margin};
+        m_pzHomeValid = true;
+        m_poleZeroPlot->setHomeRange(m_pzHomeX, m_pzHomeY);
+        m_poleZeroPlot->resetView();
     }
 }
 

@@ -2,18 +2,27 @@
 /// \file Root-locus panel (handout 2.11, 3.2): the locus of a height loop in k_p, clicked or
 /// dragged to set the gain, the closed-loop poles and the step response at that gain, the
 /// damping / natural-frequency grid, requirement regions, breakaways and asymptotes, and for the
-/// kit loop the Pade order with the exact-delay locus overlaid.
+/// kit loop the Pade order with the exact-delay locus overlaid. Beside them a closed-loop
+/// pole-zero map: the current loop live, plus loops the user adds at their gains, overlaid.
 #include "core/height/height_loops.h"
+#include "core/io/workspace.h"
+#include "core/rlocus/pole_zero_map.h"
 #include "core/rlocus/root_locus.h"
 
+#include <QColor>
 #include <QWidget>
 
 #include <complex>
+#include <utility>
+#include <vector>
 
 class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
 class QLabel;
+class QLineEdit;
+class QListWidget;
+class QPushButton;
 class QSlider;
 
 namespace ardrone::widgets {
@@ -30,13 +39,36 @@ public:
     void setKp(double kp);
     /// "scheme1", "scheme2" or "kit".
     void setLoop(const QString& name);
-    void setMass(double mass); ///< m [kg] of the schemes (from the Model panel)
+    void setMass(double mass); ///< m [kg] of the schemes (from the Model panel; not a user edit)
+    /// 1..10, or 0 = the exact delay.
     void setPadeOrder(int order);
+
+    /// Every setting of the panel (mass excepted: it belongs to the Model panel).
+    io::RootLocusWorkspace workspaceState() const;
+    /// Applies every field (bad pole-zero entries are left out and named in the panel), rebuilds
+    /// the locus and redraws; does not emit userEdited.
+    void restoreWorkspaceState(const io::RootLocusWorkspace& state);
+
+    /// Overlays the current loop at the current gain on the pole-zero map (false in exact-delay
+    /// mode, which has no finite pole set).
+    bool addCurrentToPoleZeroMap();
+    /// Overlays one "loop:kp[...]" entry (see core/rlocus/pole_zero_map.h); false and the
+    /// message naming the entry for a bad one.
+    bool addPoleZeroEntry(const QString& entry, QString* error = nullptr);
+    void removePoleZeroEntry(int index);
+    void clearPoleZeroMap();
+    /// The overlaid entries in their text form.
+    QStringList poleZeroEntries() const;
+    /// The closed-loop configuration an overlaid entry is drawn for (mass of the panel).
+    height::HeightLoopConfig poleZeroEntryConfig(int index) const;
 
     RootLocusPlot* locusPlot() const { return m_locusPlot; }
     PlotWidget* stepPlot() const { return m_stepPlot; }
+    RootLocusPlot* poleZeroPlot() const { return m_poleZeroPlot; }
     const rlocus::RootLocus& locus() const { return m_locus; }
     QString readoutText() const;
+    /// The inline message of the pole-zero box (last refused entry), empty when none.
+    QString poleZeroMessage() const;
 
 public slots:
     /// The gain of the locus point nearest to s (from the core's gainAt).
@@ -44,13 +76,29 @@ public slots:
 
 signals:
     void kpChanged(double kp);
+    /// After every edit the user makes in the panel (not after restoreWorkspaceState or setMass).
+    void userEdited();
 
 private:
+    struct PoleZeroItem {
+        std::string text;
+        rlocus::PoleZeroEntry entry;
+        rlocus::PoleZeroMap map;
+        QColor color;
+    };
+
     height::HeightLoopConfig config() const;
+    bool exactDelay() const;
     void rebuildLocus();
     void updateGain();
     void updateRequirements();
     void syncSlider();
+    void setKpValue(double kp);
+    void edited();
+    void recomputePoleZeroItems();
+    void refreshPoleZeroList();
+    void redrawPoleZeroMap(bool refit);
+    bool addPoleZeroText(const std::string& text, QString* error);
 
     QComboBox* m_loop = nullptr;
     QDoubleSpinBox* m_kd = nullptr;
@@ -68,11 +116,27 @@ private:
     QCheckBox* m_grid = nullptr;
     QLabel* m_readout = nullptr;
     QLabel* m_loopText = nullptr;
+    QPushButton* m_pzAdd = nullptr;
+    QLineEdit* m_pzEntry = nullptr;
+    QListWidget* m_pzList = nullptr;
+    QPushButton* m_pzRemove = nullptr;
+    QPushButton* m_pzClear = nullptr;
+    QLabel* m_pzMessage = nullptr;
     RootLocusPlot* m_locusPlot = nullptr;
     PlotWidget* m_stepPlot = nullptr;
+    RootLocusPlot* m_poleZeroPlot = nullptr;
     rlocus::RootLocus m_locus;
     height::LocusLoop m_loopData;
+    double m_kpValue = 1.0;   ///< the exact gain (the spin box shows it rounded)
+    double m_kMaxUsed = 10.0; ///< the k_max the locus was drawn to (automatic resolved)
+    std::vector<PoleZeroItem> m_pzItems;
+    rlocus::PoleZeroMap m_currentMap;
+    QString m_currentLabel;
     bool m_syncing = false;
+    bool m_quiet = false; ///< programmatic change: no userEdited
+    int m_nextPzColor = 0;
+    std::pair<double, double> m_pzHomeX, m_pzHomeY; ///< home view of the pole-zero map
+    bool m_pzHomeValid = false;
 };
 
 } // namespace ardrone::widgets

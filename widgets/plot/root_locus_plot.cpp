@@ -111,6 +111,31 @@ void RootLocusPlot::addZeros(const std::vector<Complex>& zeros, const QString& n
     addSeries(series);
 }
 
+void RootLocusPlot::addPoleZeroSet(const std::vector<Complex>& poles,
+                                   const std::vector<Complex>& zeros, const QString& name,
+                                   QColor color, double markerSize)
+{
+    Series pole;
+    pole.name = name;
+    std::tie(pole.x, pole.y) = split(poles);
+    pole.style = SeriesStyle::Markers;
+    pole.marker = MarkerShape::Cross;
+    pole.markerSize = markerSize;
+    pole.lineWidth = 2.0;
+    pole.color = color;
+    pole.parametric = true;
+    addSeries(pole);
+    if (zeros.empty())
+        return;
+    Series zero = pole;
+    zero.name = tr("%1 (zeros)").arg(name);
+    std::tie(zero.x, zero.y) = split(zeros);
+    zero.marker = MarkerShape::Circle;
+    zero.markerSize = markerSize - 1.0;
+    zero.inLegend = false;
+    addSeries(zero);
+}
+
 void RootLocusPlot::addPoints(const std::vector<Complex>& points, const QString& name, QColor color)
 {
     if (points.empty())

@@ -28,6 +28,10 @@ public:
                      Qt::PenStyle style = Qt::SolidLine);
     void addPoles(const std::vector<Complex>& poles, const QString& name, QColor color = {});
     void addZeros(const std::vector<Complex>& zeros, const QString& name, QColor color = {});
+    /// One loop of a pole-zero map: poles (x) and zeros (o) in one colour under one legend entry
+    /// `name` (the zeros' series is "<name> (zeros)", left out of the legend).
+    void addPoleZeroSet(const std::vector<Complex>& poles, const std::vector<Complex>& zeros,
+                        const QString& name, QColor color, double markerSize = 11.0);
     /// Special points (breakaways, crossings) as diamonds.
     void addPoints(const std::vector<Complex>& points, const QString& name, QColor color = {});
     /// The closed-loop poles at the current gain (filled squares, replaced on each call).
