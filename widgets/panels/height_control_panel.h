@@ -1,0 +1,92 @@
+#pragma once
+/// \file Height control panel (handout 2.10-2.11): the two schemes of Fig. 2 / Fig. 3 drawn as
+/// block diagrams, k_p and k_d as sliders with spin boxes, the closed loop h/h_ref in symbols
+/// and numbers, its poles, w_n, zeta (and scheme 2's zero), the step response with its step
+/// characteristics marked, and the other scheme overlaid at the same gains. Numbers come from
+/// core/height (scheme_response.h); this panel only shows them.
+#include "core/height/scheme_response.h"
+#include "core/io/workspace.h"
+
+#include <QWidget>
+
+class QCheckBox;
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QSlider;
+class QTableWidget;
+
+namespace ardrone::widgets {
+
+class BlockDiagramWidget;
+class PlotWidget;
+
+class HeightControlPanel : public QWidget {
+    Q_OBJECT
+public:
+    explicit HeightControlPanel(QWidget* parent = nullptr);
+
+    double kp() const;                     ///< k_p [1/s] (scheme 1) or [N/m] (scheme 2)
+    double kd() const;                     ///< k_d [N s/m]
+    double mass() const { return m_mass; } ///< m [kg]
+    /// "scheme1" or "scheme2".
+    QString scheme() const;
+    /// Programmatic edits (no userEdited). A gain <= 0 or not finite is refused inline.
+    void setKp(double kp);
+    void setKd(double kd);
+    void setScheme(const QString& name);
+    void setCompareSchemes(bool on);
+
+    io::HeightControlWorkspace workspaceState() const;
+    /// Restores without emitting userEdited, then recomputes and redraws.
+    void restoreWorkspaceState(const io::HeightControlWorkspace& state);
+
+    PlotWidget* stepPlot() const { return m_stepPlot; }
+    BlockDiagramWidget* blockDiagram() const { return m_diagram; }
+    QDoubleSpinBox* kpSpinBox() const { return m_kpSpin; }
+    QDoubleSpinBox* kdSpinBox() const { return m_kdSpin; }
+    /// The closed loop h/h_ref in symbols and numbers, as shown.
+    QString transferFunctionText() const;
+    /// The step characteristics, as shown.
+    QString stepInfoText() const;
+    /// The inline message (empty when the gains are valid).
+    QString errorText() const;
+    /// The last valid result (the one on screen).
+    const height::SchemeResponse& response() const { return m_response; }
+
+public slots:
+    /// m [kg] from the Model panel (shown read-only). A mass <= 0 is refused inline.
+    void setMass(double mass);
+
+signals:
+    /// After every edit the user makes (slider, spin box, scheme, overlay checkbox).
+    void userEdited();
+
+private:
+    void buildUi();
+    void recompute();
+    void showResponse();
+    void syncSliders();
+    void updateUnits();
+
+    double m_mass = 0.0;
+    QComboBox* m_scheme = nullptr;
+    BlockDiagramWidget* m_diagram = nullptr;
+    QDoubleSpinBox* m_kpSpin = nullptr;
+    QSlider* m_kpSlider = nullptr;
+    QDoubleSpinBox* m_kdSpin = nullptr;
+    QSlider* m_kdSlider = nullptr;
+    QLabel* m_massLabel = nullptr;
+    QCheckBox* m_compare = nullptr;
+    QDoubleSpinBox* m_duration = nullptr;
+    QLabel* m_error = nullptr;
+    QLabel* m_tfText = nullptr;
+    QLabel* m_figures = nullptr;
+    QTableWidget* m_stepTable = nullptr;
+    QLabel* m_notes = nullptr;
+    PlotWidget* m_stepPlot = nullptr;
+    height::SchemeResponse m_response;
+    bool m_syncing = false;
+};
+
+} // namespace ardrone::widgets
