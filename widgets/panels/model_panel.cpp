@@ -137,7 +137,7 @@ ModelPanel::ModelPanel(QWidget* parent) : QWidget(parent), m_parameters(model::d
     pointForm->addRow(tr("Rotor layout:"), m_configuration);
     m_yawDegrees = new QDoubleSpinBox(pointBox);
     m_yawDegrees->setRange(-180.0, 180.0);
-    m_yawDegrees->setDecimals(1);
+    m_yawDegrees->setDecimals(2);
     m_yawDegrees->setSingleStep(5.0);
     m_yawDegrees->setSuffix(QStringLiteral(" °"));
     m_yawDegrees->setToolTip(tr("Hover yaw angle psi0 [deg] (2.6); it couples the horizontal "
@@ -250,13 +250,23 @@ ModelPanel::ModelPanel(QWidget* parent) : QWidget(parent), m_parameters(model::d
     connect(m_form, &ParameterForm::edited, this, &ModelPanel::onEdited);
     connect(m_configuration, qOverload<int>(&QComboBox::currentIndexChanged), this,
             &ModelPanel::onEdited);
-    connect(m_state, qOverload<int>(&QComboBox::currentIndexChanged), this, &ModelPanel::recompute);
+    // Programmatic setters block these signals, so every one of them is a user edit.
+    connect(m_state, qOverload<int>(&QComboBox::currentIndexChanged), this, [this] {
+        recompute();
+        emit userEdited();
+    });
     connect(m_yawDegrees, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
-            &ModelPanel::recompute);
+            [this](double degrees) {
+                m_yaw = degrees / kDegreesPerRadian;
+                recompute();
+                emit userEdited();
+            });
     connect(loadButton, &QPushButton::clicked, this, &ModelPanel::loadInteractive);
     connect(saveButton, &QPushButton::clicked, this, &ModelPanel::saveInteractive);
-    connect(defaultsButton, &QPushButton::clicked, this,
-            [this] { setParameters(model::defaultParameters()); });
+    connect(defaultsButton, &QPushButton::clicked, this, [this] {
+        setParameters(model::defaultParameters());
+        emit userEdited();
+    });
 
     showFormValues(m_parameters);
     recompute();
@@ -333,8 +343,10 @@ void ModelPanel::onEdited()
         previous.inertia != m_parameters.inertia || previous.armLength != m_parameters.armLength ||
         previous.torqueCoefficient != m_parameters.torqueCoefficient ||
         previous.configuration != m_parameters.configuration;
-    if (changed)
+    if (changed) {
         emit parametersChanged(m_parameters);
+        emit userEdited();
+    }
 }
 
 void ModelPanel::recompute()
@@ -519,12 +531,19 @@ QString ModelPanel::statusText() const
 
 double ModelPanel::yaw() const
 {
-    return m_yawDegrees->value() / kDegreesPerRadian;
+    return m_yaw;
 }
 
 void ModelPanel::setYaw(double radians)
 {
-    m_yawDegrees->setValue(radians * kDegreesPerRadian);
+    if (!std::isfinite(radians))
+        throw InputError("yaw psi0 must be a finite number of radians");
+    m_yaw = radians;
+    {
+        const QSignalBlocker blocker(m_yawDegrees);
+        m_yawDegrees->setValue(radians * kDegreesPerRadian);
+    }
+    recompute();
 }
 
 QString ModelPanel::stateVector() const
@@ -535,8 +554,43 @@ QString ModelPanel::stateVector() const
 void ModelPanel::setStateVector(const QString& name)
 {
     const int index = m_state->findData(name);
-    if (index >= 0)
+    if (index < 0)
+        throw InputError("state vector must be \"x\" or \"x1\" (got \"" + name.toStdString() +
+                         "\")");
+    {
+        const QSignalBlocker blocker(m_state);
         m_state->setCurrentIndex(index);
+    }
+    recompute();
+}
+
+io::ModelWorkspace ModelPanel::workspaceState() const
+{
+    io::ModelWorkspace state;
+    state.parameters = m_parameters;
+    state.yaw = m_yaw;
+    state.stateVector = stateVector().toStdString();
+    return state;
+}
+
+void ModelPanel::restoreWorkspaceState(const io::ModelWorkspace& state)
+{
+    // Check everything first: a refused workspace leaves the panel as it was.
+    state.parameters.validate("model.parameters");
+    if (!std::isfinite(state.yaw))
+        throw InputError("model.yaw must be a finite number of radians");
+    const int stateIndex = m_state->findData(QString::fromStdString(state.stateVector));
+    if (stateIndex < 0)
+        throw InputError("model.stateVector must be \"x\" or \"x1\" (got \"" + state.stateVector +
+                         "\")");
+    {
+        const QSignalBlocker yawBlocker(m_yawDegrees);
+        const QSignalBlocker stateBlocker(m_state);
+        m_yaw = state.yaw;
+        m_yawDegrees->setValue(state.yaw * kDegreesPerRadian);
+        m_state->setCurrentIndex(stateIndex);
+    }
+    setParameters(state.parameters); // recomputes and emits parametersChanged
 }
 
 bool ModelPanel::loadParametersFile(const QString& path, QString* error)
@@ -571,8 +625,8 @@ void ModelPanel::loadInteractive()
 {
     const QString path = QFileDialog::getOpenFileName(this, tr("Load parameters"), QString(),
                                                       tr("Parameter files (*.json)"));
-    if (!path.isEmpty())
-        loadParametersFile(path);
+    if (!path.isEmpty() && loadParametersFile(path))
+        emit userEdited();
 }
 
 void ModelPanel::saveInteractive()

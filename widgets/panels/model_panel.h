@@ -1,6 +1,7 @@
 #pragma once
 /// \file Model panel (handout 2.1-2.9): parameters, rotor layout, M N P L L^-1, equilibrium,
 /// A B and the transfer functions, recomputed by the core as the user types.
+#include "core/io/workspace.h"
 #include "core/model/parameters.h"
 
 #include <QWidget>
@@ -29,10 +30,18 @@ public:
     bool loadParametersFile(const QString& path, QString* error = nullptr);
     bool saveParametersFile(const QString& path, QString* error = nullptr) const;
 
-    double yaw() const; ///< psi0 [rad]
+    double yaw() const; ///< psi0 [rad] (kept exactly; the spin box shows it in degrees)
     void setYaw(double radians);
     QString stateVector() const; ///< "x" or "x1"
     void setStateVector(const QString& name);
+
+    /// Parameters (with the configuration), psi0 [rad] and the state vector, as saved in a
+    /// workspace file.
+    io::ModelWorkspace workspaceState() const;
+    /// Shows `state` and recomputes every table; emits parametersChanged (dependent panels follow)
+    /// but not userEdited. InputError (panel unchanged) if the parameters do not validate, the
+    /// yaw is not finite or the state vector is not "x"/"x1".
+    void restoreWorkspaceState(const io::ModelWorkspace& state);
 
     ParameterForm* form() const { return m_form; }
     QComboBox* configurationSelector() const { return m_configuration; }
@@ -46,6 +55,9 @@ public:
 signals:
     /// A new valid model (after every accepted edit).
     void parametersChanged(const ardrone::model::QuadrotorParameters& parameters);
+    /// After every edit by the user that changed the model (typing a valid value, layout, yaw,
+    /// state vector, Defaults, Load); never for programmatic changes or rejected input.
+    void userEdited();
 
 private:
     void buildForm();
@@ -56,6 +68,7 @@ private:
     void saveInteractive();
 
     model::QuadrotorParameters m_parameters;
+    double m_yaw = 0.0; ///< psi0 [rad]
     ParameterForm* m_form = nullptr;
     QComboBox* m_configuration = nullptr;
     QComboBox* m_state = nullptr;
