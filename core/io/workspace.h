@@ -68,6 +68,8 @@ struct ExperimentsWorkspace {
     std::string plant = "kit";    ///< "kit", "scheme1", "scheme2", "nonlinear"
     std::vector<bool> table1Rows; ///< ticked Table 1 rows (empty = the panel's default)
     std::vector<CustomExperimentWorkspace> customExperiments;
+    double mass = 0.0; ///< m [kg] of schemes 1, 2 and the nonlinear plant; 0 = the default
+    double kd = 0.0;   ///< k_d [N s/m] of those plants; 0 = the default m * 5.81998
 };
 
 /// Identification panel (handout 3.3).
@@ -114,7 +116,54 @@ Workspace loadWorkspace(const std::string& path);
 /// leaves a half-written workspace. Flight paths inside the file's folder are stored relative.
 void saveWorkspace(const std::string& path, const Workspace& workspace);
 
+/// The name of the setting that differs between two workspaces, for "Undo change of k_p":
+/// "k_p", "mass m", "Pade order", ... ; "several settings" when more than one differs, empty when
+/// they are equal.
+std::string describeWorkspaceChange(const Workspace& before, const Workspace& after);
+
+/// Exact comparison of every field (a saved and reopened workspace compares equal: the JSON
+/// keeps every double to the last bit).
+bool operator==(const ModelWorkspace& a, const ModelWorkspace& b);
+bool operator==(const HeightControlWorkspace& a, const HeightControlWorkspace& b);
+bool operator==(const RootLocusWorkspace& a, const RootLocusWorkspace& b);
+bool operator==(const CustomExperimentWorkspace& a, const CustomExperimentWorkspace& b);
+bool operator==(const ExperimentsWorkspace& a, const ExperimentsWorkspace& b);
+bool operator==(const IdentificationWorkspace& a, const IdentificationWorkspace& b);
+bool operator==(const FlightWorkspace& a, const FlightWorkspace& b);
+bool operator==(const WindowWorkspace& a, const WindowWorkspace& b);
 bool operator==(const Workspace& a, const Workspace& b);
+inline bool operator!=(const ModelWorkspace& a, const ModelWorkspace& b)
+{
+    return !(a == b);
+}
+inline bool operator!=(const HeightControlWorkspace& a, const HeightControlWorkspace& b)
+{
+    return !(a == b);
+}
+inline bool operator!=(const RootLocusWorkspace& a, const RootLocusWorkspace& b)
+{
+    return !(a == b);
+}
+inline bool operator!=(const CustomExperimentWorkspace& a, const CustomExperimentWorkspace& b)
+{
+    return !(a == b);
+}
+inline bool operator!=(const ExperimentsWorkspace& a, const ExperimentsWorkspace& b)
+{
+    return !(a == b);
+}
+inline bool operator!=(const IdentificationWorkspace& a, const IdentificationWorkspace& b)
+{
+    return !(a == b);
+}
+inline bool operator!=(const FlightWorkspace& a, const FlightWorkspace& b)
+{
+    return !(a == b);
+}
+inline bool operator!=(const WindowWorkspace& a, const WindowWorkspace& b)
+{
+    return !(a == b);
+}
 inline bool operator!=(const Workspace& a, const Workspace& b)
 {
     return !(a == b);

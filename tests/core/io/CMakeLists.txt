@@ -3,3 +3,5 @@
 ardrone_add_qtest(test_io SOURCES test_io.cpp)
 # FlightRecord has a field named `signals`, which Qt's keyword macro would rewrite.
 target_compile_definitions(test_io PRIVATE QT_NO_KEYWORDS)
+# Workspace files (.ardrone-lab.json): round trips, validation, atomic save, relative paths.
+ardrone_add_qtest(test_workspace SOURCES test_workspace.cpp)
