@@ -1,4 +1,5 @@
 // GUI tests: plots, tables, forms and panels, offscreen.
+#include "core/common/error.h"
 #include "core/model/forces.h"
 #include "core/model/parameters.h"
 #include "testutils.h"
@@ -10,9 +11,14 @@
 #include "widgets/plot/root_locus_plot.h"
 
 #include <QApplication>
+#include <QCheckBox>
 #include <QClipboard>
+#include <QComboBox>
+#include <QDoubleSpinBox>
 #include <QFile>
 #include <QLineEdit>
+#include <QSignalSpy>
+#include <QTabBar>
 #include <QTemporaryDir>
 
 #include <qcustomplot.h>
@@ -62,6 +68,9 @@ private slots:
     void parameterFormShowsInlineErrors();
     void modelPanelBadMassKeepsPreviousModel();
     void modelPanelFollowsTypingAndConfiguration();
+    void modelPanelWorkspaceRoundTrip();
+    void modelPanelUserEditedOnlyOnUserEdits();
+    void modelPanelShowsSymbolsOfAAndB();
     void rootLocusClickSetsGainAndStep_data();
     void rootLocusClickSetsGainAndStep();
 };
@@ -290,6 +299,169 @@ void TestWidgets::modelPanelFollowsTypingAndConfiguration()
     // State x1 relabels the rows.
     panel.setStateVector(QStringLiteral("x1"));
     QCOMPARE(panel.table("A")->verticalHeaderItem(3)->text(), QStringLiteral("x_dot"));
+}
+
+void TestWidgets::modelPanelWorkspaceRoundTrip()
+{
+    ardrone::io::ModelWorkspace state;
+    state.parameters = ardrone::model::defaultParameters();
+    state.parameters.mass = 0.55;
+    state.parameters.armLength = 0.21;
+    state.parameters.inertia(0, 1) = state.parameters.inertia(1, 0) = 1e-4;
+    state.parameters.configuration = ardrone::model::RotorConfiguration::Plus;
+    state.yaw = 0.7; // not a whole number of 0.01 degrees: kept exactly
+    state.stateVector = "x1";
+
+    ModelPanel panel;
+    QSignalSpy changed(&panel, &ModelPanel::parametersChanged);
+    QSignalSpy edited(&panel, &ModelPanel::userEdited);
+    panel.restoreWorkspaceState(state);
+    QCOMPARE(changed.count(), 1); // dependent panels follow
+    QCOMPARE(edited.count(), 0);  // a restore is not an edit
+
+    const ardrone::io::ModelWorkspace back = panel.workspaceState();
+    ARDRONE_COMPARE_NEAR(back.parameters.mass, 0.55, 0.0);
+    ARDRONE_COMPARE_NEAR(back.parameters.armLength, 0.21, 0.0);
+    ARDRONE_COMPARE_MATRIX(back.parameters.inertia, state.parameters.inertia, 0.0);
+    QCOMPARE(back.parameters.configuration, ardrone::model::RotorConfiguration::Plus);
+    ARDRONE_COMPARE_NEAR(back.yaw, 0.7, 0.0);
+    QCOMPARE(back.stateVector, std::string("x1"));
+
+    // The panel shows the restored model: form, selectors and the recomputed tables.
+    ARDRONE_COMPARE_NEAR(*panel.form()->value(QStringLiteral("mass")), 0.55, 0.0);
+    QCOMPARE(panel.configurationSelector()->currentData().toString(), QStringLiteral("plus"));
+    QCOMPARE(panel.table("A")->verticalHeaderItem(3)->text(), QStringLiteral("x_dot"));
+    ARDRONE_COMPARE_NEAR(panel.table("B")->matrix()(5, 0), -1.0 / 0.55, 1e-12);
+    // x1: A(x_dot, theta) = -g cos(psi0).
+    ARDRONE_COMPARE_NEAR(panel.table("A")->matrix()(3, 7), -9.81 * std::cos(0.7), 1e-12);
+    ARDRONE_COMPARE_NEAR(panel.table("P")->matrix()(1, 0), 0.21, 1e-12); // plus: n_y = l (f1 - f3)
+
+    // A second panel restored from the first's state is identical (the workspace round trip).
+    ModelPanel other;
+    other.restoreWorkspaceState(back);
+    ARDRONE_COMPARE_MATRIX(other.table("A")->matrix(), panel.table("A")->matrix(), 0.0);
+    ARDRONE_COMPARE_MATRIX(other.table("L_inv")->matrix(), panel.table("L_inv")->matrix(), 0.0);
+    ARDRONE_COMPARE_NEAR(other.workspaceState().yaw, 0.7, 0.0);
+
+    // A bad workspace is refused and leaves the panel as it was.
+    ardrone::io::ModelWorkspace bad = state;
+    bad.parameters.mass = -1.0;
+    bad.yaw = 0.1;
+    QVERIFY_THROWS_EXCEPTION(ardrone::InputError, panel.restoreWorkspaceState(bad));
+    bad = state;
+    bad.stateVector = "x2";
+    QVERIFY_THROWS_EXCEPTION(ardrone::InputError, panel.restoreWorkspaceState(bad));
+    ARDRONE_COMPARE_NEAR(panel.workspaceState().parameters.mass, 0.55, 0.0);
+    ARDRONE_COMPARE_NEAR(panel.workspaceState().yaw, 0.7, 0.0);
+    QCOMPARE(panel.workspaceState().stateVector, std::string("x1"));
+}
+
+void TestWidgets::modelPanelUserEditedOnlyOnUserEdits()
+{
+    ModelPanel panel;
+    QSignalSpy edited(&panel, &ModelPanel::userEdited);
+    // Programmatic changes are not user edits.
+    panel.setYaw(0.3);
+    panel.setStateVector(QStringLiteral("x1"));
+    panel.setParameters(ardrone::model::defaultParameters());
+    QCOMPARE(edited.count(), 0);
+    ARDRONE_COMPARE_NEAR(panel.yaw(), 0.3, 0.0);
+
+    // A typed valid value: one signal per keystroke that changes the model.
+    QLineEdit* mass = panel.form()->editor("mass");
+    mass->selectAll();
+    QTest::keyClicks(mass, "0.5"); // "0" is rejected (m > 0), "0." too, "0.5" is accepted
+    QCOMPARE(edited.count(), 1);
+    ARDRONE_COMPARE_NEAR(panel.workspaceState().parameters.mass, 0.5, 0.0);
+    // A rejected value changes nothing and emits nothing.
+    mass->selectAll();
+    QTest::keyClicks(mass, "-");
+    QCOMPARE(edited.count(), 1);
+    ARDRONE_COMPARE_NEAR(panel.workspaceState().parameters.mass, 0.5, 0.0);
+
+    // Retyping the same valid value is no change.
+    mass->selectAll();
+    QTest::keyClicks(mass, "0.5");
+    QCOMPARE(edited.count(), 1);
+
+    // Layout, yaw and state vector chosen by the user.
+    panel.configurationSelector()->setCurrentIndex(
+        panel.configurationSelector()->findData(QStringLiteral("plus")));
+    QCOMPARE(edited.count(), 2);
+    auto* yaw = panel.findChild<QDoubleSpinBox*>();
+    QVERIFY(yaw);
+    yaw->setValue(45.0);
+    QCOMPARE(edited.count(), 3);
+    ARDRONE_COMPARE_NEAR(panel.yaw(), 45.0 * 3.14159265358979323846 / 180.0, 1e-15);
+    for (QComboBox* combo : panel.findChildren<QComboBox*>())
+        if (combo->findData(QStringLiteral("x")) >= 0 && combo->findData(QStringLiteral("x1")) >= 0)
+            combo->setCurrentIndex(combo->findData(QStringLiteral("x")));
+    QCOMPARE(edited.count(), 4);
+    QCOMPARE(panel.stateVector(), QStringLiteral("x"));
+
+    // Restoring a workspace is not an edit.
+    panel.restoreWorkspaceState(ardrone::io::ModelWorkspace{});
+    QCOMPARE(edited.count(), 4);
+    ARDRONE_COMPARE_NEAR(panel.yaw(), 0.0, 0.0);
+}
+
+void TestWidgets::modelPanelShowsSymbolsOfAAndB()
+{
+    ModelPanel panel; // defaults: x layout, state x, psi0 = 0
+    MatrixTable* A = panel.table("A");
+    MatrixTable* B = panel.table("B");
+    QVERIFY(A->hasSymbolic());
+    QVERIFY(B->hasSymbolic());
+    // State x: A(u, theta) = -g, beside the number and in the tooltip with its unit.
+    QCOMPARE(A->cellText(3, 7), QStringLiteral("-9.81   = -g"));
+    QCOMPARE(A->item(3, 7)->toolTip(),
+             QStringLiteral("u, theta: -g = -9.8100000000000005 [m/(s² rad)]"));
+    QCOMPARE(A->cellText(0, 3), QStringLiteral("1")); // a plain 1 is not repeated
+    QVERIFY(A->item(0, 3)->toolTip().endsWith(QStringLiteral("(dimensionless)")));
+    QCOMPARE(B->cellText(5, 0), QStringLiteral("-2.381   = -1/m"));
+    QVERIFY(B->item(5, 0)->toolTip().contains(QStringLiteral("-1/m = ")));
+    QVERIFY(B->item(5, 0)->toolTip().endsWith(QStringLiteral("[1/kg]")));
+    QCOMPARE(B->symbolAt(9, 1), QStringLiteral("1/Jxx"));
+    QVERIFY(B->item(9, 1)->toolTip().endsWith(QStringLiteral("[rad/(kg m²)]")));
+    // The other matrices too: L^-1 of the x layout, P with its unit.
+    QCOMPARE(panel.table("L_inv")->symbolAt(0, 1), QStringLiteral("-√2/(4·l)"));
+    QVERIFY(panel.table("P")->item(2, 0)->toolTip().endsWith(QStringLiteral("[m]")));
+
+    // State x1 at psi0 = 0.7: psi0 enters A; the symbols follow the state vector.
+    panel.setStateVector(QStringLiteral("x1"));
+    panel.setYaw(0.7);
+    QCOMPARE(A->symbolAt(3, 6), QStringLiteral("-g·sin(ψ0)"));
+    QVERIFY(A->cellText(3, 6).endsWith(QStringLiteral("= -g·sin(ψ0)")));
+    ARDRONE_COMPARE_NEAR(A->matrix()(3, 6), -9.81 * std::sin(0.7), 1e-12);
+
+    // A full inertia tensor: J^-1 as cofactors over det J.
+    ardrone::model::QuadrotorParameters p = panel.parameters();
+    p.inertia(0, 1) = p.inertia(1, 0) = 1e-4;
+    panel.setParameters(p);
+    QCOMPARE(B->symbolAt(9, 1), QStringLiteral("(Jyy·Jzz - Jyz²)/det J"));
+
+    // The toggle hides the symbols in every table (the tooltips keep them).
+    auto* toggle = panel.findChild<QCheckBox*>();
+    QVERIFY(toggle);
+    QVERIFY(!toggle->toolTip().isEmpty());
+    toggle->setChecked(false);
+    QCOMPARE(A->cellText(0, 3), QStringLiteral("1"));
+    QCOMPARE(B->cellText(5, 0), QStringLiteral("-2.381"));
+    QVERIFY(B->item(5, 0)->toolTip().contains(QStringLiteral("-1/m")));
+    toggle->setChecked(true);
+    QVERIFY(B->cellText(5, 0).endsWith(QStringLiteral("= -1/m")));
+
+    // Every control of the panel says what it does.
+    for (QWidget* control : panel.findChildren<QWidget*>()) {
+        if (qobject_cast<QTabBar*>(control->parentWidget()))
+            continue; // the tab bar's own scroll buttons
+        if (qobject_cast<QLineEdit*>(control) || qobject_cast<QComboBox*>(control) ||
+            qobject_cast<QAbstractButton*>(control) || qobject_cast<QAbstractSpinBox*>(control))
+            QVERIFY2(!control->toolTip().isEmpty() ||
+                         (control->parentWidget() && !control->parentWidget()->toolTip().isEmpty()),
+                     qPrintable(control->metaObject()->className() + QStringLiteral(" ") +
+                                control->objectName()));
+    }
 }
 
 void TestWidgets::rootLocusClickSetsGainAndStep_data()

@@ -7,6 +7,7 @@
 #include <QClipboard>
 #include <QHeaderView>
 #include <QKeyEvent>
+#include <QRegularExpression>
 #include <QTextStream>
 
 namespace ardrone::widgets {
@@ -46,18 +47,80 @@ MatrixTable::MatrixTable(QWidget* parent) : QTableWidget(parent)
 }
 
 void MatrixTable::setMatrix(const Eigen::MatrixXd& values, const QStringList& rowLabels,
-                            const QStringList& columnLabels, const SymbolicMatrix& symbolic)
+                            const QStringList& columnLabels, const SymbolicMatrix& symbolic,
+                            const SymbolicMatrix& units)
 {
     m_values = values;
     m_rowLabels = labelsOrIndices(rowLabels, values.rows());
     m_columnLabels = labelsOrIndices(columnLabels, values.cols());
-    const bool symbolicFits =
-        static_cast<Eigen::Index>(symbolic.size()) == values.rows() &&
-        std::all_of(symbolic.begin(), symbolic.end(), [&](const std::vector<QString>& row) {
-            return static_cast<Eigen::Index>(row.size()) == values.cols();
-        });
-    m_symbolic = symbolicFits ? symbolic : SymbolicMatrix{};
+    const auto fits = [&](const SymbolicMatrix& texts) {
+        return static_cast<Eigen::Index>(texts.size()) == values.rows() &&
+               std::all_of(texts.begin(), texts.end(), [&](const std::vector<QString>& row) {
+                   return static_cast<Eigen::Index>(row.size()) == values.cols();
+               });
+    };
+    m_symbolic = fits(symbolic) ? symbolic : SymbolicMatrix{};
+    m_units = fits(units) ? units : SymbolicMatrix{};
     refresh();
+}
+
+void MatrixTable::setMatrix(const Eigen::MatrixXd& values, const model::SymbolicMatrix& symbolic)
+{
+    const auto convert = [](const std::vector<std::vector<std::string>>& texts, auto display) {
+        SymbolicMatrix converted;
+        for (const std::vector<std::string>& row : texts) {
+            std::vector<QString> line;
+            for (const std::string& text : row)
+                line.push_back(display(text));
+            converted.push_back(line);
+        }
+        return converted;
+    };
+    const auto labels = [](const std::vector<std::string>& names) {
+        QStringList list;
+        for (const std::string& name : names)
+            list << QString::fromStdString(name);
+        return list;
+    };
+    setMatrix(values, labels(symbolic.rowNames), labels(symbolic.columnNames),
+              convert(symbolic.entries, &MatrixTable::displaySymbolic),
+              convert(symbolic.units, &MatrixTable::displayUnit));
+}
+
+QString MatrixTable::displaySymbolic(const std::string& expression)
+{
+    QString text = QString::fromStdString(expression);
+    // Whole words only: "psi0" before "psi"; "phi" is not inside another symbol.
+    static const std::pair<QRegularExpression, QString> replacements[] = {
+        {QRegularExpression(QStringLiteral("sqrt\\((\\w+)\\)")), QStringLiteral("√\\1")},
+        {QRegularExpression(QStringLiteral("\\bpsi0\\b")), QStringLiteral("ψ0")},
+        {QRegularExpression(QStringLiteral("\\bpsi\\b")), QStringLiteral("ψ")},
+        {QRegularExpression(QStringLiteral("\\btheta\\b")), QStringLiteral("θ")},
+        {QRegularExpression(QStringLiteral("\\bphi\\b")), QStringLiteral("φ")},
+        {QRegularExpression(QStringLiteral("\\bdetJ\\b")), QStringLiteral("det J")},
+        {QRegularExpression(QStringLiteral("\\^2")), QStringLiteral("²")},
+        {QRegularExpression(QStringLiteral("\\^3")), QStringLiteral("³")},
+        {QRegularExpression(QStringLiteral("\\*")), QStringLiteral("·")}};
+    for (const auto& [pattern, replacement] : replacements)
+        text.replace(pattern, replacement);
+    return text;
+}
+
+QString MatrixTable::displayUnit(const std::string& unit)
+{
+    QString text = QString::fromStdString(unit);
+    text.replace(QStringLiteral("^2"), QStringLiteral("²"));
+    text.replace(QStringLiteral("^3"), QStringLiteral("³"));
+    text.replace(QStringLiteral("^6"), QStringLiteral("⁶"));
+    return text;
+}
+
+QString MatrixTable::symbolAt(int row, int column) const
+{
+    if (m_symbolic.empty() || row < 0 || column < 0 || row >= m_values.rows() ||
+        column >= m_values.cols())
+        return {};
+    return m_symbolic[static_cast<std::size_t>(row)][static_cast<std::size_t>(column)];
 }
 
 void MatrixTable::setSignificantDigits(int digits)
@@ -103,11 +166,20 @@ void MatrixTable::refresh()
             }
             cell->setText(text);
             cell->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+            QString unit;
+            if (!m_units.empty())
+                unit = m_units[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)];
+            const QString exact = QString::number(value, 'g', kTsvDigits);
+            // "u, theta: -g = -9.81 [m/(s² rad)]"
             cell->setToolTip(
-                QStringLiteral("%1, %2: %3%4")
+                QStringLiteral("%1, %2: %3%4%5")
                     .arg(m_rowLabels.value(i), m_columnLabels.value(j),
-                         QString::number(value, 'g', kTsvDigits),
-                         symbol.isEmpty() ? QString() : QStringLiteral(" = ") + symbol));
+                         symbol.isEmpty() || symbol == exact ? QString()
+                                                             : symbol + QStringLiteral(" = "),
+                         exact,
+                         unit.isEmpty()               ? QString()
+                         : unit == QLatin1String("1") ? tr(" (dimensionless)")
+                                                      : QStringLiteral(" [%1]").arg(unit)));
             cell->setForeground(value == 0.0 ? QBrush(faded) : QBrush());
         }
     }

@@ -1,6 +1,8 @@
 #pragma once
 /// \file A read-only table of a matrix with named rows and columns (states, inputs), the
 /// symbolic expression beside each number when one is given, copy as TSV.
+#include "core/model/symbolic_model.h"
+
 #include <Eigen/Dense>
 #include <QStringList>
 #include <QTableWidget>
@@ -17,15 +19,28 @@ class MatrixTable : public QTableWidget {
 public:
     explicit MatrixTable(QWidget* parent = nullptr);
 
-    /// Shows `values`; labels must match the size (otherwise indices 1..n are used).
+    /// Shows `values`; labels must match the size (otherwise indices 1..n are used). `units`
+    /// (same shape as the matrix, optional) are shown in the tooltip of each cell.
     void setMatrix(const Eigen::MatrixXd& values, const QStringList& rowLabels,
-                   const QStringList& columnLabels, const SymbolicMatrix& symbolic = {});
+                   const QStringList& columnLabels, const SymbolicMatrix& symbolic = {},
+                   const SymbolicMatrix& units = {});
+    /// Shows `values` with the core's symbolic matrix: its labels, its expressions written for
+    /// reading (displaySymbolic()) and its units.
+    void setMatrix(const Eigen::MatrixXd& values, const model::SymbolicMatrix& symbolic);
+    /// The expression as shown: "-g*sin(psi0)" -> "-g·sin(ψ0)", "sqrt(2)/(4*l)" -> "√2/(4·l)",
+    /// "Jyz^2" -> "Jyz²", "detJ" -> "det J".
+    static QString displaySymbolic(const std::string& expression);
+    /// A unit as shown: "m/(s^2 rad)" -> "m/(s² rad)".
+    static QString displayUnit(const std::string& unit);
     const Eigen::MatrixXd& matrix() const { return m_values; }
     /// Significant digits of the numbers shown (TSV always has full precision).
     void setSignificantDigits(int digits);
     /// Show or hide the symbolic expressions (when given).
     void setSymbolicVisible(bool visible);
+    bool symbolicVisible() const { return m_symbolicVisible; }
     bool hasSymbolic() const { return !m_symbolic.empty(); }
+    /// The symbolic expression of (row, column) as shown (empty when none).
+    QString symbolAt(int row, int column) const;
 
     /// Header row of column labels, then one row per matrix row: label, numbers (tab separated).
     QString toTsv() const;
@@ -47,6 +62,7 @@ private:
     QStringList m_rowLabels;
     QStringList m_columnLabels;
     SymbolicMatrix m_symbolic;
+    SymbolicMatrix m_units;
     int m_digits = 5;
     bool m_symbolicVisible = true;
 };

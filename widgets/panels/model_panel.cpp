@@ -6,11 +6,13 @@
 #include "core/model/equilibrium.h"
 #include "core/model/forces.h"
 #include "core/model/linearization.h"
+#include "core/model/symbolic_model.h"
 #include "core/model/transfer_functions.h"
 #include "widgets/common/matrix_table.h"
 #include "widgets/common/parameter_form.h"
 #include "widgets/panels/rotor_layout_widget.h"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
@@ -42,22 +44,6 @@ constexpr int kCoefficientDigits = 5;
 
 const char* const kErrorColor = "#d00000";
 
-QStringList toQStringList(const std::vector<std::string>& names)
-{
-    QStringList list;
-    for (const std::string& name : names)
-        list << QString::fromStdString(name);
-    return list;
-}
-
-QStringList indexed(const QString& prefix, int count)
-{
-    QStringList list;
-    for (int i = 1; i <= count; ++i)
-        list << prefix + QString::number(i);
-    return list;
-}
-
 /// Splits the core's "<source>: field '<key>' <message>" into key and message.
 std::pair<QString, QString> fieldError(const QString& message)
 {
@@ -87,6 +73,37 @@ QString rationalHtml(const model::RationalFunction& f)
         return sum ? QStringLiteral("(%1)").arg(text) : text;
     };
     return QStringLiteral("%1 / %2").arg(group(num).toHtmlEscaped(), group(den).toHtmlEscaped());
+}
+
+/// "Symbols: m = 0.42 kg (mass), ..." for the symbols the hover matrices use, with detJ's
+/// definition when J is not diagonal.
+QString symbolLegend(const model::SymbolicModel& symbolic, const model::QuadrotorParameters& p)
+{
+    const std::map<std::string, double> values = model::symbolValues(p, 0.0);
+    QStringList items;
+    for (const model::SymbolDefinition& symbol : model::symbolTable()) {
+        const bool angle = symbol.name == "phi" || symbol.name == "theta" || symbol.name == "psi";
+        const bool product = symbol.name == "Jxy" || symbol.name == "Jxz" || symbol.name == "Jyz";
+        if (angle || symbol.name == "psi0" || symbol.name == "detJ" ||
+            (product && symbolic.diagonalInertia))
+            continue;
+        items << QStringLiteral("%1 = %2 %3 (%4)")
+                     .arg(MatrixTable::displaySymbolic(symbol.name),
+                          QString::number(values.at(symbol.name), 'g', 6),
+                          MatrixTable::displayUnit(symbol.unit),
+                          QString::fromStdString(symbol.meaning))
+                     .toHtmlEscaped();
+    }
+    items << QObject::tr("ψ0 = yaw at hover [rad] (left)").toHtmlEscaped();
+    QString html = QObject::tr("<small><b>Symbols</b> (numbers and symbols both follow the "
+                               "parameters; hover a cell for its expression and unit): %1.")
+                       .arg(items.join(QStringLiteral("; ")));
+    for (const model::SymbolDefinition& symbol : symbolic.auxiliary)
+        html += QStringLiteral("<br>%1 = %2 [%3]")
+                    .arg(MatrixTable::displaySymbolic(symbol.name).toHtmlEscaped(),
+                         MatrixTable::displaySymbolic(symbol.definition).toHtmlEscaped(),
+                         MatrixTable::displayUnit(symbol.unit).toHtmlEscaped());
+    return html + QStringLiteral("</small>");
 }
 
 QLabel* equationLabel(const QString& html, QWidget* parent)
@@ -146,8 +163,16 @@ ModelPanel::ModelPanel(QWidget* parent) : QWidget(parent), m_parameters(model::d
     m_state = new QComboBox(pointBox);
     m_state->addItem(tr("x = [ᴮp; v; λ; ω]  (body-frame position)"), QStringLiteral("x"));
     m_state->addItem(tr("x1 = [p; ṗ; λ; ω]  (inertial position)"), QStringLiteral("x1"));
-    m_state->setToolTip(tr("State vector of the linearization (2.4, 2.7)"));
+    m_state->setToolTip(tr("State vector of the linearization (2.4, 2.7): x uses the position "
+                           "and velocity in the body frame {B} (A, B do not depend on psi0), x1 "
+                           "the inertial position and velocity (psi0 couples x and y)"));
     pointForm->addRow(tr("State vector:"), m_state);
+    m_showSymbols = new QCheckBox(tr("Symbolic expression beside each number"), pointBox);
+    m_showSymbols->setChecked(true);
+    m_showSymbols->setToolTip(tr("Show the symbolic entry (in m, g, l, c, J, psi0) next to "
+                                 "every number of M, N, P, L, L^-1, x0, u0, A and B; the tooltip "
+                                 "of each cell always shows it with the unit"));
+    pointForm->addRow(tr("Tables:"), m_showSymbols);
     leftLayout->addWidget(pointBox);
 
     leftLayout->addStretch(1);
@@ -173,14 +198,14 @@ ModelPanel::ModelPanel(QWidget* parent) : QWidget(parent), m_parameters(model::d
     splitter->setStretchFactor(0, 0);
     splitter->setStretchFactor(1, 1);
 
-    auto addPage = [this](const QString& title) {
+    auto addPage = [this](const QString& title, const QString& toolTip) {
         auto* page = new QWidget;
         auto* layout = new QVBoxLayout(page);
         auto* scroll = new QScrollArea;
         scroll->setWidget(page);
         scroll->setWidgetResizable(true);
         scroll->setFrameShape(QFrame::NoFrame);
-        m_tabs->addTab(scroll, title);
+        m_tabs->setTabToolTip(m_tabs->addTab(scroll, title), toolTip);
         return layout;
     };
     auto addTable = [this](QVBoxLayout* layout, const QString& name, const QString& html) {
@@ -194,7 +219,9 @@ ModelPanel::ModelPanel(QWidget* parent) : QWidget(parent), m_parameters(model::d
         return label;
     };
 
-    QVBoxLayout* forcesPage = addPage(tr("Forces and torques (2.1-2.3)"));
+    QVBoxLayout* forcesPage = addPage(
+        tr("Forces and torques (2.1-2.3)"),
+        tr("M, N, P (f = M f_g + N f_T, n = P f_T), L and L^-1 (u = L f_T) with the rotor layout"));
     auto* forcesRow = new QHBoxLayout;
     forcesPage->addLayout(forcesRow, 1);
     auto* forces = new QVBoxLayout;
@@ -222,9 +249,12 @@ ModelPanel::ModelPanel(QWidget* parent) : QWidget(parent), m_parameters(model::d
     addTable(forces, QStringLiteral("L_inv"),
              tr("<b>L</b><sup>−1</sup> (written out by the core, not a numeric inverse): "
                 "<b>f</b><sub>T</sub> = L<sup>−1</sup> <b>u</b>."));
+    m_forcesSymbols = equationLabel(QString(), nullptr);
+    forces->addWidget(m_forcesSymbols);
     forces->addStretch(1);
 
-    QVBoxLayout* equilibrium = addPage(tr("Equilibrium (2.6)"));
+    QVBoxLayout* equilibrium =
+        addPage(tr("Equilibrium (2.6)"), tr("Hover state x0 and input u0 at yaw psi0"));
     addTable(equilibrium, QStringLiteral("x0"),
              tr("<b>x</b><sub>0</sub>: hover at <b>p</b><sub>0</sub> = 0 with yaw ψ<sub>0</sub> "
                 "(velocities and rates zero, λ<sub>0</sub> = [0; 0; ψ<sub>0</sub>])."));
@@ -232,16 +262,21 @@ ModelPanel::ModelPanel(QWidget* parent) : QWidget(parent), m_parameters(model::d
              tr("<b>u</b><sub>0</sub> = [m g; 0; 0; 0]: thrust balances weight, no torque."));
     equilibrium->addStretch(1);
 
-    QVBoxLayout* linear = addPage(tr("Linearization A, B (2.7)"));
+    QVBoxLayout* linear = addPage(tr("Linearization A, B (2.7)"),
+                                  tr("delta_x_dot = A delta_x + B delta_u about hover"));
     addTable(linear, QStringLiteral("A"),
              tr("<b>A</b> (12×12): δ<b>ẋ</b> = A δ<b>x</b> + B δ<b>u</b> about hover. Rows "
                 "and columns are labelled by state."));
     addTable(linear, QStringLiteral("B"),
              tr("<b>B</b> (12×4): columns T, n<sub>x</sub>, "
                 "n<sub>y</sub>, n<sub>z</sub>."));
+    m_linearSymbols = equationLabel(QString(), nullptr);
+    linear->addWidget(m_linearSymbols);
     linear->addStretch(1);
 
-    QVBoxLayout* transfer = addPage(tr("Transfer functions (2.8, 2.9)"));
+    QVBoxLayout* transfer = addPage(
+        tr("Transfer functions (2.8, 2.9)"),
+        tr("G_phi, G_theta, G_psi, G_x, G_y, G_z, symbolic and numeric, and their relations"));
     m_transferFunctions = equationLabel(QString(), nullptr);
     m_transferFunctions->setTextFormat(Qt::RichText);
     transfer->addWidget(m_transferFunctions);
@@ -261,6 +296,10 @@ ModelPanel::ModelPanel(QWidget* parent) : QWidget(parent), m_parameters(model::d
                 recompute();
                 emit userEdited();
             });
+    connect(m_showSymbols, &QCheckBox::toggled, this, [this](bool visible) {
+        for (const auto& entry : m_tables)
+            entry.second->setSymbolicVisible(visible);
+    });
     connect(loadButton, &QPushButton::clicked, this, &ModelPanel::loadInteractive);
     connect(saveButton, &QPushButton::clicked, this, &ModelPanel::saveInteractive);
     connect(defaultsButton, &QPushButton::clicked, this, [this] {
@@ -418,30 +457,25 @@ void ModelPanel::recompute()
         const model::LinearModel lin = model::hoverLinearization(p, eq, state);
         const model::HoverTransferFunctions tf = model::hoverTransferFunctions(p, lin);
 
-        const QStringList stateNames = toQStringList(lin.stateNames);
-        const QStringList inputs = toQStringList(lin.inputNames);
-        const QStringList rotors = indexed(QStringLiteral("f"), 4);
-        const QStringList forceRows = {QStringLiteral("f_x"), QStringLiteral("f_y"),
-                                       QStringLiteral("f_z")};
-        const QStringList torqueRows = {QStringLiteral("n_x"), QStringLiteral("n_y"),
-                                        QStringLiteral("n_z")};
         m_mCaption->setText(
             tr("<b>f</b> = M <b>f</b><sub>g</sub> + N <b>f</b><sub>T</sub> (2.1), forces in "
                "{B} [N]. <b>M</b> = R(λ)<sup>T</sup>, shown at hover λ<sub>0</sub> = [0; 0; "
                "%1 rad]; <b>f</b><sub>g</sub> = m g e<sub>3</sub> in {I}.")
                 .arg(yaw(), 0, 'g', 4));
-        table(QStringLiteral("M"))
-            ->setMatrix(
-                model::gravityForceMatrix(lambda0), forceRows,
-                {QStringLiteral("f_g,x"), QStringLiteral("f_g,y"), QStringLiteral("f_g,z")});
-        table(QStringLiteral("N"))->setMatrix(model::thrustForceMatrix(), forceRows, rotors);
-        table(QStringLiteral("P"))->setMatrix(model::torqueMatrix(p), torqueRows, rotors);
-        table(QStringLiteral("L"))->setMatrix(model::inputMatrix(p), inputs, rotors);
-        table(QStringLiteral("L_inv"))->setMatrix(model::inputMatrixInverse(p), rotors, inputs);
-        table(QStringLiteral("x0"))->setMatrix(eq.state(state), stateNames, {QStringLiteral("x0")});
-        table(QStringLiteral("u0"))->setMatrix(eq.u0, inputs, {QStringLiteral("u0")});
-        table(QStringLiteral("A"))->setMatrix(lin.A, stateNames, stateNames);
-        table(QStringLiteral("B"))->setMatrix(lin.B, stateNames, inputs);
+        // Numbers from the numeric core, symbols (and labels, units) from the symbolic one.
+        const model::SymbolicModel symbolic = model::symbolicModel(p, state);
+        table(QStringLiteral("M"))->setMatrix(model::gravityForceMatrix(lambda0), symbolic.Mhover);
+        table(QStringLiteral("N"))->setMatrix(model::thrustForceMatrix(), symbolic.N);
+        table(QStringLiteral("P"))->setMatrix(model::torqueMatrix(p), symbolic.P);
+        table(QStringLiteral("L"))->setMatrix(model::inputMatrix(p), symbolic.L);
+        table(QStringLiteral("L_inv"))->setMatrix(model::inputMatrixInverse(p), symbolic.Linv);
+        table(QStringLiteral("x0"))->setMatrix(eq.state(state), symbolic.x0);
+        table(QStringLiteral("u0"))->setMatrix(eq.u0, symbolic.u0);
+        table(QStringLiteral("A"))->setMatrix(lin.A, symbolic.A);
+        table(QStringLiteral("B"))->setMatrix(lin.B, symbolic.B);
+        const QString legend = symbolLegend(symbolic, p);
+        m_forcesSymbols->setText(legend);
+        m_linearSymbols->setText(legend);
 
         // Transfer functions: definition, symbolic, numeric.
         struct Row {

@@ -6,6 +6,7 @@
 
 #include <QWidget>
 
+class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
 class QLabel;
@@ -79,6 +80,9 @@ private:
     QTabWidget* m_tabs = nullptr;
     QLabel* m_transferFunctions = nullptr;
     QLabel* m_mCaption = nullptr;
+    QLabel* m_forcesSymbols = nullptr; ///< symbol legend under L^-1
+    QLabel* m_linearSymbols = nullptr; ///< symbol legend under B
+    QCheckBox* m_showSymbols = nullptr;
     std::vector<std::pair<QString, MatrixTable*>> m_tables;
 };
 
