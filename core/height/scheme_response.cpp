@@ -24,6 +24,28 @@ std::string numericText(const lti::TransferFunction& tf)
     return "(" + tf.num.toString() + ") / (" + tf.den.toString() + ")";
 }
 
+/// First time the sampled curve reaches `level` from below, interpolated; NaN if never.
+double firstCrossing(const std::vector<double>& t, const std::vector<double>& h, double level)
+{
+    for (std::size_t i = 1; i < h.size(); ++i)
+        if (h[i - 1] < level && h[i] >= level)
+            return t[i - 1] + (level - h[i - 1]) / (h[i] - h[i - 1]) * (t[i] - t[i - 1]);
+    return std::numeric_limits<double>::quiet_NaN();
+}
+
+/// h(t) of the sampled curve, interpolated; NaN outside the samples.
+double valueAt(const std::vector<double>& t, const std::vector<double>& h, double time)
+{
+    if (!(std::isfinite(time) && time >= t.front() && time <= t.back()))
+        return std::numeric_limits<double>::quiet_NaN();
+    const auto upper = std::upper_bound(t.begin(), t.end(), time);
+    if (upper == t.end())
+        return h.back();
+    const std::size_t i = static_cast<std::size_t>(upper - t.begin());
+    const double f = (time - t[i - 1]) / (t[i] - t[i - 1]);
+    return h[i - 1] + f * (h[i] - h[i - 1]);
+}
+
 StepCurve stepCurve(const lti::TransferFunction& closed, double duration, int samples)
 {
     StepCurve curve;
@@ -40,6 +62,9 @@ StepCurve stepCurve(const lti::TransferFunction& closed, double duration, int sa
     const double yf = curve.info.steadyState;
     curve.riseLowLevel = y0 + options.riseLow * (yf - y0);
     curve.riseHighLevel = y0 + options.riseHigh * (yf - y0);
+    curve.riseLowTime = firstCrossing(curve.time, curve.output, curve.riseLowLevel);
+    curve.riseHighTime = firstCrossing(curve.time, curve.output, curve.riseHighLevel);
+    curve.settlingValue = valueAt(curve.time, curve.output, curve.info.settlingTime);
     return curve;
 }
 

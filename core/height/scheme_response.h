@@ -38,8 +38,12 @@ struct StepCurve {
     /// Of the system (window long enough to settle, not only the plotted one): rise 10-90 %,
     /// settling into the 2 % band of the final value, overshoot, peak, steady state.
     lti::StepInfo info;
-    /// h at the 10 % and 90 % crossings (for marking the rise on the plot) [m].
+    /// For marking the plot: h at 10 % and 90 % of the final value [m], the times the plotted
+    /// curve first reaches them (linear interpolation; NaN if not within the window) [s], and
+    /// h at the settling time (NaN if t_s is beyond the window) [m].
     double riseLowLevel = 0.0, riseHighLevel = 0.0;
+    double riseLowTime = 0.0, riseHighTime = 0.0;
+    double settlingValue = 0.0;
 };
 
 struct SchemeResponse {

@@ -12,7 +12,9 @@
 class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
+class QGroupBox;
 class QLabel;
+class QPushButton;
 class QSlider;
 class QTableWidget;
 
@@ -26,16 +28,20 @@ class HeightControlPanel : public QWidget {
 public:
     explicit HeightControlPanel(QWidget* parent = nullptr);
 
-    double kp() const;                     ///< k_p [1/s] (scheme 1) or [N/m] (scheme 2)
-    double kd() const;                     ///< k_d [N s/m]
+    double kp() const; ///< the last valid k_p [1/s] (scheme 1) or [N/m] (scheme 2)
+    double kd() const; ///< the last valid k_d [N s/m]
     double mass() const { return m_mass; } ///< m [kg]
     /// "scheme1" or "scheme2".
     QString scheme() const;
-    /// Programmatic edits (no userEdited). A gain <= 0 or not finite is refused inline.
+    bool compareSchemes() const;
+    double stepDuration() const; ///< plotted window [s]
+    /// Programmatic edits (no userEdited). A gain <= 0 or not finite is refused inline: the
+    /// message shows, the last valid gains and result stay.
     void setKp(double kp);
     void setKd(double kd);
     void setScheme(const QString& name);
     void setCompareSchemes(bool on);
+    void setStepDuration(double duration);
 
     io::HeightControlWorkspace workspaceState() const;
     /// Restores without emitting userEdited, then recomputes and redraws.
@@ -45,9 +51,13 @@ public:
     BlockDiagramWidget* blockDiagram() const { return m_diagram; }
     QDoubleSpinBox* kpSpinBox() const { return m_kpSpin; }
     QDoubleSpinBox* kdSpinBox() const { return m_kdSpin; }
-    /// The closed loop h/h_ref in symbols and numbers, as shown.
+    QSlider* kpSlider() const { return m_kpSlider; }
+    QSlider* kdSlider() const { return m_kdSlider; }
+    QComboBox* schemeComboBox() const { return m_scheme; }
+    QCheckBox* compareCheckBox() const { return m_compare; }
+    /// The closed loop shown, as plain text: "h/h_ref = (symbols) = (numbers)".
     QString transferFunctionText() const;
-    /// The step characteristics, as shown.
+    /// The step-characteristics table as text, one "name [unit]: value" line per row.
     QString stepInfoText() const;
     /// The inline message (empty when the gains are valid).
     QString errorText() const;
@@ -64,12 +74,23 @@ signals:
 
 private:
     void buildUi();
-    void recompute();
+    int schemeNumber() const;
+    /// A user edit of the gains: applied if valid, then userEdited.
+    void editGains(double kp, double kd, bool kdEdited);
+    /// Sets the gains if the core accepts them (true), else keeps the previous ones.
+    bool tryGains(double kp, double kd);
+    /// Recomputes from the current state; false (message shown, result kept) if refused.
+    bool recompute();
     void showResponse();
-    void syncSliders();
-    void updateUnits();
+    void rebuildSeries(int scheme, bool withOther);
+    void drawMarks();
+    /// Spin boxes, sliders, units and the mass label from the state (no signals).
+    void syncControls();
 
-    double m_mass = 0.0;
+    double m_mass = 0.0; ///< [kg]
+    double m_kp = 0.0;
+    double m_kd = 0.0;           ///< [N s/m]
+    bool m_kdFollowsMass = true; ///< k_d = m * 5.82 until the user sets it
     QComboBox* m_scheme = nullptr;
     BlockDiagramWidget* m_diagram = nullptr;
     QDoubleSpinBox* m_kpSpin = nullptr;
@@ -79,12 +100,16 @@ private:
     QLabel* m_massLabel = nullptr;
     QCheckBox* m_compare = nullptr;
     QDoubleSpinBox* m_duration = nullptr;
+    QPushButton* m_fitDuration = nullptr;
     QLabel* m_error = nullptr;
     QLabel* m_tfText = nullptr;
     QLabel* m_figures = nullptr;
     QTableWidget* m_stepTable = nullptr;
+    QGroupBox* m_notesBox = nullptr;
     QLabel* m_notes = nullptr;
     PlotWidget* m_stepPlot = nullptr;
+    int m_seriesScheme = 0; ///< the scheme and overlay the plot's series were made for
+    bool m_seriesWithOther = false;
     height::SchemeResponse m_response;
     bool m_syncing = false;
 };

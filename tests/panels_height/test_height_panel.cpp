@@ -1,0 +1,235 @@
+// Height control panel (handout 2.10-2.11), driven offscreen: gains update the closed loop and
+// the step plot, the plotted overshoot against the second-order formula, bad gains refused
+// inline, workspace round trip, userEdited on user edits only; screenshots to /tmp.
+#include "core/height/height_control.h"
+#include "testutils.h"
+#include "widgets/panels/block_diagram_widget.h"
+#include "widgets/panels/height_control_panel.h"
+#include "widgets/plot/plot_widget.h"
+
+#include <QApplication>
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QSignalSpy>
+#include <QSlider>
+#include <QtTest/QtTest>
+
+#include <algorithm>
+#include <cmath>
+
+using namespace ardrone;
+using namespace ardrone::widgets;
+
+namespace {
+
+constexpr double kMass = 0.429; // [kg]
+constexpr double kKd = 2.5;     // [N s/m]
+constexpr double kKp = 10.0;    // [1/s], scheme 1 zeta ~ 0.38
+/// Overshoot read off the plotted samples against the formula [percentage points]: the
+/// samples are 5 s / 1200 apart, the peak's curvature makes the sampled max at most this low.
+constexpr double kOvershootTolerance = 0.05;
+
+double maxOf(const std::vector<double>& values)
+{
+    return *std::max_element(values.begin(), values.end());
+}
+
+/// A panel at the test's gains, shown at a desktop size.
+void setUp(HeightControlPanel& panel)
+{
+    panel.setMass(kMass);
+    panel.setKd(kKd);
+    panel.setKp(kKp);
+}
+
+} // namespace
+
+class TestHeightPanel : public QObject {
+    Q_OBJECT
+private slots:
+    void movingKpUpdatesTheClosedLoopAndThePlot()
+    {
+        HeightControlPanel panel;
+        setUp(panel);
+        const QString before = panel.transferFunctionText();
+        QVERIFY(before.contains(QStringLiteral("(k_p k_d) / (m s^2 + k_d s + k_p k_d)")));
+        const std::vector<double> yBefore = panel.stepPlot()->series(0).y;
+        QSignalSpy edited(&panel, &HeightControlPanel::userEdited);
+
+        // The slider is logarithmic: one decade to the left is a tenth of the gain.
+        QSlider* slider = panel.kpSlider();
+        slider->setValue(slider->value() - 100);
+        ARDRONE_COMPARE_REL(panel.kp(), kKp / 10.0, 0.0, 1e-9);
+        QVERIFY(edited.count() >= 1);
+        QVERIFY(panel.transferFunctionText() != before);
+        ARDRONE_COMPARE_REL(panel.kpSpinBox()->value(), kKp / 10.0, 0.0, 1e-4);
+        // The numbers of the new closed loop: k_p k_d = 2.5.
+        QVERIFY(panel.transferFunctionText().contains(QStringLiteral("2.5")));
+        const std::vector<double> yAfter = panel.stepPlot()->series(0).y;
+        QCOMPARE(yAfter.size(), yBefore.size());
+        double change = 0.0;
+        for (std::size_t i = 0; i < yAfter.size(); ++i)
+            change = std::max(change, std::abs(yAfter[i] - yBefore[i]));
+        QVERIFY(change > 0.1);
+        // Slower loop (k_p 10x lower): the step table shows a longer rise time.
+        QVERIFY(panel.response().step.info.riseTime > 1.0);
+        QVERIFY(panel.stepInfoText().contains(QStringLiteral("Rise time")));
+    }
+
+    void plottedOvershootMatchesTheFormula()
+    {
+        HeightControlPanel panel;
+        setUp(panel);
+        const double zeta = 0.5 * std::sqrt(kKd / (kMass * kKp));
+        const double formula = 100.0 * std::exp(-zeta * M_PI / std::sqrt(1.0 - zeta * zeta));
+        const Series& step = panel.stepPlot()->series(0);
+        QVERIFY(step.x.size() > 100);
+        ARDRONE_COMPARE_NEAR(step.y.front(), 0.0, 1e-12);
+        const double plotted = 100.0 * (maxOf(step.y) - 1.0);
+        ARDRONE_COMPARE_NEAR(plotted, formula, kOvershootTolerance);
+        QVERIFY(plotted <= formula + 1e-9);
+        // The table and the peak mark agree with the formula too.
+        ARDRONE_COMPARE_REL(panel.response().step.info.overshootPercent, formula, 0.0, 1e-4);
+        const Series& marks = panel.stepPlot()->series(1);
+        QVERIFY(!marks.y.empty());
+        ARDRONE_COMPARE_NEAR(100.0 * (maxOf(marks.y) - 1.0), formula, 1e-3);
+        QVERIFY(panel.stepInfoText().contains(
+            QString::number(panel.response().step.info.overshootPercent, 'g', 4)));
+    }
+
+    void badGainIsRefusedInline()
+    {
+        HeightControlPanel panel;
+        setUp(panel);
+        const QString tf = panel.transferFunctionText();
+        const QString info = panel.stepInfoText();
+        const std::vector<double> y = panel.stepPlot()->series(0).y;
+        QVERIFY(panel.errorText().isEmpty());
+
+        // Typed by the user: 0 in the spin box.
+        panel.kpSpinBox()->setValue(0.0);
+        QVERIFY(panel.errorText().contains(QStringLiteral("k_p")));
+        ARDRONE_COMPARE_NEAR(panel.kp(), kKp, 0.0);
+        QCOMPARE(panel.transferFunctionText(), tf);
+        QCOMPARE(panel.stepInfoText(), info);
+        QVERIFY(panel.stepPlot()->series(0).y == y);
+
+        // Set programmatically: negative, NaN.
+        panel.setKd(-1.0);
+        QVERIFY(panel.errorText().contains(QStringLiteral("k_d")));
+        ARDRONE_COMPARE_NEAR(panel.kd(), kKd, 0.0);
+        panel.setKp(std::nan(""));
+        QVERIFY(panel.errorText().contains(QStringLiteral("k_p")));
+        QCOMPARE(panel.transferFunctionText(), tf);
+        QVERIFY(panel.stepPlot()->series(0).y == y);
+        panel.setMass(0.0);
+        QVERIFY(panel.errorText().contains(QStringLiteral("m must")));
+        ARDRONE_COMPARE_NEAR(panel.mass(), kMass, 0.0);
+
+        // A valid gain clears the message.
+        panel.setKp(kKp);
+        QVERIFY(panel.errorText().isEmpty());
+    }
+
+    void workspaceRoundTrip()
+    {
+        HeightControlPanel panel;
+        panel.setMass(kMass);
+        panel.setScheme(QStringLiteral("scheme2"));
+        panel.setKp(3.0);
+        panel.setKd(1.2);
+        panel.setCompareSchemes(true);
+        panel.setStepDuration(8.0);
+        const io::HeightControlWorkspace state = panel.workspaceState();
+        QCOMPARE(state.scheme, std::string("scheme2"));
+        ARDRONE_COMPARE_NEAR(state.kp, 3.0, 0.0);
+        ARDRONE_COMPARE_NEAR(state.kd, 1.2, 0.0);
+        QVERIFY(state.compareSchemes);
+        ARDRONE_COMPARE_NEAR(state.stepDuration, 8.0, 0.0);
+
+        HeightControlPanel restored;
+        restored.setMass(kMass);
+        QSignalSpy edited(&restored, &HeightControlPanel::userEdited);
+        restored.restoreWorkspaceState(state);
+        QCOMPARE(edited.count(), 0);
+        const io::HeightControlWorkspace again = restored.workspaceState();
+        QCOMPARE(again.scheme, state.scheme);
+        ARDRONE_COMPARE_NEAR(again.kp, state.kp, 0.0);
+        ARDRONE_COMPARE_NEAR(again.kd, state.kd, 0.0);
+        QCOMPARE(again.compareSchemes, state.compareSchemes);
+        ARDRONE_COMPARE_NEAR(again.stepDuration, state.stepDuration, 0.0);
+        // Redrawn: the same closed loop, the overlay plotted, the diagram on scheme 2.
+        QCOMPARE(restored.transferFunctionText(), panel.transferFunctionText());
+        QCOMPARE(restored.stepInfoText(), panel.stepInfoText());
+        QVERIFY(restored.stepPlot()->series(2).y == panel.stepPlot()->series(2).y);
+        QVERIFY(!restored.stepPlot()->series(2).y.empty());
+        QCOMPARE(restored.blockDiagram()->scheme(), 2);
+        ARDRONE_COMPARE_NEAR(restored.stepPlot()->series(0).x.back(), 8.0, 1e-9);
+
+        // k_d = 0 in a workspace: the default m * 5.82, following the mass.
+        io::HeightControlWorkspace defaults;
+        restored.restoreWorkspaceState(defaults);
+        ARDRONE_COMPARE_REL(restored.kd(), height::defaultInnerGain(kMass), 0.0, 1e-12);
+        restored.setMass(0.5);
+        ARDRONE_COMPARE_REL(restored.kd(), height::defaultInnerGain(0.5), 0.0, 1e-12);
+        ARDRONE_COMPARE_NEAR(restored.workspaceState().kd, 0.0, 0.0);
+        QCOMPARE(edited.count(), 0);
+    }
+
+    void userEditedOnUserEditsOnly()
+    {
+        HeightControlPanel panel;
+        QSignalSpy edited(&panel, &HeightControlPanel::userEdited);
+        setUp(panel);
+        panel.setScheme(QStringLiteral("scheme2"));
+        panel.setCompareSchemes(true);
+        panel.restoreWorkspaceState(panel.workspaceState());
+        QCOMPARE(edited.count(), 0);
+
+        // Typing into the k_d spin box.
+        QDoubleSpinBox* kd = panel.kdSpinBox();
+        kd->selectAll();
+        QTest::keyClicks(kd, QStringLiteral("1.75"));
+        QVERIFY(edited.count() >= 1);
+        ARDRONE_COMPARE_NEAR(panel.kd(), 1.75, 1e-12);
+        const int afterTyping = edited.count();
+        // The scheme combo and the overlay checkbox as the user would.
+        panel.schemeComboBox()->setCurrentIndex(0);
+        QCOMPARE(edited.count(), afterTyping + 1);
+        panel.compareCheckBox()->click();
+        QCOMPARE(edited.count(), afterTyping + 2);
+        QCOMPARE(panel.scheme(), QStringLiteral("scheme1"));
+        QVERIFY(!panel.compareSchemes());
+    }
+
+    void screenshots()
+    {
+        HeightControlPanel panel;
+        setUp(panel);
+        panel.setCompareSchemes(true);
+        panel.resize(1280, 800);
+        panel.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&panel));
+        QApplication::processEvents();
+        QVERIFY(panel.grab().save(QStringLiteral("/tmp/height-panel.png")));
+        panel.setScheme(QStringLiteral("scheme2"));
+        panel.setCompareSchemes(false);
+        QApplication::processEvents();
+        QVERIFY(panel.grab().save(QStringLiteral("/tmp/height-panel-scheme2.png")));
+        // Dark palette: the diagram and plot follow it.
+        QPalette dark;
+        dark.setColor(QPalette::Window, QColor(40, 42, 46));
+        dark.setColor(QPalette::WindowText, QColor(225, 225, 225));
+        dark.setColor(QPalette::Base, QColor(30, 31, 34));
+        dark.setColor(QPalette::Text, QColor(225, 225, 225));
+        dark.setColor(QPalette::Button, QColor(50, 52, 56));
+        dark.setColor(QPalette::ButtonText, QColor(225, 225, 225));
+        panel.setPalette(dark);
+        QApplication::processEvents();
+        QVERIFY(panel.grab().save(QStringLiteral("/tmp/height-panel-dark.png")));
+    }
+};
+
+QTEST_MAIN(TestHeightPanel)
+#include "test_height_panel.moc"
