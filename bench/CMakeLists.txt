@@ -5,7 +5,12 @@ file(GLOB ARDRONE_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/be
 foreach(source ${ARDRONE_BENCH_SOURCES})
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE ardrone_core benchmark::benchmark)
+  if(name MATCHES "^bench_gui_")
+    # GUI benchmarks drive the panels offscreen (QT_QPA_PLATFORM set in their main()).
+    target_link_libraries(${name} PRIVATE ardrone_app ardrone_widgets benchmark::benchmark)
+  else()
+    target_link_libraries(${name} PRIVATE ardrone_core benchmark::benchmark)
+  endif()
   target_compile_definitions(${name} PRIVATE ARDRONE_DATA_DIR="${CMAKE_SOURCE_DIR}/data"
     ARDRONE_FLIGHT_DATA_DIR="${ARDRONE_SHARED_DIR}/flight-data")
   ardrone_set_warnings(${name})

@@ -218,7 +218,7 @@ RootLocusPanel::RootLocusPanel(QWidget* parent) : QWidget(parent)
                              "scheme1:k_p[:k_d in N s/m] (scheme2 likewise); Enter adds it"));
     pzLayout->addWidget(m_pzEntry);
     m_pzList = new QListWidget(pzBox);
-    m_pzList->setMaximumHeight(110);
+    m_pzList->setMaximumHeight(90);
     m_pzList->setToolTip(tr("Loops overlaid on the pole-zero map (x poles, o zeros); Delete "
                             "removes the selected one"));
     pzLayout->addWidget(m_pzList);
@@ -272,6 +272,27 @@ RootLocusPanel::RootLocusPanel(QWidget* parent) : QWidget(parent)
     plots->setStretchFactor(0, 3);
     plots->setStretchFactor(1, 2);
     outer->addWidget(plots, 1);
+
+    // Object names for GUI tests and the workspace field names.
+    m_loop->setObjectName(QStringLiteral("loop"));
+    m_kd->setObjectName(QStringLiteral("kd"));
+    m_mass->setObjectName(QStringLiteral("mass"));
+    m_delay->setObjectName(QStringLiteral("delay"));
+    m_pade->setObjectName(QStringLiteral("padeOrder"));
+    m_exactOverlay->setObjectName(QStringLiteral("exactOverlay"));
+    m_kMax->setObjectName(QStringLiteral("kMax"));
+    m_kp->setObjectName(QStringLiteral("kp"));
+    m_kpSlider->setObjectName(QStringLiteral("kpSlider"));
+    m_overshootOn->setObjectName(QStringLiteral("overshootRequirement"));
+    m_overshoot->setObjectName(QStringLiteral("maxOvershootPercent"));
+    m_settlingOn->setObjectName(QStringLiteral("settlingRequirement"));
+    m_settling->setObjectName(QStringLiteral("maxSettlingTime"));
+    m_grid->setObjectName(QStringLiteral("grid"));
+    m_pzAdd->setObjectName(QStringLiteral("poleZeroAdd"));
+    m_pzEntry->setObjectName(QStringLiteral("poleZeroEntry"));
+    m_pzList->setObjectName(QStringLiteral("poleZeroList"));
+    m_pzRemove->setObjectName(QStringLiteral("poleZeroRemove"));
+    m_pzClear->setObjectName(QStringLiteral("poleZeroClear"));
 
     const auto rebuild = [this] {
         rebuildLocus();
@@ -771,7 +792,7 @@ height::HeightLoopConfig RootLocusPanel::poleZeroEntryConfig(int index) const
 
 QString RootLocusPanel::poleZeroMessage() const
 {
-    return m_pzMessage->isVisible() ? m_pzMessage->text() : QString();
+    return m_pzMessage->text();
 }
 
 void RootLocusPanel::recomputePoleZeroItems()

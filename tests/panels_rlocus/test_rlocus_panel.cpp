@@ -1,0 +1,335 @@
+/// Root-locus panel: every workspace field round-trips, userEdited follows user edits only, the
+/// pole-zero map overlays loops with the core's closed-loop poles and refuses bad entries.
+#include "testutils.h"
+
+#include "core/height/height_control.h"
+#include "core/rlocus/pole_zero_map.h"
+#include "widgets/panels/root_locus_panel.h"
+#include "widgets/plot/plot_widget.h"
+#include "widgets/plot/root_locus_plot.h"
+
+#include <QCheckBox>
+#include <QDir>
+#include <QDoubleSpinBox>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QSlider>
+#include <QTest>
+
+#include <complex>
+
+using ardrone::widgets::RootLocusPanel;
+namespace io = ardrone::io;
+namespace rlocus = ardrone::rlocus;
+
+namespace {
+
+/// The plotted series named `name` on a plot, or -1.
+int seriesNamed(const ardrone::widgets::PlotWidget& plot, const QString& name)
+{
+    for (int i = 0; i < plot.seriesCount(); ++i)
+        if (plot.series(i).name == name)
+            return i;
+    return -1;
+}
+
+/// Every expected point has a plotted point within tol, and the counts match.
+bool samePoints(const ardrone::widgets::Series& series,
+                const std::vector<std::complex<double>>& expected, double tol, QString* why)
+{
+    if (series.x.size() != expected.size()) {
+        *why = QStringLiteral("%1 points plotted, %2 expected")
+                   .arg(series.x.size())
+                   .arg(expected.size());
+        return false;
+    }
+    for (const auto& z : expected) {
+        bool found = false;
+        for (std::size_t i = 0; i < series.x.size() && !found; ++i)
+            found = std::abs(std::complex<double>(series.x[i], series.y[i]) - z) <= tol;
+        if (!found) {
+            *why = QStringLiteral("no plotted point at %1 %2j").arg(z.real()).arg(z.imag());
+            return false;
+        }
+    }
+    return true;
+}
+
+/// Saves the panel when RLOCUS_SCREENSHOT_DIR is set (for looking at it, not a check).
+void maybeScreenshot(QWidget& widget, const QString& name)
+{
+    const QByteArray dir = qgetenv("RLOCUS_SCREENSHOT_DIR");
+    if (dir.isEmpty())
+        return;
+    QCoreApplication::processEvents();
+    widget.grab().save(QDir(QString::fromLocal8Bit(dir)).filePath(name));
+}
+
+io::RootLocusWorkspace nonDefaultState()
+{
+    io::RootLocusWorkspace state;
+    state.loop = "scheme2";
+    state.kp = 2.718281828459045; // not a multiple of the spin box's step
+    state.kd = 0.35;
+    state.delay = 0.195;
+    state.padeOrder = 5;
+    state.exactOverlay = false;
+    state.kMax = 25.0;
+    state.overshootRequirement = true;
+    state.maxOvershootPercent = 15.0;
+    state.settlingRequirement = true;
+    state.maxSettlingTime = 1.5;
+    state.grid = false;
+    state.poleZeroLoops = {"kit:3.2:3", "scheme1:1.5:0.3", "scheme2:4"};
+    return state;
+}
+
+void compareStates(const io::RootLocusWorkspace& a, const io::RootLocusWorkspace& b)
+{
+    QCOMPARE(a.loop, b.loop);
+    ARDRONE_COMPARE_NEAR(a.kp, b.kp, 0.0);
+    ARDRONE_COMPARE_NEAR(a.kd, b.kd, 1e-12);
+    ARDRONE_COMPARE_NEAR(a.delay, b.delay, 1e-12);
+    QCOMPARE(a.padeOrder, b.padeOrder);
+    QCOMPARE(a.exactOverlay, b.exactOverlay);
+    ARDRONE_COMPARE_NEAR(a.kMax, b.kMax, 1e-12);
+    QCOMPARE(a.overshootRequirement, b.overshootRequirement);
+    ARDRONE_COMPARE_NEAR(a.maxOvershootPercent, b.maxOvershootPercent, 1e-12);
+    QCOMPARE(a.settlingRequirement, b.settlingRequirement);
+    ARDRONE_COMPARE_NEAR(a.maxSettlingTime, b.maxSettlingTime, 1e-12);
+    QCOMPARE(a.grid, b.grid);
+    QCOMPARE(a.poleZeroLoops, b.poleZeroLoops);
+}
+
+} // namespace
+
+class TestRlocusPanel : public QObject {
+    Q_OBJECT
+private slots:
+    void workspaceRoundTripsEveryField();
+    void workspaceDefaultsAndExactDelay();
+    void userEditedOnUserEditsOnly();
+    void poleZeroMapOverlaysTwoLoops();
+    void poleZeroMapFollowsTheGainLive();
+    void badPoleZeroEntriesRefused();
+    void poleZeroEntryTextRoundTrips();
+};
+
+void TestRlocusPanel::workspaceRoundTripsEveryField()
+{
+    RootLocusPanel panel;
+    const io::RootLocusWorkspace state = nonDefaultState();
+    panel.restoreWorkspaceState(state);
+    compareStates(panel.workspaceState(), state);
+    // The restore rebuilt the locus for the restored loop, k_d and k_max.
+    const ardrone::height::LocusLoop expected =
+        ardrone::height::scheme2LocusInKp(0.35, ardrone::height::defaultMass());
+    QCOMPARE(panel.locus().den.coefficients().size(), expected.den.coefficients().size());
+    for (std::size_t i = 0; i < expected.den.coefficients().size(); ++i)
+        ARDRONE_COMPARE_NEAR(panel.locus().den.coefficients()[i], expected.den.coefficients()[i],
+                             1e-12);
+    ARDRONE_COMPARE_NEAR(panel.locus().kMax, 25.0, 0.0);
+    QVERIFY(!panel.locusPlot()->gridVisible());
+    QVERIFY(!panel.poleZeroPlot()->gridVisible());
+    QVERIFY(panel.readoutText().contains(QStringLiteral("k_p = 2.7183")));
+    QCOMPARE(panel.poleZeroEntries().size(), 3);
+    // A second panel restored from the first one's state says the same.
+    RootLocusPanel other;
+    other.restoreWorkspaceState(panel.workspaceState());
+    compareStates(other.workspaceState(), state);
+}
+
+void TestRlocusPanel::workspaceDefaultsAndExactDelay()
+{
+    RootLocusPanel panel;
+    io::RootLocusWorkspace state;             // kd 0 = default, kMax 0 = automatic
+    state.padeOrder = 0;                      // exact delay
+    state.delay = ardrone::height::kKitDelay; // (the contract's default is 0: no delay)
+    state.kp = 1.5;
+    panel.restoreWorkspaceState(state);
+    compareStates(panel.workspaceState(), state);
+    // Automatic k_max: from the core's rule for the loop drawn (Pade 10 stands in).
+    const ardrone::height::LocusLoop loop = ardrone::height::kitLocus(state.delay, 10);
+    ARDRONE_COMPARE_REL(panel.locus().kMax, rlocus::automaticGainLimit(loop.num, loop.den), 0.0,
+                        1e-12);
+    QVERIFY(!panel.findChild<QPushButton*>(QStringLiteral("poleZeroAdd"))->isEnabled());
+    QVERIFY(!panel.addCurrentToPoleZeroMap());
+
+    // k_d 0 on a scheme means m * 5.81998.
+    state.loop = "scheme1";
+    panel.restoreWorkspaceState(state);
+    const double mass = ardrone::height::defaultMass();
+    const ardrone::height::LocusLoop scheme =
+        ardrone::height::scheme1LocusInKp(ardrone::height::defaultInnerGain(mass), mass);
+    for (std::size_t i = 0; i < scheme.num.coefficients().size(); ++i)
+        ARDRONE_COMPARE_NEAR(panel.locus().num.coefficients()[i], scheme.num.coefficients()[i],
+                             1e-12);
+    ARDRONE_COMPARE_NEAR(panel.workspaceState().kd, 0.0, 0.0);
+}
+
+void TestRlocusPanel::userEditedOnUserEditsOnly()
+{
+    RootLocusPanel panel;
+    panel.resize(1400, 850);
+    panel.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&panel));
+    QSignalSpy spy(&panel, &RootLocusPanel::userEdited);
+    panel.restoreWorkspaceState(nonDefaultState());
+    panel.setMass(0.5);
+    QCOMPARE(spy.count(), 0);
+
+    // Keyboard: the gain spin box, one step up.
+    auto* kp = panel.findChild<QDoubleSpinBox*>(QStringLiteral("kp"));
+    QVERIFY(kp);
+    kp->setFocus();
+    QTest::keyClick(kp, Qt::Key_Up);
+    QCOMPARE(spy.count(), 1);
+    // Keyboard: the slider.
+    auto* slider = panel.findChild<QSlider*>(QStringLiteral("kpSlider"));
+    slider->setFocus();
+    QTest::keyClick(slider, Qt::Key_PageUp);
+    QCOMPARE(spy.count(), 2);
+    // Mouse: a check box.
+    auto* grid = panel.findChild<QCheckBox*>(QStringLiteral("grid"));
+    QTest::mouseClick(grid, Qt::LeftButton, Qt::NoModifier, QPoint(8, grid->height() / 2));
+    QVERIFY(grid->isChecked());
+    QCOMPARE(spy.count(), 3);
+    // The pole-zero buttons and the entry line.
+    QTest::mouseClick(panel.findChild<QPushButton*>(QStringLiteral("poleZeroAdd")), Qt::LeftButton);
+    QCOMPARE(spy.count(), 4);
+    auto* entry = panel.findChild<QLineEdit*>(QStringLiteral("poleZeroEntry"));
+    QTest::keyClicks(entry, QStringLiteral("kit:2:4"));
+    QTest::keyClick(entry, Qt::Key_Return);
+    QCOMPARE(spy.count(), 5);
+    QCOMPARE(panel.poleZeroEntries().size(), 5);
+    QTest::mouseClick(panel.findChild<QPushButton*>(QStringLiteral("poleZeroClear")),
+                      Qt::LeftButton);
+    QCOMPARE(spy.count(), 6);
+    QVERIFY(panel.poleZeroEntries().isEmpty());
+
+    // Restoring again emits nothing.
+    panel.restoreWorkspaceState(nonDefaultState());
+    QCOMPARE(spy.count(), 6);
+}
+
+void TestRlocusPanel::poleZeroMapOverlaysTwoLoops()
+{
+    RootLocusPanel panel;
+    panel.resize(1400, 850);
+    panel.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&panel));
+    // The kit loop at k_p = 3.2 with Pade(3), then scheme 1 at k_p = 1.5 (the current loop).
+    QString error;
+    QVERIFY2(panel.addPoleZeroEntry(QStringLiteral("kit:3.2:3"), &error), qPrintable(error));
+    panel.setLoop(QStringLiteral("scheme1"));
+    panel.setKp(1.5);
+    QVERIFY(panel.addCurrentToPoleZeroMap());
+    QCOMPARE(panel.poleZeroEntries(), QStringList({"kit:3.2:3", "scheme1:1.5"}));
+    maybeScreenshot(panel, QStringLiteral("rlocus-panel-two-loops.png"));
+
+    const QStringList labels = {QStringLiteral("kit, k_p = 3.2, Pade 3"),
+                                QStringLiteral("scheme1, k_p = 1.5")};
+    const ardrone::widgets::RootLocusPlot& plot = *panel.poleZeroPlot();
+    for (int i = 0; i < 2; ++i) {
+        const rlocus::PoleZeroMap core = rlocus::closedLoopPoleZero(panel.poleZeroEntryConfig(i));
+        QVERIFY(!core.poles.empty());
+        const int poles = seriesNamed(plot, labels[i]);
+        QVERIFY2(poles >= 0, qPrintable(labels[i]));
+        QVERIFY(plot.series(poles).inLegend);
+        QString why;
+        QVERIFY2(samePoints(plot.series(poles), core.poles, 1e-9, &why), qPrintable(why));
+        const int zeros = seriesNamed(plot, labels[i] + QStringLiteral(" (zeros)"));
+        if (core.zeros.empty()) {
+            QCOMPARE(zeros, -1);
+        } else {
+            QVERIFY(zeros >= 0);
+            QVERIFY2(samePoints(plot.series(zeros), core.zeros, 1e-9, &why), qPrintable(why));
+        }
+    }
+    // Distinct colours for the two loops.
+    QVERIFY(plot.series(seriesNamed(plot, labels[0])).color !=
+            plot.series(seriesNamed(plot, labels[1])).color);
+    // The kit loop with Pade(3): 2 plant + 3 Pade poles; scheme 1: m s^2 + k_d s + k_p k_d.
+    QCOMPARE(plot.series(seriesNamed(plot, labels[0])).x.size(), std::size_t(5));
+    QCOMPARE(plot.series(seriesNamed(plot, labels[1])).x.size(), std::size_t(2));
+    // Removing the first leaves the second.
+    panel.removePoleZeroEntry(0);
+    QCOMPARE(seriesNamed(plot, labels[0]), -1);
+    QVERIFY(seriesNamed(plot, labels[1]) >= 0);
+}
+
+void TestRlocusPanel::poleZeroMapFollowsTheGainLive()
+{
+    RootLocusPanel panel;
+    panel.setKp(2.0);
+    const ardrone::widgets::RootLocusPlot& plot = *panel.poleZeroPlot();
+    const QString label = QStringLiteral("now: kit, k_p = 2, Pade 3");
+    int index = seriesNamed(plot, label);
+    QVERIFY2(index >= 0, "no live series for the current loop");
+    ardrone::height::HeightLoopConfig config;
+    config.loop = ardrone::height::LoopKind::Kit;
+    config.kp = 2.0;
+    config.delay = ardrone::height::kKitDelay;
+    config.padeOrder = 3;
+    QString why;
+    QVERIFY2(samePoints(plot.series(index), rlocus::closedLoopPoleZero(config).poles, 1e-9, &why),
+             qPrintable(why));
+    panel.setKp(3.0);
+    config.kp = 3.0;
+    index = seriesNamed(plot, QStringLiteral("now: kit, k_p = 3, Pade 3"));
+    QVERIFY(index >= 0);
+    QVERIFY2(samePoints(plot.series(index), rlocus::closedLoopPoleZero(config).poles, 1e-9, &why),
+             qPrintable(why));
+}
+
+void TestRlocusPanel::badPoleZeroEntriesRefused()
+{
+    RootLocusPanel panel;
+    const QStringList bad = {QStringLiteral("kit:abc"),
+                             QStringLiteral("rocket:1"),
+                             QStringLiteral("kit:1:11"),
+                             QStringLiteral("scheme1:-1"),
+                             QStringLiteral("kit:1:3:0.2:9"),
+                             QStringLiteral("kit:"),
+                             QStringLiteral("kit:1e999"),
+                             QStringLiteral("kit: 2"),
+                             QStringLiteral("scheme2:1:0"),
+                             QStringLiteral("kit:2:3:-0.1"),
+                             QStringLiteral("kit")};
+    for (const QString& entry : bad) {
+        QString error;
+        QVERIFY2(!panel.addPoleZeroEntry(entry, &error), qPrintable(entry));
+        QVERIFY2(error.contains(QStringLiteral("'%1'").arg(entry)), qPrintable(error));
+        QCOMPARE(panel.poleZeroMessage(), error);
+    }
+    QVERIFY(panel.poleZeroEntries().isEmpty());
+    // A workspace with a bad entry: the good ones are restored, the bad one named.
+    io::RootLocusWorkspace state;
+    state.poleZeroLoops = {"kit:2", "kit:x", "scheme1:1"};
+    QSignalSpy spy(&panel, &RootLocusPanel::userEdited);
+    panel.restoreWorkspaceState(state);
+    QCOMPARE(spy.count(), 0);
+    QCOMPARE(panel.poleZeroEntries(), QStringList({"kit:2", "scheme1:1"}));
+    QVERIFY2(panel.poleZeroMessage().contains(QStringLiteral("'kit:x'")),
+             qPrintable(panel.poleZeroMessage()));
+}
+
+void TestRlocusPanel::poleZeroEntryTextRoundTrips()
+{
+    for (const std::string text :
+         {"kit:3.2", "kit:3.2:5", "kit:0.1:3:0.195", "kit:2:1:0", "scheme1:1.5", "scheme2:4:0.3"}) {
+        const rlocus::PoleZeroEntry entry = rlocus::parsePoleZeroEntry(text);
+        QCOMPARE(rlocus::formatPoleZeroEntry(entry), text);
+    }
+    // Defaults spelt out parse to the short form.
+    QCOMPARE(rlocus::formatPoleZeroEntry(rlocus::parsePoleZeroEntry("kit:3.2:3:0.26")),
+             std::string("kit:3.2"));
+    QCOMPARE(rlocus::poleZeroLabel(rlocus::parsePoleZeroEntry("kit:3.2:3")),
+             std::string("kit, k_p = 3.2, Pade 3"));
+    QCOMPARE(rlocus::poleZeroLabel(rlocus::parsePoleZeroEntry("kit:3.2:3:0")),
+             std::string("kit, k_p = 3.2, no delay"));
+}
+
+QTEST_MAIN(TestRlocusPanel)
+#include "test_rlocus_panel.moc"
