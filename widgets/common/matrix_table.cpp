@@ -193,8 +193,11 @@ void MatrixTable::fitHeight()
     int height = horizontalHeader()->height() + 2 * frameWidth();
     for (int i = 0; i < rowCount(); ++i)
         height += rowHeight(i);
-    setMinimumHeight(std::min(height, 16 * (fontMetrics().height() + 8)));
+    const int cap = 16 * (fontMetrics().height() + 8);
+    setMinimumHeight(std::min(height, cap));
     setMaximumHeight(height);
+    // All rows fit: no scroll bar, and no width kept free for one (the size hint would).
+    setVerticalScrollBarPolicy(height <= cap ? Qt::ScrollBarAlwaysOff : Qt::ScrollBarAsNeeded);
 }
 
 QString MatrixTable::toTsv() const

@@ -143,21 +143,28 @@ void RotorLayoutWidget::paintEvent(QPaintEvent*)
     }
 
     // Body axes from the hub.
-    const double axisLength = 0.62 * armMax * scale;
-    painter.setPen(QPen(text, 1.6));
-    const QPointF xTip(center.x(), center.y() - axisLength);
-    const QPointF yTip(center.x() + axisLength, center.y());
     const double diagonal =
         std::hypot(m_rotors.front().position.x(), m_rotors.front().position.y());
     const bool plusLayout = std::abs(m_rotors.front().position.y()) < 1e-9 * diagonal;
-    // In the plus layout the arms lie on the axes: draw the axes beside them.
+    // In the plus layout the arms lie on the axes: the axes run beside them, end before the
+    // rotor discs, and their labels sit on the side away from the arms.
+    const double axisLength = (plusLayout ? 0.5 : 0.62) * armMax * scale;
+    painter.setPen(QPen(text, 1.6));
+    const QPointF xTip(center.x(), center.y() - axisLength);
+    const QPointF yTip(center.x() + axisLength, center.y());
     const QPointF offset = plusLayout ? QPointF(-0.5 * rotorRadius, 0.5 * rotorRadius) : QPointF();
     drawArrow(painter, center + QPointF(offset.x(), 0), xTip + QPointF(offset.x(), 0), 9.0);
     drawArrow(painter, center + QPointF(0, offset.y()), yTip + QPointF(0, offset.y()), 9.0);
-    const double xLabelWidth = metrics.horizontalAdvance(QStringLiteral("x_B"));
-    painter.drawText(xTip + QPointF(offset.x() - 0.5 * xLabelWidth, -6), QStringLiteral("x_B"));
-    painter.drawText(yTip + QPointF(6, offset.y() + 0.35 * metrics.height()),
-                     QStringLiteral("y_B"));
+    const QString xLabel = QStringLiteral("x_B"), yLabel = QStringLiteral("y_B");
+    const double xLabelWidth = metrics.horizontalAdvance(xLabel);
+    const double yLabelWidth = metrics.horizontalAdvance(yLabel);
+    if (plusLayout) {
+        painter.drawText(xTip + QPointF(offset.x() - xLabelWidth - 6, metrics.ascent()), xLabel);
+        painter.drawText(yTip + QPointF(-yLabelWidth, offset.y() + metrics.ascent() + 4), yLabel);
+    } else {
+        painter.drawText(xTip + QPointF(-0.5 * xLabelWidth, -6), xLabel);
+        painter.drawText(yTip + QPointF(6, 0.35 * metrics.height()), yLabel);
+    }
     // z_B into the page: a circled cross at the hub.
     const double zRadius = 6.0;
     painter.setBrush(palette().color(QPalette::Base));
