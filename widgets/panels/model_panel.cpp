@@ -191,6 +191,8 @@ ModelPanel::ModelPanel(QWidget* parent) : QWidget(parent), m_parameters(model::d
     rightLayout->setContentsMargins(0, 0, 0, 0);
     m_status = new QLabel(right);
     m_status->setWordWrap(true);
+    m_status->setToolTip(tr("State of the model: errors that are not of a single field appear "
+                            "here; the tables always show the last valid model"));
     rightLayout->addWidget(m_status);
     m_tabs = new QTabWidget(right);
     rightLayout->addWidget(m_tabs, 1);
@@ -460,7 +462,9 @@ void ModelPanel::recompute()
         m_mCaption->setText(
             tr("<b>f</b> = M <b>f</b><sub>g</sub> + N <b>f</b><sub>T</sub> (2.1), forces in "
                "{B} [N]. <b>M</b> = R(λ)<sup>T</sup>, shown at hover λ<sub>0</sub> = [0; 0; "
-               "%1 rad]; <b>f</b><sub>g</sub> = m g e<sub>3</sub> in {I}.")
+               "%1 rad] (hover here for the general M); <b>f</b><sub>g</sub> = m g e<sub>3</sub> "
+               "in "
+               "{I}.")
                 .arg(yaw(), 0, 'g', 4));
         // Numbers from the numeric core, symbols (and labels, units) from the symbolic one.
         const model::SymbolicModel symbolic = model::symbolicModel(p, state);
@@ -473,6 +477,17 @@ void ModelPanel::recompute()
         table(QStringLiteral("u0"))->setMatrix(eq.u0, symbolic.u0);
         table(QStringLiteral("A"))->setMatrix(lin.A, symbolic.A);
         table(QStringLiteral("B"))->setMatrix(lin.B, symbolic.B);
+        // The general M = R(lambda)^T (any attitude), row by row, on the caption above it.
+        QStringList generalRows;
+        for (const std::vector<std::string>& row : symbolic.M.entries) {
+            QStringList entries;
+            for (const std::string& entry : row)
+                entries << MatrixTable::displaySymbolic(entry);
+            generalRows << QStringLiteral("[ ") + entries.join(QStringLiteral(",   ")) +
+                               QStringLiteral(" ]");
+        }
+        m_mCaption->setToolTip(tr("M = R(λ)ᵀ for any attitude λ = [φ; θ; ψ] (dimensionless):\n%1")
+                                   .arg(generalRows.join(QLatin1Char('\n'))));
         const QString legend = symbolLegend(symbolic, p);
         m_forcesSymbols->setText(legend);
         m_linearSymbols->setText(legend);
