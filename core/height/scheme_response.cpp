@@ -16,6 +16,12 @@ namespace {
 constexpr int kMaxStepSamples = 200000;
 /// Fallback window when no settling time is defined [s].
 constexpr double kFallbackDuration = 5.0;
+/// Characteristics window: the slowest closed-loop mode decays by e^-kInfoWindowDecay (as
+/// lti::stepInfo's automatic window), sampled kInfoSamples times; lti::stepInfo refines rise,
+/// peak and settling exactly between samples, so a coarser grid than its default 20000 loses
+/// nothing and keeps a slider move cheap.
+constexpr double kInfoWindowDecay = 15.0;
+constexpr double kInfoSamples = 2000.0;
 /// Window / settling time of suggestedStepDuration.
 constexpr double kWindowPerSettling = 1.5;
 
@@ -46,8 +52,9 @@ double valueAt(const std::vector<double>& t, const std::vector<double>& h, doubl
     return h[i - 1] + f * (h[i] - h[i - 1]);
 }
 
-StepCurve stepCurve(const lti::TransferFunction& closed, double duration, int samples)
+StepCurve stepCurve(const SchemeFigures& figures, double duration, int samples)
 {
+    const lti::TransferFunction& closed = figures.closedLoop;
     StepCurve curve;
     const lti::TimeResponse r = lti::step(closed, duration, duration / (samples - 1));
     curve.time = r.time;
@@ -56,8 +63,12 @@ StepCurve stepCurve(const lti::TransferFunction& closed, double duration, int sa
     options.settling = lti::SettlingDefinition::RelativeToFinal;
     options.settlingThreshold = kSettlingBand;
     options.refinePeak = true;
-    // Automatic window: the characteristics do not depend on the plotted one.
-    curve.info = lti::stepInfo(closed, options);
+    // Their own window: the characteristics do not depend on the plotted one.
+    double slowest = std::numeric_limits<double>::infinity(); // [1/s]
+    for (const Complex& p : figures.poles)
+        slowest = std::min(slowest, -p.real());
+    const double window = kInfoWindowDecay / slowest;
+    curve.info = lti::stepInfo(closed, options, window, window / kInfoSamples);
     const double y0 = options.initialValue;
     const double yf = curve.info.steadyState;
     curve.riseLowLevel = y0 + options.riseLow * (yf - y0);
@@ -112,9 +123,9 @@ SchemeResponse schemeResponse(const SchemeResponseConfig& config)
     r.numericText = numericText(r.figures.closedLoop);
     r.otherNumericText = numericText(r.otherFigures.closedLoop);
     r.zero = first ? std::numeric_limits<double>::quiet_NaN() : r.comparison.scheme2Zero;
-    r.step = stepCurve(r.figures.closedLoop, config.duration, config.samples);
+    r.step = stepCurve(r.figures, config.duration, config.samples);
     if (config.withOther)
-        r.otherStep = stepCurve(r.otherFigures.closedLoop, config.duration, config.samples);
+        r.otherStep = stepCurve(r.otherFigures, config.duration, config.samples);
     return r;
 }
 

@@ -190,7 +190,7 @@ void drawScheme1(Painter& d, double kp, double kd, double mass)
 {
     const double sum1 = 72.0, sum2 = 246.0, tap1 = 518.0, tap2 = 650.0, end = 712.0;
     const double inner = 112.0, outerY = 142.0;
-    d.dashedFrame(QRectF(sum2 - 28.0, 6.0, tap1 - sum2 + 44.0, inner - 6.0 + 12.0));
+    d.dashedFrame(QRectF(sum2 - 28.0, 6.0, tap1 - sum2 + 36.0, inner - 6.0 + 12.0));
     d.line({6.0, kMainY}, {sum1 - kSumRadius, kMainY}, true);
     d.symbol({28.0, kMainY - 14.0}, QStringLiteral("h"), QStringLiteral("ref"), kLabelPixels);
     d.junction({sum1, kMainY});
@@ -219,7 +219,7 @@ void drawScheme1(Painter& d, double kp, double kd, double mass)
         552.0, 62.0,
         [&](QPointF c) { d.fraction(c + QPointF(0.0, 6.0), QStringLiteral("1"), "s"); }, {});
     d.line({plant.right(), kMainY}, {integrator.left(), kMainY}, true);
-    d.symbol({tap1 + 17.0, kMainY - 14.0}, QStringLiteral("h"), {}, kLabelPixels, true);
+    d.symbol({tap1 + 20.0, kMainY - 14.0}, QStringLiteral("h"), {}, kLabelPixels, true);
     d.dot({tap1, kMainY});
     d.polyline({{tap1, kMainY}, {tap1, inner}, {sum2, inner}, {sum2, kMainY + kSumRadius}});
     d.line({integrator.right(), kMainY}, {end, kMainY}, true);
@@ -258,7 +258,7 @@ void drawScheme2(Painter& d, double kp, double kd, double mass)
         552.0, 62.0,
         [&](QPointF c) { d.fraction(c + QPointF(0.0, 6.0), QStringLiteral("1"), "s"); }, {});
     d.line({plant.right(), kMainY}, {integrator.left(), kMainY}, true);
-    d.symbol({tap1 + 17.0, kMainY - 14.0}, QStringLiteral("h"), {}, kLabelPixels, true);
+    d.symbol({tap1 + 20.0, kMainY - 14.0}, QStringLiteral("h"), {}, kLabelPixels, true);
     d.line({integrator.right(), kMainY}, {end, kMainY}, true);
     d.symbol({tap2 + 18.0, kMainY - 14.0}, QStringLiteral("h"), {}, kLabelPixels);
     d.dot({tap2, kMainY});

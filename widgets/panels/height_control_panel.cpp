@@ -158,7 +158,9 @@ void HeightControlPanel::buildUi()
         rowLayout->setContentsMargins(0, 0, 0, 0);
         rowLayout->addWidget(slider, 1);
         rowLayout->addWidget(spin);
-        gainForm->addRow(label, row);
+        auto* name = new QLabel(label, gainBox);
+        name->setBuddy(spin);
+        gainForm->addRow(name, row);
     };
     gainRow(m_kpSpin, m_kpSlider, tr("k_&p:"));
     gainRow(m_kdSpin, m_kdSlider, tr("k_&d:"));
@@ -189,7 +191,9 @@ void HeightControlPanel::buildUi()
                                  "(rounded), so the whole transient is visible"));
     durationLayout->addWidget(m_duration, 1);
     durationLayout->addWidget(m_fitDuration);
-    gainForm->addRow(tr("Plo&t length:"), durationRow);
+    auto* durationName = new QLabel(tr("Plo&t length:"), gainBox);
+    durationName->setBuddy(m_duration);
+    gainForm->addRow(durationName, durationRow);
     m_error = new QLabel(gainBox);
     m_error->setWordWrap(true);
     m_error->setStyleSheet(QStringLiteral("QLabel { color: #d0342c; font-weight: bold; }"));
