@@ -2,21 +2,24 @@
 
 #include "app/gui/live_panel.h"
 #include "app/gui/theme.h"
+#include "app/gui/workspace_controller.h"
 #include "widgets/panels/experiments_panel.h"
+#include "widgets/panels/height_control_panel.h"
 #include "widgets/panels/identification_panel.h"
 #include "widgets/panels/model_panel.h"
-#include "widgets/panels/placeholder_panel.h"
 #include "widgets/panels/root_locus_panel.h"
 #include "widgets/plot/plot_widget.h"
 
 #include <QAction>
 #include <QActionGroup>
 #include <QApplication>
+#include <QCloseEvent>
 #include <QInputDialog>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QStatusBar>
 #include <QTabWidget>
+#include <QTimer>
 
 namespace ardrone::app {
 
@@ -32,29 +35,49 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_tabs(new QTabWi
     m_tabs->setDocumentMode(true);
     setCentralWidget(m_tabs);
 
-    auto* model = new widgets::ModelPanel;
-    addPanel(model, tr("Model"));
-    addPanel(new widgets::PlaceholderPanel(
-                 tr("Height control"),
-                 tr("The two height control schemes of Fig. 2 and Fig. 3 (handout 2.10): gains, "
-                    "closed-loop transfer functions and step responses.")),
-             tr("Height control"));
-    auto* rootLocus = new widgets::RootLocusPanel;
-    addPanel(rootLocus, tr("Root locus"));
-    connect(model, &widgets::ModelPanel::parametersChanged, rootLocus,
-            [rootLocus](const model::QuadrotorParameters& p) { rootLocus->setMass(p.mass); });
-    auto* experiments = new widgets::ExperimentsPanel;
-    addPanel(experiments, tr("Experiments"));
-    addPanel(new widgets::IdentificationPanel, tr("Identification"));
+    m_model = new widgets::ModelPanel;
+    addPanel(m_model, tr("Model"));
+    m_heightControl = new widgets::HeightControlPanel;
+    addPanel(m_heightControl, tr("Height control"));
+    m_rootLocus = new widgets::RootLocusPanel;
+    addPanel(m_rootLocus, tr("Root locus"));
+    // The schemes follow the model's mass.
+    m_heightControl->setMass(m_model->parameters().mass);
+    m_rootLocus->setMass(m_model->parameters().mass);
+    connect(m_model, &widgets::ModelPanel::parametersChanged, this,
+            [this](const model::QuadrotorParameters& p) {
+                m_rootLocus->setMass(p.mass);
+                m_heightControl->setMass(p.mass);
+            });
+    m_experiments = new widgets::ExperimentsPanel;
+    addPanel(m_experiments, tr("Experiments"));
+    m_identification = new widgets::IdentificationPanel;
+    addPanel(m_identification, tr("Identification"));
     auto* live = new LivePanel;
     addPanel(live, tr("Live drone"));
     // A finished live recording opens in Experiments (and so in Identification: one library).
-    connect(live, &LivePanel::recordingFinished, experiments,
-            [experiments](const QString& path) { experiments->loadFlights({path}); });
+    connect(live, &LivePanel::recordingFinished, m_experiments,
+            [this](const QString& path) { m_experiments->loadFlights({path}); });
+
+    m_workspace = new WorkspaceController(
+        this, m_tabs, {m_model, m_heightControl, m_rootLocus, m_experiments, m_identification},
+        this);
 
     buildMenus();
     statusBar()->showMessage(tr("Ready"));
     resize(kDefaultWidth, kDefaultHeight);
+    // After the window is up: offer the session a crash left behind (no dialog in tests).
+    QTimer::singleShot(0, m_workspace, &WorkspaceController::offerAutosaveRestore);
+}
+
+void MainWindow::closeEvent(QCloseEvent* event)
+{
+    if (!m_workspace->maybeSave()) {
+        event->ignore();
+        return;
+    }
+    m_workspace->markCleanExit();
+    event->accept();
 }
 
 void MainWindow::addPanel(QWidget* panel, const QString& title)
@@ -65,14 +88,14 @@ void MainWindow::addPanel(QWidget* panel, const QString& title)
 void MainWindow::buildMenus()
 {
     QMenu* file = menuBar()->addMenu(tr("&File"));
-    QAction* open = file->addAction(tr("&Open workspace…"));
-    open->setShortcut(QKeySequence::Open);
-    open->setEnabled(false);
-    open->setStatusTip(tr("Workspace files arrive in a later release"));
-    QAction* save = file->addAction(tr("&Save workspace"));
-    save->setShortcut(QKeySequence::Save);
-    save->setEnabled(false);
-    save->setStatusTip(tr("Workspace files arrive in a later release"));
+    file->addAction(m_workspace->newAction());
+    file->addAction(m_workspace->openAction());
+    QMenu* recent = file->addMenu(tr("Open &recent"));
+    recent->setToolTipsVisible(true);
+    connect(recent, &QMenu::aboutToShow, this,
+            [this, recent] { m_workspace->populateRecentMenu(recent); });
+    file->addAction(m_workspace->saveAction());
+    file->addAction(m_workspace->saveAsAction());
     file->addSeparator();
     QAction* exportAction = file->addAction(tr("&Export figure…"), this, &MainWindow::exportFigure);
     exportAction->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
@@ -80,6 +103,11 @@ void MainWindow::buildMenus()
     file->addSeparator();
     QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
     quit->setShortcut(QKeySequence::Quit);
+    quit->setStatusTip(tr("Close the workbench (asks to save unsaved changes)"));
+
+    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+    edit->addAction(m_workspace->undoAction());
+    edit->addAction(m_workspace->redoAction());
 
     QMenu* view = menuBar()->addMenu(tr("&View"));
     QMenu* theme = view->addMenu(tr("&Theme"));
@@ -91,6 +119,7 @@ void MainWindow::buildMenus()
         QAction* action = theme->addAction(label);
         action->setCheckable(true);
         action->setChecked(choice == currentTheme());
+        action->setStatusTip(tr("Colours of the window and of every plot"));
         m_themeGroup->addAction(action);
         const ThemeChoice wanted = choice;
         connect(action, &QAction::triggered, this, [wanted] { applyTheme(wanted); });
@@ -99,12 +128,15 @@ void MainWindow::buildMenus()
     for (int i = 0; i < m_tabs->count() && i < 9; ++i) {
         QAction* go = view->addAction(m_tabs->tabText(i));
         go->setShortcut(QKeySequence(Qt::ALT | static_cast<Qt::Key>(Qt::Key_1 + i)));
+        go->setStatusTip(tr("Show the %1 panel").arg(m_tabs->tabText(i)));
         connect(go, &QAction::triggered, this, [this, i] { m_tabs->setCurrentIndex(i); });
     }
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
-    help->addAction(tr("&About"), this, &MainWindow::showAbout);
-    help->addAction(tr("About &Qt"), qApp, &QApplication::aboutQt);
+    help->addAction(tr("&About"), this, &MainWindow::showAbout)
+        ->setStatusTip(tr("Version and purpose of the workbench"));
+    help->addAction(tr("About &Qt"), qApp, &QApplication::aboutQt)
+        ->setStatusTip(tr("The Qt version the workbench runs on"));
 }
 
 QList<widgets::PlotWidget*> MainWindow::currentPlots() const

@@ -5,13 +5,20 @@ class QActionGroup;
 class QTabWidget;
 
 namespace ardrone::widgets {
+class ExperimentsPanel;
+class HeightControlPanel;
+class IdentificationPanel;
+class ModelPanel;
 class PlotWidget;
-}
+class RootLocusPanel;
+} // namespace ardrone::widgets
 
 namespace ardrone::app {
 
+class WorkspaceController;
+
 /// The workbench window. It only hosts panels (widgets/panels) and the menus that reach them;
-/// it computes nothing.
+/// it computes nothing. Workspace files, undo/redo and autosave live in WorkspaceController.
 class MainWindow : public QMainWindow {
     Q_OBJECT
 public:
@@ -23,14 +30,31 @@ public:
     /// The plots of the panel shown now (File > Export figure offers them).
     QList<widgets::PlotWidget*> currentPlots() const;
 
+    WorkspaceController* workspace() const { return m_workspace; }
+    widgets::ModelPanel* modelPanel() const { return m_model; }
+    widgets::HeightControlPanel* heightControlPanel() const { return m_heightControl; }
+    widgets::RootLocusPanel* rootLocusPanel() const { return m_rootLocus; }
+    widgets::ExperimentsPanel* experimentsPanel() const { return m_experiments; }
+    widgets::IdentificationPanel* identificationPanel() const { return m_identification; }
+
 public slots:
     void exportFigure();
     void showAbout();
+
+protected:
+    /// Asks to save unsaved changes; a clean close removes the autosave.
+    void closeEvent(QCloseEvent* event) override;
 
 private:
     void buildMenus();
 
     QTabWidget* m_tabs = nullptr;
+    widgets::ModelPanel* m_model = nullptr;
+    widgets::HeightControlPanel* m_heightControl = nullptr;
+    widgets::RootLocusPanel* m_rootLocus = nullptr;
+    widgets::ExperimentsPanel* m_experiments = nullptr;
+    widgets::IdentificationPanel* m_identification = nullptr;
+    WorkspaceController* m_workspace = nullptr;
     QActionGroup* m_themeGroup = nullptr;
 };
 

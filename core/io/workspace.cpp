@@ -3,6 +3,7 @@
 #include "core/common/error.h"
 #include "core/experiment/step_experiments.h"
 #include "core/io/mat_file.h"
+#include "core/rlocus/pole_zero_map.h"
 
 #include <cmath>
 #include <filesystem>
@@ -212,29 +213,14 @@ const std::vector<std::string> kLoopNames = {"scheme1", "scheme2", "kit"};
 const std::vector<std::string> kSchemeNames = {"scheme1", "scheme2"};
 const std::vector<std::string> kPlantNames = {"kit", "scheme1", "scheme2", "nonlinear"};
 
-/// "loop:kp" of the pole-zero overlay list; throws naming `label`.
+/// One entry of the pole-zero overlay list (the form of core/rlocus/pole_zero_map.h).
 void checkPoleZeroLoop(const std::string& entry, const std::string& label)
 {
-    const auto colon = entry.find(':');
-    bool ok = colon != std::string::npos;
-    if (ok) {
-        const std::string loop = entry.substr(0, colon);
-        ok = loop == "scheme1" || loop == "scheme2" || loop == "kit";
-        const std::string gain = entry.substr(colon + 1);
-        std::size_t used = 0;
-        double kp = 0.0;
-        try {
-            kp = std::stod(gain, &used);
-        } catch (const std::exception&) {
-            ok = false;
-        }
-        ok = ok && used == gain.size() && std::isfinite(kp) && kp >= 0.0 && kp <= kMaxGain;
+    try {
+        rlocus::parsePoleZeroEntry(entry);
+    } catch (const InputError& e) {
+        throw InputError(label + ": " + e.what());
     }
-    if (!ok)
-        throw InputError(label +
-                         " must be \"loop:kp\" with loop scheme1, scheme2 or kit and a "
-                         "gain kp >= 0 (got \"" +
-                         entry + "\")");
 }
 
 ModelWorkspace readModel(const Section& s)

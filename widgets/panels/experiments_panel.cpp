@@ -23,6 +23,7 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QListWidget>
+#include <QLocale>
 #include <QMenu>
 #include <QMimeData>
 #include <QPushButton>
@@ -205,7 +206,7 @@ QWidget* ExperimentsPanel::buildControls()
                              m_table1->rowHeight(0) * int(rows.size()) + 4);
     connect(m_table1, &QTableWidget::itemChanged, this, [this] {
         if (!m_filling)
-            scheduleRun();
+            edited();
     });
     presetLayout->addWidget(m_table1);
     layout->addWidget(presetBox);
@@ -222,7 +223,7 @@ QWidget* ExperimentsPanel::buildControls()
                             "\"5:1,15:0.25\" (at 5 s up 1 m, at 15 s up another 0.25 m)"));
     connect(m_custom, &QTableWidget::itemChanged, this, [this] {
         if (!m_filling)
-            scheduleRun();
+            edited();
     });
     customLayout->addWidget(m_custom);
     auto* customButtons = new QHBoxLayout;
@@ -236,7 +237,7 @@ QWidget* ExperimentsPanel::buildControls()
         const int row = m_custom->currentRow();
         if (row >= 0) {
             m_custom->removeRow(row);
-            scheduleRun();
+            edited();
         }
     });
     customButtons->addWidget(add);
@@ -280,10 +281,10 @@ QWidget* ExperimentsPanel::buildControls()
     updatePlantFields();
     connect(m_plant, &QComboBox::currentIndexChanged, this, [this, updatePlantFields] {
         updatePlantFields();
-        scheduleRun();
+        edited();
     });
-    connect(m_mass, &QDoubleSpinBox::valueChanged, this, &ExperimentsPanel::scheduleRun);
-    connect(m_kd, &QDoubleSpinBox::valueChanged, this, &ExperimentsPanel::scheduleRun);
+    connect(m_mass, &QDoubleSpinBox::valueChanged, this, &ExperimentsPanel::edited);
+    connect(m_kd, &QDoubleSpinBox::valueChanged, this, &ExperimentsPanel::edited);
     m_runButton = new QPushButton(tr("Run all"), plantBox);
     m_runButton->setToolTip(tr("Simulate every ticked preset and custom row now (Ctrl+R); edits "
                                "re-run by themselves"));
@@ -330,6 +331,7 @@ QWidget* ExperimentsPanel::buildControls()
                                 "(pick the window in the Identification panel)"));
     flightLayout->addWidget(m_flightList);
     auto* removeFlight = new QPushButton(tr("Remove flight"), flightBox);
+    removeFlight->setToolTip(tr("Unloads the selected flight (from every panel)"));
     connect(removeFlight, &QPushButton::clicked, this, [this] {
         if (QListWidgetItem* item = m_flightList->currentItem())
             FlightLibrary::instance().remove(item->data(Qt::UserRole).toString());
@@ -354,10 +356,11 @@ void ExperimentsPanel::addCustomExperiment(double kp, const QString& steps)
     m_filling = true;
     const int row = m_custom->rowCount();
     m_custom->insertRow(row);
-    m_custom->setItem(row, CKp, new QTableWidgetItem(QString::number(kp)));
+    m_custom->setItem(
+        row, CKp, new QTableWidgetItem(QString::number(kp, 'g', QLocale::FloatingPointShortest)));
     m_custom->setItem(row, CSteps, new QTableWidgetItem(steps));
     m_filling = false;
-    scheduleRun();
+    edited();
 }
 
 void ExperimentsPanel::setPlant(const QString& name)
@@ -410,6 +413,53 @@ void ExperimentsPanel::dropEvent(QDropEvent* event)
 void ExperimentsPanel::scheduleRun()
 {
     m_debounce->start();
+}
+
+void ExperimentsPanel::edited()
+{
+    scheduleRun();
+    if (!m_restoring)
+        emit userEdited();
+}
+
+io::ExperimentsWorkspace ExperimentsPanel::workspaceState() const
+{
+    io::ExperimentsWorkspace state;
+    state.plant = m_plant->currentData().toString().toStdString();
+    for (int r = 0; r < m_table1->rowCount(); ++r)
+        state.table1Rows.push_back(m_table1->item(r, T1Run)->checkState() == Qt::Checked);
+    for (int r = 0; r < m_custom->rowCount(); ++r) {
+        const QTableWidgetItem* kpItem = m_custom->item(r, CKp);
+        const QTableWidgetItem* stepsItem = m_custom->item(r, CSteps);
+        io::CustomExperimentWorkspace row;
+        bool ok = false;
+        const double kp = kpItem ? kpItem->text().trimmed().toDouble(&ok) : 0.0;
+        row.kp = ok && std::isfinite(kp) ? kp : 0.0;
+        row.steps = stepsItem ? stepsItem->text().toStdString() : std::string();
+        state.customExperiments.push_back(row);
+    }
+    state.mass = m_mass->value();
+    state.kd = m_kd->value();
+    return state;
+}
+
+void ExperimentsPanel::restoreWorkspaceState(const io::ExperimentsWorkspace& state)
+{
+    m_restoring = true;
+    const double defaultMass = model::defaultParameters().mass;
+    setPlant(QString::fromStdString(state.plant));
+    for (int r = 0; r < m_table1->rowCount(); ++r)
+        setTable1Checked(r, state.table1Rows.empty() || (std::size_t(r) < state.table1Rows.size() &&
+                                                         state.table1Rows[std::size_t(r)]));
+    m_filling = true;
+    m_custom->setRowCount(0);
+    m_filling = false;
+    for (const io::CustomExperimentWorkspace& row : state.customExperiments)
+        addCustomExperiment(row.kp, QString::fromStdString(row.steps));
+    m_mass->setValue(state.mass > 0.0 ? state.mass : defaultMass);
+    m_kd->setValue(state.kd > 0.0 ? state.kd : sim::matchedScheme1().kdOverMass * m_mass->value());
+    m_restoring = false;
+    runAll();
 }
 
 void ExperimentsPanel::openFlights()

@@ -5,6 +5,8 @@
 /// their identification windows marked, saturation warnings inline with by how much, and the
 /// comparison table per gain: fit %, RMSE, overshoot, settling time and steady-state error of the
 /// simulation, the experiment and the theory.
+#include "core/io/workspace.h"
+
 #include <QWidget>
 
 class QComboBox;
@@ -44,6 +46,16 @@ public:
     /// Number of simulations plotted by the last run.
     int runCount() const { return m_runCount; }
 
+    /// The panel's settings (plant, mass, k_d, Table 1 ticks, custom rows as typed; a k_p that is
+    /// not a number is stored as 0). The flights are the library's (the workspace controller's).
+    io::ExperimentsWorkspace workspaceState() const;
+    /// Shows `state` and re-runs; emits no userEdited.
+    void restoreWorkspaceState(const io::ExperimentsWorkspace& state);
+
+signals:
+    /// After every edit of the user (tick, custom row, plant, mass, k_d).
+    void userEdited();
+
 public slots:
     /// Simulates every ticked preset and custom row now.
     void runAll();
@@ -54,6 +66,8 @@ protected:
 
 private:
     void scheduleRun();
+    /// An edit of the user: re-run soon and tell the workspace.
+    void edited();
     void openFlights();
     void refreshFlightList();
     QWidget* buildControls();
@@ -73,6 +87,7 @@ private:
     QTimer* m_debounce = nullptr;
     int m_runCount = 0;
     bool m_filling = false;
+    bool m_restoring = false; ///< restoreWorkspaceState() is running: no userEdited
 };
 
 } // namespace ardrone::widgets

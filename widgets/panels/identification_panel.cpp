@@ -257,6 +257,10 @@ QWidget* IdentificationPanel::buildControls()
     auto* flightLayout = new QVBoxLayout(flightBox);
     m_flights = new QListWidget(flightBox);
     m_flights->setMinimumHeight(90);
+    connect(m_flights, &QListWidget::itemChanged, this, [this] {
+        if (!m_syncing)
+            edited();
+    });
     m_flights->setToolTip(tr("Ticked flights are identified together (grey-box: one plant for "
                              "all gains; transfer function: one model per flight)"));
     flightLayout->addWidget(m_flights);
@@ -302,8 +306,11 @@ QWidget* IdentificationPanel::buildControls()
     m_crossValidate->setToolTip(tr("Grey-box structures with two or more flights: refit without "
                                    "each flight and predict it"));
     modelForm->addRow(m_crossValidate);
-    connect(m_structure, &QComboBox::editTextChanged, this,
-            &IdentificationPanel::validateStructure);
+    connect(m_structure, &QComboBox::editTextChanged, this, [this] {
+        validateStructure();
+        edited();
+    });
+    connect(m_crossValidate, &QCheckBox::toggled, this, &IdentificationPanel::edited);
     layout->addWidget(modelBox);
 
     auto* windowBox = new QGroupBox(tr("Identification window"), controls);
@@ -338,8 +345,11 @@ QWidget* IdentificationPanel::buildControls()
     m_windowError->setWordWrap(true);
     m_windowError->setStyleSheet(QStringLiteral("color: #c62828"));
     windowForm->addRow(m_windowError);
-    connect(m_windowFlight, &QComboBox::currentIndexChanged, this,
-            &IdentificationPanel::redrawWindowPlot);
+    connect(m_windowFlight, &QComboBox::currentIndexChanged, this, [this] {
+        redrawWindowPlot();
+        if (!m_syncing)
+            edited();
+    });
     connect(m_windowStart, &QDoubleSpinBox::valueChanged, this, [this] {
         if (!m_syncing)
             m_windowDebounce->start();
@@ -366,6 +376,7 @@ QWidget* IdentificationPanel::buildControls()
     m_progress = new QProgressBar(runBox);
     m_progress->setRange(0, kProgressScale);
     m_progress->setValue(0);
+    m_progress->setToolTip(tr("Progress of the running identification (optimizer iterations)"));
     runLayout->addWidget(m_progress);
     m_status = new QLabel(runBox);
     m_status->setWordWrap(true);
@@ -536,13 +547,51 @@ void IdentificationPanel::windowDragged(double t0, double t1, bool finished)
     m_windowStart->setValue(t0);
     m_windowEnd->setValue(t1);
     m_syncing = false;
-    if (finished)
-        pickWindow(t0, t1);
+    if (finished && pickWindow(t0, t1))
+        edited();
 }
 
 void IdentificationPanel::windowSpinEdited()
 {
-    pickWindow(m_windowStart->value(), m_windowEnd->value());
+    if (pickWindow(m_windowStart->value(), m_windowEnd->value()))
+        edited();
+}
+
+void IdentificationPanel::edited()
+{
+    if (!m_restoring)
+        emit userEdited();
+}
+
+io::IdentificationWorkspace IdentificationPanel::workspaceState() const
+{
+    io::IdentificationWorkspace state;
+    state.structure = m_structure->currentText().toStdString();
+    state.crossValidation = m_crossValidate->isChecked();
+    for (int i = 0; i < m_flights->count(); ++i)
+        if (m_flights->item(i)->checkState() != Qt::Checked)
+            state.uncheckedFlights.push_back(
+                m_flights->item(i)->data(Qt::UserRole).toString().toStdString());
+    state.windowFlight = m_windowFlight->currentData().toString().toStdString();
+    return state;
+}
+
+void IdentificationPanel::restoreWorkspaceState(const io::IdentificationWorkspace& state)
+{
+    m_restoring = true;
+    setStructure(QString::fromStdString(state.structure));
+    setCrossValidation(state.crossValidation);
+    for (int i = 0; i < m_flights->count(); ++i) {
+        const std::string path = m_flights->item(i)->data(Qt::UserRole).toString().toStdString();
+        const bool unchecked =
+            std::find(state.uncheckedFlights.begin(), state.uncheckedFlights.end(), path) !=
+            state.uncheckedFlights.end();
+        m_flights->item(i)->setCheckState(unchecked ? Qt::Unchecked : Qt::Checked);
+    }
+    if (!state.windowFlight.empty())
+        setWindowFlight(QString::fromStdString(state.windowFlight));
+    m_restoring = false;
+    redrawWindowPlot();
 }
 
 bool IdentificationPanel::pickWindow(double start, double end)

@@ -5,6 +5,8 @@
 /// results: parameters with standard deviations and fit %, the model over the flight, residual
 /// auto- and cross-correlation with their 99 % bands, the pole-zero map of each identified closed
 /// loop against the root locus of the identified inner loop, and the cross-validation table.
+#include "core/io/workspace.h"
+
 #include <QWidget>
 
 #include <memory>
@@ -59,6 +61,12 @@ public:
     PlotWidget* crossCorrelationPlot() const { return m_crossPlot; }
     RootLocusPlot* poleZeroPlot() const { return m_poleZero; }
 
+    /// Structure, cross-validation, the loaded flights left unticked and the flight shown. The
+    /// flights and their windows are the library's (the workspace controller's).
+    io::IdentificationWorkspace workspaceState() const;
+    /// Shows `state` (flights not loaded are ignored); emits no userEdited.
+    void restoreWorkspaceState(const io::IdentificationWorkspace& state);
+
 public slots:
     /// Starts the identification in the background (no-op while one runs).
     void run();
@@ -68,6 +76,8 @@ public slots:
 signals:
     /// The background run ended (finished, failed or cancelled).
     void runFinished();
+    /// After every edit of the user (structure, cross-validation, ticks, shown flight, window).
+    void userEdited();
 
 protected:
     void dragEnterEvent(QDragEnterEvent* event) override;
@@ -111,6 +121,8 @@ private:
     std::shared_ptr<IdentificationRun> m_runState; ///< the running or last run
     bool m_cancelled = false;
     bool m_syncing = false;
+    bool m_restoring = false; ///< restoreWorkspaceState() is running: no userEdited
+    void edited();
 };
 
 } // namespace ardrone::widgets

@@ -49,7 +49,7 @@ Workspace everyFieldSet(const std::string& folder)
     w.rootLocus.settlingRequirement = true;
     w.rootLocus.maxSettlingTime = 3.25;
     w.rootLocus.grid = false;
-    w.rootLocus.poleZeroLoops = {"scheme1:1.5", "kit:3.2"};
+    w.rootLocus.poleZeroLoops = {"scheme1:1.5", "kit:3.2:5:0.2"};
     w.experiments.plant = "nonlinear";
     w.experiments.table1Rows = {true, false, true, false};
     w.experiments.customExperiments = {{1.5, "5:1,15:0.25"}, {0.4, "2:0.5"}};
@@ -234,7 +234,7 @@ void TestWorkspace::badFieldRefusedNamingThePath_data()
     row("pz item type", "/rootLocus/poleZeroLoops", "[\"kit:1\", 3]",
         "field 'rootLocus.poleZeroLoops[1]' must be a string");
     row("pz item text", "/rootLocus/poleZeroLoops", "[\"kit:x\"]",
-        "field 'rootLocus.poleZeroLoops[0]' must be \"loop:kp\"");
+        "field 'rootLocus.poleZeroLoops[0]': pole-zero entry 'kit:x'");
     row("unknown key", "/rootLocus/padeorder", "3",
         "field 'rootLocus.padeorder' is not a workspace field");
     row("section type", "/rootLocus", "[]", "field 'rootLocus' must be an object (got array)");

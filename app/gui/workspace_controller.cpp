@@ -1,0 +1,711 @@
+#include "app/gui/workspace_controller.h"
+
+#include "core/common/error.h"
+#include "core/io/workspace.h"
+
+#include "widgets/panels/experiments_panel.h"
+#include "widgets/panels/flight_files.h"
+#include "widgets/panels/height_control_panel.h"
+#include "widgets/panels/identification_panel.h"
+#include "widgets/panels/model_panel.h"
+#include "widgets/panels/root_locus_panel.h"
+
+#include <QAction>
+#include <QDateTime>
+#include <QDir>
+#include <QFile>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QGuiApplication>
+#include <QLocale>
+#include <QLockFile>
+#include <QMainWindow>
+#include <QMenu>
+#include <QScopedValueRollback>
+#include <QScreen>
+#include <QSettings>
+#include <QStandardPaths>
+#include <QStatusBar>
+#include <QTabWidget>
+#include <QTimer>
+#include <QUndoCommand>
+#include <QUndoStack>
+
+#include <exception>
+
+namespace ardrone::app {
+
+namespace {
+
+bool s_dialogsEnabled = true;
+const QString kRecentKey = QStringLiteral("workspace/recent");
+const QString kLastFolderKey = QStringLiteral("workspace/lastFolder");
+constexpr int kMessageTimeoutMs = 8000; ///< status-bar messages [ms]
+
+QString autosaveFolder()
+{
+    return QStandardPaths::writableLocation(QStandardPaths::AppLocalDataLocation);
+}
+
+/// The workspace file the autosave belongs to (empty: untitled).
+QString autosaveSourcePath()
+{
+    return autosaveFolder() + QStringLiteral("/autosave.source");
+}
+
+QString fileFilter()
+{
+    return WorkspaceController::tr("Workbench workspaces (*%1);;JSON files (*.json);;All files (*)")
+        .arg(QString::fromLatin1(io::kWorkspaceSuffix));
+}
+
+} // namespace
+
+/// One undo step: the settings before and after an edit (or a burst of edits).
+class WorkspaceSnapshotCommand : public QUndoCommand {
+public:
+    WorkspaceSnapshotCommand(WorkspaceController* controller, io::Workspace before,
+                             io::Workspace after, const QString& text)
+        : QUndoCommand(text), m_controller(controller), m_before(std::move(before)),
+          m_after(std::move(after))
+    {
+    }
+    void undo() override { m_controller->applySnapshot(m_before); }
+    void redo() override
+    {
+        if (m_first) { // pushed after the edit: the panels already show it
+            m_first = false;
+            return;
+        }
+        m_controller->applySnapshot(m_after);
+    }
+
+private:
+    WorkspaceController* m_controller;
+    io::Workspace m_before;
+    io::Workspace m_after;
+    bool m_first = true;
+};
+
+WorkspaceController::WorkspaceController(QMainWindow* window, QTabWidget* tabs,
+                                         const Panels& panels, QObject* parent)
+    : QObject(parent), m_window(window), m_tabs(tabs), m_panels(panels),
+      m_undo(new QUndoStack(this)), m_debounce(new QTimer(this)), m_autosave(new QTimer(this))
+{
+    m_debounce->setSingleShot(true);
+    m_debounce->setInterval(kEditDebounceMs);
+    connect(m_debounce, &QTimer::timeout, this, &WorkspaceController::recordSnapshot);
+    m_autosave->setInterval(kAutosaveIntervalMs);
+    connect(m_autosave, &QTimer::timeout, this, [this] { autosaveNow(); });
+    m_autosave->start();
+
+    // One session owns the autosave; a second running instance neither writes nor offers it.
+    QDir().mkpath(autosaveFolder());
+    m_sessionLock = std::make_unique<QLockFile>(autosaveFolder() + QStringLiteral("/session.lock"));
+    m_sessionLock->setStaleLockTime(0); // stale only when its process is gone
+    m_ownsAutosave = m_sessionLock->tryLock(0);
+    m_foundAutosave = m_ownsAutosave && QFileInfo::exists(autosavePath());
+
+    createActions();
+    connectPanels();
+    resetHistory(true);
+    updateTitle();
+}
+
+WorkspaceController::~WorkspaceController() = default;
+
+void WorkspaceController::setDialogsEnabled(bool on)
+{
+    s_dialogsEnabled = on;
+}
+
+bool WorkspaceController::dialogsEnabled()
+{
+    return s_dialogsEnabled;
+}
+
+void WorkspaceController::setUnsavedChangesAnswer(QMessageBox::StandardButton answer)
+{
+    m_unsavedAnswer = answer;
+}
+
+void WorkspaceController::createActions()
+{
+    m_newAction = new QAction(tr("&New workspace"), this);
+    m_newAction->setShortcut(QKeySequence::New);
+    m_newAction->setStatusTip(tr("Start again from the default settings, without flights"));
+    connect(m_newAction, &QAction::triggered, this, [this] { newWorkspace(); });
+
+    m_openAction = new QAction(tr("&Open workspace…"), this);
+    m_openAction->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_O));
+    m_openAction->setStatusTip(tr("Open a saved workspace (*%1): every setting, the flights and "
+                                  "their identification windows")
+                                   .arg(QString::fromLatin1(io::kWorkspaceSuffix)));
+    connect(m_openAction, &QAction::triggered, this, &WorkspaceController::openInteractive);
+
+    m_saveAction = new QAction(tr("&Save workspace"), this);
+    m_saveAction->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_S));
+    m_saveAction->setStatusTip(tr("Save every setting, the loaded flights and their windows"));
+    connect(m_saveAction, &QAction::triggered, this, [this] { save(); });
+
+    m_saveAsAction = new QAction(tr("Save workspace &as…"), this);
+    m_saveAsAction->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S));
+    m_saveAsAction->setStatusTip(tr("Save the workspace under a new name"));
+    connect(m_saveAsAction, &QAction::triggered, this, [this] { saveAs(); });
+
+    m_undoAction = new QAction(tr("&Undo"), this);
+    m_undoAction->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Z));
+    m_undoAction->setStatusTip(tr("Take back the last change of a parameter, gain or setting"));
+    m_undoAction->setEnabled(false);
+    connect(m_undoAction, &QAction::triggered, this, [this] {
+        flushPendingEdit();
+        if (m_undo->canUndo())
+            m_undo->undo();
+    });
+    m_redoAction = new QAction(tr("&Redo"), this);
+    m_redoAction->setShortcuts(
+        {QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence(Qt::CTRL | Qt::Key_Y)});
+    m_redoAction->setStatusTip(tr("Do again the change taken back"));
+    m_redoAction->setEnabled(false);
+    connect(m_redoAction, &QAction::triggered, this, [this] {
+        flushPendingEdit();
+        if (m_undo->canRedo())
+            m_undo->redo();
+    });
+    connect(m_undo, &QUndoStack::canUndoChanged, m_undoAction, &QAction::setEnabled);
+    connect(m_undo, &QUndoStack::canRedoChanged, m_redoAction, &QAction::setEnabled);
+    connect(m_undo, &QUndoStack::undoTextChanged, this, [this](const QString& text) {
+        m_undoAction->setText(text.isEmpty() ? tr("&Undo") : tr("&Undo %1").arg(text));
+    });
+    connect(m_undo, &QUndoStack::redoTextChanged, this, [this](const QString& text) {
+        m_redoAction->setText(text.isEmpty() ? tr("&Redo") : tr("&Redo %1").arg(text));
+    });
+}
+
+void WorkspaceController::connectPanels()
+{
+    auto edited = [this] { panelEdited(); };
+    if (m_panels.model)
+        connect(m_panels.model, &widgets::ModelPanel::userEdited, this, edited);
+    if (m_panels.heightControl)
+        connect(m_panels.heightControl, &widgets::HeightControlPanel::userEdited, this, edited);
+    if (m_panels.rootLocus)
+        connect(m_panels.rootLocus, &widgets::RootLocusPanel::userEdited, this, edited);
+    if (m_panels.experiments)
+        connect(m_panels.experiments, &widgets::ExperimentsPanel::userEdited, this, edited);
+    if (m_panels.identification)
+        connect(m_panels.identification, &widgets::IdentificationPanel::userEdited, this, edited);
+    // Flights loaded, removed or given a window (any panel, a drop, a live recording).
+    widgets::FlightLibrary& library = widgets::FlightLibrary::instance();
+    connect(&library, &widgets::FlightLibrary::flightsChanged, this, edited);
+    connect(&library, &widgets::FlightLibrary::windowChanged, this, edited);
+}
+
+io::Workspace WorkspaceController::collect() const
+{
+    io::Workspace w = settingsOnly();
+    io::WindowWorkspace& win = w.window;
+    if (m_tabs && m_tabs->currentIndex() >= 0)
+        win.currentPanel = m_tabs->tabText(m_tabs->currentIndex()).toStdString();
+    if (m_window) {
+        win.maximized = m_window->isMaximized();
+        const QRect g = win.maximized ? m_window->normalGeometry() : m_window->geometry();
+        win.x = g.x();
+        win.y = g.y();
+        win.width = g.width();
+        win.height = g.height();
+    }
+    return w;
+}
+
+io::Workspace WorkspaceController::settingsOnly() const
+{
+    io::Workspace w;
+    if (m_panels.model)
+        w.model = m_panels.model->workspaceState();
+    if (m_panels.heightControl)
+        w.heightControl = m_panels.heightControl->workspaceState();
+    if (m_panels.rootLocus)
+        w.rootLocus = m_panels.rootLocus->workspaceState();
+    if (m_panels.experiments)
+        w.experiments = m_panels.experiments->workspaceState();
+    if (m_panels.identification)
+        w.identification = m_panels.identification->workspaceState();
+    for (const auto& flight : widgets::FlightLibrary::instance().flights())
+        w.flights.push_back({flight->path.toStdString(), flight->windowPicked, flight->windowStart,
+                             flight->windowEnd});
+    return w;
+}
+
+QStringList WorkspaceController::applyFlights(const std::vector<io::FlightWorkspace>& flights)
+{
+    widgets::FlightLibrary& library = widgets::FlightLibrary::instance();
+    QStringList messages;
+    QStringList wanted;
+    for (const io::FlightWorkspace& f : flights)
+        wanted << QString::fromStdString(f.path);
+    QStringList loaded;
+    for (const auto& flight : library.flights())
+        loaded << flight->path;
+    for (const QString& path : loaded)
+        if (!wanted.contains(path))
+            library.remove(path);
+
+    QStringList toLoad;
+    for (const io::FlightWorkspace& f : flights) {
+        const QString path = QString::fromStdString(f.path);
+        const auto present = library.find(path);
+        // A picked window cannot be un-picked in place: read the file again for the detected one.
+        if (present && !(present->windowPicked && !f.windowPicked))
+            continue;
+        if (!QFileInfo(path).isFile()) {
+            messages << tr("flight %1 not found (%2)").arg(QFileInfo(path).fileName(), path);
+            continue;
+        }
+        toLoad << path;
+    }
+    if (!toLoad.isEmpty())
+        messages << library.load(toLoad);
+
+    for (const io::FlightWorkspace& f : flights) {
+        if (!f.windowPicked)
+            continue;
+        const QString path = QString::fromStdString(f.path);
+        const auto present = library.find(path);
+        if (!present || (present->windowPicked && present->windowStart == f.windowStart &&
+                         present->windowEnd == f.windowEnd))
+            continue;
+        bool accepted = true;
+        if (m_panels.identification) {
+            // The panel checks the window with the core, as when the user drags it.
+            m_panels.identification->setWindowFlight(path);
+            accepted = m_panels.identification->pickWindow(f.windowStart, f.windowEnd);
+        } else {
+            library.setWindow(path, f.windowStart, f.windowEnd);
+        }
+        if (!accepted)
+            messages << tr("%1: the saved identification window %2–%3 s was refused, the "
+                           "detected one is kept")
+                            .arg(present->name)
+                            .arg(f.windowStart)
+                            .arg(f.windowEnd);
+    }
+    return messages;
+}
+
+QStringList WorkspaceController::apply(const io::Workspace& w, bool includeWindow)
+{
+    const QScopedValueRollback<bool> applying(m_applying, true);
+    QStringList messages = applyFlights(w.flights);
+    auto attempt = [&messages](const QString& panel, auto&& restore) {
+        try {
+            restore();
+        } catch (const std::exception& e) {
+            messages << tr("%1: %2").arg(panel, QString::fromStdString(e.what()));
+        }
+    };
+    // The model first: the other panels follow its mass.
+    if (m_panels.model)
+        attempt(tr("Model"), [&] { m_panels.model->restoreWorkspaceState(w.model); });
+    if (m_panels.heightControl)
+        attempt(tr("Height control"),
+                [&] { m_panels.heightControl->restoreWorkspaceState(w.heightControl); });
+    if (m_panels.rootLocus)
+        attempt(tr("Root locus"), [&] { m_panels.rootLocus->restoreWorkspaceState(w.rootLocus); });
+    if (m_panels.experiments)
+        attempt(tr("Experiments"),
+                [&] { m_panels.experiments->restoreWorkspaceState(w.experiments); });
+    if (m_panels.identification)
+        attempt(tr("Identification"),
+                [&] { m_panels.identification->restoreWorkspaceState(w.identification); });
+
+    if (includeWindow) {
+        const io::WindowWorkspace& win = w.window;
+        if (m_tabs)
+            for (int i = 0; i < m_tabs->count(); ++i)
+                if (m_tabs->tabText(i).toStdString() == win.currentPanel)
+                    m_tabs->setCurrentIndex(i);
+        if (m_window && win.width > 0 && win.height > 0) {
+            m_window->resize(win.width, win.height);
+            // Only onto a screen that exists now (the file may come from another computer).
+            const QPoint centre(win.x + win.width / 2, win.y + win.height / 2);
+            if (QGuiApplication::screenAt(centre))
+                m_window->move(win.x, win.y);
+        }
+        if (m_window)
+            m_window->setWindowState(win.maximized
+                                         ? (m_window->windowState() | Qt::WindowMaximized)
+                                         : (m_window->windowState() & ~Qt::WindowMaximized));
+    }
+    if (!messages.isEmpty())
+        showMessage(tr("Not restored: %1").arg(messages.join(QStringLiteral("; "))));
+    return messages;
+}
+
+bool WorkspaceController::isModified() const
+{
+    return !m_savedValid || settingsOnly() != m_saved;
+}
+
+void WorkspaceController::panelEdited()
+{
+    if (m_applying)
+        return;
+    m_debounce->start();
+    m_undoAction->setEnabled(true); // a pending edit can be undone at once
+    updateTitle();
+}
+
+void WorkspaceController::flushPendingEdit()
+{
+    if (m_debounce->isActive())
+        recordSnapshot();
+}
+
+void WorkspaceController::recordSnapshot()
+{
+    m_debounce->stop();
+    io::Workspace now = settingsOnly();
+    if (now != m_last) {
+        const std::string what = io::describeWorkspaceChange(m_last, now);
+        io::Workspace before = std::move(m_last);
+        m_last = now;
+        m_undo->push(
+            new WorkspaceSnapshotCommand(this, std::move(before), std::move(now),
+                                         tr("change of %1").arg(QString::fromStdString(what))));
+    }
+    m_undoAction->setEnabled(m_undo->canUndo());
+    updateTitle();
+}
+
+void WorkspaceController::applySnapshot(const io::Workspace& snapshot)
+{
+    m_debounce->stop();
+    apply(snapshot, false);
+    m_last = settingsOnly();
+    updateTitle();
+}
+
+void WorkspaceController::resetHistory(bool savedState)
+{
+    m_debounce->stop();
+    m_undo->clear();
+    m_last = settingsOnly();
+    m_saved = m_last;
+    m_savedValid = savedState;
+    m_undoAction->setEnabled(false);
+}
+
+void WorkspaceController::updateTitle()
+{
+    const bool modified = isModified();
+    const QString name =
+        m_currentFile.isEmpty() ? tr("Untitled") : QFileInfo(m_currentFile).fileName();
+    if (m_window) {
+        m_window->setWindowTitle(tr("%1[*] — AR.Drone Lab Workbench").arg(name));
+        m_window->setWindowModified(modified);
+    }
+    if (modified != m_lastModified) {
+        m_lastModified = modified;
+        emit modifiedChanged(modified);
+    }
+}
+
+void WorkspaceController::showMessage(const QString& message, int timeoutMs) const
+{
+    if (m_window)
+        m_window->statusBar()->showMessage(message, timeoutMs);
+}
+
+void WorkspaceController::warn(const QString& title, const QString& message) const
+{
+    showMessage(message, kMessageTimeoutMs);
+    if (s_dialogsEnabled)
+        QMessageBox::warning(m_window, title, message);
+}
+
+bool WorkspaceController::maybeSave()
+{
+    flushPendingEdit();
+    if (!isModified())
+        return true;
+    QMessageBox::StandardButton answer = m_unsavedAnswer;
+    if (s_dialogsEnabled) {
+        const QString name = m_currentFile.isEmpty() ? tr("this untitled workspace")
+                                                     : QFileInfo(m_currentFile).fileName();
+        answer = QMessageBox::warning(
+            m_window, tr("Unsaved changes"), tr("Save the changes to %1?").arg(name),
+            QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+    }
+    if (answer == QMessageBox::Save)
+        return save();
+    return answer == QMessageBox::Discard;
+}
+
+bool WorkspaceController::newWorkspace()
+{
+    if (!maybeSave())
+        return false;
+    io::Workspace defaults;
+    apply(defaults, false);
+    m_currentFile.clear();
+    resetHistory(true);
+    removeAutosave();
+    updateTitle();
+    showMessage(tr("New workspace: default settings"), kMessageTimeoutMs);
+    emit currentFileChanged(m_currentFile);
+    return true;
+}
+
+bool WorkspaceController::openFile(const QString& path, QString* error)
+{
+    if (!maybeSave())
+        return false;
+    return loadFile(path, error);
+}
+
+bool WorkspaceController::loadFile(const QString& path, QString* error)
+{
+    io::Workspace w;
+    try {
+        w = io::loadWorkspace(path.toStdString());
+    } catch (const std::exception& e) {
+        const QString message = QString::fromStdString(e.what());
+        if (error)
+            *error = message;
+        warn(tr("Open workspace"), message);
+        return false;
+    }
+    const QStringList messages = apply(w, true);
+    m_currentFile = QFileInfo(path).absoluteFilePath();
+    resetHistory(true);
+    addRecentFile(m_currentFile);
+    removeAutosave();
+    updateTitle();
+    const QString name = QFileInfo(path).fileName();
+    showMessage(
+        messages.isEmpty()
+            ? tr("Opened %1").arg(name)
+            : tr("Opened %1; not restored: %2").arg(name, messages.join(QStringLiteral("; "))),
+        messages.isEmpty() ? kMessageTimeoutMs : 0);
+    if (error)
+        *error = messages.join(QStringLiteral("; "));
+    emit currentFileChanged(m_currentFile);
+    return true;
+}
+
+bool WorkspaceController::saveToFile(const QString& path, QString* error)
+{
+    flushPendingEdit();
+    const io::Workspace w = collect();
+    try {
+        io::saveWorkspace(path.toStdString(), w);
+    } catch (const std::exception& e) {
+        const QString message = QString::fromStdString(e.what());
+        if (error)
+            *error = message;
+        warn(tr("Save workspace"), message);
+        return false;
+    }
+    m_currentFile = QFileInfo(path).absoluteFilePath();
+    m_saved = w;
+    m_saved.window = {};
+    m_savedValid = true;
+    addRecentFile(m_currentFile);
+    removeAutosave();
+    updateTitle();
+    showMessage(tr("Saved %1").arg(QFileInfo(path).fileName()), kMessageTimeoutMs);
+    emit currentFileChanged(m_currentFile);
+    return true;
+}
+
+bool WorkspaceController::save()
+{
+    if (m_currentFile.isEmpty())
+        return saveAs();
+    return saveToFile(m_currentFile);
+}
+
+bool WorkspaceController::saveAs()
+{
+    if (!s_dialogsEnabled)
+        return false;
+    QSettings settings;
+    const QString start = m_currentFile.isEmpty()
+                              ? settings.value(kLastFolderKey, QDir::homePath()).toString() +
+                                    QStringLiteral("/lab") +
+                                    QString::fromLatin1(io::kWorkspaceSuffix)
+                              : m_currentFile;
+    QString path =
+        QFileDialog::getSaveFileName(m_window, tr("Save workspace"), start, fileFilter());
+    if (path.isEmpty())
+        return false;
+    if (!path.endsWith(QStringLiteral(".json"), Qt::CaseInsensitive))
+        path += QString::fromLatin1(io::kWorkspaceSuffix);
+    settings.setValue(kLastFolderKey, QFileInfo(path).absolutePath());
+    return saveToFile(path);
+}
+
+void WorkspaceController::openInteractive()
+{
+    if (!maybeSave() || !s_dialogsEnabled)
+        return;
+    QSettings settings;
+    const QString path = QFileDialog::getOpenFileName(
+        m_window, tr("Open workspace"), settings.value(kLastFolderKey, QDir::homePath()).toString(),
+        fileFilter());
+    if (path.isEmpty())
+        return;
+    settings.setValue(kLastFolderKey, QFileInfo(path).absolutePath());
+    loadFile(path);
+}
+
+QStringList WorkspaceController::recentFiles()
+{
+    return QSettings().value(kRecentKey).toStringList();
+}
+
+void WorkspaceController::clearRecentFiles()
+{
+    QSettings().remove(kRecentKey);
+}
+
+void WorkspaceController::addRecentFile(const QString& path)
+{
+    QStringList recent = recentFiles();
+    recent.removeAll(path);
+    recent.prepend(path);
+    while (recent.size() > kMaxRecentWorkspaces)
+        recent.removeLast();
+    QSettings().setValue(kRecentKey, recent);
+}
+
+void WorkspaceController::populateRecentMenu(QMenu* menu)
+{
+    menu->clear();
+    const QStringList recent = recentFiles();
+    for (int i = 0; i < recent.size(); ++i) {
+        const QString path = recent[i];
+        QAction* action = menu->addAction(tr("&%1  %2").arg(i + 1).arg(QFileInfo(path).fileName()));
+        action->setStatusTip(path);
+        action->setToolTip(path);
+        connect(action, &QAction::triggered, this, [this, path] {
+            if (!QFileInfo::exists(path)) {
+                QStringList list = recentFiles();
+                list.removeAll(path);
+                QSettings().setValue(kRecentKey, list);
+            }
+            openFile(path);
+        });
+    }
+    if (recent.isEmpty())
+        menu->addAction(tr("(no recent workspace)"))->setEnabled(false);
+    menu->addSeparator();
+    QAction* clear = menu->addAction(tr("&Clear list"), this, [] { clearRecentFiles(); });
+    clear->setStatusTip(tr("Forget the recently used workspaces"));
+    clear->setEnabled(!recent.isEmpty());
+}
+
+QString WorkspaceController::autosavePath()
+{
+    return autosaveFolder() + QStringLiteral("/autosave") +
+           QString::fromLatin1(io::kWorkspaceSuffix);
+}
+
+bool WorkspaceController::autosaveNow()
+{
+    if (!m_ownsAutosave)
+        return false;
+    flushPendingEdit();
+    if (!isModified()) {
+        removeAutosave();
+        return true;
+    }
+    try {
+        io::saveWorkspace(autosavePath().toStdString(), collect());
+        QFile source(autosaveSourcePath());
+        if (source.open(QIODevice::WriteOnly | QIODevice::Truncate))
+            source.write(m_currentFile.toUtf8());
+        return true;
+    } catch (const std::exception& e) {
+        showMessage(tr("Autosave failed: %1").arg(QString::fromStdString(e.what())),
+                    kMessageTimeoutMs);
+        return false;
+    }
+}
+
+bool WorkspaceController::autosaveAvailable() const
+{
+    return m_foundAutosave && QFileInfo::exists(autosavePath());
+}
+
+bool WorkspaceController::restoreAutosave(QString* error)
+{
+    io::Workspace w;
+    try {
+        w = io::loadWorkspace(autosavePath().toStdString());
+    } catch (const std::exception& e) {
+        if (error)
+            *error = QString::fromStdString(e.what());
+        showMessage(tr("The autosave cannot be restored: %1").arg(QString::fromStdString(e.what())),
+                    kMessageTimeoutMs);
+        return false;
+    }
+    QString source;
+    QFile file(autosaveSourcePath());
+    if (file.open(QIODevice::ReadOnly))
+        source = QString::fromUtf8(file.readAll());
+    const QStringList messages = apply(w, true);
+    m_currentFile = source;
+    resetHistory(false); // never saved: modified until the user saves
+    m_foundAutosave = false;
+    updateTitle();
+    showMessage(messages.isEmpty() ? tr("Restored the autosaved session")
+                                   : tr("Restored the autosaved session; not restored: %1")
+                                         .arg(messages.join(QStringLiteral("; "))),
+                kMessageTimeoutMs);
+    if (error)
+        *error = messages.join(QStringLiteral("; "));
+    emit currentFileChanged(m_currentFile);
+    return true;
+}
+
+void WorkspaceController::offerAutosaveRestore()
+{
+    if (!autosaveAvailable() || !s_dialogsEnabled)
+        return;
+    const QDateTime when = QFileInfo(autosavePath()).lastModified();
+    const auto answer = QMessageBox::question(
+        m_window, tr("Restore the last session?"),
+        tr("The workbench did not close normally last time. Restore the session autosaved at "
+           "%1?")
+            .arg(QLocale().toString(when, QLocale::ShortFormat)),
+        QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes);
+    if (answer == QMessageBox::Yes) {
+        QString error;
+        if (!restoreAutosave(&error))
+            warn(tr("Restore the last session"), error);
+    } else {
+        removeAutosave();
+        m_foundAutosave = false;
+    }
+}
+
+void WorkspaceController::markCleanExit()
+{
+    removeAutosave();
+    if (m_ownsAutosave)
+        m_sessionLock->unlock();
+    m_ownsAutosave = false;
+    m_autosave->stop();
+}
+
+void WorkspaceController::removeAutosave()
+{
+    if (!m_ownsAutosave)
+        return;
+    QFile::remove(autosavePath());
+    QFile::remove(autosaveSourcePath());
+}
+
+} // namespace ardrone::app

@@ -1,0 +1,168 @@
+#pragma once
+/// \file The workbench's session logic: collects an io::Workspace from every panel (and the main
+/// window's layout) and applies one; workspace files (New, Open, Save, Save As, Open Recent),
+/// the modified flag in the window title, undo/redo of every edit, autosave and the restore
+/// after a crash. MainWindow only hosts the panels and the menus this controller fills.
+#include "core/io/workspace.h"
+
+#include <QMessageBox>
+#include <QObject>
+#include <QString>
+#include <QStringList>
+
+#include <memory>
+
+class QAction;
+class QLockFile;
+class QMainWindow;
+class QMenu;
+class QTabWidget;
+class QTimer;
+class QUndoStack;
+
+namespace ardrone::widgets {
+class ExperimentsPanel;
+class HeightControlPanel;
+class IdentificationPanel;
+class ModelPanel;
+class RootLocusPanel;
+} // namespace ardrone::widgets
+
+namespace ardrone::app {
+
+class WorkspaceController : public QObject {
+    Q_OBJECT
+public:
+    struct Panels {
+        widgets::ModelPanel* model = nullptr;
+        widgets::HeightControlPanel* heightControl = nullptr;
+        widgets::RootLocusPanel* rootLocus = nullptr;
+        widgets::ExperimentsPanel* experiments = nullptr;
+        widgets::IdentificationPanel* identification = nullptr;
+    };
+
+    /// Quiet period after the last edit before it becomes one undo step [ms] (a slider drag is
+    /// one step).
+    static constexpr int kEditDebounceMs = 300;
+    /// Autosave period while modified [ms].
+    static constexpr int kAutosaveIntervalMs = 30000;
+    static constexpr int kMaxRecentWorkspaces = 8;
+
+    WorkspaceController(QMainWindow* window, QTabWidget* tabs, const Panels& panels,
+                        QObject* parent = nullptr);
+    ~WorkspaceController() override;
+
+    /// Dialogs (unsaved changes, file choosers, errors, autosave offer) on or off for the whole
+    /// program; tests turn them off and answer with setUnsavedChangesAnswer().
+    static void setDialogsEnabled(bool on);
+    static bool dialogsEnabled();
+    /// What "Save changes?" answers while dialogs are off (Discard by default).
+    void setUnsavedChangesAnswer(QMessageBox::StandardButton answer);
+
+    /// Every panel's settings, the loaded flights and the window layout.
+    io::Workspace collect() const;
+    /// Shows `workspace` in every panel (flights: loads the missing ones, unloads the others,
+    /// sets picked windows). Returns one message per setting that could not be restored (missing
+    /// flight files, refused windows), also shown in the status bar. Records no undo step.
+    QStringList apply(const io::Workspace& workspace, bool includeWindow = true);
+
+    QString currentFile() const { return m_currentFile; }
+    bool isModified() const;
+    QUndoStack* undoStack() const { return m_undo; }
+    /// Turns a pending (debounced) edit into its undo step now.
+    void flushPendingEdit();
+
+    /// Asks whether to save unsaved changes (Save / Discard / Cancel); false = Cancel (or the save
+    /// failed). True at once when nothing is modified.
+    bool maybeSave();
+    /// Defaults everywhere, no flights, untitled (after maybeSave()).
+    bool newWorkspace();
+    /// Opens `path` without a file dialog (after maybeSave()); false and a message on failure.
+    bool openFile(const QString& path, QString* error = nullptr);
+    /// Writes the session to `path` (atomic) and makes it the current file.
+    bool saveToFile(const QString& path, QString* error = nullptr);
+    /// Save: to the current file, or Save As when untitled.
+    bool save();
+    /// Asks for a file name (dialogs on), then saveToFile().
+    bool saveAs();
+    void openInteractive();
+
+    /// Most recent first (QSettings "workspace/recent").
+    static QStringList recentFiles();
+    static void clearRecentFiles();
+
+    /// QStandardPaths::AppLocalDataLocation/autosave.ardrone-lab.json.
+    static QString autosavePath();
+    /// Writes the autosave now if modified (removes it when not); false if writing failed.
+    bool autosaveNow();
+    /// True when an autosave left by a session that did not exit cleanly exists (and no other
+    /// running instance owns it).
+    bool autosaveAvailable() const;
+    /// Applies the autosave (modified, since it was never saved); false if unreadable.
+    bool restoreAutosave(QString* error = nullptr);
+    /// Offers the restore in a dialog when autosaveAvailable() (and dialogs are on); a refused
+    /// offer deletes the autosave.
+    void offerAutosaveRestore();
+    /// Clean exit: the autosave and the session lock are removed.
+    void markCleanExit();
+
+    // Actions for the menus (MainWindow places them).
+    QAction* newAction() const { return m_newAction; }
+    QAction* openAction() const { return m_openAction; }
+    QAction* saveAction() const { return m_saveAction; }
+    QAction* saveAsAction() const { return m_saveAsAction; }
+    QAction* undoAction() const { return m_undoAction; }
+    QAction* redoAction() const { return m_redoAction; }
+    /// Fills the "Open Recent" menu (on aboutToShow).
+    void populateRecentMenu(QMenu* menu);
+
+signals:
+    void modifiedChanged(bool modified);
+    void currentFileChanged(const QString& path);
+
+private:
+    friend class WorkspaceSnapshotCommand;
+    void createActions();
+    /// Open without asking about unsaved changes.
+    bool loadFile(const QString& path, QString* error = nullptr);
+    void connectPanels();
+    void panelEdited();
+    void recordSnapshot();
+    /// Applies an undo/redo snapshot (no window layout, no recording).
+    void applySnapshot(const io::Workspace& snapshot);
+    /// The workspace without the window layout (what undo and the modified flag compare).
+    io::Workspace settingsOnly() const;
+    void resetHistory(bool savedState);
+    void updateTitle();
+    void showMessage(const QString& message, int timeoutMs = 0) const;
+    void warn(const QString& title, const QString& message) const;
+    QStringList applyFlights(const std::vector<io::FlightWorkspace>& flights);
+    static void addRecentFile(const QString& path);
+    void removeAutosave();
+
+    QMainWindow* m_window = nullptr;
+    QTabWidget* m_tabs = nullptr;
+    Panels m_panels;
+    QUndoStack* m_undo = nullptr;
+    QTimer* m_debounce = nullptr;
+    QTimer* m_autosave = nullptr;
+    std::unique_ptr<QLockFile> m_sessionLock;
+    bool m_ownsAutosave = false;  ///< this instance holds the session lock
+    bool m_foundAutosave = false; ///< an autosave of an unclean exit was there at start
+    QString m_currentFile;
+    io::Workspace m_last;  ///< the settings as of the last undo step
+    io::Workspace m_saved; ///< the settings as last saved or opened
+    bool m_savedValid = true;
+    bool m_applying = false;
+    bool m_lastModified = false;
+    QMessageBox::StandardButton m_unsavedAnswer = QMessageBox::Discard;
+
+    QAction* m_newAction = nullptr;
+    QAction* m_openAction = nullptr;
+    QAction* m_saveAction = nullptr;
+    QAction* m_saveAsAction = nullptr;
+    QAction* m_undoAction = nullptr;
+    QAction* m_redoAction = nullptr;
+};
+
+} // namespace ardrone::app
