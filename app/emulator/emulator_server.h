@@ -41,6 +41,8 @@ public:
     const emulator::DroneEmulator& drone() const { return m_drone; }
     /// Goes silent now (or speaks again): the fault test's "drone disappears".
     void setSilent(bool silent) { m_silent = silent; }
+    /// Power-cycles the emulated drone (see DroneEmulator::reboot).
+    void rebootDrone() { m_drone.reboot(); }
     std::uint64_t droppedPackets() const { return m_dropped; }
     std::uint64_t corruptedPackets() const { return m_corrupted; }
 

@@ -11,6 +11,10 @@ namespace ardrone::link {
 namespace {
 /// Cycles (of 30 ms) the emergency bit stays set: the drone reacts to its rising edge.
 constexpr int kEmergencyCycles = 3;
+/// Wait before repeating the navdata_demo request to a drone still in bootstrap mode [s]: the
+/// drone answers within a few packets (65 ms apart), so a second of bootstrap means it lost the
+/// setting (reboot) or the CONFIG datagram.
+constexpr double kDemoRequestRetrySeconds = 1.0;
 const QByteArray kNavdataPing(reinterpret_cast<const char*>(protocol::kNavdataWakeUp),
                               sizeof protocol::kNavdataWakeUp);
 } // namespace
@@ -40,7 +44,7 @@ void UdpDroneLink::open()
     m_refMode = RefMode::Land;
     m_emergencyCycles = 0;
     m_gaz = 0.0;
-    m_demoRequested = false;
+    m_lastDemoRequest = -1.0;
     m_ackCleared = false;
     setState(LinkState::Connecting);
     requestNavdata();
@@ -107,9 +111,13 @@ void UdpDroneLink::sendCycle()
     std::vector<std::string> commands;
     const auto& sample = lastSample();
     if (sample) {
-        if (!m_demoRequested) {
+        const bool demoDue =
+            m_lastDemoRequest < 0.0 ||
+            (sample->state.bootstrap() && now() - m_lastDemoRequest > kDemoRequestRetrySeconds);
+        if (demoDue) {
             commands.push_back(m_encoder.config(protocol::configkey::kNavdataDemo, "TRUE"));
-            m_demoRequested = true;
+            m_lastDemoRequest = now();
+            m_ackCleared = false; // the new CONFIG is acknowledged again
             noteConfigSent();
         } else if (sample->state.commandAck() && !m_ackCleared) {
             commands.push_back(m_encoder.ctrl(protocol::CtrlMode::AckClear));

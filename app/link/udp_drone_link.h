@@ -20,7 +20,8 @@ struct UdpLinkConfig {
 };
 
 /// The real link: navdata handshake (ping, bootstrap, CONFIG navdata_demo, ACK clear), the
-/// current REF and PCMD every 30 ms, COMWDG when the drone reports its watchdog.
+/// current REF and PCMD every 30 ms, COMWDG when the drone reports its watchdog. A drone that
+/// reports bootstrap mode again (it rebooted) is asked for demo navdata again.
 class UdpDroneLink : public DroneLink {
     Q_OBJECT
 public:
@@ -53,7 +54,7 @@ private:
     RefMode m_refMode = RefMode::Land;
     int m_emergencyCycles = 0; ///< cycles left with the emergency bit set (rising edge)
     double m_gaz = 0.0;
-    bool m_demoRequested = false;
+    double m_lastDemoRequest = -1.0; ///< [s] on the link clock; < 0 = not sent since open()
     bool m_ackCleared = false;
     double m_lastRequest = -1.0;
 };

@@ -72,6 +72,24 @@ private slots:
                  std::string("TRUE"));
     }
 
+    void rebootedDroneIsAskedForDemoNavdataAgain()
+    {
+        auto loopback = startLoopback();
+        QVERIFY(QTest::qWaitFor(
+            [&] { return loopback.link->state() == link::LinkState::Streaming; }, 2000));
+        loopback.emulator->rebootDrone();
+        QCOMPARE(loopback.emulator->drone().configValue("general:navdata_demo"), std::string());
+        QVERIFY(QTest::qWaitFor(
+            [&] { return loopback.link->state() == link::LinkState::Bootstrap; }, 1000));
+        // Retried after 1 s of bootstrap navdata; streaming demo packets again.
+        QVERIFY(QTest::qWaitFor(
+            [&] { return loopback.link->state() == link::LinkState::Streaming; }, 4000));
+        QCOMPARE(loopback.emulator->drone().configValue("general:navdata_demo"),
+                 std::string("TRUE"));
+        QVERIFY(QTest::qWaitFor([&] { return !loopback.link->lastSample()->state.commandAck(); },
+                                1000)); // the new ACK was cleared too
+    }
+
     void takesOffAndLands()
     {
         auto loopback = startLoopback();
