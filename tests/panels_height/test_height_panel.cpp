@@ -217,6 +217,11 @@ private slots:
         panel.setCompareSchemes(false);
         QApplication::processEvents();
         QVERIFY(panel.grab().save(QStringLiteral("/tmp/height-panel-scheme2.png")));
+        // A small laptop window: nothing clipped.
+        panel.resize(1100, 680);
+        QApplication::processEvents();
+        QVERIFY(panel.grab().save(QStringLiteral("/tmp/height-panel-small.png")));
+        panel.resize(1280, 800);
         // Dark palette: the diagram and plot follow it.
         QPalette dark;
         dark.setColor(QPalette::Window, QColor(40, 42, 46));

@@ -84,8 +84,16 @@ QString richMath(const std::string& plain)
     return text;
 }
 
-/// The table's rows: name with unit.
-enum StepRow { RiseRow, OvershootRow, SettlingRow, PeakTimeRow, PeakRow, SteadyRow, RowCount };
+/// The table's columns (its rows are the chosen and the overlaid scheme).
+enum StepColumn {
+    RiseColumn,
+    OvershootColumn,
+    SettlingColumn,
+    PeakTimeColumn,
+    PeakColumn,
+    SteadyColumn,
+    ColumnCount
+};
 
 /// Step-plot series: the chosen scheme, its marks, the other scheme (when overlaid).
 constexpr int kMainSeries = 0;
@@ -245,34 +253,31 @@ void HeightControlPanel::buildUi()
     m_stepPlot->setTitle(tr("Closed-loop step response, h_ref = 1 m"));
     m_stepPlot->setAxisLabels({tr("Time t"), QStringLiteral("s")}, {tr("Height h"), "m"});
     m_stepPlot->setLegendAlignment(Qt::AlignBottom | Qt::AlignRight);
-    m_stepPlot->setMinimumHeight(260);
+    m_stepPlot->setMinimumHeight(240);
     rightLayout->addWidget(m_stepPlot, 1);
 
-    m_stepTable = new QTableWidget(RowCount, 2, right);
-    m_stepTable->setHorizontalHeaderLabels({schemeTitle(1), schemeTitle(2)});
-    m_stepTable->setVerticalHeaderLabels({tr("Rise time 10–90 % [s]"), tr("Overshoot [%]"),
-                                          tr("Settling time 2 % [s]"), tr("Peak time [s]"),
-                                          tr("Peak h [m]"), tr("Steady state h [m]")});
+    m_stepTable = new QTableWidget(2, ColumnCount, right);
+    m_stepTable->setHorizontalHeaderLabels({tr("Rise time\n10–90 % [s]"), tr("Overshoot\n[%]"),
+                                            tr("Settling time\n2 % band [s]"), tr("Peak time\n[s]"),
+                                            tr("Peak\nh [m]"), tr("Steady state\nh [m]")});
+    m_stepTable->setVerticalHeaderLabels({schemeTitle(1), schemeTitle(2)});
     m_stepTable->setEditTriggers(QAbstractItemView::NoEditTriggers);
     m_stepTable->setSelectionMode(QAbstractItemView::ContiguousSelection);
     m_stepTable->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
     m_stepTable->verticalHeader()->setSectionResizeMode(QHeaderView::Fixed);
-    m_stepTable->verticalHeader()->setDefaultSectionSize(fontMetrics().height() + 8);
+    m_stepTable->verticalHeader()->setDefaultSectionSize(fontMetrics().height() + 10);
     m_stepTable->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     m_stepTable->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     m_stepTable->setToolTip(tr("Step characteristics of the unit step h_ref = 1 m: rise time "
                                "10–90 % [s], overshoot [%], settling time into the 2 % band of "
                                "the final value [s], peak time [s], peak and steady-state "
                                "height [m]"));
-    for (int row = 0; row < RowCount; ++row)
-        for (int column = 0; column < 2; ++column) {
+    for (int row = 0; row < 2; ++row)
+        for (int column = 0; column < ColumnCount; ++column) {
             auto* item = new QTableWidgetItem;
-            item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+            item->setTextAlignment(Qt::AlignCenter);
             m_stepTable->setItem(row, column, item);
         }
-    const int rowHeight = m_stepTable->verticalHeader()->defaultSectionSize();
-    m_stepTable->setFixedHeight(m_stepTable->horizontalHeader()->sizeHint().height() +
-                                RowCount * rowHeight + 2 * m_stepTable->frameWidth() + 2);
     rightLayout->addWidget(m_stepTable);
     outer->addWidget(right, 1);
 
@@ -470,11 +475,12 @@ QString HeightControlPanel::transferFunctionText() const
 QString HeightControlPanel::stepInfoText() const
 {
     QStringList lines;
-    for (int row = 0; row < RowCount; ++row) {
-        QString line = m_stepTable->verticalHeaderItem(row)->text() + QStringLiteral(": ") +
-                       m_stepTable->item(row, 0)->text();
-        if (!m_stepTable->isColumnHidden(1))
-            line += QStringLiteral(" | ") + m_stepTable->item(row, 1)->text();
+    for (int column = 0; column < ColumnCount; ++column) {
+        QString line = m_stepTable->horizontalHeaderItem(column)->text().replace(QLatin1Char('\n'),
+                                                                                 QLatin1Char(' ')) +
+                       QStringLiteral(": ") + m_stepTable->item(0, column)->text();
+        if (!m_stepTable->isRowHidden(1))
+            line += QStringLiteral(" | ") + m_stepTable->item(1, column)->text();
         lines << line;
     }
     return lines.join(QLatin1Char('\n'));
@@ -588,21 +594,25 @@ void HeightControlPanel::showResponse()
     m_notes->setText(notes);
     m_notesBox->setVisible(r.config.withOther);
 
-    // Table.
-    const auto fillColumn = [this](int column, const lti::StepInfo& info) {
-        m_stepTable->item(RiseRow, column)->setText(number(info.riseTime));
-        m_stepTable->item(OvershootRow, column)->setText(number(info.overshootPercent));
-        m_stepTable->item(SettlingRow, column)->setText(number(info.settlingTime));
-        m_stepTable->item(PeakTimeRow, column)->setText(number(info.peakTime));
-        m_stepTable->item(PeakRow, column)->setText(number(info.peak));
-        m_stepTable->item(SteadyRow, column)->setText(number(info.steadyState));
+    // Table: row 0 the chosen scheme, row 1 the overlay.
+    const auto fillRow = [this](int row, const lti::StepInfo& info) {
+        m_stepTable->item(row, RiseColumn)->setText(number(info.riseTime));
+        m_stepTable->item(row, OvershootColumn)->setText(number(info.overshootPercent));
+        m_stepTable->item(row, SettlingColumn)->setText(number(info.settlingTime));
+        m_stepTable->item(row, PeakTimeColumn)->setText(number(info.peakTime));
+        m_stepTable->item(row, PeakColumn)->setText(number(info.peak));
+        m_stepTable->item(row, SteadyColumn)->setText(number(info.steadyState));
     };
-    m_stepTable->setHorizontalHeaderLabels(
-        {schemeTitle(scheme), schemeTitle(first ? 2 : 1) + tr(" (overlay)")});
-    fillColumn(0, r.step.info);
+    m_stepTable->setVerticalHeaderLabels(
+        {schemeTitle(scheme), schemeTitle(first ? 2 : 1) + tr(", same gains")});
+    fillRow(0, r.step.info);
     if (r.config.withOther)
-        fillColumn(1, r.otherStep.info);
-    m_stepTable->setColumnHidden(1, !r.config.withOther);
+        fillRow(1, r.otherStep.info);
+    m_stepTable->setRowHidden(1, !r.config.withOther);
+    const int rows = r.config.withOther ? 2 : 1;
+    m_stepTable->setFixedHeight(m_stepTable->horizontalHeader()->sizeHint().height() +
+                                rows * m_stepTable->verticalHeader()->defaultSectionSize() +
+                                2 * m_stepTable->frameWidth());
 
     // Plot: new series only when the scheme or the overlay changed (names, legend).
     if (scheme != m_seriesScheme || r.config.withOther != m_seriesWithOther)
