@@ -341,6 +341,38 @@ private:
 
 constexpr int kProgressSteps = 10;
 
+/// The PDF's pagination for report.json: page of each heading (and the number the contents
+/// print for it) and where each table landed.
+nlohmann::json layoutJson(const PrintedLayout& layout)
+{
+    nlohmann::json sections = nlohmann::json::array();
+    for (const SectionPlacement& s : layout.sections)
+        sections.push_back({{"number", s.number},
+                            {"title", s.title},
+                            {"part", s.part},
+                            {"page", s.page},
+                            {"contents_page", s.contentsPage}});
+    nlohmann::json tables = nlohmann::json::array();
+    for (const TablePlacement& t : layout.tables)
+        tables.push_back({{"name", t.name},
+                          {"first_page", t.firstPage},
+                          {"last_page", t.lastPage},
+                          {"caption_top_mm", t.captionTopMm},
+                          {"head_end_mm", t.headEndMm},
+                          {"bottom_mm", t.bottomMm},
+                          {"height_mm", t.heightMm},
+                          {"rows", t.rows},
+                          {"header_rows", t.headerRows},
+                          {"rows_on_first_page", t.rowsOnFirstPage}});
+    return {{"pages", layout.pages},
+            {"page_height_mm", layout.pageHeightMm},
+            {"body_top_mm", layout.bodyTopMm},
+            {"body_height_mm", layout.bodyHeightMm},
+            {"page_breaks_added", layout.pageBreaksAdded},
+            {"sections", sections},
+            {"tables", tables}};
+}
+
 } // namespace
 
 int countPdfPages(const std::string& path)
@@ -756,7 +788,7 @@ ReportResult ReportBuilder::build(const ProgressCallback& progressCallback)
         c.table(pts);
 
         // The kit's loop: k_p H(s) e^(-s tau).
-        c.html("<h3>The kit's height loop with the delay</h3>");
+        c.document.subheading("The kit's height loop with the delay");
         c.text("The kit closes the loop around its identified model H(s) = " + tfText(kit.plant) +
                " with a communication delay of " + num(kit.delay) +
                " s. Without the delay its locus never leaves the left half-plane; with it, the "
@@ -1194,7 +1226,7 @@ ReportResult ReportBuilder::build(const ProgressCallback& progressCallback)
 
     // ---------------------------------------------------------------- PDF and index
     const std::string pdfRelative = "report.pdf";
-    c.document.print(staging.file(pdfRelative), kLabTitle);
+    result.layout = c.document.print(staging.file(pdfRelative), kLabTitle);
     result.files.insert(result.files.begin(), ReportFile{pdfRelative, "pdf", kLabTitle, ""});
     result.pages = countPdfPages(staging.file(pdfRelative).toStdString());
     result.files.push_back(ReportFile{"report.json", "json", "index of the report's files", ""});
@@ -1216,7 +1248,8 @@ ReportResult ReportBuilder::build(const ProgressCallback& progressCallback)
             {"figures", result.figures},
             {"tables", result.tables},
             {"seconds", seconds},
-            {"files", files}};
+            {"files", files},
+            {"layout", layoutJson(result.layout)}};
     };
     result.seconds = double(timer.nsecsElapsed()) * 1e-9;
     writeText(staging.file("report.json"), index(result.seconds).dump(2) + "\n");

@@ -5,10 +5,14 @@
 ///
 ///   <out>/report.pdf, <out>/figures/<name>.png|.svg, <out>/tables/<name>.csv, <out>/report.json
 ///
+/// report.json lists the files and, under "layout", the page each section starts on (and the
+/// number the contents print for it) and where each table landed.
+///
 /// Everything is first written into a staging folder inside <out> and moved into place when
 /// complete, so an interrupted run never leaves a half-written report. Missing flights do not stop
 /// the report: the sections that need them say so. Needs a QApplication (offscreen works); the
 /// GUI calls buildReport() from a worker-free slot or the command line `ardrone-lab report`.
+#include "app/report/report_layout.h"
 #include "core/common/progress.h"
 
 #include <string>
@@ -50,6 +54,7 @@ struct ReportResult {
     std::vector<std::string> flightsFound;
     std::vector<std::string> missingData; ///< one line per section that lacks data, and why
     double seconds = 0.0;                 ///< wall-clock time of the whole build [s]
+    PrintedLayout layout; ///< pagination of report.pdf (also in report.json under "layout")
 };
 
 /// Builds the report. InputError for a data folder that exists but cannot be read, an out

@@ -2,14 +2,24 @@
 
 #include "core/common/error.h"
 
+#include <QAbstractTextDocumentLayout>
 #include <QFont>
+#include <QFontMetricsF>
 #include <QPageLayout>
 #include <QPageSize>
+#include <QPainter>
 #include <QPdfWriter>
 #include <QSaveFile>
+#include <QTextBlock>
+#include <QTextCursor>
 #include <QTextDocument>
+#include <QTextFrame>
+#include <QTextTable>
 #include <QUrl>
 
+#include <algorithm>
+#include <cmath>
+#include <memory>
 #include <sstream>
 
 namespace ardrone::report {
@@ -20,7 +30,27 @@ namespace {
 constexpr int kFigureDisplayWidth = 600;
 /// Printer resolution [dpi]; images keep their own pixels (kFigureScale x 96 dpi).
 constexpr int kPdfResolution = 300;
-constexpr double kPageMarginMm = 4.0; ///< QTextDocument::print adds its own 2 cm margin
+constexpr double kMmPerInch = 25.4;
+/// Resolution of the document's own units (frame margins, image sizes) [dpi]; QTextDocument
+/// scales them to the printer.
+constexpr double kDocumentDpi = 96.0;
+constexpr double kMarginLeftMm = 20.0, kMarginRightMm = 20.0; ///< text body to the page edge
+constexpr double kMarginTopMm = 22.0;                         ///< room for the running header
+constexpr double kMarginBottomMm = 20.0;                      ///< room for the footer
+constexpr double kHeaderBaselineMm = 13.0;                    ///< from the top of the page
+constexpr double kHeaderRuleMm = 15.0;     ///< rule under the header, from the top
+constexpr double kFooterBaselineMm = 10.0; ///< from the bottom of the page
+constexpr double kHeaderFontPt = 7.5;
+/// A block taller than this fraction of the body only needs its first line on the page of what
+/// precedes it (long paragraphs may break).
+constexpr double kShortBlockFraction = 0.25;
+/// Tolerance for "already at the top of the page" [mm].
+constexpr double kTopToleranceMm = 8.0;
+/// Page height of the copy that measures tables without page ends, in A4 pages (kept well
+/// inside QFixed's range).
+constexpr double kTallPageFactor = 50.0;
+/// Pagination passes (contents page numbers checked after each); one suffices in practice.
+constexpr int kMaxPaginationPasses = 3;
 
 const char* kStyle = "body { font-family: 'DejaVu Sans'; font-size: 9pt; }"
                      "h1 { font-size: 15pt; color: #1f3b66; margin-top: 6px; }"
@@ -31,7 +61,8 @@ const char* kStyle = "body { font-family: 'DejaVu Sans'; font-size: 9pt; }"
                      "p.figcaption { font-size: 8.5pt; color: #333333; margin-bottom: 10px; }"
                      "p.note { font-size: 7.5pt; color: #444444; }"
                      "p.missing { color: #9a1010; font-weight: bold; }"
-                     "table.data { margin-bottom: 4px; }";
+                     "table.data { margin-bottom: 4px; }"
+                     "table.contents { margin-top: 2px; }";
 
 std::string partHeading(const std::string& number)
 {
@@ -40,6 +71,190 @@ std::string partHeading(const std::string& number)
     if (number.rfind("3.", 0) == 0)
         return "3 Identification of the closed-loop height dynamics";
     return {};
+}
+
+/// One top-level piece of the document: a paragraph or a table.
+struct Element {
+    QTextBlock block;
+    QTextTable* table = nullptr;
+    int role() const { return table ? -1 : block.userState(); }
+};
+
+bool keepsWithNext(const Element& e)
+{
+    const int role = e.role();
+    return role == kRoleKeepWithNext || role == kRoleTableCaption ||
+           (role >= kRoleSectionBase && role < kRoleContentsPage);
+}
+
+bool keepsWithPrevious(const Element& e)
+{
+    return e.role() == kRoleKeepWithPrevious;
+}
+
+/// Geometry of the laid-out document in device pixels.
+class Geometry {
+public:
+    Geometry(const QTextDocument& document, double pageHeight, double topMargin)
+        : m_layout(document.documentLayout()), m_pageHeight(pageHeight), m_topMargin(topMargin)
+    {
+    }
+    double pageHeight() const { return m_pageHeight; }
+    int pageOf(double y) const { return int(std::floor(y / m_pageHeight)); }
+    double onPage(double y) const { return y - pageOf(y) * m_pageHeight; }
+
+    /// Top of the first line of a block. blockBoundingRect() puts the block layout's position at
+    /// its top; lines that were pushed to the next page keep their offset in QTextLine::y().
+    double blockTop(const QTextBlock& block) const
+    {
+        const QRectF r = m_layout->blockBoundingRect(block);
+        const QTextLayout* tl = block.layout();
+        if (!tl || tl->lineCount() == 0)
+            return r.top();
+        return r.top() + tl->lineAt(0).y();
+    }
+    double firstLineBottom(const QTextBlock& block) const
+    {
+        const QTextLayout* tl = block.layout();
+        if (!tl || tl->lineCount() == 0)
+            return blockBottom(block);
+        return blockTop(block) + tl->lineAt(0).height();
+    }
+    double blockBottom(const QTextBlock& block) const
+    {
+        const QRectF r = m_layout->blockBoundingRect(block);
+        const QTextLayout* tl = block.layout();
+        if (!tl || tl->lineCount() == 0)
+            return r.bottom();
+        const QTextLine last = tl->lineAt(tl->lineCount() - 1);
+        return r.top() + last.y() + last.height();
+    }
+    double rowTop(QTextTable* table, int row) const
+    {
+        return blockTop(table->cellAt(row, 0).firstCursorPosition().block());
+    }
+    double rowBottom(QTextTable* table, int row) const
+    {
+        double bottom = 0.0;
+        for (int c = 0; c < table->columns(); ++c)
+            bottom =
+                std::max(bottom, blockBottom(table->cellAt(row, c).lastCursorPosition().block()));
+        return bottom;
+    }
+    double tableBottom(QTextTable* table) const
+    {
+        return m_layout->frameBoundingRect(table).bottom();
+    }
+    /// Header rows plus the first data row.
+    int headRows(QTextTable* table) const
+    {
+        return std::min(table->rows(), table->format().headerRowCount() + 1);
+    }
+
+    double top(const Element& e) const { return e.table ? rowTop(e.table, 0) : blockTop(e.block); }
+    /// The part of the last element of a group that must share the page of the group's start:
+    /// a whole short block or table, else its first line or header and first row.
+    double anchor(const Element& e, bool whole) const
+    {
+        if (e.table)
+            return whole ? tableBottom(e.table) : rowBottom(e.table, headRows(e.table) - 1);
+        const double bottom = blockBottom(e.block);
+        if (bottom - blockTop(e.block) <= kShortBlockFraction * m_pageHeight)
+            return bottom;
+        return firstLineBottom(e.block);
+    }
+    bool atPageTop(const Element& e, double tolerance) const
+    {
+        return onPage(top(e)) <= m_topMargin + tolerance;
+    }
+
+private:
+    QAbstractTextDocumentLayout* m_layout;
+    double m_pageHeight;
+    double m_topMargin;
+};
+
+std::vector<Element> topLevelElements(const QTextDocument& document)
+{
+    std::vector<Element> elements;
+    for (auto it = document.rootFrame()->begin(); !it.atEnd(); ++it) {
+        if (QTextFrame* frame = it.currentFrame()) {
+            if (auto* table = qobject_cast<QTextTable*>(frame))
+                elements.push_back({QTextBlock(), table});
+            continue;
+        }
+        const QTextBlock block = it.currentBlock();
+        // Empty separator paragraphs around tables carry no content and no role.
+        if (block.length() <= 1 && block.userState() < 0)
+            continue;
+        elements.push_back({block, nullptr});
+    }
+    return elements;
+}
+
+void setBreakBefore(const QTextBlock& block, bool on)
+{
+    QTextBlockFormat format;
+    format.setPageBreakPolicy(on ? QTextFormat::PageBreak_AlwaysBefore
+                                 : QTextFormat::PageBreak_Auto);
+    QTextCursor(block).mergeBlockFormat(format);
+}
+
+/// Height of each captioned table from its caption's top to its last row as laid out without
+/// page ends (a copy of the document on one very tall page) [device px].
+std::vector<double> captionedTableHeights(const QTextDocument& document, QPaintDevice* device)
+{
+    const std::unique_ptr<QTextDocument> tall(document.clone());
+    tall->documentLayout()->setPaintDevice(device);
+    tall->rootFrame()->setFrameFormat(document.rootFrame()->frameFormat());
+    tall->setPageSize(
+        QSizeF(document.pageSize().width(), kTallPageFactor * document.pageSize().height()));
+    const Geometry g(*tall, tall->pageSize().height(), 0.0);
+    const std::vector<Element> elements = topLevelElements(*tall);
+    std::vector<double> heights;
+    for (std::size_t i = 1; i < elements.size(); ++i)
+        if (elements[i].table && elements[i - 1].role() == kRoleTableCaption)
+            heights.push_back(g.tableBottom(elements[i].table) - g.blockTop(elements[i - 1].block));
+    return heights;
+}
+
+/// Applies the keep-together rules from the top down; returns the page breaks inserted.
+int paginate(const QTextDocument& document, const Geometry& g, double tolerance)
+{
+    const std::vector<Element> elements = topLevelElements(document);
+    int breaks = 0;
+    std::size_t i = 0;
+    while (i < elements.size()) {
+        std::size_t j = i;
+        while (j + 1 < elements.size() &&
+               (keepsWithNext(elements[j]) || keepsWithPrevious(elements[j + 1])))
+            ++j;
+        const Element& first = elements[i];
+        const Element& last = elements[j];
+        const Element* table = nullptr;
+        for (std::size_t k = i; k <= j && !table; ++k)
+            if (elements[k].table)
+                table = &elements[k];
+        const bool single = j == i;
+        i = j + 1;
+        if (single || first.table)
+            continue;
+        const int firstPage = g.pageOf(g.top(first));
+        auto onFirstPage = [&](double y) { return g.pageOf(y - 1.0) == firstPage; };
+        // The group's last element (a table: the whole of it) shares the page of its start.
+        if (onFirstPage(g.anchor(last, true)) || g.atPageTop(first, tolerance))
+            continue;
+        const bool headOnPage = table && onFirstPage(g.anchor(*table, false));
+        setBreakBefore(first.block, true);
+        ++breaks;
+        // A table longer than a page that already started with its header and a row on the
+        // page stays where it was: the break would only leave a gap.
+        if (headOnPage && g.pageOf(g.anchor(last, true) - 1.0) != g.pageOf(g.top(first))) {
+            setBreakBefore(first.block, false);
+            --breaks;
+        }
+    }
+    return breaks;
 }
 
 } // namespace
@@ -71,13 +286,20 @@ void ReportDocument::section(const std::string& number, const std::string& title
                              const std::string& quote)
 {
     const std::string part = partHeading(number);
-    const bool newPart = m_contents.empty() || partHeading(m_contents.back()) != part;
-    m_contents.push_back(number + " " + title);
+    const bool newPart = m_headings.empty() || partHeading(m_headings.back().number) != part;
     std::ostringstream out;
-    if (newPart)
-        out << "<h1 style=\"page-break-before: always;\">" << escapeHtml(part) << "</h1>";
-    out << "<h2>" << escapeHtml(number) << "  " << escapeHtml(title) << "</h2>"
-        << "<p class=\"quote\">Question: “" << escapeHtml(quote) << "”</p>";
+    if (newPart && !part.empty()) {
+        const std::size_t space = part.find(' ');
+        m_headings.push_back({part.substr(0, space), part.substr(space + 1), true});
+        out << "<h1 style=\"page-break-before: always; "
+            << roleStyle(kRolePartBase + int(m_headings.size() - 1)) << "\">" << escapeHtml(part)
+            << "</h1>";
+    }
+    m_headings.push_back({number, title, false});
+    out << "<h2 style=\"" << roleStyle(kRoleSectionBase + int(m_headings.size() - 1)) << "\">"
+        << escapeHtml(number) << "  " << escapeHtml(title) << "</h2>"
+        << "<p class=\"quote\" style=\"" << roleStyle(kRoleKeepWithNext) << "\">Question: “"
+        << escapeHtml(quote) << "”</p>";
     m_body += out.str();
 }
 
@@ -89,6 +311,11 @@ void ReportDocument::paragraph(const std::string& text)
 void ReportDocument::html(const std::string& html)
 {
     m_body += html;
+}
+
+void ReportDocument::subheading(const std::string& text)
+{
+    m_body += "<h3 style=\"" + roleStyle(kRoleKeepWithNext) + "\">" + escapeHtml(text) + "</h3>\n";
 }
 
 void ReportDocument::bullets(const std::vector<std::string>& items)
@@ -106,7 +333,7 @@ void ReportDocument::missing(const std::string& why)
 
 void ReportDocument::table(const ReportTable& table)
 {
-    ++m_tableCount;
+    m_tableNames.push_back(table.name);
     m_body += tableHtml(table);
 }
 
@@ -118,54 +345,205 @@ void ReportDocument::figure(const RenderedFigure& figure)
                            ? width * figure.image.height() / figure.image.width()
                            : width * kFigureHeight / kFigureWidth;
     std::ostringstream out;
-    out << "<p align=\"center\"><img src=\"figure:" << escapeHtml(figure.name) << "\" width=\""
-        << width << "\" height=\"" << height << "\"></p>"
-        << "<p class=\"figcaption\" align=\"center\"><b>Figure " << m_figures.size() << ":</b> "
-        << escapeHtml(figure.caption) << " <i>(figures/" << escapeHtml(figure.name)
-        << ".png, .svg)</i></p>\n";
+    out << "<p align=\"center\" style=\"" << roleStyle(kRoleKeepWithNext)
+        << "\"><img src=\"figure:" << escapeHtml(figure.name) << "\" width=\"" << width
+        << "\" height=\"" << height << "\"></p>"
+        << "<p class=\"figcaption\" align=\"center\" style=\"" << roleStyle(kRoleKeepWithPrevious)
+        << "\"><b>Figure " << m_figures.size() << ":</b> " << escapeHtml(figure.caption)
+        << " <i>(figures/" << escapeHtml(figure.name) << ".png, .svg)</i></p>\n";
     m_body += out.str();
 }
 
-void ReportDocument::print(const QString& path, const std::string& title) const
+PrintedLayout ReportDocument::print(const QString& path, const std::string& title) const
 {
+    // Contents: one row per heading, its page number filled in after pagination ("000" holds
+    // the width meanwhile so filling it in moves nothing).
     std::ostringstream contents;
-    contents << "<h3>Contents</h3><table cellpadding=\"1\">";
-    for (const auto& entry : m_contents)
-        contents << "<tr><td>" << escapeHtml(entry) << "</td></tr>";
+    contents << "<h3>Contents</h3><table class=\"contents\" width=\"100%\" cellpadding=\"1\">";
+    for (std::size_t k = 0; k < m_headings.size(); ++k) {
+        const Heading& h = m_headings[k];
+        const std::string text = escapeHtml(h.number) + "&nbsp;&nbsp;" + escapeHtml(h.title);
+        contents << "<tr><td>" << (h.part ? "<b>" + text + "</b>" : "&nbsp;&nbsp;&nbsp;" + text)
+                 << "</td><td width=\"12%\" align=\"right\"><p align=\"right\" style=\""
+                 << roleStyle(kRoleContentsPage + int(k)) << "\">000</p></td></tr>";
+    }
     contents << "</table>";
     // The contents go after the title page's status list, before the first part.
     std::string body = m_body;
     const std::size_t firstPart = body.find("<h1 style=\"page-break-before");
     body.insert(firstPart == std::string::npos ? body.size() : firstPart, contents.str());
 
-    QTextDocument document;
-    document.setDefaultFont(QFont(QStringLiteral("DejaVu Sans"), 9));
-    document.setDefaultStyleSheet(QString::fromLatin1(kStyle));
-    for (const RenderedFigure& figure : m_figures)
-        document.addResource(QTextDocument::ImageResource,
-                             QUrl(QStringLiteral("figure:") + QString::fromStdString(figure.name)),
-                             figure.image);
-    document.setHtml(QStringLiteral("<html><body>") + QString::fromStdString(body) +
-                     QStringLiteral("</body></html>"));
-
     QSaveFile file(path);
     if (!file.open(QIODevice::WriteOnly))
         throw InputError(path.toStdString() + ": cannot write (" +
                          file.errorString().toStdString() + ")");
+    PrintedLayout result;
     {
         QPdfWriter writer(&file);
         writer.setPageSize(QPageSize(QPageSize::A4));
-        writer.setPageMargins(QMarginsF(kPageMarginMm, kPageMarginMm, kPageMarginMm, kPageMarginMm),
-                              QPageLayout::Millimeter);
+        writer.setPageMargins(QMarginsF(0, 0, 0, 0), QPageLayout::Millimeter);
         writer.setResolution(kPdfResolution);
         writer.setTitle(QString::fromStdString(title));
         writer.setCreator(QStringLiteral("AR.Drone Lab Workbench ") +
                           QStringLiteral(ARDRONE_VERSION));
-        document.print(&writer);
+        const double pxPerMm = kPdfResolution / kMmPerInch;
+        const double docPerMm = kDocumentDpi / kMmPerInch;
+        const QSizeF page(writer.width(), writer.height());
+
+        QTextDocument document;
+        document.setDefaultFont(QFont(QStringLiteral("DejaVu Sans"), 9));
+        document.setDefaultStyleSheet(QString::fromLatin1(kStyle));
+        for (const RenderedFigure& figure : m_figures)
+            document.addResource(
+                QTextDocument::ImageResource,
+                QUrl(QStringLiteral("figure:") + QString::fromStdString(figure.name)),
+                figure.image);
+        document.setHtml(QStringLiteral("<html><body>") + QString::fromStdString(body) +
+                         QStringLiteral("</body></html>"));
+        document.documentLayout()->setPaintDevice(&writer);
+        // Frame margins are in the document's 96-dpi units; the layout scales them.
+        QTextFrameFormat frame = document.rootFrame()->frameFormat();
+        frame.setLeftMargin(kMarginLeftMm * docPerMm);
+        frame.setRightMargin(kMarginRightMm * docPerMm);
+        frame.setTopMargin(kMarginTopMm * docPerMm);
+        frame.setBottomMargin(kMarginBottomMm * docPerMm);
+        document.rootFrame()->setFrameFormat(frame);
+        document.setPageSize(page);
+
+        const Geometry g(document, page.height(), kMarginTopMm * pxPerMm);
+        const double tolerance = kTopToleranceMm * pxPerMm;
+        auto mm = [&](double y) { return (g.onPage(y) - kMarginTopMm * pxPerMm) / pxPerMm; };
+
+        // Blocks by role: headings and their page-number cells.
+        std::vector<QTextBlock> headingBlocks(m_headings.size()), pageCells(m_headings.size());
+        const int headings = int(m_headings.size());
+        for (QTextBlock b = document.begin(); b.isValid(); b = b.next()) {
+            const int role = b.userState();
+            for (int base : {kRoleSectionBase, kRolePartBase})
+                if (role >= base && role < base + headings)
+                    headingBlocks[std::size_t(role - base)] = b;
+        }
+        // Blocks inside the contents table are not top-level: walk every block of the tables.
+        for (const Element& e : topLevelElements(document)) {
+            if (!e.table)
+                continue;
+            for (int r = 0; r < e.table->rows(); ++r)
+                for (int c = 0; c < e.table->columns(); ++c) {
+                    const QTextBlock b = e.table->cellAt(r, c).firstCursorPosition().block();
+                    const int role = b.userState();
+                    if (role >= kRoleContentsPage && role < kRoleContentsPage + headings)
+                        pageCells[std::size_t(role - kRoleContentsPage)] = b;
+                }
+        }
+
+        std::vector<int> printed(m_headings.size(), 0);
+        for (int pass = 0; pass < kMaxPaginationPasses; ++pass) {
+            result.pageBreaksAdded += paginate(document, g, tolerance);
+            std::vector<int> pages(m_headings.size(), 0);
+            for (std::size_t k = 0; k < m_headings.size(); ++k)
+                if (headingBlocks[k].isValid())
+                    pages[k] = g.pageOf(g.blockTop(headingBlocks[k])) + 1;
+            if (pages == printed)
+                break;
+            for (std::size_t k = 0; k < m_headings.size(); ++k) {
+                if (!pageCells[k].isValid())
+                    continue;
+                QTextCursor cursor(pageCells[k]);
+                cursor.movePosition(QTextCursor::EndOfBlock, QTextCursor::KeepAnchor);
+                cursor.insertText(QString::number(pages[k]));
+            }
+            printed = pages;
+        }
+
+        result.pages = document.pageCount();
+        result.pageHeightMm = page.height() / pxPerMm;
+        result.bodyTopMm = kMarginTopMm;
+        result.bodyHeightMm = result.pageHeightMm - kMarginTopMm - kMarginBottomMm;
+        for (std::size_t k = 0; k < m_headings.size(); ++k) {
+            SectionPlacement s;
+            s.number = m_headings[k].number;
+            s.title = m_headings[k].title;
+            s.part = m_headings[k].part;
+            s.page = headingBlocks[k].isValid() ? g.pageOf(g.blockTop(headingBlocks[k])) + 1 : 0;
+            s.contentsPage = pageCells[k].isValid() ? pageCells[k].text().toInt() : 0;
+            result.sections.push_back(s);
+        }
+        // The data tables are the ones right after a caption, in the order they were added.
+        const std::vector<Element> elements = topLevelElements(document);
+        const std::vector<double> natural = captionedTableHeights(document, &writer);
+        std::size_t tableIndex = 0;
+        for (std::size_t i = 1; i < elements.size(); ++i) {
+            QTextTable* table = elements[i].table;
+            if (!table || elements[i - 1].role() != kRoleTableCaption)
+                continue;
+            TablePlacement t;
+            t.name = tableIndex < m_tableNames.size() ? m_tableNames[tableIndex] : "";
+            ++tableIndex;
+            const double captionTop = g.blockTop(elements[i - 1].block);
+            const double headEnd = g.rowBottom(table, g.headRows(table) - 1);
+            const double end = g.tableBottom(table);
+            t.firstPage = g.pageOf(captionTop) + 1;
+            t.lastPage = g.pageOf(end - 1.0) + 1;
+            t.captionTopMm = mm(captionTop);
+            t.headEndMm = g.pageOf(headEnd - 1.0) + 1 == t.firstPage ? mm(headEnd - 1.0)
+                                                                     : result.bodyHeightMm + 1;
+            t.bottomMm = mm(end - 1.0);
+            t.headerRows = table->format().headerRowCount();
+            t.rows = table->rows() - t.headerRows;
+            for (int r = t.headerRows; r < table->rows(); ++r)
+                if (g.pageOf(g.rowBottom(table, r) - 1.0) + 1 == t.firstPage)
+                    ++t.rowsOnFirstPage;
+            t.heightMm = tableIndex - 1 < natural.size() ? natural[tableIndex - 1] / pxPerMm : 0.0;
+            result.tables.push_back(t);
+        }
+
+        // Paint page by page: the body clipped to its page, then header and footer.
+        QPainter painter(&writer);
+        QFont small(QStringLiteral("DejaVu Sans"));
+        small.setPointSizeF(kHeaderFontPt);
+        const QFontMetricsF metrics(small, &writer);
+        const QColor grey(90, 90, 90);
+        const QString runningTitle = QString::fromStdString(title);
+        for (int p = 0; p < result.pages; ++p) {
+            if (p > 0)
+                writer.newPage();
+            painter.save();
+            const QRectF view(0, p * page.height(), page.width(), page.height());
+            painter.translate(0, -view.top());
+            painter.setClipRect(view);
+            QAbstractTextDocumentLayout::PaintContext context;
+            context.clip = view;
+            context.palette.setColor(QPalette::Text, Qt::black);
+            document.documentLayout()->draw(&painter, context);
+            painter.restore();
+
+            painter.setFont(small);
+            painter.setPen(grey);
+            const double left = kMarginLeftMm * pxPerMm;
+            const double right = page.width() - kMarginRightMm * pxPerMm;
+            if (p > 0) {
+                // Header: the lab's title and the part the page belongs to.
+                QString part;
+                for (const SectionPlacement& s : result.sections)
+                    if (s.part && s.page <= p + 1)
+                        part = QString::fromStdString(s.number + " " + s.title);
+                const double baseline = kHeaderBaselineMm * pxPerMm;
+                painter.drawText(QPointF(left, baseline), runningTitle);
+                painter.drawText(QPointF(right - metrics.horizontalAdvance(part), baseline), part);
+                painter.drawLine(QPointF(left, kHeaderRuleMm * pxPerMm),
+                                 QPointF(right, kHeaderRuleMm * pxPerMm));
+            }
+            const QString number = QStringLiteral("%1 / %2").arg(p + 1).arg(result.pages);
+            painter.drawText(QPointF(0.5 * (left + right - metrics.horizontalAdvance(number)),
+                                     page.height() - kFooterBaselineMm * pxPerMm),
+                             number);
+        }
+        painter.end();
     }
     if (!file.commit())
         throw InputError(path.toStdString() + ": cannot write (" +
                          file.errorString().toStdString() + ")");
+    return result;
 }
 
 } // namespace ardrone::report

@@ -1,8 +1,17 @@
 #pragma once
-/// \file The report's PDF: HTML composed section by section (title page, contents, one section per
-/// handout question with its text quoted briefly, tables, figures), laid out by QTextDocument and
-/// printed to an A4 QPdfWriter with page numbers.
+/// \file The report's PDF: HTML composed section by section (title page, contents with page
+/// numbers, one section per handout question with its text quoted briefly, tables, figures),
+/// laid out by QTextDocument on A4 pages and painted page by page with a header and a footer
+/// "n / N".
+///
+/// Pagination rules: a heading, a question quote and a table caption stay on the page of what
+/// follows them; a table shorter than a page is kept on one page with its caption (a page break
+/// goes before the caption when needed); a longer table starts with its caption, header and at
+/// least one row on the page and repeats its header row on every page; a figure stays with its
+/// caption. The contents' page numbers are filled in after pagination (a second layout pass) and
+/// checked against where each heading is finally drawn.
 #include "app/report/report_figures.h"
+#include "app/report/report_layout.h"
 #include "app/report/report_table.h"
 
 #include <string>
@@ -18,24 +27,30 @@ public:
     void section(const std::string& number, const std::string& title, const std::string& quote);
     /// Plain text (escaped).
     void paragraph(const std::string& text);
-    /// Trusted HTML (headings of sub-parts).
+    /// Trusted HTML (paragraphs and lists).
     void html(const std::string& html);
+    /// A sub-heading kept with what follows it.
+    void subheading(const std::string& text);
     void bullets(const std::vector<std::string>& items);
     /// A highlighted "data missing" note.
     void missing(const std::string& why);
     void table(const ReportTable& table);
     void figure(const RenderedFigure& figure);
 
-    /// Lays out and prints to `path` (A4). Throws InputError naming the file if it cannot be
-    /// written.
-    void print(const QString& path, const std::string& title) const;
+    /// Lays out, paginates and prints to `path` (A4). Throws InputError naming the file if it
+    /// cannot be written.
+    PrintedLayout print(const QString& path, const std::string& title) const;
 
 private:
+    struct Heading {
+        std::string number, title;
+        bool part = false;
+    };
     std::string m_title;
-    std::vector<std::string> m_contents;
+    std::vector<Heading> m_headings;
     std::string m_body;
     std::vector<RenderedFigure> m_figures;
-    int m_tableCount = 0;
+    std::vector<std::string> m_tableNames;
 };
 
 } // namespace ardrone::report

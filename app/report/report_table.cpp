@@ -48,6 +48,11 @@ std::string escapeHtml(const std::string& text)
     return out;
 }
 
+std::string roleStyle(int role)
+{
+    return "-qt-user-state:" + std::to_string(role) + ";";
+}
+
 std::string tableCsv(const ReportTable& table)
 {
     std::ostringstream out;
@@ -66,14 +71,15 @@ std::string tableHtml(const ReportTable& table)
 {
     std::ostringstream out;
     const char* size = table.compact ? "7pt" : "8.5pt";
-    out << "<p class=\"caption\"><b>Table:</b> " << escapeHtml(table.title) << "</p>\n"
+    out << "<p class=\"caption\" style=\"" << roleStyle(kRoleTableCaption) << "\"><b>Table:</b> "
+        << escapeHtml(table.title) << "</p>\n"
         << "<table class=\"data\" border=\"1\" cellspacing=\"0\" cellpadding=\"2\" "
         // Wide tables take the whole text width so headers do not break inside words.
         << (table.headers.size() > 6 ? "width=\"100%\" " : "") << "style=\"font-size:" << size
-        << "; border-collapse:collapse;\">\n<tr>";
+        << "; border-collapse:collapse;\">\n<thead><tr>";
     for (const auto& header : table.headers)
         out << "<th bgcolor=\"#e8e8e8\">" << escapeHtml(header) << "</th>";
-    out << "</tr>\n";
+    out << "</tr></thead>\n<tbody>";
     for (const auto& row : table.rows) {
         out << "<tr>";
         for (std::size_t i = 0; i < row.size(); ++i)
@@ -81,9 +87,10 @@ std::string tableHtml(const ReportTable& table)
                 << (i == 0 ? "</b></td>" : "</td>");
         out << "</tr>\n";
     }
-    out << "</table>\n";
+    out << "</tbody></table>\n";
     if (!table.note.empty())
-        out << "<p class=\"note\">" << escapeHtml(table.note) << "</p>\n";
+        out << "<p class=\"note\" style=\"" << roleStyle(kRoleKeepWithPrevious) << "\">"
+            << escapeHtml(table.note) << "</p>\n";
     return out.str();
 }
 

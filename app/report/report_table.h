@@ -17,9 +17,23 @@ struct ReportTable {
     bool compact = false;                       ///< smaller font (wide matrices such as A)
 };
 
+/// Roles of the PDF's paragraphs, carried through the HTML as `-qt-user-state` (the block's
+/// user state) and read by ReportDocument's pagination.
+enum BlockRole : int {
+    kRoleKeepWithNext = 1,     ///< heading, question quote, figure picture
+    kRoleTableCaption = 2,     ///< kept on one page with its whole table when it fits
+    kRoleKeepWithPrevious = 3, ///< figure caption, table note
+    kRoleSectionBase = 1000,   ///< + index of the heading: section headings (kept with next)
+    kRolePartBase = 2000,      ///< + index of the heading: part headings (new page)
+    kRoleContentsPage = 3000,  ///< + index of the heading: its page number in the contents
+};
+/// The style attribute that gives a paragraph `role`.
+std::string roleStyle(int role);
+
 /// RFC 4180 CSV: header row, then the rows; fields with a comma, quote or line break quoted.
 std::string tableCsv(const ReportTable& table);
-/// An HTML <table> with the caption and note; text is escaped.
+/// An HTML <table> with the caption and note; text is escaped. The header row is a <thead>
+/// (repeated on every page the table spans).
 std::string tableHtml(const ReportTable& table);
 
 /// A matrix as a table with named rows and columns: the first column holds the row names,

@@ -1,8 +1,11 @@
 // `ardrone-lab report`: the one-click lab report on the real flights and without them (the
 // no-data message), the files it writes (PDF pages, PNG and SVG of every figure, CSV of every
-// table, the report.json index), and the exit-code contract for bad arguments.
+// table, the report.json index), the PDF's pagination (contents page numbers, tables kept on
+// one page or started with their header and a row), and the exit-code contract for bad
+// arguments.
 #include "app/cli/commands.h"
 #include "app/report/report_builder.h"
+#include "app/report/report_document.h"
 #include "testutils.h"
 
 #include <QDir>
@@ -102,6 +105,50 @@ std::set<std::string> checkFiles(const QString& dir, const nlohmann::json& index
     return figures;
 }
 
+/// The pagination recorded in report.json: every heading's contents number is the page it is
+/// drawn on, headings come in reading order after the title page, every handout question has
+/// its section, and no table starts in the bottom margin: a table shorter than the text body is
+/// on one page, a longer one has its caption, header and first row on its first page.
+void checkLayout(const nlohmann::json& layout, int pages)
+{
+    QCOMPARE(layout.at("pages").get<int>(), pages);
+    const double body = layout.at("body_height_mm").get<double>();
+    QVERIFY(body > 200.0 && body < 297.0);
+    int previous = 2;
+    std::set<std::string> numbers;
+    for (const auto& s : layout.at("sections")) {
+        const std::string what = s.at("number").get<std::string>() + " " +
+                                 s.at("title").get<std::string>() + " on page " +
+                                 std::to_string(s.at("page").get<int>());
+        QVERIFY2(s.at("contents_page").get<int>() == s.at("page").get<int>(), what.c_str());
+        QVERIFY2(s.at("page").get<int>() >= previous && s.at("page").get<int>() <= pages,
+                 what.c_str());
+        // A part starts a new page.
+        if (s.at("part").get<bool>() && previous > 2)
+            QVERIFY2(s.at("page").get<int>() > previous, what.c_str());
+        previous = s.at("page").get<int>();
+        numbers.insert(s.at("number").get<std::string>());
+    }
+    for (const char* question : {"2", "2.1", "2.2", "2.3", "2.4", "2.5", "2.6", "2.7", "2.8", "2.9",
+                                 "2.10", "2.11", "3", "3.1", "3.2", "3.3"})
+        QVERIFY2(numbers.count(question), question);
+    QVERIFY(!layout.at("tables").empty());
+    for (const auto& t : layout.at("tables")) {
+        const std::string what = t.dump();
+        const int first = t.at("first_page").get<int>();
+        QVERIFY2(first >= 2 && first <= t.at("last_page").get<int>() &&
+                     t.at("last_page").get<int>() <= pages,
+                 what.c_str());
+        QVERIFY2(t.at("caption_top_mm").get<double>() >= -1.0, what.c_str());
+        QVERIFY2(t.at("head_end_mm").get<double>() <= body, what.c_str());
+        QVERIFY2(t.at("rows_on_first_page").get<int>() >= std::min(1, t.at("rows").get<int>()),
+                 what.c_str());
+        QVERIFY2(t.at("header_rows").get<int>() == 1, what.c_str());
+        if (t.at("height_mm").get<double>() < body)
+            QVERIFY2(t.at("last_page").get<int>() == first, what.c_str());
+    }
+}
+
 } // namespace
 
 class TestCliReport : public QObject {
@@ -154,6 +201,14 @@ private slots:
             readAll(QDir(out.path()).filePath("tables/A.csv")).trimmed().split('\n');
         QCOMPARE(a.size(), 13);
         QCOMPARE(fieldCount(a[0]), 13);
+        checkLayout(index.at("layout"), pages);
+        // Every table of the PDF has its CSV.
+        for (const auto& t : index.at("layout").at("tables"))
+            QVERIFY2(
+                QFileInfo::exists(QDir(out.path())
+                                      .filePath(QString::fromStdString(
+                                          "tables/" + t.at("name").get<std::string>() + ".csv"))),
+                t.dump().c_str());
         // No staging folder is left behind.
         QCOMPARE(
             QDir(out.path()).entryList({".report-staging-*"}, QDir::Dirs | QDir::Hidden).size(), 0);
@@ -182,6 +237,63 @@ private slots:
         const int pages =
             ardrone::report::countPdfPages(QDir(out.path()).filePath("report.pdf").toStdString());
         QVERIFY2(pages >= 8, std::to_string(pages).c_str());
+        checkLayout(index.at("layout"), pages);
+    }
+
+    // The pagination rules on a synthetic document: whatever the text before it, a short table
+    // never splits across pages, a table longer than a page starts with its header and a row and
+    // repeats the header, and the contents' numbers follow the headings.
+    void paginationKeepsTablesTogether()
+    {
+        using namespace ardrone::report;
+        ReportTable shortTable;
+        shortTable.name = "short";
+        shortTable.title = "A short table";
+        shortTable.headers = {"Row", "Value [m]"};
+        for (int r = 0; r < 12; ++r)
+            shortTable.rows.push_back({"r" + std::to_string(r), std::to_string(r * 0.5)});
+        ReportTable longTable = shortTable;
+        longTable.name = "long";
+        longTable.title = "A table longer than a page";
+        longTable.rows.clear();
+        for (int r = 0; r < 160; ++r)
+            longTable.rows.push_back({"r" + std::to_string(r), std::to_string(r)});
+        QTemporaryDir out;
+        QVERIFY(out.isValid());
+        int moved = 0; // documents in which a page break had to be inserted
+        for (int fillers = 0; fillers <= 60; fillers += 4) {
+            ReportDocument document;
+            document.titlePage("Course", "Title", "", "today", {"status"});
+            document.section("2.1", "Filler and a short table", "Question one?");
+            for (int k = 0; k < fillers; ++k)
+                document.paragraph("Filler paragraph " + std::to_string(k) +
+                                   " that takes one line of the page.");
+            document.table(shortTable);
+            document.section("2.2", "A long table", "Question two?");
+            document.table(longTable);
+            document.section("3.1", "After the long table", "Question three?");
+            document.paragraph("The end.");
+            const QString pdf = QDir(out.path()).filePath(QString("doc_%1.pdf").arg(fillers));
+            const PrintedLayout layout = document.print(pdf, "Title");
+            const std::string what = "fillers " + std::to_string(fillers);
+            QCOMPARE(countPdfPages(pdf.toStdString()), layout.pages);
+            QCOMPARE(layout.tables.size(), std::size_t(2));
+            const TablePlacement& s = layout.tables[0];
+            const TablePlacement& l = layout.tables[1];
+            QCOMPARE(s.name, std::string("short"));
+            QVERIFY2(s.firstPage == s.lastPage, what.c_str());
+            QCOMPARE(s.rowsOnFirstPage, 12);
+            moved += layout.pageBreaksAdded > 0 ? 1 : 0;
+            QVERIFY2(l.lastPage > l.firstPage, what.c_str());
+            QCOMPARE(l.headerRows, 1);
+            QVERIFY2(l.rowsOnFirstPage >= 1 && l.headEndMm <= layout.bodyHeightMm, what.c_str());
+            QVERIFY2(l.heightMm > layout.bodyHeightMm, what.c_str());
+            for (const SectionPlacement& h : layout.sections)
+                QVERIFY2(h.contentsPage == h.page && h.page >= 2 && h.page <= layout.pages,
+                         (what + " " + h.number).c_str());
+        }
+        // Some filler lengths put the short table across a page end: the rules moved it.
+        QVERIFY(moved > 0);
     }
 
     void badArgumentsExitTwoWithOneLine_data()
