@@ -1,0 +1,435 @@
+// The main window's workspace, driven offscreen: every panel set away from its defaults, saved,
+// reopened in a fresh window and compared; missing flights reported; undo/redo of a gain edit
+// (a burst of edits is one step); the modified flag and title; autosave and restore after a
+// session that did not exit cleanly. QStandardPaths test mode: the user's settings stay untouched.
+#include "app/gui/main_window.h"
+#include "app/gui/workspace_controller.h"
+#include "core/io/workspace.h"
+#include "testutils.h"
+#include "widgets/common/parameter_form.h"
+#include "widgets/panels/experiments_panel.h"
+#include "widgets/panels/flight_files.h"
+#include "widgets/panels/height_control_panel.h"
+#include "widgets/panels/identification_panel.h"
+#include "widgets/panels/model_panel.h"
+#include "widgets/panels/root_locus_panel.h"
+#include "widgets/plot/plot_widget.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QComboBox>
+#include <QDir>
+#include <QDoubleSpinBox>
+#include <QFile>
+#include <QLineEdit>
+#include <QStandardPaths>
+#include <QStatusBar>
+#include <QTabWidget>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QUndoStack>
+
+#include <fstream>
+#include <memory>
+
+using namespace ardrone;
+using app::MainWindow;
+using app::WorkspaceController;
+
+namespace {
+
+const QString kFlightName = QStringLiteral("height_step_1_0_0_5.mat");
+
+QString realFlightPath()
+{
+    const QString path =
+        QDir(QStringLiteral(ARDRONE_FLIGHT_DATA_DIR)).absoluteFilePath(kFlightName);
+    return QFileInfo::exists(path) ? path : QString();
+}
+
+/// The fields whose JSON differs (for a readable failure).
+QString difference(const io::Workspace& a, const io::Workspace& b)
+{
+    const nlohmann::json ja = io::workspaceToJson(a);
+    const nlohmann::json jb = io::workspaceToJson(b);
+    QStringList out;
+    for (const auto& item : nlohmann::json::diff(ja, jb))
+        out << QString::fromStdString(item.dump());
+    return out.join('\n');
+}
+
+io::Workspace withoutWindow(io::Workspace w)
+{
+    w.window = {};
+    return w;
+}
+
+/// Types into a line edit as the user would.
+void typeInto(QLineEdit* edit, const QString& text)
+{
+    edit->setFocus();
+    edit->selectAll();
+    QTest::keyClick(edit, Qt::Key_Backspace);
+    QTest::keyClicks(edit, text);
+}
+
+} // namespace
+
+class TestWorkspaceGui : public QObject {
+    Q_OBJECT
+private slots:
+    void initTestCase();
+    void init();
+    void cleanup();
+    void saveAndReopenRestoresEverySetting();
+    void missingFlightReportedAndTheRestRestored();
+    void undoRedoOfAGainEdit();
+    void modifiedFlagAndTitle();
+    void unsavedChangesCancelKeepsTheSession();
+    void autosaveWrittenAndRestorable();
+    void menuActionsHaveShortcutsAndTips();
+
+private:
+    std::unique_ptr<MainWindow> newWindow()
+    {
+        auto window = std::make_unique<MainWindow>();
+        window->workspace()->setUnsavedChangesAnswer(QMessageBox::Discard);
+        return window;
+    }
+};
+
+void TestWorkspaceGui::initTestCase()
+{
+    QStandardPaths::setTestModeEnabled(true);
+    WorkspaceController::setDialogsEnabled(false);
+    QVERIFY(QStandardPaths::writableLocation(QStandardPaths::AppLocalDataLocation)
+                .contains(QStringLiteral(".qttest")));
+}
+
+void TestWorkspaceGui::init()
+{
+    QFile::remove(WorkspaceController::autosavePath());
+    WorkspaceController::clearRecentFiles();
+    widgets::FlightLibrary::instance().clear();
+}
+
+void TestWorkspaceGui::cleanup()
+{
+    widgets::FlightLibrary::instance().clear();
+}
+
+void TestWorkspaceGui::saveAndReopenRestoresEverySetting()
+{
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    const QString file = dir.filePath(QStringLiteral("lab") + io::kWorkspaceSuffix);
+    io::Workspace saved;
+    const double goodMass = 0.512;
+    const QString flight = realFlightPath();
+    double windowStart = 0.0, windowEnd = 0.0;
+    {
+        auto window = newWindow();
+        const io::Workspace defaults = window->workspace()->collect();
+
+        // Model: a bad mass is refused inline and keeps the previous model; a good one is taken.
+        widgets::ModelPanel* model = window->modelPanel();
+        const double before = model->parameters().mass;
+        typeInto(model->form()->editor(QStringLiteral("mass")), QStringLiteral("-0.3"));
+        QVERIFY(!model->form()->error(QStringLiteral("mass")).isEmpty());
+        ARDRONE_COMPARE_NEAR(model->parameters().mass, before, 0.0);
+        typeInto(model->form()->editor(QStringLiteral("mass")), QStringLiteral("0.512"));
+        QVERIFY(model->form()->error(QStringLiteral("mass")).isEmpty());
+        ARDRONE_COMPARE_NEAR(model->parameters().mass, goodMass, 0.0);
+        model->configurationSelector()->setCurrentIndex(
+            model->configurationSelector()->currentIndex() == 0 ? 1 : 0);
+        model->setYaw(0.25);
+        model->setStateVector(QStringLiteral("x1"));
+
+        // Height control: scheme 2, gains.
+        widgets::HeightControlPanel* height = window->heightControlPanel();
+        height->setScheme(QStringLiteral("scheme2"));
+        height->kpSpinBox()->setValue(2.5);
+        height->kdSpinBox()->setValue(1.25);
+        height->setCompareSchemes(true);
+
+        // Root locus: loop, gain, Pade order, a pole-zero overlay.
+        widgets::RootLocusPanel* locus = window->rootLocusPanel();
+        locus->setLoop(QStringLiteral("kit"));
+        locus->setPadeOrder(5);
+        locus->setKp(1.75);
+        QVERIFY(locus->addPoleZeroEntry(QStringLiteral("kit:2.5:4")));
+
+        // Experiments: plant, Table 1 ticks, custom rows.
+        widgets::ExperimentsPanel* experiments = window->experimentsPanel();
+        experiments->setPlant(QStringLiteral("scheme1"));
+        experiments->setTable1Checked(1, false);
+        experiments->setTable1Checked(3, false);
+        experiments->addCustomExperiment(1.5, QStringLiteral("5:1,15:0.25"));
+        experiments->addCustomExperiment(0.75, QStringLiteral("3:0.5"));
+
+        // Identification: structure, cross-validation.
+        widgets::IdentificationPanel* identification = window->identificationPanel();
+        identification->setStructure(QStringLiteral("inner-loop:zero"));
+        identification->setCrossValidation(true);
+
+        // A real flight with a picked window (when the course's data are here).
+        if (!flight.isEmpty()) {
+            QVERIFY(experiments->loadFlights({flight}));
+            const auto loaded = widgets::FlightLibrary::instance().find(flight);
+            QVERIFY(loaded);
+            windowStart = loaded->windowStart + 0.5;
+            windowEnd = loaded->windowEnd - 0.5;
+            identification->setWindowFlight(flight);
+            QVERIFY(identification->pickWindow(windowStart, windowEnd));
+        }
+        window->tabs()->setCurrentIndex(2);
+
+        saved = window->workspace()->collect();
+        // Every panel's section moved away from its default.
+        QVERIFY(saved.model != defaults.model);
+        QVERIFY(saved.heightControl != defaults.heightControl);
+        QVERIFY(saved.rootLocus != defaults.rootLocus);
+        QVERIFY(saved.experiments != defaults.experiments);
+        QVERIFY(saved.identification != defaults.identification);
+        QVERIFY(saved.window != defaults.window);
+        QCOMPARE(saved.rootLocus.padeOrder, 5);
+        QCOMPARE(saved.experiments.customExperiments.size(), std::size_t(2));
+
+        QVERIFY(window->workspace()->isModified());
+        QString error;
+        QVERIFY2(window->workspace()->saveToFile(file, &error), qPrintable(error));
+        QVERIFY(!window->workspace()->isModified());
+        QCOMPARE(WorkspaceController::recentFiles().value(0), QFileInfo(file).absoluteFilePath());
+    }
+    QVERIFY(io::loadWorkspace(file.toStdString()) == saved);
+
+    widgets::FlightLibrary::instance().clear();
+    auto fresh = newWindow();
+    QVERIFY(withoutWindow(fresh->workspace()->collect()) != withoutWindow(saved));
+    QString error;
+    QVERIFY2(fresh->workspace()->openFile(file, &error), qPrintable(error));
+    QVERIFY2(error.isEmpty(), qPrintable(error));
+    const io::Workspace reopened = fresh->workspace()->collect();
+    QVERIFY2(reopened == saved, qPrintable(difference(saved, reopened)));
+    QVERIFY(!fresh->workspace()->isModified());
+    QCOMPARE(fresh->workspace()->currentFile(), QFileInfo(file).absoluteFilePath());
+
+    // Spot checks on the widgets themselves.
+    ARDRONE_COMPARE_NEAR(fresh->modelPanel()->parameters().mass, goodMass, 0.0);
+    QCOMPARE(fresh->modelPanel()->stateVector(), QStringLiteral("x1"));
+    ARDRONE_COMPARE_NEAR(fresh->modelPanel()->yaw(), 0.25, 0.0);
+    QCOMPARE(fresh->heightControlPanel()->scheme(), QStringLiteral("scheme2"));
+    ARDRONE_COMPARE_NEAR(fresh->heightControlPanel()->kp(), 2.5, 1e-12);
+    ARDRONE_COMPARE_NEAR(fresh->heightControlPanel()->mass(), goodMass, 0.0);
+    ARDRONE_COMPARE_NEAR(fresh->rootLocusPanel()->kp(), 1.75, 1e-12);
+    QCOMPARE(fresh->rootLocusPanel()->poleZeroEntries(), QStringList{QStringLiteral("kit:2.5:4")});
+    QCOMPARE(fresh->experimentsPanel()->customTable()->rowCount(), 2);
+    QCOMPARE(fresh->experimentsPanel()->customTable()->item(1, 1)->text(), QStringLiteral("3:0.5"));
+    QCOMPARE(fresh->tabs()->currentIndex(), 2);
+    QVERIFY(fresh->windowTitle().contains(QStringLiteral("lab.ardrone-lab.json")));
+
+    if (flight.isEmpty())
+        QSKIP("the course's flights (ARDRONE_FLIGHT_DATA_DIR, /work/shared) are absent: the "
+              "flight part was not exercised");
+    const auto restored = widgets::FlightLibrary::instance().find(flight);
+    QVERIFY(restored);
+    QVERIFY(restored->windowPicked);
+    ARDRONE_COMPARE_NEAR(restored->windowStart, windowStart, 0.0);
+    ARDRONE_COMPARE_NEAR(restored->windowEnd, windowEnd, 0.0);
+    // The flight sits in the Experiments plot again.
+    bool plotted = false;
+    fresh->experimentsPanel()->runAll();
+    for (int i = 0; i < fresh->experimentsPanel()->plot()->seriesCount(); ++i)
+        plotted =
+            plotted || fresh->experimentsPanel()->plot()->series(i).name.contains(kFlightName);
+    QVERIFY(plotted);
+}
+
+void TestWorkspaceGui::missingFlightReportedAndTheRestRestored()
+{
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    io::Workspace w;
+    w.rootLocus.padeOrder = 7;
+    w.heightControl.kp = 3.5;
+    w.flights = {{dir.filePath(QStringLiteral("gone_flight.mat")).toStdString(), true, 15.0, 20.0}};
+    const QString file = dir.filePath(QStringLiteral("missing.ardrone-lab.json"));
+    io::saveWorkspace(file.toStdString(), w);
+
+    auto window = newWindow();
+    QString messages;
+    QVERIFY(window->workspace()->openFile(file, &messages));
+    QVERIFY2(messages.contains(QStringLiteral("gone_flight.mat")), qPrintable(messages));
+    QVERIFY(window->statusBar()->currentMessage().contains(QStringLiteral("gone_flight.mat")));
+    const io::Workspace now = window->workspace()->collect();
+    QCOMPARE(now.rootLocus.padeOrder, 7);
+    ARDRONE_COMPARE_NEAR(now.heightControl.kp, 3.5, 1e-12);
+    QVERIFY(now.flights.empty());
+
+    // A file that is not a workspace: refused, the session untouched.
+    const QString bad = dir.filePath(QStringLiteral("bad.json"));
+    std::ofstream(bad.toStdString()) << "[1, 2, 3]";
+    QString error;
+    QVERIFY(!window->workspace()->openFile(bad, &error));
+    QVERIFY2(error.startsWith(QStringLiteral("bad.json: not a workspace file")), qPrintable(error));
+    QCOMPARE(window->workspace()->collect().rootLocus.padeOrder, 7);
+}
+
+void TestWorkspaceGui::undoRedoOfAGainEdit()
+{
+    auto window = newWindow();
+    WorkspaceController* controller = window->workspace();
+    widgets::HeightControlPanel* height = window->heightControlPanel();
+    const double original = height->kp();
+    QVERIFY(!controller->undoStack()->canUndo());
+
+    // A burst of edits (a slider drag) within the debounce: one undo step.
+    height->kpSpinBox()->setValue(1.5);
+    height->kpSpinBox()->setValue(1.75);
+    height->kpSpinBox()->setValue(2.0);
+    QTRY_COMPARE_WITH_TIMEOUT(controller->undoStack()->count(), 1,
+                              10 * WorkspaceController::kEditDebounceMs);
+    QTest::qWait(2 * WorkspaceController::kEditDebounceMs);
+    QCOMPARE(controller->undoStack()->count(), 1);
+    QCOMPARE(controller->undoStack()->undoText(), QStringLiteral("change of k_p"));
+    QCOMPARE(controller->undoAction()->text().remove('&'), QStringLiteral("Undo change of k_p"));
+    ARDRONE_COMPARE_NEAR(height->kp(), 2.0, 1e-12);
+
+    // A second edit, in another panel, undone at once (before its debounce ran out).
+    window->experimentsPanel()->setTable1Checked(0, false);
+    QCOMPARE(controller->collect().experiments.table1Rows.at(0), false);
+    const double kd = height->kd();
+    controller->undoAction()->trigger();
+    QCOMPARE(controller->collect().experiments.table1Rows.at(0), true);
+    ARDRONE_COMPARE_NEAR(height->kp(), 2.0, 1e-12);
+    QCOMPARE(controller->undoStack()->undoText(), QStringLiteral("change of k_p"));
+
+    controller->undoAction()->trigger();
+    ARDRONE_COMPARE_NEAR(height->kp(), original, 1e-12);
+    ARDRONE_COMPARE_NEAR(height->kd(), kd, 1e-12);
+    ARDRONE_COMPARE_NEAR(height->kpSpinBox()->value(), original, 1e-9);
+    QVERIFY(!controller->undoStack()->canUndo());
+    // Applying the snapshot recorded nothing.
+    QTest::qWait(2 * WorkspaceController::kEditDebounceMs);
+    QCOMPARE(controller->undoStack()->index(), 0);
+
+    controller->redoAction()->trigger();
+    ARDRONE_COMPARE_NEAR(height->kp(), 2.0, 1e-12);
+    controller->redoAction()->trigger();
+    QCOMPARE(controller->collect().experiments.table1Rows.at(0), false);
+    QVERIFY(!controller->undoStack()->canRedo());
+}
+
+void TestWorkspaceGui::modifiedFlagAndTitle()
+{
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    auto window = newWindow();
+    WorkspaceController* controller = window->workspace();
+    QVERIFY(!controller->isModified());
+    QVERIFY(!window->isWindowModified());
+    QVERIFY(window->windowTitle().startsWith(QStringLiteral("Untitled")));
+
+    window->heightControlPanel()->kpSpinBox()->setValue(1.9);
+    QVERIFY(controller->isModified());
+    QVERIFY(window->isWindowModified());
+
+    const QString file = dir.filePath(QStringLiteral("mod.ardrone-lab.json"));
+    QVERIFY(controller->saveToFile(file));
+    QVERIFY(!window->isWindowModified());
+    QVERIFY(window->windowTitle().startsWith(QStringLiteral("mod.ardrone-lab.json")));
+
+    // Undo past the saved state: modified; redo back to it: clean.
+    controller->undoAction()->trigger();
+    QVERIFY(window->isWindowModified());
+    controller->redoAction()->trigger();
+    QVERIFY(!window->isWindowModified());
+
+    // Only the window layout changed: not a modification.
+    window->tabs()->setCurrentIndex(3);
+    QVERIFY(!controller->isModified());
+
+    // New: defaults, untitled, clean.
+    window->heightControlPanel()->kpSpinBox()->setValue(2.2);
+    QVERIFY(controller->newWorkspace()); // answer: Discard
+    QVERIFY(!controller->isModified());
+    QVERIFY(controller->currentFile().isEmpty());
+    ARDRONE_COMPARE_NEAR(window->heightControlPanel()->kp(), io::HeightControlWorkspace{}.kp,
+                         1e-12);
+}
+
+void TestWorkspaceGui::unsavedChangesCancelKeepsTheSession()
+{
+    auto window = newWindow();
+    WorkspaceController* controller = window->workspace();
+    window->show();
+    window->heightControlPanel()->kpSpinBox()->setValue(2.4);
+    controller->setUnsavedChangesAnswer(QMessageBox::Cancel);
+    QVERIFY(!controller->newWorkspace());
+    ARDRONE_COMPARE_NEAR(window->heightControlPanel()->kp(), 2.4, 1e-12);
+    QVERIFY(!window->close()); // the close is refused
+    QVERIFY(window->isVisible());
+    controller->setUnsavedChangesAnswer(QMessageBox::Discard);
+    QVERIFY(window->close());
+}
+
+void TestWorkspaceGui::autosaveWrittenAndRestorable()
+{
+    const QString autosave = WorkspaceController::autosavePath();
+    io::Workspace edited;
+    {
+        auto window = newWindow();
+        WorkspaceController* controller = window->workspace();
+        QVERIFY(!controller->autosaveAvailable());
+        // Not modified: nothing written.
+        QVERIFY(controller->autosaveNow());
+        QVERIFY(!QFileInfo::exists(autosave));
+        window->heightControlPanel()->kpSpinBox()->setValue(2.6);
+        window->rootLocusPanel()->setPadeOrder(4);
+        QVERIFY(controller->autosaveNow());
+        QVERIFY(QFileInfo::exists(autosave));
+        edited = withoutWindow(controller->collect());
+        QVERIFY(withoutWindow(io::loadWorkspace(autosave.toStdString())) == edited);
+        // The window goes away without a clean exit (as in a crash): the autosave stays.
+    }
+    QVERIFY(QFileInfo::exists(autosave));
+    {
+        auto window = newWindow();
+        WorkspaceController* controller = window->workspace();
+        QVERIFY(controller->autosaveAvailable());
+        QVERIFY(withoutWindow(controller->collect()) != edited);
+        QString error;
+        QVERIFY2(controller->restoreAutosave(&error), qPrintable(error));
+        QVERIFY2(withoutWindow(controller->collect()) == edited,
+                 qPrintable(difference(edited, withoutWindow(controller->collect()))));
+        QVERIFY(controller->isModified()); // restored, never saved
+        QVERIFY(!controller->autosaveAvailable());
+        // A clean exit (Discard) removes it.
+        window->show();
+        QVERIFY(window->close());
+        QVERIFY(!QFileInfo::exists(autosave));
+    }
+    auto window = newWindow();
+    QVERIFY(!window->workspace()->autosaveAvailable());
+}
+
+void TestWorkspaceGui::menuActionsHaveShortcutsAndTips()
+{
+    auto window = newWindow();
+    WorkspaceController* c = window->workspace();
+    QCOMPARE(c->openAction()->shortcut(), QKeySequence(Qt::CTRL | Qt::Key_O));
+    QCOMPARE(c->saveAction()->shortcut(), QKeySequence(Qt::CTRL | Qt::Key_S));
+    QCOMPARE(c->saveAsAction()->shortcut(), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S));
+    QCOMPARE(c->undoAction()->shortcut(), QKeySequence(Qt::CTRL | Qt::Key_Z));
+    QCOMPARE(c->redoAction()->shortcut(), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z));
+    for (QAction* a : {c->newAction(), c->openAction(), c->saveAction(), c->saveAsAction(),
+                       c->undoAction(), c->redoAction()}) {
+        QVERIFY2(!a->statusTip().isEmpty(), qPrintable(a->text()));
+        QVERIFY2(!a->shortcut().isEmpty(), qPrintable(a->text()));
+    }
+    // The Height control tab is the real panel now.
+    QCOMPARE(window->tabs()->widget(1), static_cast<QWidget*>(window->heightControlPanel()));
+}
+
+QTEST_MAIN(TestWorkspaceGui)
+#include "test_workspace_gui.moc"
