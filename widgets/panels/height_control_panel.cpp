@@ -599,7 +599,13 @@ void HeightControlPanel::showResponse()
         m_stepTable->item(row, RiseColumn)->setText(number(info.riseTime));
         m_stepTable->item(row, OvershootColumn)->setText(number(info.overshootPercent));
         m_stepTable->item(row, SettlingColumn)->setText(number(info.settlingTime));
-        m_stepTable->item(row, PeakTimeColumn)->setText(number(info.peakTime));
+        // A monotone response has no peak: its maximum is only the end of the window.
+        const bool peaks = info.overshootPercent > 0.0;
+        QTableWidgetItem* peakTime = m_stepTable->item(row, PeakTimeColumn);
+        peakTime->setText(peaks ? number(info.peakTime) : tr("— (monotone)"));
+        peakTime->setToolTip(peaks ? QString()
+                                   : tr("No overshoot: h approaches its final value from below, "
+                                        "so there is no peak time"));
         m_stepTable->item(row, PeakColumn)->setText(number(info.peak));
         m_stepTable->item(row, SteadyColumn)->setText(number(info.steadyState));
     };
