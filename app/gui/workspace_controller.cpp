@@ -675,20 +675,27 @@ void WorkspaceController::offerAutosaveRestore()
     if (!autosaveAvailable() || !s_dialogsEnabled)
         return;
     const QDateTime when = QFileInfo(autosavePath()).lastModified();
-    const auto answer = QMessageBox::question(
-        m_window, tr("Restore the last session?"),
+    // Window-modal, not a nested event loop: whatever else runs (a script taking screenshots)
+    // goes on while the question waits.
+    auto* box = new QMessageBox(
+        QMessageBox::Question, tr("Restore the last session?"),
         tr("The workbench did not close normally last time. Restore the session autosaved at "
            "%1?")
             .arg(QLocale().toString(when, QLocale::ShortFormat)),
-        QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes);
-    if (answer == QMessageBox::Yes) {
-        QString error;
-        if (!restoreAutosave(&error))
-            warn(tr("Restore the last session"), error);
-    } else {
-        removeAutosave();
-        m_foundAutosave = false;
-    }
+        QMessageBox::Yes | QMessageBox::No, m_window);
+    box->setDefaultButton(QMessageBox::Yes);
+    box->setAttribute(Qt::WA_DeleteOnClose);
+    connect(box, &QMessageBox::finished, this, [this, box] {
+        if (box->clickedButton() == box->button(QMessageBox::Yes)) {
+            QString error;
+            if (!restoreAutosave(&error))
+                warn(tr("Restore the last session"), error);
+        } else {
+            removeAutosave();
+            m_foundAutosave = false;
+        }
+    });
+    box->open();
 }
 
 void WorkspaceController::markCleanExit()
