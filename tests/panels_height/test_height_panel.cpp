@@ -11,6 +11,7 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QPushButton>
 #include <QSignalSpy>
 #include <QSlider>
 #include <QtTest/QtTest>
@@ -203,6 +204,20 @@ private slots:
         QVERIFY(!panel.compareSchemes());
     }
 
+    void fitShowsTheSettledResponse()
+    {
+        HeightControlPanel panel;
+        setUp(panel);
+        panel.setKp(0.2); // slow: t_s beyond the default 5 s window
+        const double settling = panel.response().step.info.settlingTime;
+        QVERIFY(settling > panel.stepDuration());
+        QSignalSpy edited(&panel, &HeightControlPanel::userEdited);
+        QTest::mouseClick(panel.fitButton(), Qt::LeftButton);
+        QVERIFY(panel.stepDuration() >= 1.5 * settling);
+        ARDRONE_COMPARE_NEAR(panel.stepPlot()->series(0).x.back(), panel.stepDuration(), 1e-9);
+        QCOMPARE(edited.count(), 1);
+    }
+
     void screenshots()
     {
         HeightControlPanel panel;
@@ -217,6 +232,11 @@ private slots:
         panel.setCompareSchemes(false);
         QApplication::processEvents();
         QVERIFY(panel.grab().save(QStringLiteral("/tmp/height-panel-scheme2.png")));
+        // A slow loop: settling beyond the window is said on the plot.
+        panel.setKp(0.2);
+        QApplication::processEvents();
+        QVERIFY(panel.grab().save(QStringLiteral("/tmp/height-panel-slow.png")));
+        panel.setKp(kKp);
         // A small laptop window: nothing clipped.
         panel.resize(1100, 680);
         QApplication::processEvents();

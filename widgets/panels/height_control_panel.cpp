@@ -41,6 +41,13 @@ constexpr int kControlsWidth = 390;    ///< [px] of the left column
 constexpr int kDigits = 4;
 /// Plot labels start this fraction of the window right of their point.
 constexpr double kLabelGap = 0.012;
+/// A mark further right than this fraction of the window gets its label on its left.
+constexpr double kLabelFlip = 0.7;
+/// The step plot's y range: kHeadroom times the highest peak, down to -kFloor times that;
+/// the overshoot label sits kLabelLift of it above the peak.
+constexpr double kHeadroom = 1.15;
+constexpr double kFloor = 0.04;
+constexpr double kLabelLift = 0.01;
 
 int sliderPosition(double gain)
 {
@@ -661,6 +668,12 @@ void HeightControlPanel::drawMarks()
     m_stepPlot->clearOverlays();
     std::vector<double> x, y;
     const auto inWindow = [window](double t) { return std::isfinite(t) && t <= window; };
+    // Room above the highest peak shown for the labels [m].
+    double highest = 1.0;
+    for (const lti::StepInfo* shown : {&info, &r.otherStep.info})
+        if (std::isfinite(shown->peak) && (shown == &info || r.config.withOther))
+            highest = std::max(highest, shown->peak);
+    const double top = kHeadroom * highest;
     const double t10 = r.step.riseLowTime;
     const double t90 = r.step.riseHighTime;
     if (std::isfinite(t10) && std::isfinite(t90)) {
@@ -675,10 +688,12 @@ void HeightControlPanel::drawMarks()
     if (inWindow(info.peakTime) && info.overshootPercent > 0.0) {
         x.push_back(info.peakTime);
         y.push_back(info.peak);
-        m_stepPlot->addText({info.peakTime + kLabelGap * window, info.peak},
+        // Above the peak and the 2 % band, so no line crosses the text.
+        const double above = std::max(info.peak, info.steadyState * (1.0 + height::kSettlingBand));
+        m_stepPlot->addText({info.peakTime + kLabelGap * window, above + kLabelLift * top},
                             tr("overshoot %1 %, peak t_p = %2 s")
                                 .arg(number(info.overshootPercent), number(info.peakTime)),
-                            Qt::AlignLeft | Qt::AlignVCenter);
+                            Qt::AlignLeft | Qt::AlignBottom);
     }
     const double yf = info.steadyState;
     if (std::isfinite(yf)) {
@@ -690,13 +705,19 @@ void HeightControlPanel::drawMarks()
         x.push_back(info.settlingTime);
         y.push_back(r.step.settlingValue);
         m_stepPlot->addVerticalLine(info.settlingTime, {}, Qt::DotLine);
-        m_stepPlot->addText(
-            {info.settlingTime + kLabelGap * window, yf * (1.0 - 2.0 * height::kSettlingBand)},
-            tr("settled (2 %) t_s = %1 s").arg(number(info.settlingTime)),
-            Qt::AlignLeft | Qt::AlignTop);
-    }
+        // Right of the line, or left of it near the end of the window.
+        const bool leftOfLine = info.settlingTime > kLabelFlip * window;
+        m_stepPlot->addText({info.settlingTime + (leftOfLine ? -kLabelGap : kLabelGap) * window,
+                             yf * (1.0 - 2.0 * height::kSettlingBand)},
+                            tr("settled (2 %) t_s = %1 s").arg(number(info.settlingTime)),
+                            (leftOfLine ? Qt::AlignRight : Qt::AlignLeft) | Qt::AlignTop);
+    } else if (std::isfinite(info.settlingTime) && std::isfinite(yf))
+        m_stepPlot->addText({(1.0 - kLabelGap) * window, yf * (1.0 - 2.0 * height::kSettlingBand)},
+                            tr("settles (2 %) at t_s = %1 s, beyond the plot: press Fit")
+                                .arg(number(info.settlingTime)),
+                            Qt::AlignRight | Qt::AlignTop);
     m_stepPlot->setSeriesData(kMarkSeries, x, y);
-    m_stepPlot->setHomeRange(std::make_pair(0.0, window), std::nullopt);
+    m_stepPlot->setHomeRange(std::make_pair(0.0, window), std::make_pair(-kFloor * top, top));
     m_stepPlot->resetView();
 }
 

@@ -55,6 +55,7 @@ public:
     QSlider* kdSlider() const { return m_kdSlider; }
     QComboBox* schemeComboBox() const { return m_scheme; }
     QCheckBox* compareCheckBox() const { return m_compare; }
+    QPushButton* fitButton() const { return m_fitDuration; }
     /// The closed loop shown, as plain text: "h/h_ref = (symbols) = (numbers)".
     QString transferFunctionText() const;
     /// The step-characteristics table as text, one "name [unit]: value" line per row.
