@@ -246,7 +246,10 @@ RootLocusPanel::RootLocusPanel(QWidget* parent) : QWidget(parent)
     m_loopText->setTextInteractionFlags(Qt::TextSelectableByMouse);
     controlsLayout->addWidget(m_loopText);
     m_readout = new QLabel(controls);
-    m_readout->setWordWrap(true);
+    // Plain text without word wrap, lines broken by hand: a rich-text label re-parses and lays
+    // out its HTML on every gain move, which cost as much as replotting two plots.
+    m_readout->setWordWrap(false);
+    m_readout->setTextFormat(Qt::PlainText);
     m_readout->setTextInteractionFlags(Qt::TextSelectableByMouse);
     controlsLayout->addWidget(m_readout);
     controlsLayout->addStretch(1);
@@ -645,18 +648,16 @@ void RootLocusPanel::updateGain()
         const std::vector<std::complex<double>> poles =
             rlocus::closedLoopRoots(m_loopData.num, m_loopData.den, c.kp, m_locus.sign);
         m_locusPlot->setMarkers(poles);
-        QString text =
-            tr("<b>k_p = %1</b><br>Closed-loop poles (damping ζ, natural frequency ω_n):")
-                .arg(c.kp, 0, 'g', 5);
+        QString text = tr("k_p = %1\nClosed-loop poles (damping ζ, natural frequency ω_n):")
+                           .arg(c.kp, 0, 'g', 5);
         if (exactDelay())
-            text += tr("<br><i>(poles and step with Pade order %1 standing in for the exact "
-                       "delay)</i>")
+            text += tr("\n(poles and step with Pade order %1 standing in for the exact delay)")
                         .arg(kExactStandInOrder);
         double slowest = 0.0;
         for (const lti::DampingInfo& info : lti::damping(poles)) {
             if (info.pole.imag() < -1e-12)
                 continue;
-            text += QStringLiteral("<br>&nbsp;&nbsp;%1 &nbsp;(ζ = %2, ω_n = %3 rad/s)")
+            text += QStringLiteral("\n   %1   (ζ = %2, ω_n = %3 rad/s)")
                         .arg(complexText(info.pole))
                         .arg(info.zeta, 0, 'g', 3)
                         .arg(info.wn, 0, 'g', 4);
@@ -670,11 +671,11 @@ void RootLocusPanel::updateGain()
             c.delay;
         const lti::TimeResponse response = lti::step(closed, duration, duration / kStepSamples);
         const lti::StepInfo info = lti::stepInfo(response.time, response.output);
-        text += tr("<br>Step: overshoot %1 %, rise time %2 s, settling time (2 %) %3 s")
+        text += tr("\nStep: overshoot %1 %, rise time %2 s,\n   settling time (2 %) %3 s")
                     .arg(info.overshootPercent, 0, 'g', 3)
                     .arg(info.riseTime, 0, 'g', 3)
                     .arg(info.settlingTime, 0, 'g', 3);
-        m_readout->setText(text);
+        setReadout(text, false);
         m_stepPlot->clearSeries();
         Series series;
         series.name = tr("k_p = %1").arg(c.kp, 0, 'g', 4);
@@ -696,8 +697,7 @@ void RootLocusPanel::updateGain()
         if (exactDelay())
             m_currentLabel += tr(" (≈ exact)");
     } catch (const std::exception& error) {
-        m_readout->setText(QStringLiteral("<span style='color:#d00000'>%1</span>")
-                               .arg(QString::fromUtf8(error.what()).toHtmlEscaped()));
+        setReadout(QString::fromUtf8(error.what()), true);
         m_currentMap = {};
         m_currentLabel.clear();
     }
@@ -859,6 +859,15 @@ void RootLocusPanel::redrawPoleZeroMap(bool refit)
         m_poleZeroPlot->setHomeRange(m_pzHomeX, m_pzHomeY);
         m_poleZeroPlot->resetView();
     }
+}
+
+void RootLocusPanel::setReadout(const QString& text, bool error)
+{
+    if (error != m_readoutError) {
+        m_readoutError = error;
+        m_readout->setStyleSheet(error ? QStringLiteral("color: #d00000") : QString());
+    }
+    m_readout->setText(text);
 }
 
 QString RootLocusPanel::readoutText() const

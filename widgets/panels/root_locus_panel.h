@@ -95,6 +95,7 @@ private:
     void syncSlider();
     void setKpValue(double kp);
     void edited();
+    void setReadout(const QString& text, bool error);
     void recomputePoleZeroItems();
     void refreshPoleZeroList();
     void redrawPoleZeroMap(bool refit);
@@ -133,6 +134,7 @@ private:
     rlocus::PoleZeroMap m_currentMap;
     QString m_currentLabel;
     bool m_syncing = false;
+    bool m_readoutError = false;
     bool m_quiet = false; ///< programmatic change: no userEdited
     int m_nextPzColor = 0;
     std::pair<double, double> m_pzHomeX, m_pzHomeY; ///< home view of the pole-zero map
