@@ -7,6 +7,7 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QEvent>
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
@@ -558,13 +559,26 @@ void HeightControlPanel::showResponse()
     m_diagram->setValues(r.config.kp, r.config.kd, r.config.mass);
 
     const QString kpUnit = first ? QStringLiteral("1/s") : QStringLiteral("N/m");
-    m_tfText->setText(QStringLiteral("<p style='margin:0'>h/h<sub>ref</sub> = %1</p>"
-                                     "<p style='margin-top:6px'>= %2</p>"
-                                     "<p style='margin-top:6px'>k<sub>p</sub> = %3 %4, "
-                                     "k<sub>d</sub> = %5 N s/m, m = %6 kg</p>")
-                          .arg(richMath(r.figures.symbolic.text()), richMath(r.numericText),
-                               number(r.config.kp), kpUnit, number(r.config.kd),
-                               number(r.config.mass)));
+    // Two stacked fractions: symbols, then numbers. The fraction bar is the numerator cell's
+    // bottom border, in the text colour of the palette.
+    const QString bar = palette().color(QPalette::WindowText).name();
+    const auto fraction = [&bar](const QString& lead, const QString& num, const QString& den) {
+        return QStringLiteral("<tr><td rowspan='2' valign='middle' align='right' "
+                              "style='padding-right:4px'>%1</td><td align='center' "
+                              "style='border-bottom:1px solid %2'>%3</td></tr>"
+                              "<tr><td align='center'>%4</td></tr>")
+            .arg(lead, bar, num, den);
+    };
+    m_tfText->setText(
+        QStringLiteral("<table cellspacing='0' cellpadding='1'>") +
+        fraction(QStringLiteral("h/h<sub>ref</sub> ="), richMath(r.figures.symbolic.num),
+                 richMath(r.figures.symbolic.den)) +
+        QStringLiteral("<tr><td colspan='2' style='font-size:4px'>&nbsp;</td></tr>") +
+        fraction(QStringLiteral("="), richMath(r.figures.closedLoop.num.toString()),
+                 richMath(r.figures.closedLoop.den.toString())) +
+        QStringLiteral("</table><p style='margin-top:6px'>k<sub>p</sub> = %1 %2, "
+                       "k<sub>d</sub> = %3 N s/m, m = %4 kg</p>")
+            .arg(number(r.config.kp), kpUnit, number(r.config.kd), number(r.config.mass)));
 
     QStringList poles;
     for (const std::complex<double>& p : r.figures.poles)
@@ -634,6 +648,13 @@ void HeightControlPanel::showResponse()
     if (r.config.withOther)
         m_stepPlot->setSeriesData(kOtherSeries, r.otherStep.time, r.otherStep.output);
     drawMarks();
+}
+
+void HeightControlPanel::changeEvent(QEvent* event)
+{
+    QWidget::changeEvent(event);
+    if (event->type() == QEvent::PaletteChange && !m_response.step.time.empty())
+        showResponse(); // the fraction bars take the text colour
 }
 
 void HeightControlPanel::rebuildSeries(int scheme, bool withOther)

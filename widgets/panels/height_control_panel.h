@@ -73,6 +73,9 @@ signals:
     /// After every edit the user makes (slider, spin box, scheme, overlay checkbox).
     void userEdited();
 
+protected:
+    void changeEvent(QEvent* event) override;
+
 private:
     void buildUi();
     int schemeNumber() const;
