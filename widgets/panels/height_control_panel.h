@@ -43,6 +43,7 @@ public:
     void setCompareSchemes(bool on);
     void setStepDuration(double duration);
 
+    /// kd is 0 while k_d still follows the mass (m * 5.82 1/s), as the workspace defines.
     io::HeightControlWorkspace workspaceState() const;
     /// Restores without emitting userEdited, then recomputes and redraws.
     void restoreWorkspaceState(const io::HeightControlWorkspace& state);
@@ -58,7 +59,8 @@ public:
     QPushButton* fitButton() const { return m_fitDuration; }
     /// The closed loop shown, as plain text: "h/h_ref = (symbols) = (numbers)".
     QString transferFunctionText() const;
-    /// The step-characteristics table as text, one "name [unit]: value" line per row.
+    /// The step-characteristics table as text, one "name [unit]: value" line per quantity
+    /// ("... | overlay value" when the other scheme is overlaid).
     QString stepInfoText() const;
     /// The inline message (empty when the gains are valid).
     QString errorText() const;
@@ -70,7 +72,8 @@ public slots:
     void setMass(double mass);
 
 signals:
-    /// After every edit the user makes (slider, spin box, scheme, overlay checkbox).
+    /// After every edit the user makes (slider, spin box, scheme, overlay checkbox, plot
+    /// length, Fit), refused ones included.
     void userEdited();
 
 protected:
