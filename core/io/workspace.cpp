@@ -607,13 +607,15 @@ std::string describeWorkspaceChange(const Workspace& a, const Workspace& b)
     check(a.experiments.kd != b.experiments.kd, "experiment k_d");
     check(a.identification.structure != b.identification.structure, "model structure");
     check(a.identification.crossValidation != b.identification.crossValidation, "cross-validation");
-    check(a.identification.uncheckedFlights != b.identification.uncheckedFlights,
-          "identified flights");
-    check(a.identification.windowFlight != b.identification.windowFlight, "shown flight");
     bool sameFiles = a.flights.size() == b.flights.size();
     for (std::size_t i = 0; sameFiles && i < a.flights.size(); ++i)
         sameFiles = a.flights[i].path == b.flights[i].path;
     check(!sameFiles, "flights");
+    // Loading or removing a flight also changes which flights are ticked and shown: one change.
+    check(sameFiles && a.identification.uncheckedFlights != b.identification.uncheckedFlights,
+          "identified flights");
+    check(sameFiles && a.identification.windowFlight != b.identification.windowFlight,
+          "shown flight");
     check(sameFiles && a.flights != b.flights, "identification window");
     check(a.window != b.window, "window layout");
     if (changed.empty())

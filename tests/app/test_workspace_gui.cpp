@@ -2,6 +2,9 @@
 // reopened in a fresh window and compared; missing flights reported; undo/redo of a gain edit
 // (a burst of edits is one step); the modified flag and title; autosave and restore after a
 // session that did not exit cleanly. QStandardPaths test mode: the user's settings stay untouched.
+// core/io before any Qt header: keep Qt's keyword macros away from the flight record.
+#include "core/io/flight_file.h"
+
 #include "app/gui/main_window.h"
 #include "app/gui/workspace_controller.h"
 #include "core/io/workspace.h"
@@ -22,6 +25,7 @@
 #include <QDoubleSpinBox>
 #include <QFile>
 #include <QLineEdit>
+#include <QMenu>
 #include <QStandardPaths>
 #include <QStatusBar>
 #include <QTabWidget>
@@ -29,8 +33,10 @@
 #include <QTemporaryDir>
 #include <QUndoStack>
 
+#include <cmath>
 #include <fstream>
 #include <memory>
+#include <random>
 
 using namespace ardrone;
 using app::MainWindow;
@@ -56,6 +62,41 @@ QString difference(const io::Workspace& a, const io::Workspace& b)
     for (const auto& item : nlohmann::json::diff(ja, jb))
         out << QString::fromStdString(item.dump());
     return out.join('\n');
+}
+
+constexpr double kSampleTime = 0.065; ///< s, the kit's navdata period
+
+/// A flight like the lab's (ground, 1 m from 5 s, 1.5 m from 15 s, landing descent from 26 s),
+/// with seeded sonar noise, written as `name` in `folder`.
+QString writeSyntheticFlight(const QString& folder, const QString& name)
+{
+    constexpr double kDuration = 31.0;     ///< s
+    constexpr double kLandingStart = 26.0; ///< s
+    constexpr double kDescentSpeed = 0.8;  ///< m/s
+    constexpr double kNoise = 0.003;       ///< m
+    std::mt19937 random(7);
+    std::normal_distribution<double> noise(0.0, kNoise);
+    io::FlightRecord record;
+    const int n = int(std::floor(kDuration / kSampleTime)) + 1;
+    record.channels = Eigen::MatrixXd::Zero(n, Eigen::Index(io::labSignalNames().size()));
+    for (int i = 0; i < n; ++i) {
+        const double t = i * kSampleTime;
+        double h = 0.0;
+        if (t >= 5.0 && t < kLandingStart)
+            h = (t < 15.0 ? 1.0 - 0.7 * std::exp(-(t - 5.0)) : 1.5 - 0.5 * std::exp(-(t - 15.0))) +
+                noise(random);
+        else if (t >= kLandingStart)
+            h = std::max(0.0, 1.5 - kDescentSpeed * (t - kLandingStart));
+        record.time.push_back(t);
+        record.height.push_back(h);
+        record.channels(i, io::kLabHeightColumn) = h;
+    }
+    record.signalNames = io::labSignalNames();
+    record.signalUnits = io::labSignalUnits();
+    record.heightColumn = io::kLabHeightColumn;
+    const QString path = QDir(folder).absoluteFilePath(name);
+    io::writeFlightFile(path.toStdString(), record);
+    return path;
 }
 
 io::Workspace withoutWindow(io::Workspace w)
@@ -87,6 +128,8 @@ private slots:
     void modifiedFlagAndTitle();
     void unsavedChangesCancelKeepsTheSession();
     void autosaveWrittenAndRestorable();
+    void undoOfFlightLoadAndWindowPick();
+    void recentWorkspacesMenu();
     void menuActionsHaveShortcutsAndTips();
 
 private:
@@ -411,6 +454,97 @@ void TestWorkspaceGui::autosaveWrittenAndRestorable()
     }
     auto window = newWindow();
     QVERIFY(!window->workspace()->autosaveAvailable());
+}
+
+void TestWorkspaceGui::undoOfFlightLoadAndWindowPick()
+{
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    const QString flight =
+        writeSyntheticFlight(dir.path(), QStringLiteral("height_step_1_0_0_5.mat"));
+    auto window = newWindow();
+    WorkspaceController* controller = window->workspace();
+    widgets::FlightLibrary& library = widgets::FlightLibrary::instance();
+
+    QVERIFY(window->experimentsPanel()->loadFlights({flight}));
+    controller->flushPendingEdit();
+    QCOMPARE(controller->undoStack()->undoText(), QStringLiteral("change of flights"));
+    const auto loaded = library.find(flight);
+    QVERIFY(loaded);
+    QVERIFY(!loaded->windowPicked);
+    const double detectedStart = loaded->windowStart;
+    const double detectedEnd = loaded->windowEnd;
+
+    window->identificationPanel()->setWindowFlight(flight);
+    QVERIFY(window->identificationPanel()->pickWindow(detectedStart + 1.0, detectedEnd - 1.0));
+    controller->flushPendingEdit();
+    QCOMPARE(controller->undoStack()->undoText(),
+             QStringLiteral("change of identification window"));
+
+    // Undo the pick: the detected window again; undo the load: no flight.
+    controller->undoAction()->trigger();
+    QVERIFY(library.find(flight));
+    QVERIFY(!library.find(flight)->windowPicked);
+    ARDRONE_COMPARE_NEAR(library.find(flight)->windowStart, detectedStart, 0.0);
+    controller->undoAction()->trigger();
+    QVERIFY(library.flights().empty());
+    // Redo both.
+    controller->redoAction()->trigger();
+    controller->redoAction()->trigger();
+    QVERIFY(library.find(flight));
+    QVERIFY(library.find(flight)->windowPicked);
+    ARDRONE_COMPARE_NEAR(library.find(flight)->windowStart, detectedStart + 1.0, 0.0);
+    ARDRONE_COMPARE_NEAR(library.find(flight)->windowEnd, detectedEnd - 1.0, 0.0);
+
+    // Saved beside the flight: the path is stored relative and found again from a copy of the
+    // folder elsewhere.
+    const QString file = dir.filePath(QStringLiteral("w.ardrone-lab.json"));
+    QVERIFY(controller->saveToFile(file));
+    QTemporaryDir moved;
+    QVERIFY(moved.isValid());
+    QVERIFY(QFile::copy(file, moved.filePath(QStringLiteral("w.ardrone-lab.json"))));
+    QVERIFY(QFile::copy(flight, moved.filePath(QStringLiteral("height_step_1_0_0_5.mat"))));
+    QVERIFY(controller->newWorkspace());
+    QVERIFY(library.flights().empty());
+    QString messages;
+    QVERIFY(controller->openFile(moved.filePath(QStringLiteral("w.ardrone-lab.json")), &messages));
+    QVERIFY2(messages.isEmpty(), qPrintable(messages));
+    const auto reopened = library.find(
+        QDir(moved.path()).absoluteFilePath(QStringLiteral("height_step_1_0_0_5.mat")));
+    QVERIFY(reopened);
+    QVERIFY(reopened->windowPicked);
+    ARDRONE_COMPARE_NEAR(reopened->windowStart, detectedStart + 1.0, 0.0);
+}
+
+void TestWorkspaceGui::recentWorkspacesMenu()
+{
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    auto window = newWindow();
+    WorkspaceController* controller = window->workspace();
+    QStringList files;
+    for (int i = 0; i < WorkspaceController::kMaxRecentWorkspaces + 2; ++i) {
+        files.prepend(dir.filePath(QStringLiteral("w%1.ardrone-lab.json").arg(i)));
+        window->rootLocusPanel()->setPadeOrder(1 + i % 9);
+        QVERIFY(controller->saveToFile(files.front()));
+    }
+    QCOMPARE(WorkspaceController::recentFiles(),
+             files.mid(0, WorkspaceController::kMaxRecentWorkspaces));
+
+    QMenu menu;
+    controller->populateRecentMenu(&menu);
+    QList<QAction*> actions = menu.actions();
+    // 8 files, a separator, "Clear list".
+    QCOMPARE(actions.size(), WorkspaceController::kMaxRecentWorkspaces + 2);
+    QCOMPARE(actions[2]->statusTip(), files[2]);
+    actions[2]->trigger(); // opens w7 (Pade order 8)
+    QCOMPARE(controller->currentFile(), files[2]);
+    QCOMPARE(controller->collect().rootLocus.padeOrder, 8);
+    QCOMPARE(WorkspaceController::recentFiles().front(), files[2]);
+
+    controller->populateRecentMenu(&menu);
+    menu.actions().back()->trigger(); // Clear list
+    QVERIFY(WorkspaceController::recentFiles().isEmpty());
 }
 
 void TestWorkspaceGui::menuActionsHaveShortcutsAndTips()

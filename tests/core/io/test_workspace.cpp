@@ -440,6 +440,7 @@ void TestWorkspace::changeDescription()
              QStringLiteral("several settings"));
     b = a;
     b.flights = {{"/a.mat", false, 0.0, 0.0}};
+    b.identification.windowFlight = "/a.mat"; // the new flight is shown: still one change
     QCOMPARE(QString::fromStdString(describeWorkspaceChange(a, b)), QStringLiteral("flights"));
     Workspace c = b;
     c.flights[0].windowPicked = true;
