@@ -17,7 +17,6 @@
 #include <QScrollArea>
 #include <QSignalBlocker>
 #include <QSlider>
-#include <QSplitter>
 #include <QTableWidget>
 #include <QVBoxLayout>
 
