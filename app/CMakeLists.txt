@@ -16,5 +16,9 @@ ardrone_set_warnings(ardrone_app)
 add_executable(ardrone-lab main.cpp ${CMAKE_SOURCE_DIR}/resources/resources.qrc)
 target_link_libraries(ardrone-lab PRIVATE ardrone_app)
 ardrone_set_warnings(ardrone-lab)
-install(TARGETS ardrone-lab RUNTIME DESTINATION bin)
-install(FILES ${CMAKE_SOURCE_DIR}/data/ardrone2-indoor-hull.json DESTINATION share/ardrone-lab)
+# Installed layout (packaging/ adds the desktop entry, metainfo and icons): bin/ardrone-lab and
+# share/ardrone-lab/ with the parameter file.
+include(GNUInstallDirs)
+install(TARGETS ardrone-lab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES ${CMAKE_SOURCE_DIR}/data/ardrone2-indoor-hull.json
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/ardrone-lab)
