@@ -39,6 +39,14 @@ struct PoleZeroMap {
 /// InputError for the exact delay (padeOrder 0 with tau > 0) or bad gains.
 PoleZeroMap closedLoopPoleZero(const height::HeightLoopConfig& config);
 
+/// The dominant closed-loop roots of D(s) + k N(s) e^(-s tau) = 0 (exact delay): the roots of
+/// the Pade loop padeNum/padeDen at k with |s| <= radius, each refined by Newton on the exact
+/// quasi-polynomial (refineDelayRoot); kept when converged inside the region, duplicates
+/// merged, sorted by decreasing real part.
+std::vector<Complex> dominantDelayRoots(const lti::Polynomial& num, const lti::Polynomial& den,
+                                        double delay, const lti::Polynomial& padeNum,
+                                        const lti::Polynomial& padeDen, double k, double radius);
+
 /// A k_max for drawing a locus when the user asks for "automatic": the larger of
 /// kAutoMinimumGain and kAutoGainMargin times the first stability-boundary crossing gain (or
 /// times the largest breakaway gain below kAutoSearchGain when the locus never crosses).

@@ -147,12 +147,33 @@ void TestRlocusPanel::workspaceDefaultsAndExactDelay()
     state.padeOrder = 0;                      // exact delay
     state.delay = ardrone::height::kKitDelay; // (the contract's default is 0: no delay)
     state.kp = 1.5;
+    panel.resize(1400, 850);
+    panel.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&panel));
     panel.restoreWorkspaceState(state);
     compareStates(panel.workspaceState(), state);
+    maybeScreenshot(panel, QStringLiteral("rlocus-panel-exact-delay.png"));
     // Automatic k_max: from the core's rule for the loop drawn (Pade 10 stands in).
     const ardrone::height::LocusLoop loop = ardrone::height::kitLocus(state.delay, 10);
     ARDRONE_COMPARE_REL(panel.locus().kMax, rlocus::automaticGainLimit(loop.num, loop.den), 0.0,
                         1e-12);
+    // The live poles are roots of the exact quasi-polynomial D(s) + k_p N(s) e^(-s tau).
+    const ardrone::height::LocusLoop exact = ardrone::height::kitLocus(state.delay, 0);
+    const ardrone::widgets::RootLocusPlot& pz = *panel.poleZeroPlot();
+    int live = -1;
+    for (int i = 0; i < pz.seriesCount(); ++i)
+        if (pz.series(i).name.startsWith(QStringLiteral("now: kit, k_p = 1.5, exact delay")) &&
+            !pz.series(i).name.endsWith(QStringLiteral("(zeros)")))
+            live = i;
+    QVERIFY(live >= 0);
+    QVERIFY(pz.series(live).x.size() >= 2);
+    for (std::size_t i = 0; i < pz.series(live).x.size(); ++i) {
+        const std::complex<double> root(pz.series(live).x[i], pz.series(live).y[i]);
+        const std::complex<double> residual =
+            exact.den(root) + 1.5 * exact.num(root) * std::exp(-root * state.delay);
+        const double size = std::abs(exact.den(root)) + 1.5 * std::abs(exact.num(root));
+        ARDRONE_COMPARE_NEAR(std::abs(residual) / size, 0.0, 1e-9);
+    }
     QVERIFY(!panel.findChild<QPushButton*>(QStringLiteral("poleZeroAdd"))->isEnabled());
     QVERIFY(!panel.addCurrentToPoleZeroMap());
 
@@ -178,6 +199,7 @@ void TestRlocusPanel::userEditedOnUserEditsOnly()
     panel.restoreWorkspaceState(nonDefaultState());
     panel.setMass(0.5);
     QCOMPARE(spy.count(), 0);
+    maybeScreenshot(panel, QStringLiteral("rlocus-panel-scheme2-requirements.png"));
 
     // Keyboard: the gain spin box, one step up.
     auto* kp = panel.findChild<QDoubleSpinBox*>(QStringLiteral("kp"));
@@ -219,6 +241,7 @@ void TestRlocusPanel::poleZeroMapOverlaysTwoLoops()
     panel.resize(1400, 850);
     panel.show();
     QVERIFY(QTest::qWaitForWindowExposed(&panel));
+    maybeScreenshot(panel, QStringLiteral("rlocus-panel-kit-default.png"));
     // The kit loop at k_p = 3.2 with Pade(3), then scheme 1 at k_p = 1.5 (the current loop).
     QString error;
     QVERIFY2(panel.addPoleZeroEntry(QStringLiteral("kit:3.2:3"), &error), qPrintable(error));

@@ -138,8 +138,8 @@ RootLocusPanel::RootLocusPanel(QWidget* parent) : QWidget(parent)
         m_pade->addItem(tr("Pade order %1").arg(order), order);
     m_pade->setCurrentIndex(m_pade->findData(height::kDefaultPadeOrder));
     m_pade->setToolTip(tr("Rational approximation of e^(−sτ) used for the locus, the poles and "
-                          "the step; 'Exact' draws the exact-delay locus (poles and step then "
-                          "use Pade order %1)")
+                          "the step; 'Exact' draws the exact-delay locus and its dominant "
+                          "roots (the step then uses Pade order %1)")
                            .arg(kExactStandInOrder));
     loopForm->addRow(tr("Delay &model:"), m_pade);
     m_exactOverlay = new QCheckBox(tr("Overlay the &exact-delay locus"), loopBox);
@@ -558,22 +558,31 @@ void RootLocusPanel::rebuildLocus()
             const QString approx = delayed ? tr(" with Pade(%1)").arg(c.padeOrder) : QString();
             m_locusPlot->addBranches(curvesOf(m_locus.branches), tr("locus") + approx);
         }
+        std::vector<std::complex<double>> special;
+        const height::LocusLoop plant = kit ? height::kitLocus(0.0, 1) : m_loopData;
         if (delayed && (exact || m_exactOverlay->isChecked())) {
-            const height::LocusLoop exactLoop = height::kitLocus(c.delay, 0);
+            m_exactLoop = height::kitLocus(c.delay, 0);
             rlocus::DelayLocusOptions delayOptions;
             delayOptions.kMax = m_kMaxUsed;
             delayOptions.padeOrders = {};
-            const rlocus::DelayLocus delayed =
-                rlocus::delayRootLocus(exactLoop.num, exactLoop.den, exactLoop.delay, delayOptions);
-            if (exact)
-                m_locusPlot->addBranches(curvesOf(delayed.branches), tr("locus, exact delay"));
-            else
-                m_locusPlot->addBranches(curvesOf(delayed.branches), tr("exact delay"),
+            const rlocus::DelayLocus delayLocus = rlocus::delayRootLocus(
+                m_exactLoop.num, m_exactLoop.den, m_exactLoop.delay, delayOptions);
+            m_exactRadius = delayLocus.regionRadius;
+            if (exact) {
+                m_locusPlot->addBranches(curvesOf(delayLocus.branches), tr("locus, exact delay"));
+                // Clicks pick among the exact roots; the special points are the exact ones.
+                m_locus.branches = delayLocus.branches;
+                m_locus.breakaways = delayLocus.breakaways;
+                m_locus.crossings = delayLocus.crossings;
+            } else {
+                m_locusPlot->addBranches(curvesOf(delayLocus.branches), tr("exact delay"),
                                          QColor(128, 128, 128), Qt::DashLine);
+            }
         }
-        m_locusPlot->addPoles(m_locus.poles, tr("open-loop poles"));
-        m_locusPlot->addZeros(m_locus.zeros, tr("open-loop zeros"));
-        std::vector<std::complex<double>> special;
+        // With the exact delay the open-loop poles and zeros are the plant's (e^(-s tau) has
+        // none); the Pade stand-in's would only clutter the view.
+        m_locusPlot->addPoles(exact ? plant.den.roots() : m_locus.poles, tr("open-loop poles"));
+        m_locusPlot->addZeros(exact ? plant.num.roots() : m_locus.zeros, tr("open-loop zeros"));
         for (const rlocus::Breakaway& b : m_locus.breakaways)
             special.push_back(b.point);
         for (const rlocus::Crossing& crossing : m_locus.crossings) {
@@ -584,22 +593,26 @@ void RootLocusPanel::rebuildLocus()
         // Default view: the dominant part (special points and the plant's own poles, not the
         // far Pade poles), with room around it.
         std::vector<std::complex<double>> dominant = special;
-        const height::LocusLoop plant = kit ? height::kitLocus(0.0, 1) : m_loopData;
         for (const auto& pole : rlocus::closedLoopRoots(plant.num, plant.den, 0.0))
             dominant.push_back(pole);
+        // The schemes' closed-loop poles at the current gain (the kit's include far Pade poles).
+        if (!kit)
+            for (const auto& pole : rlocus::closedLoopRoots(m_loopData.num, m_loopData.den, c.kp))
+                dominant.push_back(pole);
         double scale = 1.0;
         for (const auto& z : dominant)
             scale = std::max(scale, std::abs(z));
         scale *= kViewMargin;
         m_locusPlot->setHomeRange(std::make_pair(-scale, 0.4 * scale),
                                   std::make_pair(-0.7 * scale, 0.7 * scale));
-        if (m_locus.asymptotes.count > 0)
+        if (m_locus.asymptotes.count > 0 && !exact)
             m_locusPlot->setAsymptotes(m_locus.asymptotes.centroid, m_locus.asymptotes.anglesDeg);
         else
             m_locusPlot->setAsymptotes(std::nullopt, {});
+        const height::LocusLoop& shown = exact ? m_exactLoop : m_loopData;
         QString text = tr("<b>%1</b><br>Characteristic equation: <tt>%2</tt>")
-                           .arg(QString::fromStdString(m_loopData.description).toHtmlEscaped(),
-                                QString::fromStdString(m_loopData.characteristic).toHtmlEscaped());
+                           .arg(QString::fromStdString(shown.description).toHtmlEscaped(),
+                                QString::fromStdString(shown.characteristic).toHtmlEscaped());
         if (m_kMax->value() <= 0.0)
             text += tr("<br>k_p drawn up to %1 (automatic)").arg(m_kMaxUsed, 0, 'g', 4);
         m_loopText->setText(text);
@@ -645,13 +658,18 @@ void RootLocusPanel::updateGain()
         return;
     const height::HeightLoopConfig c = config();
     try {
+        const bool exact = exactDelay();
         const std::vector<std::complex<double>> poles =
-            rlocus::closedLoopRoots(m_loopData.num, m_loopData.den, c.kp, m_locus.sign);
+            exact ? rlocus::dominantDelayRoots(m_exactLoop.num, m_exactLoop.den, m_exactLoop.delay,
+                                               m_loopData.num, m_loopData.den, c.kp, m_exactRadius)
+                  : rlocus::closedLoopRoots(m_loopData.num, m_loopData.den, c.kp, m_locus.sign);
         m_locusPlot->setMarkers(poles);
         QString text = tr("k_p = %1\nClosed-loop poles (damping ζ, natural frequency ω_n):")
                            .arg(c.kp, 0, 'g', 5);
-        if (exactDelay())
-            text += tr("\n(poles and step with Pade order %1 standing in for the exact delay)")
+        if (exact)
+            text += tr("\n(exact delay: the roots with |s| ≤ %1 rad/s;\n the step uses Pade "
+                       "order %2 for e^(−sτ))")
+                        .arg(m_exactRadius, 0, 'g', 3)
                         .arg(kExactStandInOrder);
         double slowest = 0.0;
         for (const lti::DampingInfo& info : lti::damping(poles)) {
@@ -686,16 +704,21 @@ void RootLocusPanel::updateGain()
         m_stepPlot->addHorizontalLine(1.0);
         m_stepPlot->resetView();
 
-        m_currentMap = rlocus::closedLoopPoleZero(c);
+        if (exact)
+            m_currentMap = {poles, m_exactLoop.num.roots()};
+        else
+            m_currentMap = rlocus::closedLoopPoleZero(c);
         rlocus::PoleZeroEntry entry;
         entry.loop = c.loop;
         entry.kp = c.kp;
         entry.kd = c.loop == height::LoopKind::Kit ? 0.0 : m_kd->value();
         entry.padeOrder = c.padeOrder;
         entry.delay = c.delay;
-        m_currentLabel = tr("now: %1").arg(QString::fromStdString(rlocus::poleZeroLabel(entry)));
-        if (exactDelay())
-            m_currentLabel += tr(" (≈ exact)");
+        m_currentLabel =
+            exact ? tr("now: kit, k_p = %1, exact delay (|s| ≤ %2)")
+                        .arg(c.kp, 0, 'g', 4)
+                        .arg(m_exactRadius, 0, 'g', 3)
+                  : tr("now: %1").arg(QString::fromStdString(rlocus::poleZeroLabel(entry)));
     } catch (const std::exception& error) {
         setReadout(QString::fromUtf8(error.what()), true);
         m_currentMap = {};

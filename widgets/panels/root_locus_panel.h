@@ -128,8 +128,10 @@ private:
     RootLocusPlot* m_poleZeroPlot = nullptr;
     rlocus::RootLocus m_locus;
     height::LocusLoop m_loopData;
-    double m_kpValue = 1.0;   ///< the exact gain (the spin box shows it rounded)
-    double m_kMaxUsed = 10.0; ///< the k_max the locus was drawn to (automatic resolved)
+    height::LocusLoop m_exactLoop; ///< kit with the exact delay (exact mode and overlay)
+    double m_exactRadius = 0.0;    ///< |s| bound [rad/s] of the exact roots followed
+    double m_kpValue = 1.0;        ///< the exact gain (the spin box shows it rounded)
+    double m_kMaxUsed = 10.0;      ///< the k_max the locus was drawn to (automatic resolved)
     std::vector<PoleZeroItem> m_pzItems;
     rlocus::PoleZeroMap m_currentMap;
     QString m_currentLabel;
