@@ -88,7 +88,7 @@ struct FlightWorkspace {
     double windowEnd = 0.0;   ///< [s], when picked
 };
 
-/// Main window.
+/// Main window (restored on opening; not part of undo or of the modified flag).
 struct WindowWorkspace {
     std::string currentPanel = "Model";      ///< tab title
     int x = 0, y = 0, width = 0, height = 0; ///< geometry [px]; width 0 = the default size
@@ -122,7 +122,8 @@ void saveWorkspace(const std::string& path, const Workspace& workspace);
 std::string describeWorkspaceChange(const Workspace& before, const Workspace& after);
 
 /// Exact comparison of every field (a saved and reopened workspace compares equal: the JSON
-/// keeps every double to the last bit).
+/// keeps every double to the last bit). A flight's window counts only when picked (otherwise it
+/// is the detected one, recomputed on loading).
 bool operator==(const ModelWorkspace& a, const ModelWorkspace& b);
 bool operator==(const HeightControlWorkspace& a, const HeightControlWorkspace& b);
 bool operator==(const RootLocusWorkspace& a, const RootLocusWorkspace& b);
