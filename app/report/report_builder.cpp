@@ -667,10 +667,10 @@ ReportResult ReportBuilder::build(const ProgressCallback& progressCallback)
         t.title = "Closed loops h/h_ref of the two schemes";
         t.headers = {"Scheme",      "Symbolic", "Numeric",       "Poles [1/s]",    "Zeros [1/s]",
                      "ω_n [rad/s]", "ζ",        "Overshoot [%]", "Settling 2% [s]"};
-        t.compact = true;
+        t.transposed = true;
         for (const height::SchemeFigures* f : {&cmp.scheme1, &cmp.scheme2}) {
             const lti::StepInfo info = lti::stepInfo(f->closedLoop);
-            t.rows.push_back({f->name == "scheme1" ? "1 (Fig. 2)" : "2 (Fig. 3)",
+            t.rows.push_back({f->name == "scheme1" ? "Scheme 1 (Fig. 2)" : "Scheme 2 (Fig. 3)",
                               f->symbolic.text(), tfText(f->closedLoop), rootsText(f->poles),
                               rootsText(f->zeros),
                               num(f->naturalFrequency) + " = " + f->naturalFrequencyText,
@@ -979,7 +979,7 @@ ReportResult ReportBuilder::build(const ProgressCallback& progressCallback)
                        "Settling flight [s]",
                        "Settling sim [s]",
                        "Settling theory [s]"};
-        cmp.compact = true;
+        cmp.transposed = true;
         for (const RowResult& r : rows) {
             if (!r.comparison)
                 continue;

@@ -2,11 +2,15 @@
 
 #include "core/common/format.h"
 
+#include <cctype>
 #include <sstream>
 
 namespace ardrone::report {
 
 namespace {
+
+/// Cells up to this many bytes (numbers, names) are kept on one line in the PDF.
+constexpr std::size_t kShortCellChars = 14;
 
 std::string csvField(const std::string& text)
 {
@@ -69,22 +73,57 @@ std::string tableCsv(const ReportTable& table)
 
 std::string tableHtml(const ReportTable& table)
 {
+    // What the PDF shows: the table, or for a transposed one its columns as rows.
+    std::vector<std::string> headers = table.headers;
+    std::vector<std::vector<std::string>> rows = table.rows;
+    if (table.transposed && !headers.empty()) {
+        headers = {""};
+        // "k_p" and "0.5" head a column as "k_p = 0.5"; "Scheme 1" stays as it is.
+        const std::string& name = table.headers[0];
+        for (const auto& row : table.rows) {
+            const std::string cell = row.empty() ? "" : row[0];
+            if (cell.rfind(name, 0) == 0)
+                headers.push_back(cell);
+            else if (!cell.empty() && std::isdigit(static_cast<unsigned char>(cell[0])))
+                headers.push_back(name + " = " + cell);
+            else
+                headers.push_back(name + " " + cell);
+        }
+        rows.clear();
+        for (std::size_t c = 1; c < table.headers.size(); ++c) {
+            std::vector<std::string> line = {table.headers[c]};
+            for (const auto& row : table.rows)
+                line.push_back(c < row.size() ? row[c] : "");
+            rows.push_back(std::move(line));
+        }
+    }
     std::ostringstream out;
     const char* size = table.compact ? "7pt" : "8.5pt";
     out << "<p class=\"caption\" style=\"" << roleStyle(kRoleTableCaption) << "\"><b>Table:</b> "
         << escapeHtml(table.title) << "</p>\n"
         << "<table class=\"data\" border=\"1\" cellspacing=\"0\" cellpadding=\"2\" "
         // Wide tables take the whole text width so headers do not break inside words.
-        << (table.headers.size() > 6 ? "width=\"100%\" " : "") << "style=\"font-size:" << size
+        << (headers.size() > 6 ? "width=\"100%\" " : "") << "style=\"font-size:" << size
         << "; border-collapse:collapse;\">\n<thead><tr>";
-    for (const auto& header : table.headers)
+    for (const auto& header : headers)
         out << "<th bgcolor=\"#e8e8e8\">" << escapeHtml(header) << "</th>";
     out << "</tr></thead>\n<tbody>";
-    for (const auto& row : table.rows) {
+    // Columns of short cells (numbers) are right-aligned; short cells never break, long text
+    // wraps.
+    std::vector<bool> rightAligned(headers.size(), true);
+    for (const auto& row : rows)
+        for (std::size_t i = 0; i < row.size() && i < rightAligned.size(); ++i)
+            if (row[i].size() > kShortCellChars)
+                rightAligned[i] = false;
+    for (const auto& row : rows) {
         out << "<tr>";
-        for (std::size_t i = 0; i < row.size(); ++i)
-            out << (i == 0 ? "<td><b>" : "<td align=\"right\">") << escapeHtml(row[i])
-                << (i == 0 ? "</b></td>" : "</td>");
+        for (std::size_t i = 0; i < row.size(); ++i) {
+            const bool shortCell = row[i].size() <= kShortCellChars;
+            const bool right = i > 0 && i < rightAligned.size() && rightAligned[i];
+            out << "<td" << (right ? " align=\"right\"" : "")
+                << (shortCell ? " style=\"white-space:nowrap;\"" : "") << ">"
+                << (i == 0 ? "<b>" : "") << escapeHtml(row[i]) << (i == 0 ? "</b>" : "") << "</td>";
+        }
         out << "</tr>\n";
     }
     out << "</tbody></table>\n";

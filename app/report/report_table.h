@@ -15,6 +15,9 @@ struct ReportTable {
     std::vector<std::vector<std::string>> rows; ///< each as long as headers
     std::string note;                           ///< one line under the table (may be empty)
     bool compact = false;                       ///< smaller font (wide matrices such as A)
+    /// The PDF shows the columns as rows ("<first header> <first cell>" heads each column), for
+    /// a few rows with many columns; the CSV keeps the rows.
+    bool transposed = false;
 };
 
 /// Roles of the PDF's paragraphs, carried through the HTML as `-qt-user-state` (the block's
