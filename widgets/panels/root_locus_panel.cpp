@@ -141,7 +141,7 @@ RootLocusPanel::RootLocusPanel(QWidget* parent) : QWidget(parent)
                           "the step; 'Exact' draws the exact-delay locus and its dominant "
                           "roots (the step then uses Pade order %1)")
                            .arg(kExactStandInOrder));
-    loopForm->addRow(tr("Delay &model:"), m_pade);
+    loopForm->addRow(tr("Delay mode&l:"), m_pade);
     m_exactOverlay = new QCheckBox(tr("Overlay the &exact-delay locus"), loopBox);
     m_exactOverlay->setChecked(true);
     m_exactOverlay->setToolTip(tr("Draw the locus of the exact delay e^(−sτ) (grey, dashed) over "
@@ -157,7 +157,7 @@ RootLocusPanel::RootLocusPanel(QWidget* parent) : QWidget(parent)
     loopForm->addRow(tr("k_p ma&x:"), m_kMax);
     controlsLayout->addWidget(loopBox);
 
-    auto* gainBox = new QGroupBox(tr("Gain k_p"), controls);
+    auto* gainBox = new QGroupBox(tr("Gain k_&p"), controls);
     auto* gainLayout = new QVBoxLayout(gainBox);
     m_kp = new QDoubleSpinBox(gainBox);
     m_kp->setRange(kMinKp, kMaxKp);
@@ -225,7 +225,7 @@ RootLocusPanel::RootLocusPanel(QWidget* parent) : QWidget(parent)
     auto* pzButtons = new QHBoxLayout;
     m_pzRemove = new QPushButton(tr("&Remove"), pzBox);
     m_pzRemove->setToolTip(tr("Remove the selected loop from the pole-zero map (Delete)"));
-    m_pzClear = new QPushButton(tr("C&lear"), pzBox);
+    m_pzClear = new QPushButton(tr("&Clear all"), pzBox);
     m_pzClear->setToolTip(tr("Remove every added loop (the current loop stays)"));
     pzButtons->addWidget(m_pzRemove);
     pzButtons->addWidget(m_pzClear);
