@@ -5,7 +5,9 @@ file(GLOB_RECURSE ARDRONE_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_D
 file(GLOB_RECURSE ARDRONE_APP_HEADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
 list(REMOVE_ITEM ARDRONE_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 # Everything but main() in a library so GUI and end-to-end tests can link it.
-add_library(ardrone_app STATIC ${ARDRONE_APP_SOURCES} ${ARDRONE_APP_HEADERS})
+# The icons (resources.qrc) live in the library too: the GUI tests show the same window.
+add_library(ardrone_app STATIC ${ARDRONE_APP_SOURCES} ${ARDRONE_APP_HEADERS}
+  ${CMAKE_SOURCE_DIR}/resources/resources.qrc)
 target_include_directories(ardrone_app PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(ardrone_app PUBLIC ardrone_widgets Qt6::Network)
 target_compile_definitions(ardrone_app PUBLIC
@@ -13,7 +15,7 @@ target_compile_definitions(ardrone_app PUBLIC
   ARDRONE_SOURCE_DATA_DIR="${CMAKE_SOURCE_DIR}/data")
 ardrone_set_warnings(ardrone_app)
 
-add_executable(ardrone-lab main.cpp ${CMAKE_SOURCE_DIR}/resources/resources.qrc)
+add_executable(ardrone-lab main.cpp)
 target_link_libraries(ardrone-lab PRIVATE ardrone_app)
 ardrone_set_warnings(ardrone-lab)
 # Installed layout (packaging/ adds the desktop entry, metainfo and icons): bin/ardrone-lab and

@@ -1,8 +1,10 @@
 // ardrone-lab: the workbench window, or with a COMMAND the same computations headless.
 #include "app/cli/commands.h"
 #include "app/gui/main_window.h"
+#include "app/gui/workspace_controller.h"
 
 #include <QApplication>
+#include <QTimer>
 
 #include <cstdlib>
 #include <cstring>
@@ -18,6 +20,15 @@ bool displayAvailable()
            std::getenv("QT_QPA_PLATFORM");
 }
 
+/// `ardrone-lab lab.ardrone-lab.json` (a double-click in the file manager) opens the workspace.
+bool isWorkspaceArgument(const char* argument)
+{
+    const std::string text(argument);
+    const std::string suffix = ".json";
+    return text.size() > suffix.size() &&
+           text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
 bool argumentsAskForPlatform(int argc, char** argv)
 {
     for (int i = 1; i < argc; ++i)
@@ -31,7 +42,8 @@ bool argumentsAskForPlatform(int argc, char** argv)
 int main(int argc, char** argv)
 {
     using namespace ardrone::cli;
-    if (argc > 1 && argv[1][0] != '-') {
+    const char* workspaceFile = argc > 1 && isWorkspaceArgument(argv[1]) ? argv[1] : nullptr;
+    if (argc > 1 && argv[1][0] != '-' && !workspaceFile) {
         const Command* command = findCommand(argv[1]);
         if (!command) {
             std::cerr << "ardrone-lab: unknown command '" << argv[1]
@@ -59,7 +71,14 @@ int main(int argc, char** argv)
     QApplication::setApplicationName(QStringLiteral("ardrone-lab"));
     QApplication::setOrganizationName(QStringLiteral("ardrone-lab"));
     QApplication::setApplicationDisplayName(QStringLiteral("AR.Drone Lab Workbench"));
+    // Wayland and the task bar match the window to packaging/<id>.desktop by this name.
+    QGuiApplication::setDesktopFileName(QStringLiteral("io.github.ardronelab.Workbench"));
     ardrone::app::MainWindow window;
     window.show();
+    if (workspaceFile) {
+        const QString path = QString::fromLocal8Bit(workspaceFile);
+        // After the event loop starts, so an error dialog has its window.
+        QTimer::singleShot(0, &window, [&window, path] { window.workspace()->openFile(path); });
+    }
     return QApplication::exec();
 }

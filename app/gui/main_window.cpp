@@ -21,6 +21,13 @@
 #include <QTabWidget>
 #include <QTimer>
 
+// The icons are compiled into the static library ardrone_app: its resources need an explicit
+// registration (outside any namespace) before the first use.
+static void registerAppResources()
+{
+    Q_INIT_RESOURCE(resources);
+}
+
 namespace ardrone::app {
 
 namespace {
@@ -31,6 +38,7 @@ constexpr int kDefaultHeight = 900;
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_tabs(new QTabWidget(this))
 {
     setWindowTitle(tr("AR.Drone Lab Workbench"));
+    registerAppResources();
     setWindowIcon(QIcon(QStringLiteral(":/icons/ardrone-lab.svg")));
     m_tabs->setDocumentMode(true);
     setCentralWidget(m_tabs);

@@ -9,6 +9,7 @@
 /// an older version still opens); a present field of the wrong type or out of range is refused
 /// naming the file and the field path ("lab.json: field 'rootLocus.padeOrder' must be an
 /// integer in 0..10 (got 12)").
+#include "core/height/kit_loop.h"
 #include "core/model/parameters.h"
 
 #include <nlohmann/json.hpp>
@@ -41,13 +42,13 @@ struct HeightControlWorkspace {
 
 /// Root-locus and pole-zero panel (handout 2.11, 3.2).
 struct RootLocusWorkspace {
-    std::string loop = "kit"; ///< "scheme1", "scheme2", "kit"
-    double kp = 1.0;          ///< the gain on the locus
-    double kd = 0.0;          ///< [N s/m], schemes; 0 = the default
-    double delay = 0.0;       ///< tau [s] in the loop
-    int padeOrder = 3;        ///< 1..10, 0 = exact
-    bool exactOverlay = true; ///< draw the exact-delay locus over the Pade one
-    double kMax = 0.0;        ///< largest gain drawn; 0 = automatic
+    std::string loop = "kit";         ///< "scheme1", "scheme2", "kit"
+    double kp = 1.0;                  ///< the gain on the locus
+    double kd = 0.0;                  ///< [N s/m], schemes; 0 = the default
+    double delay = height::kKitDelay; ///< tau [s] in the loop (the kit's 4 Ts)
+    int padeOrder = 3;                ///< 1..10, 0 = exact
+    bool exactOverlay = true;         ///< draw the exact-delay locus over the Pade one
+    double kMax = 0.0;                ///< largest gain drawn; 0 = automatic
     bool overshootRequirement = false;
     double maxOvershootPercent = 10.0; ///< [%]
     bool settlingRequirement = false;

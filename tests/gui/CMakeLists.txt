@@ -1,6 +1,5 @@
 # Screenshot helper for tests/gui/screenshots.sh: opens the workbench window and saves one PNG
 # per panel (not a CTest test: it needs a real X server, see the script).
-add_executable(ardrone-screenshots screenshots_main.cpp ${CMAKE_SOURCE_DIR}/resources/resources.qrc)
-set_target_properties(ardrone-screenshots PROPERTIES AUTORCC ON)
+add_executable(ardrone-screenshots screenshots_main.cpp)
 target_link_libraries(ardrone-screenshots PRIVATE ardrone_app)
 ardrone_set_warnings(ardrone-screenshots)
