@@ -42,6 +42,17 @@ std::string messageOf(const SchemeResponseConfig& config)
     return {};
 }
 
+/// Scheme `scheme` at the test's gains kKp, kKd and mass kMass.
+SchemeResponseConfig testConfig(int scheme)
+{
+    SchemeResponseConfig config;
+    config.scheme = scheme;
+    config.kp = kKp;
+    config.kd = kKd;
+    config.mass = kMass;
+    return config;
+}
+
 } // namespace
 
 class TestSchemeResponse : public QObject {
@@ -49,11 +60,7 @@ class TestSchemeResponse : public QObject {
 private slots:
     void scheme1StepMatchesTheClosedForm()
     {
-        SchemeResponseConfig config;
-        config.scheme = 1;
-        config.kp = kKp;
-        config.kd = kKd;
-        config.mass = kMass;
+        SchemeResponseConfig config = testConfig(1);
         const SchemeResponse r = schemeResponse(config);
         const double wn = std::sqrt(kKp * kKd / kMass);
         const double zeta = 0.5 * std::sqrt(kKd / (kMass * kKp));
@@ -83,11 +90,7 @@ private slots:
 
     void scheme2StepHasItsZero()
     {
-        SchemeResponseConfig config;
-        config.scheme = 2;
-        config.kp = kKp;
-        config.kd = kKd;
-        config.mass = kMass;
+        SchemeResponseConfig config = testConfig(2);
         config.withOther = true;
         const SchemeResponse r = schemeResponse(config);
         for (std::size_t i = 0; i < r.step.time.size(); i += 50)
@@ -118,10 +121,7 @@ private slots:
 
     void suggestedDurationShowsTheSettledResponse()
     {
-        SchemeResponseConfig config;
-        config.kp = kKp;
-        config.kd = kKd;
-        config.mass = kMass;
+        SchemeResponseConfig config = testConfig(1);
         const SchemeResponse r = schemeResponse(config);
         const double window = suggestedStepDuration(r);
         QVERIFY(window >= 1.5 * r.step.info.settlingTime);
