@@ -204,6 +204,25 @@ private slots:
         QVERIFY(!panel.compareSchemes());
     }
 
+    void typingKpKeepsEveryKeystroke()
+    {
+        // Each keystroke recomputes the loop; the spin box must keep the text being typed
+        // (a rewrite of its suffix used to turn "2.5" into 2).
+        HeightControlPanel panel;
+        setUp(panel);
+        for (const QString& scheme : {QStringLiteral("scheme1"), QStringLiteral("scheme2")}) {
+            panel.setScheme(scheme);
+            QDoubleSpinBox* kp = panel.kpSpinBox();
+            kp->selectAll();
+            QTest::keyClicks(kp, QStringLiteral("2.5"));
+            ARDRONE_COMPARE_NEAR(panel.kp(), 2.5, 1e-12);
+            kp->selectAll();
+            QTest::keyClicks(kp, QStringLiteral("0.75"));
+            ARDRONE_COMPARE_NEAR(panel.kp(), 0.75, 1e-12);
+            QVERIFY(panel.errorText().isEmpty());
+        }
+    }
+
     void fitShowsTheSettledResponse()
     {
         HeightControlPanel panel;

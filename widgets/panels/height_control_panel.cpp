@@ -502,7 +502,10 @@ void HeightControlPanel::syncControls()
 {
     m_syncing = true;
     const bool first = schemeNumber() == 1;
-    m_kpSpin->setSuffix(first ? QStringLiteral(" 1/s") : QStringLiteral(" N/m"));
+    // setSuffix() rewrites the text: only on a change of scheme, never while the user types.
+    const QString suffix = first ? QStringLiteral(" 1/s") : QStringLiteral(" N/m");
+    if (m_kpSpin->suffix() != suffix)
+        m_kpSpin->setSuffix(suffix);
     m_kpSpin->setToolTip(
         first ? tr("Outer proportional gain k_p [1/s] of scheme 1: the speed reference is "
                    "k_p (h_ref − h). Must be > 0")
