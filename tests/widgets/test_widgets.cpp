@@ -63,6 +63,7 @@ private slots:
     void plotExportRejectsUnknownSuffix();
     void plotCsvHasHeaderAndData();
     void plotThemeFollowsPalette();
+    void plotExplicitThemeColoursFollowTheTheme();
     void plotResetViewShowsAllData();
     void matrixTableLabelsSymbolsAndTsv();
     void parameterFormShowsInlineErrors();
@@ -158,6 +159,50 @@ void TestWidgets::plotThemeFollowsPalette()
     plot.setPalette(light);
     QVERIFY(!plot.theme().isDark);
     QCOMPARE(plot.customPlot()->axisRect()->backgroundBrush().color(), PlotTheme::light().plotArea);
+}
+
+void TestWidgets::plotExplicitThemeColoursFollowTheTheme()
+{
+    // Panels colour series with theme().seriesColor(i) when they draw: after a switch to the
+    // dark theme (or for a white export of a dark plot) that colour becomes the other theme's.
+    PlotWidget plot;
+    QPalette light;
+    light.setColor(QPalette::Window, QColor(240, 240, 240));
+    plot.setPalette(light);
+    Series series;
+    series.name = QStringLiteral("flight");
+    series.x = {0.0, 1.0};
+    series.y = {0.0, 1.0};
+    series.color = plot.theme().seriesColor(3);
+    plot.addSeries(series);
+    QColor fill = plot.theme().seriesColor(1);
+    fill.setAlpha(40);
+    plot.addRegion({0.0, 1.0, 1.0}, {0.0, 0.0, 1.0}, fill);
+    Series fixed = series;
+    fixed.color = QColor(12, 34, 56); // not a theme colour: kept
+    plot.addSeries(fixed);
+    auto* graph = plot.customPlot()->graph(0);
+    QCOMPARE(graph->pen().color(), PlotTheme::light().seriesColor(3));
+
+    QPalette dark;
+    dark.setColor(QPalette::Window, QColor(30, 30, 30));
+    plot.setPalette(dark);
+    QCOMPARE(graph->pen().color(), PlotTheme::dark().seriesColor(3));
+    QCOMPARE(plot.customPlot()->graph(1)->pen().color(), QColor(12, 34, 56));
+    QColor darkFill = PlotTheme::dark().seriesColor(1);
+    darkFill.setAlpha(40);
+    QCOMPARE(PlotTheme::dark().adapt(fill), darkFill);
+    QCOMPARE(PlotTheme::light().adapt(darkFill), fill);
+
+    // A white export of the dark plot draws with the light colours, then the screen's again.
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    ExportOptions options;
+    options.lightTheme = true;
+    QString error;
+    QVERIFY2(plot.exportImage(dir.filePath(QStringLiteral("f.png")), options, &error),
+             qPrintable(error));
+    QCOMPARE(graph->pen().color(), PlotTheme::dark().seriesColor(3));
 }
 
 void TestWidgets::plotResetViewShowsAllData()

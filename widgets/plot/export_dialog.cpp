@@ -12,6 +12,7 @@
 #include <QLineEdit>
 #include <QPushButton>
 #include <QRegularExpression>
+#include <QSignalBlocker>
 #include <QSpinBox>
 
 namespace ardrone::widgets {
@@ -25,6 +26,8 @@ constexpr int kDefaultWidthPx = 800;
 constexpr int kDefaultHeightPx = 500;
 
 const char* const kSuffixes[] = {"png", "pdf", "svg"};
+/// Words of the figure title kept in the suggested file name.
+constexpr int kMaxFileNameWords = 6;
 } // namespace
 
 ExportDialog::ExportDialog(const QString& figureTitle, QSize currentSize, QWidget* parent)
@@ -33,10 +36,8 @@ ExportDialog::ExportDialog(const QString& figureTitle, QSize currentSize, QWidge
     setWindowTitle(tr("Export figure"));
     auto* form = new QFormLayout(this);
 
-    QString base = figureTitle.isEmpty() ? QStringLiteral("figure") : figureTitle;
-    base = base.toLower().replace(QRegularExpression(QStringLiteral("[^a-z0-9]+")),
-                                  QStringLiteral("-"));
-    m_path = new QLineEdit(QDir::current().filePath(base + QStringLiteral(".png")), this);
+    m_path = new QLineEdit(
+        QDir::current().filePath(suggestedBaseName(figureTitle) + QStringLiteral(".png")), this);
     m_path->setToolTip(tr("File to write; the suffix (.png, .pdf, .svg) sets the format"));
     auto* browseButton = new QPushButton(tr("Browse…"), this);
     auto* pathRow = new QHBoxLayout;
@@ -48,6 +49,8 @@ ExportDialog::ExportDialog(const QString& figureTitle, QSize currentSize, QWidge
     m_format->addItem(tr("PNG (raster)"));
     m_format->addItem(tr("PDF (vector)"));
     m_format->addItem(tr("SVG (vector)"));
+    m_format->setToolTip(tr("PNG for slides and quick looks; PDF or SVG stay sharp at any zoom "
+                            "in a report"));
     form->addRow(tr("Format:"), m_format);
 
     m_width = new QSpinBox(this);
@@ -60,6 +63,8 @@ ExportDialog::ExportDialog(const QString& figureTitle, QSize currentSize, QWidge
     m_height->setSuffix(tr(" px"));
     m_height->setValue(currentSize.height() > kMinExportSizePx ? currentSize.height()
                                                                : kDefaultHeightPx);
+    m_width->setToolTip(tr("Figure width [px] (PDF: points at 96 dpi)"));
+    m_height->setToolTip(tr("Figure height [px] (PDF: points at 96 dpi)"));
     form->addRow(tr("Width:"), m_width);
     form->addRow(tr("Height:"), m_height);
 
@@ -72,6 +77,8 @@ ExportDialog::ExportDialog(const QString& figureTitle, QSize currentSize, QWidge
 
     m_light = new QCheckBox(tr("White background (for reports)"), this);
     m_light->setChecked(true);
+    m_light->setToolTip(tr("Draw the figure with the light theme's colours whatever the screen "
+                           "theme"));
     form->addRow(QString(), m_light);
 
     auto* buttons = new QDialogButtonBox(QDialogButtonBox::Save | QDialogButtonBox::Cancel, this);
@@ -84,6 +91,28 @@ ExportDialog::ExportDialog(const QString& figureTitle, QSize currentSize, QWidge
     connect(m_format, qOverload<int>(&QComboBox::currentIndexChanged), this,
             &ExportDialog::formatChanged);
     connect(m_path, &QLineEdit::textChanged, this, &ExportDialog::updateOkButton);
+    connect(m_path, &QLineEdit::textEdited, this, &ExportDialog::pathEdited);
+}
+
+QString ExportDialog::suggestedBaseName(const QString& figureTitle)
+{
+    QStringList words = figureTitle.toLower().split(
+        QRegularExpression(QStringLiteral("[^a-z0-9]+")), Qt::SkipEmptyParts);
+    while (words.size() > kMaxFileNameWords)
+        words.removeLast();
+    return words.isEmpty() ? QStringLiteral("figure") : words.join('-');
+}
+
+void ExportDialog::pathEdited()
+{
+    const QString suffix = QFileInfo(m_path->text().trimmed()).suffix().toLower();
+    for (int i = 0; i < 3; ++i) {
+        if (suffix == QLatin1String(kSuffixes[i]) && m_format->currentIndex() != i) {
+            const QSignalBlocker blocker(m_format); // keep the typed path as it is
+            m_format->setCurrentIndex(i);
+            m_scale->setEnabled(i == 0);
+        }
+    }
 }
 
 void ExportDialog::browse()

@@ -19,10 +19,15 @@ public:
 
     QString filePath() const;
     ExportOptions options() const;
+    /// The file name (without suffix) suggested for a figure: "Residual autocorrelation (99 %
+    /// band)" -> "residual-autocorrelation-99-band", at most a few words long.
+    static QString suggestedBaseName(const QString& figureTitle);
 
 private:
     void browse();
     void formatChanged();
+    /// A suffix typed into the path (.png, .pdf, .svg) selects that format.
+    void pathEdited();
     void updateOkButton();
 
     QLineEdit* m_path = nullptr;

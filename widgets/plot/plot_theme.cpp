@@ -66,4 +66,22 @@ QColor PlotTheme::seriesColor(int index) const
     return series[static_cast<std::size_t>(((index % n) + n) % n)];
 }
 
+QColor PlotTheme::adapt(const QColor& color) const
+{
+    if (!color.isValid() || series.empty())
+        return color;
+    static const PlotTheme lightTheme = light();
+    static const PlotTheme darkTheme = dark();
+    for (const PlotTheme* other : {&lightTheme, &darkTheme}) {
+        for (std::size_t i = 0; i < other->series.size(); ++i) {
+            if (other->series[i].rgb() != color.rgb())
+                continue;
+            QColor mapped = series[i % series.size()];
+            mapped.setAlpha(color.alpha());
+            return mapped;
+        }
+    }
+    return color;
+}
+
 } // namespace ardrone::widgets

@@ -32,6 +32,11 @@ struct PlotTheme {
     static PlotTheme fromPalette(const QPalette& palette);
     /// The i-th series colour (cycles).
     QColor seriesColor(int index) const;
+    /// A colour taken from either theme's series list (panels pass seriesColor() as an explicit
+    /// colour) becomes this theme's colour of the same slot, alpha kept; any other colour is
+    /// returned as is. So a plot drawn under one theme stays readable under the other and on
+    /// a white export.
+    QColor adapt(const QColor& color) const;
 };
 
 } // namespace ardrone::widgets

@@ -8,11 +8,12 @@
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QFontMetrics>
 #include <QLabel>
 #include <QMenu>
 #include <QMessageBox>
 #include <QMouseEvent>
-#include <QRegularExpression>
+#include <QResizeEvent>
 #include <QSaveFile>
 #include <QSvgGenerator>
 #include <QTextStream>
@@ -202,7 +203,36 @@ void PlotWidget::setTitle(const QString& title)
         element->setTextColor(m_theme.text);
         m_plot->plotLayout()->addElement(0, 0, element);
     }
+    fitTitle(m_plot->width());
     m_plot->replot(QCustomPlot::rpQueuedReplot);
+}
+
+void PlotWidget::fitTitle(int width)
+{
+    if (m_title.isEmpty() || m_plot->plotLayout()->rowCount() < 2)
+        return;
+    auto* element = qobject_cast<QCPTextElement*>(m_plot->plotLayout()->element(0, 0));
+    if (!element)
+        return;
+    // A title wider than the figure is broken into lines at spaces (QCustomPlot clips it).
+    const QFontMetrics metrics(element->font());
+    const int available = width - 2 * metrics.averageCharWidth();
+    QStringList lines;
+    QString line;
+    for (const QString& word : m_title.split(' ', Qt::SkipEmptyParts)) {
+        const QString longer = line.isEmpty() ? word : line + ' ' + word;
+        if (!line.isEmpty() && metrics.horizontalAdvance(longer) > available) {
+            lines << line;
+            line = word;
+        } else {
+            line = longer;
+        }
+    }
+    if (!line.isEmpty())
+        lines << line;
+    const QString text = lines.join('\n');
+    if (element->text() != text)
+        element->setText(text);
 }
 
 void PlotWidget::setAxisLabels(const AxisLabel& x, const AxisLabel& y)
@@ -278,7 +308,8 @@ void PlotWidget::clearSeries()
 void PlotWidget::styleSeries(SeriesEntry& entry)
 {
     const Series& spec = entry.spec;
-    const QColor color = entry.colorSlot >= 0 ? m_theme.seriesColor(entry.colorSlot) : spec.color;
+    const QColor color =
+        entry.colorSlot >= 0 ? m_theme.seriesColor(entry.colorSlot) : m_theme.adapt(spec.color);
     QPen pen(color, spec.lineWidth, spec.penStyle);
     QCPScatterStyle scatter;
     if (spec.style != SeriesStyle::Line) {
@@ -301,7 +332,7 @@ void PlotWidget::styleSeries(SeriesEntry& entry)
 
 void PlotWidget::styleOverlay(OverlayEntry& entry)
 {
-    const QColor color = entry.color.isValid() ? entry.color : m_theme.overlay;
+    const QColor color = entry.color.isValid() ? m_theme.adapt(entry.color) : m_theme.overlay;
     const QPen pen(color, entry.width, entry.style);
     switch (entry.kind) {
     case OverlayEntry::Kind::Line:
@@ -316,13 +347,15 @@ void PlotWidget::styleOverlay(OverlayEntry& entry)
         break;
     case OverlayEntry::Kind::Region:
         if (auto* curve = qobject_cast<QCPCurve*>(entry.object)) {
-            curve->setBrush(QBrush(entry.color));
-            curve->setPen(entry.border.alpha() == 0 ? QPen(Qt::NoPen) : QPen(entry.border, 1.0));
+            curve->setBrush(QBrush(m_theme.adapt(entry.color)));
+            curve->setPen(entry.border.alpha() == 0 ? QPen(Qt::NoPen)
+                                                    : QPen(m_theme.adapt(entry.border), 1.0));
         }
         break;
     case OverlayEntry::Kind::Text:
         if (auto* text = qobject_cast<QCPItemText*>(entry.object))
-            text->setColor(entry.color.isValid() ? entry.color : m_theme.overlayText);
+            text->setColor(entry.color.isValid() ? m_theme.adapt(entry.color)
+                                                 : m_theme.overlayText);
         break;
     }
 }
@@ -629,6 +662,7 @@ bool PlotWidget::eventFilter(QObject* watched, QEvent* event)
         m_cursorLabel->clear();
         break;
     case QEvent::Resize:
+        fitTitle(static_cast<QResizeEvent*>(event)->size().width());
         if (m_equalAspect)
             QTimer::singleShot(0, this, [this] {
                 updateAspect();
@@ -697,6 +731,7 @@ bool PlotWidget::exportImage(const QString& path, ExportFormat format, const Exp
     const bool switchTheme = options.lightTheme && m_theme.isDark;
     if (switchTheme)
         applyTheme(PlotTheme::light());
+    fitTitle(options.width);
     bool ok = false;
     switch (format) {
     case ExportFormat::Png:
@@ -727,6 +762,7 @@ bool PlotWidget::exportImage(const QString& path, ExportFormat format, const Exp
     }
     if (switchTheme)
         applyTheme(screenTheme);
+    fitTitle(m_plot->width());
     if (!ok && error)
         *error = tr("%1: could not write the figure (check the folder exists and is writable)")
                      .arg(path);
@@ -794,11 +830,7 @@ void PlotWidget::exportImageInteractive()
 
 void PlotWidget::exportCsvInteractive()
 {
-    const QString suggested =
-        (m_title.isEmpty() ? QStringLiteral("plot") : m_title)
-            .toLower()
-            .replace(QRegularExpression(QStringLiteral("[^a-z0-9]+")), QStringLiteral("-")) +
-        QStringLiteral(".csv");
+    const QString suggested = ExportDialog::suggestedBaseName(m_title) + QStringLiteral(".csv");
     const QString path = QFileDialog::getSaveFileName(this, tr("Export data as CSV"), suggested,
                                                       tr("CSV files (*.csv)"));
     if (path.isEmpty())

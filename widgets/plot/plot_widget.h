@@ -124,6 +124,8 @@ private:
     void styleSeries(SeriesEntry& entry);
     void styleOverlay(OverlayEntry& entry);
     void updateAspect();
+    /// Breaks the title into lines that fit `width` [px].
+    void fitTitle(int width);
     void showContextMenu(const QPoint& position);
     void updateCursorReadout(QPointF pixel);
 
