@@ -8,6 +8,7 @@
 #include <QHeaderView>
 #include <QKeyEvent>
 #include <QRegularExpression>
+#include <QScrollBar>
 #include <QTextStream>
 
 namespace ardrone::widgets {
@@ -190,14 +191,33 @@ void MatrixTable::fitHeight()
 {
     resizeColumnsToContents();
     resizeRowsToContents();
+    updateHeight();
+}
+
+void MatrixTable::updateHeight()
+{
     int height = horizontalHeader()->height() + 2 * frameWidth();
     for (int i = 0; i < rowCount(); ++i)
         height += rowHeight(i);
+    // Narrower than its columns (a small window): the horizontal scroll bar takes room below
+    // the last row instead of covering it.
+    int contentWidth = 2 * frameWidth() +
+                       (verticalHeader()->isHidden() ? 0 : verticalHeader()->sizeHint().width());
+    for (int j = 0; j < columnCount(); ++j)
+        contentWidth += columnWidth(j);
+    if (contentWidth > width())
+        height += horizontalScrollBar()->sizeHint().height();
     const int cap = 16 * (fontMetrics().height() + 8);
     setMinimumHeight(std::min(height, cap));
     setMaximumHeight(height);
     // All rows fit: no scroll bar, and no width kept free for one (the size hint would).
     setVerticalScrollBarPolicy(height <= cap ? Qt::ScrollBarAlwaysOff : Qt::ScrollBarAsNeeded);
+}
+
+void MatrixTable::resizeEvent(QResizeEvent* event)
+{
+    QTableWidget::resizeEvent(event);
+    updateHeight();
 }
 
 QString MatrixTable::toTsv() const

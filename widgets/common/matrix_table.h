@@ -53,10 +53,13 @@ public slots:
 protected:
     void keyPressEvent(QKeyEvent* event) override;
     void changeEvent(QEvent* event) override;
+    void resizeEvent(QResizeEvent* event) override;
 
 private:
     void refresh();
     void fitHeight();
+    /// Height of every row, plus the horizontal scroll bar when the columns are wider.
+    void updateHeight();
 
     Eigen::MatrixXd m_values;
     QStringList m_rowLabels;
