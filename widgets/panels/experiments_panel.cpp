@@ -372,11 +372,14 @@ void ExperimentsPanel::setPlant(const QString& name)
 
 bool ExperimentsPanel::loadFlights(const QStringList& paths)
 {
-    const QStringList errors = FlightLibrary::instance().load(paths);
+    QStringList errors = FlightLibrary::instance().load(paths);
+    // Each message escaped, then one line each (escaping the joined text showed "<br>").
+    for (QString& error : errors)
+        error = error.toHtmlEscaped();
     m_flightStatus->setText(errors.isEmpty()
                                 ? QString()
                                 : QStringLiteral("<span style='color:#c62828'>%1</span>")
-                                      .arg(errors.join(QStringLiteral("<br>")).toHtmlEscaped()));
+                                      .arg(errors.join(QStringLiteral("<br>"))));
     return errors.isEmpty();
 }
 
