@@ -18,6 +18,8 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QShortcut>
 #include <QSpinBox>
 #include <QStandardPaths>
@@ -32,6 +34,7 @@ namespace ardrone::app {
 namespace {
 constexpr double kPlotWindow = 60.0; ///< seconds of telemetry kept on the plots [s]
 constexpr int kPlotRefreshMs = 100;  ///< plots redraw at 10 Hz, not per packet [ms]
+constexpr int kControlsWidth = 360;  ///< the column of controls left of the plots [px]
 constexpr double kDegreesPerRadian = 180.0 / M_PI;
 
 enum Target { RealDrone, BuiltInEmulator, ExternalEmulator };
@@ -108,7 +111,14 @@ LivePanel::LivePanel(QWidget* parent) : QWidget(parent)
     controls->addStretch(1);
     auto* controlsWidget = new QWidget;
     controlsWidget->setLayout(controls);
-    controlsWidget->setFixedWidth(360);
+    // Scrolls on a small screen (1280x720) instead of making the whole window taller.
+    auto* controlsScroll = new QScrollArea;
+    controlsScroll->setWidget(controlsWidget);
+    controlsScroll->setWidgetResizable(true);
+    controlsScroll->setFrameShape(QFrame::NoFrame);
+    controlsScroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    controlsScroll->setFixedWidth(kControlsWidth +
+                                  controlsScroll->verticalScrollBar()->sizeHint().width());
 
     m_heightPlot = new widgets::PlotWidget;
     m_heightPlot->setTitle(tr("Height"));
@@ -135,7 +145,7 @@ LivePanel::LivePanel(QWidget* parent) : QWidget(parent)
     plots->addWidget(m_velocityPlot, 1);
 
     auto* layout = new QHBoxLayout(this);
-    layout->addWidget(controlsWidget);
+    layout->addWidget(controlsScroll);
     layout->addLayout(plots, 1);
 
     m_plotTimer = new QTimer(this);
@@ -187,6 +197,8 @@ QWidget* LivePanel::buildConnectionBox()
         m_atPort->setEnabled(index != BuiltInEmulator);
     });
     m_connect = new QPushButton(tr("Connect"));
+    m_connect->setToolTip(tr("Open the link to the target (navdata in, AT commands out); "
+                             "pressed again, close it"));
     connect(m_connect, &QPushButton::clicked, this, [this] {
         if (m_link)
             disconnectFromDrone();
@@ -220,6 +232,8 @@ QWidget* LivePanel::buildFlightBox()
     auto* buttons = new QHBoxLayout;
     m_takeOff = new QPushButton(tr("Take off"));
     m_land = new QPushButton(tr("Land"));
+    m_takeOff->setToolTip(tr("Take off and hover in place"));
+    m_land->setToolTip(tr("Land gently where the drone is"));
     connect(m_takeOff, &QPushButton::clicked, this, [this] {
         if (m_link)
             m_link->takeOff();
@@ -248,6 +262,8 @@ QWidget* LivePanel::buildExperimentBox()
     for (const auto& row : experiment::table1())
         m_preset->addItem(tr("Table 1: k_p %1, +%2 m at 15 s").arg(row.kp).arg(row.secondStep));
     m_preset->addItem(tr("Custom"));
+    m_preset->setToolTip(tr("A row of the handout's Table 1 (fills k_p and the steps), or "
+                            "Custom to type your own"));
     m_kp = spin(0.05, 10.0, 0.5, 0.1, 2, QString(), tr("Proportional height gain k_p [(m/s)/m]"));
     m_steps = new QLineEdit;
     m_steps->setToolTip(tr("Reference steps as time:height, e.g. 5:1.0,15:0.25. The first sets "
@@ -273,6 +289,9 @@ QWidget* LivePanel::buildExperimentBox()
     auto* buttons = new QHBoxLayout;
     m_run = new QPushButton(tr("Run experiment"));
     m_stop = new QPushButton(tr("Stop and land (Esc)"));
+    m_run->setToolTip(tr("Fly the steps with the proportional height controller k_p and "
+                         "record the flight; it opens in Experiments when it ends"));
+    m_stop->setToolTip(tr("Abort the experiment: stop the steps and land (Esc)"));
     connect(m_run, &QPushButton::clicked, this, &LivePanel::runExperiment);
     connect(m_stop, &QPushButton::clicked, this, &LivePanel::abortExperiment);
     buttons->addWidget(m_run);
