@@ -470,7 +470,15 @@ bool WorkspaceController::loadFile(const QString& path, QString* error)
     try {
         w = io::loadWorkspace(path.toStdString());
     } catch (const std::exception& e) {
-        const QString message = QString::fromStdString(e.what());
+        QString message = QString::fromStdString(e.what());
+        // A flight given where a workspace is expected: say where it goes instead of a JSON
+        // parser's complaint.
+        const QString suffix = QFileInfo(path).suffix().toLower();
+        if (QFileInfo(path).isFile() &&
+            (suffix == QLatin1String("mat") || suffix == QLatin1String("csv")))
+            message = tr("%1 is a flight recording, not a workspace: load it in Experiments or "
+                         "Identification (Open…, or drop it on the panel)")
+                          .arg(QFileInfo(path).fileName());
         if (error)
             *error = message;
         warn(tr("Open workspace"), message);

@@ -316,6 +316,15 @@ void TestWorkspaceGui::missingFlightReportedAndTheRestRestored()
     QVERIFY(!window->workspace()->openFile(bad, &error));
     QVERIFY2(error.startsWith(QStringLiteral("bad.json: not a workspace file")), qPrintable(error));
     QCOMPARE(window->workspace()->collect().rootLocus.padeOrder, 7);
+
+    // A flight opened as a workspace: refused, with where to load it instead.
+    const QString flight =
+        writeSyntheticFlight(dir.path(), QStringLiteral("height_step_1_0_0_5.mat"));
+    QVERIFY(!window->workspace()->openFile(flight, &error));
+    QVERIFY2(error.startsWith(QStringLiteral("height_step_1_0_0_5.mat is a flight recording")),
+             qPrintable(error));
+    QVERIFY(window->statusBar()->currentMessage().contains(QStringLiteral("Experiments")));
+    QCOMPARE(window->workspace()->collect().rootLocus.padeOrder, 7);
 }
 
 void TestWorkspaceGui::undoRedoOfAGainEdit()
