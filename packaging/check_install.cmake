@@ -32,6 +32,13 @@ file(READ ${PREFIX}/share/applications/${APP_ID}.desktop desktop)
 if(NOT desktop MATCHES "\nIcon=${APP_ID}\n" OR NOT desktop MATCHES "\nExec=ardrone-lab")
   message(FATAL_ERROR "the desktop entry does not name Icon=${APP_ID} and Exec=ardrone-lab")
 endif()
+# TryExec is a bare program (a field code there hides the entry); Exec takes the workspace file
+# a double-click passes, for the MIME type it declares.
+if(NOT desktop MATCHES "\nTryExec=ardrone-lab\n" OR NOT desktop MATCHES "\nExec=ardrone-lab %f\n"
+   OR NOT desktop MATCHES "\nMimeType=application/x-ardrone-lab-workspace;\n")
+  message(FATAL_ERROR "the desktop entry needs TryExec=ardrone-lab, Exec=ardrone-lab %f and "
+                      "MimeType=application/x-ardrone-lab-workspace;")
+endif()
 execute_process(COMMAND ${PREFIX}/bin/ardrone-lab --version RESULT_VARIABLE result
                 OUTPUT_VARIABLE output)
 if(NOT result EQUAL 0 OR NOT output MATCHES "ardrone-lab ${VERSION}")
