@@ -193,6 +193,8 @@ void TestWidgets::plotExplicitThemeColoursFollowTheTheme()
     darkFill.setAlpha(40);
     QCOMPARE(PlotTheme::dark().adapt(fill), darkFill);
     QCOMPARE(PlotTheme::light().adapt(darkFill), fill);
+    // Markers drawn in the text colour (open-loop poles) stay visible on the dark background.
+    QCOMPARE(PlotTheme::dark().adapt(PlotTheme::light().text), PlotTheme::dark().text);
 
     // A white export of the dark plot draws with the light colours, then the screen's again.
     QTemporaryDir dir;

@@ -47,6 +47,8 @@ constexpr int kControlsWidth = 450; ///< px, the controls column
 constexpr double kMaxGain = 100.0;  ///< largest k_p the spin boxes accept [(m/s)/m]
 /// Alpha of the identification-window shading (0..255).
 constexpr int kWindowAlpha = 16;
+/// A flight is drawn this much darker than its simulation [percent, QColor::darker].
+constexpr int kFlightShadePercent = 130;
 /// Half height of the window band [m]: far outside any flight, the view clips it.
 constexpr double kBandHalfHeight = 1e3;
 
@@ -400,6 +402,14 @@ QString ExperimentsPanel::warningText() const
     return m_warnings->text();
 }
 
+void ExperimentsPanel::changeEvent(QEvent* event)
+{
+    QWidget::changeEvent(event);
+    // The flights' shades are drawn for one theme: draw again in the new one.
+    if (event->type() == QEvent::PaletteChange && m_plot->seriesCount() > 0)
+        scheduleRun();
+}
+
 void ExperimentsPanel::dragEnterEvent(QDragEnterEvent* event)
 {
     flightfiles::acceptFlightDrag(event);
@@ -695,7 +705,9 @@ void ExperimentsPanel::runAll()
         series.marker = MarkerShape::Dot;
         series.markerSize = 4.0;
         series.lineWidth = 0.8;
-        series.color = color.darker(130);
+        // A shade darker than its simulation: readable on the dark background and on the
+        // white export of a dark-theme plot alike.
+        series.color = color.darker(kFlightShadePercent);
         m_plot->addSeries(series);
         QColor fill = color;
         fill.setAlpha(kWindowAlpha);

@@ -1,5 +1,7 @@
 #include "widgets/plot/plot_theme.h"
 
+#include <utility>
+
 namespace ardrone::widgets {
 
 namespace {
@@ -73,6 +75,20 @@ QColor PlotTheme::adapt(const QColor& color) const
     static const PlotTheme lightTheme = light();
     static const PlotTheme darkTheme = dark();
     for (const PlotTheme* other : {&lightTheme, &darkTheme}) {
+        // The roles a panel may pass as explicit colours (open-loop poles drawn in the text
+        // colour, reference lines in the overlay colour).
+        const std::pair<const QColor*, const QColor*> roles[] = {
+            {&other->text, &text},
+            {&other->axis, &axis},
+            {&other->overlay, &overlay},
+            {&other->overlayText, &overlayText}};
+        for (const auto& [from, to] : roles) {
+            if (from->rgb() == color.rgb()) {
+                QColor mapped = *to;
+                mapped.setAlpha(color.alpha());
+                return mapped;
+            }
+        }
         for (std::size_t i = 0; i < other->series.size(); ++i) {
             if (other->series[i].rgb() != color.rgb())
                 continue;

@@ -33,9 +33,9 @@ struct PlotTheme {
     /// The i-th series colour (cycles).
     QColor seriesColor(int index) const;
     /// A colour taken from either theme's series list (panels pass seriesColor() as an explicit
-    /// colour) becomes this theme's colour of the same slot, alpha kept; any other colour is
-    /// returned as is. So a plot drawn under one theme stays readable under the other and on
-    /// a white export.
+    /// colour) becomes this theme's colour of the same slot, the other theme's text, axis or
+    /// overlay colour this theme's one, alpha kept; any other colour is returned as is. So a plot
+    /// drawn under one theme stays readable under the other and on a white export.
     QColor adapt(const QColor& color) const;
 };
 
