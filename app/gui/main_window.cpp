@@ -1,5 +1,6 @@
 #include "app/gui/main_window.h"
 
+#include "app/gui/lab_report_dialog.h"
 #include "app/gui/live_panel.h"
 #include "app/gui/theme.h"
 #include "app/gui/workspace_controller.h"
@@ -108,6 +109,11 @@ void MainWindow::buildMenus()
     QAction* exportAction = file->addAction(tr("&Export figure…"), this, &MainWindow::exportFigure);
     exportAction->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
     exportAction->setStatusTip(tr("Save a figure of this panel as PNG, PDF or SVG"));
+    QAction* reportAction = file->addAction(tr("Write &lab report…"), this,
+                                            [this] { writeLabReportInteractive(*this); });
+    reportAction->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
+    reportAction->setStatusTip(tr("The handout answered question by question for this session: "
+                                  "PDF, every figure as PNG and SVG, every table as CSV"));
     file->addSeparator();
     QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
     quit->setShortcut(QKeySequence::Quit);

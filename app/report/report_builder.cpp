@@ -11,6 +11,7 @@
 #include "core/ident/identification.h"
 #include "core/io/flight_file.h"
 #include "core/io/flight_window.h"
+#include "core/io/workspace.h"
 #include "core/lti/step_info.h"
 #include "core/lti/time_response.h"
 #include "core/model/equilibrium.h"
@@ -393,6 +394,17 @@ int countPdfPages(const std::string& path)
 
 ReportBuilder::ReportBuilder(ReportRequest request) : m_request(std::move(request)) {}
 
+ReportOptions reportOptionsFromWorkspace(const io::Workspace& workspace)
+{
+    ReportOptions options;
+    options.kp = workspace.heightControl.kp;
+    options.kd = workspace.heightControl.kd;
+    options.padeOrder = workspace.rootLocus.padeOrder > 0 ? workspace.rootLocus.padeOrder
+                                                          : height::kDefaultPadeOrder;
+    options.identificationStructure = workspace.identification.structure;
+    return options;
+}
+
 ReportResult buildReport(const ReportRequest& request, const ProgressCallback& progress)
 {
     return ReportBuilder(request).build(progress);
@@ -446,9 +458,12 @@ ReportResult ReportBuilder::build(const ProgressCallback& progressCallback)
         flights.push_back(std::move(f));
     }
 
+    if (request.parameters)
+        request.parameters->validate("the workbench's model");
     const model::QuadrotorParameters parameters =
-        request.parametersFile.empty() ? model::defaultParameters()
-                                       : model::loadParameters(request.parametersFile);
+        request.parameters               ? *request.parameters
+        : request.parametersFile.empty() ? model::defaultParameters()
+                                         : model::loadParameters(request.parametersFile);
     const double mass = parameters.mass;
     const double kp = options.kp;
     const double kd = options.kd > 0.0 ? options.kd : height::defaultInnerGain(mass);
@@ -470,8 +485,9 @@ ReportResult ReportBuilder::build(const ProgressCallback& progressCallback)
         std::vector<std::string> status;
         status.push_back(
             "Parameters: " +
-            (request.parametersFile.empty() ? std::string("built-in ardrone2-indoor-hull.json")
-                                            : request.parametersFile) +
+            (request.parameters               ? std::string("the workbench's current model")
+             : request.parametersFile.empty() ? std::string("built-in ardrone2-indoor-hull.json")
+                                              : request.parametersFile) +
             " (" + model::configurationName(parameters.configuration) + " configuration)");
         status.push_back(
             "Flight data: " +

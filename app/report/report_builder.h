@@ -14,7 +14,10 @@
 /// GUI calls buildReport() from a worker-free slot or the command line `ardrone-lab report`.
 #include "app/report/report_layout.h"
 #include "core/common/progress.h"
+#include "core/io/workspace.h"
+#include "core/model/parameters.h"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -33,8 +36,16 @@ struct ReportRequest {
     std::string flightDataDir;  ///< folder with the height_step_*.mat flights (may be empty)
     std::string outDir;         ///< created if missing
     std::string parametersFile; ///< empty: the built-in ardrone2-indoor-hull.json
+    /// When set, used instead of parametersFile (the workbench's current model).
+    std::optional<model::QuadrotorParameters> parameters;
     ReportOptions options;
 };
+
+/// The report options of a workbench session: k_p and k_d of the Height control panel (the
+/// report compares both schemes at the same gains, as the panel's overlay does), the Root locus
+/// panel's Pade order (exact -> the default 3: the report's kit loop is rational) and the
+/// Identification panel's structure.
+ReportOptions reportOptionsFromWorkspace(const io::Workspace& workspace);
 
 /// One file written, relative to outDir.
 struct ReportFile {

@@ -9,3 +9,5 @@ ardrone_add_qtest(test_link SOURCES test_link.cpp LIBS ardrone_app)
 ardrone_add_qtest(test_link_end_to_end SOURCES test_link_end_to_end.cpp LIBS ardrone_app)
 # Workspace files in the main window: save/reopen, undo/redo, modified flag, autosave.
 ardrone_add_qtest(test_workspace_gui SOURCES test_workspace_gui.cpp LIBS ardrone_app)
+# File > Write lab report: the session's settings reach the report; cancel leaves nothing.
+ardrone_add_qtest(test_lab_report_gui SOURCES test_lab_report_gui.cpp LIBS ardrone_app)

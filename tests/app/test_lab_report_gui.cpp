@@ -1,0 +1,132 @@
+// File > Write lab report, driven offscreen: the request carries the session (the Model panel's
+// parameters, the Height control gains, the Pade order, the identification structure); the
+// report is written with those numbers; cancelling leaves nothing behind. QStandardPaths test mode:
+// the user's settings stay untouched.
+#include "app/gui/lab_report_dialog.h"
+#include "app/gui/main_window.h"
+#include "app/gui/workspace_controller.h"
+#include "core/common/progress.h"
+#include "core/height/kit_loop.h"
+#include "core/io/workspace.h"
+#include "testutils.h"
+#include "widgets/panels/height_control_panel.h"
+#include "widgets/panels/model_panel.h"
+#include "widgets/panels/root_locus_panel.h"
+
+#include <QDir>
+#include <QFile>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <nlohmann/json.hpp>
+
+using namespace ardrone;
+
+namespace {
+
+constexpr double kSessionMass = 0.5; ///< [kg], away from the default 0.42
+constexpr double kScheme2Kp = 3.0;   ///< [N/m]
+constexpr double kSessionKd = 2.0;   ///< [N s/m]
+constexpr int kSessionPade = 5;
+
+/// A window whose session is away from every default the report would otherwise use.
+void setUpSession(app::MainWindow& window)
+{
+    io::ModelWorkspace model = window.modelPanel()->workspaceState();
+    model.parameters.mass = kSessionMass;
+    window.modelPanel()->restoreWorkspaceState(model);
+    io::HeightControlWorkspace height = window.heightControlPanel()->workspaceState();
+    height.scheme = "scheme2";
+    height.kp = kScheme2Kp;
+    height.kd = kSessionKd;
+    window.heightControlPanel()->restoreWorkspaceState(height);
+    io::RootLocusWorkspace locus = window.rootLocusPanel()->workspaceState();
+    locus.padeOrder = kSessionPade;
+    window.rootLocusPanel()->restoreWorkspaceState(locus);
+}
+
+} // namespace
+
+class TestLabReportGui : public QObject {
+    Q_OBJECT
+private slots:
+    void initTestCase()
+    {
+        QStandardPaths::setTestModeEnabled(true);
+        app::WorkspaceController::setDialogsEnabled(false);
+    }
+
+    void requestCarriesTheSession()
+    {
+        app::MainWindow window;
+        setUpSession(window);
+        app::LabReportSettings settings;
+        settings.outDir = QStringLiteral("/tmp/unused");
+        settings.authors = QStringLiteral("Group 7");
+        settings.identification = false;
+        const report::ReportRequest request = app::labReportRequest(window, settings);
+        QVERIFY(request.parameters.has_value());
+        ARDRONE_COMPARE_NEAR(request.parameters->mass, kSessionMass, 1e-15);
+        ARDRONE_COMPARE_NEAR(request.options.kp, kScheme2Kp, 1e-15);
+        ARDRONE_COMPARE_NEAR(request.options.kd, kSessionKd, 1e-15);
+        QCOMPARE(request.options.padeOrder, kSessionPade);
+        QCOMPARE(request.options.authors, std::string("Group 7"));
+        QVERIFY(!request.options.identification);
+    }
+
+    void exactDelayFallsBackToTheDefaultPadeOrder()
+    {
+        io::Workspace session;
+        session.rootLocus.padeOrder = 0;
+        QCOMPARE(report::reportOptionsFromWorkspace(session).padeOrder, height::kDefaultPadeOrder);
+        session.rootLocus.padeOrder = 7;
+        QCOMPARE(report::reportOptionsFromWorkspace(session).padeOrder, 7);
+        session.identification.structure = "tf:2,0,delay";
+        QCOMPARE(report::reportOptionsFromWorkspace(session).identificationStructure,
+                 std::string("tf:2,0,delay"));
+    }
+
+    void reportIsWrittenWithTheSessionsModel()
+    {
+        app::MainWindow window;
+        setUpSession(window);
+        QTemporaryDir out;
+        QTemporaryDir noFlights;
+        app::LabReportSettings settings;
+        settings.flightDataDir = noFlights.path();
+        settings.outDir = out.path();
+        settings.identification = false;
+        int calls = 0;
+        const report::ReportResult result = report::buildReport(
+            app::labReportRequest(window, settings), [&calls](int, int) { return ++calls > 0; });
+        QVERIFY(calls > 1);
+        QVERIFY(result.pages > 1);
+        QVERIFY(QFile(QString::fromStdString(result.pdfPath)).size() > 0);
+        // The tables carry the session's numbers: m = 0.5 kg, scheme 2 at k_p = 3, k_d = 2.
+        const auto tableText = [&out](const char* name) {
+            QFile file(QDir(out.path()).filePath(QStringLiteral("tables/%1").arg(name)));
+            return file.open(QIODevice::ReadOnly) ? file.readAll().toStdString() : std::string();
+        };
+        QVERIFY(tableText("parameters.csv").find("mass,m,0.5,kg") != std::string::npos);
+        QVERIFY2(tableText("schemes_closed_loop.csv").find("(2 s + 3) / (0.5 s^2 + 2 s + 3)") !=
+                     std::string::npos,
+                 tableText("schemes_closed_loop.csv").c_str());
+    }
+
+    void cancelLeavesNothing()
+    {
+        app::MainWindow window;
+        QTemporaryDir out;
+        app::LabReportSettings settings;
+        settings.outDir = QDir(out.path()).filePath(QStringLiteral("report"));
+        settings.identification = false;
+        QVERIFY_THROWS_EXCEPTION(Cancelled,
+                                 report::buildReport(app::labReportRequest(window, settings),
+                                                     [](int done, int) { return done < 2; }));
+        QVERIFY(!QFile::exists(QDir(settings.outDir).filePath(QStringLiteral("report.pdf"))));
+    }
+};
+
+QTEST_MAIN(TestLabReportGui)
+#include "test_lab_report_gui.moc"
