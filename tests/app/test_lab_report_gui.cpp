@@ -75,6 +75,27 @@ private slots:
         QVERIFY(!request.options.identification);
     }
 
+    void dialogReturnsWhatItWasGiven()
+    {
+        app::LabReportSettings proposed;
+        proposed.flightDataDir = QStringLiteral("/data/flights");
+        proposed.outDir = QStringLiteral("/home/student/report");
+        proposed.authors = QStringLiteral("Group 7: A. Student");
+        proposed.identification = false;
+        app::LabReportDialog dialog(proposed);
+        const app::LabReportSettings shown = dialog.settings();
+        QCOMPARE(shown.flightDataDir, proposed.flightDataDir);
+        QCOMPARE(shown.outDir, proposed.outDir);
+        QCOMPARE(shown.authors, proposed.authors);
+        QCOMPARE(shown.identification, proposed.identification);
+        const QString shots = qEnvironmentVariable("ARDRONE_SCREENSHOT_DIR");
+        if (!shots.isEmpty()) {
+            dialog.show();
+            QVERIFY(
+                dialog.grab().save(QDir(shots).filePath(QStringLiteral("lab-report-dialog.png"))));
+        }
+    }
+
     void exactDelayFallsBackToTheDefaultPadeOrder()
     {
         io::Workspace session;
