@@ -4,9 +4,11 @@
 #include "core/model/parameters.h"
 #include "testutils.h"
 #include "widgets/common/matrix_table.h"
+#include "widgets/common/message_colors.h"
 #include "widgets/common/parameter_form.h"
 #include "widgets/panels/model_panel.h"
 #include "widgets/panels/root_locus_panel.h"
+#include "widgets/plot/export_dialog.h"
 #include "widgets/plot/plot_widget.h"
 #include "widgets/plot/root_locus_plot.h"
 
@@ -64,6 +66,7 @@ private slots:
     void plotCsvHasHeaderAndData();
     void plotThemeFollowsPalette();
     void plotExplicitThemeColoursFollowTheTheme();
+    void exportDialogSuffixAndSuggestedName();
     void plotResetViewShowsAllData();
     void matrixTableLabelsSymbolsAndTsv();
     void parameterFormShowsInlineErrors();
@@ -207,6 +210,33 @@ void TestWidgets::plotExplicitThemeColoursFollowTheTheme()
     QCOMPARE(graph->pen().color(), PlotTheme::dark().seriesColor(3));
 }
 
+void TestWidgets::exportDialogSuffixAndSuggestedName()
+{
+    QCOMPARE(
+        ExportDialog::suggestedBaseName(QStringLiteral("Residual autocorrelation (99 % band)")),
+        QStringLiteral("residual-autocorrelation-99-band"));
+    QCOMPARE(ExportDialog::suggestedBaseName(QStringLiteral("Height steps: simulation (solid), "
+                                                            "theory (dotted), reference (dashed)")),
+             QStringLiteral("height-steps-simulation-solid-theory-dotted"));
+    QCOMPARE(ExportDialog::suggestedBaseName(QString()), QStringLiteral("figure"));
+
+    // Typing a file name with another suffix picks that format (not "fig.svg.png").
+    ExportDialog dialog(QStringLiteral("Root locus"), QSize(640, 400));
+    auto* path = dialog.findChild<QLineEdit*>();
+    QVERIFY(path);
+    path->selectAll();
+    QTest::keyClicks(path, QStringLiteral("/tmp/fig.svg"));
+    QCOMPARE(dialog.filePath(), QStringLiteral("/tmp/fig.svg"));
+    path->selectAll();
+    QTest::keyClicks(path, QStringLiteral("/tmp/fig.pdf"));
+    QCOMPARE(dialog.filePath(), QStringLiteral("/tmp/fig.pdf"));
+    ARDRONE_COMPARE_NEAR(dialog.options().scale, 1.0, 0.0); // vector: no PNG scale
+    // A name without a known suffix gets the chosen format's.
+    path->selectAll();
+    QTest::keyClicks(path, QStringLiteral("/tmp/fig"));
+    QCOMPARE(dialog.filePath(), QStringLiteral("/tmp/fig.pdf"));
+}
+
 void TestWidgets::plotResetViewShowsAllData()
 {
     PlotWidget plot;
@@ -278,6 +308,16 @@ void TestWidgets::parameterFormShowsInlineErrors()
     QVERIFY(form.setError("inertia", "must be positive definite"));
     QCOMPARE(form.error("jxx"), QStringLiteral("must be positive definite"));
     QVERIFY(form.hasErrors());
+    // The message's red follows the theme: the light theme's dark red is unreadable on dark.
+    QLineEdit* jxx = form.editor("jxx");
+    const QColor lightRed = errorTextColor(form.palette());
+    QVERIFY(jxx->styleSheet().contains(lightRed.name()));
+    QPalette dark;
+    dark.setColor(QPalette::Window, QColor(45, 45, 48));
+    form.setPalette(dark);
+    QVERIFY(errorTextColor(dark) != lightRed);
+    QVERIFY2(jxx->styleSheet().contains(errorTextColor(dark).name()),
+             qPrintable(jxx->styleSheet()));
     QVERIFY(!form.setError("nonexistent", "x"));
     form.clearErrors();
     QVERIFY(!form.hasErrors());

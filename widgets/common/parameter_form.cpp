@@ -1,5 +1,8 @@
 #include "widgets/common/parameter_form.h"
 
+#include "widgets/common/message_colors.h"
+
+#include <QEvent>
 #include <QGridLayout>
 #include <QLabel>
 #include <QLineEdit>
@@ -13,8 +16,6 @@ namespace ardrone::widgets {
 namespace {
 /// Digits shown when a value is set programmatically.
 constexpr int kDisplayDigits = 10;
-const char* const kErrorStyle = "color: #d00000;";
-const char* const kErrorFieldStyle = "QLineEdit { border: 1px solid #d00000; }";
 } // namespace
 
 ParameterForm::ParameterForm(QWidget* parent) : QWidget(parent), m_grid(new QGridLayout(this))
@@ -37,7 +38,6 @@ void ParameterForm::addField(const ParameterField& field)
     auto* edit = new QLineEdit(this);
     auto* unit = new QLabel(field.unit, this);
     auto* error = new QLabel(this);
-    error->setStyleSheet(QString::fromLatin1(kErrorStyle));
     error->setWordWrap(true);
     error->setVisible(false);
     label->setBuddy(edit);
@@ -127,7 +127,24 @@ void ParameterForm::showError(Row& row, const QString& message)
 {
     row.error->setText(message);
     row.error->setVisible(!message.isEmpty());
-    row.edit->setStyleSheet(message.isEmpty() ? QString() : QString::fromLatin1(kErrorFieldStyle));
+    styleError(row);
+}
+
+void ParameterForm::styleError(Row& row)
+{
+    const QString red = errorTextColor(palette()).name();
+    row.error->setStyleSheet(QStringLiteral("color: %1;").arg(red));
+    row.edit->setStyleSheet(row.error->text().isEmpty()
+                                ? QString()
+                                : QStringLiteral("QLineEdit { border: 1px solid %1; }").arg(red));
+}
+
+void ParameterForm::changeEvent(QEvent* event)
+{
+    QWidget::changeEvent(event);
+    if (event->type() == QEvent::PaletteChange)
+        for (Row& row : m_rows)
+            styleError(row);
 }
 
 bool ParameterForm::setError(const QString& key, const QString& message)

@@ -63,6 +63,9 @@ private:
     };
     QString fieldForKey(const QString& key) const;
     void showError(Row& row, const QString& message);
+    /// The error's red for the current palette.
+    void styleError(Row& row);
+    void changeEvent(QEvent* event) override;
     static std::optional<double> parse(const QString& text);
 
     QGridLayout* m_grid = nullptr;

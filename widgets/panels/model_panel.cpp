@@ -9,6 +9,7 @@
 #include "core/model/symbolic_model.h"
 #include "core/model/transfer_functions.h"
 #include "widgets/common/matrix_table.h"
+#include "widgets/common/message_colors.h"
 #include "widgets/common/parameter_form.h"
 #include "widgets/panels/rotor_layout_widget.h"
 
@@ -41,8 +42,6 @@ constexpr double kDegreesPerRadian = 180.0 / kPi;
 constexpr int kParameterColumnWidth = 390;
 /// Significant digits of the transfer-function coefficients shown.
 constexpr int kCoefficientDigits = 5;
-
-const char* const kErrorColor = "#d00000";
 
 /// Splits the core's "<source>: field '<key>' <message>" into key and message.
 std::pair<QString, QString> fieldError(const QString& message)
@@ -440,7 +439,7 @@ void ModelPanel::recompute()
     if (!valid) {
         m_status->setText(
             QStringLiteral("<span style='color:%1'>%2</span>")
-                .arg(QLatin1String(kErrorColor),
+                .arg(errorTextColor(palette()).name(),
                      tr("Some parameters are not valid (see the red messages): the "
                         "results below are still those of the last valid model.") +
                          (general.isEmpty() ? QString() : "<br>" + general.join("<br>"))));
@@ -554,9 +553,9 @@ void ModelPanel::recompute()
                 .arg(p.mass, 0, 'g', 6)
                 .arg(QString::fromStdString(model::configurationName(p.configuration))));
     } catch (const std::exception& error) {
-        m_status->setText(
-            QStringLiteral("<span style='color:%1'>%2</span>")
-                .arg(QLatin1String(kErrorColor), QString::fromUtf8(error.what()).toHtmlEscaped()));
+        m_status->setText(QStringLiteral("<span style='color:%1'>%2</span>")
+                              .arg(errorTextColor(palette()).name(),
+                                   QString::fromUtf8(error.what()).toHtmlEscaped()));
     }
 }
 
@@ -650,7 +649,7 @@ bool ModelPanel::loadParametersFile(const QString& path, QString* error)
     } catch (const std::exception& failure) {
         const QString message = QString::fromUtf8(failure.what());
         m_status->setText(QStringLiteral("<span style='color:%1'>%2</span>")
-                              .arg(QLatin1String(kErrorColor), message.toHtmlEscaped()));
+                              .arg(errorTextColor(palette()).name(), message.toHtmlEscaped()));
         if (error)
             *error = message;
         return false;
@@ -686,7 +685,7 @@ void ModelPanel::saveInteractive()
     QString error;
     if (!path.isEmpty() && !saveParametersFile(path, &error))
         m_status->setText(QStringLiteral("<span style='color:%1'>%2</span>")
-                              .arg(QLatin1String(kErrorColor), error.toHtmlEscaped()));
+                              .arg(errorTextColor(palette()).name(), error.toHtmlEscaped()));
 }
 
 } // namespace ardrone::widgets

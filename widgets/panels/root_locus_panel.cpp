@@ -3,6 +3,7 @@
 #include "core/lti/step_info.h"
 #include "core/lti/time_response.h"
 #include "core/rlocus/delay_locus.h"
+#include "widgets/common/message_colors.h"
 #include "widgets/plot/plot_widget.h"
 #include "widgets/plot/root_locus_plot.h"
 
@@ -232,7 +233,7 @@ RootLocusPanel::RootLocusPanel(QWidget* parent) : QWidget(parent)
     pzLayout->addLayout(pzButtons);
     m_pzMessage = new QLabel(pzBox);
     m_pzMessage->setWordWrap(true);
-    m_pzMessage->setStyleSheet(QStringLiteral("color: #d00000"));
+    m_pzMessage->setStyleSheet(QStringLiteral("color: %1").arg(errorTextColor(palette()).name()));
     m_pzMessage->setVisible(false);
     pzLayout->addWidget(m_pzMessage);
     controlsLayout->addWidget(pzBox);
@@ -617,8 +618,9 @@ void RootLocusPanel::rebuildLocus()
             text += tr("<br>k_p drawn up to %1 (automatic)").arg(m_kMaxUsed, 0, 'g', 4);
         m_loopText->setText(text);
     } catch (const std::exception& error) {
-        m_loopText->setText(QStringLiteral("<span style='color:#d00000'>%1</span>")
-                                .arg(QString::fromUtf8(error.what()).toHtmlEscaped()));
+        m_loopText->setText(QStringLiteral("<span style='color:%1'>%2</span>")
+                                .arg(errorTextColor(palette()).name(),
+                                     QString::fromUtf8(error.what()).toHtmlEscaped()));
         m_locus = {};
     }
     recomputePoleZeroItems();
@@ -888,7 +890,8 @@ void RootLocusPanel::setReadout(const QString& text, bool error)
 {
     if (error != m_readoutError) {
         m_readoutError = error;
-        m_readout->setStyleSheet(error ? QStringLiteral("color: #d00000") : QString());
+        m_readout->setStyleSheet(
+            error ? QStringLiteral("color: %1").arg(errorTextColor(palette()).name()) : QString());
     }
     m_readout->setText(text);
 }
