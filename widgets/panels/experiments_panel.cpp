@@ -9,6 +9,8 @@
 #include "core/sim/nonlinear_plant.h"
 
 #include "widgets/panels/experiments_panel.h"
+
+#include "widgets/common/message_colors.h"
 #include "widgets/panels/flight_files.h"
 #include "widgets/plot/plot_widget.h"
 
@@ -47,6 +49,17 @@ constexpr int kControlsWidth = 450; ///< px, the controls column
 constexpr double kMaxGain = 100.0;  ///< largest k_p the spin boxes accept [(m/s)/m]
 /// Alpha of the identification-window shading (0..255).
 constexpr int kWindowAlpha = 16;
+/// Background of a custom-experiment cell that does not parse (light red).
+const QColor kInvalidCellBackground(255, 205, 210);
+
+/// A cell that does not parse: light red with dark text, readable on both themes (the dark
+/// theme's light text on light red was not).
+void markInvalid(QTableWidgetItem* item, bool invalid)
+{
+    item->setBackground(invalid ? QBrush(kInvalidCellBackground) : QBrush());
+    item->setForeground(invalid ? QBrush(Qt::black) : QBrush());
+}
+
 /// A flight is drawn this much darker than its simulation [percent, QColor::darker].
 constexpr int kFlightShadePercent = 130;
 /// Half height of the window band [m]: far outside any flight, the view clips it.
@@ -378,10 +391,10 @@ bool ExperimentsPanel::loadFlights(const QStringList& paths)
     // Each message escaped, then one line each (escaping the joined text showed "<br>").
     for (QString& error : errors)
         error = error.toHtmlEscaped();
-    m_flightStatus->setText(errors.isEmpty()
-                                ? QString()
-                                : QStringLiteral("<span style='color:#c62828'>%1</span>")
-                                      .arg(errors.join(QStringLiteral("<br>"))));
+    m_flightStatus->setText(errors.isEmpty() ? QString()
+                                             : QStringLiteral("<span style='color:%1'>%2</span>")
+                                                   .arg(errorTextColor(palette()).name(),
+                                                        errors.join(QStringLiteral("<br>"))));
     return errors.isEmpty();
 }
 
@@ -528,7 +541,7 @@ void ExperimentsPanel::runAll()
         bool ok = false;
         const double kp = kpItem->text().trimmed().toDouble(&ok);
         const bool kpValid = ok && std::isfinite(kp) && kp > 0.0 && kp <= kMaxGain;
-        kpItem->setBackground(kpValid ? QBrush() : QBrush(QColor(255, 205, 210)));
+        markInvalid(kpItem, !kpValid);
         if (!kpValid)
             errors << tr("%1: k_p '%2' must be a number in (0, %3]")
                           .arg(label, kpItem->text())
@@ -544,7 +557,7 @@ void ExperimentsPanel::runAll()
             stepsValid = false;
             errors << QString::fromStdString(e.what());
         }
-        stepsItem->setBackground(stepsValid ? QBrush() : QBrush(QColor(255, 205, 210)));
+        markInvalid(stepsItem, !stepsValid);
         if (!kpValid || !stepsValid)
             continue;
         jobs.push_back({label, kp, steps, nullptr});
@@ -727,7 +740,8 @@ void ExperimentsPanel::runAll()
     warnings.removeDuplicates();
     QString html;
     for (const QString& e : errors)
-        html += QStringLiteral("<div style='color:#c62828'>✖ %1</div>").arg(e.toHtmlEscaped());
+        html += QStringLiteral("<div style='color:%1'>✖ %2</div>")
+                    .arg(errorTextColor(palette()).name(), e.toHtmlEscaped());
     for (const QString& w : warnings)
         html += QStringLiteral("<div style='color:#e65100'>⚠ %1</div>").arg(w.toHtmlEscaped());
     if (html.isEmpty() && m_runCount > 0)
