@@ -1,6 +1,7 @@
 #include "widgets/panels/height_control_panel.h"
 
 #include "core/common/error.h"
+#include "widgets/common/message_colors.h"
 #include "widgets/panels/block_diagram_widget.h"
 #include "widgets/plot/plot_widget.h"
 
@@ -211,7 +212,7 @@ void HeightControlPanel::buildUi()
     gainForm->addRow(durationName, durationRow);
     m_error = new QLabel(gainBox);
     m_error->setWordWrap(true);
-    m_error->setStyleSheet(QStringLiteral("QLabel { color: #d0342c; font-weight: bold; }"));
+    styleErrorLabel();
     m_error->setVisible(false);
     gainForm->addRow(m_error);
     controlsLayout->addWidget(gainBox);
@@ -655,8 +656,16 @@ void HeightControlPanel::showResponse()
 void HeightControlPanel::changeEvent(QEvent* event)
 {
     QWidget::changeEvent(event);
+    if (event->type() == QEvent::PaletteChange)
+        styleErrorLabel();
     if (event->type() == QEvent::PaletteChange && !m_response.step.time.empty())
         showResponse(); // the fraction bars take the text colour
+}
+
+void HeightControlPanel::styleErrorLabel()
+{
+    m_error->setStyleSheet(QStringLiteral("QLabel { color: %1; font-weight: bold; }")
+                               .arg(errorTextColor(palette()).name()));
 }
 
 void HeightControlPanel::rebuildSeries(int scheme, bool withOther)

@@ -93,6 +93,8 @@ private:
     void drawMarks();
     /// Spin boxes, sliders, units and the mass label from the state (no signals).
     void syncControls();
+    /// The inline error's red for the current palette.
+    void styleErrorLabel();
 
     double m_mass = 0.0; ///< [kg]
     double m_kp = 0.0;

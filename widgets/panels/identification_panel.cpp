@@ -9,6 +9,7 @@
 #include "core/model/parameters.h"
 #include "core/rlocus/root_locus.h"
 
+#include "widgets/common/message_colors.h"
 #include "widgets/panels/flight_files.h"
 #include "widgets/panels/identification_panel.h"
 #include "widgets/plot/plot_widget.h"
@@ -139,6 +140,7 @@ IdentificationPanel::IdentificationPanel(QWidget* parent) : QWidget(parent)
     scroll->setWidgetResizable(true);
     scroll->setFrameShape(QFrame::NoFrame);
     scroll->setWidget(buildControls());
+    styleErrorLabels();
     scroll->setMinimumWidth(360);
     scroll->setMaximumWidth(420);
     outer->addWidget(scroll);
@@ -300,7 +302,6 @@ QWidget* IdentificationPanel::buildControls()
     modelForm->addRow(tr("Structure:"), m_structure);
     m_structureError = new QLabel(modelBox);
     m_structureError->setWordWrap(true);
-    m_structureError->setStyleSheet(QStringLiteral("color: #c62828"));
     modelForm->addRow(m_structureError);
     m_crossValidate = new QCheckBox(tr("Leave-one-flight-out cross-validation"), modelBox);
     m_crossValidate->setToolTip(tr("Grey-box structures with two or more flights: refit without "
@@ -343,7 +344,6 @@ QWidget* IdentificationPanel::buildControls()
     windowForm->addRow(detect);
     m_windowError = new QLabel(windowBox);
     m_windowError->setWordWrap(true);
-    m_windowError->setStyleSheet(QStringLiteral("color: #c62828"));
     windowForm->addRow(m_windowError);
     connect(m_windowFlight, &QComboBox::currentIndexChanged, this, [this] {
         redrawWindowPlot();
@@ -424,6 +424,20 @@ bool IdentificationPanel::isRunning() const
 QString IdentificationPanel::statusText() const
 {
     return m_status->text();
+}
+
+void IdentificationPanel::changeEvent(QEvent* event)
+{
+    QWidget::changeEvent(event);
+    if (event->type() == QEvent::PaletteChange)
+        styleErrorLabels();
+}
+
+void IdentificationPanel::styleErrorLabels()
+{
+    const QString style = QStringLiteral("color: %1").arg(errorTextColor(palette()).name());
+    m_structureError->setStyleSheet(style);
+    m_windowError->setStyleSheet(style);
 }
 
 void IdentificationPanel::dragEnterEvent(QDragEnterEvent* event)

@@ -80,11 +80,14 @@ signals:
     void userEdited();
 
 protected:
+    void changeEvent(QEvent* event) override;
     void dragEnterEvent(QDragEnterEvent* event) override;
     void dropEvent(QDropEvent* event) override;
 
 private:
     QWidget* buildControls();
+    /// The inline errors' red for the current palette.
+    void styleErrorLabels();
     void refreshFlights();
     void validateStructure();
     void redrawWindowPlot();
