@@ -11,6 +11,7 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QEvent>
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
@@ -833,14 +834,22 @@ void RootLocusPanel::recomputePoleZeroItems()
     }
 }
 
+void RootLocusPanel::changeEvent(QEvent* event)
+{
+    QWidget::changeEvent(event);
+    if (event->type() == QEvent::PaletteChange)
+        refreshPoleZeroList();
+}
+
 void RootLocusPanel::refreshPoleZeroList()
 {
     const QSignalBlocker blocker(m_pzList);
     m_pzList->clear();
     for (const PoleZeroItem& item : m_pzItems) {
-        auto* row = new QListWidgetItem(colorIcon(item.color),
-                                        QString::fromStdString(rlocus::poleZeroLabel(item.entry)),
-                                        m_pzList);
+        // The swatch in the plot's colour for the current theme (the plot adapts it too).
+        auto* row = new QListWidgetItem(
+            colorIcon(PlotTheme::fromPalette(palette()).adapt(item.color)),
+            QString::fromStdString(rlocus::poleZeroLabel(item.entry)), m_pzList);
         row->setToolTip(
             tr("Entry '%1' (saved with the workspace)").arg(QString::fromStdString(item.text)));
     }

@@ -79,6 +79,9 @@ signals:
     /// After every edit the user makes in the panel (not after restoreWorkspaceState or setMass).
     void userEdited();
 
+protected:
+    void changeEvent(QEvent* event) override;
+
 private:
     struct PoleZeroItem {
         std::string text;
