@@ -22,6 +22,8 @@
 #include <QTabWidget>
 #include <QTimer>
 
+#include <algorithm>
+
 // The icons are compiled into the static library ardrone_app: its resources need an explicit
 // registration (outside any namespace) before the first use.
 static void registerAppResources()
@@ -156,7 +158,16 @@ void MainWindow::buildMenus()
 QList<widgets::PlotWidget*> MainWindow::currentPlots() const
 {
     QWidget* panel = m_tabs->currentWidget();
-    return panel ? panel->findChildren<widgets::PlotWidget*>() : QList<widgets::PlotWidget*>{};
+    QList<widgets::PlotWidget*> plots =
+        panel ? panel->findChildren<widgets::PlotWidget*>() : QList<widgets::PlotWidget*>{};
+    // The panel's main figure (the largest one on screen, e.g. the root locus) first: it is
+    // the one proposed by Export figure; hidden ones last.
+    auto area = [](const widgets::PlotWidget* plot) {
+        return plot->isVisible() ? plot->width() * plot->height() : 0;
+    };
+    std::stable_sort(plots.begin(), plots.end(),
+                     [&](const auto* a, const auto* b) { return area(a) > area(b); });
+    return plots;
 }
 
 void MainWindow::exportFigure()

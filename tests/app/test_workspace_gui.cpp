@@ -572,6 +572,14 @@ void TestWorkspaceGui::menuActionsHaveShortcutsAndTips()
     }
     // The Height control tab is the real panel now.
     QCOMPARE(window->tabs()->widget(1), static_cast<QWidget*>(window->heightControlPanel()));
+
+    // Export figure proposes the panel's main figure first: the root locus, not a side plot.
+    window->tabs()->setCurrentWidget(window->rootLocusPanel());
+    window->show();
+    QVERIFY(QTest::qWaitForWindowExposed(window.get()));
+    const QList<widgets::PlotWidget*> plots = window->currentPlots();
+    QCOMPARE(plots.size(), 3);
+    QCOMPARE(plots.front()->title(), QStringLiteral("Root locus in k_p"));
 }
 
 QTEST_MAIN(TestWorkspaceGui)
