@@ -1,6 +1,7 @@
 #include "core/io/workspace.h"
 
 #include "core/common/error.h"
+#include "core/common/json_file.h"
 #include "core/experiment/step_experiments.h"
 #include "core/io/mat_file.h"
 #include "core/rlocus/pole_zero_map.h"
@@ -506,15 +507,7 @@ Workspace loadWorkspace(const std::string& path)
         throw InputError(label + ": no such workspace file (" + path + ")");
     if (fs::file_size(path, ec) > kMaxWorkspaceBytes)
         throw InputError(label + ": too large for a workspace file");
-    std::ifstream in(path, std::ios::binary);
-    if (!in)
-        throw InputError(label + ": cannot open the workspace file");
-    json document;
-    try {
-        document = json::parse(in);
-    } catch (const json::exception& e) {
-        throw InputError(label + ": not a workspace file (malformed JSON: " + e.what() + ")");
-    }
+    const json document = readJsonFile(path, label, "not a workspace file");
     Workspace w = workspaceFromJson(document, label);
     const fs::path folder = fs::absolute(fs::path(path), ec).parent_path();
     convertPaths(w, [&folder](const std::string& p) {
@@ -579,8 +572,8 @@ std::string describeWorkspaceChange(const Workspace& a, const Workspace& b)
     const auto& ha = a.heightControl;
     const auto& hb = b.heightControl;
     check(ha.scheme != hb.scheme, "height-control scheme");
-    check(ha.kp != hb.kp, "k_p");
-    check(ha.kd != hb.kd, "k_d");
+    check(ha.kp != hb.kp, "height-control k_p");
+    check(ha.kd != hb.kd, "height-control k_d");
     check(ha.compareSchemes != hb.compareSchemes, "scheme comparison");
     check(ha.stepDuration != hb.stepDuration, "step duration");
     const auto& ra = a.rootLocus;

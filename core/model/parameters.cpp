@@ -2,6 +2,7 @@
 
 #include "core/common/error.h"
 #include "core/common/format.h"
+#include "core/common/json_file.h"
 
 #include <cmath>
 #include <fstream>
@@ -190,16 +191,7 @@ bool QuadrotorParameters::inertiaIsDiagonal() const
 
 QuadrotorParameters loadParameters(const std::string& path)
 {
-    std::ifstream file(path);
-    if (!file)
-        throw InputError(path + ": cannot open the parameter file");
-    json document;
-    try {
-        document = json::parse(file);
-    } catch (const json::parse_error& error) {
-        throw InputError(path + ": malformed JSON (" + error.what() + ")");
-    }
-    return parametersFromJson(document, path);
+    return parametersFromJson(readJsonFile(path, path, "a parameter file"), path);
 }
 
 QuadrotorParameters parametersFromJson(const json& document, const std::string& sourceName)

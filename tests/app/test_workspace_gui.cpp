@@ -343,8 +343,9 @@ void TestWorkspaceGui::undoRedoOfAGainEdit()
                               10 * WorkspaceController::kEditDebounceMs);
     QTest::qWait(2 * WorkspaceController::kEditDebounceMs);
     QCOMPARE(controller->undoStack()->count(), 1);
-    QCOMPARE(controller->undoStack()->undoText(), QStringLiteral("change of k_p"));
-    QCOMPARE(controller->undoAction()->text().remove('&'), QStringLiteral("Undo change of k_p"));
+    QCOMPARE(controller->undoStack()->undoText(), QStringLiteral("change of height-control k_p"));
+    QCOMPARE(controller->undoAction()->text().remove('&'),
+             QStringLiteral("Undo change of height-control k_p"));
     ARDRONE_COMPARE_NEAR(height->kp(), 2.0, 1e-12);
 
     // A second edit, in another panel, undone at once (before its debounce ran out).
@@ -354,7 +355,7 @@ void TestWorkspaceGui::undoRedoOfAGainEdit()
     controller->undoAction()->trigger();
     QCOMPARE(controller->collect().experiments.table1Rows.at(0), true);
     ARDRONE_COMPARE_NEAR(height->kp(), 2.0, 1e-12);
-    QCOMPARE(controller->undoStack()->undoText(), QStringLiteral("change of k_p"));
+    QCOMPARE(controller->undoStack()->undoText(), QStringLiteral("change of height-control k_p"));
 
     controller->undoAction()->trigger();
     ARDRONE_COMPARE_NEAR(height->kp(), original, 1e-12);

@@ -1,6 +1,7 @@
 // Workspace files: round trip of every field, strict validation naming the field path, defaults
 // for what is missing, foreign files refused, atomic save, relative flight paths.
 #include "core/common/error.h"
+#include "core/common/json_file.h"
 #include "core/io/workspace.h"
 #include "testutils.h"
 
@@ -112,6 +113,7 @@ private slots:
     void failingSaveLeavesTheOldFile();
     void failingRenameLeavesTheTargetAndNoTemporary();
     void changeDescription();
+    void malformedJsonNamesLineAndColumn();
 };
 
 void TestWorkspace::everySectionDiffersFromDefault()
@@ -333,9 +335,11 @@ void TestWorkspace::foreignFilesRefused_data()
     QTest::newRow("version 0") << QStringLiteral("{\"format\": \"ardrone-lab-workspace\", "
                                                  "\"version\": 0}")
                                << QStringLiteral("w.json: field 'version' must be an integer in");
-    QTest::newRow("malformed") << QStringLiteral("{\"format\": ")
-                               << QStringLiteral("w.json: not a workspace file (malformed JSON");
-    QTest::newRow("empty") << QString() << QStringLiteral("w.json: not a workspace file");
+    QTest::newRow("malformed")
+        << QStringLiteral("{\"format\": ")
+        << QStringLiteral("w.json: malformed JSON at line 1, column 12 (not a workspace file)");
+    QTest::newRow("empty") << QString()
+                           << QStringLiteral("w.json: the file is empty (not a workspace file)");
     // A parameter file is JSON too, but not a workspace.
     QFile parameters(QStringLiteral(ARDRONE_DATA_DIR "/ardrone2-indoor-hull.json"));
     QVERIFY(parameters.open(QIODevice::ReadOnly));
@@ -422,13 +426,36 @@ void TestWorkspace::failingRenameLeavesTheTargetAndNoTemporary()
     QCOMPARE(QDir(dir.path()).entryList(QDir::Files | QDir::Hidden).size(), 0);
 }
 
+void TestWorkspace::malformedJsonNamesLineAndColumn()
+{
+    QTemporaryDir dir;
+    const std::string path = dir.filePath(QStringLiteral("broken.ardrone-lab.json")).toStdString();
+    // The stray comma is the 13th character of line 3.
+    std::ofstream(path) << "{\n  \"format\": \"ardrone-lab-workspace\",\n  \"model\": {,\n}";
+    try {
+        loadWorkspace(path);
+        QFAIL("malformed JSON accepted");
+    } catch (const InputError& e) {
+        QCOMPARE(QString::fromUtf8(e.what()),
+                 QStringLiteral("broken.ardrone-lab.json: malformed JSON at line 3, column 13 "
+                                "(not a workspace file)"));
+    }
+    const ardrone::TextPosition start = ardrone::textPosition("ab\ncd", 1);
+    QCOMPARE(start.line, std::size_t(1));
+    QCOMPARE(start.column, std::size_t(1));
+    const ardrone::TextPosition second = ardrone::textPosition("ab\ncd", 5);
+    QCOMPARE(second.line, std::size_t(2));
+    QCOMPARE(second.column, std::size_t(2));
+}
+
 void TestWorkspace::changeDescription()
 {
     const Workspace a;
     Workspace b = a;
     QCOMPARE(QString::fromStdString(describeWorkspaceChange(a, b)), QString());
     b.heightControl.kp = 2.0;
-    QCOMPARE(QString::fromStdString(describeWorkspaceChange(a, b)), QStringLiteral("k_p"));
+    QCOMPARE(QString::fromStdString(describeWorkspaceChange(a, b)),
+             QStringLiteral("height-control k_p"));
     b = a;
     b.model.parameters.mass = 0.3;
     QCOMPARE(QString::fromStdString(describeWorkspaceChange(a, b)), QStringLiteral("mass m"));
