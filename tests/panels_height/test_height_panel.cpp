@@ -3,6 +3,7 @@
 // inline, workspace round trip, userEdited on user edits only; screenshots to /tmp.
 #include "core/height/height_control.h"
 #include "testutils.h"
+#include "widgets/common/log_scale_slider.h"
 #include "widgets/panels/block_diagram_widget.h"
 #include "widgets/panels/height_control_panel.h"
 #include "widgets/plot/plot_widget.h"

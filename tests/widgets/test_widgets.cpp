@@ -3,6 +3,7 @@
 #include "core/model/forces.h"
 #include "core/model/parameters.h"
 #include "testutils.h"
+#include "widgets/common/log_scale_slider.h"
 #include "widgets/common/matrix_table.h"
 #include "widgets/common/message_colors.h"
 #include "widgets/common/parameter_form.h"
@@ -64,6 +65,7 @@ private slots:
     void plotExportsPngPdfSvg();
     void plotExportRejectsUnknownSuffix();
     void plotCsvHasHeaderAndData();
+    void logScaleSliderMultipliesEqually();
     void plotThemeFollowsPalette();
     void plotExplicitThemeColoursFollowTheTheme();
     void exportDialogSuffixAndSuggestedName();
@@ -126,6 +128,28 @@ void TestWidgets::plotExportRejectsUnknownSuffix()
     bad.width = 0;
     QVERIFY(!plot.exportImage(dir.filePath(QStringLiteral("plot.png")), bad, &error));
     QVERIFY(error.contains(QStringLiteral("not positive")));
+}
+
+void TestWidgets::logScaleSliderMultipliesEqually()
+{
+    constexpr int kSteps = 100; // per decade
+    ardrone::widgets::LogScaleSlider slider(kSteps);
+    slider.setValueRange(1e-3, 1e3);
+    QCOMPARE(slider.minimum(), -3 * kSteps);
+    QCOMPARE(slider.maximum(), 3 * kSteps);
+    QCOMPARE(slider.pageStep(), kSteps / 10);
+    // One step multiplies the value by 10^(1/100); a round trip lands within half a step.
+    const double halfStep = std::pow(10.0, 0.5 / kSteps) - 1.0;
+    for (const double value : {1e-3, 0.0421, 1.0, 2.4, 777.0}) {
+        slider.setLogValue(value);
+        ARDRONE_COMPARE_REL(slider.valueAt(slider.value()), value, 0.0, halfStep);
+    }
+    ARDRONE_COMPARE_REL(slider.valueAt(slider.value() + 1) / slider.valueAt(slider.value()),
+                        std::pow(10.0, 1.0 / kSteps), 0.0, 1e-12);
+    slider.setLogValue(1e6); // beyond the range: the end
+    QCOMPARE(slider.value(), slider.maximum());
+    slider.setLogValue(-1.0); // not a gain: the start
+    QCOMPARE(slider.value(), slider.minimum());
 }
 
 void TestWidgets::plotCsvHasHeaderAndData()

@@ -1,6 +1,7 @@
 #include "widgets/panels/height_control_panel.h"
 
 #include "core/common/error.h"
+#include "widgets/common/log_scale_slider.h"
 #include "widgets/common/message_colors.h"
 #include "widgets/panels/block_diagram_widget.h"
 #include "widgets/plot/plot_widget.h"
@@ -17,7 +18,6 @@
 #include <QPushButton>
 #include <QScrollArea>
 #include <QSignalBlocker>
-#include <QSlider>
 #include <QTableWidget>
 #include <QVBoxLayout>
 
@@ -49,17 +49,6 @@ constexpr double kLabelFlip = 0.7;
 constexpr double kHeadroom = 1.15;
 constexpr double kFloor = 0.04;
 constexpr double kLabelLift = 0.01;
-
-int sliderPosition(double gain)
-{
-    const double clamped = std::clamp(gain, kMinGain, kMaxGain);
-    return static_cast<int>(std::lround(std::log10(clamped / kMinGain) * kSliderStepsPerDecade));
-}
-
-double sliderGain(int position)
-{
-    return kMinGain * std::pow(10.0, static_cast<double>(position) / kSliderStepsPerDecade);
-}
 
 QString number(double value)
 {
@@ -159,16 +148,15 @@ void HeightControlPanel::buildUi()
 
     auto* gainBox = new QGroupBox(tr("Gains and plant"), controls);
     auto* gainForm = new QFormLayout(gainBox);
-    auto gainRow = [&](QDoubleSpinBox*& spin, QSlider*& slider, const QString& label) {
+    auto gainRow = [&](QDoubleSpinBox*& spin, LogScaleSlider*& slider, const QString& label) {
         spin = new QDoubleSpinBox(gainBox);
         spin->setRange(0.0, kMaxSpin);
         spin->setDecimals(kGainDecimals);
         spin->setStepType(QAbstractSpinBox::AdaptiveDecimalStepType);
         spin->setAccelerated(true);
         spin->setMinimumWidth(130);
-        slider = new QSlider(Qt::Horizontal, gainBox);
-        slider->setRange(0, sliderPosition(kMaxGain));
-        slider->setPageStep(kSliderStepsPerDecade / 10);
+        slider = new LogScaleSlider(kSliderStepsPerDecade, gainBox);
+        slider->setValueRange(kMinGain, kMaxGain);
         auto* row = new QWidget(gainBox);
         auto* rowLayout = new QHBoxLayout(row);
         rowLayout->setContentsMargins(0, 0, 0, 0);
@@ -323,15 +311,15 @@ void HeightControlPanel::buildUi()
             return;
         editGains(m_kp, value, true);
     });
-    connect(m_kpSlider, &QSlider::valueChanged, this, [this](int position) {
+    connect(m_kpSlider, &LogScaleSlider::valueChanged, this, [this](int position) {
         if (m_syncing)
             return;
-        editGains(sliderGain(position), m_kd, false);
+        editGains(m_kpSlider->valueAt(position), m_kd, false);
     });
-    connect(m_kdSlider, &QSlider::valueChanged, this, [this](int position) {
+    connect(m_kdSlider, &LogScaleSlider::valueChanged, this, [this](int position) {
         if (m_syncing)
             return;
-        editGains(m_kp, sliderGain(position), true);
+        editGains(m_kp, m_kdSlider->valueAt(position), true);
     });
 }
 
@@ -520,8 +508,8 @@ void HeightControlPanel::syncControls()
         m_kpSpin->setValue(m_kp);
     if (m_kdSpin->value() != m_kd)
         m_kdSpin->setValue(m_kd);
-    m_kpSlider->setValue(sliderPosition(m_kp));
-    m_kdSlider->setValue(sliderPosition(m_kd));
+    m_kpSlider->setLogValue(m_kp);
+    m_kdSlider->setLogValue(m_kd);
     m_massLabel->setText(tr("%1 kg  (from the Model panel)").arg(number(m_mass)));
     m_syncing = false;
 }

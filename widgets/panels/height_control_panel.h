@@ -15,11 +15,11 @@ class QDoubleSpinBox;
 class QGroupBox;
 class QLabel;
 class QPushButton;
-class QSlider;
 class QTableWidget;
 
 namespace ardrone::widgets {
 
+class LogScaleSlider;
 class BlockDiagramWidget;
 class PlotWidget;
 
@@ -52,8 +52,8 @@ public:
     BlockDiagramWidget* blockDiagram() const { return m_diagram; }
     QDoubleSpinBox* kpSpinBox() const { return m_kpSpin; }
     QDoubleSpinBox* kdSpinBox() const { return m_kdSpin; }
-    QSlider* kpSlider() const { return m_kpSlider; }
-    QSlider* kdSlider() const { return m_kdSlider; }
+    LogScaleSlider* kpSlider() const { return m_kpSlider; }
+    LogScaleSlider* kdSlider() const { return m_kdSlider; }
     QComboBox* schemeComboBox() const { return m_scheme; }
     QCheckBox* compareCheckBox() const { return m_compare; }
     QPushButton* fitButton() const { return m_fitDuration; }
@@ -103,9 +103,9 @@ private:
     QComboBox* m_scheme = nullptr;
     BlockDiagramWidget* m_diagram = nullptr;
     QDoubleSpinBox* m_kpSpin = nullptr;
-    QSlider* m_kpSlider = nullptr;
+    LogScaleSlider* m_kpSlider = nullptr;
     QDoubleSpinBox* m_kdSpin = nullptr;
-    QSlider* m_kdSlider = nullptr;
+    LogScaleSlider* m_kdSlider = nullptr;
     QLabel* m_massLabel = nullptr;
     QCheckBox* m_compare = nullptr;
     QDoubleSpinBox* m_duration = nullptr;

@@ -3,6 +3,7 @@
 #include "core/lti/step_info.h"
 #include "core/lti/time_response.h"
 #include "core/rlocus/delay_locus.h"
+#include "widgets/common/log_scale_slider.h"
 #include "widgets/common/message_colors.h"
 #include "widgets/plot/plot_widget.h"
 #include "widgets/plot/root_locus_plot.h"
@@ -22,7 +23,6 @@
 #include <QPushButton>
 #include <QScrollArea>
 #include <QSignalBlocker>
-#include <QSlider>
 #include <QSplitter>
 #include <QVBoxLayout>
 
@@ -167,9 +167,7 @@ RootLocusPanel::RootLocusPanel(QWidget* parent) : QWidget(parent)
     m_kp->setValue(1.0);
     m_kp->setToolTip(tr("Proportional height gain k_p [1/s] (scheme 2: [N/m]); also set by "
                         "clicking or dragging along the locus"));
-    m_kpSlider = new QSlider(Qt::Horizontal, gainBox);
-    m_kpSlider->setSingleStep(1);
-    m_kpSlider->setPageStep(kSliderStepsPerDecade / 10);
+    m_kpSlider = new LogScaleSlider(kSliderStepsPerDecade, gainBox);
     m_kpSlider->setToolTip(tr("k_p on a logarithmic scale from 0.001 to k_p max (arrow keys: "
                               "fine, Page Up/Down: coarse)"));
     gainLayout->addWidget(m_kp);
@@ -316,10 +314,10 @@ RootLocusPanel::RootLocusPanel(QWidget* parent) : QWidget(parent)
         setKpValue(kp);
         edited();
     });
-    connect(m_kpSlider, &QSlider::valueChanged, this, [this](int position) {
+    connect(m_kpSlider, &LogScaleSlider::valueChanged, this, [this](int position) {
         if (m_syncing)
             return;
-        setKpValue(std::pow(10.0, double(position) / kSliderStepsPerDecade));
+        setKpValue(m_kpSlider->valueAt(position));
         edited();
     });
     const auto requirements = [this] {
@@ -521,11 +519,8 @@ void RootLocusPanel::setKpValue(double kp)
 void RootLocusPanel::syncSlider()
 {
     m_syncing = true;
-    m_kpSlider->setRange(
-        static_cast<int>(std::floor(std::log10(kMinKp) * kSliderStepsPerDecade)),
-        static_cast<int>(std::ceil(std::log10(m_kMaxUsed) * kSliderStepsPerDecade)));
-    m_kpSlider->setValue(
-        static_cast<int>(std::lround(std::log10(m_kpValue) * kSliderStepsPerDecade)));
+    m_kpSlider->setValueRange(kMinKp, m_kMaxUsed);
+    m_kpSlider->setLogValue(m_kpValue);
     m_syncing = false;
 }
 

@@ -23,10 +23,10 @@ class QLabel;
 class QLineEdit;
 class QListWidget;
 class QPushButton;
-class QSlider;
 
 namespace ardrone::widgets {
 
+class LogScaleSlider;
 class PlotWidget;
 class RootLocusPlot;
 
@@ -112,7 +112,7 @@ private:
     QCheckBox* m_exactOverlay = nullptr;
     QDoubleSpinBox* m_kMax = nullptr;
     QDoubleSpinBox* m_kp = nullptr;
-    QSlider* m_kpSlider = nullptr;
+    LogScaleSlider* m_kpSlider = nullptr;
     QCheckBox* m_overshootOn = nullptr;
     QDoubleSpinBox* m_overshoot = nullptr;
     QCheckBox* m_settlingOn = nullptr;
