@@ -7,8 +7,10 @@
 #include "widgets/common/matrix_table.h"
 #include "widgets/common/message_colors.h"
 #include "widgets/common/parameter_form.h"
+#include "widgets/panels/block_diagram_widget.h"
 #include "widgets/panels/model_panel.h"
 #include "widgets/panels/root_locus_panel.h"
+#include "widgets/plot/drawing_export.h"
 #include "widgets/plot/export_dialog.h"
 #include "widgets/plot/plot_widget.h"
 #include "widgets/plot/root_locus_plot.h"
@@ -18,7 +20,9 @@
 #include <QClipboard>
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QDir>
 #include <QFile>
+#include <QImage>
 #include <QLineEdit>
 #include <QSignalSpy>
 #include <QTabBar>
@@ -64,6 +68,7 @@ class TestWidgets : public QObject {
 private slots:
     void plotExportsPngPdfSvg();
     void plotExportRejectsUnknownSuffix();
+    void drawingsExportPngPdfSvg();
     void plotCsvHasHeaderAndData();
     void logScaleSliderMultipliesEqually();
     void plotThemeFollowsPalette();
@@ -128,6 +133,47 @@ void TestWidgets::plotExportRejectsUnknownSuffix()
     bad.width = 0;
     QVERIFY(!plot.exportImage(dir.filePath(QStringLiteral("plot.png")), bad, &error));
     QVERIFY(error.contains(QStringLiteral("not positive")));
+}
+
+void TestWidgets::drawingsExportPngPdfSvg()
+{
+    BlockDiagramWidget diagram;
+    diagram.setScheme(1);
+    diagram.setValues(1.0, 2.4444, 0.42);
+    diagram.resize(720, 152);
+    QTemporaryDir dir;
+    ExportOptions options;
+    options.width = 900;
+    options.height = 300;
+    for (const char* suffix : {"png", "pdf", "svg"}) {
+        const QString path = dir.filePath(QStringLiteral("diagram.%1").arg(suffix));
+        QString error;
+        QVERIFY2(exportDrawing(&diagram, QStringLiteral("Block diagram"), path, options, &error),
+                 qPrintable(error));
+        QVERIFY2(QFileInfo(path).size() > 1000, suffix);
+    }
+    // The PNG is the drawing: dark lines on the light background, at the asked size.
+    const QImage image(dir.filePath(QStringLiteral("diagram.png")));
+    QCOMPARE(image.width(), 900);
+    QCOMPARE(image.height(), 300);
+    int dark = 0;
+    for (int y = 0; y < image.height(); ++y)
+        for (int x = 0; x < image.width(); ++x)
+            dark += qGray(image.pixel(x, y)) < 100 ? 1 : 0;
+    QVERIFY2(dark > 500, qPrintable(QString::number(dark)));
+    QVERIFY2(qGray(image.pixel(2, 2)) > 200, "the background is not light");
+    const QString shots = qEnvironmentVariable("ARDRONE_SCREENSHOT_DIR");
+    if (!shots.isEmpty())
+        QVERIFY(image.save(QDir(shots).filePath(QStringLiteral("exported-block-diagram.png"))));
+    // The SVG carries the numbers printed in the blocks.
+    QFile svg(dir.filePath(QStringLiteral("diagram.svg")));
+    QVERIFY(svg.open(QIODevice::ReadOnly));
+    QVERIFY(svg.readAll().contains("2.444 N s/m"));
+    QString error;
+    QVERIFY(!exportDrawing(&diagram, QStringLiteral("Block diagram"),
+                           dir.filePath(QStringLiteral("diagram.bmp")), options, &error));
+    QVERIFY2(error.contains(QStringLiteral("diagram.bmp")), qPrintable(error));
+    QCOMPARE(diagram.actions().size(), 1); // the context menu's "Export figure…"
 }
 
 void TestWidgets::logScaleSliderMultipliesEqually()

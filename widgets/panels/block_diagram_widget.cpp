@@ -1,5 +1,7 @@
 #include "widgets/panels/block_diagram_widget.h"
 
+#include "widgets/plot/drawing_export.h"
+
 #include <QPainter>
 #include <QPainterPath>
 
@@ -186,14 +188,52 @@ private:
     QColor m_line, m_fill, m_value, m_frame;
 };
 
+// Geometry shared by both schemes [logical px]: the first summing junction, the taps of h' and
+// h, the end of the output arrow and the height of the outer feedback path.
+constexpr double kFirstSum = 72.0;
+constexpr double kVelocityTap = 518.0;
+constexpr double kHeightTap = 650.0;
+constexpr double kOutputEnd = 712.0;
+constexpr double kOuterLoopY = 142.0;
+
+/// h_ref into the first summing junction.
+void drawInput(Painter& d)
+{
+    d.line({6.0, kMainY}, {kFirstSum - kSumRadius, kMainY}, true);
+    d.symbol({28.0, kMainY - 14.0}, QStringLiteral("h"), QStringLiteral("ref"), kLabelPixels);
+    d.junction({kFirstSum, kMainY});
+}
+
+/// From the controller's output (its right edge at `controllerRight`) on: u, 1/(m s), h', 1/s, h
+/// and the outer feedback of h to the first summing junction.
+void drawPlantAndOuterLoop(Painter& d, double controllerRight, double mass)
+{
+    const QRectF plant = d.block(
+        404.0, 90.0,
+        [&](QPointF c) { d.fraction(c + QPointF(0.0, -2.0), QStringLiteral("1"), "m s"); },
+        QStringLiteral("m = ") + number(mass) + QStringLiteral(" kg"));
+    d.line({controllerRight, kMainY}, {plant.left(), kMainY}, true);
+    d.symbol({(controllerRight + plant.left()) / 2, kMainY - 12.0}, QStringLiteral("u"), {},
+             kLabelPixels);
+    const QRectF integrator = d.block(
+        552.0, 62.0,
+        [&](QPointF c) { d.fraction(c + QPointF(0.0, 6.0), QStringLiteral("1"), "s"); }, {});
+    d.line({plant.right(), kMainY}, {integrator.left(), kMainY}, true);
+    d.symbol({kVelocityTap + 20.0, kMainY - 14.0}, QStringLiteral("h"), {}, kLabelPixels, true);
+    d.line({integrator.right(), kMainY}, {kOutputEnd, kMainY}, true);
+    d.symbol({kHeightTap + 18.0, kMainY - 14.0}, QStringLiteral("h"), {}, kLabelPixels);
+    d.dot({kHeightTap, kMainY});
+    d.polyline({{kHeightTap, kMainY},
+                {kHeightTap, kOuterLoopY},
+                {kFirstSum, kOuterLoopY},
+                {kFirstSum, kMainY + kSumRadius}});
+}
+
 void drawScheme1(Painter& d, double kp, double kd, double mass)
 {
-    const double sum1 = 72.0, sum2 = 246.0, tap1 = 518.0, tap2 = 650.0, end = 712.0;
-    const double inner = 112.0, outerY = 142.0;
+    const double sum1 = kFirstSum, sum2 = 246.0, tap1 = kVelocityTap, inner = 112.0;
     d.dashedFrame(QRectF(sum2 - 28.0, 6.0, tap1 - sum2 + 36.0, inner - 6.0 + 12.0));
-    d.line({6.0, kMainY}, {sum1 - kSumRadius, kMainY}, true);
-    d.symbol({28.0, kMainY - 14.0}, QStringLiteral("h"), QStringLiteral("ref"), kLabelPixels);
-    d.junction({sum1, kMainY});
+    drawInput(d);
     const QRectF kpBlock = d.block(
         110.0, 92.0,
         [&](QPointF c) { d.symbol(c, QStringLiteral("k"), QStringLiteral("p"), kSymbolPixels); },
@@ -208,32 +248,16 @@ void drawScheme1(Painter& d, double kp, double kd, double mass)
         [&](QPointF c) { d.symbol(c, QStringLiteral("k"), QStringLiteral("d"), kSymbolPixels); },
         number(kd) + QStringLiteral(" N s/m"));
     d.line({sum2 + kSumRadius, kMainY}, {kdBlock.left(), kMainY}, true);
-    const QRectF plant = d.block(
-        404.0, 90.0,
-        [&](QPointF c) { d.fraction(c + QPointF(0.0, -2.0), QStringLiteral("1"), "m s"); },
-        QStringLiteral("m = ") + number(mass) + QStringLiteral(" kg"));
-    d.line({kdBlock.right(), kMainY}, {plant.left(), kMainY}, true);
-    d.symbol({(kdBlock.right() + plant.left()) / 2, kMainY - 12.0}, QStringLiteral("u"), {},
-             kLabelPixels);
-    const QRectF integrator = d.block(
-        552.0, 62.0,
-        [&](QPointF c) { d.fraction(c + QPointF(0.0, 6.0), QStringLiteral("1"), "s"); }, {});
-    d.line({plant.right(), kMainY}, {integrator.left(), kMainY}, true);
-    d.symbol({tap1 + 20.0, kMainY - 14.0}, QStringLiteral("h"), {}, kLabelPixels, true);
+    drawPlantAndOuterLoop(d, kdBlock.right(), mass);
+    // The inner loop: h' back to the second summing junction.
     d.dot({tap1, kMainY});
     d.polyline({{tap1, kMainY}, {tap1, inner}, {sum2, inner}, {sum2, kMainY + kSumRadius}});
-    d.line({integrator.right(), kMainY}, {end, kMainY}, true);
-    d.symbol({tap2 + 18.0, kMainY - 14.0}, QStringLiteral("h"), {}, kLabelPixels);
-    d.dot({tap2, kMainY});
-    d.polyline({{tap2, kMainY}, {tap2, outerY}, {sum1, outerY}, {sum1, kMainY + kSumRadius}});
 }
 
 void drawScheme2(Painter& d, double kp, double kd, double mass)
 {
-    const double sum1 = 72.0, tap1 = 518.0, tap2 = 650.0, end = 712.0, outerY = 142.0;
-    d.line({6.0, kMainY}, {sum1 - kSumRadius, kMainY}, true);
-    d.symbol({28.0, kMainY - 14.0}, QStringLiteral("h"), QStringLiteral("ref"), kLabelPixels);
-    d.junction({sum1, kMainY});
+    const double sum1 = kFirstSum;
+    drawInput(d);
     const QRectF pd = d.block(
         150.0, 170.0,
         [&](QPointF c) {
@@ -247,22 +271,7 @@ void drawScheme2(Painter& d, double kp, double kd, double mass)
         number(kp) + QStringLiteral(" N/m + ") + number(kd) + QStringLiteral(" N s/m · s"));
     d.line({sum1 + kSumRadius, kMainY}, {pd.left(), kMainY}, true);
     d.symbol({(sum1 + pd.left()) / 2 + 2.0, kMainY - 12.0}, QStringLiteral("e"), {}, kLabelPixels);
-    const QRectF plant = d.block(
-        404.0, 90.0,
-        [&](QPointF c) { d.fraction(c + QPointF(0.0, -2.0), QStringLiteral("1"), "m s"); },
-        QStringLiteral("m = ") + number(mass) + QStringLiteral(" kg"));
-    d.line({pd.right(), kMainY}, {plant.left(), kMainY}, true);
-    d.symbol({(pd.right() + plant.left()) / 2, kMainY - 12.0}, QStringLiteral("u"), {},
-             kLabelPixels);
-    const QRectF integrator = d.block(
-        552.0, 62.0,
-        [&](QPointF c) { d.fraction(c + QPointF(0.0, 6.0), QStringLiteral("1"), "s"); }, {});
-    d.line({plant.right(), kMainY}, {integrator.left(), kMainY}, true);
-    d.symbol({tap1 + 20.0, kMainY - 14.0}, QStringLiteral("h"), {}, kLabelPixels, true);
-    d.line({integrator.right(), kMainY}, {end, kMainY}, true);
-    d.symbol({tap2 + 18.0, kMainY - 14.0}, QStringLiteral("h"), {}, kLabelPixels);
-    d.dot({tap2, kMainY});
-    d.polyline({{tap2, kMainY}, {tap2, outerY}, {sum1, outerY}, {sum1, kMainY + kSumRadius}});
+    drawPlantAndOuterLoop(d, pd.right(), mass);
 }
 
 } // namespace
@@ -271,6 +280,7 @@ BlockDiagramWidget::BlockDiagramWidget(QWidget* parent) : QWidget(parent)
 {
     setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
     setAutoFillBackground(false);
+    addDrawingExport(this, tr("Height control block diagram"));
 }
 
 void BlockDiagramWidget::setScheme(int scheme)

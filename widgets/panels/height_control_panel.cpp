@@ -241,8 +241,9 @@ void HeightControlPanel::buildUi()
     auto* rightLayout = new QVBoxLayout(right);
     rightLayout->setContentsMargins(0, 0, 0, 0);
     m_diagram = new BlockDiagramWidget(right);
-    m_diagram->setToolTip(tr("Block diagram of the chosen scheme with the current k_p, k_d and "
-                             "m in its blocks (handout Fig. 2 / Fig. 3)"));
+    m_diagram->setToolTip(
+        tr("Block diagram of the chosen scheme with the current k_p, k_d and "
+           "m in its blocks (handout Fig. 2 / Fig. 3); right-click to export it"));
     rightLayout->addWidget(m_diagram);
 
     m_stepPlot = new PlotWidget(right);

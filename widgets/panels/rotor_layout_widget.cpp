@@ -1,5 +1,6 @@
 #include "widgets/panels/rotor_layout_widget.h"
 
+#include "widgets/plot/drawing_export.h"
 #include "widgets/plot/plot_theme.h"
 
 #include <QPainter>
@@ -45,7 +46,9 @@ RotorLayoutWidget::RotorLayoutWidget(QWidget* parent) : QWidget(parent)
 {
     setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Preferred);
     setToolTip(tr("Seen from above: x_B forward (up on the page), y_B to the right, z_B down "
-                  "(into the page). Arrows: spin direction of each rotor."));
+                  "(into the page). Arrows: spin direction of each rotor. Right-click to export "
+                  "the drawing."));
+    addDrawingExport(this, tr("Rotor layout"));
 }
 
 void RotorLayoutWidget::setRotors(const std::vector<RotorDrawing>& rotors, const QString& title)

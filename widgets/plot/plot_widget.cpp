@@ -1,5 +1,6 @@
 #include "widgets/plot/plot_widget.h"
 
+#include "widgets/plot/drawing_export.h"
 #include "widgets/plot/export_dialog.h"
 
 #include <QAction>
@@ -704,16 +705,8 @@ QPointF PlotWidget::pixelToCoord(QPointF pixel) const
 
 bool PlotWidget::exportImage(const QString& path, const ExportOptions& options, QString* error)
 {
-    const QString suffix = QFileInfo(path).suffix().toLower();
-    if (suffix == QLatin1String("png"))
-        return exportImage(path, ExportFormat::Png, options, error);
-    if (suffix == QLatin1String("pdf"))
-        return exportImage(path, ExportFormat::Pdf, options, error);
-    if (suffix == QLatin1String("svg"))
-        return exportImage(path, ExportFormat::Svg, options, error);
-    if (error)
-        *error = tr("%1: unknown figure format '.%2' (use .png, .pdf or .svg)").arg(path, suffix);
-    return false;
+    ExportFormat format = ExportFormat::Png;
+    return exportFormatFromPath(path, &format, error) && exportImage(path, format, options, error);
 }
 
 bool PlotWidget::exportImage(const QString& path, ExportFormat format, const ExportOptions& options,

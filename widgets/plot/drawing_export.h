@@ -1,0 +1,25 @@
+#pragma once
+/// \file Export of painted figures that are not plots (the block diagrams, the rotor layout):
+/// the widget paints itself into a PNG, PDF or SVG file, as plots do.
+#include "widgets/plot/plot_types.h"
+
+#include <QString>
+
+class QWidget;
+
+namespace ardrone::widgets {
+
+/// The format of a figure file from its suffix (.png, .pdf, .svg); false and a message naming
+/// the path otherwise.
+bool exportFormatFromPath(const QString& path, ExportFormat* format, QString* error = nullptr);
+
+/// Saves `widget` as drawn, scaled uniformly into options.width x options.height (centred), on
+/// white with the standard light palette when options.lightTheme; the format follows the
+/// suffix.
+bool exportDrawing(QWidget* widget, const QString& title, const QString& path,
+                   const ExportOptions& options, QString* error = nullptr);
+
+/// Adds "Export figure…" (PNG, PDF, SVG at a chosen size) to the widget's context menu.
+void addDrawingExport(QWidget* widget, const QString& title);
+
+} // namespace ardrone::widgets
