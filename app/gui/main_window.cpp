@@ -55,13 +55,15 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_tabs(new QTabWi
     // The schemes follow the model's mass.
     m_heightControl->setMass(m_model->parameters().mass);
     m_rootLocus->setMass(m_model->parameters().mass);
+    m_experiments = new widgets::ExperimentsPanel;
+    addPanel(m_experiments, tr("Experiments"));
+    m_experiments->setMass(m_model->parameters().mass);
     connect(m_model, &widgets::ModelPanel::parametersChanged, this,
             [this](const model::QuadrotorParameters& p) {
                 m_rootLocus->setMass(p.mass);
                 m_heightControl->setMass(p.mass);
+                m_experiments->setMass(p.mass);
             });
-    m_experiments = new widgets::ExperimentsPanel;
-    addPanel(m_experiments, tr("Experiments"));
     m_identification = new widgets::IdentificationPanel;
     addPanel(m_identification, tr("Identification"));
     auto* live = new LivePanel;

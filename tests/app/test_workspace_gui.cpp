@@ -131,6 +131,7 @@ private slots:
     void undoOfFlightLoadAndWindowPick();
     void recentWorkspacesMenu();
     void menuActionsHaveShortcutsAndTips();
+    void modelMassReachesEveryPanel();
 
 private:
     std::unique_ptr<MainWindow> newWindow()
@@ -555,6 +556,19 @@ void TestWorkspaceGui::recentWorkspacesMenu()
     controller->populateRecentMenu(&menu);
     menu.actions().back()->trigger(); // Clear list
     QVERIFY(WorkspaceController::recentFiles().isEmpty());
+}
+
+void TestWorkspaceGui::modelMassReachesEveryPanel()
+{
+    auto window = newWindow();
+    io::ModelWorkspace model = window->modelPanel()->workspaceState();
+    model.parameters.mass = 0.55;
+    window->modelPanel()->restoreWorkspaceState(model);
+    ARDRONE_COMPARE_NEAR(window->heightControlPanel()->mass(), 0.55, 1e-12);
+    ARDRONE_COMPARE_NEAR(window->experimentsPanel()->mass(), 0.55, 1e-12);
+    // The Experiments box can still try another m; it is saved with the workspace.
+    io::ExperimentsWorkspace experiments = window->experimentsPanel()->workspaceState();
+    ARDRONE_COMPARE_NEAR(experiments.mass, 0.55, 1e-12);
 }
 
 void TestWorkspaceGui::menuActionsHaveShortcutsAndTips()

@@ -30,6 +30,7 @@
 #include <QMimeData>
 #include <QPushButton>
 #include <QScrollArea>
+#include <QSignalBlocker>
 #include <QSplitter>
 #include <QTableWidget>
 #include <QTimer>
@@ -278,7 +279,8 @@ QWidget* ExperimentsPanel::buildControls()
     m_mass->setDecimals(4);
     m_mass->setValue(mass);
     m_mass->setSuffix(QStringLiteral(" kg"));
-    m_mass->setToolTip(tr("Mass m [kg] of schemes 1, 2 and the nonlinear model"));
+    m_mass->setToolTip(tr("Mass m [kg] of schemes 1, 2 and the nonlinear model; follows the "
+                          "Model panel, edit it here to try another m"));
     plantForm->addRow(tr("Mass m:"), m_mass);
     m_kd = new QDoubleSpinBox(plantBox);
     m_kd->setRange(0.001, 1000.0);
@@ -376,6 +378,20 @@ void ExperimentsPanel::addCustomExperiment(double kp, const QString& steps)
     m_custom->setItem(row, CSteps, new QTableWidgetItem(steps));
     m_filling = false;
     edited();
+}
+
+void ExperimentsPanel::setMass(double mass)
+{
+    if (!(mass > 0.0) || mass == m_mass->value())
+        return;
+    const QSignalBlocker quiet(m_mass);
+    m_mass->setValue(mass);
+    scheduleRun();
+}
+
+double ExperimentsPanel::mass() const
+{
+    return m_mass->value();
 }
 
 void ExperimentsPanel::setPlant(const QString& name)

@@ -33,6 +33,10 @@ public:
     void addCustomExperiment(double kp, const QString& steps);
     /// "kit", "scheme1", "scheme2", "nonlinear".
     void setPlant(const QString& name);
+    /// m [kg] of the schemes and the nonlinear plant, from the Model panel (the box here can
+    /// still be edited); reruns the experiments, no userEdited.
+    void setMass(double mass);
+    double mass() const; ///< [kg]
     /// Loads flights into the shared library (errors shown in the panel); false if any failed.
     bool loadFlights(const QStringList& paths);
     /// Loads the four flights from ../shared/flight-data; false if the folder is absent.
