@@ -56,6 +56,17 @@ bool exportFormatFromPath(const QString& path, ExportFormat* format, QString* er
     return true;
 }
 
+void prepareSvgGenerator(QSvgGenerator& generator, const QString& path, int width, int height,
+                         const QString& title)
+{
+    generator.setFileName(path);
+    generator.setSize(QSize(width, height));
+    generator.setViewBox(QRect(0, 0, width, height));
+    generator.setResolution(kDotsPerInch);
+    generator.setTitle(title);
+    generator.setDescription(QStringLiteral("AR.Drone Lab Workbench figure"));
+}
+
 bool exportDrawing(QWidget* widget, const QString& title, const QString& path,
                    const ExportOptions& options, QString* error)
 {
@@ -110,12 +121,7 @@ bool exportDrawing(QWidget* widget, const QString& title, const QString& path,
     }
     case ExportFormat::Svg: {
         QSvgGenerator generator;
-        generator.setFileName(path);
-        generator.setSize(QSize(options.width, options.height));
-        generator.setViewBox(QRect(0, 0, options.width, options.height));
-        generator.setResolution(kDotsPerInch);
-        generator.setTitle(title);
-        generator.setDescription(QStringLiteral("AR.Drone Lab Workbench figure"));
+        prepareSvgGenerator(generator, path, options.width, options.height, title);
         QPainter painter;
         if (painter.begin(&generator)) {
             paintScaled(painter, widget, size, background);

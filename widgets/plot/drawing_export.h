@@ -5,6 +5,7 @@
 
 #include <QString>
 
+class QSvgGenerator;
 class QWidget;
 
 namespace ardrone::widgets {
@@ -12,6 +13,11 @@ namespace ardrone::widgets {
 /// The format of a figure file from its suffix (.png, .pdf, .svg); false and a message naming
 /// the path otherwise.
 bool exportFormatFromPath(const QString& path, ExportFormat* format, QString* error = nullptr);
+
+/// Points `generator` at `path`: width x height px at 96 dpi, titled, described as a workbench
+/// figure (plots and drawings alike).
+void prepareSvgGenerator(QSvgGenerator& generator, const QString& path, int width, int height,
+                         const QString& title);
 
 /// Saves `widget` as drawn, scaled uniformly into options.width x options.height (centred), on
 /// white with the standard light palette when options.lightTheme; the format follows the

@@ -37,8 +37,6 @@ constexpr double kClickTolerancePx = 4.0;
 constexpr double kAutoRangeMargin = 0.05;
 /// Zoom factor per wheel step (QCustomPlot's default is 0.85).
 constexpr double kWheelZoomFactor = 0.85;
-/// SVG pixels per inch, so an exported SVG has the on-screen physical size.
-constexpr int kSvgDotsPerInch = 96;
 /// Default screen size of a new plot [px].
 constexpr int kMinimumPlotWidth = 260;
 constexpr int kMinimumPlotHeight = 180;
@@ -736,12 +734,7 @@ bool PlotWidget::exportImage(const QString& path, ExportFormat format, const Exp
         break;
     case ExportFormat::Svg: {
         QSvgGenerator generator;
-        generator.setFileName(path);
-        generator.setSize(QSize(options.width, options.height));
-        generator.setViewBox(QRect(0, 0, options.width, options.height));
-        generator.setResolution(kSvgDotsPerInch);
-        generator.setTitle(m_title);
-        generator.setDescription(QStringLiteral("AR.Drone Lab Workbench figure"));
+        prepareSvgGenerator(generator, path, options.width, options.height, m_title);
         QCPPainter painter;
         if (painter.begin(&generator)) {
             painter.setMode(QCPPainter::pmVectorized);
