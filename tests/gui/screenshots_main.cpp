@@ -27,6 +27,7 @@ void prepareLabSession(ardrone::app::MainWindow& window)
 
     ardrone::widgets::IdentificationPanel* identification = window.identificationPanel();
     identification->setStructure(QStringLiteral("inner-loop"));
+    identification->setCrossValidation(true);
     identification->run();
     QElapsedTimer waited;
     waited.start();

@@ -183,7 +183,18 @@ IdentificationPanel::IdentificationPanel(QWidget* parent) : QWidget(parent)
                                   tabs);
     m_crossValidation->setToolTip(tr("Leave one flight out: fitted on the others, predicting "
                                      "the held-out flight (grey-box structures)"));
-    tabs->addTab(m_crossValidation, tr("Cross-validation"));
+    auto* crossPage = new QWidget(tabs);
+    auto* crossLayout = new QVBoxLayout(crossPage);
+    crossLayout->setContentsMargins(0, 0, 0, 0);
+    m_crossValidationHint = new QLabel(
+        tr("Tick \u201cLeave-one-flight-out cross-validation\u201d and press Identify: each "
+           "flight is then predicted by a model fitted on the other flights (grey-box "
+           "structures inner-loop and scheme1)."),
+        crossPage);
+    m_crossValidationHint->setWordWrap(true);
+    crossLayout->addWidget(m_crossValidationHint);
+    crossLayout->addWidget(m_crossValidation, 1);
+    tabs->addTab(crossPage, tr("Cross-validation"));
     splitter->addWidget(tabs);
 
     auto* bottom = new QWidget(splitter);
@@ -796,6 +807,7 @@ void IdentificationPanel::showResults()
     }
 
     m_crossValidation->setRowCount(0);
+    m_crossValidationHint->setVisible(result.crossValidation.empty());
     for (const ident::CrossValidationFold& fold : result.crossValidation) {
         const int row = m_crossValidation->rowCount();
         m_crossValidation->insertRow(row);

@@ -115,6 +115,7 @@ private:
     QTableWidget* m_parameters = nullptr;
     QTableWidget* m_flightResults = nullptr;
     QTableWidget* m_crossValidation = nullptr;
+    QLabel* m_crossValidationHint = nullptr; ///< shown while the table is empty
     QComboBox* m_residualFlight = nullptr;
     PlotWidget* m_autoPlot = nullptr;
     PlotWidget* m_crossPlot = nullptr;
