@@ -75,6 +75,7 @@ private slots:
     void plotExplicitThemeColoursFollowTheTheme();
     void exportDialogSuffixAndSuggestedName();
     void plotResetViewShowsAllData();
+    void plotLegendMovesOffTheData();
     void matrixTableLabelsSymbolsAndTsv();
     void parameterFormShowsInlineErrors();
     void modelPanelBadMassKeepsPreviousModel();
@@ -322,6 +323,50 @@ void TestWidgets::plotResetViewShowsAllData()
     plot.resetView();
     ARDRONE_COMPARE_NEAR(plot.customPlot()->xAxis->range().upper, 30.0, 1e-12);
     ARDRONE_COMPARE_NEAR(plot.customPlot()->yAxis->range().lower, -0.5, 1e-12);
+}
+
+void TestWidgets::plotLegendMovesOffTheData()
+{
+    // A rising step fills the top right and the bottom left; two poles sit in the top left.
+    PlotWidget plot;
+    plot.resize(640, 400);
+    Series step;
+    step.name = QStringLiteral("step");
+    for (int i = 0; i <= 200; ++i) {
+        step.x.push_back(0.05 * i);
+        step.y.push_back(i < 100 ? 0.0 : 1.0);
+    }
+    plot.addSeries(step);
+    Series poles;
+    poles.name = QStringLiteral("poles");
+    poles.style = SeriesStyle::Markers;
+    poles.marker = MarkerShape::Cross;
+    poles.x = {0.3, 0.6};
+    poles.y = {0.95, 0.9};
+    plot.addSeries(poles);
+    plot.setHomeRange(std::make_pair(0.0, 10.0), std::make_pair(-0.1, 1.1));
+    plot.setLegendAlignment(Qt::AlignTop | Qt::AlignRight);
+    plot.show();
+    plot.resetView();
+    plot.customPlot()->replot();
+    // Top right hides the step, top left the poles, bottom left the step: bottom right is free.
+    QCOMPARE(plot.legendAlignment(), Qt::AlignBottom | Qt::AlignRight);
+    const QRect legend = plot.customPlot()->legend->rect();
+    for (std::size_t i = 0; i < step.x.size(); ++i)
+        QVERIFY2(!legend.contains(plot.coordToPixel(step.x[i], step.y[i]).toPoint()),
+                 qPrintable(QStringLiteral("sample %1 under the legend").arg(i)));
+
+    // Nothing in the top right: the preferred corner stays.
+    plot.setSeriesData(0, {0.0, 5.0}, {0.0, 0.2});
+    plot.setSeriesVisible(1, false);
+    plot.customPlot()->replot();
+    QCOMPARE(plot.legendAlignment(), Qt::AlignTop | Qt::AlignRight);
+
+    // Without automatic placement the legend keeps the corner it was given.
+    plot.setSeriesData(0, step.x, step.y);
+    plot.setLegendAutoPlacement(false);
+    plot.customPlot()->replot();
+    QCOMPARE(plot.legendAlignment(), Qt::AlignTop | Qt::AlignRight);
 }
 
 void TestWidgets::matrixTableLabelsSymbolsAndTsv()

@@ -69,7 +69,12 @@ public:
     void setEqualAspect(bool equal);
     void setLegendVisible(bool visible);
     bool legendVisible() const;
+    /// The corner the legend prefers. With automatic placement (the default) the legend moves
+    /// to the corner of the axis rect that hides the least data, the preferred one on a tie.
     void setLegendAlignment(Qt::Alignment alignment);
+    void setLegendAutoPlacement(bool automatic);
+    /// The corner the legend is drawn in after the last layout.
+    Qt::Alignment legendAlignment() const;
     void resetView();
     void replot();
 
@@ -128,6 +133,10 @@ private:
     void fitTitle(int width);
     void showContextMenu(const QPoint& position);
     void updateCursorReadout(QPointF pixel);
+    /// After each layout: moves the legend to the corner that hides the least data.
+    void placeLegend();
+    /// How much data (line samples, markers weigh more) the rectangle `area` [px] hides.
+    double hiddenDataWeight(const QRectF& area) const;
 
     QCustomPlot* m_plot = nullptr;
     QToolBar* m_toolBar = nullptr;
@@ -147,6 +156,8 @@ private:
     std::optional<std::pair<double, double>> m_homeX;
     std::optional<std::pair<double, double>> m_homeY;
     bool m_equalAspect = false;
+    Qt::Alignment m_preferredLegendCorner = Qt::AlignTop | Qt::AlignRight;
+    bool m_autoLegend = true;
     bool m_applyingAspect = false;
     bool m_subclassGesture = false;
     QPointF m_pressPixel;

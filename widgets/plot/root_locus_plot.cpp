@@ -1,13 +1,18 @@
 #include "widgets/plot/root_locus_plot.h"
 
+#include <QFontMetricsF>
+
 #include <qcustomplot.h>
 
 #include <cmath>
+#include <vector>
 
 namespace ardrone::widgets {
 
 namespace {
 constexpr double kPi = 3.14159265358979323846;
+/// Free space kept either side of a grid label [px].
+constexpr double kLabelPaddingPx = 3.0;
 /// Damping ratios of the grid rays.
 constexpr double kGridDamping[] = {0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9};
 /// About this many natural-frequency circles across the view.
@@ -218,6 +223,24 @@ void RootLocusPlot::redrawDecoration()
         addRegion({s, far, far, s}, {-far, -far, far, far}, kRequirementFill, kRequirementBorder);
     }
     if (m_grid) {
+        // Grid labels [px] already placed: a label that would overlap one is left out.
+        std::vector<QRectF> placedLabels;
+        const QFontMetricsF metrics(customPlot()->font());
+        auto addGridLabel = [&](QPointF at, const QString& text, Qt::Alignment alignment) {
+            QRectF box =
+                metrics.boundingRect(text).adjusted(-kLabelPaddingPx, 0, kLabelPaddingPx, 0);
+            const QPointF pixel = coordToPixel(at.x(), at.y());
+            box.moveCenter(pixel);
+            if (alignment & Qt::AlignRight)
+                box.moveRight(pixel.x());
+            if (alignment & Qt::AlignTop)
+                box.moveTop(pixel.y());
+            for (const QRectF& placed : placedLabels)
+                if (placed.intersects(box))
+                    return;
+            placedLabels.push_back(box);
+            addText(at, text, alignment);
+        };
         const double radius = std::max(std::hypot(std::max(std::abs(xr.lower), std::abs(xr.upper)),
                                                   std::max(std::abs(yr.lower), std::abs(yr.upper))),
                                        1e-9);
@@ -228,7 +251,7 @@ void RootLocusPlot::redrawDecoration()
             // Label where the ray leaves the upper part of the view.
             const double t = 0.85 * std::min(yr.upper / w, (xr.lower < 0 ? -xr.lower / zeta : far));
             if (t > 0.0)
-                addText(QPointF(-zeta * t, w * t), QString::number(zeta), Qt::AlignCenter);
+                addGridLabel(QPointF(-zeta * t, w * t), QString::number(zeta), Qt::AlignCenter);
         }
         const double step = niceStep(radius / kGridCircles);
         for (double wn = step; wn <= radius * 1.0001; wn += step) {
@@ -240,8 +263,8 @@ void RootLocusPlot::redrawDecoration()
             }
             addOverlayCurve(re, im, {}, Qt::DotLine);
             if (-wn > xr.lower)
-                addText(QPointF(-wn, 0.0), QString::number(wn, 'g', 3),
-                        Qt::AlignRight | Qt::AlignTop);
+                addGridLabel(QPointF(-wn, 0.0), QString::number(wn, 'g', 3),
+                             Qt::AlignRight | Qt::AlignTop);
         }
     }
     if (m_centroid && std::isfinite(*m_centroid)) {
