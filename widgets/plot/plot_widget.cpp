@@ -40,8 +40,8 @@ constexpr double kWheelZoomFactor = 0.85;
 /// Default screen size of a new plot [px].
 constexpr int kMinimumPlotWidth = 260;
 constexpr int kMinimumPlotHeight = 180;
-/// Legend placement: a line is sampled every this many pixels; a marker hides as much as
-/// this many line samples (a covered pole matters more than a covered stretch of curve).
+/// Legend placement: a line is sampled every this many pixels; a marker without a line (a pole,
+/// a zero) hides as much as this many line samples: it matters more than a stretch of curve.
 constexpr double kLegendLineSamplePx = 6.0;
 constexpr int kLegendMaxSamplesPerSegment = 64;
 constexpr double kLegendMarkerWeight = 20.0;
@@ -578,7 +578,7 @@ double PlotWidget::hiddenDataWeight(const QRectF& area) const
             }
             const QPointF pixel = coordToPixel(s.x[i], s.y[i]);
             if (markers && markerArea.contains(pixel))
-                weight += kLegendMarkerWeight;
+                weight += lines ? 1.0 : kLegendMarkerWeight;
             if (lines && havePrevious &&
                 QRectF(previous, pixel).normalized().adjusted(-1, -1, 1, 1).intersects(area)) {
                 const double length = QLineF(previous, pixel).length();
