@@ -273,11 +273,35 @@ void writeText(const QString& path, const std::string& text)
                          file.errorString().toStdString() + ")");
 }
 
+/// Steps the progress callback through the sections; throws Cancelled on request.
+class Progress {
+public:
+    Progress(const ProgressCallback& callback, int total) : m_callback(callback), m_total(total) {}
+    void next()
+    {
+        ++m_done;
+        poll();
+    }
+    /// Reports the same step again: the caller's window repaints and sees a Cancel click
+    /// between two figures, not only between two sections.
+    void poll() const
+    {
+        if (m_callback && !m_callback(std::min(m_done, m_total), m_total))
+            throw Cancelled{};
+    }
+
+private:
+    const ProgressCallback& m_callback;
+    int m_total;
+    int m_done = 0;
+};
+
 /// The state while the report is composed.
 class Composer {
 public:
-    Composer(const Staging& staging, ReportResult& result)
-        : m_staging(staging), m_renderer(staging.path() + "/figures"), m_result(result)
+    Composer(const Staging& staging, ReportResult& result, const Progress& progress)
+        : m_staging(staging), m_renderer(staging.path() + "/figures"), m_result(result),
+          m_progress(progress)
     {
     }
 
@@ -304,6 +328,7 @@ public:
         m_result.files.push_back({relative, "csv", table.title, m_section});
         ++m_result.tables;
         document.table(table);
+        m_progress.poll();
     }
 
     void figure(const std::string& name, const std::string& caption,
@@ -314,30 +339,15 @@ public:
         m_result.files.push_back({"figures/" + name + ".svg", "svg", caption, m_section});
         ++m_result.figures;
         document.figure(figure);
+        m_progress.poll();
     }
 
 private:
     const Staging& m_staging;
     FigureRenderer m_renderer;
     ReportResult& m_result;
+    const Progress& m_progress;
     std::string m_section;
-};
-
-/// Steps the progress callback through the sections; throws Cancelled on request.
-class Progress {
-public:
-    Progress(const ProgressCallback& callback, int total) : m_callback(callback), m_total(total) {}
-    void next()
-    {
-        ++m_done;
-        if (m_callback && !m_callback(std::min(m_done, m_total), m_total))
-            throw Cancelled{};
-    }
-
-private:
-    const ProgressCallback& m_callback;
-    int m_total;
-    int m_done = 0;
 };
 
 constexpr int kProgressSteps = 10;
@@ -477,8 +487,8 @@ ReportResult ReportBuilder::build(const ProgressCallback& progressCallback)
         if (f.record)
             result.flightsFound.push_back(f.row.flightFile);
     const Staging staging(outDir);
-    Composer c(staging, result);
     Progress progress(progressCallback, kProgressSteps);
+    Composer c(staging, result, progress);
 
     // ---------------------------------------------------------------- title page
     {
@@ -1081,6 +1091,10 @@ ReportResult ReportBuilder::build(const ProgressCallback& progressCallback)
             ir.flights = data;
             ir.structure = structure;
             ir.mass = mass;
+            ir.progress = [&progress](int, int) {
+                progress.poll();
+                return true;
+            };
             const ident::IdentificationResult id = ident::identify(ir);
             c.text("Structure " + ident::structureName(structure) +
                    (id.greyBox ? std::string(", fitted jointly to all flights through the kit's "
@@ -1242,7 +1256,8 @@ ReportResult ReportBuilder::build(const ProgressCallback& progressCallback)
 
     // ---------------------------------------------------------------- PDF and index
     const std::string pdfRelative = "report.pdf";
-    result.layout = c.document.print(staging.file(pdfRelative), kLabTitle);
+    result.layout =
+        c.document.print(staging.file(pdfRelative), kLabTitle, [&progress] { progress.poll(); });
     result.files.insert(result.files.begin(), ReportFile{pdfRelative, "pdf", kLabTitle, ""});
     result.pages = countPdfPages(staging.file(pdfRelative).toStdString());
     result.files.push_back(ReportFile{"report.json", "json", "index of the report's files", ""});

@@ -70,7 +70,9 @@ struct ReportResult {
 
 /// Builds the report. InputError for a data folder that exists but cannot be read, an out
 /// folder that cannot be created or written, bad options or a bad parameter file;
-/// Cancelled when `progress` returns false (nothing is left in outDir then).
+/// Cancelled when `progress` returns false (nothing is left in outDir then). `progress` is called
+/// at each section and again after every figure, table, identification step and printed page
+/// (with the same count), so a window that processes its events there stays responsive.
 class ReportBuilder {
 public:
     explicit ReportBuilder(ReportRequest request);

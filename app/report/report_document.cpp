@@ -354,8 +354,13 @@ void ReportDocument::figure(const RenderedFigure& figure)
     m_body += out.str();
 }
 
-PrintedLayout ReportDocument::print(const QString& path, const std::string& title) const
+PrintedLayout ReportDocument::print(const QString& path, const std::string& title,
+                                    const std::function<void()>& betweenSteps) const
 {
+    const auto step = [&betweenSteps] {
+        if (betweenSteps)
+            betweenSteps();
+    };
     // Contents: one row per heading, its page number filled in after pagination ("000" holds
     // the width meanwhile so filling it in moves nothing).
     std::ostringstream contents;
@@ -439,6 +444,7 @@ PrintedLayout ReportDocument::print(const QString& path, const std::string& titl
         std::vector<int> printed(m_headings.size(), 0);
         for (int pass = 0; pass < kMaxPaginationPasses; ++pass) {
             result.pageBreaksAdded += paginate(document, g, tolerance);
+            step();
             std::vector<int> pages(m_headings.size(), 0);
             for (std::size_t k = 0; k < m_headings.size(); ++k)
                 if (headingBlocks[k].isValid())
@@ -537,6 +543,7 @@ PrintedLayout ReportDocument::print(const QString& path, const std::string& titl
             painter.drawText(QPointF(0.5 * (left + right - metrics.horizontalAdvance(number)),
                                      page.height() - kFooterBaselineMm * pxPerMm),
                              number);
+            step();
         }
         painter.end();
     }

@@ -14,6 +14,7 @@
 #include "app/report/report_layout.h"
 #include "app/report/report_table.h"
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -39,7 +40,10 @@ public:
 
     /// Lays out, paginates and prints to `path` (A4). Throws InputError naming the file if it
     /// cannot be written.
-    PrintedLayout print(const QString& path, const std::string& title) const;
+    /// `betweenSteps` (optional) is called after each pagination pass and each printed page, so
+    /// a caller can keep its window alive and cancel (by throwing).
+    PrintedLayout print(const QString& path, const std::string& title,
+                        const std::function<void()>& betweenSteps = {}) const;
 
 private:
     struct Heading {

@@ -147,6 +147,32 @@ private slots:
                                                      [](int done, int) { return done < 2; }));
         QVERIFY(!QFile::exists(QDir(settings.outDir).filePath(QStringLiteral("report.pdf"))));
     }
+
+    void cancelWhilePrintingLeavesNothing()
+    {
+        app::MainWindow window;
+        QTemporaryDir out;
+        app::LabReportSettings settings;
+        settings.outDir = QDir(out.path()).filePath(QStringLiteral("report"));
+        settings.identification = false;
+        // A full run: the callback comes between figures and printed pages too, not only
+        // at the ten sections.
+        int calls = 0;
+        const report::ReportResult full = report::buildReport(
+            app::labReportRequest(window, settings), [&calls](int, int) { return ++calls > 0; });
+        QVERIFY2(calls > 10 + full.figures, qPrintable(QString::number(calls)));
+        QVERIFY(QDir(settings.outDir).removeRecursively());
+        // Cancelled at the last page of the PDF: still nothing left behind.
+        const int lastPage = calls - 1;
+        int seen = 0;
+        QVERIFY_THROWS_EXCEPTION(
+            Cancelled,
+            report::buildReport(app::labReportRequest(window, settings),
+                                [&seen, lastPage](int, int) { return ++seen < lastPage; }));
+        QCOMPARE(seen, lastPage);
+        QVERIFY(!QFile::exists(QDir(settings.outDir).filePath(QStringLiteral("report.pdf"))));
+        QVERIFY(!QFile::exists(QDir(settings.outDir).filePath(QStringLiteral("figures"))));
+    }
 };
 
 QTEST_MAIN(TestLabReportGui)
