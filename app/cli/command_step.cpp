@@ -5,11 +5,13 @@
 #include "core/common/error.h"
 #include "core/common/format.h"
 #include "core/height/height_loops.h"
+#include "core/lti/delayed_feedback.h"
 #include "core/lti/step_info.h"
 #include "core/lti/time_response.h"
 #include "core/lti/transfer_function.h"
 
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <ostream>
 
 namespace ardrone::cli {
@@ -19,6 +21,12 @@ namespace {
 constexpr double kDefaultDt = 0.005; ///< [s], the kit's plant step simDT
 constexpr int kMaxPade = 10;
 constexpr double kMaxSamples = 5e6; ///< duration/dt bound
+/// With --exact-delay the closed loop printed (poles, zeros) is Pade of this order; the step
+/// and its characteristics are simulated with the exact delay.
+constexpr int kExactStandInOrder = 10;
+/// Automatic window with --exact-delay: this many times the stand-in's settling time [s].
+constexpr double kExactWindowSettlingTimes = 3.0;
+constexpr double kExactFallbackWindow = 30.0; ///< [s], if the stand-in never settles
 
 double positive(const CliArgs& args, const std::string& name, double fallback)
 {
@@ -75,15 +83,36 @@ int run(const CliArgs& args, std::ostream& out, std::ostream&)
     if (duration > 0.0 && duration / dt > kMaxSamples)
         throw InputError("--duration / --dt gives more than 5e6 samples");
 
+    const bool exact = args.has("exact-delay");
+    if (exact && !(config.delay > 0.0))
+        throw InputError("--exact-delay needs a loop delay > 0 s (--delay)");
+    if (exact)
+        config.padeOrder = kExactStandInOrder;
+
     const lti::TransferFunction open = height::openLoop(config);
     const lti::TransferFunction closed = height::closedLoop(config);
 
     lti::StepInfoOptions options;
     options.settling = lti::SettlingDefinition::RelativeToFinal;
     options.refinePeak = true;
-    const lti::StepInfo info = lti::stepInfo(closed, options, duration, dt);
+    lti::StepInfo info = lti::stepInfo(closed, options, duration, dt);
     options.settling = lti::SettlingDefinition::MatlabPeakError;
-    const lti::StepInfo matlab = lti::stepInfo(closed, options, duration, dt);
+    lti::StepInfo matlab = lti::stepInfo(closed, options, duration, dt);
+    // The exact delay: the same characteristics of the simulated delay-differential loop (an
+    // unstable stand-in means an unstable loop: Pade(10) places the crossing to 1e-10).
+    std::optional<lti::TimeResponse> exactResponse;
+    if (exact && std::isfinite(info.peak)) {
+        const double window = duration > 0.0 ? duration
+                              : std::isfinite(info.settlingTime)
+                                  ? kExactWindowSettlingTimes * info.settlingTime
+                                  : kExactFallbackWindow;
+        exactResponse = lti::closedLoopStepWithDelay(open, window, dt);
+        options.finalValue = closed.dcGain();
+        options.settling = lti::SettlingDefinition::RelativeToFinal;
+        info = lti::stepInfo(exactResponse->time, exactResponse->output, options);
+        options.settling = lti::SettlingDefinition::MatlabPeakError;
+        matlab = lti::stepInfo(exactResponse->time, exactResponse->output, options);
+    }
 
     nlohmann::json j;
     j["loop"] = height::loopName(config.loop);
@@ -93,7 +122,14 @@ int run(const CliArgs& args, std::ostream& out, std::ostream&)
         j["parameters"]["m"] = config.mass;
     }
     j["delay"] = config.delay;
-    j["pade"] = config.delay > 0.0 ? nlohmann::json(config.padeOrder) : nlohmann::json(nullptr);
+    j["pade"] = config.delay <= 0.0 ? nlohmann::json(nullptr)
+                : exact             ? nlohmann::json("exact")
+                                    : nlohmann::json(config.padeOrder);
+    if (exact)
+        j["closed_loop_approximation"] =
+            "closed_loop is the Pade(" + std::to_string(kExactStandInOrder) +
+            ") stand-in (the exact closed loop is not rational); info and response are "
+            "simulated with the exact delay";
     j["open_loop"] = {{"num", open.num.coefficients()}, {"den", open.den.coefficients()}};
     nlohmann::json damping = nlohmann::json::array();
     for (const lti::DampingInfo& d : lti::damping(closed.poles()))
@@ -108,7 +144,9 @@ int run(const CliArgs& args, std::ostream& out, std::ostream&)
                                "settling_time_peak_error: 2 % of the peak error (MATLAB <= R2021a)";
     if (args.has("samples")) {
         const double window = duration > 0.0 ? duration : std::max(info.settlingTime * 1.5, 1.0);
-        const lti::TimeResponse r = lti::step(closed, std::isfinite(window) ? window : 30.0, dt);
+        const double shown = std::isfinite(window) ? window : kExactFallbackWindow;
+        const lti::TimeResponse r = exactResponse ? lti::closedLoopStepWithDelay(open, shown, dt)
+                                                  : lti::step(closed, shown, dt);
         j["response"] = {{"time", r.time}, {"output", r.output}};
     }
 
@@ -116,6 +154,9 @@ int run(const CliArgs& args, std::ostream& out, std::ostream&)
         out << j.dump(2) << "\n";
         return 0;
     }
+    if (exact)
+        out << "closed loop with e^(-s tau) as Pade(" << kExactStandInOrder
+            << "); the step characteristics below are of the exact delay\n";
     out << "closed loop h/h_ref = (" << closed.num.toString() << ") / (" << closed.den.toString()
         << ")\n";
     for (const auto& p : j["closed_loop"]["damping"])
@@ -142,6 +183,7 @@ const Command stepCommand = {
         valueOption("m", "M", "mass [kg] (default: the model's parameter file, 0.42)"),
         valueOption("delay", "S", "loop delay [s] (default 0.26 for kit, 0 for the schemes)"),
         valueOption("pade", "N", "the delay as Pade(N), N = 1..10 (default 3)"),
+        flagOption("exact-delay", "simulate the step with the exact delay (closed loop: Pade(10))"),
         valueOption("duration", "S", "simulated time [s] (default: from the slowest pole)"),
         valueOption("dt", "S", "time step [s] (default 0.005)"),
         flagOption("samples", "include the sampled response (time, output)"),

@@ -74,6 +74,30 @@ private slots:
         QCOMPARE(n["closed_loop"]["poles"].size(), std::size_t(2));
         QVERIFY(n["info"]["overshoot_percent"].get<double>() < 1.0);
     }
+    void kitWithTheExactDelay()
+    {
+        // The exact delay: the step and its characteristics from the delay-differential loop,
+        // nothing before tau; Pade(10) gives the same overshoot to 1e-3 %.
+        const nlohmann::json e = runJson({"--loop", "kit", "--kp", "2.4", "--exact-delay", "--dt",
+                                          "0.001", "--samples", "--json"});
+        checkCommon(e);
+        QCOMPARE(e["pade"].get<std::string>(), std::string("exact"));
+        QVERIFY(e.contains("closed_loop_approximation"));
+        const nlohmann::json p =
+            runJson({"--loop", "kit", "--kp", "2.4", "--pade", "10", "--dt", "0.001", "--json"});
+        ARDRONE_COMPARE_NEAR(e["info"]["overshoot_percent"].get<double>(),
+                             p["info"]["overshoot_percent"].get<double>(), 1e-3);
+        ARDRONE_COMPARE_NEAR(e["info"]["peak_time"].get<double>(),
+                             p["info"]["peak_time"].get<double>(), 1e-3);
+        const auto& time = e["response"]["time"];
+        const auto& output = e["response"]["output"];
+        for (std::size_t i = 0; i < time.size() && time[i].get<double>() <= 0.26; ++i)
+            ARDRONE_COMPARE_NEAR(output[i].get<double>(), 0.0, 0.0);
+        // Beyond the crossing gain 5.6858 the loop is unstable: no characteristics (MATLAB).
+        const nlohmann::json u = runJson({"--loop", "kit", "--kp", "6", "--exact-delay", "--json"});
+        QVERIFY(u["info"]["overshoot_percent"].is_null() ||
+                std::isnan(u["info"]["overshoot_percent"].get<double>()));
+    }
     void badArgumentsExitTwoWithOneLine()
     {
         const std::vector<std::vector<std::string>> bad = {
@@ -82,6 +106,7 @@ private slots:
             {"--loop", "kit"},
             {"--loop", "kit", "--kp", "1", "--pade", "0"},
             {"--loop", "kit", "--kp", "1", "--pade", "20"},
+            {"--loop", "scheme1", "--kp", "1", "--exact-delay"},
             {"--loop", "bogus", "--kp", "1"},
             {"--loop", "kit", "--kp", "1", "--duration", "-2"},
             {"--loop", "kit", "--kp", "1", "--dt", "0"},

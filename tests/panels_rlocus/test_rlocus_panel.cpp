@@ -3,6 +3,8 @@
 #include "testutils.h"
 
 #include "core/height/height_control.h"
+#include "core/height/height_loops.h"
+#include "core/lti/delayed_feedback.h"
 #include "core/rlocus/pole_zero_map.h"
 #include "widgets/panels/root_locus_panel.h"
 #include "widgets/plot/plot_widget.h"
@@ -176,6 +178,24 @@ void TestRlocusPanel::workspaceDefaultsAndExactDelay()
     }
     QVERIFY(!panel.findChild<QPushButton*>(QStringLiteral("poleZeroAdd"))->isEnabled());
     QVERIFY(!panel.addCurrentToPoleZeroMap());
+    // The step is simulated with the exact delay: nothing moves before tau (a Pade stand-in
+    // would dip first), and it is the core's delayed-feedback step on the same samples.
+    const ardrone::widgets::PlotWidget& stepPlot = *panel.stepPlot();
+    QCOMPARE(stepPlot.seriesCount(), 1);
+    const ardrone::widgets::Series& shown = stepPlot.series(0);
+    QVERIFY(shown.x.size() > 100);
+    ardrone::height::HeightLoopConfig kit;
+    kit.loop = ardrone::height::LoopKind::Kit;
+    kit.kp = 1.5;
+    kit.delay = state.delay;
+    const ardrone::lti::TimeResponse expected = ardrone::lti::closedLoopStepWithDelay(
+        ardrone::height::openLoop(kit), shown.x.back(), shown.x[1] - shown.x[0]);
+    QCOMPARE(expected.output.size(), shown.y.size());
+    for (std::size_t i = 0; i < shown.y.size(); ++i) {
+        ARDRONE_COMPARE_NEAR(shown.y[i], expected.output[i], 1e-12);
+        if (shown.x[i] <= state.delay)
+            ARDRONE_COMPARE_NEAR(shown.y[i], 0.0, 0.0);
+    }
 
     // k_d 0 on a scheme means m * 5.81998.
     state.loop = "scheme1";

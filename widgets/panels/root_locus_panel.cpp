@@ -1,5 +1,6 @@
 #include "widgets/panels/root_locus_panel.h"
 
+#include "core/lti/delayed_feedback.h"
 #include "core/lti/step_info.h"
 #include "core/lti/time_response.h"
 #include "core/rlocus/delay_locus.h"
@@ -45,7 +46,7 @@ constexpr int kStepSamples = 1500;
 constexpr double kViewMargin = 1.6;
 /// The pole-zero map's view: this much room around the points (fraction of their extent).
 constexpr double kPoleZeroMargin = 0.15;
-/// In exact-delay mode the closed-loop poles and the step use Pade of this order for e^(-s tau).
+/// In exact-delay mode the pole-zero map's loops use Pade of this order for e^(-s tau).
 constexpr int kExactStandInOrder = 10;
 constexpr int kMaxPadeOrder = 10;
 /// The current loop on the pole-zero map (the same colour as its marks on the locus).
@@ -141,8 +142,7 @@ RootLocusPanel::RootLocusPanel(QWidget* parent) : QWidget(parent)
     m_pade->setCurrentIndex(m_pade->findData(height::kDefaultPadeOrder));
     m_pade->setToolTip(tr("Rational approximation of e^(−sτ) used for the locus, the poles and "
                           "the step; 'Exact' draws the exact-delay locus and its dominant "
-                          "roots (the step then uses Pade order %1)")
-                           .arg(kExactStandInOrder));
+                          "roots and simulates the step with the exact delay"));
     loopForm->addRow(tr("Delay mode&l:"), m_pade);
     m_exactOverlay = new QCheckBox(tr("Overlay the &exact-delay locus"), loopBox);
     m_exactOverlay->setChecked(true);
@@ -665,10 +665,9 @@ void RootLocusPanel::updateGain()
         QString text = tr("k_p = %1\nClosed-loop poles (damping ζ, natural frequency ω_n):")
                            .arg(c.kp, 0, 'g', 5);
         if (exact)
-            text += tr("\n(exact delay: the roots with |s| ≤ %1 rad/s;\n the step uses Pade "
-                       "order %2 for e^(−sτ))")
-                        .arg(m_exactRadius, 0, 'g', 3)
-                        .arg(kExactStandInOrder);
+            text += tr("\n(exact delay: the roots with |s| ≤ %1 rad/s;\n the step is simulated "
+                       "with the exact e^(−sτ))")
+                        .arg(m_exactRadius, 0, 'g', 3);
         double slowest = 0.0;
         for (const lti::DampingInfo& info : lti::damping(poles)) {
             if (info.pole.imag() < -1e-12)
@@ -680,12 +679,14 @@ void RootLocusPanel::updateGain()
             if (info.pole.real() < 0.0)
                 slowest = slowest == 0.0 ? -info.pole.real() : std::min(slowest, -info.pole.real());
         }
-        const lti::TransferFunction closed = height::closedLoop(c);
         const double duration =
             std::clamp(slowest > 0.0 ? kStepTimeConstants / slowest : kMaxStepDuration,
                        kMinStepDuration, kMaxStepDuration) +
             c.delay;
-        const lti::TimeResponse response = lti::step(closed, duration, duration / kStepSamples);
+        const double dt = duration / kStepSamples;
+        const lti::TimeResponse response =
+            exact && c.delay > 0.0 ? lti::closedLoopStepWithDelay(height::openLoop(c), duration, dt)
+                                   : lti::step(height::closedLoop(c), duration, dt);
         const lti::StepInfo info = lti::stepInfo(response.time, response.output);
         text += tr("\nStep: overshoot %1 %, rise time %2 s,\n   settling time (2 %) %3 s")
                     .arg(info.overshootPercent, 0, 'g', 3)
