@@ -107,6 +107,7 @@ LivePanel::LivePanel(QWidget* parent) : QWidget(parent)
     m_messages = new QLabel(tr("Not connected. To fly the real drone, join its Wi-Fi network "
                                "(ardrone2_xxxx); it is at 192.168.1.1."));
     m_messages->setWordWrap(true);
+    m_messages->setObjectName(QStringLiteral("liveMessages"));
     controls->addWidget(m_messages);
     controls->addStretch(1);
     auto* controlsWidget = new QWidget;
@@ -121,6 +122,7 @@ LivePanel::LivePanel(QWidget* parent) : QWidget(parent)
                                   controlsScroll->verticalScrollBar()->sizeHint().width());
 
     m_heightPlot = new widgets::PlotWidget;
+    m_heightPlot->setObjectName(QStringLiteral("liveHeightPlot"));
     m_heightPlot->setTitle(tr("Height"));
     m_heightPlot->setAxisLabels({tr("Time t"), QStringLiteral("s")},
                                 {tr("Height h"), QStringLiteral("m")});
@@ -175,11 +177,13 @@ QWidget* LivePanel::buildConnectionBox()
     auto* box = new QGroupBox(tr("Connection"));
     auto* form = new QFormLayout(box);
     m_target = new QComboBox;
+    m_target->setObjectName(QStringLiteral("liveTarget"));
     m_target->addItems({tr("AR.Drone 2.0 over Wi-Fi"), tr("Built-in emulator"),
                         tr("Emulator (ardrone-lab emulate)")});
     m_target->setToolTip(tr("What to connect to. The built-in emulator flies the kit's vertical "
                             "model inside the workbench."));
     m_address = new QLineEdit(QString::fromLatin1(protocol::kDefaultDroneAddress));
+    m_address->setObjectName(QStringLiteral("liveAddress"));
     m_address->setToolTip(tr("The drone's IP address (192.168.1.1 on its own Wi-Fi)"));
     m_navdataPort = new QSpinBox;
     m_navdataPort->setRange(1, 65535);
@@ -197,6 +201,7 @@ QWidget* LivePanel::buildConnectionBox()
         m_atPort->setEnabled(index != BuiltInEmulator);
     });
     m_connect = new QPushButton(tr("Connect"));
+    m_connect->setObjectName(QStringLiteral("liveConnect"));
     m_connect->setToolTip(tr("Open the link to the target (navdata in, AT commands out); "
                              "pressed again, close it"));
     connect(m_connect, &QPushButton::clicked, this, [this] {
@@ -206,6 +211,7 @@ QWidget* LivePanel::buildConnectionBox()
             connectToDrone();
     });
     m_linkState = new QLabel;
+    m_linkState->setObjectName(QStringLiteral("liveLinkState"));
     m_quality = new QLabel;
     m_quality->setToolTip(tr("Navdata packets per second, packets lost or rejected, and the "
                              "CONFIG-to-acknowledgement round trip"));
@@ -226,12 +232,16 @@ QWidget* LivePanel::buildFlightBox()
     m_flight = new QLabel(QStringLiteral("-"));
     m_battery = new QLabel(QStringLiteral("-"));
     m_altitude = new QLabel(QStringLiteral("-"));
+    m_altitude->setObjectName(QStringLiteral("liveAltitude"));
+    m_battery->setObjectName(QStringLiteral("liveBattery"));
     form->addRow(tr("State"), m_flight);
     form->addRow(tr("Battery"), m_battery);
     form->addRow(tr("Altitude"), m_altitude);
     auto* buttons = new QHBoxLayout;
     m_takeOff = new QPushButton(tr("Take off"));
     m_land = new QPushButton(tr("Land"));
+    m_takeOff->setObjectName(QStringLiteral("liveTakeOff"));
+    m_land->setObjectName(QStringLiteral("liveLand"));
     m_takeOff->setToolTip(tr("Take off and hover in place"));
     m_land->setToolTip(tr("Land gently where the drone is"));
     connect(m_takeOff, &QPushButton::clicked, this, [this] {
@@ -259,23 +269,28 @@ QWidget* LivePanel::buildExperimentBox()
     auto* box = new QGroupBox(tr("Height experiment (k_p at Ts = 0.065 s)"));
     auto* form = new QFormLayout(box);
     m_preset = new QComboBox;
+    m_preset->setObjectName(QStringLiteral("livePreset"));
     for (const auto& row : experiment::table1())
         m_preset->addItem(tr("Table 1: k_p %1, +%2 m at 15 s").arg(row.kp).arg(row.secondStep));
     m_preset->addItem(tr("Custom"));
     m_preset->setToolTip(tr("A row of the handout's Table 1 (fills k_p and the steps), or "
                             "Custom to type your own"));
     m_kp = spin(0.05, 10.0, 0.5, 0.1, 2, QString(), tr("Proportional height gain k_p [(m/s)/m]"));
+    m_kp->setObjectName(QStringLiteral("liveKp"));
     m_steps = new QLineEdit;
+    m_steps->setObjectName(QStringLiteral("liveSteps"));
     m_steps->setToolTip(tr("Reference steps as time:height, e.g. 5:1.0,15:0.25. The first sets "
                            "the height [m], later ones add to it; before the first, the drone "
                            "holds where it started."));
     m_duration = spin(1.0, 300.0, 30.0, 1.0, 1, tr(" s"), tr("Experiment length [s]"));
+    m_duration->setObjectName(QStringLiteral("liveDuration"));
     m_maxHeight = spin(0.5, 5.0, 2.5, 0.1, 2, tr(" m"), tr("Abort and land above this height [m]"));
     m_maxCommand = spin(0.05, 1.0, 1.0, 0.05, 2, QString(),
                         tr("Largest |vertical-speed command| sent [normalized, 1 = 0.7 m/s]"));
     m_recordingFolder =
         new QLineEdit(QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation) +
                       QStringLiteral("/ardrone-lab"));
+    m_recordingFolder->setObjectName(QStringLiteral("liveRecordingFolder"));
     m_recordingFolder->setToolTip(tr("Recordings go here: CSV while flying, MAT at the end"));
     connect(m_preset, &QComboBox::currentIndexChanged, this, &LivePanel::applyPreset);
     applyPreset(0);
@@ -289,6 +304,8 @@ QWidget* LivePanel::buildExperimentBox()
     auto* buttons = new QHBoxLayout;
     m_run = new QPushButton(tr("Run experiment"));
     m_stop = new QPushButton(tr("Stop and land (Esc)"));
+    m_run->setObjectName(QStringLiteral("liveRun"));
+    m_stop->setObjectName(QStringLiteral("liveStop"));
     m_run->setToolTip(tr("Fly the steps with the proportional height controller k_p and "
                          "record the flight; it opens in Experiments when it ends"));
     m_stop->setToolTip(tr("Abort the experiment: stop the steps and land (Esc)"));
@@ -489,7 +506,7 @@ void LivePanel::refreshStatus()
         return;
     m_flight->setText(controlStateText(*sample));
     if (sample->demo) {
-        m_battery->setText(tr("%1 %%").arg(sample->demo->batteryPercent) +
+        m_battery->setText(tr("%1 %").arg(sample->demo->batteryPercent) +
                            (sample->state.lowBattery() ? tr(" (low)") : QString()));
         m_altitude->setText(tr("%1 m").arg(sample->demo->altitudeM(), 0, 'f', 3));
     }

@@ -11,3 +11,5 @@ ardrone_add_qtest(test_link_end_to_end SOURCES test_link_end_to_end.cpp LIBS ard
 ardrone_add_qtest(test_workspace_gui SOURCES test_workspace_gui.cpp LIBS ardrone_app)
 # File > Write lab report: the session's settings reach the report; cancel leaves nothing.
 ardrone_add_qtest(test_lab_report_gui SOURCES test_lab_report_gui.cpp LIBS ardrone_app)
+# The Live drone panel against the built-in emulator.
+ardrone_add_qtest(test_live_panel_gui SOURCES test_live_panel_gui.cpp LIBS ardrone_app)

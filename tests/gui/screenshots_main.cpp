@@ -1,6 +1,7 @@
 // ardrone-screenshots DIR [WIDTHxHEIGHT]: one PNG per panel of the workbench window, in a
 // session as a student has it during the lab: the course's four flights loaded and overlaid,
 // Table 1 run, the inner loop identified, the four gains on the pole-zero map.
+#include "app/gui/live_panel.h"
 #include "app/gui/main_window.h"
 #include "app/gui/screenshots.h"
 #include "widgets/panels/experiments_panel.h"
@@ -9,7 +10,12 @@
 #include "widgets/panels/root_locus_panel.h"
 
 #include <QApplication>
+#include <QComboBox>
+#include <QDoubleSpinBox>
 #include <QElapsedTimer>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QTemporaryDir>
 
 #include <iostream>
 
@@ -17,6 +23,36 @@ namespace {
 
 /// Longest wait for the background identification [ms].
 constexpr int kIdentificationTimeoutMs = 60000;
+/// The Live drone panel flies Table 1 row 1 on the built-in emulator for this long before the
+/// screenshots [ms] (the experiment lasts 30 s, so it is still flying when they are taken).
+constexpr int kLiveFlightMs = 9000;
+
+void waitFor(int milliseconds)
+{
+    QElapsedTimer waited;
+    waited.start();
+    while (waited.elapsed() < milliseconds)
+        QApplication::processEvents(QEventLoop::AllEvents, 20);
+}
+
+/// Connects the Live drone panel to the built-in emulator and starts Table 1 row 1.
+void startLiveFlight(ardrone::app::MainWindow& window, const QString& recordings)
+{
+    auto* live = window.findChild<ardrone::app::LivePanel*>();
+    auto* target = live ? live->findChild<QComboBox*>(QStringLiteral("liveTarget")) : nullptr;
+    if (!target) {
+        std::cerr << "ardrone-screenshots: no Live drone panel\n";
+        return;
+    }
+    target->setCurrentIndex(1); // built-in emulator
+    live->connectToDrone();
+    waitFor(1500); // handshake to streaming
+    live->findChild<QComboBox*>(QStringLiteral("livePreset"))->setCurrentIndex(0);
+    live->findChild<QLineEdit*>(QStringLiteral("liveSteps"))->setText(QStringLiteral("1:1,5:0.5"));
+    live->findChild<QLineEdit*>(QStringLiteral("liveRecordingFolder"))->setText(recordings);
+    live->findChild<QPushButton*>(QStringLiteral("liveRun"))->click();
+    waitFor(kLiveFlightMs);
+}
 
 void prepareLabSession(ardrone::app::MainWindow& window)
 {
@@ -62,6 +98,8 @@ int main(int argc, char** argv)
             window.resize(size[0].toInt(), size[1].toInt());
     }
     prepareLabSession(window);
+    const QTemporaryDir recordings;
+    startLiveFlight(window, recordings.path());
     QString error;
     const QStringList files =
         ardrone::app::saveScreenshots(window, QString::fromLocal8Bit(argv[1]), &error);
