@@ -2,6 +2,7 @@
 // (target < 10 s) and the longest stretch between two progress callbacks, which is the longest
 // time the workbench's window cannot repaint or take the Cancel click while the report runs.
 #include "app/report/report_builder.h"
+#include "bench/gui_bench_main.h"
 
 #include <QApplication>
 #include <QDir>
@@ -59,10 +60,5 @@ BENCHMARK(labReportOnTheCourseFlights)
 
 int main(int argc, char** argv)
 {
-    qputenv("QT_QPA_PLATFORM", "offscreen");
-    QApplication app(argc, argv);
-    benchmark::Initialize(&argc, argv);
-    benchmark::RunSpecifiedBenchmarks();
-    benchmark::Shutdown();
-    return 0;
+    return ardrone::bench::runOffscreenBenchmarks(argc, argv);
 }

@@ -2,6 +2,7 @@
 // the root-locus, step-response and pole-zero plots are replotted and painted (target < 16 ms,
 // one frame at 60 Hz); (b) opening the main window until its first paint (target < 1 s).
 #include "app/gui/main_window.h"
+#include "bench/gui_bench_main.h"
 #include "widgets/panels/root_locus_panel.h"
 #include "widgets/plot/plot_widget.h"
 #include "widgets/plot/root_locus_plot.h"
@@ -188,12 +189,5 @@ BENCHMARK(openMainWindow)
 
 int main(int argc, char** argv)
 {
-    qputenv("QT_QPA_PLATFORM", "offscreen");
-    QApplication app(argc, argv);
-    benchmark::Initialize(&argc, argv);
-    if (benchmark::ReportUnrecognizedArguments(argc, argv))
-        return 1;
-    benchmark::RunSpecifiedBenchmarks();
-    benchmark::Shutdown();
-    return 0;
+    return ardrone::bench::runOffscreenBenchmarks(argc, argv);
 }

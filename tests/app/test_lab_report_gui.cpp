@@ -30,6 +30,15 @@ constexpr double kScheme2Kp = 3.0;   ///< [N/m]
 constexpr double kSessionKd = 2.0;   ///< [N s/m]
 constexpr int kSessionPade = 5;
 
+/// A report into out/report without the identification (the cancel tests need no flights).
+app::LabReportSettings quickReportIn(const QTemporaryDir& out)
+{
+    app::LabReportSettings settings;
+    settings.outDir = QDir(out.path()).filePath(QStringLiteral("report"));
+    settings.identification = false;
+    return settings;
+}
+
 /// A window whose session is away from every default the report would otherwise use.
 void setUpSession(app::MainWindow& window)
 {
@@ -139,9 +148,7 @@ private slots:
     {
         app::MainWindow window;
         QTemporaryDir out;
-        app::LabReportSettings settings;
-        settings.outDir = QDir(out.path()).filePath(QStringLiteral("report"));
-        settings.identification = false;
+        const app::LabReportSettings settings = quickReportIn(out);
         QVERIFY_THROWS_EXCEPTION(Cancelled,
                                  report::buildReport(app::labReportRequest(window, settings),
                                                      [](int done, int) { return done < 2; }));
@@ -152,9 +159,7 @@ private slots:
     {
         app::MainWindow window;
         QTemporaryDir out;
-        app::LabReportSettings settings;
-        settings.outDir = QDir(out.path()).filePath(QStringLiteral("report"));
-        settings.identification = false;
+        const app::LabReportSettings settings = quickReportIn(out);
         // A full run: the callback comes between figures and printed pages too, not only
         // at the ten sections.
         int calls = 0;
