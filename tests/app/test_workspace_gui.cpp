@@ -18,6 +18,8 @@
 #include "widgets/panels/root_locus_panel.h"
 #include "widgets/plot/plot_widget.h"
 
+#include <QAbstractButton>
+#include <QAbstractSpinBox>
 #include <QAction>
 #include <QApplication>
 #include <QComboBox>
@@ -26,11 +28,13 @@
 #include <QFile>
 #include <QLineEdit>
 #include <QMenu>
+#include <QSlider>
 #include <QStandardPaths>
 #include <QStatusBar>
 #include <QTabWidget>
 #include <QTableWidget>
 #include <QTemporaryDir>
+#include <QToolButton>
 #include <QUndoStack>
 
 #include <cmath>
@@ -132,6 +136,7 @@ private slots:
     void recentWorkspacesMenu();
     void menuActionsHaveShortcutsAndTips();
     void modelMassReachesEveryPanel();
+    void everyControlSaysWhatItDoes();
 
 private:
     std::unique_ptr<MainWindow> newWindow()
@@ -595,6 +600,41 @@ void TestWorkspaceGui::menuActionsHaveShortcutsAndTips()
     const QList<widgets::PlotWidget*> plots = window->currentPlots();
     QCOMPARE(plots.size(), 3);
     QCOMPARE(plots.front()->title(), QStringLiteral("Root locus in k_p"));
+}
+
+void TestWorkspaceGui::everyControlSaysWhatItDoes()
+{
+    // Every input of every panel has a tooltip (buttons and boxes: what they do; numbers: and
+    // their unit). Line edits inside spin and combo boxes belong to their box; tool buttons show
+    // their action's tip.
+    auto window = newWindow();
+    QStringList silent;
+    int checked = 0;
+    for (QWidget* w : window->findChildren<QWidget*>()) {
+        const bool input =
+            qobject_cast<QAbstractSpinBox*>(w) || qobject_cast<QComboBox*>(w) ||
+            qobject_cast<QSlider*>(w) ||
+            (qobject_cast<QAbstractButton*>(w) && !qobject_cast<QToolButton*>(w)) ||
+            (qobject_cast<QLineEdit*>(w) && !qobject_cast<QAbstractSpinBox*>(w->parentWidget()) &&
+             !qobject_cast<QComboBox*>(w->parentWidget()));
+        // Qt's own parts: the tab bar's scroll buttons, a table's select-all corner.
+        if (!input || w->inherits("QTabBar") || w->parentWidget()->inherits("QTabBar") ||
+            w->inherits("QTableCornerButton"))
+            continue;
+        ++checked;
+        if (w->toolTip().trimmed().isEmpty())
+            silent << QStringLiteral("%1 '%2' (%3)")
+                          .arg(QString::fromLatin1(w->metaObject()->className()),
+                               qobject_cast<QAbstractButton*>(w)
+                                   ? qobject_cast<QAbstractButton*>(w)->text()
+                                   : w->objectName(),
+                               w->parentWidget() ? QString::fromLatin1(
+                                                       w->parentWidget()->metaObject()->className())
+                                                 : QString());
+    }
+    QVERIFY2(silent.isEmpty(), qPrintable(silent.join(QStringLiteral("; "))));
+    qInfo("%d controls, each with a tooltip", checked);
+    QVERIFY2(checked >= 60, "the walk must reach the panels' controls (80 in 2026-12)");
 }
 
 QTEST_MAIN(TestWorkspaceGui)
