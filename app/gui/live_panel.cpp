@@ -159,9 +159,11 @@ LivePanel::LivePanel(QWidget* parent) : QWidget(parent)
 
     auto* emergencyShortcut = new QShortcut(QKeySequence(tr("Ctrl+Space")), this);
     emergencyShortcut->setContext(Qt::WindowShortcut);
+    emergencyShortcut->setWhatsThis(tr("Emergency stop: cut the motors"));
     connect(emergencyShortcut, &QShortcut::activated, this, &LivePanel::emergencyStop);
     auto* abortShortcut = new QShortcut(QKeySequence(Qt::Key_Escape), this);
     abortShortcut->setContext(Qt::WindowShortcut);
+    abortShortcut->setWhatsThis(tr("Stop the experiment and land"));
     connect(abortShortcut, &QShortcut::activated, this, &LivePanel::abortExperiment);
     onStateChanged(link::LinkState::Closed);
 }

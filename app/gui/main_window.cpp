@@ -2,6 +2,7 @@
 
 #include "app/gui/lab_report_dialog.h"
 #include "app/gui/live_panel.h"
+#include "app/gui/shortcuts.h"
 #include "app/gui/theme.h"
 #include "app/gui/workspace_controller.h"
 #include "widgets/panels/experiments_panel.h"
@@ -144,13 +145,17 @@ void MainWindow::buildMenus()
     }
     view->addSeparator();
     for (int i = 0; i < m_tabs->count() && i < 9; ++i) {
-        QAction* go = view->addAction(m_tabs->tabText(i));
+        QAction* go = view->addAction(tr("%1 panel").arg(m_tabs->tabText(i)));
         go->setShortcut(QKeySequence(Qt::ALT | static_cast<Qt::Key>(Qt::Key_1 + i)));
         go->setStatusTip(tr("Show the %1 panel").arg(m_tabs->tabText(i)));
         connect(go, &QAction::triggered, this, [this, i] { m_tabs->setCurrentIndex(i); });
     }
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
+    QAction* keys =
+        help->addAction(tr("&Keyboard shortcuts"), this, [this] { showShortcutsDialog(this); });
+    keys->setShortcut(QKeySequence::HelpContents);
+    keys->setStatusTip(tr("Every key and mouse gesture of the workbench"));
     help->addAction(tr("&About"), this, &MainWindow::showAbout)
         ->setStatusTip(tr("Version and purpose of the workbench"));
     help->addAction(tr("About &Qt"), qApp, &QApplication::aboutQt)

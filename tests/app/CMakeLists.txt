@@ -13,3 +13,5 @@ ardrone_add_qtest(test_workspace_gui SOURCES test_workspace_gui.cpp LIBS ardrone
 ardrone_add_qtest(test_lab_report_gui SOURCES test_lab_report_gui.cpp LIBS ardrone_app)
 # The Live drone panel against the built-in emulator.
 ardrone_add_qtest(test_live_panel_gui SOURCES test_live_panel_gui.cpp LIBS ardrone_app)
+# Keyboard shortcuts: none ambiguous, Help > Keyboard shortcuts lists them.
+ardrone_add_qtest(test_shortcuts_gui SOURCES test_shortcuts_gui.cpp LIBS ardrone_app)

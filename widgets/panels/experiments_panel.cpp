@@ -303,9 +303,9 @@ QWidget* ExperimentsPanel::buildControls()
     connect(m_mass, &QDoubleSpinBox::valueChanged, this, &ExperimentsPanel::edited);
     connect(m_kd, &QDoubleSpinBox::valueChanged, this, &ExperimentsPanel::edited);
     m_runButton = new QPushButton(tr("Run all"), plantBox);
-    m_runButton->setToolTip(tr("Simulate every ticked preset and custom row now (Ctrl+R); edits "
+    m_runButton->setToolTip(tr("Simulate every ticked preset and custom row now (F5); edits "
                                "re-run by themselves"));
-    m_runButton->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
+    m_runButton->setShortcut(QKeySequence(Qt::Key_F5)); // Ctrl+R writes the lab report
     connect(m_runButton, &QPushButton::clicked, this, &ExperimentsPanel::runAll);
     plantForm->addRow(m_runButton);
     layout->addWidget(plantBox);
