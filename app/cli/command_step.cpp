@@ -5,7 +5,6 @@
 #include "core/common/error.h"
 #include "core/common/format.h"
 #include "core/height/height_loops.h"
-#include "core/lti/delayed_feedback.h"
 #include "core/lti/step_info.h"
 #include "core/lti/time_response.h"
 #include "core/lti/transfer_function.h"
@@ -21,12 +20,9 @@ namespace {
 constexpr double kDefaultDt = 0.005; ///< [s], the kit's plant step simDT
 constexpr int kMaxPade = 10;
 constexpr double kMaxSamples = 5e6; ///< duration/dt bound
-/// With --exact-delay the closed loop printed (poles, zeros) is Pade of this order; the step
-/// and its characteristics are simulated with the exact delay.
-constexpr int kExactStandInOrder = 10;
 /// Automatic window with --exact-delay: this many times the stand-in's settling time [s].
 constexpr double kExactWindowSettlingTimes = 3.0;
-constexpr double kExactFallbackWindow = 30.0; ///< [s], if the stand-in never settles
+constexpr double kFallbackWindow = 30.0; ///< [s], for a response that never settles
 
 double positive(const CliArgs& args, const std::string& name, double fallback)
 {
@@ -87,7 +83,7 @@ int run(const CliArgs& args, std::ostream& out, std::ostream&)
     if (exact && !(config.delay > 0.0))
         throw InputError("--exact-delay needs a loop delay > 0 s (--delay)");
     if (exact)
-        config.padeOrder = kExactStandInOrder;
+        config.padeOrder = height::kExactDelayStandInOrder; // for the printed closed loop
 
     const lti::TransferFunction open = height::openLoop(config);
     const lti::TransferFunction closed = height::closedLoop(config);
@@ -96,23 +92,24 @@ int run(const CliArgs& args, std::ostream& out, std::ostream&)
     options.settling = lti::SettlingDefinition::RelativeToFinal;
     options.refinePeak = true;
     lti::StepInfo info = lti::stepInfo(closed, options, duration, dt);
-    options.settling = lti::SettlingDefinition::MatlabPeakError;
-    lti::StepInfo matlab = lti::stepInfo(closed, options, duration, dt);
-    // The exact delay: the same characteristics of the simulated delay-differential loop (an
-    // unstable stand-in means an unstable loop: Pade(10) places the crossing to 1e-10).
+    // The exact delay: the characteristics of the simulated delay-differential loop, over a
+    // window from the stand-in (an unstable stand-in means an unstable loop).
     std::optional<lti::TimeResponse> exactResponse;
     if (exact && std::isfinite(info.peak)) {
         const double window = duration > 0.0 ? duration
                               : std::isfinite(info.settlingTime)
                                   ? kExactWindowSettlingTimes * info.settlingTime
-                                  : kExactFallbackWindow;
-        exactResponse = lti::closedLoopStepWithDelay(open, window, dt);
+                                  : kFallbackWindow;
+        height::HeightLoopConfig exactConfig = config;
+        exactConfig.padeOrder = 0;
+        exactResponse = height::closedLoopStep(exactConfig, window, dt);
         options.finalValue = closed.dcGain();
-        options.settling = lti::SettlingDefinition::RelativeToFinal;
         info = lti::stepInfo(exactResponse->time, exactResponse->output, options);
-        options.settling = lti::SettlingDefinition::MatlabPeakError;
-        matlab = lti::stepInfo(exactResponse->time, exactResponse->output, options);
     }
+    options.settling = lti::SettlingDefinition::MatlabPeakError;
+    const lti::StepInfo matlab =
+        exactResponse ? lti::stepInfo(exactResponse->time, exactResponse->output, options)
+                      : lti::stepInfo(closed, options, duration, dt);
 
     nlohmann::json j;
     j["loop"] = height::loopName(config.loop);
@@ -127,7 +124,7 @@ int run(const CliArgs& args, std::ostream& out, std::ostream&)
                                     : nlohmann::json(config.padeOrder);
     if (exact)
         j["closed_loop_approximation"] =
-            "closed_loop is the Pade(" + std::to_string(kExactStandInOrder) +
+            "closed_loop is the Pade(" + std::to_string(height::kExactDelayStandInOrder) +
             ") stand-in (the exact closed loop is not rational); info and response are "
             "simulated with the exact delay";
     j["open_loop"] = {{"num", open.num.coefficients()}, {"den", open.den.coefficients()}};
@@ -142,11 +139,12 @@ int run(const CliArgs& args, std::ostream& out, std::ostream&)
     j["info"] = infoJson(info, matlab);
     j["settling_definition"] = "settling_time: 2 % of the final value (MATLAB >= R2021b); "
                                "settling_time_peak_error: 2 % of the peak error (MATLAB <= R2021a)";
-    if (args.has("samples")) {
+    if (args.has("samples") && exactResponse) {
+        j["response"] = {{"time", exactResponse->time}, {"output", exactResponse->output}};
+    } else if (args.has("samples")) {
         const double window = duration > 0.0 ? duration : std::max(info.settlingTime * 1.5, 1.0);
-        const double shown = std::isfinite(window) ? window : kExactFallbackWindow;
-        const lti::TimeResponse r = exactResponse ? lti::closedLoopStepWithDelay(open, shown, dt)
-                                                  : lti::step(closed, shown, dt);
+        const lti::TimeResponse r =
+            lti::step(closed, std::isfinite(window) ? window : kFallbackWindow, dt);
         j["response"] = {{"time", r.time}, {"output", r.output}};
     }
 
@@ -155,7 +153,7 @@ int run(const CliArgs& args, std::ostream& out, std::ostream&)
         return 0;
     }
     if (exact)
-        out << "closed loop with e^(-s tau) as Pade(" << kExactStandInOrder
+        out << "closed loop with e^(-s tau) as Pade(" << height::kExactDelayStandInOrder
             << "); the step characteristics below are of the exact delay\n";
     out << "closed loop h/h_ref = (" << closed.num.toString() << ") / (" << closed.den.toString()
         << ")\n";

@@ -1,6 +1,7 @@
 #include "core/height/height_loops.h"
 
 #include "core/common/error.h"
+#include "core/lti/delayed_feedback.h"
 #include "core/lti/pade.h"
 
 namespace ardrone::height {
@@ -59,6 +60,13 @@ lti::TransferFunction closedLoop(const HeightLoopConfig& config)
         l = lti::withPadeDelay(l, config.padeOrder);
     }
     return lti::feedback(l);
+}
+
+lti::TimeResponse closedLoopStep(const HeightLoopConfig& config, double duration, double dt)
+{
+    if (config.padeOrder == 0 && config.delay > 0.0)
+        return lti::closedLoopStepWithDelay(openLoop(config), duration, dt);
+    return lti::step(closedLoop(config), duration, dt);
 }
 
 } // namespace ardrone::height

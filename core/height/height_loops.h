@@ -4,6 +4,7 @@
 /// loop delay tau as Pade(order) or exact.
 #include "core/height/height_control.h"
 #include "core/height/kit_loop.h"
+#include "core/lti/time_response.h"
 
 #include <string>
 
@@ -29,5 +30,14 @@ lti::TransferFunction openLoop(const HeightLoopConfig& config);
 /// h/h_ref = L P / (1 + L P) with P = Pade(order) of the delay (InputError for padeOrder 0 with
 /// a delay: not rational).
 lti::TransferFunction closedLoop(const HeightLoopConfig& config);
+
+/// The unit step of h/h_ref on t = 0, dt, ..., <= duration: of closedLoop(config), or, for
+/// padeOrder 0 with a delay, simulated with the exact delay (lti::closedLoopStepWithDelay, whose
+/// step h <= dt divides the delay).
+lti::TimeResponse closedLoopStep(const HeightLoopConfig& config, double duration, double dt);
+
+/// Where the exact delay needs a rational stand-in (poles, zeros, a printed closed loop): the
+/// highest Pade order, whose crossing gain on the kit loop is within 1e-10 of the exact one.
+constexpr int kExactDelayStandInOrder = 10;
 
 } // namespace ardrone::height

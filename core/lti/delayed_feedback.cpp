@@ -2,9 +2,8 @@
 
 #include "core/common/error.h"
 #include "core/common/format.h"
+#include "core/lti/discretize.h"
 #include "core/lti/state_space.h"
-
-#include <unsupported/Eigen/MatrixFunctions>
 
 #include <cmath>
 
@@ -14,7 +13,8 @@ namespace {
 constexpr double kMaxSamples = 1e7;
 
 /// First-order-hold matrices over h for x' = A x + B e with e linear from e0 to e1:
-/// x(h) = Phi x(0) + Gamma0 e0 + Gamma1 (e1 - e0), all from exp([A B 0; 0 0 1/h; 0 0 0] h).
+/// x(h) = Phi x(0) + Gamma0 e0 + Gamma1 (e1 - e0). They are the zero-order hold of the state
+/// [x; e] with [x; e]' = [A B; 0 0] [x; e] + [0; 1/h] (e1 - e0), e's slope held over h.
 struct FohMatrices {
     Eigen::MatrixXd phi;
     Eigen::VectorXd gamma0, gamma1;
@@ -23,12 +23,13 @@ struct FohMatrices {
 FohMatrices fohMatrices(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, double h)
 {
     const Eigen::Index n = A.rows();
-    Eigen::MatrixXd M = Eigen::MatrixXd::Zero(n + 2, n + 2);
-    M.topLeftCorner(n, n) = A * h;
-    M.block(0, n, n, 1) = B * h;
-    M(n, n + 1) = 1.0;
-    const Eigen::MatrixXd E = M.exp();
-    return {E.topLeftCorner(n, n), E.block(0, n, n, 1), E.block(0, n + 1, n, 1)};
+    Eigen::MatrixXd augmentedA = Eigen::MatrixXd::Zero(n + 1, n + 1);
+    augmentedA.topLeftCorner(n, n) = A;
+    augmentedA.topRightCorner(n, 1) = B;
+    Eigen::MatrixXd slope = Eigen::MatrixXd::Zero(n + 1, 1);
+    slope(n, 0) = 1.0 / h;
+    const ZohMatrices zoh = zohMatrices(augmentedA, slope, h);
+    return {zoh.phi.topLeftCorner(n, n), zoh.phi.topRightCorner(n, 1), zoh.gamma.topRows(n)};
 }
 } // namespace
 
@@ -49,7 +50,7 @@ TimeResponse closedLoopStepWithDelay(const TransferFunction& openLoop, double du
     const double h = tau / delaySteps;
     if (duration / h > kMaxSamples)
         throw InputError("closed-loop step: duration / dt gives more than 1e7 samples");
-    const std::size_t M = static_cast<std::size_t>(delaySteps);
+    const auto delay = static_cast<std::ptrdiff_t>(delaySteps); // tau = delay * h
     const std::size_t count = static_cast<std::size_t>(std::floor(duration / h + 1e-9)) + 1;
 
     TransferFunction rational = openLoop;
@@ -68,12 +69,11 @@ TimeResponse closedLoopStepWithDelay(const TransferFunction& openLoop, double du
     TimeResponse response;
     response.time.resize(count);
     response.output.resize(count);
-    const auto delay = static_cast<std::ptrdiff_t>(M);
     for (std::size_t n = 0; n < count; ++n) {
         const auto k = static_cast<std::ptrdiff_t>(n);
         const double eNow = 1.0 - wRight(k - delay); // e(t_n+)
         w[n] = (ss.order() > 0 ? C.dot(x) : 0.0) + D * eNow;
-        const double eNext = 1.0 - wLeft(k + 1 - delay); // e(t_n+1 -): known, M >= 1
+        const double eNext = 1.0 - wLeft(k + 1 - delay); // e(t_n+1 -): known, delay >= 1
         response.time[n] = static_cast<double>(n) * h;
         response.output[n] = wRight(k - delay); // y(t) = w(t - tau)
         if (ss.order() > 0)

@@ -1,6 +1,5 @@
 #include "widgets/panels/root_locus_panel.h"
 
-#include "core/lti/delayed_feedback.h"
 #include "core/lti/step_info.h"
 #include "core/lti/time_response.h"
 #include "core/rlocus/delay_locus.h"
@@ -46,8 +45,6 @@ constexpr int kStepSamples = 1500;
 constexpr double kViewMargin = 1.6;
 /// The pole-zero map's view: this much room around the points (fraction of their extent).
 constexpr double kPoleZeroMargin = 0.15;
-/// In exact-delay mode the pole-zero map's loops use Pade of this order for e^(-s tau).
-constexpr int kExactStandInOrder = 10;
 constexpr int kMaxPadeOrder = 10;
 /// The current loop on the pole-zero map (the same colour as its marks on the locus).
 const QColor kCurrentColor(220, 0, 120);
@@ -499,7 +496,8 @@ height::HeightLoopConfig RootLocusPanel::config() const
     config.mass = m_mass->value();
     config.kd = m_kd->value() > 0.0 ? m_kd->value() : height::defaultInnerGain(config.mass);
     config.delay = config.loop == height::LoopKind::Kit ? m_delay->value() : 0.0;
-    config.padeOrder = exactDelay() ? kExactStandInOrder : m_pade->currentData().toInt();
+    config.padeOrder =
+        exactDelay() ? height::kExactDelayStandInOrder : m_pade->currentData().toInt();
     return config;
 }
 
@@ -683,10 +681,11 @@ void RootLocusPanel::updateGain()
             std::clamp(slowest > 0.0 ? kStepTimeConstants / slowest : kMaxStepDuration,
                        kMinStepDuration, kMaxStepDuration) +
             c.delay;
-        const double dt = duration / kStepSamples;
+        height::HeightLoopConfig stepConfig = c;
+        if (exact)
+            stepConfig.padeOrder = 0; // the step needs no stand-in: simulated with the delay
         const lti::TimeResponse response =
-            exact && c.delay > 0.0 ? lti::closedLoopStepWithDelay(height::openLoop(c), duration, dt)
-                                   : lti::step(height::closedLoop(c), duration, dt);
+            height::closedLoopStep(stepConfig, duration, duration / kStepSamples);
         const lti::StepInfo info = lti::stepInfo(response.time, response.output);
         text += tr("\nStep: overshoot %1 %, rise time %2 s,\n   settling time (2 %) %3 s")
                     .arg(info.overshootPercent, 0, 'g', 3)

@@ -121,6 +121,23 @@ private slots:
         }
     }
 
+    void heightLoopStepExactOrRational()
+    {
+        // height::closedLoopStep: Pade order 0 simulates the exact delay, 1..10 steps the
+        // rational closed loop.
+        height::HeightLoopConfig config;
+        config.loop = height::LoopKind::Kit;
+        config.kp = 2.4;
+        config.delay = height::kKitDelay;
+        config.padeOrder = 0;
+        const TimeResponse exact = height::closedLoopStep(config, 5.0, 0.005);
+        const TimeResponse direct = closedLoopStepWithDelay(height::openLoop(config), 5.0, 0.005);
+        QCOMPARE(exact.output, direct.output);
+        config.padeOrder = 3;
+        QCOMPARE(height::closedLoopStep(config, 5.0, 0.005).output,
+                 step(height::closedLoop(config), 5.0, 0.005).output);
+    }
+
     void badInputsNamed()
     {
         const TransferFunction integrator =
