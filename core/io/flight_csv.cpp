@@ -1,4 +1,5 @@
 #include "core/common/error.h"
+#include "core/io/csv_writer.h"
 #include "core/io/flight_file.h"
 #include "core/io/mat_file.h"
 
@@ -13,19 +14,6 @@ namespace ardrone::io {
 using detail::fileLabel;
 
 namespace {
-
-/// Shortest text that reads back to the same double.
-void appendNumber(std::string& line, double value)
-{
-    char buffer[32];
-    const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-    line.append(buffer, result.ptr);
-}
-
-std::string columnHeader(const std::string& name, const std::string& unit)
-{
-    return unit.empty() ? name : name + " [" + unit + "]";
-}
 
 std::string trim(const std::string& text)
 {
@@ -61,34 +49,36 @@ bool parseCell(const std::string& cell, double& value)
 
 } // namespace
 
+std::string csvColumnHeader(const std::string& name, const std::string& unit)
+{
+    return unit.empty() ? name : name + " [" + unit + "]";
+}
+
 void writeFlightCsv(std::ostream& out, const FlightRecord& record)
 {
     validateFlightRecord(record, "the flight to export as CSV");
     const bool extraHeight = record.channels.size() == 0 || record.heightColumn < 0;
-    std::string line = "time [s]";
+    CsvWriter csv;
+    csv.text("time [s]");
     for (Eigen::Index j = 0; j < record.channels.cols(); ++j) {
         const auto c = static_cast<std::size_t>(j);
         const std::string name = c < record.signalNames.size() ? record.signalNames[c]
                                                                : "signal" + std::to_string(j + 1);
         const std::string unit = c < record.signalUnits.size() ? record.signalUnits[c] : "";
-        line += "," + columnHeader(name, unit);
+        csv.text(csvColumnHeader(name, unit));
     }
     if (extraHeight)
-        line += ",h [m]";
-    out << line << "\n";
+        csv.text("h [m]");
+    csv.endRow();
+    csv.writeTo(out);
     for (std::size_t i = 0; i < record.time.size(); ++i) {
-        line.clear();
-        appendNumber(line, record.time[i]);
-        for (Eigen::Index j = 0; j < record.channels.cols(); ++j) {
-            line += ',';
-            appendNumber(line, record.channels(static_cast<Eigen::Index>(i), j));
-        }
-        if (extraHeight) {
-            line += ',';
-            appendNumber(line, record.height[i]);
-        }
-        line += '\n';
-        out << line;
+        csv.number(record.time[i]);
+        for (Eigen::Index j = 0; j < record.channels.cols(); ++j)
+            csv.number(record.channels(static_cast<Eigen::Index>(i), j));
+        if (extraHeight)
+            csv.number(record.height[i]);
+        csv.endRow();
+        csv.writeTo(out);
     }
     out.flush();
     if (!out)

@@ -106,8 +106,11 @@ struct MatWriteOptions {
 void writeFlightFile(const std::string& path, const FlightRecord& record,
                      const MatWriteOptions& options = {});
 
-/// CSV: a header row with units ("time [s],phi [rad],...,h [m]"), one row per sample,
-/// numbers in shortest round-trip form.
+/// A CSV column's header: "h [m]", or the bare name when the unit is empty.
+std::string csvColumnHeader(const std::string& name, const std::string& unit);
+
+/// CSV (core/io/csv_writer.h): a header row with units ("time [s],phi [rad],...,h [m]"), one row
+/// per sample, numbers in shortest round-trip form.
 void writeFlightCsv(std::ostream& out, const FlightRecord& record);
 /// Same, to a file (atomic as writeFlightFile).
 void writeFlightCsv(const std::string& path, const FlightRecord& record);

@@ -2,9 +2,9 @@
 
 #include "core/common/error.h"
 #include "core/common/format.h"
+#include "core/io/csv_writer.h"
 #include "core/io/mat_file.h"
 
-#include <charconv>
 #include <cmath>
 
 namespace ardrone::io {
@@ -32,11 +32,12 @@ RecordingWriter::RecordingWriter(std::string csvPath, std::vector<std::string> s
     m_out.open(m_csvPath, std::ios::binary | std::ios::trunc);
     if (!m_out)
         throw InputError("cannot create the recording " + fileLabel(m_csvPath));
-    std::string header = "time [s]";
+    CsvWriter header;
+    header.text("time [s]");
     for (std::size_t j = 0; j < signalNames.size(); ++j)
-        header += "," + (signalUnits[j].empty() ? signalNames[j]
-                                                : signalNames[j] + " [" + signalUnits[j] + "]");
-    m_out << header << "\n";
+        header.text(csvColumnHeader(signalNames[j], signalUnits[j]));
+    header.endRow();
+    header.writeTo(m_out);
     m_out.flush();
     m_lastFlush = std::chrono::steady_clock::now();
 }
@@ -66,15 +67,12 @@ void RecordingWriter::append(double time, const std::vector<double>& values)
         if (!std::isfinite(values[j]))
             throw InputError("recording sample at t = " + formatNumber(time) + " s: signal " +
                              std::to_string(j + 1) + " is " + formatNumber(values[j]));
-    std::string line;
-    char buffer[32];
-    line.append(buffer, std::to_chars(buffer, buffer + sizeof buffer, time).ptr);
-    for (const double v : values) {
-        line += ',';
-        line.append(buffer, std::to_chars(buffer, buffer + sizeof buffer, v).ptr);
-    }
-    line += '\n';
-    m_out << line;
+    CsvWriter line;
+    line.number(time);
+    for (const double v : values)
+        line.number(v);
+    line.endRow();
+    line.writeTo(m_out);
     ++m_samples;
     m_lastTime = time;
     const auto now = std::chrono::steady_clock::now();

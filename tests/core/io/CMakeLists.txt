@@ -5,3 +5,5 @@ ardrone_add_qtest(test_io SOURCES test_io.cpp)
 target_compile_definitions(test_io PRIVATE QT_NO_KEYWORDS)
 # Workspace files (.ardrone-lab.json): round trips, validation, atomic save, relative paths.
 ardrone_add_qtest(test_workspace SOURCES test_workspace.cpp)
+# The one CSV writer: RFC 4180 quoting, shortest round-trip numbers, NaN and infinities.
+ardrone_add_qtest(test_csv_writer SOURCES test_csv_writer.cpp)
