@@ -1,52 +1,25 @@
 #include "widgets/plot/plot_widget.h"
 
-#include "widgets/plot/drawing_export.h"
-#include "widgets/plot/export_dialog.h"
+#include "widgets/plot/plot_widget_private.h"
 
 #include <QAction>
-#include <QApplication>
-#include <QClipboard>
-#include <QFile>
-#include <QFileDialog>
-#include <QFileInfo>
 #include <QFontMetrics>
 #include <QLabel>
-#include <QMenu>
-#include <QMessageBox>
-#include <QMouseEvent>
-#include <QResizeEvent>
-#include <QSaveFile>
-#include <QSvgGenerator>
-#include <QTextStream>
-#include <QTimer>
 #include <QToolBar>
 #include <QVBoxLayout>
-#include <QWheelEvent>
 
 #include <qcustomplot.h>
 
 #include <algorithm>
-#include <cmath>
 
 namespace ardrone::widgets {
 
 namespace {
-/// A press and release closer than this is a click, not a drag [px].
-constexpr double kClickTolerancePx = 4.0;
-/// Margin added around the data when the view resets to the data's extent (fraction).
-constexpr double kAutoRangeMargin = 0.05;
 /// Zoom factor per wheel step (QCustomPlot's default is 0.85).
 constexpr double kWheelZoomFactor = 0.85;
 /// Default screen size of a new plot [px].
 constexpr int kMinimumPlotWidth = 260;
 constexpr int kMinimumPlotHeight = 180;
-/// Legend placement: a line is sampled every this many pixels; a marker without a line (a pole,
-/// a zero) hides as much as this many line samples: it matters more than a stretch of curve.
-constexpr double kLegendLineSamplePx = 6.0;
-constexpr int kLegendMaxSamplesPerSegment = 64;
-constexpr double kLegendMarkerWeight = 20.0;
-/// Opacity of the legend's background where every corner hides some data (0-255).
-constexpr int kLegendSeeThroughAlpha = 150;
 
 QCPScatterStyle::ScatterShape toShape(MarkerShape marker)
 {
@@ -74,38 +47,7 @@ QVector<double> toQVector(const std::vector<double>& values)
     return QVector<double>(values.begin(), values.end());
 }
 
-QString csvField(const QString& text)
-{
-    if (text.contains(',') || text.contains('"') || text.contains('\n')) {
-        QString quoted = text;
-        quoted.replace('"', QStringLiteral("\"\""));
-        return '"' + quoted + '"';
-    }
-    return text;
-}
-
-QString formatValue(double value)
-{
-    return QString::number(value, 'g', 10);
-}
-
 } // namespace
-
-struct PlotWidget::SeriesEntry {
-    Series spec;
-    QCPAbstractPlottable* plottable = nullptr;
-    int colorSlot = -1; ///< -1: explicit colour
-};
-
-struct PlotWidget::OverlayEntry {
-    enum class Kind { Line, Curve, Region, Text };
-    Kind kind = Kind::Line;
-    QCPLayerable* object = nullptr;
-    QColor color; ///< invalid: theme overlay colour
-    QColor border;
-    Qt::PenStyle style = Qt::DashLine;
-    double width = 1.0;
-};
 
 PlotWidget::PlotWidget(QWidget* parent) : QWidget(parent), m_plot(new QCustomPlot(this))
 {
@@ -459,207 +401,6 @@ void PlotWidget::clearOverlays()
     m_plot->replot(QCustomPlot::rpQueuedReplot);
 }
 
-void PlotWidget::setHomeRange(std::optional<std::pair<double, double>> x,
-                              std::optional<std::pair<double, double>> y)
-{
-    m_homeX = x;
-    m_homeY = y;
-}
-
-void PlotWidget::setEqualAspect(bool equal)
-{
-    m_equalAspect = equal;
-    m_plot->axisRect()->setRangeZoom(Qt::Horizontal | Qt::Vertical);
-    updateAspect();
-}
-
-void PlotWidget::updateAspect()
-{
-    if (!m_equalAspect || m_applyingAspect)
-        return;
-    const QRect rect = m_plot->axisRect()->rect();
-    if (rect.width() <= 0 || rect.height() <= 0)
-        return;
-    m_applyingAspect = true;
-    m_plot->yAxis->setScaleRatio(m_plot->xAxis, 1.0);
-    m_applyingAspect = false;
-}
-
-void PlotWidget::setLegendVisible(bool visible)
-{
-    m_plot->legend->setVisible(visible);
-    if (m_legendAction->isChecked() != visible)
-        m_legendAction->setChecked(visible);
-    m_plot->replot(QCustomPlot::rpQueuedReplot);
-}
-
-bool PlotWidget::legendVisible() const
-{
-    return m_plot->legend->visible();
-}
-
-void PlotWidget::setLegendAlignment(Qt::Alignment alignment)
-{
-    m_preferredLegendCorner = alignment;
-    m_plot->axisRect()->insetLayout()->setInsetAlignment(0, alignment);
-    m_plot->replot(QCustomPlot::rpQueuedReplot);
-}
-
-void PlotWidget::setLegendAutoPlacement(bool automatic)
-{
-    m_autoLegend = automatic;
-    m_plot->axisRect()->insetLayout()->setInsetAlignment(0, m_preferredLegendCorner);
-    m_plot->replot(QCustomPlot::rpQueuedReplot);
-}
-
-Qt::Alignment PlotWidget::legendAlignment() const
-{
-    return m_plot->axisRect()->insetLayout()->insetAlignment(0);
-}
-
-void PlotWidget::placeLegend()
-{
-    QCPLayoutInset* inset = m_plot->axisRect()->insetLayout();
-    const QRect area = m_plot->axisRect()->rect();
-    const QRect outer = m_plot->legend->outerRect();
-    if (!m_autoLegend || !m_plot->legend->visible() || area.isEmpty() || outer.isEmpty())
-        return;
-    const QMargins margins = m_plot->legend->margins();
-    const Qt::Alignment corners[] = {m_preferredLegendCorner, Qt::AlignTop | Qt::AlignRight,
-                                     Qt::AlignTop | Qt::AlignLeft, Qt::AlignBottom | Qt::AlignRight,
-                                     Qt::AlignBottom | Qt::AlignLeft};
-    Qt::Alignment best = m_preferredLegendCorner;
-    double bestWeight = -1.0;
-    for (Qt::Alignment corner : corners) {
-        QRect candidate = outer;
-        if (corner & Qt::AlignLeft)
-            candidate.moveLeft(area.left());
-        else
-            candidate.moveRight(area.right());
-        if (corner & Qt::AlignTop)
-            candidate.moveTop(area.top());
-        else
-            candidate.moveBottom(area.bottom());
-        const double weight = hiddenDataWeight(QRectF(candidate.marginsRemoved(margins)));
-        if (bestWeight < 0.0 || weight < bestWeight) {
-            bestWeight = weight;
-            best = corner;
-        }
-    }
-    // Where no corner is free the hidden data shows through the legend.
-    QColor background = m_theme.legendBackground;
-    if (bestWeight > 0.0)
-        background.setAlpha(std::min(background.alpha(), kLegendSeeThroughAlpha));
-    m_plot->legend->setBrush(QBrush(background));
-    if (best != inset->insetAlignment(0)) {
-        inset->setInsetAlignment(0, best);
-        inset->update(QCPLayoutElement::upLayout); // the layout step has already run
-    }
-}
-
-double PlotWidget::hiddenDataWeight(const QRectF& area) const
-{
-    double weight = 0.0;
-    for (const SeriesEntry& entry : m_series) {
-        if (!entry.plottable->visible())
-            continue;
-        const Series& s = entry.spec;
-        const bool markers = s.style != SeriesStyle::Line;
-        const bool lines = s.style != SeriesStyle::Markers;
-        const QRectF markerArea = area.adjusted(-0.5 * s.markerSize, -0.5 * s.markerSize,
-                                                0.5 * s.markerSize, 0.5 * s.markerSize);
-        const std::size_t n = std::min(s.x.size(), s.y.size());
-        QPointF previous;
-        bool havePrevious = false;
-        for (std::size_t i = 0; i < n; ++i) {
-            if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) {
-                havePrevious = false;
-                continue;
-            }
-            const QPointF pixel = coordToPixel(s.x[i], s.y[i]);
-            if (markers && markerArea.contains(pixel))
-                weight += lines ? 1.0 : kLegendMarkerWeight;
-            if (lines && havePrevious &&
-                QRectF(previous, pixel).normalized().adjusted(-1, -1, 1, 1).intersects(area)) {
-                const double length = QLineF(previous, pixel).length();
-                const int samples = std::clamp(static_cast<int>(length / kLegendLineSamplePx), 1,
-                                               kLegendMaxSamplesPerSegment);
-                for (int k = 1; k <= samples; ++k) {
-                    const double f = static_cast<double>(k) / samples;
-                    if (area.contains(previous + f * (pixel - previous)))
-                        weight += 1.0;
-                }
-            } else if (lines && !havePrevious && area.contains(pixel)) {
-                weight += 1.0;
-            }
-            previous = pixel;
-            havePrevious = true;
-        }
-    }
-    return weight;
-}
-
-void PlotWidget::resetView()
-{
-    bool haveData = false;
-    double xMin = 0.0, xMax = 0.0, yMin = 0.0, yMax = 0.0;
-    for (const SeriesEntry& entry : m_series) {
-        if (!entry.plottable->visible())
-            continue;
-        const std::size_t n = std::min(entry.spec.x.size(), entry.spec.y.size());
-        for (std::size_t i = 0; i < n; ++i) {
-            const double x = entry.spec.x[i];
-            const double y = entry.spec.y[i];
-            if (!std::isfinite(x) || !std::isfinite(y))
-                continue;
-            if (!haveData) {
-                xMin = xMax = x;
-                yMin = yMax = y;
-                haveData = true;
-            }
-            xMin = std::min(xMin, x);
-            xMax = std::max(xMax, x);
-            yMin = std::min(yMin, y);
-            yMax = std::max(yMax, y);
-        }
-    }
-    auto padded = [](double lo, double hi, double margin) {
-        double span = hi - lo;
-        if (span <= 0.0)
-            span = std::max(1.0, std::abs(lo));
-        return std::make_pair(lo - margin * span, hi + margin * span);
-    };
-    std::pair<double, double> xRange =
-        m_homeX ? *m_homeX : (haveData ? padded(xMin, xMax, 0.0) : std::make_pair(0.0, 1.0));
-    if (!m_homeX && haveData && xMin == xMax)
-        xRange = padded(xMin, xMax, kAutoRangeMargin);
-    if (!m_homeX && m_equalAspect && haveData)
-        xRange = padded(xMin, xMax, kAutoRangeMargin);
-    std::pair<double, double> yRange =
-        m_homeY ? *m_homeY
-                : (haveData ? padded(yMin, yMax, kAutoRangeMargin) : std::make_pair(0.0, 1.0));
-    if (m_equalAspect) {
-        // Widen one range so both fit with one scale [px per unit] on both axes.
-        const QRect rect = m_plot->axisRect()->rect();
-        if (rect.width() > 0 && rect.height() > 0) {
-            const double xSpan = xRange.second - xRange.first;
-            const double ySpan = yRange.second - yRange.first;
-            const double scale = std::min(rect.width() / xSpan, rect.height() / ySpan);
-            const double xCenter = 0.5 * (xRange.first + xRange.second);
-            const double yCenter = 0.5 * (yRange.first + yRange.second);
-            const double xHalf = 0.5 * rect.width() / scale;
-            const double yHalf = 0.5 * rect.height() / scale;
-            xRange = {xCenter - xHalf, xCenter + xHalf};
-            yRange = {yCenter - yHalf, yCenter + yHalf};
-        }
-    }
-    m_applyingAspect = true;
-    m_plot->xAxis->setRange(xRange.first, xRange.second);
-    m_plot->yAxis->setRange(yRange.first, yRange.second);
-    m_applyingAspect = false;
-    m_plot->replot(QCustomPlot::rpQueuedReplot);
-}
-
 void PlotWidget::replot()
 {
     m_plot->replot(QCustomPlot::rpQueuedReplot);
@@ -706,94 +447,6 @@ void PlotWidget::changeEvent(QEvent* event)
     QWidget::changeEvent(event);
 }
 
-bool PlotWidget::eventFilter(QObject* watched, QEvent* event)
-{
-    if (watched != m_plot)
-        return QWidget::eventFilter(watched, event);
-    switch (event->type()) {
-    case QEvent::MouseButtonPress: {
-        auto* mouse = static_cast<QMouseEvent*>(event);
-        m_pressPixel = mouse->position();
-        m_pressed = mouse->button() == Qt::LeftButton;
-        if (handleMousePress(mouse->position(), mouse->button())) {
-            m_subclassGesture = true;
-            return true;
-        }
-        break;
-    }
-    case QEvent::MouseMove: {
-        auto* mouse = static_cast<QMouseEvent*>(event);
-        updateCursorReadout(mouse->position());
-        if (m_subclassGesture) {
-            handleMouseDrag(mouse->position());
-            return true;
-        }
-        break;
-    }
-    case QEvent::MouseButtonRelease: {
-        auto* mouse = static_cast<QMouseEvent*>(event);
-        if (m_subclassGesture) {
-            m_subclassGesture = false;
-            m_pressed = false;
-            handleMouseRelease(mouse->position());
-            return true;
-        }
-        if (m_pressed && mouse->button() == Qt::LeftButton) {
-            m_pressed = false;
-            const QPointF delta = mouse->position() - m_pressPixel;
-            if (std::hypot(delta.x(), delta.y()) <= kClickTolerancePx) {
-                const QPointF coord = pixelToCoord(mouse->position());
-                emit clicked(coord.x(), coord.y());
-            }
-        }
-        break;
-    }
-    case QEvent::Wheel: {
-        auto* wheel = static_cast<QWheelEvent*>(event);
-        Qt::Orientations zoom = Qt::Horizontal | Qt::Vertical;
-        if (!m_equalAspect) {
-            if (wheel->modifiers() & Qt::ShiftModifier)
-                zoom = Qt::Horizontal;
-            else if (wheel->modifiers() & Qt::ControlModifier)
-                zoom = Qt::Vertical;
-        }
-        m_plot->axisRect()->setRangeZoom(zoom);
-        break;
-    }
-    case QEvent::Leave:
-        m_cursorLabel->clear();
-        break;
-    case QEvent::Resize:
-        fitTitle(static_cast<QResizeEvent*>(event)->size().width());
-        if (m_equalAspect)
-            QTimer::singleShot(0, this, [this] {
-                updateAspect();
-                m_plot->replot(QCustomPlot::rpQueuedReplot);
-            });
-        break;
-    default:
-        break;
-    }
-    return QWidget::eventFilter(watched, event);
-}
-
-void PlotWidget::updateCursorReadout(QPointF pixel)
-{
-    if (!m_plot->axisRect()->rect().contains(pixel.toPoint())) {
-        m_cursorLabel->clear();
-        return;
-    }
-    const QPointF coord = pixelToCoord(pixel);
-    auto part = [](const AxisLabel& label, double value) {
-        QString text = QString::number(value, 'g', 4);
-        if (!label.unit.isEmpty())
-            text += ' ' + label.unit;
-        return text;
-    };
-    m_cursorLabel->setText(QStringLiteral("x: %1   y: %2  ")
-                               .arg(part(m_xLabel, coord.x()), part(m_yLabel, coord.y())));
-}
-
 QPointF PlotWidget::coordToPixel(double x, double y) const
 {
     return QPointF(m_plot->xAxis->coordToPixel(x), m_plot->yAxis->coordToPixel(y));
@@ -802,148 +455,6 @@ QPointF PlotWidget::coordToPixel(double x, double y) const
 QPointF PlotWidget::pixelToCoord(QPointF pixel) const
 {
     return QPointF(m_plot->xAxis->pixelToCoord(pixel.x()), m_plot->yAxis->pixelToCoord(pixel.y()));
-}
-
-bool PlotWidget::exportImage(const QString& path, const ExportOptions& options, QString* error)
-{
-    ExportFormat format = ExportFormat::Png;
-    return exportFormatFromPath(path, &format, error) && exportImage(path, format, options, error);
-}
-
-bool PlotWidget::exportImage(const QString& path, ExportFormat format, const ExportOptions& options,
-                             QString* error)
-{
-    if (options.width <= 0 || options.height <= 0 || !(options.scale > 0.0)) {
-        if (error)
-            *error = tr("%1: figure size %2 x %3 px is not positive")
-                         .arg(path)
-                         .arg(options.width)
-                         .arg(options.height);
-        return false;
-    }
-    const PlotTheme screenTheme = m_theme;
-    const bool switchTheme = options.lightTheme && m_theme.isDark;
-    if (switchTheme)
-        applyTheme(PlotTheme::light());
-    fitTitle(options.width);
-    bool ok = false;
-    switch (format) {
-    case ExportFormat::Png:
-        ok = m_plot->savePng(path, options.width, options.height, options.scale);
-        break;
-    case ExportFormat::Pdf:
-        ok = m_plot->savePdf(path, options.width, options.height, QCP::epNoCosmetic,
-                             QStringLiteral("AR.Drone Lab Workbench"), m_title);
-        break;
-    case ExportFormat::Svg: {
-        QSvgGenerator generator;
-        prepareSvgGenerator(generator, path, options.width, options.height, m_title);
-        QCPPainter painter;
-        if (painter.begin(&generator)) {
-            painter.setMode(QCPPainter::pmVectorized);
-            painter.setMode(QCPPainter::pmNoCaching);
-            m_plot->toPainter(&painter, options.width, options.height);
-            ok = painter.end();
-        }
-        ok = ok && QFileInfo(path).size() > 0;
-        break;
-    }
-    }
-    if (switchTheme)
-        applyTheme(screenTheme);
-    fitTitle(m_plot->width());
-    if (!ok && error)
-        *error = tr("%1: could not write the figure (check the folder exists and is writable)")
-                     .arg(path);
-    return ok;
-}
-
-QString PlotWidget::csvText() const
-{
-    QStringList header;
-    std::size_t rows = 0;
-    std::vector<const Series*> exported;
-    for (const SeriesEntry& entry : m_series) {
-        if (!entry.spec.exported)
-            continue;
-        exported.push_back(&entry.spec);
-        const QString name =
-            entry.spec.name.isEmpty() ? tr("series %1").arg(exported.size()) : entry.spec.name;
-        header << csvField(name + ": " + m_xLabel.text())
-               << csvField(name + ": " + m_yLabel.text());
-        rows = std::max(rows, std::min(entry.spec.x.size(), entry.spec.y.size()));
-    }
-    QString text;
-    QTextStream stream(&text);
-    stream << header.join(',') << '\n';
-    for (std::size_t row = 0; row < rows; ++row) {
-        QStringList fields;
-        for (const Series* series : exported) {
-            const std::size_t n = std::min(series->x.size(), series->y.size());
-            if (row < n)
-                fields << formatValue(series->x[row]) << formatValue(series->y[row]);
-            else
-                fields << QString() << QString();
-        }
-        stream << fields.join(',') << '\n';
-    }
-    return text;
-}
-
-bool PlotWidget::exportCsv(const QString& path, QString* error) const
-{
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly | QIODevice::Text)) {
-        if (error)
-            *error = tr("%1: cannot open for writing (%2)").arg(path, file.errorString());
-        return false;
-    }
-    file.write(csvText().toUtf8());
-    if (!file.commit()) {
-        if (error)
-            *error = tr("%1: could not write (%2)").arg(path, file.errorString());
-        return false;
-    }
-    return true;
-}
-
-void PlotWidget::exportImageInteractive()
-{
-    ExportDialog dialog(m_title, size(), this);
-    if (dialog.exec() != QDialog::Accepted)
-        return;
-    QString error;
-    if (!exportImage(dialog.filePath(), dialog.options(), &error))
-        QMessageBox::warning(this, tr("Export figure"), error);
-}
-
-void PlotWidget::exportCsvInteractive()
-{
-    const QString suggested = ExportDialog::suggestedBaseName(m_title) + QStringLiteral(".csv");
-    const QString path = QFileDialog::getSaveFileName(this, tr("Export data as CSV"), suggested,
-                                                      tr("CSV files (*.csv)"));
-    if (path.isEmpty())
-        return;
-    QString error;
-    if (!exportCsv(path, &error))
-        QMessageBox::warning(this, tr("Export data"), error);
-}
-
-void PlotWidget::copyImageToClipboard()
-{
-    QApplication::clipboard()->setPixmap(m_plot->toPixmap());
-}
-
-void PlotWidget::showContextMenu(const QPoint& position)
-{
-    QMenu menu(this);
-    menu.addAction(m_resetAction);
-    menu.addAction(m_legendAction);
-    menu.addSeparator();
-    menu.addAction(m_exportAction);
-    menu.addAction(m_csvAction);
-    menu.addAction(m_copyAction);
-    menu.exec(m_plot->mapToGlobal(position));
 }
 
 } // namespace ardrone::widgets
