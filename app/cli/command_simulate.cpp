@@ -4,6 +4,7 @@
 #include "core/common/format.h"
 #include "core/experiment/experiment_json.h"
 #include "core/experiment/step_experiments.h"
+#include "core/io/csv_writer.h"
 #include "core/model/parameters.h"
 #include "core/sim/hover_simulation.h"
 #include "core/sim/nonlinear_plant.h"
@@ -16,8 +17,6 @@
 namespace ardrone::cli {
 
 namespace {
-
-constexpr int kCsvDigits = 12; ///< significant digits of the CSV numbers
 
 sim::PlantSolver parseSolver(const std::string& text)
 {
@@ -67,12 +66,17 @@ sim::HoverPlant buildPlant(const CliArgs& args, double& controllerKd)
 
 void writeCsv(std::ostream& out, const sim::HoverResult& result)
 {
-    out << "time,h_ref,h,w_cmd\n";
-    for (std::size_t i = 0; i < result.time.size(); ++i)
-        out << formatNumber(result.time[i], kCsvDigits) << ','
-            << formatNumber(result.heightReference[i], kCsvDigits) << ','
-            << formatNumber(result.height[i], kCsvDigits) << ','
-            << formatNumber(result.command[i], kCsvDigits) << '\n';
+    io::CsvWriter csv;
+    csv.row({"time", "h_ref", "h", "w_cmd"});
+    csv.writeTo(out);
+    for (std::size_t i = 0; i < result.time.size(); ++i) {
+        csv.number(result.time[i])
+            .number(result.heightReference[i])
+            .number(result.height[i])
+            .number(result.command[i])
+            .endRow();
+        csv.writeTo(out);
+    }
 }
 
 int run(const CliArgs& args, std::ostream& out, std::ostream&)

@@ -1,6 +1,7 @@
 #include "app/report/report_table.h"
 
 #include "core/common/format.h"
+#include "core/io/csv_writer.h"
 
 #include <cctype>
 #include <sstream>
@@ -11,19 +12,6 @@ namespace {
 
 /// Cells up to this many bytes (numbers, names) are kept on one line in the PDF.
 constexpr std::size_t kShortCellChars = 14;
-
-std::string csvField(const std::string& text)
-{
-    if (text.find_first_of(",\"\n\r") == std::string::npos)
-        return text;
-    std::string quoted = "\"";
-    for (char c : text) {
-        if (c == '"')
-            quoted += '"';
-        quoted += c;
-    }
-    return quoted + "\"";
-}
 
 } // namespace
 
@@ -59,16 +47,11 @@ std::string roleStyle(int role)
 
 std::string tableCsv(const ReportTable& table)
 {
-    std::ostringstream out;
-    auto line = [&out](const std::vector<std::string>& fields) {
-        for (std::size_t i = 0; i < fields.size(); ++i)
-            out << (i ? "," : "") << csvField(fields[i]);
-        out << "\n";
-    };
-    line(table.headers);
+    io::CsvWriter csv;
+    csv.row(table.headers);
     for (const auto& row : table.rows)
-        line(row);
-    return out.str();
+        csv.row(row);
+    return csv.take();
 }
 
 std::string tableHtml(const ReportTable& table)
