@@ -1,31 +1,27 @@
 // core headers before any Qt header: io::FlightRecord has a member named `signals`, Qt's macro.
 #include "core/common/error.h"
-#include "core/common/progress.h"
-#include "core/height/kit_loop.h"
 #include "core/ident/flight_data.h"
 #include "core/ident/identification.h"
 #include "core/io/flight_file.h"
 #include "core/io/flight_window.h"
 #include "core/model/parameters.h"
-#include "core/rlocus/root_locus.h"
+#include "widgets/panels/identification_run.h"
 
 #include "widgets/common/message_colors.h"
 #include "widgets/panels/flight_files.h"
 #include "widgets/panels/identification_panel.h"
+#include "widgets/panels/identification_results.h"
+#include "widgets/panels/identification_runner.h"
 #include "widgets/plot/plot_widget.h"
-#include "widgets/plot/root_locus_plot.h"
 
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QDragEnterEvent>
 #include <QDropEvent>
-#include <QFileInfo>
 #include <QFormLayout>
-#include <QFuture>
 #include <QGroupBox>
 #include <QHBoxLayout>
-#include <QHeaderView>
 #include <QLabel>
 #include <QListWidget>
 #include <QMimeData>
@@ -33,53 +29,27 @@
 #include <QPushButton>
 #include <QScrollArea>
 #include <QSplitter>
-#include <QTabWidget>
-#include <QTableWidget>
 #include <QTimer>
 #include <QVBoxLayout>
-#include <QtConcurrent/QtConcurrent>
 
 #include <algorithm>
-#include <atomic>
-#include <cmath>
 #include <exception>
 #include <functional>
+#include <memory>
 
 namespace ardrone::widgets {
 
 namespace {
-constexpr int kPollMs = 50;             ///< progress bar refresh [ms]
 constexpr int kWindowDebounceMs = 200;  ///< typing in the window fields [ms]
 constexpr int kProgressScale = 1000;    ///< progress bar range
 constexpr int kWindowAlpha = 45;        ///< shading of the window (0..255)
 constexpr double kBandHalfHeight = 1e3; ///< m, the window band's half height (clipped by the view)
-/// The inner loop's root locus runs to this multiple of the largest flight gain.
-constexpr double kLocusGainFactor = 2.0;
 
-const QColor kErrorColor(198, 40, 40);
-
-QTableWidgetItem* cell(const QString& text)
+/// `message` in the inline errors' red of `palette`, as rich text.
+QString errorHtml(const QString& message, const QPalette& palette)
 {
-    auto* item = new QTableWidgetItem(text);
-    item->setFlags(item->flags() & ~Qt::ItemIsEditable);
-    return item;
-}
-
-QString number(double value, int significant = 4)
-{
-    return std::isfinite(value) ? QString::number(value, 'g', significant) : QStringLiteral("—");
-}
-
-QTableWidget* makeTable(const QStringList& headers, QWidget* parent)
-{
-    auto* table = new QTableWidget(0, int(headers.size()), parent);
-    table->setHorizontalHeaderLabels(headers);
-    table->verticalHeader()->setVisible(false);
-    table->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-    table->horizontalHeader()->setStretchLastSection(true);
-    table->setEditTriggers(QAbstractItemView::NoEditTriggers);
-    table->setAlternatingRowColors(true);
-    return table;
+    return QStringLiteral("<span style='color:%1'>%2</span>")
+        .arg(errorTextColor(palette).name(), message.toHtmlEscaped());
 }
 
 } // namespace
@@ -117,20 +87,6 @@ private:
     double m_start = 0.0;
 };
 
-/// One background run: the request in, the outcome out, progress and cancel shared.
-struct IdentificationRun {
-    ident::IdentificationRequest request;
-    std::vector<QString> paths; ///< one per request flight
-    std::atomic<bool> cancel{false};
-    std::atomic<int> done{0};
-    std::atomic<int> total{0};
-    // Written by the worker, read after it finished.
-    bool cancelled = false;
-    QString error;
-    std::optional<ident::IdentificationResult> result;
-    QFuture<void> future;
-};
-
 IdentificationPanel::IdentificationPanel(QWidget* parent) : QWidget(parent)
 {
     setAcceptDrops(true);
@@ -155,91 +111,23 @@ IdentificationPanel::IdentificationPanel(QWidget* parent) : QWidget(parent)
         [this](double a, double b, bool finished) { windowDragged(a, b, finished); });
     splitter->addWidget(m_windowPlot);
 
-    auto* tabs = new QTabWidget(splitter);
-    auto* resultsPage = new QWidget(tabs);
-    auto* resultsLayout = new QVBoxLayout(resultsPage);
-    resultsLayout->setContentsMargins(2, 2, 2, 2);
-    auto* tables = new QHBoxLayout;
-    m_parameters = makeTable(
-        {tr("Flight"), tr("Parameter"), tr("Value"), tr("Std dev"), tr("Unit")}, resultsPage);
-    m_parameters->setToolTip(tr("Estimated parameters with one standard deviation "
-                                "(cov = s² (JᵀJ)⁻¹)"));
-    m_flightResults =
-        makeTable({tr("Flight"), tr("k_p"), tr("Window [s]"), tr("Fit [%]"), tr("Validation [%]"),
-                   tr("ζ ident."), tr("ζ locus"), tr("Residuals")},
-                  resultsPage);
-    m_flightResults->setToolTip(tr("Fit = 100 (1 − ‖y − ŷ‖/‖y − mean y‖) per flight; ζ of the "
-                                   "slowest identified closed-loop pair and of the root-locus "
-                                   "prediction at the same k_p"));
-    tables->addWidget(m_parameters, 2);
-    tables->addWidget(m_flightResults, 3);
-    resultsLayout->addLayout(tables);
-    m_summary = new QLabel(resultsPage);
-    m_summary->setWordWrap(true);
-    resultsLayout->addWidget(m_summary);
-    tabs->addTab(resultsPage, tr("Results"));
-    m_crossValidation = makeTable({tr("Held out"), tr("k_p"), tr("Validation fit [%]"),
-                                   tr("Estimation fit [%]"), tr("Parameters")},
-                                  tabs);
-    m_crossValidation->setToolTip(tr("Leave one flight out: fitted on the others, predicting "
-                                     "the held-out flight (grey-box structures)"));
-    auto* crossPage = new QWidget(tabs);
-    auto* crossLayout = new QVBoxLayout(crossPage);
-    crossLayout->setContentsMargins(0, 0, 0, 0);
-    m_crossValidationHint = new QLabel(
-        tr("Tick \u201cLeave-one-flight-out cross-validation\u201d and press Identify: each "
-           "flight is then predicted by a model fitted on the other flights (grey-box "
-           "structures inner-loop and scheme1)."),
-        crossPage);
-    m_crossValidationHint->setWordWrap(true);
-    crossLayout->addWidget(m_crossValidationHint);
-    crossLayout->addWidget(m_crossValidation, 1);
-    tabs->addTab(crossPage, tr("Cross-validation"));
-    splitter->addWidget(tabs);
-
-    auto* bottom = new QWidget(splitter);
-    auto* bottomLayout = new QVBoxLayout(bottom);
-    bottomLayout->setContentsMargins(0, 0, 0, 0);
-    auto* residualRow = new QHBoxLayout;
-    residualRow->addWidget(new QLabel(tr("Residuals of:"), bottom));
-    m_residualFlight = new QComboBox(bottom);
-    m_residualFlight->setToolTip(tr("The flight whose residuals and model output are shown"));
-    residualRow->addWidget(m_residualFlight, 1);
-    bottomLayout->addLayout(residualRow);
-    auto* plots = new QHBoxLayout;
-    m_autoPlot = new PlotWidget(bottom);
-    m_autoPlot->setTitle(tr("Residual autocorrelation (99 % band)"));
-    m_autoPlot->setAxisLabels({tr("Lag"), tr("samples")}, {tr("r_ee / r_ee(0)"), QString()});
-    m_crossPlot = new PlotWidget(bottom);
-    m_crossPlot->setTitle(tr("Cross-correlation residual–input (99 % band)"));
-    m_crossPlot->setAxisLabels({tr("Lag"), tr("samples")}, {tr("r_eu normalized"), QString()});
-    m_poleZero = new RootLocusPlot(bottom);
-    m_poleZero->setTitle(tr("Closed-loop poles × vs inner-loop locus ◇"));
-    m_poleZero->setToolTip(tr("× identified closed-loop poles per flight, ○ zeros, ◇ the root "
-                              "locus' prediction at the same k_p; the legend button names them"));
-    for (PlotWidget* plot : {static_cast<PlotWidget*>(m_autoPlot), m_crossPlot,
-                             static_cast<PlotWidget*>(m_poleZero)}) {
-        plot->setMinimumHeight(220);
-        plots->addWidget(plot, 1);
-    }
-    m_autoPlot->setLegendVisible(false);
-    m_crossPlot->setLegendVisible(false);
-    m_poleZero->setLegendVisible(false);
-    bottomLayout->addLayout(plots, 1);
-    splitter->addWidget(bottom);
+    m_resultTables = new IdentificationResultTables(splitter);
+    splitter->addWidget(m_resultTables);
+    m_resultPlots = new IdentificationResultPlots(splitter);
+    splitter->addWidget(m_resultPlots);
     splitter->setStretchFactor(0, 3);
     splitter->setStretchFactor(1, 2);
     splitter->setStretchFactor(2, 3);
     outer->addWidget(splitter, 1);
 
-    m_poll = new QTimer(this);
-    m_poll->setInterval(kPollMs);
-    connect(m_poll, &QTimer::timeout, this, &IdentificationPanel::pollProgress);
+    m_runner = new IdentificationRunner(this);
+    connect(m_runner, &IdentificationRunner::progressed, this, &IdentificationPanel::showProgress);
+    connect(m_runner, &IdentificationRunner::finished, this, &IdentificationPanel::finishRun);
     m_windowDebounce = new QTimer(this);
     m_windowDebounce->setSingleShot(true);
     m_windowDebounce->setInterval(kWindowDebounceMs);
     connect(m_windowDebounce, &QTimer::timeout, this, &IdentificationPanel::windowSpinEdited);
-    connect(m_residualFlight, &QComboBox::currentIndexChanged, this,
+    connect(m_resultPlots, &IdentificationResultPlots::residualFlightChosen, this,
             &IdentificationPanel::showResiduals);
 
     FlightLibrary& library = FlightLibrary::instance();
@@ -252,13 +140,8 @@ IdentificationPanel::IdentificationPanel(QWidget* parent) : QWidget(parent)
     validateStructure();
 }
 
-IdentificationPanel::~IdentificationPanel()
-{
-    if (m_runState) {
-        m_runState->cancel = true;
-        m_runState->future.waitForFinished();
-    }
-}
+// The runner, a child, cancels a running identification and waits for it.
+IdentificationPanel::~IdentificationPanel() = default;
 
 QWidget* IdentificationPanel::buildControls()
 {
@@ -402,6 +285,36 @@ PlotWidget* IdentificationPanel::windowPlot() const
     return m_windowPlot;
 }
 
+QTableWidget* IdentificationPanel::parameterTable() const
+{
+    return m_resultTables->parameterTable();
+}
+
+QTableWidget* IdentificationPanel::flightTable() const
+{
+    return m_resultTables->flightTable();
+}
+
+QTableWidget* IdentificationPanel::crossValidationTable() const
+{
+    return m_resultTables->crossValidationTable();
+}
+
+PlotWidget* IdentificationPanel::autocorrelationPlot() const
+{
+    return m_resultPlots->autocorrelationPlot();
+}
+
+PlotWidget* IdentificationPanel::crossCorrelationPlot() const
+{
+    return m_resultPlots->crossCorrelationPlot();
+}
+
+RootLocusPlot* IdentificationPanel::poleZeroPlot() const
+{
+    return m_resultPlots->poleZeroPlot();
+}
+
 void IdentificationPanel::setStructure(const QString& text)
 {
     m_structure->setEditText(text);
@@ -429,7 +342,7 @@ void IdentificationPanel::setWindowFlight(const QString& path)
 
 bool IdentificationPanel::isRunning() const
 {
-    return m_runState && m_runState->future.isRunning();
+    return m_runner->isRunning();
 }
 
 QString IdentificationPanel::statusText() const
@@ -536,17 +449,18 @@ void IdentificationPanel::redrawWindowPlot()
     measured.lineWidth = 0.8;
     m_windowPlot->addSeries(measured);
     // The model output over this flight's window, if the last run identified it.
-    if (m_runState && m_runState->result) {
-        const auto& paths = m_runState->paths;
+    const IdentificationRun* run = m_runner->finishedRun();
+    if (run && run->result) {
+        const auto& paths = run->paths;
         for (std::size_t i = 0; i < paths.size(); ++i) {
-            if (paths[i] != flight->path || i >= m_runState->result->flights.size())
+            if (paths[i] != flight->path || i >= run->result->flights.size())
                 continue;
-            const ident::FlightIdentification& f = m_runState->result->flights[i];
+            const ident::FlightIdentification& f = run->result->flights[i];
             Series model;
             model.name = tr("Model (fit %1 %)").arg(f.fitPercent, 0, 'f', 1);
             model.lineWidth = 2.2;
             if (f.transferFunction) {
-                model.x = m_runState->request.flights[i].time;
+                model.x = run->request.flights[i].time;
                 model.y = f.transferFunction->simulated;
             } else if (f.greyBox) {
                 model.x = f.greyBox->time;
@@ -668,71 +582,45 @@ void IdentificationPanel::run()
         if (state->request.crossValidate && state->request.flights.size() < 2)
             throw InputError("cross-validation needs two or more flights");
     } catch (const std::exception& e) {
-        m_status->setText(QStringLiteral("<span style='color:#c62828'>%1</span>")
-                              .arg(QString::fromStdString(e.what()).toHtmlEscaped()));
+        m_status->setText(errorHtml(QString::fromStdString(e.what()), palette()));
         return;
     }
-    IdentificationRun* raw = state.get();
-    state->request.progress = [raw](int done, int total) {
-        raw->done = done;
-        raw->total = total;
-        return !raw->cancel.load();
-    };
+    const int flights = int(state->request.flights.size());
     m_cancelled = false;
-    m_runState = state;
     m_progress->setValue(0);
-    m_status->setText(tr("Identifying %n flight(s)…", nullptr, int(state->request.flights.size())));
+    m_status->setText(tr("Identifying %n flight(s)…", nullptr, flights));
     m_run->setEnabled(false);
     m_cancel->setEnabled(true);
-    // The worker holds the state alive; it only writes the state's outcome fields.
-    state->future = QtConcurrent::run([state] {
-        try {
-            state->result = ident::identify(state->request);
-        } catch (const Cancelled&) {
-            state->cancelled = true;
-        } catch (const std::exception& e) {
-            state->error = QString::fromStdString(e.what());
-        }
-    });
-    m_poll->start();
+    m_runner->start(std::move(state));
 }
 
 void IdentificationPanel::cancel()
 {
-    if (m_runState && isRunning()) {
-        m_runState->cancel = true;
+    if (m_runner->cancel())
         m_status->setText(tr("Cancelling…"));
-    }
 }
 
-void IdentificationPanel::pollProgress()
+void IdentificationPanel::showProgress(int done, int total)
 {
-    if (!m_runState)
-        return;
-    const int total = m_runState->total.load();
-    if (total > 0)
-        m_progress->setValue(int(double(kProgressScale) * m_runState->done.load() / total));
-    if (m_runState->future.isFinished())
-        finishRun();
+    m_progress->setValue(int(double(kProgressScale) * done / total));
 }
 
 void IdentificationPanel::finishRun()
 {
-    m_poll->stop();
+    const IdentificationRun& run = *m_runner->finishedRun();
     m_cancel->setEnabled(false);
     validateStructure();
     m_run->setEnabled(m_structureError->text().isEmpty());
-    if (m_runState->cancelled) {
+    if (run.cancelled) {
         m_cancelled = true;
         m_status->setText(tr("Identification cancelled."));
-    } else if (!m_runState->error.isEmpty()) {
-        m_status->setText(QStringLiteral("<span style='color:#c62828'>%1</span>")
-                              .arg(m_runState->error.toHtmlEscaped()));
-    } else if (m_runState->result) {
+    } else if (!run.error.isEmpty()) {
+        m_status->setText(errorHtml(run.error, palette()));
+    } else if (run.result) {
         m_progress->setValue(kProgressScale);
         m_status->setText(
-            tr("Done: %1 on %n flight(s).", nullptr, int(m_runState->result->flights.size()))
-                .arg(QString::fromStdString(ident::structureName(m_runState->result->structure))));
+            tr("Done: %1 on %n flight(s).", nullptr, int(run.result->flights.size()))
+                .arg(QString::fromStdString(ident::structureName(run.result->structure))));
         showResults();
     }
     emit runFinished();
@@ -740,183 +628,26 @@ void IdentificationPanel::finishRun()
 
 void IdentificationPanel::showResults()
 {
-    const ident::IdentificationResult& result = *m_runState->result;
-    const auto& flights = m_runState->request.flights;
-
-    m_parameters->setRowCount(0);
-    auto addParam = [this](const QString& flight, const QString& name, double value, double std,
-                           const QString& unit) {
-        const int row = m_parameters->rowCount();
-        m_parameters->insertRow(row);
-        m_parameters->setItem(row, 0, cell(flight));
-        m_parameters->setItem(row, 1, cell(name));
-        m_parameters->setItem(row, 2, cell(number(value, 5)));
-        m_parameters->setItem(row, 3, cell(QStringLiteral("± ") + number(std, 3)));
-        m_parameters->setItem(row, 4, cell(unit));
-    };
-    if (result.greyBox) {
-        for (const ident::NamedParameter& p : result.greyBox->params)
-            addParam(tr("all (joint)"), QString::fromStdString(p.name), p.value, p.std,
-                     QString::fromStdString(p.unit));
-    }
-    for (const ident::FlightIdentification& f : result.flights) {
-        if (!f.transferFunction)
-            continue;
-        const ident::TfFitResult& tf = *f.transferFunction;
-        const std::vector<double>& num = tf.model.num.coefficients();
-        const std::vector<double>& den = tf.model.den.coefficients();
-        const QString name = QFileInfo(QString::fromStdString(f.name)).fileName();
-        for (std::size_t i = 0; i < num.size(); ++i)
-            addParam(name, QStringLiteral("b%1 (s^%2)").arg(i).arg(num.size() - 1 - i), num[i],
-                     i < tf.numeratorStd.size() ? tf.numeratorStd[i] : NAN, QString());
-        for (std::size_t i = 1; i < den.size(); ++i)
-            addParam(name, QStringLiteral("a%1 (s^%2)").arg(i).arg(den.size() - 1 - i), den[i],
-                     i < tf.denominatorStd.size() ? tf.denominatorStd[i] : NAN, QString());
-        if (ident::parseStructure(ident::structureName(result.structure)).estimateDelay)
-            addParam(name, tr("delay"), tf.model.delay, tf.delayStd, QStringLiteral("s"));
-    }
-
-    m_flightResults->setRowCount(0);
-    for (std::size_t i = 0; i < result.flights.size(); ++i) {
-        const ident::FlightIdentification& f = result.flights[i];
-        const int row = m_flightResults->rowCount();
-        m_flightResults->insertRow(row);
-        m_flightResults->setItem(row, 0,
-                                 cell(QFileInfo(QString::fromStdString(f.name)).fileName()));
-        m_flightResults->setItem(row, 1, cell(number(f.kp)));
-        m_flightResults->setItem(row, 2,
-                                 cell(QStringLiteral("%1–%2")
-                                          .arg(flights[i].time.front(), 0, 'f', 2)
-                                          .arg(flights[i].time.back(), 0, 'f', 2)));
-        m_flightResults->setItem(row, 3, cell(QString::number(f.fitPercent, 'f', 1)));
-        m_flightResults->setItem(row, 4,
-                                 cell(f.validationFitPercent
-                                          ? QString::number(*f.validationFitPercent, 'f', 1)
-                                          : QStringLiteral("—")));
-        m_flightResults->setItem(row, 5, cell(number(f.closedLoop.dampingRatio, 3)));
-        m_flightResults->setItem(row, 6, cell(number(f.closedLoop.rootLocusDampingRatio, 3)));
-        const ident::ResidualAnalysis& r = f.residualAnalysis;
-        m_flightResults->setItem(
-            row, 7,
-            cell(tr("%1, %2")
-                     .arg(r.whiteResiduals ? tr("white")
-                                           : tr("%1 lags out").arg(r.autocorrelationOutside))
-                     .arg(r.independentOfInput
-                              ? tr("indep. of input")
-                              : tr("%1 cross lags out").arg(r.crossCorrelationOutside))));
-    }
-
-    m_crossValidation->setRowCount(0);
-    m_crossValidationHint->setVisible(result.crossValidation.empty());
-    for (const ident::CrossValidationFold& fold : result.crossValidation) {
-        const int row = m_crossValidation->rowCount();
-        m_crossValidation->insertRow(row);
-        QStringList params;
-        for (const ident::NamedParameter& p : fold.params)
-            params << QStringLiteral("%1 = %2").arg(QString::fromStdString(p.name),
-                                                    number(p.value));
-        m_crossValidation->setItem(
-            row, 0, cell(QFileInfo(QString::fromStdString(fold.heldOut)).fileName()));
-        m_crossValidation->setItem(row, 1, cell(number(fold.kp)));
-        m_crossValidation->setItem(row, 2,
-                                   cell(QString::number(fold.validationFitPercent, 'f', 1)));
-        m_crossValidation->setItem(row, 3,
-                                   cell(QString::number(fold.estimationFitPercent, 'f', 1)));
-        m_crossValidation->setItem(row, 4, cell(params.join(QStringLiteral(", "))));
-    }
-    m_summary->setText(QString::fromStdString(result.summary));
-
-    // Pole-zero map: each flight's closed loop against the inner loop's locus in k_p.
-    m_poleZero->clearLocus();
-    const lti::TransferFunction inner =
-        result.innerLoop ? *result.innerLoop : height::kitHeightTransferFunction();
-    double maxKp = 0.0;
-    for (const ident::FlightIdentification& f : result.flights)
-        maxKp = std::max(maxKp, f.kp);
-    try {
-        rlocus::RootLocusOptions options;
-        options.kMax = std::max(1.0, kLocusGainFactor * maxKp);
-        const rlocus::RootLocus locus = rlocus::rootLocus(inner.num, inner.den, options);
-        std::vector<RootLocusPlot::Curve> curves;
-        for (const rlocus::Branch& branch : locus.branches) {
-            RootLocusPlot::Curve curve;
-            for (const rlocus::LocusPoint& p : branch.points) {
-                curve.re.push_back(p.root.real());
-                curve.im.push_back(p.root.imag());
-            }
-            curves.push_back(std::move(curve));
-        }
-        m_poleZero->addBranches(curves, result.innerLoop ? tr("Locus of the identified inner loop")
-                                                         : tr("Locus of the kit's ssH"));
-        m_poleZero->addPoles(locus.poles, tr("Inner-loop poles"));
-        if (!locus.zeros.empty())
-            m_poleZero->addZeros(locus.zeros, tr("Inner-loop zeros"));
-    } catch (const std::exception& e) {
-        m_summary->setText(m_summary->text() + QStringLiteral("\n") +
-                           QString::fromStdString(e.what()));
-    }
-    const PlotTheme& theme = m_poleZero->theme();
-    for (std::size_t i = 0; i < result.flights.size(); ++i) {
-        const ident::FlightIdentification& f = result.flights[i];
-        const QColor color = theme.seriesColor(int(i) + 2);
-        m_poleZero->addPoles(f.closedLoop.poles, tr("k_p %1 identified").arg(f.kp), color);
-        if (!f.closedLoop.zeros.empty())
-            m_poleZero->addZeros(f.closedLoop.zeros, tr("k_p %1 zeros").arg(f.kp), color);
-        m_poleZero->addPoints(f.closedLoop.rootLocusPoles, tr("k_p %1 on the locus").arg(f.kp),
-                              color);
-    }
-    m_poleZero->resetView();
-
-    m_syncing = true;
-    const QString previous = m_residualFlight->currentText();
-    m_residualFlight->clear();
-    for (const ident::FlightIdentification& f : result.flights)
-        m_residualFlight->addItem(QFileInfo(QString::fromStdString(f.name)).fileName());
-    const int index = m_residualFlight->findText(previous);
-    m_residualFlight->setCurrentIndex(index >= 0 ? index : 0);
-    m_syncing = false;
+    const IdentificationRun& run = *m_runner->finishedRun();
+    m_resultTables->showRun(run);
+    const QString locusError = m_resultPlots->showResult(*run.result);
+    if (!locusError.isEmpty())
+        m_resultTables->appendSummary(locusError);
     showResiduals();
     redrawWindowPlot();
 }
 
 void IdentificationPanel::showResiduals()
 {
-    if (m_syncing || !m_runState || !m_runState->result)
+    const IdentificationRun* run = m_runner->finishedRun();
+    if (!run || !run->result)
         return;
-    const int index = m_residualFlight->currentIndex();
-    const auto& flights = m_runState->result->flights;
+    const int index = m_resultPlots->residualFlight();
+    const auto& flights = run->result->flights;
     if (index < 0 || index >= int(flights.size()))
         return;
-    const ident::ResidualAnalysis& r = flights[std::size_t(index)].residualAnalysis;
-    auto draw = [](PlotWidget* plot, const std::vector<int>& lags,
-                   const std::vector<double>& values, double band, const QString& name) {
-        plot->clearSeries();
-        plot->clearOverlays();
-        Series series;
-        series.name = name;
-        series.x.assign(lags.begin(), lags.end());
-        series.y = values;
-        series.style = SeriesStyle::LineAndMarkers;
-        series.marker = MarkerShape::Circle;
-        series.markerSize = 5.0;
-        plot->addSeries(series);
-        plot->addHorizontalLine(band, QColor(198, 40, 40));
-        plot->addHorizontalLine(-band, QColor(198, 40, 40));
-        plot->addHorizontalLine(0.0, QColor(), Qt::SolidLine);
-        // The view holds the data and both band lines.
-        constexpr double kMargin = 1.15;
-        double low = -band, high = band;
-        for (double v : values) {
-            low = std::min(low, v);
-            high = std::max(high, v);
-        }
-        plot->setHomeRange(std::nullopt, std::make_pair(kMargin * low, kMargin * high));
-        plot->resetView();
-    };
-    draw(m_autoPlot, r.autoLags, r.autocorrelation, r.autocorrelationBand, tr("autocorrelation"));
-    draw(m_crossPlot, r.crossLags, r.crossCorrelation, r.crossCorrelationBand,
-         tr("cross-correlation"));
-    const int shown = m_windowFlight->findData(m_runState->paths[std::size_t(index)]);
+    m_resultPlots->showResiduals(flights[std::size_t(index)].residualAnalysis);
+    const int shown = m_windowFlight->findData(run->paths[std::size_t(index)]);
     if (shown >= 0 && shown != m_windowFlight->currentIndex())
         m_windowFlight->setCurrentIndex(shown);
 }

@@ -9,8 +9,6 @@
 
 #include <QWidget>
 
-#include <memory>
-
 class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
@@ -23,10 +21,12 @@ class QTimer;
 
 namespace ardrone::widgets {
 
+class IdentificationResultPlots;
+class IdentificationResultTables;
+class IdentificationRunner;
 class PlotWidget;
 class RootLocusPlot;
 class WindowPickPlot;
-struct IdentificationRun;
 
 class IdentificationPanel : public QWidget {
     Q_OBJECT
@@ -53,13 +53,13 @@ public:
     QProgressBar* progressBar() const { return m_progress; }
     QPushButton* runButton() const { return m_run; }
     QPushButton* cancelButton() const { return m_cancel; }
-    QTableWidget* parameterTable() const { return m_parameters; }
-    QTableWidget* flightTable() const { return m_flightResults; }
-    QTableWidget* crossValidationTable() const { return m_crossValidation; }
+    QTableWidget* parameterTable() const;
+    QTableWidget* flightTable() const;
+    QTableWidget* crossValidationTable() const;
     PlotWidget* windowPlot() const;
-    PlotWidget* autocorrelationPlot() const { return m_autoPlot; }
-    PlotWidget* crossCorrelationPlot() const { return m_crossPlot; }
-    RootLocusPlot* poleZeroPlot() const { return m_poleZero; }
+    PlotWidget* autocorrelationPlot() const;
+    PlotWidget* crossCorrelationPlot() const;
+    RootLocusPlot* poleZeroPlot() const;
 
     /// Structure, cross-validation, the loaded flights left unticked and the flight shown. The
     /// flights and their windows are the library's (the workspace controller's).
@@ -93,10 +93,12 @@ private:
     void redrawWindowPlot();
     void windowDragged(double t0, double t1, bool finished);
     void windowSpinEdited();
-    void pollProgress();
+    void showProgress(int done, int total);
     void finishRun();
     void showResults();
+    /// The residuals of the flight chosen under the results, and that flight on the window plot.
     void showResiduals();
+    void edited();
 
     QListWidget* m_flights = nullptr;
     QComboBox* m_structure = nullptr;
@@ -112,21 +114,13 @@ private:
     QLabel* m_status = nullptr;
     QLabel* m_summary = nullptr;
     WindowPickPlot* m_windowPlot = nullptr;
-    QTableWidget* m_parameters = nullptr;
-    QTableWidget* m_flightResults = nullptr;
-    QTableWidget* m_crossValidation = nullptr;
-    QLabel* m_crossValidationHint = nullptr; ///< shown while the table is empty
-    QComboBox* m_residualFlight = nullptr;
-    PlotWidget* m_autoPlot = nullptr;
-    PlotWidget* m_crossPlot = nullptr;
-    RootLocusPlot* m_poleZero = nullptr;
-    QTimer* m_poll = nullptr;
+    IdentificationResultTables* m_resultTables = nullptr;
+    IdentificationResultPlots* m_resultPlots = nullptr;
+    IdentificationRunner* m_runner = nullptr;
     QTimer* m_windowDebounce = nullptr;
-    std::shared_ptr<IdentificationRun> m_runState; ///< the running or last run
     bool m_cancelled = false;
     bool m_syncing = false;
     bool m_restoring = false; ///< restoreWorkspaceState() is running: no userEdited
-    void edited();
 };
 
 } // namespace ardrone::widgets
