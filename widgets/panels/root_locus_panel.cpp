@@ -5,10 +5,11 @@
 #include "core/rlocus/delay_locus.h"
 #include "widgets/common/log_scale_slider.h"
 #include "widgets/common/message_colors.h"
+#include "widgets/panels/locus_curves.h"
+#include "widgets/panels/pole_zero_map_box.h"
 #include "widgets/plot/plot_widget.h"
 #include "widgets/plot/root_locus_plot.h"
 
-#include <QAction>
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
@@ -17,10 +18,6 @@
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QLabel>
-#include <QLineEdit>
-#include <QListWidget>
-#include <QPixmap>
-#include <QPushButton>
 #include <QScrollArea>
 #include <QSignalBlocker>
 #include <QSplitter>
@@ -43,11 +40,7 @@ constexpr double kMaxStepDuration = 60.0; ///< [s]
 constexpr int kStepSamples = 1500;
 /// The default locus view spans this many times the dominant points' distance from 0.
 constexpr double kViewMargin = 1.6;
-/// The pole-zero map's view: this much room around the points (fraction of their extent).
-constexpr double kPoleZeroMargin = 0.15;
 constexpr int kMaxPadeOrder = 10;
-/// The current loop on the pole-zero map (the same colour as its marks on the locus).
-const QColor kCurrentColor(220, 0, 120);
 
 QString complexText(std::complex<double> z)
 {
@@ -59,44 +52,58 @@ QString complexText(std::complex<double> z)
         .arg(std::abs(z.imag()), 0, 'g', 4);
 }
 
-std::vector<RootLocusPlot::Curve> curvesOf(const std::vector<rlocus::Branch>& branches)
-{
-    std::vector<RootLocusPlot::Curve> curves;
-    for (const rlocus::Branch& branch : branches) {
-        RootLocusPlot::Curve curve;
-        for (const rlocus::LocusPoint& point : branch.points) {
-            curve.re.push_back(point.root.real());
-            curve.im.push_back(point.root.imag());
-        }
-        curves.push_back(std::move(curve));
-    }
-    return curves;
-}
-
-QIcon colorIcon(const QColor& color)
-{
-    QPixmap pixmap(12, 12);
-    pixmap.fill(color);
-    return QIcon(pixmap);
-}
-
 } // namespace
 
 RootLocusPanel::RootLocusPanel(QWidget* parent) : QWidget(parent)
 {
     auto* outer = new QHBoxLayout(this);
     outer->setContentsMargins(4, 4, 4, 4);
-
     auto* scroll = new QScrollArea(this);
     scroll->setWidgetResizable(true);
     scroll->setFrameShape(QFrame::NoFrame);
     scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     scroll->setMaximumWidth(380);
-    auto* controls = new QWidget(scroll);
-    auto* controlsLayout = new QVBoxLayout(controls);
-    controlsLayout->setContentsMargins(0, 0, 6, 0);
+    scroll->setWidget(buildControls(scroll));
+    outer->addWidget(scroll);
+    outer->addWidget(buildPlots(this), 1);
+    m_poleZero->setPlot(m_poleZeroPlot);
+    nameControls();
+    connectControls();
 
-    auto* loopBox = new QGroupBox(tr("Loop"), controls);
+    m_quiet = true;
+    setLoop(QStringLiteral("kit"));
+    rebuildLocus();
+    m_quiet = false;
+}
+
+QWidget* RootLocusPanel::buildControls(QWidget* parent)
+{
+    auto* controls = new QWidget(parent);
+    auto* layout = new QVBoxLayout(controls);
+    layout->setContentsMargins(0, 0, 6, 0);
+    layout->addWidget(buildLoopBox(controls));
+    layout->addWidget(buildGainBox(controls));
+    layout->addWidget(buildRequirementsBox(controls));
+    m_poleZero = new PoleZeroMapBox(controls);
+    layout->addWidget(m_poleZero);
+    m_loopText = new QLabel(controls);
+    m_loopText->setWordWrap(true);
+    m_loopText->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    layout->addWidget(m_loopText);
+    m_readout = new QLabel(controls);
+    // Plain text without word wrap, lines broken by hand: a rich-text label re-parses and lays
+    // out its HTML on every gain move, which cost as much as replotting two plots.
+    m_readout->setWordWrap(false);
+    m_readout->setTextFormat(Qt::PlainText);
+    m_readout->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    layout->addWidget(m_readout);
+    layout->addStretch(1);
+    return controls;
+}
+
+QGroupBox* RootLocusPanel::buildLoopBox(QWidget* parent)
+{
+    auto* loopBox = new QGroupBox(tr("Loop"), parent);
     auto* loopForm = new QFormLayout(loopBox);
     m_loop = new QComboBox(loopBox);
     m_loop->addItem(tr("Scheme 1 (Fig. 2), vary k_p"), QStringLiteral("scheme1"));
@@ -154,9 +161,12 @@ RootLocusPanel::RootLocusPanel(QWidget* parent) : QWidget(parent)
     m_kMax->setToolTip(tr("Largest gain k_p drawn on the locus (same unit as k_p); 0 = automatic "
                           "(three times the stability-limit gain, at least 10)"));
     loopForm->addRow(tr("k_p ma&x:"), m_kMax);
-    controlsLayout->addWidget(loopBox);
+    return loopBox;
+}
 
-    auto* gainBox = new QGroupBox(tr("Gain k_&p"), controls);
+QGroupBox* RootLocusPanel::buildGainBox(QWidget* parent)
+{
+    auto* gainBox = new QGroupBox(tr("Gain k_&p"), parent);
     auto* gainLayout = new QVBoxLayout(gainBox);
     m_kp = new QDoubleSpinBox(gainBox);
     m_kp->setRange(kMinKp, kMaxKp);
@@ -169,10 +179,13 @@ RootLocusPanel::RootLocusPanel(QWidget* parent) : QWidget(parent)
                               "fine, Page Up/Down: coarse)"));
     gainLayout->addWidget(m_kp);
     gainLayout->addWidget(m_kpSlider);
-    controlsLayout->addWidget(gainBox);
+    return gainBox;
+}
 
+QGroupBox* RootLocusPanel::buildRequirementsBox(QWidget* parent)
+{
     auto* designBox =
-        new QGroupBox(tr("Design requirements (shaded where poles must not be)"), controls);
+        new QGroupBox(tr("Design requirements (shaded where poles must not be)"), parent);
     auto* designForm = new QFormLayout(designBox);
     m_overshootOn = new QCheckBox(tr("&Overshoot ≤"), designBox);
     m_overshootOn->setToolTip(tr("Shade the s-plane region whose pole pairs overshoot more than "
@@ -200,60 +213,12 @@ RootLocusPanel::RootLocusPanel(QWidget* parent) : QWidget(parent)
     m_grid->setToolTip(tr("Rays of constant damping ζ and circles of constant natural frequency "
                           "ω_n [rad/s] on the locus and the pole-zero map"));
     designForm->addRow(m_grid);
-    controlsLayout->addWidget(designBox);
+    return designBox;
+}
 
-    auto* pzBox = new QGroupBox(tr("Pole-zero map (closed loop)"), controls);
-    auto* pzLayout = new QVBoxLayout(pzBox);
-    m_pzAdd = new QPushButton(tr("&Add to pole-zero map"), pzBox);
-    m_pzAdd->setToolTip(tr("Keep the current loop at the current k_p on the pole-zero map, in "
-                           "its own colour, to compare loops and gains"));
-    pzLayout->addWidget(m_pzAdd);
-    m_pzEntry = new QLineEdit(pzBox);
-    m_pzEntry->setPlaceholderText(tr("or type e.g. kit:3.2:3 and press Enter"));
-    m_pzEntry->setClearButtonEnabled(true);
-    m_pzEntry->setToolTip(tr("Add a loop by text: kit:k_p[:Pade order[:τ in s]] or "
-                             "scheme1:k_p[:k_d in N s/m] (scheme2 likewise); Enter adds it"));
-    pzLayout->addWidget(m_pzEntry);
-    m_pzList = new QListWidget(pzBox);
-    m_pzList->setMaximumHeight(90);
-    m_pzList->setToolTip(tr("Loops overlaid on the pole-zero map (x poles, o zeros); Delete "
-                            "removes the selected one"));
-    pzLayout->addWidget(m_pzList);
-    auto* pzButtons = new QHBoxLayout;
-    m_pzRemove = new QPushButton(tr("&Remove"), pzBox);
-    m_pzRemove->setToolTip(tr("Remove the selected loop from the pole-zero map (Delete)"));
-    m_pzClear = new QPushButton(tr("&Clear all"), pzBox);
-    m_pzClear->setToolTip(tr("Remove every added loop (the current loop stays)"));
-    pzButtons->addWidget(m_pzRemove);
-    pzButtons->addWidget(m_pzClear);
-    pzLayout->addLayout(pzButtons);
-    m_pzMessage = new QLabel(pzBox);
-    m_pzMessage->setWordWrap(true);
-    m_pzMessage->setStyleSheet(QStringLiteral("color: %1").arg(errorTextColor(palette()).name()));
-    m_pzMessage->setVisible(false);
-    pzLayout->addWidget(m_pzMessage);
-    controlsLayout->addWidget(pzBox);
-    auto* deleteAction = new QAction(tr("Remove"), m_pzList);
-    deleteAction->setShortcut(QKeySequence::Delete);
-    deleteAction->setShortcutContext(Qt::WidgetShortcut);
-    m_pzList->addAction(deleteAction);
-
-    m_loopText = new QLabel(controls);
-    m_loopText->setWordWrap(true);
-    m_loopText->setTextInteractionFlags(Qt::TextSelectableByMouse);
-    controlsLayout->addWidget(m_loopText);
-    m_readout = new QLabel(controls);
-    // Plain text without word wrap, lines broken by hand: a rich-text label re-parses and lays
-    // out its HTML on every gain move, which cost as much as replotting two plots.
-    m_readout->setWordWrap(false);
-    m_readout->setTextFormat(Qt::PlainText);
-    m_readout->setTextInteractionFlags(Qt::TextSelectableByMouse);
-    controlsLayout->addWidget(m_readout);
-    controlsLayout->addStretch(1);
-    scroll->setWidget(controls);
-    outer->addWidget(scroll);
-
-    auto* plots = new QSplitter(Qt::Horizontal, this);
+QWidget* RootLocusPanel::buildPlots(QWidget* parent)
+{
+    auto* plots = new QSplitter(Qt::Horizontal, parent);
     m_locusPlot = new RootLocusPlot(plots);
     m_locusPlot->setTitle(tr("Root locus in k_p"));
     auto* rightPlots = new QSplitter(Qt::Vertical, plots);
@@ -271,9 +236,12 @@ RootLocusPanel::RootLocusPanel(QWidget* parent) : QWidget(parent)
     plots->addWidget(rightPlots);
     plots->setStretchFactor(0, 3);
     plots->setStretchFactor(1, 2);
-    outer->addWidget(plots, 1);
+    return plots;
+}
 
-    // Object names for GUI tests and the workspace field names.
+void RootLocusPanel::nameControls()
+{
+    // For GUI tests; the workspace field names.
     m_loop->setObjectName(QStringLiteral("loop"));
     m_kd->setObjectName(QStringLiteral("kd"));
     m_mass->setObjectName(QStringLiteral("mass"));
@@ -288,12 +256,10 @@ RootLocusPanel::RootLocusPanel(QWidget* parent) : QWidget(parent)
     m_settlingOn->setObjectName(QStringLiteral("settlingRequirement"));
     m_settling->setObjectName(QStringLiteral("maxSettlingTime"));
     m_grid->setObjectName(QStringLiteral("grid"));
-    m_pzAdd->setObjectName(QStringLiteral("poleZeroAdd"));
-    m_pzEntry->setObjectName(QStringLiteral("poleZeroEntry"));
-    m_pzList->setObjectName(QStringLiteral("poleZeroList"));
-    m_pzRemove->setObjectName(QStringLiteral("poleZeroRemove"));
-    m_pzClear->setObjectName(QStringLiteral("poleZeroClear"));
+}
 
+void RootLocusPanel::connectControls()
+{
     const auto rebuild = [this] {
         rebuildLocus();
         edited();
@@ -331,39 +297,11 @@ RootLocusPanel::RootLocusPanel(QWidget* parent) : QWidget(parent)
         edited();
     });
     connect(m_locusPlot, &RootLocusPlot::pointPicked, this, &RootLocusPanel::pickPoint);
-    connect(m_pzAdd, &QPushButton::clicked, this, [this] {
+    connect(m_poleZero, &PoleZeroMapBox::addCurrentRequested, this, [this] {
         if (addCurrentToPoleZeroMap())
             edited();
     });
-    connect(m_pzEntry, &QLineEdit::returnPressed, this, [this] {
-        if (addPoleZeroEntry(m_pzEntry->text().trimmed())) {
-            m_pzEntry->clear();
-            edited();
-        }
-    });
-    const auto removeSelected = [this] {
-        const int row = m_pzList->currentRow();
-        if (row < 0)
-            return;
-        removePoleZeroEntry(row);
-        edited();
-    };
-    connect(m_pzRemove, &QPushButton::clicked, this, removeSelected);
-    connect(deleteAction, &QAction::triggered, this, removeSelected);
-    connect(m_pzClear, &QPushButton::clicked, this, [this] {
-        if (m_pzItems.empty())
-            return;
-        clearPoleZeroMap();
-        edited();
-    });
-    connect(m_pzList, &QListWidget::currentRowChanged, this,
-            [this](int row) { m_pzRemove->setEnabled(row >= 0); });
-
-    m_quiet = true;
-    setLoop(QStringLiteral("kit"));
-    rebuildLocus();
-    refreshPoleZeroList();
-    m_quiet = false;
+    connect(m_poleZero, &PoleZeroMapBox::userEdited, this, &RootLocusPanel::edited);
 }
 
 double RootLocusPanel::kp() const
@@ -430,8 +368,7 @@ io::RootLocusWorkspace RootLocusPanel::workspaceState() const
     state.settlingRequirement = m_settlingOn->isChecked();
     state.maxSettlingTime = m_settling->value();
     state.grid = m_grid->isChecked();
-    for (const PoleZeroItem& item : m_pzItems)
-        state.poleZeroLoops.push_back(item.text);
+    state.poleZeroLoops = m_poleZero->entryTexts();
     return state;
 }
 
@@ -464,21 +401,9 @@ void RootLocusPanel::restoreWorkspaceState(const io::RootLocusWorkspace& state)
     }
     m_locusPlot->setGridVisible(state.grid);
     m_poleZeroPlot->setGridVisible(state.grid);
-    m_pzItems.clear();
-    m_nextPzColor = 0;
-    QStringList refused;
-    for (const std::string& text : state.poleZeroLoops) {
-        QString error;
-        if (!addPoleZeroText(text, &error))
-            refused << error;
-    }
+    m_poleZero->restoreEntries(state.poleZeroLoops);
     updateRequirements();
     rebuildLocus();
-    refreshPoleZeroList();
-    m_pzMessage->setText(refused.isEmpty()
-                             ? QString()
-                             : tr("Left out of the pole-zero map: %1").arg(refused.join("; ")));
-    m_pzMessage->setVisible(!refused.isEmpty());
     m_quiet = quiet;
 }
 
@@ -533,11 +458,7 @@ void RootLocusPanel::rebuildLocus()
     m_delay->setEnabled(kit);
     m_pade->setEnabled(delayed);
     m_exactOverlay->setEnabled(delayed && !exact);
-    m_pzAdd->setEnabled(!exact);
-    m_pzAdd->setToolTip(exact ? tr("The exact delay has infinitely many poles: choose a Pade "
-                                   "order to add this loop to the pole-zero map")
-                              : tr("Keep the current loop at the current k_p on the pole-zero "
-                                   "map, in its own colour, to compare loops and gains"));
+    m_poleZero->setCurrentLoopAddable(!exact);
     m_locusPlot->clearLocus();
     try {
         m_loopData = kit ? height::kitLocus(c.delay, delayed ? c.padeOrder : 1)
@@ -551,7 +472,7 @@ void RootLocusPanel::rebuildLocus()
         m_locus = rlocus::rootLocus(m_loopData.num, m_loopData.den, options);
         if (!exact) {
             const QString approx = delayed ? tr(" with Pade(%1)").arg(c.padeOrder) : QString();
-            m_locusPlot->addBranches(curvesOf(m_locus.branches), tr("locus") + approx);
+            m_locusPlot->addBranches(locusCurves(m_locus.branches), tr("locus") + approx);
         }
         std::vector<std::complex<double>> special;
         const height::LocusLoop plant = kit ? height::kitLocus(0.0, 1) : m_loopData;
@@ -564,13 +485,14 @@ void RootLocusPanel::rebuildLocus()
                 m_exactLoop.num, m_exactLoop.den, m_exactLoop.delay, delayOptions);
             m_exactRadius = delayLocus.regionRadius;
             if (exact) {
-                m_locusPlot->addBranches(curvesOf(delayLocus.branches), tr("locus, exact delay"));
+                m_locusPlot->addBranches(locusCurves(delayLocus.branches),
+                                         tr("locus, exact delay"));
                 // Clicks pick among the exact roots; the special points are the exact ones.
                 m_locus.branches = delayLocus.branches;
                 m_locus.breakaways = delayLocus.breakaways;
                 m_locus.crossings = delayLocus.crossings;
             } else {
-                m_locusPlot->addBranches(curvesOf(delayLocus.branches), tr("exact delay"),
+                m_locusPlot->addBranches(locusCurves(delayLocus.branches), tr("exact delay"),
                                          QColor(128, 128, 128), Qt::DashLine);
             }
         }
@@ -617,10 +539,10 @@ void RootLocusPanel::rebuildLocus()
                                      QString::fromUtf8(error.what()).toHtmlEscaped()));
         m_locus = {};
     }
-    recomputePoleZeroItems();
+    m_poleZero->setMass(m_mass->value());
     syncSlider();
     updateGain();
-    redrawPoleZeroMap(true);
+    m_poleZero->redraw(true);
     m_locusPlot->resetView();
 }
 
@@ -702,65 +624,31 @@ void RootLocusPanel::updateGain()
         m_stepPlot->addHorizontalLine(1.0);
         m_stepPlot->resetView();
 
-        if (exact)
-            m_currentMap = {poles, m_exactLoop.num.roots()};
-        else
-            m_currentMap = rlocus::closedLoopPoleZero(c);
+        const rlocus::PoleZeroMap current =
+            exact ? rlocus::PoleZeroMap{poles, m_exactLoop.num.roots()}
+                  : rlocus::closedLoopPoleZero(c);
         rlocus::PoleZeroEntry entry;
         entry.loop = c.loop;
         entry.kp = c.kp;
         entry.kd = c.loop == height::LoopKind::Kit ? 0.0 : m_kd->value();
         entry.padeOrder = c.padeOrder;
         entry.delay = c.delay;
-        m_currentLabel =
-            exact ? tr("now: kit, k_p = %1, exact delay (|s| ≤ %2)")
-                        .arg(c.kp, 0, 'g', 4)
-                        .arg(m_exactRadius, 0, 'g', 3)
-                  : tr("now: %1").arg(QString::fromStdString(rlocus::poleZeroLabel(entry)));
+        m_poleZero->setCurrentLoop(current, exact ? tr("now: kit, k_p = %1, exact delay (|s| ≤ %2)")
+                                                        .arg(c.kp, 0, 'g', 4)
+                                                        .arg(m_exactRadius, 0, 'g', 3)
+                                                  : tr("now: %1").arg(QString::fromStdString(
+                                                        rlocus::poleZeroLabel(entry))));
     } catch (const std::exception& error) {
         setReadout(QString::fromUtf8(error.what()), true);
-        m_currentMap = {};
-        m_currentLabel.clear();
+        m_poleZero->setCurrentLoop({}, {});
     }
-    redrawPoleZeroMap(false);
 }
 
 // ---- pole-zero map ----
 
-bool RootLocusPanel::addPoleZeroText(const std::string& text, QString* error)
-{
-    try {
-        PoleZeroItem item;
-        item.entry = rlocus::parsePoleZeroEntry(text);
-        item.text = text;
-        item.map = rlocus::closedLoopPoleZero(rlocus::poleZeroConfig(item.entry, m_mass->value()));
-        item.color = m_poleZeroPlot->theme().seriesColor(m_nextPzColor++);
-        m_pzItems.push_back(std::move(item));
-        return true;
-    } catch (const std::exception& e) {
-        const QString message = QString::fromUtf8(e.what());
-        if (error)
-            *error =
-                message.startsWith(QLatin1String("pole-zero entry"))
-                    ? message
-                    : tr("pole-zero entry '%1': %2").arg(QString::fromStdString(text), message);
-        return false;
-    }
-}
-
 bool RootLocusPanel::addPoleZeroEntry(const QString& entry, QString* error)
 {
-    QString message;
-    const bool ok = addPoleZeroText(entry.toStdString(), &message);
-    m_pzMessage->setText(message);
-    m_pzMessage->setVisible(!ok);
-    if (error)
-        *error = message;
-    if (ok) {
-        refreshPoleZeroList();
-        redrawPoleZeroMap(true);
-    }
-    return ok;
+    return m_poleZero->addEntry(entry, error);
 }
 
 bool RootLocusPanel::addCurrentToPoleZeroMap()
@@ -782,112 +670,27 @@ bool RootLocusPanel::addCurrentToPoleZeroMap()
 
 void RootLocusPanel::removePoleZeroEntry(int index)
 {
-    if (index < 0 || index >= static_cast<int>(m_pzItems.size()))
-        return;
-    m_pzItems.erase(m_pzItems.begin() + index);
-    refreshPoleZeroList();
-    redrawPoleZeroMap(true);
+    m_poleZero->removeEntry(index);
 }
 
 void RootLocusPanel::clearPoleZeroMap()
 {
-    m_pzItems.clear();
-    m_nextPzColor = 0;
-    refreshPoleZeroList();
-    redrawPoleZeroMap(true);
+    m_poleZero->clear();
 }
 
 QStringList RootLocusPanel::poleZeroEntries() const
 {
-    QStringList entries;
-    for (const PoleZeroItem& item : m_pzItems)
-        entries << QString::fromStdString(item.text);
-    return entries;
+    return m_poleZero->entries();
 }
 
 height::HeightLoopConfig RootLocusPanel::poleZeroEntryConfig(int index) const
 {
-    return rlocus::poleZeroConfig(m_pzItems.at(static_cast<std::size_t>(index)).entry,
-                                  m_mass->value());
+    return rlocus::poleZeroConfig(m_poleZero->entry(index), m_mass->value());
 }
 
 QString RootLocusPanel::poleZeroMessage() const
 {
-    return m_pzMessage->text();
-}
-
-void RootLocusPanel::recomputePoleZeroItems()
-{
-    // The schemes' entries with the default k_d follow the mass.
-    for (PoleZeroItem& item : m_pzItems) {
-        try {
-            item.map =
-                rlocus::closedLoopPoleZero(rlocus::poleZeroConfig(item.entry, m_mass->value()));
-        } catch (const std::exception&) {
-            item.map = {};
-        }
-    }
-}
-
-void RootLocusPanel::changeEvent(QEvent* event)
-{
-    QWidget::changeEvent(event);
-    if (event->type() == QEvent::PaletteChange)
-        refreshPoleZeroList();
-}
-
-void RootLocusPanel::refreshPoleZeroList()
-{
-    const QSignalBlocker blocker(m_pzList);
-    m_pzList->clear();
-    for (const PoleZeroItem& item : m_pzItems) {
-        // The swatch in the plot's colour for the current theme (the plot adapts it too).
-        auto* row = new QListWidgetItem(
-            colorIcon(PlotTheme::fromPalette(palette()).adapt(item.color)),
-            QString::fromStdString(rlocus::poleZeroLabel(item.entry)), m_pzList);
-        row->setToolTip(
-            tr("Entry '%1' (saved with the workspace)").arg(QString::fromStdString(item.text)));
-    }
-    m_pzRemove->setEnabled(m_pzList->currentRow() >= 0);
-    m_pzClear->setEnabled(!m_pzItems.empty());
-}
-
-void RootLocusPanel::redrawPoleZeroMap(bool refit)
-{
-    m_poleZeroPlot->clearLocus();
-    double reMin = 0.0, reMax = 0.0, imMax = 0.0;
-    const auto extend = [&](const std::vector<std::complex<double>>& points) {
-        for (const auto& z : points) {
-            reMin = std::min(reMin, z.real());
-            reMax = std::max(reMax, z.real());
-            imMax = std::max(imMax, std::abs(z.imag()));
-        }
-    };
-    for (const PoleZeroItem& item : m_pzItems) {
-        m_poleZeroPlot->addPoleZeroSet(item.map.poles, item.map.zeros,
-                                       QString::fromStdString(rlocus::poleZeroLabel(item.entry)),
-                                       item.color);
-        extend(item.map.poles);
-        extend(item.map.zeros);
-    }
-    if (!m_currentLabel.isEmpty()) {
-        m_poleZeroPlot->addPoleZeroSet(m_currentMap.poles, m_currentMap.zeros, m_currentLabel,
-                                       kCurrentColor, 13.0);
-        extend(m_currentMap.poles);
-        extend(m_currentMap.zeros);
-    }
-    const double span = std::max({reMax - reMin, 2.0 * imMax, 1.0});
-    const double margin = kPoleZeroMargin * span;
-    // Refit when asked or when a point left the home view (no jumping while the gain moves).
-    const bool inside = m_pzHomeValid && reMin >= m_pzHomeX.first && reMax <= m_pzHomeX.second &&
-                        imMax <= m_pzHomeY.second;
-    if (refit || !inside) {
-        m_pzHomeX = {reMin - margin, std::max(reMax, 0.0) + margin};
-        m_pzHomeY = {-imMax - margin, imMax + margin};
-        m_pzHomeValid = true;
-        m_poleZeroPlot->setHomeRange(m_pzHomeX, m_pzHomeY);
-        m_poleZeroPlot->resetView();
-    }
+    return m_poleZero->message();
 }
 
 void RootLocusPanel::setReadout(const QString& text, bool error)

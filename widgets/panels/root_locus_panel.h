@@ -6,28 +6,23 @@
 /// pole-zero map: the current loop live, plus loops the user adds at their gains, overlaid.
 #include "core/height/height_loops.h"
 #include "core/io/workspace.h"
-#include "core/rlocus/pole_zero_map.h"
 #include "core/rlocus/root_locus.h"
 
-#include <QColor>
 #include <QWidget>
 
 #include <complex>
-#include <utility>
-#include <vector>
 
 class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
+class QGroupBox;
 class QLabel;
-class QLineEdit;
-class QListWidget;
-class QPushButton;
 
 namespace ardrone::widgets {
 
 class LogScaleSlider;
 class PlotWidget;
+class PoleZeroMapBox;
 class RootLocusPlot;
 
 class RootLocusPanel : public QWidget {
@@ -79,17 +74,14 @@ signals:
     /// After every edit the user makes in the panel (not after restoreWorkspaceState or setMass).
     void userEdited();
 
-protected:
-    void changeEvent(QEvent* event) override;
-
 private:
-    struct PoleZeroItem {
-        std::string text;
-        rlocus::PoleZeroEntry entry;
-        rlocus::PoleZeroMap map;
-        QColor color;
-    };
-
+    QWidget* buildControls(QWidget* parent);
+    QGroupBox* buildLoopBox(QWidget* parent);
+    QGroupBox* buildGainBox(QWidget* parent);
+    QGroupBox* buildRequirementsBox(QWidget* parent);
+    QWidget* buildPlots(QWidget* parent);
+    void nameControls();
+    void connectControls();
     height::HeightLoopConfig config() const;
     bool exactDelay() const;
     void rebuildLocus();
@@ -99,10 +91,6 @@ private:
     void setKpValue(double kp);
     void edited();
     void setReadout(const QString& text, bool error);
-    void recomputePoleZeroItems();
-    void refreshPoleZeroList();
-    void redrawPoleZeroMap(bool refit);
-    bool addPoleZeroText(const std::string& text, QString* error);
 
     QComboBox* m_loop = nullptr;
     QDoubleSpinBox* m_kd = nullptr;
@@ -120,12 +108,7 @@ private:
     QCheckBox* m_grid = nullptr;
     QLabel* m_readout = nullptr;
     QLabel* m_loopText = nullptr;
-    QPushButton* m_pzAdd = nullptr;
-    QLineEdit* m_pzEntry = nullptr;
-    QListWidget* m_pzList = nullptr;
-    QPushButton* m_pzRemove = nullptr;
-    QPushButton* m_pzClear = nullptr;
-    QLabel* m_pzMessage = nullptr;
+    PoleZeroMapBox* m_poleZero = nullptr;
     RootLocusPlot* m_locusPlot = nullptr;
     PlotWidget* m_stepPlot = nullptr;
     RootLocusPlot* m_poleZeroPlot = nullptr;
@@ -135,15 +118,9 @@ private:
     double m_exactRadius = 0.0;    ///< |s| bound [rad/s] of the exact roots followed
     double m_kpValue = 1.0;        ///< the exact gain (the spin box shows it rounded)
     double m_kMaxUsed = 10.0;      ///< the k_max the locus was drawn to (automatic resolved)
-    std::vector<PoleZeroItem> m_pzItems;
-    rlocus::PoleZeroMap m_currentMap;
-    QString m_currentLabel;
     bool m_syncing = false;
     bool m_readoutError = false;
     bool m_quiet = false; ///< programmatic change: no userEdited
-    int m_nextPzColor = 0;
-    std::pair<double, double> m_pzHomeX, m_pzHomeY; ///< home view of the pole-zero map
-    bool m_pzHomeValid = false;
 };
 
 } // namespace ardrone::widgets
