@@ -6,11 +6,11 @@
 #include "core/io/flight_file.h"
 #include "core/model/parameters.h"
 #include "core/sim/hover_simulation.h"
-#include "core/sim/nonlinear_plant.h"
 
 #include "widgets/panels/experiments_panel.h"
 
 #include "widgets/common/message_colors.h"
+#include "widgets/panels/experiment_jobs.h"
 #include "widgets/panels/flight_files.h"
 #include "widgets/plot/plot_widget.h"
 
@@ -88,43 +88,31 @@ QString number(double value, int decimals)
     return std::isfinite(value) ? QString::number(value, 'f', decimals) : QStringLiteral("—");
 }
 
-/// One simulation to run.
-struct Job {
-    QString label;
-    double kp = 0.0;
-    std::vector<sim::HoverStep> steps;
-    std::shared_ptr<const LoadedFlight> flight;
-};
-
-bool sameSteps(const std::vector<sim::HoverStep>& a, const std::vector<sim::HoverStep>& b)
-{
-    constexpr double kTolerance = 1e-9;
-    if (a.size() != b.size())
-        return false;
-    for (std::size_t i = 0; i < a.size(); ++i)
-        if (std::abs(a[i].time - b[i].time) > kTolerance ||
-            std::abs(a[i].amplitude - b[i].amplitude) > kTolerance)
-            return false;
-    return true;
-}
-
-/// The loaded flight of this gain and these steps (from its file name), if any.
-std::shared_ptr<const LoadedFlight> matchingFlight(double kp,
-                                                   const std::vector<sim::HoverStep>& steps)
-{
-    constexpr double kGainTolerance = 1e-9;
-    for (const auto& flight : FlightLibrary::instance().flights())
-        if (flight->experimentKnown && std::abs(flight->kp - kp) < kGainTolerance &&
-            sameSteps(flight->steps, steps))
-            return flight;
-    return nullptr;
-}
-
 QTableWidgetItem* readOnly(const QString& text)
 {
     auto* item = new QTableWidgetItem(text);
     item->setFlags(item->flags() & ~Qt::ItemIsEditable);
     return item;
+}
+
+/// A theory curve: dotted in the colour of its simulation, out of the legend.
+Series theorySeries(const QString& name, const std::vector<double>& time,
+                    const std::vector<double>& height, const QColor& color)
+{
+    Series series;
+    series.name = name;
+    series.x = time;
+    series.y = height;
+    series.color = color;
+    series.penStyle = Qt::DotLine;
+    series.lineWidth = 1.4;
+    series.inLegend = false;
+    return series;
+}
+
+QString labelled(const QString& label, const std::string& message)
+{
+    return label + QStringLiteral(": ") + QString::fromStdString(message);
 }
 
 } // namespace
@@ -192,9 +180,24 @@ QWidget* ExperimentsPanel::buildControls()
     auto* controls = new QWidget;
     auto* layout = new QVBoxLayout(controls);
     layout->setContentsMargins(0, 0, 4, 0);
+    layout->addWidget(buildPresetBox(controls));
+    layout->addWidget(buildCustomBox(controls));
+    layout->addWidget(buildPlantBox(controls));
+    m_warnings = new QLabel(controls);
+    m_warnings->setWordWrap(true);
+    m_warnings->setTextFormat(Qt::RichText);
+    m_warnings->setToolTip(tr("Steps whose command k_p·|step| exceeds the ±1 saturation, and "
+                              "input errors"));
+    layout->addWidget(m_warnings);
+    layout->addWidget(buildFlightBox(controls));
+    layout->addStretch();
+    return controls;
+}
 
-    // Table 1 presets.
-    auto* presetBox = new QGroupBox(tr("Table 1 (handout 3.1)"), controls);
+/// Table 1 presets.
+QGroupBox* ExperimentsPanel::buildPresetBox(QWidget* parent)
+{
+    auto* presetBox = new QGroupBox(tr("Table 1 (handout 3.1)"), parent);
     auto* presetLayout = new QVBoxLayout(presetBox);
     const auto& rows = experiment::table1();
     m_table1 = new QTableWidget(int(rows.size()), T1Count, presetBox);
@@ -225,10 +228,12 @@ QWidget* ExperimentsPanel::buildControls()
             edited();
     });
     presetLayout->addWidget(m_table1);
-    layout->addWidget(presetBox);
+    return presetBox;
+}
 
-    // Custom experiments.
-    auto* customBox = new QGroupBox(tr("Custom steps and gains"), controls);
+QGroupBox* ExperimentsPanel::buildCustomBox(QWidget* parent)
+{
+    auto* customBox = new QGroupBox(tr("Custom steps and gains"), parent);
     auto* customLayout = new QVBoxLayout(customBox);
     m_custom = new QTableWidget(0, CCount, customBox);
     m_custom->setHorizontalHeaderLabels({tr("k_p [(m/s)/m]"), tr("Steps  time:height, … [s:m]")});
@@ -260,10 +265,13 @@ QWidget* ExperimentsPanel::buildControls()
     customButtons->addWidget(removeRow);
     customButtons->addStretch();
     customLayout->addLayout(customButtons);
-    layout->addWidget(customBox);
+    return customBox;
+}
 
-    // Plant.
-    auto* plantBox = new QGroupBox(tr("Plant behind the controller"), controls);
+/// The plant behind the controller, its m and k_d, and Run all.
+QGroupBox* ExperimentsPanel::buildPlantBox(QWidget* parent)
+{
+    auto* plantBox = new QGroupBox(tr("Plant behind the controller"), parent);
     auto* plantForm = new QFormLayout(plantBox);
     m_plant = new QComboBox(plantBox);
     m_plant->addItem(tr("Kit model ssH (devkit)"), QStringLiteral("kit"));
@@ -308,18 +316,12 @@ QWidget* ExperimentsPanel::buildControls()
     m_runButton->setShortcut(QKeySequence(Qt::Key_F5)); // Ctrl+R writes the lab report
     connect(m_runButton, &QPushButton::clicked, this, &ExperimentsPanel::runAll);
     plantForm->addRow(m_runButton);
-    layout->addWidget(plantBox);
+    return plantBox;
+}
 
-    // Warnings.
-    m_warnings = new QLabel(controls);
-    m_warnings->setWordWrap(true);
-    m_warnings->setTextFormat(Qt::RichText);
-    m_warnings->setToolTip(tr("Steps whose command k_p·|step| exceeds the ±1 saturation, and "
-                              "input errors"));
-    layout->addWidget(m_warnings);
-
-    // Flights.
-    auto* flightBox = new QGroupBox(tr("Real flights (drop .mat files here)"), controls);
+QGroupBox* ExperimentsPanel::buildFlightBox(QWidget* parent)
+{
+    auto* flightBox = new QGroupBox(tr("Real flights (drop .mat files here)"), parent);
     auto* flightLayout = new QVBoxLayout(flightBox);
     auto* flightButtons = new QHBoxLayout;
     auto* open = new QPushButton(tr("Open…"), flightBox);
@@ -357,9 +359,7 @@ QWidget* ExperimentsPanel::buildControls()
     m_flightStatus = new QLabel(flightBox);
     m_flightStatus->setWordWrap(true);
     flightLayout->addWidget(m_flightStatus);
-    layout->addWidget(flightBox);
-    layout->addStretch();
-    return controls;
+    return flightBox;
 }
 
 void ExperimentsPanel::setTable1Checked(int row, bool checked)
@@ -419,8 +419,10 @@ bool ExperimentsPanel::loadCourseFlights()
     const QStringList files = flightfiles::courseFlightFiles();
     if (files.isEmpty()) {
         m_flightStatus->setText(
-            tr("<span style='color:#c62828'>No ../shared/flight-data folder with the four "
-               "flights next to the working directory or the program.</span>"));
+            QStringLiteral("<span style='color:%1'>%2</span>")
+                .arg(errorTextColor(palette()).name(),
+                     tr("No ../shared/flight-data folder with the four flights next to the "
+                        "working directory or the program.")));
         return false;
     }
     return loadFlights(files);
@@ -534,14 +536,51 @@ void ExperimentsPanel::runAll()
     m_debounce->stop();
     QStringList warnings;
     QStringList errors;
+    std::vector<ExperimentJob> jobs = collectJobs(errors);
+    PlantChoice plant;
+    try {
+        plant = choosePlant(m_plant->currentData().toString(), m_mass->value(), m_kd->value());
+    } catch (const std::exception& e) {
+        errors << QString::fromStdString(e.what());
+        jobs.clear();
+    }
 
-    // The experiments to run.
-    std::vector<Job> jobs;
+    // Simulate, compare, plot.
+    m_plot->clearSeries();
+    m_plot->clearOverlays();
+    m_filling = true;
+    m_comparison->setRowCount(0);
+    const PlotTheme& theme = m_plot->theme();
+    int colorSlot = 0;
+    m_runCount = 0;
+    for (const ExperimentJob& job : jobs) {
+        const QColor color = theme.seriesColor(colorSlot++);
+        const sim::HoverExperiment exp = experimentFor(job, plant);
+        const experiment::SaturationCheck saturation =
+            experiment::checkSaturation(job.kp, job.steps, exp.saturation);
+        for (const std::string& w : saturation.warnings)
+            warnings << labelled(job.label, w);
+        try {
+            simulateJob(job, exp, color, warnings);
+            ++m_runCount;
+        } catch (const std::exception& e) {
+            errors << labelled(job.label, e.what());
+        }
+    }
+    m_filling = false;
+    plotFlights(jobs, colorSlot);
+    m_plot->resetView();
+    showMessages(warnings, errors);
+}
+
+std::vector<ExperimentJob> ExperimentsPanel::collectJobs(QStringList& errors)
+{
+    std::vector<ExperimentJob> jobs;
     const auto& rows = experiment::table1();
     for (int r = 0; r < int(rows.size()); ++r) {
         if (m_table1->item(r, T1Run)->checkState() != Qt::Checked)
             continue;
-        Job job;
+        ExperimentJob job;
         job.label = tr("Table 1 row %1").arg(r + 1);
         job.kp = rows[std::size_t(r)].kp;
         job.steps = experiment::table1Steps(rows[std::size_t(r)]);
@@ -579,146 +618,88 @@ void ExperimentsPanel::runAll()
         jobs.push_back({label, kp, steps, nullptr});
     }
     m_filling = false;
-    for (Job& job : jobs)
+    for (ExperimentJob& job : jobs)
         job.flight = matchingFlight(job.kp, job.steps);
+    return jobs;
+}
 
-    // The plant.
-    const QString plantName = m_plant->currentData().toString();
-    sim::HoverPlant plant = sim::kitPlant();
-    double controllerKd = 0.0;
-    try {
-        const double mass = m_mass->value();
-        const double kd = m_kd->value();
-        if (plantName == QLatin1String("scheme1")) {
-            plant = sim::scheme1Plant(kd, mass);
-        } else if (plantName == QLatin1String("scheme2")) {
-            plant = sim::scheme2Plant(mass);
-            controllerKd = kd;
-        } else if (plantName == QLatin1String("nonlinear")) {
-            sim::NonlinearHoverOptions options;
-            options.parameters.mass = mass;
-            options.kdOverMass = kd / mass;
-            plant = sim::nonlinearPlant(options);
-        }
-    } catch (const std::exception& e) {
-        errors << QString::fromStdString(e.what());
-        jobs.clear();
+void ExperimentsPanel::simulateJob(const ExperimentJob& job, const sim::HoverExperiment& exp,
+                                   const QColor& color, QStringList& warnings)
+{
+    sim::HoverResult simulation;
+    if (job.flight) {
+        experiment::ComparisonOptions options;
+        options.window = std::make_pair(job.flight->windowStart, job.flight->windowEnd);
+        const experiment::FlightComparison cmp =
+            experiment::compareWithFlight(*job.flight->record, exp, options);
+        simulation = cmp.simulation;
+        addComparisonRow(job, tr("Simulation"), cmp.fitPercent, cmp.rmse, cmp.simulationMetrics,
+                         tr("flight"));
+        addComparisonRow(job, tr("Experiment"), NAN, NAN, cmp.flightMetrics, job.flight->name);
+        addComparisonRow(job, tr("Theory"), cmp.theoryFitPercent, cmp.theoryRmse, cmp.theoryMetrics,
+                         tr("flight"));
+        for (const std::string& w : cmp.warnings)
+            warnings << labelled(job.label, w);
+        m_plot->addSeries(theorySeries(tr("Theory k_p %1 (window)").arg(job.kp), cmp.time,
+                                       cmp.theoryHeight, color));
+    } else {
+        simulation = sim::simulateHover(exp);
+        const sim::HoverResult theory =
+            experiment::simulateTheory(job.kp, job.steps, exp.duration, exp.plantStep);
+        const auto simMetrics = experiment::simulationStepMetrics(simulation, exp);
+        const auto theoryMetrics = experiment::simulationStepMetrics(theory, exp);
+        const std::vector<double> theoryOnSim =
+            experiment::interpolateLinear(theory.time, theory.height, simulation.time);
+        addComparisonRow(job, tr("Simulation"), NAN, NAN, simMetrics.back(), tr("(no flight)"));
+        addComparisonRow(job, tr("Theory"), experiment::fitPercent(simulation.height, theoryOnSim),
+                         experiment::rootMeanSquareError(simulation.height, theoryOnSim),
+                         theoryMetrics.back(), tr("simulation"));
+        m_plot->addSeries(
+            theorySeries(tr("Theory k_p %1").arg(job.kp), theory.time, theory.height, color));
     }
+    for (const std::string& w : simulation.warnings)
+        warnings << labelled(job.label, w);
+    Series reference;
+    reference.name = tr("h_ref k_p %1").arg(job.kp);
+    reference.x = simulation.time;
+    reference.y = simulation.heightReference;
+    reference.color = color;
+    reference.penStyle = Qt::DashLine;
+    reference.lineWidth = 1.0;
+    reference.inLegend = false;
+    m_plot->addSeries(reference);
+    Series height;
+    height.name = tr("%1, k_p %2 (%3)")
+                      .arg(job.label)
+                      .arg(job.kp)
+                      .arg(QString::fromStdString(sim::plantKindName(exp.plant.kind)));
+    height.x = simulation.time;
+    height.y = simulation.height;
+    height.color = color;
+    m_plot->addSeries(height);
+}
 
-    // Simulate, compare, plot.
-    m_plot->clearSeries();
-    m_plot->clearOverlays();
-    m_filling = true;
-    m_comparison->setRowCount(0);
+void ExperimentsPanel::addComparisonRow(const ExperimentJob& job, const QString& source, double fit,
+                                        double rmse, const experiment::ResponseMetrics& metrics,
+                                        const QString& against)
+{
+    const int row = m_comparison->rowCount();
+    m_comparison->insertRow(row);
+    m_comparison->setItem(row, CmpExperiment, readOnly(job.label));
+    m_comparison->setItem(row, CmpKp, readOnly(QString::number(job.kp)));
+    m_comparison->setItem(row, CmpSource, readOnly(source));
+    m_comparison->setItem(row, CmpFit, readOnly(number(fit, 1)));
+    m_comparison->setItem(row, CmpRmse, readOnly(number(rmse, 4)));
+    m_comparison->setItem(row, CmpOvershoot, readOnly(number(metrics.overshootPercent, 1)));
+    m_comparison->setItem(row, CmpSettling, readOnly(number(metrics.settlingTime, 2)));
+    m_comparison->setItem(row, CmpSteadyState, readOnly(number(metrics.steadyStateError, 4)));
+    m_comparison->setItem(row, CmpAgainst, readOnly(against));
+}
+
+void ExperimentsPanel::plotFlights(const std::vector<ExperimentJob>& jobs, int colorSlot)
+{
+    // Every loaded flight with its identification window, in its simulation's colour.
     const PlotTheme& theme = m_plot->theme();
-    int colorSlot = 0;
-    m_runCount = 0;
-    auto addRow = [this](const Job& job, const QString& source, double fit, double rmse,
-                         const experiment::ResponseMetrics& metrics, const QString& against) {
-        const int row = m_comparison->rowCount();
-        m_comparison->insertRow(row);
-        m_comparison->setItem(row, CmpExperiment, readOnly(job.label));
-        m_comparison->setItem(row, CmpKp, readOnly(QString::number(job.kp)));
-        m_comparison->setItem(row, CmpSource, readOnly(source));
-        m_comparison->setItem(row, CmpFit, readOnly(number(fit, 1)));
-        m_comparison->setItem(row, CmpRmse, readOnly(number(rmse, 4)));
-        m_comparison->setItem(row, CmpOvershoot, readOnly(number(metrics.overshootPercent, 1)));
-        m_comparison->setItem(row, CmpSettling, readOnly(number(metrics.settlingTime, 2)));
-        m_comparison->setItem(row, CmpSteadyState, readOnly(number(metrics.steadyStateError, 4)));
-        m_comparison->setItem(row, CmpAgainst, readOnly(against));
-    };
-    std::vector<QString> plottedFlights;
-    for (const Job& job : jobs) {
-        const QColor color = theme.seriesColor(colorSlot++);
-        sim::HoverExperiment exp;
-        exp.kp = job.kp;
-        exp.kd = controllerKd;
-        exp.steps = job.steps;
-        exp.duration = experiment::kDefaultDuration;
-        exp.plant = plant;
-        const double lastStep = job.steps.back().time;
-        if (lastStep + experiment::kSteadyStateSpan > exp.duration)
-            exp.duration = lastStep + experiment::kDefaultDuration - experiment::kSecondStepTime;
-        const experiment::SaturationCheck saturation =
-            experiment::checkSaturation(job.kp, job.steps, exp.saturation);
-        for (const std::string& w : saturation.warnings)
-            warnings << job.label + QStringLiteral(": ") + QString::fromStdString(w);
-        try {
-            sim::HoverResult simulation;
-            if (job.flight) {
-                experiment::ComparisonOptions options;
-                options.window = std::make_pair(job.flight->windowStart, job.flight->windowEnd);
-                const experiment::FlightComparison cmp =
-                    experiment::compareWithFlight(*job.flight->record, exp, options);
-                simulation = cmp.simulation;
-                addRow(job, tr("Simulation"), cmp.fitPercent, cmp.rmse, cmp.simulationMetrics,
-                       tr("flight"));
-                addRow(job, tr("Experiment"), NAN, NAN, cmp.flightMetrics, job.flight->name);
-                addRow(job, tr("Theory"), cmp.theoryFitPercent, cmp.theoryRmse, cmp.theoryMetrics,
-                       tr("flight"));
-                for (const std::string& w : cmp.warnings)
-                    warnings << job.label + QStringLiteral(": ") + QString::fromStdString(w);
-                Series theorySeries;
-                theorySeries.name = tr("Theory k_p %1 (window)").arg(job.kp);
-                theorySeries.x = cmp.time;
-                theorySeries.y = cmp.theoryHeight;
-                theorySeries.color = color;
-                theorySeries.penStyle = Qt::DotLine;
-                theorySeries.lineWidth = 1.4;
-                theorySeries.inLegend = false;
-                m_plot->addSeries(theorySeries);
-            } else {
-                simulation = sim::simulateHover(exp);
-                const sim::HoverResult theory =
-                    experiment::simulateTheory(job.kp, job.steps, exp.duration, exp.plantStep);
-                const auto simMetrics = experiment::simulationStepMetrics(simulation, exp);
-                const auto theoryMetrics = experiment::simulationStepMetrics(theory, exp);
-                const std::vector<double> theoryOnSim =
-                    experiment::interpolateLinear(theory.time, theory.height, simulation.time);
-                addRow(job, tr("Simulation"), NAN, NAN, simMetrics.back(), tr("(no flight)"));
-                addRow(job, tr("Theory"), experiment::fitPercent(simulation.height, theoryOnSim),
-                       experiment::rootMeanSquareError(simulation.height, theoryOnSim),
-                       theoryMetrics.back(), tr("simulation"));
-                Series theorySeries;
-                theorySeries.name = tr("Theory k_p %1").arg(job.kp);
-                theorySeries.x = theory.time;
-                theorySeries.y = theory.height;
-                theorySeries.color = color;
-                theorySeries.penStyle = Qt::DotLine;
-                theorySeries.lineWidth = 1.4;
-                theorySeries.inLegend = false;
-                m_plot->addSeries(theorySeries);
-            }
-            for (const std::string& w : simulation.warnings)
-                warnings << job.label + QStringLiteral(": ") + QString::fromStdString(w);
-            Series reference;
-            reference.name = tr("h_ref k_p %1").arg(job.kp);
-            reference.x = simulation.time;
-            reference.y = simulation.heightReference;
-            reference.color = color;
-            reference.penStyle = Qt::DashLine;
-            reference.lineWidth = 1.0;
-            reference.inLegend = false;
-            m_plot->addSeries(reference);
-            Series height;
-            height.name = tr("%1, k_p %2 (%3)")
-                              .arg(job.label)
-                              .arg(job.kp)
-                              .arg(QString::fromStdString(sim::plantKindName(plant.kind)));
-            height.x = simulation.time;
-            height.y = simulation.height;
-            height.color = color;
-            m_plot->addSeries(height);
-            ++m_runCount;
-            if (job.flight)
-                plottedFlights.push_back(job.flight->path);
-        } catch (const std::exception& e) {
-            errors << job.label + QStringLiteral(": ") + QString::fromStdString(e.what());
-        }
-    }
-    m_filling = false;
-
-    // Every loaded flight with its identification window.
     for (const auto& flight : FlightLibrary::instance().flights()) {
         QColor color;
         for (std::size_t j = 0; j < jobs.size(); ++j)
@@ -751,8 +732,10 @@ void ExperimentsPanel::runAll()
         m_plot->addText(QPointF(0.5 * (first->windowStart + first->windowEnd), 0.1),
                         tr("identification window"));
     }
-    m_plot->resetView();
+}
 
+void ExperimentsPanel::showMessages(QStringList warnings, const QStringList& errors)
+{
     warnings.removeDuplicates();
     QString html;
     for (const QString& e : errors)

@@ -9,8 +9,11 @@
 
 #include <QWidget>
 
+#include <vector>
+
 class QComboBox;
 class QDoubleSpinBox;
+class QGroupBox;
 class QLabel;
 class QListWidget;
 class QPushButton;
@@ -18,8 +21,16 @@ class QTableWidget;
 class QTimer;
 class QToolButton;
 
+namespace ardrone::experiment {
+struct ResponseMetrics;
+}
+namespace ardrone::sim {
+struct HoverExperiment;
+}
+
 namespace ardrone::widgets {
 
+struct ExperimentJob;
 class PlotWidget;
 
 class ExperimentsPanel : public QWidget {
@@ -76,6 +87,23 @@ private:
     void openFlights();
     void refreshFlightList();
     QWidget* buildControls();
+    QGroupBox* buildPresetBox(QWidget* parent);
+    QGroupBox* buildCustomBox(QWidget* parent);
+    QGroupBox* buildPlantBox(QWidget* parent);
+    QGroupBox* buildFlightBox(QWidget* parent);
+
+    /// The ticked presets and the custom rows that parse (the others marked and named in
+    /// `errors`), each with its loaded flight if any.
+    std::vector<ExperimentJob> collectJobs(QStringList& errors);
+    /// Simulates `job` as `exp`, compares it with its flight (or the theory), adds the rows and
+    /// curves; throws the core's error.
+    void simulateJob(const ExperimentJob& job, const sim::HoverExperiment& exp, const QColor& color,
+                     QStringList& warnings);
+    void addComparisonRow(const ExperimentJob& job, const QString& source, double fit, double rmse,
+                          const experiment::ResponseMetrics& metrics, const QString& against);
+    /// Every loaded flight and its window; flights without a job take colours from `colorSlot`.
+    void plotFlights(const std::vector<ExperimentJob>& jobs, int colorSlot);
+    void showMessages(QStringList warnings, const QStringList& errors);
 
     QTableWidget* m_table1 = nullptr;
     QTableWidget* m_custom = nullptr;
