@@ -67,7 +67,7 @@ void RootLocusPlot::clearLocus()
 }
 
 void RootLocusPlot::addBranches(const std::vector<Curve>& branches, const QString& name,
-                                QColor color, Qt::PenStyle style)
+                                QColor color, Qt::PenStyle style, double width)
 {
     if (!color.isValid())
         color = theme().seriesColor(static_cast<int>(m_branchSeries.size()));
@@ -80,6 +80,7 @@ void RootLocusPlot::addBranches(const std::vector<Curve>& branches, const QStrin
         series.parametric = true;
         series.color = color;
         series.penStyle = style;
+        series.lineWidth = width;
         series.inLegend = first;
         first = false;
         m_branchSeries.push_back(addSeries(series));
@@ -141,7 +142,8 @@ void RootLocusPlot::addPoleZeroSet(const std::vector<Complex>& poles,
     addSeries(zero);
 }
 
-void RootLocusPlot::addPoints(const std::vector<Complex>& points, const QString& name, QColor color)
+void RootLocusPlot::addPoints(const std::vector<Complex>& points, const QString& name, QColor color,
+                              MarkerShape shape, double size)
 {
     if (points.empty())
         return;
@@ -149,8 +151,8 @@ void RootLocusPlot::addPoints(const std::vector<Complex>& points, const QString&
     series.name = name;
     std::tie(series.x, series.y) = split(points);
     series.style = SeriesStyle::Markers;
-    series.marker = MarkerShape::Diamond;
-    series.markerSize = 10.0;
+    series.marker = shape;
+    series.markerSize = size;
     series.color = color.isValid() ? color : theme().seriesColor(4);
     series.parametric = true;
     addSeries(series);
@@ -193,6 +195,12 @@ void RootLocusPlot::setRequirements(std::optional<double> zetaMin, std::optional
 void RootLocusPlot::setGridVisible(bool visible)
 {
     m_grid = visible;
+    redrawDecoration();
+}
+
+void RootLocusPlot::setAxisLinesVisible(bool visible)
+{
+    m_axisLines = visible;
     redrawDecoration();
 }
 
@@ -266,6 +274,10 @@ void RootLocusPlot::redrawDecoration()
                 addGridLabel(QPointF(-wn, 0.0), QString::number(wn, 'g', 3),
                              Qt::AlignRight | Qt::AlignTop);
         }
+    }
+    if (m_axisLines) {
+        addHorizontalLine(0.0, {}, Qt::DotLine);
+        addVerticalLine(0.0, {}, Qt::DotLine);
     }
     if (m_centroid && std::isfinite(*m_centroid)) {
         for (double angle : m_asymptoteAngles) {

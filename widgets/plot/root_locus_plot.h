@@ -23,17 +23,19 @@ public:
 
     /// Removes branches, poles, zeros and marks.
     void clearLocus();
-    /// Branches of one locus (one legend entry).
+    /// Branches of one locus (one legend entry); `width` is the pen width [px].
     void addBranches(const std::vector<Curve>& branches, const QString& name, QColor color = {},
-                     Qt::PenStyle style = Qt::SolidLine);
+                     Qt::PenStyle style = Qt::SolidLine, double width = Series().lineWidth);
     void addPoles(const std::vector<Complex>& poles, const QString& name, QColor color = {});
     void addZeros(const std::vector<Complex>& zeros, const QString& name, QColor color = {});
     /// One loop of a pole-zero map: poles (x) and zeros (o) in one colour under one legend entry
     /// `name` (the zeros' series is "<name> (zeros)", left out of the legend).
     void addPoleZeroSet(const std::vector<Complex>& poles, const std::vector<Complex>& zeros,
                         const QString& name, QColor color, double markerSize = 11.0);
-    /// Special points (breakaways, crossings) as diamonds.
-    void addPoints(const std::vector<Complex>& points, const QString& name, QColor color = {});
+    /// Special points (breakaways, crossings, closed-loop roots at chosen gains), diamonds unless
+    /// `shape` says otherwise; `size` in px.
+    void addPoints(const std::vector<Complex>& points, const QString& name, QColor color = {},
+                   MarkerShape shape = MarkerShape::Diamond, double size = 10.0);
     /// The closed-loop poles at the current gain (filled squares, replaced on each call).
     void setMarkers(const std::vector<Complex>& poles);
     /// Asymptotes: rays from the centroid at the angles [deg].
@@ -43,6 +45,8 @@ public:
     void setRequirements(std::optional<double> zetaMin, std::optional<double> sigmaMax);
     void setGridVisible(bool visible);
     bool gridVisible() const { return m_grid; }
+    /// Dotted lines along the real and imaginary axes (off by default).
+    void setAxisLinesVisible(bool visible);
 
     /// Pixel distance within which a press grabs a branch.
     static constexpr double kGrabDistancePx = 10.0;
@@ -66,6 +70,7 @@ private:
     std::optional<double> m_zetaMin;
     std::optional<double> m_sigmaMax;
     bool m_grid = true;
+    bool m_axisLines = false;
     bool m_redrawing = false;
 };
 
