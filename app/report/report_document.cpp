@@ -257,6 +257,178 @@ int paginate(const QTextDocument& document, const Geometry& g, double tolerance)
     return breaks;
 }
 
+/// The document on A4 pages of `writer`: fonts, style sheet, figures, margins.
+void setUpDocument(QTextDocument& document, QPdfWriter& writer, const std::string& body,
+                   const std::vector<RenderedFigure>& figures)
+{
+    document.setDefaultFont(QFont(QStringLiteral("DejaVu Sans"), 9));
+    document.setDefaultStyleSheet(QString::fromLatin1(kStyle));
+    for (const RenderedFigure& figure : figures)
+        document.addResource(QTextDocument::ImageResource,
+                             QUrl(QStringLiteral("figure:") + QString::fromStdString(figure.name)),
+                             figure.image);
+    document.setHtml(QStringLiteral("<html><body>") + QString::fromStdString(body) +
+                     QStringLiteral("</body></html>"));
+    document.documentLayout()->setPaintDevice(&writer);
+    // Frame margins are in the document's 96-dpi units; the layout scales them.
+    const double docPerMm = kDocumentDpi / kMmPerInch;
+    QTextFrameFormat frame = document.rootFrame()->frameFormat();
+    frame.setLeftMargin(kMarginLeftMm * docPerMm);
+    frame.setRightMargin(kMarginRightMm * docPerMm);
+    frame.setTopMargin(kMarginTopMm * docPerMm);
+    frame.setBottomMargin(kMarginBottomMm * docPerMm);
+    document.rootFrame()->setFrameFormat(frame);
+    document.setPageSize(QSizeF(writer.width(), writer.height()));
+}
+
+/// The blocks of each heading and of its page number in the contents, by heading index.
+struct HeadingBlocks {
+    std::vector<QTextBlock> headings, pageCells;
+};
+
+HeadingBlocks headingBlocks(const QTextDocument& document, int headings)
+{
+    HeadingBlocks blocks{std::vector<QTextBlock>(std::size_t(headings)),
+                         std::vector<QTextBlock>(std::size_t(headings))};
+    for (QTextBlock b = document.begin(); b.isValid(); b = b.next()) {
+        const int role = b.userState();
+        for (int base : {kRoleSectionBase, kRolePartBase})
+            if (role >= base && role < base + headings)
+                blocks.headings[std::size_t(role - base)] = b;
+    }
+    // Blocks inside the contents table are not top-level: walk every block of the tables.
+    for (const Element& e : topLevelElements(document)) {
+        if (!e.table)
+            continue;
+        for (int r = 0; r < e.table->rows(); ++r)
+            for (int c = 0; c < e.table->columns(); ++c) {
+                const QTextBlock b = e.table->cellAt(r, c).firstCursorPosition().block();
+                const int role = b.userState();
+                if (role >= kRoleContentsPage && role < kRoleContentsPage + headings)
+                    blocks.pageCells[std::size_t(role - kRoleContentsPage)] = b;
+            }
+    }
+    return blocks;
+}
+
+/// Paginates and writes each heading's page into the contents until the numbers hold (they can
+/// move the text); returns the page breaks inserted.
+int paginateAndNumber(const QTextDocument& document, const Geometry& g, HeadingBlocks& blocks,
+                      const std::function<void()>& step)
+{
+    const double tolerance = kTopToleranceMm * kPdfResolution / kMmPerInch;
+    const std::size_t headings = blocks.headings.size();
+    int breaks = 0;
+    std::vector<int> printed(headings, 0);
+    for (int pass = 0; pass < kMaxPaginationPasses; ++pass) {
+        breaks += paginate(document, g, tolerance);
+        step();
+        std::vector<int> pages(headings, 0);
+        for (std::size_t k = 0; k < headings; ++k)
+            if (blocks.headings[k].isValid())
+                pages[k] = g.pageOf(g.blockTop(blocks.headings[k])) + 1;
+        if (pages == printed)
+            break;
+        for (std::size_t k = 0; k < headings; ++k) {
+            if (!blocks.pageCells[k].isValid())
+                continue;
+            QTextCursor cursor(blocks.pageCells[k]);
+            cursor.movePosition(QTextCursor::EndOfBlock, QTextCursor::KeepAnchor);
+            cursor.insertText(QString::number(pages[k]));
+        }
+        printed = pages;
+    }
+    return breaks;
+}
+
+/// Where each data table (the ones right after a caption, in the order they were added,
+/// named by `names`) landed.
+std::vector<TablePlacement> tablePlacements(const QTextDocument& document, const Geometry& g,
+                                            QPdfWriter& writer,
+                                            const std::vector<std::string>& names,
+                                            double bodyHeightMm)
+{
+    const double pxPerMm = kPdfResolution / kMmPerInch;
+    auto mm = [&](double y) { return (g.onPage(y) - kMarginTopMm * pxPerMm) / pxPerMm; };
+    const std::vector<Element> elements = topLevelElements(document);
+    const std::vector<double> natural = captionedTableHeights(document, &writer);
+    std::vector<TablePlacement> placements;
+    for (std::size_t i = 1; i < elements.size(); ++i) {
+        QTextTable* table = elements[i].table;
+        if (!table || elements[i - 1].role() != kRoleTableCaption)
+            continue;
+        const std::size_t index = placements.size();
+        TablePlacement t;
+        t.name = index < names.size() ? names[index] : "";
+        const double captionTop = g.blockTop(elements[i - 1].block);
+        const double headEnd = g.rowBottom(table, g.headRows(table) - 1);
+        const double end = g.tableBottom(table);
+        t.firstPage = g.pageOf(captionTop) + 1;
+        t.lastPage = g.pageOf(end - 1.0) + 1;
+        t.captionTopMm = mm(captionTop);
+        t.headEndMm =
+            g.pageOf(headEnd - 1.0) + 1 == t.firstPage ? mm(headEnd - 1.0) : bodyHeightMm + 1;
+        t.bottomMm = mm(end - 1.0);
+        t.headerRows = table->format().headerRowCount();
+        t.rows = table->rows() - t.headerRows;
+        for (int r = t.headerRows; r < table->rows(); ++r)
+            if (g.pageOf(g.rowBottom(table, r) - 1.0) + 1 == t.firstPage)
+                ++t.rowsOnFirstPage;
+        t.heightMm = index < natural.size() ? natural[index] / pxPerMm : 0.0;
+        placements.push_back(t);
+    }
+    return placements;
+}
+
+/// Paints page by page: the body clipped to its page, then header and footer "n / N".
+void paintPages(QTextDocument& document, QPdfWriter& writer, const PrintedLayout& layout,
+                const QString& runningTitle, const std::function<void()>& step)
+{
+    const double pxPerMm = kPdfResolution / kMmPerInch;
+    const QSizeF page(writer.width(), writer.height());
+    QPainter painter(&writer);
+    QFont small(QStringLiteral("DejaVu Sans"));
+    small.setPointSizeF(kHeaderFontPt);
+    const QFontMetricsF metrics(small, &writer);
+    const QColor grey(90, 90, 90);
+    for (int p = 0; p < layout.pages; ++p) {
+        if (p > 0)
+            writer.newPage();
+        painter.save();
+        const QRectF view(0, p * page.height(), page.width(), page.height());
+        painter.translate(0, -view.top());
+        painter.setClipRect(view);
+        QAbstractTextDocumentLayout::PaintContext context;
+        context.clip = view;
+        context.palette.setColor(QPalette::Text, Qt::black);
+        document.documentLayout()->draw(&painter, context);
+        painter.restore();
+
+        painter.setFont(small);
+        painter.setPen(grey);
+        const double left = kMarginLeftMm * pxPerMm;
+        const double right = page.width() - kMarginRightMm * pxPerMm;
+        if (p > 0) {
+            // Header: the lab's title and the part the page belongs to.
+            QString part;
+            for (const SectionPlacement& s : layout.sections)
+                if (s.part && s.page <= p + 1)
+                    part = QString::fromStdString(s.number + " " + s.title);
+            const double baseline = kHeaderBaselineMm * pxPerMm;
+            painter.drawText(QPointF(left, baseline), runningTitle);
+            painter.drawText(QPointF(right - metrics.horizontalAdvance(part), baseline), part);
+            painter.drawLine(QPointF(left, kHeaderRuleMm * pxPerMm),
+                             QPointF(right, kHeaderRuleMm * pxPerMm));
+        }
+        const QString number = QStringLiteral("%1 / %2").arg(p + 1).arg(layout.pages);
+        painter.drawText(QPointF(0.5 * (left + right - metrics.horizontalAdvance(number)),
+                                 page.height() - kFooterBaselineMm * pxPerMm),
+                         number);
+        step();
+    }
+    painter.end();
+}
+
 } // namespace
 
 void ReportDocument::titlePage(const std::string& course, const std::string& title,
@@ -354,15 +526,10 @@ void ReportDocument::figure(const RenderedFigure& figure)
     m_body += out.str();
 }
 
-PrintedLayout ReportDocument::print(const QString& path, const std::string& title,
-                                    const std::function<void()>& betweenSteps) const
+std::string ReportDocument::contentsHtml() const
 {
-    const auto step = [&betweenSteps] {
-        if (betweenSteps)
-            betweenSteps();
-    };
-    // Contents: one row per heading, its page number filled in after pagination ("000" holds
-    // the width meanwhile so filling it in moves nothing).
+    // One row per heading, its page number filled in after pagination ("000" holds the width
+    // meanwhile so filling it in moves nothing).
     std::ostringstream contents;
     contents << "<h3>Contents</h3><table class=\"contents\" width=\"100%\" cellpadding=\"1\">";
     for (std::size_t k = 0; k < m_headings.size(); ++k) {
@@ -373,10 +540,20 @@ PrintedLayout ReportDocument::print(const QString& path, const std::string& titl
                  << roleStyle(kRoleContentsPage + int(k)) << "\">000</p></td></tr>";
     }
     contents << "</table>";
+    return contents.str();
+}
+
+PrintedLayout ReportDocument::print(const QString& path, const std::string& title,
+                                    const std::function<void()>& betweenSteps) const
+{
+    const auto step = [&betweenSteps] {
+        if (betweenSteps)
+            betweenSteps();
+    };
     // The contents go after the title page's status list, before the first part.
     std::string body = m_body;
     const std::size_t firstPart = body.find("<h1 style=\"page-break-before");
-    body.insert(firstPart == std::string::npos ? body.size() : firstPart, contents.str());
+    body.insert(firstPart == std::string::npos ? body.size() : firstPart, contentsHtml());
 
     QSaveFile file(path);
     if (!file.open(QIODevice::WriteOnly))
@@ -392,74 +569,13 @@ PrintedLayout ReportDocument::print(const QString& path, const std::string& titl
         writer.setCreator(QStringLiteral("AR.Drone Lab Workbench ") +
                           QStringLiteral(ARDRONE_VERSION));
         const double pxPerMm = kPdfResolution / kMmPerInch;
-        const double docPerMm = kDocumentDpi / kMmPerInch;
         const QSizeF page(writer.width(), writer.height());
 
         QTextDocument document;
-        document.setDefaultFont(QFont(QStringLiteral("DejaVu Sans"), 9));
-        document.setDefaultStyleSheet(QString::fromLatin1(kStyle));
-        for (const RenderedFigure& figure : m_figures)
-            document.addResource(
-                QTextDocument::ImageResource,
-                QUrl(QStringLiteral("figure:") + QString::fromStdString(figure.name)),
-                figure.image);
-        document.setHtml(QStringLiteral("<html><body>") + QString::fromStdString(body) +
-                         QStringLiteral("</body></html>"));
-        document.documentLayout()->setPaintDevice(&writer);
-        // Frame margins are in the document's 96-dpi units; the layout scales them.
-        QTextFrameFormat frame = document.rootFrame()->frameFormat();
-        frame.setLeftMargin(kMarginLeftMm * docPerMm);
-        frame.setRightMargin(kMarginRightMm * docPerMm);
-        frame.setTopMargin(kMarginTopMm * docPerMm);
-        frame.setBottomMargin(kMarginBottomMm * docPerMm);
-        document.rootFrame()->setFrameFormat(frame);
-        document.setPageSize(page);
-
+        setUpDocument(document, writer, body, m_figures);
         const Geometry g(document, page.height(), kMarginTopMm * pxPerMm);
-        const double tolerance = kTopToleranceMm * pxPerMm;
-        auto mm = [&](double y) { return (g.onPage(y) - kMarginTopMm * pxPerMm) / pxPerMm; };
-
-        // Blocks by role: headings and their page-number cells.
-        std::vector<QTextBlock> headingBlocks(m_headings.size()), pageCells(m_headings.size());
-        const int headings = int(m_headings.size());
-        for (QTextBlock b = document.begin(); b.isValid(); b = b.next()) {
-            const int role = b.userState();
-            for (int base : {kRoleSectionBase, kRolePartBase})
-                if (role >= base && role < base + headings)
-                    headingBlocks[std::size_t(role - base)] = b;
-        }
-        // Blocks inside the contents table are not top-level: walk every block of the tables.
-        for (const Element& e : topLevelElements(document)) {
-            if (!e.table)
-                continue;
-            for (int r = 0; r < e.table->rows(); ++r)
-                for (int c = 0; c < e.table->columns(); ++c) {
-                    const QTextBlock b = e.table->cellAt(r, c).firstCursorPosition().block();
-                    const int role = b.userState();
-                    if (role >= kRoleContentsPage && role < kRoleContentsPage + headings)
-                        pageCells[std::size_t(role - kRoleContentsPage)] = b;
-                }
-        }
-
-        std::vector<int> printed(m_headings.size(), 0);
-        for (int pass = 0; pass < kMaxPaginationPasses; ++pass) {
-            result.pageBreaksAdded += paginate(document, g, tolerance);
-            step();
-            std::vector<int> pages(m_headings.size(), 0);
-            for (std::size_t k = 0; k < m_headings.size(); ++k)
-                if (headingBlocks[k].isValid())
-                    pages[k] = g.pageOf(g.blockTop(headingBlocks[k])) + 1;
-            if (pages == printed)
-                break;
-            for (std::size_t k = 0; k < m_headings.size(); ++k) {
-                if (!pageCells[k].isValid())
-                    continue;
-                QTextCursor cursor(pageCells[k]);
-                cursor.movePosition(QTextCursor::EndOfBlock, QTextCursor::KeepAnchor);
-                cursor.insertText(QString::number(pages[k]));
-            }
-            printed = pages;
-        }
+        HeadingBlocks blocks = headingBlocks(document, int(m_headings.size()));
+        result.pageBreaksAdded = paginateAndNumber(document, g, blocks, step);
 
         result.pages = document.pageCount();
         result.pageHeightMm = page.height() / pxPerMm;
@@ -470,82 +586,13 @@ PrintedLayout ReportDocument::print(const QString& path, const std::string& titl
             s.number = m_headings[k].number;
             s.title = m_headings[k].title;
             s.part = m_headings[k].part;
-            s.page = headingBlocks[k].isValid() ? g.pageOf(g.blockTop(headingBlocks[k])) + 1 : 0;
-            s.contentsPage = pageCells[k].isValid() ? pageCells[k].text().toInt() : 0;
+            s.page =
+                blocks.headings[k].isValid() ? g.pageOf(g.blockTop(blocks.headings[k])) + 1 : 0;
+            s.contentsPage = blocks.pageCells[k].isValid() ? blocks.pageCells[k].text().toInt() : 0;
             result.sections.push_back(s);
         }
-        // The data tables are the ones right after a caption, in the order they were added.
-        const std::vector<Element> elements = topLevelElements(document);
-        const std::vector<double> natural = captionedTableHeights(document, &writer);
-        std::size_t tableIndex = 0;
-        for (std::size_t i = 1; i < elements.size(); ++i) {
-            QTextTable* table = elements[i].table;
-            if (!table || elements[i - 1].role() != kRoleTableCaption)
-                continue;
-            TablePlacement t;
-            t.name = tableIndex < m_tableNames.size() ? m_tableNames[tableIndex] : "";
-            ++tableIndex;
-            const double captionTop = g.blockTop(elements[i - 1].block);
-            const double headEnd = g.rowBottom(table, g.headRows(table) - 1);
-            const double end = g.tableBottom(table);
-            t.firstPage = g.pageOf(captionTop) + 1;
-            t.lastPage = g.pageOf(end - 1.0) + 1;
-            t.captionTopMm = mm(captionTop);
-            t.headEndMm = g.pageOf(headEnd - 1.0) + 1 == t.firstPage ? mm(headEnd - 1.0)
-                                                                     : result.bodyHeightMm + 1;
-            t.bottomMm = mm(end - 1.0);
-            t.headerRows = table->format().headerRowCount();
-            t.rows = table->rows() - t.headerRows;
-            for (int r = t.headerRows; r < table->rows(); ++r)
-                if (g.pageOf(g.rowBottom(table, r) - 1.0) + 1 == t.firstPage)
-                    ++t.rowsOnFirstPage;
-            t.heightMm = tableIndex - 1 < natural.size() ? natural[tableIndex - 1] / pxPerMm : 0.0;
-            result.tables.push_back(t);
-        }
-
-        // Paint page by page: the body clipped to its page, then header and footer.
-        QPainter painter(&writer);
-        QFont small(QStringLiteral("DejaVu Sans"));
-        small.setPointSizeF(kHeaderFontPt);
-        const QFontMetricsF metrics(small, &writer);
-        const QColor grey(90, 90, 90);
-        const QString runningTitle = QString::fromStdString(title);
-        for (int p = 0; p < result.pages; ++p) {
-            if (p > 0)
-                writer.newPage();
-            painter.save();
-            const QRectF view(0, p * page.height(), page.width(), page.height());
-            painter.translate(0, -view.top());
-            painter.setClipRect(view);
-            QAbstractTextDocumentLayout::PaintContext context;
-            context.clip = view;
-            context.palette.setColor(QPalette::Text, Qt::black);
-            document.documentLayout()->draw(&painter, context);
-            painter.restore();
-
-            painter.setFont(small);
-            painter.setPen(grey);
-            const double left = kMarginLeftMm * pxPerMm;
-            const double right = page.width() - kMarginRightMm * pxPerMm;
-            if (p > 0) {
-                // Header: the lab's title and the part the page belongs to.
-                QString part;
-                for (const SectionPlacement& s : result.sections)
-                    if (s.part && s.page <= p + 1)
-                        part = QString::fromStdString(s.number + " " + s.title);
-                const double baseline = kHeaderBaselineMm * pxPerMm;
-                painter.drawText(QPointF(left, baseline), runningTitle);
-                painter.drawText(QPointF(right - metrics.horizontalAdvance(part), baseline), part);
-                painter.drawLine(QPointF(left, kHeaderRuleMm * pxPerMm),
-                                 QPointF(right, kHeaderRuleMm * pxPerMm));
-            }
-            const QString number = QStringLiteral("%1 / %2").arg(p + 1).arg(result.pages);
-            painter.drawText(QPointF(0.5 * (left + right - metrics.horizontalAdvance(number)),
-                                     page.height() - kFooterBaselineMm * pxPerMm),
-                             number);
-            step();
-        }
-        painter.end();
+        result.tables = tablePlacements(document, g, writer, m_tableNames, result.bodyHeightMm);
+        paintPages(document, writer, result, QString::fromStdString(title), step);
     }
     if (!file.commit())
         throw InputError(path.toStdString() + ": cannot write (" +

@@ -50,6 +50,8 @@ private:
         std::string number, title;
         bool part = false;
     };
+    /// The contents table, page numbers still "000".
+    std::string contentsHtml() const;
     std::string m_title;
     std::vector<Heading> m_headings;
     std::string m_body;

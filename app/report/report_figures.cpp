@@ -2,6 +2,7 @@
 
 #include "core/common/error.h"
 #include "widgets/plot/plot_widget.h"
+#include "widgets/plot/root_locus_plot.h"
 
 #include <QDir>
 #include <QToolBar>
@@ -17,6 +18,25 @@ RenderedFigure FigureRenderer::render(const std::string& name, const std::string
                                       const std::function<void(widgets::PlotWidget&)>& draw,
                                       int height) const
 {
+    widgets::PlotWidget plot;
+    return exportPlot(
+        plot, name, caption, [&] { draw(plot); }, height);
+}
+
+RenderedFigure
+FigureRenderer::renderSPlane(const std::string& name, const std::string& caption,
+                             const std::function<void(widgets::RootLocusPlot&)>& draw,
+                             int height) const
+{
+    widgets::RootLocusPlot plot;
+    return exportPlot(
+        plot, name, caption, [&] { draw(plot); }, height);
+}
+
+RenderedFigure FigureRenderer::exportPlot(widgets::PlotWidget& plot, const std::string& name,
+                                          const std::string& caption,
+                                          const std::function<void()>& draw, int height) const
+{
     RenderedFigure figure;
     figure.name = name;
     figure.caption = caption;
@@ -24,11 +44,13 @@ RenderedFigure FigureRenderer::render(const std::string& name, const std::string
     figure.pngPath = stem + QStringLiteral(".png");
     figure.svgPath = stem + QStringLiteral(".svg");
 
-    widgets::PlotWidget plot;
     plot.toolBar()->hide();
     // Lay the axes out at the export size so the home view is computed for it.
     plot.customPlot()->setViewport(QRect(0, 0, kFigureWidth, height));
-    draw(plot);
+    draw();
+    // Lay out with the title and labels first: the home view and the s-plane grid's labels are
+    // placed in pixels of the final axes.
+    plot.customPlot()->replot();
     plot.resetView();
 
     widgets::ExportOptions options;

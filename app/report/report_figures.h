@@ -11,7 +11,8 @@
 
 namespace ardrone::widgets {
 class PlotWidget;
-}
+class RootLocusPlot;
+} // namespace ardrone::widgets
 
 namespace ardrone::report {
 
@@ -39,8 +40,16 @@ public:
     RenderedFigure render(const std::string& name, const std::string& caption,
                           const std::function<void(widgets::PlotWidget&)>& draw,
                           int height = kFigureHeight) const;
+    /// The same with an s-plane plot (widgets::RootLocusPlot: damping grid, poles x, zeros o).
+    RenderedFigure renderSPlane(const std::string& name, const std::string& caption,
+                                const std::function<void(widgets::RootLocusPlot&)>& draw,
+                                int height = kFigureHeight) const;
 
 private:
+    /// Draws into `plot` (by `draw`) at the export size and exports it.
+    RenderedFigure exportPlot(widgets::PlotWidget& plot, const std::string& name,
+                              const std::string& caption, const std::function<void()>& draw,
+                              int height) const;
     QString m_directory;
 };
 

@@ -1,0 +1,55 @@
+#pragma once
+/// \file The report's parts, one per block of the handout (2.1-2.9 model, 2.10-2.11 height
+/// control, 3.1-3.2 experiments, 3.3 identification), each behind ReportPart and writing
+/// through the shared ReportContext. Their fixed text is in resources/report/<part>.md.
+// The core headers first: core/io/flight_file.h has a field named `signals`, which Qt's
+// keyword macro would turn into `public`.
+#include "core/experiment/step_experiments.h"
+#include "core/height/kit_loop.h"
+#include "core/io/flight_file.h"
+#include "core/model/parameters.h"
+
+#include "app/report/report_builder.h"
+#include "app/report/report_writer.h"
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace ardrone::report {
+
+/// Flight of one Table 1 row, if present and readable.
+struct RowFlight {
+    experiment::Table1Row row;
+    std::string path;
+    std::optional<io::FlightRecord> record;
+    std::string problem; ///< why there is no record
+};
+
+/// What every part reads, and where it writes.
+struct ReportContext {
+    const ReportOptions& options;
+    const model::QuadrotorParameters& parameters;
+    double kp;                             ///< k_p of 2.10 [(m/s)/m]
+    double kd;                             ///< k_d of 2.10, the default resolved [N s/m]
+    const std::vector<RowFlight>& flights; ///< one per Table 1 row, in its order
+    const height::KitLoopAnalysis& kit;    ///< the kit loop with its delay (2.11, 3.2)
+    ReportWriter& out;
+    Progress& progress;
+};
+
+/// One block of sections of the report.
+class ReportPart {
+public:
+    virtual ~ReportPart() = default;
+    /// Writes the sections; steps `context.progress` once per progress step.
+    virtual void write(ReportContext& context) const = 0;
+};
+
+std::unique_ptr<ReportPart> modelPart();          ///< 2.1-2.9
+std::unique_ptr<ReportPart> heightControlPart();  ///< 2.10-2.11
+std::unique_ptr<ReportPart> experimentsPart();    ///< 3.1-3.2
+std::unique_ptr<ReportPart> identificationPart(); ///< 3.3
+
+} // namespace ardrone::report

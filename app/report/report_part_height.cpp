@@ -1,0 +1,276 @@
+// Sections 2.10-2.11: the two height control schemes, the root loci of scheme 1 and of the
+// kit's loop with its delay.
+#include "app/report/report_part.h"
+
+#include "core/height/height_control.h"
+#include "core/lti/step_info.h"
+#include "core/lti/time_response.h"
+#include "core/rlocus/delay_locus.h"
+#include "core/rlocus/root_locus.h"
+
+#include "app/report/report_plots.h"
+#include "app/report/report_text.h"
+#include "widgets/plot/plot_widget.h"
+
+namespace ardrone::report {
+
+namespace {
+
+using Complex = std::complex<double>;
+using widgets::MarkerShape;
+
+constexpr double kStepDuration = 5.0;             ///< step responses of 2.10 [s]
+constexpr double kStepSampleTime = 0.005;         ///< their sample time [s]
+constexpr double kScheme1LocusMaxKp = 16.0;       ///< k_p range of the scheme-1 locus [(m/s)/m]
+constexpr double kScheme1LocusMaxKdFactor = 12.0; ///< k_d range: this many times m [N s/m]
+constexpr double kKitLocusGainFactor = 2.0; ///< kit loci to this many times the stability limit
+constexpr int kLocusPoints = 300;           ///< gain grid hint of the plotted loci
+const QString kTable1Gains = QStringLiteral("k_p = 0.5, 1, 2.4, 3.2");
+
+rlocus::RootLocus locusUpTo(const height::LocusLoop& loop, double kMax)
+{
+    rlocus::RootLocusOptions options;
+    options.kMax = kMax;
+    options.pointsHint = kLocusPoints;
+    return rlocus::rootLocus(loop.num, loop.den, options);
+}
+
+/// Closed-loop roots of `loop` at the gains of Table 1.
+std::vector<Complex> table1Roots(const height::LocusLoop& loop)
+{
+    std::vector<Complex> roots;
+    for (const auto& row : experiment::table1())
+        for (const auto& r : rlocus::closedLoopRoots(loop.num, loop.den, row.kp))
+            roots.push_back(r);
+    return roots;
+}
+
+class HeightControlPart : public ReportPart {
+public:
+    void write(ReportContext& context) const override
+    {
+        schemes(context);
+        context.progress.next();
+        scheme1Loci(context);
+        kitLoci(context);
+        stabilityLimit(context);
+        context.progress.next();
+    }
+
+private:
+    /// 2.10: closed loops and step responses of both schemes.
+    void schemes(ReportContext& context) const
+    {
+        ReportWriter& out = context.out;
+        const double kp = context.kp, kd = context.kd, mass = context.parameters.mass;
+        out.section(m_prose, "2.10");
+        const height::SchemeComparison cmp = height::compareSchemes(kp, kd, mass);
+        out.text(
+            m_prose.text("2.10 schemes", {{"kp", num(kp)}, {"kd", num(kd)}, {"mass", num(mass)}}));
+        ReportTable t;
+        t.name = "schemes_closed_loop";
+        t.title = "Closed loops h/h_ref of the two schemes";
+        t.headers = {"Scheme",      "Symbolic", "Numeric",       "Poles [1/s]",    "Zeros [1/s]",
+                     "ω_n [rad/s]", "ζ",        "Overshoot [%]", "Settling 2% [s]"};
+        t.transposed = true;
+        for (const height::SchemeFigures* f : {&cmp.scheme1, &cmp.scheme2}) {
+            const lti::StepInfo info = lti::stepInfo(f->closedLoop);
+            t.rows.push_back({f->name == "scheme1" ? "Scheme 1 (Fig. 2)" : "Scheme 2 (Fig. 3)",
+                              f->symbolic.text(), tfText(f->closedLoop), rootsText(f->poles),
+                              rootsText(f->zeros),
+                              num(f->naturalFrequency) + " = " + f->naturalFrequencyText,
+                              num(f->dampingRatio) + " = " + f->dampingRatioText,
+                              num(info.overshootPercent, 3), num(info.settlingTime, 3)});
+        }
+        out.table(t);
+        out.bullets(cmp.notes);
+        const auto step = [&](const lti::TransferFunction& closedLoop) {
+            return lti::step(closedLoop, kStepDuration, kStepSampleTime);
+        };
+        const lti::TimeResponse s1 = step(height::scheme1ClosedLoop(kp, kd, mass));
+        const lti::TimeResponse s2 = step(height::scheme2ClosedLoop(kp, kd, mass));
+        const lti::TimeResponse s2eq =
+            step(height::scheme2ClosedLoop(cmp.equivalentScheme2Kp, kd, mass));
+        out.figure(
+            "schemes_step",
+            "Unit step responses of the closed loops of both schemes (k_p = " + num(kp) +
+                ", k_d = " + num(kd) + " N s/m)",
+            [&](widgets::PlotWidget& plot) {
+                plot.setTitle("Height step responses, schemes 1 and 2");
+                plot.setAxisLabels({"Time t", "s"}, {"Height h", "m"});
+                plot.addSeries(line("Scheme 1", s1.time, s1.output, kBlue));
+                plot.addSeries(line("Scheme 2, same gains", s2.time, s2.output, kOrange));
+                plot.addSeries(
+                    line("Scheme 2, k_p = " + QString::fromStdString(num(cmp.equivalentScheme2Kp)) +
+                             " (scheme 1's poles)",
+                         s2eq.time, s2eq.output, kGreen, Qt::DashLine));
+                plot.addHorizontalLine(1.0, kGrey, Qt::DotLine);
+                plot.setHomeRange(std::make_pair(0.0, kStepDuration),
+                                  valueRange({&s1.output, &s2.output, &s2eq.output}));
+                plot.setLegendAlignment(Qt::AlignBottom | Qt::AlignRight);
+            });
+    }
+
+    /// 2.11: the loci of scheme 1 in k_p and in k_d and their special points.
+    void scheme1Loci(ReportContext& context) const
+    {
+        ReportWriter& out = context.out;
+        const double kp = context.kp, kd = context.kd, mass = context.parameters.mass;
+        out.section(m_prose, "2.11");
+        const height::LocusLoop loop = height::scheme1LocusInKp(kd, mass);
+        const rlocus::RootLocus locus = locusUpTo(loop, kScheme1LocusMaxKp);
+        const height::AnalyticBreakaway br = height::scheme1Breakaway(kd, mass);
+        out.text(m_prose.text("2.11 locus in k_p", {{"characteristic", loop.characteristic},
+                                                    {"lagPole", num(-kd / mass)},
+                                                    {"breakaway", num(br.point)},
+                                                    {"breakawayGain", num(br.gain)},
+                                                    {"centroid", num(locus.asymptotes.centroid)}}));
+        const std::vector<Complex> gainRoots = table1Roots(loop);
+        std::vector<Complex> extent = locus.poles;
+        extent.push_back(locus.breakaways.empty() ? Complex(br.point, 0.0)
+                                                  : locus.breakaways.front().point);
+        extent.insert(extent.end(), gainRoots.begin(), gainRoots.end());
+        out.sPlaneFigure(
+            "rlocus_scheme1_kp",
+            "Root locus of scheme 1 in k_p (0..." + num(kScheme1LocusMaxKp) + ", k_d = " + num(kd) +
+                " N s/m); markers: closed-loop poles at the Table 1 gains",
+            [&](widgets::RootLocusPlot& plot) {
+                setUpSPlane(plot, "Scheme 1: root locus in k_p", extent);
+                plot.addBranches(curvesOf(locus.branches), "Locus", kBlue);
+                plot.addPoles(locus.poles, "Open-loop poles", kRed);
+                std::vector<Complex> breakaways;
+                for (const auto& b : locus.breakaways)
+                    breakaways.push_back(b.point);
+                plot.addPoints(breakaways, "Breakaway", kPurple, MarkerShape::Square, 9.0);
+                plot.addPoints(gainRoots, kTable1Gains, kGreen, MarkerShape::Diamond, 8.0);
+            });
+
+        const height::LocusLoop inKd = height::scheme1LocusInKd(kp, mass);
+        const double kdMax = kScheme1LocusMaxKdFactor * mass;
+        const rlocus::RootLocus locusKd = locusUpTo(inKd, kdMax);
+        std::vector<Complex> extentKd = locusKd.poles;
+        extentKd.insert(extentKd.end(), locusKd.zeros.begin(), locusKd.zeros.end());
+        for (const auto& b : locusKd.breakaways)
+            extentKd.push_back(b.point);
+        out.sPlaneFigure("rlocus_scheme1_kd",
+                         "Root locus of scheme 1 in k_d (0..." + num(kdMax) +
+                             " N s/m, k_p = " + num(kp) +
+                             "): the circle around the zero -k_p and the break-in at -2 k_p",
+                         [&](widgets::RootLocusPlot& plot) {
+                             setUpSPlane(plot, "Scheme 1: root locus in k_d", extentKd);
+                             plot.addBranches(curvesOf(locusKd.branches), "Locus", kBlue);
+                             plot.addPoles(locusKd.poles, "Open-loop poles", kRed);
+                             plot.addZeros(locusKd.zeros, "Zero", kRed);
+                         });
+
+        ReportTable pts;
+        pts.name = "rlocus_scheme1_points";
+        pts.title = "Special points of the scheme-1 loci";
+        pts.headers = {"Locus", "Kind", "Point [1/s]", "Gain"};
+        for (const auto& b : locus.breakaways)
+            pts.rows.push_back(
+                {"in k_p", rlocus::kindName(b.kind), complexText(b.point), "k_p = " + num(b.k)});
+        pts.rows.push_back({"in k_p", "asymptote centroid", num(locus.asymptotes.centroid),
+                            std::to_string(locus.asymptotes.count) + " asymptotes"});
+        for (const auto& b : locusKd.breakaways)
+            pts.rows.push_back(
+                {"in k_d", rlocus::kindName(b.kind), complexText(b.point), "k_d = " + num(b.k)});
+        out.table(pts);
+    }
+
+    /// 2.11: the kit's loop k_p H(s) e^(-s tau), its delay as a Pade approximant and exact.
+    void kitLoci(ReportContext& context) const
+    {
+        ReportWriter& out = context.out;
+        const height::KitLoopAnalysis& kit = context.kit;
+        const int padeOrder = context.options.padeOrder;
+        out.subheading(m_prose.text("2.11 kit heading"));
+        out.text(m_prose.text("2.11 kit loop",
+                              {{"plant", tfText(kit.plant)}, {"delay", num(kit.delay)}}));
+        const double kMax = kKitLocusGainFactor * (kit.exactLimit.found ? kit.exactLimit.k : 5.0);
+        const height::LocusLoop pade = height::kitLocus(height::kKitDelay, padeOrder);
+        const rlocus::RootLocus padeLocus = locusUpTo(pade, kMax);
+        const rlocus::RootLocus freeLocus = locusUpTo(height::kitLocus(0.0, padeOrder), kMax);
+        const std::vector<Complex> gainRoots = table1Roots(pade);
+        std::vector<Complex> extent = padeLocus.poles;
+        extent.insert(extent.end(), padeLocus.zeros.begin(), padeLocus.zeros.end());
+        for (const auto& cr : padeLocus.crossings)
+            extent.push_back(cr.root);
+        const QString padeName = QString::fromStdString("Pade(" + std::to_string(padeOrder) + ")");
+        out.sPlaneFigure(
+            "rlocus_kit_pade",
+            "Root locus of the kit loop k_p H(s) with the delay as " + padeName.toStdString() +
+                " (k_p 0..." + num(kMax) + "), beside the delay-free locus; markers: Table 1 gains",
+            [&](widgets::RootLocusPlot& plot) {
+                setUpSPlane(plot, "Kit loop, delay as " + padeName, extent);
+                plot.addBranches(curvesOf(freeLocus.branches), "Without delay", kGrey, Qt::DashLine,
+                                 1.2);
+                plot.addBranches(curvesOf(padeLocus.branches), padeName, kBlue);
+                plot.addPoles(padeLocus.poles, "Open-loop poles", kRed);
+                plot.addZeros(padeLocus.zeros, "Open-loop zeros", kRed);
+                plot.addPoints(gainRoots, kTable1Gains, kGreen, MarkerShape::Diamond, 8.0);
+            });
+
+        rlocus::DelayLocusOptions options;
+        options.kMax = kMax;
+        options.pointsHint = kLocusPoints;
+        options.padeOrders = {padeOrder};
+        const rlocus::DelayLocus exact =
+            rlocus::delayRootLocus(kit.plant.num, kit.plant.den, height::kKitDelay, options);
+        std::vector<Complex> exactExtent = kit.plant.poles();
+        for (const auto& b : exact.branches)
+            for (const auto& p : b.points)
+                if (std::abs(p.root) < 0.5 * exact.regionRadius)
+                    exactExtent.push_back(p.root);
+        std::vector<Complex> crossings;
+        for (const auto& cr : exact.crossings) {
+            crossings.push_back(cr.root);
+            crossings.push_back(std::conj(cr.root));
+        }
+        out.sPlaneFigure(
+            "rlocus_kit_exact",
+            "Root locus of the kit loop with the exact delay e^(-" + num(height::kKitDelay) +
+                " s) (dominant roots, |s| < " + num(exact.regionRadius, 3) + " rad/s) against " +
+                padeName.toStdString(),
+            [&](widgets::RootLocusPlot& plot) {
+                setUpSPlane(plot, "Kit loop, exact delay", exactExtent);
+                if (!exact.pade.empty())
+                    plot.addBranches(curvesOf(exact.pade.front().locus.branches), padeName, kOrange,
+                                     Qt::DashLine, 1.2);
+                plot.addBranches(curvesOf(exact.branches), "Exact delay", kBlue);
+                plot.addPoles(kit.plant.poles(), "Open-loop poles", kRed);
+                plot.addPoints(crossings, "Stability limit", kPurple, MarkerShape::Square, 9.0);
+            });
+    }
+
+    /// 2.11: where the kit loop becomes unstable, exactly and with each Pade order.
+    void stabilityLimit(ReportContext& context) const
+    {
+        const height::KitLoopAnalysis& kit = context.kit;
+        ReportTable lim;
+        lim.name = "kit_stability_limit";
+        lim.title = "Stability limit of the kit loop (first imaginary-axis crossing)";
+        lim.headers = {"Delay model", "k_p limit", "ω [rad/s]", "Error vs exact [%]"};
+        lim.rows.push_back({"exact e^(-s tau)",
+                            kit.exactLimit.found ? num(kit.exactLimit.k) : "none",
+                            kit.exactLimit.found ? num(kit.exactLimit.omega) : "", "0"});
+        for (const auto& p : kit.padeLimits)
+            lim.rows.push_back({"Pade(" + std::to_string(p.order) + ")",
+                                p.found ? num(p.k) : "none", p.found ? num(p.omega) : "",
+                                p.found ? num(100.0 * p.relativeError, 3) : ""});
+        lim.note = "Without the delay: breakaway at s = " + num(kit.breakawayPoint) +
+                   " 1/s for k_p = " + num(kit.breakawayGain) + ", no crossing.";
+        context.out.table(lim);
+    }
+
+    Prose m_prose{":/report/height_control.md"};
+};
+
+} // namespace
+
+std::unique_ptr<ReportPart> heightControlPart()
+{
+    return std::make_unique<HeightControlPart>();
+}
+
+} // namespace ardrone::report

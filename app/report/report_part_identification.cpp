@@ -1,0 +1,260 @@
+// Section 3.3: the grey-box identification of the closed-loop height dynamics from the Table 1
+// flights, its pole-zero map against the root locus of 2.11 and the residuals.
+#include "app/report/report_part.h"
+
+#include "core/common/error.h"
+#include "core/ident/identification.h"
+#include "core/io/flight_window.h"
+#include "core/rlocus/root_locus.h"
+
+#include "app/report/report_plots.h"
+#include "app/report/report_text.h"
+#include "widgets/plot/plot_widget.h"
+
+#include <algorithm>
+
+namespace ardrone::report {
+
+namespace {
+
+using Complex = std::complex<double>;
+using widgets::MarkerShape;
+
+/// Poles of the sampled loops beyond this radius are the delay's (aliased) poles, not the height
+/// dynamics: left out of the pole-zero map's view and the PDF table (kept in the CSV) [rad/s].
+constexpr double kDominantRadius = 12.0;
+/// The inner loop's locus up to this many times the largest Table 1 gain.
+constexpr double kInnerLocusGainFactor = 2.0;
+constexpr int kLocusPoints = 300; ///< gain grid hint of the plotted locus
+
+std::vector<Complex> dominantRoots(const std::vector<Complex>& roots)
+{
+    std::vector<Complex> out;
+    for (const auto& r : roots)
+        if (std::abs(r) < kDominantRadius)
+            out.push_back(r);
+    return out;
+}
+
+QColor gainColor(std::size_t flight)
+{
+    return kGainColors[flight % kGainColors.size()];
+}
+
+class IdentificationPart : public ReportPart {
+public:
+    void write(ReportContext& context) const override
+    {
+        ReportWriter& out = context.out;
+        out.section(m_prose, "3.3");
+        const std::vector<ident::FlightData> data = flightData(context);
+        if (!context.options.identification) {
+            out.missing(m_prose.text("3.3 switched off"));
+        } else if (data.empty()) {
+            out.missing(m_prose.text("3.3 no flights"));
+        } else {
+            ident::IdentificationRequest request;
+            request.flights = data;
+            request.structure = ident::parseStructure(context.options.identificationStructure);
+            request.mass = context.parameters.mass;
+            request.progress = [&context](int, int) {
+                context.progress.poll();
+                return true;
+            };
+            const ident::IdentificationResult id = ident::identify(request);
+            tables(out, id, ident::structureName(request.structure));
+            fits(out, id, data);
+            poleZeroMap(out, id);
+            residuals(out, id);
+            out.text(id.summary);
+            out.text(m_prose.text("3.3 against the root locus"));
+        }
+        context.progress.next();
+    }
+
+private:
+    /// The identification windows of the flights there are; a flight without one is noted.
+    static std::vector<ident::FlightData> flightData(ReportContext& context)
+    {
+        std::vector<ident::FlightData> data;
+        for (const RowFlight& f : context.flights) {
+            if (!f.record)
+                continue;
+            try {
+                const io::FlightWindow w = io::detectFlightWindow(*f.record);
+                data.push_back(ident::prepareFlight(*f.record, f.row.kp,
+                                                    experiment::table1Steps(f.row),
+                                                    w.identificationStart, w.identificationEnd));
+                data.back().name = f.row.flightFile;
+            } catch (const InputError& error) {
+                context.out.missing(f.row.flightFile + ": " + error.what());
+            }
+        }
+        return data;
+    }
+
+    /// The structure in words, the parameters, the per-flight table and the pole-zero CSV.
+    void tables(ReportWriter& out, const ident::IdentificationResult& id,
+                const std::string& structureName) const
+    {
+        const ProseFields structure = {{"structure", structureName}};
+        std::string text = m_prose.text(id.greyBox ? "3.3 grey box" : "3.3 per flight", structure);
+        if (id.innerLoop)
+            text += " " + m_prose.text("3.3 inner loop", {{"innerLoop", tfText(*id.innerLoop)}});
+        out.text(text);
+        if (id.greyBox) {
+            ReportTable p;
+            p.name = "ident_parameters";
+            p.title = "Identified parameters (± one standard deviation)";
+            p.headers = {"Parameter", "Value", "Std", "Unit"};
+            for (const auto& np : id.greyBox->params)
+                p.rows.push_back({np.name, num(np.value), num(np.std, 2), np.unit});
+            out.table(p);
+        }
+        ReportTable fl;
+        fl.note = "Identified poles with |s| < " + num(kDominantRadius) +
+                  " rad/s (the dominant ones); tables/ident_pole_zero.csv lists all.";
+        fl.name = "ident_flights";
+        fl.title = "Per flight: fit, closed-loop poles identified and predicted by the delay-free "
+                   "root locus";
+        fl.headers = {"k_p",
+                      "Fit [%]",
+                      "Residuals white",
+                      "Identified poles [1/s]",
+                      "ζ identified",
+                      "Root-locus poles [1/s]",
+                      "ζ root locus"};
+        for (const auto& f : id.flights)
+            fl.rows.push_back(
+                {num(f.kp), num(f.fitPercent, 3), f.residualAnalysis.whiteResiduals ? "yes" : "no",
+                 rootsText(dominantRoots(f.closedLoop.poles)), num(f.closedLoop.dampingRatio, 3),
+                 rootsText(f.closedLoop.rootLocusPoles),
+                 num(f.closedLoop.rootLocusDampingRatio, 3)});
+        out.table(fl);
+        ReportTable pz;
+        pz.name = "ident_pole_zero";
+        pz.title = "Pole-zero data of the identified closed loops";
+        pz.headers = {"k_p", "Kind", "Real [1/s]", "Imaginary [rad/s]"};
+        for (const auto& f : id.flights) {
+            const auto add = [&](const std::vector<Complex>& roots, const char* kind) {
+                for (const auto& r : roots)
+                    pz.rows.push_back({num(f.kp), kind, num(r.real()), num(r.imag())});
+            };
+            add(f.closedLoop.poles, "identified pole");
+            add(f.closedLoop.zeros, "zero");
+            add(f.closedLoop.rootLocusPoles, "root-locus pole");
+        }
+        // The CSV holds everything; the PDF shows the per-flight table above instead.
+        out.csvOnly(pz);
+    }
+
+    /// The identified model against each flight.
+    static void fits(ReportWriter& out, const ident::IdentificationResult& id,
+                     const std::vector<ident::FlightData>& data)
+    {
+        for (std::size_t i = 0; i < id.flights.size(); ++i) {
+            const ident::FlightIdentification& f = id.flights[i];
+            std::vector<double> t, measured, simulated;
+            if (f.greyBox) {
+                t = f.greyBox->time;
+                measured = f.greyBox->measured;
+                simulated = f.greyBox->simulated;
+            } else if (f.transferFunction) {
+                t = data[i].time;
+                measured = data[i].height;
+                simulated = f.transferFunction->simulated;
+            }
+            if (t.empty())
+                continue;
+            out.figure(
+                "ident_fit_kp_" + fileStem(f.kp),
+                "Identified model against the flight, k_p = " + num(f.kp) + " (fit " +
+                    num(f.fitPercent, 3) + " %)",
+                [&](widgets::PlotWidget& plot) {
+                    plot.setTitle(QString::fromStdString("Identification, k_p = " + num(f.kp)));
+                    plot.setAxisLabels({"Time t", "s"}, {"Height h", "m"});
+                    plot.addSeries(line("Real flight", t, measured, kOrange, Qt::SolidLine, 1.4));
+                    plot.addSeries(line("Identified model", t, simulated, kBlue));
+                    plot.setHomeRange(std::make_pair(t.front(), t.back()),
+                                      valueRange({&measured, &simulated}));
+                    plot.setLegendAlignment(Qt::AlignBottom | Qt::AlignRight);
+                },
+                kFigureHeight * 3 / 4);
+        }
+    }
+
+    /// Pole-zero map against the root locus of the identified delay-free inner loop.
+    static void poleZeroMap(ReportWriter& out, const ident::IdentificationResult& id)
+    {
+        std::optional<rlocus::RootLocus> innerLocus;
+        if (id.innerLoop) {
+            rlocus::RootLocusOptions options;
+            options.kMax = kInnerLocusGainFactor * experiment::table1().back().kp;
+            options.pointsHint = kLocusPoints;
+            innerLocus = rlocus::rootLocus(id.innerLoop->num, id.innerLoop->den, options);
+        }
+        std::vector<Complex> extent;
+        for (const auto& f : id.flights) {
+            for (const auto& p : dominantRoots(f.closedLoop.poles))
+                extent.push_back(p);
+            extent.insert(extent.end(), f.closedLoop.rootLocusPoles.begin(),
+                          f.closedLoop.rootLocusPoles.end());
+        }
+        const std::vector<Complex> zeros = id.flights.empty()
+                                               ? std::vector<Complex>{}
+                                               : dominantRoots(id.flights.front().closedLoop.zeros);
+        out.sPlaneFigure(
+            "ident_pole_zero",
+            "Pole-zero map of the identified closed loops (crosses, one colour per k_p) and the "
+            "poles the delay-free root locus predicts (diamonds)",
+            [&](widgets::RootLocusPlot& plot) {
+                setUpSPlane(plot, "Identified closed loops against the root locus", extent);
+                if (innerLocus)
+                    plot.addBranches(curvesOf(innerLocus->branches), "Root locus (no delay)", kGrey,
+                                     Qt::DashLine, 1.2);
+                for (std::size_t i = 0; i < id.flights.size(); ++i) {
+                    const auto& f = id.flights[i];
+                    const QString k = QString::fromStdString(num(f.kp));
+                    if (!f.closedLoop.poles.empty())
+                        plot.addPoles(f.closedLoop.poles, "Identified, k_p = " + k, gainColor(i));
+                    plot.addPoints(f.closedLoop.rootLocusPoles, "Root locus, k_p = " + k,
+                                   gainColor(i), MarkerShape::Diamond, 8.0);
+                }
+                plot.addZeros(zeros, "Zeros", kBrown);
+            });
+    }
+
+    /// Residual whiteness.
+    static void residuals(ReportWriter& out, const ident::IdentificationResult& id)
+    {
+        out.figure(
+            "ident_residuals", "Autocorrelation of the residuals per flight with the 99 % band",
+            [&](widgets::PlotWidget& plot) {
+                plot.setTitle("Residual autocorrelation");
+                plot.setAxisLabels({"Lag", "samples"}, {"Autocorrelation", ""});
+                double band = 0.0;
+                for (std::size_t i = 0; i < id.flights.size(); ++i) {
+                    const auto& ra = id.flights[i].residualAnalysis;
+                    std::vector<double> lags(ra.autoLags.begin(), ra.autoLags.end());
+                    plot.addSeries(line("k_p = " + QString::fromStdString(num(id.flights[i].kp)),
+                                        lags, ra.autocorrelation, gainColor(i)));
+                    band = std::max(band, ra.autocorrelationBand);
+                }
+                plot.addHorizontalLine(band, kGrey, Qt::DashLine);
+                plot.addHorizontalLine(-band, kGrey, Qt::DashLine);
+                plot.setHomeRange(std::nullopt, std::make_pair(-1.05, 1.05));
+            },
+            kFigureHeight * 3 / 4);
+    }
+
+    Prose m_prose{":/report/identification.md"};
+};
+
+} // namespace
+
+std::unique_ptr<ReportPart> identificationPart()
+{
+    return std::make_unique<IdentificationPart>();
+}
+
+} // namespace ardrone::report
