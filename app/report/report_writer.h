@@ -3,7 +3,7 @@
 /// the staging folder and the index's list of files; and the progress steps.
 #include "app/report/report_builder.h"
 #include "app/report/report_document.h"
-#include "app/report/report_figures.h"
+#include "app/report/report_figures.h" // also declares the plot widgets
 #include "app/report/report_table.h"
 
 #include <QString>
@@ -11,11 +11,6 @@
 #include <functional>
 #include <string>
 #include <vector>
-
-namespace ardrone::widgets {
-class PlotWidget;
-class RootLocusPlot;
-} // namespace ardrone::widgets
 
 namespace ardrone::report {
 
