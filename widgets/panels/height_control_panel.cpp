@@ -118,7 +118,13 @@ void HeightControlPanel::buildUi()
 {
     auto* outer = new QHBoxLayout(this);
     outer->setContentsMargins(4, 4, 4, 4);
+    outer->addWidget(buildControlsColumn());
+    outer->addWidget(buildResultsColumn(), 1);
+    connectControls();
+}
 
+QWidget* HeightControlPanel::buildControlsColumn()
+{
     // Left column: scheme, gains, the closed loop in words and numbers.
     auto* scroll = new QScrollArea(this);
     scroll->setWidgetResizable(true);
@@ -128,8 +134,18 @@ void HeightControlPanel::buildUi()
     auto* controls = new QWidget(scroll);
     auto* controlsLayout = new QVBoxLayout(controls);
     controlsLayout->setContentsMargins(0, 0, 6, 0);
+    controlsLayout->addWidget(buildSchemeBox(controls));
+    controlsLayout->addWidget(buildGainBox(controls));
+    controlsLayout->addWidget(buildLoopBox(controls));
+    controlsLayout->addWidget(buildNotesBox(controls));
+    controlsLayout->addStretch(1);
+    scroll->setWidget(controls);
+    return scroll;
+}
 
-    auto* schemeBox = new QGroupBox(tr("Scheme"), controls);
+QGroupBox* HeightControlPanel::buildSchemeBox(QWidget* parent)
+{
+    auto* schemeBox = new QGroupBox(tr("Scheme"), parent);
     auto* schemeLayout = new QVBoxLayout(schemeBox);
     m_scheme = new QComboBox(schemeBox);
     m_scheme->addItem(tr("Scheme 1 (Fig. 2): cascaded, inner speed loop"),
@@ -144,9 +160,12 @@ void HeightControlPanel::buildUi()
                              "numbers k_p, k_d, m, list its step characteristics and the "
                              "differences between the schemes"));
     schemeLayout->addWidget(m_compare);
-    controlsLayout->addWidget(schemeBox);
+    return schemeBox;
+}
 
-    auto* gainBox = new QGroupBox(tr("Gains and plant"), controls);
+QGroupBox* HeightControlPanel::buildGainBox(QWidget* parent)
+{
+    auto* gainBox = new QGroupBox(tr("Gains and plant"), parent);
     auto* gainForm = new QFormLayout(gainBox);
     auto gainRow = [&](QDoubleSpinBox*& spin, LogScaleSlider*& slider, const QString& label) {
         spin = new QDoubleSpinBox(gainBox);
@@ -203,9 +222,12 @@ void HeightControlPanel::buildUi()
     styleErrorLabel();
     m_error->setVisible(false);
     gainForm->addRow(m_error);
-    controlsLayout->addWidget(gainBox);
+    return gainBox;
+}
 
-    auto* loopBox = new QGroupBox(tr("Closed loop h / h_ref"), controls);
+QGroupBox* HeightControlPanel::buildLoopBox(QWidget* parent)
+{
+    auto* loopBox = new QGroupBox(tr("Closed loop h / h_ref"), parent);
     auto* loopLayout = new QVBoxLayout(loopBox);
     m_tfText = new QLabel(loopBox);
     m_tfText->setWordWrap(true);
@@ -221,9 +243,12 @@ void HeightControlPanel::buildUi()
     m_figures->setToolTip(tr("Closed-loop poles [rad/s], natural frequency w_n [rad/s], damping "
                              "ratio ζ [-] and (scheme 2) the zero −k_p/k_d [rad/s]"));
     loopLayout->addWidget(m_figures);
-    controlsLayout->addWidget(loopBox);
+    return loopBox;
+}
 
-    m_notesBox = new QGroupBox(tr("Scheme 1 vs scheme 2"), controls);
+QGroupBox* HeightControlPanel::buildNotesBox(QWidget* parent)
+{
+    m_notesBox = new QGroupBox(tr("Scheme 1 vs scheme 2"), parent);
     auto* notesLayout = new QVBoxLayout(m_notesBox);
     m_notes = new QLabel(m_notesBox);
     m_notes->setWordWrap(true);
@@ -231,11 +256,11 @@ void HeightControlPanel::buildUi()
     m_notes->setTextInteractionFlags(Qt::TextSelectableByMouse);
     m_notes->setToolTip(tr("Where the two schemes differ at the current gains"));
     notesLayout->addWidget(m_notes);
-    controlsLayout->addWidget(m_notesBox);
-    controlsLayout->addStretch(1);
-    scroll->setWidget(controls);
-    outer->addWidget(scroll);
+    return m_notesBox;
+}
 
+QWidget* HeightControlPanel::buildResultsColumn()
+{
     // Right: diagram, step plot, step characteristics.
     auto* right = new QWidget(this);
     auto* rightLayout = new QVBoxLayout(right);
@@ -253,7 +278,13 @@ void HeightControlPanel::buildUi()
     m_stepPlot->setMinimumHeight(240);
     rightLayout->addWidget(m_stepPlot, 1);
 
-    m_stepTable = new QTableWidget(2, ColumnCount, right);
+    rightLayout->addWidget(buildStepTable(right));
+    return right;
+}
+
+QTableWidget* HeightControlPanel::buildStepTable(QWidget* parent)
+{
+    m_stepTable = new QTableWidget(2, ColumnCount, parent);
     m_stepTable->setHorizontalHeaderLabels({tr("Rise time\n10–90 % [s]"), tr("Overshoot\n[%]"),
                                             tr("Settling time\n2 % band [s]"), tr("Peak time\n[s]"),
                                             tr("Peak\nh [m]"), tr("Steady state\nh [m]")});
@@ -275,9 +306,11 @@ void HeightControlPanel::buildUi()
             item->setTextAlignment(Qt::AlignCenter);
             m_stepTable->setItem(row, column, item);
         }
-    rightLayout->addWidget(m_stepTable);
-    outer->addWidget(right, 1);
+    return m_stepTable;
+}
 
+void HeightControlPanel::connectControls()
+{
     connect(m_scheme, &QComboBox::currentIndexChanged, this, [this] {
         if (m_syncing)
             return;

@@ -81,6 +81,16 @@ protected:
 
 private:
     void buildUi();
+    /// The scrolled left column: scheme, gains and plant, closed loop, scheme notes.
+    QWidget* buildControlsColumn();
+    QGroupBox* buildSchemeBox(QWidget* parent);
+    QGroupBox* buildGainBox(QWidget* parent);
+    QGroupBox* buildLoopBox(QWidget* parent);
+    QGroupBox* buildNotesBox(QWidget* parent);
+    /// The right column: block diagram, step plot, step-characteristics table.
+    QWidget* buildResultsColumn();
+    QTableWidget* buildStepTable(QWidget* parent);
+    void connectControls();
     int schemeNumber() const;
     /// A user edit of the gains: applied if valid, then userEdited.
     void editGains(double kp, double kd, bool kdEdited);
