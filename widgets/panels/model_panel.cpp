@@ -121,11 +121,39 @@ ModelPanel::ModelPanel(QWidget* parent) : QWidget(parent), m_parameters(model::d
     auto* outer = new QHBoxLayout(this);
     outer->setContentsMargins(4, 4, 4, 4);
     outer->addWidget(splitter);
+    splitter->addWidget(buildInputColumn());
+    splitter->addWidget(buildResultsColumn());
+    splitter->setStretchFactor(0, 0);
+    splitter->setStretchFactor(1, 1);
+    buildForcesPage();
+    buildEquilibriumPage();
+    buildLinearizationPage();
+    buildTransferFunctionPage();
+    connectControls();
+    showFormValues(m_parameters);
+    recompute();
+}
 
-    // Left: inputs.
+QWidget* ModelPanel::buildInputColumn()
+{
     auto* left = new QWidget;
     auto* leftLayout = new QVBoxLayout(left);
-    auto* parametersBox = new QGroupBox(tr("Parameters"), left);
+    leftLayout->addWidget(buildParametersBox(left));
+    leftLayout->addWidget(buildPointBox(left));
+    leftLayout->addStretch(1);
+
+    auto* leftScroll = new QScrollArea;
+    leftScroll->setWidget(left);
+    leftScroll->setWidgetResizable(true);
+    leftScroll->setFrameShape(QFrame::NoFrame);
+    leftScroll->setMinimumWidth(kParameterColumnWidth);
+    leftScroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    return leftScroll;
+}
+
+QGroupBox* ModelPanel::buildParametersBox(QWidget* parent)
+{
+    auto* parametersBox = new QGroupBox(tr("Parameters"), parent);
     auto* parametersLayout = new QVBoxLayout(parametersBox);
     m_form = new ParameterForm(parametersBox);
     buildForm();
@@ -141,9 +169,18 @@ ModelPanel::ModelPanel(QWidget* parent) : QWidget(parent), m_parameters(model::d
     fileRow->addWidget(saveButton);
     fileRow->addWidget(defaultsButton);
     parametersLayout->addLayout(fileRow);
-    leftLayout->addWidget(parametersBox);
+    connect(loadButton, &QPushButton::clicked, this, &ModelPanel::loadInteractive);
+    connect(saveButton, &QPushButton::clicked, this, &ModelPanel::saveInteractive);
+    connect(defaultsButton, &QPushButton::clicked, this, [this] {
+        setParameters(model::defaultParameters());
+        emit userEdited();
+    });
+    return parametersBox;
+}
 
-    auto* pointBox = new QGroupBox(tr("Configuration and linearization point"), left);
+QGroupBox* ModelPanel::buildPointBox(QWidget* parent)
+{
+    auto* pointBox = new QGroupBox(tr("Configuration and linearization point"), parent);
     auto* pointForm = new QFormLayout(pointBox);
     m_configuration = new QComboBox(pointBox);
     m_configuration->addItem(tr("plus (handout Fig. 1)"), QStringLiteral("plus"));
@@ -172,19 +209,11 @@ ModelPanel::ModelPanel(QWidget* parent) : QWidget(parent), m_parameters(model::d
                                  "every number of M, N, P, L, L^-1, x0, u0, A and B; the tooltip "
                                  "of each cell always shows it with the unit"));
     pointForm->addRow(tr("Tables:"), m_showSymbols);
-    leftLayout->addWidget(pointBox);
+    return pointBox;
+}
 
-    leftLayout->addStretch(1);
-
-    auto* leftScroll = new QScrollArea;
-    leftScroll->setWidget(left);
-    leftScroll->setWidgetResizable(true);
-    leftScroll->setFrameShape(QFrame::NoFrame);
-    leftScroll->setMinimumWidth(kParameterColumnWidth);
-    leftScroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-    splitter->addWidget(leftScroll);
-
-    // Right: results.
+QWidget* ModelPanel::buildResultsColumn()
+{
     auto* right = new QWidget;
     auto* rightLayout = new QVBoxLayout(right);
     rightLayout->setContentsMargins(0, 0, 0, 0);
@@ -195,31 +224,35 @@ ModelPanel::ModelPanel(QWidget* parent) : QWidget(parent), m_parameters(model::d
     rightLayout->addWidget(m_status);
     m_tabs = new QTabWidget(right);
     rightLayout->addWidget(m_tabs, 1);
-    splitter->addWidget(right);
-    splitter->setStretchFactor(0, 0);
-    splitter->setStretchFactor(1, 1);
+    return right;
+}
 
-    auto addPage = [this](const QString& title, const QString& toolTip) {
-        auto* page = new QWidget;
-        auto* layout = new QVBoxLayout(page);
-        auto* scroll = new QScrollArea;
-        scroll->setWidget(page);
-        scroll->setWidgetResizable(true);
-        scroll->setFrameShape(QFrame::NoFrame);
-        m_tabs->setTabToolTip(m_tabs->addTab(scroll, title), toolTip);
-        return layout;
-    };
-    auto addTable = [this](QVBoxLayout* layout, const QString& name, const QString& html) {
-        auto* label = equationLabel(html, nullptr);
-        layout->addWidget(label);
-        auto* table = new MatrixTable;
-        table->setObjectName(name);
-        table->setSizePolicy(QSizePolicy::Maximum, QSizePolicy::Maximum);
-        layout->addWidget(table, 0, Qt::AlignLeft);
-        m_tables.emplace_back(name, table);
-        return label;
-    };
+QVBoxLayout* ModelPanel::addPage(const QString& title, const QString& toolTip)
+{
+    auto* page = new QWidget;
+    auto* layout = new QVBoxLayout(page);
+    auto* scroll = new QScrollArea;
+    scroll->setWidget(page);
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    m_tabs->setTabToolTip(m_tabs->addTab(scroll, title), toolTip);
+    return layout;
+}
 
+QLabel* ModelPanel::addTable(QVBoxLayout* layout, const QString& name, const QString& html)
+{
+    auto* label = equationLabel(html, nullptr);
+    layout->addWidget(label);
+    auto* table = new MatrixTable;
+    table->setObjectName(name);
+    table->setSizePolicy(QSizePolicy::Maximum, QSizePolicy::Maximum);
+    layout->addWidget(table, 0, Qt::AlignLeft);
+    m_tables.emplace_back(name, table);
+    return label;
+}
+
+void ModelPanel::buildForcesPage()
+{
     QVBoxLayout* forcesPage = addPage(
         tr("Forces and torques (2.1-2.3)"),
         tr("M, N, P (f = M f_g + N f_T, n = P f_T), L and L^-1 (u = L f_T) with the rotor layout"));
@@ -253,7 +286,10 @@ ModelPanel::ModelPanel(QWidget* parent) : QWidget(parent), m_parameters(model::d
     m_forcesSymbols = equationLabel(QString(), nullptr);
     forces->addWidget(m_forcesSymbols);
     forces->addStretch(1);
+}
 
+void ModelPanel::buildEquilibriumPage()
+{
     QVBoxLayout* equilibrium =
         addPage(tr("Equilibrium (2.6)"), tr("Hover state x0 and input u0 at yaw psi0"));
     addTable(equilibrium, QStringLiteral("x0"),
@@ -262,7 +298,10 @@ ModelPanel::ModelPanel(QWidget* parent) : QWidget(parent), m_parameters(model::d
     addTable(equilibrium, QStringLiteral("u0"),
              tr("<b>u</b><sub>0</sub> = [m g; 0; 0; 0]: thrust balances weight, no torque."));
     equilibrium->addStretch(1);
+}
 
+void ModelPanel::buildLinearizationPage()
+{
     QVBoxLayout* linear = addPage(tr("Linearization A, B (2.7)"),
                                   tr("delta_x_dot = A delta_x + B delta_u about hover"));
     addTable(linear, QStringLiteral("A"),
@@ -274,7 +313,10 @@ ModelPanel::ModelPanel(QWidget* parent) : QWidget(parent), m_parameters(model::d
     m_linearSymbols = equationLabel(QString(), nullptr);
     linear->addWidget(m_linearSymbols);
     linear->addStretch(1);
+}
 
+void ModelPanel::buildTransferFunctionPage()
+{
     QVBoxLayout* transfer = addPage(
         tr("Transfer functions (2.8, 2.9)"),
         tr("G_phi, G_theta, G_psi, G_x, G_y, G_z, symbolic and numeric, and their relations"));
@@ -282,7 +324,10 @@ ModelPanel::ModelPanel(QWidget* parent) : QWidget(parent), m_parameters(model::d
     m_transferFunctions->setTextFormat(Qt::RichText);
     transfer->addWidget(m_transferFunctions);
     transfer->addStretch(1);
+}
 
+void ModelPanel::connectControls()
+{
     connect(m_form, &ParameterForm::edited, this, &ModelPanel::onEdited);
     connect(m_configuration, qOverload<int>(&QComboBox::currentIndexChanged), this,
             &ModelPanel::onEdited);
@@ -301,15 +346,6 @@ ModelPanel::ModelPanel(QWidget* parent) : QWidget(parent), m_parameters(model::d
         for (const auto& entry : m_tables)
             entry.second->setSymbolicVisible(visible);
     });
-    connect(loadButton, &QPushButton::clicked, this, &ModelPanel::loadInteractive);
-    connect(saveButton, &QPushButton::clicked, this, &ModelPanel::saveInteractive);
-    connect(defaultsButton, &QPushButton::clicked, this, [this] {
-        setParameters(model::defaultParameters());
-        emit userEdited();
-    });
-
-    showFormValues(m_parameters);
-    recompute();
 }
 
 void ModelPanel::buildForm()
@@ -391,7 +427,16 @@ void ModelPanel::onEdited()
 
 void ModelPanel::recompute()
 {
-    // 1. The candidate: typed numbers, the last valid value where a field is not a number.
+    const model::QuadrotorParameters candidate = candidateParameters();
+    if (!showFieldErrors(candidate))
+        return;
+    m_parameters = candidate;
+    showModel();
+}
+
+model::QuadrotorParameters ModelPanel::candidateParameters() const
+{
+    // The candidate: typed numbers, the last valid value where a field is not a number.
     const auto number = [this](const char* key, double fallback) {
         return m_form->value(QString::fromLatin1(key)).value_or(fallback);
     };
@@ -409,8 +454,12 @@ void ModelPanel::recompute()
     candidate.configuration = m_configuration->currentData().toString() == QLatin1String("plus")
                                   ? model::RotorConfiguration::Plus
                                   : model::RotorConfiguration::X;
+    return candidate;
+}
 
-    // 2. Each field checked by the core on its own, so every bad field shows its error.
+bool ModelPanel::showFieldErrors(const model::QuadrotorParameters& candidate)
+{
+    // Each field checked by the core on its own, so every bad field shows its error.
     m_form->clearErrors();
     bool valid = m_form->allNumbers();
     QStringList general; // errors that name no field of the form
@@ -443,18 +492,20 @@ void ModelPanel::recompute()
                      tr("Some parameters are not valid (see the red messages): the "
                         "results below are still those of the last valid model.") +
                          (general.isEmpty() ? QString() : "<br>" + general.join("<br>"))));
-        return;
+        return false;
     }
-    m_parameters = candidate;
+    return true;
+}
 
-    // 3. Everything the panel shows, from the core.
+void ModelPanel::showModel()
+{
+    // Everything the panel shows, from the core.
     try {
         const model::QuadrotorParameters& p = m_parameters;
         const model::StateVector state = m_state->currentData().toString() == QLatin1String("x1")
                                              ? model::StateVector::X1
                                              : model::StateVector::X;
         const model::Equilibrium eq = model::hoverEquilibrium(p, Eigen::Vector3d::Zero(), yaw());
-        const Eigen::Vector3d lambda0 = eq.x0.segment<3>(model::index::Phi);
         const model::LinearModel lin = model::hoverLinearization(p, eq, state);
         const model::HoverTransferFunctions tf = model::hoverTransferFunctions(p, lin);
 
@@ -465,88 +516,9 @@ void ModelPanel::recompute()
                "in "
                "{I}.")
                 .arg(yaw(), 0, 'g', 4));
-        // Numbers from the numeric core, symbols (and labels, units) from the symbolic one.
-        const model::SymbolicModel symbolic = model::symbolicModel(p, state);
-        table(QStringLiteral("M"))->setMatrix(model::gravityForceMatrix(lambda0), symbolic.Mhover);
-        table(QStringLiteral("N"))->setMatrix(model::thrustForceMatrix(), symbolic.N);
-        table(QStringLiteral("P"))->setMatrix(model::torqueMatrix(p), symbolic.P);
-        table(QStringLiteral("L"))->setMatrix(model::inputMatrix(p), symbolic.L);
-        table(QStringLiteral("L_inv"))->setMatrix(model::inputMatrixInverse(p), symbolic.Linv);
-        table(QStringLiteral("x0"))->setMatrix(eq.state(state), symbolic.x0);
-        table(QStringLiteral("u0"))->setMatrix(eq.u0, symbolic.u0);
-        table(QStringLiteral("A"))->setMatrix(lin.A, symbolic.A);
-        table(QStringLiteral("B"))->setMatrix(lin.B, symbolic.B);
-        // The general M = R(lambda)^T (any attitude), row by row, on the caption above it.
-        QStringList generalRows;
-        for (const std::vector<std::string>& row : symbolic.M.entries) {
-            QStringList entries;
-            for (const std::string& entry : row)
-                entries << MatrixTable::displaySymbolic(entry);
-            generalRows << QStringLiteral("[ ") + entries.join(QStringLiteral(",   ")) +
-                               QStringLiteral(" ]");
-        }
-        m_mCaption->setToolTip(tr("M = R(λ)ᵀ for any attitude λ = [φ; θ; ψ] (dimensionless):\n%1")
-                                   .arg(generalRows.join(QLatin1Char('\n'))));
-        const QString legend = symbolLegend(symbolic, p);
-        m_forcesSymbols->setText(legend);
-        m_linearSymbols->setText(legend);
-
-        // Transfer functions: definition, symbolic, numeric.
-        struct Row {
-            const char* name;
-            const char* definition;
-            const model::RationalFunction* f;
-        };
-        const Row rows[] = {{"G<sub>φ</sub>", "Φ(s)/N<sub>x</sub>(s)", &tf.phi},
-                            {"G<sub>θ</sub>", "Θ(s)/N<sub>y</sub>(s)", &tf.theta},
-                            {"G<sub>ψ</sub>", "Ψ(s)/N<sub>z</sub>(s)", &tf.psi},
-                            {"G<sub>x</sub>", "X(s)/N<sub>y</sub>(s)", &tf.x},
-                            {"G<sub>y</sub>", "Y(s)/N<sub>x</sub>(s)", &tf.y},
-                            {"G<sub>z</sub>", "Z(s)/T(s)", &tf.z},
-                            {"X/N<sub>x</sub>", "coupling", &tf.xFromNx},
-                            {"Y/N<sub>y</sub>", "coupling", &tf.yFromNy}};
-        QString html =
-            tr("<p>Transfer functions of the linearization about hover, state %1, "
-               "ψ<sub>0</sub> = %2 rad%3.</p>")
-                .arg(m_state->currentData().toString())
-                .arg(yaw(), 0, 'g', 4)
-                .arg(p.inertiaIsDiagonal() ? QString()
-                                           : tr(" (J is not diagonal: 2.8 assumes it is)"));
-        html += QStringLiteral("<table cellspacing='0' cellpadding='5' border='1' "
-                               "style='border-collapse:collapse'>");
-        html += tr("<tr><th>Transfer function</th><th>Definition</th><th>Symbolic</th>"
-                   "<th>Numeric</th></tr>");
-        for (const Row& row : rows)
-            html +=
-                QStringLiteral("<tr><td>%1</td><td>%2</td><td><tt>%3</tt></td>"
-                               "<td><tt>%4</tt></td></tr>")
-                    .arg(QString::fromUtf8(row.name), QString::fromUtf8(row.definition),
-                         QString::fromStdString(row.f->text).toHtmlEscaped(), rationalHtml(*row.f));
-        html += QStringLiteral("</table>");
-        html += tr("<p><b>Relations (2.9)</b><br><tt>%1</tt><br><tt>%2</tt></p><p>%3</p>")
-                    .arg(QString::fromStdString(tf.yVersusPhi).toHtmlEscaped(),
-                         QString::fromStdString(tf.xVersusTheta).toHtmlEscaped(),
-                         QString::fromStdString(tf.interpretation).toHtmlEscaped());
-        m_transferFunctions->setText(html);
-
-        // Rotor layout: from the core's rotor positions and torque signs. A reaction torque
-        // +c f_i along z_B (down) means the rotor spins about -z_B: counter-clockwise from above.
-        const model::Matrix34 positions = model::rotorPositions(p);
-        const model::Vector4 signs = model::rotorTorqueSigns();
-        std::vector<RotorDrawing> drawing;
-        for (int i = 0; i < 4; ++i)
-            drawing.push_back(
-                {QPointF(positions(0, i), positions(1, i)), signs(i) * p.torqueCoefficient > 0.0});
-        const bool plus = p.configuration == model::RotorConfiguration::Plus;
-        m_layout->setRotors(drawing, plus ? tr("plus configuration") : tr("x configuration"));
-        m_layoutCaption->setText(
-            plus ? tr("Numbering of handout Fig. 1: rotor 1 at +x<sub>B</sub> (front), 2 at "
-                      "−y<sub>B</sub> (left), 3 at −x<sub>B</sub> (back), 4 at +y<sub>B</sub> "
-                      "(right). Rotors 1 and 3 have reaction torque +c f<sub>i</sub> along "
-                      "z<sub>B</sub>, 2 and 4 −c f<sub>i</sub>.")
-                 : tr("The plus layout turned by 45° about z<sub>B</sub>: rotor 1 front-right, "
-                      "2 front-left, 3 rear-left, 4 rear-right. Rotors 1 and 3 have reaction "
-                      "torque +c f<sub>i</sub> along z<sub>B</sub>, 2 and 4 −c f<sub>i</sub>."));
+        showMatrices(p, state, eq, lin);
+        m_transferFunctions->setText(transferFunctionHtml(p, tf));
+        showRotorLayout(p);
         m_status->setText(
             tr("Model of %1 kg, %2 configuration: every table below follows the "
                "parameters as you type.")
@@ -557,6 +529,99 @@ void ModelPanel::recompute()
                               .arg(errorTextColor(palette()).name(),
                                    QString::fromUtf8(error.what()).toHtmlEscaped()));
     }
+}
+
+void ModelPanel::showMatrices(const model::QuadrotorParameters& p, model::StateVector state,
+                              const model::Equilibrium& eq, const model::LinearModel& lin)
+{
+    const Eigen::Vector3d lambda0 = eq.x0.segment<3>(model::index::Phi);
+    // Numbers from the numeric core, symbols (and labels, units) from the symbolic one.
+    const model::SymbolicModel symbolic = model::symbolicModel(p, state);
+    table(QStringLiteral("M"))->setMatrix(model::gravityForceMatrix(lambda0), symbolic.Mhover);
+    table(QStringLiteral("N"))->setMatrix(model::thrustForceMatrix(), symbolic.N);
+    table(QStringLiteral("P"))->setMatrix(model::torqueMatrix(p), symbolic.P);
+    table(QStringLiteral("L"))->setMatrix(model::inputMatrix(p), symbolic.L);
+    table(QStringLiteral("L_inv"))->setMatrix(model::inputMatrixInverse(p), symbolic.Linv);
+    table(QStringLiteral("x0"))->setMatrix(eq.state(state), symbolic.x0);
+    table(QStringLiteral("u0"))->setMatrix(eq.u0, symbolic.u0);
+    table(QStringLiteral("A"))->setMatrix(lin.A, symbolic.A);
+    table(QStringLiteral("B"))->setMatrix(lin.B, symbolic.B);
+    // The general M = R(lambda)^T (any attitude), row by row, on the caption above it.
+    QStringList generalRows;
+    for (const std::vector<std::string>& row : symbolic.M.entries) {
+        QStringList entries;
+        for (const std::string& entry : row)
+            entries << MatrixTable::displaySymbolic(entry);
+        generalRows << QStringLiteral("[ ") + entries.join(QStringLiteral(",   ")) +
+                           QStringLiteral(" ]");
+    }
+    m_mCaption->setToolTip(tr("M = R(λ)ᵀ for any attitude λ = [φ; θ; ψ] (dimensionless):\n%1")
+                               .arg(generalRows.join(QLatin1Char('\n'))));
+    const QString legend = symbolLegend(symbolic, p);
+    m_forcesSymbols->setText(legend);
+    m_linearSymbols->setText(legend);
+}
+
+QString ModelPanel::transferFunctionHtml(const model::QuadrotorParameters& p,
+                                         const model::HoverTransferFunctions& tf) const
+{
+    // Transfer functions: definition, symbolic, numeric.
+    struct Row {
+        const char* name;
+        const char* definition;
+        const model::RationalFunction* f;
+    };
+    const Row rows[] = {{"G<sub>φ</sub>", "Φ(s)/N<sub>x</sub>(s)", &tf.phi},
+                        {"G<sub>θ</sub>", "Θ(s)/N<sub>y</sub>(s)", &tf.theta},
+                        {"G<sub>ψ</sub>", "Ψ(s)/N<sub>z</sub>(s)", &tf.psi},
+                        {"G<sub>x</sub>", "X(s)/N<sub>y</sub>(s)", &tf.x},
+                        {"G<sub>y</sub>", "Y(s)/N<sub>x</sub>(s)", &tf.y},
+                        {"G<sub>z</sub>", "Z(s)/T(s)", &tf.z},
+                        {"X/N<sub>x</sub>", "coupling", &tf.xFromNx},
+                        {"Y/N<sub>y</sub>", "coupling", &tf.yFromNy}};
+    QString html =
+        tr("<p>Transfer functions of the linearization about hover, state %1, "
+           "ψ<sub>0</sub> = %2 rad%3.</p>")
+            .arg(m_state->currentData().toString())
+            .arg(yaw(), 0, 'g', 4)
+            .arg(p.inertiaIsDiagonal() ? QString() : tr(" (J is not diagonal: 2.8 assumes it is)"));
+    html += QStringLiteral("<table cellspacing='0' cellpadding='5' border='1' "
+                           "style='border-collapse:collapse'>");
+    html += tr("<tr><th>Transfer function</th><th>Definition</th><th>Symbolic</th>"
+               "<th>Numeric</th></tr>");
+    for (const Row& row : rows)
+        html += QStringLiteral("<tr><td>%1</td><td>%2</td><td><tt>%3</tt></td>"
+                               "<td><tt>%4</tt></td></tr>")
+                    .arg(QString::fromUtf8(row.name), QString::fromUtf8(row.definition),
+                         QString::fromStdString(row.f->text).toHtmlEscaped(), rationalHtml(*row.f));
+    html += QStringLiteral("</table>");
+    html += tr("<p><b>Relations (2.9)</b><br><tt>%1</tt><br><tt>%2</tt></p><p>%3</p>")
+                .arg(QString::fromStdString(tf.yVersusPhi).toHtmlEscaped(),
+                     QString::fromStdString(tf.xVersusTheta).toHtmlEscaped(),
+                     QString::fromStdString(tf.interpretation).toHtmlEscaped());
+    return html;
+}
+
+void ModelPanel::showRotorLayout(const model::QuadrotorParameters& p)
+{
+    // Rotor layout: from the core's rotor positions and torque signs. A reaction torque
+    // +c f_i along z_B (down) means the rotor spins about -z_B: counter-clockwise from above.
+    const model::Matrix34 positions = model::rotorPositions(p);
+    const model::Vector4 signs = model::rotorTorqueSigns();
+    std::vector<RotorDrawing> drawing;
+    for (int i = 0; i < 4; ++i)
+        drawing.push_back(
+            {QPointF(positions(0, i), positions(1, i)), signs(i) * p.torqueCoefficient > 0.0});
+    const bool plus = p.configuration == model::RotorConfiguration::Plus;
+    m_layout->setRotors(drawing, plus ? tr("plus configuration") : tr("x configuration"));
+    m_layoutCaption->setText(
+        plus ? tr("Numbering of handout Fig. 1: rotor 1 at +x<sub>B</sub> (front), 2 at "
+                  "−y<sub>B</sub> (left), 3 at −x<sub>B</sub> (back), 4 at +y<sub>B</sub> "
+                  "(right). Rotors 1 and 3 have reaction torque +c f<sub>i</sub> along "
+                  "z<sub>B</sub>, 2 and 4 −c f<sub>i</sub>.")
+             : tr("The plus layout turned by 45° about z<sub>B</sub>: rotor 1 front-right, "
+                  "2 front-left, 3 rear-left, 4 rear-right. Rotors 1 and 3 have reaction "
+                  "torque +c f<sub>i</sub> along z<sub>B</sub>, 2 and 4 −c f<sub>i</sub>."));
 }
 
 MatrixTable* ModelPanel::table(const QString& name) const

@@ -9,8 +9,17 @@
 class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
+class QGroupBox;
 class QLabel;
 class QTabWidget;
+class QVBoxLayout;
+
+namespace ardrone::model {
+struct Equilibrium;
+struct HoverTransferFunctions;
+struct LinearModel;
+enum class StateVector;
+} // namespace ardrone::model
 
 namespace ardrone::widgets {
 
@@ -61,9 +70,32 @@ signals:
     void userEdited();
 
 private:
+    QWidget* buildInputColumn();
+    QGroupBox* buildParametersBox(QWidget* parent);
+    QGroupBox* buildPointBox(QWidget* parent);
+    QWidget* buildResultsColumn();
+    /// A scrolled tab of m_tabs; its layout.
+    QVBoxLayout* addPage(const QString& title, const QString& toolTip);
+    /// A caption (returned) and the MatrixTable `name` below it.
+    QLabel* addTable(QVBoxLayout* layout, const QString& name, const QString& html);
+    void buildForcesPage();
+    void buildEquilibriumPage();
+    void buildLinearizationPage();
+    void buildTransferFunctionPage();
+    void connectControls();
     void buildForm();
     void onEdited();
     void recompute();
+    model::QuadrotorParameters candidateParameters() const;
+    /// Marks every field the core refuses; false (status says so) if any is refused.
+    bool showFieldErrors(const model::QuadrotorParameters& candidate);
+    /// Tables, transfer functions and rotor layout of m_parameters.
+    void showModel();
+    void showMatrices(const model::QuadrotorParameters& p, model::StateVector state,
+                      const model::Equilibrium& eq, const model::LinearModel& lin);
+    QString transferFunctionHtml(const model::QuadrotorParameters& p,
+                                 const model::HoverTransferFunctions& tf) const;
+    void showRotorLayout(const model::QuadrotorParameters& p);
     void showFormValues(const model::QuadrotorParameters& parameters);
     void loadInteractive();
     void saveInteractive();
