@@ -214,13 +214,13 @@ float floatFromInt32Bits(std::int32_t bits)
 std::string AtCommandEncoder::finish(std::string& text)
 {
     text.push_back(kTerminator);
-    ++next_;
+    ++m_next;
     return std::move(text);
 }
 
 std::string AtCommandEncoder::ref(RefAction action)
 {
-    std::string text = begin("REF", next_);
+    std::string text = begin("REF", m_next);
     text.push_back(',');
     appendInt(text, refArgument(action));
     return finish(text);
@@ -231,7 +231,7 @@ std::string AtCommandEncoder::pcmd(bool progressive, float roll, float pitch, fl
     const float values[] = {
         checkedFraction("PCMD", "roll", roll), checkedFraction("PCMD", "pitch", pitch),
         checkedFraction("PCMD", "gaz", gaz), checkedFraction("PCMD", "yaw", yaw)};
-    std::string text = begin("PCMD", next_);
+    std::string text = begin("PCMD", m_next);
     text.push_back(',');
     appendInt(text, progressive ? kPcmdProgressive : 0);
     for (float value : values) {
@@ -250,7 +250,7 @@ std::string AtCommandEncoder::pcmdMag(bool progressive, float roll, float pitch,
                             checkedFraction("PCMD_MAG", "yaw", yaw),
                             checkedFraction("PCMD_MAG", "psi", psi),
                             checkedFraction("PCMD_MAG", "psi accuracy", psiAccuracy)};
-    std::string text = begin("PCMD_MAG", next_);
+    std::string text = begin("PCMD_MAG", m_next);
     text.push_back(',');
     appendInt(text, progressive ? kPcmdProgressive : 0);
     for (float value : values) {
@@ -262,7 +262,7 @@ std::string AtCommandEncoder::pcmdMag(bool progressive, float roll, float pitch,
 
 std::string AtCommandEncoder::ftrim()
 {
-    std::string text = begin("FTRIM", next_);
+    std::string text = begin("FTRIM", m_next);
     return finish(text);
 }
 
@@ -272,7 +272,7 @@ std::string AtCommandEncoder::config(std::string_view key, std::string_view valu
         throw InputError("AT*CONFIG key must not be empty");
     checkString("key", key);
     checkString("value", value);
-    std::string text = begin("CONFIG", next_);
+    std::string text = begin("CONFIG", m_next);
     text.append(",\"").append(key).append("\",\"").append(value).append("\"");
     if (text.size() + 1 > kMaxAtDatagramSize)
         throw InputError("AT*CONFIG for key \"" + std::string(key) + "\" is " +
@@ -283,7 +283,7 @@ std::string AtCommandEncoder::config(std::string_view key, std::string_view valu
 
 std::string AtCommandEncoder::ctrl(CtrlMode mode, std::int32_t argument)
 {
-    std::string text = begin("CTRL", next_);
+    std::string text = begin("CTRL", m_next);
     text.push_back(',');
     appendInt(text, std::int32_t(mode));
     text.push_back(',');
@@ -293,7 +293,7 @@ std::string AtCommandEncoder::ctrl(CtrlMode mode, std::int32_t argument)
 
 std::string AtCommandEncoder::comwdg()
 {
-    std::string text = begin("COMWDG", next_);
+    std::string text = begin("COMWDG", m_next);
     return finish(text);
 }
 
@@ -301,7 +301,7 @@ std::string AtCommandEncoder::calib(std::int32_t device)
 {
     if (device < 0)
         throw InputError("AT*CALIB device must be >= 0, got " + std::to_string(device));
-    std::string text = begin("CALIB", next_);
+    std::string text = begin("CALIB", m_next);
     text.push_back(',');
     appendInt(text, device);
     return finish(text);

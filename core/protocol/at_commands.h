@@ -67,9 +67,9 @@ public:
     static constexpr std::uint32_t kFirstSequence = 1;
 
     /// The sequence number the next command gets.
-    std::uint32_t nextSequence() const { return next_; }
+    std::uint32_t nextSequence() const { return m_next; }
     /// Start again at kFirstSequence (the drone resets its counter on seq 1).
-    void reset() { next_ = kFirstSequence; }
+    void reset() { m_next = kFirstSequence; }
 
     /// `AT*REF=seq,bits\r`.
     std::string ref(RefAction action);
@@ -97,7 +97,7 @@ public:
 
 private:
     std::string finish(std::string& text);
-    std::uint32_t next_ = kFirstSequence;
+    std::uint32_t m_next = kFirstSequence;
 };
 
 /// Packs complete commands, in order, into datagrams of at most \p maxSize bytes, never

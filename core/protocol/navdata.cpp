@@ -171,51 +171,51 @@ NavdataPacket decodeNavdata(const std::uint8_t* data, std::size_t size,
 
 NavdataPacket NavdataReceiver::receive(const std::uint8_t* data, std::size_t size)
 {
-    NavdataPacket packet = decodeNavdata(data, size, options_);
+    NavdataPacket packet = decodeNavdata(data, size, m_options);
     if (!packet.ok()) {
-        ++rejected_[std::size_t(packet.reject)];
+        ++m_rejected[std::size_t(packet.reject)];
         return packet;
     }
-    if (lastSequence_ && packet.sequence <= *lastSequence_) {
-        const bool farBehind = *lastSequence_ - packet.sequence >= kRestartGap;
-        const bool stuck = oldInARow_ + 1 >= kResyncAfter;
+    if (m_lastSequence && packet.sequence <= *m_lastSequence) {
+        const bool farBehind = *m_lastSequence - packet.sequence >= kRestartGap;
+        const bool stuck = m_oldInARow + 1 >= kResyncAfter;
         if (!farBehind && !stuck) {
-            ++oldInARow_;
-            ++rejected_[std::size_t(NavdataReject::OldSequence)];
+            ++m_oldInARow;
+            ++m_rejected[std::size_t(NavdataReject::OldSequence)];
             packet.reject = NavdataReject::OldSequence;
             packet.rejectOffset = 8;
             return packet;
         }
-        ++restarts_;
-    } else if (lastSequence_) {
-        missed_ += packet.sequence - *lastSequence_ - 1;
+        ++m_restarts;
+    } else if (m_lastSequence) {
+        m_missed += packet.sequence - *m_lastSequence - 1;
     }
-    oldInARow_ = 0;
-    lastSequence_ = packet.sequence;
-    ++accepted_;
+    m_oldInARow = 0;
+    m_lastSequence = packet.sequence;
+    ++m_accepted;
     return packet;
 }
 
 void NavdataReceiver::reset()
 {
-    lastSequence_.reset();
-    accepted_ = 0;
-    missed_ = 0;
-    restarts_ = 0;
-    oldInARow_ = 0;
-    rejected_.fill(0);
+    m_lastSequence.reset();
+    m_accepted = 0;
+    m_missed = 0;
+    m_restarts = 0;
+    m_oldInARow = 0;
+    m_rejected.fill(0);
 }
 
 std::uint64_t NavdataReceiver::rejected(NavdataReject reason) const
 {
     const std::size_t index = std::size_t(reason);
-    return index < rejected_.size() ? rejected_[index] : 0;
+    return index < m_rejected.size() ? m_rejected[index] : 0;
 }
 
 std::uint64_t NavdataReceiver::rejectedTotal() const
 {
     std::uint64_t total = 0;
-    for (std::uint64_t count : rejected_)
+    for (std::uint64_t count : m_rejected)
         total += count;
     return total;
 }

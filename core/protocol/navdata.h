@@ -64,15 +64,15 @@ public:
     };
 
     constexpr DroneState() = default;
-    constexpr explicit DroneState(std::uint32_t bits) : bits_(bits) {}
+    constexpr explicit DroneState(std::uint32_t bits) : m_bits(bits) {}
 
-    constexpr std::uint32_t bits() const { return bits_; }
-    constexpr bool test(Bit bit) const { return (bits_ >> unsigned(bit)) & 1u; }
+    constexpr std::uint32_t bits() const { return m_bits; }
+    constexpr bool test(Bit bit) const { return (m_bits >> unsigned(bit)) & 1u; }
     /// A copy with \p bit set to \p on.
     constexpr DroneState with(Bit bit, bool on = true) const
     {
         const std::uint32_t mask = std::uint32_t(1u) << unsigned(bit);
-        return DroneState(on ? (bits_ | mask) : (bits_ & ~mask));
+        return DroneState(on ? (m_bits | mask) : (m_bits & ~mask));
     }
 
     constexpr bool flying() const { return test(Flying); }
@@ -91,11 +91,11 @@ public:
     constexpr bool comWatchdog() const { return test(ComWatchdog); }
     constexpr bool emergency() const { return test(Emergency); }
 
-    friend constexpr bool operator==(DroneState a, DroneState b) { return a.bits_ == b.bits_; }
-    friend constexpr bool operator!=(DroneState a, DroneState b) { return a.bits_ != b.bits_; }
+    friend constexpr bool operator==(DroneState a, DroneState b) { return a.m_bits == b.m_bits; }
+    friend constexpr bool operator!=(DroneState a, DroneState b) { return a.m_bits != b.m_bits; }
 
 private:
-    std::uint32_t bits_ = 0;
+    std::uint32_t m_bits = 0;
 };
 
 /// Major control state: high u16 of the demo option's ctrl_state (SDK CTRL_STATES).
@@ -232,7 +232,7 @@ public:
     /// This many consecutive OldSequence rejects mean the drone restarted.
     static constexpr std::uint32_t kResyncAfter = 10;
 
-    explicit NavdataReceiver(NavdataDecodeOptions options = {}) : options_(options) {}
+    explicit NavdataReceiver(NavdataDecodeOptions options = {}) : m_options(options) {}
 
     /// Decodes, checks the sequence, updates the counters. The result's reject is OldSequence
     /// for a packet that decoded but came out of order.
@@ -241,22 +241,22 @@ public:
     /// Forget the last sequence and zero every counter.
     void reset();
 
-    std::optional<std::uint32_t> lastSequence() const { return lastSequence_; }
-    std::uint64_t accepted() const { return accepted_; }
+    std::optional<std::uint32_t> lastSequence() const { return m_lastSequence; }
+    std::uint64_t accepted() const { return m_accepted; }
     std::uint64_t rejected(NavdataReject reason) const;
     std::uint64_t rejectedTotal() const;
     /// Packets never seen, from sequence gaps between accepted packets.
-    std::uint64_t missedPackets() const { return missed_; }
-    std::uint64_t sequenceRestarts() const { return restarts_; }
+    std::uint64_t missedPackets() const { return m_missed; }
+    std::uint64_t sequenceRestarts() const { return m_restarts; }
 
 private:
-    NavdataDecodeOptions options_;
-    std::optional<std::uint32_t> lastSequence_;
-    std::uint64_t accepted_ = 0;
-    std::uint64_t missed_ = 0;
-    std::uint64_t restarts_ = 0;
-    std::uint32_t oldInARow_ = 0;
-    std::array<std::uint64_t, kNavdataRejectCount> rejected_{};
+    NavdataDecodeOptions m_options;
+    std::optional<std::uint32_t> m_lastSequence;
+    std::uint64_t m_accepted = 0;
+    std::uint64_t m_missed = 0;
+    std::uint64_t m_restarts = 0;
+    std::uint32_t m_oldInARow = 0;
+    std::array<std::uint64_t, kNavdataRejectCount> m_rejected{};
 };
 
 /// What encodeNavdata writes.
