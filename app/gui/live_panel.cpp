@@ -6,12 +6,14 @@
 #include "core/common/error.h"
 #include "core/experiment/step_experiments.h"
 #include "core/protocol/drone_defaults.h"
+#include "widgets/common/message_colors.h"
 #include "widgets/plot/plot_widget.h"
 
 #include <QComboBox>
 #include <QDateTime>
 #include <QDir>
 #include <QDoubleSpinBox>
+#include <QEvent>
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
@@ -258,8 +260,10 @@ QWidget* LivePanel::buildFlightBox()
     buttons->addWidget(m_land);
     form->addRow(buttons);
     m_emergency = new QPushButton(tr("EMERGENCY STOP  (Ctrl+Space)"));
-    m_emergency->setStyleSheet(QStringLiteral(
-        "QPushButton { background: #c62828; color: white; font-weight: bold; padding: 8px; }"));
+    m_emergency->setStyleSheet(
+        QStringLiteral(
+            "QPushButton { background: %1; color: white; font-weight: bold; padding: 8px; }")
+            .arg(widgets::emergencyButtonColor().name()));
     m_emergency->setToolTip(tr("Cuts the motors at once: the drone falls. Always available."));
     connect(m_emergency, &QPushButton::clicked, this, &LivePanel::emergencyStop);
     form->addRow(m_emergency);
@@ -482,9 +486,8 @@ void LivePanel::onStateChanged(link::LinkState state)
 {
     const bool open = state != link::LinkState::Closed;
     m_linkState->setText(link::linkStateName(state));
-    m_linkState->setStyleSheet(state == link::LinkState::Lost
-                                   ? QStringLiteral("color: #c62828; font-weight: bold;")
-                                   : QString());
+    m_shownLinkState = state;
+    styleLinkState();
     m_connect->setText(open ? tr("Disconnect") : tr("Connect"));
     m_takeOff->setEnabled(open);
     m_land->setEnabled(open);
@@ -492,6 +495,21 @@ void LivePanel::onStateChanged(link::LinkState state)
     if (state == link::LinkState::Lost)
         showMessage(tr("Link lost: no navdata for %1 ms. A running experiment was aborted.")
                         .arg(m_link ? m_link->lossTimeout() : 500));
+}
+
+void LivePanel::styleLinkState()
+{
+    m_linkState->setStyleSheet(m_shownLinkState == link::LinkState::Lost
+                                   ? QStringLiteral("color: %1; font-weight: bold;")
+                                         .arg(widgets::errorTextColor(palette()).name())
+                                   : QString());
+}
+
+void LivePanel::changeEvent(QEvent* event)
+{
+    QWidget::changeEvent(event);
+    if (event->type() == QEvent::PaletteChange)
+        styleLinkState(); // the "link lost" red follows the theme
 }
 
 void LivePanel::refreshStatus()

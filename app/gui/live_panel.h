@@ -2,6 +2,9 @@
 /// \file The Live drone panel: connect to an AR.Drone 2.0 over Wi-Fi (or to the emulator),
 /// watch its telemetry, take off / land / emergency stop, and fly the handout's height
 /// experiment with the workbench's P controller, recorded in the lab's MAT layout.
+/// It sits in app/gui, not with the other panels in widgets/panels, because it owns and drives
+/// app/link's DroneLink (Qt Network) and the built-in EmulatorServer, and widgets/ may not
+/// include app/. It moves when the link does (the real-time flight engine will rework it).
 #include "app/link/drone_link.h"
 
 #include <QWidget>
@@ -44,6 +47,9 @@ public slots:
     /// Esc: abort the running experiment and land.
     void abortExperiment();
 
+protected:
+    void changeEvent(QEvent* event) override;
+
 private:
     QWidget* buildConnectionBox();
     QWidget* buildFlightBox();
@@ -51,6 +57,8 @@ private:
     void runExperiment();
     void onSample(const link::NavdataSample& sample);
     void onStateChanged(link::LinkState state);
+    /// The link-state label: bold in the theme's error red while the link is lost.
+    void styleLinkState();
     void refreshStatus();
     void refreshPlots();
     void applyPreset(int index);
@@ -66,6 +74,7 @@ private:
     QSpinBox* m_atPort = nullptr;
     QPushButton* m_connect = nullptr;
     QLabel* m_linkState = nullptr;
+    link::LinkState m_shownLinkState = link::LinkState::Closed;
     QLabel* m_quality = nullptr;
     QLabel* m_flight = nullptr;
     QLabel* m_battery = nullptr;
