@@ -56,10 +56,6 @@ public:
 
     /// All degree() roots (with multiplicity), conjugate pairs exact, see the file comment.
     std::vector<Complex> roots() const;
-    /// Roots refined from caller-supplied starting points (one per root, e.g. the roots at the
-    /// previous gain of a root locus) by simultaneous Aberth-Ehrlich iteration; falls back to
-    /// roots() if it does not converge. guesses.size() must equal degree().
-    std::vector<Complex> rootsFrom(const std::vector<Complex>& guesses) const;
 
     /// |a - b| coefficient-wise <= absTol + relTol * max|coefficient| (degrees may differ by
     /// leading coefficients within tolerance).

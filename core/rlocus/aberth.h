@@ -1,7 +1,7 @@
 #pragma once
 /// \file Aberth-Ehrlich refinement of all roots of a real polynomial from starting points, for
-/// following roots from one gain to the next. Private to the locus: unlike
-/// lti::Polynomial::rootsFrom it stops per root as soon as |p(z)| is at rounding level
+/// following roots from one gain to the next (the one Aberth of the program; cold starts use
+/// lti::Polynomial::roots). It stops per root as soon as |p(z)| is at rounding level
 /// (|p(z)| <= 8 eps sum |c_i| |z|^i), which is what makes warm starts cheap.
 #include <complex>
 #include <vector>

@@ -316,18 +316,6 @@ private slots:
                      qPrintable(QString("d %1 error %2").arg(d).arg(error)));
         }
     }
-    void polynomialRootsFromGuesses()
-    {
-        const std::vector<Complex> truth = {-1.0, Complex(-2.0, 1.0), Complex(-2.0, -1.0), -7.0,
-                                            -0.5};
-        const Polynomial p = Polynomial::fromRoots(truth, 3.0);
-        std::vector<Complex> guesses;
-        for (const Complex& z : truth)
-            guesses.push_back(z * 1.05 + Complex(0.0, 0.01));
-        QVERIFY(maxRootError(p.rootsFrom(guesses), truth) < 1e-13);
-        QVERIFY_THROWS_EXCEPTION(InputError, p.rootsFrom({1.0}));
-    }
-
     // ---------------------------------------------------------------- transfer functions
     void transferFunctionBasics()
     {

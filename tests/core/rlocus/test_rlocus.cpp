@@ -5,6 +5,7 @@
 #include "core/lti/polynomial.h"
 #include "core/lti/step_info.h"
 #include "core/lti/time_response.h"
+#include "core/rlocus/aberth.h"
 #include "core/rlocus/assignment.h"
 #include "core/rlocus/delay_locus.h"
 #include "core/rlocus/root_locus.h"
@@ -100,6 +101,21 @@ double setDistance(const std::vector<Complex>& actual, const std::vector<Complex
 class TestRlocus : public QObject {
     Q_OBJECT
 private slots:
+    void aberthRefinesFromGuesses()
+    {
+        using Complex = std::complex<double>;
+        const std::vector<Complex> truth = {-1.0, Complex(-2.0, 1.0), Complex(-2.0, -1.0), -7.0,
+                                            -0.5};
+        const Polynomial p = Polynomial::fromRoots(truth, 3.0);
+        std::vector<Complex> z;
+        for (const Complex& root : truth)
+            z.push_back(root * 1.05 + Complex(0.0, 0.01));
+        QVERIFY(aberthRefine(p.coefficients(), z));
+        for (std::size_t i = 0; i < truth.size(); ++i)
+            ARDRONE_COMPARE_NEAR(std::abs(z[i] - truth[i]) / std::abs(truth[i]), 0.0, 1e-13);
+        std::vector<Complex> tooFew = {1.0};
+        QVERIFY(!aberthRefine(p.coefficients(), tooFew));
+    }
     void assignmentIsOptimal()
     {
         // 3x3 whose greedy choice (row 0 -> col 0, cost 1) is not optimal.
