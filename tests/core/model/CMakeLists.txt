@@ -1,2 +1,2 @@
-ardrone_add_qtest(test_model SOURCES test_model.cpp)
+ardrone_add_qtest(test_model SOURCES test_model.cpp dormand_prince.cpp)
 ardrone_add_qtest(test_symbolic_model SOURCES test_symbolic_model.cpp)

@@ -10,6 +10,7 @@
 #include "core/model/linearization.h"
 #include "core/model/parameters.h"
 #include "core/model/transfer_functions.h"
+#include "dormand_prince.h"
 #include "testutils.h"
 
 #include <QTemporaryDir>
@@ -526,12 +527,14 @@ private slots:
             options.endTime = duration;
             options.outputStep = 0.1;
             options.fixedStep = 0.01;
-            options.relativeTolerance = 1e-10;
-            options.absoluteTolerance = 1e-12;
+            AdaptiveStepOptions tolerances;
+            tolerances.relativeTolerance = 1e-10;
+            tolerances.absoluteTolerance = 1e-12;
             const auto rhs = quadrotorRhs(p, state);
             const auto input = constantInput(Vector4::Zero());
-            for (const SimulationResult& run : {simulateRk4(rhs, input, x0, options),
-                                                simulateDormandPrince(rhs, input, x0, options)})
+            for (const SimulationResult& run :
+                 {simulateRk4(rhs, input, x0, options),
+                  simulateDormandPrince(rhs, input, x0, options, tolerances)})
                 for (std::size_t k = 0; k < run.time.size(); ++k) {
                     const double t = run.time[k];
                     Vector12 x = run.states.row(static_cast<Eigen::Index>(k)).transpose();
@@ -560,10 +563,11 @@ private slots:
             SimulationOptions options;
             options.endTime = 10.0;
             options.outputStep = 0.5;
-            options.relativeTolerance = tolerance;
-            options.absoluteTolerance = tolerance;
-            const SimulationResult run =
-                simulateDormandPrince(oscillator, constantInput(Eigen::VectorXd(0)), x0, options);
+            AdaptiveStepOptions tolerances;
+            tolerances.relativeTolerance = tolerance;
+            tolerances.absoluteTolerance = tolerance;
+            const SimulationResult run = simulateDormandPrince(
+                oscillator, constantInput(Eigen::VectorXd(0)), x0, options, tolerances);
             double worst = 0.0;
             for (std::size_t k = 0; k < run.time.size(); ++k)
                 worst = std::max(worst, std::abs(run.states(static_cast<Eigen::Index>(k), 0) -
@@ -687,18 +691,19 @@ private slots:
         SimulationOptions options;
         options.endTime = 8.0;
         options.outputStep = 0.1;
-        options.relativeTolerance = 1e-11;
-        options.absoluteTolerance = 1e-12;
+        AdaptiveStepOptions tolerances;
+        tolerances.relativeTolerance = 1e-11;
+        tolerances.absoluteTolerance = 1e-12;
         const Eigen::VectorXd x10 = flatState(p, circleTrajectory(0.0)).x1;
-        const SimulationResult dp45 =
-            simulateDormandPrince(quadrotorRhs(p, StateVector::X1), feedforward, x10, options);
+        const SimulationResult dp45 = simulateDormandPrince(quadrotorRhs(p, StateVector::X1),
+                                                            feedforward, x10, options, tolerances);
         const double error = worstPositionError(dp45);
         qInfo("flatness open loop, 8 s circle: worst position error %.3g m, %ld DP45 steps", error,
               dp45.acceptedSteps);
         QVERIFY2(error < 1e-6, std::to_string(error).c_str());
         // The same inputs in state x: convert back and compare.
-        const SimulationResult inBody = simulateDormandPrince(quadrotorRhs(p, StateVector::X),
-                                                              feedforward, xFromX1(x10), options);
+        const SimulationResult inBody = simulateDormandPrince(
+            quadrotorRhs(p, StateVector::X), feedforward, xFromX1(x10), options, tolerances);
         SimulationResult converted = inBody;
         for (Eigen::Index k = 0; k < converted.states.rows(); ++k)
             converted.states.row(k) =
@@ -706,8 +711,9 @@ private slots:
         QVERIFY2(worstPositionError(converted) < 1e-6,
                  std::to_string(worstPositionError(converted)).c_str());
         // Without the attitude feedforward (hover thrust only) the drone leaves the circle.
-        const SimulationResult hoverOnly = simulateDormandPrince(
-            quadrotorRhs(p, StateVector::X1), constantInput(hoverEquilibrium(p).u0), x10, options);
+        const SimulationResult hoverOnly =
+            simulateDormandPrince(quadrotorRhs(p, StateVector::X1),
+                                  constantInput(hoverEquilibrium(p).u0), x10, options, tolerances);
         QVERIFY(worstPositionError(hoverOnly) > 0.5);
     }
 
