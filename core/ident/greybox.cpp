@@ -291,13 +291,13 @@ GreyBoxFlight predictGreyBox(const GreyBoxModel& model, const FlightData& flight
     return out;
 }
 
-GreyBoxResult fitGreyBox(const GreyBoxRequest& request)
+namespace {
+
+/// 1 / sqrt(sum (y - mean y)^2) per flight: every flight weighs the same in the first pass.
+std::vector<double> flightWeights(const GreyBoxRequest& request)
 {
-    checkRequest(request);
-    const Layout layout = layoutOf(request);
-    const std::size_t flightCount = request.flights.size();
-    std::vector<double> weights(flightCount);
-    for (std::size_t i = 0; i < flightCount; ++i) {
+    std::vector<double> weights(request.flights.size());
+    for (std::size_t i = 0; i < request.flights.size(); ++i) {
         const FlightData& f = request.flights[i];
         const double m = mean(f.height);
         double ss = 0.0;
@@ -307,33 +307,14 @@ GreyBoxResult fitGreyBox(const GreyBoxRequest& request)
             throw InputError("grey-box fit: flight '" + f.name + "' has a constant height");
         weights[i] = 1.0 / std::sqrt(ss);
     }
-    Eigen::Index total = 0;
-    for (const FlightData& f : request.flights)
-        total += Eigen::Index(f.time.size());
+    return weights;
+}
 
-    int simulations = 0;
-    LmProblem problem;
-    problem.residual = [&](const Eigen::VectorXd& p, Eigen::VectorXd& r) {
-        if (!p.allFinite())
-            return false;
-        const GreyBoxModel model = modelFrom(request, layout, p);
-        if (model.delay < 0.0 || model.delay > std::max(request.maxDelay, request.delay))
-            return false;
-        r.resize(total);
-        Eigen::Index row = 0;
-        for (std::size_t i = 0; i < flightCount; ++i) {
-            const FlightData& f = request.flights[i];
-            const FlightSimulation s = simulateWindow(model, f, request.saturation,
-                                                      request.controllerPeriod, &simulations);
-            double offset = 0.0;
-            for (std::size_t k = 0; k < f.height.size(); ++k)
-                offset += f.height[k] - s.response[k];
-            offset /= double(f.height.size());
-            for (std::size_t k = 0; k < f.height.size(); ++k)
-                r(row++) = weights[i] * (f.height[k] - s.response[k] - offset);
-        }
-        return r.allFinite();
-    };
+/// The start point (defaults, or request.start in the log parameters), the parameters' typical
+/// scales and the delay's bounds.
+Eigen::VectorXd startAndBounds(const GreyBoxRequest& request, const Layout& layout,
+                               LmProblem& problem)
+{
     problem.typicalScale = Eigen::VectorXd::Ones(layout.count);
     problem.lower =
         Eigen::VectorXd::Constant(layout.count, -std::numeric_limits<double>::infinity());
@@ -379,58 +360,29 @@ GreyBoxResult fitGreyBox(const GreyBoxRequest& request)
         // differenceStep * scale = kDelayDifferenceStep
         problem.typicalScale(layout.delay) = kDelayDifferenceStep / request.lm.differenceStep;
     }
-    LmOptions options = request.lm;
-    // The log parameters need no tiny steps; the delay's step is set through its scale.
-    const int scanCount =
-        layout.delay >= 0 ? int(std::floor(request.maxDelay / kDelayScanStep)) + 1 : 1;
-    const int totalWork = scanCount + 2 * options.maxIterations;
-    int done = 0;
-    auto report = [&]() {
-        if (request.progress && !request.progress(done, totalWork))
-            throw Cancelled{};
-    };
-    Eigen::VectorXd r;
-    if (layout.delay >= 0) {
-        double bestCost = std::numeric_limits<double>::infinity();
-        double bestDelay = request.delay;
-        for (int i = 0; i < scanCount; ++i) {
-            report();
-            Eigen::VectorXd p = start;
-            p(layout.delay) = std::min(i * kDelayScanStep, request.maxDelay);
-            if (problem.residual(p, r) && r.squaredNorm() < bestCost) {
-                bestCost = r.squaredNorm();
-                bestDelay = p(layout.delay);
-            }
-            ++done;
-        }
-        start(layout.delay) = bestDelay;
-    }
-    auto lmProgress = [&](int iteration, int) {
-        if (!request.progress)
-            return true;
-        return request.progress(done + iteration, totalWork);
-    };
-    LmResult pass = levenbergMarquardt(problem, start, options, lmProgress);
-    done += options.maxIterations;
-    // Second pass: weights 1 / (residual standard deviation of each flight).
-    {
-        Eigen::Index row = 0;
-        for (std::size_t i = 0; i < flightCount; ++i) {
-            const Eigen::Index n = Eigen::Index(request.flights[i].time.size());
-            const double rms =
-                pass.residual.segment(row, n).norm() / weights[i] / std::sqrt(double(n));
-            row += n;
-            if (rms > 0.0)
-                weights[i] = 1.0 / rms;
-        }
-    }
-    pass = levenbergMarquardt(problem, pass.params, options, lmProgress);
-    done += options.maxIterations;
-    report();
+    return start;
+}
 
-    // Covariance: the projected residual's Jacobian (the offsets are eliminated), then the
-    // delta method from the logarithms to the physical values.
-    const Eigen::Index offsets = Eigen::Index(flightCount);
+/// Second-pass weights: 1 / (residual RMS of each flight) from the first pass's residual.
+void reweightByResidual(const GreyBoxRequest& request, const LmResult& pass,
+                        std::vector<double>& weights)
+{
+    Eigen::Index row = 0;
+    for (std::size_t i = 0; i < request.flights.size(); ++i) {
+        const Eigen::Index n = Eigen::Index(request.flights[i].time.size());
+        const double rms = pass.residual.segment(row, n).norm() / weights[i] / std::sqrt(double(n));
+        row += n;
+        if (rms > 0.0)
+            weights[i] = 1.0 / rms;
+    }
+}
+
+/// Model, covariance and the physical parameters with standard deviations: the projected
+/// residual's Jacobian (the offsets are eliminated), then the delta method from the logarithms
+/// to the physical values.
+GreyBoxResult resultOf(const GreyBoxRequest& request, const Layout& layout, const LmResult& pass)
+{
+    const Eigen::Index offsets = Eigen::Index(request.flights.size());
     const Eigen::Index dof = pass.residual.size() - layout.count - offsets;
     if (dof <= 0)
         throw ComputationError("grey-box fit: too few samples for the parameters");
@@ -471,6 +423,84 @@ GreyBoxResult fitGreyBox(const GreyBoxRequest& request)
         result.params.push_back({"tau2", "s", result.model.secondLag, std(layout.logTau2)});
     if (layout.delay >= 0)
         result.params.push_back({"delay", "s", result.model.delay, std(layout.delay)});
+    return result;
+}
+
+} // namespace
+
+GreyBoxResult fitGreyBox(const GreyBoxRequest& request)
+{
+    checkRequest(request);
+    const Layout layout = layoutOf(request);
+    const std::size_t flightCount = request.flights.size();
+    std::vector<double> weights = flightWeights(request);
+    Eigen::Index total = 0;
+    for (const FlightData& f : request.flights)
+        total += Eigen::Index(f.time.size());
+
+    int simulations = 0;
+    LmProblem problem;
+    problem.residual = [&](const Eigen::VectorXd& p, Eigen::VectorXd& r) {
+        if (!p.allFinite())
+            return false;
+        const GreyBoxModel model = modelFrom(request, layout, p);
+        if (model.delay < 0.0 || model.delay > std::max(request.maxDelay, request.delay))
+            return false;
+        r.resize(total);
+        Eigen::Index row = 0;
+        for (std::size_t i = 0; i < flightCount; ++i) {
+            const FlightData& f = request.flights[i];
+            const FlightSimulation s = simulateWindow(model, f, request.saturation,
+                                                      request.controllerPeriod, &simulations);
+            double offset = 0.0;
+            for (std::size_t k = 0; k < f.height.size(); ++k)
+                offset += f.height[k] - s.response[k];
+            offset /= double(f.height.size());
+            for (std::size_t k = 0; k < f.height.size(); ++k)
+                r(row++) = weights[i] * (f.height[k] - s.response[k] - offset);
+        }
+        return r.allFinite();
+    };
+    Eigen::VectorXd start = startAndBounds(request, layout, problem);
+    LmOptions options = request.lm;
+    // The log parameters need no tiny steps; the delay's step is set through its scale.
+    const int scanCount =
+        layout.delay >= 0 ? int(std::floor(request.maxDelay / kDelayScanStep)) + 1 : 1;
+    const int totalWork = scanCount + 2 * options.maxIterations;
+    int done = 0;
+    auto report = [&]() {
+        if (request.progress && !request.progress(done, totalWork))
+            throw Cancelled{};
+    };
+    if (layout.delay >= 0) { // scan the delay on a grid for the start
+        Eigen::VectorXd r;
+        double bestCost = std::numeric_limits<double>::infinity();
+        double bestDelay = request.delay;
+        for (int i = 0; i < scanCount; ++i) {
+            report();
+            Eigen::VectorXd p = start;
+            p(layout.delay) = std::min(i * kDelayScanStep, request.maxDelay);
+            if (problem.residual(p, r) && r.squaredNorm() < bestCost) {
+                bestCost = r.squaredNorm();
+                bestDelay = p(layout.delay);
+            }
+            ++done;
+        }
+        start(layout.delay) = bestDelay;
+    }
+    auto lmProgress = [&](int iteration, int) {
+        if (!request.progress)
+            return true;
+        return request.progress(done + iteration, totalWork);
+    };
+    LmResult pass = levenbergMarquardt(problem, start, options, lmProgress);
+    done += options.maxIterations;
+    reweightByResidual(request, pass, weights);
+    pass = levenbergMarquardt(problem, pass.params, options, lmProgress);
+    done += options.maxIterations;
+    report();
+
+    GreyBoxResult result = resultOf(request, layout, pass);
     for (const FlightData& f : request.flights)
         result.flights.push_back(predictGreyBox(result.model, f, request.saturation,
                                                 request.controllerPeriod, request.residualLags));

@@ -233,27 +233,36 @@ void checkRequest(const TfFitRequest& r)
                          std::to_string(r.maxDelay));
 }
 
-} // namespace
+/// What every step of the fit shares: the orders, the delay mode and the projected residual
+/// (the linear parameters eliminated) over the denominator [1, a1..an] and the delay.
+struct FitContext {
+    const TfFitRequest& request;
+    int n;              ///< poles
+    int m;              ///< zeros
+    bool estimateDelay; ///< the delay is a parameter
+    double fixedDelay;  ///< the delay otherwise [s]
+    RegressorSpec spec;
+    Eigen::VectorXd y;
 
-TfFitResult fitTransferFunction(const TfFitRequest& request)
-{
-    checkRequest(request);
-    const int n = request.numPoles;
-    const int m = request.numZeros;
-    const bool estimateDelay = request.delayMode == DelayMode::Estimate;
-    const double fixedDelay = request.delayMode == DelayMode::Fixed ? request.delay : 0.0;
-    const RegressorSpec spec{m, request.estimateInitialCondition, request.sampleTime};
-    const Eigen::VectorXd y = Eigen::Map<const Eigen::VectorXd>(
-        request.output.data(), Eigen::Index(request.output.size()));
-
-    // Projected residual over [a1..an, delay].
-    auto denFrom = [n](const Eigen::VectorXd& p) {
+    explicit FitContext(const TfFitRequest& r)
+        : request(r), n(r.numPoles), m(r.numZeros),
+          estimateDelay(r.delayMode == DelayMode::Estimate),
+          fixedDelay(r.delayMode == DelayMode::Fixed ? r.delay : 0.0),
+          spec{r.numZeros, r.estimateInitialCondition, r.sampleTime},
+          y(Eigen::Map<const Eigen::VectorXd>(r.output.data(), Eigen::Index(r.output.size())))
+    {
+    }
+    /// [1, p(0..n-1)]
+    std::vector<double> denFrom(const Eigen::VectorXd& p) const
+    {
         std::vector<double> den(std::size_t(n) + 1, 1.0);
         for (int i = 0; i < n; ++i)
             den[std::size_t(i) + 1] = p(i);
         return den;
-    };
-    auto projected = [&](const std::vector<double>& den, double delay, Eigen::VectorXd& r) {
+    }
+    /// r = y - X (X^+ y); false for an unstable denominator or a negative delay.
+    bool projected(const std::vector<double>& den, double delay, Eigen::VectorXd& r) const
+    {
         if (!isHurwitz(den) || !(delay >= 0.0))
             return false;
         const Eigen::MatrixXd x = regressors(den, delay, request.input, spec);
@@ -261,38 +270,27 @@ TfFitResult fitTransferFunction(const TfFitRequest& request)
             return false;
         r = y - x * solveLinear(x, y);
         return true;
-    };
+    }
+};
 
-    // Progress: the start grid, then the refinements.
+/// The delays of the start grid (the fixed delay alone when it is not estimated).
+std::vector<double> delayGrid(const FitContext& fit)
+{
     std::vector<double> delays;
-    if (estimateDelay) {
-        const double step = kDelayGridStepSamples * request.sampleTime;
-        for (int i = 0; i * step <= request.maxDelay + 1e-12; ++i)
+    if (fit.estimateDelay) {
+        const double step = kDelayGridStepSamples * fit.request.sampleTime;
+        for (int i = 0; i * step <= fit.request.maxDelay + 1e-12; ++i)
             delays.push_back(i * step);
     } else {
-        delays.push_back(fixedDelay);
+        delays.push_back(fit.fixedDelay);
     }
-    const std::vector<std::vector<double>> dens = startDenominators(n);
-    const int total = int(delays.size()) + kRefinedStarts;
-    int done = 0;
-    auto report = [&]() {
-        if (request.progress && !request.progress(done, total))
-            throw Cancelled{};
-    };
+    return delays;
+}
 
-    // The best pole pattern at each grid delay; the starts are the local minima of that
-    // profile over the delay (distinct basins), best first.
-    std::vector<Candidate> profile;
-    Eigen::VectorXd r;
-    for (double delay : delays) {
-        report();
-        Candidate bestHere;
-        for (const auto& den : dens)
-            if (projected(den, delay, r) && r.squaredNorm() < bestHere.cost)
-                bestHere = {den, delay, r.squaredNorm()};
-        profile.push_back(bestHere);
-        ++done;
-    }
+/// The local minima over the delay of the best-pole-pattern profile (distinct basins), best
+/// first. ComputationError when no grid point gives a stable model.
+std::vector<Candidate> localMinima(const std::vector<Candidate>& profile)
+{
     std::vector<Candidate> candidates;
     for (std::size_t i = 0; i < profile.size(); ++i) {
         const bool leftHigher = i == 0 || profile[i - 1].cost >= profile[i].cost;
@@ -304,11 +302,81 @@ TfFitResult fitTransferFunction(const TfFitRequest& request)
         throw ComputationError("transfer-function fit: no stable start model fits the data");
     std::sort(candidates.begin(), candidates.end(),
               [](const Candidate& a, const Candidate& b) { return a.cost < b.cost; });
+    return candidates;
+}
+
+/// Covariance of the full parametrization [den(1..n), num, delay?, free response] at the
+/// optimum (x: regressors there, linear: their coefficients, residual = y - x linear).
+Eigen::MatrixXd fullCovarianceAt(const FitContext& fit, const Eigen::VectorXd& nonlinearParams,
+                                 const Eigen::MatrixXd& x, const Eigen::VectorXd& linear,
+                                 const Eigen::VectorXd& residual, double delay)
+{
+    const int n = fit.n, m = fit.m;
+    const Eigen::Index freeCount = x.cols() - (m + 1);
+    const int fullCount = n + (fit.estimateDelay ? 1 : 0) + int(x.cols());
+    Eigen::VectorXd full(fullCount);
+    full.head(n) = nonlinearParams.head(n);
+    full.segment(n, m + 1) = linear.head(m + 1);
+    if (fit.estimateDelay)
+        full(n + m + 1) = delay;
+    full.tail(freeCount) = linear.tail(freeCount);
+    LmProblem fullProblem;
+    fullProblem.residual = [&](const Eigen::VectorXd& p, Eigen::VectorXd& res) {
+        const std::vector<double> d = fit.denFrom(p);
+        const double dl = fit.estimateDelay ? p(n + m + 1) : fit.fixedDelay;
+        if (!isHurwitz(d) || !(dl >= 0.0))
+            return false;
+        Eigen::VectorXd lin(x.cols());
+        lin.head(m + 1) = p.segment(n, m + 1);
+        lin.tail(freeCount) = p.tail(freeCount);
+        res = fit.y - regressors(d, dl, fit.request.input, fit.spec) * lin;
+        return true;
+    };
+    fullProblem.typicalScale = full.cwiseAbs().cwiseMax(fit.request.sampleTime);
+    const Eigen::MatrixXd jacobian =
+        finiteDifferenceJacobian(fullProblem, full, residual, fit.request.lm);
+    return leastSquaresCovariance(jacobian, residual);
+}
+
+} // namespace
+
+TfFitResult fitTransferFunction(const TfFitRequest& request)
+{
+    checkRequest(request);
+    const FitContext fit(request);
+    const int n = fit.n;
+    const int m = fit.m;
+    const bool estimateDelay = fit.estimateDelay;
+    const Eigen::VectorXd& y = fit.y;
+
+    // Progress: the start grid, then the refinements.
+    const std::vector<double> delays = delayGrid(fit);
+    const std::vector<std::vector<double>> dens = startDenominators(n);
+    const int total = int(delays.size()) + kRefinedStarts;
+    int done = 0;
+    auto report = [&]() {
+        if (request.progress && !request.progress(done, total))
+            throw Cancelled{};
+    };
+
+    // The best pole pattern at each grid delay.
+    std::vector<Candidate> profile;
+    Eigen::VectorXd r;
+    for (double delay : delays) {
+        report();
+        Candidate bestHere;
+        for (const auto& den : dens)
+            if (fit.projected(den, delay, r) && r.squaredNorm() < bestHere.cost)
+                bestHere = {den, delay, r.squaredNorm()};
+        profile.push_back(bestHere);
+        ++done;
+    }
+    const std::vector<Candidate> candidates = localMinima(profile);
 
     LmProblem problem;
     const int nonlinear = n + (estimateDelay ? 1 : 0);
     problem.residual = [&](const Eigen::VectorXd& p, Eigen::VectorXd& res) {
-        return projected(denFrom(p), estimateDelay ? p(n) : fixedDelay, res);
+        return fit.projected(fit.denFrom(p), estimateDelay ? p(n) : fit.fixedDelay, res);
     };
     if (estimateDelay) {
         problem.lower =
@@ -339,35 +407,14 @@ TfFitResult fitTransferFunction(const TfFitRequest& request)
     }
 
     // The optimum in the full parametrization [den(1..n), num, delay?, free response].
-    const std::vector<double> den = denFrom(best.params);
-    const double delay = estimateDelay ? best.params(n) : fixedDelay;
-    const Eigen::MatrixXd x = regressors(den, delay, request.input, spec);
+    const std::vector<double> den = fit.denFrom(best.params);
+    const double delay = estimateDelay ? best.params(n) : fit.fixedDelay;
+    const Eigen::MatrixXd x = regressors(den, delay, request.input, fit.spec);
     const Eigen::VectorXd linear = solveLinear(x, y);
-    const Eigen::Index freeCount = x.cols() - (m + 1);
     const int fullCount = nonlinear + int(x.cols());
-    Eigen::VectorXd full(fullCount);
-    full.head(n) = best.params.head(n);
-    full.segment(n, m + 1) = linear.head(m + 1);
-    if (estimateDelay)
-        full(n + m + 1) = delay;
-    full.tail(freeCount) = linear.tail(freeCount);
-    LmProblem fullProblem;
-    fullProblem.residual = [&](const Eigen::VectorXd& p, Eigen::VectorXd& res) {
-        const std::vector<double> d = denFrom(p);
-        const double dl = estimateDelay ? p(n + m + 1) : fixedDelay;
-        if (!isHurwitz(d) || !(dl >= 0.0))
-            return false;
-        Eigen::VectorXd lin(x.cols());
-        lin.head(m + 1) = p.segment(n, m + 1);
-        lin.tail(freeCount) = p.tail(freeCount);
-        res = y - regressors(d, dl, request.input, spec) * lin;
-        return true;
-    };
-    fullProblem.typicalScale = full.cwiseAbs().cwiseMax(request.sampleTime);
     const Eigen::VectorXd residual = y - x * linear;
-    const Eigen::MatrixXd jacobian =
-        finiteDifferenceJacobian(fullProblem, full, residual, request.lm);
-    const Eigen::MatrixXd fullCovariance = leastSquaresCovariance(jacobian, residual);
+    const Eigen::MatrixXd fullCovariance =
+        fullCovarianceAt(fit, best.params, x, linear, residual, delay);
     const Eigen::VectorXd fullStd = standardDeviations(fullCovariance);
 
     TfFitResult result;

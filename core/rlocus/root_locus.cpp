@@ -216,6 +216,273 @@ struct SpecialGain {
     std::vector<std::pair<Complex, int>> points; ///< exact root and how many roots sit there
 };
 
+/// The characteristic polynomial c(k) = D + k Ns on coefficients padded to the degree of D.
+struct CharacteristicPolynomial {
+    std::vector<double> d;  ///< D
+    std::vector<double> np; ///< Ns, padded with leading zeros
+
+    CharacteristicPolynomial(const lti::Polynomial& den, const lti::Polynomial& ns)
+        : d(den.coefficients()), np(d.size(), 0.0)
+    {
+        std::copy(ns.coefficients().begin(), ns.coefficients().end(),
+                  np.end() - static_cast<long>(ns.coefficients().size()));
+    }
+    void coefficientsAt(double k, std::vector<double>& c) const
+    {
+        c.resize(d.size());
+        for (std::size_t i = 0; i < d.size(); ++i)
+            c[i] = d[i] + k * np[i];
+    }
+    /// dr/dk = -Ns(r) / c'(r) at every root r of c(k) (0 where it is not finite).
+    void slopes(double k, const std::vector<Complex>& roots, std::vector<Complex>& slope) const
+    {
+        for (std::size_t i = 0; i < roots.size(); ++i) {
+            // Horner on the padded coefficients: Ns(r) and c'(r) = D'(r) + k Ns'(r).
+            const Complex r = roots[i];
+            Complex nv = np[0], cv = d[0] + k * np[0], cd = 0.0;
+            for (std::size_t j = 1; j < d.size(); ++j) {
+                nv = nv * r + np[j];
+                cd = cd * r + cv;
+                cv = cv * r + (d[j] + k * np[j]);
+            }
+            const double size = std::norm(cd);
+            slope[i] = size > 0.0 ? -nv * std::conj(cd) / size : Complex(0.0, 0.0);
+            if (!std::isfinite(slope[i].real()) || !std::isfinite(slope[i].imag()))
+                slope[i] = Complex(0.0, 0.0);
+        }
+    }
+};
+
+void checkLocusOptions(const lti::Polynomial& num, const lti::Polynomial& den,
+                       const RootLocusOptions& options)
+{
+    validate(num, den, options.kMax);
+    if (options.pointsHint < 2)
+        throw InputError("root locus: the number of points must be at least 2 (got " +
+                         std::to_string(options.pointsHint) + ")");
+    if (!(std::isfinite(options.stepFraction) && options.stepFraction > 0.0))
+        throw InputError("root locus: the step fraction must be > 0");
+    if (options.domain == TimeDomain::Discrete && !(options.sampleTime >= 0.0))
+        throw InputError("root locus: the sample time must be >= 0");
+}
+
+/// The locus without branches: poles, zeros, asymptotes, breakaways, crossings, warnings.
+RootLocus locusFeatures(const lti::Polynomial& num, const lti::Polynomial& den,
+                        const lti::Polynomial& ns, const RootLocusOptions& options)
+{
+    RootLocus locus;
+    locus.num = num;
+    locus.den = den;
+    locus.sign = options.sign;
+    locus.domain = options.domain;
+    locus.sampleTime = options.domain == TimeDomain::Discrete ? options.sampleTime : 0.0;
+    locus.kMax = options.kMax;
+    locus.poles = den.degree() > 0 ? den.roots() : std::vector<Complex>{};
+    locus.zeros = num.degree() > 0 ? num.roots() : std::vector<Complex>{};
+    locus.asymptotes = asymptotes(num, den, options.sign);
+    locus.breakaways = breakawayPoints(num, den, options.kMax, options.sign);
+    bool alongBoundary = false;
+    if (options.domain == TimeDomain::Continuous)
+        locus.crossings = continuousCrossings(den, ns, options.kMax, &alongBoundary);
+    else
+        locus.crossings = discreteCrossings(den, ns, options.kMax, options.sampleTime);
+    std::sort(locus.crossings.begin(), locus.crossings.end(),
+              [](const Crossing& a, const Crossing& b) { return a.k < b.k; });
+    if (alongBoundary)
+        locus.warnings.push_back("part of the locus lies on the stability boundary itself; no "
+                                 "isolated crossings reported");
+    return locus;
+}
+
+/// Warns when deg N = deg D and the leading coefficient of D + k N vanishes inside (0, k_max].
+void warnRootThroughInfinity(RootLocus& locus, const CharacteristicPolynomial& c)
+{
+    if (locus.num.degree() != locus.den.degree())
+        return;
+    const double kInf = -c.d[0] / c.np[0];
+    if (kInf > 0.0 && kInf <= locus.kMax) {
+        std::ostringstream text;
+        text << "the leading coefficient of D + k N vanishes at k = " << kInf
+             << ": a root goes through infinity there";
+        locus.warnings.push_back(text.str());
+    }
+}
+
+/// Scale of the picture: poles, zeros, centroid, special points, roots at k_max (1 if all 0).
+double pictureScale(const RootLocus& locus, const CharacteristicPolynomial& c)
+{
+    std::vector<Complex> features = locus.poles;
+    features.insert(features.end(), locus.zeros.begin(), locus.zeros.end());
+    for (const Breakaway& b : locus.breakaways)
+        features.push_back(b.point);
+    for (const Crossing& crossing : locus.crossings)
+        features.push_back(crossing.root);
+    if (locus.asymptotes.count > 0)
+        features.push_back(Complex(locus.asymptotes.centroid, 0.0));
+    std::vector<double> coefficients;
+    c.coefficientsAt(locus.kMax, coefficients);
+    const lti::Polynomial last(coefficients);
+    if (last.degree() > 0) {
+        const std::vector<Complex> r = last.roots();
+        features.insert(features.end(), r.begin(), r.end());
+    }
+    const double scale = modulusMax(features);
+    return scale > 0.0 ? scale : 1.0;
+}
+
+/// Breakaways and crossings in (0, k_max], sorted by gain, with their exact roots.
+std::vector<SpecialGain> specialGains(const RootLocus& locus)
+{
+    std::vector<SpecialGain> specials;
+    auto addSpecial = [&](double k, Complex point, int count) {
+        if (!(k > 0.0 && k <= locus.kMax))
+            return;
+        for (SpecialGain& s : specials)
+            if (std::abs(s.k - k) <= 1e-12 * locus.kMax) {
+                s.points.push_back({point, count});
+                return;
+            }
+        specials.push_back({k, {{point, count}}});
+    };
+    for (const Breakaway& b : locus.breakaways)
+        addSpecial(b.k, b.point, b.multiplicity);
+    for (const Crossing& c : locus.crossings) {
+        addSpecial(c.k, c.root, 1);
+        if (c.root.imag() != 0.0)
+            addSpecial(c.k, std::conj(c.root), 1);
+    }
+    std::sort(specials.begin(), specials.end(),
+              [](const SpecialGain& a, const SpecialGain& b) { return a.k < b.k; });
+    return specials;
+}
+
+/// At a special gain the `count` roots nearest to each exact point (within stepBound) are set
+/// onto it.
+void snapToSpecial(const SpecialGain& special, double stepBound, std::vector<Complex>& found)
+{
+    const std::size_t nRoots = found.size();
+    for (const auto& [point, count] : special.points)
+        for (int c = 0; c < count; ++c) {
+            std::size_t best = nRoots;
+            double bestDistance = std::numeric_limits<double>::infinity();
+            for (std::size_t i = 0; i < nRoots; ++i) {
+                const double dist = std::abs(found[i] - point);
+                if (found[i] != point && dist < bestDistance) {
+                    bestDistance = dist;
+                    best = i;
+                }
+            }
+            if (best < nRoots && bestDistance <= stepBound)
+                found[best] = point;
+        }
+}
+
+/// Follows the roots of c(k) from k = 0 (the poles) to k_max: predictor dr/dk dk (clipped to
+/// the step bound), Aberth corrector, matching to the predictions; the step is halved while a
+/// root moves farther than the step bound.
+class BranchTracer {
+public:
+    BranchTracer(RootLocus& locus, const CharacteristicPolynomial& c, double scale)
+        : m_locus(locus), m_c(c), m_scale(scale), m_current(locus.poles), m_slope(m_current.size()),
+          m_predicted(m_current.size()), m_bound2(locus.stepBound * locus.stepBound),
+          m_minStep(kMinStepFraction * locus.kMax)
+    {
+    }
+
+    /// Traces with the grid k_max / (hint - 1) refined at the special gains.
+    void run(int hint, const std::vector<SpecialGain>& specials)
+    {
+        const std::size_t nRoots = m_current.size();
+        m_locus.branches.assign(nRoots, Branch{});
+        for (Branch& b : m_locus.branches)
+            b.points.reserve(static_cast<std::size_t>(hint) + 16);
+        m_locus.gains.reserve(static_cast<std::size_t>(hint) + 16);
+        record(0.0);
+        m_c.slopes(0.0, m_current, m_slope);
+        const double baseStep = m_locus.kMax / (hint - 1);
+        double k = 0.0;
+        long baseIndex = 0;
+        std::size_t specialIndex = 0;
+        while (k < m_locus.kMax) {
+            while (baseIndex < hint - 1 && baseIndex * baseStep <= k)
+                ++baseIndex;
+            double target = baseIndex >= hint - 1 ? m_locus.kMax : baseIndex * baseStep;
+            while (specialIndex < specials.size() && specials[specialIndex].k <= k)
+                ++specialIndex;
+            const SpecialGain* special = nullptr;
+            if (specialIndex < specials.size() && specials[specialIndex].k <= target) {
+                target = specials[specialIndex].k;
+                special = &specials[specialIndex];
+            }
+            const double reached = step(k, target);
+            if (special && reached == target)
+                snapToSpecial(*special, m_locus.stepBound, m_found);
+            k = reached;
+            m_current = m_found;
+            record(k);
+            m_c.slopes(k, m_current, m_slope);
+        }
+        if (m_forcedSteps > 0) {
+            std::ostringstream text;
+            text << m_forcedSteps << " gain step(s) reached the smallest step with a root moving "
+                 << "more than the step bound (" << m_locus.stepBound << ")";
+            m_locus.warnings.push_back(text.str());
+        }
+    }
+
+private:
+    /// One accepted step from k toward target (halved until no root moves farther than the
+    /// step bound, or the step is minimal); m_found holds the roots there. Returns the gain.
+    double step(double k, double target)
+    {
+        const std::size_t nRoots = m_current.size();
+        for (;;) {
+            const double dk = target - k;
+            for (std::size_t i = 0; i < nRoots; ++i) {
+                Complex delta = m_slope[i] * dk;
+                const double length2 = std::norm(delta);
+                if (length2 > m_bound2)
+                    delta *= m_locus.stepBound / std::sqrt(length2);
+                m_predicted[i] = m_current[i] + delta;
+            }
+            m_found = m_predicted;
+            separate(m_found, m_scale);
+            m_c.coefficientsAt(target, m_coefficients);
+            if (m_coefficients[0] != 0.0 && !aberthRefine(m_coefficients, m_found)) {
+                const lti::Polynomial c(m_coefficients);
+                m_found = c.degree() == static_cast<int>(nRoots) ? c.roots() : m_predicted;
+            }
+            // (a vanishing leading coefficient = a root at infinity: the guesses are kept)
+            matchToPredictions(m_predicted, m_found);
+            double displacement2 = 0.0;
+            for (std::size_t i = 0; i < nRoots; ++i)
+                displacement2 = std::max(displacement2, std::norm(m_found[i] - m_current[i]));
+            if (displacement2 <= m_bound2 || dk <= m_minStep) {
+                if (displacement2 > m_bound2)
+                    ++m_forcedSteps;
+                return target;
+            }
+            target = k + 0.5 * dk;
+        }
+    }
+
+    void record(double k)
+    {
+        m_locus.gains.push_back(k);
+        for (std::size_t i = 0; i < m_current.size(); ++i)
+            m_locus.branches[i].points.push_back({k, m_current[i]});
+    }
+
+    RootLocus& m_locus;
+    const CharacteristicPolynomial& m_c;
+    double m_scale;
+    std::vector<Complex> m_current, m_slope, m_predicted, m_found;
+    std::vector<double> m_coefficients;
+    double m_bound2;
+    double m_minStep;
+    int m_forcedSteps = 0;
+};
+
 } // namespace
 
 std::string signName(LocusSign sign)
@@ -359,217 +626,16 @@ std::vector<Crossing> boundaryCrossings(const lti::Polynomial& num, const lti::P
 RootLocus rootLocus(const lti::Polynomial& num, const lti::Polynomial& den,
                     const RootLocusOptions& options)
 {
-    validate(num, den, options.kMax);
-    if (options.pointsHint < 2)
-        throw InputError("root locus: the number of points must be at least 2 (got " +
-                         std::to_string(options.pointsHint) + ")");
-    if (!(std::isfinite(options.stepFraction) && options.stepFraction > 0.0))
-        throw InputError("root locus: the step fraction must be > 0");
-    if (options.domain == TimeDomain::Discrete && !(options.sampleTime >= 0.0))
-        throw InputError("root locus: the sample time must be >= 0");
-
-    RootLocus locus;
-    locus.num = num;
-    locus.den = den;
-    locus.sign = options.sign;
-    locus.domain = options.domain;
-    locus.sampleTime = options.domain == TimeDomain::Discrete ? options.sampleTime : 0.0;
-    locus.kMax = options.kMax;
-    const int n = den.degree();
+    checkLocusOptions(num, den, options);
     const lti::Polynomial ns = options.sign == LocusSign::Positive ? num : -num;
-    locus.poles = n > 0 ? den.roots() : std::vector<Complex>{};
-    locus.zeros = num.degree() > 0 ? num.roots() : std::vector<Complex>{};
-    locus.asymptotes = asymptotes(num, den, options.sign);
-    locus.breakaways = breakawayPoints(num, den, options.kMax, options.sign);
-    bool alongBoundary = false;
-    if (options.domain == TimeDomain::Continuous)
-        locus.crossings = continuousCrossings(den, ns, options.kMax, &alongBoundary);
-    else
-        locus.crossings = discreteCrossings(den, ns, options.kMax, options.sampleTime);
-    std::sort(locus.crossings.begin(), locus.crossings.end(),
-              [](const Crossing& a, const Crossing& b) { return a.k < b.k; });
-    if (alongBoundary)
-        locus.warnings.push_back("part of the locus lies on the stability boundary itself; no "
-                                 "isolated crossings reported");
-    if (n == 0)
+    RootLocus locus = locusFeatures(num, den, ns, options);
+    if (den.degree() == 0)
         return locus;
-
-    // Char. polynomial c(k) = D + k Ns, padded coefficients.
-    const std::vector<double>& d = den.coefficients();
-    std::vector<double> np(d.size(), 0.0);
-    std::copy(ns.coefficients().begin(), ns.coefficients().end(),
-              np.end() - static_cast<long>(ns.coefficients().size()));
-    if (num.degree() == n) {
-        const double kInf = -d[0] / np[0];
-        if (kInf > 0.0 && kInf <= options.kMax) {
-            std::ostringstream text;
-            text << "the leading coefficient of D + k N vanishes at k = " << kInf
-                 << ": a root goes through infinity there";
-            locus.warnings.push_back(text.str());
-        }
-    }
-    auto charPoly = [&](double k) {
-        std::vector<double> c(d.size());
-        for (std::size_t i = 0; i < d.size(); ++i)
-            c[i] = d[i] + k * np[i];
-        return c;
-    };
-
-    // Scale of the picture: poles, zeros, centroid, special points, roots at k_max.
-    std::vector<Complex> features = locus.poles;
-    features.insert(features.end(), locus.zeros.begin(), locus.zeros.end());
-    for (const Breakaway& b : locus.breakaways)
-        features.push_back(b.point);
-    for (const Crossing& c : locus.crossings)
-        features.push_back(c.root);
-    if (locus.asymptotes.count > 0)
-        features.push_back(Complex(locus.asymptotes.centroid, 0.0));
-    {
-        const lti::Polynomial last(charPoly(options.kMax));
-        if (last.degree() > 0) {
-            const std::vector<Complex> r = last.roots();
-            features.insert(features.end(), r.begin(), r.end());
-        }
-    }
-    double scale = modulusMax(features);
-    if (!(scale > 0.0))
-        scale = 1.0;
+    const CharacteristicPolynomial c(den, ns);
+    warnRootThroughInfinity(locus, c);
+    const double scale = pictureScale(locus, c);
     locus.stepBound = options.stepFraction * scale;
-
-    // Special gains: breakaways and crossings, with their exact roots.
-    std::vector<SpecialGain> specials;
-    auto addSpecial = [&](double k, Complex point, int count) {
-        if (!(k > 0.0 && k <= options.kMax))
-            return;
-        for (SpecialGain& s : specials)
-            if (std::abs(s.k - k) <= 1e-12 * options.kMax) {
-                s.points.push_back({point, count});
-                return;
-            }
-        specials.push_back({k, {{point, count}}});
-    };
-    for (const Breakaway& b : locus.breakaways)
-        addSpecial(b.k, b.point, b.multiplicity);
-    for (const Crossing& c : locus.crossings) {
-        addSpecial(c.k, c.root, 1);
-        if (c.root.imag() != 0.0)
-            addSpecial(c.k, std::conj(c.root), 1);
-    }
-    std::sort(specials.begin(), specials.end(),
-              [](const SpecialGain& a, const SpecialGain& b) { return a.k < b.k; });
-
-    const int hint = options.pointsHint;
-    const double baseStep = options.kMax / (hint - 1);
-    const double minStep = kMinStepFraction * options.kMax;
-    std::vector<Complex> current = locus.poles;
-    const std::size_t nRoots = current.size();
-    locus.branches.assign(nRoots, Branch{});
-    for (Branch& b : locus.branches)
-        b.points.reserve(static_cast<std::size_t>(hint) + 16);
-    locus.gains.reserve(static_cast<std::size_t>(hint) + 16);
-    auto record = [&](double k, const std::vector<Complex>& roots) {
-        locus.gains.push_back(k);
-        for (std::size_t i = 0; i < nRoots; ++i)
-            locus.branches[i].points.push_back({k, roots[i]});
-    };
-    record(0.0, current);
-
-    std::vector<Complex> slope(nRoots), predicted(nRoots), found;
-    std::vector<double> coefficients(d.size());
-    const double bound2 = locus.stepBound * locus.stepBound;
-    auto updateSlope = [&](double k) {
-        // dr/dk = -Ns(r) / c'(r) with c = D + k Ns.
-        for (std::size_t i = 0; i < nRoots; ++i) {
-            // Horner on the padded coefficients: Ns(r) and c'(r) = D'(r) + k Ns'(r).
-            const Complex r = current[i];
-            Complex nv = np[0], cv = d[0] + k * np[0], cd = 0.0;
-            for (std::size_t j = 1; j < d.size(); ++j) {
-                nv = nv * r + np[j];
-                cd = cd * r + cv;
-                cv = cv * r + (d[j] + k * np[j]);
-            }
-            const double size = std::norm(cd);
-            slope[i] = size > 0.0 ? -nv * std::conj(cd) / size : Complex(0.0, 0.0);
-            if (!std::isfinite(slope[i].real()) || !std::isfinite(slope[i].imag()))
-                slope[i] = Complex(0.0, 0.0);
-        }
-    };
-    updateSlope(0.0);
-
-    double k = 0.0;
-    long baseIndex = 0;
-    std::size_t specialIndex = 0;
-    int forcedSteps = 0;
-    while (k < options.kMax) {
-        while (baseIndex < hint - 1 && baseIndex * baseStep <= k)
-            ++baseIndex;
-        double target = baseIndex >= hint - 1 ? options.kMax : baseIndex * baseStep;
-        while (specialIndex < specials.size() && specials[specialIndex].k <= k)
-            ++specialIndex;
-        const SpecialGain* special = nullptr;
-        if (specialIndex < specials.size() && specials[specialIndex].k <= target) {
-            target = specials[specialIndex].k;
-            special = &specials[specialIndex];
-        }
-        for (;;) {
-            const double dk = target - k;
-            for (std::size_t i = 0; i < nRoots; ++i) {
-                Complex step = slope[i] * dk;
-                const double length2 = std::norm(step);
-                if (length2 > bound2)
-                    step *= locus.stepBound / std::sqrt(length2);
-                predicted[i] = current[i] + step;
-            }
-            found = predicted;
-            separate(found, scale);
-            for (std::size_t i = 0; i < d.size(); ++i)
-                coefficients[i] = d[i] + target * np[i];
-            if (coefficients[0] != 0.0 && !aberthRefine(coefficients, found)) {
-                const lti::Polynomial c(coefficients);
-                found = c.degree() == static_cast<int>(nRoots) ? c.roots() : predicted;
-            }
-            // (a vanishing leading coefficient = a root at infinity: the guesses are kept)
-            matchToPredictions(predicted, found);
-            double displacement2 = 0.0;
-            for (std::size_t i = 0; i < nRoots; ++i)
-                displacement2 = std::max(displacement2, std::norm(found[i] - current[i]));
-            if (displacement2 <= bound2 || dk <= minStep) {
-                if (displacement2 > bound2)
-                    ++forcedSteps;
-                break;
-            }
-            target = k + 0.5 * dk;
-            special = nullptr;
-        }
-        if (special) {
-            for (const auto& [point, count] : special->points) {
-                // The `count` roots nearest to the exact point are set onto it.
-                for (int c = 0; c < count; ++c) {
-                    std::size_t best = nRoots;
-                    double bestDistance = std::numeric_limits<double>::infinity();
-                    for (std::size_t i = 0; i < nRoots; ++i) {
-                        const double dist = std::abs(found[i] - point);
-                        if (found[i] != point && dist < bestDistance) {
-                            bestDistance = dist;
-                            best = i;
-                        }
-                    }
-                    if (best < nRoots && bestDistance <= locus.stepBound)
-                        found[best] = point;
-                }
-            }
-        }
-        k = target;
-        current = found;
-        record(k, current);
-        updateSlope(k);
-    }
-    if (forcedSteps > 0) {
-        std::ostringstream text;
-        text << forcedSteps << " gain step(s) reached the smallest step with a root moving more "
-             << "than the step bound (" << locus.stepBound << ")";
-        locus.warnings.push_back(text.str());
-    }
+    BranchTracer(locus, c, scale).run(options.pointsHint, specialGains(locus));
     return locus;
 }
 
