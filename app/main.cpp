@@ -48,7 +48,7 @@ int main(int argc, char** argv)
         if (!command) {
             std::cerr << "ardrone-lab: unknown command '" << argv[1]
                       << "' (see ardrone-lab --help)\n";
-            return 2;
+            return kExitBadInput;
         }
         return runCommand(*command, std::vector<std::string>(argv + 2, argv + argc), std::cout,
                           std::cerr);

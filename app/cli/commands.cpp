@@ -38,8 +38,9 @@ std::string programHelp()
         name.resize(14, ' ');
         text << name << command->summary << "\n";
     }
-    text << "\nExit codes: 0 success, 2 bad input (one line on stderr names it), 1 internal "
-            "error.\n";
+    text << "\nExit codes: 0 success, 1 internal error, 2 bad input, 3 reserved (flight aborted\n"
+            "for safety), 4 computation refused (e.g. an unstable loop); for 2 and 4 one line\n"
+            "on stderr names the cause.\n";
     return text.str();
 }
 
@@ -56,13 +57,13 @@ int runCommand(const Command& command, const std::vector<std::string>& arguments
         return command.run(args, out, err);
     } catch (const InputError& error) {
         err << "ardrone-lab " << command.name << ": " << error.what() << "\n";
-        return 2;
+        return kExitBadInput;
     } catch (const ComputationError& error) {
         err << "ardrone-lab " << command.name << ": " << error.what() << "\n";
-        return 2;
+        return kExitComputationRefused;
     } catch (const std::exception& error) {
         err << "ardrone-lab " << command.name << ": internal error: " << error.what() << "\n";
-        return 1;
+        return kExitInternalError;
     }
 }
 

@@ -9,12 +9,19 @@
 
 namespace ardrone::cli {
 
+/// Exit codes of `ardrone-lab COMMAND` (listed by programHelp()).
+constexpr int kExitSuccess = 0;
+constexpr int kExitInternalError = 1;
+constexpr int kExitBadInput = 2;           ///< InputError, one line on stderr
+constexpr int kExitFlightAborted = 3;      ///< reserved: a flight aborted for safety
+constexpr int kExitComputationRefused = 4; ///< ComputationError, one line on stderr
+
 struct Command {
     std::string name;
     std::string summary;  ///< one line for `ardrone-lab --help`
     std::string synopsis; ///< after "usage: ardrone-lab NAME "
     std::vector<OptionSpec> options;
-    /// Runs with parsed options; throws InputError / ComputationError for exit code 2.
+    /// Runs with parsed options; throws InputError (exit code 2) or ComputationError (4).
     int (*run)(const CliArgs& args, std::ostream& out, std::ostream& err);
 };
 
@@ -35,7 +42,8 @@ const Command* findCommand(const std::string& name);
 std::string programHelp();
 
 /// Runs `ardrone-lab NAME args...`: parses, runs, maps errors to exit codes
-/// (0 success, 2 bad input or refused computation with one line on `err`, 1 internal error).
+/// (kExit*: 0 success, 2 bad input and 4 refused computation with one line on `err`, 1 internal
+/// error).
 int runCommand(const Command& command, const std::vector<std::string>& arguments, std::ostream& out,
                std::ostream& err);
 

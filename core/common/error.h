@@ -13,7 +13,8 @@ public:
 };
 
 /// A request the mathematics refuses: a point that is not an equilibrium, a singular
-/// configuration, an unstable loop where a stable one is needed.
+/// configuration, an unstable loop where a stable one is needed. The command line turns it into
+/// exit code 4 and one line on stderr.
 class ComputationError : public std::runtime_error {
 public:
     explicit ComputationError(const std::string& message) : std::runtime_error(message) {}

@@ -1,10 +1,13 @@
-// Command-line front end: option parsing and the exit-code contract (exit 2, one line naming it).
+// Command-line front end: option parsing and the exit-code contract (exit 2 for bad input, 4 for a
+// refused computation, one line naming it).
 #include "app/cli/cli_args.h"
 #include "app/cli/commands.h"
 #include "core/common/error.h"
+#include "core/common/progress.h"
 #include "testutils.h"
 
 #include <sstream>
+#include <type_traits>
 
 using namespace ardrone::cli;
 
@@ -47,6 +50,32 @@ private slots:
         const std::string message = err.str();
         QVERIFY(message.find("--no-such-option") != std::string::npos);
         QCOMPARE(std::count(message.begin(), message.end(), '\n'), 1L);
+    }
+    void refusedComputationGivesExitFourAndOneLine()
+    {
+        // k_p far beyond the kit loop's stability limit (5.69): the exact-delay step overflows.
+        std::ostringstream out, err;
+        const int code = runCommand(
+            stepCommand, {"--loop", "kit", "--kp", "40", "--exact-delay", "--duration", "600"}, out,
+            err);
+        QCOMPARE(code, kExitComputationRefused);
+        QCOMPARE(code, 4);
+        const std::string message = err.str();
+        QVERIFY2(message.rfind("ardrone-lab step: ", 0) == 0, message.c_str());
+        QVERIFY2(message.find("unstable") != std::string::npos, message.c_str());
+        QCOMPARE(std::count(message.begin(), message.end(), '\n'), 1L);
+    }
+    void helpListsTheExitCodes()
+    {
+        const std::string help = programHelp();
+        QVERIFY(help.find("2 bad input") != std::string::npos);
+        QVERIFY(help.find("4 computation refused") != std::string::npos);
+    }
+    void cancelledIsAStdException()
+    {
+        static_assert(std::is_base_of_v<std::exception, ardrone::Cancelled>);
+        const ardrone::Cancelled cancelled;
+        QCOMPARE(std::string(cancelled.what()), std::string("cancelled"));
     }
     void everyCommandHasHelp()
     {
