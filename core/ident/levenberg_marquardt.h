@@ -3,6 +3,15 @@
 /// with Marquardt scaling, box bounds (steps are clipped to the box) and a forward/central
 /// finite-difference Jacobian. Residual functions may refuse a point (return false, e.g. an
 /// unstable model): the step is then treated as a failed step and the damping grows.
+///
+/// Why not Ceres or Eigen's unsupported LevenbergMarquardt: both fits need box bounds (the delay
+/// in [0, max delay]) and refused points (an unstable denominator, a delay out of range), which
+/// Eigen's MINPACK port has neither of; Ceres has them but is a large dependency for problems of
+/// 2..8 parameters. bench/bench_levenberg_marquardt.cpp decided it (CPU medians of 5, 2 shared
+/// cores under load ~11): 3-parameter step fit 1.06 ms ours vs 0.92 ms Eigen, 4-parameter
+/// two-exponential fit 0.32 vs 0.22 ms, the same final cost in both; the difference is our
+/// central-difference Jacobian (about 1.3-2x the residual evaluations), which buys accuracy of
+/// the covariance.
 #include "core/common/progress.h"
 
 #include <Eigen/Dense>

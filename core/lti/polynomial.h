@@ -1,8 +1,9 @@
 #pragma once
 /// \file Real polynomials in descending powers (MATLAB order): p(s) = c[0] s^n + ... + c[n].
 ///
-/// Roots: eigenvalues of the balanced companion matrix (allocation-free eigenvalue-only
-/// Francis QR up to degree 16, Eigen's RealSchur beyond), then polishing on the ORIGINAL
+/// Arithmetic in polynomial.cpp, roots in polynomial_roots.cpp.
+/// Roots: eigenvalues of the balanced companion matrix (Eigen's RealSchur, on a fixed-maximum-
+/// size matrix up to degree 16 so that nothing allocates), then polishing on the ORIGINAL
 /// coefficients (no deflation). Eigenvalues of a root of multiplicity m scatter on a circle of
 /// radius ~ (eps * cond)^(1/m); polishing therefore first clusters them and tests each cluster
 /// for being one multiple root: the cluster mean is refined by Newton on p^(m-1) (where the root
@@ -13,7 +14,9 @@
 ///   (s+1)^2 (s+1.001): all three to ~1e-10 (the coefficient rounding alone allows ~1e-6);
 ///   Wilkinson W(10) = prod (s-k), k=1..10: every root to < 1e-9 (raw eig: ~1e-10..1e-9);
 ///   s^2 + 2s + 1 - d (two roots 2 sqrt(d) apart, near breakaway): correct to ~eps/sqrt(d).
-/// Cost (this machine, CPU time under load): ~2.3 us for a degree-5 polynomial.
+/// Cost (bench/bench_polynomial.cpp, CPU medians under load): degree 3 / 5 / 8 / 12: 1.4 / 3.5 /
+/// 9.6 / 23 us; (s+2)^5 6.2 us; W(10) 10.6 us (the former hand-written eigenvalue-only Francis
+/// QR: 0.9 / 2.3 / 7.4 / 17, 5.4, 9.8 us).
 #include <complex>
 #include <initializer_list>
 #include <string>
