@@ -44,8 +44,9 @@ std::vector<double> sampleTimes(const SimulationOptions& o)
 }
 
 Evaluator::Evaluator(const Rhs& rhs, const InputFunction& input, Eigen::Index stateSize,
-                     SimulationResult& result)
-    : m_rhs(rhs), m_input(input), m_n(stateSize), m_result(result)
+                     InputHold hold, SimulationResult& result)
+    : m_rhs(rhs), m_input(input), m_n(stateSize), m_hold(hold == InputHold::ZeroOrderHold),
+      m_result(result)
 {
     if (!m_rhs || !m_input)
         throw InputError("simulation: right-hand side and input function must be set");
@@ -65,6 +66,12 @@ Eigen::VectorXd Evaluator::input(double t, const Eigen::VectorXd& x)
     return u;
 }
 
+Eigen::VectorXd Evaluator::stageInput(double t, const Eigen::VectorXd& x,
+                                      const Eigen::VectorXd& held)
+{
+    return m_hold ? held : input(t, x);
+}
+
 Eigen::VectorXd Evaluator::derivative(double t, const Eigen::VectorXd& x, const Eigen::VectorXd& u)
 {
     ++m_result.rhsEvaluations;
@@ -73,14 +80,6 @@ Eigen::VectorXd Evaluator::derivative(double t, const Eigen::VectorXd& x, const 
         throw ComputationError("simulation: right-hand side returned " + std::to_string(dx.size()) +
                                " values for " + std::to_string(m_n) + " states");
     return dx;
-}
-
-void startResult(SimulationResult& result, std::size_t samples, Eigen::Index states,
-                 Eigen::Index inputs)
-{
-    result.time.assign(samples, 0.0);
-    result.states.resize(static_cast<Eigen::Index>(samples), states);
-    result.inputs.resize(static_cast<Eigen::Index>(samples), inputs);
 }
 
 void record(SimulationResult& result, std::size_t k, double t, const Eigen::VectorXd& x,
@@ -93,6 +92,19 @@ void record(SimulationResult& result, std::size_t k, double t, const Eigen::Vect
     result.time[k] = t;
     result.states.row(row) = x.transpose();
     result.inputs.row(row) = u.transpose();
+}
+
+void startRun(Evaluator& f, const SimulationOptions& options, const Eigen::VectorXd& x0,
+              SimulationResult& result, std::vector<double>& times, Eigen::VectorXd& x,
+              Eigen::VectorXd& u)
+{
+    times = sampleTimes(options);
+    x = x0;
+    u = f.input(times[0], x);
+    result.time.assign(times.size(), 0.0);
+    result.states.resize(static_cast<Eigen::Index>(times.size()), x.size());
+    result.inputs.resize(static_cast<Eigen::Index>(times.size()), u.size());
+    record(result, 0, times[0], x, u);
 }
 
 void reportProgress(const SimulationOptions& options, std::size_t done, std::size_t total)
@@ -114,19 +126,12 @@ SimulationResult simulateRk4(const Rhs& rhs, const InputFunction& input, const E
     using namespace detail;
     checkOptions(options, x0);
     SimulationResult result;
-    Evaluator f(rhs, input, x0.size(), result);
-    const std::vector<double> times = sampleTimes(options);
-    const double step = options.fixedStep > 0.0 ? options.fixedStep : options.outputStep;
-    const bool hold = options.inputHold == InputHold::ZeroOrderHold;
-
+    Evaluator f(rhs, input, x0.size(), options.inputHold, result);
+    std::vector<double> times;
+    Eigen::VectorXd x, u;
+    startRun(f, options, x0, result, times, x, u);
     double t = times[0];
-    Eigen::VectorXd x = x0;
-    Eigen::VectorXd u = f.input(t, x);
-    startResult(result, times.size(), x.size(), u.size());
-    record(result, 0, t, x, u);
-    const auto stageInput = [&](double ts, const Eigen::VectorXd& xs) {
-        return hold ? u : f.input(ts, xs);
-    };
+    const double step = options.fixedStep > 0.0 ? options.fixedStep : options.outputStep;
     for (std::size_t k = 1; k < times.size(); ++k) {
         const double interval = times[k] - t;
         const long substeps =
@@ -134,13 +139,15 @@ SimulationResult simulateRk4(const Rhs& rhs, const InputFunction& input, const E
         const double h = interval / static_cast<double>(substeps);
         for (long i = 0; i < substeps; ++i) {
             const double ts = t + static_cast<double>(i) * h;
-            const Eigen::VectorXd k1 = f.derivative(ts, x, stageInput(ts, x));
+            const Eigen::VectorXd k1 = f.derivative(ts, x, f.stageInput(ts, x, u));
             const Eigen::VectorXd x2 = x + 0.5 * h * k1;
-            const Eigen::VectorXd k2 = f.derivative(ts + 0.5 * h, x2, stageInput(ts + 0.5 * h, x2));
+            const Eigen::VectorXd k2 =
+                f.derivative(ts + 0.5 * h, x2, f.stageInput(ts + 0.5 * h, x2, u));
             const Eigen::VectorXd x3 = x + 0.5 * h * k2;
-            const Eigen::VectorXd k3 = f.derivative(ts + 0.5 * h, x3, stageInput(ts + 0.5 * h, x3));
+            const Eigen::VectorXd k3 =
+                f.derivative(ts + 0.5 * h, x3, f.stageInput(ts + 0.5 * h, x3, u));
             const Eigen::VectorXd x4 = x + h * k3;
-            const Eigen::VectorXd k4 = f.derivative(ts + h, x4, stageInput(ts + h, x4));
+            const Eigen::VectorXd k4 = f.derivative(ts + h, x4, f.stageInput(ts + h, x4, u));
             x += (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
             ++result.acceptedSteps;
             if (!x.allFinite())

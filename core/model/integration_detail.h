@@ -22,22 +22,26 @@ std::vector<double> sampleTimes(const SimulationOptions& options);
 /// Wraps rhs and input with size and finiteness checks and counts evaluations.
 class Evaluator {
 public:
-    Evaluator(const Rhs& rhs, const InputFunction& input, Eigen::Index stateSize,
+    Evaluator(const Rhs& rhs, const InputFunction& input, Eigen::Index stateSize, InputHold hold,
               SimulationResult& result);
     Eigen::VectorXd input(double t, const Eigen::VectorXd& x);
+    /// The input at a stage of a step: `held` under a zero-order hold, input(t, x) otherwise.
+    Eigen::VectorXd stageInput(double t, const Eigen::VectorXd& x, const Eigen::VectorXd& held);
     Eigen::VectorXd derivative(double t, const Eigen::VectorXd& x, const Eigen::VectorXd& u);
 
 private:
     const Rhs& m_rhs;
     const InputFunction& m_input;
     Eigen::Index m_n;
+    bool m_hold;
     Eigen::Index m_inputSize = -1;
     SimulationResult& m_result;
 };
 
-/// Sizes the result for `samples` rows.
-void startResult(SimulationResult& result, std::size_t samples, Eigen::Index states,
-                 Eigen::Index inputs);
+/// The common start of an integrator: the output times, x = x0, u = input(t0, x0), row 0.
+void startRun(Evaluator& f, const SimulationOptions& options, const Eigen::VectorXd& x0,
+              SimulationResult& result, std::vector<double>& times, Eigen::VectorXd& x,
+              Eigen::VectorXd& u);
 /// Row k = (t, x, u); ComputationError if x is not finite.
 void record(SimulationResult& result, std::size_t k, double t, const Eigen::VectorXd& x,
             const Eigen::VectorXd& u);

@@ -62,18 +62,12 @@ SimulationResult simulateDormandPrince(const Rhs& rhs, const InputFunction& inpu
                      e5 = -17253.0 / 339200, e6 = 22.0 / 525, e7 = -1.0 / 40;
 
     SimulationResult result;
-    Evaluator f(rhs, input, x0.size(), result);
-    const std::vector<double> times = sampleTimes(options);
+    Evaluator f(rhs, input, x0.size(), options.inputHold, result);
     const bool hold = options.inputHold == InputHold::ZeroOrderHold;
-
+    std::vector<double> times;
+    Eigen::VectorXd x, u;
+    startRun(f, options, x0, result, times, x, u);
     double t = times[0];
-    Eigen::VectorXd x = x0;
-    Eigen::VectorXd u = f.input(t, x);
-    startResult(result, times.size(), x.size(), u.size());
-    record(result, 0, t, x, u);
-    const auto stageInput = [&](double ts, const Eigen::VectorXd& xs) {
-        return hold ? u : f.input(ts, xs);
-    };
 
     Eigen::VectorXd k1 = f.derivative(t, x, u);
     double h = adaptive.initialStep;
@@ -83,7 +77,7 @@ SimulationResult simulateDormandPrince(const Rhs& rhs, const InputFunction& inpu
         double h0 = (d0 < 1e-5 || d1 < 1e-5) ? 1e-6 : 0.01 * d0 / d1;
         h0 = std::min(h0, times[1] - t);
         const Eigen::VectorXd xe = x + h0 * k1;
-        const Eigen::VectorXd fe = f.derivative(t + h0, xe, stageInput(t + h0, xe));
+        const Eigen::VectorXd fe = f.derivative(t + h0, xe, f.stageInput(t + h0, xe, u));
         const double d2 = scaledNorm(fe - k1, x, zero, adaptive) / h0;
         const double dmax = std::max(d1, d2);
         const double h1 =
@@ -105,19 +99,23 @@ SimulationResult simulateDormandPrince(const Rhs& rhs, const InputFunction& inpu
             const bool landing = h >= remaining * (1.0 - kLandingSlack);
             const double hs = landing ? remaining : h;
             const Eigen::VectorXd x2 = x + hs * a21 * k1;
-            const Eigen::VectorXd k2 = f.derivative(t + c2 * hs, x2, stageInput(t + c2 * hs, x2));
+            const Eigen::VectorXd k2 =
+                f.derivative(t + c2 * hs, x2, f.stageInput(t + c2 * hs, x2, u));
             const Eigen::VectorXd x3 = x + hs * (a31 * k1 + a32 * k2);
-            const Eigen::VectorXd k3 = f.derivative(t + c3 * hs, x3, stageInput(t + c3 * hs, x3));
+            const Eigen::VectorXd k3 =
+                f.derivative(t + c3 * hs, x3, f.stageInput(t + c3 * hs, x3, u));
             const Eigen::VectorXd x4 = x + hs * (a41 * k1 + a42 * k2 + a43 * k3);
-            const Eigen::VectorXd k4 = f.derivative(t + c4 * hs, x4, stageInput(t + c4 * hs, x4));
+            const Eigen::VectorXd k4 =
+                f.derivative(t + c4 * hs, x4, f.stageInput(t + c4 * hs, x4, u));
             const Eigen::VectorXd x5 = x + hs * (a51 * k1 + a52 * k2 + a53 * k3 + a54 * k4);
-            const Eigen::VectorXd k5 = f.derivative(t + c5 * hs, x5, stageInput(t + c5 * hs, x5));
+            const Eigen::VectorXd k5 =
+                f.derivative(t + c5 * hs, x5, f.stageInput(t + c5 * hs, x5, u));
             const Eigen::VectorXd x6 =
                 x + hs * (a61 * k1 + a62 * k2 + a63 * k3 + a64 * k4 + a65 * k5);
-            const Eigen::VectorXd k6 = f.derivative(t + hs, x6, stageInput(t + hs, x6));
+            const Eigen::VectorXd k6 = f.derivative(t + hs, x6, f.stageInput(t + hs, x6, u));
             const Eigen::VectorXd xNew = x + hs * (b1 * k1 + b3 * k3 + b4 * k4 + b5 * k5 + b6 * k6);
             const double tNew = landing ? target : t + hs;
-            const Eigen::VectorXd k7 = f.derivative(tNew, xNew, stageInput(tNew, xNew));
+            const Eigen::VectorXd k7 = f.derivative(tNew, xNew, f.stageInput(tNew, xNew, u));
             const Eigen::VectorXd error =
                 hs * (e1 * k1 + e3 * k3 + e4 * k4 + e5 * k5 + e6 * k6 + e7 * k7);
             const double norm = scaledNorm(error, x, xNew, adaptive);
