@@ -12,24 +12,32 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
-option(ARDRONE_BUILD_TESTS "Build the Qt Test suites" ON)
+# The standard CTest switch: OFF builds only the program (README's first command).
+option(BUILD_TESTING "Build the Qt Test suites and the structure and packaging checks" ON)
 option(ARDRONE_BUILD_BENCH "Build the Google Benchmark programs in bench/" OFF)
-option(ARDRONE_BUILD_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+# The fuzz targets are their own clang project: fuzz/run-fuzzers.sh (see fuzz/CMakeLists.txt).
 
+include(cmake/Compiler.cmake)
 include(cmake/Dependencies.cmake)
 include(cmake/Warnings.cmake)
+include(cmake/Layering.cmake)
+include(cmake/Precompiled.cmake)
 
 # Where the real flights live (never copied into the repository); tests skip without them.
 set(ARDRONE_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "The course's shared folder (lab, flight-data)")
 
+if(BUILD_TESTING)
+  enable_testing()
+endif()
 add_subdirectory(core)
 add_subdirectory(widgets)
 add_subdirectory(app)
-if(ARDRONE_BUILD_TESTS)
-  enable_testing()
+if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()
 if(ARDRONE_BUILD_BENCH)
+  # The benchmarks include "bench/..." from the root (no layering for them).
+  include_directories(${CMAKE_SOURCE_DIR})
   add_subdirectory(bench)
 endif()
 add_subdirectory(packaging)

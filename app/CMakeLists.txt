@@ -8,11 +8,10 @@ list(REMOVE_ITEM ARDRONE_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 # The icons (resources.qrc) live in the library too: the GUI tests show the same window.
 add_library(ardrone_app STATIC ${ARDRONE_APP_SOURCES} ${ARDRONE_APP_HEADERS}
   ${CMAKE_SOURCE_DIR}/resources/resources.qrc)
-target_include_directories(ardrone_app PUBLIC ${CMAKE_SOURCE_DIR})
+ardrone_layer_include_dirs(ardrone_app app)
 target_link_libraries(ardrone_app PUBLIC ardrone_widgets Qt6::Network)
-target_compile_definitions(ardrone_app PUBLIC
-  ARDRONE_VERSION="${PROJECT_VERSION}"
-  ARDRONE_SOURCE_DATA_DIR="${CMAKE_SOURCE_DIR}/data")
+target_compile_definitions(ardrone_app PUBLIC ARDRONE_VERSION="${PROJECT_VERSION}")
+target_precompile_headers(ardrone_app REUSE_FROM ardrone_widgets)
 ardrone_set_warnings(ardrone_app)
 
 add_executable(ardrone-lab main.cpp)

@@ -19,7 +19,7 @@ pkg_check_modules(MATIO QUIET IMPORTED_TARGET matio)
 ardrone_require(MATIO_FOUND libmatio-dev "matio")
 
 # Qt 6 only: libqcustomplot-dev also installs Qt 5 development files, so ask for Qt6 by name.
-find_package(Qt6 QUIET COMPONENTS Core Gui Widgets PrintSupport Network Concurrent Svg SvgWidgets Test)
+find_package(Qt6 QUIET COMPONENTS Core Gui Widgets PrintSupport Network Concurrent Svg Test)
 ardrone_require(Qt6_FOUND "qt6-base-dev qt6-svg-dev" "Qt 6")
 foreach(component Core Gui Widgets PrintSupport Network Concurrent Svg Test)
   ardrone_require(Qt6${component}_FOUND "qt6-base-dev qt6-svg-dev" "Qt 6 ${component}")

@@ -1,17 +1,15 @@
-# libFuzzer targets (clang only). Standalone: fuzz/run-fuzzers.sh configures this folder as its
-# own project with clang; inside the main build: add_subdirectory(fuzz) when ARDRONE_BUILD_FUZZ.
+# libFuzzer targets: a project of its own, configured with clang (not part of the main build):
+#   fuzz/run-fuzzers.sh [SECONDS] [BUILD_DIR]     (build-fuzz/ by default), or by hand:
+#   cmake -S fuzz -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ && cmake --build build-fuzz -j2
+# The navdata / AT-parser target is built by fuzz/navdata/run.sh.
 cmake_minimum_required(VERSION 3.22)
-if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
-  project(ArDroneLabFuzz LANGUAGES CXX)
-  set(CMAKE_CXX_STANDARD 17)
-  set(CMAKE_CXX_STANDARD_REQUIRED ON)
-  find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-  find_package(PkgConfig REQUIRED)
-  pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
-  get_filename_component(ARDRONE_FUZZ_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/.. ABSOLUTE)
-else()
-  set(ARDRONE_FUZZ_ROOT ${CMAKE_SOURCE_DIR})
-endif()
+project(ArDroneLabFuzz LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
+get_filename_component(ARDRONE_FUZZ_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/.. ABSOLUTE)
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "the fuzz targets need clang (libFuzzer): configure with "
                       "-DCMAKE_CXX_COMPILER=clang++")

@@ -55,10 +55,22 @@ else()
   set(ARDRONE_EXPECT_ICON_PNG OFF)
 endif()
 
-# Validation of the metadata; each test only exists when its tool does, so a missing tool
-# cannot pass silently.
-if(ARDRONE_BUILD_TESTS)
-  find_program(ARDRONE_DESKTOP_FILE_VALIDATE desktop-file-validate)
+# Validation of the metadata (label "packaging"); each test only exists when its tool does
+# (packaging/install-deps.sh installs both), so a missing tool cannot pass silently: in CI
+# (environment CI=true) a missing tool stops the configuration.
+if(BUILD_TESTING)
+  function(ardrone_packaging_tool variable program debian_package test)
+    find_program(${variable} ${program})
+    if(NOT ${variable})
+      if("$ENV{CI}" STREQUAL "true")
+        message(SEND_ERROR "${program} not found (Debian: ${debian_package}): CI needs ${test}")
+      else()
+        message(STATUS "${program} not found (Debian: ${debian_package}): test ${test} not added")
+      endif()
+    endif()
+  endfunction()
+  ardrone_packaging_tool(ARDRONE_DESKTOP_FILE_VALIDATE desktop-file-validate desktop-file-utils
+                         packaging_desktop_entry)
   if(ARDRONE_DESKTOP_FILE_VALIDATE)
     add_test(NAME packaging_desktop_entry
              COMMAND ${ARDRONE_DESKTOP_FILE_VALIDATE}
@@ -66,17 +78,12 @@ if(ARDRONE_BUILD_TESTS)
     # desktop-file-validate exits 0 on hints; it prints "error:" or "warning:" for real problems.
     set_tests_properties(packaging_desktop_entry PROPERTIES FAIL_REGULAR_EXPRESSION
                                                             "error:;warning:")
-  else()
-    message(STATUS "desktop-file-validate not found (Debian: desktop-file-utils): "
-                   "test packaging_desktop_entry not added")
   endif()
-  find_program(ARDRONE_APPSTREAMCLI appstreamcli)
+  ardrone_packaging_tool(ARDRONE_APPSTREAMCLI appstreamcli appstream packaging_metainfo)
   if(ARDRONE_APPSTREAMCLI)
     add_test(NAME packaging_metainfo
              COMMAND ${ARDRONE_APPSTREAMCLI} validate --no-net --pedantic
                      ${ARDRONE_PACKAGING_OUT}/${ARDRONE_APP_ID}.metainfo.xml)
-  else()
-    message(STATUS "appstreamcli not found (Debian: appstream): test packaging_metainfo not added")
   endif()
   # cmake --install into a scratch prefix puts every file where desktops look for it.
   add_test(NAME packaging_install_layout
@@ -84,6 +91,8 @@ if(ARDRONE_BUILD_TESTS)
                    -DPREFIX=${CMAKE_CURRENT_BINARY_DIR}/install-check -DAPP_ID=${ARDRONE_APP_ID}
                    -DVERSION=${PROJECT_VERSION} -DEXPECT_ICON_PNG=${ARDRONE_EXPECT_ICON_PNG}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_install.cmake)
+  get_property(ardrone_packaging_tests DIRECTORY PROPERTY TESTS)
+  set_tests_properties(${ardrone_packaging_tests} PROPERTIES LABELS packaging)
 endif()
 
 # ---------------------------------------------------------------- CPack: Debian package

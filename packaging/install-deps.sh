@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # Installs the Debian packages the workbench needs to build, run and test, when missing.
 # As root it calls apt-get directly, otherwise through sudo. Extra package names may be passed.
+# desktop-file-utils and appstream validate the packaging metadata (tests); ccache is used by the
+# build when present.
 set -euo pipefail
 packages=(cmake g++ make pkg-config qt6-base-dev qt6-svg-dev libqcustomplot-dev libeigen3-dev
-          libmatio-dev nlohmann-json3-dev "$@")
+          libmatio-dev nlohmann-json3-dev desktop-file-utils appstream ccache "$@")
 missing=()
 for package in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" || missing+=("$package")

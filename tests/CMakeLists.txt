@@ -1,24 +1,88 @@
-# One Qt Test executable per area; each area folder (tests/core/<area>, tests/widgets, tests/app)
-# has a CMakeLists.txt calling ardrone_add_qtest().
+# One Qt Test executable per area, the folders mirroring the sources: tests/core/<area>,
+# tests/widgets (panels/), tests/app; each folder's CMakeLists.txt calls ardrone_add_qtest().
+# tests/screenshots is a screenshot tool (no test); tests/structure checks the include layering.
 set(CMAKE_AUTOMOC ON)
 
+# Precompiled-header hosts: each test reuses the one of its family (same flags, same Qt
+# modules: qtest.h switches on QT_WIDGETS_LIB / QT_NETWORK_LIB), so no test parses Eigen,
+# nlohmann/json, QtWidgets or QtTest itself.
+set(ARDRONE_PCH_HOST_SOURCE ${CMAKE_CURRENT_BINARY_DIR}/pch_host.cpp)
+file(WRITE ${ARDRONE_PCH_HOST_SOURCE} "// Only carries the tests' precompiled header.\n")
+function(ardrone_add_test_pch_host family)
+  set(host ardrone_test_pch_${family})
+  add_library(${host} OBJECT ${ARDRONE_PCH_HOST_SOURCE})
+  target_link_libraries(${host} PRIVATE ${ARGN} Qt6::Test)
+  set_target_properties(${host} PROPERTIES QT_TESTCASE_BUILDDIR ${CMAKE_CURRENT_BINARY_DIR})
+  ardrone_set_warnings(${host})
+endfunction()
+ardrone_add_test_pch_host(core ardrone_core)
+target_precompile_headers(ardrone_test_pch_core PRIVATE ${ARDRONE_PCH_CORE} <QtTest>)
+ardrone_add_test_pch_host(gui ardrone_app)
+target_precompile_headers(ardrone_test_pch_gui PRIVATE ${ARDRONE_PCH_QT} <QtTest>)
+
+# The core tests alone (.ci/run builds them with the sanitizers).
+add_custom_target(ardrone-core-tests)
+
+# ardrone_add_qtest(name SOURCES ... [LIBS ...] [LABELS ...]): labels "core" (tests/core/) or
+# "gui" (tests/widgets/, tests/app/, which link ardrone_app), "real-data" when a source reads
+# the course's flights, plus LABELS (e.g. slow). Each test runs in its own TMPDIR.
 function(ardrone_add_qtest name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  file(RELATIVE_PATH area ${ARDRONE_TESTS_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
+  if(area MATCHES "^core(/|$)")
+    set(family core)
+  else()
+    set(family gui)
+  endif()
+  set(labels ${family} ${ARG_LABELS})
+  foreach(source ${ARG_SOURCES})
+    file(READ ${source} text)
+    string(FIND "${text}" "ARDRONE_FLIGHT_DATA_DIR" reads_flights)
+    if(NOT reads_flights EQUAL -1)
+      list(APPEND labels real-data)
+    endif()
+  endforeach()
+  list(REMOVE_DUPLICATES labels)
+
   add_executable(${name} ${ARG_SOURCES})
-  target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/tests)
+  target_include_directories(${name} PRIVATE ${ARDRONE_TESTS_DIR})
   target_link_libraries(${name} PRIVATE ardrone_core Qt6::Test ${ARG_LIBS})
+  if(family STREQUAL "gui")
+    target_link_libraries(${name} PRIVATE ardrone_app)
+  else()
+    add_dependencies(ardrone-core-tests ${name})
+  endif()
   target_compile_definitions(${name} PRIVATE
-    ARDRONE_TEST_FIXTURES_DIR="${CMAKE_SOURCE_DIR}/tests/fixtures"
+    ARDRONE_TEST_FIXTURES_DIR="${ARDRONE_TESTS_DIR}/fixtures"
     ARDRONE_DATA_DIR="${CMAKE_SOURCE_DIR}/data"
     ARDRONE_FLIGHT_DATA_DIR="${ARDRONE_SHARED_DIR}/flight-data"
     ARDRONE_CLI_EXECUTABLE="$<TARGET_FILE:ardrone-lab>")
+  set_target_properties(${name} PROPERTIES QT_TESTCASE_BUILDDIR ${ARDRONE_TESTS_BINARY_DIR})
+  target_precompile_headers(${name} REUSE_FROM ardrone_test_pch_${family})
   ardrone_set_warnings(${name})
-  add_test(NAME ${name} COMMAND ${name})
-  set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 600)
-endfunction()
 
-file(GLOB_RECURSE ARDRONE_TEST_AREAS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt)
-foreach(area_file ${ARDRONE_TEST_AREAS})
-  get_filename_component(area_dir ${area_file} DIRECTORY)
-  add_subdirectory(${area_dir})
-endforeach()
+  set(tmpdir ${ARDRONE_TESTS_BINARY_DIR}/tmp/${name})
+  file(MAKE_DIRECTORY ${tmpdir})
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES
+    ENVIRONMENT "QT_QPA_PLATFORM=offscreen;TMPDIR=${tmpdir}"
+    LABELS "${labels}" TIMEOUT 600)
+endfunction()
+set(ARDRONE_TESTS_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+set(ARDRONE_TESTS_BINARY_DIR ${CMAKE_CURRENT_BINARY_DIR})
+
+add_subdirectory(core/emulator)
+add_subdirectory(core/experiment)
+add_subdirectory(core/height)
+add_subdirectory(core/ident)
+add_subdirectory(core/io)
+add_subdirectory(core/lti)
+add_subdirectory(core/model)
+add_subdirectory(core/protocol)
+add_subdirectory(core/rlocus)
+add_subdirectory(core/sim)
+add_subdirectory(widgets)
+add_subdirectory(widgets/panels)
+add_subdirectory(app)
+add_subdirectory(screenshots)
+add_subdirectory(structure)

@@ -3,6 +3,7 @@
 #include "core/common/error.h"
 
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 namespace ardrone {

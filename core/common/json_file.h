@@ -1,6 +1,6 @@
 #pragma once
 /// \file Reading a JSON document from a file with a message a user can act on.
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 
 #include <string>
 

@@ -4,7 +4,7 @@
 #include "core/experiment/flight_comparison.h"
 #include "core/experiment/step_experiments.h"
 
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 
 namespace ardrone::experiment {
 

@@ -12,7 +12,7 @@
 #include "core/height/kit_loop.h"
 #include "core/model/parameters.h"
 
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 
 #include <string>
 #include <vector>

@@ -1,5 +1,7 @@
 #include "core/rlocus/locus_json.h"
 
+#include <nlohmann/json.hpp>
+
 namespace ardrone::rlocus {
 
 nlohmann::json branchesToJson(const std::vector<Branch>& branches)

@@ -5,7 +5,7 @@
 #include "core/rlocus/delay_locus.h"
 #include "core/rlocus/root_locus.h"
 
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 
 namespace ardrone::rlocus {
 

@@ -3,5 +3,7 @@
 ardrone_add_qtest(test_io SOURCES test_io.cpp)
 # FlightRecord has a field named `signals`, which Qt's keyword macro would rewrite.
 target_compile_definitions(test_io PRIVATE QT_NO_KEYWORDS)
+# ... which also changes the Qt headers: the family's precompiled header does not fit.
+set_target_properties(test_io PROPERTIES DISABLE_PRECOMPILE_HEADERS ON)
 # Workspace files (.ardrone-lab.json): round trips, validation, atomic save, relative paths.
 ardrone_add_qtest(test_workspace SOURCES test_workspace.cpp)

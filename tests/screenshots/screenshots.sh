@@ -1,6 +1,6 @@
 #!/bin/sh
 # Screenshots of every panel under Xvfb. Builds nothing.
-# Usage: tests/gui/screenshots.sh BUILD_DIR [OUT_DIR]   (needs the target ardrone-screenshots)
+# Usage: tests/screenshots/screenshots.sh BUILD_DIR [OUT_DIR]   (needs the target ardrone-screenshots)
 set -eu
 build=${1:?usage: screenshots.sh BUILD_DIR [OUT_DIR]}
 out=${2:-$build/screenshots}

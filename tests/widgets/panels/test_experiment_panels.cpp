@@ -46,7 +46,6 @@ constexpr double kNoiseStd = 0.005; ///< m, synthetic sonar noise
 constexpr unsigned kNoiseSeed = 20261212;
 constexpr int kSubsample = 13;           ///< 0.065 s / 0.005 s
 constexpr double kFlightDuration = 28.0; ///< s
-const QString kScreenshotDir = QStringLiteral("/tmp/panels2");
 
 /// A flight as the kit would record it: the kit simulation of a Table 1 row sampled at the
 /// controller rate, seeded noise while airborne (the ground reads exactly 0).
@@ -297,7 +296,8 @@ private slots:
 
     void screenshots()
     {
-        QVERIFY(QDir().mkpath(kScreenshotDir));
+        const QTemporaryDir screenshotDir;
+        QVERIFY(screenshotDir.isValid());
         QStringList files = m_synthetic;
         if (haveRealFlights()) {
             files.clear();
@@ -312,7 +312,7 @@ private slots:
         QVERIFY(QTest::qWaitForWindowExposed(&experiments));
         experiments.runAll();
         QTest::qWait(100);
-        QVERIFY(experiments.grab().save(kScreenshotDir + QStringLiteral("/experiments.png")));
+        QVERIFY(experiments.grab().save(screenshotDir.filePath(QStringLiteral("experiments.png"))));
 
         IdentificationPanel identification;
         identification.setStructure(QStringLiteral("inner-loop:limit"));
@@ -325,9 +325,9 @@ private slots:
         QTRY_VERIFY_WITH_TIMEOUT(finished.count() == 1, 400000);
         QVERIFY2(!identification.wasCancelled(), qPrintable(identification.statusText()));
         QTest::qWait(100);
-        QVERIFY(identification.grab().save(kScreenshotDir + QStringLiteral("/identification.png")));
-        qInfo("screenshots in %s (%s flights)", qPrintable(kScreenshotDir),
-              haveRealFlights() ? "real" : "synthetic");
+        QVERIFY(identification.grab().save(
+            screenshotDir.filePath(QStringLiteral("identification.png"))));
+        qInfo("screenshots of %s flights", haveRealFlights() ? "real" : "synthetic");
     }
 };
 

@@ -1,6 +1,6 @@
 // Height control panel (handout 2.10-2.11), driven offscreen: gains update the closed loop and
 // the step plot, the plotted overshoot against the second-order formula, bad gains refused
-// inline, workspace round trip, userEdited on user edits only; screenshots to /tmp.
+// inline, workspace round trip, userEdited on user edits only; screenshots saved.
 #include "core/height/height_control.h"
 #include "testutils.h"
 #include "widgets/common/log_scale_slider.h"
@@ -15,6 +15,7 @@
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QSlider>
+#include <QTemporaryDir>
 #include <QtTest/QtTest>
 
 #include <algorithm>
@@ -240,6 +241,8 @@ private slots:
 
     void screenshots()
     {
+        const QTemporaryDir screenshotDir;
+        QVERIFY(screenshotDir.isValid());
         HeightControlPanel panel;
         setUp(panel);
         panel.setCompareSchemes(true);
@@ -247,20 +250,22 @@ private slots:
         panel.show();
         QVERIFY(QTest::qWaitForWindowExposed(&panel));
         QApplication::processEvents();
-        QVERIFY(panel.grab().save(QStringLiteral("/tmp/height-panel.png")));
+        QVERIFY(panel.grab().save(screenshotDir.filePath(QStringLiteral("height-panel.png"))));
         panel.setScheme(QStringLiteral("scheme2"));
         panel.setCompareSchemes(false);
         QApplication::processEvents();
-        QVERIFY(panel.grab().save(QStringLiteral("/tmp/height-panel-scheme2.png")));
+        QVERIFY(
+            panel.grab().save(screenshotDir.filePath(QStringLiteral("height-panel-scheme2.png"))));
         // A slow loop: settling beyond the window is said on the plot.
         panel.setKp(0.2);
         QApplication::processEvents();
-        QVERIFY(panel.grab().save(QStringLiteral("/tmp/height-panel-slow.png")));
+        QVERIFY(panel.grab().save(screenshotDir.filePath(QStringLiteral("height-panel-slow.png"))));
         panel.setKp(kKp);
         // A small laptop window: nothing clipped.
         panel.resize(1100, 680);
         QApplication::processEvents();
-        QVERIFY(panel.grab().save(QStringLiteral("/tmp/height-panel-small.png")));
+        QVERIFY(
+            panel.grab().save(screenshotDir.filePath(QStringLiteral("height-panel-small.png"))));
         panel.resize(1280, 800);
         // Dark palette: the diagram and plot follow it.
         QPalette dark;
@@ -272,7 +277,7 @@ private slots:
         dark.setColor(QPalette::ButtonText, QColor(225, 225, 225));
         panel.setPalette(dark);
         QApplication::processEvents();
-        QVERIFY(panel.grab().save(QStringLiteral("/tmp/height-panel-dark.png")));
+        QVERIFY(panel.grab().save(screenshotDir.filePath(QStringLiteral("height-panel-dark.png"))));
     }
 };
 

@@ -1,0 +1,32 @@
+# Fails on an upward include in the tree under ROOT: a core/ file including a Qt header (<Q...>)
+# or "widgets/..." / "app/...", or a widgets/ file including "app/...".
+# Usage: cmake -DROOT=<folder with core/ and widgets/> -P check_includes.cmake
+if(NOT IS_DIRECTORY "${ROOT}/core")
+  message(FATAL_ERROR "check_includes: ROOT=${ROOT} has no core/ folder")
+endif()
+
+set(violations 0)
+# check_layer(<layer> <regex of a forbidden #include line> <what it breaks>)
+function(check_layer layer forbidden reason)
+  file(GLOB_RECURSE files ${ROOT}/${layer}/*.h ${ROOT}/${layer}/*.cpp)
+  foreach(file ${files})
+    file(STRINGS ${file} lines REGEX "^[ \t]*#[ \t]*include")
+    foreach(line ${lines})
+      if(line MATCHES "${forbidden}")
+        file(RELATIVE_PATH shown ${ROOT} ${file})
+        message("${shown}: ${line}  (${reason})")
+        math(EXPR violations "${violations} + 1")
+      endif()
+    endforeach()
+  endforeach()
+  set(violations ${violations} PARENT_SCOPE)
+endfunction()
+
+check_layer(core "include[ \t]*<Q" "core/ is Qt-free")
+check_layer(core "include[ \t]*\"(widgets|app)/" "core/ cannot use widgets/ or app/")
+check_layer(widgets "include[ \t]*\"app/" "widgets/ cannot use app/")
+
+if(violations GREATER 0)
+  message(FATAL_ERROR "${violations} upward includes under ${ROOT}")
+endif()
+message(STATUS "include layering of ${ROOT}: no upward include")
