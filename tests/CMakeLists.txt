@@ -3,23 +3,9 @@
 # tests/screenshots is a screenshot tool (no test); tests/structure checks the include layering.
 set(CMAKE_AUTOMOC ON)
 
-# Precompiled-header hosts: each test reuses the one of its family (same flags, same Qt
-# modules: qtest.h switches on QT_WIDGETS_LIB / QT_NETWORK_LIB), so no test parses Eigen,
-# nlohmann/json, QtWidgets or QtTest itself.
-set(ARDRONE_PCH_HOST_SOURCE ${CMAKE_CURRENT_BINARY_DIR}/pch_host.cpp)
-file(WRITE ${ARDRONE_PCH_HOST_SOURCE} "// Only carries the tests' precompiled header.\n")
-function(ardrone_add_test_pch_host family)
-  set(host ardrone_test_pch_${family})
-  add_library(${host} OBJECT ${ARDRONE_PCH_HOST_SOURCE})
-  target_link_libraries(${host} PRIVATE ${ARGN} Qt6::Test)
-  set_target_properties(${host} PROPERTIES QT_TESTCASE_BUILDDIR ${CMAKE_CURRENT_BINARY_DIR})
-  ardrone_set_warnings(${host})
-endfunction()
-ardrone_add_test_pch_host(core ardrone_core)
-target_precompile_headers(ardrone_test_pch_core PRIVATE ${ARDRONE_PCH_CORE} <QtTest>)
-ardrone_add_test_pch_host(gui ardrone_app)
-target_precompile_headers(ardrone_test_pch_gui PRIVATE ${ARDRONE_PCH_QT} <QtTest>)
-
+# Each test reuses its library family's precompiled header (ardrone_core: Eigen; ardrone_widgets:
+# Eigen, qcustomplot.h, QtWidgets). QtTest stays out of it: it tests QT_TESTCASE_SOURCEDIR,
+# which differs per folder, so GCC would refuse the header ("not used because ...").
 # The core tests alone (.ci/run builds them with the sanitizers).
 add_custom_target(ardrone-core-tests)
 
@@ -57,8 +43,11 @@ function(ardrone_add_qtest name)
     ARDRONE_DATA_DIR="${CMAKE_SOURCE_DIR}/data"
     ARDRONE_FLIGHT_DATA_DIR="${ARDRONE_SHARED_DIR}/flight-data"
     ARDRONE_CLI_EXECUTABLE="$<TARGET_FILE:ardrone-lab>")
-  set_target_properties(${name} PROPERTIES QT_TESTCASE_BUILDDIR ${ARDRONE_TESTS_BINARY_DIR})
-  target_precompile_headers(${name} REUSE_FROM ardrone_test_pch_${family})
+  if(family STREQUAL "gui")
+    target_precompile_headers(${name} REUSE_FROM ardrone_widgets)
+  else()
+    target_precompile_headers(${name} REUSE_FROM ardrone_core)
+  endif()
   ardrone_set_warnings(${name})
 
   set(tmpdir ${ARDRONE_TESTS_BINARY_DIR}/tmp/${name})
