@@ -1,12 +1,30 @@
 # The executable: main window (hosts panels only), command line, headless report, emulator.
 set(CMAKE_AUTOMOC ON)
 set(CMAKE_AUTORCC ON)
-file(GLOB_RECURSE ARDRONE_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-file(GLOB_RECURSE ARDRONE_APP_HEADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
-list(REMOVE_ITEM ARDRONE_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+# Listed, not globbed: a new file is added here on purpose.
+set(ARDRONE_APP_SOURCES
+  cli/cli_args.cpp cli/cli_args.h cli/command_compare.cpp cli/command_data.cpp
+  cli/command_emulate.cpp cli/command_identify.cpp cli/command_model.cpp cli/command_report.cpp
+  cli/command_rlocus.cpp cli/command_simulate.cpp cli/command_step.cpp cli/commands.cpp
+  cli/commands.h
+  emulator/emulator_server.cpp emulator/emulator_server.h
+  gui/lab_report_dialog.cpp gui/lab_report_dialog.h gui/live_panel.cpp gui/live_panel.h
+  gui/main_window.cpp gui/main_window.h gui/screenshots.cpp gui/screenshots.h gui/shortcuts.cpp
+  gui/shortcuts.h gui/theme.cpp gui/theme.h gui/workspace_controller.cpp
+  gui/workspace_controller.h
+  link/drone_link.cpp link/drone_link.h link/fake_drone_link.h link/live_experiment.cpp
+  link/live_experiment.h link/replay_drone_link.cpp link/replay_drone_link.h
+  link/udp_drone_link.cpp link/udp_drone_link.h
+  report/report_builder.cpp report/report_builder.h report/report_document.cpp
+  report/report_document.h report/report_figures.cpp report/report_figures.h
+  report/report_layout.h report/report_part.h report/report_part_experiments.cpp
+  report/report_part_height.cpp report/report_part_identification.cpp
+  report/report_part_model.cpp report/report_plots.cpp report/report_plots.h
+  report/report_table.cpp report/report_table.h report/report_text.cpp report/report_text.h
+  report/report_writer.cpp report/report_writer.h)
 # Everything but main() in a library so GUI and end-to-end tests can link it.
 # The icons (resources.qrc) live in the library too: the GUI tests show the same window.
-add_library(ardrone_app STATIC ${ARDRONE_APP_SOURCES} ${ARDRONE_APP_HEADERS}
+add_library(ardrone_app STATIC ${ARDRONE_APP_SOURCES}
   ${CMAKE_SOURCE_DIR}/resources/resources.qrc)
 ardrone_layer_include_dirs(ardrone_app app)
 target_link_libraries(ardrone_app PUBLIC ardrone_widgets Qt6::Network)

@@ -1,7 +1,40 @@
 # The Qt-free core: C++17, Eigen, matio, nlohmann/json. One folder per feature.
-file(GLOB_RECURSE ARDRONE_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-file(GLOB_RECURSE ARDRONE_CORE_HEADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
-add_library(ardrone_core STATIC ${ARDRONE_CORE_SOURCES} ${ARDRONE_CORE_HEADERS})
+# Listed, not globbed: a new file is added here on purpose.
+set(ARDRONE_CORE_SOURCES
+  common/error.h common/format.cpp common/format.h common/json_eigen.h common/json_file.cpp
+  common/json_file.h common/progress.h
+  emulator/drone_emulator.cpp emulator/drone_emulator.h
+  experiment/experiment_json.cpp experiment/experiment_json.h experiment/flight_comparison.cpp
+  experiment/flight_comparison.h experiment/step_experiments.cpp experiment/step_experiments.h
+  height/height_control.cpp height/height_control.h height/height_loops.cpp height/height_loops.h
+  height/kit_loop.cpp height/kit_loop.h height/scheme_response.cpp height/scheme_response.h
+  ident/flight_data.cpp ident/flight_data.h ident/greybox.cpp ident/greybox.h
+  ident/identification.cpp ident/identification.h ident/levenberg_marquardt.cpp
+  ident/levenberg_marquardt.h ident/residual_analysis.cpp ident/residual_analysis.h
+  ident/tf_estimation.cpp ident/tf_estimation.h
+  io/csv_writer.cpp io/csv_writer.h io/flight_csv.cpp io/flight_file.cpp io/flight_file.h
+  io/flight_window.cpp io/flight_window.h io/mat_file.cpp io/mat_file.h io/recording_writer.cpp
+  io/recording_writer.h io/workspace.cpp io/workspace.h
+  live/height_experiment.cpp live/height_experiment.h
+  lti/balance.h lti/delayed_feedback.cpp lti/delayed_feedback.h lti/discretize.cpp
+  lti/discretize.h lti/frequency_response.cpp lti/frequency_response.h lti/horner.h lti/pade.cpp
+  lti/pade.h lti/polynomial.cpp lti/polynomial.h lti/polynomial_roots.cpp lti/state_space.cpp
+  lti/state_space.h lti/step_info.cpp lti/step_info.h lti/time_response.cpp lti/time_response.h
+  lti/transfer_function.cpp lti/transfer_function.h
+  model/dynamics.cpp model/dynamics.h model/equilibrium.cpp model/equilibrium.h
+  model/flatness.cpp model/flatness.h model/forces.cpp model/forces.h model/integration.cpp
+  model/integration.h model/integration_detail.h model/kinematics.cpp model/kinematics.h
+  model/linearization.cpp model/linearization.h model/parameters.cpp model/parameters.h
+  model/symbolic_model.cpp model/symbolic_model.h model/transfer_functions.cpp
+  model/transfer_functions.h
+  protocol/at_commands.cpp protocol/at_commands.h protocol/byte_order.h protocol/drone_defaults.h
+  protocol/navdata.cpp protocol/navdata.h
+  rlocus/aberth.cpp rlocus/aberth.h rlocus/assignment.cpp rlocus/assignment.h
+  rlocus/delay_locus.cpp rlocus/delay_locus.h rlocus/locus_json.cpp rlocus/locus_json.h
+  rlocus/locus_math.cpp rlocus/locus_math.h rlocus/pole_zero_map.cpp rlocus/pole_zero_map.h
+  rlocus/root_locus.cpp rlocus/root_locus.h
+  sim/hover_simulation.cpp sim/hover_simulation.h sim/nonlinear_plant.cpp sim/nonlinear_plant.h)
+add_library(ardrone_core STATIC ${ARDRONE_CORE_SOURCES})
 ardrone_layer_include_dirs(ardrone_core core)
 target_link_libraries(ardrone_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PkgConfig::MATIO)
 set_target_properties(ardrone_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -1,9 +1,24 @@
 # Qt widgets on QCustomPlot: plots and panels. No numerics here; they call ardrone_core.
 set(CMAKE_AUTOMOC ON)
 set(CMAKE_AUTORCC ON)
-file(GLOB_RECURSE ARDRONE_WIDGETS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-file(GLOB_RECURSE ARDRONE_WIDGETS_HEADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
-add_library(ardrone_widgets STATIC ${ARDRONE_WIDGETS_SOURCES} ${ARDRONE_WIDGETS_HEADERS})
+# Listed, not globbed: a new file is added here on purpose.
+set(ARDRONE_WIDGETS_SOURCES
+  common/log_scale_slider.cpp common/log_scale_slider.h common/matrix_table.cpp
+  common/matrix_table.h common/message_colors.h common/parameter_form.cpp common/parameter_form.h
+  panels/block_diagram_widget.cpp panels/block_diagram_widget.h panels/experiment_jobs.cpp
+  panels/experiment_jobs.h panels/experiments_panel.cpp panels/experiments_panel.h
+  panels/flight_files.cpp panels/flight_files.h panels/height_control_panel.cpp
+  panels/height_control_panel.h panels/identification_panel.cpp panels/identification_panel.h
+  panels/identification_results.cpp panels/identification_results.h panels/identification_run.h
+  panels/identification_runner.cpp panels/identification_runner.h panels/locus_curves.h
+  panels/model_panel.cpp panels/model_panel.h panels/pole_zero_map_box.cpp
+  panels/pole_zero_map_box.h panels/root_locus_panel.cpp panels/root_locus_panel.h
+  panels/rotor_layout_widget.cpp panels/rotor_layout_widget.h
+  plot/drawing_export.cpp plot/drawing_export.h plot/export_dialog.cpp plot/export_dialog.h
+  plot/plot_export.cpp plot/plot_interaction.cpp plot/plot_legend.cpp plot/plot_theme.cpp
+  plot/plot_theme.h plot/plot_types.h plot/plot_widget.cpp plot/plot_widget.h
+  plot/plot_widget_private.h plot/root_locus_plot.cpp plot/root_locus_plot.h)
+add_library(ardrone_widgets STATIC ${ARDRONE_WIDGETS_SOURCES})
 ardrone_layer_include_dirs(ardrone_widgets widgets)
 target_link_libraries(ardrone_widgets PUBLIC ardrone_core Qt6::Widgets Qt6::PrintSupport Qt6::Svg
                                              Qt6::Concurrent QCustomPlotQt6::QCustomPlotQt6)

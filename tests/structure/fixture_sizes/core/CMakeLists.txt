@@ -1,0 +1,3 @@
+# fixture
+set(ARDRONE_CORE_SOURCES
+  demo/long_function.cpp)

@@ -1,0 +1,1 @@
+// Fixture: not listed in core/CMakeLists.txt.
