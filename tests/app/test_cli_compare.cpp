@@ -1,9 +1,10 @@
 #include "app/cli/commands.h"
+#include "core/io/flight_file.h"
+#include "core/sim/independent_kit_hover.h"
 #include "testutils.h"
 
 #include <QtTest/QtTest>
 
-#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -26,12 +27,23 @@ Run compare(const std::vector<std::string>& arguments)
 
 std::string flight(const char* name)
 {
-    return std::string(ARDRONE_FLIGHT_DATA_DIR) + "/" + name;
+    return testutils::realFlightPath(name);
 }
 
-bool flightsAvailable()
+/// Fit [%] of the independent kit simulation (tests/core/sim/independent_kit_hover.h) on the
+/// samples of `file` inside [start, end].
+double independentFit(const char* file, double kp, double secondStep, double start, double end)
 {
-    return std::filesystem::exists(flight("height_step_2_4_0_25.mat"));
+    const ardrone::io::FlightRecord record = ardrone::io::readFlightFile(flight(file));
+    std::vector<double> time, height;
+    for (std::size_t i = 0; i < record.time.size(); ++i)
+        if (record.time[i] >= start && record.time[i] <= end) {
+            time.push_back(record.time[i]);
+            height.push_back(record.height[i]);
+        }
+    const independent::Output kit =
+        independent::kitHover(kp, {{5.0, 1.0}, {15.0, secondStep}}, end + 1.0);
+    return testutils::fitPercent(height, independent::heightsAt(kit, time));
 }
 
 } // namespace
@@ -41,16 +53,17 @@ class TestCliCompare : public QObject {
 private slots:
     void jsonOnTheFourFlights()
     {
-        if (!flightsAvailable())
-            QSKIP("the shared flight data (../shared/flight-data) is not present");
+        ARDRONE_REQUIRE_REAL_FLIGHTS();
         const struct {
             const char* file;
-            double kp, landing;
-        } flights[] = {{"height_step_0_5_1_0.mat", 0.5, 37.7},
-                       {"height_step_1_0_0_5.mat", 1.0, 26.8},
-                       {"height_step_2_4_0_25.mat", 2.4, 27.3},
-                       {"height_step_3_2_0_2.mat", 3.2, 32.0}};
-        for (const auto& f : flights) {
+            double kp, secondStep, landing;
+        } flights[] = {{"height_step_0_5_1_0.mat", 0.5, 1.0, 37.7},
+                       {"height_step_1_0_0_5.mat", 1.0, 0.5, 26.8},
+                       {"height_step_2_4_0_25.mat", 2.4, 0.25, 27.3},
+                       {"height_step_3_2_0_2.mat", 3.2, 0.2, 32.0}};
+        const nlohmann::json facts = testutils::readFixture("flight_facts.json").at("flights");
+        for (std::size_t i = 0; i < std::size(flights); ++i) {
+            const auto& f = flights[i];
             const Run run = compare({"--data", flight(f.file), "--json"});
             QVERIFY2(run.code == 0, run.err.c_str());
             const nlohmann::json json = nlohmann::json::parse(run.out);
@@ -59,10 +72,15 @@ private slots:
             qInfo("%s: fit %.2f %%, rmse %.4f m, airborne %.3f s, landing %.3f s", f.file, fit,
                   json["rmse"].get<double>(), json["airborne"].get<double>(),
                   json["landing"].get<double>());
-            QVERIFY(fit > 50.0 && fit < 100.0);
+            const double start = json["window"][0].get<double>();
+            const double end = json["window"][1].get<double>();
+            ARDRONE_COMPARE_NEAR(start, 14.8, 1e-12);
+            ARDRONE_COMPARE_NEAR(fit, independentFit(f.file, f.kp, f.secondStep, start, end), 1e-6);
             QVERIFY(json["rmse"].get<double>() > 0.0);
             ARDRONE_COMPARE_NEAR(json["landing"].get<double>(), f.landing, 0.5);
-            QVERIFY(json["airborne"].get<double>() > 4.0 && json["airborne"].get<double>() < 6.0);
+            QCOMPARE(facts.at(i).at("file").get<std::string>(), std::string(f.file));
+            ARDRONE_COMPARE_NEAR(json["airborne"].get<double>(),
+                                 facts.at(i).at("airborne_start").get<double>(), 1e-12);
             QVERIFY(json["flight"].contains("overshoot_percent"));
             QVERIFY(json["simulation"].contains("settling_time"));
             QVERIFY(json["flight"].contains("steady_state_error"));
@@ -72,8 +90,7 @@ private slots:
 
     void windowAndExplicitParameters()
     {
-        if (!flightsAvailable())
-            QSKIP("the shared flight data (../shared/flight-data) is not present");
+        ARDRONE_REQUIRE_REAL_FLIGHTS();
         const Run run = compare({"--data", flight("height_step_2_4_0_25.mat"), "--kp", "2.4",
                                  "--steps", "5:1.0,15:0.25", "--window", "14.8:26", "--json"});
         QVERIFY2(run.code == 0, run.err.c_str());

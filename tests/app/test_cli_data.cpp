@@ -64,7 +64,7 @@ void expectBadFile(const Run& run, const std::string& file, const std::string& p
 
 std::string realFlight(const char* name)
 {
-    return std::string(ARDRONE_FLIGHT_DATA_DIR) + "/" + name;
+    return testutils::realFlightPath(name);
 }
 
 } // namespace
@@ -121,8 +121,7 @@ private slots:
     }
     void infoOfRealFlight()
     {
-        if (!QFile::exists(QString::fromStdString(realFlight("height_step_1_0_0_5.mat"))))
-            QSKIP("the shared flight-data folder (../shared/flight-data) is absent");
+        ARDRONE_REQUIRE_REAL_FLIGHTS();
         const Run run = data({"--info", realFlight("height_step_1_0_0_5.mat"), "--json"});
         QCOMPARE(run.code, 0);
         const auto json = nlohmann::json::parse(run.out);

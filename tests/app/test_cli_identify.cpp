@@ -8,7 +8,6 @@
 #include <QtTest/QtTest>
 
 #include <algorithm>
-#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -30,12 +29,7 @@ Run identify(const std::vector<std::string>& arguments)
 
 std::string flight(const char* name)
 {
-    return std::string(ARDRONE_FLIGHT_DATA_DIR) + "/" + name;
-}
-
-bool flightsAvailable()
-{
-    return std::filesystem::exists(flight("height_step_2_4_0_25.mat"));
+    return testutils::realFlightPath(name);
 }
 
 void verifyOneLineError(const Run& run, const std::string& mention)
@@ -45,10 +39,17 @@ void verifyOneLineError(const Run& run, const std::string& mention)
     QVERIFY2(run.err.find(mention) != std::string::npos, run.err.c_str());
 }
 
-const char* kFiles[] = {"height_step_0_5_1_0.mat", "height_step_1_0_0_5.mat",
-                        "height_step_2_4_0_25.mat", "height_step_3_2_0_2.mat"};
-/// MATLAB tfest(data, 2, 0) fits [%] on the windows 14.8 s to 30/26/26/30 s (issue 5), less 0.5.
-const double kTfestFloor[] = {94.4, 91.05, 86.21, 73.47};
+const auto& kFiles = testutils::kRealFlightFiles;
+
+/// Octave's output-error tf:2,0 fit [%] of flight i on its window 14.8 s to 30/26/26/30 s
+/// (tests/fixtures/ident_reference.json, generate_ident_reference.m).
+double octaveTf20Fit(std::size_t i)
+{
+    return testutils::readFixture("ident_reference.json")["flights"][i]["tf20"]["fit_percent"];
+}
+
+/// Ours against Nelder-Mead's stopping point [percentage points] (measured: < 1e-6).
+constexpr double kFitTolerance = 1e-4;
 
 } // namespace
 
@@ -60,8 +61,10 @@ private slots:
         verifyOneLineError(identify({"--structure", "tf:2,0"}), "--data");
         verifyOneLineError(identify({"--data", "missing.mat", "--structure", "tf:2,0"}),
                            "missing.mat");
-        if (!flightsAvailable())
-            return;
+    }
+    void badOptionsOnARealFlightGiveExitTwoAndOneLine()
+    {
+        ARDRONE_REQUIRE_REAL_FLIGHTS();
         const std::string f = flight(kFiles[2]);
         verifyOneLineError(identify({"--data", f}), "--structure");
         verifyOneLineError(identify({"--data", f, "--structure", "tf:2,5"}), "tf:2,5");
@@ -77,8 +80,7 @@ private slots:
     }
     void fileNameWithoutParametersNeedsKpAndSteps()
     {
-        if (!flightsAvailable())
-            QSKIP("the real flights are absent (shared folder missing)");
+        ARDRONE_REQUIRE_REAL_FLIGHTS();
         QTemporaryDir dir;
         const std::string copy = dir.filePath("my_flight.mat").toStdString();
         ardrone::io::writeFlightFile(copy, ardrone::io::readFlightFile(flight(kFiles[2])));
@@ -89,12 +91,12 @@ private slots:
                                  "--structure", "tf:2,0", "--json"});
         QCOMPARE(ok.code, 0);
         const auto json = nlohmann::json::parse(ok.out);
-        QVERIFY(json["flights"][0]["fit_percent"].get<double>() >= kTfestFloor[2]);
+        ARDRONE_COMPARE_NEAR(json["flights"][0]["fit_percent"].get<double>(), octaveTf20Fit(2),
+                             kFitTolerance);
     }
-    void tfestAnchorOnTheFourFlights()
+    void tf20MatchesOctaveOnTheFourFlights()
     {
-        if (!flightsAvailable())
-            QSKIP("the real flights are absent (shared folder missing)");
+        ARDRONE_REQUIRE_REAL_FLIGHTS();
         std::vector<std::string> args;
         for (const char* file : kFiles)
             args.insert(args.end(), {"--data", flight(file)});
@@ -106,8 +108,7 @@ private slots:
         QCOMPARE(json["flights"].size(), std::size_t(4));
         for (std::size_t i = 0; i < 4; ++i) {
             const auto& f = json["flights"][i];
-            QVERIFY2(f["fit_percent"].get<double>() >= kTfestFloor[i],
-                     f["file"].get<std::string>().c_str());
+            ARDRONE_COMPARE_NEAR(f["fit_percent"].get<double>(), octaveTf20Fit(i), kFitTolerance);
             QCOMPARE(f["model"]["den"].size(), std::size_t(3));
             QCOMPARE(f["model"]["num"].size(), std::size_t(1));
             QCOMPARE(f["model"]["poles"].size(), std::size_t(2));
@@ -117,8 +118,7 @@ private slots:
     }
     void innerLoopCrossValidation()
     {
-        if (!flightsAvailable())
-            QSKIP("the real flights are absent (shared folder missing)");
+        ARDRONE_REQUIRE_REAL_FLIGHTS();
         std::vector<std::string> args;
         for (const char* file : kFiles)
             args.insert(args.end(), {"--data", flight(file)});
@@ -142,8 +142,7 @@ private slots:
     }
     void autoWindowAndTextOutput()
     {
-        if (!flightsAvailable())
-            QSKIP("the real flights are absent (shared folder missing)");
+        ARDRONE_REQUIRE_REAL_FLIGHTS();
         const Run run = identify(
             {"--data", flight(kFiles[1]), "--structure", "tf:2,0,delay", "--window", "auto"});
         QCOMPARE(run.code, 0);

@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -22,12 +23,26 @@ nlohmann::json runJson(const std::vector<std::string>& args)
 
 void checkCommon(const nlohmann::json& j)
 {
+    QVERIFY2(j.is_object(), "the command did not exit with 0");
     for (const char* key : {"num", "den", "poles", "zeros"})
         QVERIFY(j["closed_loop"].contains(key));
     for (const char* key :
          {"rise_time", "settling_time", "overshoot_percent", "peak", "peak_time", "steady_state"})
         QVERIFY2(j["info"].contains(key) && j["info"][key].is_number(), key);
     ARDRONE_COMPARE_NEAR(j["info"]["steady_state"].get<double>(), 1.0, 1e-9);
+}
+
+/// Overshoot from 1 ms (Octave) and 5 ms (ours, peak refined) samples [percentage points].
+constexpr double kOvershootTolerance = 1e-3;
+
+/// Octave's step characteristics of the closed loop of case `name` at gain `k`.
+nlohmann::json octaveStepInfo(const std::string& name, double k)
+{
+    const nlohmann::json reference = testutils::readFixture("rlocus_reference.json");
+    for (const auto& c : reference.at("cases"))
+        if (c["name"] == name && c["k_closed"].get<double>() == k)
+            return c["step_info"];
+    throw std::runtime_error("no case " + name + " in rlocus_reference.json");
 }
 
 } // namespace
@@ -66,13 +81,18 @@ private slots:
         checkCommon(j);
         QCOMPARE(j["pade"].get<int>(), 3);
         QCOMPARE(j["closed_loop"]["poles"].size(), std::size_t(5));
-        QVERIFY(j["info"]["overshoot_percent"].get<double>() > 10.0); // the delay's overshoot
-        QCOMPARE(j["response"]["time"].size(), std::size_t(6001));    // 0:0.005:30
+        // Octave's step of feedback(2.4 H Pade(3), 1) (tests/fixtures/rlocus_reference.json).
+        ARDRONE_COMPARE_NEAR(j["info"]["overshoot_percent"].get<double>(),
+                             octaveStepInfo("kit_pade3", 2.4)["overshoot_percent"].get<double>(),
+                             kOvershootTolerance);
+        QCOMPARE(j["response"]["time"].size(), std::size_t(6001)); // 0:0.005:30
         const nlohmann::json n =
             runJson({"--loop", "kit", "--kp", "2.4", "--delay", "0", "--json"});
         checkCommon(n);
         QCOMPARE(n["closed_loop"]["poles"].size(), std::size_t(2));
-        QVERIFY(n["info"]["overshoot_percent"].get<double>() < 1.0);
+        ARDRONE_COMPARE_NEAR(n["info"]["overshoot_percent"].get<double>(),
+                             octaveStepInfo("kit", 2.4)["overshoot_percent"].get<double>(),
+                             kOvershootTolerance);
     }
     void kitWithTheExactDelay()
     {
@@ -93,10 +113,19 @@ private slots:
         const auto& output = e["response"]["output"];
         for (std::size_t i = 0; i < time.size() && time[i].get<double>() <= 0.26; ++i)
             ARDRONE_COMPARE_NEAR(output[i].get<double>(), 0.0, 0.0);
-        // Beyond the crossing gain 5.6858 the loop is unstable: no characteristics (MATLAB).
+        // Beyond the crossing gain (5.6858, tests/fixtures/kit_locus_reference.json) the loop
+        // is unstable: the command succeeds and reports no characteristics (NaN is JSON null).
+        const double limit =
+            testutils::readFixture("kit_locus_reference.json")["exact_limit"]["gain"];
+        QVERIFY(6.0 > limit);
         const nlohmann::json u = runJson({"--loop", "kit", "--kp", "6", "--exact-delay", "--json"});
-        QVERIFY(u["info"]["overshoot_percent"].is_null() ||
-                std::isnan(u["info"]["overshoot_percent"].get<double>()));
+        QVERIFY2(u.is_object(), "step --kp 6 --exact-delay did not exit with 0");
+        for (const char* key : {"overshoot_percent", "peak", "settling_time"})
+            QVERIFY2(u.at("info").at(key).is_null(), key);
+        double largestRealPart = -1e300;
+        for (const auto& pole : u.at("closed_loop").at("poles"))
+            largestRealPart = std::max(largestRealPart, pole.at("re").get<double>());
+        QVERIFY2(largestRealPart > 0.0, "the Pade stand-in at k_p 6 should be unstable");
     }
     void badArgumentsExitTwoWithOneLine()
     {

@@ -3,23 +3,17 @@
 #include "core/experiment/flight_comparison.h"
 #include "core/experiment/step_experiments.h"
 #include "core/io/flight_file.h"
+#include "core/sim/independent_kit_hover.h"
 #include "testutils.h"
 
 #include <QtTest/QtTest>
 
 #include <cmath>
-#include <filesystem>
 
 using namespace ardrone;
 using namespace ardrone::experiment;
 
 namespace {
-
-bool flightsAvailable()
-{
-    return std::filesystem::exists(std::string(ARDRONE_FLIGHT_DATA_DIR) +
-                                   "/height_step_0_5_1_0.mat");
-}
 
 /// The kit simulation sampled at 0.065 s as a synthetic "flight", with a landing at the end.
 io::FlightRecord syntheticFlight(const sim::HoverExperiment& experiment, double landing)
@@ -228,10 +222,10 @@ private slots:
 
     void comparesTheFourFlights()
     {
-        if (!flightsAvailable())
-            QSKIP("the shared flight data (../shared/flight-data) is not present");
+        ARDRONE_REQUIRE_REAL_FLIGHTS();
         const double landings[] = {37.7, 26.8, 27.3, 32.0}; // README
-        const auto rows = compareTable1(ARDRONE_FLIGHT_DATA_DIR);
+        const auto rows = compareTable1(testutils::realFlightDirectory());
+        const nlohmann::json flightFacts = testutils::readFixture("flight_facts.json");
         QCOMPARE(rows.size(), std::size_t(4));
         for (std::size_t i = 0; i < rows.size(); ++i) {
             const FlightComparison& c = rows[i].comparison;
@@ -241,10 +235,20 @@ private slots:
                   c.flightMetrics.overshootPercent, c.simulationMetrics.overshootPercent,
                   c.theoryMetrics.overshootPercent, c.flightMetrics.settlingTime,
                   c.simulationMetrics.settlingTime, c.flightWindow.landingStart);
-            QVERIFY(c.fitPercent > 50.0 && c.fitPercent < 100.0);
+            // The fit of an independent kit simulation (tests/core/sim/independent_kit_hover.h)
+            // on the same samples; the airborne stretch as Octave reads it off the file.
+            const independent::Output kit = independent::kitHover(
+                rows[i].kp, {{5.0, 1.0}, {15.0, rows[i].secondStep}}, c.time.back() + 1.0);
+            ARDRONE_COMPARE_NEAR(
+                c.fitPercent,
+                testutils::fitPercent(c.flightHeight, independent::heightsAt(kit, c.time)), 1e-6);
+            const nlohmann::json& facts = flightFacts.at("flights").at(i);
+            QCOMPARE(facts.at("file").get<std::string>(),
+                     std::string(testutils::kRealFlightFiles[i]));
+            ARDRONE_COMPARE_NEAR(c.flightWindow.airborneStart,
+                                 facts.at("airborne_start").get<double>(), 1e-12);
             QVERIFY(c.rmse < 0.06);
             ARDRONE_COMPARE_NEAR(c.flightWindow.landingStart, landings[i], 0.5);
-            QVERIFY(c.flightWindow.airborneStart > 4.0 && c.flightWindow.airborneStart < 6.0);
             ARDRONE_COMPARE_NEAR(c.windowStart, 14.8, 1e-9);
             // Both settle at the cumulative reference within 2 cm.
             ARDRONE_COMPARE_NEAR(c.flightMetrics.finalValue, 1.0 + rows[i].secondStep, 0.02);

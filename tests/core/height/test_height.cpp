@@ -8,7 +8,9 @@
 #include "core/rlocus/root_locus.h"
 #include "testutils.h"
 
+#include <algorithm>
 #include <cmath>
+#include <nlohmann/json.hpp>
 
 using namespace ardrone;
 using namespace ardrone::height;
@@ -33,6 +35,19 @@ void compareTf(const TransferFunction& actual, const TransferFunction& expected,
     for (int p = 0; p <= actual.num.degree(); ++p)
         ARDRONE_COMPARE_REL(actual.num.coefficientOfPower(p) / sa,
                             expected.num.coefficientOfPower(p) / se, tol, tol);
+}
+
+/// Real breakaway / break-in points and gains against Octave's, in Octave's order (descending s).
+void verifyBreakaways(std::vector<rlocus::Breakaway> actual, const nlohmann::json& expected)
+{
+    std::sort(actual.begin(), actual.end(),
+              [](const auto& l, const auto& r) { return l.point.real() > r.point.real(); });
+    QCOMPARE(actual.size(), expected.size());
+    for (std::size_t i = 0; i < actual.size(); ++i) {
+        ARDRONE_COMPARE_COMPLEX(actual[i].point, Complex(expected[i]["point"].get<double>(), 0.0),
+                                1e-9 * std::abs(expected[i]["point"].get<double>()));
+        ARDRONE_COMPARE_REL(actual[i].k, expected[i]["gain"].get<double>(), 0.0, 1e-9);
+    }
 }
 
 TransferFunction tf(std::vector<double> num, std::vector<double> den)
@@ -128,7 +143,9 @@ private slots:
     {
         const SchemeComparison c = compareSchemes(kKp, kKd, kMass);
         const double zeta = c.scheme1.dampingRatio, wn = c.scheme1.naturalFrequency;
-        QVERIFY(zeta > 0.2 && zeta < 0.6);
+        // Scheme 1: s^2 + (k_d/m) s + k_p k_d/m, so zeta = sqrt(k_d / (m k_p)) / 2 (~0.38).
+        ARDRONE_COMPARE_REL(zeta, 0.5 * std::sqrt(kKd / (kMass * kKp)), 0.0, 1e-14);
+        ARDRONE_COMPARE_REL(wn, std::sqrt(kKp * kKd / kMass), 0.0, 1e-14);
         const double wd = wn * std::sqrt(1.0 - zeta * zeta);
         const double overshoot = 100.0 * std::exp(-zeta * M_PI / std::sqrt(1.0 - zeta * zeta));
         auto y = [&](double t) { return secondOrderStep(t, zeta, wn); };
@@ -208,19 +225,27 @@ private slots:
     void kitLoopBreakawayAndStabilityLimit()
     {
         const KitLoopAnalysis a = analyzeKitLoop(kKitDelay, {1, 2, 3, 4, 5, 6});
-        // Without delay: breakaway between the poles -5.82 and ~0 and a break-in left of the zero.
-        QVERIFY(a.breakawayPoint < 0.0 && a.breakawayPoint > -5.82);
-        QVERIFY(a.breakawayGain > 0.0);
-        const Complex s(a.breakawayPoint, 0.0);
-        ARDRONE_COMPARE_REL(a.breakawayGain, std::abs(a.plant.den(s) / a.plant.num(s)), 0.0, 1e-12);
-        bool breakIn = false;
-        for (const auto& b : a.breakawaysWithoutDelay)
-            breakIn =
-                breakIn || (b.kind == rlocus::BreakawayKind::BreakIn && b.point.real() < -33.0);
-        QVERIFY(breakIn);
-        // With the delay: a finite stability limit; Pade limits converge to it.
+        // Octave: the real roots of N D' - N' D = 0 with K = -D/N > 0, and the exact-delay
+        // crossing arg H(jw) - w tau = -pi (tests/fixtures/kit_locus_reference.json).
+        const nlohmann::json reference = testutils::readFixture("kit_locus_reference.json");
+        // Without delay: the breakaway between the poles -5.82 and ~0 (s = -3.0476, k_p 1.8024)
+        // and the break-in left of the zero (s = -64.47, k_p 806.5).
+        const auto& octaveBreakaways = reference.at("breakaways_without_delay");
+        ARDRONE_COMPARE_REL(a.breakawayPoint, octaveBreakaways[0]["point"].get<double>(), 0.0,
+                            1e-9);
+        ARDRONE_COMPARE_REL(a.breakawayGain, octaveBreakaways[0]["gain"].get<double>(), 0.0, 1e-9);
+        verifyBreakaways(a.breakawaysWithoutDelay, octaveBreakaways);
+        QVERIFY(a.breakawaysWithoutDelay[1].kind == rlocus::BreakawayKind::BreakIn);
+        // Pade(3) of the delay: the same equation on H times the Pade fraction.
+        const LocusLoop pade3 = kitLocus(kKitDelay, 3);
+        verifyBreakaways(rlocus::breakawayPoints(pade3.num, pade3.den, 1e4),
+                         reference.at("breakaways_pade3"));
+        // With the delay: the stability limit 5.6858 (Table 1's largest k_p 3.2 is stable).
         QVERIFY(a.exactLimit.found);
-        QVERIFY(a.exactLimit.k > 3.2 && a.exactLimit.k < 10.0); // Table 1's largest k_p is stable
+        ARDRONE_COMPARE_REL(a.exactLimit.k, reference["exact_limit"]["gain"].get<double>(), 0.0,
+                            1e-9);
+        ARDRONE_COMPARE_REL(a.exactLimit.omega, reference["exact_limit"]["frequency"].get<double>(),
+                            0.0, 1e-9);
         double previous = 1.0;
         for (const PadeLimit& p : a.padeLimits) {
             QVERIFY(p.found);

@@ -1,6 +1,6 @@
 // Identification (issue 5): known parameters recovered from simulated noisy data within their
-// reported standard deviations, perfect models fit 100 %, and the real flights reach MATLAB's
-// tfest figures.
+// reported standard deviations, perfect models fit 100 %, and on the real flights the fits of
+// an independent Octave output-error fit; nested model sets never fit worse.
 #include "core/common/error.h"
 #include "core/experiment/step_experiments.h"
 #include "core/ident/identification.h"
@@ -12,18 +12,20 @@
 #include "core/lti/time_response.h"
 #include "testutils.h"
 
-#include <QDir>
+#include <nlohmann/json.hpp>
 #include <random>
 
 using namespace ardrone;
 
 namespace {
 
-constexpr double kTs = 0.065;         ///< s, the controller and record sample time
-constexpr double kNoise = 0.005;      ///< m, sonar-like measurement noise
-constexpr double kSigmas = 3.0;       ///< recovery tolerance in reported standard deviations
-constexpr double kWindowStart = 14.8; ///< s
-constexpr double kWindowEnd = 30.0;   ///< s
+constexpr double kTs = 0.065;            ///< s, the controller and record sample time
+constexpr double kNoise = 0.005;         ///< m, sonar-like measurement noise
+constexpr double kSigmas = 3.0;          ///< recovery tolerance in reported standard deviations
+constexpr double kWindowStart = 14.8;    ///< s
+constexpr double kWindowEnd = 30.0;      ///< s
+constexpr double kDelayTolerance = 1e-4; ///< s, ours against Nelder-Mead's stopping point
+constexpr double kNestedSlack = 1e-6;    ///< percentage points, the optimizers' tolerance
 
 /// A flight-like record: t_k = k Ts, 0..30 s.
 std::vector<double> recordTime()
@@ -79,7 +81,8 @@ void verifyTransferFunctionRecovery(const lti::TransferFunction& truth, ident::D
 {
     const std::vector<double> t = recordTime();
     const std::vector<double> u = reference(t, 0.5);
-    std::vector<double> y = lti::lsim(truth, t, u).output;
+    const std::vector<double> clean = lti::lsim(truth, t, u).output;
+    std::vector<double> y = clean;
     addNoise(y, seed);
     ident::TfFitRequest r = windowRequest(t, u, y);
     r.numPoles = truth.den.degree();
@@ -98,6 +101,11 @@ void verifyTransferFunctionRecovery(const lti::TransferFunction& truth, ident::D
         verifyWithin(fit.model.delay, truth.delay, fit.delayStd, "delay");
     // Residual standard deviation ~ the noise.
     ARDRONE_COMPARE_REL(fit.residualStd, kNoise, 0.0, 0.25);
+    // The truth is in the model set: the least-squares optimum leaves at most the noise itself,
+    // fit >= 100 (1 - ||e|| / ||y - mean y||) with e the noise drawn on the window.
+    const double truthFit = testutils::fitPercent(r.output, windowRequest(t, u, clean).output);
+    QVERIFY2(fit.fitPercent >= truthFit - 1e-9,
+             testutils::describe(fit.fitPercent, truthFit, 0.0, 0.0).c_str());
 }
 
 /// One simulated flight of the kit's loop around `plant`: at rest at 1 m, step2 at 15 s, noise.
@@ -142,36 +150,28 @@ const ident::NamedParameter& param(const ident::GreyBoxResult& r, const std::str
     throw std::runtime_error("no parameter " + name);
 }
 
-struct RealFlight {
-    const char* file;
-    double windowEnd; ///< s, the anchor's window
-    double tfest20;   ///< MATLAB tfest(data, 2, 0) fit [%]
-    double withDelay; ///< our tf:2,0,delay fit, measured [%]
-};
-/// MATLAB's figures (issue 5) and the workbench's measured delay fits (issue 5 expects
-/// ~95/93/91/85).
-const RealFlight kRealFlights[] = {{"height_step_0_5_1_0.mat", 30.0, 94.9, 95.02},
-                                   {"height_step_1_0_0_5.mat", 26.0, 91.55, 92.85},
-                                   {"height_step_2_4_0_25.mat", 26.0, 86.71, 91.93},
-                                   {"height_step_3_2_0_2.mat", 30.0, 73.97, 86.32}};
-/// Allowed shortfall against the anchors [percentage points].
-constexpr double kAnchorMargin = 0.5;
+/// Octave's output-error fits of the four real flights on their windows 14.8 s to window_end
+/// (tests/fixtures/ident_reference.json, from tests/fixtures/octave/generate_ident_reference.m:
+/// variable projection + fminsearch).
+const nlohmann::json& octaveReference(std::size_t flight)
+{
+    static const nlohmann::json reference = testutils::readFixture("ident_reference.json");
+    return reference.at("flights").at(flight);
+}
+/// Ours against Nelder-Mead's stopping point [percentage points] (measured: < 1e-6).
+constexpr double kFitTolerance = 1e-4;
 
 std::vector<ident::FlightData> realFlights()
 {
     std::vector<ident::FlightData> flights;
-    for (const RealFlight& f : kRealFlights) {
-        const std::string path = std::string(ARDRONE_FLIGHT_DATA_DIR) + "/" + f.file;
+    for (std::size_t i = 0; i < std::size(testutils::kRealFlightFiles); ++i) {
+        const std::string path = testutils::realFlightPath(testutils::kRealFlightFiles[i]);
         const auto inferred = experiment::inferFromFileName(path);
         flights.push_back(ident::prepareFlight(io::readFlightFile(path), inferred->kp,
-                                               inferred->steps, kWindowStart, f.windowEnd));
+                                               inferred->steps, kWindowStart,
+                                               octaveReference(i).at("window_end").get<double>()));
     }
     return flights;
-}
-
-bool haveFlights()
-{
-    return QDir(ARDRONE_FLIGHT_DATA_DIR).exists("height_step_0_5_1_0.mat");
 }
 
 /// The four real flights with their windows, to be fitted with `structure`.
@@ -182,14 +182,6 @@ ident::IdentificationRequest realFlightRequest(const std::string& structure)
     request.structure = ident::parseStructure(structure);
     return request;
 }
-
-/// QSKIP (in the calling test function) when the shared folder with the flights is absent.
-#define ARDRONE_SKIP_WITHOUT_FLIGHTS()                                                             \
-    do {                                                                                           \
-        if (!haveFlights())                                                                        \
-            QSKIP("the real flights are not in " ARDRONE_FLIGHT_DATA_DIR                           \
-                  " (the shared folder is absent)");                                               \
-    } while (false)
 
 } // namespace
 
@@ -384,25 +376,57 @@ private slots:
         for (const auto& s : poles)
             QVERIFY(std::abs(characteristic(std::exp(s * kTs))) < 1e-9);
     }
-    void realFlightsReachTheTfestAnchor()
+    void realFlightsMatchOctavesOutputErrorFits()
     {
-        ARDRONE_SKIP_WITHOUT_FLIGHTS();
+        ARDRONE_REQUIRE_REAL_FLIGHTS();
         ident::IdentificationRequest request = realFlightRequest("tf:2,0");
         const ident::IdentificationResult plain = ident::identify(request);
         request.structure = ident::parseStructure("tf:2,0,delay");
         const ident::IdentificationResult delayed = ident::identify(request);
-        for (std::size_t i = 0; i < std::size(kRealFlights); ++i) {
-            QVERIFY2(plain.flights[i].fitPercent >= kRealFlights[i].tfest20 - kAnchorMargin,
-                     kRealFlights[i].file);
-            QVERIFY2(delayed.flights[i].fitPercent >= kRealFlights[i].withDelay - kAnchorMargin,
-                     kRealFlights[i].file);
-            QVERIFY2(delayed.flights[i].fitPercent > plain.flights[i].fitPercent,
-                     kRealFlights[i].file);
+        for (std::size_t i = 0; i < std::size(testutils::kRealFlightFiles); ++i) {
+            const nlohmann::json& octave = octaveReference(i);
+            qInfo("%s: tf:2,0 %.6f %% (Octave %.6f), tf:2,0,delay %.6f %% d %.5f s (Octave %.6f, "
+                  "%.5f s)",
+                  testutils::kRealFlightFiles[i], plain.flights[i].fitPercent,
+                  octave["tf20"]["fit_percent"].get<double>(), delayed.flights[i].fitPercent,
+                  delayed.flights[i].transferFunction->model.delay,
+                  octave["tf20_delay"]["fit_percent"].get<double>(),
+                  octave["tf20_delay"]["delay"].get<double>());
+            QCOMPARE(request.flights[i].time.size(), octave.at("samples").get<std::size_t>());
+            ARDRONE_COMPARE_NEAR(plain.flights[i].fitPercent,
+                                 octave.at("tf20").at("fit_percent").get<double>(), kFitTolerance);
+            ARDRONE_COMPARE_NEAR(delayed.flights[i].fitPercent,
+                                 octave.at("tf20_delay").at("fit_percent").get<double>(),
+                                 kFitTolerance);
+            QVERIFY(delayed.flights[i].transferFunction.has_value());
+            ARDRONE_COMPARE_NEAR(delayed.flights[i].transferFunction->model.delay,
+                                 octave.at("tf20_delay").at("delay").get<double>(),
+                                 kDelayTolerance);
+        }
+    }
+    void realFlightFitsGrowWithTheModelSet()
+    {
+        // In-sample fits of nested model sets never decrease: tf:1,0 is tf:2,0 with a pole at
+        // -infinity, tf:2,0 is tf:2,1 with b1 = 0 and tf:2,0,delay with d = 0.
+        ARDRONE_REQUIRE_REAL_FLIGHTS();
+        std::vector<ident::IdentificationResult> results;
+        for (const char* structure : {"tf:1,0", "tf:2,0", "tf:2,1", "tf:2,0,delay"})
+            results.push_back(ident::identify(realFlightRequest(structure)));
+        const auto fit = [&](std::size_t structure, std::size_t flight) {
+            return results[structure].flights[flight].fitPercent;
+        };
+        for (std::size_t i = 0; i < std::size(testutils::kRealFlightFiles); ++i) {
+            const char* file = testutils::kRealFlightFiles[i];
+            qInfo("%s: tf:1,0 %.6f, tf:2,0 %.6f, tf:2,1 %.6f, tf:2,0,delay %.6f %%", file,
+                  fit(0, i), fit(1, i), fit(2, i), fit(3, i));
+            QVERIFY2(fit(1, i) >= fit(0, i) - kNestedSlack, file);
+            QVERIFY2(fit(2, i) >= fit(1, i) - kNestedSlack, file);
+            QVERIFY2(fit(3, i) >= fit(1, i) - kNestedSlack, file);
         }
     }
     void realFlightsBestStructureReachesNinetyPercent()
     {
-        ARDRONE_SKIP_WITHOUT_FLIGHTS();
+        ARDRONE_REQUIRE_REAL_FLIGHTS();
         ident::IdentificationRequest request = realFlightRequest("tf:4,1,delay");
         const ident::IdentificationResult best = ident::identify(request);
         for (const ident::FlightIdentification& f : best.flights)
@@ -410,7 +434,7 @@ private slots:
     }
     void realFlightsCrossValidateTheInnerLoop()
     {
-        ARDRONE_SKIP_WITHOUT_FLIGHTS();
+        ARDRONE_REQUIRE_REAL_FLIGHTS();
         ident::IdentificationRequest request = realFlightRequest("inner-loop");
         request.crossValidate = true;
         const ident::IdentificationResult r = ident::identify(request);

@@ -166,15 +166,7 @@ const RealFlight kRealFlights[] = {{"height_step_0_5_1_0.mat", 647, 37.7, 2.0},
                                    {"height_step_2_4_0_25.mat", 463, 27.3, 1.25},
                                    {"height_step_3_2_0_2.mat", 537, 32.0, 1.2}};
 
-std::string realFlightPath(const char* file)
-{
-    return std::string(ARDRONE_FLIGHT_DATA_DIR) + "/" + file;
-}
-
-bool haveRealFlights()
-{
-    return QFile::exists(QString::fromStdString(realFlightPath(kRealFlights[0].file)));
-}
+using testutils::realFlightPath;
 
 } // namespace
 
@@ -192,8 +184,7 @@ private Q_SLOTS:
     // --- the four real flights -------------------------------------------------------------
     void realFlightsLoad()
     {
-        if (!haveRealFlights())
-            QSKIP("the shared flight-data folder (../shared/flight-data) is absent");
+        ARDRONE_REQUIRE_REAL_FLIGHTS();
         for (const RealFlight& flight : kRealFlights) {
             const FlightRecord record = readFlightFile(realFlightPath(flight.file));
             QCOMPARE(record.time.size(), flight.samples);
@@ -222,8 +213,7 @@ private Q_SLOTS:
     }
     void realFlightWindows()
     {
-        if (!haveRealFlights())
-            QSKIP("the shared flight-data folder (../shared/flight-data) is absent");
+        ARDRONE_REQUIRE_REAL_FLIGHTS();
         for (const RealFlight& flight : kRealFlights) {
             const FlightRecord record = readFlightFile(realFlightPath(flight.file));
             const FlightWindow window = detectFlightWindow(record);
@@ -240,8 +230,7 @@ private Q_SLOTS:
     }
     void realFlightVariables()
     {
-        if (!haveRealFlights())
-            QSKIP("the shared flight-data folder (../shared/flight-data) is absent");
+        ARDRONE_REQUIRE_REAL_FLIGHTS();
         const auto vars = listMatVariables(realFlightPath(kRealFlights[0].file));
         QCOMPARE(vars.size(), std::size_t(1));
         QCOMPARE(vars[0].name, std::string("states"));
@@ -255,8 +244,7 @@ private Q_SLOTS:
     }
     void realFlightRewrittenIsIdentical()
     {
-        if (!haveRealFlights())
-            QSKIP("the shared flight-data folder (../shared/flight-data) is absent");
+        ARDRONE_REQUIRE_REAL_FLIGHTS();
         const FlightRecord original = readFlightFile(realFlightPath(kRealFlights[1].file));
         writeFlightFile(path("rewritten.mat"), original);
         const FlightRecord back = readFlightFile(path("rewritten.mat"));

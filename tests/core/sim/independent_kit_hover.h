@@ -90,4 +90,13 @@ inline Output kitHover(double kp, const std::vector<Step>& steps, double duratio
     return out;
 }
 
+/// Heights of `out` at `times` (multiples of the 5 ms tick, e.g. the records' 65 ms samples).
+inline std::vector<double> heightsAt(const Output& out, const std::vector<double>& times)
+{
+    std::vector<double> heights;
+    for (double t : times)
+        heights.push_back(out.height.at(std::size_t(std::lround(t * 200.0))));
+    return heights;
+}
+
 } // namespace independent
