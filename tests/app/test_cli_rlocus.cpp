@@ -3,6 +3,7 @@
 #include "app/cli/commands.h"
 #include "testutils.h"
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
 
 #include <sstream>
@@ -79,8 +80,18 @@ private slots:
         QCOMPARE(p["crossings"].size(), std::size_t(1));
         const double k3 = p["crossings"][0]["k"];
         const double exact = p["exact_delay_stability_limit"]["k"];
-        QVERIFY(std::abs(k3 - exact) / exact < 1e-4); // Pade(3) vs exact: 1.5e-5
-        QVERIFY(std::abs(k3 - exact) / exact > 1e-7);
+        // Octave: the exact-delay crossing arg H(jw) - w tau = -pi (kit_locus_reference.json)
+        // and the Pade(3) loop's gain margin at k 2.4 (rlocus_reference.json, margin()).
+        const nlohmann::json kitLocus = testutils::readFixture("kit_locus_reference.json");
+        ARDRONE_COMPARE_REL(exact, kitLocus["exact_limit"]["gain"].get<double>(), 0.0, 1e-9);
+        const nlohmann::json loci = testutils::readFixture("rlocus_reference.json");
+        const auto pade3 = std::find_if(loci["cases"].begin(), loci["cases"].end(),
+                                        [](const auto& c) { return c["name"] == "kit_pade3"; });
+        QVERIFY(pade3 != loci["cases"].end());
+        ARDRONE_COMPARE_REL(k3,
+                            (*pade3)["k_closed"].get<double>() *
+                                (*pade3)["margins"]["gain_margin"].get<double>(),
+                            0.0, 1e-8);
 
         const nlohmann::json e = runJson({"--loop", "kit", "--pade", "exact", "--json"});
         checkCommon(e);
