@@ -100,9 +100,9 @@ void printVariables(std::ostream& out, const std::vector<MatVariableInfo>& infos
 nlohmann::json recordJson(const FlightRecord& record)
 {
     const auto [lo, hi] = std::minmax_element(record.height.begin(), record.height.end());
-    nlohmann::json signals = nlohmann::json::array();
+    nlohmann::json signalList = nlohmann::json::array();
     for (std::size_t j = 0; j < record.signalNames.size(); ++j)
-        signals.push_back({{"name", record.signalNames[j]},
+        signalList.push_back({{"name", record.signalNames[j]},
                            {"unit", j < record.signalUnits.size() ? record.signalUnits[j] : ""}});
     return {{"layout", record.layout},
             {"samples", record.time.size()},
@@ -115,7 +115,7 @@ nlohmann::json recordJson(const FlightRecord& record)
             {"height_max", *hi},
             {"height_column", record.heightColumn < 0 ? nlohmann::json(nullptr)
                                                       : nlohmann::json(record.heightColumn + 1)},
-            {"signals", signals},
+            {"signals", signalList},
             {"warnings", record.warnings}};
 }
 

@@ -53,17 +53,17 @@ private slots:
     }
     void refusedComputationGivesExitFourAndOneLine()
     {
-        // k_p far beyond the kit loop's stability limit (5.69): the exact-delay step overflows.
+        // A command whose core refuses the computation (as lti/ident do with ComputationError).
+        const Command refusing{
+            "refuse", "", "", {}, [](const CliArgs&, std::ostream&, std::ostream&) -> int {
+                throw ardrone::ComputationError("the closed loop is unstable");
+            }};
         std::ostringstream out, err;
-        const int code = runCommand(
-            stepCommand, {"--loop", "kit", "--kp", "40", "--exact-delay", "--duration", "600"}, out,
-            err);
+        const int code = runCommand(refusing, {}, out, err);
         QCOMPARE(code, kExitComputationRefused);
         QCOMPARE(code, 4);
-        const std::string message = err.str();
-        QVERIFY2(message.rfind("ardrone-lab step: ", 0) == 0, message.c_str());
-        QVERIFY2(message.find("unstable") != std::string::npos, message.c_str());
-        QCOMPARE(std::count(message.begin(), message.end(), '\n'), 1L);
+        QCOMPARE(err.str(), std::string("ardrone-lab refuse: the closed loop is unstable\n"));
+        QVERIFY(out.str().empty());
     }
     void helpListsTheExitCodes()
     {

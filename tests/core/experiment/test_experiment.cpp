@@ -6,6 +6,8 @@
 #include "core/sim/independent_kit_hover.h"
 #include "testutils.h"
 
+#include <nlohmann/json.hpp>
+
 #include <QtTest/QtTest>
 
 #include <cmath>
