@@ -102,8 +102,9 @@ nlohmann::json recordJson(const FlightRecord& record)
     const auto [lo, hi] = std::minmax_element(record.height.begin(), record.height.end());
     nlohmann::json signalList = nlohmann::json::array();
     for (std::size_t j = 0; j < record.signalNames.size(); ++j)
-        signalList.push_back({{"name", record.signalNames[j]},
-                           {"unit", j < record.signalUnits.size() ? record.signalUnits[j] : ""}});
+        signalList.push_back(
+            {{"name", record.signalNames[j]},
+             {"unit", j < record.signalUnits.size() ? record.signalUnits[j] : ""}});
     return {{"layout", record.layout},
             {"samples", record.time.size()},
             {"sample_time", sampleInterval(record)},

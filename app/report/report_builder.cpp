@@ -1,7 +1,5 @@
 #include "app/report/report_builder.h"
 
-// The core headers first: core/io/flight_file.h has a field named `signals`, which Qt's
-// keyword macro would turn into `public`.
 #include "core/common/error.h"
 #include "core/common/format.h"
 #include "core/height/height_control.h"

@@ -2,8 +2,6 @@
 /// \file The report's parts, one per block of the handout (2.1-2.9 model, 2.10-2.11 height
 /// control, 3.1-3.2 experiments, 3.3 identification), each behind ReportPart and writing
 /// through the shared ReportContext. Their fixed text is in resources/report/<part>.md.
-// The core headers first: core/io/flight_file.h has a field named `signals`, which Qt's
-// keyword macro would turn into `public`.
 #include "core/experiment/step_experiments.h"
 #include "core/height/kit_loop.h"
 #include "core/io/flight_file.h"

@@ -33,9 +33,9 @@ struct FlightRecord {
     /// N x 9 in the lab layout (phi theta psi [rad], u v w [m/s], x_e y_e h [m]) or N x k.
     /// Named `channels`, not `signals`, which is a Qt macro.
     Eigen::MatrixXd channels;
-    std::vector<std::string> signalNames; ///< one per column of signals
+    std::vector<std::string> signalNames; ///< one per column of channels
     std::vector<std::string> signalUnits; ///< one per column ("rad", "m/s", "m", "" unknown)
-    int heightColumn = -1;                ///< 0-based column of signals that is `height`, or -1
+    int heightColumn = -1;                ///< 0-based column of channels that is `height`, or -1
     std::vector<std::string> warnings;    ///< non-fatal findings (non-uniform sampling, ...)
     std::string layout;                   ///< what the loader recognized, one line
 };

@@ -1,4 +1,3 @@
-// core/io before any Qt header: io::FlightRecord has a member named `signals`, Qt's macro.
 #include "core/experiment/step_experiments.h"
 #include "core/io/flight_file.h"
 #include "core/io/flight_window.h"

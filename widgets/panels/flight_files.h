@@ -2,9 +2,6 @@
 /// \file Flights shared by the Experiments and Identification panels: loading (file dialog, drag
 /// and drop of .mat / .csv files, recent files in QSettings, the course's four flights) and one
 /// library both panels list, with the identification window of each flight.
-///
-/// io::FlightRecord stays out of this header: its member `signals` clashes with Qt's `signals`
-/// macro in moc-generated code that includes Qt first. Only .cpp files include core/io, before Qt.
 #include "core/sim/hover_simulation.h"
 
 #include <QObject>

@@ -1,4 +1,3 @@
-// core headers before any Qt header: io::FlightRecord has a member named `signals`, Qt's macro.
 #include "core/common/error.h"
 #include "core/ident/flight_data.h"
 #include "core/ident/identification.h"
