@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # Installs the Debian packages the workbench needs to build, run and test, when missing.
 # As root it calls apt-get directly, otherwise through sudo. Extra package names may be passed.
-# desktop-file-utils and appstream validate the packaging metadata (tests); ccache is used by the
-# build when present.
+# desktop-file-utils and appstream validate the packaging metadata (tests). ccache is not
+# installed here: the build uses it when present, but on a first build it only costs (hashing
+# the precompiled headers: 8 min 25 s instead of 6 min 3 s for the program on 2 cores).
 set -euo pipefail
 packages=(cmake g++ make pkg-config qt6-base-dev qt6-svg-dev libqcustomplot-dev libeigen3-dev
-          libmatio-dev nlohmann-json3-dev desktop-file-utils appstream ccache "$@")
+          libmatio-dev nlohmann-json3-dev desktop-file-utils appstream "$@")
 missing=()
 for package in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" || missing+=("$package")

@@ -22,6 +22,8 @@ ThemeChoice& choiceStorage()
     return choice;
 }
 
+} // namespace
+
 QPalette darkPalette()
 {
     QPalette p;
@@ -53,8 +55,6 @@ QPalette darkPalette()
         p.setColor(QPalette::Disabled, role, disabledText);
     return p;
 }
-
-} // namespace
 
 void applyTheme(ThemeChoice choice)
 {

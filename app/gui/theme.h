@@ -1,6 +1,7 @@
 #pragma once
 /// \file The application's colour theme: follow the system, or force light or dark. Plots and
 /// drawings follow the palette (widgets/plot/plot_theme.h), so changing it re-themes them.
+#include <QPalette>
 #include <QString>
 
 namespace ardrone::app {
@@ -10,6 +11,8 @@ enum class ThemeChoice { System, Light, Dark };
 /// Sets the application palette (the system palette is remembered on the first call).
 void applyTheme(ThemeChoice choice);
 ThemeChoice currentTheme();
+/// The workbench's dark palette (what applyTheme(Dark) sets).
+QPalette darkPalette();
 /// "system", "light", "dark" and back (unknown text: System).
 QString themeName(ThemeChoice choice);
 ThemeChoice parseThemeName(const QString& name);

@@ -157,9 +157,8 @@ class TestCliReport : public QObject {
 private slots:
     void realFlights()
     {
-        const QString flights = QStringLiteral(ARDRONE_FLIGHT_DATA_DIR);
-        if (!QFileInfo::exists(flights + "/height_step_2_4_0_25.mat"))
-            QSKIP("the real flights (../shared/flight-data) are not on this machine");
+        ARDRONE_REQUIRE_REAL_FLIGHTS();
+        const QString flights = QString::fromStdString(testutils::realFlightDirectory());
         QTemporaryDir out;
         QVERIFY(out.isValid());
         const Run run =

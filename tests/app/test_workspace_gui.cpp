@@ -52,8 +52,8 @@ const QString kFlightName = QStringLiteral("height_step_1_0_0_5.mat");
 
 QString realFlightPath()
 {
-    const QString path =
-        QDir(QStringLiteral(ARDRONE_FLIGHT_DATA_DIR)).absoluteFilePath(kFlightName);
+    const QString path = QDir(QString::fromStdString(testutils::realFlightDirectory()))
+                             .absoluteFilePath(kFlightName);
     return QFileInfo::exists(path) ? path : QString();
 }
 
@@ -277,9 +277,7 @@ void TestWorkspaceGui::saveAndReopenRestoresEverySetting()
     QCOMPARE(fresh->tabs()->currentIndex(), 2);
     QVERIFY(fresh->windowTitle().contains(QStringLiteral("lab.ardrone-lab.json")));
 
-    if (flight.isEmpty())
-        QSKIP("the course's flights (ARDRONE_FLIGHT_DATA_DIR, /work/shared) are absent: the "
-              "flight part was not exercised");
+    ARDRONE_REQUIRE_REAL_FLIGHTS(); // the flight part below
     const auto restored = widgets::FlightLibrary::instance().find(flight);
     QVERIFY(restored);
     QVERIFY(restored->windowPicked);

@@ -101,11 +101,11 @@ private:
     QTemporaryDir m_dir;
     QStringList m_synthetic; ///< one per Table 1 row
 
-    static QString realFlightDir() { return QStringLiteral(ARDRONE_FLIGHT_DATA_DIR); }
-    static bool haveRealFlights()
+    static QString realFlightDir()
     {
-        return QFileInfo::exists(realFlightDir() + QStringLiteral("/height_step_2_4_0_25.mat"));
+        return QString::fromStdString(testutils::realFlightDirectory());
     }
+    static bool haveRealFlights() { return testutils::realFlightsPresent(); }
 
 private slots:
     void initTestCase()
@@ -142,8 +142,7 @@ private slots:
 
     void loadingTheCourseFlightsOverlaysThem()
     {
-        if (!haveRealFlights())
-            QSKIP("the course's flights (" ARDRONE_FLIGHT_DATA_DIR ") are not on this machine");
+        ARDRONE_REQUIRE_REAL_FLIGHTS();
         ExperimentsPanel panel;
         QStringList files;
         for (const experiment::Table1Row& row : experiment::table1())

@@ -1,6 +1,7 @@
 // Height control panel (handout 2.10-2.11), driven offscreen: gains update the closed loop and
 // the step plot, the plotted overshoot against the second-order formula, bad gains refused
 // inline, workspace round trip, userEdited on user edits only; screenshots saved.
+#include "app/gui/theme.h"
 #include "core/height/height_control.h"
 #include "testutils.h"
 #include "widgets/common/log_scale_slider.h"
@@ -268,14 +269,7 @@ private slots:
             panel.grab().save(screenshotDir.filePath(QStringLiteral("height-panel-small.png"))));
         panel.resize(1280, 800);
         // Dark palette: the diagram and plot follow it.
-        QPalette dark;
-        dark.setColor(QPalette::Window, QColor(40, 42, 46));
-        dark.setColor(QPalette::WindowText, QColor(225, 225, 225));
-        dark.setColor(QPalette::Base, QColor(30, 31, 34));
-        dark.setColor(QPalette::Text, QColor(225, 225, 225));
-        dark.setColor(QPalette::Button, QColor(50, 52, 56));
-        dark.setColor(QPalette::ButtonText, QColor(225, 225, 225));
-        panel.setPalette(dark);
+        panel.setPalette(ardrone::app::darkPalette());
         QApplication::processEvents();
         QVERIFY(panel.grab().save(screenshotDir.filePath(QStringLiteral("height-panel-dark.png"))));
     }
