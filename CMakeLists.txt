@@ -12,7 +12,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
-# The standard CTest switch: OFF builds only the program (README's first command).
+# The standard CTest switch (README's first command builds only the target ardrone-lab).
 option(BUILD_TESTING "Build the Qt Test suites and the structure and packaging checks" ON)
 option(ARDRONE_BUILD_BENCH "Build the Google Benchmark programs in bench/" OFF)
 # The fuzz targets are their own clang project: fuzz/run-fuzzers.sh (see fuzz/CMakeLists.txt).
