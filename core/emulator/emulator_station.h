@@ -1,0 +1,72 @@
+#pragma once
+/// \file The emulated drone as a network station, without sockets or a clock of its own: it
+/// takes the client's datagrams at given times, adds the injected faults (navdata loss, wrong
+/// checksums, latency, silence, a reboot mid-flight) and hands out the navdata packets due at a
+/// given time. The UDP emulator (app/emulator) drives it from the wall clock; the simulated-time
+/// tests drive it from a simulated clock through an in-process network.
+#include "core/emulator/drone_emulator.h"
+
+#include <cstdint>
+#include <deque>
+#include <random>
+#include <string_view>
+#include <vector>
+
+namespace ardrone::emulator {
+
+struct StationFaults {
+    double lossPercent = 0.0;    ///< navdata packets dropped [%]
+    double corruptPercent = 0.0; ///< navdata packets sent with a wrong checksum [%]
+    double latency = 0.0;        ///< every navdata packet arrives this much later [s]
+    double silentAfter = -1.0;   ///< no navdata from this time on [s] (< 0: never)
+    double rebootAfter = -1.0;   ///< the drone power-cycles at this time [s] (< 0: never)
+    double navdataPeriod = 0.065; ///< demo navdata period, about 15 Hz [s]
+    unsigned seed = 1;            ///< loss/corruption draws (fixed: reproducible runs)
+};
+
+/// Validates the faults (InputError naming the field).
+void validate(const StationFaults& faults);
+
+/// A navdata packet leaving the station.
+struct OutgoingPacket {
+    double sendTime = 0.0; ///< when it reaches the client (after the latency) [s]
+    std::vector<std::uint8_t> bytes;
+};
+
+class EmulatorStation {
+public:
+    EmulatorStation(const StationFaults& faults, const EmulatorConfig& drone);
+
+    /// A client pinged the navdata port at `now` [s].
+    void navdataPing(double now);
+    /// One AT datagram arrived at `now` [s].
+    void atDatagram(std::string_view datagram, double now);
+    /// Advances the drone to `now`, produces the navdata packets of every period up to `now`
+    /// (with loss, corruption, silence, reboot applied) and returns those whose send time
+    /// (production time + latency) is <= now, oldest first.
+    std::vector<OutgoingPacket> runDue(double now);
+    /// The next time runDue has something to do (a navdata period or a delayed packet) [s].
+    double nextDeadline() const;
+
+    const DroneEmulator& drone() const { return m_drone; }
+    DroneEmulator& drone() { return m_drone; }
+    std::uint64_t droppedPackets() const { return m_dropped; }
+    std::uint64_t corruptedPackets() const { return m_corrupted; }
+    bool rebooted() const { return m_rebooted; }
+    /// Goes silent now (or speaks again), independent of silentAfter.
+    void setSilent(bool silent) { m_silent = silent; }
+
+private:
+    StationFaults m_faults;
+    DroneEmulator m_drone;
+    std::mt19937 m_random;
+    std::uniform_real_distribution<double> m_uniform{0.0, 100.0};
+    std::deque<OutgoingPacket> m_inFlight; ///< produced, waiting for their latency
+    double m_nextNavdata = -1.0;           ///< < 0: no client yet
+    bool m_silent = false;
+    bool m_rebooted = false;
+    std::uint64_t m_dropped = 0;
+    std::uint64_t m_corrupted = 0;
+};
+
+} // namespace ardrone::emulator
