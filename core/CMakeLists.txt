@@ -4,6 +4,9 @@ set(ARDRONE_CORE_SOURCES
   common/error.h common/format.cpp common/format.h common/json_eigen.h common/json_file.cpp
   common/json_file.h common/progress.h
   emulator/drone_emulator.cpp emulator/drone_emulator.h
+  flight/flight_engine.cpp flight/flight_engine.h flight/flight_summary.cpp flight/flight_summary.h
+  flight/link_session.cpp flight/link_session.h flight/link_types.h flight/tick_timing.cpp
+  flight/tick_timing.h
   experiment/experiment_json.cpp experiment/experiment_json.h experiment/flight_comparison.cpp
   experiment/flight_comparison.h experiment/step_experiments.cpp experiment/step_experiments.h
   height/height_control.cpp height/height_control.h height/height_loops.cpp height/height_loops.h

@@ -1,0 +1,254 @@
+#include "core/flight/link_session.h"
+
+#include "core/common/error.h"
+#include "core/protocol/drone_defaults.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ardrone::flight {
+
+namespace {
+/// Cycles the emergency bit stays set: the drone reacts to its rising edge.
+constexpr int kEmergencyCycles = 3;
+constexpr double kRateWindow = 1.0; ///< packet-rate window [s]
+} // namespace
+
+const char* linkStateName(LinkState state)
+{
+    switch (state) {
+    case LinkState::Closed:
+        return "closed";
+    case LinkState::Connecting:
+        return "connecting";
+    case LinkState::Bootstrap:
+        return "bootstrap";
+    case LinkState::Streaming:
+        return "streaming";
+    case LinkState::Lost:
+        return "link lost";
+    }
+    return "unknown";
+}
+
+void validate(const LinkConfig& config)
+{
+    const auto positive = [](double value, const char* what) {
+        if (!std::isfinite(value) || value <= 0.0)
+            throw InputError(std::string("link: ") + what + " must be > 0 s");
+    };
+    positive(config.commandPeriod, "command period");
+    positive(config.lossTimeout, "loss timeout");
+    positive(config.retryPeriod, "navdata retry period");
+    positive(config.demoRetry, "demo-mode retry period");
+    if (config.commandPeriod > 0.25)
+        throw InputError("link: command period must be <= 0.25 s (the drone's com watchdog)");
+}
+
+LinkSession::LinkSession(LinkConfig config, DatagramSink& sink)
+    : m_config(config), m_sink(sink)
+{
+    validate(m_config);
+}
+
+void LinkSession::open(double now)
+{
+    m_receiver.reset();
+    m_encoder.reset();
+    m_lastSample.reset();
+    m_recentCount = 0;
+    m_refTakeOff = false;
+    m_emergencyCycles = 0;
+    m_gaz = 0.0;
+    m_lastDemoRequest = -1.0;
+    m_configSentAt = -1.0;
+    m_ackSeen = false;
+    m_ackCleared = false;
+    m_commandsSent = 0;
+    m_datagrams = 0;
+    m_demoRequests = 0;
+    m_openedAt = now;
+    setState(LinkState::Connecting);
+    requestNavdata(now);
+    m_commands.start(now, m_config.commandPeriod);
+}
+
+void LinkSession::close()
+{
+    m_commands.stop();
+    setState(LinkState::Closed);
+}
+
+bool LinkSession::takeStateChange()
+{
+    const bool changed = m_stateChanged;
+    m_stateChanged = false;
+    return changed;
+}
+
+void LinkSession::setState(LinkState state)
+{
+    if (state == m_state)
+        return;
+    m_state = state;
+    m_stateChanged = true;
+    if (state == LinkState::Lost) {
+        // Whatever the drone hears next from us is "land": a drone that comes back lands.
+        m_refTakeOff = false;
+        m_gaz = 0.0;
+    }
+}
+
+std::optional<NavdataSample> LinkSession::receive(const std::uint8_t* data, std::size_t size,
+                                                  double now)
+{
+    if (m_state == LinkState::Closed)
+        return std::nullopt;
+    const protocol::NavdataPacket packet = m_receiver.receive(data, size);
+    if (!packet.ok())
+        return std::nullopt;
+    NavdataSample sample;
+    sample.receiveTime = now;
+    sample.sequence = packet.sequence;
+    sample.state = packet.state;
+    sample.demo = packet.demo;
+    if (!m_ackSeen && m_configSentAt >= 0.0 && packet.state.commandAck()) {
+        m_ackSeen = true;
+        m_latencyMs = (now - m_configSentAt) * 1000.0;
+    }
+    m_recentTimes[m_recentCount % m_recentTimes.size()] = now;
+    ++m_recentCount;
+    m_lastSample = sample;
+    setState(sample.demo ? LinkState::Streaming : LinkState::Bootstrap);
+    return sample;
+}
+
+double LinkSession::runDue(double now)
+{
+    if (m_state == LinkState::Closed)
+        return now + m_config.commandPeriod;
+    checkLoss(now);
+    long cycle = 0;
+    if (m_commands.takeDue(now, cycle))
+        sendCycle(now);
+    return m_commands.nextDeadline();
+}
+
+void LinkSession::checkLoss(double now)
+{
+    if (m_state == LinkState::Lost)
+        return;
+    const double reference = m_lastSample ? m_lastSample->receiveTime : m_openedAt;
+    if (now - reference > m_config.lossTimeout)
+        setState(LinkState::Lost);
+}
+
+void LinkSession::takeOff()
+{
+    m_refTakeOff = true;
+}
+
+void LinkSession::land(double now)
+{
+    m_refTakeOff = false;
+    m_gaz = 0.0;
+    if (now < 0.0 || m_state == LinkState::Closed)
+        return;
+    sendCycle(now);
+    m_commands.noteUnscheduledRun(now);
+}
+
+void LinkSession::emergency(double now)
+{
+    land();
+    m_emergencyCycles = kEmergencyCycles;
+    sendCycle(now); // at once, not at the next tick
+    m_commands.noteUnscheduledRun(now);
+}
+
+void LinkSession::setVerticalSpeed(double gaz, double now)
+{
+    m_gaz = std::isfinite(gaz) ? std::clamp(gaz, -1.0, 1.0) : 0.0;
+    if (now < 0.0 || m_state == LinkState::Closed)
+        return;
+    sendAt({m_gaz == 0.0 ? m_encoder.hover()
+                         : m_encoder.pcmd(true, 0.0f, 0.0f, float(m_gaz), 0.0f)},
+           now);
+    m_commands.noteUnscheduledRun(now);
+}
+
+void LinkSession::requestNavdata(double now)
+{
+    m_lastWakeUp = now;
+    m_sink.sendNavdataRequest(protocol::kNavdataWakeUp, sizeof protocol::kNavdataWakeUp);
+}
+
+void LinkSession::sendAt(std::vector<std::string> commands, double)
+{
+    for (const std::string& datagram : protocol::packDatagrams(commands)) {
+        m_sink.sendAtDatagram(datagram);
+        ++m_datagrams;
+    }
+    m_commandsSent += commands.size();
+}
+
+void LinkSession::sendCycle(double now)
+{
+    std::vector<std::string> commands;
+    if (m_lastSample) {
+        const bool demoDue = m_lastDemoRequest < 0.0 ||
+                             (m_lastSample->state.bootstrap() &&
+                              now - m_lastDemoRequest > m_config.demoRetry);
+        if (demoDue) {
+            commands.push_back(m_encoder.config(protocol::configkey::kNavdataDemo, "TRUE"));
+            m_lastDemoRequest = now;
+            m_ackCleared = false; // the new CONFIG is acknowledged again
+            ++m_demoRequests;
+            if (m_configSentAt < 0.0)
+                m_configSentAt = now;
+        } else if (m_lastSample->state.commandAck() && !m_ackCleared) {
+            commands.push_back(m_encoder.ctrl(protocol::CtrlMode::AckClear));
+            m_ackCleared = true;
+        }
+        if (m_lastSample->state.comWatchdog())
+            commands.push_back(m_encoder.comwdg());
+    }
+    if (m_emergencyCycles > 0) {
+        --m_emergencyCycles;
+        commands.push_back(m_encoder.ref(protocol::RefAction::EmergencyToggle));
+    } else {
+        commands.push_back(m_encoder.ref(m_refTakeOff ? protocol::RefAction::TakeOff
+                                                      : protocol::RefAction::Land));
+    }
+    commands.push_back(m_gaz == 0.0 ? m_encoder.hover()
+                                    : m_encoder.pcmd(true, 0.0f, 0.0f, float(m_gaz), 0.0f));
+    sendAt(std::move(commands), now);
+    const double silence = now - (m_lastSample ? m_lastSample->receiveTime : m_openedAt);
+    if (silence > m_config.retryPeriod && now - m_lastWakeUp > m_config.retryPeriod)
+        requestNavdata(now);
+}
+
+LinkStatistics LinkSession::statistics(double now) const
+{
+    LinkStatistics stats;
+    stats.accepted = m_receiver.accepted();
+    stats.missed = m_receiver.missedPackets();
+    stats.rejected = m_receiver.rejectedTotal();
+    for (std::size_t i = 0; i < protocol::kNavdataRejectCount; ++i)
+        stats.rejectedBy[i] = m_receiver.rejected(protocol::NavdataReject(i));
+    const std::size_t stored = std::min(m_recentCount, m_recentTimes.size());
+    int inWindow = 0;
+    for (std::size_t i = 0; i < stored; ++i)
+        if (now - m_recentTimes[i] <= kRateWindow)
+            ++inWindow;
+    stats.packetRate = inWindow / kRateWindow;
+    const double all = double(stats.accepted + stats.missed + stats.rejected);
+    stats.lossPercent = all > 0.0 ? 100.0 * double(stats.missed + stats.rejected) / all : 0.0;
+    stats.latencyMs = m_latencyMs;
+    stats.commandsSent = m_commandsSent;
+    stats.commandDatagrams = m_datagrams;
+    stats.demoRequests = m_demoRequests;
+    return stats;
+}
+
+} // namespace ardrone::flight

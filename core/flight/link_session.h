@@ -1,0 +1,89 @@
+#pragma once
+/// \file The link to an AR.Drone 2.0 as a function of time (no sockets, no clock): navdata
+/// handshake (wake-up, bootstrap, CONFIG navdata_demo, ACK clear), the current REF and PCMD on
+/// an absolute 30 ms grid, COMWDG when the drone reports its watchdog, loss detection, and the
+/// quality figures. Time is always passed in, so a simulated clock drives it exactly.
+/// A drone that reports bootstrap mode again (it rebooted) is asked for demo navdata again; a
+/// lost link commands landing, so a drone that hears the workbench again lands.
+#include "core/flight/link_types.h"
+#include "core/flight/tick_timing.h"
+#include "core/protocol/at_commands.h"
+
+#include <array>
+#include <optional>
+#include <vector>
+
+namespace ardrone::flight {
+
+struct LinkConfig {
+    double commandPeriod = 0.030; ///< AT commands are repeated this often [s]
+    double lossTimeout = 0.5;     ///< no navdata for this long: LinkState::Lost [s]
+    double retryPeriod = 0.25;    ///< re-send the navdata wake-up after this long without any [s]
+    double demoRetry = 1.0;       ///< still bootstrap this long after the request: ask again [s]
+};
+
+/// Validates a link configuration (InputError naming the field).
+void validate(const LinkConfig& config);
+
+class LinkSession {
+public:
+    LinkSession(LinkConfig config, DatagramSink& sink);
+
+    void open(double now);
+    void close();
+    /// Decodes one navdata datagram received at `now`; the sample when it was accepted.
+    std::optional<NavdataSample> receive(const std::uint8_t* data, std::size_t size, double now);
+    /// Runs the command cycle and the loss check if due; returns the next deadline [s].
+    double runDue(double now);
+
+    void takeOff();
+    /// REF land and gaz 0; when `now` >= 0 the commands go out at once, not at the next cycle.
+    void land(double now = -1.0);
+    /// Cuts the motors: the REF emergency bit goes out now and in the next cycles (rising edge).
+    void emergency(double now);
+    /// Vertical-speed command (gaz) in [-1, 1], 0 holds the height; sent at once when `now` >= 0.
+    void setVerticalSpeed(double gaz, double now = -1.0);
+
+    LinkState state() const { return m_state; }
+    /// True once after every state change (the engine reports it).
+    bool takeStateChange();
+    LinkStatistics statistics(double now) const;
+    const std::optional<NavdataSample>& lastSample() const { return m_lastSample; }
+    const LinkConfig& config() const { return m_config; }
+    /// The 30 ms command cycle's timing (every datagram counts for the gap).
+    const TickSchedule& commandSchedule() const { return m_commands; }
+    bool takingOff() const { return m_refTakeOff; }
+
+private:
+    void sendCycle(double now);
+    void sendAt(std::vector<std::string> commands, double now);
+    void requestNavdata(double now);
+    void checkLoss(double now);
+    void setState(LinkState state);
+
+    LinkConfig m_config;
+    DatagramSink& m_sink;
+    protocol::NavdataReceiver m_receiver;
+    protocol::AtCommandEncoder m_encoder;
+    TickSchedule m_commands;
+    LinkState m_state = LinkState::Closed;
+    bool m_stateChanged = false;
+    double m_openedAt = 0.0;
+    std::optional<NavdataSample> m_lastSample;
+    std::array<double, 64> m_recentTimes{};
+    std::size_t m_recentCount = 0;
+    bool m_refTakeOff = false;
+    int m_emergencyCycles = 0; ///< cycles left with the emergency bit set (rising edge)
+    double m_gaz = 0.0;
+    double m_lastDemoRequest = -1.0; ///< < 0: not sent since open()
+    double m_configSentAt = -1.0;
+    double m_latencyMs = 0.0;
+    bool m_ackSeen = false;
+    bool m_ackCleared = false;
+    double m_lastWakeUp = -1.0;
+    std::uint64_t m_commandsSent = 0;
+    std::uint64_t m_datagrams = 0;
+    std::uint64_t m_demoRequests = 0;
+};
+
+} // namespace ardrone::flight
