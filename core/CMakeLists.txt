@@ -3,7 +3,8 @@
 set(ARDRONE_CORE_SOURCES
   common/error.h common/format.cpp common/format.h common/json_eigen.h common/json_file.cpp
   common/json_file.h common/progress.h
-  emulator/drone_emulator.cpp emulator/drone_emulator.h
+  emulator/drone_emulator.cpp emulator/drone_emulator.h emulator/emulator_station.cpp
+  emulator/emulator_station.h
   experiment/experiment_json.cpp experiment/experiment_json.h experiment/flight_comparison.cpp
   experiment/flight_comparison.h experiment/step_experiments.cpp experiment/step_experiments.h
   height/height_control.cpp height/height_control.h height/height_loops.cpp height/height_loops.h

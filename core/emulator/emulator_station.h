@@ -15,11 +15,11 @@
 namespace ardrone::emulator {
 
 struct StationFaults {
-    double lossPercent = 0.0;    ///< navdata packets dropped [%]
-    double corruptPercent = 0.0; ///< navdata packets sent with a wrong checksum [%]
-    double latency = 0.0;        ///< every navdata packet arrives this much later [s]
-    double silentAfter = -1.0;   ///< no navdata from this time on [s] (< 0: never)
-    double rebootAfter = -1.0;   ///< the drone power-cycles at this time [s] (< 0: never)
+    double lossPercent = 0.0;     ///< navdata packets dropped [%]
+    double corruptPercent = 0.0;  ///< navdata packets sent with a wrong checksum [%]
+    double latency = 0.0;         ///< every navdata packet arrives this much later [s]
+    double silentAfter = -1.0;    ///< no navdata from this time on [s] (< 0: never)
+    double rebootAfter = -1.0;    ///< the drone power-cycles at this time [s] (< 0: never)
     double navdataPeriod = 0.065; ///< demo navdata period, about 15 Hz [s]
     unsigned seed = 1;            ///< loss/corruption draws (fixed: reproducible runs)
 };
@@ -29,10 +29,15 @@ void validate(const StationFaults& faults);
 
 /// A navdata packet leaving the station.
 struct OutgoingPacket {
-    double sendTime = 0.0; ///< when it reaches the client (after the latency) [s]
+    double productionTime = 0.0; ///< its navdata period: t0 + n * navdataPeriod [s]
+    double sendTime = 0.0;       ///< when it reaches the client (after the latency) [s]
     std::vector<std::uint8_t> bytes;
 };
 
+/// Navdata is produced at t0 + n * navdataPeriod from the first ping t0 on (absolute times: no
+/// drift). A period that falls in a silence (silentAfter, setSilent) produces nothing (the
+/// sequence number does not advance); a lost packet is produced and dropped; a corrupted one
+/// has a byte of its checksum value flipped. rebootAfter power-cycles the drone once.
 class EmulatorStation {
 public:
     EmulatorStation(const StationFaults& faults, const EmulatorConfig& drone);
@@ -55,14 +60,26 @@ public:
     bool rebooted() const { return m_rebooted; }
     /// Goes silent now (or speaks again), independent of silentAfter.
     void setSilent(bool silent) { m_silent = silent; }
+    bool silent() const { return m_silent; }
+    const StationFaults& faults() const { return m_faults; }
 
 private:
+    bool rebootPending() const { return m_faults.rebootAfter >= 0.0 && !m_rebooted; }
+    bool silentAt(double time) const;
+    /// Advances the drone to `time`, power-cycling it on the way if rebootAfter is passed.
+    void advanceDroneTo(double time);
+    /// Produces the packets of every period up to `now` into m_inFlight.
+    void produceUpTo(double now);
+    void produce(double productionTime);
+
     StationFaults m_faults;
     DroneEmulator m_drone;
     std::mt19937 m_random;
     std::uniform_real_distribution<double> m_uniform{0.0, 100.0};
     std::deque<OutgoingPacket> m_inFlight; ///< produced, waiting for their latency
     double m_nextNavdata = -1.0;           ///< < 0: no client yet
+    double m_scheduleStart = 0.0;          ///< t0, the first ping [s]
+    std::uint64_t m_periodIndex = 0;       ///< n of m_nextNavdata
     bool m_silent = false;
     bool m_rebooted = false;
     std::uint64_t m_dropped = 0;

@@ -1,1 +1,2 @@
 ardrone_add_qtest(test_emulator SOURCES test_emulator.cpp)
+ardrone_add_qtest(test_emulator_station SOURCES test_emulator_station.cpp)
