@@ -3,7 +3,8 @@
 set(ARDRONE_CORE_SOURCES
   common/error.h common/format.cpp common/format.h common/json_eigen.h common/json_file.cpp
   common/json_file.h common/progress.h
-  emulator/drone_emulator.cpp emulator/drone_emulator.h
+  emulator/drone_emulator.cpp emulator/drone_emulator.h emulator/emulator_station.cpp
+  emulator/emulator_station.h
   flight/flight_engine.cpp flight/flight_engine.h flight/flight_summary.cpp flight/flight_summary.h
   flight/link_session.cpp flight/link_session.h flight/link_types.h flight/tick_timing.cpp
   flight/tick_timing.h
