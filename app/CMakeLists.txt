@@ -12,9 +12,7 @@ set(ARDRONE_APP_SOURCES
   gui/main_window.cpp gui/main_window.h gui/screenshots.cpp gui/screenshots.h gui/shortcuts.cpp
   gui/shortcuts.h gui/theme.cpp gui/theme.h gui/workspace_controller.cpp
   gui/workspace_controller.h
-  link/drone_link.cpp link/drone_link.h link/fake_drone_link.h link/live_experiment.cpp
-  link/live_experiment.h link/replay_drone_link.cpp link/replay_drone_link.h
-  link/udp_drone_link.cpp link/udp_drone_link.h
+  link/flight_session.cpp link/flight_session.h link/flight_worker.cpp link/flight_worker.h
   report/report_builder.cpp report/report_builder.h report/report_document.cpp
   report/report_document.h report/report_figures.cpp report/report_figures.h
   report/report_layout.h report/report_part.h report/report_part_experiments.cpp

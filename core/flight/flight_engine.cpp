@@ -103,11 +103,11 @@ double FlightEngine::runDue(double now)
 {
     double next = m_link.runDue(now);
     noteLinkState();
-    const bool active = m_phase == ExperimentPhase::TakingOff || m_phase == ExperimentPhase::Running;
+    const bool active =
+        m_phase == ExperimentPhase::TakingOff || m_phase == ExperimentPhase::Running;
     if (active && m_link.state() == LinkState::Lost) {
-        abortExperiment("link lost: no navdata for " +
-                            millisecondsText(m_link.config().lossTimeout),
-                        now);
+        abortExperiment(
+            "link lost: no navdata for " + millisecondsText(m_link.config().lossTimeout), now);
         return m_link.commandSchedule().nextDeadline();
     }
     if (m_phase == ExperimentPhase::TakingOff)
@@ -183,16 +183,15 @@ void FlightEngine::checkTakeoff(double now)
     if (last && airborne(*last))
         beginExperiment(now);
     else if (now - m_takeoffStart > m_plan.takeoffTimeout)
-        abortExperiment("the drone did not take off within " +
-                            formatNumber(m_plan.takeoffTimeout) + " s",
-                        now);
+        abortExperiment(
+            "the drone did not take off within " + formatNumber(m_plan.takeoffTimeout) + " s", now);
 }
 
 void FlightEngine::beginExperiment(double now)
 {
     const auto& last = m_link.lastSample();
-    m_controller = std::make_unique<live::HeightExperimentController>(
-        m_plan.controller, last ? heightOf(*last) : 0.0);
+    m_controller = std::make_unique<live::HeightExperimentController>(m_plan.controller,
+                                                                      last ? heightOf(*last) : 0.0);
     m_phase = ExperimentPhase::Running;
     m_samples = 0;
     m_controlTicks.start(now, m_plan.controller.controllerPeriod);
@@ -289,8 +288,8 @@ void FlightEngine::finishExperiment(double now)
     FlightOutcome outcome;
     outcome.aborted = !m_failure.empty() ||
                       (m_controller && m_controller->state() == live::ExperimentState::Aborted);
-    outcome.reason = !m_failure.empty() ? m_failure
-                                        : (m_controller ? m_controller->abortReason() : "");
+    outcome.reason =
+        !m_failure.empty() ? m_failure : (m_controller ? m_controller->abortReason() : "");
     outcome.controllerSamples = m_samples;
     outcome.timing = timing();
     if (m_recording) {
@@ -315,7 +314,8 @@ FlightTiming FlightEngine::timing() const
 {
     FlightTiming timing;
     timing.controller = m_controlTicks.summary();
-    timing.commands = m_link.commandSchedule().summary();
+    const auto& planned = m_controlTicks.planned();
+    timing.commands = m_link.commandSchedule().summary(planned.empty() ? 1e300 : planned.front());
     return timing;
 }
 
@@ -327,7 +327,6 @@ FlightSnapshot FlightEngine::snapshot(double now) const
     snapshot.lastSample = m_link.lastSample();
     snapshot.phase = m_phase;
     snapshot.controllerSamples = m_samples;
-    snapshot.timing = timing();
     snapshot.engineTime = now;
     return snapshot;
 }

@@ -64,7 +64,8 @@ struct FlightMessage {
 };
 
 /// What happened since the last takeEvents(), oldest first.
-using FlightEvent = std::variant<NavdataSample, ControlRecord, LinkState, FlightMessage, FlightOutcome>;
+using FlightEvent =
+    std::variant<NavdataSample, ControlRecord, LinkState, FlightMessage, FlightOutcome>;
 
 /// What the GUI shows at a glance.
 struct FlightSnapshot {
@@ -73,7 +74,6 @@ struct FlightSnapshot {
     std::optional<NavdataSample> lastSample;
     ExperimentPhase phase = ExperimentPhase::Idle;
     long controllerSamples = 0;
-    FlightTiming timing;
     double engineTime = 0.0; ///< [s]
 };
 
@@ -104,6 +104,7 @@ public:
     ExperimentPhase phase() const { return m_phase; }
     const LinkSession& link() const { return m_link; }
     FlightSnapshot snapshot(double now) const;
+    /// The timing of the current (or last) experiment, from its first controller tick on.
     FlightTiming timing() const;
     std::vector<FlightEvent> takeEvents();
 

@@ -27,9 +27,12 @@ std::string scheduleLine(const char* what, const TickTimingSummary& t)
 
 nlohmann::json scheduleJson(const TickTimingSummary& t)
 {
-    return {{"ticks", t.ticks},           {"median_late_ms", t.medianLateMs},
-            {"p99_late_ms", t.p99LateMs}, {"max_late_ms", t.maxLateMs},
-            {"late_ticks", t.lateTicks},  {"skipped", t.skipped},
+    return {{"ticks", t.ticks},
+            {"median_late_ms", t.medianLateMs},
+            {"p99_late_ms", t.p99LateMs},
+            {"max_late_ms", t.maxLateMs},
+            {"late_ticks", t.lateTicks},
+            {"skipped", t.skipped},
             {"longest_gap_ms", t.longestGapMs}};
 }
 } // namespace
@@ -50,9 +53,9 @@ std::vector<std::string> linkLines(const LinkStatistics& s)
                        protocol::rejectName(protocol::NavdataReject(i)) + " " +
                        std::to_string(s.rejectedBy[i]);
     std::vector<std::string> lines = {
-        "navdata packets " + std::to_string(s.accepted) + " accepted, " +
-            std::to_string(s.missed) + " missed (sequence gaps), " + std::to_string(s.rejected) +
-            " rejected" + (rejects.empty() ? "" : " (" + rejects + ")"),
+        "navdata packets " + std::to_string(s.accepted) + " accepted, " + std::to_string(s.missed) +
+            " missed (sequence gaps), " + std::to_string(s.rejected) + " rejected" +
+            (rejects.empty() ? "" : " (" + rejects + ")"),
         "AT commands " + std::to_string(s.commandsSent) + " in " +
             std::to_string(s.commandDatagrams) + " datagrams; navdata_demo requested " +
             std::to_string(s.demoRequests) + " time(s)"};
@@ -73,14 +76,10 @@ nlohmann::json linkJson(const LinkStatistics& s)
     for (std::size_t i = 1; i < s.rejectedBy.size(); ++i)
         if (s.rejectedBy[i] > 0)
             rejects[protocol::rejectName(protocol::NavdataReject(i))] = s.rejectedBy[i];
-    return {{"accepted", s.accepted},
-            {"missed", s.missed},
-            {"rejected", s.rejected},
-            {"rejected_by_reason", rejects},
-            {"loss_percent", s.lossPercent},
-            {"latency_ms", s.latencyMs},
-            {"commands_sent", s.commandsSent},
-            {"command_datagrams", s.commandDatagrams},
+    return {{"accepted", s.accepted},          {"missed", s.missed},
+            {"rejected", s.rejected},          {"rejected_by_reason", rejects},
+            {"loss_percent", s.lossPercent},   {"latency_ms", s.latencyMs},
+            {"commands_sent", s.commandsSent}, {"command_datagrams", s.commandDatagrams},
             {"demo_requests", s.demoRequests}};
 }
 

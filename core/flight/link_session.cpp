@@ -45,8 +45,7 @@ void validate(const LinkConfig& config)
         throw InputError("link: command period must be <= 0.25 s (the drone's com watchdog)");
 }
 
-LinkSession::LinkSession(LinkConfig config, DatagramSink& sink)
-    : m_config(config), m_sink(sink)
+LinkSession::LinkSession(LinkConfig config, DatagramSink& sink) : m_config(config), m_sink(sink)
 {
     validate(m_config);
 }
@@ -171,9 +170,9 @@ void LinkSession::setVerticalSpeed(double gaz, double now)
     m_gaz = std::isfinite(gaz) ? std::clamp(gaz, -1.0, 1.0) : 0.0;
     if (now < 0.0 || m_state == LinkState::Closed)
         return;
-    sendAt({m_gaz == 0.0 ? m_encoder.hover()
-                         : m_encoder.pcmd(true, 0.0f, 0.0f, float(m_gaz), 0.0f)},
-           now);
+    sendAt(
+        {m_gaz == 0.0 ? m_encoder.hover() : m_encoder.pcmd(true, 0.0f, 0.0f, float(m_gaz), 0.0f)},
+        now);
     m_commands.noteUnscheduledRun(now);
 }
 
@@ -196,9 +195,9 @@ void LinkSession::sendCycle(double now)
 {
     std::vector<std::string> commands;
     if (m_lastSample) {
-        const bool demoDue = m_lastDemoRequest < 0.0 ||
-                             (m_lastSample->state.bootstrap() &&
-                              now - m_lastDemoRequest > m_config.demoRetry);
+        const bool demoDue =
+            m_lastDemoRequest < 0.0 ||
+            (m_lastSample->state.bootstrap() && now - m_lastDemoRequest > m_config.demoRetry);
         if (demoDue) {
             commands.push_back(m_encoder.config(protocol::configkey::kNavdataDemo, "TRUE"));
             m_lastDemoRequest = now;
@@ -217,8 +216,8 @@ void LinkSession::sendCycle(double now)
         --m_emergencyCycles;
         commands.push_back(m_encoder.ref(protocol::RefAction::EmergencyToggle));
     } else {
-        commands.push_back(m_encoder.ref(m_refTakeOff ? protocol::RefAction::TakeOff
-                                                      : protocol::RefAction::Land));
+        commands.push_back(
+            m_encoder.ref(m_refTakeOff ? protocol::RefAction::TakeOff : protocol::RefAction::Land));
     }
     commands.push_back(m_gaz == 0.0 ? m_encoder.hover()
                                     : m_encoder.pcmd(true, 0.0f, 0.0f, float(m_gaz), 0.0f));

@@ -12,13 +12,13 @@ namespace ardrone::flight {
 constexpr double kLateTickThreshold = 0.010;
 
 struct TickTimingSummary {
-    std::size_t ticks = 0;       ///< runs recorded
-    double medianLateMs = 0.0;   ///< median of actual - planned [ms]
-    double p99LateMs = 0.0;      ///< 99th percentile [ms]
-    double maxLateMs = 0.0;      ///< maximum [ms]
-    std::size_t lateTicks = 0;   ///< runs more than kLateTickThreshold late
-    std::size_t skipped = 0;     ///< periods that passed without a run (the loop was held up)
-    double longestGapMs = 0.0;   ///< longest time between two consecutive runs [ms]
+    std::size_t ticks = 0;     ///< runs recorded
+    double medianLateMs = 0.0; ///< median of actual - planned [ms]
+    double p99LateMs = 0.0;    ///< 99th percentile [ms]
+    double maxLateMs = 0.0;    ///< maximum [ms]
+    std::size_t lateTicks = 0; ///< runs more than kLateTickThreshold late
+    std::size_t skipped = 0;   ///< periods that passed without a run (the loop was held up)
+    double longestGapMs = 0.0; ///< longest time between two consecutive runs [ms]
 };
 
 /// Absolute-deadline schedule with its timing record.

@@ -6,7 +6,6 @@ foreach(source ${ARDRONE_CLI_TESTS})
   ardrone_add_qtest(${name} SOURCES ${source} LIBS ardrone_app)
 endforeach()
 # Real sockets and real time (17 s and 35 s): labelled slow.
-ardrone_add_qtest(test_link SOURCES test_link.cpp LIBS ardrone_app LABELS slow)
 ardrone_add_qtest(test_link_end_to_end SOURCES test_link_end_to_end.cpp LIBS ardrone_app LABELS slow)
 # Workspace files in the main window: save/reopen, undo/redo, modified flag, autosave.
 ardrone_add_qtest(test_workspace_gui SOURCES test_workspace_gui.cpp LIBS ardrone_app)
@@ -18,4 +17,4 @@ ardrone_add_qtest(test_live_panel_gui SOURCES test_live_panel_gui.cpp LIBS ardro
 ardrone_add_qtest(test_shortcuts_gui SOURCES test_shortcuts_gui.cpp LIBS ardrone_app)
 # These fly the emulator over real sockets against the wall clock: another test beside them
 # (ctest -j) shifts the identified lag, so they run alone until the link runs in simulated time.
-set_tests_properties(test_link test_link_end_to_end test_live_panel_gui PROPERTIES RUN_SERIAL TRUE)
+set_tests_properties(test_link_end_to_end test_live_panel_gui PROPERTIES RUN_SERIAL TRUE)

@@ -1,0 +1,150 @@
+#include "app/link/flight_session.h"
+
+#include "app/link/flight_worker.h"
+
+#include <QThread>
+
+namespace ardrone::link {
+
+namespace {
+template <class... Ts> struct Overloaded : Ts... {
+    using Ts::operator()...;
+};
+template <class... Ts> Overloaded(Ts...) -> Overloaded<Ts...>;
+} // namespace
+
+QString linkStateText(flight::LinkState state)
+{
+    return QString::fromLatin1(flight::linkStateName(state));
+}
+
+FlightSession::FlightSession(UdpLinkConfig config, QObject* parent)
+    : QObject(parent), m_config(std::move(config))
+{
+    qRegisterMetaType<ardrone::flight::NavdataSample>();
+    qRegisterMetaType<ardrone::flight::ControlRecord>();
+    qRegisterMetaType<ardrone::flight::LinkState>();
+    qRegisterMetaType<ardrone::flight::FlightOutcome>();
+    qRegisterMetaType<std::vector<ardrone::flight::FlightEvent>>();
+}
+
+FlightSession::~FlightSession()
+{
+    close();
+}
+
+bool FlightSession::open()
+{
+    close();
+    flight::validate(m_config.link);
+    m_thread = new QThread;
+    m_thread->setObjectName(QStringLiteral("flight engine"));
+    m_worker = new FlightWorker(m_config);
+    m_worker->moveToThread(m_thread);
+    connect(m_worker, &FlightWorker::eventsReady, this, &FlightSession::dispatch);
+    m_thread->start(QThread::TimeCriticalPriority);
+    QString failure;
+    QMetaObject::invokeMethod(
+        m_worker, [this, &failure] { failure = m_worker->open(); }, Qt::BlockingQueuedConnection);
+    if (!failure.isEmpty()) {
+        emit message(failure);
+        close();
+        return false;
+    }
+    m_boundNavdataPort = m_worker->boundNavdataPort();
+    return true;
+}
+
+void FlightSession::close()
+{
+    if (!m_thread)
+        return;
+    // Land and close on the engine thread, then let the thread end and delete the worker there.
+    QMetaObject::invokeMethod(
+        m_worker, [worker = m_worker] { worker->close(); }, Qt::BlockingQueuedConnection);
+    QMetaObject::invokeMethod(
+        m_worker, [worker = m_worker] { delete worker; }, Qt::BlockingQueuedConnection);
+    m_thread->quit();
+    m_thread->wait();
+    delete m_thread;
+    m_thread = nullptr;
+    m_worker = nullptr;
+    emit stateChanged(flight::LinkState::Closed);
+}
+
+void FlightSession::takeOff()
+{
+    if (m_worker)
+        QMetaObject::invokeMethod(m_worker, [worker = m_worker] {
+            worker->apply([](flight::FlightEngine& engine, double) { engine.takeOff(); });
+        });
+}
+
+void FlightSession::land()
+{
+    if (m_worker)
+        QMetaObject::invokeMethod(m_worker, [worker = m_worker] {
+            worker->apply([](flight::FlightEngine& engine, double t) { engine.land(t); });
+        });
+}
+
+void FlightSession::emergency()
+{
+    if (m_worker)
+        QMetaObject::invokeMethod(m_worker, [worker = m_worker] {
+            worker->apply([](flight::FlightEngine& engine, double t) { engine.emergency(t); });
+        });
+}
+
+void FlightSession::startExperiment(const flight::ExperimentPlan& plan)
+{
+    if (!m_worker) {
+        emit experimentRejected(tr("not connected"));
+        return;
+    }
+    QMetaObject::invokeMethod(m_worker, [this, worker = m_worker, plan] {
+        worker->apply([this, &plan](flight::FlightEngine& engine, double t) {
+            try {
+                engine.startExperiment(plan, t);
+            } catch (const std::exception& error) {
+                // Back on the GUI thread (queued): the panel re-enables its Run button.
+                QMetaObject::invokeMethod(this,
+                                          [this, reason = QString::fromStdString(error.what())] {
+                                              emit experimentRejected(reason);
+                                          });
+            }
+        });
+    });
+}
+
+void FlightSession::abortExperiment(const QString& reason)
+{
+    if (m_worker)
+        QMetaObject::invokeMethod(m_worker, [worker = m_worker, text = reason.toStdString()] {
+            worker->apply([&text](flight::FlightEngine& engine, double t) {
+                engine.abortExperiment(text, t);
+            });
+        });
+}
+
+flight::FlightSnapshot FlightSession::snapshot() const
+{
+    return m_worker ? m_worker->snapshot() : flight::FlightSnapshot{};
+}
+
+void FlightSession::dispatch(const std::vector<flight::FlightEvent>& events)
+{
+    for (const flight::FlightEvent& event : events)
+        std::visit(
+            Overloaded{
+                [this](const flight::NavdataSample& sample) { emit sampleReceived(sample); },
+                [this](const flight::ControlRecord& record) { emit controlStep(record); },
+                [this](flight::LinkState state) { emit stateChanged(state); },
+                [this](const flight::FlightMessage& text) {
+                    emit message(QString::fromStdString(text.text));
+                },
+                [this](const flight::FlightOutcome& outcome) { emit experimentFinished(outcome); }},
+            event);
+}
+
+} // namespace ardrone::link

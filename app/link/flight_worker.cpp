@@ -1,0 +1,109 @@
+#include "app/link/flight_worker.h"
+
+#include <QNetworkDatagram>
+
+#include <cmath>
+
+namespace ardrone::link {
+
+FlightWorker::FlightWorker(UdpLinkConfig config) : m_config(std::move(config))
+{
+    m_clock.start();
+}
+
+FlightWorker::~FlightWorker() = default;
+
+QString FlightWorker::open()
+{
+    // Created here, on the engine thread, so their notifiers fire on it.
+    m_navdataSocket = std::make_unique<QUdpSocket>();
+    m_atSocket = std::make_unique<QUdpSocket>();
+    m_deadlineTimer = std::make_unique<QTimer>();
+    m_deadlineTimer->setSingleShot(true);
+    m_deadlineTimer->setTimerType(Qt::PreciseTimer);
+    connect(m_deadlineTimer.get(), &QTimer::timeout, this, &FlightWorker::runDue);
+    if (!m_navdataSocket->bind(m_config.localAddress, m_config.localNavdataPort))
+        return tr("Cannot bind the navdata socket to %1:%2: %3")
+            .arg(m_config.localAddress.toString())
+            .arg(m_config.localNavdataPort)
+            .arg(m_navdataSocket->errorString());
+    if (!m_atSocket->bind(m_config.localAddress, 0))
+        return tr("Cannot bind the AT command socket to %1: %2")
+            .arg(m_config.localAddress.toString(), m_atSocket->errorString());
+    connect(m_navdataSocket.get(), &QUdpSocket::readyRead, this, &FlightWorker::readNavdata);
+    {
+        std::lock_guard<std::mutex> lock(m_mutex);
+        m_engine = std::make_unique<flight::FlightEngine>(m_config.link, *this);
+        m_engine->open(now());
+    }
+    afterEngineCall();
+    return {};
+}
+
+void FlightWorker::close()
+{
+    if (m_engine)
+        apply([](flight::FlightEngine& engine, double t) { engine.close(t); });
+    if (m_deadlineTimer)
+        m_deadlineTimer->stop();
+    if (m_navdataSocket)
+        m_navdataSocket->close();
+    if (m_atSocket)
+        m_atSocket->close();
+}
+
+flight::FlightSnapshot FlightWorker::snapshot() const
+{
+    std::lock_guard<std::mutex> lock(m_mutex);
+    return m_engine ? m_engine->snapshot(now()) : flight::FlightSnapshot{};
+}
+
+void FlightWorker::sendNavdataRequest(const std::uint8_t* data, std::size_t size)
+{
+    m_navdataSocket->writeDatagram(reinterpret_cast<const char*>(data), qint64(size),
+                                   m_config.droneAddress, m_config.navdataPort);
+}
+
+void FlightWorker::sendAtDatagram(const std::string& datagram)
+{
+    m_atSocket->writeDatagram(datagram.data(), qint64(datagram.size()), m_config.droneAddress,
+                              m_config.atPort);
+}
+
+void FlightWorker::readNavdata()
+{
+    {
+        std::lock_guard<std::mutex> lock(m_mutex);
+        while (m_navdataSocket->hasPendingDatagrams()) {
+            const QNetworkDatagram datagram = m_navdataSocket->receiveDatagram();
+            const QByteArray bytes = datagram.data();
+            m_engine->receiveNavdata(reinterpret_cast<const std::uint8_t*>(bytes.constData()),
+                                     std::size_t(bytes.size()), now());
+        }
+    }
+    afterEngineCall();
+}
+
+void FlightWorker::runDue()
+{
+    afterEngineCall();
+}
+
+void FlightWorker::afterEngineCall()
+{
+    std::vector<flight::FlightEvent> events;
+    double wait = 0.0;
+    {
+        std::lock_guard<std::mutex> lock(m_mutex);
+        const double t = now();
+        m_nextDeadline = m_engine->runDue(t);
+        events = m_engine->takeEvents();
+        wait = m_nextDeadline - now();
+    }
+    // Whole milliseconds, rounded up: a timer never fires before the deadline it serves.
+    m_deadlineTimer->start(std::max(0, int(std::ceil(wait * 1000.0))));
+    if (!events.empty())
+        emit eventsReady(events);
+}
+
+} // namespace ardrone::link
