@@ -1,15 +1,15 @@
 #include "app/gui/live_panel.h"
 
 #include "app/emulator/emulator_server.h"
-#include "app/link/live_experiment.h"
-#include "app/link/udp_drone_link.h"
 #include "core/common/error.h"
 #include "core/experiment/step_experiments.h"
+#include "core/flight/flight_summary.h"
 #include "core/protocol/drone_defaults.h"
 #include "widgets/common/message_colors.h"
 #include "widgets/plot/plot_widget.h"
 
 #include <QComboBox>
+#include <QCoreApplication>
 #include <QDateTime>
 #include <QDir>
 #include <QDoubleSpinBox>
@@ -62,7 +62,7 @@ widgets::Series namedSeries(const QString& name, Qt::PenStyle penStyle = Qt::Sol
     return series;
 }
 
-QString controlStateText(const link::NavdataSample& sample)
+QString controlStateText(const flight::NavdataSample& sample)
 {
     if (sample.state.emergency())
         return QObject::tr("EMERGENCY (motors cut)");
@@ -106,6 +106,14 @@ LivePanel::LivePanel(QWidget* parent) : QWidget(parent)
     controls->addWidget(buildConnectionBox());
     controls->addWidget(buildFlightBox());
     controls->addWidget(buildExperimentBox());
+    m_timing = new QLabel(tr("Last flight timing: no flight yet."));
+    m_timing->setObjectName(QStringLiteral("liveTiming"));
+    m_timing->setWordWrap(true);
+    m_timing->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    m_timing->setToolTip(tr("How late the flight engine ran the k_p ticks (Ts = 65 ms) and the "
+                            "30 ms AT-command cycles against their absolute deadlines, and the "
+                            "longest silence between two command datagrams"));
+    controls->addWidget(m_timing);
     m_messages = new QLabel(tr("Not connected. To fly the real drone, join its Wi-Fi network "
                                "(ardrone2_xxxx); it is at 192.168.1.1."));
     m_messages->setWordWrap(true);
@@ -167,13 +175,17 @@ LivePanel::LivePanel(QWidget* parent) : QWidget(parent)
     abortShortcut->setContext(Qt::WindowShortcut);
     abortShortcut->setWhatsThis(tr("Stop the experiment and land"));
     connect(abortShortcut, &QShortcut::activated, this, &LivePanel::abortExperiment);
-    onStateChanged(link::LinkState::Closed);
+    onStateChanged(flight::LinkState::Closed);
 }
 
 LivePanel::~LivePanel()
 {
-    if (m_link)
-        m_link->land();
+    // The session lands the drone as it closes; its signals no longer reach this panel.
+    if (m_session)
+        m_session->disconnect(this);
+    m_session.reset();
+    if (m_emulator)
+        m_emulator->stop();
 }
 
 QWidget* LivePanel::buildConnectionBox()
@@ -190,10 +202,12 @@ QWidget* LivePanel::buildConnectionBox()
     m_address->setObjectName(QStringLiteral("liveAddress"));
     m_address->setToolTip(tr("The drone's IP address (192.168.1.1 on its own Wi-Fi)"));
     m_navdataPort = new QSpinBox;
+    m_navdataPort->setObjectName(QStringLiteral("liveNavdataPort"));
     m_navdataPort->setRange(1, 65535);
     m_navdataPort->setValue(protocol::kNavdataPort);
     m_navdataPort->setToolTip(tr("The drone's navdata UDP port"));
     m_atPort = new QSpinBox;
+    m_atPort->setObjectName(QStringLiteral("liveAtPort"));
     m_atPort->setRange(1, 65535);
     m_atPort->setValue(protocol::kAtPort);
     m_atPort->setToolTip(tr("The drone's AT-command UDP port"));
@@ -209,7 +223,7 @@ QWidget* LivePanel::buildConnectionBox()
     m_connect->setToolTip(tr("Open the link to the target (navdata in, AT commands out); "
                              "pressed again, close it"));
     connect(m_connect, &QPushButton::clicked, this, [this] {
-        if (m_link)
+        if (m_session)
             disconnectFromDrone();
         else
             connectToDrone();
@@ -249,12 +263,12 @@ QWidget* LivePanel::buildFlightBox()
     m_takeOff->setToolTip(tr("Take off and hover in place"));
     m_land->setToolTip(tr("Land gently where the drone is"));
     connect(m_takeOff, &QPushButton::clicked, this, [this] {
-        if (m_link)
-            m_link->takeOff();
+        if (m_session)
+            m_session->takeOff();
     });
     connect(m_land, &QPushButton::clicked, this, [this] {
-        if (m_link)
-            m_link->land();
+        if (m_session)
+            m_session->land();
     });
     buttons->addWidget(m_takeOff);
     buttons->addWidget(m_land);
@@ -369,106 +383,133 @@ void LivePanel::connectToDrone()
         config.navdataPort = quint16(m_navdataPort->value());
         config.atPort = quint16(m_atPort->value());
     }
-    auto udp = std::make_unique<link::UdpDroneLink>(config);
-    connect(udp.get(), &link::DroneLink::sampleReceived, this, &LivePanel::onSample);
-    connect(udp.get(), &link::DroneLink::stateChanged, this, &LivePanel::onStateChanged);
-    connect(udp.get(), &link::DroneLink::message, this, &LivePanel::showMessage);
-    m_link = std::move(udp);
+    m_session = std::make_unique<link::FlightSession>(config);
+    connect(m_session.get(), &link::FlightSession::sampleReceived, this, &LivePanel::onSample);
+    connect(m_session.get(), &link::FlightSession::controlStep, this,
+            [this](const flight::ControlRecord& record) { m_reference = record.reference; });
+    connect(m_session.get(), &link::FlightSession::stateChanged, this, &LivePanel::onStateChanged);
+    connect(m_session.get(), &link::FlightSession::message, this, &LivePanel::showMessage);
+    connect(m_session.get(), &link::FlightSession::experimentRejected, this,
+            &LivePanel::onExperimentRejected);
+    connect(m_session.get(), &link::FlightSession::experimentFinished, this,
+            &LivePanel::onExperimentFinished);
     m_trace.clear();
-    m_refTime.clear();
-    m_refValue.clear();
-    m_link->open();
+    m_reference = std::numeric_limits<double>::quiet_NaN();
+    if (!m_session->open()) {
+        disconnectFromDrone(); // open() showed why in the messages
+        return;
+    }
     m_plotTimer->start();
     showMessage(tr("Connecting to %1 ...").arg(config.droneAddress.toString()));
 }
 
+void LivePanel::closeSession()
+{
+    if (!m_session)
+        return;
+    m_session->close();
+    // close() aborted a running experiment: deliver its outcome (recording, timing) now.
+    QCoreApplication::sendPostedEvents(m_session.get(), QEvent::MetaCall);
+    m_session.reset();
+    if (m_experimentActive)
+        endExperiment();
+}
+
 void LivePanel::disconnectFromDrone()
 {
-    if (m_experiment)
-        abortExperiment();
-    if (m_link) {
-        m_link->land();
-        m_link->close();
-        m_link.reset();
-    }
+    closeSession(); // lands (the command goes out before the engine thread stops)
     if (m_emulator) {
         m_emulator->stop();
         m_emulator.reset();
     }
     m_plotTimer->stop();
-    onStateChanged(link::LinkState::Closed);
+    onStateChanged(flight::LinkState::Closed);
 }
 
 void LivePanel::emergencyStop()
 {
-    if (m_experiment)
-        static_cast<link::LiveExperiment*>(m_experiment)->abort(tr("emergency stop"));
-    if (m_link)
-        m_link->emergency();
+    if (m_session)
+        m_session->emergency(); // the engine aborts a running experiment first
     showMessage(tr("EMERGENCY: motors cut."));
 }
 
 void LivePanel::abortExperiment()
 {
-    if (m_experiment)
-        static_cast<link::LiveExperiment*>(m_experiment)->abort(tr("stopped by the user"));
-    else if (m_link)
-        m_link->land();
+    if (!m_session)
+        return;
+    if (m_experimentActive)
+        m_session->abortExperiment(tr("stopped by the user"));
+    else
+        m_session->land();
+}
+
+flight::ExperimentPlan LivePanel::experimentPlan() const
+{
+    flight::ExperimentPlan plan;
+    plan.controller.kp = m_kp->value();
+    plan.controller.steps = experiment::parseSteps(m_steps->text().toStdString(), "steps");
+    plan.controller.duration = m_duration->value();
+    plan.controller.limits.maxHeight = m_maxHeight->value();
+    plan.controller.limits.maxCommand = m_maxCommand->value();
+    const QString folder = m_recordingFolder->text().trimmed();
+    if (!folder.isEmpty()) {
+        QDir().mkpath(folder);
+        const QString stamp =
+            QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss"));
+        plan.recordingBase =
+            QDir(folder)
+                .filePath(QStringLiteral("live_%1_kp%2").arg(stamp).arg(m_kp->value()))
+                .toStdString();
+    }
+    return plan;
 }
 
 void LivePanel::runExperiment()
 {
-    if (!m_link || m_experiment)
+    if (!m_session || m_experimentActive)
         return;
-    link::LiveExperimentPlan plan;
+    flight::ExperimentPlan plan;
     try {
-        plan.controller.kp = m_kp->value();
-        plan.controller.steps = experiment::parseSteps(m_steps->text().toStdString(), "steps");
-        plan.controller.duration = m_duration->value();
-        plan.controller.limits.maxHeight = m_maxHeight->value();
-        plan.controller.limits.maxCommand = m_maxCommand->value();
-        const QString folder = m_recordingFolder->text().trimmed();
-        if (!folder.isEmpty()) {
-            QDir().mkpath(folder);
-            const QString stamp =
-                QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss"));
-            plan.recordingBase =
-                QDir(folder)
-                    .filePath(QStringLiteral("live_%1_kp%2").arg(stamp).arg(m_kp->value()))
-                    .toStdString();
-        }
-        auto* experiment = new link::LiveExperiment(m_link.get(), plan, this);
-        connect(experiment, &link::LiveExperiment::message, this, &LivePanel::showMessage);
-        connect(experiment, &link::LiveExperiment::controlStep, this,
-                [this](double, double reference, double, double) {
-                    if (m_link) {
-                        m_refTime.push_back(m_link->now());
-                        m_refValue.push_back(reference);
-                    }
-                });
-        connect(experiment, &link::LiveExperiment::finished, this,
-                [this, experiment](bool aborted, const QString& reason) {
-                    showMessage(aborted ? tr("Experiment aborted: %1. Landing.").arg(reason)
-                                        : tr("Experiment finished. Landing."));
-                    if (!experiment->recordedFile().isEmpty())
-                        emit recordingFinished(experiment->recordedFile());
-                    experiment->deleteLater();
-                    m_experiment = nullptr;
-                    m_run->setEnabled(true);
-                });
-        m_experiment = experiment;
-        experiment->start();
-        m_run->setEnabled(false);
+        plan = experimentPlan();
     } catch (const std::exception& error) {
-        if (m_experiment) {
-            m_experiment->deleteLater();
-            m_experiment = nullptr;
-        }
         showMessage(QString::fromStdString(error.what()));
+        return;
     }
+    m_experimentActive = true;
+    m_run->setEnabled(false);
+    m_session->startExperiment(plan); // a bad plan comes back as experimentRejected
 }
 
-void LivePanel::onSample(const link::NavdataSample& sample)
+void LivePanel::endExperiment()
+{
+    m_experimentActive = false;
+    m_reference = std::numeric_limits<double>::quiet_NaN();
+    m_run->setEnabled(m_shownLinkState == flight::LinkState::Streaming && m_session);
+}
+
+void LivePanel::onExperimentRejected(const QString& reason)
+{
+    endExperiment();
+    showMessage(tr("Experiment not started: %1").arg(reason));
+}
+
+void LivePanel::onExperimentFinished(const flight::FlightOutcome& outcome)
+{
+    endExperiment();
+    QStringList lines{
+        tr("Last flight timing (%1 controller samples):").arg(outcome.controllerSamples)};
+    for (const std::string& line : flight::timingLines(outcome.timing))
+        lines << QStringLiteral("- ") + QString::fromStdString(line);
+    m_timing->setText(lines.join(QLatin1Char('\n')));
+    showMessage(
+        outcome.aborted
+            ? tr("Experiment aborted: %1. Landing.").arg(QString::fromStdString(outcome.reason))
+            : tr("Experiment finished. Landing."));
+    if (!outcome.recordedFile.empty())
+        emit recordingFinished(QString::fromStdString(outcome.recordedFile));
+}
+
+void LivePanel::onSample(const flight::NavdataSample& sample)
 {
     m_trace.time.push_back(sample.receiveTime);
     const protocol::NavdataDemo demo = sample.demo.value_or(protocol::NavdataDemo{});
@@ -479,27 +520,27 @@ void LivePanel::onSample(const link::NavdataSample& sample)
     m_trace.vx.push_back(demo.vxMps());
     m_trace.vy.push_back(demo.vyMps());
     m_trace.vz.push_back(demo.vzMps());
-    m_trace.reference.push_back(m_refValue.empty() ? std::nan("") : m_refValue.back());
+    m_trace.reference.push_back(m_reference);
 }
 
-void LivePanel::onStateChanged(link::LinkState state)
+void LivePanel::onStateChanged(flight::LinkState state)
 {
-    const bool open = state != link::LinkState::Closed;
-    m_linkState->setText(link::linkStateName(state));
+    const bool open = state != flight::LinkState::Closed;
+    m_linkState->setText(link::linkStateText(state));
     m_shownLinkState = state;
     styleLinkState();
     m_connect->setText(open ? tr("Disconnect") : tr("Connect"));
     m_takeOff->setEnabled(open);
     m_land->setEnabled(open);
-    m_run->setEnabled(state == link::LinkState::Streaming && !m_experiment);
-    if (state == link::LinkState::Lost)
+    m_run->setEnabled(state == flight::LinkState::Streaming && !m_experimentActive);
+    if (state == flight::LinkState::Lost && m_session)
         showMessage(tr("Link lost: no navdata for %1 ms. A running experiment was aborted.")
-                        .arg(m_link ? m_link->lossTimeout() : 500));
+                        .arg(std::lround(m_session->config().link.lossTimeout * 1000.0)));
 }
 
 void LivePanel::styleLinkState()
 {
-    m_linkState->setStyleSheet(m_shownLinkState == link::LinkState::Lost
+    m_linkState->setStyleSheet(m_shownLinkState == flight::LinkState::Lost
                                    ? QStringLiteral("color: %1; font-weight: bold;")
                                          .arg(widgets::errorTextColor(palette()).name())
                                    : QString());
@@ -514,14 +555,15 @@ void LivePanel::changeEvent(QEvent* event)
 
 void LivePanel::refreshStatus()
 {
-    if (!m_link)
+    if (!m_session)
         return;
-    const link::LinkStatistics stats = m_link->statistics();
+    const flight::FlightSnapshot snapshot = m_session->snapshot();
+    const flight::LinkStatistics& stats = snapshot.statistics;
     m_quality->setText(tr("%1 packets/s, %2 % lost, %3 ms")
                            .arg(stats.packetRate, 0, 'f', 1)
                            .arg(stats.lossPercent, 0, 'f', 1)
                            .arg(stats.latencyMs, 0, 'f', 1));
-    const auto& sample = m_link->lastSample();
+    const auto& sample = snapshot.lastSample;
     if (!sample)
         return;
     m_flight->setText(controlStateText(*sample));

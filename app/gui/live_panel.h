@@ -2,14 +2,16 @@
 /// \file The Live drone panel: connect to an AR.Drone 2.0 over Wi-Fi (or to the emulator),
 /// watch its telemetry, take off / land / emergency stop, and fly the handout's height
 /// experiment with the workbench's P controller, recorded in the lab's MAT layout.
-/// It sits in app/gui, not with the other panels in widgets/panels, because it owns and drives
-/// app/link's DroneLink (Qt Network) and the built-in EmulatorServer, and widgets/ may not
-/// include app/. It moves when the link does (the real-time flight engine will rework it).
-#include "app/link/drone_link.h"
+/// The flight itself (commands, controller, watchdog, recording, timing) runs in app/link's
+/// FlightSession on its own thread: the panel only sends requests and shows its events and
+/// snapshots, so a busy window never holds the drone's commands. It sits in app/gui, not in
+/// widgets/panels, because it drives app/link and the built-in EmulatorServer (widgets/ may not
+/// include app/).
+#include "app/link/flight_session.h"
 
 #include <QWidget>
 
-#include <deque>
+#include <limits>
 #include <memory>
 
 class QComboBox;
@@ -18,6 +20,7 @@ class QLabel;
 class QLineEdit;
 class QPushButton;
 class QSpinBox;
+class QTimer;
 
 namespace ardrone::widgets {
 class PlotWidget;
@@ -33,8 +36,8 @@ public:
     explicit LivePanel(QWidget* parent = nullptr);
     ~LivePanel() override;
 
-    /// The current link (null when disconnected).
-    link::DroneLink* droneLink() const { return m_link.get(); }
+    /// The current flight session (null when disconnected).
+    link::FlightSession* flightSession() const { return m_session.get(); }
 
 signals:
     /// A recording was finalized (MAT file path): open it in Experiments / Identification.
@@ -55,8 +58,15 @@ private:
     QWidget* buildFlightBox();
     QWidget* buildExperimentBox();
     void runExperiment();
-    void onSample(const link::NavdataSample& sample);
-    void onStateChanged(link::LinkState state);
+    /// The plan from the experiment box (InputError on bad steps).
+    flight::ExperimentPlan experimentPlan() const;
+    void onSample(const flight::NavdataSample& sample);
+    void onStateChanged(flight::LinkState state);
+    void onExperimentFinished(const flight::FlightOutcome& outcome);
+    void onExperimentRejected(const QString& reason);
+    void endExperiment();
+    /// Closes the session; its queued events (a final outcome) are shown before it goes.
+    void closeSession();
     /// The link-state label: bold in the theme's error red while the link is lost.
     void styleLinkState();
     void refreshStatus();
@@ -64,9 +74,9 @@ private:
     void applyPreset(int index);
     void showMessage(const QString& text);
 
-    std::unique_ptr<link::DroneLink> m_link;
+    std::unique_ptr<link::FlightSession> m_session;
     std::unique_ptr<EmulatorServer> m_emulator;
-    QObject* m_experiment = nullptr;
+    bool m_experimentActive = false; ///< requested and not yet finished or rejected
 
     QComboBox* m_target = nullptr;
     QLineEdit* m_address = nullptr;
@@ -74,7 +84,7 @@ private:
     QSpinBox* m_atPort = nullptr;
     QPushButton* m_connect = nullptr;
     QLabel* m_linkState = nullptr;
-    link::LinkState m_shownLinkState = link::LinkState::Closed;
+    flight::LinkState m_shownLinkState = flight::LinkState::Closed;
     QLabel* m_quality = nullptr;
     QLabel* m_flight = nullptr;
     QLabel* m_battery = nullptr;
@@ -91,6 +101,7 @@ private:
     QLineEdit* m_recordingFolder = nullptr;
     QPushButton* m_run = nullptr;
     QPushButton* m_stop = nullptr;
+    QLabel* m_timing = nullptr; ///< the last flight's controller and command timing
     QLabel* m_messages = nullptr;
     widgets::PlotWidget* m_heightPlot = nullptr;
     widgets::PlotWidget* m_attitudePlot = nullptr;
@@ -101,7 +112,8 @@ private:
         void clear();
         void trimBefore(double t);
     } m_trace;
-    std::vector<double> m_refTime, m_refValue;
+    double m_reference = std::numeric_limits<double>::quiet_NaN(); ///< the running experiment's
+                                                                   ///< h_ref, NaN when none [m]
     QTimer* m_plotTimer = nullptr;
 };
 
