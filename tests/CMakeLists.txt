@@ -61,6 +61,7 @@ set(ARDRONE_TESTS_BINARY_DIR ${CMAKE_CURRENT_BINARY_DIR})
 
 add_subdirectory(core/emulator)
 add_subdirectory(core/experiment)
+add_subdirectory(core/flight)
 add_subdirectory(core/height)
 add_subdirectory(core/ident)
 add_subdirectory(core/io)

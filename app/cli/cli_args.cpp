@@ -79,6 +79,14 @@ int CliArgs::integer(const std::string& name, int fallback) const
     return has(name) ? parseInteger(text(name), "--" + name) : fallback;
 }
 
+std::uint16_t CliArgs::port(const std::string& name, int fallback) const
+{
+    const int value = integer(name, fallback);
+    if (value < 0 || value > 65535)
+        throw InputError("--" + name + ": port " + std::to_string(value) + " is outside 0..65535");
+    return std::uint16_t(value);
+}
+
 double parseNumber(const std::string& text, const std::string& what)
 {
     errno = 0;

@@ -1,5 +1,6 @@
 #pragma once
 /// \file Command-line options of one subcommand: `--name value`, `--name=value`, `--flag`.
+#include <cstdint>
 #include <map>
 #include <string>
 #include <utility>
@@ -41,6 +42,8 @@ public:
     std::vector<std::string> all(const std::string& name) const;
     double number(const std::string& name, double fallback) const;
     int integer(const std::string& name, int fallback) const;
+    /// A UDP/TCP port 0..65535 (InputError naming the option otherwise).
+    std::uint16_t port(const std::string& name, int fallback) const;
     const std::vector<std::string>& positional() const { return m_positional; }
 
 private:

@@ -11,7 +11,7 @@ const std::vector<const Command*>& allCommands()
 {
     static const std::vector<const Command*> commands = {
         &modelCommand, &rlocusCommand,   &stepCommand,   &simulateCommand, &compareCommand,
-        &dataCommand,  &identifyCommand, &reportCommand, &emulateCommand};
+        &dataCommand,  &identifyCommand, &reportCommand, &emulateCommand,  &flyCommand};
     return commands;
 }
 
@@ -38,9 +38,10 @@ std::string programHelp()
         name.resize(14, ' ');
         text << name << command->summary << "\n";
     }
-    text << "\nExit codes: 0 success, 1 internal error, 2 bad input, 3 reserved (flight aborted\n"
-            "for safety), 4 computation refused (e.g. an unstable loop); for 2 and 4 one line\n"
-            "on stderr names the cause.\n";
+    text
+        << "\nExit codes: 0 success, 1 internal error, 2 bad input, 3 flight aborted\n"
+           "for safety (fly), 4 computation refused (e.g. an unstable loop); for 2 and 4 one line\n"
+           "on stderr names the cause.\n";
     return text.str();
 }
 

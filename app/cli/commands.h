@@ -13,7 +13,7 @@ namespace ardrone::cli {
 constexpr int kExitSuccess = 0;
 constexpr int kExitInternalError = 1;
 constexpr int kExitBadInput = 2;           ///< InputError, one line on stderr
-constexpr int kExitFlightAborted = 3;      ///< reserved: a flight aborted for safety
+constexpr int kExitFlightAborted = 3;      ///< `fly`: the flight aborted for safety
 constexpr int kExitComputationRefused = 4; ///< ComputationError, one line on stderr
 
 struct Command {
@@ -34,6 +34,7 @@ extern const Command dataCommand;
 extern const Command identifyCommand;
 extern const Command reportCommand;
 extern const Command emulateCommand;
+extern const Command flyCommand;
 
 const std::vector<const Command*>& allCommands();
 const Command* findCommand(const std::string& name);

@@ -14,8 +14,6 @@ namespace {
 const std::vector<std::string> kNavdataLogColumns = {"sequence", "state",   "h",
                                                      "vz",       "battery", "ctrl_state"};
 const std::vector<std::string> kNavdataLogUnits = {"", "", "m", "m/s", "%", ""};
-const std::vector<std::string> kTickLogColumns = {"actual", "late", "sample"};
-const std::vector<std::string> kTickLogUnits = {"s", "ms", ""};
 
 double heightOf(const NavdataSample& sample)
 {
@@ -158,13 +156,10 @@ void FlightEngine::startExperiment(const ExperimentPlan& plan, double now)
     m_samples = 0;
     m_recording.reset();
     m_navdataLog.reset();
-    m_tickLog.reset();
     if (!plan.recordingBase.empty()) {
         m_recording = std::make_unique<io::RecordingWriter>(plan.recordingBase + ".csv");
         m_navdataLog = std::make_unique<io::RecordingWriter>(
             plan.recordingBase + "-navdata.csv", kNavdataLogColumns, kNavdataLogUnits, 2);
-        m_tickLog = std::make_unique<io::RecordingWriter>(plan.recordingBase + "-ticks.csv",
-                                                          kTickLogColumns, kTickLogUnits, 0);
     }
     const auto& last = m_link.lastSample();
     if (last && airborne(*last)) {
@@ -209,6 +204,20 @@ void FlightEngine::controlTick(long sample, double now)
         abortExperiment("link lost: no navdata for " + millisecondsText(limit), now);
         return;
     }
+    // A tick this late means the drone flew uncommanded for that long: the data is not the
+    // experiment any more.
+    const double late = now - m_controlTicks.planned().back();
+    if (late > limit) {
+        abortExperiment("the control loop was held up for " + millisecondsText(late) + " (limit " +
+                            millisecondsText(limit) + ")",
+                        now);
+        return;
+    }
+    if (!last->state.flying()) {
+        abortExperiment("the drone reports it is not flying (it landed by itself or rebooted)",
+                        now);
+        return;
+    }
     const double height = heightOf(*last);
     const live::ControlOutput output = m_controller->update(sample, height);
     if (m_controller->state() != live::ExperimentState::Running) {
@@ -242,12 +251,6 @@ void FlightEngine::recordControl(const ControlRecord& record)
         }
         row[io::kLabHeightColumn] = record.height;
         m_recording->append(record.time, row);
-    }
-    if (m_tickLog) {
-        const auto& planned = m_controlTicks.planned();
-        m_tickLog->append(planned.back(),
-                          {record.engineTime, (record.engineTime - planned.back()) * 1000.0,
-                           record.time / m_plan.controller.controllerPeriod});
     }
 }
 
@@ -301,7 +304,7 @@ void FlightEngine::finishExperiment(double now)
                 m_recording->flush();
             }
             m_navdataLog->flush();
-            m_tickLog->flush();
+            writeTickFile(m_plan.recordingBase + "-ticks.csv", m_controlTicks);
             writeTimingFile(m_plan.recordingBase + "-timing.json", outcome);
         } catch (const InputError& error) {
             post(FlightMessage{std::string("recording: ") + error.what()});

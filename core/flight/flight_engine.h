@@ -123,7 +123,6 @@ private:
     std::unique_ptr<live::HeightExperimentController> m_controller;
     std::unique_ptr<io::RecordingWriter> m_recording;
     std::unique_ptr<io::RecordingWriter> m_navdataLog;
-    std::unique_ptr<io::RecordingWriter> m_tickLog;
     TickSchedule m_controlTicks;
     ExperimentPhase m_phase = ExperimentPhase::Idle;
     double m_takeoffStart = 0.0;

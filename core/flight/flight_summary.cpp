@@ -2,6 +2,7 @@
 
 #include "core/common/error.h"
 #include "core/common/format.h"
+#include "core/io/csv_writer.h"
 
 #include <nlohmann/json.hpp>
 
@@ -92,13 +93,15 @@ nlohmann::json outcomeJson(const FlightOutcome& outcome)
             {"timing", timingJson(outcome.timing)}};
 }
 
-void writeTimingFile(const std::string& path, const FlightOutcome& outcome)
+namespace {
+/// Writes `text` to `path` through a temporary file renamed over it.
+void writeFileAtomically(const std::string& path, const std::string& text)
 {
     namespace fs = std::filesystem;
     const std::string temp = path + ".tmp";
     {
         std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-        out << outcomeJson(outcome).dump(2) << '\n';
+        out << text;
         out.flush();
         if (!out)
             throw InputError("cannot write '" + path + "' (disk full or no permission?)");
@@ -109,6 +112,25 @@ void writeTimingFile(const std::string& path, const FlightOutcome& outcome)
         fs::remove(temp, ec);
         throw InputError("cannot write '" + path + "': " + ec.message());
     }
+}
+} // namespace
+
+void writeTickFile(const std::string& path, const TickSchedule& schedule)
+{
+    io::CsvWriter csv;
+    csv.row({"planned_s", "actual_s", "late_ms"});
+    for (std::size_t i = 0; i < schedule.planned().size(); ++i) {
+        csv.number(schedule.planned()[i])
+            .number(schedule.actual()[i])
+            .number((schedule.actual()[i] - schedule.planned()[i]) * 1000.0);
+        csv.endRow();
+    }
+    writeFileAtomically(path, csv.take());
+}
+
+void writeTimingFile(const std::string& path, const FlightOutcome& outcome)
+{
+    writeFileAtomically(path, outcomeJson(outcome).dump(2) + "\n");
 }
 
 } // namespace ardrone::flight

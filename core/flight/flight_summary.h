@@ -21,6 +21,8 @@ nlohmann::json timingJson(const FlightTiming& timing);
 nlohmann::json linkJson(const LinkStatistics& statistics);
 nlohmann::json outcomeJson(const FlightOutcome& outcome);
 
+/// Writes planned_s, actual_s, late_ms of every scheduled run to a CSV, atomically.
+void writeTickFile(const std::string& path, const TickSchedule& schedule);
 /// Writes outcomeJson atomically to `path` (InputError naming the file on failure).
 void writeTimingFile(const std::string& path, const FlightOutcome& outcome);
 

@@ -1,0 +1,207 @@
+// `ardrone-lab fly`: the handout's height experiment flown headless, with the same flight engine
+// (on its own thread) as the Live drone panel: take off, the steps under k_p, land, record.
+#include "app/cli/commands.h"
+#include "app/link/flight_session.h"
+#include "core/common/error.h"
+#include "core/common/format.h"
+#include "core/experiment/step_experiments.h"
+#include "core/flight/flight_summary.h"
+
+#include <QCoreApplication>
+#include <QElapsedTimer>
+#include <QEventLoop>
+
+#include <nlohmann/json.hpp>
+
+#include <atomic>
+#include <csignal>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <ostream>
+
+namespace ardrone::cli {
+
+namespace {
+
+std::atomic<bool> g_interrupted{false};
+
+void onInterrupt(int)
+{
+    g_interrupted = true;
+}
+
+constexpr double kLandingWait = 15.0; ///< s to see the drone on the ground after the flight
+
+struct FlyOptions {
+    link::UdpLinkConfig link;
+    flight::ExperimentPlan plan;
+    double connectTimeout = 5.0; ///< [s]
+    bool json = false;
+};
+
+FlyOptions parseOptions(const CliArgs& args)
+{
+    FlyOptions options;
+    const std::string address = args.text("address", protocol::kDefaultDroneAddress);
+    options.link.droneAddress = QHostAddress(QString::fromStdString(address));
+    if (options.link.droneAddress.isNull())
+        throw InputError("--address: '" + address + "' is not an IP address");
+    if (options.link.droneAddress.isLoopback())
+        options.link.localAddress = QHostAddress::LocalHost;
+    options.link.navdataPort = args.port("navdata-port", protocol::kNavdataPort);
+    options.link.atPort = args.port("at-port", protocol::kAtPort);
+    if (!args.has("kp"))
+        throw InputError("--kp is required (the proportional gain, e.g. --kp 2.4)");
+    if (!args.has("steps"))
+        throw InputError("--steps is required (e.g. --steps 5:1.0,15:0.25)");
+    if (!args.has("record"))
+        throw InputError("--record BASE is required (writes BASE.mat, BASE.csv, "
+                         "BASE-navdata.csv)");
+    auto& controller = options.plan.controller;
+    controller.kp = args.number("kp", 0.0);
+    controller.steps = experiment::parseSteps(args.text("steps"));
+    controller.duration = args.number("duration", 30.0);
+    controller.limits.maxHeight = args.number("max-height", controller.limits.maxHeight);
+    controller.limits.maxCommand = args.number("max-command", controller.limits.maxCommand);
+    options.plan.recordingBase = args.text("record");
+    options.connectTimeout = args.number("connect-timeout", options.connectTimeout);
+    if (!(options.connectTimeout > 0.0))
+        throw InputError("--connect-timeout must be > 0 s");
+    options.json = args.has("json");
+    live::validate(controller);
+    return options;
+}
+
+/// Runs the event loop until `done()` or `seconds` pass; Ctrl-C calls `interrupted` once.
+bool runUntil(const std::function<bool()>& done, double seconds,
+              const std::function<void()>& interrupted)
+{
+    QElapsedTimer clock;
+    clock.start();
+    bool reported = false;
+    while (!done() && double(clock.elapsed()) < seconds * 1000.0) {
+        QCoreApplication::processEvents(QEventLoop::WaitForMoreEvents, 20);
+        if (g_interrupted && !reported && interrupted) {
+            reported = true;
+            interrupted();
+        }
+    }
+    return done();
+}
+
+bool droneFlying(const link::FlightSession& session)
+{
+    const auto sample = session.snapshot().lastSample;
+    return sample && sample->state.flying();
+}
+
+void printSummary(const flight::FlightOutcome& outcome, const flight::LinkStatistics& statistics,
+                  bool json, std::ostream& out)
+{
+    if (json) {
+        nlohmann::json summary = flight::outcomeJson(outcome);
+        summary["link"] = flight::linkJson(statistics);
+        out << summary.dump(2) << "\n";
+        return;
+    }
+    out << (outcome.aborted ? "aborted: " + outcome.reason : std::string("flown")) << "; "
+        << outcome.controllerSamples << " controller samples\n";
+    for (const std::string& line : flight::timingLines(outcome.timing))
+        out << line << "\n";
+    for (const std::string& line : flight::linkLines(statistics))
+        out << line << "\n";
+    if (!outcome.recordedFile.empty())
+        out << "recording: " << outcome.recordedFile << "\n";
+}
+
+int run(const CliArgs& args, std::ostream& out, std::ostream& err)
+{
+    const FlyOptions options = parseOptions(args);
+    std::ostream& progress = options.json ? err : out;
+    std::unique_ptr<QCoreApplication> application;
+    int argc = 1;
+    char name[] = "ardrone-lab";
+    char* argv[] = {name, nullptr};
+    if (!QCoreApplication::instance())
+        application = std::make_unique<QCoreApplication>(argc, argv);
+
+    link::FlightSession session(options.link);
+    std::optional<flight::FlightOutcome> outcome;
+    std::optional<QString> rejected;
+    QObject::connect(&session, &link::FlightSession::message,
+                     [&](const QString& text) { progress << text.toStdString() << std::endl; });
+    QObject::connect(&session, &link::FlightSession::experimentFinished,
+                     [&](const flight::FlightOutcome& result) { outcome = result; });
+    QObject::connect(&session, &link::FlightSession::experimentRejected,
+                     [&](const QString& reason) { rejected = reason; });
+    if (!session.open())
+        throw InputError("cannot open the link to " +
+                         options.link.droneAddress.toString().toStdString());
+    g_interrupted = false;
+    std::signal(SIGINT, onInterrupt);
+    std::signal(SIGTERM, onInterrupt);
+    const auto streaming = [&] {
+        return session.snapshot().linkState == flight::LinkState::Streaming;
+    };
+    const std::string where = options.link.droneAddress.toString().toStdString() + ":" +
+                              std::to_string(options.link.navdataPort);
+    if (!runUntil(streaming, options.connectTimeout, {}) || g_interrupted) {
+        err << "ardrone-lab fly: flight aborted: no demo navdata from " << where << " within "
+            << formatNumber(options.connectTimeout) << " s (is the drone on and this computer on "
+            << "its Wi-Fi?)\n";
+        return kExitFlightAborted;
+    }
+    progress << "streaming navdata from " << where << std::endl;
+    session.startExperiment(options.plan);
+    const double flightLimit =
+        options.plan.takeoffTimeout + options.plan.controller.duration + kLandingWait;
+    runUntil([&] { return outcome || rejected; }, flightLimit,
+             [&] { session.abortExperiment(QStringLiteral("interrupted (Ctrl-C)")); });
+    if (rejected)
+        throw InputError(rejected->toStdString());
+    if (!outcome) {
+        session.abortExperiment(QStringLiteral("the flight did not end in time"));
+        runUntil([&] { return bool(outcome); }, 1.0, {});
+    }
+    runUntil([&] { return !droneFlying(session); }, kLandingWait, {});
+    const bool stillFlying = droneFlying(session);
+    const flight::LinkStatistics statistics = session.snapshot().statistics;
+    session.close();
+    if (!outcome) {
+        err << "ardrone-lab fly: flight aborted: the engine did not report the end of the flight\n";
+        return kExitFlightAborted;
+    }
+    printSummary(*outcome, statistics, options.json, out);
+    if (stillFlying)
+        err << "ardrone-lab fly: warning: the drone still reported flying " << kLandingWait
+            << " s after the flight; land it by hand\n";
+    if (outcome->aborted) {
+        err << "ardrone-lab fly: flight aborted: " << outcome->reason << "\n";
+        return kExitFlightAborted;
+    }
+    return kExitSuccess;
+}
+
+} // namespace
+
+const Command flyCommand = {
+    "fly",
+    "fly a height experiment on a drone (or the emulator) headless and record it",
+    "--kp K --steps T:H,... --record BASE [--address ADDR] [--duration S] [--json]",
+    {valueOption("address", "ADDR", "the drone's address (default 192.168.1.1)"),
+     valueOption("navdata-port", "P", "the drone's navdata UDP port (default 5554)"),
+     valueOption("at-port", "P", "the drone's AT command UDP port (default 5556)"),
+     valueOption("kp", "K", "proportional gain k_p (required)"),
+     valueOption("steps", "T:H,...", "first step absolute, then cumulative, e.g. 5:1.0,15:0.25"),
+     valueOption("duration", "S", "experiment length after take-off (default 30 s)"),
+     valueOption("max-height", "M", "abort and land above this height (default 2.5 m)"),
+     valueOption("max-command", "C", "limit of |gaz| (default 1)"),
+     valueOption("record", "BASE",
+                 "writes BASE.mat, BASE.csv, BASE-navdata.csv, "
+                 "BASE-ticks.csv, BASE-timing.json (required)"),
+     valueOption("connect-timeout", "S", "give up without navdata after S s (default 5)"),
+     flagOption("json", "print the summary as JSON (progress goes to stderr)")},
+    &run};
+
+} // namespace ardrone::cli

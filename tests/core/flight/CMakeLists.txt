@@ -1,0 +1,1 @@
+ardrone_add_qtest(test_flight_engine SOURCES test_flight_engine.cpp simulated_flight.h)
