@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 namespace ardrone::emulator {
 
@@ -16,6 +17,13 @@ namespace {
 constexpr double kGroundLevel = 0.0;      ///< [m]
 constexpr double kLandedThreshold = 0.01; ///< landing ends below this height [m]
 constexpr double kTimeEpsilon = 1e-12;    ///< [s]
+
+void requireLevel(double level, const char* field)
+{
+    if (!(level >= 0.0 && level <= 100.0))
+        throw InputError(std::string("emulator: ") + field + " " + std::to_string(level) +
+                         " is outside 0..100 %");
+}
 } // namespace
 
 const char* flightPhaseName(FlightPhase phase)
@@ -41,6 +49,13 @@ DroneEmulator::DroneEmulator(const EmulatorConfig& config) : m_config(config)
         throw InputError("emulator: plant step must be > 0 s");
     if (!(config.takeoffHeight > 0.0))
         throw InputError("emulator: take-off height must be > 0 m");
+    if (!(config.watchdogTimeout > 0.0))
+        throw InputError("emulator: watchdogTimeout must be > 0 s");
+    requireLevel(config.initialBattery, "initialBattery");
+    requireLevel(config.lowBatteryLevel, "lowBatteryLevel");
+    requireLevel(config.batteryLandingLevel, "batteryLandingLevel");
+    if (!(config.batteryDrainFlying >= 0.0) || !(config.batteryDrainIdle >= 0.0))
+        throw InputError("emulator: batteryDrainFlying and batteryDrainIdle must be >= 0 %/s");
     const sim::LinearPlant ssH = sim::kitPlant().linear;
     m_a = ssH.a;
     m_b = ssH.b;
@@ -149,7 +164,7 @@ double DroneEmulator::plantCommand() const
     case FlightPhase::TakingOff:
         return std::clamp(m_config.takeoffGain * (m_config.takeoffHeight - m_height), -1.0, 1.0);
     case FlightPhase::Flying:
-        return m_gaz;
+        return m_gaz; // 0 once the com watchdog fired: the drone hovers where it is
     case FlightPhase::Landing:
         return m_config.landingCommand;
     default:
@@ -170,11 +185,13 @@ void DroneEmulator::step(double h)
                           m_phase == FlightPhase::Landing;
     m_battery = std::max(
         0.0, m_battery - h * (motorsOn ? m_config.batteryDrainFlying : m_config.batteryDrainIdle));
-    if (m_phase == FlightPhase::Flying && !m_watchdogFired &&
-        m_time - m_lastCommandTime >= m_config.watchdogTimeout) {
-        m_watchdogFired = true;
-        m_phase = FlightPhase::Landing; // the com watchdog lands the drone
+    if (!m_watchdogFired && m_time - m_lastCommandTime >= m_config.watchdogTimeout) {
+        m_watchdogFired = true; // bit 30; the drone hovers (see plantCommand)
+        m_gaz = 0.0;
     }
+    if ((m_phase == FlightPhase::Flying || m_phase == FlightPhase::TakingOff) &&
+        m_battery <= m_config.batteryLandingLevel)
+        m_phase = FlightPhase::Landing; // critically low battery: the drone lands by itself
     if (m_phase == FlightPhase::Emergency) {
         // Motors cut: free fall, h'' = -g, until the ground.
         if (m_height > kGroundLevel) {

@@ -7,9 +7,17 @@
 /// the drone is the onboard vertical-speed reference, to the height:
 ///     x' = A x + B u,  h = C x,   u = gaz in [-1, 1]
 /// advanced exactly (zero-order hold) in fixed plant steps. The drone sits on the ground
-/// (h = 0) while landed, climbs to `takeoffHeight` on take-off, descends on land, falls freely
-/// when the motors are cut (emergency) and lands by itself after `watchdogTimeout` without
-/// commands.
+/// (h = 0) while landed, climbs to `takeoffHeight` on take-off, descends on land and falls
+/// freely when the motors are cut (emergency).
+///
+/// Com watchdog (as on the real drone): after `watchdogTimeout` without any AT command the
+/// state bit 30 is set and the drone hovers where it is (gaz taken as 0); it does not land by
+/// itself. Any new command (AT*COMWDG included) clears the bit; the drone then obeys the
+/// commands again (a new PCMD is needed to move again).
+///
+/// Battery: drains at `batteryDrainFlying` with the motors on, `batteryDrainIdle` otherwise;
+/// below `lowBatteryLevel` the low-battery bit is set and take-off is refused; at
+/// `batteryLandingLevel` the drone lands by itself (the real drone does so when critically low).
 #include "core/protocol/at_commands.h"
 #include "core/protocol/navdata.h"
 
@@ -22,17 +30,18 @@
 namespace ardrone::emulator {
 
 struct EmulatorConfig {
-    double plantStep = 0.005;        ///< integration step [s]
-    double takeoffHeight = 0.3;      ///< where take-off ends [m]
-    double takeoffGain = 2.0;        ///< onboard climb law gaz = gain (target - h) [1/m]
-    double takeoffTolerance = 0.02;  ///< take-off ends within this of the target [m]
-    double landingCommand = -0.5;    ///< gaz while landing [normalized]
-    double watchdogTimeout = 2.0;    ///< no AT command for this long: land [s]
-    double initialBattery = 100.0;   ///< [%]
-    double batteryDrainFlying = 0.1; ///< [%/s] with the motors on
-    double batteryDrainIdle = 0.01;  ///< [%/s] on the ground
-    double lowBatteryLevel = 20.0;   ///< below this the low-battery bit is set [%]
-    double gravity = 9.81;           ///< free fall after an emergency cut [m/s^2]
+    double plantStep = 0.005;          ///< integration step [s]
+    double takeoffHeight = 0.3;        ///< where take-off ends [m]
+    double takeoffGain = 2.0;          ///< onboard climb law gaz = gain (target - h) [1/m]
+    double takeoffTolerance = 0.02;    ///< take-off ends within this of the target [m]
+    double landingCommand = -0.5;      ///< gaz while landing [normalized]
+    double watchdogTimeout = 2.0;      ///< no AT command for this long: bit 30, hover [s]
+    double initialBattery = 100.0;     ///< [%]
+    double batteryDrainFlying = 0.1;   ///< [%/s] with the motors on
+    double batteryDrainIdle = 0.01;    ///< [%/s] on the ground
+    double lowBatteryLevel = 20.0;     ///< below this: low-battery bit, no take-off [%]
+    double batteryLandingLevel = 10.0; ///< at or below this the drone lands by itself [%]
+    double gravity = 9.81;             ///< free fall after an emergency cut [m/s^2]
 };
 
 /// The emulator's flight phase (mapped to navdata's ControlState).
@@ -76,6 +85,7 @@ public:
     double verticalSpeed() const { return m_climbRate; } ///< dh/dt [m/s]
     double battery() const { return m_battery; }         ///< [%]
     double lastGaz() const { return m_gaz; }             ///< last progressive gaz [-1, 1]
+    bool comWatchdogFired() const { return m_watchdogFired; }
     FlightPhase phase() const { return m_phase; }
     protocol::DroneState droneState() const;
     const EmulatorCounters& counters() const { return m_counters; }

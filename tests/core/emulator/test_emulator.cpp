@@ -156,17 +156,64 @@ private slots:
         ARDRONE_COMPARE_NEAR(drone.height(), 0.0, 0.0);
     }
 
-    void landsByItselfAfterTwoSecondsWithoutCommands()
+    void comWatchdogHoversWhereItIsAfterTwoSecondsWithoutCommands()
     {
         DroneEmulator drone;
         protocol::AtCommandEncoder encoder;
-        const double t0 = takeOffAndHover(drone, encoder, 0.5);
-        drone.advanceTo(t0 + 1.9);
-        QCOMPARE(int(drone.phase()), int(FlightPhase::Flying));
-        drone.advanceTo(t0 + 2.1);
+        double t = takeOffAndHover(drone, encoder, 0.5);
+        // Climbing when the commands stop: the last gaz holds until the watchdog fires.
+        keepSending(drone, t, t + 0.5,
+                    [&] { return both(encoder, protocol::RefAction::TakeOff, 0.5f); });
+        t += 0.5;
+        const double silenceStart = drone.time();
+        while (!drone.droneState().comWatchdog() && drone.time() < silenceStart + 5.0)
+            drone.advanceTo(drone.time() + 0.005);
+        const double firedAfter = drone.time() - silenceStart;
+        QVERIFY2(firedAfter >= 1.5 && firedAfter <= 3.0, qPrintable(QString::number(firedAfter)));
+        ARDRONE_COMPARE_NEAR(drone.lastGaz(), 0.0, 0.0);
+        // The climb rate decays with the kit's pole (1/5.8 s); then the height stays.
+        drone.advanceTo(drone.time() + 1.0);
+        const double hoverHeight = drone.height();
+        QVERIFY(hoverHeight > 0.5);
+        for (double after = 0.0; after <= 10.0; after += 0.5) {
+            drone.advanceTo(drone.time() + 0.5);
+            ARDRONE_COMPARE_NEAR(drone.height(), hoverHeight, 0.01);
+            QCOMPARE(int(drone.phase()), int(FlightPhase::Flying));
+            QVERIFY(drone.droneState().flying());
+            QVERIFY(drone.droneState().comWatchdog());
+        }
+        // AT*COMWDG clears the bit; the drone obeys a new gaz again.
+        drone.receiveAtDatagram(encoder.comwdg(), drone.time());
+        QVERIFY(!drone.droneState().comWatchdog());
+        t = drone.time();
+        keepSending(drone, t, t + 1.0,
+                    [&] { return both(encoder, protocol::RefAction::TakeOff, -0.5f); });
+        ARDRONE_COMPARE_NEAR(drone.height() - hoverHeight, ssHStep(-0.5, 1.0), 1e-3);
+        QVERIFY(!drone.droneState().comWatchdog());
+    }
+
+    void landsByItselfAtTheBatteryLandingLevel()
+    {
+        emulator::EmulatorConfig config;
+        config.initialBattery = 30.0;
+        config.batteryDrainFlying = 2.0; // [%/s]: 20 % is reached after about 5 s of flight
+        DroneEmulator drone(config);
+        protocol::AtCommandEncoder encoder;
+        double t = takeOffAndHover(drone, encoder, 0.5);
+        QVERIFY(drone.droneState().flying());
+        QVERIFY(drone.droneState().lowBattery()); // below 20 % already
+        const auto hold = [&] { return both(encoder, protocol::RefAction::TakeOff, 0.0f); };
+        // Keep commanding a hover; the drone lands once the battery reaches 10 %.
+        while (drone.phase() == FlightPhase::Flying && t < 60.0) {
+            keepSending(drone, t, t + 0.03, hold);
+            t += 0.03;
+        }
         QCOMPARE(int(drone.phase()), int(FlightPhase::Landing));
-        QVERIFY(drone.droneState().comWatchdog());
-        drone.advanceTo(t0 + 8.0);
+        ARDRONE_COMPARE_NEAR(drone.battery(), config.batteryLandingLevel, 2.0 * 0.03 * 2.0);
+        keepSending(drone, t, t + 3.0, hold); // the take-off bit does not stop the landing
+        QCOMPARE(int(drone.phase()), int(FlightPhase::Landed));
+        ARDRONE_COMPARE_NEAR(drone.height(), 0.0, 0.0);
+        keepSending(drone, t + 3.0, t + 4.0, hold); // and take-off is refused below 20 %
         QCOMPARE(int(drone.phase()), int(FlightPhase::Landed));
     }
 
