@@ -5,8 +5,6 @@ foreach(source ${ARDRONE_CLI_TESTS})
   get_filename_component(name ${source} NAME_WE)
   ardrone_add_qtest(${name} SOURCES ${source} LIBS ardrone_app)
 endforeach()
-# Real sockets and real time (17 s and 35 s): labelled slow.
-ardrone_add_qtest(test_link_end_to_end SOURCES test_link_end_to_end.cpp LIBS ardrone_app LABELS slow)
 # Workspace files in the main window: save/reopen, undo/redo, modified flag, autosave.
 ardrone_add_qtest(test_workspace_gui SOURCES test_workspace_gui.cpp LIBS ardrone_app)
 # File > Write lab report: the session's settings reach the report; cancel leaves nothing.
@@ -15,6 +13,7 @@ ardrone_add_qtest(test_lab_report_gui SOURCES test_lab_report_gui.cpp LIBS ardro
 ardrone_add_qtest(test_live_panel_gui SOURCES test_live_panel_gui.cpp LIBS ardrone_app)
 # Keyboard shortcuts: none ambiguous, Help > Keyboard shortcuts lists them.
 ardrone_add_qtest(test_shortcuts_gui SOURCES test_shortcuts_gui.cpp LIBS ardrone_app)
-# These fly the emulator over real sockets against the wall clock: another test beside them
-# (ctest -j) shifts the identified lag, so they run alone until the link runs in simulated time.
-set_tests_properties(test_link_end_to_end test_live_panel_gui PROPERTIES RUN_SERIAL TRUE)
+# These fly the emulator over real sockets against the wall clock (the link's logic is tested in
+# simulated time in tests/core/flight); the GUI one blocks its GUI thread for 3 s on purpose and
+# measures the command stream's timing, so they run alone.
+set_tests_properties(test_cli_fly test_live_panel_gui PROPERTIES RUN_SERIAL TRUE)

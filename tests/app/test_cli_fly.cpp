@@ -1,0 +1,147 @@
+// `ardrone-lab fly` over real sockets on loopback against the emulator (the one real-socket
+// smoke test of the link; its logic is tested in simulated time in tests/core/flight): a short
+// flight with every recording file, the JSON summary, bad input (exit 2), a silent drone and no
+// drone at all (exit 3 naming the cause).
+#include "app/cli/commands.h"
+#include "app/emulator/emulator_server.h"
+#include "core/io/flight_file.h"
+#include "testutils.h"
+
+#include <QFileInfo>
+#include <QTemporaryDir>
+#include <QUdpSocket>
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <memory>
+#include <sstream>
+
+using namespace ardrone;
+
+namespace {
+constexpr double kTs = 0.065; ///< [s]
+
+struct Run {
+    int code;
+    std::string out;
+    std::string err;
+};
+
+Run fly(const std::vector<std::string>& arguments)
+{
+    std::ostringstream out, err;
+    const int code = cli::runCommand(cli::flyCommand, arguments, out, err);
+    return {code, out.str(), err.str()};
+}
+
+std::unique_ptr<app::EmulatorServer> startEmulator(app::EmulatorServerConfig config = {})
+{
+    config.bindAddress = QHostAddress::LocalHost;
+    config.navdataPort = 0;
+    config.atPort = 0;
+    auto emulator = std::make_unique<app::EmulatorServer>(config);
+    if (!emulator->start())
+        qFatal("emulator did not start: %s", qPrintable(emulator->errorString()));
+    return emulator;
+}
+
+std::vector<std::string> target(const app::EmulatorServer& emulator)
+{
+    return {"--address",      "127.0.0.1",
+            "--navdata-port", std::to_string(emulator.navdataPort()),
+            "--at-port",      std::to_string(emulator.atPort())};
+}
+
+std::vector<std::string> operator+(std::vector<std::string> a, const std::vector<std::string>& b)
+{
+    a.insert(a.end(), b.begin(), b.end());
+    return a;
+}
+
+bool contains(const std::string& text, const char* part)
+{
+    return text.find(part) != std::string::npos;
+}
+} // namespace
+
+class TestCliFly : public QObject {
+    Q_OBJECT
+private slots:
+    void fliesAStepAndWritesEveryRecordingFile()
+    {
+        auto emulator = startEmulator();
+        QTemporaryDir dir;
+        const std::string base = dir.filePath(QStringLiteral("step")).toStdString();
+        const Run run = fly(target(*emulator) + std::vector<std::string>{
+                                                    "--kp", "2.4", "--steps", "0.5:0.8",
+                                                    "--duration", "2", "--record", base, "--json"});
+        QVERIFY2(run.code == 0, run.err.c_str());
+        const nlohmann::json summary = nlohmann::json::parse(run.out);
+        QCOMPARE(summary.at("aborted").get<bool>(), false);
+        const long samples = long(std::floor(2.0 / kTs)) + 1;
+        QCOMPARE(summary.at("controller_samples").get<long>(), samples);
+        QVERIFY(summary.at("timing").at("commands").at("longest_gap_ms").get<double>() > 0.0);
+        QVERIFY(summary.at("link").at("accepted").get<long>() > 0);
+        for (const char* suffix : {".mat", ".csv", "-navdata.csv", "-ticks.csv", "-timing.json"})
+            QVERIFY2(QFileInfo::exists(QString::fromStdString(base + suffix)), suffix);
+        const io::FlightRecord record = io::readFlightFile(base + ".mat");
+        QCOMPARE(long(record.time.size()), samples);
+        for (std::size_t i = 1; i < record.time.size(); ++i)
+            QVERIFY(record.time[i] - record.time[i - 1] <= kTs + 1e-9); // no tick lost
+        qInfo("controller timing: %s", summary.at("timing").at("controller").dump().c_str());
+        qInfo("command timing: %s", summary.at("timing").at("commands").dump().c_str());
+    }
+
+    void silentDroneAbortsTheFlightWithExitThree()
+    {
+        app::EmulatorServerConfig config;
+        config.silentAfter = 2.5; // s after the emulator started: in the experiment
+        auto emulator = startEmulator(config);
+        QTemporaryDir dir;
+        const std::string base = dir.filePath(QStringLiteral("silent")).toStdString();
+        const Run run =
+            fly(target(*emulator) + std::vector<std::string>{"--kp", "1", "--steps", "0.5:0.8",
+                                                             "--duration", "20", "--record", base});
+        QCOMPARE(run.code, cli::kExitFlightAborted);
+        QVERIFY2(contains(run.err, "flight aborted: link lost"), run.err.c_str());
+        // The recording up to the fault is there and readable.
+        const io::FlightRecord record = io::readFlightFile(base + ".mat");
+        QVERIFY(record.time.size() >= 2);
+    }
+
+    void noDroneIsExitThreeNamingTheAddress()
+    {
+        QUdpSocket unused; // a free port nobody answers on
+        QVERIFY(unused.bind(QHostAddress::LocalHost, 0));
+        QTemporaryDir dir;
+        const Run run =
+            fly({"--address", "127.0.0.1", "--navdata-port", std::to_string(unused.localPort()),
+                 "--kp", "1", "--steps", "1:0.5", "--connect-timeout", "0.6", "--record",
+                 dir.filePath(QStringLiteral("none")).toStdString()});
+        QCOMPARE(run.code, cli::kExitFlightAborted);
+        QVERIFY2(contains(run.err, "no demo navdata from 127.0.0.1:"), run.err.c_str());
+    }
+
+    void badInputIsExitTwoNamingTheOption()
+    {
+        const std::vector<std::pair<std::vector<std::string>, const char*>> cases = {
+            {{"--steps", "1:0.5", "--record", "x"}, "--kp is required"},
+            {{"--kp", "1", "--record", "x"}, "--steps is required"},
+            {{"--kp", "1", "--steps", "1:0.5"}, "--record BASE is required"},
+            {{"--kp", "-1", "--steps", "1:0.5", "--record", "x"}, "k_p must be > 0"},
+            {{"--kp", "1", "--steps", "1:3.0", "--record", "x"}, "above the maximum height"},
+            {{"--address", "drone", "--kp", "1", "--steps", "1:0.5", "--record", "x"},
+             "not an IP address"},
+            {{"--at-port", "70000", "--kp", "1", "--steps", "1:0.5", "--record", "x"},
+             "--at-port: port 70000"}};
+        for (const auto& [arguments, message] : cases) {
+            const Run run = fly(arguments);
+            QCOMPARE(run.code, cli::kExitBadInput);
+            QVERIFY2(contains(run.err, message), run.err.c_str());
+        }
+    }
+};
+
+QTEST_GUILESS_MAIN(TestCliFly)
+#include "test_cli_fly.moc"
