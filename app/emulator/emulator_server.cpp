@@ -1,131 +1,286 @@
 #include "app/emulator/emulator_server.h"
 
+#include <QElapsedTimer>
 #include <QNetworkDatagram>
+#include <QThread>
+#include <QTimer>
+#include <QUdpSocket>
+
+#include <algorithm>
+#include <cmath>
+#include <mutex>
 
 namespace ardrone::app {
 
 namespace {
-constexpr int kStepTimerMs = 5;
-/// Offset of the checksum option's u32 from the end of a packet [bytes].
-constexpr int kChecksumValueFromEnd = 4;
+constexpr int kMaxTickMs = 5; ///< the drone advances at least this often [ms]
 } // namespace
 
-EmulatorServer::EmulatorServer(EmulatorServerConfig config, QObject* parent)
-    : QObject(parent), m_config(std::move(config)), m_drone(m_config.drone), m_random(m_config.seed)
+emulator::StationFaults stationFaults(const EmulatorServerConfig& config)
 {
-    m_stepTimer.setInterval(kStepTimerMs);
-    m_stepTimer.setTimerType(Qt::PreciseTimer);
-    m_navdataTimer.setInterval(m_config.navdataPeriodMs);
-    m_navdataTimer.setTimerType(Qt::PreciseTimer);
-    connect(&m_stepTimer, &QTimer::timeout, this, &EmulatorServer::tick);
-    connect(&m_navdataTimer, &QTimer::timeout, this, &EmulatorServer::sendNavdata);
-    connect(&m_navdataSocket, &QUdpSocket::readyRead, this, &EmulatorServer::readNavdataPort);
-    connect(&m_atSocket, &QUdpSocket::readyRead, this, &EmulatorServer::readAtPort);
+    emulator::StationFaults faults;
+    faults.lossPercent = config.lossPercent;
+    faults.corruptPercent = config.corruptPercent;
+    faults.latency = config.latencyMs / 1000.0;
+    faults.silentAfter = config.silentAfter;
+    faults.rebootAfter = config.rebootAfter;
+    faults.navdataPeriod = config.navdataPeriodMs / 1000.0;
+    faults.seed = config.seed;
+    return faults;
+}
+
+/// The station and its clock, shared by the server (any thread) and its worker thread.
+struct EmulatorShared {
+    EmulatorShared(const emulator::StationFaults& faults, const emulator::EmulatorConfig& drone)
+        : station(faults, drone)
+    {
+    }
+    /// Station time [s]: wall time since the first start().
+    double now() const { return double(clock.nsecsElapsed()) * 1e-9; }
+
+    mutable std::mutex mutex; ///< guards station
+    emulator::EmulatorStation station;
+    QElapsedTimer clock; ///< started once, before the worker thread runs
+};
+
+/// Owns the sockets and the timer on the server's thread; every fault is the station's.
+class EmulatorWorker : public QObject {
+public:
+    EmulatorWorker(const EmulatorServerConfig& config, std::shared_ptr<EmulatorShared> shared,
+                   EmulatorServer* server)
+        : m_config(config), m_shared(std::move(shared)), m_server(server)
+    {
+    }
+
+    /// On the worker thread: creates and binds the sockets; "" on success, else the reason.
+    QString open(quint16& navdataPort, quint16& atPort);
+    /// On the worker thread: stops the timer and closes the sockets.
+    void close();
+
+private:
+    QString bindSocket(QUdpSocket& socket, quint16 port, const char* what);
+    void readNavdataPort();
+    void readAtPort();
+    /// Advances the station to now, sends what is due and re-arms the timer.
+    void service();
+    void transmit(const std::vector<std::uint8_t>& bytes);
+    /// Emits the server's log signal on the server's thread.
+    void report(const QString& line);
+
+    EmulatorServerConfig m_config;
+    std::shared_ptr<EmulatorShared> m_shared;
+    EmulatorServer* m_server;
+    QUdpSocket* m_navdataSocket = nullptr;
+    QUdpSocket* m_atSocket = nullptr;
+    QTimer* m_timer = nullptr;
+    QHostAddress m_clientAddress;
+    quint16 m_clientPort = 0;
+    emulator::FlightPhase m_loggedPhase = emulator::FlightPhase::Landed;
+};
+
+QString EmulatorWorker::bindSocket(QUdpSocket& socket, quint16 port, const char* what)
+{
+    if (socket.bind(m_config.bindAddress, port))
+        return {};
+    return EmulatorServer::tr("cannot bind %1 port %2:%3: %4")
+        .arg(QString::fromLatin1(what), m_config.bindAddress.toString())
+        .arg(port)
+        .arg(socket.errorString());
+}
+
+QString EmulatorWorker::open(quint16& navdataPort, quint16& atPort)
+{
+    m_navdataSocket = new QUdpSocket(this);
+    m_atSocket = new QUdpSocket(this);
+    QString error = bindSocket(*m_navdataSocket, m_config.navdataPort, "navdata");
+    if (error.isEmpty())
+        error = bindSocket(*m_atSocket, m_config.atPort, "AT");
+    if (!error.isEmpty()) {
+        close();
+        return error;
+    }
+    navdataPort = m_navdataSocket->localPort();
+    atPort = m_atSocket->localPort();
+    connect(m_navdataSocket, &QUdpSocket::readyRead, this, &EmulatorWorker::readNavdataPort);
+    connect(m_atSocket, &QUdpSocket::readyRead, this, &EmulatorWorker::readAtPort);
+    m_timer = new QTimer(this);
+    m_timer->setTimerType(Qt::PreciseTimer);
+    m_timer->setSingleShot(true);
+    connect(m_timer, &QTimer::timeout, this, &EmulatorWorker::service);
+    service();
+    return {};
+}
+
+void EmulatorWorker::close()
+{
+    if (m_timer)
+        m_timer->stop();
+    if (m_navdataSocket)
+        m_navdataSocket->close();
+    if (m_atSocket)
+        m_atSocket->close();
+}
+
+void EmulatorWorker::readNavdataPort()
+{
+    while (m_navdataSocket->hasPendingDatagrams()) {
+        const QNetworkDatagram datagram = m_navdataSocket->receiveDatagram();
+        {
+            const std::lock_guard<std::mutex> lock(m_shared->mutex);
+            m_shared->station.navdataPing(m_shared->now());
+        }
+        if (datagram.senderPort() != m_clientPort || datagram.senderAddress() != m_clientAddress)
+            report(EmulatorServer::tr("navdata requested by %1:%2")
+                       .arg(datagram.senderAddress().toString())
+                       .arg(datagram.senderPort()));
+        m_clientAddress = datagram.senderAddress();
+        m_clientPort = quint16(datagram.senderPort());
+    }
+    service(); // the first packet answers the ping at once
+}
+
+void EmulatorWorker::readAtPort()
+{
+    while (m_atSocket->hasPendingDatagrams()) {
+        const QNetworkDatagram datagram = m_atSocket->receiveDatagram();
+        const QByteArray bytes = datagram.data();
+        const std::lock_guard<std::mutex> lock(m_shared->mutex);
+        m_shared->station.atDatagram(std::string_view(bytes.constData(), std::size_t(bytes.size())),
+                                     m_shared->now());
+    }
+    service();
+}
+
+void EmulatorWorker::service()
+{
+    std::vector<emulator::OutgoingPacket> due;
+    double wait = 0.0;
+    emulator::FlightPhase phase = m_loggedPhase;
+    double time = 0.0, height = 0.0, battery = 0.0;
+    {
+        const std::lock_guard<std::mutex> lock(m_shared->mutex);
+        const double now = m_shared->now();
+        due = m_shared->station.runDue(now);
+        wait = m_shared->station.nextDeadline() - now;
+        const emulator::DroneEmulator& drone = m_shared->station.drone();
+        phase = drone.phase();
+        time = drone.time();
+        height = drone.height();
+        battery = drone.battery();
+    }
+    for (const emulator::OutgoingPacket& packet : due)
+        transmit(packet.bytes);
+    if (phase != m_loggedPhase) {
+        m_loggedPhase = phase;
+        report(EmulatorServer::tr("t = %1 s: %2, height %3 m, battery %4 %")
+                   .arg(time, 0, 'f', 2)
+                   .arg(QString::fromLatin1(emulator::flightPhaseName(phase)))
+                   .arg(height, 0, 'f', 3)
+                   .arg(battery, 0, 'f', 1));
+    }
+    // Wake at the next deadline (rounded up: never early), at the latest after kMaxTickMs.
+    const double waitMs = std::ceil(std::max(0.0, wait) * 1000.0);
+    m_timer->start(int(std::clamp(waitMs, 0.0, double(kMaxTickMs))));
+}
+
+void EmulatorWorker::transmit(const std::vector<std::uint8_t>& bytes)
+{
+    if (m_clientPort == 0)
+        return;
+    m_navdataSocket->writeDatagram(reinterpret_cast<const char*>(bytes.data()),
+                                   qint64(bytes.size()), m_clientAddress, m_clientPort);
+}
+
+void EmulatorWorker::report(const QString& line)
+{
+    EmulatorServer* server = m_server;
+    QMetaObject::invokeMethod(
+        server, [server, line] { emit server->log(line); }, Qt::QueuedConnection);
+}
+
+EmulatorServer::EmulatorServer(EmulatorServerConfig config, QObject* parent)
+    : QObject(parent), m_config(std::move(config)),
+      m_shared(std::make_shared<EmulatorShared>(stationFaults(m_config), m_config.drone))
+{
+}
+
+EmulatorServer::~EmulatorServer()
+{
+    stop();
 }
 
 bool EmulatorServer::start()
 {
-    if (!m_navdataSocket.bind(m_config.bindAddress, m_config.navdataPort)) {
-        m_error = tr("cannot bind navdata port %1:%2: %3")
-                      .arg(m_config.bindAddress.toString())
-                      .arg(m_config.navdataPort)
-                      .arg(m_navdataSocket.errorString());
+    if (m_thread)
+        return true;
+    if (!m_shared->clock.isValid())
+        m_shared->clock.start();
+    m_thread = std::make_unique<QThread>();
+    m_thread->setObjectName(QStringLiteral("emulator"));
+    m_worker = new EmulatorWorker(m_config, m_shared, this);
+    m_worker->moveToThread(m_thread.get());
+    connect(m_thread.get(), &QThread::finished, m_worker, &QObject::deleteLater);
+    m_thread->start();
+    QString error;
+    EmulatorWorker* worker = m_worker;
+    QMetaObject::invokeMethod(
+        worker, [&] { error = worker->open(m_navdataPort, m_atPort); },
+        Qt::BlockingQueuedConnection);
+    if (!error.isEmpty()) {
+        m_error = error;
+        stop();
         return false;
     }
-    if (!m_atSocket.bind(m_config.bindAddress, m_config.atPort)) {
-        m_error = tr("cannot bind AT port %1:%2: %3")
-                      .arg(m_config.bindAddress.toString())
-                      .arg(m_config.atPort)
-                      .arg(m_atSocket.errorString());
-        m_navdataSocket.close();
-        return false;
-    }
-    m_clock.start();
-    m_stepTimer.start();
-    m_navdataTimer.start();
     emit log(tr("emulated AR.Drone on %1: navdata %2/udp, AT %3/udp")
                  .arg(m_config.bindAddress.toString())
-                 .arg(navdataPort())
-                 .arg(atPort()));
+                 .arg(m_navdataPort)
+                 .arg(m_atPort));
     return true;
 }
 
 void EmulatorServer::stop()
 {
-    m_stepTimer.stop();
-    m_navdataTimer.stop();
-    m_navdataSocket.close();
-    m_atSocket.close();
-}
-
-void EmulatorServer::readNavdataPort()
-{
-    while (m_navdataSocket.hasPendingDatagrams()) {
-        const QNetworkDatagram datagram = m_navdataSocket.receiveDatagram();
-        if (!m_drone.streaming() || datagram.senderPort() != m_clientPort)
-            emit log(tr("navdata requested by %1:%2")
-                         .arg(datagram.senderAddress().toString())
-                         .arg(datagram.senderPort()));
-        m_clientAddress = datagram.senderAddress();
-        m_clientPort = quint16(datagram.senderPort());
-        m_drone.navdataRequested();
-    }
-}
-
-void EmulatorServer::readAtPort()
-{
-    while (m_atSocket.hasPendingDatagrams()) {
-        const QNetworkDatagram datagram = m_atSocket.receiveDatagram();
-        const QByteArray bytes = datagram.data();
-        m_drone.receiveAtDatagram(std::string_view(bytes.constData(), std::size_t(bytes.size())),
-                                  elapsed());
-    }
-}
-
-void EmulatorServer::tick()
-{
-    m_drone.advanceTo(elapsed());
-    if (m_drone.phase() != m_loggedPhase) {
-        m_loggedPhase = m_drone.phase();
-        emit log(tr("t = %1 s: %2, height %3 m, battery %4 %")
-                     .arg(m_drone.time(), 0, 'f', 2)
-                     .arg(QString::fromLatin1(emulator::flightPhaseName(m_loggedPhase)))
-                     .arg(m_drone.height(), 0, 'f', 3)
-                     .arg(m_drone.battery(), 0, 'f', 1));
-    }
-}
-
-void EmulatorServer::sendNavdata()
-{
-    if (!m_drone.streaming() || m_clientPort == 0)
+    if (!m_thread)
         return;
-    m_drone.advanceTo(elapsed());
-    const std::vector<std::uint8_t> bytes = m_drone.nextNavdataPacket();
-    QByteArray packet(reinterpret_cast<const char*>(bytes.data()), qsizetype(bytes.size()));
-    const bool silent =
-        m_silent || (m_config.silentAfter >= 0.0 && elapsed() >= m_config.silentAfter);
-    if (silent)
-        return;
-    if (m_config.lossPercent > 0.0 && m_uniform(m_random) < m_config.lossPercent) {
-        ++m_dropped;
-        return;
-    }
-    if (m_config.corruptPercent > 0.0 && m_uniform(m_random) < m_config.corruptPercent &&
-        packet.size() >= kChecksumValueFromEnd) {
-        packet[packet.size() - kChecksumValueFromEnd] =
-            char(packet[packet.size() - kChecksumValueFromEnd] ^ 0x5A);
-        ++m_corrupted;
-    }
-    if (m_config.latencyMs > 0)
-        QTimer::singleShot(m_config.latencyMs, Qt::PreciseTimer, this,
-                           [this, packet] { transmit(packet); });
-    else
-        transmit(packet);
+    EmulatorWorker* worker = m_worker;
+    QMetaObject::invokeMethod(
+        worker, [worker] { worker->close(); }, Qt::BlockingQueuedConnection);
+    m_thread->quit();
+    m_thread->wait(); // the worker is deleted on the thread's way out (finished -> deleteLater)
+    m_thread.reset();
+    m_worker = nullptr;
+    m_navdataPort = 0;
+    m_atPort = 0;
 }
 
-void EmulatorServer::transmit(const QByteArray& packet)
+emulator::DroneEmulator EmulatorServer::droneSnapshot() const
 {
-    m_navdataSocket.writeDatagram(packet, m_clientAddress, m_clientPort);
+    const std::lock_guard<std::mutex> lock(m_shared->mutex);
+    return m_shared->station.drone();
+}
+
+void EmulatorServer::setSilent(bool silent)
+{
+    const std::lock_guard<std::mutex> lock(m_shared->mutex);
+    m_shared->station.setSilent(silent);
+}
+
+void EmulatorServer::rebootDrone()
+{
+    const std::lock_guard<std::mutex> lock(m_shared->mutex);
+    m_shared->station.drone().reboot();
+}
+
+std::uint64_t EmulatorServer::droppedPackets() const
+{
+    const std::lock_guard<std::mutex> lock(m_shared->mutex);
+    return m_shared->station.droppedPackets();
+}
+
+std::uint64_t EmulatorServer::corruptedPackets() const
+{
+    const std::lock_guard<std::mutex> lock(m_shared->mutex);
+    return m_shared->station.corruptedPackets();
 }
 
 } // namespace ardrone::app

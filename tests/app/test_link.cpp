@@ -68,7 +68,7 @@ private slots:
         QCOMPARE(stats.rejected, std::uint64_t(0));
         QVERIFY(stats.latencyMs > 0.0 && stats.latencyMs < 200.0);
         QVERIFY(loopback.link->lastSample()->sequence > 5);
-        QCOMPARE(loopback.emulator->drone().configValue("general:navdata_demo"),
+        QCOMPARE(loopback.emulator->droneSnapshot().configValue("general:navdata_demo"),
                  std::string("TRUE"));
     }
 
@@ -78,13 +78,14 @@ private slots:
         QVERIFY(QTest::qWaitFor(
             [&] { return loopback.link->state() == link::LinkState::Streaming; }, 2000));
         loopback.emulator->rebootDrone();
-        QCOMPARE(loopback.emulator->drone().configValue("general:navdata_demo"), std::string());
+        QCOMPARE(loopback.emulator->droneSnapshot().configValue("general:navdata_demo"),
+                 std::string());
         QVERIFY(QTest::qWaitFor(
             [&] { return loopback.link->state() == link::LinkState::Bootstrap; }, 1000));
         // Retried after 1 s of bootstrap navdata; streaming demo packets again.
         QVERIFY(QTest::qWaitFor(
             [&] { return loopback.link->state() == link::LinkState::Streaming; }, 4000));
-        QCOMPARE(loopback.emulator->drone().configValue("general:navdata_demo"),
+        QCOMPARE(loopback.emulator->droneSnapshot().configValue("general:navdata_demo"),
                  std::string("TRUE"));
         QVERIFY(QTest::qWaitFor([&] { return !loopback.link->lastSample()->state.commandAck(); },
                                 1000)); // the new ACK was cleared too
@@ -203,8 +204,8 @@ private slots:
         QVERIFY2(sinceSilence.elapsed() < 1100,
                  qPrintable(QString::number(sinceSilence.elapsed())));
         // The link keeps commanding a landing; the emulator (still hearing AT) lands.
-        QVERIFY(QTest::qWaitFor([&] { return !loopback.emulator->drone().droneState().flying(); },
-                                6000));
+        QVERIFY(QTest::qWaitFor(
+            [&] { return !loopback.emulator->droneSnapshot().droneState().flying(); }, 6000));
         // The recording is readable up to the fault.
         io::FlightRecord record;
         try {

@@ -62,7 +62,8 @@ private slots:
         run.start(); // takes off first
         QVERIFY(QTest::qWaitFor([&] { return finished; }, 60000));
         QVERIFY2(!aborted, qPrintable(run.abortReason()));
-        QVERIFY(QTest::qWaitFor([&] { return !emulator.drone().droneState().flying(); }, 8000));
+        QVERIFY(
+            QTest::qWaitFor([&] { return !emulator.droneSnapshot().droneState().flying(); }, 8000));
 
         const io::FlightRecord record = io::readFlightFile(run.recordedFile().toStdString());
         ident::GreyBoxRequest request;
