@@ -19,3 +19,16 @@ ardrone_add_qtest(test_shortcuts_gui SOURCES test_shortcuts_gui.cpp LIBS ardrone
 # These fly the emulator over real sockets against the wall clock: another test beside them
 # (ctest -j) shifts the identified lag, so they run alone until the link runs in simulated time.
 set_tests_properties(test_link test_link_end_to_end test_live_panel_gui PROPERTIES RUN_SERIAL TRUE)
+# A third-party client written from the protocol notes only (Python 3 standard library) flies
+# `ardrone-lab emulate` on free loopback ports: handshake, take-off, com watchdog, landing (~12 s).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME protocol_client
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/protocol_client.py
+                   $<TARGET_FILE:ardrone-lab>)
+  file(MAKE_DIRECTORY ${ARDRONE_TESTS_BINARY_DIR}/tmp/protocol_client)
+  set_tests_properties(protocol_client PROPERTIES LABELS slow TIMEOUT 60
+                       ENVIRONMENT "TMPDIR=${ARDRONE_TESTS_BINARY_DIR}/tmp/protocol_client")
+else()
+  message(STATUS "Python 3 not found: the protocol_client test is not registered")
+endif()
