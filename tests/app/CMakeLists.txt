@@ -17,3 +17,16 @@ ardrone_add_qtest(test_shortcuts_gui SOURCES test_shortcuts_gui.cpp LIBS ardrone
 # simulated time in tests/core/flight); the GUI one blocks its GUI thread for 3 s on purpose and
 # measures the command stream's timing, so they run alone.
 set_tests_properties(test_cli_fly test_live_panel_gui PROPERTIES RUN_SERIAL TRUE)
+# A third-party client written from the protocol notes only (Python 3 standard library) flies
+# `ardrone-lab emulate` on free loopback ports: handshake, take-off, com watchdog, landing (~12 s).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME protocol_client
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/protocol_client.py
+                   $<TARGET_FILE:ardrone-lab>)
+  file(MAKE_DIRECTORY ${ARDRONE_TESTS_BINARY_DIR}/tmp/protocol_client)
+  set_tests_properties(protocol_client PROPERTIES LABELS slow TIMEOUT 60
+                       ENVIRONMENT "TMPDIR=${ARDRONE_TESTS_BINARY_DIR}/tmp/protocol_client")
+else()
+  message(STATUS "Python 3 not found: the protocol_client test is not registered")
+endif()
