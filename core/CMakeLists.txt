@@ -1,7 +1,7 @@
 # The Qt-free core: C++17, Eigen, matio, nlohmann/json. One folder per feature.
 # Listed, not globbed: a new file is added here on purpose.
 set(ARDRONE_CORE_SOURCES
-  common/error.h common/format.cpp common/format.h common/json_eigen.h common/json_file.cpp
+  common/error.h common/json_eigen.h common/json_file.cpp
   common/json_file.h common/progress.h
   emulator/drone_emulator.cpp emulator/drone_emulator.h
   experiment/experiment_json.cpp experiment/experiment_json.h experiment/flight_comparison.cpp
@@ -13,7 +13,7 @@ set(ARDRONE_CORE_SOURCES
   ident/levenberg_marquardt.h ident/residual_analysis.cpp ident/residual_analysis.h
   ident/tf_estimation.cpp ident/tf_estimation.h
   io/csv_writer.cpp io/csv_writer.h io/flight_csv.cpp io/flight_file.cpp io/flight_file.h
-  io/flight_window.cpp io/flight_window.h io/mat_file.cpp io/mat_file.h io/recording_writer.cpp
+  io/flight_window.cpp io/flight_window.h io/recording_writer.cpp
   io/recording_writer.h io/workspace.cpp io/workspace.h
   live/height_experiment.cpp live/height_experiment.h
   lti/balance.h lti/delayed_feedback.cpp lti/delayed_feedback.h lti/discretize.cpp
@@ -34,7 +34,26 @@ set(ARDRONE_CORE_SOURCES
   rlocus/locus_math.cpp rlocus/locus_math.h rlocus/pole_zero_map.cpp rlocus/pole_zero_map.h
   rlocus/root_locus.cpp rlocus/root_locus.h
   sim/hover_simulation.cpp sim/hover_simulation.h sim/nonlinear_plant.cpp sim/nonlinear_plant.h)
+# matio access shared by the library and the helper program ardrone-mat-copy, which reads every
+# MAT file in a process of its own (io/mat_file.h): compiled once, linked into both.
+add_library(ardrone_core_mat OBJECT common/format.cpp common/format.h io/mat_copy.cpp
+            io/mat_copy.h io/mat_file.cpp io/mat_file.h)
+ardrone_layer_include_dirs(ardrone_core_mat core)
+target_link_libraries(ardrone_core_mat PUBLIC Eigen3::Eigen PkgConfig::MATIO)
+set_target_properties(ardrone_core_mat PROPERTIES POSITION_INDEPENDENT_CODE ON)
+ardrone_set_warnings(ardrone_core_mat)
+
+add_executable(ardrone-mat-copy tools/mat_copy_main.cpp)
+target_link_libraries(ardrone-mat-copy PRIVATE ardrone_core_mat)
+ardrone_set_warnings(ardrone-mat-copy)
+include(GNUInstallDirs)
+# Beside bin/ardrone-lab, where the library looks for it (/proc/self/exe's folder).
+install(TARGETS ardrone-mat-copy RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
 add_library(ardrone_core STATIC ${ARDRONE_CORE_SOURCES})
+target_link_libraries(ardrone_core PUBLIC ardrone_core_mat)
+# Every program that links the library reads MAT files through the helper: build it first.
+add_dependencies(ardrone_core ardrone-mat-copy)
 ardrone_layer_include_dirs(ardrone_core core)
 target_link_libraries(ardrone_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PkgConfig::MATIO)
 set_target_properties(ardrone_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

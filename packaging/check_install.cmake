@@ -14,6 +14,7 @@ if(NOT result EQUAL 0)
 endif()
 set(expected
     bin/ardrone-lab
+    bin/ardrone-mat-copy
     share/ardrone-lab/ardrone2-indoor-hull.json
     share/applications/${APP_ID}.desktop
     share/metainfo/${APP_ID}.metainfo.xml

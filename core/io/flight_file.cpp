@@ -12,6 +12,7 @@
 #include <cstring>
 #include <filesystem>
 #include <limits>
+#include <optional>
 #include <random>
 #include <sstream>
 
@@ -232,7 +233,9 @@ struct TempFile {
 };
 
 struct OpenedFile {
-    TempFile converted; ///< files are read through a checked v5 copy (see copyToMat5InChild)
+    /// Taken once the helper made the copy (the helper needs no lock; matio in here does).
+    std::optional<detail::MatioLock> lock;
+    TempFile converted; ///< files are read through a checked v5 copy (see copyToMat5InHelper)
     MatHandle mat;
     std::vector<VarHandle> infos; ///< every top-level variable, info only
 };
@@ -240,7 +243,8 @@ struct OpenedFile {
 void openAndList(const std::string& path, OpenedFile& file)
 {
     const detail::MatKind kind = detail::checkMatFile(path);
-    file.converted.path = detail::copyToMat5InChild(path, kind);
+    file.converted.path = detail::copyToMat5InHelper(path, kind);
+    file.lock.emplace();
     file.mat = detail::openMatForReading(file.converted.path);
     Mat_Rewind(file.mat.get());
     while (file.infos.size() <= detail::kMaxVariables) {
@@ -433,7 +437,6 @@ std::string matFormatName(const std::string& path)
 
 std::vector<MatVariableInfo> listMatVariables(const std::string& path)
 {
-    detail::MatioLock lock;
     OpenedFile file;
     openAndList(path, file);
     std::vector<MatVariableInfo> infos;
@@ -513,7 +516,6 @@ bool isUniformlySampled(const FlightRecord& record)
 
 FlightRecord readFlightFile(const std::string& path)
 {
-    detail::MatioLock lock;
     OpenedFile file;
     openAndList(path, file);
     const matvar_t* chosen = nullptr;
@@ -637,7 +639,6 @@ FlightRecord readFlightFile(const std::string& path, const SignalSelection& sele
     if (selection.time.path.empty() &&
         !(std::isfinite(selection.sampleTime) && selection.sampleTime > 0.0))
         throw InputError(fileLabel(path) + ": select a time signal or give a sample time > 0 s");
-    detail::MatioLock lock;
     OpenedFile file;
     openAndList(path, file);
     FlightRecord record;

@@ -12,16 +12,22 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <fcntl.h>
 #include <filesystem>
 #include <fstream>
 #include <limits>
 #include <mutex>
+#include <poll.h>
 #include <random>
+#include <spawn.h>
 #include <sys/wait.h>
 #include <system_error>
 #include <thread>
 #include <unistd.h>
+
+extern char** environ;
 
 namespace ardrone::io::detail {
 
@@ -358,114 +364,146 @@ std::uintmax_t declaredBytes(matvar_t* var, int depth)
 
 namespace {
 
-/// Child side: copy every variable into a v5 file; returns an error text (empty: success).
-std::string copyToMat5(const std::string& from, const std::string& to)
+constexpr int kHelperPollMs = 20; ///< longest wait for the helper's output between timeout checks
+
+/// posix_spawn (no fork of this possibly multi-threaded process) of `helper FROM TO` with its
+/// stderr on a pipe; returns the child's pid and the pipe's read end (or throws InputError).
+pid_t spawnCopyHelper(const std::string& helper, const std::string& from, const std::string& to,
+                      int& stderrRead)
 {
-    MatHandle in(Mat_Open(from.c_str(), MAT_ACC_RDONLY));
-    if (!in)
-        return "matio cannot open it" + (matioLog().empty() ? "" : ": " + matioLog());
-    std::vector<std::string> names;
-    while (names.size() <= kMaxVariables) {
-        VarHandle info(Mat_VarReadNextInfo(in.get()));
-        if (!info)
-            break;
-        if (declaredBytes(info.get()) > kMaxVariableBytes)
-            return "variable '" + std::string(info->name ? info->name : "?") + "' declares " +
-                   byteSizeText(declaredBytes(info.get())) + " of data, above the " +
-                   byteSizeText(kMaxVariableBytes) + " limit (not read)";
-        names.push_back(info->name ? info->name : "");
+    int fds[2];
+    if (pipe2(fds, O_CLOEXEC) != 0)
+        throw InputError(fileLabel(from) + " cannot be read: no pipe for the MAT reader helper");
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+    posix_spawn_file_actions_adddup2(&actions, fds[1], STDERR_FILENO);
+    // The helper starts with default signal handlers and nothing blocked, whatever this
+    // process (Qt, a test runner) installed.
+    posix_spawnattr_t attributes;
+    posix_spawnattr_init(&attributes);
+    sigset_t none, all;
+    sigemptyset(&none);
+    sigfillset(&all);
+    posix_spawnattr_setsigmask(&attributes, &none);
+    posix_spawnattr_setsigdefault(&attributes, &all);
+    posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);
+    std::string program = helper, source = from, target = to;
+    char* argv[] = {program.data(), source.data(), target.data(), nullptr};
+    pid_t child = -1;
+    const int failed = posix_spawn(&child, helper.c_str(), &actions, &attributes, argv, environ);
+    posix_spawnattr_destroy(&attributes);
+    posix_spawn_file_actions_destroy(&actions);
+    close(fds[1]);
+    if (failed != 0) {
+        close(fds[0]);
+        throw InputError(fileLabel(from) + " cannot be read: the MAT reader helper '" + helper +
+                         "' cannot start (" + std::strerror(failed) + ")");
     }
-    if (names.size() > kMaxVariables)
-        return "it holds more than " + std::to_string(kMaxVariables) + " variables (damaged?)";
-    if (names.empty() && !matioLog().empty())
-        return "it cannot be read, it is truncated or damaged (matio: " + matioLog() + ")";
-    MatHandle out(Mat_CreateVer(to.c_str(), nullptr, MAT_FT_MAT5));
-    if (!out)
-        return "no temporary file can be created for it";
-    for (const std::string& name : names) {
-        VarHandle var(Mat_VarRead(in.get(), name.c_str()));
-        if (!var)
-            return "variable '" + name + "' cannot be read; the file is truncated or damaged" +
-                   (matioLog().empty() ? "" : " (matio: " + matioLog() + ")");
-        if (Mat_VarWrite(out.get(), var.get(), MAT_COMPRESSION_NONE) != 0)
-            return "variable '" + name + "' cannot be copied (disk full?)";
+    stderrRead = fds[0];
+    return child;
+}
+
+/// Appends what `fd` has to read now (without waiting); false at its end or on an error.
+bool readAvailable(int fd, std::string& text, int waitMs)
+{
+    pollfd readable{fd, POLLIN, 0};
+    while (poll(&readable, 1, waitMs) > 0) {
+        char buffer[512];
+        const ssize_t got = read(fd, buffer, sizeof buffer);
+        if (got == 0 || (got < 0 && errno != EINTR))
+            return false;
+        if (got > 0)
+            text.append(buffer, static_cast<std::size_t>(got));
+        waitMs = 0;
     }
-    return {};
+    return true;
+}
+
+/// Collects the helper's stderr until it exits; false (child killed and reaped) when it runs
+/// longer than kMatReadTimeout.
+bool waitForHelper(pid_t child, int stderrRead, int& status, std::string& message)
+{
+    const auto deadline =
+        std::chrono::steady_clock::now() + std::chrono::duration<double>(kMatReadTimeout);
+    bool open = true;
+    while (true) {
+        if (open)
+            open = readAvailable(stderrRead, message, kHelperPollMs);
+        else
+            std::this_thread::sleep_for(std::chrono::milliseconds(2));
+        const pid_t done = waitpid(child, &status, WNOHANG);
+        if (done == child) {
+            if (open)
+                readAvailable(stderrRead, message, 0);
+            return true;
+        }
+        if (done < 0 && errno != EINTR) {
+            status = -1;
+            return true;
+        }
+        if (std::chrono::steady_clock::now() > deadline) {
+            kill(child, SIGKILL);
+            while (waitpid(child, &status, 0) < 0 && errno == EINTR) {
+            }
+            return false;
+        }
+    }
 }
 
 } // namespace
 
-std::string copyToMat5InChild(const std::string& path, MatKind kind)
+std::string matCopyHelperPath()
+{
+    const char* overridden = std::getenv("ARDRONE_MAT_COPY");
+    if (overridden && *overridden)
+        return overridden;
+    std::error_code ec;
+    const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
+    if (ec)
+        return kMatCopyHelperName;
+    return (self.parent_path() / kMatCopyHelperName).string();
+}
+
+std::string copyToMat5InHelper(const std::string& path, MatKind kind)
 {
     const std::string what =
         fileLabel(path) +
         (kind == MatKind::Mat73 ? " is a MAT v7.3 (HDF5) file" : " is a MAT file");
     namespace fs = std::filesystem;
+    const std::string helper = matCopyHelperPath();
+    if (access(helper.c_str(), X_OK) != 0)
+        throw InputError(fileLabel(path) + " cannot be read: the MAT reader helper '" + helper +
+                         "' is missing (install it beside the program, or name it in "
+                         "ARDRONE_MAT_COPY)");
     std::random_device device;
     char suffix[40];
     std::snprintf(suffix, sizeof suffix, "ardrone-mat-%ld-%08x.mat", static_cast<long>(getpid()),
                   static_cast<unsigned>(device()));
     std::error_code ec;
     const std::string temp = (fs::temp_directory_path(ec) / suffix).string();
-    int fds[2];
-    if (pipe(fds) != 0)
-        throw InputError(fileLabel(path) + " cannot be read: no pipe for the v7.3 reader");
-    std::fflush(nullptr);
-    const pid_t child = fork();
-    if (child < 0) {
-        close(fds[0]);
-        close(fds[1]);
-        throw InputError(fileLabel(path) + " cannot be read: the v7.3 reader cannot start");
-    }
-    if (child == 0) {
-        close(fds[0]);
-        clearMatioLog();
-        const std::string error = copyToMat5(path, temp);
-        if (!error.empty()) {
-            const ssize_t written = write(fds[1], error.data(), error.size());
-            (void)written;
-        }
-        close(fds[1]);
-        _exit(error.empty() ? 0 : 1);
-    }
-    close(fds[1]);
-    const auto start = std::chrono::steady_clock::now();
+    int stderrRead = -1;
+    const pid_t child = spawnCopyHelper(helper, path, temp, stderrRead);
     int status = 0;
-    bool finished = false;
-    while (!finished) {
-        const pid_t done = waitpid(child, &status, WNOHANG);
-        if (done == child) {
-            finished = true;
-            break;
-        }
-        if (done < 0 && errno != EINTR)
-            break;
-        if (std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() >
-            kMatReadTimeout) {
-            kill(child, SIGKILL);
-            waitpid(child, &status, 0);
-            close(fds[0]);
-            fs::remove(temp, ec);
-            throw InputError(fileLabel(path) +
-                             " is a MAT v7.3 (HDF5) file that could not be read "
-                             "within " +
-                             formatNumber(kMatReadTimeout) + " s: it is damaged");
-        }
-        std::this_thread::sleep_for(std::chrono::milliseconds(2));
-    }
     std::string message;
-    char buffer[512];
-    for (ssize_t got; (got = read(fds[0], buffer, sizeof buffer)) > 0;)
-        message.append(buffer, static_cast<std::size_t>(got));
-    close(fds[0]);
-    if (finished && WIFEXITED(status) && WEXITSTATUS(status) == 0)
+    const bool finished = waitForHelper(child, stderrRead, status, message);
+    close(stderrRead);
+    if (finished && status >= 0 && WIFEXITED(status) && WEXITSTATUS(status) == 0)
         return temp;
     fs::remove(temp, ec);
-    if (finished && WIFSIGNALED(status))
+    if (!finished)
+        throw InputError(fileLabel(path) +
+                         " is a MAT v7.3 (HDF5) file that could not be read "
+                         "within " +
+                         formatNumber(kMatReadTimeout) + " s: it is damaged");
+    if (status >= 0 && WIFSIGNALED(status))
         throw InputError(fileLabel(path) +
                          " is a MAT v7.3 (HDF5) file that crashed the HDF5 "
                          "reader (signal " +
                          std::to_string(WTERMSIG(status)) + "): it is damaged");
+    while (!message.empty() && (message.back() == '\n' || message.back() == '\r'))
+        message.pop_back();
     throw InputError(what + ": " + (message.empty() ? std::string("it cannot be read") : message));
 }
 

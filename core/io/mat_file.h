@@ -41,12 +41,15 @@ std::size_t elementCount(const matvar_t* var);
 std::uintmax_t declaredBytes(matvar_t* var, int depth = 0);
 
 /// matio (on a damaged v5/v4 header) and HDF5 (on a damaged v7.3 file) can loop for minutes
-/// or exhaust memory before any size can be checked, so files are read in a child process
-/// (killed after kMatReadTimeout) that copies the variables into a temporary MAT v5 file;
-/// returns that file's path (the caller removes it). Throws InputError naming `path` if the
-/// child fails, crashes or times out.
+/// or exhaust memory before any size can be checked, so files are read by the helper program
+/// ardrone-mat-copy (started with posix_spawn, killed after kMatReadTimeout), which copies the
+/// variables into a temporary MAT v5 file; returns that file's path (the caller removes it).
+/// Throws InputError naming `path` if the helper is missing, fails, crashes or times out.
 constexpr double kMatReadTimeout = 10.0; ///< s
-std::string copyToMat5InChild(const std::string& path, MatKind kind);
+constexpr const char* kMatCopyHelperName = "ardrone-mat-copy";
+std::string copyToMat5InHelper(const std::string& path, MatKind kind);
+/// $ARDRONE_MAT_COPY if set, else ardrone-mat-copy beside the running program (/proc/self/exe).
+std::string matCopyHelperPath();
 
 struct MatCloser {
     void operator()(_mat_t* mat) const;

@@ -12,13 +12,16 @@
 #include <matio.h>
 #include <zlib.h>
 
+#include <atomic>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <fcntl.h>
 #include <fstream>
 #include <limits>
 #include <random>
 #include <sstream>
+#include <thread>
 #include <unistd.h>
 
 using namespace ardrone::io;
@@ -139,6 +142,19 @@ template <typename F> std::string captureStderr(F&& f)
 }
 
 /// The loader must throw InputError naming the file and containing `problem`.
+/// A MAT v7.3 header and an HDF5 signature followed by junk.
+void writeFake73(const std::string& file)
+{
+    std::ofstream out(file, std::ios::binary);
+    std::string header(128, ' ');
+    header.replace(0, 10, "MATLAB 7.3");
+    header[124] = 0x00;
+    header[125] = 0x02;
+    header[126] = 'I';
+    header[127] = 'M';
+    out << header << std::string(384, '\0') << "\x89HDF\r\n\x1a\n" << std::string(200, 'x');
+}
+
 #define EXPECT_INPUT_ERROR(expression, file, problem)                                              \
     do {                                                                                           \
         std::string ardroneMessage;                                                                \
@@ -666,18 +682,66 @@ private Q_SLOTS:
     void nothingLeaksToStderr()
     {
         // matio's and HDF5's own messages go into the exception, not to the terminal.
-        {
-            std::ofstream out(path("fake73.mat"), std::ios::binary);
-            std::string header(128, ' ');
-            header.replace(0, 10, "MATLAB 7.3");
-            header[124] = 0x00;
-            header[125] = 0x02;
-            header[126] = 'I';
-            header[127] = 'M';
-            out << header << std::string(384, '\0') << "\x89HDF\r\n\x1a\n" << std::string(200, 'x');
-        }
+        writeFake73(path("fake73.mat"));
         EXPECT_INPUT_ERROR(readFlightFile(path("fake73.mat")), "fake73.mat", "cannot be read");
         EXPECT_INPUT_ERROR(listMatVariables(path("fake73.mat")), "fake73.mat", "cannot be read");
+    }
+    void namedErrorsWhileAnotherThreadRuns()
+    {
+        // The reader helper is spawned (no fork of this multi-threaded process): a second
+        // thread busy meanwhile changes none of the messages.
+        writeFake73(path("fake73_threaded.mat"));
+        const FlightRecord record = syntheticFlight();
+        MatWriteOptions v73;
+        v73.version = MatVersion::Mat73;
+        writeFlightFile(path("whole73_threaded.mat"), record, v73);
+        copyPrefix(path("whole73_threaded.mat"), path("cut73_threaded.mat"), 0.5);
+        std::atomic<bool> stop{false};
+        std::atomic<long> spins{0};
+        std::thread busy([&] {
+            while (!stop.load()) { // allocates: malloc's locks are taken across the spawns
+                const std::string text(1000 + spins.load() % 1000, 'x');
+                spins.fetch_add(static_cast<long>(text.size() > 0));
+                std::this_thread::yield();
+            }
+        });
+        EXPECT_INPUT_ERROR(readFlightFile(path("fake73_threaded.mat")), "fake73_threaded.mat",
+                           "is a MAT v7.3 (HDF5) file: ");
+        EXPECT_INPUT_ERROR(readFlightFile(path("cut73_threaded.mat")), "cut73_threaded.mat",
+                           "cannot be read");
+        // A valid file read meanwhile is read in full.
+        writeFlightFile(path("good_threaded.mat"), record);
+        QCOMPARE(readFlightFile(path("good_threaded.mat")).time.size(), record.time.size());
+        stop.store(true);
+        busy.join();
+        QVERIFY(spins.load() > 0);
+    }
+    void readerHelperMissingOrCrashing()
+    {
+        writeFlightFile(path("helper_target.mat"), syntheticFlight());
+        const QByteArray saved = qgetenv("ARDRONE_MAT_COPY");
+        const std::string missing = path("no-such-helper");
+        qputenv("ARDRONE_MAT_COPY", QByteArray::fromStdString(missing));
+        EXPECT_INPUT_ERROR(readFlightFile(path("helper_target.mat")), "helper_target.mat",
+                           "the MAT reader helper '" + missing + "' is missing");
+        // A helper killed by a signal: named with the signal's number.
+        const std::string crashing = path("crashing-helper.sh");
+        {
+            std::ofstream script(crashing);
+            script << "#!/bin/sh\nkill -SEGV $$\n";
+        }
+        QVERIFY(QFile::setPermissions(QString::fromStdString(crashing),
+                                      QFileDevice::ReadOwner | QFileDevice::ExeOwner));
+        qputenv("ARDRONE_MAT_COPY", QByteArray::fromStdString(crashing));
+        EXPECT_INPUT_ERROR(readFlightFile(path("helper_target.mat")), "helper_target.mat",
+                           "crashed the HDF5 reader (signal " + std::to_string(SIGSEGV) +
+                               "): it is damaged");
+        if (saved.isEmpty())
+            qunsetenv("ARDRONE_MAT_COPY");
+        else
+            qputenv("ARDRONE_MAT_COPY", saved);
+        QCOMPARE(readFlightFile(path("helper_target.mat")).time.size(),
+                 syntheticFlight().time.size());
     }
     void badCsv()
     {
