@@ -11,7 +11,7 @@ set(ARDRONE_APP_SOURCES
   gui/lab_report_dialog.cpp gui/lab_report_dialog.h gui/live_panel.cpp gui/live_panel.h
   gui/main_window.cpp gui/main_window.h gui/screenshots.cpp gui/screenshots.h gui/shortcuts.cpp
   gui/shortcuts.h gui/theme.cpp gui/theme.h gui/workspace_controller.cpp
-  gui/workspace_controller.h
+  gui/workspace_controller.h gui/workspace_reader.cpp gui/workspace_reader.h
   link/drone_link.cpp link/drone_link.h link/fake_drone_link.h link/live_experiment.cpp
   link/live_experiment.h link/replay_drone_link.cpp link/replay_drone_link.h
   link/udp_drone_link.cpp link/udp_drone_link.h

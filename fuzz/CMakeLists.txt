@@ -33,3 +33,10 @@ target_link_options(flight_file_fuzzer PRIVATE -fsanitize=fuzzer)
 # Writes the seed corpus (small files made by the project's own writers, never real flights).
 add_executable(flight_corpus_generator make_flight_corpus.cpp)
 target_link_libraries(flight_corpus_generator PRIVATE ardrone_fuzz_io)
+
+# The loaders read MAT files through the helper program (core/io/mat_file.h), looked up beside
+# the running fuzzer; it is instrumented too but runs as a process of its own.
+add_executable(ardrone-mat-copy ${ARDRONE_FUZZ_ROOT}/core/tools/mat_copy_main.cpp)
+target_link_libraries(ardrone-mat-copy PRIVATE ardrone_fuzz_io)
+add_dependencies(flight_file_fuzzer ardrone-mat-copy)
+add_dependencies(flight_corpus_generator ardrone-mat-copy)

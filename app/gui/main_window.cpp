@@ -71,7 +71,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_tabs(new QTabWi
     addPanel(live, tr("Live drone"));
     // A finished live recording opens in Experiments (and so in Identification: one library).
     connect(live, &LivePanel::recordingFinished, m_experiments,
-            [this](const QString& path) { m_experiments->loadFlights({path}); });
+            [this](const QString& path) { m_experiments->loadFlightsInBackground({path}); });
 
     m_workspace = new WorkspaceController(
         this, m_tabs, {m_model, m_heightControl, m_rootLocus, m_experiments, m_identification},

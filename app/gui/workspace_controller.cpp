@@ -1,5 +1,7 @@
 #include "app/gui/workspace_controller.h"
 
+#include "app/gui/workspace_reader.h"
+
 #include "core/common/error.h"
 #include "core/io/workspace.h"
 
@@ -31,6 +33,7 @@
 #include <QUndoCommand>
 #include <QUndoStack>
 
+#include <algorithm>
 #include <exception>
 
 namespace ardrone::app {
@@ -237,7 +240,8 @@ io::Workspace WorkspaceController::settingsOnly() const
     return w;
 }
 
-QStringList WorkspaceController::applyFlights(const std::vector<io::FlightWorkspace>& flights)
+QStringList WorkspaceController::applyFlights(const std::vector<io::FlightWorkspace>& flights,
+                                              const std::vector<widgets::FlightLoad>& preread)
 {
     widgets::FlightLibrary& library = widgets::FlightLibrary::instance();
     QStringList messages;
@@ -264,8 +268,16 @@ QStringList WorkspaceController::applyFlights(const std::vector<io::FlightWorksp
         }
         toLoad << path;
     }
-    if (!toLoad.isEmpty())
-        messages << library.load(toLoad);
+    // Read now only what was not read in the background.
+    std::vector<widgets::FlightLoad> loads;
+    for (const QString& path : toLoad) {
+        const auto read =
+            std::find_if(preread.begin(), preread.end(),
+                         [&](const widgets::FlightLoad& l) { return l.path == path; });
+        loads.push_back(read != preread.end() ? *read : widgets::readFlightFiles({path}).front());
+    }
+    if (!loads.empty())
+        messages << library.addLoaded(loads);
 
     for (const io::FlightWorkspace& f : flights) {
         if (!f.windowPicked)
@@ -293,10 +305,11 @@ QStringList WorkspaceController::applyFlights(const std::vector<io::FlightWorksp
     return messages;
 }
 
-QStringList WorkspaceController::apply(const io::Workspace& w, bool includeWindow)
+QStringList WorkspaceController::apply(const io::Workspace& w, bool includeWindow,
+                                       const std::vector<widgets::FlightLoad>& preread)
 {
     const QScopedValueRollback<bool> applying(m_applying, true);
-    QStringList messages = applyFlights(w.flights);
+    QStringList messages = applyFlights(w.flights, preread);
     auto attempt = [&messages](const QString& panel, auto&& restore) {
         try {
             restore();
@@ -457,20 +470,39 @@ bool WorkspaceController::newWorkspace()
     return true;
 }
 
-bool WorkspaceController::openFile(const QString& path, QString* error)
+bool WorkspaceController::openFile(const QString& path)
 {
     if (!maybeSave())
         return false;
-    return loadFile(path, error);
+    loadFile(path);
+    return true;
 }
 
-bool WorkspaceController::loadFile(const QString& path, QString* error)
+void WorkspaceController::readInBackground(const QString& path,
+                                           std::function<void(const WorkspaceRead&)> finish)
 {
-    io::Workspace w;
-    try {
-        w = io::loadWorkspace(path.toStdString());
-    } catch (const std::exception& e) {
-        QString message = QString::fromStdString(e.what());
+    const int generation = ++m_readCount;
+    m_activeRead = generation;
+    showMessage(tr("loading %1 ...").arg(QFileInfo(path).fileName()));
+    readWorkspaceInBackground(path, this,
+                              [this, generation, finish = std::move(finish)](const auto& read) {
+                                  // A later open or restore supersedes this one.
+                                  if (generation == m_activeRead) {
+                                      m_activeRead = 0;
+                                      finish(read);
+                                  }
+                              });
+}
+
+void WorkspaceController::loadFile(const QString& path)
+{
+    readInBackground(path, [this, path](const WorkspaceRead& read) { finishLoad(path, read); });
+}
+
+void WorkspaceController::finishLoad(const QString& path, const WorkspaceRead& read)
+{
+    if (!read.error.isEmpty()) {
+        QString message = read.error;
         // A flight given where a workspace is expected: say where it goes instead of a JSON
         // parser's complaint.
         const QString suffix = QFileInfo(path).suffix().toLower();
@@ -479,12 +511,11 @@ bool WorkspaceController::loadFile(const QString& path, QString* error)
             message = tr("%1 is a flight recording, not a workspace: load it in Experiments or "
                          "Identification (Open…, or drop it on the panel)")
                           .arg(QFileInfo(path).fileName());
-        if (error)
-            *error = message;
         warn(tr("Open workspace"), message);
-        return false;
+        emit loadFinished(path, false, message);
+        return;
     }
-    const QStringList messages = apply(w, true);
+    const QStringList messages = apply(read.workspace, true, read.flights);
     m_currentFile = QFileInfo(path).absoluteFilePath();
     resetHistory(true);
     addRecentFile(m_currentFile);
@@ -496,10 +527,8 @@ bool WorkspaceController::loadFile(const QString& path, QString* error)
             ? tr("Opened %1").arg(name)
             : tr("Opened %1; not restored: %2").arg(name, messages.join(QStringLiteral("; "))),
         messages.isEmpty() ? kMessageTimeoutMs : 0);
-    if (error)
-        *error = messages.join(QStringLiteral("; "));
     emit currentFileChanged(m_currentFile);
-    return true;
+    emit loadFinished(path, true, messages.join(QStringLiteral("; ")));
 }
 
 bool WorkspaceController::saveToFile(const QString& path, QString* error)
@@ -647,23 +676,24 @@ bool WorkspaceController::autosaveAvailable() const
     return m_foundAutosave && QFileInfo::exists(autosavePath());
 }
 
-bool WorkspaceController::restoreAutosave(QString* error)
+void WorkspaceController::restoreAutosave()
 {
-    io::Workspace w;
-    try {
-        w = io::loadWorkspace(autosavePath().toStdString());
-    } catch (const std::exception& e) {
-        if (error)
-            *error = QString::fromStdString(e.what());
-        showMessage(tr("The autosave cannot be restored: %1").arg(QString::fromStdString(e.what())),
-                    kMessageTimeoutMs);
-        return false;
+    readInBackground(autosavePath(),
+                     [this](const WorkspaceRead& read) { finishRestore(autosavePath(), read); });
+}
+
+void WorkspaceController::finishRestore(const QString& path, const WorkspaceRead& read)
+{
+    if (!read.error.isEmpty()) {
+        showMessage(tr("The autosave cannot be restored: %1").arg(read.error), kMessageTimeoutMs);
+        emit loadFinished(path, false, read.error);
+        return;
     }
     QString source;
     QFile file(autosaveSourcePath());
     if (file.open(QIODevice::ReadOnly))
         source = QString::fromUtf8(file.readAll());
-    const QStringList messages = apply(w, true);
+    const QStringList messages = apply(read.workspace, true, read.flights);
     m_currentFile = source;
     resetHistory(false); // never saved: modified until the user saves
     m_foundAutosave = false;
@@ -672,10 +702,8 @@ bool WorkspaceController::restoreAutosave(QString* error)
                                    : tr("Restored the autosaved session; not restored: %1")
                                          .arg(messages.join(QStringLiteral("; "))),
                 kMessageTimeoutMs);
-    if (error)
-        *error = messages.join(QStringLiteral("; "));
     emit currentFileChanged(m_currentFile);
-    return true;
+    emit loadFinished(path, true, messages.join(QStringLiteral("; ")));
 }
 
 void WorkspaceController::offerAutosaveRestore()
@@ -695,9 +723,7 @@ void WorkspaceController::offerAutosaveRestore()
     box->setAttribute(Qt::WA_DeleteOnClose);
     connect(box, &QMessageBox::finished, this, [this, box] {
         if (box->clickedButton() == box->button(QMessageBox::Yes)) {
-            QString error;
-            if (!restoreAutosave(&error))
-                warn(tr("Restore the last session"), error);
+            restoreAutosave();
         } else {
             removeAutosave();
             m_foundAutosave = false;

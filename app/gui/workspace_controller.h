@@ -5,12 +5,16 @@
 /// after a crash. MainWindow only hosts the panels and the menus this controller fills.
 #include "core/io/workspace.h"
 
+#include "widgets/panels/flight_files.h"
+
 #include <QMessageBox>
 #include <QObject>
 #include <QString>
 #include <QStringList>
 
+#include <functional>
 #include <memory>
+#include <vector>
 
 class QAction;
 class QLockFile;
@@ -29,6 +33,8 @@ class RootLocusPanel;
 } // namespace ardrone::widgets
 
 namespace ardrone::app {
+
+struct WorkspaceRead;
 
 class WorkspaceController : public QObject {
     Q_OBJECT
@@ -62,9 +68,11 @@ public:
     /// Every panel's settings, the loaded flights and the window layout.
     io::Workspace collect() const;
     /// Shows `workspace` in every panel (flights: loads the missing ones, unloads the others,
-    /// sets picked windows). Returns one message per setting that could not be restored (missing
-    /// flight files, refused windows), also shown in the status bar. Records no undo step.
-    QStringList apply(const io::Workspace& workspace, bool includeWindow = true);
+    /// sets picked windows, taking flights from `preread` when read there already). Returns one
+    /// message per setting that could not be restored (missing flight files, refused windows),
+    /// also shown in the status bar. Records no undo step.
+    QStringList apply(const io::Workspace& workspace, bool includeWindow = true,
+                      const std::vector<widgets::FlightLoad>& preread = {});
 
     QString currentFile() const { return m_currentFile; }
     bool isModified() const;
@@ -77,8 +85,12 @@ public:
     bool maybeSave();
     /// Defaults everywhere, no flights, untitled (after maybeSave()).
     bool newWorkspace();
-    /// Opens `path` without a file dialog (after maybeSave()); false and a message on failure.
-    bool openFile(const QString& path, QString* error = nullptr);
+    /// Opens `path` without a file dialog (after maybeSave()): the file and its flights are read
+    /// off the GUI thread ("loading NAME ..." in the status bar), then applied and
+    /// loadFinished() is emitted. False only when the user cancelled at maybeSave().
+    bool openFile(const QString& path);
+    /// A workspace read (open or autosave restore) is running.
+    bool isLoading() const { return m_activeRead != 0; }
     /// Writes the session to `path` (atomic) and makes it the current file.
     bool saveToFile(const QString& path, QString* error = nullptr);
     /// Save: to the current file, or Save As when untitled.
@@ -98,8 +110,9 @@ public:
     /// True when an autosave left by a session that did not exit cleanly exists (and no other
     /// running instance owns it).
     bool autosaveAvailable() const;
-    /// Applies the autosave (modified, since it was never saved); false if unreadable.
-    bool restoreAutosave(QString* error = nullptr);
+    /// Applies the autosave (modified, since it was never saved), read as openFile() reads;
+    /// loadFinished(autosavePath(), ...) tells the outcome.
+    void restoreAutosave();
     /// Offers the restore in a dialog when autosaveAvailable() (and dialogs are on); a refused
     /// offer deletes the autosave.
     void offerAutosaveRestore();
@@ -119,12 +132,18 @@ public:
 signals:
     void modifiedChanged(bool modified);
     void currentFileChanged(const QString& path);
+    /// An open or restore finished: `ok` false with the error, true with what was not restored
+    /// ("; "-joined, empty when everything was).
+    void loadFinished(const QString& path, bool ok, const QString& message);
 
 private:
     friend class WorkspaceSnapshotCommand;
     void createActions();
-    /// Open without asking about unsaved changes.
-    bool loadFile(const QString& path, QString* error = nullptr);
+    /// Open without asking about unsaved changes (in the background).
+    void loadFile(const QString& path);
+    void readInBackground(const QString& path, std::function<void(const WorkspaceRead&)> finish);
+    void finishLoad(const QString& path, const WorkspaceRead& read);
+    void finishRestore(const QString& path, const WorkspaceRead& read);
     void connectPanels();
     void panelEdited();
     void recordSnapshot();
@@ -136,7 +155,8 @@ private:
     void updateTitle();
     void showMessage(const QString& message, int timeoutMs = 0) const;
     void warn(const QString& title, const QString& message) const;
-    QStringList applyFlights(const std::vector<io::FlightWorkspace>& flights);
+    QStringList applyFlights(const std::vector<io::FlightWorkspace>& flights,
+                             const std::vector<widgets::FlightLoad>& preread);
     static void addRecentFile(const QString& path);
     void removeAutosave();
 
@@ -155,6 +175,8 @@ private:
     bool m_savedValid = true;
     bool m_applying = false;
     bool m_lastModified = false;
+    int m_readCount = 0;  ///< background reads started
+    int m_activeRead = 0; ///< the one whose result is applied (0: none running)
     QMessageBox::StandardButton m_unsavedAnswer = QMessageBox::Discard;
 
     QAction* m_newAction = nullptr;

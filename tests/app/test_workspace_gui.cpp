@@ -28,6 +28,7 @@
 #include <QFile>
 #include <QLineEdit>
 #include <QMenu>
+#include <QSignalSpy>
 #include <QSlider>
 #include <QStandardPaths>
 #include <QStatusBar>
@@ -55,6 +56,36 @@ QString realFlightPath()
     const QString path = QDir(QString::fromStdString(testutils::realFlightDirectory()))
                              .absoluteFilePath(kFlightName);
     return QFileInfo::exists(path) ? path : QString();
+}
+
+/// Longest wait for a background workspace read [ms] (a signal, not a sleep).
+constexpr int kLoadTimeoutMs = 30000;
+
+/// Waits for the controller's loadFinished(); its `ok`, and the message in `message`.
+bool waitForLoad(QSignalSpy& finished, QString* message)
+{
+    if (finished.isEmpty() && !finished.wait(kLoadTimeoutMs))
+        return false;
+    const QList<QVariant> arguments = finished.takeFirst();
+    if (message)
+        *message = arguments.value(2).toString();
+    return arguments.value(1).toBool();
+}
+
+/// openFile(), then the background read: false if the open failed (message: the error), true
+/// with what was not restored.
+bool openAndWait(WorkspaceController* controller, const QString& file, QString* message)
+{
+    QSignalSpy finished(controller, &WorkspaceController::loadFinished);
+    return controller->openFile(file) && waitForLoad(finished, message);
+}
+
+/// restoreAutosave() and its background read.
+bool restoreAndWait(WorkspaceController* controller, QString* message)
+{
+    QSignalSpy finished(controller, &WorkspaceController::loadFinished);
+    controller->restoreAutosave();
+    return waitForLoad(finished, message);
 }
 
 /// The fields whose JSON differs (for a readable failure).
@@ -256,7 +287,7 @@ void TestWorkspaceGui::saveAndReopenRestoresEverySetting()
     auto fresh = newWindow();
     QVERIFY(withoutWindow(fresh->workspace()->collect()) != withoutWindow(saved));
     QString error;
-    QVERIFY2(fresh->workspace()->openFile(file, &error), qPrintable(error));
+    QVERIFY2(openAndWait(fresh->workspace(), file, &error), qPrintable(error));
     QVERIFY2(error.isEmpty(), qPrintable(error));
     const io::Workspace reopened = fresh->workspace()->collect();
     QVERIFY2(reopened == saved, qPrintable(difference(saved, reopened)));
@@ -305,7 +336,7 @@ void TestWorkspaceGui::missingFlightReportedAndTheRestRestored()
 
     auto window = newWindow();
     QString messages;
-    QVERIFY(window->workspace()->openFile(file, &messages));
+    QVERIFY(openAndWait(window->workspace(), file, &messages));
     QVERIFY2(messages.contains(QStringLiteral("gone_flight.mat")), qPrintable(messages));
     QVERIFY(window->statusBar()->currentMessage().contains(QStringLiteral("gone_flight.mat")));
     const io::Workspace now = window->workspace()->collect();
@@ -317,14 +348,14 @@ void TestWorkspaceGui::missingFlightReportedAndTheRestRestored()
     const QString bad = dir.filePath(QStringLiteral("bad.json"));
     std::ofstream(bad.toStdString()) << "[1, 2, 3]";
     QString error;
-    QVERIFY(!window->workspace()->openFile(bad, &error));
+    QVERIFY(!openAndWait(window->workspace(), bad, &error));
     QVERIFY2(error.startsWith(QStringLiteral("bad.json: not a workspace file")), qPrintable(error));
     QCOMPARE(window->workspace()->collect().rootLocus.padeOrder, 7);
 
     // A flight opened as a workspace: refused, with where to load it instead.
     const QString flight =
         writeSyntheticFlight(dir.path(), QStringLiteral("height_step_1_0_0_5.mat"));
-    QVERIFY(!window->workspace()->openFile(flight, &error));
+    QVERIFY(!openAndWait(window->workspace(), flight, &error));
     QVERIFY2(error.startsWith(QStringLiteral("height_step_1_0_0_5.mat is a flight recording")),
              qPrintable(error));
     QVERIFY(window->statusBar()->currentMessage().contains(QStringLiteral("Experiments")));
@@ -456,7 +487,7 @@ void TestWorkspaceGui::autosaveWrittenAndRestorable()
         QVERIFY(controller->autosaveAvailable());
         QVERIFY(withoutWindow(controller->collect()) != edited);
         QString error;
-        QVERIFY2(controller->restoreAutosave(&error), qPrintable(error));
+        QVERIFY2(restoreAndWait(controller, &error), qPrintable(error));
         QVERIFY2(withoutWindow(controller->collect()) == edited,
                  qPrintable(difference(edited, withoutWindow(controller->collect()))));
         QVERIFY(controller->isModified()); // restored, never saved
@@ -521,7 +552,8 @@ void TestWorkspaceGui::undoOfFlightLoadAndWindowPick()
     QVERIFY(controller->newWorkspace());
     QVERIFY(library.flights().empty());
     QString messages;
-    QVERIFY(controller->openFile(moved.filePath(QStringLiteral("w.ardrone-lab.json")), &messages));
+    QVERIFY(
+        openAndWait(controller, moved.filePath(QStringLiteral("w.ardrone-lab.json")), &messages));
     QVERIFY2(messages.isEmpty(), qPrintable(messages));
     const auto reopened = library.find(
         QDir(moved.path()).absoluteFilePath(QStringLiteral("height_step_1_0_0_5.mat")));
@@ -551,7 +583,9 @@ void TestWorkspaceGui::recentWorkspacesMenu()
     // 8 files, a separator, "Clear list".
     QCOMPARE(actions.size(), WorkspaceController::kMaxRecentWorkspaces + 2);
     QCOMPARE(actions[2]->statusTip(), files[2]);
-    actions[2]->trigger(); // opens w7 (Pade order 8)
+    QSignalSpy finished(controller, &WorkspaceController::loadFinished);
+    actions[2]->trigger(); // opens w7 (Pade order 8), read in the background
+    QVERIFY(finished.wait(kLoadTimeoutMs));
     QCOMPARE(controller->currentFile(), files[2]);
     QCOMPARE(controller->collect().rootLocus.padeOrder, 8);
     QCOMPARE(WorkspaceController::recentFiles().front(), files[2]);

@@ -334,12 +334,18 @@ QGroupBox* ExperimentsPanel::buildFlightBox(QWidget* parent)
     auto* recentMenu = new QMenu(m_recentButton);
     m_recentButton->setMenu(recentMenu);
     connect(recentMenu, &QMenu::aboutToShow, this, [this, recentMenu] {
-        flightfiles::populateRecentMenu(recentMenu,
-                                        [this](const QString& path) { loadFlights({path}); });
+        flightfiles::populateRecentMenu(
+            recentMenu, [this](const QString& path) { loadFlightsInBackground({path}); });
     });
     auto* course = new QPushButton(tr("Load the course's four flights"), flightBox);
     course->setToolTip(tr("The Table 1 flights from ../shared/flight-data"));
-    connect(course, &QPushButton::clicked, this, &ExperimentsPanel::loadCourseFlights);
+    connect(course, &QPushButton::clicked, this, [this] {
+        const QStringList files = flightfiles::courseFlightFiles();
+        if (files.isEmpty())
+            loadCourseFlights(); // says that the folder is missing
+        else
+            loadFlightsInBackground(files);
+    });
     flightButtons->addWidget(open);
     flightButtons->addWidget(m_recentButton);
     flightButtons->addWidget(course, 1);
@@ -357,6 +363,7 @@ QGroupBox* ExperimentsPanel::buildFlightBox(QWidget* parent)
     });
     flightLayout->addWidget(removeFlight, 0, Qt::AlignLeft);
     m_flightStatus = new QLabel(flightBox);
+    m_flightStatus->setObjectName(QStringLiteral("flightStatus"));
     m_flightStatus->setWordWrap(true);
     flightLayout->addWidget(m_flightStatus);
     return flightBox;
@@ -403,7 +410,20 @@ void ExperimentsPanel::setPlant(const QString& name)
 
 bool ExperimentsPanel::loadFlights(const QStringList& paths)
 {
-    QStringList errors = FlightLibrary::instance().load(paths);
+    const QStringList errors = FlightLibrary::instance().load(paths);
+    showFlightErrors(errors);
+    return errors.isEmpty();
+}
+
+void ExperimentsPanel::loadFlightsInBackground(const QStringList& paths)
+{
+    m_flightStatus->setText(loadingText(paths).toHtmlEscaped());
+    FlightLibrary::instance().loadInBackground(
+        paths, this, [this](const QStringList& errors) { showFlightErrors(errors); });
+}
+
+void ExperimentsPanel::showFlightErrors(QStringList errors)
+{
     // Each message escaped, then one line each (escaping the joined text showed "<br>").
     for (QString& error : errors)
         error = error.toHtmlEscaped();
@@ -411,7 +431,6 @@ bool ExperimentsPanel::loadFlights(const QStringList& paths)
                                              : QStringLiteral("<span style='color:%1'>%2</span>")
                                                    .arg(errorTextColor(palette()).name(),
                                                         errors.join(QStringLiteral("<br>"))));
-    return errors.isEmpty();
 }
 
 bool ExperimentsPanel::loadCourseFlights()
@@ -451,7 +470,7 @@ void ExperimentsPanel::dropEvent(QDropEvent* event)
     const QStringList files = flightfiles::takeFlightDrop(event);
     if (files.isEmpty())
         return;
-    loadFlights(files);
+    loadFlightsInBackground(files);
 }
 
 void ExperimentsPanel::scheduleRun()
@@ -510,7 +529,7 @@ void ExperimentsPanel::openFlights()
 {
     const QStringList files = flightfiles::askForFlightFiles(this);
     if (!files.isEmpty())
-        loadFlights(files);
+        loadFlightsInBackground(files);
 }
 
 void ExperimentsPanel::refreshFlightList()

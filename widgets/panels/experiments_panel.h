@@ -50,6 +50,9 @@ public:
     double mass() const; ///< [kg]
     /// Loads flights into the shared library (errors shown in the panel); false if any failed.
     bool loadFlights(const QStringList& paths);
+    /// The same with the files read off the GUI thread ("loading NAME ..." shown meanwhile;
+    /// FlightLibrary::loadFinished tells when it is done): what the panel's buttons and drops do.
+    void loadFlightsInBackground(const QStringList& paths);
     /// Loads the four flights from ../shared/flight-data; false if the folder is absent.
     bool loadCourseFlights();
 
@@ -85,6 +88,7 @@ private:
     /// An edit of the user: re-run soon and tell the workspace.
     void edited();
     void openFlights();
+    void showFlightErrors(QStringList errors);
     void refreshFlightList();
     QWidget* buildControls();
     QGroupBox* buildPresetBox(QWidget* parent);

@@ -10,10 +10,13 @@
 #include <QDropEvent>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QFutureWatcher>
 #include <QMenu>
 #include <QMimeData>
+#include <QPointer>
 #include <QSettings>
 #include <QUrl>
+#include <QtConcurrent/QtConcurrent>
 
 #include <algorithm>
 #include <exception>
@@ -77,15 +80,58 @@ FlightLibrary& FlightLibrary::instance()
     return library;
 }
 
+std::vector<FlightLoad> readFlightFiles(const QStringList& paths)
+{
+    std::vector<FlightLoad> loads;
+    for (const QString& path : paths) {
+        FlightLoad load;
+        load.path = path;
+        load.flight = loadFlightFile(path, &load.error);
+        loads.push_back(std::move(load));
+    }
+    return loads;
+}
+
+QString loadingText(const QStringList& paths)
+{
+    QStringList names;
+    for (const QString& path : paths)
+        names << QFileInfo(path).fileName();
+    return QCoreApplication::translate("FlightFiles", "loading %1 ...")
+        .arg(names.join(QStringLiteral(", ")));
+}
+
 QStringList FlightLibrary::load(const QStringList& paths)
+{
+    return addLoaded(readFlightFiles(paths));
+}
+
+void FlightLibrary::loadInBackground(const QStringList& paths, QObject* context,
+                                     std::function<void(const QStringList& errors)> done)
+{
+    ++m_pendingLoads;
+    auto* watcher = new QFutureWatcher<std::vector<FlightLoad>>(this);
+    const QPointer<QObject> guard(context);
+    connect(watcher, &QFutureWatcherBase::finished, this,
+            [this, watcher, guard, done = std::move(done)] {
+                const QStringList errors = addLoaded(watcher->result());
+                watcher->deleteLater();
+                --m_pendingLoads;
+                if (guard && done)
+                    done(errors);
+                emit loadFinished(errors);
+            });
+    watcher->setFuture(QtConcurrent::run([paths] { return readFlightFiles(paths); }));
+}
+
+QStringList FlightLibrary::addLoaded(const std::vector<FlightLoad>& loads)
 {
     QStringList errors;
     QStringList loaded;
-    for (const QString& path : paths) {
-        QString error;
-        auto flight = loadFlightFile(path, &error);
+    for (const FlightLoad& load : loads) {
+        const auto& flight = load.flight;
         if (!flight) {
-            errors << error;
+            errors << load.error;
             continue;
         }
         loaded << flight->path;

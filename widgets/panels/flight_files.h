@@ -46,6 +46,20 @@ struct LoadedFlight {
 /// `error` (the core's message naming the file).
 std::shared_ptr<const LoadedFlight> loadFlightFile(const QString& path, QString* error);
 
+/// The outcome of reading one flight file.
+struct FlightLoad {
+    QString path;
+    std::shared_ptr<const LoadedFlight> flight; ///< nullptr on failure
+    QString error;                              ///< the core's message naming the file
+};
+
+/// Reads every path with loadFlightFile(), in order; touches no shared state, so it runs on any
+/// thread.
+std::vector<FlightLoad> readFlightFiles(const QStringList& paths);
+
+/// "loading Height_1.mat ..." (the status shown while files are read).
+QString loadingText(const QStringList& paths);
+
 /// The flights loaded in this session (one shared instance for all panels).
 class FlightLibrary : public QObject {
     Q_OBJECT
@@ -56,6 +70,15 @@ public:
     /// Loads each file (replacing one of the same path), adds it to the recent files; returns one
     /// error message per file that failed.
     QStringList load(const QStringList& paths);
+    /// The same, with the files read on a worker thread (the window stays responsive): the
+    /// flights are added on this object's thread, then `done` gets the errors (not called if
+    /// `context` is gone by then) and loadFinished() is emitted.
+    void loadInBackground(const QStringList& paths, QObject* context,
+                          std::function<void(const QStringList& errors)> done);
+    /// Adds what readFlightFiles() read; returns the errors (as load()).
+    QStringList addLoaded(const std::vector<FlightLoad>& loads);
+    /// Background loads not finished yet.
+    int pendingLoads() const { return m_pendingLoads; }
     void add(std::shared_ptr<const LoadedFlight> flight);
     void remove(const QString& path);
     void clear();
@@ -67,9 +90,12 @@ public:
 signals:
     void flightsChanged();
     void windowChanged(const QString& path);
+    /// A loadInBackground() finished (after its flights were added).
+    void loadFinished(const QStringList& errors);
 
 private:
     std::vector<std::shared_ptr<const LoadedFlight>> m_flights;
+    int m_pendingLoads = 0;
 };
 
 namespace flightfiles {

@@ -162,17 +162,16 @@ QWidget* IdentificationPanel::buildControls()
     auto* flightButtons = new QHBoxLayout;
     auto* open = new QPushButton(tr("Open…"), flightBox);
     open->setToolTip(tr("Load flights (.mat or .csv)"));
-    connect(open, &QPushButton::clicked, this, [this] {
-        const QStringList files = flightfiles::askForFlightFiles(this);
-        const QStringList errors = FlightLibrary::instance().load(files);
-        m_status->setText(errors.join('\n'));
-    });
+    connect(open, &QPushButton::clicked, this,
+            [this] { loadFlightsInBackground(flightfiles::askForFlightFiles(this)); });
     auto* course = new QPushButton(tr("Course's four flights"), flightBox);
     course->setToolTip(tr("The Table 1 flights from ../shared/flight-data"));
     connect(course, &QPushButton::clicked, this, [this] {
         const QStringList files = flightfiles::courseFlightFiles();
-        m_status->setText(files.isEmpty() ? tr("No ../shared/flight-data folder found.")
-                                          : FlightLibrary::instance().load(files).join('\n'));
+        if (files.isEmpty())
+            m_status->setText(tr("No ../shared/flight-data folder found."));
+        else
+            loadFlightsInBackground(files);
     });
     flightButtons->addWidget(open);
     flightButtons->addWidget(course, 1);
@@ -373,7 +372,16 @@ void IdentificationPanel::dropEvent(QDropEvent* event)
     const QStringList files = flightfiles::takeFlightDrop(event);
     if (files.isEmpty())
         return;
-    m_status->setText(FlightLibrary::instance().load(files).join('\n'));
+    loadFlightsInBackground(files);
+}
+
+void IdentificationPanel::loadFlightsInBackground(const QStringList& paths)
+{
+    if (paths.isEmpty())
+        return;
+    m_status->setText(loadingText(paths));
+    FlightLibrary::instance().loadInBackground(
+        paths, this, [this](const QStringList& errors) { m_status->setText(errors.join('\n')); });
 }
 
 void IdentificationPanel::refreshFlights()

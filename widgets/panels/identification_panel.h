@@ -85,6 +85,7 @@ protected:
     void dropEvent(QDropEvent* event) override;
 
 private:
+    void loadFlightsInBackground(const QStringList& paths);
     QWidget* buildControls();
     /// The inline errors' red for the current palette.
     void styleErrorLabels();
