@@ -1,32 +1,49 @@
-// The Live drone panel flown against the built-in emulator, offscreen: connect, stream, fly a
-// short height step with the panel's controls, get the recording, disconnect.
+// The Live drone panel flown against the emulator, offscreen: connect, stream, fly a short
+// height step with the panel's controls, get the recording and the flight's timing, disconnect;
+// and the issue-12 check that a GUI thread held for 3 s mid-flight does not hold the commands.
+#include "app/emulator/emulator_server.h"
 #include "app/gui/live_panel.h"
-#include "app/link/drone_link.h"
+#include "app/link/flight_session.h"
 #include "core/io/flight_file.h"
 #include "testutils.h"
 #include "widgets/plot/plot_widget.h"
 
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QElapsedTimer>
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
 #include <QRegularExpression>
 #include <QSignalSpy>
+#include <QSpinBox>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QThread>
+#include <QTimer>
 
 #include <algorithm>
+#include <cmath>
+#include <utility>
 
 using namespace ardrone;
 
 namespace {
-/// The built-in emulator's entry in the Target box.
+/// Entries of the Target box.
+constexpr int kRealDrone = 0;
 constexpr int kBuiltInEmulator = 1;
 constexpr int kStreamingTimeoutMs = 5000;
-/// The step below lasts 4 s of real time; take-off and landing add a few.
+/// The steps below last 4 s of flight; take-off and landing add a few.
 constexpr int kExperimentTimeoutMs = 30000;
-constexpr double kStepHeight = 0.8; ///< [m]
+constexpr double kStepHeight = 0.8;        ///< [m]
+constexpr double kExperimentSeconds = 4.0; ///< [s]
+constexpr double kTs = 0.065;              ///< the controller period [s]
+/// The GUI thread is held this long during the flight [ms].
+constexpr qint64 kGuiStallMs = 3000;
+/// Issue 12: p99 (and here max) lateness of the 30 ms commands and the k_p ticks [ms] ...
+constexpr double kLatenessLimitMs = 5.0;
+/// ... and no silence between two command datagrams longer than this [ms].
+constexpr double kCommandGapLimitMs = 100.0;
 
 template <typename T> T* child(QWidget& parent, const char* name)
 {
@@ -34,6 +51,90 @@ template <typename T> T* child(QWidget& parent, const char* name)
     if (!widget)
         qFatal("the Live panel has no %s", name);
     return widget;
+}
+
+/// An emulated drone on its own thread, as a real one is on its own computer: a stall of the
+/// GUI thread does not stop its navdata. Its sockets and timers are created on that thread.
+class EmulatorThread {
+public:
+    EmulatorThread()
+    {
+        m_thread.start();
+        m_anchor = new QObject;
+        m_anchor->moveToThread(&m_thread);
+        QObject::connect(&m_thread, &QThread::finished, m_anchor, &QObject::deleteLater);
+        QMetaObject::invokeMethod(
+            m_anchor,
+            [this] {
+                app::EmulatorServerConfig config;
+                config.navdataPort = 0;
+                config.atPort = 0;
+                m_server = new app::EmulatorServer(config);
+                if (m_server->start()) {
+                    m_navdataPort = m_server->navdataPort();
+                    m_atPort = m_server->atPort();
+                } else {
+                    m_error = m_server->errorString();
+                }
+            },
+            Qt::BlockingQueuedConnection);
+    }
+    ~EmulatorThread()
+    {
+        QMetaObject::invokeMethod(
+            m_anchor,
+            [this] {
+                m_server->stop();
+                delete m_server;
+            },
+            Qt::BlockingQueuedConnection);
+        m_thread.quit();
+        m_thread.wait();
+    }
+    EmulatorThread(const EmulatorThread&) = delete;
+    EmulatorThread& operator=(const EmulatorThread&) = delete;
+
+    QString error() const { return m_error; }
+    quint16 navdataPort() const { return m_navdataPort; }
+    quint16 atPort() const { return m_atPort; }
+
+private:
+    QThread m_thread;
+    QObject* m_anchor = nullptr; ///< lives in m_thread: the context of the calls there
+    app::EmulatorServer* m_server = nullptr;
+    QString m_error;
+    quint16 m_navdataPort = 0;
+    quint16 m_atPort = 0;
+};
+
+/// Clicks Connect and waits for streaming navdata.
+bool connectAndStream(app::LivePanel& panel)
+{
+    QTest::mouseClick(child<QPushButton>(panel, "liveConnect"), Qt::LeftButton);
+    auto* linkState = child<QLabel>(panel, "liveLinkState");
+    return panel.flightSession() != nullptr &&
+           QTest::qWaitFor(
+               [&] {
+                   return linkState->text() == link::linkStateText(flight::LinkState::Streaming);
+               },
+               kStreamingTimeoutMs);
+}
+
+/// Fills the experiment box: k_p 1, h_ref 0.8 m from 0.5 s, 4 s, recorded to `folder`.
+void planStep(app::LivePanel& panel, const QString& folder)
+{
+    child<QLineEdit>(panel, "liveRecordingFolder")->setText(folder);
+    child<QDoubleSpinBox>(panel, "liveKp")->setValue(1.0);
+    child<QLineEdit>(panel, "liveSteps")->setText(QStringLiteral("0.5:0.8"));
+    child<QDoubleSpinBox>(panel, "liveDuration")->setValue(kExperimentSeconds);
+}
+
+void printTiming(const char* what, const flight::TickTimingSummary& t)
+{
+    qInfo("%s: %zu ticks, late median %.3f ms, p99 %.3f ms, max %.3f ms, %zu late (> 10 ms), "
+          "%zu skipped, longest gap %.3f ms",
+          what, t.ticks, t.medianLateMs, t.p99LateMs, t.maxLateMs, t.lateTicks, t.skipped,
+          t.longestGapMs);
 }
 } // namespace
 
@@ -50,14 +151,11 @@ private slots:
         auto* connectButton = child<QPushButton>(panel, "liveConnect");
         auto* run = child<QPushButton>(panel, "liveRun");
         auto* linkState = child<QLabel>(panel, "liveLinkState");
+        auto* messages = child<QLabel>(panel, "liveMessages");
         QVERIFY(!run->isEnabled()); // nothing to fly yet
 
         target->setCurrentIndex(kBuiltInEmulator);
-        QTest::mouseClick(connectButton, Qt::LeftButton);
-        QVERIFY(panel.droneLink() != nullptr);
-        QTRY_COMPARE_WITH_TIMEOUT(linkState->text(),
-                                  link::linkStateName(link::LinkState::Streaming),
-                                  kStreamingTimeoutMs);
+        QVERIFY(connectAndStream(panel));
         QCOMPARE(connectButton->text(), QStringLiteral("Disconnect"));
         QVERIFY(run->isEnabled());
         // The status readouts: the battery as "NN %", the altitude in metres.
@@ -67,11 +165,16 @@ private slots:
                                  kStreamingTimeoutMs);
         QVERIFY(child<QLabel>(panel, "liveAltitude")->text().endsWith(QStringLiteral(" m")));
 
+        // A plan the engine refuses (above the height limit) comes back, Run is enabled again.
         QTemporaryDir recordings;
-        child<QLineEdit>(panel, "liveRecordingFolder")->setText(recordings.path());
-        child<QDoubleSpinBox>(panel, "liveKp")->setValue(1.0);
-        child<QLineEdit>(panel, "liveSteps")->setText(QStringLiteral("0.5:0.8"));
-        child<QDoubleSpinBox>(panel, "liveDuration")->setValue(4.0);
+        planStep(panel, recordings.path());
+        child<QLineEdit>(panel, "liveSteps")->setText(QStringLiteral("0.5:3.0"));
+        QTest::mouseClick(run, Qt::LeftButton);
+        QTRY_VERIFY_WITH_TIMEOUT(run->isEnabled(), kStreamingTimeoutMs);
+        QVERIFY2(messages->text().contains(QStringLiteral("maximum height")),
+                 qPrintable(messages->text()));
+
+        planStep(panel, recordings.path());
         QSignalSpy finished(&panel, &app::LivePanel::recordingFinished);
         QTest::mouseClick(run, Qt::LeftButton);
         QVERIFY(!run->isEnabled()); // one experiment at a time
@@ -87,26 +190,100 @@ private slots:
         ARDRONE_COMPARE_NEAR(record.time.back(), 4.0, 0.2); // within three samples of the end
         ARDRONE_COMPARE_NEAR(record.height.back(), kStepHeight, 0.1);
 
-        // The live height plot showed the flight.
+        // The live height plot showed the flight; the panel shows the flight's timing.
         const auto* heightPlot = child<widgets::PlotWidget>(panel, "liveHeightPlot");
         const std::vector<double>& shown = heightPlot->series(0).y;
         QVERIFY(!shown.empty());
         ARDRONE_COMPARE_NEAR(*std::max_element(shown.begin(), shown.end()), kStepHeight, 0.15);
+        const QString timing = child<QLabel>(panel, "liveTiming")->text();
+        QVERIFY2(timing.contains(QStringLiteral("controller ticks")) &&
+                     timing.contains(QStringLiteral("longest gap")),
+                 qPrintable(timing));
 
         QTest::mouseClick(connectButton, Qt::LeftButton);
-        QVERIFY(panel.droneLink() == nullptr);
-        QCOMPARE(linkState->text(), link::linkStateName(link::LinkState::Closed));
+        QVERIFY(panel.flightSession() == nullptr);
+        QCOMPARE(linkState->text(), link::linkStateText(flight::LinkState::Closed));
         QCOMPARE(connectButton->text(), QStringLiteral("Connect"));
         QVERIFY(!run->isEnabled());
+    }
+
+    // Issue 12's done-when: the GUI thread busy for 3 s mid-flight; the engine thread keeps the
+    // command stream on its period and the recording complete.
+    void keepsCommandingWhileTheGuiThreadIsBusy()
+    {
+        const EmulatorThread emulator;
+        QVERIFY2(emulator.error().isEmpty(), qPrintable(emulator.error()));
+        app::LivePanel panel;
+        panel.resize(1280, 800);
+        panel.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&panel));
+        child<QComboBox>(panel, "liveTarget")->setCurrentIndex(kRealDrone);
+        child<QLineEdit>(panel, "liveAddress")->setText(QStringLiteral("127.0.0.1"));
+        child<QSpinBox>(panel, "liveNavdataPort")->setValue(emulator.navdataPort());
+        child<QSpinBox>(panel, "liveAtPort")->setValue(emulator.atPort());
+        QVERIFY(connectAndStream(panel));
+        link::FlightSession* session = panel.flightSession();
+        QSignalSpy outcomes(session, &link::FlightSession::experimentFinished);
+
+        // At the first controller tick, hold the GUI thread (a busy loop, no event processed).
+        flight::FlightSnapshot before, after;
+        bool stalled = false;
+        connect(session, &link::FlightSession::controlStep, this, [&] {
+            if (std::exchange(stalled, true))
+                return;
+            QTimer::singleShot(0, this, [&] {
+                before = session->snapshot();
+                QElapsedTimer busy;
+                busy.start();
+                while (busy.elapsed() < kGuiStallMs) {
+                }
+                after = session->snapshot();
+            });
+        });
+        QTemporaryDir recordings;
+        planStep(panel, recordings.path());
+        QTest::mouseClick(child<QPushButton>(panel, "liveRun"), Qt::LeftButton);
+        QVERIFY(outcomes.wait(kExperimentTimeoutMs));
+        QVERIFY(stalled);
+
+        // The stall fell inside the running experiment, and the controller ran meanwhile.
+        QCOMPARE(before.phase, flight::ExperimentPhase::Running);
+        QCOMPARE(after.phase, flight::ExperimentPhase::Running);
+        const long ticksDuringStall = after.controllerSamples - before.controllerSamples;
+        qInfo("GUI thread held %lld ms; controller ticks meanwhile: %ld (%.1f s of engine time)",
+              kGuiStallMs, ticksDuringStall, after.engineTime - before.engineTime);
+        QVERIFY(ticksDuringStall >= long(std::floor(double(kGuiStallMs) * 1e-3 / kTs)) - 1);
+
+        const auto outcome = outcomes.first().first().value<flight::FlightOutcome>();
+        QVERIFY2(!outcome.aborted, outcome.reason.c_str());
+        printTiming("controller", outcome.timing.controller);
+        printTiming("commands", outcome.timing.commands);
+        // The recording is complete: every sample k Ts for k = 0 .. floor(T / Ts), no gap.
+        const io::FlightRecord record = io::readFlightFile(outcome.recordedFile);
+        const auto expectedSamples = std::size_t(std::floor(kExperimentSeconds / kTs + 1e-9)) + 1;
+        qInfo("recording: %zu samples (expected %zu)", record.time.size(), expectedSamples);
+        QCOMPARE(record.time.size(), expectedSamples);
+        double longestStep = 0.0;
+        for (std::size_t i = 1; i < record.time.size(); ++i)
+            longestStep = std::max(longestStep, record.time[i] - record.time[i - 1]);
+        QVERIFY2(longestStep <= kTs + 1e-9, qPrintable(QString::number(longestStep, 'g', 12)));
+
+        // The command stream and the controller kept their period through the stall.
+        QVERIFY(outcome.timing.commands.p99LateMs < kLatenessLimitMs);
+        QVERIFY(outcome.timing.commands.longestGapMs < kCommandGapLimitMs);
+        QCOMPARE(outcome.timing.commands.skipped, std::size_t(0));
+        QVERIFY(outcome.timing.controller.p99LateMs < kLatenessLimitMs);
+        QVERIFY(outcome.timing.controller.maxLateMs < kLatenessLimitMs);
+        QCOMPARE(outcome.timing.controller.skipped, std::size_t(0));
     }
 
     void badAddressNamedAndNothingOpened()
     {
         app::LivePanel panel;
-        child<QComboBox>(panel, "liveTarget")->setCurrentIndex(0);
+        child<QComboBox>(panel, "liveTarget")->setCurrentIndex(kRealDrone);
         child<QLineEdit>(panel, "liveAddress")->setText(QStringLiteral("192.168.1.x"));
         panel.connectToDrone();
-        QVERIFY(panel.droneLink() == nullptr);
+        QVERIFY(panel.flightSession() == nullptr);
         QVERIFY2(
             child<QLabel>(panel, "liveMessages")->text().contains(QStringLiteral("192.168.1.x")),
             qPrintable(child<QLabel>(panel, "liveMessages")->text()));
