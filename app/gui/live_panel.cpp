@@ -106,14 +106,6 @@ LivePanel::LivePanel(QWidget* parent) : QWidget(parent)
     controls->addWidget(buildConnectionBox());
     controls->addWidget(buildFlightBox());
     controls->addWidget(buildExperimentBox());
-    m_timing = new QLabel(tr("Last flight timing: no flight yet."));
-    m_timing->setObjectName(QStringLiteral("liveTiming"));
-    m_timing->setWordWrap(true);
-    m_timing->setTextInteractionFlags(Qt::TextSelectableByMouse);
-    m_timing->setToolTip(tr("How late the flight engine ran the k_p ticks (Ts = 65 ms) and the "
-                            "30 ms AT-command cycles against their absolute deadlines, and the "
-                            "longest silence between two command datagrams"));
-    controls->addWidget(m_timing);
     m_messages = new QLabel(tr("Not connected. To fly the real drone, join its Wi-Fi network "
                                "(ardrone2_xxxx); it is at 192.168.1.1."));
     m_messages->setWordWrap(true);
@@ -152,6 +144,15 @@ LivePanel::LivePanel(QWidget* parent) : QWidget(parent)
         m_velocityPlot->addSeries(namedSeries(name));
 
     auto* plots = new QVBoxLayout;
+    m_timing = new QLabel(tr("Last flight timing: no flight yet."));
+    m_timing->setObjectName(QStringLiteral("liveTiming"));
+    m_timing->setWordWrap(true);
+    m_timing->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    m_timing->setToolTip(tr("How late the flight engine ran the k_p ticks (Ts = 65 ms) and the "
+                            "30 ms AT-command cycles against their absolute deadlines, and the "
+                            "longest silence between two command datagrams"));
+    // Above the plots: always in view, whatever the height of the controls column.
+    plots->addWidget(m_timing);
     plots->addWidget(m_heightPlot, 2);
     plots->addWidget(m_attitudePlot, 1);
     plots->addWidget(m_velocityPlot, 1);
