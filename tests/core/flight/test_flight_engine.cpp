@@ -248,10 +248,13 @@ private slots:
         QVERIFY(flight.runUntil([&] { return controlRecords(flight) == 40; }, flight.now() + 5.0));
         const double stallStart = flight.now();
         flight.stallEngineUntil(stallStart + 2.5);
+        flight.runUntil(stallStart + 2.1);
+        const double hoverHeight = flight.station().drone().height();
         flight.runUntil(stallStart + 2.4);
-        // No command for 2.4 s: the drone's com watchdog has fired, it hovers in the air.
+        // No command for 2.4 s: the drone's com watchdog has fired, it hovers where it was.
         QVERIFY(flight.station().drone().droneState().comWatchdog());
-        QVERIFY(flight.station().drone().droneState().flying());
+        QCOMPARE(flight.station().drone().phase(), emulator::FlightPhase::Flying);
+        ARDRONE_COMPARE_NEAR(flight.station().drone().height(), hoverHeight, 0.01);
         QVERIFY(flight.runUntil([&] { return testing::outcomeOf(flight) != nullptr; }, 30.0));
         const flight::FlightOutcome outcome = *testing::outcomeOf(flight);
         QVERIFY(outcome.aborted);
@@ -276,7 +279,8 @@ private slots:
         QCOMPARE(flight.engine().link().state(), flight::LinkState::Lost);
         flight.runUntil(down + 4.0);
         // Nothing reached the drone for 4 s: it hovers (com watchdog), it did not land.
-        QVERIFY(flight.station().drone().droneState().flying());
+        QVERIFY(flight.station().drone().droneState().comWatchdog());
+        QCOMPARE(flight.station().drone().phase(), emulator::FlightPhase::Flying);
         flight.setNetworkDown(false);
         QVERIFY(flight.runUntil([&] { return streaming(flight); }, down + 5.0));
         QVERIFY(flight.runUntil([&] { return landed(flight); }, down + 10.0));
