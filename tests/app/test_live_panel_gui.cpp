@@ -19,7 +19,6 @@
 #include <QSpinBox>
 #include <QTemporaryDir>
 #include <QTest>
-#include <QThread>
 #include <QTimer>
 
 #include <algorithm>
@@ -52,60 +51,6 @@ template <typename T> T* child(QWidget& parent, const char* name)
         qFatal("the Live panel has no %s", name);
     return widget;
 }
-
-/// An emulated drone on its own thread, as a real one is on its own computer: a stall of the
-/// GUI thread does not stop its navdata. Its sockets and timers are created on that thread.
-class EmulatorThread {
-public:
-    EmulatorThread()
-    {
-        m_thread.start();
-        m_anchor = new QObject;
-        m_anchor->moveToThread(&m_thread);
-        QObject::connect(&m_thread, &QThread::finished, m_anchor, &QObject::deleteLater);
-        QMetaObject::invokeMethod(
-            m_anchor,
-            [this] {
-                app::EmulatorServerConfig config;
-                config.navdataPort = 0;
-                config.atPort = 0;
-                m_server = new app::EmulatorServer(config);
-                if (m_server->start()) {
-                    m_navdataPort = m_server->navdataPort();
-                    m_atPort = m_server->atPort();
-                } else {
-                    m_error = m_server->errorString();
-                }
-            },
-            Qt::BlockingQueuedConnection);
-    }
-    ~EmulatorThread()
-    {
-        QMetaObject::invokeMethod(
-            m_anchor,
-            [this] {
-                m_server->stop();
-                delete m_server;
-            },
-            Qt::BlockingQueuedConnection);
-        m_thread.quit();
-        m_thread.wait();
-    }
-    EmulatorThread(const EmulatorThread&) = delete;
-    EmulatorThread& operator=(const EmulatorThread&) = delete;
-
-    QString error() const { return m_error; }
-    quint16 navdataPort() const { return m_navdataPort; }
-    quint16 atPort() const { return m_atPort; }
-
-private:
-    QThread m_thread;
-    QObject* m_anchor = nullptr; ///< lives in m_thread: the context of the calls there
-    app::EmulatorServer* m_server = nullptr;
-    QString m_error;
-    quint16 m_navdataPort = 0;
-    quint16 m_atPort = 0;
-};
 
 /// Clicks Connect and waits for streaming navdata.
 bool connectAndStream(app::LivePanel& panel)
@@ -211,8 +156,13 @@ private slots:
     // command stream on its period and the recording complete.
     void keepsCommandingWhileTheGuiThreadIsBusy()
     {
-        const EmulatorThread emulator;
-        QVERIFY2(emulator.error().isEmpty(), qPrintable(emulator.error()));
+        // The emulated drone runs on its own thread (as a real one on its own computer), so the
+        // stall does not stop its navdata; the panel connects to it as to a drone on 127.0.0.1.
+        app::EmulatorServerConfig emulatorConfig;
+        emulatorConfig.navdataPort = 0;
+        emulatorConfig.atPort = 0;
+        app::EmulatorServer emulator(emulatorConfig);
+        QVERIFY2(emulator.start(), qPrintable(emulator.errorString()));
         app::LivePanel panel;
         panel.resize(1280, 800);
         panel.show();
