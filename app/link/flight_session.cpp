@@ -42,16 +42,26 @@ bool FlightSession::open()
     m_worker = new FlightWorker(m_config);
     m_worker->moveToThread(m_thread);
     connect(m_worker, &FlightWorker::eventsReady, this, &FlightSession::dispatch);
-    m_thread->start(QThread::TimeCriticalPriority);
+    m_thread->start();
     QString failure;
+    QString scheduling;
     QMetaObject::invokeMethod(
-        m_worker, [this, &failure] { failure = m_worker->open(); }, Qt::BlockingQueuedConnection);
+        m_worker,
+        [this, &failure, &scheduling] {
+            scheduling = FlightWorker::requestRealTimeScheduling();
+            failure = m_worker->open();
+        },
+        Qt::BlockingQueuedConnection);
     if (!failure.isEmpty()) {
         emit message(failure);
         close();
         return false;
     }
     m_boundNavdataPort = m_worker->boundNavdataPort();
+    if (!scheduling.isEmpty())
+        emit message(tr("The flight engine runs at normal priority (real-time scheduling refused: "
+                        "%1); a busy computer may delay its commands by a few milliseconds.")
+                         .arg(scheduling));
     return true;
 }
 

@@ -2,9 +2,30 @@
 
 #include <QNetworkDatagram>
 
+#include <pthread.h>
+#include <sched.h>
+
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 
 namespace ardrone::link {
+
+namespace {
+/// SCHED_FIFO priority of the engine thread: above every normal thread, below the kernel's own
+/// real-time threads (50) [1..99].
+constexpr int kEngineRealTimePriority = 20;
+} // namespace
+
+QString FlightWorker::requestRealTimeScheduling()
+{
+    sched_param parameters{};
+    parameters.sched_priority = kEngineRealTimePriority;
+    const int error = pthread_setschedparam(pthread_self(), SCHED_FIFO, &parameters);
+    if (error == 0)
+        return {};
+    return QString::fromLocal8Bit(std::strerror(error));
+}
 
 FlightWorker::FlightWorker(UdpLinkConfig config) : m_config(std::move(config))
 {
@@ -31,11 +52,8 @@ QString FlightWorker::open()
         return tr("Cannot bind the AT command socket to %1: %2")
             .arg(m_config.localAddress.toString(), m_atSocket->errorString());
     connect(m_navdataSocket.get(), &QUdpSocket::readyRead, this, &FlightWorker::readNavdata);
-    {
-        std::lock_guard<std::mutex> lock(m_mutex);
-        m_engine = std::make_unique<flight::FlightEngine>(m_config.link, *this);
-        m_engine->open(now());
-    }
+    m_engine = std::make_unique<flight::FlightEngine>(m_config.link, *this);
+    m_engine->open(now());
     afterEngineCall();
     return {};
 }
@@ -54,8 +72,16 @@ void FlightWorker::close()
 
 flight::FlightSnapshot FlightWorker::snapshot() const
 {
-    std::lock_guard<std::mutex> lock(m_mutex);
-    return m_engine ? m_engine->snapshot(now()) : flight::FlightSnapshot{};
+    std::lock_guard<std::mutex> lock(m_snapshotMutex);
+    return m_snapshot;
+}
+
+void FlightWorker::publishSnapshot(double now)
+{
+    // try_lock: a reader holding the copy never delays the engine; the next call publishes.
+    std::unique_lock<std::mutex> lock(m_snapshotMutex, std::try_to_lock);
+    if (lock.owns_lock())
+        m_snapshot = m_engine->snapshot(now);
 }
 
 void FlightWorker::sendNavdataRequest(const std::uint8_t* data, std::size_t size)
@@ -72,14 +98,11 @@ void FlightWorker::sendAtDatagram(const std::string& datagram)
 
 void FlightWorker::readNavdata()
 {
-    {
-        std::lock_guard<std::mutex> lock(m_mutex);
-        while (m_navdataSocket->hasPendingDatagrams()) {
-            const QNetworkDatagram datagram = m_navdataSocket->receiveDatagram();
-            const QByteArray bytes = datagram.data();
-            m_engine->receiveNavdata(reinterpret_cast<const std::uint8_t*>(bytes.constData()),
-                                     std::size_t(bytes.size()), now());
-        }
+    while (m_navdataSocket->hasPendingDatagrams()) {
+        const QNetworkDatagram datagram = m_navdataSocket->receiveDatagram();
+        const QByteArray bytes = datagram.data();
+        m_engine->receiveNavdata(reinterpret_cast<const std::uint8_t*>(bytes.constData()),
+                                 std::size_t(bytes.size()), now());
     }
     afterEngineCall();
 }
@@ -91,15 +114,11 @@ void FlightWorker::runDue()
 
 void FlightWorker::afterEngineCall()
 {
-    std::vector<flight::FlightEvent> events;
-    double wait = 0.0;
-    {
-        std::lock_guard<std::mutex> lock(m_mutex);
-        const double t = now();
-        m_nextDeadline = m_engine->runDue(t);
-        events = m_engine->takeEvents();
-        wait = m_nextDeadline - now();
-    }
+    const double t = now();
+    m_nextDeadline = m_engine->runDue(t);
+    std::vector<flight::FlightEvent> events = m_engine->takeEvents();
+    publishSnapshot(t);
+    const double wait = m_nextDeadline - now();
     // Whole milliseconds, rounded up: a timer never fires before the deadline it serves.
     m_deadlineTimer->start(std::max(0, int(std::ceil(wait * 1000.0))));
     if (!events.empty())

@@ -1,7 +1,8 @@
 #pragma once
 /// \file The engine thread's side of FlightSession: the sockets, the steady clock and the
 /// deadline timer around a core FlightEngine. Every member runs on the engine thread; only
-/// snapshot() is called from other threads (under the mutex).
+/// snapshot() is called from other threads, and it reads a copy the engine thread publishes
+/// after each call (the GUI never holds a lock the engine waits for).
 #include "app/link/flight_session.h"
 
 #include <QElapsedTimer>
@@ -24,14 +25,13 @@ public:
     /// Runs `request(engine, now)` on the engine, then reschedules and publishes the events.
     template <typename Request> void apply(Request request)
     {
-        {
-            std::lock_guard<std::mutex> lock(m_mutex);
-            request(*m_engine, now());
-        }
+        request(*m_engine, now());
         afterEngineCall();
     }
     flight::FlightSnapshot snapshot() const;
     quint16 boundNavdataPort() const { return m_navdataSocket->localPort(); }
+    /// Asks for real-time scheduling of the calling (engine) thread; the reason when refused.
+    static QString requestRealTimeScheduling();
 
 signals:
     void eventsReady(const std::vector<ardrone::flight::FlightEvent>& events);
@@ -43,6 +43,7 @@ private:
     void readNavdata();
     void runDue();
     void afterEngineCall();
+    void publishSnapshot(double now);
 
     UdpLinkConfig m_config;
     QElapsedTimer m_clock;
@@ -50,7 +51,8 @@ private:
     std::unique_ptr<QUdpSocket> m_atSocket;
     std::unique_ptr<QTimer> m_deadlineTimer;
     std::unique_ptr<flight::FlightEngine> m_engine;
-    mutable std::mutex m_mutex; ///< guards m_engine against snapshot() from other threads
+    mutable std::mutex m_snapshotMutex; ///< guards m_snapshot only
+    flight::FlightSnapshot m_snapshot;
     double m_nextDeadline = 0.0;
 };
 
