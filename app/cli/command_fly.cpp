@@ -32,6 +32,8 @@ void onInterrupt(int)
 }
 
 constexpr double kLandingWait = 15.0; ///< s to see the drone on the ground after the flight
+/// s of land commands sent after the flight while no navdata shows the drone.
+constexpr double kBlindLandingCommands = 2.0;
 
 struct FlyOptions {
     link::UdpLinkConfig link;
@@ -164,8 +166,20 @@ int run(const CliArgs& args, std::ostream& out, std::ostream& err)
         session.abortExperiment(QStringLiteral("the flight did not end in time"));
         runUntil([&] { return bool(outcome); }, 1.0, {});
     }
-    runUntil([&] { return !droneFlying(session); }, kLandingWait, {});
-    const bool stillFlying = droneFlying(session);
+    // Without navdata the landing cannot be seen: the engine keeps commanding it for a while.
+    QElapsedTimer sinceLost;
+    const auto settled = [&] {
+        if (session.snapshot().linkState != flight::LinkState::Lost) {
+            sinceLost.invalidate();
+            return !droneFlying(session);
+        }
+        if (!sinceLost.isValid())
+            sinceLost.start();
+        return double(sinceLost.elapsed()) > kBlindLandingCommands * 1000.0;
+    };
+    runUntil(settled, kLandingWait, {});
+    const bool linkLost = session.snapshot().linkState == flight::LinkState::Lost;
+    const bool stillFlying = !linkLost && droneFlying(session);
     const flight::LinkStatistics statistics = session.snapshot().statistics;
     session.close();
     if (!outcome) {
@@ -173,6 +187,10 @@ int run(const CliArgs& args, std::ostream& out, std::ostream& err)
         return kExitFlightAborted;
     }
     printSummary(*outcome, statistics, options.json, out);
+    if (linkLost)
+        err << "ardrone-lab fly: warning: no navdata, the landing could not be confirmed (land "
+               "commands were sent for "
+            << kBlindLandingCommands << " s); check the drone\n";
     if (stillFlying)
         err << "ardrone-lab fly: warning: the drone still reported flying " << kLandingWait
             << " s after the flight; land it by hand\n";
