@@ -9,11 +9,13 @@
 
 #include <QFileInfo>
 #include <QTemporaryDir>
+#include <QTimer>
 #include <QUdpSocket>
 
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <csignal>
 #include <memory>
 #include <sstream>
 
@@ -108,6 +110,21 @@ private slots:
         // The recording up to the fault is there and readable.
         const io::FlightRecord record = io::readFlightFile(base + ".mat");
         QVERIFY(record.time.size() >= 2);
+    }
+
+    void ctrlCAbortsAndLandsBeforeExiting()
+    {
+        auto emulator = startEmulator();
+        QTemporaryDir dir;
+        // SIGINT as from a terminal, once the drone is in the air.
+        QTimer::singleShot(2000, [] { std::raise(SIGINT); });
+        const Run run =
+            fly(target(*emulator) +
+                std::vector<std::string>{"--kp", "1", "--steps", "0.5:0.6", "--duration", "20",
+                                         "--record", dir.filePath("interrupted").toStdString()});
+        QCOMPARE(run.code, cli::kExitFlightAborted);
+        QVERIFY2(contains(run.err, "flight aborted: interrupted (Ctrl-C)"), run.err.c_str());
+        QVERIFY(!emulator->droneSnapshot().droneState().flying());
     }
 
     void noDroneIsExitThreeNamingTheAddress()
