@@ -1,0 +1,182 @@
+#pragma once
+// The robustness probes' harness: runs `ardrone-lab ARGS...` as a child process (posix_spawn)
+// with a wall-time limit (killed beyond it: a hang is a failure, not a slow test), captures
+// stdout and stderr, and reports the exit code and the child's peak memory (wait4's rusage).
+#include <QString>
+#include <QStringList>
+#include <QTest>
+
+#include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <string>
+#include <vector>
+
+extern char** environ;
+
+namespace probe {
+
+struct Result {
+    int exitCode = -1;     ///< -1 when killed by a signal
+    int signal = 0;        ///< the signal that ended it (0: none)
+    bool timedOut = false; ///< killed at the wall-time limit
+    std::string out;
+    std::string err;
+    long peakRssKb = 0; ///< maxrss of the child [KiB]
+};
+
+struct Options {
+    double timeoutSeconds = 20.0;
+    std::string workingDirectory;         ///< empty: the test's
+    std::string stdoutPath;               ///< non-empty: stdout goes to this file (e.g. /dev/full)
+    std::vector<std::string> environment; ///< extra NAME=VALUE entries
+};
+
+/// The program under test (set by CMake).
+inline std::string program()
+{
+    return ARDRONE_CLI_EXECUTABLE;
+}
+
+inline Result run(const QStringList& arguments, const Options& options = {})
+{
+    std::vector<std::string> args = {program()};
+    for (const QString& argument : arguments)
+        args.push_back(argument.toStdString());
+    std::vector<char*> argv;
+    for (std::string& argument : args)
+        argv.push_back(argument.data());
+    argv.push_back(nullptr);
+    std::vector<std::string> env;
+    for (char** entry = environ; *entry; ++entry)
+        env.emplace_back(*entry);
+    env.insert(env.end(), options.environment.begin(), options.environment.end());
+    std::vector<char*> envp;
+    for (std::string& entry : env)
+        envp.push_back(entry.data());
+    envp.push_back(nullptr);
+
+    int outPipe[2], errPipe[2];
+    if (pipe(outPipe) != 0 || pipe(errPipe) != 0)
+        qFatal("probe: no pipe");
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+    if (options.stdoutPath.empty())
+        posix_spawn_file_actions_adddup2(&actions, outPipe[1], 1);
+    else
+        posix_spawn_file_actions_addopen(&actions, 1, options.stdoutPath.c_str(),
+                                         O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_adddup2(&actions, errPipe[1], 2);
+    posix_spawn_file_actions_addclose(&actions, outPipe[0]);
+    posix_spawn_file_actions_addclose(&actions, errPipe[0]);
+    std::string cwd = options.workingDirectory;
+    std::string oldCwd;
+    if (!cwd.empty()) {
+        char buffer[4096];
+        oldCwd = getcwd(buffer, sizeof buffer) ? buffer : "";
+        if (chdir(cwd.c_str()) != 0)
+            qFatal("probe: cannot enter %s", cwd.c_str());
+    }
+    pid_t child = 0;
+    const int spawned =
+        posix_spawn(&child, args[0].c_str(), &actions, nullptr, argv.data(), envp.data());
+    if (!oldCwd.empty() && chdir(oldCwd.c_str()) != 0)
+        qFatal("probe: cannot return to %s", oldCwd.c_str());
+    posix_spawn_file_actions_destroy(&actions);
+    close(outPipe[1]);
+    close(errPipe[1]);
+    if (spawned != 0)
+        qFatal("probe: cannot start %s", args[0].c_str());
+
+    Result result;
+    const auto start = std::chrono::steady_clock::now();
+    pollfd fds[2] = {{outPipe[0], POLLIN, 0}, {errPipe[0], POLLIN, 0}};
+    int open = 2;
+    char buffer[65536];
+    while (open > 0) {
+        const double elapsed =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        if (elapsed > options.timeoutSeconds) {
+            result.timedOut = true;
+            kill(child, SIGKILL);
+            break;
+        }
+        if (poll(fds, 2, 50) <= 0)
+            continue;
+        for (int i = 0; i < 2; ++i) {
+            if (fds[i].fd < 0 || !(fds[i].revents & (POLLIN | POLLHUP)))
+                continue;
+            const ssize_t got = read(fds[i].fd, buffer, sizeof buffer);
+            if (got <= 0) {
+                close(fds[i].fd);
+                fds[i].fd = -1;
+                --open;
+            } else if ((i == 0 ? result.out : result.err).size() < (1u << 24)) {
+                (i == 0 ? result.out : result.err).append(buffer, std::size_t(got));
+            }
+        }
+    }
+    for (const pollfd& fd : fds)
+        if (fd.fd >= 0)
+            close(fd.fd);
+    int status = 0;
+    rusage usage{};
+    while (true) {
+        const double elapsed =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        const pid_t done = wait4(child, &status, WNOHANG, &usage);
+        if (done == child)
+            break;
+        if (elapsed > options.timeoutSeconds && !result.timedOut) {
+            result.timedOut = true;
+            kill(child, SIGKILL);
+        }
+        usleep(2000);
+    }
+    result.peakRssKb = usage.ru_maxrss;
+    if (WIFEXITED(status))
+        result.exitCode = WEXITSTATUS(status);
+    if (WIFSIGNALED(status))
+        result.signal = WTERMSIG(status);
+    return result;
+}
+
+/// stderr holds exactly one line (ends in one '\n').
+inline bool oneLine(const std::string& text)
+{
+    return !text.empty() && text.find('\n') == text.size() - 1;
+}
+
+} // namespace probe
+
+/// The run ended by itself with `code` and one line on stderr containing `part`.
+#define PROBE_EXPECT(result, code, part)                                                           \
+    do {                                                                                           \
+        const probe::Result& probeResult_ = (result);                                              \
+        QVERIFY2(!probeResult_.timedOut, "killed at the wall-time limit (a hang)");                \
+        QVERIFY2(probeResult_.signal == 0,                                                         \
+                 qPrintable(QStringLiteral("killed by signal %1: %2")                              \
+                                .arg(probeResult_.signal)                                          \
+                                .arg(QString::fromStdString(probeResult_.err))));                  \
+        QVERIFY2(probeResult_.exitCode == (code),                                                  \
+                 qPrintable(QStringLiteral("exit %1, expected %2; stderr: %3")                     \
+                                .arg(probeResult_.exitCode)                                        \
+                                .arg(code)                                                         \
+                                .arg(QString::fromStdString(probeResult_.err))));                  \
+        if ((code) != 0) {                                                                         \
+            QVERIFY2(probe::oneLine(probeResult_.err),                                             \
+                     qPrintable(QStringLiteral("not one line: ") +                                 \
+                                QString::fromStdString(probeResult_.err)));                        \
+            QVERIFY2(probeResult_.err.find(part) != std::string::npos,                             \
+                     qPrintable(QStringLiteral("'%1' not in: %2")                                  \
+                                    .arg(QString::fromUtf8(part))                                  \
+                                    .arg(QString::fromStdString(probeResult_.err))));              \
+        }                                                                                          \
+    } while (false)
