@@ -20,8 +20,8 @@ constexpr std::uint8_t kNavdataWakeUp[4] = {0x01, 0x00, 0x00, 0x00};
 
 /// Period at which a client sends commands [ms].
 constexpr int kCommandPeriodMs = 30;
-/// The drone's com watchdog: without commands for this long it counts the link as lost and
-/// lands by itself (general:com_watchdog) [ms].
+/// The drone's com watchdog: without commands for this long it sets state bit 30 and hovers
+/// where it is until AT*COMWDG or new commands arrive; it does not land by itself [ms].
 constexpr int kComWatchdogMs = 2000;
 /// Navdata rate in demo mode [Hz] (about 15) and in full mode [Hz] (about 200).
 constexpr double kDemoNavdataRateHz = 15.0;
