@@ -1,10 +1,12 @@
 #include "app/cli/cli_args.h"
 
 #include "core/common/error.h"
+#include "core/common/format.h"
 
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <optional>
 #include <sstream>
 
 namespace ardrone::cli {
@@ -17,10 +19,169 @@ const OptionSpec* findSpec(const std::vector<OptionSpec>& spec, const std::strin
             return &option;
     return nullptr;
 }
+
+std::vector<std::string> splitItems(const std::string& value, char separator)
+{
+    if (separator == 0)
+        return {value};
+    std::vector<std::string> items;
+    std::size_t begin = 0;
+    while (true) {
+        const std::size_t end = value.find(separator, begin);
+        items.push_back(value.substr(begin, end == std::string::npos ? end : end - begin));
+        if (end == std::string::npos)
+            return items;
+        begin = end + 1;
+    }
+}
+
+/// strtod/strtoll over the whole text; nullopt when it is not a number at all.
+std::optional<double> parseWhole(const std::string& text, bool integer)
+{
+    if (text.empty())
+        return std::nullopt;
+    errno = 0;
+    char* end = nullptr;
+    if (integer) {
+        const long long value = std::strtoll(text.c_str(), &end, 10);
+        if (end != text.c_str() + text.size())
+            return std::nullopt;
+        if (errno == ERANGE) // beyond long long: outside every whole-number domain
+            return value < 0 ? -HUGE_VAL : HUGE_VAL;
+        return double(value);
+    }
+    const double value = std::strtod(text.c_str(), &end);
+    if (end != text.c_str() + text.size())
+        return std::nullopt;
+    return value; // ERANGE: +-HUGE_VAL or a denormal, judged by the bounds and finiteness
+}
 } // namespace
+
+bool NumericDomain::contains(double value) const
+{
+    if (!std::isfinite(value) || (integer && value != std::floor(value)))
+        return false;
+    const bool aboveMin = minOpen ? value > min : value >= min;
+    const bool belowMax = maxOpen ? value < max : value <= max;
+    return aboveMin && belowMax;
+}
+
+std::string NumericDomain::text() const
+{
+    std::string bounds;
+    const bool hasMin = min > std::numeric_limits<double>::lowest();
+    const bool hasMax = max < std::numeric_limits<double>::max();
+    if (integer) {
+        bounds = formatNumber(min, 15) + ".." + formatNumber(max, 15);
+    } else if (hasMin && hasMax && !minOpen && !maxOpen) {
+        bounds = "a number from " + formatNumber(min) + " to " + formatNumber(max);
+    } else {
+        bounds = "a number";
+        if (hasMin)
+            bounds += (minOpen ? " > " : " >= ") + formatNumber(min);
+        if (hasMin && hasMax)
+            bounds += " and";
+        if (hasMax)
+            bounds += (maxOpen ? " < " : " <= ") + formatNumber(max);
+    }
+    if (!unit.empty())
+        bounds += " " + unit;
+    for (const std::string& word : words)
+        bounds += " or '" + word + "'";
+    if (separator != 0)
+        return "a '" + std::string(1, separator) + "'-separated list of " + bounds;
+    return bounds;
+}
+
+double NumericDomain::check(const std::string& item, const std::string& what) const
+{
+    for (const std::string& word : words)
+        if (item == word)
+            return std::numeric_limits<double>::quiet_NaN();
+    const std::optional<double> value = parseWhole(item, integer);
+    if (!value || !contains(*value)) {
+        NumericDomain single = *this;
+        single.separator = 0;
+        throw InputError(what + " must be " + single.text() + " (got '" + item + "')");
+    }
+    return *value;
+}
+
+void NumericDomain::checkValue(const std::string& value, const std::string& what) const
+{
+    for (const std::string& item : splitItems(value, separator))
+        check(item, what);
+}
+
+NumericDomain NumericDomain::orWord(std::string word) const
+{
+    NumericDomain copy = *this;
+    copy.words.push_back(std::move(word));
+    return copy;
+}
+
+NumericDomain NumericDomain::listOf(char itemSeparator) const
+{
+    NumericDomain copy = *this;
+    copy.separator = itemSeparator;
+    return copy;
+}
+
+NumericDomain numberIn(double min, double max, std::string unit)
+{
+    NumericDomain domain;
+    domain.min = min;
+    domain.max = max;
+    domain.unit = std::move(unit);
+    return domain;
+}
+
+NumericDomain positiveUpTo(double max, std::string unit)
+{
+    NumericDomain domain = numberIn(0.0, max, std::move(unit));
+    domain.minOpen = true;
+    return domain;
+}
+
+NumericDomain wholeIn(long long min, long long max)
+{
+    NumericDomain domain = numberIn(double(min), double(max));
+    domain.integer = true;
+    return domain;
+}
+
+namespace domains {
+NumericDomain gain(std::string unit)
+{
+    return numberIn(kMinGain, kMaxGain, std::move(unit));
+}
+NumericDomain mass()
+{
+    return numberIn(kMinMass, kMaxMass, "kg");
+}
+NumericDomain delay()
+{
+    return numberIn(0.0, kMaxDelay, "s");
+}
+NumericDomain padeOrder()
+{
+    return wholeIn(1, kMaxPadeOrder);
+}
+NumericDomain port()
+{
+    return wholeIn(0, 65535);
+}
+NumericDomain percent()
+{
+    return numberIn(0.0, 100.0, "%");
+}
+} // namespace domains
 
 CliArgs::CliArgs(const std::vector<std::string>& arguments, const std::vector<OptionSpec>& spec)
 {
+    for (const OptionSpec& option : spec)
+        if (option.domain)
+            m_domains.emplace(option.name, *option.domain);
     for (std::size_t i = 0; i < arguments.size(); ++i) {
         const std::string& argument = arguments[i];
         if (argument.rfind("--", 0) != 0 || argument.size() == 2) {
@@ -48,8 +209,17 @@ CliArgs::CliArgs(const std::vector<std::string>& arguments, const std::vector<Op
         auto& values = m_values[name];
         if (!values.empty() && !option->repeatable)
             throw InputError("option --" + name + " given twice");
+        if (option->domain)
+            option->domain->checkValue(value, "--" + name);
         values.push_back(value);
     }
+}
+
+const NumericDomain& CliArgs::domain(const std::string& name) const
+{
+    static const NumericDomain anyNumber;
+    const auto found = m_domains.find(name);
+    return found == m_domains.end() ? anyNumber : found->second;
 }
 
 bool CliArgs::has(const std::string& name) const
@@ -121,7 +291,10 @@ std::string usageText(const std::string& command, const std::string& synopsis,
             left.resize(28, ' ');
         else
             left += "  ";
-        text << left << option.help << "\n";
+        text << left << option.help;
+        if (option.domain)
+            text << " [" << option.domain->text() << "]";
+        text << "\n";
     }
     return text.str();
 }

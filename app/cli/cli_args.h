@@ -1,12 +1,65 @@
 #pragma once
 /// \file Command-line options of one subcommand: `--name value`, `--name=value`, `--flag`.
+/// A numeric option declares its domain (NumericDomain); CliArgs checks every given value
+/// against it before any work starts, and usageText() shows it.
 #include <cstdint>
+#include <limits>
 #include <map>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
 namespace ardrone::cli {
+
+/// The values of a numeric option: finite numbers (whole numbers when `integer`) from `min` to
+/// `max`, each bound excluded when its `...Open` is set; `words` are accepted as they are (e.g.
+/// "exact"); a non-zero `separator` makes the value a list whose every item is in the domain.
+struct NumericDomain {
+    double min = std::numeric_limits<double>::lowest();
+    double max = std::numeric_limits<double>::max();
+    bool minOpen = false;
+    bool maxOpen = false;
+    bool integer = false;
+    std::string unit;
+    std::vector<std::string> words;
+    char separator = 0;
+
+    bool contains(double value) const;
+    /// "a number > 0 and <= 1e+04 kg", "1..10 or 'exact'", "a list of ..."
+    std::string text() const;
+    /// Throws InputError "<what> must be <text()> (got <item>)" unless `item` is in the domain;
+    /// returns the number (NaN for one of `words`).
+    double check(const std::string& item, const std::string& what) const;
+    /// check() for every item of the value.
+    void checkValue(const std::string& value, const std::string& what) const;
+
+    NumericDomain orWord(std::string word) const;
+    NumericDomain listOf(char itemSeparator) const;
+};
+
+/// [min, max] with a unit.
+NumericDomain numberIn(double min, double max, std::string unit = {});
+/// (0, max] with a unit.
+NumericDomain positiveUpTo(double max, std::string unit = {});
+/// Whole numbers min..max.
+NumericDomain wholeIn(long long min, long long max);
+
+/// Domains shared by the lab's commands (stated in every --help that uses them).
+namespace domains {
+constexpr double kMaxGain = 1e4; ///< k_p, k_d, K: [1e-6, 1e4]
+constexpr double kMinGain = 1e-6;
+constexpr double kMinMass = 1e-3;  ///< [kg]
+constexpr double kMaxMass = 1e3;   ///< [kg]
+constexpr double kMaxDelay = 10.0; ///< loop delay [s]
+constexpr int kMaxPadeOrder = 10;
+NumericDomain gain(std::string unit = {});
+NumericDomain mass();
+NumericDomain delay();
+NumericDomain padeOrder();
+NumericDomain port();
+NumericDomain percent();
+} // namespace domains
 
 struct OptionSpec {
     std::string name;       ///< without the leading dashes
@@ -14,25 +67,33 @@ struct OptionSpec {
     std::string help;       ///< one line for the usage text
     bool takesValue = true; ///< false: a flag
     bool repeatable = false;
+    std::optional<NumericDomain> domain; ///< numeric options: checked by CliArgs
 };
 
 /// `--name VALUE`.
 inline OptionSpec valueOption(std::string name, std::string valueName, std::string help)
 {
-    return {std::move(name), std::move(valueName), std::move(help), true, false};
+    return {std::move(name), std::move(valueName), std::move(help), true, false, std::nullopt};
+}
+/// `--name NUMBER` in `domain`.
+inline OptionSpec numberOption(std::string name, std::string valueName, std::string help,
+                               NumericDomain domain)
+{
+    return {std::move(name), std::move(valueName), std::move(help), true, false, std::move(domain)};
 }
 /// `--name VALUE`, may be given several times.
 inline OptionSpec repeatedOption(std::string name, std::string valueName, std::string help)
 {
-    return {std::move(name), std::move(valueName), std::move(help), true, true};
+    return {std::move(name), std::move(valueName), std::move(help), true, true, std::nullopt};
 }
 /// `--name` without a value.
 inline OptionSpec flagOption(std::string name, std::string help)
 {
-    return {std::move(name), {}, std::move(help), false, false};
+    return {std::move(name), {}, std::move(help), false, false, std::nullopt};
 }
 
-/// Parsed options; every accessor that converts throws InputError naming the option.
+/// Parsed options; every value of a numeric option is checked against its domain on
+/// construction; every accessor that converts throws InputError naming the option.
 class CliArgs {
 public:
     CliArgs(const std::vector<std::string>& arguments, const std::vector<OptionSpec>& spec);
@@ -45,9 +106,12 @@ public:
     /// A UDP/TCP port 0..65535 (InputError naming the option otherwise).
     std::uint16_t port(const std::string& name, int fallback) const;
     const std::vector<std::string>& positional() const { return m_positional; }
+    /// The declared domain of a numeric option (e.g. to check a value given elsewhere).
+    const NumericDomain& domain(const std::string& name) const;
 
 private:
     std::map<std::string, std::vector<std::string>> m_values;
+    std::map<std::string, NumericDomain> m_domains;
     std::vector<std::string> m_positional;
 };
 
@@ -55,7 +119,7 @@ private:
 double parseNumber(const std::string& text, const std::string& what);
 int parseInteger(const std::string& text, const std::string& what);
 
-/// Usage text: "usage: ardrone-lab NAME ...", then one line per option.
+/// Usage text: "usage: ardrone-lab NAME ...", then one line per option (with its domain).
 std::string usageText(const std::string& command, const std::string& synopsis,
                       const std::vector<OptionSpec>& spec);
 

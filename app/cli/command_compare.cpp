@@ -15,6 +15,13 @@ namespace ardrone::cli {
 
 namespace {
 
+NumericDomain settlingDomain()
+{
+    NumericDomain domain = positiveUpTo(1.0);
+    domain.maxOpen = true;
+    return domain;
+}
+
 std::string metricsLine(const char* label, const experiment::ResponseMetrics& m)
 {
     std::string line = label;
@@ -54,9 +61,6 @@ int run(const CliArgs& args, std::ostream& out, std::ostream&)
     if (args.has("window"))
         options.window = io::parseWindowText(args.text("window"), "--window");
     options.settlingThreshold = args.number("settling", experiment::kDefaultSettlingThreshold);
-    if (!(options.settlingThreshold > 0.0 && options.settlingThreshold < 1.0))
-        throw InputError("--settling: must be between 0 and 1 (got " +
-                         formatNumber(options.settlingThreshold) + ")");
 
     const experiment::FlightComparison comparison =
         experiment::compareWithFlight(flight, experiment, options);
@@ -104,15 +108,17 @@ const Command compareCommand = {
     "--data FILE.mat [--kp K] [--steps T:A,...] [--window A:B] [--json]",
     {
         valueOption("data", "FILE.mat", "flight record (Simulink Structure With Time)"),
-        valueOption("kp", "K",
-                    "proportional gain (default: from a file name height_step_<kp>_<step2>)"),
+        numberOption("kp", "K",
+                     "proportional gain (default: from a file name height_step_<kp>_<step2>)",
+                     domains::gain()),
         valueOption("steps", "T:A,...",
                     "cumulative reference steps, time [s] : amplitude [m] (default: from the "
                     "file name, 5:1,15:<step2>)"),
         valueOption("window", "A:B",
                     "comparison window [s] (default: 0.2 s before the second step to 0.2 s "
                     "before the landing)"),
-        valueOption("settling", "F", "settling band, fraction of the step (default 0.05)"),
+        numberOption("settling", "F", "settling band, fraction of the step (default 0.05)",
+                     settlingDomain()),
         flagOption("json", "print fit_percent, rmse, airborne, landing, window and the metrics of "
                            "flight, simulation and theory as JSON"),
     },

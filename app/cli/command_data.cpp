@@ -280,8 +280,10 @@ const Command dataCommand = {
      flagOption("v73", "with --export-mat: write MAT v7.3 (HDF5) instead of v5"),
      valueOption("time", "VAR[:COL]", "other layouts: the time variable or matrix column"),
      valueOption("height", "VAR[:COL]", "other layouts: the height [m], e.g. log.h or data:9"),
-     valueOption("sample-time", "S", "other layouts without time: time = k * S seconds"),
-     valueOption("step-time", "S", "time of the second reference step [s] (default 15)"),
+     numberOption("sample-time", "S", "other layouts without time: time = k * S seconds",
+                  numberIn(1e-6, 1e3, "s")),
+     numberOption("step-time", "S", "time of the second reference step [s] (default 15)",
+                  numberIn(0.0, 1e6, "s")),
      valueOption("window", "A:B", "check a user identification window [s] against the flight")},
     &run};
 

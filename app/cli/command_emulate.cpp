@@ -19,32 +19,19 @@ void quitOnSignal(int)
     QCoreApplication::quit();
 }
 
-double percentOption(const CliArgs& args, const std::string& name, double fallback = 0.0)
-{
-    const double value = args.number(name, fallback);
-    if (value < 0.0 || value > 100.0)
-        throw InputError("--" + name + ": " + std::to_string(value) +
-                         " is not a percentage 0..100");
-    return value;
-}
+/// [s]: about 11.6 days, longer than any emulated flight.
+constexpr double kMaxSeconds = 1e6;
 
-/// A time in seconds, >= 0 when given; `fallback` (< 0: never) when absent.
+/// A time in seconds (domain-checked) when given; `fallback` (< 0: never) when absent.
 double timeOption(const CliArgs& args, const std::string& name, double fallback)
 {
-    if (!args.has(name))
-        return fallback;
-    const double value = args.number(name, fallback);
-    if (!(value >= 0.0) || !std::isfinite(value))
-        throw InputError("--" + name + ": " + std::to_string(value) + " s must be >= 0");
-    return value;
+    return args.has(name) ? args.number(name, fallback) : fallback;
 }
 
 void readBatteryOptions(const CliArgs& args, emulator::EmulatorConfig& drone)
 {
-    drone.initialBattery = percentOption(args, "battery", drone.initialBattery);
+    drone.initialBattery = args.number("battery", drone.initialBattery);
     const double drain = args.number("battery-drain", drone.batteryDrainFlying);
-    if (!(drain >= 0.0 && drain <= 100.0))
-        throw InputError("--battery-drain: " + std::to_string(drain) + " %/s is outside 0..100");
     // The idle drain keeps its default ratio to the flying drain.
     const emulator::EmulatorConfig defaults;
     drone.batteryDrainIdle = drain * defaults.batteryDrainIdle / defaults.batteryDrainFlying;
@@ -60,19 +47,14 @@ int run(const CliArgs& args, std::ostream& out, std::ostream&)
         throw InputError("--bind: '" + bind + "' is not an IP address");
     config.navdataPort = args.port("navdata-port", protocol::kNavdataPort);
     config.atPort = args.port("at-port", protocol::kAtPort);
-    config.lossPercent = percentOption(args, "loss");
-    config.corruptPercent = percentOption(args, "corrupt");
-    const double latency = args.number("latency", 0.0);
-    if (latency < 0.0 || latency > 10000.0)
-        throw InputError("--latency: " + std::to_string(latency) + " ms is outside 0..10000");
-    config.latencyMs = int(latency);
+    config.lossPercent = args.number("loss", 0.0);
+    config.corruptPercent = args.number("corrupt", 0.0);
+    config.latencyMs = int(args.number("latency", 0.0));
     config.silentAfter = timeOption(args, "silent-after", -1.0);
     config.rebootAfter = timeOption(args, "reboot-after", -1.0);
     readBatteryOptions(args, config.drone);
     config.seed = unsigned(args.integer("seed", 1));
     const double duration = args.number("duration", 0.0);
-    if (duration < 0.0)
-        throw InputError("--duration must be >= 0 s (0: run until interrupted)");
 
     int argc = 1;
     char name[] = "ardrone-lab";
@@ -101,19 +83,26 @@ const Command emulateCommand = {
     "[--bind ADDR] [--navdata-port P] [--at-port P] [--loss PCT] [--latency MS] "
     "[--reboot-after S] [--battery PCT] [--battery-drain PCT_PER_S]",
     {valueOption("bind", "ADDR", "address to listen on (default 127.0.0.1)"),
-     valueOption("navdata-port", "P", "navdata UDP port (default 5554)"),
-     valueOption("at-port", "P", "AT command UDP port (default 5556)"),
-     valueOption("loss", "PCT", "drop this percentage of navdata packets"),
-     valueOption("latency", "MS", "delay every navdata packet by MS milliseconds"),
-     valueOption("corrupt", "PCT", "send this percentage of packets with a wrong checksum"),
-     valueOption("silent-after", "S", "stop sending navdata after S seconds"),
-     valueOption("reboot-after", "S", "power-cycle the drone after S seconds (lands, bootstrap)"),
-     valueOption("battery", "PCT", "initial battery level (default 100)"),
-     valueOption("battery-drain", "PCT_PER_S",
-                 "battery drain in flight (default 0.1 %/s); below 20 % no take-off, at 10 % "
-                 "the drone lands"),
-     valueOption("seed", "N", "seed of the loss and corruption draws (default 1)"),
-     valueOption("duration", "S", "stop after S seconds (default: until Ctrl-C)")},
+     numberOption("navdata-port", "P", "navdata UDP port (default 5554)", domains::port()),
+     numberOption("at-port", "P", "AT command UDP port (default 5556)", domains::port()),
+     numberOption("loss", "PCT", "drop this percentage of navdata packets", domains::percent()),
+     numberOption("latency", "MS", "delay every navdata packet by MS milliseconds",
+                  numberIn(0.0, 10000.0, "ms")),
+     numberOption("corrupt", "PCT", "send this percentage of packets with a wrong checksum",
+                  domains::percent()),
+     numberOption("silent-after", "S", "stop sending navdata after S seconds",
+                  numberIn(0.0, kMaxSeconds, "s")),
+     numberOption("reboot-after", "S", "power-cycle the drone after S seconds (lands, bootstrap)",
+                  numberIn(0.0, kMaxSeconds, "s")),
+     numberOption("battery", "PCT", "initial battery level (default 100)", domains::percent()),
+     numberOption("battery-drain", "PCT_PER_S",
+                  "battery drain in flight (default 0.1 %/s); below 20 % no take-off, at 10 % "
+                  "the drone lands",
+                  numberIn(0.0, 100.0, "%/s")),
+     numberOption("seed", "N", "seed of the loss and corruption draws (default 1)",
+                  wholeIn(0, 1000000000)),
+     numberOption("duration", "S", "stop after S seconds (default 0: until Ctrl-C)",
+                  numberIn(0.0, kMaxSeconds, "s"))},
     &run};
 
 } // namespace ardrone::cli

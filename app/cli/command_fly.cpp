@@ -24,6 +24,10 @@ namespace ardrone::cli {
 
 namespace {
 
+constexpr double kMaxFlightSeconds = 600.0; ///< [s], longer than a battery
+constexpr double kMaxFlightHeight = 10.0;   ///< [m], an indoor lab
+constexpr double kMaxConnectSeconds = 300.0;
+
 std::atomic<bool> g_interrupted{false};
 
 void onInterrupt(int)
@@ -68,8 +72,6 @@ FlyOptions parseOptions(const CliArgs& args)
     controller.limits.maxCommand = args.number("max-command", controller.limits.maxCommand);
     options.plan.recordingBase = args.text("record");
     options.connectTimeout = args.number("connect-timeout", options.connectTimeout);
-    if (!(options.connectTimeout > 0.0))
-        throw InputError("--connect-timeout must be > 0 s");
     options.json = args.has("json");
     live::validate(controller);
     return options;
@@ -208,17 +210,22 @@ const Command flyCommand = {
     "fly a height experiment on a drone (or the emulator) headless and record it",
     "--kp K --steps T:H,... --record BASE [--address ADDR] [--duration S] [--json]",
     {valueOption("address", "ADDR", "the drone's address (default 192.168.1.1)"),
-     valueOption("navdata-port", "P", "the drone's navdata UDP port (default 5554)"),
-     valueOption("at-port", "P", "the drone's AT command UDP port (default 5556)"),
-     valueOption("kp", "K", "proportional gain k_p (required)"),
+     numberOption("navdata-port", "P", "the drone's navdata UDP port (default 5554)",
+                  domains::port()),
+     numberOption("at-port", "P", "the drone's AT command UDP port (default 5556)",
+                  domains::port()),
+     numberOption("kp", "K", "proportional gain k_p (required)", domains::gain()),
      valueOption("steps", "T:H,...", "first step absolute, then cumulative, e.g. 5:1.0,15:0.25"),
-     valueOption("duration", "S", "experiment length after take-off (default 30 s)"),
-     valueOption("max-height", "M", "abort and land above this height (default 2.5 m)"),
-     valueOption("max-command", "C", "limit of |gaz| (default 1)"),
+     numberOption("duration", "S", "experiment length after take-off (default 30 s)",
+                  positiveUpTo(kMaxFlightSeconds, "s")),
+     numberOption("max-height", "M", "abort and land above this height (default 2.5 m)",
+                  positiveUpTo(kMaxFlightHeight, "m")),
+     numberOption("max-command", "C", "limit of |gaz| (default 1)", positiveUpTo(1.0)),
      valueOption("record", "BASE",
                  "writes BASE.mat, BASE.csv, BASE-navdata.csv, "
                  "BASE-ticks.csv, BASE-timing.json (required)"),
-     valueOption("connect-timeout", "S", "give up without navdata after S s (default 5)"),
+     numberOption("connect-timeout", "S", "give up without navdata after S s (default 5)",
+                  positiveUpTo(kMaxConnectSeconds, "s")),
      flagOption("json", "print the summary as JSON (progress goes to stderr)")},
     &run};
 

@@ -20,6 +20,9 @@ namespace {
 
 using nlohmann::json;
 
+/// [s]: the delay search and the simulation's delay buffer grow with it.
+constexpr double kMaxEstimatedDelay = 5.0;
+
 /// One --data argument: FILE[:kp=K][:steps=T:A,...][:window=A:B|auto].
 struct DataSpec {
     std::string path;
@@ -28,7 +31,7 @@ struct DataSpec {
     std::optional<std::string> window;
 };
 
-DataSpec parseDataSpec(const std::string& text)
+DataSpec parseDataSpec(const std::string& text, const NumericDomain& kpDomain)
 {
     static const std::vector<std::string> keys = {":kp=", ":steps=", ":window="};
     std::vector<std::pair<std::size_t, std::string>> marks;
@@ -51,7 +54,7 @@ DataSpec parseDataSpec(const std::string& text)
         const std::string value = text.substr(begin, end - begin);
         const std::string& key = marks[i].second;
         if (key == ":kp=")
-            spec.kp = parseNumber(value, "--data " + spec.path + ": kp");
+            spec.kp = kpDomain.check(value, "--data " + spec.path + ": kp");
         else if (key == ":steps=")
             spec.steps = experiment::parseSteps(value, "--data " + spec.path + ": steps");
         else
@@ -199,6 +202,7 @@ json resultJson(const ident::IdentificationResult& result,
         out["cross_validation"] = folds;
     }
     out["summary"] = result.summary;
+    out["warnings"] = result.warnings;
     return out;
 }
 
@@ -214,11 +218,7 @@ int run(const CliArgs& args, std::ostream& out, std::ostream&)
     request.structure = ident::parseStructure(args.text("structure"));
     request.crossValidate = args.has("crossval");
     request.mass = args.number("mass", model::defaultParameters().mass);
-    if (!(request.mass > 0.0))
-        throw InputError("--mass: must be > 0 kg (got " + formatNumber(request.mass) + ")");
     request.maxDelay = args.number("max-delay", ident::kDefaultMaxDelay);
-    if (!(request.maxDelay > 0.0))
-        throw InputError("--max-delay: must be > 0 s (got " + formatNumber(request.maxDelay) + ")");
 
     std::vector<std::string> windows;
     if (args.has("window")) {
@@ -229,7 +229,7 @@ int run(const CliArgs& args, std::ostream& out, std::ostream&)
                 std::to_string(data.size()) + "), comma separated");
     }
     for (std::size_t i = 0; i < data.size(); ++i) {
-        const DataSpec spec = parseDataSpec(data[i]);
+        const DataSpec spec = parseDataSpec(data[i], domains::gain());
         std::string window = windows.empty() ? "auto" : windows[windows.size() == 1 ? 0 : i];
         if (spec.window)
             window = *spec.window;
@@ -259,6 +259,8 @@ int run(const CliArgs& args, std::ostream& out, std::ostream&)
             out << "param      " << p.name << " = " << formatNumber(p.value, 5) << " +- "
                 << formatNumber(p.std, 2) << " " << p.unit << "\n";
     out << "summary    " << result.summary << "\n";
+    for (const std::string& warning : result.warnings)
+        out << "warning    " << warning << "\n";
     return 0;
 }
 
@@ -280,8 +282,10 @@ const Command identifyCommand = {
                     "identification window [s] for all flights, or one per flight comma separated "
                     "(default auto: 0.2 s before the last step to 0.2 s before the landing)"),
         flagOption("crossval", "leave-one-flight-out cross-validation (grey-box structures)"),
-        valueOption("mass", "M", "drone mass [kg] for k_d = (k_d/m) m (default: the model's)"),
-        valueOption("max-delay", "D", "upper bound of an estimated delay [s] (default 1)"),
+        numberOption("mass", "M", "drone mass [kg] for k_d = (k_d/m) m (default: the model's)",
+                     domains::mass()),
+        numberOption("max-delay", "D", "upper bound of an estimated delay [s] (default 1)",
+                     positiveUpTo(kMaxEstimatedDelay, "s")),
         flagOption("json", "print fit_percent, model, closed-loop poles, residual analysis and "
                            "validation_fit_percent as JSON"),
     },

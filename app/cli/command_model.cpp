@@ -37,7 +37,7 @@ Eigen::Vector3d parsePosition(const std::string& text)
     while (std::getline(stream, item, ',')) {
         if (count == 3)
             throw InputError("--p0 needs three numbers X,Y,Z (got '" + text + "')");
-        position(count++) = parseNumber(item, "--p0");
+        position(count++) = parseNumber(item, "--p0"); // each in the option's domain
     }
     if (count != 3)
         throw InputError("--p0 needs three numbers X,Y,Z (got '" + text + "')");
@@ -206,8 +206,10 @@ const Command modelCommand = {
     "[--config plus|x] [--params FILE] [--psi0 RAD] [--p0 X,Y,Z] [--state x|x1] [--json]",
     {valueOption("config", "plus|x", "rotor layout (default: the parameter file's, x)"),
      valueOption("params", "FILE", "parameter file (default data/ardrone2-indoor-hull.json)"),
-     valueOption("psi0", "RAD", "hover yaw psi0 [rad] (default 0)"),
-     valueOption("p0", "X,Y,Z", "hover position p0 in NED [m] (default 0,0,0)"),
+     numberOption("psi0", "RAD", "hover yaw psi0 [rad] (default 0)",
+                  numberIn(-100.0, 100.0, "rad")),
+     numberOption("p0", "X,Y,Z", "hover position p0 in NED [m] (default 0,0,0)",
+                  numberIn(-1e4, 1e4, "m").listOf(',')),
      valueOption("state", "x|x1", "state vector: x (body-frame position) or x1 (inertial)"),
      flagOption("json", "print one JSON object instead of the text summary")},
     &run};

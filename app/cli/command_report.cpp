@@ -53,9 +53,6 @@ int run(const CliArgs& args, std::ostream& out, std::ostream&)
         args.text("structure", request.options.identificationStructure);
     request.options.identification = !args.has("no-ident");
     request.options.authors = args.text("authors");
-    if (args.has("kd") && !(request.options.kd > 0.0))
-        throw InputError("--kd must be a positive number (got " + formatNumber(request.options.kd) +
-                         ")");
     if (request.flightDataDir.empty())
         throw InputError("--data: the folder name is empty");
 
@@ -82,9 +79,12 @@ const Command reportCommand = {
     {valueOption("data", "DIR", "folder with the Table 1 flights height_step_*.mat"),
      valueOption("out", "DIR", "output folder (report.pdf, figures/, tables/, report.json)"),
      valueOption("params", "FILE", "parameter file (default data/ardrone2-indoor-hull.json)"),
-     valueOption("kp", "K", "k_p of the schemes' closed loops in 2.10 (default 1)"),
-     valueOption("kd", "KD", "k_d of scheme 1 [N s/m] (default m x 5.81998 1/s)"),
-     valueOption("pade", "N", "Pade order of the kit loop's delay, 1..10 (default 3)"),
+     numberOption("kp", "K", "k_p of the schemes' closed loops in 2.10 (default 1)",
+                  domains::gain()),
+     numberOption("kd", "KD", "k_d of scheme 1 [N s/m] (default m x 5.81998 1/s)",
+                  domains::gain("N s/m")),
+     numberOption("pade", "N", "Pade order of the kit loop's delay (default 3)",
+                  domains::padeOrder()),
      valueOption("structure", "S",
                  "identification structure of 3.3: inner-loop[:zero][,limit], scheme1, "
                  "tf:NP,NZ[,delay] (default inner-loop)"),

@@ -19,29 +19,16 @@ namespace {
 constexpr int kDefaultPoints = 400;
 constexpr double kDefaultKitKMax = 20.0;    ///< beyond the kit's stability limit (~5.7)
 constexpr double kBreakawayMultiple = 10.0; ///< scheme loci: default k_max = 10 x breakaway gain
-constexpr int kMaxPade = 10;
 
-double positive(const CliArgs& args, const std::string& name, double fallback)
-{
-    const double value = args.number(name, fallback);
-    if (!(std::isfinite(value) && value > 0.0))
-        throw InputError("--" + name + " must be a number > 0 (got " + formatNumber(value) + ")");
-    return value;
-}
+constexpr int kMaxPoints = 20000; ///< bounds the locus' work and memory (~0.1 MB per 1000)
+constexpr double kMaxKMax = 1e9;
 
-/// --pade N|exact -> 1..10, or 0 for exact.
+/// --pade N|exact -> 1..10 (domain-checked), or 0 for exact.
 int padeOrder(const CliArgs& args, int fallback)
 {
     if (!args.has("pade"))
         return fallback;
-    const std::string text = args.text("pade");
-    if (text == "exact")
-        return 0;
-    const int order = parseInteger(text, "--pade");
-    if (order < 1 || order > kMaxPade)
-        throw InputError("--pade must be 1.." + std::to_string(kMaxPade) + " or 'exact' (got " +
-                         text + ")");
-    return order;
+    return args.text("pade") == "exact" ? 0 : args.integer("pade", fallback);
 }
 
 std::vector<int> compareOrders(const CliArgs& args)
@@ -49,13 +36,8 @@ std::vector<int> compareOrders(const CliArgs& args)
     std::vector<int> orders;
     std::stringstream list(args.text("compare", "1,2,3,5"));
     std::string item;
-    while (std::getline(list, item, ',')) {
-        const int order = parseInteger(item, "--compare");
-        if (order < 1 || order > kMaxPade)
-            throw InputError("--compare: Pade orders must be 1.." + std::to_string(kMaxPade) +
-                             " (got " + item + ")");
-        orders.push_back(order);
-    }
+    while (std::getline(list, item, ','))
+        orders.push_back(parseInteger(item, "--compare")); // 1..10 by the option's domain
     return orders;
 }
 
@@ -69,9 +51,9 @@ int run(const CliArgs& args, std::ostream& out, std::ostream&)
     if (!args.has("loop"))
         throw InputError("--loop is required (scheme1, scheme2 or kit)");
     const height::LoopKind kind = height::parseLoopKind(args.text("loop"));
-    const double mass = positive(args, "m", height::defaultMass());
-    const double kd = positive(args, "kd", height::defaultInnerGain(mass));
-    const double kpFixed = positive(args, "kp", 1.0);
+    const double mass = args.number("m", height::defaultMass());
+    const double kd = args.number("kd", height::defaultInnerGain(mass));
+    const double kpFixed = args.number("kp", 1.0);
     const std::string gainText = args.text("gain", "kp");
     if (gainText != "kp" && gainText != "kd")
         throw InputError("--gain must be kp or kd (got " + gainText + ")");
@@ -80,12 +62,8 @@ int run(const CliArgs& args, std::ostream& out, std::ostream&)
         throw InputError("--gain kd: the kit loop has no k_d (its inner loop is ssH)");
     const double delay =
         args.number("delay", kind == height::LoopKind::Kit ? height::kKitDelay : 0.0);
-    if (!(std::isfinite(delay) && delay >= 0.0))
-        throw InputError("--delay must be a number >= 0 s (got " + formatNumber(delay) + ")");
     const int order = padeOrder(args, height::kDefaultPadeOrder);
     const int points = args.integer("points", kDefaultPoints);
-    if (points < 2)
-        throw InputError("--points must be at least 2 (got " + std::to_string(points) + ")");
     const rlocus::LocusSign sign =
         args.has("negative") ? rlocus::LocusSign::Negative : rlocus::LocusSign::Positive;
 
@@ -111,7 +89,7 @@ int run(const CliArgs& args, std::ostream& out, std::ostream&)
         loop.description = "kit loop k_p ssH (devkit.md)";
         break;
     }
-    const double kMax = positive(args, "kmax", defaultKMax);
+    const double kMax = args.number("kmax", defaultKMax);
 
     nlohmann::json j;
     j["loop"] = height::loopName(kind);
@@ -207,15 +185,21 @@ const Command rlocusCommand = {
     {
         valueOption("loop", "LOOP", "scheme1 (Fig. 2), scheme2 (Fig. 3) or kit (k_p ssH)"),
         valueOption("gain", "kp|kd", "the varied gain (schemes; default kp)"),
-        valueOption("kd", "D",
-                    "fixed k_d [N s/m] when k_p varies (default m * 5.81998, ssH's lag)"),
-        valueOption("kp", "K", "fixed k_p when k_d varies (default 1)"),
-        valueOption("m", "M", "mass [kg] (default: the model's parameter file, 0.42)"),
-        valueOption("delay", "S", "loop delay [s] (default 0.26 for kit, 0 for the schemes)"),
-        valueOption("pade", "N|exact", "the delay as Pade(N), N = 1..10 (default 3), or exact"),
-        valueOption("compare", "N,N,...", "with --pade exact: Pade orders to compare (1,2,3,5)"),
-        valueOption("kmax", "K", "largest gain (default 20 for kit, 10x the breakaway gain)"),
-        valueOption("points", "N", "at least N gains (default 400)"),
+        numberOption("kd", "D",
+                     "fixed k_d [N s/m] when k_p varies (default m * 5.81998, ssH's lag)",
+                     domains::gain("N s/m")),
+        numberOption("kp", "K", "fixed k_p when k_d varies (default 1)", domains::gain()),
+        numberOption("m", "M", "mass [kg] (default: the model's parameter file, 0.42)",
+                     domains::mass()),
+        numberOption("delay", "S", "loop delay [s] (default 0.26 for kit, 0 for the schemes)",
+                     domains::delay()),
+        numberOption("pade", "N|exact", "the delay as Pade(N) (default 3), or exact",
+                     domains::padeOrder().orWord("exact")),
+        numberOption("compare", "N,N,...", "with --pade exact: Pade orders to compare (1,2,3,5)",
+                     domains::padeOrder().listOf(',')),
+        numberOption("kmax", "K", "largest gain (default 20 for kit, 10x the breakaway gain)",
+                     positiveUpTo(kMaxKMax)),
+        numberOption("points", "N", "at least N gains (default 400)", wholeIn(2, kMaxPoints)),
         flagOption("negative", "0-degree locus (positive feedback)"),
         flagOption("json", "print JSON"),
     },

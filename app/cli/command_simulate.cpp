@@ -18,6 +18,9 @@ namespace ardrone::cli {
 
 namespace {
 
+/// [s]: 2 hours of the kit's 0.005 s plant step are 1.44e6 samples.
+constexpr double kMaxDuration = 7200.0;
+
 sim::PlantSolver parseSolver(const std::string& text)
 {
     if (text == "euler" || text == "ode1")
@@ -83,11 +86,8 @@ int run(const CliArgs& args, std::ostream& out, std::ostream&)
 {
     sim::HoverExperiment experiment;
     if (args.has("table1")) {
-        const int row = args.integer("table1", 1);
+        const int row = args.integer("table1", 1); // 1..4 by the option's domain
         const auto& rows = experiment::table1();
-        if (row < 1 || row > int(rows.size()))
-            throw InputError("--table1: row must be 1.." + std::to_string(rows.size()) + " (got " +
-                             std::to_string(row) + ")");
         experiment = experiment::table1Experiment(rows[std::size_t(row - 1)]);
     } else if (!args.has("kp")) {
         throw InputError("--kp is required (or --table1 ROW)");
@@ -203,21 +203,29 @@ const Command simulateCommand = {
         valueOption("plant", "KIND",
                     "kit (ssH, default), scheme1 (Fig. 2 inner loop), scheme2 (Fig. 3, PD "
                     "controller), nonlinear (12-state model + onboard speed loop)"),
-        valueOption("kp", "K", "proportional gain k_p [(m/s)/m; N/m for scheme2]"),
-        valueOption("kd", "D",
-                    "inner-loop gain k_d [N s/m] (scheme1, nonlinear: k_d/m sets the loop "
-                    "pole; scheme2: derivative gain); default 5.82 1/s x m"),
-        valueOption("m", "M", "mass m [kg] (default: model parameters, 0.42)"),
-        valueOption("velocity-gain", "G",
-                    "command scale g_v [m/s per unit] (scheme1 default 1, nonlinear 0.885)"),
+        numberOption("kp", "K", "proportional gain k_p [(m/s)/m; N/m for scheme2]",
+                     cli::domains::gain()),
+        numberOption("kd", "D",
+                     "inner-loop gain k_d [N s/m] (scheme1, nonlinear: k_d/m sets the loop "
+                     "pole; scheme2: derivative gain); default 5.82 1/s x m",
+                     cli::domains::gain("N s/m")),
+        numberOption("m", "M", "mass m [kg] (default: model parameters, 0.42)",
+                     cli::domains::mass()),
+        numberOption("velocity-gain", "G",
+                     "command scale g_v [m/s per unit] (scheme1 default 1, nonlinear 0.885)",
+                     numberIn(1e-3, 1e3, "m/s")),
         valueOption("steps", "T:A,...",
                     "cumulative reference steps, time [s] : amplitude [m] (default: Table 1 "
-                    "row of k_p)"),
-        valueOption("table1", "ROW", "Table 1 preset 1..4 (k_p 0.5, 1.0, 2.4, 3.2)"),
-        valueOption("duration", "S", "simulated time [s] (default 30)"),
-        valueOption("delay", "S", "transport delay [s] (default 0.26 = 4 Ts)"),
-        valueOption("saturation", "L", "command limit |w| <= L (default 1; 0: none)"),
-        valueOption("initial-height", "H", "initial height and reference [m] (default 0)"),
+                    "row of k_p), each within --duration"),
+        numberOption("table1", "ROW", "Table 1 preset (k_p 0.5, 1.0, 2.4, 3.2)", wholeIn(1, 4)),
+        numberOption("duration", "S", "simulated time [s] (default 30)",
+                     positiveUpTo(kMaxDuration, "s")),
+        numberOption("delay", "S", "transport delay [s] (default 0.26 = 4 Ts)",
+                     cli::domains::delay()),
+        numberOption("saturation", "L", "command limit |w| <= L (default 1; 0: none)",
+                     numberIn(0.0, 1e3)),
+        numberOption("initial-height", "H", "initial height and reference [m] (default 0)",
+                     numberIn(-1e3, 1e3, "m")),
         valueOption("solver", "NAME", "plant integration: euler (kit's ode1, default), rk4, exact"),
         flagOption("no-rate-transition-delay",
                    "drop the kit's one-period rate-transition delay (loop delay 0.26 s)"),

@@ -18,19 +18,11 @@ namespace ardrone::cli {
 namespace {
 
 constexpr double kDefaultDt = 0.005; ///< [s], the kit's plant step simDT
-constexpr int kMaxPade = 10;
-constexpr double kMaxSamples = 5e6; ///< duration/dt bound
+constexpr double kMaxSamples = 5e6;  ///< duration/dt bound
+constexpr double kMaxDuration = 1e4; ///< [s]
 /// Automatic window with --exact-delay: this many times the stand-in's settling time [s].
 constexpr double kExactWindowSettlingTimes = 3.0;
 constexpr double kFallbackWindow = 30.0; ///< [s], for a response that never settles
-
-double positive(const CliArgs& args, const std::string& name, double fallback)
-{
-    const double value = args.number(name, fallback);
-    if (!(std::isfinite(value) && value > 0.0))
-        throw InputError("--" + name + " must be a number > 0 (got " + formatNumber(value) + ")");
-    return value;
-}
 
 nlohmann::json complexList(const std::vector<lti::Complex>& values)
 {
@@ -60,24 +52,17 @@ int run(const CliArgs& args, std::ostream& out, std::ostream&)
         throw InputError("--kp is required");
     height::HeightLoopConfig config;
     config.loop = height::parseLoopKind(args.text("loop"));
-    config.kp = positive(args, "kp", 1.0);
-    config.mass = positive(args, "m", height::defaultMass());
-    config.kd = positive(args, "kd", height::defaultInnerGain(config.mass));
+    config.kp = args.number("kp", 1.0);
+    config.mass = args.number("m", height::defaultMass());
+    config.kd = args.number("kd", height::defaultInnerGain(config.mass));
     config.delay =
         args.number("delay", config.loop == height::LoopKind::Kit ? height::kKitDelay : 0.0);
-    if (!(std::isfinite(config.delay) && config.delay >= 0.0))
-        throw InputError("--delay must be a number >= 0 s (got " + formatNumber(config.delay) +
-                         ")");
     config.padeOrder = args.integer("pade", height::kDefaultPadeOrder);
-    if (config.padeOrder < 1 || config.padeOrder > kMaxPade)
-        throw InputError("--pade must be 1.." + std::to_string(kMaxPade) + " (got " +
-                         std::to_string(config.padeOrder) + ")");
     const double duration = args.number("duration", 0.0);
-    if (!(std::isfinite(duration) && duration >= 0.0))
-        throw InputError("--duration must be a number >= 0 s (0 = automatic)");
-    const double dt = positive(args, "dt", kDefaultDt);
+    const double dt = args.number("dt", kDefaultDt);
     if (duration > 0.0 && duration / dt > kMaxSamples)
-        throw InputError("--duration / --dt gives more than 5e6 samples");
+        throw InputError("--duration / --dt must be <= " + formatNumber(kMaxSamples) +
+                         " samples (got " + formatNumber(duration / dt) + ")");
 
     const bool exact = args.has("exact-delay");
     if (exact && !(config.delay > 0.0))
@@ -176,14 +161,19 @@ const Command stepCommand = {
     "--loop scheme1|scheme2|kit --kp K [options] [--json]",
     {
         valueOption("loop", "LOOP", "scheme1 (Fig. 2), scheme2 (Fig. 3) or kit (k_p ssH)"),
-        valueOption("kp", "K", "proportional gain k_p (required)"),
-        valueOption("kd", "D", "k_d [N s/m] of the schemes (default m * 5.81998, ssH's lag)"),
-        valueOption("m", "M", "mass [kg] (default: the model's parameter file, 0.42)"),
-        valueOption("delay", "S", "loop delay [s] (default 0.26 for kit, 0 for the schemes)"),
-        valueOption("pade", "N", "the delay as Pade(N), N = 1..10 (default 3)"),
+        numberOption("kp", "K", "proportional gain k_p (required)", domains::gain()),
+        numberOption("kd", "D", "k_d [N s/m] of the schemes (default m * 5.81998, ssH's lag)",
+                     domains::gain("N s/m")),
+        numberOption("m", "M", "mass [kg] (default: the model's parameter file, 0.42)",
+                     domains::mass()),
+        numberOption("delay", "S", "loop delay [s] (default 0.26 for kit, 0 for the schemes)",
+                     domains::delay()),
+        numberOption("pade", "N", "the delay as Pade(N) (default 3)", domains::padeOrder()),
         flagOption("exact-delay", "simulate the step with the exact delay (closed loop: Pade(10))"),
-        valueOption("duration", "S", "simulated time [s] (default: from the slowest pole)"),
-        valueOption("dt", "S", "time step [s] (default 0.005)"),
+        numberOption("duration", "S",
+                     "simulated time [s] (default 0: from the slowest pole); duration/dt <= 5e6",
+                     numberIn(0.0, kMaxDuration, "s")),
+        numberOption("dt", "S", "time step [s] (default 0.005)", numberIn(1e-5, 1.0, "s")),
         flagOption("samples", "include the sampled response (time, output)"),
         flagOption("json", "print JSON"),
     },

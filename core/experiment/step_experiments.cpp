@@ -99,8 +99,13 @@ std::vector<sim::HoverStep> parseSteps(const std::string& text, const std::strin
         if (!amplitude)
             throw InputError("'" + item + "' in " + what + ": amplitude '" + amplitudeText +
                              "' is not a number");
-        if (*time < 0.0)
-            throw InputError("'" + item + "' in " + what + ": time must be >= 0 s");
+        if (!(*time >= 0.0 && *time <= kMaxStepTime))
+            throw InputError("'" + item + "' in " + what + ": time must be 0.." +
+                             formatNumber(kMaxStepTime) + " s");
+        if (!(std::abs(*amplitude) <= kMaxStepAmplitude))
+            throw InputError("'" + item + "' in " + what + ": amplitude must be -" +
+                             formatNumber(kMaxStepAmplitude) + ".." +
+                             formatNumber(kMaxStepAmplitude) + " m");
         if (!steps.empty() && *time <= steps.back().time)
             throw InputError("'" + item + "' in " + what +
                              ": step times must increase (previous step at " +

@@ -12,6 +12,8 @@ namespace ardrone::experiment {
 constexpr double kFirstStepTime = 5.0;    ///< s, Table 1
 constexpr double kSecondStepTime = 15.0;  ///< s, Table 1 (cumulative step)
 constexpr double kDefaultDuration = 30.0; ///< s
+constexpr double kMaxStepTime = 1e5;      ///< [s], a step time in a TIME:AMPLITUDE list
+constexpr double kMaxStepAmplitude = 100; ///< [m], |amplitude| in a TIME:AMPLITUDE list
 
 /// One row of Table 1 (handout 3.1).
 struct Table1Row {

@@ -20,6 +20,15 @@ constexpr double kStartLag = 1.0 / 5.81998;  ///< s
 constexpr double kStartZeroInverse = 0.0;    ///< s
 constexpr double kStartVelocityLimit = 0.5;  ///< m/s
 constexpr double kStartSecondLag = 0.05;     ///< s
+/// Search ranges of the positive parameters (fitted as logarithms): an estimate stops at a bound
+/// instead of running to 0 or Inf, and is reported with a warning there.
+struct PositiveRange {
+    double min, max;
+};
+constexpr PositiveRange kRateRange = {1e-3, 1e3};  ///< k_d/m [1/s]
+constexpr PositiveRange kGainRange = {1e-3, 1e3};  ///< K [m/s per unit]
+constexpr PositiveRange kLagRange = {1e-3, 1e2};   ///< tau, tau2 [s]
+constexpr PositiveRange kLimitRange = {1e-3, 1e2}; ///< v_max [m/s]
 /// Delays tried before the refinement [s]: 0 .. maxDelay in this step.
 constexpr double kDelayScanStep = 0.05;
 /// Finite-difference step of the delay [s]: two plant steps, so that the interpolated output
@@ -354,6 +363,16 @@ Eigen::VectorXd startAndBounds(const GreyBoxRequest& request, const Layout& layo
         if (layout.logLimit >= 0)
             start(layout.logLimit) = logOf(m.velocityLimit, "v_max");
     }
+    const std::pair<int, PositiveRange> ranges[] = {{layout.logA, kRateRange},
+                                                    {layout.logK, kGainRange},
+                                                    {layout.logTau, kLagRange},
+                                                    {layout.logLimit, kLimitRange},
+                                                    {layout.logTau2, kLagRange}};
+    for (const auto& [index, range] : ranges)
+        if (index >= 0) {
+            problem.lower(index) = std::log(range.min);
+            problem.upper(index) = std::log(range.max);
+        }
     if (layout.delay >= 0) {
         problem.lower(layout.delay) = 0.0;
         problem.upper(layout.delay) = request.maxDelay;
@@ -375,6 +394,42 @@ void reweightByResidual(const GreyBoxRequest& request, const LmResult& pass,
         if (rms > 0.0)
             weights[i] = 1.0 / rms;
     }
+}
+
+/// "tau = 0.001 s is at the lower bound ..." for every estimate the search stopped at a bound
+/// (the delay: its upper bound only, 0 s is a physical value).
+std::vector<std::string> boundWarnings(const Layout& layout, const LmProblem& problem,
+                                       const Eigen::VectorXd& params)
+{
+    struct Named {
+        int index;
+        const char* name;
+        const char* unit;
+        bool logarithmic;
+    };
+    const Named named[] = {
+        {layout.logA, "k_d/m", "1/s", true}, {layout.logK, "K", "m/s per unit", true},
+        {layout.logTau, "tau", "s", true},   {layout.logLimit, "v_max", "m/s", true},
+        {layout.logTau2, "tau2", "s", true}, {layout.delay, "delay", "s", false}};
+    std::vector<std::string> warnings;
+    for (const Named& p : named) {
+        if (p.index < 0)
+            continue;
+        const double value = params(p.index), low = problem.lower(p.index),
+                     high = problem.upper(p.index);
+        const double tolerance = 1e-9 * (1.0 + std::abs(high - low));
+        const bool atLow = p.logarithmic && value <= low + tolerance;
+        const bool atHigh = value >= high - tolerance;
+        if (!atLow && !atHigh)
+            continue;
+        auto physical = [&](double v) { return formatNumber(p.logarithmic ? std::exp(v) : v); };
+        warnings.push_back(std::string(p.name) + " = " + physical(value) + " " + p.unit +
+                           " is at the " + (atLow ? "lower" : "upper") +
+                           " bound of its search range " + physical(low) + ".." + physical(high) +
+                           " " + p.unit +
+                           ": the flights do not determine it (a limit, not an estimate)");
+    }
+    return warnings;
 }
 
 /// Model, covariance and the physical parameters with standard deviations: the projected
@@ -501,6 +556,7 @@ GreyBoxResult fitGreyBox(const GreyBoxRequest& request)
     report();
 
     GreyBoxResult result = resultOf(request, layout, pass);
+    result.warnings = boundWarnings(layout, problem, pass.params);
     for (const FlightData& f : request.flights)
         result.flights.push_back(predictGreyBox(result.model, f, request.saturation,
                                                 request.controllerPeriod, request.residualLags));

@@ -112,6 +112,7 @@ struct GreyBoxResult {
     std::vector<GreyBoxFlight> flights;
     int iterations = 0;
     int simulations = 0;
+    std::vector<std::string> warnings; ///< e.g. an estimate at a bound of its search range
 };
 
 /// Joint fit. InputError for no flights, bad flights, bad delay bounds or mass; ComputationError

@@ -221,6 +221,7 @@ IdentificationResult identify(const IdentificationRequest& request)
         GreyBoxRequest g = greyBoxRequest(request, request.flights);
         g.progress = stageProgress(request.progress, 0, stages);
         result.greyBox = fitGreyBox(g);
+        result.warnings = result.greyBox->warnings;
         const lti::TransferFunction plant = plantTransferFunction(result.greyBox->model);
         result.innerLoop = plant;
         lti::TransferFunction delayFree = plant;

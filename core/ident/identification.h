@@ -84,6 +84,7 @@ struct IdentificationResult {
         innerLoop; ///< grey-box: the identified plant h/w (with delay)
     std::vector<CrossValidationFold> crossValidation;
     std::string summary; ///< plain language: what differs from the handout's root locus
+    std::vector<std::string> warnings; ///< of the joint fit (e.g. an estimate at a bound)
 };
 
 /// InputError for no flights, cross-validation with a transfer function or with one flight;

@@ -104,8 +104,8 @@ LmResult levenbergMarquardt(const LmProblem& problem, const Eigen::VectorXd& sta
             jtj.diagonal().cwiseMax(kScalingFloor * jtj.diagonal().maxCoeff());
         if (!(scaling.maxCoeff() > 0.0))
             scaling.setOnes();
-        if (lambda < 0.0)
-            lambda = options.initialDamping;
+        if (lambda < 0.0) // a damping <= 0 or NaN would never grow past kMaxDamping
+            lambda = options.initialDamping > kMinDamping ? options.initialDamping : kMinDamping;
 
         bool improved = false;
         bool tinyStep = false;

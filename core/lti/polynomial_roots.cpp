@@ -44,7 +44,11 @@ void schurCompanionEigenvalues(const std::vector<double>& a, int n, std::vector<
     for (int i = 1; i < n; ++i)
         H(i, i - 1) = 1.0;
     Vector d(n);
-    detail::balance(H, d); // diagonal similarity by powers of two, keeps Hessenberg form
+    // Diagonal similarity by powers of two, keeps Hessenberg form.
+    if (!detail::balance(H, d))
+        throw ComputationError("polynomial roots: the coefficients divided by the leading one "
+                               "overflow (degree " +
+                               std::to_string(n) + "; the input's magnitudes are too far apart)");
     const double scale = H.cwiseAbs().maxCoeff();
     H /= scale;
     Eigen::RealSchur<Matrix> schur(n);

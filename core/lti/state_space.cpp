@@ -140,7 +140,9 @@ StateSpace toStateSpace(const TransferFunction& tf)
         ss.A(i, i - 1) = 1.0;
     ss.B(0, 0) = 1.0;
     Eigen::VectorXd scale(n);
-    detail::balance(ss.A, scale);
+    if (!detail::balance(ss.A, scale))
+        throw ComputationError("state space: the denominator divided by its leading coefficient "
+                               "overflows (the input's magnitudes are too far apart)");
     // A <- D^-1 A D, so B <- D^-1 B, C <- C D.
     ss.B.array().col(0) /= scale.array();
     ss.C.array().row(0) *= scale.transpose().array();

@@ -18,6 +18,8 @@ constexpr int kMaxPadeOrder = 10;
 /// Largest phase change between two scan points [rad] (a crossing is one per 2 pi).
 constexpr double kMaxPhaseStep = kPi / 4.0;
 constexpr int kMaxNewtonIterations = 50;
+/// Phase evaluations of one imaginary-axis scan (about 0.5 s of work).
+constexpr long kMaxScanSteps = 4000000;
 /// The stability limit is sought over this many phase wraps of the delay beyond the features.
 constexpr int kLimitWraps = 16;
 
@@ -129,7 +131,16 @@ std::vector<Crossing> scanCrossings(const lti::Polynomial& num, const lti::Polyn
     double phi = phase(w);
     double step = 1e-3 * scale;
     const double maxStep = std::min(scale, kMaxPhaseStep / tau);
-    while (w < wEnd && static_cast<int>(result.size()) < maxCount) {
+    for (long evaluations = 0; w < wEnd && static_cast<int>(result.size()) < maxCount;
+         ++evaluations) {
+        if (evaluations == kMaxScanSteps) {
+            std::ostringstream text;
+            text << "delay root locus: the imaginary-axis scan up to " << wEnd
+                 << " rad/s needs more than " << kMaxScanSteps << " steps (delay " << tau
+                 << " s, k_max " << kMax << "); use a delay nearer the loop's time scale "
+                 << "or a smaller k_max";
+            throw ComputationError(text.str());
+        }
         step = std::min({step, wEnd - w, maxStep});
         const double wNext = w + step;
         const double phiNext = phase(wNext);

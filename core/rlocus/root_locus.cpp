@@ -23,6 +23,8 @@ constexpr double kRealGainTol = 1e-6;
 constexpr double kRealRootTol = 1e-9;
 /// Smallest gain step, relative to k_max (below it a step is accepted even if roots jump).
 constexpr double kMinStepFraction = 1e-12;
+/// Work cap: gains traced per requested grid gain (refinements near breakaways add some).
+constexpr std::size_t kMaxTracedGainsPerHint = 64;
 /// Coinciding starting points are separated by this fraction of the scale before Aberth.
 constexpr double kSeparation = 1e-7;
 
@@ -413,6 +415,13 @@ public:
             if (specialIndex < specials.size() && specials[specialIndex].k <= target) {
                 target = specials[specialIndex].k;
                 special = &specials[specialIndex];
+            }
+            if (m_locus.gains.size() > kMaxTracedGainsPerHint * std::size_t(hint)) {
+                std::ostringstream text;
+                text << "root locus: more than " << m_locus.gains.size()
+                     << " gain steps before k_max = " << m_locus.kMax << " (reached k = " << k
+                     << "; the roots move too fast for the step bound): use a smaller k_max";
+                throw ComputationError(text.str());
             }
             const double reached = step(k, target);
             if (special && reached == target)

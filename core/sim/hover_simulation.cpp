@@ -207,7 +207,8 @@ int delaySteps(const HoverExperiment& experiment)
 
 long stepSampleIndex(double time, double controllerPeriod)
 {
-    const double ratio = time / controllerPeriod;
+    // Bounded before the cast: a time beyond any simulation maps to a sample never reached.
+    const double ratio = std::min(time / controllerPeriod, 1e15);
     return std::max(0L,
                     static_cast<long>(std::ceil(ratio - kGridTolerance * std::max(1.0, ratio))));
 }
@@ -294,6 +295,11 @@ HoverSimulator::HoverSimulator(HoverExperiment experiment)
         if (steps[i].time < 0.0)
             throw InputError("hover simulation: step " + std::to_string(i + 1) +
                              " time must be >= 0 (got " + formatNumber(steps[i].time) + " s)");
+        // A step after the end would never be applied: refuse it instead of dropping it.
+        if (steps[i].time > e.duration)
+            throw InputError("hover simulation: step " + std::to_string(i + 1) + " at " +
+                             formatNumber(steps[i].time) + " s is after the end of the " +
+                             "simulated time (duration " + formatNumber(e.duration) + " s)");
     }
     std::stable_sort(steps.begin(), steps.end(),
                      [](const HoverStep& l, const HoverStep& r) { return l.time < r.time; });

@@ -146,12 +146,12 @@ private slots:
             {{"--steps", "1:0.5", "--record", "x"}, "--kp is required"},
             {{"--kp", "1", "--record", "x"}, "--steps is required"},
             {{"--kp", "1", "--steps", "1:0.5"}, "--record BASE is required"},
-            {{"--kp", "-1", "--steps", "1:0.5", "--record", "x"}, "k_p must be > 0"},
+            {{"--kp", "-1", "--steps", "1:0.5", "--record", "x"}, "--kp must be a number from"},
             {{"--kp", "1", "--steps", "1:3.0", "--record", "x"}, "above the maximum height"},
             {{"--address", "drone", "--kp", "1", "--steps", "1:0.5", "--record", "x"},
              "not an IP address"},
             {{"--at-port", "70000", "--kp", "1", "--steps", "1:0.5", "--record", "x"},
-             "--at-port: port 70000"}};
+             "--at-port must be 0..65535 (got '70000')"}};
         for (const auto& [arguments, message] : cases) {
             const Run run = fly(arguments);
             QCOMPARE(run.code, cli::kExitBadInput);
