@@ -71,8 +71,10 @@ private slots:
     }
     void farComparisonStepIsRefused()
     {
-        PROBE_EXPECT(runBounded({"compare", "--data", "none.mat", "--steps", "5:1,1e9:1"}), 2,
-                     "in --steps: time must be");
+        ARDRONE_REQUIRE_REAL_FLIGHTS();
+        PROBE_EXPECT(runBounded({"compare", "--data", flight("height_step_1_0_0_5.mat"), "--steps",
+                                 "5:1,1e9:1"}),
+                     2, "in --steps: time must be");
     }
 
     // --- messages naming the input (the examples)
