@@ -305,7 +305,7 @@ private slots:
             << QStringList{"--data", "/nonexistent/flights", "--out", "/tmp/x"}
             << "/nonexistent/flights: no such folder";
         QTest::newRow("bad kp") << QStringList{"--data", ".", "--out", "/tmp/x", "--kp", "-1"}
-                                << "--kp must be a positive number";
+                                << "--kp must be a number from 1e-06 to 10000";
         QTest::newRow("bad pade") << QStringList{"--data", ".", "--out", "/tmp/x", "--pade", "11"}
                                   << "--pade must be 1..10";
         QTest::newRow("bad structure")
