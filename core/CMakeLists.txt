@@ -41,6 +41,7 @@ set(ARDRONE_CORE_SOURCES
 # matio access shared by the library and the helper program ardrone-mat-copy, which reads every
 # MAT file in a process of its own (io/mat_file.h): compiled once, linked into both.
 add_library(ardrone_core_mat OBJECT common/format.cpp common/format.h io/mat_copy.cpp
+            io/output_file.cpp io/output_file.h
             io/mat_copy.h io/mat_file.cpp io/mat_file.h)
 ardrone_layer_include_dirs(ardrone_core_mat core)
 target_link_libraries(ardrone_core_mat PUBLIC Eigen3::Eigen PkgConfig::MATIO)

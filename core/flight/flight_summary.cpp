@@ -3,6 +3,7 @@
 #include "core/common/error.h"
 #include "core/common/format.h"
 #include "core/io/csv_writer.h"
+#include "core/io/output_file.h"
 
 #include <nlohmann/json.hpp>
 
@@ -93,28 +94,6 @@ nlohmann::json outcomeJson(const FlightOutcome& outcome)
             {"timing", timingJson(outcome.timing)}};
 }
 
-namespace {
-/// Writes `text` to `path` through a temporary file renamed over it.
-void writeFileAtomically(const std::string& path, const std::string& text)
-{
-    namespace fs = std::filesystem;
-    const std::string temp = path + ".tmp";
-    {
-        std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-        out << text;
-        out.flush();
-        if (!out)
-            throw InputError("cannot write '" + path + "' (disk full or no permission?)");
-    }
-    std::error_code ec;
-    fs::rename(temp, path, ec);
-    if (ec) {
-        fs::remove(temp, ec);
-        throw InputError("cannot write '" + path + "': " + ec.message());
-    }
-}
-} // namespace
-
 void writeTickFile(const std::string& path, const TickSchedule& schedule)
 {
     io::CsvWriter csv;
@@ -125,12 +104,12 @@ void writeTickFile(const std::string& path, const TickSchedule& schedule)
             .number((schedule.actual()[i] - schedule.planned()[i]) * 1000.0);
         csv.endRow();
     }
-    writeFileAtomically(path, csv.take());
+    io::writeFileAtomically(path, csv.take());
 }
 
 void writeTimingFile(const std::string& path, const FlightOutcome& outcome)
 {
-    writeFileAtomically(path, outcomeJson(outcome).dump(2) + "\n");
+    io::writeFileAtomically(path, outcomeJson(outcome).dump(2) + "\n");
 }
 
 } // namespace ardrone::flight

@@ -2,6 +2,7 @@
 #include "core/io/csv_writer.h"
 #include "core/io/flight_file.h"
 #include "core/io/mat_file.h"
+#include "core/io/output_file.h"
 
 #include <charconv>
 #include <filesystem>
@@ -80,29 +81,14 @@ void writeFlightCsv(std::ostream& out, const FlightRecord& record)
         csv.endRow();
         csv.writeTo(out);
     }
-    out.flush();
-    if (!out)
-        throw InputError("the CSV output cannot be written (disk full or closed pipe?)");
 }
 
 void writeFlightCsv(const std::string& path, const FlightRecord& record)
 {
     validateFlightRecord(record, "the flight to write to " + fileLabel(path));
-    const std::string temp = detail::tempPathFor(path);
-    {
-        std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-        if (!out)
-            throw InputError("cannot write " + fileLabel(path) +
-                             ": cannot create a file in its folder");
-        writeFlightCsv(out, record);
-        out.close();
-        if (!out) {
-            std::error_code ec;
-            std::filesystem::remove(temp, ec);
-            throw InputError("cannot write " + fileLabel(path) + " (disk full?)");
-        }
-    }
-    detail::commitTempFile(temp, path);
+    AtomicFile file(path);
+    writeFlightCsv(file.stream(), record);
+    file.commit();
 }
 
 FlightRecord readFlightCsv(const std::string& path)

@@ -3,6 +3,7 @@
 #include "core/common/error.h"
 #include "core/common/format.h"
 #include "core/io/mat_file.h"
+#include "core/io/output_file.h"
 
 #include <matio.h>
 
@@ -341,25 +342,15 @@ void addSamplingWarnings(FlightRecord& record)
                               sampleIntervalText(lo) + " to " + sampleIntervalText(hi));
 }
 
-std::string tempPathBeside(const std::string& path)
+/// A written MAT v5 `temp` must hold every byte its variables declare (matio does not check
+/// its writes of v5 data).
+void checkWrittenMat5(const std::string& temp, const std::string& path)
 {
-    namespace fs = std::filesystem;
-    const fs::path target(path);
-    std::random_device device;
-    const unsigned salt = device();
-    char suffix[16];
-    std::snprintf(suffix, sizeof suffix, "%08x", salt);
-    return (target.parent_path() / ("." + target.filename().string() + ".tmp-" + suffix)).string();
-}
-
-/// Renames the finished temporary file over the target (same folder: atomic on POSIX).
-void commitTemp(const std::string& temp, const std::string& path)
-{
-    std::error_code ec;
-    std::filesystem::rename(temp, path, ec);
-    if (ec) {
-        std::filesystem::remove(temp, ec);
-        throw InputError("cannot write " + fileLabel(path) + ": " + ec.message());
+    try {
+        detail::checkMatFile(temp);
+    } catch (const InputError&) {
+        throw InputError("cannot write " + fileLabel(path) + ": " + writeFailureReason(temp) +
+                         " (the file came out cut short)");
     }
 }
 
@@ -720,15 +711,19 @@ void writeFlightFile(const std::string& path, const FlightRecord& record,
     const std::size_t k = static_cast<std::size_t>(values.cols());
     const double dimensions = static_cast<double>(k);
 
+    // v5 in this process; v7.3 converted from it by the helper (HDF5 stays out of here).
+    const bool mat73 = options.version == MatVersion::Mat73;
+    AtomicFile file(path);
+    std::optional<AtomicFile> mat5;
+    if (mat73)
+        mat5.emplace(path);
+    const std::string& temp = mat73 ? mat5->tempPath() : file.tempPath();
     detail::MatioLock lock;
     detail::clearMatioLog();
-    const std::string temp = tempPathBeside(path);
-    const enum mat_ft version = options.version == MatVersion::Mat73 ? MAT_FT_MAT73 : MAT_FT_MAT5;
-    MatHandle mat(Mat_CreateVer(temp.c_str(), nullptr, version));
+    MatHandle mat(Mat_CreateVer(temp.c_str(), nullptr, MAT_FT_MAT5));
     if (!mat)
-        throw InputError(
-            "cannot write " + fileLabel(path) + ": cannot create '" + temp + "'" +
-            (detail::matioLog().empty() ? "" : " (matio: " + detail::matioLog() + ")"));
+        throw InputError("cannot write " + fileLabel(path) + ": matio cannot create it" +
+                         (detail::matioLog().empty() ? "" : " (" + detail::matioLog() + ")"));
 
     const char* signalFields[] = {"values", "dimensions", "label", nullptr};
     std::size_t scalar[2] = {1, 1};
@@ -746,31 +741,21 @@ void writeFlightFile(const std::string& path, const FlightRecord& record,
     Mat_VarSetStructFieldByName(states.get(), "signals", 0, signals.release());
     Mat_VarSetStructFieldByName(states.get(), "blockName", 0,
                                 createChar("blockName", options.blockName));
-    const matio_compression compression = options.compress && options.version == MatVersion::Mat5
-                                              ? MAT_COMPRESSION_ZLIB
-                                              : MAT_COMPRESSION_NONE;
+    const matio_compression compression =
+        options.compress && !mat73 ? MAT_COMPRESSION_ZLIB : MAT_COMPRESSION_NONE;
     const int status = Mat_VarWrite(mat.get(), states.get(), compression);
     const int closed = Mat_Close(mat.release());
-    if (status != 0 || closed != 0) {
-        std::error_code ec;
-        std::filesystem::remove(temp, ec);
-        throw InputError(
-            "cannot write " + fileLabel(path) + " (disk full or no permission?)" +
-            (detail::matioLog().empty() ? "" : " (matio: " + detail::matioLog() + ")"));
+    if (status != 0 || closed != 0)
+        throw InputError("cannot write " + fileLabel(path) + ": " + writeFailureReason(temp));
+    // matio ignores failed writes of v5 data: the file must hold every byte it declares.
+    checkWrittenMat5(temp, path);
+    if (mat73) {
+        const std::string error = detail::writeMat73InHelper(temp, file.tempPath());
+        if (!error.empty())
+            throw InputError("cannot write " + fileLabel(path) + ": " +
+                             writeFailureReason(file.tempPath()) + " (" + error + ")");
     }
-    commitTemp(temp, path);
+    file.commit();
 }
-
-namespace detail {
-/// Shared with flight_csv.cpp.
-std::string tempPathFor(const std::string& path)
-{
-    return tempPathBeside(path);
-}
-void commitTempFile(const std::string& temp, const std::string& path)
-{
-    commitTemp(temp, path);
-}
-} // namespace detail
 
 } // namespace ardrone::io

@@ -4,6 +4,7 @@
 #include "core/common/format.h"
 #include "core/io/csv_writer.h"
 #include "core/io/mat_file.h"
+#include "core/io/output_file.h"
 
 #include <cmath>
 
@@ -29,7 +30,8 @@ RecordingWriter::RecordingWriter(std::string csvPath, std::vector<std::string> s
         throw InputError("the height signal must be named 'h' (got '" +
                          signalNames[static_cast<std::size_t>(heightColumn)] +
                          "') so the CSV can be read back");
-    m_out.open(m_csvPath, std::ios::binary | std::ios::trunc);
+    // Appended as it is flown (crash-safe, not atomic), but never over a device or a folder.
+    m_out.open(replaceablePath(m_csvPath), std::ios::binary | std::ios::trunc);
     if (!m_out)
         throw InputError("cannot create the recording " + fileLabel(m_csvPath));
     CsvWriter header;

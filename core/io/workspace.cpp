@@ -4,6 +4,7 @@
 #include "core/common/json_file.h"
 #include "core/experiment/step_experiments.h"
 #include "core/io/mat_file.h"
+#include "core/io/output_file.h"
 #include "core/rlocus/pole_zero_map.h"
 
 #include <cmath>
@@ -537,20 +538,7 @@ void saveWorkspace(const std::string& path, const Workspace& workspace)
     });
     const std::string text = workspaceToJson(stored).dump(2) + "\n";
 
-    const std::string temp = detail::tempPathFor(path);
-    {
-        std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-        if (!out)
-            throw InputError("cannot write " + label + ": cannot create a file in its folder (" +
-                             folder.string() + ")");
-        out << text;
-        out.close();
-        if (!out) {
-            fs::remove(temp, ec);
-            throw InputError("cannot write " + label + " (disk full?)");
-        }
-    }
-    detail::commitTempFile(temp, path);
+    writeFileAtomically(path, text);
 }
 
 std::string describeWorkspaceChange(const Workspace& a, const Workspace& b)
