@@ -9,7 +9,23 @@
 
 namespace ardrone::io::detail {
 
-std::string copyToMat5(const std::string& from, const std::string& to)
+namespace {
+
+/// Every variable of the written `to` reads back (a v7.3 file cut short by a full disk).
+std::string readBack(const std::string& to, const std::vector<std::string>& names)
+{
+    MatHandle written(Mat_Open(to.c_str(), MAT_ACC_RDONLY));
+    if (!written)
+        return "the written file cannot be opened again (disk full?)";
+    for (const std::string& name : names)
+        if (!VarHandle(Mat_VarRead(written.get(), name.c_str())))
+            return "variable '" + name + "' does not read back (disk full?)";
+    return {};
+}
+
+} // namespace
+
+std::string copyToMat5(const std::string& from, const std::string& to, bool toMat73)
 {
     clearMatioLog();
     MatHandle in(Mat_Open(from.c_str(), MAT_ACC_RDONLY));
@@ -30,9 +46,9 @@ std::string copyToMat5(const std::string& from, const std::string& to)
         return "it holds more than " + std::to_string(kMaxVariables) + " variables (damaged?)";
     if (names.empty() && !matioLog().empty())
         return "it cannot be read, it is truncated or damaged (matio: " + matioLog() + ")";
-    MatHandle out(Mat_CreateVer(to.c_str(), nullptr, MAT_FT_MAT5));
+    MatHandle out(Mat_CreateVer(to.c_str(), nullptr, toMat73 ? MAT_FT_MAT73 : MAT_FT_MAT5));
     if (!out)
-        return "no temporary file can be created for it";
+        return toMat73 ? "matio cannot create it" : "no temporary file can be created for it";
     for (const std::string& name : names) {
         VarHandle var(Mat_VarRead(in.get(), name.c_str()));
         if (!var)
@@ -41,7 +57,9 @@ std::string copyToMat5(const std::string& from, const std::string& to)
         if (Mat_VarWrite(out.get(), var.get(), MAT_COMPRESSION_NONE) != 0)
             return "variable '" + name + "' cannot be copied (disk full?)";
     }
-    return {};
+    if (Mat_Close(out.release()) != 0)
+        return "it cannot be closed (disk full?)";
+    return toMat73 ? readBack(to, names) : std::string();
 }
 
 } // namespace ardrone::io::detail

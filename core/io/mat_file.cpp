@@ -3,6 +3,7 @@
 #include "core/common/error.h"
 #include "core/common/format.h"
 #include "core/io/flight_file.h"
+#include "core/io/output_file.h"
 
 #include <matio.h>
 
@@ -369,7 +370,7 @@ constexpr int kHelperPollMs = 20; ///< longest wait for the helper's output betw
 /// posix_spawn (no fork of this possibly multi-threaded process) of `helper FROM TO` with its
 /// stderr on a pipe; returns the child's pid and the pipe's read end (or throws InputError).
 pid_t spawnCopyHelper(const std::string& helper, const std::string& from, const std::string& to,
-                      int& stderrRead)
+                      int& stderrRead, bool toMat73 = false)
 {
     int fds[2];
     if (pipe2(fds, O_CLOEXEC) != 0)
@@ -390,9 +391,20 @@ pid_t spawnCopyHelper(const std::string& helper, const std::string& from, const 
     posix_spawnattr_setsigdefault(&attributes, &all);
     posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);
     std::string program = helper, source = from, target = to;
-    char* argv[] = {program.data(), source.data(), target.data(), nullptr};
+    std::string flag = kMatCopyTo73Flag;
+    char* argv[] = {program.data(), source.data(), target.data(), toMat73 ? flag.data() : nullptr,
+                    nullptr};
+    std::vector<std::string> environment = {std::string(kMatCopyParentVariable) + "=" +
+                                            std::to_string(getpid())};
+    for (char** entry = environ; *entry; ++entry)
+        environment.emplace_back(*entry);
+    std::vector<char*> envp;
+    for (std::string& entry : environment)
+        envp.push_back(entry.data());
+    envp.push_back(nullptr);
     pid_t child = -1;
-    const int failed = posix_spawn(&child, helper.c_str(), &actions, &attributes, argv, environ);
+    const int failed =
+        posix_spawn(&child, helper.c_str(), &actions, &attributes, argv, envp.data());
     posix_spawnattr_destroy(&attributes);
     posix_spawn_file_actions_destroy(&actions);
     close(fds[1]);
@@ -477,12 +489,11 @@ std::string copyToMat5InHelper(const std::string& path, MatKind kind)
         throw InputError(fileLabel(path) + " cannot be read: the MAT reader helper '" + helper +
                          "' is missing (install it beside the program, or name it in "
                          "ARDRONE_MAT_COPY)");
-    std::random_device device;
-    char suffix[40];
-    std::snprintf(suffix, sizeof suffix, "ardrone-mat-%ld-%08x.mat", static_cast<long>(getpid()),
-                  static_cast<unsigned>(device()));
+    // "ardrone-mat-<pid>-<hex>.mat": a killed run's copy is removed by the next run.
     std::error_code ec;
-    const std::string temp = (fs::temp_directory_path(ec) / suffix).string();
+    const fs::path folder = fs::temp_directory_path(ec);
+    removeStaleTemporaries(folder.string(), kMatCopyTempPrefix);
+    const std::string temp = (folder / (kMatCopyTempPrefix + temporarySuffix() + ".mat")).string();
     int stderrRead = -1;
     const pid_t child = spawnCopyHelper(helper, path, temp, stderrRead);
     int status = 0;
@@ -505,6 +516,28 @@ std::string copyToMat5InHelper(const std::string& path, MatKind kind)
     while (!message.empty() && (message.back() == '\n' || message.back() == '\r'))
         message.pop_back();
     throw InputError(what + ": " + (message.empty() ? std::string("it cannot be read") : message));
+}
+
+std::string writeMat73InHelper(const std::string& mat5, const std::string& to)
+{
+    const std::string helper = matCopyHelperPath();
+    if (access(helper.c_str(), X_OK) != 0)
+        return "the MAT helper '" + helper + "' is missing";
+    int stderrRead = -1;
+    const pid_t child = spawnCopyHelper(helper, mat5, to, stderrRead, true);
+    int status = 0;
+    std::string message;
+    const bool finished = waitForHelper(child, stderrRead, status, message);
+    close(stderrRead);
+    if (finished && status >= 0 && WIFEXITED(status) && WEXITSTATUS(status) == 0)
+        return {};
+    if (!finished)
+        return "the HDF5 writer did not finish within " + formatNumber(kMatReadTimeout) + " s";
+    if (status >= 0 && WIFSIGNALED(status))
+        return "the HDF5 writer crashed (signal " + std::to_string(WTERMSIG(status)) + ")";
+    while (!message.empty() && (message.back() == '\n' || message.back() == '\r'))
+        message.pop_back();
+    return message.empty() ? std::string("the HDF5 writer failed") : message;
 }
 
 void clearMatioLog()

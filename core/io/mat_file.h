@@ -47,7 +47,16 @@ std::uintmax_t declaredBytes(matvar_t* var, int depth = 0);
 /// Throws InputError naming `path` if the helper is missing, fails, crashes or times out.
 constexpr double kMatReadTimeout = 10.0; ///< s
 constexpr const char* kMatCopyHelperName = "ardrone-mat-copy";
+/// The copies are "<temp folder>/ardrone-mat-<pid>-<hex>.mat"; the helper dies with its parent.
+constexpr const char* kMatCopyTempPrefix = "ardrone-mat-";
+/// The environment variable that gives the helper its parent's pid (it exits when orphaned).
+constexpr const char* kMatCopyParentVariable = "ARDRONE_MAT_COPY_PARENT";
 std::string copyToMat5InHelper(const std::string& path, MatKind kind);
+/// Converts the MAT v5 file `mat5` into the MAT v7.3 file `to` in the helper (HDF5 never runs
+/// in this process: a failed HDF5 write leaves its library state for its exit handler to crash
+/// on). Returns an error text without the file names (empty: success).
+constexpr const char* kMatCopyTo73Flag = "--v73";
+std::string writeMat73InHelper(const std::string& mat5, const std::string& to);
 /// $ARDRONE_MAT_COPY if set, else ardrone-mat-copy beside the running program (/proc/self/exe).
 std::string matCopyHelperPath();
 
@@ -62,11 +71,6 @@ using VarHandle = std::unique_ptr<matvar_t, VarFreer>;
 
 /// Opens read-only; throws InputError (with matio's own reason) when matio refuses.
 MatHandle openMatForReading(const std::string& path);
-
-/// A temporary path in the folder of `path` (for an atomic write), and the rename that
-/// commits it (removes the temporary and throws InputError if the rename fails).
-std::string tempPathFor(const std::string& path);
-void commitTempFile(const std::string& temp, const std::string& path);
 
 /// Holds the process-wide lock that serializes matio use (its log hook is global).
 class MatioLock {
