@@ -18,7 +18,8 @@ set(ARDRONE_APP_SOURCES
   report/report_document.h report/report_figures.cpp report/report_figures.h
   report/report_layout.h report/report_part.h report/report_part_experiments.cpp
   report/report_part_height.cpp report/report_part_identification.cpp
-  report/report_part_model.cpp report/report_plots.cpp report/report_plots.h
+  report/report_output.cpp report/report_output.h report/report_part_model.cpp
+  report/report_plots.cpp report/report_plots.h
   report/report_table.cpp report/report_table.h report/report_text.cpp report/report_text.h
   report/report_writer.cpp report/report_writer.h)
 # Everything but main() in a library so GUI and end-to-end tests can link it.

@@ -3,8 +3,12 @@
 #include "app/gui/main_window.h"
 #include "app/gui/workspace_controller.h"
 
+#include "core/io/output_file.h"
+
 #include <QApplication>
 #include <QTimer>
+
+#include <unistd.h>
 
 #include <cstdlib>
 #include <cstring>
@@ -37,6 +41,19 @@ bool argumentsAskForPlatform(int argc, char** argv)
     return false;
 }
 
+/// Writes `text` to stdout: exit 0, or 2 with one line when it did not get there.
+int printText(const std::string& text)
+{
+    ardrone::io::FdOutputBuffer buffer(STDOUT_FILENO, false);
+    std::ostream out(&buffer);
+    out << text;
+    const std::string failure = ardrone::cli::outputFailure(out);
+    if (failure.empty())
+        return 0;
+    std::cerr << "ardrone-lab: cannot write to stdout: " << failure << "\n";
+    return ardrone::cli::kExitBadInput;
+}
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -50,22 +67,22 @@ int main(int argc, char** argv)
                       << "' (see ardrone-lab --help)\n";
             return kExitBadInput;
         }
-        return runCommand(*command, std::vector<std::string>(argv + 2, argv + argc), std::cout,
+        // Line by line on a terminal (a live flight's progress), in blocks otherwise.
+        ardrone::io::FdOutputBuffer buffer(STDOUT_FILENO, isatty(STDOUT_FILENO) == 1);
+        std::ostream out(&buffer);
+        return runCommand(*command, std::vector<std::string>(argv + 2, argv + argc), out,
                           std::cerr);
     }
     if (argc > 1 && (std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0)) {
-        std::cout << programHelp();
-        return 0;
+        return printText(programHelp());
     }
     if (argc > 1 && std::strcmp(argv[1], "--version") == 0) {
-        std::cout << "ardrone-lab " << ARDRONE_VERSION << "\n";
-        return 0;
+        return printText(std::string("ardrone-lab ") + ARDRONE_VERSION + "\n");
     }
     if (!displayAvailable() && !argumentsAskForPlatform(argc, argv)) {
-        std::cout << "No display found (DISPLAY is not set): the window cannot open here.\n"
-                     "Everything it shows can be computed headless:\n\n"
-                  << programHelp();
-        return 0;
+        return printText("No display found (DISPLAY is not set): the window cannot open here.\n"
+                         "Everything it shows can be computed headless:\n\n" +
+                         programHelp());
     }
     QApplication application(argc, argv);
     QApplication::setApplicationName(QStringLiteral("ardrone-lab"));

@@ -16,6 +16,24 @@ namespace ardrone::cli {
 
 namespace {
 
+/// Qt's own messages (libpng's "Write Error" on a full disk, QStandardPaths) stay off stderr
+/// while the report is built: its outcome is the one line of the exit path (a qFatal still
+/// aborts).
+class QuietQtMessages {
+public:
+    QuietQtMessages()
+        : m_previous(
+              qInstallMessageHandler([](QtMsgType, const QMessageLogContext&, const QString&) {}))
+    {
+    }
+    ~QuietQtMessages() { qInstallMessageHandler(m_previous); }
+    QuietQtMessages(const QuietQtMessages&) = delete;
+    QuietQtMessages& operator=(const QuietQtMessages&) = delete;
+
+private:
+    QtMessageHandler m_previous;
+};
+
 /// Widgets (the figures are drawn by PlotWidget) need a QApplication; without a display the
 /// offscreen platform draws them.
 std::unique_ptr<QApplication> ensureApplication()
@@ -59,6 +77,7 @@ int run(const CliArgs& args, std::ostream& out, std::ostream&)
     if (request.flightDataDir.empty())
         throw InputError("--data: the folder name is empty");
 
+    const QuietQtMessages quiet;
     const auto application = ensureApplication();
     const report::ReportResult result = report::buildReport(request);
 

@@ -5,11 +5,11 @@
 #include "core/experiment/experiment_json.h"
 #include "core/experiment/step_experiments.h"
 #include "core/io/csv_writer.h"
+#include "core/io/output_file.h"
 #include "core/model/parameters.h"
 #include "core/sim/hover_simulation.h"
 #include "core/sim/nonlinear_plant.h"
 
-#include <fstream>
 #include <iomanip>
 #include <nlohmann/json.hpp>
 #include <ostream>
@@ -120,12 +120,9 @@ int run(const CliArgs& args, std::ostream& out, std::ostream&)
         if (target == "-") {
             writeCsv(out, result);
         } else {
-            std::ofstream file(target);
-            if (!file)
-                throw InputError("--csv: cannot write '" + target + "'");
-            writeCsv(file, result);
-            if (!file)
-                throw InputError("--csv: writing '" + target + "' failed");
+            io::AtomicFile file(target);
+            writeCsv(file.stream(), result);
+            file.commit();
         }
         if (target == "-")
             return 0;

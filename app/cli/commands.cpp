@@ -1,7 +1,10 @@
 #include "app/cli/commands.h"
 
 #include "core/common/error.h"
+#include "core/io/output_file.h"
 
+#include <algorithm>
+#include <cstring>
 #include <ostream>
 #include <sstream>
 
@@ -45,17 +48,40 @@ std::string programHelp()
     return text.str();
 }
 
+std::string outputFailure(std::ostream& out)
+{
+    out.flush();
+    if (const auto* fd = dynamic_cast<const io::FdOutputBuffer*>(out.rdbuf()); fd && fd->error())
+        return std::strerror(fd->error());
+    return out ? std::string() : std::string("the output stream failed");
+}
+
+namespace {
+
+int runChecked(const Command& command, const std::vector<std::string>& arguments, std::ostream& out,
+               std::ostream& err)
+{
+    const bool help = std::any_of(arguments.begin(), arguments.end(),
+                                  [](const std::string& a) { return a == "--help" || a == "-h"; });
+    int code = 0;
+    if (help)
+        out << usageText(command.name, command.synopsis, command.options);
+    else
+        code = command.run(CliArgs(arguments, command.options), out, err);
+    // Exit 0 only when every byte of the answer reached stdout (a full disk, /dev/full).
+    const std::string failure = outputFailure(out);
+    if (!failure.empty())
+        throw InputError("cannot write to stdout: " + failure);
+    return code;
+}
+
+} // namespace
+
 int runCommand(const Command& command, const std::vector<std::string>& arguments, std::ostream& out,
                std::ostream& err)
 {
-    for (const auto& argument : arguments)
-        if (argument == "--help" || argument == "-h") {
-            out << usageText(command.name, command.synopsis, command.options);
-            return 0;
-        }
     try {
-        const CliArgs args(arguments, command.options);
-        return command.run(args, out, err);
+        return runChecked(command, arguments, out, err);
     } catch (const InputError& error) {
         err << "ardrone-lab " << command.name << ": " << error.what() << "\n";
         return kExitBadInput;

@@ -42,9 +42,13 @@ const Command* findCommand(const std::string& name);
 /// Program help: the commands with their summaries.
 std::string programHelp();
 
+/// Why `out` did not take everything written to it ("No space left on device"), empty when it
+/// did; flushes it first (io::FdOutputBuffer keeps the system's reason).
+std::string outputFailure(std::ostream& out);
+
 /// Runs `ardrone-lab NAME args...`: parses, runs, maps errors to exit codes
 /// (kExit*: 0 success, 2 bad input and 4 refused computation with one line on `err`, 1 internal
-/// error).
+/// error). Output that did not reach `out` is bad input: "cannot write to stdout: <reason>".
 int runCommand(const Command& command, const std::vector<std::string>& arguments, std::ostream& out,
                std::ostream& err);
 

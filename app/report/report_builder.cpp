@@ -173,20 +173,6 @@ nlohmann::json indexJson(const ReportRequest& request, const ReportResult& resul
         {"layout", layoutJson(result.layout)}};
 }
 
-/// Moves every file of `files` from the staging folder into `out` (each replaced as a whole).
-void moveIntoPlace(const Staging& staging, const QDir& out, const std::vector<ReportFile>& files)
-{
-    for (const ReportFile& f : files) {
-        const QString from = staging.file(f.path);
-        const QString to = out.filePath(QString::fromStdString(f.path));
-        QDir().mkpath(QFileInfo(to).absolutePath());
-        if (QFileInfo::exists(to) && !QFile::remove(to))
-            throw InputError(to.toStdString() + ": cannot replace the existing file");
-        if (!QFile::rename(from, to))
-            throw InputError(to.toStdString() + ": cannot write");
-    }
-}
-
 } // namespace
 
 int countPdfPages(const std::string& path)
@@ -267,8 +253,8 @@ ReportResult ReportBuilder::build(const ProgressCallback& progressCallback)
     result.seconds = double(timer.nsecsElapsed()) * 1e-9;
     writeText(staging.file("report.json"), indexJson(request, result).dump(2) + "\n");
     progress.next();
+    staging.commit();
     const QDir out(outDir);
-    moveIntoPlace(staging, out, result.files);
     result.pdfPath = out.absoluteFilePath(QString::fromStdString(pdfRelative)).toStdString();
     result.seconds = double(timer.nsecsElapsed()) * 1e-9;
     return result;

@@ -1,11 +1,10 @@
 #include "app/report/report_writer.h"
 
+#include "app/report/report_output.h"
 #include "app/report/report_text.h"
 #include "core/common/error.h"
 
-#include <QDateTime>
 #include <QDir>
-#include <QSaveFile>
 
 #include <algorithm>
 
@@ -13,17 +12,15 @@ namespace ardrone::report {
 
 void writeText(const QString& path, const std::string& text)
 {
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly) ||
-        file.write(text.data(), qint64(text.size())) != qint64(text.size()) || !file.commit())
-        throw InputError(path.toStdString() + ": cannot write (" +
-                         file.errorString().toStdString() + ")");
+    io::writeFileAtomically(path.toStdString(), text);
 }
 
 Staging::Staging(const QString& outDir)
-    : m_path(QDir(outDir).filePath(
-          QStringLiteral(".report-staging-%1").arg(QDateTime::currentMSecsSinceEpoch())))
+    : m_outDir(outDir), m_lock(outDir.toStdString(), "report", "--out " + outDir.toStdString()),
+      m_path(QDir(outDir).filePath(QString::fromStdString(kStagingPrefix + io::temporarySuffix())))
 {
+    recoverStagings(outDir.toStdString());
+    checkReportTargets(outDir.toStdString());
     if (!QDir().mkpath(m_path + "/figures") || !QDir().mkpath(m_path + "/tables"))
         throw InputError("--out " + outDir.toStdString() + ": cannot create files there");
 }
@@ -31,6 +28,11 @@ Staging::Staging(const QString& outDir)
 Staging::~Staging()
 {
     QDir(m_path).removeRecursively();
+}
+
+void Staging::commit() const
+{
+    commitStaging(m_path.toStdString(), m_outDir.toStdString());
 }
 
 QString Staging::file(const std::string& relative) const

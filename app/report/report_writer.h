@@ -5,6 +5,7 @@
 #include "app/report/report_document.h"
 #include "app/report/report_figures.h" // also declares the plot widgets
 #include "app/report/report_table.h"
+#include "core/io/output_file.h"
 
 #include <QString>
 
@@ -19,8 +20,10 @@ class Prose;
 /// Writes `text` to `path` as a whole; InputError naming the file on failure.
 void writeText(const QString& path, const std::string& text);
 
-/// Staging folder inside outDir (with figures/ and tables/), removed with whatever is left in
-/// it (a finished report has been moved out).
+/// The report's way into outDir (app/report/report_output.h): takes the folder's lock (a second
+/// run into it is refused), finishes or removes what killed runs left, checks that nothing is in
+/// the way and creates the staging folder (with figures/ and tables/). The destructor removes
+/// the staging folder with whatever is left in it and releases the lock.
 class Staging {
 public:
     explicit Staging(const QString& outDir);
@@ -29,8 +32,12 @@ public:
     Staging& operator=(const Staging&) = delete;
     const QString& path() const { return m_path; }
     QString file(const std::string& relative) const;
+    /// Replaces the report in outDir by the staged one (its report.json written last).
+    void commit() const;
 
 private:
+    QString m_outDir;
+    io::FolderLock m_lock;
     QString m_path;
 };
 

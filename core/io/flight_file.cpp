@@ -751,9 +751,10 @@ void writeFlightFile(const std::string& path, const FlightRecord& record,
     checkWrittenMat5(temp, path);
     if (mat73) {
         const std::string error = detail::writeMat73InHelper(temp, file.tempPath());
+        const std::string reason = writeFailureReason(file.tempPath());
         if (!error.empty())
-            throw InputError("cannot write " + fileLabel(path) + ": " +
-                             writeFailureReason(file.tempPath()) + " (" + error + ")");
+            throw InputError("cannot write " + fileLabel(path) + ": " + reason +
+                             (error == reason ? "" : " (" + error + ")"));
     }
     file.commit();
 }

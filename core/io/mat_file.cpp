@@ -508,6 +508,10 @@ std::string copyToMat5InHelper(const std::string& path, MatKind kind)
                          " is a MAT v7.3 (HDF5) file that could not be read "
                          "within " +
                          formatNumber(kMatReadTimeout) + " s: it is damaged");
+    // The copy, not the file, hit the file size limit: not a damaged file.
+    if (status >= 0 && WIFSIGNALED(status) && WTERMSIG(status) == SIGXFSZ)
+        throw InputError(fileLabel(path) + " cannot be read: its temporary copy in " +
+                         folder.string() + " cannot be written (" + std::strerror(EFBIG) + ")");
     if (status >= 0 && WIFSIGNALED(status))
         throw InputError(fileLabel(path) +
                          " is a MAT v7.3 (HDF5) file that crashed the HDF5 "
@@ -533,6 +537,8 @@ std::string writeMat73InHelper(const std::string& mat5, const std::string& to)
         return {};
     if (!finished)
         return "the HDF5 writer did not finish within " + formatNumber(kMatReadTimeout) + " s";
+    if (status >= 0 && WIFSIGNALED(status) && WTERMSIG(status) == SIGXFSZ)
+        return std::strerror(EFBIG);
     if (status >= 0 && WIFSIGNALED(status))
         return "the HDF5 writer crashed (signal " + std::to_string(WTERMSIG(status)) + ")";
     while (!message.empty() && (message.back() == '\n' || message.back() == '\r'))

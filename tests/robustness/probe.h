@@ -2,6 +2,8 @@
 // The robustness probes' harness: runs `ardrone-lab ARGS...` as a child process (posix_spawn)
 // with a wall-time limit (killed beyond it: a hang is a failure, not a slow test), captures
 // stdout and stderr, and reports the exit code and the child's peak memory (wait4's rusage).
+#include <QDir>
+#include <QDirIterator>
 #include <QString>
 #include <QStringList>
 #include <QTest>
@@ -35,7 +37,41 @@ struct Options {
     double timeoutSeconds = 20.0;
     std::string workingDirectory;         ///< empty: the test's
     std::string stdoutPath;               ///< non-empty: stdout goes to this file (e.g. /dev/full)
-    std::vector<std::string> environment; ///< extra NAME=VALUE entries
+    std::vector<std::string> environment; ///< NAME=VALUE entries (replace inherited ones)
+    /// > 0: the child's file size limit (RLIMIT_FSIZE) with SIGXFSZ ignored, so a write beyond
+    /// it fails with EFBIG as on a full disk (no root needed). 0: no limit.
+    long long fileSizeLimitBytes = 0;
+};
+
+/// Sets RLIMIT_FSIZE (soft) and ignores SIGXFSZ in this process while the child is spawned;
+/// the child inherits both (an ignored signal stays ignored across exec).
+class FileSizeLimitForChild {
+public:
+    explicit FileSizeLimitForChild(long long bytes) : m_active(bytes > 0)
+    {
+        if (!m_active)
+            return;
+        getrlimit(RLIMIT_FSIZE, &m_saved);
+        rlimit limited = m_saved;
+        limited.rlim_cur = rlim_t(bytes);
+        if (setrlimit(RLIMIT_FSIZE, &limited) != 0)
+            qFatal("probe: cannot set the file size limit");
+        m_savedHandler = signal(SIGXFSZ, SIG_IGN);
+    }
+    ~FileSizeLimitForChild()
+    {
+        if (!m_active)
+            return;
+        setrlimit(RLIMIT_FSIZE, &m_saved);
+        signal(SIGXFSZ, m_savedHandler);
+    }
+    FileSizeLimitForChild(const FileSizeLimitForChild&) = delete;
+    FileSizeLimitForChild& operator=(const FileSizeLimitForChild&) = delete;
+
+private:
+    bool m_active;
+    rlimit m_saved{};
+    void (*m_savedHandler)(int) = SIG_DFL;
 };
 
 /// The program under test (set by CMake).
@@ -53,10 +89,16 @@ inline Result run(const QStringList& arguments, const Options& options = {})
     for (std::string& argument : args)
         argv.push_back(argument.data());
     argv.push_back(nullptr);
-    std::vector<std::string> env;
-    for (char** entry = environ; *entry; ++entry)
-        env.emplace_back(*entry);
-    env.insert(env.end(), options.environment.begin(), options.environment.end());
+    std::vector<std::string> env = options.environment; // these replace the inherited ones
+    for (char** entry = environ; *entry; ++entry) {
+        const std::string inherited(*entry);
+        const std::string name = inherited.substr(0, inherited.find('=') + 1);
+        bool replaced = false;
+        for (const std::string& given : options.environment)
+            replaced = replaced || given.compare(0, name.size(), name) == 0;
+        if (!replaced)
+            env.push_back(inherited);
+    }
     std::vector<char*> envp;
     for (std::string& entry : env)
         envp.push_back(entry.data());
@@ -85,8 +127,11 @@ inline Result run(const QStringList& arguments, const Options& options = {})
             qFatal("probe: cannot enter %s", cwd.c_str());
     }
     pid_t child = 0;
-    const int spawned =
-        posix_spawn(&child, args[0].c_str(), &actions, nullptr, argv.data(), envp.data());
+    int spawned = 0;
+    {
+        const FileSizeLimitForChild limit(options.fileSizeLimitBytes);
+        spawned = posix_spawn(&child, args[0].c_str(), &actions, nullptr, argv.data(), envp.data());
+    }
     if (!oldCwd.empty() && chdir(oldCwd.c_str()) != 0)
         qFatal("probe: cannot return to %s", oldCwd.c_str());
     posix_spawn_file_actions_destroy(&actions);
@@ -146,6 +191,23 @@ inline Result run(const QStringList& arguments, const Options& options = {})
     if (WIFSIGNALED(status))
         result.signal = WTERMSIG(status);
     return result;
+}
+
+/// Every entry below `folder` (files and folders, hidden ones too) as sorted relative paths,
+/// folders with a trailing '/': the exact contents a probe expects after a run.
+inline QStringList folderContents(const QString& folder)
+{
+    QStringList entries;
+    QDirIterator it(folder, QDir::AllEntries | QDir::Hidden | QDir::System | QDir::NoDotAndDotDot,
+                    QDirIterator::Subdirectories);
+    while (it.hasNext()) {
+        it.next();
+        const QString relative = QDir(folder).relativeFilePath(it.filePath());
+        entries << (it.fileInfo().isDir() && !it.fileInfo().isSymLink() ? relative + "/"
+                                                                        : relative);
+    }
+    entries.sort();
+    return entries;
 }
 
 /// stderr holds exactly one line (ends in one '\n').
