@@ -4,6 +4,8 @@
 // the child's TMPDIR).
 #include "probe_outputs.h"
 
+#include "core/io/flight_file.h"
+
 #include <QTemporaryDir>
 
 #include <random>
@@ -13,31 +15,37 @@ namespace {
 constexpr int kTrials = 20;
 constexpr unsigned kSeed = 13;
 
-/// Entries of `folder` that a finished run must not leave: staging folders, temporaries, the
-/// lock, MAT copies.
+/// Top-level entries of `folder` that a finished run must not leave: staging folders,
+/// temporaries, the lock, MAT copies.
 int leftovers(const QString& folder)
 {
     int count = 0;
-    for (const QString& entry : probe::folderContents(folder))
-        if (entry.contains(".report-staging-") || entry.contains(".tmp-") ||
-            entry.contains(".report.lock") || entry.contains("ardrone-mat-"))
+    for (const QString& entry : probe::folderContents(folder)) {
+        const bool topLevel = entry.count('/') == (entry.endsWith('/') ? 1 : 0);
+        if (topLevel && (entry.contains(".report-staging-") || entry.contains(".tmp-") ||
+                         entry.contains(".report.lock") || entry.contains("ardrone-mat-")))
             ++count;
+    }
     return count;
 }
 
-/// A flight of `samples` noisy samples as CSV (noise: its MAT copy cannot be compressed away).
-void writeLargeFlightCsv(const QString& path, int samples)
+/// A lab-layout flight of `samples` noisy samples (noise: its copy cannot be compressed away).
+void writeLargeFlight(const std::string& path, int samples)
 {
-    QFile file(path);
-    QVERIFY(file.open(QIODevice::WriteOnly));
+    ardrone::io::FlightRecord record;
     std::mt19937 noise(kSeed);
-    std::uniform_real_distribution<double> height(0.9, 1.1);
-    QByteArray text = "time [s],h [m]\n";
-    text.reserve(samples * 32);
-    for (int i = 0; i < samples; ++i)
-        text += QByteArray::number(i * 0.005, 'g', 12) + ',' +
-                QByteArray::number(height(noise), 'g', 17) + '\n';
-    QCOMPARE(file.write(text), text.size());
+    std::uniform_real_distribution<double> value(0.9, 1.1);
+    record.channels.resize(samples, 9);
+    for (int i = 0; i < samples; ++i) {
+        record.time.push_back(i * 0.005);
+        for (int j = 0; j < 9; ++j)
+            record.channels(i, j) = value(noise);
+        record.height.push_back(record.channels(i, 8));
+    }
+    record.heightColumn = 8;
+    ardrone::io::MatWriteOptions options;
+    options.compress = false;
+    ardrone::io::writeFlightFile(path, record, options);
 }
 
 /// Runs `complete` once (exit 0) and returns kTrials kill moments spread uniformly over its
@@ -75,8 +83,13 @@ private slots:
                       tmp = root.filePath("tmp");
         QDir().mkpath(data);
         QDir().mkpath(tmp);
+        QDir().mkpath(root.filePath("runtime"));
+        QFile::setPermissions(root.filePath("runtime"),
+                              QFile::ReadOwner | QFile::WriteOwner | QFile::ExeOwner);
         probe::Options options;
-        options.environment = {"TMPDIR=" + tmp.toStdString()};
+        // Qt's runtime folder (the default is in TMPDIR) is not a temporary of the run.
+        options.environment = {"TMPDIR=" + tmp.toStdString(),
+                               "XDG_RUNTIME_DIR=" + root.filePath("runtime").toStdString()};
         double span = 0.0;
         const std::vector<double> moments =
             killMoments([&] { return probe::runReport(data, out, options); }, span);
@@ -104,12 +117,9 @@ private slots:
         QTemporaryDir root;
         const QString tmp = root.filePath("tmp"), mat = root.filePath("large.mat");
         QDir().mkpath(tmp);
-        writeLargeFlightCsv(root.filePath("large.csv"), 400000);
+        writeLargeFlight(mat.toStdString(), 300000);
         probe::Options options;
         options.environment = {"TMPDIR=" + tmp.toStdString()};
-        PROBE_EXPECT(
-            probe::run({"data", "--export-mat", root.filePath("large.csv"), "--out", mat}, options),
-            0, "");
         double span = 0.0;
         const std::vector<double> moments = killMoments(
             [&] {
@@ -128,8 +138,7 @@ private slots:
                 0, "");
             QCOMPARE(probe::folderContents(tmp), QStringList{});
         }
-        QCOMPARE(probe::folderContents(root.path()),
-                 (QStringList{"large.csv", "large.mat", "tmp/"}));
+        QCOMPARE(probe::folderContents(root.path()), (QStringList{"large.mat", "tmp/"}));
         qInfo("MAT read: %d trials over %.2f s, %d killed, %d leftovers found after the kills, 0 "
               "after the next runs",
               kTrials, span, killed, leftBehind);
