@@ -14,7 +14,6 @@
 #include <filesystem>
 #include <limits>
 #include <optional>
-#include <random>
 #include <sstream>
 
 namespace ardrone::io {

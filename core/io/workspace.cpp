@@ -522,7 +522,6 @@ Workspace loadWorkspace(const std::string& path)
 
 void saveWorkspace(const std::string& path, const Workspace& workspace)
 {
-    const std::string label = fileLabel(path);
     std::error_code ec;
     const fs::path folder = fs::absolute(fs::path(path), ec).parent_path().lexically_normal();
     Workspace stored = workspace;

@@ -392,7 +392,10 @@ void TestWorkspace::failingSaveLeavesTheOldFile()
                     saveWorkspace(file, next);
                     status = 1;
                 } catch (const InputError& e) {
-                    status = std::string(e.what()).find("cannot write lab.ardrone-lab.json") == 0
+                    // The one output rule names the file by its path.
+                    status = std::string(e.what()).find("cannot write file '") == 0 &&
+                                     std::string(e.what()).find("lab.ardrone-lab.json'") !=
+                                         std::string::npos
                                  ? 0
                                  : 2;
                 }
@@ -405,7 +408,8 @@ void TestWorkspace::failingSaveLeavesTheOldFile()
         QCOMPARE(WEXITSTATUS(status), 0);
     } else {
         message = inputErrorOf([&] { saveWorkspace(file, next); });
-        QVERIFY2(message.startsWith(QStringLiteral("cannot write lab.ardrone-lab.json")),
+        QVERIFY2(message.startsWith(QStringLiteral("cannot write file '")) &&
+                     message.contains(QStringLiteral("lab.ardrone-lab.json'")),
                  qPrintable(message));
     }
     QVERIFY(::chmod(dir.path().toLocal8Bit().constData(), 0755) == 0);
