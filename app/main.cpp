@@ -1,5 +1,6 @@
 // ardrone-lab: the workbench window, or with a COMMAND the same computations headless.
 #include "app/cli/commands.h"
+#include "app/cli/quiet_output.h"
 #include "app/gui/main_window.h"
 #include "app/gui/workspace_controller.h"
 
@@ -50,6 +51,7 @@ int main(int argc, char** argv)
                       << "' (see ardrone-lab --help)\n";
             return kExitBadInput;
         }
+        ardrone::cli::quietLibraryOutput();
         return runCommand(*command, std::vector<std::string>(argv + 2, argv + argc), std::cout,
                           std::cerr);
     }

@@ -40,7 +40,8 @@ set(ARDRONE_CORE_SOURCES
   sim/hover_simulation.cpp sim/hover_simulation.h sim/nonlinear_plant.cpp sim/nonlinear_plant.h)
 # matio access shared by the library and the helper program ardrone-mat-copy, which reads every
 # MAT file in a process of its own (io/mat_file.h): compiled once, linked into both.
-add_library(ardrone_core_mat OBJECT common/format.cpp common/format.h io/mat_copy.cpp
+add_library(ardrone_core_mat OBJECT common/format.cpp common/format.h common/input_file.cpp
+            common/input_file.h io/mat_copy.cpp
             io/mat_copy.h io/mat_file.cpp io/mat_file.h)
 ardrone_layer_include_dirs(ardrone_core_mat core)
 target_link_libraries(ardrone_core_mat PUBLIC Eigen3::Eigen PkgConfig::MATIO)

@@ -19,7 +19,8 @@ set(ARDRONE_FUZZ_SANITIZERS "fuzzer-no-link,address,undefined")
 # The core sources the loaders need, instrumented (matio itself is the system library).
 file(GLOB ARDRONE_FUZZ_IO_SOURCES CONFIGURE_DEPENDS ${ARDRONE_FUZZ_ROOT}/core/io/*.cpp)
 add_library(ardrone_fuzz_io STATIC ${ARDRONE_FUZZ_IO_SOURCES}
-            ${ARDRONE_FUZZ_ROOT}/core/common/format.cpp)
+            ${ARDRONE_FUZZ_ROOT}/core/common/format.cpp
+            ${ARDRONE_FUZZ_ROOT}/core/common/input_file.cpp)
 target_include_directories(ardrone_fuzz_io PUBLIC ${ARDRONE_FUZZ_ROOT})
 target_link_libraries(ardrone_fuzz_io PUBLIC Eigen3::Eigen PkgConfig::MATIO)
 target_compile_options(ardrone_fuzz_io PUBLIC -g -O1 -fno-omit-frame-pointer

@@ -14,6 +14,9 @@ namespace ardrone::app {
 
 namespace {
 constexpr int kMaxTickMs = 5; ///< the drone advances at least this often [ms]
+/// Datagrams taken from a port before the navdata due is sent: a flood of AT commands (or of
+/// pings) never holds the worker in its read loop past a navdata period.
+constexpr int kMaxDatagramsPerRead = 64;
 } // namespace
 
 emulator::StationFaults stationFaults(const EmulatorServerConfig& config)
@@ -123,7 +126,8 @@ void EmulatorWorker::close()
 
 void EmulatorWorker::readNavdataPort()
 {
-    while (m_navdataSocket->hasPendingDatagrams()) {
+    for (int taken = 0; taken < kMaxDatagramsPerRead && m_navdataSocket->hasPendingDatagrams();
+         ++taken) {
         const QNetworkDatagram datagram = m_navdataSocket->receiveDatagram();
         {
             const std::lock_guard<std::mutex> lock(m_shared->mutex);
@@ -137,11 +141,14 @@ void EmulatorWorker::readNavdataPort()
         m_clientPort = quint16(datagram.senderPort());
     }
     service(); // the first packet answers the ping at once
+    if (m_navdataSocket->hasPendingDatagrams())
+        QMetaObject::invokeMethod(this, &EmulatorWorker::readNavdataPort, Qt::QueuedConnection);
 }
 
 void EmulatorWorker::readAtPort()
 {
-    while (m_atSocket->hasPendingDatagrams()) {
+    for (int taken = 0; taken < kMaxDatagramsPerRead && m_atSocket->hasPendingDatagrams();
+         ++taken) {
         const QNetworkDatagram datagram = m_atSocket->receiveDatagram();
         const QByteArray bytes = datagram.data();
         const std::lock_guard<std::mutex> lock(m_shared->mutex);
@@ -149,6 +156,8 @@ void EmulatorWorker::readAtPort()
                                      m_shared->now());
     }
     service();
+    if (m_atSocket->hasPendingDatagrams()) // the rest after the event loop's other work
+        QMetaObject::invokeMethod(this, &EmulatorWorker::readAtPort, Qt::QueuedConnection);
 }
 
 void EmulatorWorker::service()

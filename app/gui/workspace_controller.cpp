@@ -3,6 +3,7 @@
 #include "app/gui/workspace_reader.h"
 
 #include "core/common/error.h"
+#include "core/common/input_file.h"
 #include "core/io/workspace.h"
 
 #include "widgets/panels/experiments_panel.h"
@@ -263,7 +264,11 @@ QStringList WorkspaceController::applyFlights(const std::vector<io::FlightWorksp
         if (present && !(present->windowPicked && !f.windowPicked))
             continue;
         if (!QFileInfo(path).isFile()) {
-            messages << tr("flight %1 not found (%2)").arg(QFileInfo(path).fileName(), path);
+            const std::string kind = nonRegularKind(f.path);
+            messages << (kind.empty()
+                             ? tr("flight %1 not found (%2)").arg(QFileInfo(path).fileName(), path)
+                             : tr("flight %1 is %2, not a regular file (not read)")
+                                   .arg(path, QString::fromStdString(kind)));
             continue;
         }
         toLoad << path;
@@ -339,7 +344,12 @@ QStringList WorkspaceController::apply(const io::Workspace& w, bool includeWindo
                 if (m_tabs->tabText(i).toStdString() == win.currentPanel)
                     m_tabs->setCurrentIndex(i);
         if (m_window && win.width > 0 && win.height > 0) {
-            m_window->resize(win.width, win.height);
+            // Never larger than the screen it opens on (the file may come from a wall display).
+            const QScreen* screen = m_window->screen();
+            const QSize room =
+                screen ? screen->availableGeometry().size() : QSize(win.width, win.height);
+            m_window->resize(std::min(win.width, room.width()),
+                             std::min(win.height, room.height()));
             // Only onto a screen that exists now (the file may come from another computer).
             const QPoint centre(win.x + win.width / 2, win.y + win.height / 2);
             if (QGuiApplication::screenAt(centre))
@@ -689,10 +699,14 @@ void WorkspaceController::finishRestore(const QString& path, const WorkspaceRead
         emit loadFinished(path, false, read.error);
         return;
     }
-    QString source;
-    QFile file(autosaveSourcePath());
-    if (file.open(QIODevice::ReadOnly))
-        source = QString::fromUtf8(file.readAll());
+    QString source; // the file the autosaved session came from: one path
+    try {
+        source = QString::fromStdString(readInputFile(autosaveSourcePath().toStdString(),
+                                                      "the autosave's source note",
+                                                      {io::kMaxWorkspaceTextLength, "notes"}));
+    } catch (const InputError&) {
+        source.clear();
+    }
     const QStringList messages = apply(read.workspace, true, read.flights);
     m_currentFile = source;
     resetHistory(false); // never saved: modified until the user saves

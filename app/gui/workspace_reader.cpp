@@ -14,6 +14,8 @@ WorkspaceRead readWorkspaceWithFlights(const QString& path)
     WorkspaceRead read;
     try {
         read.workspace = io::loadWorkspace(path.toStdString());
+        // Refused before anything is read: opening never takes more than a few seconds.
+        io::checkWorkspaceFlights(read.workspace, path.toStdString());
     } catch (const std::exception& e) {
         read.error = QString::fromStdString(e.what());
         return read;

@@ -2,9 +2,7 @@
 
 #include "core/common/error.h"
 
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 namespace ardrone {
 
@@ -28,8 +26,19 @@ nlohmann::json parseJsonText(const std::string& text, const std::string& label,
 {
     if (text.find_first_not_of(" \t\r\n") == std::string::npos)
         throw InputError(label + ": the file is empty (" + what + ")");
+    // The parser reports the depth of every value: refuse deep nesting before it is built
+    // (printing or comparing such a document recurses once per level).
+    const auto depthLimit = [&](int depth, nlohmann::json::parse_event_t, nlohmann::json&) {
+        if (depth > kMaxJsonDepth)
+            throw InputError(label + ": nested deeper than " + std::to_string(kMaxJsonDepth) +
+                             " levels (" + what + ")");
+        return true;
+    };
     try {
-        return nlohmann::json::parse(text);
+        return nlohmann::json::parse(text, depthLimit);
+    } catch (const nlohmann::json::out_of_range&) { // "1e400": beyond a double
+        throw InputError(label + ": a number is too large for a double (beyond 1.8e308) (" + what +
+                         ")");
     } catch (const nlohmann::json::parse_error& error) {
         const TextPosition at = textPosition(text, error.byte);
         throw InputError(label + ": malformed JSON at line " + std::to_string(at.line) +
@@ -37,15 +46,28 @@ nlohmann::json parseJsonText(const std::string& text, const std::string& label,
     }
 }
 
-nlohmann::json readJsonFile(const std::string& path, const std::string& label,
-                            const std::string& what)
+nlohmann::json readJsonFile(const std::string& path, const std::string& openLabel,
+                            const std::string& label, const std::string& what,
+                            const InputFileLimit& limit)
 {
-    std::ifstream in(path, std::ios::binary);
-    if (!in)
-        throw InputError(label + ": cannot open the file (" + what + ")");
-    std::ostringstream text;
-    text << in.rdbuf();
-    return parseJsonText(text.str(), label, what);
+    return parseJsonText(readInputFile(path, openLabel, limit), label, what);
+}
+
+std::optional<long long> jsonInteger(const nlohmann::json& value, long long low, long long high)
+{
+    if (value.is_number_unsigned()) {
+        const auto x = value.get<std::uint64_t>();
+        if (high < 0 || x > static_cast<std::uint64_t>(high) ||
+            (low > 0 && x < static_cast<std::uint64_t>(low)))
+            return std::nullopt;
+        return static_cast<long long>(x);
+    }
+    if (!value.is_number_integer())
+        return std::nullopt;
+    const auto x = value.get<std::int64_t>();
+    if (x < low || x > high)
+        return std::nullopt;
+    return static_cast<long long>(x);
 }
 
 } // namespace ardrone

@@ -110,6 +110,27 @@ void DroneEmulator::receiveAtDatagram(std::string_view datagram, double now)
     }
 }
 
+void DroneEmulator::applyConfig(const std::string& key, const std::string& value)
+{
+    if (key.size() > kMaxConfigTextLength || value.size() > kMaxConfigTextLength) {
+        ++m_counters.refusedConfig;
+        return;
+    }
+    auto found = std::find_if(m_configValues.begin(), m_configValues.end(),
+                              [&](const auto& entry) { return entry.first == key; });
+    if (found != m_configValues.end()) {
+        found->second = value;
+    } else if (m_configValues.size() < kMaxConfigKeys) {
+        m_configValues.emplace_back(key, value);
+    } else {
+        ++m_counters.refusedConfig;
+        return;
+    }
+    if (key == protocol::configkey::kNavdataDemo)
+        m_demoMode = (value == "TRUE");
+    m_commandAck = true;
+}
+
 void DroneEmulator::apply(const AtCommand& command)
 {
     try {
@@ -137,17 +158,7 @@ void DroneEmulator::apply(const AtCommand& command)
             const bool progressive = (command.intArg(0) & protocol::kPcmdProgressive) != 0;
             m_gaz = progressive ? std::clamp(double(command.floatArg(3)), -1.0, 1.0) : 0.0;
         } else if (command.name == "CONFIG") {
-            const std::string key = command.stringArg(0);
-            const std::string value = command.stringArg(1);
-            auto found = std::find_if(m_configValues.begin(), m_configValues.end(),
-                                      [&](const auto& entry) { return entry.first == key; });
-            if (found == m_configValues.end())
-                m_configValues.emplace_back(key, value);
-            else
-                found->second = value;
-            if (key == protocol::configkey::kNavdataDemo)
-                m_demoMode = (value == "TRUE");
-            m_commandAck = true;
+            applyConfig(command.stringArg(0), command.stringArg(1));
         } else if (command.name == "CTRL") {
             if (command.intArg(0) == int(protocol::CtrlMode::AckClear))
                 m_commandAck = false;

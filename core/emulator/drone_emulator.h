@@ -50,8 +50,15 @@ enum class FlightPhase { Landed, TakingOff, Flying, Landing, Emergency };
 /// "landed", "taking off", "flying", "landing", "emergency".
 const char* flightPhaseName(FlightPhase phase);
 
+/// The emulator's own state stays bounded whatever a client sends: at most this many CONFIG
+/// keys (the real drone has about 150) of at most this many characters, key and value;
+/// anything beyond is ignored and counted in refusedConfig.
+constexpr std::size_t kMaxConfigKeys = 256;
+constexpr std::size_t kMaxConfigTextLength = 256;
+
 /// Counters of what the emulator received.
 struct EmulatorCounters {
+    std::uint64_t refusedConfig = 0; ///< CONFIG commands beyond kMaxConfigKeys or too long
     std::uint64_t atDatagrams = 0;
     std::uint64_t atCommands = 0;
     std::uint64_t malformedCommands = 0;
@@ -91,9 +98,12 @@ public:
     const EmulatorCounters& counters() const { return m_counters; }
     /// Value of a CONFIG key the client set ("" if never set).
     std::string configValue(const std::string& key) const;
+    /// Number of CONFIG keys held (<= kMaxConfigKeys).
+    std::size_t configKeyCount() const { return m_configValues.size(); }
 
 private:
     void apply(const protocol::AtCommand& command);
+    void applyConfig(const std::string& key, const std::string& value);
     void step(double h);
     double plantCommand() const;
     void setGround();

@@ -105,86 +105,126 @@ void writeFlightCsv(const std::string& path, const FlightRecord& record)
     detail::commitTempFile(temp, path);
 }
 
-FlightRecord readFlightCsv(const std::string& path)
+namespace {
+
+/// First pass over the file: the lines holding anything but blanks (the header and the data
+/// rows), so that the sample limit is checked and the arrays are sized before parsing.
+std::size_t countTextLines(std::istream& in, const std::string& path)
 {
-    const std::uintmax_t size = detail::checkRegularFile(path, kMaxFlightFileBytes);
-    std::ifstream in(path, std::ios::binary);
-    std::string text(static_cast<std::size_t>(size), '\0');
-    in.read(text.data(), static_cast<std::streamsize>(size));
-    text.resize(static_cast<std::size_t>(in.gcount()));
-    if (text.find('\0') != std::string::npos)
-        throw InputError(fileLabel(path) + " is not a CSV text file (it holds zero bytes)");
+    std::size_t lines = 0;
+    bool blank = true;
+    char buffer[1 << 16];
+    while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
+        const auto got = static_cast<std::size_t>(in.gcount());
+        for (std::size_t i = 0; i < got; ++i) {
+            const char c = buffer[i];
+            if (c == '\0')
+                throw InputError(fileLabel(path) + " is not a CSV text file (it holds zero bytes)");
+            if (c == '\n') {
+                lines += blank ? 0 : 1;
+                blank = true;
+            } else if (c != ' ' && c != '\t' && c != '\r') {
+                blank = false;
+            }
+        }
+    }
+    return lines + (blank ? 0 : 1);
+}
 
-    std::vector<std::string> lines;
-    std::stringstream stream(text);
-    for (std::string line; std::getline(stream, line);)
-        lines.push_back(line);
-    const bool endsWithNewline = !text.empty() && text.back() == '\n';
-    if (lines.empty() || trim(lines.front()).empty())
-        throw InputError(fileLabel(path) + " has no header row");
-
-    FlightRecord record;
-    record.sourcePath = path;
-    const std::vector<std::string> header = splitCommas(lines.front());
+void readCsvHeader(const std::string& line, const std::string& path, FlightRecord& record)
+{
+    const std::vector<std::string> header = splitCommas(line);
     if (header.size() < 2)
         throw InputError(fileLabel(path) +
                          ": the header needs a time column and at least one signal");
-    int heightColumn = -1;
     for (std::size_t c = 1; c < header.size(); ++c) {
         std::string name = header[c], unit;
         if (const auto open = name.rfind(" ["); open != std::string::npos && name.back() == ']') {
             unit = name.substr(open + 2, name.size() - open - 3);
             name = trim(name.substr(0, open));
         }
-        if (heightColumn < 0 && (name == "h" || name == "height"))
-            heightColumn = static_cast<int>(c) - 1;
+        if (record.heightColumn < 0 && (name == "h" || name == "height"))
+            record.heightColumn = static_cast<int>(c) - 1;
         record.signalNames.push_back(name);
         record.signalUnits.push_back(unit);
     }
-    if (heightColumn < 0)
+    if (record.heightColumn < 0)
         throw InputError(fileLabel(path) + ": no column named 'h' or 'height' in the header");
-    const std::size_t columns = header.size();
+}
 
-    std::vector<double> values;
+/// Parses one data row into `row` (time first); false if a cell is missing or not a number.
+bool parseRow(const std::string& line, std::vector<double>& row, std::size_t& cellCount)
+{
+    const std::vector<std::string> cells = splitCommas(line);
+    cellCount = cells.size();
+    if (cells.size() != row.size())
+        return false;
+    for (std::size_t c = 0; c < row.size(); ++c)
+        if (!parseCell(cells[c], row[c]))
+            return false;
+    return true;
+}
+
+} // namespace
+
+FlightRecord readFlightCsv(const std::string& path)
+{
+    detail::checkFlightFile(path);
+    std::ifstream in(path, std::ios::binary);
+    if (!in)
+        throw InputError(fileLabel(path) + " cannot be opened for reading");
+    const std::size_t textLines = countTextLines(in, path);
+    if (textLines == 0)
+        throw InputError(fileLabel(path) + " has no header row");
+    if (textLines - 1 > kMaxFlightSamples)
+        throw InputError(fileLabel(path) + " has " + std::to_string(textLines - 1) +
+                         " data rows, above the limit of " + std::to_string(kMaxFlightSamples) +
+                         " samples per flight (not read)");
+    in.clear();
+    in.seekg(0);
+
+    FlightRecord record;
+    record.sourcePath = path;
+    std::string line;
+    std::getline(in, line);
+    if (trim(line).empty())
+        throw InputError(fileLabel(path) + " has no header row");
+    readCsvHeader(line, path, record);
+    const std::size_t columns = record.signalNames.size() + 1;
+    const std::size_t capacity = textLines - 1;
+    record.time.resize(capacity);
+    record.channels.resize(static_cast<Eigen::Index>(capacity),
+                           static_cast<Eigen::Index>(columns - 1));
+    std::vector<double> row(columns);
     std::size_t rows = 0;
-    for (std::size_t l = 1; l < lines.size(); ++l) {
-        if (trim(lines[l]).empty())
+    for (std::size_t l = 2; std::getline(in, line); ++l) {
+        if (trim(line).empty())
             continue;
-        const bool lastLine = l + 1 == lines.size();
-        const std::vector<std::string> cells = splitCommas(lines[l]);
-        std::vector<double> row(columns);
-        bool ok = cells.size() == columns;
-        for (std::size_t c = 0; ok && c < columns; ++c)
-            ok = parseCell(cells[c], row[c]);
-        if (!ok) {
-            if (lastLine && !endsWithNewline) {
-                record.warnings.push_back("the last line (" + std::to_string(l + 1) +
+        std::size_t cells = 0;
+        if (!parseRow(line, row, cells)) {
+            if (in.eof()) { // the last line has no newline: cut off while writing
+                record.warnings.push_back("the last line (" + std::to_string(l) +
                                           ") is incomplete and was dropped: the recording was "
                                           "cut off while writing");
                 break;
             }
-            throw InputError(fileLabel(path) + ": line " + std::to_string(l + 1) + " has " +
-                             (cells.size() != columns
-                                  ? std::to_string(cells.size()) + " cells, the header " +
-                                        std::to_string(columns)
-                                  : std::string("a cell that is not a number")));
+            throw InputError(fileLabel(path) + ": line " + std::to_string(l) + " has " +
+                             (cells != columns ? std::to_string(cells) + " cells, the header " +
+                                                     std::to_string(columns)
+                                               : std::string("a cell that is not a number")));
         }
-        values.insert(values.end(), row.begin(), row.end());
+        record.time[rows] = row[0];
+        for (std::size_t c = 1; c < columns; ++c)
+            record.channels(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(c - 1)) =
+                row[c];
         ++rows;
     }
     record.time.resize(rows);
-    record.height.resize(rows);
-    record.channels.resize(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(columns - 1));
-    for (std::size_t r = 0; r < rows; ++r) {
-        record.time[r] = values[r * columns];
-        for (std::size_t c = 1; c < columns; ++c)
-            record.channels(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c - 1)) =
-                values[r * columns + c];
-        record.height[r] = values[r * columns + 1 + static_cast<std::size_t>(heightColumn)];
-    }
-    record.heightColumn = heightColumn;
+    record.channels.conservativeResize(static_cast<Eigen::Index>(rows), Eigen::NoChange);
+    const Eigen::VectorXd h = record.channels.col(record.heightColumn);
+    record.height.assign(h.data(), h.data() + h.size());
     record.layout = "CSV, " + std::to_string(columns) + " columns, h = column " +
-                    std::to_string(heightColumn + 2);
+                    std::to_string(record.heightColumn + 2);
     if (rows == 0)
         throw InputError(fileLabel(path) + " has a header but no data rows");
     validateFlightRecord(record, fileLabel(path));

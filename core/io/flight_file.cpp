@@ -424,15 +424,7 @@ SignalRef parseSignalRef(const std::string& text)
 
 std::string matFormatName(const std::string& path)
 {
-    switch (detail::checkMatFile(path)) {
-    case detail::MatKind::Mat4Maybe:
-        return "MAT v4";
-    case detail::MatKind::Mat5:
-        return "MAT v5";
-    case detail::MatKind::Mat73:
-        return "MAT v7.3 (HDF5)";
-    }
-    return "MAT";
+    return detail::matKindName(detail::checkMatFile(path));
 }
 
 std::vector<MatVariableInfo> listMatVariables(const std::string& path)

@@ -13,9 +13,15 @@ namespace ardrone::io {
 /// huge or sparse file is refused at once. An hour of the lab's 10 columns at 200 Hz is ~58 MB.
 constexpr std::uintmax_t kMaxFlightFileBytes = 256ull * 1024 * 1024;
 
+/// Most samples (rows) of a flight: 2.8 h at the lab's 200 Hz. Checked from a MAT file's
+/// declared dimensions before any data are read (a 14 MB compressed file can declare 6 million)
+/// and while a CSV is read, so that memory stays bounded (see readFlightFile).
+constexpr std::size_t kMaxFlightSamples = 2000000;
+
 /// Largest variable the loaders read into memory [bytes of doubles], checked from the
-/// declared dimensions before the data (a compressed file can declare far more than it holds).
-constexpr std::uintmax_t kMaxVariableBytes = 512ull * 1024 * 1024;
+/// declared dimensions before the data (a compressed file can declare far more than it holds):
+/// kMaxFlightSamples x 16 columns.
+constexpr std::uintmax_t kMaxVariableBytes = 256ull * 1024 * 1024;
 
 /// Column names and units of the lab layout (states.signals.values, N x 9).
 const std::vector<std::string>& labSignalNames();
@@ -75,7 +81,9 @@ std::string matFormatName(const std::string& path);
 std::vector<MatVariableInfo> listMatVariables(const std::string& path);
 
 /// The lab's layout: a struct (preferably `states`) with `time` (N x 1) and `signals.values`
-/// (N x 9, height in column 9). Throws InputError naming the file and the problem.
+/// (N x 9, height in column 9). Throws InputError naming the file and the problem; a file above
+/// kMaxFlightSamples or kMaxVariableBytes is refused unread, naming the limit. Peak memory is
+/// about 4 times the flight's data (8 bytes x N x (columns + 2)) on top of the program.
 FlightRecord readFlightFile(const std::string& path);
 
 /// Any layout: time and height where `selection` says. Throws InputError naming the file,

@@ -9,7 +9,25 @@
 
 namespace ardrone::io::detail {
 
-std::string copyToMat5(const std::string& from, const std::string& to)
+namespace {
+
+/// Why `info` may not be read, or empty.
+std::string limitProblem(matvar_t* info)
+{
+    const std::string name = info->name ? info->name : "?";
+    const std::uintmax_t bytes = declaredBytes(info);
+    if (bytes > kMaxVariableBytes)
+        return "variable '" + name + "' declares " + byteSizeText(bytes) + " of data, above the " +
+               byteSizeText(kMaxVariableBytes) + " limit per variable (not read)";
+    const std::size_t samples = declaredSamples(info);
+    if (samples > kMaxFlightSamples)
+        return "variable '" + name + "' declares " + std::to_string(samples) +
+               " samples, above the limit of " + std::to_string(kMaxFlightSamples) +
+               " samples per flight (not read)";
+    return {};
+}
+
+std::string copyVariables(const std::string& from, const std::string& to, bool& aboveLimit)
 {
     clearMatioLog();
     MatHandle in(Mat_Open(from.c_str(), MAT_ACC_RDONLY));
@@ -20,10 +38,11 @@ std::string copyToMat5(const std::string& from, const std::string& to)
         VarHandle info(Mat_VarReadNextInfo(in.get()));
         if (!info)
             break;
-        if (declaredBytes(info.get()) > kMaxVariableBytes)
-            return "variable '" + std::string(info->name ? info->name : "?") + "' declares " +
-                   byteSizeText(declaredBytes(info.get())) + " of data, above the " +
-                   byteSizeText(kMaxVariableBytes) + " limit (not read)";
+        const std::string problem = limitProblem(info.get());
+        if (!problem.empty()) {
+            aboveLimit = true;
+            return problem;
+        }
         names.push_back(info->name ? info->name : "");
     }
     if (names.size() > kMaxVariables)
@@ -42,6 +61,15 @@ std::string copyToMat5(const std::string& from, const std::string& to)
             return "variable '" + name + "' cannot be copied (disk full?)";
     }
     return {};
+}
+
+} // namespace
+
+MatCopyResult copyToMat5(const std::string& from, const std::string& to)
+{
+    MatCopyResult result;
+    result.error = copyVariables(from, to, result.aboveLimit);
+    return result;
 }
 
 } // namespace ardrone::io::detail

@@ -6,8 +6,15 @@
 
 namespace ardrone::io::detail {
 
-/// Copies `from` into the MAT v5 file `to`; returns an error text without the file name (empty:
-/// success), e.g. "variable 'x' declares 800 MB of data, above the 537 MB limit (not read)".
-std::string copyToMat5(const std::string& from, const std::string& to);
+struct MatCopyResult {
+    /// Without the file name, empty on success: "variable 'x' declares 800 MB of data, above
+    /// the 268 MB limit per variable (not read)".
+    std::string error;
+    bool aboveLimit = false; ///< the file is readable but declares more than a stated limit
+};
+
+/// Copies `from` into the MAT v5 file `to`, refusing a variable above kMaxVariableBytes or
+/// kMaxFlightSamples before its data are read.
+MatCopyResult copyToMat5(const std::string& from, const std::string& to);
 
 } // namespace ardrone::io::detail

@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <dlfcn.h>
 #include <fcntl.h>
 #include <filesystem>
 #include <fstream>
@@ -140,46 +141,9 @@ std::string fileLabel(const std::string& path)
     return "file '" + path + "'";
 }
 
-std::string byteSizeText(std::uintmax_t bytes)
+std::uintmax_t checkFlightFile(const std::string& path)
 {
-    const double value = static_cast<double>(bytes);
-    if (bytes >= 1000ull * 1000 * 1000)
-        return formatNumber(value / 1e9, 3) + " GB";
-    if (bytes >= 1000ull * 1000)
-        return formatNumber(value / 1e6, 3) + " MB";
-    if (bytes >= 1000ull)
-        return formatNumber(value / 1e3, 3) + " kB";
-    return std::to_string(bytes) + " bytes";
-}
-
-std::uintmax_t checkRegularFile(const std::string& path, std::uintmax_t maxBytes)
-{
-    namespace fs = std::filesystem;
-    if (path.empty())
-        throw InputError("no file name given");
-    std::error_code ec;
-    const fs::file_status status = fs::status(path, ec);
-    if (ec || !fs::exists(status)) {
-        if (ec && ec != std::errc::no_such_file_or_directory)
-            throw InputError(fileLabel(path) + " cannot be opened: " + ec.message());
-        throw InputError(fileLabel(path) + " does not exist");
-    }
-    if (fs::is_directory(status))
-        throw InputError(fileLabel(path) + " is a folder, not a file");
-    if (!fs::is_regular_file(status))
-        throw InputError(fileLabel(path) + " is not a regular file");
-    const std::uintmax_t size = fs::file_size(path, ec);
-    if (ec)
-        throw InputError(fileLabel(path) + " cannot be opened: " + ec.message());
-    if (size == 0)
-        throw InputError(fileLabel(path) + " is empty (0 bytes)");
-    if (size > maxBytes)
-        throw InputError(fileLabel(path) + " is " + byteSizeText(size) + ", larger than the " +
-                         byteSizeText(maxBytes) + " limit for flight files (not read)");
-    std::ifstream probe(path, std::ios::binary);
-    if (!probe)
-        throw InputError(fileLabel(path) + " cannot be opened for reading (permission?)");
-    return size;
+    return checkInputFile(path, fileLabel(path), {kMaxFlightFileBytes, "flight files"});
 }
 
 /// A MAT v4 file is a sequence of matrices, each a 20-byte header, a name and its data: walk
@@ -226,7 +190,7 @@ MatKind checkMat4(const std::string& path, std::ifstream& in, std::uintmax_t siz
 
 MatKind checkMatFile(const std::string& path)
 {
-    const std::uintmax_t size = checkRegularFile(path, kMaxFlightFileBytes);
+    const std::uintmax_t size = checkFlightFile(path);
     std::ifstream in(path, std::ios::binary);
     std::array<unsigned char, kMatHeaderBytes> header{};
     in.read(reinterpret_cast<char*>(header.data()), header.size());
@@ -362,6 +326,30 @@ std::uintmax_t declaredBytes(matvar_t* var, int depth)
     return std::uintmax_t(count) * elementBytes;
 }
 
+std::size_t declaredSamples(matvar_t* var, int depth)
+{
+    std::size_t samples = 0;
+    for (const std::size_t d : dimsOf(var))
+        samples = std::max(samples, d);
+    if (var->class_type != MAT_C_STRUCT || depth >= kMaxDeclaredDepth || !var->data)
+        return samples;
+    const std::size_t fields = std::size_t(Mat_VarGetNumberOfFields(var)) * elementCount(var);
+    const std::size_t available = var->nbytes / sizeof(matvar_t*);
+    matvar_t** children = static_cast<matvar_t**>(var->data);
+    for (std::size_t i = 0; i < fields && i < available; ++i)
+        if (children[i])
+            samples = std::max(samples, declaredSamples(children[i], depth + 1));
+    return samples;
+}
+
+void silenceHdf5ErrorStack()
+{
+    // Looked up at run time: HDF5 is matio's dependency, not the program's. H5E_DEFAULT is 0.
+    using SetAuto = int (*)(std::int64_t, void*, void*);
+    if (void* symbol = dlsym(RTLD_DEFAULT, "H5Eset_auto2"))
+        reinterpret_cast<SetAuto>(symbol)(0, nullptr, nullptr);
+}
+
 namespace {
 
 constexpr int kHelperPollMs = 20; ///< longest wait for the helper's output between timeout checks
@@ -466,11 +454,37 @@ std::string matCopyHelperPath()
     return (self.parent_path() / kMatCopyHelperName).string();
 }
 
+std::string matKindName(MatKind kind)
+{
+    switch (kind) {
+    case MatKind::Mat4Maybe:
+        return "MAT v4";
+    case MatKind::Mat5:
+        return "MAT v5";
+    case MatKind::Mat73:
+        return "MAT v7.3 (HDF5)";
+    }
+    return "MAT";
+}
+
+namespace {
+
+/// The helper's own line (after kMatCopyMessagePrefix), without what HDF5 printed before it.
+std::string helperMessage(const std::string& text)
+{
+    const auto at = text.rfind(kMatCopyMessagePrefix);
+    std::string message = at == std::string::npos
+                              ? std::string()
+                              : text.substr(at + std::strlen(kMatCopyMessagePrefix));
+    message = message.substr(0, message.find_first_of("\r\n"));
+    return message;
+}
+
+} // namespace
+
 std::string copyToMat5InHelper(const std::string& path, MatKind kind)
 {
-    const std::string what =
-        fileLabel(path) +
-        (kind == MatKind::Mat73 ? " is a MAT v7.3 (HDF5) file" : " is a MAT file");
+    const std::string what = fileLabel(path) + " is a " + matKindName(kind) + " file";
     namespace fs = std::filesystem;
     const std::string helper = matCopyHelperPath();
     if (access(helper.c_str(), X_OK) != 0)
@@ -486,24 +500,23 @@ std::string copyToMat5InHelper(const std::string& path, MatKind kind)
     int stderrRead = -1;
     const pid_t child = spawnCopyHelper(helper, path, temp, stderrRead);
     int status = 0;
-    std::string message;
-    const bool finished = waitForHelper(child, stderrRead, status, message);
+    std::string output;
+    const bool finished = waitForHelper(child, stderrRead, status, output);
     close(stderrRead);
     if (finished && status >= 0 && WIFEXITED(status) && WEXITSTATUS(status) == 0)
         return temp;
     fs::remove(temp, ec);
     if (!finished)
-        throw InputError(fileLabel(path) +
-                         " is a MAT v7.3 (HDF5) file that could not be read "
-                         "within " +
-                         formatNumber(kMatReadTimeout) + " s: it is damaged");
+        throw InputError(what + " that could not be read within " + formatNumber(kMatReadTimeout) +
+                         " s: it is damaged");
     if (status >= 0 && WIFSIGNALED(status))
-        throw InputError(fileLabel(path) +
-                         " is a MAT v7.3 (HDF5) file that crashed the HDF5 "
-                         "reader (signal " +
-                         std::to_string(WTERMSIG(status)) + "): it is damaged");
-    while (!message.empty() && (message.back() == '\n' || message.back() == '\r'))
-        message.pop_back();
+        throw InputError(what + " that crashed the " + (kind == MatKind::Mat73 ? "HDF5" : "MAT") +
+                         " reader (signal " + std::to_string(WTERMSIG(status)) +
+                         "): it is damaged");
+    const std::string message = helperMessage(output);
+    if (status >= 0 && WIFEXITED(status) && WEXITSTATUS(status) == kMatCopyAboveLimit)
+        throw InputError(fileLabel(path) + " is an intact " + matKindName(kind) + " file, but " +
+                         message);
     throw InputError(what + ": " + (message.empty() ? std::string("it cannot be read") : message));
 }
 

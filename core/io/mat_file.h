@@ -1,6 +1,8 @@
 #pragma once
 /// \file Internal helpers of core/io around matio: file pre-checks, an owning handle, and
 /// matio's log routed into exception messages (nothing reaches stderr).
+#include "core/common/input_file.h"
+
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -14,19 +16,21 @@ namespace ardrone::io::detail {
 /// "file '/path/x.mat'" : the prefix of every message about a file.
 std::string fileLabel(const std::string& path);
 
-/// "1.5 GB", "300 kB", "12 bytes".
-std::string byteSizeText(std::uintmax_t bytes);
+using ardrone::byteSizeText;
 
 /// Most top-level variables a flight file may hold (a damaged file can loop matio).
 constexpr std::size_t kMaxVariables = 1000;
 
 /// What the first bytes say.
 enum class MatKind { Mat4Maybe, Mat5, Mat73 };
+/// "MAT v4", "MAT v5", "MAT v7.3 (HDF5)".
+std::string matKindName(MatKind kind);
 
-/// Checks that `path` is a regular, non-empty file no larger than `maxBytes`, then (for MAT
-/// files) the 128-byte header and, for v5, that every top-level variable fits in the file
-/// (a truncated copy is named as such). Throws InputError naming the file and the problem.
-std::uintmax_t checkRegularFile(const std::string& path, std::uintmax_t maxBytes);
+/// The rule for opening flight files (core/common/input_file.h): a regular, non-empty file
+/// within kMaxFlightFileBytes; returns its size. InputError "file '<path>' ...".
+std::uintmax_t checkFlightFile(const std::string& path);
+/// checkFlightFile, then the 128-byte MAT header and, for v5, that every top-level variable fits
+/// in the file (a truncated copy is named as such). Throws InputError naming the file.
 MatKind checkMatFile(const std::string& path);
 
 /// Runs matio with its log captured: installs the log function once, clears the capture.
@@ -39,6 +43,12 @@ std::string matioLog();
 std::vector<std::size_t> dimsOf(const matvar_t* var);
 std::size_t elementCount(const matvar_t* var);
 std::uintmax_t declaredBytes(matvar_t* var, int depth = 0);
+/// The largest dimension of any array in the variable (structs walked): its samples.
+std::size_t declaredSamples(matvar_t* var, int depth = 0);
+
+/// HDF5 (matio's v7.3 back end) prints its error stack to stderr; this turns that off (the
+/// reason reaches the message through matio's log). Called at the start of each program.
+void silenceHdf5ErrorStack();
 
 /// matio (on a damaged v5/v4 header) and HDF5 (on a damaged v7.3 file) can loop for minutes
 /// or exhaust memory before any size can be checked, so files are read by the helper program
@@ -47,6 +57,10 @@ std::uintmax_t declaredBytes(matvar_t* var, int depth = 0);
 /// Throws InputError naming `path` if the helper is missing, fails, crashes or times out.
 constexpr double kMatReadTimeout = 10.0; ///< s
 constexpr const char* kMatCopyHelperName = "ardrone-mat-copy";
+/// The helper's exit code for a file that is intact but above a stated limit, and the prefix
+/// of its one-line message on stderr (HDF5 may have printed lines before it).
+constexpr int kMatCopyAboveLimit = 3;
+constexpr const char* kMatCopyMessagePrefix = "ardrone-mat-copy: ";
 std::string copyToMat5InHelper(const std::string& path, MatKind kind);
 /// $ARDRONE_MAT_COPY if set, else ardrone-mat-copy beside the running program (/proc/self/exe).
 std::string matCopyHelperPath();

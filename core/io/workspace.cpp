@@ -3,6 +3,7 @@
 #include "core/common/error.h"
 #include "core/common/json_file.h"
 #include "core/experiment/step_experiments.h"
+#include "core/io/flight_file.h"
 #include "core/io/mat_file.h"
 #include "core/rlocus/pole_zero_map.h"
 
@@ -11,6 +12,7 @@
 #include <fstream>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -28,9 +30,6 @@ constexpr double kMaxDuration = 3600.0;      ///< s, step plot length
 constexpr int kMaxPadeOrder = 10;            ///< Pade order (0 = exact)
 constexpr double kTwoPi = 6.283185307179586; ///< rad, yaw range is [-2 pi, 2 pi]
 constexpr double kMaxFlightTime = 1e6;       ///< s, window bounds
-constexpr int kMaxCoordinate = 1000000;      ///< px, window geometry
-/// A workspace file larger than this is not one [bytes].
-constexpr std::uintmax_t kMaxWorkspaceBytes = 64u * 1024u * 1024u;
 
 std::string join(const std::string& path, const std::string& key)
 {
@@ -113,12 +112,10 @@ public:
             return;
         const std::string what =
             "an integer in " + std::to_string(low) + ".." + std::to_string(high);
-        if (!value->is_number_integer())
+        const std::optional<long long> x = jsonInteger(*value, low, high);
+        if (!x)
             refuse(key, what, *value);
-        const auto x = value->get<long long>();
-        if (x < low || x > high)
-            refuse(key, what, *value);
-        out = int(x);
+        out = int(*x);
     }
 
     void boolean(const std::string& key, bool& out) const
@@ -136,9 +133,31 @@ public:
         const json* value = find(key);
         if (!value)
             return;
-        if (!value->is_string())
-            refuse(key, "a string", *value);
-        out = value->get<std::string>();
+        out = checkedText(key, *value);
+    }
+
+    /// A string of at most kMaxWorkspaceTextLength characters.
+    std::string checkedText(const std::string& key, const json& value) const
+    {
+        const std::string what =
+            "a string of at most " + std::to_string(kMaxWorkspaceTextLength) + " characters";
+        if (!value.is_string() ||
+            value.get_ref<const std::string&>().size() > kMaxWorkspaceTextLength)
+            refuse(key, what,
+                   value.is_string() ? json(value.get_ref<const std::string&>().size()) : value);
+        return value.get<std::string>();
+    }
+
+    /// An array of at most `maxItems` entries (refused naming the limit).
+    void checkArray(const std::string& key, const json& value, std::size_t maxItems,
+                    const std::string& items) const
+    {
+        const std::string what = "an array of at most " + std::to_string(maxItems) + " " + items;
+        if (!value.is_array())
+            refuse(key, what, value);
+        if (value.size() > maxItems)
+            throw InputError(label(key) + " must be " + what + " (got " +
+                             std::to_string(value.size()) + ")");
     }
 
     /// One of `allowed`.
@@ -162,31 +181,27 @@ public:
         refuse(key, what, *value);
     }
 
-    void textArray(const std::string& key, std::vector<std::string>& out) const
+    void textArray(const std::string& key, std::vector<std::string>& out,
+                   std::size_t maxItems) const
     {
         const json* value = find(key);
         if (!value)
             return;
-        if (!value->is_array())
-            refuse(key, "an array of strings", *value);
+        checkArray(key, *value, maxItems, "strings");
         std::vector<std::string> result;
-        for (std::size_t i = 0; i < value->size(); ++i) {
-            const json& item = (*value)[i];
-            if (!item.is_string())
-                refuse(key + "[" + std::to_string(i) + "]", "a string", item);
-            result.push_back(item.get<std::string>());
-        }
+        for (std::size_t i = 0; i < value->size(); ++i)
+            result.push_back(checkedText(key + "[" + std::to_string(i) + "]", (*value)[i]));
         out = std::move(result);
     }
 
     /// An array of objects, each read by `read(section, index)`.
-    template <typename Read> void objectArray(const std::string& key, Read read) const
+    template <typename Read>
+    void objectArray(const std::string& key, std::size_t maxItems, Read read) const
     {
         const json* value = find(key);
         if (!value)
             return;
-        if (!value->is_array())
-            refuse(key, "an array of objects", *value);
+        checkArray(key, *value, maxItems, "objects");
         for (std::size_t i = 0; i < value->size(); ++i) {
             const std::string itemKey = key + "[" + std::to_string(i) + "]";
             const json& item = (*value)[i];
@@ -282,7 +297,7 @@ RootLocusWorkspace readRootLocus(const Section& s)
     s.boolean("settlingRequirement", r.settlingRequirement);
     s.number("maxSettlingTime", r.maxSettlingTime, 0.0, kMaxDuration, true);
     s.boolean("grid", r.grid);
-    s.textArray("poleZeroLoops", r.poleZeroLoops);
+    s.textArray("poleZeroLoops", r.poleZeroLoops, kMaxWorkspacePoleZeroLoops);
     for (std::size_t i = 0; i < r.poleZeroLoops.size(); ++i)
         checkPoleZeroLoop(r.poleZeroLoops[i], s.label("poleZeroLoops[" + std::to_string(i) + "]"));
     return r;
@@ -307,7 +322,7 @@ ExperimentsWorkspace readExperiments(const Section& s)
             e.table1Rows.push_back((*rows)[i].get<bool>());
         }
     }
-    s.objectArray("customExperiments", [&e](const Section& item) {
+    s.objectArray("customExperiments", kMaxWorkspaceCustomExperiments, [&e](const Section& item) {
         CustomExperimentWorkspace c;
         item.onlyKeys({"kp", "steps"});
         // Any finite gain: the panel keeps a row it shows as invalid (k_p <= 0) as typed.
@@ -324,7 +339,7 @@ IdentificationWorkspace readIdentification(const Section& s)
     s.onlyKeys({"structure", "crossValidation", "uncheckedFlights", "windowFlight"});
     s.text("structure", id.structure);
     s.boolean("crossValidation", id.crossValidation);
-    s.textArray("uncheckedFlights", id.uncheckedFlights);
+    s.textArray("uncheckedFlights", id.uncheckedFlights, kMaxWorkspaceFlights);
     s.text("windowFlight", id.windowFlight);
     return id;
 }
@@ -338,7 +353,7 @@ FlightWorkspace readFlight(const Section& s)
         throw InputError(s.label("path") + " is missing");
     if (!path->is_string() || path->get<std::string>().empty())
         s.refuse("path", "a non-empty string", *path);
-    f.path = path->get<std::string>();
+    f.path = s.checkedText("path", *path);
     s.boolean("windowPicked", f.windowPicked);
     s.number("windowStart", f.windowStart, 0.0, kMaxFlightTime);
     s.number("windowEnd", f.windowEnd, 0.0, kMaxFlightTime);
@@ -353,10 +368,10 @@ WindowWorkspace readWindow(const Section& s)
     WindowWorkspace w;
     s.onlyKeys({"currentPanel", "x", "y", "width", "height", "maximized"});
     s.text("currentPanel", w.currentPanel);
-    s.integer("x", w.x, -kMaxCoordinate, kMaxCoordinate);
-    s.integer("y", w.y, -kMaxCoordinate, kMaxCoordinate);
-    s.integer("width", w.width, 0, kMaxCoordinate);
-    s.integer("height", w.height, 0, kMaxCoordinate);
+    s.integer("x", w.x, -kMaxWindowPosition, kMaxWindowPosition);
+    s.integer("y", w.y, -kMaxWindowPosition, kMaxWindowPosition);
+    s.integer("width", w.width, 0, kMaxWindowSize);
+    s.integer("height", w.height, 0, kMaxWindowSize);
     s.boolean("maximized", w.maximized);
     return w;
 }
@@ -468,16 +483,18 @@ Workspace workspaceFromJson(const json& document, const std::string& sourceName)
         throw InputError(
             sourceName + ": field 'version' must be an integer (got " +
             (version == document.end() ? std::string("nothing") : shortValue(*version)) + ")");
-    const auto v = version->get<long long>();
-    if (v > kWorkspaceVersion)
-        throw InputError(sourceName +
-                         ": written by a newer version of the workbench (workspace "
-                         "version " +
-                         std::to_string(v) + "; this one reads up to " +
-                         std::to_string(kWorkspaceVersion) + ")");
-    if (v < 1)
+    // Range-checked, never cast: 18446744073709551615 is not -1.
+    if (!jsonInteger(*version, 1, kWorkspaceVersion)) {
+        if (version->is_number_unsigned() ||
+            jsonInteger(*version, kWorkspaceVersion, std::numeric_limits<long long>::max()))
+            throw InputError(sourceName +
+                             ": written by a newer version of the workbench (workspace "
+                             "version " +
+                             shortValue(*version) + "; this one reads up to " +
+                             std::to_string(kWorkspaceVersion) + ")");
         throw InputError(sourceName + ": field 'version' must be an integer in 1.." +
-                         std::to_string(kWorkspaceVersion) + " (got " + std::to_string(v) + ")");
+                         std::to_string(kWorkspaceVersion) + " (got " + shortValue(*version) + ")");
+    }
 
     const Section top(document, sourceName, "");
     top.onlyKeys({"format", "version", "model", "heightControl", "rootLocus", "experiments",
@@ -493,7 +510,7 @@ Workspace workspaceFromJson(const json& document, const std::string& sourceName)
         w.experiments = readExperiments(Section(*s, sourceName, "experiments"));
     if (const json* s = top.object("identification"))
         w.identification = readIdentification(Section(*s, sourceName, "identification"));
-    top.objectArray("flights",
+    top.objectArray("flights", kMaxWorkspaceFlights,
                     [&w](const Section& item) { w.flights.push_back(readFlight(item)); });
     if (const json* s = top.object("window"))
         w.window = readWindow(Section(*s, sourceName, "window"));
@@ -504,11 +521,9 @@ Workspace loadWorkspace(const std::string& path)
 {
     const std::string label = fileLabel(path);
     std::error_code ec;
-    if (!fs::is_regular_file(path, ec))
-        throw InputError(label + ": no such workspace file (" + path + ")");
-    if (fs::file_size(path, ec) > kMaxWorkspaceBytes)
-        throw InputError(label + ": too large for a workspace file");
-    const json document = readJsonFile(path, label, "not a workspace file");
+    const json document =
+        readJsonFile(path, "workspace file '" + path + "'", label, "not a workspace file",
+                     {kMaxWorkspaceBytes, "workspace files"});
     Workspace w = workspaceFromJson(document, label);
     const fs::path folder = fs::absolute(fs::path(path), ec).parent_path();
     convertPaths(w, [&folder](const std::string& p) {
@@ -517,6 +532,23 @@ Workspace loadWorkspace(const std::string& path)
                                    : (folder / given).lexically_normal().string();
     });
     return w;
+}
+
+void checkWorkspaceFlights(const Workspace& workspace, const std::string& path)
+{
+    std::uintmax_t total = 0;
+    for (const FlightWorkspace& flight : workspace.flights) {
+        // Missing flights are reported when applied; what is there must be a readable file.
+        std::error_code ec;
+        if (!fs::exists(flight.path, ec))
+            continue;
+        total += checkInputFile(flight.path, fileLabel(path) + ": flight '" + flight.path + "'",
+                                {kMaxFlightFileBytes, "flight files"});
+    }
+    if (total > kMaxWorkspaceFlightBytes)
+        throw InputError(fileLabel(path) + ": its flights total " + byteSizeText(total) +
+                         ", above the " + byteSizeText(kMaxWorkspaceFlightBytes) +
+                         " limit for one workspace (not opened; open the flights one by one)");
 }
 
 void saveWorkspace(const std::string& path, const Workspace& workspace)

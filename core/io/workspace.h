@@ -14,6 +14,7 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,17 @@ constexpr const char* kWorkspaceFormat = "ardrone-lab-workspace";
 constexpr int kWorkspaceVersion = 1;
 /// File-name suffix the dialogs offer.
 constexpr const char* kWorkspaceSuffix = ".ardrone-lab.json";
+
+/// Limits of a workspace file, checked before anything is applied: opening one never takes
+/// more than a few seconds.
+constexpr std::uintmax_t kMaxWorkspaceBytes = 4u * 1024u * 1024u; ///< the file itself
+constexpr std::size_t kMaxWorkspaceFlights = 64;                  ///< flights (and unchecked ones)
+constexpr std::uintmax_t kMaxWorkspaceFlightBytes = 256ull * 1024 * 1024; ///< their files, summed
+constexpr std::size_t kMaxWorkspaceCustomExperiments = 100;
+constexpr std::size_t kMaxWorkspacePoleZeroLoops = 32;
+constexpr std::size_t kMaxWorkspaceTextLength = 4096; ///< any string (paths, steps, names)
+constexpr int kMaxWindowPosition = 32768;             ///< |x|, |y| [px]
+constexpr int kMaxWindowSize = 16384;                 ///< width, height [px] (0 = default)
 
 /// Model panel (handout 2.1-2.9).
 struct ModelWorkspace {
@@ -113,6 +125,11 @@ Workspace workspaceFromJson(const nlohmann::json& json, const std::string& sourc
 /// Reads a workspace file; InputError names the file (missing, not JSON, not a workspace, newer
 /// version) or the field. Relative flight paths are resolved against the file's folder.
 Workspace loadWorkspace(const std::string& path);
+/// Checks what opening the workspace's flights would read: every listed flight that exists is
+/// a regular file within kMaxFlightFileBytes, and together within kMaxWorkspaceFlightBytes.
+/// InputError names the workspace and the flight ("lab.json: flight '/dev/zero' is a character
+/// device, not a regular file (not read)").
+void checkWorkspaceFlights(const Workspace& workspace, const std::string& path);
 /// Writes atomically (temporary file in the same folder, renamed over `path`): a crash never
 /// leaves a half-written workspace. Flight paths inside the file's folder are stored relative.
 void saveWorkspace(const std::string& path, const Workspace& workspace);

@@ -191,7 +191,9 @@ bool QuadrotorParameters::inertiaIsDiagonal() const
 
 QuadrotorParameters loadParameters(const std::string& path)
 {
-    return parametersFromJson(readJsonFile(path, path, "a parameter file"), path);
+    return parametersFromJson(readJsonFile(path, path, path, "a parameter file",
+                                           {kMaxParameterFileBytes, "parameter files"}),
+                              path);
 }
 
 QuadrotorParameters parametersFromJson(const json& document, const std::string& sourceName)

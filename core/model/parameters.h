@@ -7,6 +7,7 @@
 /// arm_length [m], torque_coefficient [m], configuration ("plus" or "x"); optional "note", "name",
 /// "description". Any other key is rejected (a typo must not pass silently).
 #include <Eigen/Dense>
+#include <cstdint>
 #include <nlohmann/json_fwd.hpp>
 #include <string>
 
@@ -41,8 +42,11 @@ struct QuadrotorParameters {
     bool inertiaIsDiagonal() const;
 };
 
-/// Reads and validates a parameter file; InputError names the file (missing, malformed JSON) or
-/// the field.
+/// Largest parameter file read [bytes] (the lab's are under 2 kB).
+constexpr std::uintmax_t kMaxParameterFileBytes = 1024 * 1024;
+
+/// Reads and validates a parameter file (a regular file within kMaxParameterFileBytes);
+/// InputError names the file (missing, not a regular file, malformed JSON) or the field.
 QuadrotorParameters loadParameters(const std::string& path);
 /// Parses and validates; `sourceName` prefixes every error message (usually the file name).
 QuadrotorParameters parametersFromJson(const nlohmann::json& json, const std::string& sourceName);

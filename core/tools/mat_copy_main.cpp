@@ -1,8 +1,10 @@
 /// ardrone-mat-copy FROM TO: copies the MAT file FROM into the MAT v5 file TO in a process of its
 /// own, so that matio or HDF5 looping, crashing or exhausting memory on a damaged file cannot
 /// take the workbench with it (core/io/mat_file.cpp starts it and kills it after a timeout).
-/// Exit 0 on success; 1 with the reason on stderr; 2 on wrong usage.
+/// Exit 0 on success; 1 (damaged) or 3 (above a limit) with the reason as the last line of stderr,
+/// after "ardrone-mat-copy: "; 2 on wrong usage.
 #include "core/io/mat_copy.h"
+#include "core/io/mat_file.h"
 
 #include <cstdio>
 #include <string>
@@ -13,9 +15,11 @@ int main(int argc, char** argv)
         std::fputs("usage: ardrone-mat-copy FROM TO\n", stderr);
         return 2;
     }
-    const std::string error = ardrone::io::detail::copyToMat5(argv[1], argv[2]);
-    if (error.empty())
+    using namespace ardrone::io::detail;
+    silenceHdf5ErrorStack();
+    const MatCopyResult result = copyToMat5(argv[1], argv[2]);
+    if (result.error.empty())
         return 0;
-    std::fputs(error.c_str(), stderr);
-    return 1;
+    std::fprintf(stderr, "\n%s%s\n", kMatCopyMessagePrefix, result.error.c_str());
+    return result.aboveLimit ? kMatCopyAboveLimit : 1;
 }

@@ -734,7 +734,7 @@ private Q_SLOTS:
                                       QFileDevice::ReadOwner | QFileDevice::ExeOwner));
         qputenv("ARDRONE_MAT_COPY", QByteArray::fromStdString(crashing));
         EXPECT_INPUT_ERROR(readFlightFile(path("helper_target.mat")), "helper_target.mat",
-                           "crashed the HDF5 reader (signal " + std::to_string(SIGSEGV) +
+                           "crashed the MAT reader (signal " + std::to_string(SIGSEGV) +
                                "): it is damaged");
         if (saved.isEmpty())
             qunsetenv("ARDRONE_MAT_COPY");

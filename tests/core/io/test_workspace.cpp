@@ -232,7 +232,7 @@ void TestWorkspace::badFieldRefusedNamingThePath_data()
         "field 'rootLocus.maxSettlingTime' must be a number");
     row("grid number", "/rootLocus/grid", "1", "field 'rootLocus.grid' must be true or false");
     row("pz not array", "/rootLocus/poleZeroLoops", "\"kit:1\"",
-        "field 'rootLocus.poleZeroLoops' must be an array of strings");
+        "field 'rootLocus.poleZeroLoops' must be an array of at most 32 strings");
     row("pz item type", "/rootLocus/poleZeroLoops", "[\"kit:1\", 3]",
         "field 'rootLocus.poleZeroLoops[1]' must be a string");
     row("pz item text", "/rootLocus/poleZeroLoops", "[\"kit:x\"]",
@@ -269,7 +269,7 @@ void TestWorkspace::badFieldRefusedNamingThePath_data()
         "field 'identification.structure' must be a string");
     row("unchecked", "/identification/uncheckedFlights", "[null]",
         "field 'identification.uncheckedFlights[0]' must be a string");
-    row("flights type", "/flights", "{}", "field 'flights' must be an array of objects");
+    row("flights type", "/flights", "{}", "field 'flights' must be an array of at most 64 objects");
     row("flight path missing", "/flights", "[{\"windowPicked\": false}]",
         "field 'flights[0].path' is missing");
     row("flight path empty", "/flights", "[{\"path\": \"\"}]",
@@ -339,7 +339,7 @@ void TestWorkspace::foreignFilesRefused_data()
         << QStringLiteral("{\"format\": ")
         << QStringLiteral("w.json: malformed JSON at line 1, column 12 (not a workspace file)");
     QTest::newRow("empty") << QString()
-                           << QStringLiteral("w.json: the file is empty (not a workspace file)");
+                           << QStringLiteral("workspace file '");
     // A parameter file is JSON too, but not a workspace.
     QFile parameters(QStringLiteral(ARDRONE_DATA_DIR "/ardrone2-indoor-hull.json"));
     QVERIFY(parameters.open(QIODevice::ReadOnly));
@@ -364,7 +364,8 @@ void TestWorkspace::missingFileRefused()
 {
     const QString message =
         inputErrorOf([] { loadWorkspace("/nonexistent-folder/none.ardrone-lab.json"); });
-    QVERIFY2(message.startsWith(QStringLiteral("none.ardrone-lab.json: no such workspace file")),
+    QVERIFY2(message == QStringLiteral("workspace file '/nonexistent-folder/none.ardrone-lab.json' "
+                                       "does not exist"),
              qPrintable(message));
 }
 
