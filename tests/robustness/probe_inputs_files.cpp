@@ -116,15 +116,31 @@ private slots:
         QTest::newRow("compare socket")
             << QStringList{compare, "--data", sock, "--kp", "1", "--steps", "5:1.0"}
             << QStringLiteral("is a socket");
-        QTest::newRow("report params FIFO")
-            << QStringList{"report", "--params", fifo, "--data", folder, "--out", q(m_dir.filePath("r1"))}
-            << QStringLiteral("is a FIFO");
+        QTest::newRow("report params FIFO") << QStringList{"report",
+                                                           "--params",
+                                                           fifo,
+                                                           "--data",
+                                                           folder,
+                                                           "--out",
+                                                           m_dir.filePath(QStringLiteral("r1"))}
+                                            << QStringLiteral("is a FIFO");
         QTest::newRow("report params /dev/zero")
-            << QStringList{"report", "--params", "/dev/zero", "--data", folder, "--out", q(m_dir.filePath("r2"))}
+            << QStringList{"report",
+                           "--params",
+                           "/dev/zero",
+                           "--data",
+                           folder,
+                           "--out",
+                           m_dir.filePath(QStringLiteral("r2"))}
             << QStringLiteral("is a character device");
-        QTest::newRow("report params folder")
-            << QStringList{"report", "--params", folder, "--data", folder, "--out", q(m_dir.filePath("r3"))}
-            << QStringLiteral("is a folder");
+        QTest::newRow("report params folder") << QStringList{"report",
+                                                             "--params",
+                                                             folder,
+                                                             "--data",
+                                                             folder,
+                                                             "--out",
+                                                             m_dir.filePath(QStringLiteral("r3"))}
+                                              << QStringLiteral("is a folder");
     }
     void refused()
     {

@@ -75,6 +75,21 @@ inline std::string makeSparse(const QTemporaryDir& dir, const QString& name, qin
     return file.fileName().toStdString();
 }
 
+/// Runs `make` in a forked child and waits for it: the memory a big file takes to write stays
+/// out of this process, whose peak the spawned probes would otherwise inherit in their rusage.
+inline void inChildProcess(const std::function<void()>& make)
+{
+    const pid_t child = fork();
+    if (child == 0) {
+        make();
+        _exit(0);
+    }
+    int status = 0;
+    if (child < 0 || waitpid(child, &status, 0) != child || !WIFEXITED(status) ||
+        WEXITSTATUS(status) != 0)
+        qFatal("probe_inputs: the child writing a test file failed");
+}
+
 /// The result of an in-process call run with a wall-time limit: the InputError's text, or
 /// "ok"; nullopt when it did not finish in time (the thread is left behind, the test fails).
 inline std::optional<std::string> within(double seconds, std::function<std::string()> call)
