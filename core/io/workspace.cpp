@@ -485,8 +485,9 @@ Workspace workspaceFromJson(const json& document, const std::string& sourceName)
             (version == document.end() ? std::string("nothing") : shortValue(*version)) + ")");
     // Range-checked, never cast: 18446744073709551615 is not -1.
     if (!jsonInteger(*version, 1, kWorkspaceVersion)) {
-        if (version->is_number_unsigned() ||
-            jsonInteger(*version, kWorkspaceVersion, std::numeric_limits<long long>::max()))
+        const long long most = std::numeric_limits<long long>::max();
+        const bool beyondSigned = version->is_number_unsigned() && !jsonInteger(*version, 0, most);
+        if (beyondSigned || jsonInteger(*version, kWorkspaceVersion + 1, most))
             throw InputError(sourceName +
                              ": written by a newer version of the workbench (workspace "
                              "version " +
