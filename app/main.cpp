@@ -1,5 +1,6 @@
 // ardrone-lab: the workbench window, or with a COMMAND the same computations headless.
 #include "app/cli/commands.h"
+#include "app/cli/quiet_output.h"
 #include "app/gui/main_window.h"
 #include "app/gui/workspace_controller.h"
 
@@ -67,6 +68,7 @@ int main(int argc, char** argv)
                       << "' (see ardrone-lab --help)\n";
             return kExitBadInput;
         }
+        ardrone::cli::quietLibraryOutput();
         // Line by line on a terminal (a live flight's progress), in blocks otherwise.
         ardrone::io::FdOutputBuffer buffer(STDOUT_FILENO, isatty(STDOUT_FILENO) == 1);
         std::ostream out(&buffer);

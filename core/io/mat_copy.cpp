@@ -11,6 +11,22 @@ namespace ardrone::io::detail {
 
 namespace {
 
+/// Why `info` may not be read, or empty.
+std::string limitProblem(matvar_t* info)
+{
+    const std::string name = info->name ? info->name : "?";
+    const std::uintmax_t bytes = declaredBytes(info);
+    if (bytes > kMaxVariableBytes)
+        return "variable '" + name + "' declares " + byteSizeText(bytes) + " of data, above the " +
+               byteSizeText(kMaxVariableBytes) + " limit per variable (not read)";
+    const std::size_t samples = declaredSamples(info);
+    if (samples > kMaxFlightSamples)
+        return "variable '" + name + "' declares " + std::to_string(samples) +
+               " samples, above the limit of " + std::to_string(kMaxFlightSamples) +
+               " samples per flight (not read)";
+    return {};
+}
+
 /// Every variable of the written `to` reads back (a v7.3 file cut short by a full disk).
 std::string readBack(const std::string& to, const std::vector<std::string>& names)
 {
@@ -23,9 +39,8 @@ std::string readBack(const std::string& to, const std::vector<std::string>& name
     return {};
 }
 
-} // namespace
-
-std::string copyToMat5(const std::string& from, const std::string& to, bool toMat73)
+std::string copyVariables(const std::string& from, const std::string& to, bool toMat73,
+                          bool& aboveLimit)
 {
     clearMatioLog();
     MatHandle in(Mat_Open(from.c_str(), MAT_ACC_RDONLY));
@@ -36,10 +51,11 @@ std::string copyToMat5(const std::string& from, const std::string& to, bool toMa
         VarHandle info(Mat_VarReadNextInfo(in.get()));
         if (!info)
             break;
-        if (declaredBytes(info.get()) > kMaxVariableBytes)
-            return "variable '" + std::string(info->name ? info->name : "?") + "' declares " +
-                   byteSizeText(declaredBytes(info.get())) + " of data, above the " +
-                   byteSizeText(kMaxVariableBytes) + " limit (not read)";
+        const std::string problem = limitProblem(info.get());
+        if (!problem.empty()) {
+            aboveLimit = true;
+            return problem;
+        }
         names.push_back(info->name ? info->name : "");
     }
     if (names.size() > kMaxVariables)
@@ -60,6 +76,15 @@ std::string copyToMat5(const std::string& from, const std::string& to, bool toMa
     if (Mat_Close(out.release()) != 0)
         return "it cannot be closed (disk full?)";
     return toMat73 ? readBack(to, names) : std::string();
+}
+
+} // namespace
+
+MatCopyResult copyToMat5(const std::string& from, const std::string& to, bool toMat73)
+{
+    MatCopyResult result;
+    result.error = copyVariables(from, to, toMat73, result.aboveLimit);
+    return result;
 }
 
 } // namespace ardrone::io::detail

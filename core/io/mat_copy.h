@@ -6,9 +6,16 @@
 
 namespace ardrone::io::detail {
 
-/// Copies `from` into the MAT v5 (or, `toMat73`, v7.3) file `to`; returns an error text without
-/// the file name (empty: success), e.g. "variable 'x' declares 800 MB of data, above the 537 MB
-/// limit (not read)". A v7.3 copy is read back: HDF5 does not report every failed write.
-std::string copyToMat5(const std::string& from, const std::string& to, bool toMat73 = false);
+struct MatCopyResult {
+    /// Without the file name, empty on success: "variable 'x' declares 800 MB of data, above
+    /// the 268 MB limit per variable (not read)".
+    std::string error;
+    bool aboveLimit = false; ///< the file is readable but declares more than a stated limit
+};
+
+/// Copies `from` into the MAT v5 (or, `toMat73`, v7.3) file `to`, refusing a variable above
+/// kMaxVariableBytes or kMaxFlightSamples before its data are read. A v7.3 copy is read back:
+/// HDF5 does not report every failed write.
+MatCopyResult copyToMat5(const std::string& from, const std::string& to, bool toMat73 = false);
 
 } // namespace ardrone::io::detail
