@@ -28,6 +28,7 @@
 #include <QFile>
 #include <QLineEdit>
 #include <QMenu>
+#include <QScreen>
 #include <QSignalSpy>
 #include <QSlider>
 #include <QStandardPaths>
@@ -174,6 +175,9 @@ private:
     {
         auto window = std::make_unique<MainWindow>();
         window->workspace()->setUnsavedChangesAnswer(QMessageBox::Discard);
+        // Within the screen: a reopened workspace never opens larger than the screen it is on.
+        if (const QScreen* screen = window->screen())
+            window->resize(window->size().boundedTo(screen->availableGeometry().size()));
         return window;
     }
 };

@@ -6,15 +6,19 @@
 #include "core/io/flight_file.h"
 #include "probe_inputs_util.h"
 
+#include <matio.h>
+
 #include <fstream>
 #include <iomanip>
+#include <stdexcept>
+#include <vector>
 
 using namespace probe_inputs;
 using namespace ardrone;
 
 namespace {
 
-enum class Packing { Compressed, Plain, V73 };
+enum class Packing { Compressed, Plain };
 
 /// A valid lab flight of `samples` at 200 Hz with `columns` signal columns (zeros but the
 /// height): compressed MAT v5 is small on disk and big inflated.
@@ -32,9 +36,29 @@ std::string writeMatFlight(const QTemporaryDir& dir, const QString& name, std::s
         record.channels.col(columns - 1).setConstant(0.25);
         record.heightColumn = columns - 1;
         io::MatWriteOptions options;
-        options.version = packing == Packing::V73 ? io::MatVersion::Mat73 : io::MatVersion::Mat5;
+        options.version = io::MatVersion::Mat5;
         options.compress = packing == Packing::Compressed;
         io::writeFlightFile(path, record, options);
+    });
+    return path;
+}
+
+/// A MAT v7.3 file holding one `samples` x 1 double column named states (zeros), written with
+/// matio directly: the workbench itself never writes a flight above its own limit.
+std::string writeMat73Column(const QTemporaryDir& dir, const QString& name, std::size_t samples)
+{
+    const std::string path = dir.filePath(name).toStdString();
+    inChildProcess([&] {
+        std::vector<double> zeros(samples, 0.0);
+        std::size_t dims[2] = {samples, 1};
+        mat_t* file = Mat_CreateVer(path.c_str(), nullptr, MAT_FT_MAT73);
+        matvar_t* var =
+            file ? Mat_VarCreate("states", MAT_C_DOUBLE, MAT_T_DOUBLE, 2, dims, zeros.data(), 0)
+                 : nullptr;
+        const bool written = var && Mat_VarWrite(file, var, MAT_COMPRESSION_NONE) == 0;
+        Mat_VarFree(var);
+        if (!file || Mat_Close(file) != 0 || !written)
+            throw std::runtime_error("matio cannot write " + path);
     });
     return path;
 }
@@ -126,7 +150,8 @@ private slots:
             << QStringList{"data", "--info", QString::fromStdString(writeMat4Row(m_dir, 3000000))}
             << QStringLiteral("is an intact MAT v4 file, but variable 'x' declares 3000000");
         QTest::newRow("info v7.3 3 M samples")
-            << QStringList{"data", "--info", mat("m3_73.mat", 3000000, 1, Packing::V73)}
+            << QStringList{"data", "--info",
+                           QString::fromStdString(writeMat73Column(m_dir, "m3_73.mat", 3000000))}
             << QStringLiteral("is an intact MAT v7.3 (HDF5) file, but");
         // The CSV example: 250 MB (2.2 GB before) and a few others.
         QTest::newRow("info CSV 250 MB")

@@ -81,7 +81,13 @@ inline void inChildProcess(const std::function<void()>& make)
 {
     const pid_t child = fork();
     if (child == 0) {
-        make();
+        // Never back into QTest: its watchdog thread does not exist in the child.
+        try {
+            make();
+        } catch (const std::exception& error) {
+            std::fprintf(stderr, "probe_inputs: %s\n", error.what());
+            _exit(1);
+        }
         _exit(0);
     }
     int status = 0;

@@ -338,8 +338,7 @@ void TestWorkspace::foreignFilesRefused_data()
     QTest::newRow("malformed")
         << QStringLiteral("{\"format\": ")
         << QStringLiteral("w.json: malformed JSON at line 1, column 12 (not a workspace file)");
-    QTest::newRow("empty") << QString()
-                           << QStringLiteral("workspace file '");
+    QTest::newRow("empty") << QString() << QStringLiteral("workspace file '");
     // A parameter file is JSON too, but not a workspace.
     QFile parameters(QStringLiteral(ARDRONE_DATA_DIR "/ardrone2-indoor-hull.json"));
     QVERIFY(parameters.open(QIODevice::ReadOnly));

@@ -38,23 +38,25 @@ void put32(QByteArray& bytes, quint32 value)
 /// the damage, at the end.
 bool writeDamagedMat5(const QString& path)
 {
-    constexpr quint32 rows = kDataBytes / 8;
+    // 4 columns: 1.6 M rows stay within the flight sample limit, so the data are really read.
+    constexpr quint32 columns = 4;
+    constexpr quint32 rows = kDataBytes / 8 / columns;
     QByteArray variable;
     put32(variable, 6); // array flags: miUINT32, 8 bytes, class double
     put32(variable, 8);
     put32(variable, 6);
     put32(variable, 0);
-    put32(variable, 5); // dimensions: miINT32 rows x 1
+    put32(variable, 5); // dimensions: miINT32 rows x columns
     put32(variable, 8);
     put32(variable, rows);
-    put32(variable, 1);
+    put32(variable, columns);
     put32(variable, 1); // name: miINT8 "junk", padded to 8
     put32(variable, 4);
     variable.append("junk\0\0\0\0", 8);
     put32(variable, 9); // real part: miDOUBLE
-    put32(variable, rows * 8);
+    put32(variable, rows * columns * 8);
     std::mt19937 rng(12);
-    for (quint32 i = 0; i < rows * 2; ++i) {
+    for (quint32 i = 0; i < rows * columns * 2; ++i) {
         const quint32 word = rng();
         variable.append(reinterpret_cast<const char*>(&word), 4);
     }
