@@ -116,19 +116,18 @@ void DroneEmulator::applyConfig(const std::string& key, const std::string& value
         ++m_counters.refusedConfig;
         return;
     }
-    auto found = std::find_if(m_configValues.begin(), m_configValues.end(),
-                              [&](const auto& entry) { return entry.first == key; });
-    if (found != m_configValues.end()) {
-        found->second = value;
-    } else if (m_configValues.size() < kMaxConfigKeys) {
-        m_configValues.emplace_back(key, value);
-    } else {
-        ++m_counters.refusedConfig;
-        return;
-    }
+    // A key the drone acts on takes effect even when a flood filled the table.
     if (key == protocol::configkey::kNavdataDemo)
         m_demoMode = (value == "TRUE");
     m_commandAck = true;
+    auto found = std::find_if(m_configValues.begin(), m_configValues.end(),
+                              [&](const auto& entry) { return entry.first == key; });
+    if (found != m_configValues.end())
+        found->second = value;
+    else if (m_configValues.size() < kMaxConfigKeys)
+        m_configValues.emplace_back(key, value);
+    else
+        ++m_counters.refusedConfig;
 }
 
 void DroneEmulator::apply(const AtCommand& command)

@@ -73,6 +73,8 @@ public:
     /// A client pinged the navdata port: the stream starts in bootstrap mode.
     void navdataRequested() { m_streaming = true; }
     bool streaming() const { return m_streaming; }
+    /// navdata_demo is TRUE: the packets carry the demo option.
+    bool demoMode() const { return m_demoMode; }
     /// Power cycle (battery swap, crash): landed, configuration forgotten, back in bootstrap
     /// mode, any AT sequence number accepted again; the clock and the stream keep running.
     void reboot();
