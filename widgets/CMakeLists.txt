@@ -3,8 +3,10 @@ set(CMAKE_AUTOMOC ON)
 set(CMAKE_AUTORCC ON)
 # Listed, not globbed: a new file is added here on purpose.
 set(ARDRONE_WIDGETS_SOURCES
+  common/gain_colors.cpp common/gain_colors.h common/inline_message.cpp common/inline_message.h
   common/log_scale_slider.cpp common/log_scale_slider.h common/matrix_table.cpp
   common/matrix_table.h common/message_colors.h common/parameter_form.cpp common/parameter_form.h
+  common/wheel_guard.cpp common/wheel_guard.h
   panels/block_diagram_widget.cpp panels/block_diagram_widget.h panels/experiment_jobs.cpp
   panels/experiment_jobs.h panels/experiments_panel.cpp panels/experiments_panel.h
   panels/flight_files.cpp panels/flight_files.h panels/height_control_panel.cpp

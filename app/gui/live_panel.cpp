@@ -6,6 +6,7 @@
 #include "core/flight/flight_summary.h"
 #include "core/protocol/drone_defaults.h"
 #include "widgets/common/message_colors.h"
+#include "widgets/common/wheel_guard.h"
 #include "widgets/plot/plot_widget.h"
 
 #include <QComboBox>
@@ -115,10 +116,7 @@ LivePanel::LivePanel(QWidget* parent) : QWidget(parent)
     auto* controlsWidget = new QWidget;
     controlsWidget->setLayout(controls);
     // Scrolls on a small screen (1280x720) instead of making the whole window taller.
-    auto* controlsScroll = new QScrollArea;
-    controlsScroll->setWidget(controlsWidget);
-    controlsScroll->setWidgetResizable(true);
-    controlsScroll->setFrameShape(QFrame::NoFrame);
+    QScrollArea* controlsScroll = widgets::sidePanelScrollArea(controlsWidget);
     controlsScroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     controlsScroll->setFixedWidth(kControlsWidth +
                                   controlsScroll->verticalScrollBar()->sizeHint().width());

@@ -16,6 +16,9 @@ std::optional<QPalette>& systemPalette()
     return palette;
 }
 
+/// Selection blue of both themes: white text on it is 5.9:1.
+const QColor kHighlight(30, 100, 180);
+
 ThemeChoice& choiceStorage()
 {
     static ThemeChoice choice = ThemeChoice::System;
@@ -30,29 +33,49 @@ QPalette darkPalette()
     const QColor window(45, 45, 48);
     const QColor base(30, 30, 32);
     const QColor text(225, 225, 225);
-    const QColor disabledText(130, 130, 130);
+    // Every text role at least 4.5:1 on its background (WCAG AA), disabled text too (on the
+    // button grey it is 4.5:1, still well below the 9:1 of enabled text).
+    const QColor disabledText(160, 160, 160);
+    const QColor placeholderText(150, 150, 150);
     p.setColor(QPalette::Window, window);
     p.setColor(QPalette::WindowText, text);
     p.setColor(QPalette::Base, base);
     p.setColor(QPalette::AlternateBase, QColor(40, 40, 43));
     p.setColor(QPalette::ToolTipBase, QColor(60, 60, 64));
     p.setColor(QPalette::ToolTipText, text);
-    p.setColor(QPalette::PlaceholderText, disabledText);
+    p.setColor(QPalette::PlaceholderText, placeholderText);
     p.setColor(QPalette::Text, text);
     p.setColor(QPalette::Button, QColor(55, 55, 58));
     p.setColor(QPalette::ButtonText, text);
-    p.setColor(QPalette::BrightText, QColor(255, 90, 90));
+    p.setColor(QPalette::BrightText, QColor(255, 110, 110));
     p.setColor(QPalette::Light, QColor(75, 75, 78));
     p.setColor(QPalette::Midlight, QColor(62, 62, 65));
     p.setColor(QPalette::Mid, QColor(80, 80, 84));
     p.setColor(QPalette::Dark, QColor(25, 25, 27));
     p.setColor(QPalette::Shadow, QColor(10, 10, 10));
-    p.setColor(QPalette::Highlight, QColor(42, 130, 218));
+    p.setColor(QPalette::Highlight, kHighlight);
     p.setColor(QPalette::HighlightedText, QColor(255, 255, 255));
     p.setColor(QPalette::Link, QColor(90, 170, 255));
     p.setColor(QPalette::LinkVisited, QColor(170, 130, 255));
     for (QPalette::ColorRole role : {QPalette::WindowText, QPalette::Text, QPalette::ButtonText})
         p.setColor(QPalette::Disabled, role, disabledText);
+    return p;
+}
+
+QPalette lightPalette()
+{
+    QPalette p = QApplication::style()->standardPalette();
+    // The standard palette's roles below 4.5:1 on their backgrounds (WCAG AA): disabled and
+    // placeholder text (light grey on light grey), white on the light blue selection, the
+    // magenta of visited links, white "bright" text on the grey Dark role.
+    const QColor dimText(105, 105, 105);
+    for (QPalette::ColorRole role : {QPalette::WindowText, QPalette::Text, QPalette::ButtonText})
+        p.setColor(QPalette::Disabled, role, dimText);
+    p.setColor(QPalette::PlaceholderText, dimText);
+    p.setColor(QPalette::Highlight, kHighlight);
+    p.setColor(QPalette::HighlightedText, QColor(255, 255, 255));
+    p.setColor(QPalette::LinkVisited, QColor(128, 0, 128));
+    p.setColor(QPalette::BrightText, QColor(0, 0, 0));
     return p;
 }
 
@@ -66,7 +89,7 @@ void applyTheme(ThemeChoice choice)
         QApplication::setPalette(*systemPalette());
         break;
     case ThemeChoice::Light:
-        QApplication::setPalette(QApplication::style()->standardPalette());
+        QApplication::setPalette(lightPalette());
         break;
     case ThemeChoice::Dark:
         QApplication::setPalette(darkPalette());

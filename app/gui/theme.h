@@ -13,6 +13,9 @@ void applyTheme(ThemeChoice choice);
 ThemeChoice currentTheme();
 /// The workbench's dark palette (what applyTheme(Dark) sets).
 QPalette darkPalette();
+/// The style's standard palette with its low-contrast text roles darkened (what
+/// applyTheme(Light) sets). Both palettes have every text role at least 4.5:1 on its background.
+QPalette lightPalette();
 /// "system", "light", "dark" and back (unknown text: System).
 QString themeName(ThemeChoice choice);
 ThemeChoice parseThemeName(const QString& name);

@@ -9,6 +9,7 @@
 
 #include "app/report/report_plots.h"
 #include "app/report/report_text.h"
+#include "widgets/common/gain_colors.h"
 #include "widgets/plot/plot_widget.h"
 
 #include <algorithm>
@@ -34,11 +35,6 @@ std::vector<Complex> dominantRoots(const std::vector<Complex>& roots)
         if (std::abs(r) < kDominantRadius)
             out.push_back(r);
     return out;
-}
-
-QColor gainColor(std::size_t flight)
-{
-    return kGainColors[flight % kGainColors.size()];
 }
 
 class IdentificationPart : public ReportPart {
@@ -216,9 +212,11 @@ private:
                     const auto& f = id.flights[i];
                     const QString k = QString::fromStdString(num(f.kp));
                     if (!f.closedLoop.poles.empty())
-                        plot.addPoles(f.closedLoop.poles, "Identified, k_p = " + k, gainColor(i));
+                        plot.addPoles(f.closedLoop.poles, "Identified, k_p = " + k,
+                                      widgets::gainColor(plot.theme(), f.kp));
                     plot.addPoints(f.closedLoop.rootLocusPoles, "Root locus, k_p = " + k,
-                                   gainColor(i), MarkerShape::Diamond, 8.0);
+                                   widgets::gainColor(plot.theme(), f.kp), MarkerShape::Diamond,
+                                   8.0);
                 }
                 plot.addZeros(zeros, "Zeros", kBrown);
             });
@@ -237,7 +235,8 @@ private:
                     const auto& ra = id.flights[i].residualAnalysis;
                     std::vector<double> lags(ra.autoLags.begin(), ra.autoLags.end());
                     plot.addSeries(line("k_p = " + QString::fromStdString(num(id.flights[i].kp)),
-                                        lags, ra.autocorrelation, gainColor(i)));
+                                        lags, ra.autocorrelation,
+                                        widgets::gainColor(plot.theme(), id.flights[i].kp)));
                     band = std::max(band, ra.autocorrelationBand);
                 }
                 plot.addHorizontalLine(band, kGrey, Qt::DashLine);

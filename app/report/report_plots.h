@@ -17,8 +17,6 @@ namespace ardrone::report {
 
 inline const QColor kBlue(31, 119, 180), kOrange(230, 120, 20), kGreen(44, 160, 44),
     kRed(214, 39, 40), kPurple(148, 103, 189), kGrey(110, 110, 110), kBrown(140, 86, 75);
-/// One colour per Table 1 gain.
-inline const std::vector<QColor> kGainColors = {kBlue, kOrange, kGreen, kRed};
 
 widgets::Series line(const QString& name, const std::vector<double>& x,
                      const std::vector<double>& y, QColor color, Qt::PenStyle pen = Qt::SolidLine,

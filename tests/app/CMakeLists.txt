@@ -13,6 +13,11 @@ ardrone_add_qtest(test_lab_report_gui SOURCES test_lab_report_gui.cpp LIBS ardro
 ardrone_add_qtest(test_live_panel_gui SOURCES test_live_panel_gui.cpp LIBS ardrone_app)
 # Keyboard shortcuts: none ambiguous, Help > Keyboard shortcuts lists them.
 ardrone_add_qtest(test_shortcuts_gui SOURCES test_shortcuts_gui.cpp LIBS ardrone_app)
+# Side panels: the wheel without focus changes no control, a failed load is shown in view and
+# marks nothing modified, one colour per gain in every panel.
+ardrone_add_qtest(test_side_panels_gui SOURCES test_side_panels_gui.cpp LIBS ardrone_app)
+# Light and dark theme: every text colour role and message colour at least 4.5:1 (WCAG AA).
+ardrone_add_qtest(test_theme_contrast_gui SOURCES test_theme_contrast_gui.cpp LIBS ardrone_app)
 # These fly the emulator over real sockets against the wall clock (the link's logic is tested in
 # simulated time in tests/core/flight); the GUI one blocks its GUI thread for 3 s on purpose and
 # measures the command stream's timing, so they run alone.

@@ -9,7 +9,9 @@
 
 #include "widgets/panels/experiments_panel.h"
 
-#include "widgets/common/message_colors.h"
+#include "widgets/common/gain_colors.h"
+#include "widgets/common/inline_message.h"
+#include "widgets/common/wheel_guard.h"
 #include "widgets/panels/experiment_jobs.h"
 #include "widgets/panels/flight_files.h"
 #include "widgets/plot/plot_widget.h"
@@ -61,8 +63,6 @@ void markInvalid(QTableWidgetItem* item, bool invalid)
     item->setForeground(invalid ? QBrush(Qt::black) : QBrush());
 }
 
-/// A flight is drawn this much darker than its simulation [percent, QColor::darker].
-constexpr int kFlightShadePercent = 130;
 /// Half height of the window band [m]: far outside any flight, the view clips it.
 constexpr double kBandHalfHeight = 1e3;
 
@@ -123,10 +123,7 @@ ExperimentsPanel::ExperimentsPanel(QWidget* parent) : QWidget(parent)
     auto* outer = new QHBoxLayout(this);
     outer->setContentsMargins(4, 4, 4, 4);
 
-    auto* scroll = new QScrollArea(this);
-    scroll->setWidgetResizable(true);
-    scroll->setFrameShape(QFrame::NoFrame);
-    scroll->setWidget(buildControls());
+    QScrollArea* scroll = sidePanelScrollArea(buildControls(), this);
     scroll->setFixedWidth(kControlsWidth);
     outer->addWidget(scroll);
 
@@ -183,9 +180,7 @@ QWidget* ExperimentsPanel::buildControls()
     layout->addWidget(buildPresetBox(controls));
     layout->addWidget(buildCustomBox(controls));
     layout->addWidget(buildPlantBox(controls));
-    m_warnings = new QLabel(controls);
-    m_warnings->setWordWrap(true);
-    m_warnings->setTextFormat(Qt::RichText);
+    m_warnings = new MessageLabel(controls);
     m_warnings->setToolTip(tr("Steps whose command k_p·|step| exceeds the ±1 saturation, and "
                               "input errors"));
     layout->addWidget(m_warnings);
@@ -350,6 +345,10 @@ QGroupBox* ExperimentsPanel::buildFlightBox(QWidget* parent)
     flightButtons->addWidget(m_recentButton);
     flightButtons->addWidget(course, 1);
     flightLayout->addLayout(flightButtons);
+    // Next to the buttons that load: a failed load is read where it was started.
+    m_flightStatus = new MessageLabel(flightBox);
+    m_flightStatus->setObjectName(QStringLiteral("flightStatus"));
+    flightLayout->addWidget(m_flightStatus);
     m_flightList = new QListWidget(flightBox);
     m_flightList->setMinimumHeight(80);
     m_flightList->setToolTip(tr("Loaded flights with their gain and identification window "
@@ -362,10 +361,6 @@ QGroupBox* ExperimentsPanel::buildFlightBox(QWidget* parent)
             FlightLibrary::instance().remove(item->data(Qt::UserRole).toString());
     });
     flightLayout->addWidget(removeFlight, 0, Qt::AlignLeft);
-    m_flightStatus = new QLabel(flightBox);
-    m_flightStatus->setObjectName(QStringLiteral("flightStatus"));
-    m_flightStatus->setWordWrap(true);
-    flightLayout->addWidget(m_flightStatus);
     return flightBox;
 }
 
@@ -417,31 +412,22 @@ bool ExperimentsPanel::loadFlights(const QStringList& paths)
 
 void ExperimentsPanel::loadFlightsInBackground(const QStringList& paths)
 {
-    m_flightStatus->setText(loadingText(paths).toHtmlEscaped());
+    m_flightStatus->setMessages(MessageKind::Plain, {loadingText(paths)});
     FlightLibrary::instance().loadInBackground(
         paths, this, [this](const QStringList& errors) { showFlightErrors(errors); });
 }
 
-void ExperimentsPanel::showFlightErrors(QStringList errors)
+void ExperimentsPanel::showFlightErrors(const QStringList& errors)
 {
-    // Each message escaped, then one line each (escaping the joined text showed "<br>").
-    for (QString& error : errors)
-        error = error.toHtmlEscaped();
-    m_flightStatus->setText(errors.isEmpty() ? QString()
-                                             : QStringLiteral("<span style='color:%1'>%2</span>")
-                                                   .arg(errorTextColor(palette()).name(),
-                                                        errors.join(QStringLiteral("<br>"))));
+    showFlightLoadErrors(m_flightStatus, errors);
 }
 
 bool ExperimentsPanel::loadCourseFlights()
 {
     const QStringList files = flightfiles::courseFlightFiles();
     if (files.isEmpty()) {
-        m_flightStatus->setText(
-            QStringLiteral("<span style='color:%1'>%2</span>")
-                .arg(errorTextColor(palette()).name(),
-                     tr("No ../shared/flight-data folder with the four flights next to the "
-                        "working directory or the program.")));
+        showFlightErrors({tr("No ../shared/flight-data folder with the four flights next to the "
+                             "working directory or the program.")});
         return false;
     }
     return loadFlights(files);
@@ -450,6 +436,11 @@ bool ExperimentsPanel::loadCourseFlights()
 QString ExperimentsPanel::warningText() const
 {
     return m_warnings->text();
+}
+
+QString ExperimentsPanel::flightStatusText() const
+{
+    return m_flightStatus->plainText();
 }
 
 void ExperimentsPanel::changeEvent(QEvent* event)
@@ -570,10 +561,9 @@ void ExperimentsPanel::runAll()
     m_filling = true;
     m_comparison->setRowCount(0);
     const PlotTheme& theme = m_plot->theme();
-    int colorSlot = 0;
     m_runCount = 0;
     for (const ExperimentJob& job : jobs) {
-        const QColor color = theme.seriesColor(colorSlot++);
+        const QColor color = gainColor(theme, job.kp);
         const sim::HoverExperiment exp = experimentFor(job, plant);
         const experiment::SaturationCheck saturation =
             experiment::checkSaturation(job.kp, job.steps, exp.saturation);
@@ -587,7 +577,7 @@ void ExperimentsPanel::runAll()
         }
     }
     m_filling = false;
-    plotFlights(jobs, colorSlot);
+    plotFlights();
     m_plot->resetView();
     showMessages(warnings, errors);
 }
@@ -715,17 +705,14 @@ void ExperimentsPanel::addComparisonRow(const ExperimentJob& job, const QString&
     m_comparison->setItem(row, CmpAgainst, readOnly(against));
 }
 
-void ExperimentsPanel::plotFlights(const std::vector<ExperimentJob>& jobs, int colorSlot)
+void ExperimentsPanel::plotFlights()
 {
-    // Every loaded flight with its identification window, in its simulation's colour.
+    // Every loaded flight with its identification window, in its gain's colour (the colour of
+    // its simulation).
     const PlotTheme& theme = m_plot->theme();
     for (const auto& flight : FlightLibrary::instance().flights()) {
-        QColor color;
-        for (std::size_t j = 0; j < jobs.size(); ++j)
-            if (jobs[j].flight && jobs[j].flight->path == flight->path)
-                color = theme.seriesColor(int(j));
-        if (!color.isValid())
-            color = theme.seriesColor(colorSlot++);
+        const QColor color =
+            flightGainColor(theme, flight->experimentKnown, flight->kp, flight->path);
         Series series;
         series.name = tr("Flight %1").arg(flight->name);
         series.x = flight->time;
@@ -734,8 +721,6 @@ void ExperimentsPanel::plotFlights(const std::vector<ExperimentJob>& jobs, int c
         series.marker = MarkerShape::Dot;
         series.markerSize = 4.0;
         series.lineWidth = 0.8;
-        // A shade darker than its simulation: readable on the dark background and on the
-        // white export of a dark-theme plot alike.
         series.color = color.darker(kFlightShadePercent);
         m_plot->addSeries(series);
         QColor fill = color;
@@ -756,16 +741,14 @@ void ExperimentsPanel::plotFlights(const std::vector<ExperimentJob>& jobs, int c
 void ExperimentsPanel::showMessages(QStringList warnings, const QStringList& errors)
 {
     warnings.removeDuplicates();
-    QString html;
+    std::vector<MessageLabel::Line> lines;
     for (const QString& e : errors)
-        html += QStringLiteral("<div style='color:%1'>✖ %2</div>")
-                    .arg(errorTextColor(palette()).name(), e.toHtmlEscaped());
+        lines.push_back({MessageKind::Error, e});
     for (const QString& w : warnings)
-        html += QStringLiteral("<div style='color:#e65100'>⚠ %1</div>").arg(w.toHtmlEscaped());
-    if (html.isEmpty() && m_runCount > 0)
-        html = tr("<div style='color:#2e7d32'>✔ No step saturates the ±1 command.</div>");
-    m_warnings->setText(html);
-    m_warnings->setVisible(!html.isEmpty());
+        lines.push_back({MessageKind::Warning, w});
+    if (lines.empty() && m_runCount > 0)
+        lines.push_back({MessageKind::Ok, tr("No step saturates the ±1 command.")});
+    m_warnings->setLines(std::move(lines));
 }
 
 } // namespace ardrone::widgets

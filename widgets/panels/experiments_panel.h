@@ -31,6 +31,7 @@ struct HoverExperiment;
 namespace ardrone::widgets {
 
 struct ExperimentJob;
+class MessageLabel;
 class PlotWidget;
 
 class ExperimentsPanel : public QWidget {
@@ -59,8 +60,10 @@ public:
     PlotWidget* plot() const { return m_plot; }
     QTableWidget* comparisonTable() const { return m_comparison; }
     QTableWidget* customTable() const { return m_custom; }
-    /// The saturation and error messages shown under the experiments.
+    /// The saturation and error messages shown under the experiments (rich text).
     QString warningText() const;
+    /// The message under the flight buttons (loading, load errors), plain text.
+    QString flightStatusText() const;
     /// Number of simulations plotted by the last run.
     int runCount() const { return m_runCount; }
 
@@ -88,7 +91,7 @@ private:
     /// An edit of the user: re-run soon and tell the workspace.
     void edited();
     void openFlights();
-    void showFlightErrors(QStringList errors);
+    void showFlightErrors(const QStringList& errors);
     void refreshFlightList();
     QWidget* buildControls();
     QGroupBox* buildPresetBox(QWidget* parent);
@@ -105,8 +108,8 @@ private:
                      QStringList& warnings);
     void addComparisonRow(const ExperimentJob& job, const QString& source, double fit, double rmse,
                           const experiment::ResponseMetrics& metrics, const QString& against);
-    /// Every loaded flight and its window; flights without a job take colours from `colorSlot`.
-    void plotFlights(const std::vector<ExperimentJob>& jobs, int colorSlot);
+    /// Every loaded flight and its window, in the colour of its gain.
+    void plotFlights();
     void showMessages(QStringList warnings, const QStringList& errors);
 
     QTableWidget* m_table1 = nullptr;
@@ -117,8 +120,8 @@ private:
     QPushButton* m_runButton = nullptr;
     QToolButton* m_recentButton = nullptr;
     QListWidget* m_flightList = nullptr;
-    QLabel* m_warnings = nullptr;
-    QLabel* m_flightStatus = nullptr;
+    MessageLabel* m_warnings = nullptr;
+    MessageLabel* m_flightStatus = nullptr; ///< under the buttons that load flights
     PlotWidget* m_plot = nullptr;
     QTableWidget* m_comparison = nullptr;
     QTimer* m_debounce = nullptr;

@@ -4,6 +4,8 @@
 
 #include "widgets/panels/flight_files.h"
 
+#include "widgets/common/inline_message.h"
+
 #include <QCoreApplication>
 #include <QDir>
 #include <QDragEnterEvent>
@@ -99,6 +101,15 @@ QString loadingText(const QStringList& paths)
         names << QFileInfo(path).fileName();
     return QCoreApplication::translate("FlightFiles", "loading %1 ...")
         .arg(names.join(QStringLiteral(", ")));
+}
+
+void showFlightLoadErrors(MessageLabel* label, const QStringList& errors)
+{
+    label->setMessages(MessageKind::Error, errors);
+    if (errors.isEmpty())
+        return;
+    label->reveal(QCoreApplication::translate("FlightFiles", "Not loaded: %1")
+                      .arg(errors.join(QStringLiteral("; "))));
 }
 
 QStringList FlightLibrary::load(const QStringList& paths)

@@ -60,6 +60,12 @@ std::vector<FlightLoad> readFlightFiles(const QStringList& paths);
 /// "loading Height_1.mat ..." (the status shown while files are read).
 QString loadingText(const QStringList& paths);
 
+class MessageLabel;
+/// The outcome of a flight load in `label`, the one beside the buttons that started it: the
+/// errors (scrolled into view and repeated in the window's status bar), or nothing when every
+/// file loaded.
+void showFlightLoadErrors(MessageLabel* label, const QStringList& errors);
+
 /// The flights loaded in this session (one shared instance for all panels).
 class FlightLibrary : public QObject {
     Q_OBJECT

@@ -3,6 +3,7 @@
 #include "core/common/error.h"
 #include "widgets/common/log_scale_slider.h"
 #include "widgets/common/message_colors.h"
+#include "widgets/common/wheel_guard.h"
 #include "widgets/panels/block_diagram_widget.h"
 #include "widgets/plot/plot_widget.h"
 
@@ -126,9 +127,7 @@ void HeightControlPanel::buildUi()
 QWidget* HeightControlPanel::buildControlsColumn()
 {
     // Left column: scheme, gains, the closed loop in words and numbers.
-    auto* scroll = new QScrollArea(this);
-    scroll->setWidgetResizable(true);
-    scroll->setFrameShape(QFrame::NoFrame);
+    QScrollArea* scroll = sidePanelScrollArea(nullptr, this);
     scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     scroll->setFixedWidth(kControlsWidth);
     auto* controls = new QWidget(scroll);

@@ -6,7 +6,9 @@
 #include "core/model/parameters.h"
 #include "widgets/panels/identification_run.h"
 
-#include "widgets/common/message_colors.h"
+#include "widgets/common/gain_colors.h"
+#include "widgets/common/inline_message.h"
+#include "widgets/common/wheel_guard.h"
 #include "widgets/panels/flight_files.h"
 #include "widgets/panels/identification_panel.h"
 #include "widgets/panels/identification_results.h"
@@ -43,13 +45,6 @@ constexpr int kWindowDebounceMs = 200;  ///< typing in the window fields [ms]
 constexpr int kProgressScale = 1000;    ///< progress bar range
 constexpr int kWindowAlpha = 45;        ///< shading of the window (0..255)
 constexpr double kBandHalfHeight = 1e3; ///< m, the window band's half height (clipped by the view)
-
-/// `message` in the inline errors' red of `palette`, as rich text.
-QString errorHtml(const QString& message, const QPalette& palette)
-{
-    return QStringLiteral("<span style='color:%1'>%2</span>")
-        .arg(errorTextColor(palette).name(), message.toHtmlEscaped());
-}
 
 } // namespace
 
@@ -91,10 +86,7 @@ IdentificationPanel::IdentificationPanel(QWidget* parent) : QWidget(parent)
     setAcceptDrops(true);
     auto* outer = new QHBoxLayout(this);
     outer->setContentsMargins(4, 4, 4, 4);
-    auto* scroll = new QScrollArea(this);
-    scroll->setWidgetResizable(true);
-    scroll->setFrameShape(QFrame::NoFrame);
-    scroll->setWidget(buildControls());
+    QScrollArea* scroll = sidePanelScrollArea(buildControls(), this);
     styleErrorLabels();
     scroll->setMinimumWidth(360);
     scroll->setMaximumWidth(420);
@@ -169,13 +161,16 @@ QWidget* IdentificationPanel::buildControls()
     connect(course, &QPushButton::clicked, this, [this] {
         const QStringList files = flightfiles::courseFlightFiles();
         if (files.isEmpty())
-            m_status->setText(tr("No ../shared/flight-data folder found."));
+            showFlightLoadErrors(m_flightStatus, {tr("No ../shared/flight-data folder found.")});
         else
             loadFlightsInBackground(files);
     });
     flightButtons->addWidget(open);
     flightButtons->addWidget(course, 1);
     flightLayout->addLayout(flightButtons);
+    m_flightStatus = new MessageLabel(flightBox);
+    m_flightStatus->setObjectName(QStringLiteral("flightStatus"));
+    flightLayout->addWidget(m_flightStatus);
     layout->addWidget(flightBox);
 
     auto* modelBox = new QGroupBox(tr("Model structure"), controls);
@@ -270,8 +265,7 @@ QWidget* IdentificationPanel::buildControls()
     m_progress->setValue(0);
     m_progress->setToolTip(tr("Progress of the running identification (optimizer iterations)"));
     runLayout->addWidget(m_progress);
-    m_status = new QLabel(runBox);
-    m_status->setWordWrap(true);
+    m_status = new MessageLabel(runBox);
     runLayout->addWidget(m_status);
     layout->addWidget(runBox);
     layout->addStretch();
@@ -345,7 +339,12 @@ bool IdentificationPanel::isRunning() const
 
 QString IdentificationPanel::statusText() const
 {
-    return m_status->text();
+    return m_status->plainText();
+}
+
+QString IdentificationPanel::flightStatusText() const
+{
+    return m_flightStatus->plainText();
 }
 
 void IdentificationPanel::changeEvent(QEvent* event)
@@ -357,7 +356,7 @@ void IdentificationPanel::changeEvent(QEvent* event)
 
 void IdentificationPanel::styleErrorLabels()
 {
-    const QString style = QStringLiteral("color: %1").arg(errorTextColor(palette()).name());
+    const QString style = errorStyleSheet(palette());
     m_structureError->setStyleSheet(style);
     m_windowError->setStyleSheet(style);
 }
@@ -379,9 +378,10 @@ void IdentificationPanel::loadFlightsInBackground(const QStringList& paths)
 {
     if (paths.isEmpty())
         return;
-    m_status->setText(loadingText(paths));
-    FlightLibrary::instance().loadInBackground(
-        paths, this, [this](const QStringList& errors) { m_status->setText(errors.join('\n')); });
+    m_flightStatus->setMessages(MessageKind::Plain, {loadingText(paths)});
+    FlightLibrary::instance().loadInBackground(paths, this, [this](const QStringList& errors) {
+        showFlightLoadErrors(m_flightStatus, errors);
+    });
 }
 
 void IdentificationPanel::refreshFlights()
@@ -446,6 +446,8 @@ void IdentificationPanel::redrawWindowPlot()
     m_windowStart->setValue(flight->windowStart);
     m_windowEnd->setValue(flight->windowEnd);
     m_syncing = false;
+    const QColor color =
+        flightGainColor(m_windowPlot->theme(), flight->experimentKnown, flight->kp, flight->path);
     Series measured;
     measured.name = tr("Flight %1").arg(flight->name);
     measured.x = flight->time;
@@ -454,6 +456,7 @@ void IdentificationPanel::redrawWindowPlot()
     measured.marker = MarkerShape::Dot;
     measured.markerSize = 4.0;
     measured.lineWidth = 0.8;
+    measured.color = color.darker(kFlightShadePercent);
     m_windowPlot->addSeries(measured);
     // The model output over this flight's window, if the last run identified it.
     const IdentificationRun* run = m_runner->finishedRun();
@@ -466,6 +469,7 @@ void IdentificationPanel::redrawWindowPlot()
             Series model;
             model.name = tr("Model (fit %1 %)").arg(f.fitPercent, 0, 'f', 1);
             model.lineWidth = 2.2;
+            model.color = color;
             if (f.transferFunction) {
                 model.x = run->request.flights[i].time;
                 model.y = f.transferFunction->simulated;
@@ -477,7 +481,7 @@ void IdentificationPanel::redrawWindowPlot()
                 m_windowPlot->addSeries(model);
         }
     }
-    QColor fill = m_windowPlot->theme().seriesColor(1);
+    QColor fill = color;
     fill.setAlpha(kWindowAlpha);
     m_windowPlot->addRegion(
         {flight->windowStart, flight->windowEnd, flight->windowEnd, flight->windowStart},
@@ -589,13 +593,13 @@ void IdentificationPanel::run()
         if (state->request.crossValidate && state->request.flights.size() < 2)
             throw InputError("cross-validation needs two or more flights");
     } catch (const std::exception& e) {
-        m_status->setText(errorHtml(QString::fromStdString(e.what()), palette()));
+        m_status->setMessages(MessageKind::Error, {QString::fromStdString(e.what())});
         return;
     }
     const int flights = int(state->request.flights.size());
     m_cancelled = false;
     m_progress->setValue(0);
-    m_status->setText(tr("Identifying %n flight(s)…", nullptr, flights));
+    m_status->setMessages(MessageKind::Plain, {tr("Identifying %n flight(s)…", nullptr, flights)});
     m_run->setEnabled(false);
     m_cancel->setEnabled(true);
     m_runner->start(std::move(state));
@@ -604,7 +608,7 @@ void IdentificationPanel::run()
 void IdentificationPanel::cancel()
 {
     if (m_runner->cancel())
-        m_status->setText(tr("Cancelling…"));
+        m_status->setMessages(MessageKind::Plain, {tr("Cancelling…")});
 }
 
 void IdentificationPanel::showProgress(int done, int total)
@@ -620,14 +624,15 @@ void IdentificationPanel::finishRun()
     m_run->setEnabled(m_structureError->text().isEmpty());
     if (run.cancelled) {
         m_cancelled = true;
-        m_status->setText(tr("Identification cancelled."));
+        m_status->setMessages(MessageKind::Plain, {tr("Identification cancelled.")});
     } else if (!run.error.isEmpty()) {
-        m_status->setText(errorHtml(run.error, palette()));
+        m_status->setMessages(MessageKind::Error, {run.error});
     } else if (run.result) {
         m_progress->setValue(kProgressScale);
-        m_status->setText(
-            tr("Done: %1 on %n flight(s).", nullptr, int(run.result->flights.size()))
-                .arg(QString::fromStdString(ident::structureName(run.result->structure))));
+        m_status->setMessages(
+            MessageKind::Plain,
+            {tr("Done: %1 on %n flight(s).", nullptr, int(run.result->flights.size()))
+                 .arg(QString::fromStdString(ident::structureName(run.result->structure)))});
         showResults();
     }
     emit runFinished();
@@ -653,7 +658,8 @@ void IdentificationPanel::showResiduals()
     const auto& flights = run->result->flights;
     if (index < 0 || index >= int(flights.size()))
         return;
-    m_resultPlots->showResiduals(flights[std::size_t(index)].residualAnalysis);
+    m_resultPlots->showResiduals(flights[std::size_t(index)].residualAnalysis,
+                                 flights[std::size_t(index)].kp);
     const int shown = m_windowFlight->findData(run->paths[std::size_t(index)]);
     if (shown >= 0 && shown != m_windowFlight->currentIndex())
         m_windowFlight->setCurrentIndex(shown);

@@ -24,6 +24,7 @@ namespace ardrone::widgets {
 class IdentificationResultPlots;
 class IdentificationResultTables;
 class IdentificationRunner;
+class MessageLabel;
 class PlotWidget;
 class RootLocusPlot;
 class WindowPickPlot;
@@ -49,6 +50,11 @@ public:
     /// True when the last run was cancelled.
     bool wasCancelled() const { return m_cancelled; }
     QString statusText() const;
+    /// Loads flights into the shared library off the GUI thread (what Open..., the course's
+    /// flights and a drop do); the outcome is shown under the flight buttons.
+    void loadFlightsInBackground(const QStringList& paths);
+    /// The message under the flight buttons (loading, load errors), plain text.
+    QString flightStatusText() const;
 
     QProgressBar* progressBar() const { return m_progress; }
     QPushButton* runButton() const { return m_run; }
@@ -85,7 +91,6 @@ protected:
     void dropEvent(QDropEvent* event) override;
 
 private:
-    void loadFlightsInBackground(const QStringList& paths);
     QWidget* buildControls();
     /// The inline errors' red for the current palette.
     void styleErrorLabels();
@@ -112,7 +117,8 @@ private:
     QPushButton* m_run = nullptr;
     QPushButton* m_cancel = nullptr;
     QProgressBar* m_progress = nullptr;
-    QLabel* m_status = nullptr;
+    MessageLabel* m_status = nullptr;
+    MessageLabel* m_flightStatus = nullptr; ///< loading and load errors, under the flight buttons
     QLabel* m_summary = nullptr;
     WindowPickPlot* m_windowPlot = nullptr;
     IdentificationResultTables* m_resultTables = nullptr;

@@ -3,6 +3,7 @@
 #include "core/rlocus/root_locus.h"
 #include "widgets/panels/identification_run.h"
 
+#include "widgets/common/gain_colors.h"
 #include "widgets/panels/identification_results.h"
 #include "widgets/panels/locus_curves.h"
 
@@ -26,6 +27,7 @@ namespace ardrone::widgets {
 namespace {
 /// The inner loop's root locus runs to this multiple of the largest flight gain.
 constexpr double kLocusGainFactor = 2.0;
+constexpr double kLocusLineWidth = 1.2; ///< px, the inner-loop locus (dashed, behind the poles)
 /// The residual plots' 99 % band lines.
 const QColor kBandColor(198, 40, 40);
 
@@ -60,7 +62,7 @@ QTableWidget* makeTable(const QStringList& headers, QWidget* parent)
 
 /// One correlation with its band ±`band` and the zero line.
 void drawCorrelation(PlotWidget* plot, const std::vector<int>& lags,
-                     const std::vector<double>& values, double band, const QString& name)
+                     const std::vector<double>& values, double band, const QString& name, double kp)
 {
     plot->clearSeries();
     plot->clearOverlays();
@@ -71,6 +73,7 @@ void drawCorrelation(PlotWidget* plot, const std::vector<int>& lags,
     series.style = SeriesStyle::LineAndMarkers;
     series.marker = MarkerShape::Circle;
     series.markerSize = 5.0;
+    series.color = gainColor(plot->theme(), kp);
     plot->addSeries(series);
     plot->addHorizontalLine(band, kBandColor);
     plot->addHorizontalLine(-band, kBandColor);
@@ -294,12 +297,12 @@ int IdentificationResultPlots::residualFlight() const
     return m_residualFlight->currentIndex();
 }
 
-void IdentificationResultPlots::showResiduals(const ident::ResidualAnalysis& r)
+void IdentificationResultPlots::showResiduals(const ident::ResidualAnalysis& r, double kp)
 {
     drawCorrelation(m_autoPlot, r.autoLags, r.autocorrelation, r.autocorrelationBand,
-                    tr("autocorrelation"));
+                    tr("autocorrelation"), kp);
     drawCorrelation(m_crossPlot, r.crossLags, r.crossCorrelation, r.crossCorrelationBand,
-                    tr("cross-correlation"));
+                    tr("cross-correlation"), kp);
 }
 
 QString IdentificationResultPlots::drawPoleZeroMap(const ident::IdentificationResult& result)
@@ -316,9 +319,11 @@ QString IdentificationResultPlots::drawPoleZeroMap(const ident::IdentificationRe
         rlocus::RootLocusOptions options;
         options.kMax = std::max(1.0, kLocusGainFactor * maxKp);
         const rlocus::RootLocus locus = rlocus::rootLocus(inner.num, inner.den, options);
+        // In the overlay grey: the series colours belong to the gains.
         m_poleZero->addBranches(locusCurves(locus.branches),
                                 result.innerLoop ? tr("Locus of the identified inner loop")
-                                                 : tr("Locus of the kit's ssH"));
+                                                 : tr("Locus of the kit's ssH"),
+                                m_poleZero->theme().overlay, Qt::DashLine, kLocusLineWidth);
         m_poleZero->addPoles(locus.poles, tr("Inner-loop poles"));
         if (!locus.zeros.empty())
             m_poleZero->addZeros(locus.zeros, tr("Inner-loop zeros"));
@@ -328,7 +333,7 @@ QString IdentificationResultPlots::drawPoleZeroMap(const ident::IdentificationRe
     const PlotTheme& theme = m_poleZero->theme();
     for (std::size_t i = 0; i < result.flights.size(); ++i) {
         const ident::FlightIdentification& f = result.flights[i];
-        const QColor color = theme.seriesColor(int(i) + 2);
+        const QColor color = gainColor(theme, f.kp);
         m_poleZero->addPoles(f.closedLoop.poles, tr("k_p %1 identified").arg(f.kp), color);
         if (!f.closedLoop.zeros.empty())
             m_poleZero->addZeros(f.closedLoop.zeros, tr("k_p %1 zeros").arg(f.kp), color);

@@ -63,7 +63,8 @@ public:
     QString showResult(const ident::IdentificationResult& result);
     /// Index (in the result's flights) of the flight chosen for the residuals, -1 when none.
     int residualFlight() const;
-    void showResiduals(const ident::ResidualAnalysis& residuals);
+    /// Draws them in the colour of `kp`, the flight's gain.
+    void showResiduals(const ident::ResidualAnalysis& residuals, double kp);
 
 signals:
     /// The user chose another flight in the chooser.

@@ -8,9 +8,10 @@
 #include "core/model/linearization.h"
 #include "core/model/symbolic_model.h"
 #include "core/model/transfer_functions.h"
+#include "widgets/common/inline_message.h"
 #include "widgets/common/matrix_table.h"
-#include "widgets/common/message_colors.h"
 #include "widgets/common/parameter_form.h"
+#include "widgets/common/wheel_guard.h"
 #include "widgets/panels/rotor_layout_widget.h"
 
 #include <QCheckBox>
@@ -142,10 +143,7 @@ QWidget* ModelPanel::buildInputColumn()
     leftLayout->addWidget(buildPointBox(left));
     leftLayout->addStretch(1);
 
-    auto* leftScroll = new QScrollArea;
-    leftScroll->setWidget(left);
-    leftScroll->setWidgetResizable(true);
-    leftScroll->setFrameShape(QFrame::NoFrame);
+    QScrollArea* leftScroll = sidePanelScrollArea(left);
     leftScroll->setMinimumWidth(kParameterColumnWidth);
     leftScroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     return leftScroll;
@@ -217,8 +215,7 @@ QWidget* ModelPanel::buildResultsColumn()
     auto* right = new QWidget;
     auto* rightLayout = new QVBoxLayout(right);
     rightLayout->setContentsMargins(0, 0, 0, 0);
-    m_status = new QLabel(right);
-    m_status->setWordWrap(true);
+    m_status = new MessageLabel(right);
     m_status->setToolTip(tr("State of the model: errors that are not of a single field appear "
                             "here; the tables always show the last valid model"));
     rightLayout->addWidget(m_status);
@@ -231,10 +228,7 @@ QVBoxLayout* ModelPanel::addPage(const QString& title, const QString& toolTip)
 {
     auto* page = new QWidget;
     auto* layout = new QVBoxLayout(page);
-    auto* scroll = new QScrollArea;
-    scroll->setWidget(page);
-    scroll->setWidgetResizable(true);
-    scroll->setFrameShape(QFrame::NoFrame);
+    QScrollArea* scroll = sidePanelScrollArea(page);
     m_tabs->setTabToolTip(m_tabs->addTab(scroll, title), toolTip);
     return layout;
 }
@@ -469,7 +463,7 @@ bool ModelPanel::showFieldErrors(const model::QuadrotorParameters& candidate)
         } catch (const InputError& error) {
             const auto [key, message] = fieldError(QString::fromUtf8(error.what()));
             if (!m_form->setError(key, message))
-                general << QString::fromUtf8(error.what()).toHtmlEscaped();
+                general << QString::fromUtf8(error.what());
             valid = false;
         }
     };
@@ -486,12 +480,11 @@ bool ModelPanel::showFieldErrors(const model::QuadrotorParameters& candidate)
     if (valid)
         check(candidate);
     if (!valid) {
-        m_status->setText(
-            QStringLiteral("<span style='color:%1'>%2</span>")
-                .arg(errorTextColor(palette()).name(),
-                     tr("Some parameters are not valid (see the red messages): the "
-                        "results below are still those of the last valid model.") +
-                         (general.isEmpty() ? QString() : "<br>" + general.join("<br>"))));
+        m_status->setMessages(MessageKind::Error,
+                              QStringList{tr("Some parameters are not valid (see the red "
+                                             "messages): the results below are still those of "
+                                             "the last valid model.")} +
+                                  general);
         return false;
     }
     return true;
@@ -519,15 +512,14 @@ void ModelPanel::showModel()
         showMatrices(p, state, eq, lin);
         m_transferFunctions->setText(transferFunctionHtml(p, tf));
         showRotorLayout(p);
-        m_status->setText(
-            tr("Model of %1 kg, %2 configuration: every table below follows the "
-               "parameters as you type.")
-                .arg(p.mass, 0, 'g', 6)
-                .arg(QString::fromStdString(model::configurationName(p.configuration))));
+        m_status->setMessages(
+            MessageKind::Plain,
+            {tr("Model of %1 kg, %2 configuration: every table below follows the "
+                "parameters as you type.")
+                 .arg(p.mass, 0, 'g', 6)
+                 .arg(QString::fromStdString(model::configurationName(p.configuration)))});
     } catch (const std::exception& error) {
-        m_status->setText(QStringLiteral("<span style='color:%1'>%2</span>")
-                              .arg(errorTextColor(palette()).name(),
-                                   QString::fromUtf8(error.what()).toHtmlEscaped()));
+        m_status->setMessages(MessageKind::Error, {QString::fromUtf8(error.what())});
     }
 }
 
@@ -639,7 +631,7 @@ QString ModelPanel::transferFunctionText() const
 
 QString ModelPanel::statusText() const
 {
-    return m_status->text();
+    return m_status->plainText();
 }
 
 double ModelPanel::yaw() const
@@ -713,8 +705,7 @@ bool ModelPanel::loadParametersFile(const QString& path, QString* error)
         return true;
     } catch (const std::exception& failure) {
         const QString message = QString::fromUtf8(failure.what());
-        m_status->setText(QStringLiteral("<span style='color:%1'>%2</span>")
-                              .arg(errorTextColor(palette()).name(), message.toHtmlEscaped()));
+        m_status->setMessages(MessageKind::Error, {message});
         if (error)
             *error = message;
         return false;
@@ -749,8 +740,7 @@ void ModelPanel::saveInteractive()
                                      tr("Parameter files (*.json)"));
     QString error;
     if (!path.isEmpty() && !saveParametersFile(path, &error))
-        m_status->setText(QStringLiteral("<span style='color:%1'>%2</span>")
-                              .arg(errorTextColor(palette()).name(), error.toHtmlEscaped()));
+        m_status->setMessages(MessageKind::Error, {error});
 }
 
 } // namespace ardrone::widgets

@@ -24,6 +24,7 @@ enum class StateVector;
 namespace ardrone::widgets {
 
 class MatrixTable;
+class MessageLabel;
 class ParameterForm;
 class RotorLayoutWidget;
 
@@ -106,7 +107,7 @@ private:
     QComboBox* m_configuration = nullptr;
     QComboBox* m_state = nullptr;
     QDoubleSpinBox* m_yawDegrees = nullptr;
-    QLabel* m_status = nullptr;
+    MessageLabel* m_status = nullptr;
     RotorLayoutWidget* m_layout = nullptr;
     QLabel* m_layoutCaption = nullptr;
     QTabWidget* m_tabs = nullptr;

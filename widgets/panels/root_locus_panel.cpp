@@ -5,6 +5,7 @@
 #include "core/rlocus/delay_locus.h"
 #include "widgets/common/log_scale_slider.h"
 #include "widgets/common/message_colors.h"
+#include "widgets/common/wheel_guard.h"
 #include "widgets/panels/locus_curves.h"
 #include "widgets/panels/pole_zero_map_box.h"
 #include "widgets/plot/plot_widget.h"
@@ -58,9 +59,7 @@ RootLocusPanel::RootLocusPanel(QWidget* parent) : QWidget(parent)
 {
     auto* outer = new QHBoxLayout(this);
     outer->setContentsMargins(4, 4, 4, 4);
-    auto* scroll = new QScrollArea(this);
-    scroll->setWidgetResizable(true);
-    scroll->setFrameShape(QFrame::NoFrame);
+    QScrollArea* scroll = sidePanelScrollArea(nullptr, this);
     scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     scroll->setMaximumWidth(380);
     scroll->setWidget(buildControls(scroll));
@@ -532,11 +531,11 @@ void RootLocusPanel::rebuildLocus()
                                 QString::fromStdString(shown.characteristic).toHtmlEscaped());
         if (m_kMax->value() <= 0.0)
             text += tr("<br>k_p drawn up to %1 (automatic)").arg(m_kMaxUsed, 0, 'g', 4);
+        m_loopError.clear();
         m_loopText->setText(text);
     } catch (const std::exception& error) {
-        m_loopText->setText(QStringLiteral("<span style='color:%1'>%2</span>")
-                                .arg(errorTextColor(palette()).name(),
-                                     QString::fromUtf8(error.what()).toHtmlEscaped()));
+        m_loopError = QString::fromUtf8(error.what());
+        showLoopError();
         m_locus = {};
     }
     m_poleZero->setMass(m_mass->value());
@@ -693,12 +692,29 @@ QString RootLocusPanel::poleZeroMessage() const
     return m_poleZero->message();
 }
 
+void RootLocusPanel::showLoopError()
+{
+    m_loopText->setText(QStringLiteral("<span style='color:%1'>%2</span>")
+                            .arg(errorTextColor(palette()).name(), m_loopError.toHtmlEscaped()));
+}
+
+void RootLocusPanel::changeEvent(QEvent* event)
+{
+    QWidget::changeEvent(event);
+    if (event->type() != QEvent::PaletteChange)
+        return;
+    // The error red follows the theme.
+    if (m_readoutError)
+        m_readout->setStyleSheet(errorStyleSheet(palette()));
+    if (!m_loopError.isEmpty())
+        showLoopError();
+}
+
 void RootLocusPanel::setReadout(const QString& text, bool error)
 {
     if (error != m_readoutError) {
         m_readoutError = error;
-        m_readout->setStyleSheet(
-            error ? QStringLiteral("color: %1").arg(errorTextColor(palette()).name()) : QString());
+        m_readout->setStyleSheet(error ? errorStyleSheet(palette()) : QString());
     }
     m_readout->setText(text);
 }

@@ -74,7 +74,11 @@ signals:
     /// After every edit the user makes in the panel (not after restoreWorkspaceState or setMass).
     void userEdited();
 
+protected:
+    void changeEvent(QEvent* event) override;
+
 private:
+    void showLoopError();
     QWidget* buildControls(QWidget* parent);
     QGroupBox* buildLoopBox(QWidget* parent);
     QGroupBox* buildGainBox(QWidget* parent);
@@ -120,6 +124,7 @@ private:
     double m_kMaxUsed = 10.0;      ///< the k_max the locus was drawn to (automatic resolved)
     bool m_syncing = false;
     bool m_readoutError = false;
+    QString m_loopError;  ///< the loop's error shown in m_loopText (empty: none)
     bool m_quiet = false; ///< programmatic change: no userEdited
 };
 

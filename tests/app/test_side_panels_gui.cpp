@@ -1,0 +1,309 @@
+// The main window's side panels, driven offscreen: the mouse wheel over any combo box, spin box
+// or slider of a side panel without focus leaves its value and scrolls the panel instead; a
+// failed flight load shows its message in the visible part of the panel and in the status bar
+// and leaves the modified flag alone; k_p 0.5 has one colour in every panel whatever rows are
+// ticked. Screenshots of the failed load go to $TMPDIR.
+// core/io before any Qt header: keep Qt's keyword macros away from the flight record.
+#include "core/io/flight_file.h"
+
+#include "app/gui/main_window.h"
+#include "app/gui/workspace_controller.h"
+#include "testutils.h"
+#include "widgets/common/gain_colors.h"
+#include "widgets/common/inline_message.h"
+#include "widgets/common/wheel_guard.h"
+#include "widgets/panels/experiments_panel.h"
+#include "widgets/panels/flight_files.h"
+#include "widgets/panels/identification_panel.h"
+#include "widgets/plot/plot_widget.h"
+#include "widgets/plot/root_locus_plot.h"
+
+#include <QAbstractSlider>
+#include <QAbstractSpinBox>
+#include <QApplication>
+#include <QComboBox>
+#include <QDir>
+#include <QFile>
+#include <QScrollArea>
+#include <QScrollBar>
+#include <QSignalSpy>
+#include <QStandardPaths>
+#include <QStatusBar>
+#include <QTabWidget>
+#include <QTemporaryDir>
+#include <QWheelEvent>
+#include <QtTest>
+
+#include <memory>
+
+using namespace ardrone;
+using app::MainWindow;
+using app::WorkspaceController;
+using widgets::FlightLibrary;
+
+namespace {
+
+constexpr int kLoadTimeoutMs = 30000; ///< longest wait for a background load (a signal)
+constexpr int kRunTimeoutMs = 120000; ///< longest wait for an identification run (a signal)
+const QString kHalfGainFlight = QStringLiteral("height_step_0_5_1_0.mat");
+
+/// What the wheel could change in a control: its shown value.
+QString valueOf(const QWidget* control)
+{
+    if (const auto* combo = qobject_cast<const QComboBox*>(control))
+        return QString::number(combo->currentIndex()) + QLatin1Char('|') + combo->currentText();
+    if (const auto* spin = qobject_cast<const QAbstractSpinBox*>(control))
+        return spin->text();
+    if (const auto* slider = qobject_cast<const QAbstractSlider*>(control))
+        return QString::number(slider->value());
+    return {};
+}
+
+/// One wheel notch (up or down) on `target` at its centre, as a mouse sends it.
+void sendWheel(QWidget* target, int notches)
+{
+    const QPointF local = QRectF(target->rect()).center();
+    QWheelEvent wheel(local, target->mapToGlobal(local), QPoint(), QPoint(0, 120 * notches),
+                      Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+    QApplication::sendEvent(target, &wheel);
+}
+
+QScrollArea* enclosingScrollArea(QWidget* widget)
+{
+    for (QWidget* w = widget->parentWidget(); w; w = w->parentWidget())
+        if (auto* area = qobject_cast<QScrollArea*>(w))
+            return area;
+    return nullptr;
+}
+
+/// True when `widget` lies inside its scroll area's viewport (what the user sees).
+bool insideViewport(QWidget* widget)
+{
+    QScrollArea* area = enclosingScrollArea(widget);
+    if (!area)
+        return widget->isVisible();
+    const QRect shown(widget->mapTo(area->viewport(), QPoint(0, 0)), widget->size());
+    return widget->isVisible() && area->viewport()->rect().contains(shown);
+}
+
+/// A PNG picture renamed to `name` (.mat): what a student's Downloads folder may hold.
+QString writePngAsMat(const QTemporaryDir& dir, const QString& name)
+{
+    QImage picture(32, 32, QImage::Format_RGB32);
+    picture.fill(Qt::darkCyan);
+    const QString path = dir.filePath(name);
+    return picture.save(path, "PNG") ? path : QString();
+}
+
+QColor seriesColorNamed(const widgets::PlotWidget* plot, const QString& part)
+{
+    for (int i = 0; i < plot->seriesCount(); ++i)
+        if (plot->series(i).name.contains(part))
+            return plot->series(i).color;
+    return {};
+}
+
+} // namespace
+
+class TestSidePanelsGui : public QObject {
+    Q_OBJECT
+
+private slots:
+    void initTestCase();
+    void init();
+    void cleanup();
+    void wheelWithoutFocusChangesNoControl();
+    void wheelWithFocusStillWorks();
+    void failedLoadShowsItsMessageInView_data();
+    void failedLoadShowsItsMessageInView();
+    void halfGainHasOneColourEverywhere();
+
+private:
+    std::unique_ptr<MainWindow> newWindow(QSize size)
+    {
+        auto window = std::make_unique<MainWindow>();
+        window->workspace()->setUnsavedChangesAnswer(QMessageBox::Discard);
+        window->resize(size);
+        window->show();
+        return window;
+    }
+};
+
+void TestSidePanelsGui::initTestCase()
+{
+    QStandardPaths::setTestModeEnabled(true);
+    WorkspaceController::setDialogsEnabled(false);
+}
+
+void TestSidePanelsGui::init()
+{
+    QFile::remove(WorkspaceController::autosavePath());
+    FlightLibrary::instance().clear();
+}
+
+void TestSidePanelsGui::cleanup()
+{
+    FlightLibrary::instance().clear();
+}
+
+void TestSidePanelsGui::wheelWithoutFocusChangesNoControl()
+{
+    // 1024x640: every side panel is taller than the window, so it has something to scroll.
+    const auto window = newWindow(QSize(1024, 640));
+    QTabWidget* tabs = window->tabs();
+    int checked = 0;
+    int scrolled = 0;
+    for (int tab = 0; tab < tabs->count(); ++tab) {
+        tabs->setCurrentIndex(tab);
+        QCoreApplication::processEvents();
+        for (QWidget* control : tabs->widget(tab)->findChildren<QWidget*>()) {
+            if (!widgets::isWheelGuarded(control) || !enclosingScrollArea(control))
+                continue;
+            const QString where = tabs->tabText(tab) + QStringLiteral(": ") +
+                                  control->metaObject()->className() + QLatin1Char(' ') +
+                                  control->objectName() + QLatin1Char(' ') + control->toolTip();
+            QVERIFY2(control->focusPolicy() != Qt::WheelFocus, qPrintable(where));
+            control->clearFocus();
+            QVERIFY2(!control->hasFocus(), qPrintable(where));
+            QScrollBar* bar = enclosingScrollArea(control)->verticalScrollBar();
+            const QString before = valueOf(control);
+            const int position = bar->value();
+            sendWheel(control, -1);
+            const bool moved = bar->value() != position;
+            sendWheel(control, +1);
+            sendWheel(control, +1);
+            QCOMPARE(valueOf(control) + QStringLiteral("  (") + where + QLatin1Char(')'),
+                     before + QStringLiteral("  (") + where + QLatin1Char(')'));
+            scrolled += moved ? 1 : 0;
+            ++checked;
+        }
+    }
+    qInfo("wheel without focus: %d side-panel controls checked, %d scrolled their panel", checked,
+          scrolled);
+    // Model, Height control, Root locus, Experiments, Identification and Live drone have
+    // several each; the wheel went to the panel (it scrolled) rather than nowhere.
+    QVERIFY2(checked >= 20, qPrintable(QString::number(checked)));
+    QVERIFY2(scrolled > 0, qPrintable(QString::number(scrolled)));
+}
+
+void TestSidePanelsGui::wheelWithFocusStillWorks()
+{
+    const auto window = newWindow(QSize(1400, 900));
+    window->activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(window.get()));
+    window->tabs()->setCurrentWidget(window->experimentsPanel());
+    auto* plant = window->experimentsPanel()->findChild<QComboBox*>();
+    QVERIFY(plant);
+    plant->setFocus(Qt::TabFocusReason);
+    QVERIFY(plant->hasFocus());
+    const int index = plant->currentIndex();
+    sendWheel(plant, -1);
+    QCOMPARE(plant->currentIndex(), index + 1);
+}
+
+void TestSidePanelsGui::failedLoadShowsItsMessageInView_data()
+{
+    QTest::addColumn<QString>("panel");
+    QTest::addColumn<QSize>("size");
+    for (const QString& panel : {QStringLiteral("Experiments"), QStringLiteral("Identification")}) {
+        QTest::newRow(qPrintable(panel + QStringLiteral(" 1400x900"))) << panel << QSize(1400, 900);
+        QTest::newRow(qPrintable(panel + QStringLiteral(" 1024x640"))) << panel << QSize(1024, 640);
+    }
+}
+
+void TestSidePanelsGui::failedLoadShowsItsMessageInView()
+{
+    QFETCH(QString, panel);
+    QFETCH(QSize, size);
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    const QString name = QStringLiteral("height_step_0_5_1_0.mat");
+    const QString path = writePngAsMat(dir, name);
+    QVERIFY(!path.isEmpty());
+
+    const auto window = newWindow(size);
+    QWidget* shown = panel == QLatin1String("Experiments")
+                         ? static_cast<QWidget*>(window->experimentsPanel())
+                         : static_cast<QWidget*>(window->identificationPanel());
+    window->tabs()->setCurrentWidget(shown);
+    QCoreApplication::processEvents();
+    QVERIFY(!window->isWindowModified());
+    // The user had scrolled the side panel to its end before pressing Open... again.
+    auto* status = shown->findChild<widgets::MessageLabel*>(QStringLiteral("flightStatus"));
+    QVERIFY(status);
+    QScrollBar* bar = enclosingScrollArea(status)->verticalScrollBar();
+    bar->setValue(bar->maximum());
+
+    QSignalSpy finished(&FlightLibrary::instance(), &FlightLibrary::loadFinished);
+    if (auto* experiments = qobject_cast<widgets::ExperimentsPanel*>(shown))
+        experiments->loadFlightsInBackground({path});
+    else
+        window->identificationPanel()->loadFlightsInBackground({path});
+    QVERIFY(finished.wait(kLoadTimeoutMs));
+    QCoreApplication::sendPostedEvents();
+    QCoreApplication::processEvents();
+
+    QVERIFY2(status->plainText().contains(name), qPrintable(status->plainText()));
+    QVERIFY2(insideViewport(status), qPrintable(status->plainText()));
+    const QString barMessage = window->statusBar()->currentMessage();
+    QVERIFY2(barMessage.contains(name), qPrintable(barMessage));
+    QVERIFY(!window->isWindowModified());
+    QVERIFY(!window->workspace()->isModified());
+    QVERIFY(FlightLibrary::instance().flights().empty());
+    const QString shot = QDir::temp().filePath(
+        QStringLiteral("failed-load-%1-%2x%3.png").arg(panel).arg(size.width()).arg(size.height()));
+    QVERIFY(window->grab().save(shot));
+    qInfo("screenshot %s", qPrintable(shot));
+}
+
+void TestSidePanelsGui::halfGainHasOneColourEverywhere()
+{
+    ARDRONE_REQUIRE_REAL_FLIGHTS();
+    const auto window = newWindow(QSize(1400, 900));
+    widgets::ExperimentsPanel* experiments = window->experimentsPanel();
+    widgets::IdentificationPanel* identification = window->identificationPanel();
+    QStringList paths;
+    for (const char* file : testutils::kRealFlightFiles)
+        paths << QString::fromStdString(testutils::realFlightPath(file));
+    QVERIFY(experiments->loadFlights(paths));
+    const QString halfPath = QFileInfo(paths.front()).absoluteFilePath();
+    QVERIFY(halfPath.endsWith(kHalfGainFlight));
+
+    experiments->runAll();
+    const QColor half = widgets::gainColor(experiments->plot()->theme(), 0.5);
+    const QColor halfFlight = half.darker(widgets::kFlightShadePercent);
+    QCOMPARE(seriesColorNamed(experiments->plot(), QStringLiteral("k_p 0.5 (")), half);
+    QCOMPARE(seriesColorNamed(experiments->plot(), kHalfGainFlight), halfFlight);
+    // Unticking the other rows, then k_p 0.5's own row, re-colours nothing.
+    for (int row = 1; row < 4; ++row)
+        experiments->setTable1Checked(row, false);
+    experiments->runAll();
+    QCOMPARE(seriesColorNamed(experiments->plot(), QStringLiteral("k_p 0.5 (")), half);
+    QCOMPARE(seriesColorNamed(experiments->plot(), kHalfGainFlight), halfFlight);
+    experiments->setTable1Checked(0, false);
+    experiments->setTable1Checked(2, true);
+    experiments->runAll();
+    QCOMPARE(seriesColorNamed(experiments->plot(), kHalfGainFlight), halfFlight);
+    QVERIFY(seriesColorNamed(experiments->plot(), QStringLiteral("k_p 2.4 (")) != half);
+
+    // Identification: the window plot, the pole-zero map and the residuals of k_p 0.5.
+    identification->setWindowFlight(halfPath);
+    QCOMPARE(seriesColorNamed(identification->windowPlot(), kHalfGainFlight), halfFlight);
+    for (const QString& path : paths.mid(2))
+        identification->setFlightChecked(QFileInfo(path).absoluteFilePath(), false);
+    identification->setStructure(QStringLiteral("tf:2,0"));
+    QSignalSpy done(identification, &widgets::IdentificationPanel::runFinished);
+    identification->run();
+    QVERIFY(done.wait(kRunTimeoutMs));
+    QVERIFY2(identification->parameterTable()->rowCount() > 0,
+             qPrintable(identification->statusText()));
+    QCOMPARE(seriesColorNamed(identification->poleZeroPlot(), QStringLiteral("k_p 0.5 identified")),
+             half);
+    QVERIFY(seriesColorNamed(identification->poleZeroPlot(), QStringLiteral("k_p 1 identified")) !=
+            half);
+    QCOMPARE(seriesColorNamed(identification->autocorrelationPlot(), QStringLiteral("auto")), half);
+    QCOMPARE(seriesColorNamed(identification->windowPlot(), QStringLiteral("Model")), half);
+}
+
+QTEST_MAIN(TestSidePanelsGui)
+#include "test_side_panels_gui.moc"
