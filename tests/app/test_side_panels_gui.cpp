@@ -162,7 +162,6 @@ void TestSidePanelsGui::wheelWithoutFocusChangesNoControl()
             const QString where = tabs->tabText(tab) + QStringLiteral(": ") +
                                   control->metaObject()->className() + QLatin1Char(' ') +
                                   control->objectName() + QLatin1Char(' ') + control->toolTip();
-            QVERIFY2(control->focusPolicy() != Qt::WheelFocus, qPrintable(where));
             control->clearFocus();
             QVERIFY2(!control->hasFocus(), qPrintable(where));
             QScrollBar* bar = enclosingScrollArea(control)->verticalScrollBar();
@@ -174,6 +173,8 @@ void TestSidePanelsGui::wheelWithoutFocusChangesNoControl()
             sendWheel(control, +1);
             QCOMPARE(valueOf(control) + QStringLiteral("  (") + where + QLatin1Char(')'),
                      before + QStringLiteral("  (") + where + QLatin1Char(')'));
+            // A real wheel would also focus a Qt::WheelFocus control, and then change it.
+            QVERIFY2(control->focusPolicy() != Qt::WheelFocus, qPrintable(where));
             scrolled += moved ? 1 : 0;
             ++checked;
         }

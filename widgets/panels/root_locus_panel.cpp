@@ -3,6 +3,7 @@
 #include "core/lti/step_info.h"
 #include "core/lti/time_response.h"
 #include "core/rlocus/delay_locus.h"
+#include "widgets/common/gain_colors.h"
 #include "widgets/common/log_scale_slider.h"
 #include "widgets/common/message_colors.h"
 #include "widgets/common/wheel_guard.h"
@@ -618,6 +619,7 @@ void RootLocusPanel::updateGain()
         series.name = tr("k_p = %1").arg(c.kp, 0, 'g', 4);
         series.x = response.time;
         series.y = response.output;
+        series.color = gainColor(m_stepPlot->theme(), c.kp);
         m_stepPlot->addSeries(series);
         m_stepPlot->clearOverlays();
         m_stepPlot->addHorizontalLine(1.0);
