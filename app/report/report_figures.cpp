@@ -67,7 +67,18 @@ bool exportMuted(widgets::PlotWidget& plot, const QString& path, widgets::Export
     return plot.exportImage(path, format, options, &error);
 }
 
+FigureInspector& figureInspector()
+{
+    static FigureInspector inspector;
+    return inspector;
+}
+
 } // namespace
+
+void FigureRenderer::setInspector(FigureInspector inspector)
+{
+    figureInspector() = std::move(inspector);
+}
 
 FigureRenderer::FigureRenderer(QString directory) : m_directory(std::move(directory)) {}
 
@@ -120,6 +131,10 @@ RenderedFigure FigureRenderer::exportPlot(widgets::PlotWidget& plot, const std::
     options.scale = 1.0;
     checkWritten(exportMuted(plot, figure.svgPath, widgets::ExportFormat::Svg, options),
                  figure.svgPath, QByteArrayLiteral("</svg>"));
+    if (figureInspector()) {
+        plot.customPlot()->replot(); // the export's layout: the legend where the files have it
+        figureInspector()(name, plot);
+    }
     if (!figure.image.load(figure.pngPath))
         throw ComputationError("figure " + name + ": cannot read back " +
                                figure.pngPath.toStdString());

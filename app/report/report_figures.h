@@ -30,8 +30,15 @@ constexpr int kFigureWidth = 720;
 constexpr int kFigureHeight = 420;
 constexpr double kFigureScale = 2.0;
 
+/// Called with every figure's plot once it is exported, laid out at the export size (GUI tests
+/// check its legend); empty by default.
+using FigureInspector = std::function<void(const std::string& name, widgets::PlotWidget& plot)>;
+
 class FigureRenderer {
 public:
+    /// Sets the inspector of every FigureRenderer (process-wide; tests only).
+    static void setInspector(FigureInspector inspector);
+
     /// Figures are written into `directory` (which must exist).
     explicit FigureRenderer(QString directory);
 

@@ -1,2 +1,5 @@
 # Widgets and panels, driven offscreen (QT_QPA_PLATFORM=offscreen is set by ardrone_add_qtest).
 ardrone_add_qtest(test_widgets SOURCES test_widgets.cpp LIBS ardrone_app)
+# Legends never cover data: every plot of every panel at two window sizes; legend clicks.
+ardrone_add_qtest(test_legend_coverage_gui SOURCES test_legend_coverage_gui.cpp LABELS slow)
+set_tests_properties(test_legend_coverage_gui PROPERTIES TIMEOUT 1800)

@@ -1,0 +1,62 @@
+#pragma once
+/// \file For GUI tests: how many plotted data points a plot's legend covers. A point counts when
+/// it is drawn (inside the axis rect, on a visible plottable of the "main" layer: series, not
+/// the s-plane grid or shaded regions) and its pixel, or its marker's box, falls inside the
+/// legend's outer rectangle (the legend box and its margins).
+#include <QRectF>
+#include <QString>
+#include <QStringList>
+#include <qcustomplot.h>
+
+namespace testutils {
+
+/// Covered points of one plottable's data; `markerHalf` [px]: half a scatter marker (0: none).
+template <typename Data>
+int coveredPointsOf(const QCPAbstractPlottable* plottable, const QCPDataContainer<Data>& data,
+                    const QRectF& legend, double markerHalf)
+{
+    const QRectF drawn = plottable->keyAxis()->axisRect()->rect();
+    int covered = 0;
+    for (auto it = data.constBegin(); it != data.constEnd(); ++it) {
+        const QPointF pixel = plottable->coordsToPixels(it->mainKey(), it->mainValue());
+        if (!drawn.contains(pixel))
+            continue;
+        const QRectF mark(pixel.x() - markerHalf, pixel.y() - markerHalf, 2.0 * markerHalf,
+                          2.0 * markerHalf);
+        if (markerHalf > 0.0 ? legend.intersects(mark) : legend.contains(pixel))
+            ++covered;
+    }
+    return covered;
+}
+
+/// Data points of `plot` under its legend (0 when the legend is hidden); `names` gets the
+/// covered plottables' names with their counts.
+inline int coveredByLegend(QCustomPlot* plot, QStringList* names = nullptr)
+{
+    if (!plot->legend->visible() || plot->legend->itemCount() == 0)
+        return 0;
+    const QRectF legend = plot->legend->outerRect();
+    int total = 0;
+    for (int i = 0; i < plot->plottableCount(); ++i) {
+        QCPAbstractPlottable* plottable = plot->plottable(i);
+        if (!plottable->visible() || !plottable->layer() ||
+            plottable->layer()->name() != QLatin1String("main"))
+            continue;
+        int covered = 0;
+        if (auto* graph = qobject_cast<QCPGraph*>(plottable)) {
+            const double half =
+                graph->scatterStyle().isNone() ? 0.0 : graph->scatterStyle().size() / 2;
+            covered = coveredPointsOf(graph, *graph->data(), legend, half);
+        } else if (auto* curve = qobject_cast<QCPCurve*>(plottable)) {
+            const double half =
+                curve->scatterStyle().isNone() ? 0.0 : curve->scatterStyle().size() / 2;
+            covered = coveredPointsOf(curve, *curve->data(), legend, half);
+        }
+        if (covered > 0 && names)
+            *names << QStringLiteral("%1: %2").arg(plottable->name()).arg(covered);
+        total += covered;
+    }
+    return total;
+}
+
+} // namespace testutils
