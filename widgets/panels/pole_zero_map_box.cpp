@@ -26,6 +26,7 @@ constexpr double kPoleZeroMargin = 0.15;
 /// The current loop (the same colour as its marks on the locus).
 const QColor kCurrentColor(220, 0, 120);
 constexpr double kCurrentMarkerSize = 13.0;
+constexpr double kItemMarkerSize = 11.0;
 
 QIcon colorIcon(const QColor& color)
 {
@@ -271,26 +272,24 @@ void PoleZeroMapBox::refreshList()
 void PoleZeroMapBox::redraw(bool refit)
 {
     m_plot->clearLocus();
-    double reMin = 0.0, reMax = 0.0, imMax = 0.0;
-    const auto extend = [&](const std::vector<std::complex<double>>& points) {
-        for (const auto& z : points) {
-            reMin = std::min(reMin, z.real());
-            reMax = std::max(reMax, z.real());
-            imMax = std::max(imMax, std::abs(z.imag()));
-        }
+    std::vector<std::complex<double>> points;
+    const auto draw = [&](const rlocus::PoleZeroMap& map, const QString& label, const QColor& color,
+                          double markerSize) {
+        m_plot->addPoleZeroSet(map.poles, map.zeros, label, color, markerSize);
+        points.insert(points.end(), map.poles.begin(), map.poles.end());
+        points.insert(points.end(), map.zeros.begin(), map.zeros.end());
     };
-    for (const Item& item : m_items) {
-        m_plot->addPoleZeroSet(item.map.poles, item.map.zeros,
-                               QString::fromStdString(rlocus::poleZeroLabel(item.entry)),
-                               item.color);
-        extend(item.map.poles);
-        extend(item.map.zeros);
-    }
-    if (!m_currentLabel.isEmpty()) {
-        m_plot->addPoleZeroSet(m_currentMap.poles, m_currentMap.zeros, m_currentLabel,
-                               kCurrentColor, kCurrentMarkerSize);
-        extend(m_currentMap.poles);
-        extend(m_currentMap.zeros);
+    for (const Item& item : m_items)
+        draw(item.map, QString::fromStdString(rlocus::poleZeroLabel(item.entry)), item.color,
+             kItemMarkerSize);
+    if (!m_currentLabel.isEmpty())
+        draw(m_currentMap, m_currentLabel, kCurrentColor, kCurrentMarkerSize);
+    // The view frames the points that matter; far ones are marked at its edge.
+    double reMin = 0.0, reMax = 0.0, imMax = 0.0;
+    for (const auto& z : RootLocusPlot::pointsToFrame(points)) {
+        reMin = std::min(reMin, z.real());
+        reMax = std::max(reMax, z.real());
+        imMax = std::max(imMax, std::abs(z.imag()));
     }
     const double span = std::max({reMax - reMin, 2.0 * imMax, 1.0});
     const double margin = kPoleZeroMargin * span;

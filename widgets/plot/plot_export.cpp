@@ -69,6 +69,8 @@ bool PlotWidget::exportImage(const QString& path, ExportFormat format, const Exp
     if (switchTheme)
         applyTheme(screenTheme);
     fitTitle(m_plot->width());
+    // The export laid the plot out (legend, ticks) at its own size: back to the screen's.
+    m_plot->replot(QCustomPlot::rpQueuedReplot);
     if (!ok && error)
         *error = tr("%1: could not write the figure (check the folder exists and is writable)")
                      .arg(path);

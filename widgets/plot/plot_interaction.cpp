@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 namespace ardrone::widgets {
 
@@ -53,7 +54,7 @@ void PlotWidget::updateAspect()
     m_applyingAspect = false;
 }
 
-void PlotWidget::resetView()
+std::optional<QRectF> PlotWidget::dataExtent() const
 {
     bool haveData = false;
     double xMin = 0.0, xMax = 0.0, yMin = 0.0, yMax = 0.0;
@@ -66,17 +67,26 @@ void PlotWidget::resetView()
             const double y = entry.spec.y[i];
             if (!std::isfinite(x) || !std::isfinite(y))
                 continue;
-            if (!haveData) {
-                xMin = xMax = x;
-                yMin = yMax = y;
-                haveData = true;
-            }
-            xMin = std::min(xMin, x);
-            xMax = std::max(xMax, x);
-            yMin = std::min(yMin, y);
-            yMax = std::max(yMax, y);
+            xMin = haveData ? std::min(xMin, x) : x;
+            xMax = haveData ? std::max(xMax, x) : x;
+            yMin = haveData ? std::min(yMin, y) : y;
+            yMax = haveData ? std::max(yMax, y) : y;
+            haveData = true;
         }
     }
+    if (!haveData)
+        return std::nullopt;
+    return QRectF(QPointF(xMin, yMin), QPointF(xMax, yMax));
+}
+
+void PlotWidget::resetView()
+{
+    const std::optional<QRectF> extent = dataExtent();
+    const bool haveData = extent.has_value();
+    const double xMin = haveData ? extent->left() : 0.0;
+    const double xMax = haveData ? extent->right() : 0.0;
+    const double yMin = haveData ? extent->top() : 0.0;
+    const double yMax = haveData ? extent->bottom() : 0.0;
     auto padded = [](double lo, double hi, double margin) {
         double span = hi - lo;
         if (span <= 0.0)
@@ -92,26 +102,33 @@ void PlotWidget::resetView()
     std::pair<double, double> yRange =
         m_homeY ? *m_homeY
                 : (haveData ? padded(yMin, yMax, kAutoRangeMargin) : std::make_pair(0.0, 1.0));
-    if (m_equalAspect) {
-        // Widen one range so both fit with one scale [px per unit] on both axes.
-        const QRect rect = m_plot->axisRect()->rect();
-        if (rect.width() > 0 && rect.height() > 0) {
-            const double xSpan = xRange.second - xRange.first;
-            const double ySpan = yRange.second - yRange.first;
-            const double scale = std::min(rect.width() / xSpan, rect.height() / ySpan);
-            const double xCenter = 0.5 * (xRange.first + xRange.second);
-            const double yCenter = 0.5 * (yRange.first + yRange.second);
-            const double xHalf = 0.5 * rect.width() / scale;
-            const double yHalf = 0.5 * rect.height() / scale;
-            xRange = {xCenter - xHalf, xCenter + xHalf};
-            yRange = {yCenter - yHalf, yCenter + yHalf};
-        }
-    }
-    m_applyingAspect = true;
-    m_plot->xAxis->setRange(xRange.first, xRange.second);
-    m_plot->yAxis->setRange(yRange.first, yRange.second);
-    m_applyingAspect = false;
+    QCPRange x(xRange.first, xRange.second), y(yRange.first, yRange.second);
+    if (m_equalAspect)
+        std::tie(x, y) = equalAspectRanges(x, y);
+    setViewRanges(x, y);
     m_plot->replot(QCustomPlot::rpQueuedReplot);
+}
+
+std::pair<QCPRange, QCPRange> PlotWidget::equalAspectRanges(const QCPRange& x,
+                                                            const QCPRange& y) const
+{
+    // Widen one range so both fit with one scale [px per unit] on both axes.
+    const QRect rect = m_plot->axisRect()->rect();
+    if (rect.width() <= 0 || rect.height() <= 0 || !(x.size() > 0.0) || !(y.size() > 0.0))
+        return {x, y};
+    const double scale = std::min(rect.width() / x.size(), rect.height() / y.size());
+    const double xHalf = 0.5 * rect.width() / scale;
+    const double yHalf = 0.5 * rect.height() / scale;
+    return {QCPRange(x.center() - xHalf, x.center() + xHalf),
+            QCPRange(y.center() - yHalf, y.center() + yHalf)};
+}
+
+void PlotWidget::setViewRanges(const QCPRange& x, const QCPRange& y)
+{
+    m_applyingAspect = true;
+    m_plot->xAxis->setRange(x);
+    m_plot->yAxis->setRange(y);
+    m_applyingAspect = false;
 }
 
 bool PlotWidget::eventFilter(QObject* watched, QEvent* event)
@@ -119,8 +136,16 @@ bool PlotWidget::eventFilter(QObject* watched, QEvent* event)
     if (watched != m_plot)
         return QWidget::eventFilter(watched, event);
     switch (event->type()) {
+    case QEvent::MouseButtonDblClick:
     case QEvent::MouseButtonPress: {
         auto* mouse = static_cast<QMouseEvent*>(event);
+        // A press on a legend entry is the entry's: no pan, no pick, no reset.
+        m_legendPress =
+            mouse->button() == Qt::LeftButton ? legendEntryAt(mouse->position()) : nullptr;
+        if (m_legendPress)
+            return true;
+        if (event->type() == QEvent::MouseButtonDblClick)
+            break;
         m_pressPixel = mouse->position();
         m_pressed = mouse->button() == Qt::LeftButton;
         if (handleMousePress(mouse->position(), mouse->button())) {
@@ -140,6 +165,17 @@ bool PlotWidget::eventFilter(QObject* watched, QEvent* event)
     }
     case QEvent::MouseButtonRelease: {
         auto* mouse = static_cast<QMouseEvent*>(event);
+        if (m_legendPress) {
+            QCPAbstractPlottable* released = legendEntryAt(mouse->position());
+            if (released == m_legendPress)
+                for (const SeriesEntry& entry : m_series)
+                    if (entry.plottable == released) {
+                        setLegendEntryShown(legendEntryOf(entry.spec), !released->visible());
+                        break;
+                    }
+            m_legendPress = nullptr;
+            return true;
+        }
         if (m_subclassGesture) {
             m_subclassGesture = false;
             m_pressed = false;
@@ -152,6 +188,8 @@ bool PlotWidget::eventFilter(QObject* watched, QEvent* event)
             if (std::hypot(delta.x(), delta.y()) <= kClickTolerancePx) {
                 const QPointF coord = pixelToCoord(mouse->position());
                 emit clicked(coord.x(), coord.y());
+            } else {
+                m_plot->replot(QCustomPlot::rpQueuedReplot); // the legend's place, after a pan
             }
         }
         break;

@@ -1,10 +1,12 @@
-// PlotWidget: the legend, shown or hidden, and after each layout moved to the corner of the
-// axis rect that hides the least data.
+// PlotWidget: the legend. After each layout it goes to a corner of the axis rect where it covers
+// no data, else outside the axes (right, or below a narrow plot); a click on an entry shows and
+// hides its curves. The tick counts follow the axes' lengths so tick labels never touch.
 #include "widgets/plot/plot_widget.h"
 
 #include "widgets/plot/plot_widget_private.h"
 
 #include <QAction>
+#include <QFontMetricsF>
 
 #include <qcustomplot.h>
 
@@ -14,20 +16,129 @@
 namespace ardrone::widgets {
 
 namespace {
-/// Legend placement: a line is sampled every this many pixels; a marker without a line (a pole,
-/// a zero) hides as much as this many line samples: it matters more than a stretch of curve.
-constexpr double kLegendLineSamplePx = 6.0;
-constexpr int kLegendMaxSamplesPerSegment = 64;
-constexpr double kLegendMarkerWeight = 20.0;
-/// Opacity of the legend's background where every corner hides some data (0-255).
-constexpr int kLegendSeeThroughAlpha = 150;
+/// Free space kept between the legend and any data [px].
+constexpr double kLegendClearancePx = 2.0;
+/// The legend goes below the axes rather than beside them when it is wider than this fraction
+/// of the figure.
+constexpr double kLegendSideFraction = 0.3;
+/// Opacity of a hidden entry in the legend.
+constexpr double kHiddenEntryOpacity = 0.35;
+/// Tick labels keep this much space between them [px]; at most this many ticks per axis.
+constexpr double kTickLabelGapPx = 12.0;
+constexpr int kMaxTickCount = 5;
+constexpr int kTickFitPasses = 3;
+
+/// A legend entry drawn faded while its curve is hidden.
+class ToggleLegendItem : public QCPPlottableLegendItem {
+public:
+    using QCPPlottableLegendItem::QCPPlottableLegendItem;
+
+protected:
+    void draw(QCPPainter* painter) override
+    {
+        if (!mPlottable->visible())
+            painter->setOpacity(kHiddenEntryOpacity);
+        QCPPlottableLegendItem::draw(painter);
+    }
+};
+
+/// True when the segment a-b meets `area`.
+bool segmentMeets(QPointF a, QPointF b, const QRectF& area)
+{
+    if (area.contains(a) || area.contains(b))
+        return true;
+    if (std::max(a.x(), b.x()) < area.left() || std::min(a.x(), b.x()) > area.right() ||
+        std::max(a.y(), b.y()) < area.top() || std::min(a.y(), b.y()) > area.bottom())
+        return false;
+    const QLineF segment(a, b);
+    const QLineF edges[] = {{area.topLeft(), area.topRight()},
+                            {area.topRight(), area.bottomRight()},
+                            {area.bottomRight(), area.bottomLeft()},
+                            {area.bottomLeft(), area.topLeft()}};
+    for (const QLineF& edge : edges)
+        if (segment.intersects(edge, nullptr) == QLineF::BoundedIntersection)
+            return true;
+    return false;
+}
+
+/// The pixel box of a text item as drawn (unrotated).
+QRectF textBox(const QCPItemText* text)
+{
+    const QFontMetricsF metrics(text->font());
+    QRectF box =
+        metrics.boundingRect(QRectF(), Qt::TextDontClip | text->textAlignment(), text->text());
+    const QMargins padding = text->padding();
+    box.adjust(-padding.left(), -padding.top(), padding.right(), padding.bottom());
+    const QPointF anchor = text->position->pixelPosition();
+    const Qt::Alignment alignment = text->positionAlignment();
+    box.moveCenter(anchor);
+    if (alignment & Qt::AlignLeft)
+        box.moveLeft(anchor.x());
+    else if (alignment & Qt::AlignRight)
+        box.moveRight(anchor.x());
+    if (alignment & Qt::AlignTop)
+        box.moveTop(anchor.y());
+    else if (alignment & Qt::AlignBottom)
+        box.moveBottom(anchor.y());
+    return box;
+}
+
+/// True when two neighbouring tick labels of `axis` would touch.
+bool tickLabelsTouch(const QCPAxis* axis)
+{
+    const QVector<double> ticks = axis->tickVector();
+    const QVector<QString> labels = axis->tickVectorLabels();
+    const QFontMetricsF metrics(axis->tickLabelFont());
+    const bool horizontal = axis->orientation() == Qt::Horizontal;
+    for (int i = 1; i < std::min(ticks.size(), labels.size()); ++i) {
+        const double distance =
+            std::abs(axis->coordToPixel(ticks[i]) - axis->coordToPixel(ticks[i - 1]));
+        const double needed = horizontal ? 0.5 * (metrics.horizontalAdvance(labels[i]) +
+                                                  metrics.horizontalAdvance(labels[i - 1])) +
+                                               kTickLabelGapPx
+                                         : metrics.height() + 0.5 * kTickLabelGapPx;
+        if (distance < needed)
+            return true;
+    }
+    return false;
+}
+
+/// The tick count whose labels fit along `axis` (from the widest label shown now).
+int fittingTickCount(const QCPAxis* axis)
+{
+    const QFontMetricsF metrics(axis->tickLabelFont());
+    double widest = metrics.height();
+    if (axis->orientation() == Qt::Horizontal)
+        for (const QString& label : axis->tickVectorLabels())
+            widest = std::max(widest, metrics.horizontalAdvance(label));
+    const QRect rect = axis->axisRect()->rect();
+    const double length = axis->orientation() == Qt::Horizontal ? rect.width() : rect.height();
+    // The ticker may place up to twice the ticks asked for (it rounds the step to 1, 2, 5).
+    return std::clamp(static_cast<int>(length / (2.0 * (widest + kTickLabelGapPx))), 1,
+                      kMaxTickCount);
+}
+
 } // namespace
+
+PlotWidget::LegendKey PlotWidget::currentLegendKey() const
+{
+    const QCPRange x = m_plot->xAxis->range();
+    const QCPRange y = m_plot->yAxis->range();
+    return {m_plot->viewport().size(), m_layoutRevision, x.lower, x.upper, y.lower, y.upper};
+}
+
+bool PlotWidget::LegendKey::operator==(const LegendKey& other) const
+{
+    return viewport == other.viewport && revision == other.revision && xLower == other.xLower &&
+           xUpper == other.xUpper && yLower == other.yLower && yUpper == other.yUpper;
+}
 
 void PlotWidget::setLegendVisible(bool visible)
 {
     m_plot->legend->setVisible(visible);
     if (m_legendAction->isChecked() != visible)
         m_legendAction->setChecked(visible);
+    ++m_layoutRevision;
     m_plot->replot(QCustomPlot::rpQueuedReplot);
 }
 
@@ -39,14 +150,18 @@ bool PlotWidget::legendVisible() const
 void PlotWidget::setLegendAlignment(Qt::Alignment alignment)
 {
     m_preferredLegendCorner = alignment;
-    m_plot->axisRect()->insetLayout()->setInsetAlignment(0, alignment);
+    if (m_legendPlace == LegendPlace::Inside)
+        m_plot->axisRect()->insetLayout()->setInsetAlignment(0, alignment);
+    ++m_layoutRevision;
     m_plot->replot(QCustomPlot::rpQueuedReplot);
 }
 
 void PlotWidget::setLegendAutoPlacement(bool automatic)
 {
     m_autoLegend = automatic;
-    m_plot->axisRect()->insetLayout()->setInsetAlignment(0, m_preferredLegendCorner);
+    if (m_legendPlace == LegendPlace::Inside)
+        m_plot->axisRect()->insetLayout()->setInsetAlignment(0, m_preferredLegendCorner);
+    ++m_layoutRevision;
     m_plot->replot(QCustomPlot::rpQueuedReplot);
 }
 
@@ -55,57 +170,195 @@ Qt::Alignment PlotWidget::legendAlignment() const
     return m_plot->axisRect()->insetLayout()->insetAlignment(0);
 }
 
-void PlotWidget::placeLegend()
+bool PlotWidget::legendOutside() const
+{
+    return m_legendPlace != LegendPlace::Inside;
+}
+
+void PlotWidget::relayout()
+{
+    QCPLayoutGrid* layout = m_plot->plotLayout();
+    layout->update(QCPLayoutElement::upPreparation);
+    layout->update(QCPLayoutElement::upMargins);
+    layout->update(QCPLayoutElement::upLayout);
+}
+
+void PlotWidget::moveLegendInside()
+{
+    if (!m_legendSlot)
+        return;
+    QCPLegend* legend = m_plot->legend;
+    m_legendSlot->take(legend);
+    m_plot->plotLayout()->remove(m_legendSlot); // deletes the slot and its spacers
+    m_plot->plotLayout()->simplify();
+    m_legendSlot = nullptr;
+    legend->setWrap(0); // before the order: setFillOrder rearranges by the wrap
+    legend->setFillOrder(QCPLayoutGrid::foRowsFirst);
+    legend->simplify(); // no empty columns left from a row of entries (they keep their spacing)
+    m_plot->axisRect()->insetLayout()->addElement(legend, m_preferredLegendCorner);
+    m_legendPlace = LegendPlace::Inside;
+}
+
+void PlotWidget::moveLegendOutside(LegendPlace place)
+{
+    QCPLegend* legend = m_plot->legend;
+    QCPLayoutGrid* grid = m_plot->plotLayout();
+    int axisRow = 0, axisColumn = 0;
+    for (int row = 0; row < grid->rowCount(); ++row)
+        for (int column = 0; column < grid->columnCount(); ++column)
+            if (grid->element(row, column) == m_plot->axisRect()) {
+                axisRow = row;
+                axisColumn = column;
+            }
+    m_plot->axisRect()->insetLayout()->take(legend);
+    m_legendSlot = new QCPLayoutGrid;
+    // Empty elements take the free space, so the legend keeps its own size.
+    if (place == LegendPlace::Right) {
+        m_legendSlot->addElement(0, 0, legend);
+        m_legendSlot->addElement(1, 0, new QCPLayoutElement(m_plot));
+        m_legendSlot->setRowStretchFactor(0, 0.001);
+        grid->addElement(axisRow, axisColumn + 1, m_legendSlot);
+        grid->setColumnStretchFactor(axisColumn + 1, 0.001);
+    } else {
+        // Entries side by side, as many as the figure's width holds.
+        int widest = 1;
+        for (int i = 0; i < legend->itemCount(); ++i)
+            widest = std::max(widest, legend->item(i)->minimumOuterSizeHint().width());
+        const int available =
+            m_plot->viewport().width() - legend->margins().left() - legend->margins().right();
+        legend->setWrap(std::max(1, available / (widest + legend->columnSpacing())));
+        legend->setFillOrder(QCPLayoutGrid::foColumnsFirst);
+        legend->simplify();
+        m_legendSlot->addElement(0, 0, new QCPLayoutElement(m_plot));
+        m_legendSlot->addElement(0, 1, legend);
+        m_legendSlot->addElement(0, 2, new QCPLayoutElement(m_plot));
+        m_legendSlot->setColumnStretchFactor(1, 0.001);
+        grid->insertRow(axisRow + 1);
+        grid->addElement(axisRow + 1, axisColumn, m_legendSlot);
+        grid->setRowStretchFactor(axisRow + 1, 0.001);
+    }
+    m_legendPlace = place;
+}
+
+std::optional<Qt::Alignment> PlotWidget::freeLegendCorner()
 {
     QCPLayoutInset* inset = m_plot->axisRect()->insetLayout();
-    const QRect area = m_plot->axisRect()->rect();
-    const QRect outer = m_plot->legend->outerRect();
-    if (!m_autoLegend || !m_plot->legend->visible() || area.isEmpty() || outer.isEmpty())
-        return;
-    const QMargins margins = m_plot->legend->margins();
     const Qt::Alignment corners[] = {m_preferredLegendCorner, Qt::AlignTop | Qt::AlignRight,
                                      Qt::AlignTop | Qt::AlignLeft, Qt::AlignBottom | Qt::AlignRight,
                                      Qt::AlignBottom | Qt::AlignLeft};
-    Qt::Alignment best = m_preferredLegendCorner;
-    double bestWeight = -1.0;
+    std::optional<Qt::Alignment> best;
+    int bestTexts = 0;
     for (Qt::Alignment corner : corners) {
-        QRect candidate = outer;
-        if (corner & Qt::AlignLeft)
-            candidate.moveLeft(area.left());
-        else
-            candidate.moveRight(area.right());
-        if (corner & Qt::AlignTop)
-            candidate.moveTop(area.top());
-        else
-            candidate.moveBottom(area.bottom());
-        const double weight = hiddenDataWeight(QRectF(candidate.marginsRemoved(margins)));
-        if (bestWeight < 0.0 || weight < bestWeight) {
-            bestWeight = weight;
+        // The legend where the inset layout puts it, with the clearance.
+        inset->setInsetAlignment(0, corner);
+        inset->update(QCPLayoutElement::upLayout);
+        const QRectF candidate = QRectF(m_plot->legend->outerRect())
+                                     .adjusted(-kLegendClearancePx, -kLegendClearancePx,
+                                               kLegendClearancePx, kLegendClearancePx);
+        if (candidate.isEmpty() || coversData(candidate))
+            continue;
+        const int texts = coveredTexts(candidate);
+        if (!best || texts < bestTexts) {
             best = corner;
+            bestTexts = texts;
         }
     }
-    // Where no corner is free the hidden data shows through the legend.
-    QColor background = m_theme.legendBackground;
-    if (bestWeight > 0.0)
-        background.setAlpha(std::min(background.alpha(), kLegendSeeThroughAlpha));
-    m_plot->legend->setBrush(QBrush(background));
-    if (best != inset->insetAlignment(0)) {
-        inset->setInsetAlignment(0, best);
-        inset->update(QCPLayoutElement::upLayout); // the layout step has already run
+    inset->setInsetAlignment(0, best.value_or(m_preferredLegendCorner));
+    inset->update(QCPLayoutElement::upLayout);
+    return best;
+}
+
+void PlotWidget::relayoutForLegend(const LegendView& before)
+{
+    relayout();
+    if (!m_equalAspect)
+        return;
+    // One scale on both axes in the new axis rect, all of the view before still in sight (the
+    // view before itself where the legend is back in its place: no creeping zoom).
+    const QCPRange x(before.x.first, before.x.second), y(before.y.first, before.y.second);
+    if (m_legendPlace == before.place) {
+        setViewRanges(x, y);
+    } else {
+        const auto [fittedX, fittedY] = equalAspectRanges(x, y);
+        setViewRanges(fittedX, fittedY);
+    }
+    relayout(); // the ticks of the new ranges
+}
+
+void PlotWidget::placeLegend()
+{
+    if (m_placingLegend)
+        return;
+    QCPLegend* legend = m_plot->legend;
+    m_placingLegend = true;
+    // Decided again when what it depends on changed, not in the middle of a drag.
+    if (!(m_legendKey && (*m_legendKey == currentLegendKey() || m_pressed))) {
+        const QCPRange x = m_plot->xAxis->range(), y = m_plot->yAxis->range();
+        const LegendView before{m_legendPlace, {x.lower, x.upper}, {y.lower, y.upper}};
+        if (m_legendPlace != LegendPlace::Inside) {
+            moveLegendInside();
+            relayoutForLegend(before);
+        }
+        fitTickCounts(); // the axis rect as it will be drawn, before the legend is tried on it
+        if (m_autoLegend && legend->visible() && legend->itemCount() > 0) {
+            if (!freeLegendCorner()) {
+                const bool narrow =
+                    legend->outerRect().width() > kLegendSideFraction * m_plot->viewport().width();
+                moveLegendOutside(narrow ? LegendPlace::Below : LegendPlace::Right);
+                relayoutForLegend(before);
+                fitTickCounts();
+            }
+        }
+        // A title beside the legend breaks into lines that fit beside it.
+        const quint64 revision = m_layoutRevision;
+        fitTitle(m_plot->viewport().width() -
+                 (m_legendPlace == LegendPlace::Right ? legend->outerRect().width() : 0));
+        if (m_layoutRevision != revision) {
+            relayout();
+            fitTickCounts();
+        }
+        m_legendKey = currentLegendKey(); // what changed here (title, aspect) needs no new decision
+    } else {
+        fitTickCounts();
+    }
+    m_placingLegend = false;
+}
+
+void PlotWidget::fitTickCounts()
+{
+    // First the count the widest label allows, then one fewer while two labels still touch.
+    for (int pass = 0; pass < kTickFitPasses; ++pass) {
+        bool changed = false;
+        for (QCPAxis* axis : {m_plot->xAxis, m_plot->yAxis}) {
+            const int count = axis->ticker()->tickCount();
+            int wanted = count;
+            if (pass == 0)
+                wanted = fittingTickCount(axis);
+            else if (count > 1 && tickLabelsTouch(axis))
+                wanted = count - 1;
+            if (wanted != count) {
+                axis->ticker()->setTickCount(wanted);
+                changed = true;
+            }
+        }
+        if (!changed && pass > 0)
+            return;
+        if (changed)
+            relayout();
     }
 }
 
-double PlotWidget::hiddenDataWeight(const QRectF& area) const
+bool PlotWidget::coversData(const QRectF& area) const
 {
-    double weight = 0.0;
+    const QRectF drawn = m_plot->axisRect()->rect();
     for (const SeriesEntry& entry : m_series) {
         if (!entry.plottable->visible())
             continue;
         const Series& s = entry.spec;
         const bool markers = s.style != SeriesStyle::Line;
         const bool lines = s.style != SeriesStyle::Markers;
-        const QRectF markerArea = area.adjusted(-0.5 * s.markerSize, -0.5 * s.markerSize,
-                                                0.5 * s.markerSize, 0.5 * s.markerSize);
+        const double half = 0.5 * s.markerSize;
+        const QRectF markerArea = area.adjusted(-half, -half, half, half);
         const std::size_t n = std::min(s.x.size(), s.y.size());
         QPointF previous;
         bool havePrevious = false;
@@ -115,26 +368,67 @@ double PlotWidget::hiddenDataWeight(const QRectF& area) const
                 continue;
             }
             const QPointF pixel = coordToPixel(s.x[i], s.y[i]);
-            if (markers && markerArea.contains(pixel))
-                weight += lines ? 1.0 : kLegendMarkerWeight;
-            if (lines && havePrevious &&
-                QRectF(previous, pixel).normalized().adjusted(-1, -1, 1, 1).intersects(area)) {
-                const double length = QLineF(previous, pixel).length();
-                const int samples = std::clamp(static_cast<int>(length / kLegendLineSamplePx), 1,
-                                               kLegendMaxSamplesPerSegment);
-                for (int k = 1; k <= samples; ++k) {
-                    const double f = static_cast<double>(k) / samples;
-                    if (area.contains(previous + f * (pixel - previous)))
-                        weight += 1.0;
-                }
-            } else if (lines && !havePrevious && area.contains(pixel)) {
-                weight += 1.0;
-            }
+            if (drawn.contains(pixel) && (markers ? markerArea : area).contains(pixel))
+                return true;
+            if (lines && havePrevious && segmentMeets(previous, pixel, area))
+                return true;
             previous = pixel;
             havePrevious = true;
         }
     }
-    return weight;
+    for (const OverlayEntry& overlay : m_overlays)
+        if (overlay.keepClear)
+            if (auto* text = qobject_cast<QCPItemText*>(overlay.object))
+                if (textBox(text).intersects(area))
+                    return true;
+    return false;
+}
+
+int PlotWidget::coveredTexts(const QRectF& area) const
+{
+    int covered = 0;
+    for (const OverlayEntry& overlay : m_overlays)
+        if (auto* text = qobject_cast<QCPItemText*>(overlay.object))
+            if (text->visible() && textBox(text).intersects(area))
+                ++covered;
+    return covered;
+}
+
+QString PlotWidget::legendEntryOf(const Series& series)
+{
+    return series.legendEntry.isEmpty() ? series.name : series.legendEntry;
+}
+
+void PlotWidget::addToggleLegendItem(QCPAbstractPlottable* plottable)
+{
+    QCPLegend* legend = m_plot->legend;
+    if (QCPPlottableLegendItem* standard = legend->itemWithPlottable(plottable))
+        legend->removeItem(standard);
+    legend->addItem(new ToggleLegendItem(legend, plottable));
+}
+
+QCPAbstractPlottable* PlotWidget::legendEntryAt(QPointF pixel) const
+{
+    const QCPLegend* legend = m_plot->legend;
+    if (!legend->visible() || !legend->outerRect().contains(pixel.toPoint()))
+        return nullptr;
+    for (int i = 0; i < legend->itemCount(); ++i)
+        if (auto* item = qobject_cast<QCPPlottableLegendItem*>(legend->item(i)))
+            if (item->rect().contains(pixel.toPoint()))
+                return item->plottable();
+    return nullptr;
+}
+
+void PlotWidget::setLegendEntryShown(const QString& entry, bool shown)
+{
+    for (SeriesEntry& series : m_series)
+        if (legendEntryOf(series.spec) == entry)
+            series.plottable->setVisible(shown);
+    m_hiddenEntries.removeAll(entry);
+    if (!shown)
+        m_hiddenEntries << entry;
+    ++m_layoutRevision;
+    m_plot->replot(QCustomPlot::rpQueuedReplot);
 }
 
 } // namespace ardrone::widgets

@@ -26,6 +26,9 @@ struct Series {
     Qt::PenStyle penStyle = Qt::SolidLine;
     bool parametric = false; ///< x not monotonic (a locus, a trajectory): keep the given order
     bool inLegend = true;
+    /// The legend entry whose click shows and hides this series (empty: its own name); a series
+    /// left out of the legend follows the entry it belongs to (a locus' other branches, zeros).
+    QString legendEntry;
     bool exported = true; ///< written to CSV exports
 };
 

@@ -152,6 +152,7 @@ void PlotWidget::setTitle(const QString& title)
         element->setTextColor(m_theme.text);
         m_plot->plotLayout()->addElement(0, 0, element);
     }
+    ++m_layoutRevision;
     fitTitle(m_plot->width());
     m_plot->replot(QCustomPlot::rpQueuedReplot);
 }
@@ -180,8 +181,10 @@ void PlotWidget::fitTitle(int width)
     if (!line.isEmpty())
         lines << line;
     const QString text = lines.join('\n');
-    if (element->text() != text)
+    if (element->text() != text) {
         element->setText(text);
+        ++m_layoutRevision;
+    }
 }
 
 void PlotWidget::setAxisLabels(const AxisLabel& x, const AxisLabel& y)
@@ -190,6 +193,7 @@ void PlotWidget::setAxisLabels(const AxisLabel& x, const AxisLabel& y)
     m_yLabel = y;
     m_plot->xAxis->setLabel(x.text());
     m_plot->yAxis->setLabel(y.text());
+    ++m_layoutRevision;
     m_plot->replot(QCustomPlot::rpQueuedReplot);
 }
 
@@ -211,7 +215,13 @@ int PlotWidget::addSeries(const Series& series)
     styleSeries(entry);
     if (!series.inLegend || series.name.isEmpty())
         entry.plottable->removeFromLegend();
+    else
+        addToggleLegendItem(entry.plottable);
+    // An entry hidden by a click stays hidden when the panel draws its series again.
+    if (m_hiddenEntries.contains(legendEntryOf(series)))
+        entry.plottable->setVisible(false);
     m_series.push_back(entry);
+    ++m_layoutRevision;
     m_plot->replot(QCustomPlot::rpQueuedReplot);
     return static_cast<int>(m_series.size()) - 1;
 }
@@ -226,13 +236,20 @@ void PlotWidget::setSeriesData(int index, const std::vector<double>& x,
         curve->setData(toQVector(x), toQVector(y));
     else if (auto* graph = qobject_cast<QCPGraph*>(entry.plottable))
         graph->setData(toQVector(x), toQVector(y));
+    ++m_layoutRevision;
     m_plot->replot(QCustomPlot::rpQueuedReplot);
 }
 
 void PlotWidget::setSeriesVisible(int index, bool visible)
 {
     m_series.at(static_cast<std::size_t>(index)).plottable->setVisible(visible);
+    ++m_layoutRevision;
     m_plot->replot(QCustomPlot::rpQueuedReplot);
+}
+
+bool PlotWidget::seriesVisible(int index) const
+{
+    return m_series.at(static_cast<std::size_t>(index)).plottable->visible();
 }
 
 int PlotWidget::seriesCount() const
@@ -251,6 +268,7 @@ void PlotWidget::clearSeries()
         m_plot->removePlottable(entry.plottable);
     m_series.clear();
     m_nextColorSlot = 0;
+    ++m_layoutRevision;
     m_plot->replot(QCustomPlot::rpQueuedReplot);
 }
 
@@ -376,7 +394,8 @@ void PlotWidget::addOverlayCurve(const std::vector<double>& x, const std::vector
     m_overlays.push_back(entry);
 }
 
-void PlotWidget::addText(QPointF at, const QString& text, Qt::Alignment alignment, QColor color)
+void PlotWidget::addText(QPointF at, const QString& text, Qt::Alignment alignment, QColor color,
+                         bool keepClear)
 {
     auto* item = new QCPItemText(m_plot);
     item->position->setCoords(at);
@@ -384,7 +403,7 @@ void PlotWidget::addText(QPointF at, const QString& text, Qt::Alignment alignmen
     item->setPositionAlignment(alignment);
     item->setSelectable(false);
     item->setClipToAxisRect(true);
-    OverlayEntry entry{OverlayEntry::Kind::Text, item, color, {}, Qt::SolidLine, 1.0};
+    OverlayEntry entry{OverlayEntry::Kind::Text, item, color, {}, Qt::SolidLine, 1.0, keepClear};
     styleOverlay(entry);
     m_overlays.push_back(entry);
 }
@@ -434,6 +453,7 @@ void PlotWidget::applyTheme(const PlotTheme& theme)
     for (OverlayEntry& entry : m_overlays)
         styleOverlay(entry);
     themeChanged();
+    ++m_layoutRevision;
     m_plot->replot(QCustomPlot::rpQueuedReplot);
 }
 

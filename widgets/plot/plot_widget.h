@@ -5,6 +5,8 @@
 #include "widgets/plot/plot_types.h"
 
 #include <QPointF>
+#include <QRectF>
+#include <QStringList>
 #include <QWidget>
 
 #include <optional>
@@ -13,6 +15,8 @@
 
 class QAction;
 class QCustomPlot;
+class QCPLayoutGrid;
+class QCPRange;
 class QCPAbstractPlottable;
 class QCPLayerable;
 class QLabel;
@@ -40,6 +44,7 @@ public:
     int addSeries(const Series& series);
     void setSeriesData(int index, const std::vector<double>& x, const std::vector<double>& y);
     void setSeriesVisible(int index, bool visible);
+    bool seriesVisible(int index) const;
     int seriesCount() const;
     const Series& series(int index) const;
     void clearSeries();
@@ -58,8 +63,10 @@ public:
     /// A polyline drawn in the given order (damping grid, circles), not exported.
     void addOverlayCurve(const std::vector<double>& x, const std::vector<double>& y,
                          QColor color = {}, Qt::PenStyle style = Qt::DotLine, double width = 1.0);
+    /// `keepClear`: the legend never covers this text (as it never covers data); other texts it
+    /// avoids where it can.
     void addText(QPointF at, const QString& text, Qt::Alignment alignment = Qt::AlignCenter,
-                 QColor color = {});
+                 QColor color = {}, bool keepClear = false);
     void clearOverlays();
 
     /// The view "reset" returns to: fixed ranges, or (nullopt) the data's extent.
@@ -69,12 +76,20 @@ public:
     void setEqualAspect(bool equal);
     void setLegendVisible(bool visible);
     bool legendVisible() const;
-    /// The corner the legend prefers. With automatic placement (the default) the legend moves
-    /// to the corner of the axis rect that hides the least data, the preferred one on a tie.
+    /// The corner the legend prefers. With automatic placement (the default) the legend goes to
+    /// a corner of the axis rect where it covers no data point, line or marker (the preferred
+    /// corner first, then the one covering the fewest texts); where no corner is free it goes
+    /// outside the axes: to the right, or below when the plot is too narrow (MATLAB's
+    /// legend('Location','eastoutside')). The same rule runs at every export size.
     void setLegendAlignment(Qt::Alignment alignment);
     void setLegendAutoPlacement(bool automatic);
-    /// The corner the legend is drawn in after the last layout.
+    /// The corner the legend is drawn in after the last layout (inside the axes).
     Qt::Alignment legendAlignment() const;
+    /// True when the last layout put the legend outside the axes (beside or below them).
+    bool legendOutside() const;
+    /// Shows or hides the curves of one legend entry, as a click on the entry does (a hidden
+    /// entry is greyed out; it stays hidden when the panel redraws its series).
+    void setLegendEntryShown(const QString& entry, bool shown);
     void resetView();
     void replot();
 
@@ -121,6 +136,9 @@ protected:
     virtual void handleMouseRelease(QPointF /*pixel*/) {}
     /// Called after the theme changed (subclasses recolour their own decoration).
     virtual void themeChanged() {}
+    /// The box [plot coordinates] "reset view" fits without a home range: by default every
+    /// finite point of the visible series; nullopt without data.
+    virtual std::optional<QRectF> dataExtent() const;
 
 private:
     struct SeriesEntry;
@@ -133,10 +151,48 @@ private:
     void fitTitle(int width);
     void showContextMenu(const QPoint& position);
     void updateCursorReadout(QPointF pixel);
-    /// After each layout: moves the legend to the corner that hides the least data.
+    enum class LegendPlace { Inside, Right, Below };
+    /// What the legend's place depends on; the place is decided again when it changes.
+    struct LegendKey {
+        QSize viewport;
+        quint64 revision = 0;
+        double xLower = 0.0, xUpper = 0.0, yLower = 0.0, yUpper = 0.0;
+        bool operator==(const LegendKey& other) const;
+    };
+    LegendKey currentLegendKey() const;
+    /// After each layout: the legend to a free corner or outside the axes; tick counts fitted.
     void placeLegend();
-    /// How much data (line samples, markers weigh more) the rectangle `area` [px] hides.
-    double hiddenDataWeight(const QRectF& area) const;
+    void moveLegendInside();
+    void moveLegendOutside(LegendPlace place);
+    /// Lays the plot out again (QCustomPlot's three update phases) after a change of layout.
+    void relayout();
+    /// The place of the legend and the view before it moved.
+    struct LegendView {
+        LegendPlace place;
+        std::pair<double, double> x, y;
+    };
+    /// relayout() after the legend moved; with equal aspect the view `before` fitted to the new
+    /// axis rect.
+    void relayoutForLegend(const LegendView& before);
+    /// `x` and `y` with one widened so one unit is as long on both axes in the axis rect.
+    std::pair<QCPRange, QCPRange> equalAspectRanges(const QCPRange& x, const QCPRange& y) const;
+    void setViewRanges(const QCPRange& x, const QCPRange& y);
+    /// The corner where the legend covers no data (fewest texts first), nullopt when none is.
+    /// Tries the legend in each corner; leaves it in the one it picks.
+    std::optional<Qt::Alignment> freeLegendCorner();
+    /// True when `area` [px] covers a data point, a line segment or marker of a visible series,
+    /// or a keep-clear text.
+    bool coversData(const QRectF& area) const;
+    /// How many of the other texts `area` [px] covers.
+    int coveredTexts(const QRectF& area) const;
+    /// Fewer ticks where their labels would touch (the count follows the axis length).
+    void fitTickCounts();
+    /// The legend entry under `pixel`, or null.
+    QCPAbstractPlottable* legendEntryAt(QPointF pixel) const;
+    /// The legend entry that shows and hides `series`.
+    static QString legendEntryOf(const Series& series);
+    /// Puts a series' plottable under a legend item that greys out while hidden.
+    void addToggleLegendItem(QCPAbstractPlottable* plottable);
 
     QCustomPlot* m_plot = nullptr;
     QToolBar* m_toolBar = nullptr;
@@ -158,6 +214,13 @@ private:
     bool m_equalAspect = false;
     Qt::Alignment m_preferredLegendCorner = Qt::AlignTop | Qt::AlignRight;
     bool m_autoLegend = true;
+    QCPLayoutGrid* m_legendSlot = nullptr; ///< holds the legend outside the axes, else null
+    LegendPlace m_legendPlace = LegendPlace::Inside;
+    std::optional<LegendKey> m_legendKey;
+    quint64 m_layoutRevision = 0; ///< bumped by every change that can move the legend
+    bool m_placingLegend = false;
+    QStringList m_hiddenEntries;                   ///< legend entries hidden by a click
+    QCPAbstractPlottable* m_legendPress = nullptr; ///< the entry a press landed on
     bool m_applyingAspect = false;
     bool m_subclassGesture = false;
     QPointF m_pressPixel;

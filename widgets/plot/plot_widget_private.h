@@ -22,6 +22,7 @@ struct PlotWidget::OverlayEntry {
     QColor border;
     Qt::PenStyle style = Qt::DashLine;
     double width = 1.0;
+    bool keepClear = false; ///< a text the legend must not cover
 };
 
 } // namespace ardrone::widgets

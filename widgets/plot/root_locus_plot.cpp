@@ -4,6 +4,7 @@
 
 #include <qcustomplot.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -18,6 +19,15 @@ constexpr double kGridDamping[] = {0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9};
 /// About this many natural-frequency circles across the view.
 constexpr double kGridCircles = 5.0;
 constexpr int kCircleSegments = 90;
+/// A point is far out when its |s| exceeds the next smaller one's this many times; |s| below
+/// kFarFloor [rad/s] counts as kFarFloor.
+constexpr double kFarGap = 100.0;
+constexpr double kFarFloor = 1.0;
+/// Branches are framed within this many times the framed points' largest |s|.
+constexpr double kBranchReach = 3.0;
+/// Marks at the edge of the view: at most this many, this far inside the edge [px].
+constexpr int kMaxEdgeMarks = 8;
+constexpr double kEdgeInsetPx = 4.0;
 /// Requirement shading (MATLAB-like translucent yellow).
 const QColor kRequirementFill(255, 200, 0, 60);
 const QColor kRequirementBorder(200, 150, 0, 160);
@@ -43,7 +53,79 @@ split(const std::vector<std::complex<double>>& z)
     return {re, im};
 }
 
+/// "-5.067e+06" or "-13.42 ± 24.45j" (a conjugate pair in one label).
+QString complexText(std::complex<double> z)
+{
+    const QString re = QString::number(z.real(), 'g', 4);
+    if (std::abs(z.imag()) <= 1e-9 * std::abs(z))
+        return re;
+    return QStringLiteral("%1 ± %2j").arg(re, QString::number(std::abs(z.imag()), 'g', 4));
+}
+
+QString markerGlyph(MarkerShape shape)
+{
+    switch (shape) {
+    case MarkerShape::Cross:
+        return QStringLiteral("×");
+    case MarkerShape::Circle:
+        return QStringLiteral("○");
+    default:
+        return QStringLiteral("◇");
+    }
+}
+
 } // namespace
+
+std::vector<std::complex<double>>
+RootLocusPlot::pointsToFrame(const std::vector<std::complex<double>>& points)
+{
+    std::vector<Complex> finite;
+    for (const Complex& z : points)
+        if (std::isfinite(z.real()) && std::isfinite(z.imag()))
+            finite.push_back(z);
+    std::sort(finite.begin(), finite.end(),
+              [](const Complex& a, const Complex& b) { return std::abs(a) < std::abs(b); });
+    const std::size_t n = finite.size();
+    // The lowest wide gap with fewer than half of the points above it.
+    for (std::size_t i = 0; i + 1 < n; ++i) {
+        const std::size_t above = n - 1 - i;
+        if (2 * above >= n)
+            continue;
+        if (std::abs(finite[i + 1]) > kFarGap * std::max(std::abs(finite[i]), kFarFloor)) {
+            finite.resize(i + 1);
+            break;
+        }
+    }
+    return finite;
+}
+
+std::optional<QRectF> RootLocusPlot::dataExtent() const
+{
+    std::vector<Complex> marks;
+    for (int i = 0; i < seriesCount(); ++i)
+        if (seriesVisible(i) && series(i).style != SeriesStyle::Line)
+            for (std::size_t k = 0; k < std::min(series(i).x.size(), series(i).y.size()); ++k)
+                marks.emplace_back(series(i).x[k], series(i).y[k]);
+    const std::vector<Complex> framed = pointsToFrame(marks);
+    if (framed.empty())
+        return PlotWidget::dataExtent();
+    const double reach = kBranchReach * std::max(std::abs(framed.back()), kFarFloor);
+    double reMin = 0.0, reMax = 0.0, imMax = 0.0; // the imaginary axis stays in view
+    const auto extend = [&](double re, double im) {
+        if (!std::isfinite(re) || !std::isfinite(im) || std::hypot(re, im) > reach)
+            return;
+        reMin = std::min(reMin, re);
+        reMax = std::max(reMax, re);
+        imMax = std::max(imMax, std::abs(im));
+    };
+    for (const Complex& z : framed)
+        extend(z.real(), z.imag());
+    for (int i = 0; i < seriesCount(); ++i)
+        if (seriesVisible(i) && series(i).style == SeriesStyle::Line)
+            for (std::size_t k = 0; k < std::min(series(i).x.size(), series(i).y.size()); ++k)
+                extend(series(i).x[k], series(i).y[k]);
+    return QRectF(QPointF(reMin, -imMax), QPointF(reMax, imMax));
+}
 
 RootLocusPlot::RootLocusPlot(QWidget* parent) : PlotWidget(parent)
 {
@@ -82,6 +164,7 @@ void RootLocusPlot::addBranches(const std::vector<Curve>& branches, const QStrin
         series.penStyle = style;
         series.lineWidth = width;
         series.inLegend = first;
+        series.legendEntry = name;
         first = false;
         m_branchSeries.push_back(addSeries(series));
     }
@@ -139,6 +222,7 @@ void RootLocusPlot::addPoleZeroSet(const std::vector<Complex>& poles,
     zero.marker = MarkerShape::Circle;
     zero.markerSize = markerSize - 1.0;
     zero.inLegend = false;
+    zero.legendEntry = name; // one click hides the loop's poles and zeros
     addSeries(zero);
 }
 
@@ -279,6 +363,7 @@ void RootLocusPlot::redrawDecoration()
         addHorizontalLine(0.0, {}, Qt::DotLine);
         addVerticalLine(0.0, {}, Qt::DotLine);
     }
+    markPointsOutside(xr, yr);
     if (m_centroid && std::isfinite(*m_centroid)) {
         for (double angle : m_asymptoteAngles) {
             const double rad = angle * kPi / 180.0;
@@ -291,6 +376,92 @@ void RootLocusPlot::redrawDecoration()
     }
     m_redrawing = false;
     replot();
+}
+
+void RootLocusPlot::markPointsOutside(const QCPRange& xr, const QCPRange& yr)
+{
+    const QFontMetricsF metrics(customPlot()->font());
+    const QRectF area = customPlot()->axisRect()->rect();
+    if (area.isEmpty())
+        return;
+    std::vector<QRectF> placed;
+    QStringList labelled;
+    int left = 0; // marks that found no room
+    for (int i = 0; i < seriesCount(); ++i) {
+        const Series& s = series(i);
+        if (!seriesVisible(i) || s.style == SeriesStyle::Line)
+            continue;
+        for (std::size_t k = 0; k < std::min(s.x.size(), s.y.size()); ++k) {
+            const Complex z(s.x[k], s.y[k]);
+            if (!std::isfinite(z.real()) || !std::isfinite(z.imag()) ||
+                (xr.contains(z.real()) && yr.contains(z.imag())))
+                continue;
+            const QString text = markerGlyph(s.marker) + QLatin1Char(' ') + complexText(z);
+            if (labelled.contains(text)) // the conjugate, or the same point twice
+                continue;
+            // At the edge the point lies beyond, pointing at it.
+            const QPointF pixel = coordToPixel(z.real(), z.imag());
+            const QPointF at(
+                std::clamp(pixel.x(), area.left() + kEdgeInsetPx, area.right() - kEdgeInsetPx),
+                std::clamp(pixel.y(), area.top() + kEdgeInsetPx, area.bottom() - kEdgeInsetPx));
+            Qt::Alignment alignment = Qt::AlignCenter;
+            QString arrow;
+            if (z.real() < xr.lower) {
+                alignment = Qt::AlignLeft | Qt::AlignVCenter;
+                arrow = QStringLiteral("← ");
+            } else if (z.real() > xr.upper) {
+                alignment = Qt::AlignRight | Qt::AlignVCenter;
+                arrow = QStringLiteral("→ ");
+            } else if (z.imag() > yr.upper) {
+                alignment = Qt::AlignHCenter | Qt::AlignTop;
+                arrow = QStringLiteral("↑ ");
+            } else {
+                alignment = Qt::AlignHCenter | Qt::AlignBottom;
+                arrow = QStringLiteral("↓ ");
+            }
+            const QString label = arrow + text;
+            QRectF box =
+                metrics.boundingRect(label).adjusted(-kLabelPaddingPx, -1.0, kLabelPaddingPx, 1.0);
+            box.moveCenter(at);
+            if (alignment & (Qt::AlignLeft | Qt::AlignRight)) {
+                // Just below the point's height (off the real axis and its marks), else above.
+                box.moveTop(at.y() + kEdgeInsetPx);
+                if (box.bottom() > area.bottom())
+                    box.moveBottom(at.y() - kEdgeInsetPx);
+            }
+            if (alignment & Qt::AlignLeft)
+                box.moveLeft(at.x());
+            if (alignment & Qt::AlignRight)
+                box.moveRight(at.x());
+            if (alignment & Qt::AlignTop)
+                box.moveTop(at.y());
+            if (alignment & Qt::AlignBottom)
+                box.moveBottom(at.y());
+            // Below the marks already placed there, while room is left.
+            for (const QRectF& other : placed)
+                if (other.intersects(box))
+                    box.moveTop(other.bottom() + 1.0);
+            if (static_cast<int>(placed.size()) >= kMaxEdgeMarks || box.bottom() > area.bottom()) {
+                ++left;
+                continue;
+            }
+            placed.push_back(box);
+            labelled << text;
+            // Anchored at the box's middle on the edge side (the text may have moved down).
+            double anchorX = box.center().x();
+            if (alignment & Qt::AlignLeft)
+                anchorX = box.left();
+            else if (alignment & Qt::AlignRight)
+                anchorX = box.right();
+            addText(pixelToCoord(QPointF(anchorX, box.center().y())), label,
+                    (alignment & Qt::AlignHorizontal_Mask) | Qt::AlignVCenter, s.color, true);
+        }
+    }
+    if (left > 0 && !placed.empty()) {
+        const QRectF last = placed.back();
+        addText(pixelToCoord(QPointF(last.center().x(), last.bottom() + 0.5 * last.height())),
+                tr("+ %n more outside the view", nullptr, left), Qt::AlignCenter, {}, true);
+    }
 }
 
 bool RootLocusPlot::handleMousePress(QPointF pixel, Qt::MouseButton button)

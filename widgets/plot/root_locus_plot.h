@@ -7,6 +7,9 @@
 
 #include <complex>
 #include <optional>
+#include <vector>
+
+class QCPRange;
 
 namespace ardrone::widgets {
 
@@ -51,6 +54,11 @@ public:
     /// Pixel distance within which a press grabs a branch.
     static constexpr double kGrabDistancePx = 10.0;
 
+    /// The points a view should frame: all but those beyond a wide gap in |s| from the rest
+    /// (zeros at -5e6 beside poles within |s| < 50), when those are fewer than half. The others
+    /// are marked at the edge of the view with their value.
+    static std::vector<Complex> pointsToFrame(const std::vector<Complex>& points);
+
 signals:
     /// The user clicked (finished = true) or is dragging (false) at s.
     void pointPicked(std::complex<double> s, bool finished);
@@ -60,9 +68,14 @@ protected:
     void handleMouseDrag(QPointF pixel) override;
     void handleMouseRelease(QPointF pixel) override;
     void themeChanged() override;
+    /// The poles, zeros and points to frame (pointsToFrame), the branches near them, the
+    /// imaginary axis.
+    std::optional<QRectF> dataExtent() const override;
 
 private:
     void redrawDecoration();
+    /// Every pole, zero or point outside the view: a mark at the edge with its value.
+    void markPointsOutside(const QCPRange& xr, const QCPRange& yr);
     std::vector<int> m_branchSeries;
     int m_markerSeries = -1;
     std::optional<double> m_centroid;
