@@ -69,18 +69,7 @@ QRectF textBox(const QCPItemText* text)
         metrics.boundingRect(QRectF(), Qt::TextDontClip | text->textAlignment(), text->text());
     const QMargins padding = text->padding();
     box.adjust(-padding.left(), -padding.top(), padding.right(), padding.bottom());
-    const QPointF anchor = text->position->pixelPosition();
-    const Qt::Alignment alignment = text->positionAlignment();
-    box.moveCenter(anchor);
-    if (alignment & Qt::AlignLeft)
-        box.moveLeft(anchor.x());
-    else if (alignment & Qt::AlignRight)
-        box.moveRight(anchor.x());
-    if (alignment & Qt::AlignTop)
-        box.moveTop(anchor.y());
-    else if (alignment & Qt::AlignBottom)
-        box.moveBottom(anchor.y());
-    return box;
+    return anchoredBox(box, text->position->pixelPosition(), text->positionAlignment());
 }
 
 /// True when two neighbouring tick labels of `axis` would touch.

@@ -5,8 +5,25 @@
 #include "widgets/plot/plot_widget.h"
 
 #include <QColor>
+#include <QRectF>
 
 namespace ardrone::widgets {
+
+/// `box` moved so that `at` is the point `alignment` names on it (its centre by default), as
+/// QCPItemText anchors a text at its position.
+inline QRectF anchoredBox(QRectF box, QPointF at, Qt::Alignment alignment)
+{
+    box.moveCenter(at);
+    if (alignment & Qt::AlignLeft)
+        box.moveLeft(at.x());
+    else if (alignment & Qt::AlignRight)
+        box.moveRight(at.x());
+    if (alignment & Qt::AlignTop)
+        box.moveTop(at.y());
+    else if (alignment & Qt::AlignBottom)
+        box.moveBottom(at.y());
+    return box;
+}
 
 struct PlotWidget::SeriesEntry {
     Series spec;

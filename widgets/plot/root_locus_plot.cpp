@@ -1,5 +1,7 @@
 #include "widgets/plot/root_locus_plot.h"
 
+#include "widgets/plot/plot_widget_private.h"
+
 #include <QFontMetricsF>
 
 #include <qcustomplot.h>
@@ -319,14 +321,9 @@ void RootLocusPlot::redrawDecoration()
         std::vector<QRectF> placedLabels;
         const QFontMetricsF metrics(customPlot()->font());
         auto addGridLabel = [&](QPointF at, const QString& text, Qt::Alignment alignment) {
-            QRectF box =
-                metrics.boundingRect(text).adjusted(-kLabelPaddingPx, 0, kLabelPaddingPx, 0);
-            const QPointF pixel = coordToPixel(at.x(), at.y());
-            box.moveCenter(pixel);
-            if (alignment & Qt::AlignRight)
-                box.moveRight(pixel.x());
-            if (alignment & Qt::AlignTop)
-                box.moveTop(pixel.y());
+            const QRectF box = anchoredBox(
+                metrics.boundingRect(text).adjusted(-kLabelPaddingPx, 0, kLabelPaddingPx, 0),
+                coordToPixel(at.x(), at.y()), alignment);
             for (const QRectF& placed : placedLabels)
                 if (placed.intersects(box))
                     return;
@@ -422,21 +419,13 @@ void RootLocusPlot::markPointsOutside(const QCPRange& xr, const QCPRange& yr)
             const QString label = arrow + text;
             QRectF box =
                 metrics.boundingRect(label).adjusted(-kLabelPaddingPx, -1.0, kLabelPaddingPx, 1.0);
-            box.moveCenter(at);
+            box = anchoredBox(box, at, alignment);
             if (alignment & (Qt::AlignLeft | Qt::AlignRight)) {
                 // Just below the point's height (off the real axis and its marks), else above.
                 box.moveTop(at.y() + kEdgeInsetPx);
                 if (box.bottom() > area.bottom())
                     box.moveBottom(at.y() - kEdgeInsetPx);
             }
-            if (alignment & Qt::AlignLeft)
-                box.moveLeft(at.x());
-            if (alignment & Qt::AlignRight)
-                box.moveRight(at.x());
-            if (alignment & Qt::AlignTop)
-                box.moveTop(at.y());
-            if (alignment & Qt::AlignBottom)
-                box.moveBottom(at.y());
             // Below the marks already placed there, while room is left.
             for (const QRectF& other : placed)
                 if (other.intersects(box))
