@@ -1,4 +1,5 @@
 #include "app/emulator/emulator_server.h"
+#include "app/link/real_time.h"
 
 #include <QElapsedTimer>
 #include <QNetworkDatagram>
@@ -93,6 +94,8 @@ QString EmulatorWorker::bindSocket(QUdpSocket& socket, quint16 port, const char*
 
 QString EmulatorWorker::open(quint16& navdataPort, quint16& atPort)
 {
+    // Best effort: without the right the fake drone runs at normal priority (as it always did).
+    link::requestRealTimeScheduling(link::kEmulatorRealTimePriority);
     m_navdataSocket = new QUdpSocket(this);
     m_atSocket = new QUdpSocket(this);
     QString error = bindSocket(*m_navdataSocket, m_config.navdataPort, "navdata");

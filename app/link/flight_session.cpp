@@ -1,4 +1,5 @@
 #include "app/link/flight_session.h"
+#include "app/link/real_time.h"
 
 #include "app/link/flight_worker.h"
 
@@ -48,7 +49,7 @@ bool FlightSession::open()
     QMetaObject::invokeMethod(
         m_worker,
         [this, &failure, &scheduling] {
-            scheduling = FlightWorker::requestRealTimeScheduling();
+            scheduling = requestRealTimeScheduling(kEngineRealTimePriority);
             failure = m_worker->open();
         },
         Qt::BlockingQueuedConnection);

@@ -2,30 +2,11 @@
 
 #include <QNetworkDatagram>
 
-#include <pthread.h>
-#include <sched.h>
-
 #include <cerrno>
 #include <cmath>
 #include <cstring>
 
 namespace ardrone::link {
-
-namespace {
-/// SCHED_FIFO priority of the engine thread: above every normal thread, below the kernel's own
-/// real-time threads (50) [1..99].
-constexpr int kEngineRealTimePriority = 20;
-} // namespace
-
-QString FlightWorker::requestRealTimeScheduling()
-{
-    sched_param parameters{};
-    parameters.sched_priority = kEngineRealTimePriority;
-    const int error = pthread_setschedparam(pthread_self(), SCHED_FIFO, &parameters);
-    if (error == 0)
-        return {};
-    return QString::fromLocal8Bit(std::strerror(error));
-}
 
 FlightWorker::FlightWorker(UdpLinkConfig config) : m_config(std::move(config))
 {

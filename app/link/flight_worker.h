@@ -30,8 +30,6 @@ public:
     }
     flight::FlightSnapshot snapshot() const;
     quint16 boundNavdataPort() const { return m_navdataSocket->localPort(); }
-    /// Asks for real-time scheduling of the calling (engine) thread; the reason when refused.
-    static QString requestRealTimeScheduling();
 
 signals:
     void eventsReady(const std::vector<ardrone::flight::FlightEvent>& events);

@@ -157,6 +157,13 @@ private slots:
             QStringList({"simulate", "--kp", "1", "--steps", "5:1", "--duration", "1e9"}),
             "--duration must be");
     }
+    // The example: 4.7 GB of JSON before; refused at once with the limit now.
+    void halfAMillionSecondSimulationIsRefused()
+    {
+        EXPECT_REFUSED(QStringList({"simulate", "--kp", "1", "--steps", "5:1", "--duration",
+                                    "499999", "--json"}),
+                       "--duration must be a number > 0 and <= 7200 s");
+    }
     void pointsBeyondLongLongAreRefused()
     {
         EXPECT_REFUSED(QStringList({"rlocus", "--loop", "kit", "--points", "99999999999999999999"}),
