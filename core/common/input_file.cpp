@@ -14,23 +14,6 @@ namespace ardrone {
 
 namespace {
 
-std::string kindOfMode(mode_t mode)
-{
-    if (S_ISREG(mode))
-        return {};
-    if (S_ISDIR(mode))
-        return "a folder";
-    if (S_ISFIFO(mode))
-        return "a FIFO (named pipe)";
-    if (S_ISCHR(mode))
-        return "a character device";
-    if (S_ISBLK(mode))
-        return "a block device";
-    if (S_ISSOCK(mode))
-        return "a socket";
-    return "not a regular file";
-}
-
 /// The checks of checkInputFile on a stat result; returns the size.
 std::uintmax_t checkStatus(const struct stat& status, const std::string& label,
                            const InputFileLimit& limit)
@@ -67,6 +50,23 @@ struct Descriptor {
 };
 
 } // namespace
+
+std::string kindOfMode(unsigned mode)
+{
+    if (S_ISREG(mode))
+        return {};
+    if (S_ISDIR(mode))
+        return "a folder";
+    if (S_ISFIFO(mode))
+        return "a FIFO (named pipe)";
+    if (S_ISCHR(mode))
+        return "a character device";
+    if (S_ISBLK(mode))
+        return "a block device";
+    if (S_ISSOCK(mode))
+        return "a socket";
+    return "not a regular file";
+}
 
 std::string byteSizeText(std::uintmax_t bytes)
 {

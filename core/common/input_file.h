@@ -17,6 +17,10 @@ struct InputFileLimit {
 /// "1.5 GB", "300 kB", "12 bytes".
 std::string byteSizeText(std::uintmax_t bytes);
 
+/// What a file of `mode` (stat's st_mode) is when it is not a regular file: "a folder", "a FIFO
+/// (named pipe)", ...; empty for a regular file.
+std::string kindOfMode(unsigned mode);
+
 /// What `path` is when it is not a regular file ("a folder", "a FIFO (named pipe)", "a
 /// character device", "a block device", "a socket"); empty for a regular file or no file.
 std::string nonRegularKind(const std::string& path);

@@ -1,6 +1,7 @@
 #include "core/io/output_file.h"
 
 #include "core/common/error.h"
+#include "core/common/input_file.h"
 #include "core/io/mat_file.h"
 
 #include <fcntl.h>
@@ -23,21 +24,6 @@ namespace fs = std::filesystem;
 using detail::fileLabel;
 
 namespace {
-
-std::string kindOf(mode_t mode)
-{
-    if (S_ISDIR(mode))
-        return "a folder";
-    if (S_ISCHR(mode))
-        return "a character device";
-    if (S_ISBLK(mode))
-        return "a block device";
-    if (S_ISFIFO(mode))
-        return "a FIFO";
-    if (S_ISSOCK(mode))
-        return "a socket";
-    return "not a regular file";
-}
 
 /// The pid at the start of `tail` ("1234-89abcdef..."), or 0.
 long leadingPid(const std::string& tail)
@@ -124,7 +110,7 @@ std::string replaceablePath(const std::string& path)
     if (::stat(path.c_str(), &info) != 0)
         return path; // new (a dangling link is replaced by the file)
     if (!S_ISREG(info.st_mode))
-        throw InputError("cannot write " + fileLabel(path) + ": it is " + kindOf(info.st_mode) +
+        throw InputError("cannot write " + fileLabel(path) + ": it is " + kindOfMode(info.st_mode) +
                          ", not a regular file (it is not replaced)");
     std::error_code ec;
     if (fs::is_symlink(path, ec)) {

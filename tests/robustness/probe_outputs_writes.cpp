@@ -171,9 +171,11 @@ private slots:
         QTest::newRow("export-csv to a folder")
             << QStringList{"data", "--export-csv", kFlight, "--out", "@dir"} << "a folder";
         QTest::newRow("export-csv to a FIFO")
-            << QStringList{"data", "--export-csv", kFlight, "--out", "@fifo"} << "a FIFO";
+            << QStringList{"data", "--export-csv", kFlight, "--out", "@fifo"}
+            << "a FIFO (named pipe)";
         QTest::newRow("export-mat to a FIFO")
-            << QStringList{"data", "--export-mat", kFlight, "--out", "@fifo"} << "a FIFO";
+            << QStringList{"data", "--export-mat", kFlight, "--out", "@fifo"}
+            << "a FIFO (named pipe)";
         QTest::newRow("export-mat v7.3 to a folder")
             << QStringList{"data", "--export-mat", kFlight, "--v73", "--out", "@dir"} << "a folder";
         QTest::newRow("export-mat to a link to /dev/null")
