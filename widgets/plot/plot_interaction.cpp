@@ -106,6 +106,7 @@ void PlotWidget::resetView()
     if (m_equalAspect)
         std::tie(x, y) = equalAspectRanges(x, y);
     setViewRanges(x, y);
+    m_viewIsHome = true;
     m_plot->replot(QCustomPlot::rpQueuedReplot);
 }
 
@@ -189,6 +190,7 @@ bool PlotWidget::eventFilter(QObject* watched, QEvent* event)
                 const QPointF coord = pixelToCoord(mouse->position());
                 emit clicked(coord.x(), coord.y());
             } else {
+                m_viewIsHome = false;                        // panned
                 m_plot->replot(QCustomPlot::rpQueuedReplot); // the legend's place, after a pan
             }
         }
@@ -204,6 +206,7 @@ bool PlotWidget::eventFilter(QObject* watched, QEvent* event)
                 zoom = Qt::Vertical;
         }
         m_plot->axisRect()->setRangeZoom(zoom);
+        m_viewIsHome = false; // zoomed
         break;
     }
     case QEvent::Leave:
@@ -211,9 +214,14 @@ bool PlotWidget::eventFilter(QObject* watched, QEvent* event)
         break;
     case QEvent::Resize:
         fitTitle(static_cast<QResizeEvent*>(event)->size().width());
+        // One scale on both axes in the new shape: the automatic view framed again (all of it
+        // stays in sight), a view the user chose kept at its centre and scale.
         if (m_equalAspect)
             QTimer::singleShot(0, this, [this] {
-                updateAspect();
+                if (m_viewIsHome)
+                    resetView();
+                else
+                    updateAspect();
                 m_plot->replot(QCustomPlot::rpQueuedReplot);
             });
         break;

@@ -212,6 +212,7 @@ private:
     std::optional<std::pair<double, double>> m_homeX;
     std::optional<std::pair<double, double>> m_homeY;
     bool m_equalAspect = false;
+    bool m_viewIsHome = true; ///< the view is resetView()'s (not panned or zoomed since)
     Qt::Alignment m_preferredLegendCorner = Qt::AlignTop | Qt::AlignRight;
     bool m_autoLegend = true;
     QCPLayoutGrid* m_legendSlot = nullptr; ///< holds the legend outside the axes, else null

@@ -426,11 +426,19 @@ void RootLocusPlot::markPointsOutside(const QCPRange& xr, const QCPRange& yr)
                 if (box.bottom() > area.bottom())
                     box.moveBottom(at.y() - kEdgeInsetPx);
             }
-            // Below the marks already placed there, while room is left.
-            for (const QRectF& other : placed)
-                if (other.intersects(box))
-                    box.moveTop(other.bottom() + 1.0);
-            if (static_cast<int>(placed.size()) >= kMaxEdgeMarks || box.bottom() > area.bottom()) {
+            // Inside the axes, below every mark already placed that it would touch, while
+            // room is left (with a line for "+ n more" below it).
+            box.moveLeft(std::clamp(box.left(), area.left(), area.right() - box.width()));
+            for (bool moved = true; moved && box.bottom() <= area.bottom();) {
+                moved = false;
+                for (const QRectF& other : placed)
+                    if (other.intersects(box)) {
+                        box.moveTop(other.bottom() + 1.0);
+                        moved = true;
+                    }
+            }
+            if (static_cast<int>(placed.size()) >= kMaxEdgeMarks || box.width() > area.width() ||
+                box.top() < area.top() || box.bottom() + box.height() > area.bottom()) {
                 ++left;
                 continue;
             }
@@ -446,10 +454,17 @@ void RootLocusPlot::markPointsOutside(const QCPRange& xr, const QCPRange& yr)
                     (alignment & Qt::AlignHorizontal_Mask) | Qt::AlignVCenter, s.color, true);
         }
     }
-    if (left > 0 && !placed.empty()) {
-        const QRectF last = placed.back();
-        addText(pixelToCoord(QPointF(last.center().x(), last.bottom() + 0.5 * last.height())),
-                tr("+ %n more outside the view", nullptr, left), Qt::AlignCenter, {}, true);
+    if (left > 0) {
+        // Below the lowest mark (or at the top left when none found room), inside the axes.
+        double top = area.top() + kEdgeInsetPx;
+        for (const QRectF& box : placed)
+            top = std::max(top, box.bottom() + 1.0);
+        const QString more = placed.empty() ? tr("%n outside the view", nullptr, left)
+                                            : tr("+ %n more outside the view", nullptr, left);
+        const QRectF box = metrics.boundingRect(more);
+        if (box.width() <= area.width() && top + box.height() <= area.bottom())
+            addText(pixelToCoord(QPointF(area.left() + kEdgeInsetPx, top + 0.5 * box.height())),
+                    more, Qt::AlignLeft | Qt::AlignVCenter, {}, true);
     }
 }
 
