@@ -39,10 +39,12 @@ constexpr double kExperimentSeconds = 4.0; ///< [s]
 constexpr double kTs = 0.065;              ///< the controller period [s]
 /// The GUI thread is held this long during the flight [ms].
 constexpr qint64 kGuiStallMs = 3000;
-/// p99 lateness of the 30 ms commands and the k_p ticks [ms]: a third of the controller
-/// period, far below the 3 s a tick held by the GUI thread would be late (the measured p99,
-/// about 1 ms, is a benchmark figure quoted in the notes, not a test bound) ...
-constexpr double kLatenessLimitMs = 20.0;
+/// Issue 12's bound on the command stream through the stall: p99 lateness of the 30 ms
+/// commands [ms] ...
+constexpr double kCommandLatenessLimitMs = 5.0;
+/// ... and of the k_p ticks (p99 and max): a third of the controller period, far below the 3 s
+/// a tick held by the GUI thread would be late [ms] ...
+constexpr double kControllerLatenessLimitMs = 20.0;
 /// ... and no silence between two command datagrams longer than this [ms].
 constexpr double kCommandGapLimitMs = 100.0;
 
@@ -221,11 +223,11 @@ private slots:
         QVERIFY2(longestStep <= kTs + 1e-9, qPrintable(QString::number(longestStep, 'g', 12)));
 
         // The command stream and the controller kept their period through the stall.
-        QVERIFY(outcome.timing.commands.p99LateMs < kLatenessLimitMs);
+        QVERIFY(outcome.timing.commands.p99LateMs < kCommandLatenessLimitMs);
         QVERIFY(outcome.timing.commands.longestGapMs < kCommandGapLimitMs);
         QCOMPARE(outcome.timing.commands.skipped, std::size_t(0));
-        QVERIFY(outcome.timing.controller.p99LateMs < kLatenessLimitMs);
-        QVERIFY(outcome.timing.controller.maxLateMs < kLatenessLimitMs);
+        QVERIFY(outcome.timing.controller.p99LateMs < kControllerLatenessLimitMs);
+        QVERIFY(outcome.timing.controller.maxLateMs < kControllerLatenessLimitMs);
         QCOMPARE(outcome.timing.controller.skipped, std::size_t(0));
     }
 
