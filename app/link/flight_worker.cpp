@@ -2,9 +2,7 @@
 
 #include <QNetworkDatagram>
 
-#include <cerrno>
 #include <cmath>
-#include <cstring>
 
 namespace ardrone::link {
 
