@@ -117,6 +117,14 @@ json complexes(const std::vector<std::complex<double>>& values)
     return complexListToJson(values);
 }
 
+json warningsJson(const std::vector<ident::FitWarning>& warnings)
+{
+    json list = json::array();
+    for (const ident::FitWarning& w : warnings)
+        list.push_back({{"code", w.code}, {"message", w.message}});
+    return list;
+}
+
 json paramsJson(const std::vector<ident::NamedParameter>& params)
 {
     json list = json::array();
@@ -202,7 +210,7 @@ json resultJson(const ident::IdentificationResult& result,
         out["cross_validation"] = folds;
     }
     out["summary"] = result.summary;
-    out["warnings"] = result.warnings;
+    out["warnings"] = warningsJson(result.warnings);
     return out;
 }
 
@@ -259,8 +267,8 @@ int run(const CliArgs& args, std::ostream& out, std::ostream&)
             out << "param      " << p.name << " = " << formatNumber(p.value, 5) << " +- "
                 << formatNumber(p.std, 2) << " " << p.unit << "\n";
     out << "summary    " << result.summary << "\n";
-    for (const std::string& warning : result.warnings)
-        out << "warning    " << warning << "\n";
+    for (const ident::FitWarning& warning : result.warnings)
+        out << "warning    " << warning.code << ": " << warning.message << "\n";
     return 0;
 }
 

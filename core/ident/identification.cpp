@@ -221,7 +221,8 @@ IdentificationResult identify(const IdentificationRequest& request)
         GreyBoxRequest g = greyBoxRequest(request, request.flights);
         g.progress = stageProgress(request.progress, 0, stages);
         result.greyBox = fitGreyBox(g);
-        result.warnings = result.greyBox->warnings;
+        for (const std::string& text : result.greyBox->warnings)
+            result.warnings.push_back({"at-bound", text});
         const lti::TransferFunction plant = plantTransferFunction(result.greyBox->model);
         result.innerLoop = plant;
         lti::TransferFunction delayFree = plant;

@@ -4,6 +4,7 @@
 /// closed-loop poles and zeros next to the root locus of the inner loop, leave-one-flight-out
 /// cross-validation, and a plain-language line on what differs from the handout's theory.
 #include "core/common/progress.h"
+#include "core/ident/fit_quality.h"
 #include "core/ident/flight_data.h"
 #include "core/ident/greybox.h"
 #include "core/ident/tf_estimation.h"
@@ -56,6 +57,8 @@ struct FlightIdentification {
     ClosedLoopPoles closedLoop;
     std::optional<double> validationFitPercent; ///< cross-validation: held out, predicted
     ResidualAnalysis residualAnalysis;
+    FitQuality quality; ///< of this flight's fit (grey-box: its share of the joint fit)
+    std::vector<FitWarning> warnings; ///< degenerate-fit flags of this flight's model
 };
 
 /// Leave-one-flight-out: the structure fitted on the other flights, predicting this one.
@@ -84,7 +87,7 @@ struct IdentificationResult {
         innerLoop; ///< grey-box: the identified plant h/w (with delay)
     std::vector<CrossValidationFold> crossValidation;
     std::string summary; ///< plain language: what differs from the handout's root locus
-    std::vector<std::string> warnings; ///< of the joint fit (e.g. an estimate at a bound)
+    std::vector<FitWarning> warnings; ///< of the joint fit (e.g. an estimate at a bound)
 };
 
 /// InputError for no flights, cross-validation with a transfer function or with one flight;
