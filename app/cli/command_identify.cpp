@@ -121,8 +121,29 @@ json warningsJson(const std::vector<ident::FitWarning>& warnings)
 {
     json list = json::array();
     for (const ident::FitWarning& w : warnings)
-        list.push_back({{"code", w.code}, {"message", w.message}});
+        list.push_back({{"code", w.code}, {"message", w.message}, {"severity", w.severity}});
     return list;
+}
+
+/// MATLAB's Report.Fit fields, and the parameter correlations.
+json qualityJson(const ident::FitQuality& q)
+{
+    json correlation = json::array();
+    for (Eigen::Index i = 0; i < q.correlation.rows(); ++i) {
+        std::vector<double> row(std::size_t(q.correlation.cols()));
+        for (Eigen::Index k = 0; k < q.correlation.cols(); ++k)
+            row[std::size_t(k)] = q.correlation(i, k);
+        correlation.push_back(row);
+    }
+    return {{"samples", q.samples},
+            {"free_parameters", q.freeParameters},
+            {"mse", q.mse},
+            {"fpe", q.fpe},
+            {"aic", q.aic},
+            {"aicc", q.aicc},
+            {"bic", q.bic},
+            {"parameter_names", q.parameterNames},
+            {"correlation", correlation}};
 }
 
 json paramsJson(const std::vector<ident::NamedParameter>& params)
@@ -188,6 +209,8 @@ json resultJson(const ident::IdentificationResult& result,
                             {"root_locus_poles", complexes(f.closedLoop.rootLocusPoles)},
                             {"root_locus_damping_ratio", f.closedLoop.rootLocusDampingRatio}};
         j["residuals"] = residualJson(f.residualAnalysis);
+        j["quality"] = qualityJson(f.quality);
+        j["warnings"] = warningsJson(f.warnings);
         if (f.validationFitPercent)
             j["validation_fit_percent"] = *f.validationFitPercent;
         list.push_back(j);
@@ -256,6 +279,9 @@ int run(const CliArgs& args, std::ostream& out, std::ostream&)
         if (f.validationFitPercent)
             out << "  validation fit " << formatNumber(*f.validationFitPercent, 4) << " %";
         out << "\n";
+        for (const ident::FitWarning& warning : f.warnings)
+            out << "  " << warning.severity << "  " << warning.code << ": " << warning.message
+                << "\n";
         if (f.transferFunction)
             out << "  model    (" << f.transferFunction->model.num.toString() << ") / ("
                 << f.transferFunction->model.den.toString() << ")  delay "
@@ -268,7 +294,7 @@ int run(const CliArgs& args, std::ostream& out, std::ostream&)
                 << formatNumber(p.std, 2) << " " << p.unit << "\n";
     out << "summary    " << result.summary << "\n";
     for (const ident::FitWarning& warning : result.warnings)
-        out << "warning    " << warning.code << ": " << warning.message << "\n";
+        out << warning.severity << "    " << warning.code << ": " << warning.message << "\n";
     return 0;
 }
 

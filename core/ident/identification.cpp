@@ -170,6 +170,100 @@ std::vector<std::complex<double>> sampledClosedLoopPoles(const lti::TransferFunc
     return poles;
 }
 
+namespace {
+
+double windowLength(const FlightData& flight)
+{
+    return flight.time.empty() ? 0.0 : flight.time.back() - flight.time.front();
+}
+
+/// Samples where the controller's command |k_p (h_ref - h)| reaches the saturation.
+int saturatedSamples(const FlightData& flight)
+{
+    int count = 0;
+    for (std::size_t k = 0; k < flight.height.size() && k < flight.reference.size(); ++k)
+        if (std::abs(flight.kp * (flight.reference[k] - flight.height[k])) >=
+            sim::kKitCommandSaturation)
+            ++count;
+    return count;
+}
+
+/// Quality and warnings of one flight's transfer function: parameters [a_1..a_n, b_0..b_m,
+/// delay], the order of TfFitResult::covariance.
+void assessTransferFunction(FlightIdentification& out, const FlightData& flight,
+                            const IdentificationRequest& request)
+{
+    const TfFitResult& tf = *out.transferFunction;
+    std::vector<std::string> names;
+    FitCheckInput check;
+    const std::vector<double>& den = tf.model.den.coefficients();
+    for (std::size_t i = 1; i < den.size() && i < tf.denominatorStd.size(); ++i) {
+        names.push_back("a" + std::to_string(i));
+        check.parameters.push_back({names.back(), den[i], tf.denominatorStd[i]});
+    }
+    const std::vector<double>& num = tf.model.num.coefficients();
+    for (std::size_t i = 0; i < num.size() && i < tf.numeratorStd.size(); ++i) {
+        names.push_back("b" + std::to_string(i));
+        check.parameters.push_back({names.back(), num[i], tf.numeratorStd[i]});
+    }
+    check.delayEstimated = request.structure.estimateDelay;
+    if (check.delayEstimated) {
+        names.push_back("delay");
+        check.parameters.push_back({"delay", tf.model.delay, tf.delayStd});
+    }
+    out.quality = fitQuality(tf.residuals, int(names.size()), names, tf.covariance);
+    check.sampleTime = flight.sampleTime;
+    check.windowLength = windowLength(flight);
+    check.poles = tf.poles;
+    check.zeros = tf.zeros;
+    check.delay = tf.model.delay;
+    check.maxDelay = request.maxDelay;
+    check.residuals = &out.residualAnalysis;
+    check.saturatedSamples = saturatedSamples(flight);
+    check.samples = int(flight.height.size());
+    out.warnings = checkFit(check);
+}
+
+/// A grey-box flight: the joint parameters (plus this flight's offset h0) are its free
+/// parameters; its own warnings concern its closed loop and residuals, the parameters' go to
+/// the joint result.
+void assessGreyBoxFlight(FlightIdentification& out, const FlightData& flight,
+                         const GreyBoxResult& joint)
+{
+    std::vector<std::string> names;
+    for (const NamedParameter& p : joint.params)
+        names.push_back(p.name);
+    out.quality =
+        fitQuality(out.greyBox->residuals, int(names.size()) + 1, names, joint.covariance);
+    FitCheckInput check;
+    check.sampleTime = flight.sampleTime;
+    check.windowLength = windowLength(flight);
+    check.poles = out.closedLoop.poles;
+    check.zeros = out.closedLoop.zeros;
+    check.residuals = &out.residualAnalysis;
+    check.saturatedSamples = out.greyBox->saturatedSamples;
+    check.samples = int(flight.height.size());
+    check.modelsSaturation = true;
+    out.warnings = checkFit(check);
+}
+
+std::vector<FitWarning> jointGreyBoxWarnings(const GreyBoxResult& joint)
+{
+    std::vector<FitWarning> warnings;
+    for (const std::string& text : joint.warnings)
+        warnings.push_back({"at-bound", text});
+    FitCheckInput check;
+    for (const NamedParameter& p : joint.params)
+        check.parameters.push_back({p.name, p.value, p.std});
+    check.sampleTime = 1.0; // only the parameters are checked here
+    check.windowLength = 1.0;
+    for (FitWarning& w : checkFit(check))
+        warnings.push_back(std::move(w));
+    return warnings;
+}
+
+} // namespace
+
 IdentificationResult identify(const IdentificationRequest& request)
 {
     if (request.flights.empty())
@@ -215,14 +309,14 @@ IdentificationResult identify(const IdentificationRequest& request)
             out.closedLoop.rootLocusPoles = rlocus::closedLoopRoots(kitTf.num, kitTf.den, f.kp);
             out.closedLoop.dampingRatio = leastDamping(out.closedLoop.poles);
             out.closedLoop.rootLocusDampingRatio = leastDamping(out.closedLoop.rootLocusPoles);
+            assessTransferFunction(out, f, request);
             result.flights.push_back(std::move(out));
         }
     } else {
         GreyBoxRequest g = greyBoxRequest(request, request.flights);
         g.progress = stageProgress(request.progress, 0, stages);
         result.greyBox = fitGreyBox(g);
-        for (const std::string& text : result.greyBox->warnings)
-            result.warnings.push_back({"at-bound", text});
+        result.warnings = jointGreyBoxWarnings(*result.greyBox);
         const lti::TransferFunction plant = plantTransferFunction(result.greyBox->model);
         result.innerLoop = plant;
         lti::TransferFunction delayFree = plant;
@@ -241,6 +335,7 @@ IdentificationResult identify(const IdentificationRequest& request)
                 rlocus::closedLoopRoots(delayFree.num, delayFree.den, gf.kp);
             out.closedLoop.dampingRatio = leastDamping(out.closedLoop.poles);
             out.closedLoop.rootLocusDampingRatio = leastDamping(out.closedLoop.rootLocusPoles);
+            assessGreyBoxFlight(out, request.flights[result.flights.size()], *result.greyBox);
             result.flights.push_back(std::move(out));
         }
         for (int held = 0; held < folds; ++held) {

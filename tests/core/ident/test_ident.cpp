@@ -10,12 +10,14 @@
 #include "core/io/flight_file.h"
 #include "core/lti/state_space.h"
 #include "core/lti/time_response.h"
+#include "real_flights.h"
 #include "testutils.h"
 
 #include <nlohmann/json.hpp>
 #include <random>
 
 using namespace ardrone;
+using namespace realflights;
 
 namespace {
 
@@ -148,39 +150,6 @@ const ident::NamedParameter& param(const ident::GreyBoxResult& r, const std::str
         if (p.name == name)
             return p;
     throw std::runtime_error("no parameter " + name);
-}
-
-/// Octave's output-error fits of the four real flights on their windows 14.8 s to window_end
-/// (tests/fixtures/ident_reference.json, from tests/fixtures/octave/generate_ident_reference.m:
-/// variable projection + fminsearch).
-const nlohmann::json& octaveReference(std::size_t flight)
-{
-    static const nlohmann::json reference = testutils::readFixture("ident_reference.json");
-    return reference.at("flights").at(flight);
-}
-/// Ours against Nelder-Mead's stopping point [percentage points] (measured: < 1e-6).
-constexpr double kFitTolerance = 1e-4;
-
-std::vector<ident::FlightData> realFlights()
-{
-    std::vector<ident::FlightData> flights;
-    for (std::size_t i = 0; i < std::size(testutils::kRealFlightFiles); ++i) {
-        const std::string path = testutils::realFlightPath(testutils::kRealFlightFiles[i]);
-        const auto inferred = experiment::inferFromFileName(path);
-        flights.push_back(ident::prepareFlight(io::readFlightFile(path), inferred->kp,
-                                               inferred->steps, kWindowStart,
-                                               octaveReference(i).at("window_end").get<double>()));
-    }
-    return flights;
-}
-
-/// The four real flights with their windows, to be fitted with `structure`.
-ident::IdentificationRequest realFlightRequest(const std::string& structure)
-{
-    ident::IdentificationRequest request;
-    request.flights = realFlights();
-    request.structure = ident::parseStructure(structure);
-    return request;
 }
 
 } // namespace
