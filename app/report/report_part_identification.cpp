@@ -24,6 +24,7 @@ using widgets::MarkerShape;
 /// Poles of the sampled loops beyond this radius are the delay's (aliased) poles, not the height
 /// dynamics: left out of the pole-zero map's view and the PDF table (kept in the CSV) [rad/s].
 constexpr double kDominantRadius = 12.0;
+constexpr double kSquareMetresToMm2 = 1e6;
 /// The inner loop's locus up to this many times the largest Table 1 gain.
 constexpr double kInnerLocusGainFactor = 2.0;
 constexpr int kLocusPoints = 300; ///< gain grid hint of the plotted locus
@@ -62,6 +63,7 @@ public:
             fits(out, id, data);
             poleZeroMap(out, id);
             residuals(out, id);
+            quality(out, id);
             out.text(id.summary);
             out.text(m_prose.text("3.3 against the root locus"));
         }
@@ -202,7 +204,9 @@ private:
         out.sPlaneFigure(
             "ident_pole_zero",
             "Pole-zero map of the identified closed loops (crosses, one colour per k_p) and the "
-            "poles the delay-free root locus predicts (diamonds)",
+            "poles the delay-free root locus predicts (diamonds); the identified poles with |s| "
+            "< " +
+                num(kDominantRadius) + " rad/s, tables/ident_pole_zero.csv lists all",
             [&](widgets::RootLocusPlot& plot) {
                 setUpSPlane(plot, "Identified closed loops against the root locus", extent);
                 if (innerLocus)
@@ -211,8 +215,9 @@ private:
                 for (std::size_t i = 0; i < id.flights.size(); ++i) {
                     const auto& f = id.flights[i];
                     const QString k = QString::fromStdString(num(f.kp));
-                    if (!f.closedLoop.poles.empty())
-                        plot.addPoles(f.closedLoop.poles, "Identified, k_p = " + k,
+                    const std::vector<Complex> dominant = dominantRoots(f.closedLoop.poles);
+                    if (!dominant.empty())
+                        plot.addPoles(dominant, "Identified, k_p = " + k,
                                       widgets::gainColor(plot.theme(), f.kp));
                     plot.addPoints(f.closedLoop.rootLocusPoles, "Root locus, k_p = " + k,
                                    widgets::gainColor(plot.theme(), f.kp), MarkerShape::Diamond,
@@ -220,6 +225,47 @@ private:
                 }
                 plot.addZeros(zeros, "Zeros", kBrown);
             });
+    }
+
+    /// How far each model can be trusted: MATLAB's criteria, then every warning in words (the
+    /// residual notes only counted: they hold for every structure on these flights).
+    static void quality(ReportWriter& out, const ident::IdentificationResult& id)
+    {
+        ReportTable q;
+        q.name = "ident_quality";
+        q.title = "Model quality per flight (MATLAB's definitions: AIC = N ln MSE + 2 n_p + "
+                  "N (ln 2π + 1))";
+        q.headers = {"k_p",  "N",   "n_p",      "MSE [mm²]", "FPE [mm²]",
+                     "AICc", "BIC", "Warnings", "Notes"};
+        std::vector<std::string> items;
+        const auto collect = [&items](const std::string& who,
+                                      const std::vector<ident::FitWarning>& warnings) {
+            int notes = 0;
+            for (const ident::FitWarning& w : warnings) {
+                if (w.severity == ident::kWarningSeverity)
+                    items.push_back(who + ": " + w.message + " [" + w.code + "]");
+                else
+                    ++notes;
+            }
+            return notes;
+        };
+        collect("Joint model", id.warnings);
+        for (const auto& f : id.flights) {
+            const std::size_t before = items.size();
+            const int notes = collect("k_p = " + num(f.kp), f.warnings);
+            const ident::FitQuality& fq = f.quality;
+            q.rows.push_back({num(f.kp), std::to_string(fq.samples),
+                              std::to_string(fq.freeParameters),
+                              num(fq.mse * kSquareMetresToMm2, 3),
+                              num(fq.fpe * kSquareMetresToMm2, 3), num(fq.aicc, 5), num(fq.bic, 5),
+                              std::to_string(items.size() - before), std::to_string(notes)});
+        }
+        out.table(q);
+        if (items.empty())
+            out.text("No warning: no pole or zero outside the data's band, no near cancellation, "
+                     "every parameter determined within its own size.");
+        else
+            out.bullets(items);
     }
 
     /// Residual whiteness.
