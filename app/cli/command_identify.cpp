@@ -243,8 +243,7 @@ int run(const CliArgs& args, std::ostream& out, std::ostream&)
     if (data.empty())
         throw InputError("--data FILE.mat[:kp=K][:steps=T:A,...] is required");
     if (!args.has("structure"))
-        throw InputError(
-            "--structure is required (tf:NP,NZ | tf:NP,NZ,delay | scheme1 | inner-loop)");
+        throw InputError(std::string("--structure is required: ") + ident::kStructureGrammar);
     ident::IdentificationRequest request;
     request.structure = ident::parseStructure(args.text("structure"));
     request.crossValidate = args.has("crossval");
@@ -310,8 +309,7 @@ const Command identifyCommand = {
         repeatedOption(
             "data", "FILE[:kp=K][:steps=T:A,...][:window=A:B]",
             "flight record; kp and steps may be left out for height_step_<kp>_<step2>.mat"),
-        valueOption("structure", "S",
-                    "tf:NP,NZ | tf:NP,NZ,delay | scheme1 | inner-loop[:zero][,limit|,lag2]"),
+        valueOption("structure", "S", ident::kStructureGrammar),
         valueOption("window", "A:B|auto",
                     "identification window [s] for all flights, or one per flight comma separated "
                     "(default auto: 0.2 s before the last step to 0.2 s before the landing)"),

@@ -92,7 +92,7 @@ StructureSpec parseStructure(const std::string& text)
         if (rest.empty())
             return spec;
         if (rest[0] != ':')
-            throw InputError("structure '" + text + "': expected inner-loop[:zero][,limit]");
+            throw InputError("structure '" + text + "': expected " + kStructureGrammar);
         std::stringstream options(rest.substr(1));
         std::string option;
         while (std::getline(options, option, ',')) {
@@ -104,15 +104,14 @@ StructureSpec parseStructure(const std::string& text)
                 spec.withSecondLag = true;
             else
                 throw InputError("structure '" + text + "': unknown inner-loop option '" + option +
-                                 "' (zero, limit)");
+                                 "': expected " + kStructureGrammar);
         }
         if (spec.withVelocityLimit && spec.withSecondLag)
             throw InputError("structure '" + text + "': limit and lag2 cannot be combined");
         return spec;
     }
     if (text.rfind("tf:", 0) != 0)
-        throw InputError("structure '" + text +
-                         "': expected tf:NP,NZ | tf:NP,NZ,delay | scheme1 | inner-loop");
+        throw InputError("structure '" + text + "': expected " + kStructureGrammar);
     std::stringstream parts(text.substr(3));
     std::vector<std::string> fields;
     std::string field;

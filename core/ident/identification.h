@@ -28,6 +28,11 @@ struct StructureSpec {
     bool withSecondLag = false;     ///< inner loop: "inner-loop:lag2" (not with limit)
 };
 
+/// The structure grammar, as help and error messages state it (one text: they cannot differ).
+constexpr const char* kStructureGrammar =
+    "tf:NP,NZ | tf:NP,NZ,delay | scheme1 | inner-loop[:OPTIONS] with OPTIONS a comma-separated "
+    "list of zero, limit, lag2 (limit and lag2 exclude each other), e.g. inner-loop:zero,limit";
+
 /// "tf:NP,NZ", "tf:NP,NZ,delay", "scheme1", "inner-loop", "inner-loop:zero", "inner-loop:limit",
 /// "inner-loop:zero,limit", "inner-loop:lag2", "inner-loop:zero,lag2". InputError naming the text
 /// otherwise (NP 1..8, 0 <= NZ <= NP).

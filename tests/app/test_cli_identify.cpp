@@ -1,6 +1,8 @@
 // `ardrone-lab identify`: options, per-flight data specs, JSON output on the real flights,
 // cross-validation, and exit code 2 with one line for bad input.
 #include "app/cli/commands.h"
+#include "core/common/error.h"
+#include "core/ident/identification.h"
 #include "core/io/flight_file.h"
 #include "testutils.h"
 
@@ -12,6 +14,7 @@
 #include <sstream>
 
 using namespace ardrone::cli;
+using namespace ardrone;
 
 namespace {
 
@@ -61,6 +64,25 @@ private slots:
         verifyOneLineError(identify({"--structure", "tf:2,0"}), "--data");
         verifyOneLineError(identify({"--data", "missing.mat", "--structure", "tf:2,0"}),
                            "missing.mat");
+    }
+    void helpAndParserAgreeOnTheStructures()
+    {
+        // Issue 15: the help said "inner-loop[:zero][,limit|,lag2]" and the parser refused
+        // "inner-loop,limit". Every form the help names parses; the rest is refused quoting it.
+        const Run help = identify({"--help"});
+        QCOMPARE(help.code, 0);
+        QVERIFY(help.out.find(ident::kStructureGrammar) != std::string::npos);
+        for (const char* form : {"tf:2,0", "tf:3,1,delay", "scheme1", "inner-loop",
+                                 "inner-loop:zero", "inner-loop:limit", "inner-loop:lag2",
+                                 "inner-loop:zero,limit", "inner-loop:zero,lag2"})
+            QCOMPARE(ident::structureName(ident::parseStructure(form)), std::string(form));
+        for (const char* refused : {"inner-loop,limit", "inner-loop:limit,lag2", "inner-loop:fast"})
+            try {
+                ident::parseStructure(refused);
+                QFAIL(refused);
+            } catch (const InputError& error) {
+                QVERIFY2(std::string(error.what()).find(refused) != std::string::npos, refused);
+            }
     }
     void badOptionsOnARealFlightGiveExitTwoAndOneLine()
     {
