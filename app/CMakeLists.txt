@@ -10,7 +10,7 @@ set(ARDRONE_APP_SOURCES
   cli/commands.h
   emulator/emulator_server.cpp emulator/emulator_server.h
   gui/lab_report_dialog.cpp gui/lab_report_dialog.h gui/live_panel.cpp gui/live_panel.h
-  gui/main_window.cpp gui/main_window.h gui/screenshots.cpp gui/screenshots.h gui/shortcuts.cpp
+  gui/main_window.cpp gui/main_window.h gui/screenshots.cpp gui/screenshots.h gui/start_here.cpp gui/start_here.h gui/shortcuts.cpp
   gui/shortcuts.h gui/theme.cpp gui/theme.h gui/workspace_controller.cpp
   gui/workspace_controller.h gui/workspace_reader.cpp gui/workspace_reader.h
   link/flight_session.cpp link/flight_session.h link/flight_worker.cpp link/flight_worker.h

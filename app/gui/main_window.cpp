@@ -3,6 +3,7 @@
 #include "app/gui/lab_report_dialog.h"
 #include "app/gui/live_panel.h"
 #include "app/gui/shortcuts.h"
+#include "app/gui/start_here.h"
 #include "app/gui/theme.h"
 #include "app/gui/workspace_controller.h"
 #include "widgets/panels/experiments_panel.h"
@@ -22,6 +23,7 @@
 #include <QStatusBar>
 #include <QTabWidget>
 #include <QTimer>
+#include <QVBoxLayout>
 
 #include <algorithm>
 
@@ -45,7 +47,15 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_tabs(new QTabWi
     registerAppResources();
     setWindowIcon(QIcon(QStringLiteral(":/icons/ardrone-lab.svg")));
     m_tabs->setDocumentMode(true);
-    setCentralWidget(m_tabs);
+    auto* central = new QWidget(this);
+    auto* column = new QVBoxLayout(central);
+    column->setContentsMargins(0, 0, 0, 0);
+    column->setSpacing(0);
+    m_startHere = new StartHereBar(central);
+    m_startHere->setVisible(!StartHereBar::hiddenByUser());
+    column->addWidget(m_startHere);
+    column->addWidget(m_tabs, 1);
+    setCentralWidget(central);
 
     m_model = new widgets::ModelPanel;
     addPanel(m_model, tr("Model"));
@@ -77,6 +87,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_tabs(new QTabWi
         this, m_tabs, {m_model, m_heightControl, m_rootLocus, m_experiments, m_identification},
         this);
 
+    connectStartHere();
     buildMenus();
     statusBar()->showMessage(tr("Ready"));
     resize(kDefaultWidth, kDefaultHeight);
@@ -97,6 +108,24 @@ void MainWindow::closeEvent(QCloseEvent* event)
 void MainWindow::addPanel(QWidget* panel, const QString& title)
 {
     m_tabs->addTab(panel, title);
+}
+
+void MainWindow::showPanel(const QString& title)
+{
+    for (int i = 0; i < m_tabs->count(); ++i)
+        if (m_tabs->tabText(i) == title)
+            m_tabs->setCurrentIndex(i);
+}
+
+void MainWindow::connectStartHere()
+{
+    connect(m_startHere, &StartHereBar::panelRequested, this, &MainWindow::showPanel);
+    connect(m_startHere, &StartHereBar::courseFlightsRequested, this, [this] {
+        showPanel(tr("Experiments"));
+        m_experiments->loadCourseFlights();
+    });
+    connect(m_startHere, &StartHereBar::reportRequested, this,
+            [this] { writeLabReportInteractive(*this); });
 }
 
 void MainWindow::buildMenus()
@@ -143,6 +172,16 @@ void MainWindow::buildMenus()
         const ThemeChoice wanted = choice;
         connect(action, &QAction::triggered, this, [wanted] { applyTheme(wanted); });
     }
+    QAction* startHere = view->addAction(tr("&Start here"));
+    startHere->setCheckable(true);
+    startHere->setChecked(!StartHereBar::hiddenByUser());
+    startHere->setStatusTip(tr("The line above the panels with the handout's path through them"));
+    connect(startHere, &QAction::toggled, this, [this](bool shown) {
+        StartHereBar::setHiddenByUser(!shown);
+        m_startHere->setVisible(shown);
+    });
+    connect(m_startHere, &StartHereBar::dismissed, startHere,
+            [startHere] { startHere->setChecked(false); });
     view->addSeparator();
     for (int i = 0; i < m_tabs->count() && i < 9; ++i) {
         QAction* go = view->addAction(tr("%1 panel").arg(m_tabs->tabText(i)));

@@ -15,6 +15,7 @@ class RootLocusPanel;
 
 namespace ardrone::app {
 
+class StartHereBar;
 class WorkspaceController;
 
 /// The workbench window. It only hosts panels (widgets/panels) and the menus that reach them;
@@ -47,6 +48,9 @@ protected:
 
 private:
     void buildMenus();
+    void connectStartHere();
+    /// Shows the tab titled `title`.
+    void showPanel(const QString& title);
 
     QTabWidget* m_tabs = nullptr;
     widgets::ModelPanel* m_model = nullptr;
@@ -56,6 +60,7 @@ private:
     widgets::IdentificationPanel* m_identification = nullptr;
     WorkspaceController* m_workspace = nullptr;
     QActionGroup* m_themeGroup = nullptr;
+    StartHereBar* m_startHere = nullptr;
 };
 
 } // namespace ardrone::app
