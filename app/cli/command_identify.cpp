@@ -5,6 +5,7 @@
 #include "core/common/json_eigen.h"
 #include "core/experiment/step_experiments.h"
 #include "core/ident/identification.h"
+#include "core/ident/structure_search.h"
 #include "core/io/flight_file.h"
 #include "core/io/flight_window.h"
 #include "core/model/parameters.h"
@@ -73,7 +74,13 @@ std::vector<std::string> splitList(const std::string& text, char separator)
     return parts;
 }
 
-ident::FlightData loadFlight(const DataSpec& spec, const std::string& windowText)
+/// One flight's identification window, and its held-out first step when asked for.
+struct LoadedFlight {
+    ident::FlightData window;
+    std::optional<ident::FlightData> heldOutStep;
+};
+
+LoadedFlight loadFlight(const DataSpec& spec, const std::string& windowText, bool withHeldOutStep)
 {
     const io::FlightRecord record = io::readFlightFile(spec.path);
     const auto inferred = experiment::inferFromFileName(spec.path);
@@ -109,7 +116,10 @@ ident::FlightData loadFlight(const DataSpec& spec, const std::string& windowText
         start = w.identificationStart;
         end = w.identificationEnd;
     }
-    return ident::prepareFlight(record, kp, steps, start, end);
+    LoadedFlight loaded{ident::prepareFlight(record, kp, steps, start, end), std::nullopt};
+    if (withHeldOutStep)
+        loaded.heldOutStep = ident::heldOutStep(record, kp, steps, start);
+    return loaded;
 }
 
 json complexes(const std::vector<std::complex<double>>& values)
@@ -237,19 +247,61 @@ json resultJson(const ident::IdentificationResult& result,
     return out;
 }
 
-int run(const CliArgs& args, std::ostream& out, std::ostream&)
+json searchJson(const ident::StructureSearchResult& result)
+{
+    json list = json::array();
+    for (const ident::SearchCandidate& c : result.candidates) {
+        json j = {{"structure", c.name},
+                  {"description", c.description},
+                  {"free_parameters", c.freeParameters},
+                  {"estimation_fit_percent", c.estimationFitPercent},
+                  {"held_out_step_fits", c.heldOutStepFits},
+                  {"cross_validation_fits", c.crossValidationFits},
+                  {"aicc", c.aicc},
+                  {"warnings", warningsJson(c.warnings)}};
+        j["held_out_step_fit"] = c.heldOutStepFit ? json(*c.heldOutStepFit) : json();
+        j["cross_validation_fit"] = c.crossValidationFit ? json(*c.crossValidationFit) : json();
+        j["validation_fit"] = c.validationFit ? json(*c.validationFit) : json();
+        if (!c.failure.empty())
+            j["failure"] = c.failure;
+        list.push_back(j);
+    }
+    return {{"validation_basis", result.validationBasis},
+            {"candidates", list},
+            {"proposed", result.proposed >= 0
+                             ? json(result.candidates[std::size_t(result.proposed)].name)
+                             : json()},
+            {"proposal", result.proposal}};
+}
+
+std::string fitText(const std::optional<double>& fit)
+{
+    return fit ? formatNumber(*fit, 4) : std::string("-");
+}
+
+void printSearch(const ident::StructureSearchResult& result, std::ostream& out)
+{
+    out << "structure              k   fit %   held-out step fit %   leave-one-flight-out fit %   "
+           "AICc   warnings   (ranked by "
+        << result.validationBasis << ")\n";
+    for (const ident::SearchCandidate& c : result.candidates) {
+        out << c.name << std::string(c.name.size() < 22 ? 22 - c.name.size() : 1, ' ');
+        if (!c.failure.empty()) {
+            out << " failed: " << c.failure << "\n";
+            continue;
+        }
+        out << " " << c.freeParameters << "  " << formatNumber(c.estimationFitPercent, 4) << "  "
+            << fitText(c.heldOutStepFit) << "  " << fitText(c.crossValidationFit) << "  "
+            << formatNumber(c.aicc, 6) << "  " << c.warnings.size() << "\n";
+    }
+    out << "proposal  " << result.proposal << "\n";
+}
+
+std::vector<LoadedFlight> loadFlights(const CliArgs& args, bool withHeldOutSteps)
 {
     const std::vector<std::string> data = args.all("data");
     if (data.empty())
         throw InputError("--data FILE.mat[:kp=K][:steps=T:A,...] is required");
-    if (!args.has("structure"))
-        throw InputError(std::string("--structure is required: ") + ident::kStructureGrammar);
-    ident::IdentificationRequest request;
-    request.structure = ident::parseStructure(args.text("structure"));
-    request.crossValidate = args.has("crossval");
-    request.mass = args.number("mass", model::defaultParameters().mass);
-    request.maxDelay = args.number("max-delay", ident::kDefaultMaxDelay);
-
     std::vector<std::string> windows;
     if (args.has("window")) {
         windows = splitList(args.text("window"), ',');
@@ -258,13 +310,51 @@ int run(const CliArgs& args, std::ostream& out, std::ostream&)
                 "--window: give one window A:B (or auto) for all flights, or one per --data (" +
                 std::to_string(data.size()) + "), comma separated");
     }
+    std::vector<LoadedFlight> flights;
     for (std::size_t i = 0; i < data.size(); ++i) {
         const DataSpec spec = parseDataSpec(data[i], domains::gain());
         std::string window = windows.empty() ? "auto" : windows[windows.size() == 1 ? 0 : i];
         if (spec.window)
             window = *spec.window;
-        request.flights.push_back(loadFlight(spec, window));
+        flights.push_back(loadFlight(spec, window, withHeldOutSteps));
     }
+    return flights;
+}
+
+int runSearch(const CliArgs& args, std::ostream& out)
+{
+    ident::StructureSearchRequest request;
+    for (LoadedFlight& f : loadFlights(args, true)) {
+        request.flights.push_back(std::move(f.window));
+        request.heldOutSteps.push_back(std::move(*f.heldOutStep));
+    }
+    if (args.has("candidates"))
+        for (const std::string& text : splitList(args.text("candidates"), ';'))
+            request.candidates.push_back(ident::parseStructure(text));
+    request.crossValidate = args.has("crossval");
+    request.mass = args.number("mass", model::defaultParameters().mass);
+    request.maxDelay = args.number("max-delay", ident::kDefaultMaxDelay);
+    const ident::StructureSearchResult result = ident::searchStructures(request);
+    if (args.has("json"))
+        out << searchJson(result).dump(2) << "\n";
+    else
+        printSearch(result, out);
+    return 0;
+}
+
+int run(const CliArgs& args, std::ostream& out, std::ostream&)
+{
+    if (args.has("structure-search"))
+        return runSearch(args, out);
+    if (!args.has("structure"))
+        throw InputError(std::string("--structure is required: ") + ident::kStructureGrammar);
+    ident::IdentificationRequest request;
+    request.structure = ident::parseStructure(args.text("structure"));
+    request.crossValidate = args.has("crossval");
+    request.mass = args.number("mass", model::defaultParameters().mass);
+    request.maxDelay = args.number("max-delay", ident::kDefaultMaxDelay);
+    for (LoadedFlight& f : loadFlights(args, false))
+        request.flights.push_back(std::move(f.window));
     const ident::IdentificationResult result = ident::identify(request);
 
     if (args.has("json")) {
@@ -303,13 +393,20 @@ const Command identifyCommand = {
     "identify",
     "identify the closed-loop height dynamics from flights: transfer functions or grey-box "
     "inner loops, fit %, residuals, poles, cross-validation (handout 3.3)",
-    "--data FILE.mat[:kp=K][:steps=T:A,...][:window=A:B] [--data ...] --structure S [--window "
-    "A:B|auto[,...]] [--crossval] [--json]",
+    "--data FILE.mat[:kp=K][:steps=T:A,...][:window=A:B] [--data ...] (--structure S | "
+    "--structure-search [--candidates S;S;...]) [--window A:B|auto[,...]] [--crossval] [--json]",
     {
         repeatedOption(
             "data", "FILE[:kp=K][:steps=T:A,...][:window=A:B]",
             "flight record; kp and steps may be left out for height_step_<kp>_<step2>.mat"),
         valueOption("structure", "S", ident::kStructureGrammar),
+        flagOption("structure-search",
+                   "fit every candidate, rank by the held-out first steps' fit and AICc, and "
+                   "propose the simplest without a warning within 1 point of the best"),
+        valueOption("candidates", "S;S;...",
+                    "structures for --structure-search, separated by ';' (default: tf orders "
+                    "1-4 with 0-2 zeros, with and without delay, scheme1 and the inner-loop "
+                    "variants)"),
         valueOption("window", "A:B|auto",
                     "identification window [s] for all flights, or one per flight comma separated "
                     "(default auto: 0.2 s before the last step to 0.2 s before the landing)"),

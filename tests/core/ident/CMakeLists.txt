@@ -1,3 +1,4 @@
 # Identification: output-error transfer functions, grey-box closed loops, residuals, real flights.
 ardrone_add_qtest(test_ident SOURCES test_ident.cpp)
 ardrone_add_qtest(test_fit_quality SOURCES test_fit_quality.cpp)
+ardrone_add_qtest(test_structure_search SOURCES test_structure_search.cpp)
