@@ -3,7 +3,7 @@
 // flights tf:2,1,delay flagged where the handout's data cannot support it while tf:2,0 is not.
 #include "core/ident/fit_quality.h"
 #include "core/ident/identification.h"
-#include "real_flights.h"
+#include "ident_test_flights.h"
 #include "testutils.h"
 
 #include <QtTest>
@@ -130,7 +130,7 @@ private slots:
     {
         ARDRONE_REQUIRE_REAL_FLIGHTS();
         const ident::IdentificationResult withZero =
-            ident::identify(realflights::realFlightRequest("tf:2,1,delay"));
+            ident::identify(identtest::realFlightRequest("tf:2,1,delay"));
         QCOMPARE(withZero.flights.size(), std::size_t(4));
         QVERIFY(onlyWarnings(withZero.flights[0].warnings).empty());
         // k_p 1: a pole at -2e-9 and a zero at -0.0027, both far below 2 pi/T_w.
@@ -140,7 +140,7 @@ private slots:
         QVERIFY(hasCode(withZero.flights[3].warnings, "far-zero"));
 
         const ident::IdentificationResult noZero =
-            ident::identify(realflights::realFlightRequest("tf:2,0"));
+            ident::identify(identtest::realFlightRequest("tf:2,0"));
         for (const ident::FlightIdentification& f : noZero.flights) {
             QVERIFY2(onlyWarnings(f.warnings).empty(), f.name.c_str());
             QCOMPARE(f.quality.freeParameters, 3);

@@ -10,22 +10,17 @@
 #include "core/io/flight_file.h"
 #include "core/lti/state_space.h"
 #include "core/lti/time_response.h"
-#include "real_flights.h"
+#include "ident_test_flights.h"
 #include "testutils.h"
 
 #include <nlohmann/json.hpp>
 #include <random>
 
 using namespace ardrone;
-using namespace realflights;
+using namespace identtest;
 
 namespace {
 
-constexpr double kTs = 0.065;            ///< s, the controller and record sample time
-constexpr double kNoise = 0.005;         ///< m, sonar-like measurement noise
-constexpr double kSigmas = 3.0;          ///< recovery tolerance in reported standard deviations
-constexpr double kWindowStart = 14.8;    ///< s
-constexpr double kWindowEnd = 30.0;      ///< s
 constexpr double kDelayTolerance = 1e-4; ///< s, ours against Nelder-Mead's stopping point
 constexpr double kNestedSlack = 1e-6;    ///< percentage points, the optimizers' tolerance
 
@@ -45,14 +40,6 @@ std::vector<double> reference(const std::vector<double>& t, double step2)
     for (double x : t)
         r.push_back((x >= 5.0 ? 1.0 : 0.0) + (x >= 15.0 ? step2 : 0.0));
     return r;
-}
-
-void addNoise(std::vector<double>& y, unsigned seed)
-{
-    std::mt19937 generator(seed);
-    std::normal_distribution<double> noise(0.0, kNoise);
-    for (double& v : y)
-        v += noise(generator);
 }
 
 /// The window part of (t, u, y) as a transfer-function request.
@@ -108,30 +95,6 @@ void verifyTransferFunctionRecovery(const lti::TransferFunction& truth, ident::D
     const double truthFit = testutils::fitPercent(r.output, windowRequest(t, u, clean).output);
     QVERIFY2(fit.fitPercent >= truthFit - 1e-9,
              testutils::describe(fit.fitPercent, truthFit, 0.0, 0.0).c_str());
-}
-
-/// One simulated flight of the kit's loop around `plant`: at rest at 1 m, step2 at 15 s, noise.
-ident::FlightData simulatedFlight(const ident::GreyBoxModel& model, double kp, double step2,
-                                  double transportDelay, unsigned seed)
-{
-    sim::HoverExperiment e;
-    e.kp = kp;
-    e.initialHeight = 1.0;
-    e.steps = {{15.0, step2}};
-    e.duration = kWindowEnd;
-    e.delay = transportDelay;
-    e.solver = sim::PlantSolver::Exact;
-    e.plant = ident::hoverPlant(model);
-    const sim::HoverResult run = sim::simulateHover(e);
-    io::FlightRecord record;
-    record.sourcePath = "simulated k_p " + std::to_string(kp);
-    const long ratio = std::lround(kTs / e.plantStep);
-    for (std::size_t n = 0; n < run.time.size(); n += std::size_t(ratio)) {
-        record.time.push_back(run.time[n]);
-        record.height.push_back(run.height[n]);
-    }
-    addNoise(record.height, seed);
-    return ident::prepareFlight(record, kp, {{5.0, 1.0}, {15.0, step2}}, kWindowStart, kWindowEnd);
 }
 
 std::vector<ident::FlightData> simulatedTable1(const ident::GreyBoxModel& model,

@@ -4,21 +4,18 @@
 #include "core/common/error.h"
 #include "core/ident/structure_search.h"
 #include "core/lti/time_response.h"
-#include "real_flights.h"
+#include "ident_test_flights.h"
 #include "testutils.h"
 
 #include <QtTest>
-
-#include <random>
 
 using namespace ardrone;
 
 namespace {
 
-constexpr double kTs = 0.065;         ///< s, the records' sample time
-constexpr double kNoise = 0.005;      ///< m
-constexpr double kEnd = 30.0;         ///< s
-constexpr double kWindowStart = 14.8; ///< s, the second step at 15 s inside
+using identtest::kTs;
+using identtest::kWindowStart; // the second step (15 s) inside the window
+constexpr double kEnd = identtest::kWindowEnd;
 
 /// h = wn^2 / (s^2 + 2 zeta wn s + wn^2) h_ref, wn 2.5 rad/s, zeta 0.5; steps 1 m at 5 s and
 /// +0.5 m at 15 s, sampled at Ts, plus white noise.
@@ -33,10 +30,7 @@ io::FlightRecord twoPoleFlight(unsigned seed)
         reference.push_back((k * kTs >= 5.0 ? 1.0 : 0.0) + (k * kTs >= 15.0 ? 0.5 : 0.0));
     }
     record.height = lti::lsim(loop, record.time, reference).output;
-    std::mt19937 generator(seed);
-    std::normal_distribution<double> noise(0.0, kNoise);
-    for (double& h : record.height)
-        h += noise(generator);
+    identtest::addNoise(record.height, seed);
     return record;
 }
 
@@ -85,7 +79,7 @@ private slots:
     {
         ARDRONE_REQUIRE_REAL_FLIGHTS();
         ident::StructureSearchRequest request;
-        request.flights = realflights::realFlights();
+        request.flights = identtest::realFlights();
         request.crossValidate = true;
         request.candidates = {ident::parseStructure("tf:2,0"), ident::parseStructure("inner-loop"),
                               ident::parseStructure("inner-loop:lag2")};
