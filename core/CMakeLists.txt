@@ -13,7 +13,7 @@ set(ARDRONE_CORE_SOURCES
   height/height_control.cpp height/height_control.h height/height_loops.cpp height/height_loops.h
   height/kit_loop.cpp height/kit_loop.h height/scheme_response.cpp height/scheme_response.h
   ident/flight_data.cpp ident/flight_data.h ident/greybox.cpp ident/greybox.h
-  ident/fit_quality.cpp ident/fit_quality.h ident/structure_search.cpp ident/structure_search.h ident/identification.cpp ident/identification.h ident/levenberg_marquardt.cpp
+  ident/fit_quality.cpp ident/fit_quality.h ident/structure_search.cpp ident/structure_search.h ident/parameter_equality.cpp ident/parameter_equality.h ident/identification.cpp ident/identification.h ident/levenberg_marquardt.cpp
   ident/levenberg_marquardt.h ident/residual_analysis.cpp ident/residual_analysis.h
   ident/tf_estimation.cpp ident/tf_estimation.h
   io/csv_writer.cpp io/csv_writer.h io/flight_csv.cpp io/flight_file.cpp io/flight_file.h

@@ -5,6 +5,7 @@
 #include "core/common/json_eigen.h"
 #include "core/experiment/step_experiments.h"
 #include "core/ident/identification.h"
+#include "core/ident/parameter_equality.h"
 #include "core/ident/structure_search.h"
 #include "core/io/flight_file.h"
 #include "core/io/flight_window.h"
@@ -342,6 +343,71 @@ int runSearch(const CliArgs& args, std::ostream& out)
     return 0;
 }
 
+/// (0, 1): a confidence level.
+NumericDomain confidenceLevels()
+{
+    NumericDomain domain = positiveUpTo(1.0);
+    domain.maxOpen = true;
+    return domain;
+}
+
+json equalityJson(const ident::EqualityResult& r)
+{
+    json parameters = json::array();
+    for (const ident::ParameterSpread& p : r.parameters) {
+        json intervals = json::array();
+        for (const auto& [low, high] : p.intervals)
+            intervals.push_back({low, high});
+        parameters.push_back({{"name", p.name},
+                              {"unit", p.unit},
+                              {"values", p.values},
+                              {"stds", p.stds},
+                              {"intervals", intervals},
+                              {"pooled", p.pooled},
+                              {"joint", p.joint},
+                              {"joint_std", p.jointStd},
+                              {"statistic", p.statistic},
+                              {"degrees_of_freedom", p.degreesOfFreedom},
+                              {"p_value", p.pValue},
+                              {"differs", p.differs}});
+    }
+    return {{"flights", r.flights},
+            {"kp", r.kps},
+            {"parameters", parameters},
+            {"statistic", r.statistic},
+            {"degrees_of_freedom", r.degreesOfFreedom},
+            {"p_value", r.pValue},
+            {"equal", r.equal},
+            {"summary", r.summary}};
+}
+
+void printEquality(const ident::EqualityResult& r, std::ostream& out)
+{
+    for (const ident::ParameterSpread& p : r.parameters) {
+        out << "param      " << p.name << " [" << p.unit << "]  joint " << formatNumber(p.joint, 4)
+            << "  p " << formatNumber(p.pValue, 3) << (p.differs ? "  differs" : "") << "\n";
+        for (std::size_t i = 0; i < p.values.size(); ++i)
+            out << "  k_p " << formatNumber(r.kps[i]) << "  " << formatNumber(p.values[i], 4)
+                << " +- " << formatNumber(p.stds[i], 2) << "  ["
+                << formatNumber(p.intervals[i].first, 4) << ", "
+                << formatNumber(p.intervals[i].second, 4) << "]\n";
+    }
+    out << "summary    " << r.summary << "\n";
+}
+
+int runEquality(const CliArgs& args, ident::IdentificationRequest request, std::ostream& out)
+{
+    ident::EqualityRequest equality;
+    equality.identification = std::move(request);
+    equality.confidence = args.number("confidence", 0.95);
+    const ident::EqualityResult result = ident::testParameterEquality(equality);
+    if (args.has("json"))
+        out << equalityJson(result).dump(2) << "\n";
+    else
+        printEquality(result, out);
+    return 0;
+}
+
 int run(const CliArgs& args, std::ostream& out, std::ostream&)
 {
     if (args.has("structure-search"))
@@ -355,6 +421,8 @@ int run(const CliArgs& args, std::ostream& out, std::ostream&)
     request.maxDelay = args.number("max-delay", ident::kDefaultMaxDelay);
     for (LoadedFlight& f : loadFlights(args, false))
         request.flights.push_back(std::move(f.window));
+    if (args.has("equality"))
+        return runEquality(args, std::move(request), out);
     const ident::IdentificationResult result = ident::identify(request);
 
     if (args.has("json")) {
@@ -394,7 +462,8 @@ const Command identifyCommand = {
     "identify the closed-loop height dynamics from flights: transfer functions or grey-box "
     "inner loops, fit %, residuals, poles, cross-validation (handout 3.3)",
     "--data FILE.mat[:kp=K][:steps=T:A,...][:window=A:B] [--data ...] (--structure S | "
-    "--structure-search [--candidates S;S;...]) [--window A:B|auto[,...]] [--crossval] [--json]",
+    "--structure-search [--candidates S;S;...]) [--equality [--confidence C]] [--window "
+    "A:B|auto[,...]] [--crossval] [--json]",
     {
         repeatedOption(
             "data", "FILE[:kp=K][:steps=T:A,...][:window=A:B]",
@@ -407,6 +476,11 @@ const Command identifyCommand = {
                     "structures for --structure-search, separated by ';' (default: tf orders "
                     "1-4 with 0-2 zeros, with and without delay, scheme1 and the inner-loop "
                     "variants)"),
+        flagOption("equality",
+                   "fit the grey-box structure to each flight alone and jointly, and test "
+                   "whether all flights share its parameters (Wald test on the covariances)"),
+        numberOption("confidence", "C", "confidence level of --equality (default 0.95)",
+                     confidenceLevels()),
         valueOption("window", "A:B|auto",
                     "identification window [s] for all flights, or one per flight comma separated "
                     "(default auto: 0.2 s before the last step to 0.2 s before the landing)"),

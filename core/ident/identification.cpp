@@ -55,6 +55,13 @@ double leastDamping(const std::vector<std::complex<double>>& poles)
     return zeta;
 }
 
+std::string number(double value, int digits = 3)
+{
+    return formatNumber(value, digits);
+}
+
+} // namespace
+
 GreyBoxRequest greyBoxRequest(const IdentificationRequest& r, std::vector<FlightData> flights)
 {
     GreyBoxRequest g;
@@ -69,13 +76,6 @@ GreyBoxRequest greyBoxRequest(const IdentificationRequest& r, std::vector<Flight
     g.mass = r.mass;
     return g;
 }
-
-std::string number(double value, int digits = 3)
-{
-    return formatNumber(value, digits);
-}
-
-} // namespace
 
 StructureSpec parseStructure(const std::string& text)
 {

@@ -95,6 +95,10 @@ struct IdentificationResult {
     std::vector<FitWarning> warnings; ///< of the joint fit (e.g. an estimate at a bound)
 };
 
+/// The grey-box fit of `flights` with the request's structure, delay bound and mass.
+GreyBoxRequest greyBoxRequest(const IdentificationRequest& request,
+                              std::vector<FlightData> flights);
+
 /// InputError for no flights, cross-validation with a transfer function or with one flight;
 /// Cancelled if `progress` returned false.
 IdentificationResult identify(const IdentificationRequest& request);

@@ -2,3 +2,4 @@
 ardrone_add_qtest(test_ident SOURCES test_ident.cpp)
 ardrone_add_qtest(test_fit_quality SOURCES test_fit_quality.cpp)
 ardrone_add_qtest(test_structure_search SOURCES test_structure_search.cpp)
+ardrone_add_qtest(test_parameter_equality SOURCES test_parameter_equality.cpp)
