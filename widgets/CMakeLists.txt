@@ -5,7 +5,8 @@ set(CMAKE_AUTORCC ON)
 set(ARDRONE_WIDGETS_SOURCES
   common/gain_colors.cpp common/gain_colors.h common/inline_message.cpp common/inline_message.h
   common/log_scale_slider.cpp common/log_scale_slider.h common/matrix_table.cpp
-  common/matrix_table.h common/message_colors.h common/parameter_form.cpp common/parameter_form.h
+  common/matrix_table.h common/message_colors.h common/number_text.cpp common/number_text.h
+  common/parameter_form.cpp common/parameter_form.h common/table_cells.cpp common/table_cells.h
   common/wheel_guard.cpp common/wheel_guard.h
   panels/block_diagram_widget.cpp panels/block_diagram_widget.h panels/experiment_jobs.cpp
   panels/experiment_jobs.h panels/experiments_panel.cpp panels/experiments_panel.h

@@ -124,18 +124,21 @@ LivePanel::LivePanel(QWidget* parent) : QWidget(parent)
     m_heightPlot = new widgets::PlotWidget;
     m_heightPlot->setObjectName(QStringLiteral("liveHeightPlot"));
     m_heightPlot->setTitle(tr("Height"));
+    m_heightPlot->setExportName(QStringLiteral("live-flight-height"));
     m_heightPlot->setAxisLabels({tr("Time t"), QStringLiteral("s")},
                                 {tr("Height h"), QStringLiteral("m")});
     m_heightPlot->addSeries(namedSeries(tr("h (navdata)")));
     m_heightPlot->addSeries(namedSeries(tr("h_ref"), Qt::DashLine));
     m_attitudePlot = new widgets::PlotWidget;
     m_attitudePlot->setTitle(tr("Attitude"));
+    m_attitudePlot->setExportName(QStringLiteral("live-flight-attitude"));
     m_attitudePlot->setAxisLabels({tr("Time t"), QStringLiteral("s")},
                                   {tr("Angle"), QStringLiteral("deg")});
     for (const QString& name : {tr("roll phi"), tr("pitch theta"), tr("yaw psi")})
         m_attitudePlot->addSeries(namedSeries(name));
     m_velocityPlot = new widgets::PlotWidget;
     m_velocityPlot->setTitle(tr("Velocities"));
+    m_velocityPlot->setExportName(QStringLiteral("live-flight-velocities"));
     m_velocityPlot->setAxisLabels({tr("Time t"), QStringLiteral("s")},
                                   {tr("Velocity"), QStringLiteral("m/s")});
     for (const QString& name : {tr("vx"), tr("vy"), tr("vz")})

@@ -13,6 +13,20 @@ namespace {
 /// Cells up to this many bytes (numbers, names) are kept on one line in the PDF.
 constexpr std::size_t kShortCellChars = 14;
 
+/// `html` with a break opportunity (a zero-width space) after each '_': a file name such as
+/// "height_step_2_4_0_25.mat" wraps only between its parts, never inside one.
+std::string breakableAtUnderscores(const std::string& html)
+{
+    std::string out;
+    out.reserve(html.size());
+    for (char c : html) {
+        out += c;
+        if (c == '_')
+            out += "&#8203;";
+    }
+    return out;
+}
+
 } // namespace
 
 std::string escapeHtml(const std::string& text)
@@ -105,7 +119,9 @@ std::string tableHtml(const ReportTable& table)
             const bool right = i > 0 && i < rightAligned.size() && rightAligned[i];
             out << "<td" << (right ? " align=\"right\"" : "")
                 << (shortCell ? " style=\"white-space:nowrap;\"" : "") << ">"
-                << (i == 0 ? "<b>" : "") << escapeHtml(row[i]) << (i == 0 ? "</b>" : "") << "</td>";
+                << (i == 0 ? "<b>" : "")
+                << (shortCell ? escapeHtml(row[i]) : breakableAtUnderscores(escapeHtml(row[i])))
+                << (i == 0 ? "</b>" : "") << "</td>";
         }
         out << "</tr>\n";
     }

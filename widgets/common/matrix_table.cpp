@@ -1,6 +1,7 @@
 #include "widgets/common/matrix_table.h"
 
 #include "core/common/format.h"
+#include "widgets/common/table_cells.h"
 
 #include <QAction>
 #include <QApplication>
@@ -34,7 +35,7 @@ MatrixTable::MatrixTable(QWidget* parent) : QTableWidget(parent)
     setEditTriggers(QAbstractItemView::NoEditTriggers);
     setSelectionMode(QAbstractItemView::ContiguousSelection);
     setAlternatingRowColors(true);
-    setWordWrap(false);
+    elideCellsWithToolTips(this); // the cells carry their own tooltips, which win
     horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     horizontalHeader()->setDefaultAlignment(Qt::AlignCenter);

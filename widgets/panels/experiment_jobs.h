@@ -17,6 +17,7 @@ struct ExperimentJob {
     double kp = 0.0; ///< (m/s)/m
     std::vector<sim::HoverStep> steps;
     std::shared_ptr<const LoadedFlight> flight; ///< the flight of this gain and steps, if loaded
+    bool table1 = false;                        ///< a Table 1 preset (else a custom row)
 };
 
 /// The plant behind the controller and the controller's derivative gain (scheme 2 only).

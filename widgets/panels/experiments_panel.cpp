@@ -11,9 +11,12 @@
 
 #include "widgets/common/gain_colors.h"
 #include "widgets/common/inline_message.h"
+#include "widgets/common/number_text.h"
+#include "widgets/common/table_cells.h"
 #include "widgets/common/wheel_guard.h"
 #include "widgets/panels/experiment_jobs.h"
 #include "widgets/panels/flight_files.h"
+#include "widgets/plot/export_dialog.h"
 #include "widgets/plot/plot_widget.h"
 
 #include <QCheckBox>
@@ -81,11 +84,21 @@ enum ComparisonColumn {
     CmpCount
 };
 
-QString number(double value, int decimals)
+/// "experiments-table1-kp0.5-2.4": the ticked Table 1 gains, then "-custom-kp1.5" for the
+/// custom rows and the plant when it is not the kit ("-scheme1").
+QString experimentsExportName(const std::vector<ExperimentJob>& jobs, const QString& plant)
 {
-    if (std::abs(value) < 0.5 * std::pow(10.0, -decimals))
-        value = 0.0; // no "-0.0000"
-    return std::isfinite(value) ? QString::number(value, 'f', decimals) : QStringLiteral("—");
+    QStringList table1, custom;
+    for (const ExperimentJob& job : jobs)
+        (job.table1 ? table1 : custom) << QString::number(job.kp);
+    QStringList parts = {QStringLiteral("experiments")};
+    if (!table1.isEmpty())
+        parts << QStringLiteral("table1-kp") + table1.join('-');
+    if (!custom.isEmpty())
+        parts << QStringLiteral("custom-kp") + custom.join('-');
+    if (plant != QLatin1String("kit"))
+        parts << plant;
+    return ExportDialog::fileNameFromParts(parts);
 }
 
 QTableWidgetItem* readOnly(const QString& text)
@@ -145,6 +158,7 @@ ExperimentsPanel::ExperimentsPanel(QWidget* parent) : QWidget(parent)
     m_comparison->verticalHeader()->setVisible(false);
     m_comparison->setEditTriggers(QAbstractItemView::NoEditTriggers);
     m_comparison->setAlternatingRowColors(true);
+    elideCellsWithToolTips(m_comparison);
     m_comparison->setToolTip(
         tr("Metrics of the last step of each experiment (5 % settling band, final value = mean of "
            "the last 2 s). Fit = 100 (1 − ‖y − ŷ‖ / ‖y − mean y‖) on the identification window "
@@ -202,6 +216,7 @@ QGroupBox* ExperimentsPanel::buildPresetBox(QWidget* parent)
     m_table1->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     m_table1->horizontalHeader()->setStretchLastSection(true);
     m_table1->setToolTip(tr("The handout's four step experiments: tick the rows to simulate"));
+    elideCellsWithToolTips(m_table1);
     for (int r = 0; r < int(rows.size()); ++r) {
         const experiment::Table1Row& row = rows[std::size_t(r)];
         auto* run = new QTableWidgetItem;
@@ -235,6 +250,7 @@ QGroupBox* ExperimentsPanel::buildCustomBox(QWidget* parent)
     m_custom->verticalHeader()->setVisible(false);
     m_custom->horizontalHeader()->setStretchLastSection(true);
     m_custom->setMinimumHeight(90);
+    elideCellsWithToolTips(m_custom);
     m_custom->setToolTip(tr("One experiment per row: the gain k_p and cumulative reference steps "
                             "\"5:1,15:0.25\" (at 5 s up 1 m, at 15 s up another 0.25 m)"));
     connect(m_custom, &QTableWidget::itemChanged, this, [this] {
@@ -578,6 +594,7 @@ void ExperimentsPanel::runAll()
     }
     m_filling = false;
     plotFlights();
+    m_plot->setExportName(experimentsExportName(jobs, m_plant->currentData().toString()));
     m_plot->resetView();
     showMessages(warnings, errors);
 }
@@ -593,6 +610,7 @@ std::vector<ExperimentJob> ExperimentsPanel::collectJobs(QStringList& errors)
         job.label = tr("Table 1 row %1").arg(r + 1);
         job.kp = rows[std::size_t(r)].kp;
         job.steps = experiment::table1Steps(rows[std::size_t(r)]);
+        job.table1 = true;
         jobs.push_back(job);
     }
     m_filling = true;
@@ -697,11 +715,11 @@ void ExperimentsPanel::addComparisonRow(const ExperimentJob& job, const QString&
     m_comparison->setItem(row, CmpExperiment, readOnly(job.label));
     m_comparison->setItem(row, CmpKp, readOnly(QString::number(job.kp)));
     m_comparison->setItem(row, CmpSource, readOnly(source));
-    m_comparison->setItem(row, CmpFit, readOnly(number(fit, 1)));
-    m_comparison->setItem(row, CmpRmse, readOnly(number(rmse, 4)));
-    m_comparison->setItem(row, CmpOvershoot, readOnly(number(metrics.overshootPercent, 1)));
-    m_comparison->setItem(row, CmpSettling, readOnly(number(metrics.settlingTime, 2)));
-    m_comparison->setItem(row, CmpSteadyState, readOnly(number(metrics.steadyStateError, 4)));
+    m_comparison->setItem(row, CmpFit, readOnly(percentText(fit)));
+    m_comparison->setItem(row, CmpRmse, readOnly(fixedText(rmse, 4)));
+    m_comparison->setItem(row, CmpOvershoot, readOnly(percentText(metrics.overshootPercent)));
+    m_comparison->setItem(row, CmpSettling, readOnly(fixedText(metrics.settlingTime, 2)));
+    m_comparison->setItem(row, CmpSteadyState, readOnly(fixedText(metrics.steadyStateError, 4)));
     m_comparison->setItem(row, CmpAgainst, readOnly(against));
 }
 

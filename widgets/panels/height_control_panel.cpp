@@ -3,8 +3,11 @@
 #include "core/common/error.h"
 #include "widgets/common/log_scale_slider.h"
 #include "widgets/common/message_colors.h"
+#include "widgets/common/number_text.h"
+#include "widgets/common/table_cells.h"
 #include "widgets/common/wheel_guard.h"
 #include "widgets/panels/block_diagram_widget.h"
+#include "widgets/plot/export_dialog.h"
 #include "widgets/plot/plot_widget.h"
 
 #include <QCheckBox>
@@ -289,6 +292,7 @@ QTableWidget* HeightControlPanel::buildStepTable(QWidget* parent)
                                             tr("Peak\nh [m]"), tr("Steady state\nh [m]")});
     m_stepTable->setVerticalHeaderLabels({schemeTitle(1), schemeTitle(2)});
     m_stepTable->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    elideCellsWithToolTips(m_stepTable);
     m_stepTable->setSelectionMode(QAbstractItemView::ContiguousSelection);
     m_stepTable->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
     m_stepTable->verticalHeader()->setSectionResizeMode(QHeaderView::Fixed);
@@ -581,6 +585,9 @@ void HeightControlPanel::showResponse()
     const bool first = scheme == 1;
     m_diagram->setScheme(scheme);
     m_diagram->setValues(r.config.kp, r.config.kd, r.config.mass);
+    m_stepPlot->setExportName(ExportDialog::fileNameFromParts(
+        {QStringLiteral("height-step-scheme%1").arg(scheme), "kp" + number(r.config.kp),
+         "kd" + number(r.config.kd), r.config.withOther ? QStringLiteral("both") : QString()}));
 
     const QString kpUnit = first ? QStringLiteral("1/s") : QStringLiteral("N/m");
     // Two stacked fractions: symbols, then numbers. The fraction bar is the numerator cell's
@@ -620,7 +627,7 @@ void HeightControlPanel::showResponse()
                                   "<td>= %1 rad/s</td></tr>")
                        .arg(number(r.zero));
     figures += QStringLiteral("<tr><td>Pole-pair overshoot</td><td>= %1 %</td></tr>")
-                   .arg(number(r.figures.polePairOvershootPercent));
+                   .arg(percentText(r.figures.polePairOvershootPercent));
     if (first)
         figures += QStringLiteral("<tr><td>Inner bandwidth k<sub>d</sub>/m</td>"
                                   "<td>= %1 rad/s</td></tr>")
@@ -642,7 +649,7 @@ void HeightControlPanel::showResponse()
     // Table: row 0 the chosen scheme, row 1 the overlay.
     const auto fillRow = [this](int row, const lti::StepInfo& info) {
         m_stepTable->item(row, RiseColumn)->setText(number(info.riseTime));
-        m_stepTable->item(row, OvershootColumn)->setText(number(info.overshootPercent));
+        m_stepTable->item(row, OvershootColumn)->setText(percentText(info.overshootPercent));
         m_stepTable->item(row, SettlingColumn)->setText(number(info.settlingTime));
         // A monotone response has no peak: its maximum is only the end of the window.
         const bool peaks = info.overshootPercent > 0.0;
@@ -745,7 +752,7 @@ void HeightControlPanel::drawMarks()
         const double above = std::max(info.peak, info.steadyState * (1.0 + height::kSettlingBand));
         m_stepPlot->addText({info.peakTime + kLabelGap * window, above + kLabelLift * top},
                             tr("overshoot %1 %, peak t_p = %2 s")
-                                .arg(number(info.overshootPercent), number(info.peakTime)),
+                                .arg(percentText(info.overshootPercent), number(info.peakTime)),
                             Qt::AlignLeft | Qt::AlignBottom);
     }
     const double yf = info.steadyState;

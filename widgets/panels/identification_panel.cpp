@@ -8,18 +8,22 @@
 
 #include "widgets/common/gain_colors.h"
 #include "widgets/common/inline_message.h"
+#include "widgets/common/table_cells.h"
 #include "widgets/common/wheel_guard.h"
 #include "widgets/panels/flight_files.h"
 #include "widgets/panels/identification_panel.h"
 #include "widgets/panels/identification_results.h"
 #include "widgets/panels/identification_runner.h"
+#include "widgets/plot/export_dialog.h"
 #include "widgets/plot/plot_widget.h"
+#include "widgets/plot/root_locus_plot.h"
 
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QDragEnterEvent>
 #include <QDropEvent>
+#include <QFileInfo>
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
@@ -30,6 +34,7 @@
 #include <QPushButton>
 #include <QScrollArea>
 #include <QSplitter>
+#include <QTableWidget>
 #include <QTimer>
 #include <QVBoxLayout>
 
@@ -94,7 +99,7 @@ IdentificationPanel::IdentificationPanel(QWidget* parent) : QWidget(parent)
 
     auto* splitter = new QSplitter(Qt::Vertical, this);
     m_windowPlot = new WindowPickPlot(splitter);
-    m_windowPlot->setTitle(tr("Flight and identification window (drag to pick)"));
+    m_windowPlot->setTitle(tr("Flight and identification window"), tr("drag to pick"));
     m_windowPlot->setAxisLabels({tr("Time t"), QStringLiteral("s")},
                                 {tr("Height h"), QStringLiteral("m")});
     m_windowPlot->setLegendAlignment(Qt::AlignBottom | Qt::AlignRight);
@@ -105,6 +110,8 @@ IdentificationPanel::IdentificationPanel(QWidget* parent) : QWidget(parent)
     m_resultTables = new IdentificationResultTables(splitter);
     splitter->addWidget(m_resultTables);
     m_resultPlots = new IdentificationResultPlots(splitter);
+    for (QTableWidget* table : {parameterTable(), flightTable(), crossValidationTable()})
+        elideCellsWithToolTips(table);
     splitter->addWidget(m_resultPlots);
     splitter->setStretchFactor(0, 3);
     splitter->setStretchFactor(1, 2);
@@ -438,6 +445,9 @@ void IdentificationPanel::redrawWindowPlot()
     m_windowPlot->clearSeries();
     m_windowPlot->clearOverlays();
     const auto flight = FlightLibrary::instance().find(m_windowFlight->currentData().toString());
+    m_windowPlot->setExportName(ExportDialog::fileNameFromParts(
+        {QStringLiteral("identification-flight-window"),
+         flight ? QFileInfo(flight->name).completeBaseName() : QString()}));
     if (!flight) {
         m_windowPlot->replot();
         return;
@@ -641,6 +651,9 @@ void IdentificationPanel::finishRun()
 void IdentificationPanel::showResults()
 {
     const IdentificationRun& run = *m_runner->finishedRun();
+    poleZeroPlot()->setExportName(ExportDialog::fileNameFromParts(
+        {QStringLiteral("identification-poles"),
+         QString::fromStdString(ident::structureName(run.result->structure))}));
     m_resultTables->showRun(run);
     const QString locusError = m_resultPlots->showResult(*run.result);
     if (!locusError.isEmpty())
@@ -660,6 +673,11 @@ void IdentificationPanel::showResiduals()
         return;
     m_resultPlots->showResiduals(flights[std::size_t(index)].residualAnalysis,
                                  flights[std::size_t(index)].kp);
+    const QString kp = QStringLiteral("kp%1").arg(flights[std::size_t(index)].kp);
+    autocorrelationPlot()->setExportName(
+        ExportDialog::fileNameFromParts({QStringLiteral("residual-autocorrelation"), kp}));
+    crossCorrelationPlot()->setExportName(
+        ExportDialog::fileNameFromParts({QStringLiteral("residual-input-correlation"), kp}));
     const int shown = m_windowFlight->findData(run->paths[std::size_t(index)]);
     if (shown >= 0 && shown != m_windowFlight->currentIndex())
         m_windowFlight->setCurrentIndex(shown);

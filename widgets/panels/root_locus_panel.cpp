@@ -6,9 +6,11 @@
 #include "widgets/common/gain_colors.h"
 #include "widgets/common/log_scale_slider.h"
 #include "widgets/common/message_colors.h"
+#include "widgets/common/number_text.h"
 #include "widgets/common/wheel_guard.h"
 #include "widgets/panels/locus_curves.h"
 #include "widgets/panels/pole_zero_map_box.h"
+#include "widgets/plot/export_dialog.h"
 #include "widgets/plot/plot_widget.h"
 #include "widgets/plot/root_locus_plot.h"
 
@@ -575,6 +577,14 @@ void RootLocusPanel::updateGain()
     if (m_locus.branches.empty())
         return;
     const height::HeightLoopConfig c = config();
+    const QString shown =
+        ExportDialog::fileNameFromParts({m_loop->currentData().toString(),
+                                         exactDelay()    ? QStringLiteral("exact")
+                                         : c.delay > 0.0 ? QStringLiteral("pade%1").arg(c.padeOrder)
+                                                         : QString(),
+                                         QStringLiteral("kp%1").arg(c.kp, 0, 'g', 4)});
+    m_locusPlot->setExportName(QStringLiteral("root-locus-") + shown);
+    m_stepPlot->setExportName(QStringLiteral("root-locus-step-") + shown);
     try {
         const bool exact = exactDelay();
         const std::vector<std::complex<double>> poles =
@@ -610,7 +620,7 @@ void RootLocusPanel::updateGain()
             height::closedLoopStep(stepConfig, duration, duration / kStepSamples);
         const lti::StepInfo info = lti::stepInfo(response.time, response.output);
         text += tr("\nStep: overshoot %1 %, rise time %2 s,\n   settling time (2 %) %3 s")
-                    .arg(info.overshootPercent, 0, 'g', 3)
+                    .arg(percentText(info.overshootPercent))
                     .arg(info.riseTime, 0, 'g', 3)
                     .arg(info.settlingTime, 0, 'g', 3);
         setReadout(text, false);

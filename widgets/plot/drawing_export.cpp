@@ -145,7 +145,7 @@ void addDrawingExport(QWidget* widget, const QString& title)
     auto* action = new QAction(QObject::tr("Export figure…"), widget);
     action->setToolTip(QObject::tr("Save this drawing as PNG, PDF or SVG at a chosen size"));
     QObject::connect(action, &QAction::triggered, widget, [widget, title] {
-        ExportDialog dialog(title, widget->size(), widget);
+        ExportDialog dialog(ExportDialog::suggestedBaseName(title), widget->size(), widget);
         if (dialog.exec() != QDialog::Accepted)
             return;
         QString error;

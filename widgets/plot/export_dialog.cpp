@@ -1,6 +1,5 @@
 #include "widgets/plot/export_dialog.h"
 
-#include <QCheckBox>
 #include <QComboBox>
 #include <QDialogButtonBox>
 #include <QDir>
@@ -9,11 +8,14 @@
 #include <QFileInfo>
 #include <QFormLayout>
 #include <QHBoxLayout>
+#include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
 #include <QRegularExpression>
+#include <QSettings>
 #include <QSignalBlocker>
 #include <QSpinBox>
+#include <QVBoxLayout>
 
 namespace ardrone::widgets {
 
@@ -24,27 +26,49 @@ constexpr double kMaxPngScale = 8.0;
 /// Common figure size for a report column [px].
 constexpr int kDefaultWidthPx = 800;
 constexpr int kDefaultHeightPx = 500;
+/// The file name field shows this many characters of a path.
+constexpr int kPathFieldChars = 64;
 
-const char* const kSuffixes[] = {"png", "pdf", "svg"};
+/// The formats in the order of the format box (CSV last, where offered).
+enum FormatIndex { PngIndex, PdfIndex, SvgIndex, CsvIndex };
+const char* const kSuffixes[] = {"png", "pdf", "svg", "csv"};
 /// Words of the figure title kept in the suggested file name.
 constexpr int kMaxFileNameWords = 6;
+
+/// Remembered between exports (QSettings).
+const char* const kFolderKey = "export/folder";
+const char* const kLightBackgroundKey = "export/lightBackground";
+
+QString rememberedFolder()
+{
+    const QString folder = QSettings().value(kFolderKey).toString();
+    return !folder.isEmpty() && QFileInfo(folder).isDir() ? folder : QDir::currentPath();
+}
 } // namespace
 
-ExportDialog::ExportDialog(const QString& figureTitle, QSize currentSize, QWidget* parent)
+ExportDialog::ExportDialog(const QString& baseName, QSize currentSize, QWidget* parent)
     : QDialog(parent)
 {
     setWindowTitle(tr("Export figure"));
-    auto* form = new QFormLayout(this);
+    auto* layout = new QVBoxLayout(this);
 
+    // The name on its own line across the dialog: a long folder does not hide it.
     m_path = new QLineEdit(
-        QDir::current().filePath(suggestedBaseName(figureTitle) + QStringLiteral(".png")), this);
+        QDir(rememberedFolder()).filePath(baseName + '.' + QLatin1String(kSuffixes[PngIndex])),
+        this);
+    m_path->setObjectName(QStringLiteral("exportPath"));
     m_path->setToolTip(tr("File to write; the suffix (.png, .pdf, .svg) sets the format"));
+    m_path->setMinimumWidth(m_path->fontMetrics().averageCharWidth() * kPathFieldChars);
+    auto* pathLabel = new QLabel(tr("&File:"), this);
+    pathLabel->setBuddy(m_path);
     auto* browseButton = new QPushButton(tr("Browse…"), this);
     auto* pathRow = new QHBoxLayout;
     pathRow->addWidget(m_path, 1);
     pathRow->addWidget(browseButton);
-    form->addRow(tr("File:"), pathRow);
+    layout->addWidget(pathLabel);
+    layout->addLayout(pathRow);
 
+    auto* form = new QFormLayout;
     m_format = new QComboBox(this);
     m_format->addItem(tr("PNG (raster)"));
     m_format->addItem(tr("PDF (vector)"));
@@ -63,8 +87,6 @@ ExportDialog::ExportDialog(const QString& figureTitle, QSize currentSize, QWidge
     m_height->setSuffix(tr(" px"));
     m_height->setValue(currentSize.height() > kMinExportSizePx ? currentSize.height()
                                                                : kDefaultHeightPx);
-    m_width->setToolTip(tr("Figure width [px] (PDF: points at 96 dpi)"));
-    m_height->setToolTip(tr("Figure height [px] (PDF: points at 96 dpi)"));
     form->addRow(tr("Width:"), m_width);
     form->addRow(tr("Height:"), m_height);
 
@@ -72,26 +94,40 @@ ExportDialog::ExportDialog(const QString& figureTitle, QSize currentSize, QWidge
     m_scale->setRange(1.0, kMaxPngScale);
     m_scale->setSingleStep(0.5);
     m_scale->setValue(2.0);
-    m_scale->setToolTip(tr("PNG only: pixels per screen pixel (2 gives a sharp print)"));
     form->addRow(tr("PNG scale:"), m_scale);
 
-    m_light = new QCheckBox(tr("White background (for reports)"), this);
-    m_light->setChecked(true);
-    m_light->setToolTip(tr("Draw the figure with the light theme's colours whatever the screen "
-                           "theme"));
-    form->addRow(QString(), m_light);
+    m_background = new QComboBox(this);
+    m_background->setObjectName(QStringLiteral("exportBackground"));
+    m_background->addItem(tr("Light (for print)"), true);
+    m_background->addItem(tr("Current theme"), false);
+    m_background->setCurrentIndex(QSettings().value(kLightBackgroundKey, true).toBool() ? 0 : 1);
+    form->addRow(tr("Background:"), m_background);
+    layout->addLayout(form);
 
     auto* buttons = new QDialogButtonBox(QDialogButtonBox::Save | QDialogButtonBox::Cancel, this);
     m_okButton = buttons->button(QDialogButtonBox::Save);
-    form->addRow(buttons);
+    layout->addWidget(buttons);
 
-    connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
+    connect(buttons, &QDialogButtonBox::accepted, this, &ExportDialog::accept);
     connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
     connect(browseButton, &QPushButton::clicked, this, &ExportDialog::browse);
     connect(m_format, qOverload<int>(&QComboBox::currentIndexChanged), this,
             &ExportDialog::formatChanged);
     connect(m_path, &QLineEdit::textChanged, this, &ExportDialog::updateOkButton);
     connect(m_path, &QLineEdit::textEdited, this, &ExportDialog::pathEdited);
+    updateControls();
+}
+
+void ExportDialog::offerCsv(bool chosen)
+{
+    if (m_format->count() <= CsvIndex) {
+        m_format->addItem(tr("CSV (plotted data)"));
+        setWindowTitle(tr("Export figure or data"));
+        m_path->setToolTip(tr("File to write; the suffix (.png, .pdf, .svg, .csv) sets the "
+                              "format"));
+    }
+    if (chosen)
+        m_format->setCurrentIndex(CsvIndex);
 }
 
 QString ExportDialog::suggestedBaseName(const QString& figureTitle)
@@ -103,30 +139,55 @@ QString ExportDialog::suggestedBaseName(const QString& figureTitle)
     return words.isEmpty() ? QStringLiteral("figure") : words.join('-');
 }
 
+QString ExportDialog::fileNameFromParts(const QStringList& parts)
+{
+    static const QRegularExpression unsafe(QStringLiteral("[^a-z0-9._]+"));
+    QStringList kept;
+    for (const QString& part : parts) {
+        QString safe = part.toLower().replace(unsafe, QStringLiteral("-"));
+        while (safe.startsWith('-'))
+            safe.remove(0, 1);
+        while (safe.endsWith('-'))
+            safe.chop(1);
+        if (!safe.isEmpty())
+            kept << safe;
+    }
+    return kept.isEmpty() ? QStringLiteral("figure") : kept.join('-');
+}
+
+int ExportDialog::formatOfPath(const QString& path) const
+{
+    const QString suffix = QFileInfo(path.trimmed()).suffix().toLower();
+    for (int i = 0; i < m_format->count(); ++i)
+        if (suffix == QLatin1String(kSuffixes[i]))
+            return i;
+    return -1;
+}
+
 void ExportDialog::pathEdited()
 {
-    const QString suffix = QFileInfo(m_path->text().trimmed()).suffix().toLower();
-    for (int i = 0; i < 3; ++i) {
-        if (suffix == QLatin1String(kSuffixes[i]) && m_format->currentIndex() != i) {
-            const QSignalBlocker blocker(m_format); // keep the typed path as it is
-            m_format->setCurrentIndex(i);
-            m_scale->setEnabled(i == 0);
-        }
+    const int index = formatOfPath(m_path->text());
+    if (index >= 0 && index != m_format->currentIndex()) {
+        const QSignalBlocker blocker(m_format); // keep the typed path as it is
+        m_format->setCurrentIndex(index);
+        updateControls();
     }
 }
 
 void ExportDialog::browse()
 {
+    QStringList filters = {tr("PNG image (*.png)"), tr("PDF document (*.pdf)"),
+                           tr("SVG drawing (*.svg)"), tr("CSV data (*.csv)")};
+    filters = filters.mid(0, m_format->count());
+    QString selected = filters.value(m_format->currentIndex());
     const QString path = QFileDialog::getSaveFileName(
-        this, tr("Export figure"), m_path->text(),
-        tr("PNG image (*.png);;PDF document (*.pdf);;SVG drawing (*.svg)"));
+        this, windowTitle(), m_path->text(), filters.join(QStringLiteral(";;")), &selected);
     if (path.isEmpty())
         return;
     m_path->setText(path);
-    const QString suffix = QFileInfo(path).suffix().toLower();
-    for (int i = 0; i < 3; ++i)
-        if (suffix == QLatin1String(kSuffixes[i]))
-            m_format->setCurrentIndex(i);
+    const int index = formatOfPath(path);
+    if (index >= 0)
+        m_format->setCurrentIndex(index);
 }
 
 void ExportDialog::formatChanged()
@@ -135,12 +196,43 @@ void ExportDialog::formatChanged()
     QFileInfo info(m_path->text());
     m_path->setText(
         info.dir().filePath(info.completeBaseName() + '.' + QLatin1String(kSuffixes[index])));
-    m_scale->setEnabled(index == 0);
+    updateControls();
+}
+
+void ExportDialog::updateControls()
+{
+    const int index = m_format->currentIndex();
+    const bool picture = index != CsvIndex;
+    const QString dataOnly = tr("CSV holds the plotted numbers only: size, scale and background "
+                                "are for pictures");
+    m_width->setEnabled(picture);
+    m_height->setEnabled(picture);
+    m_background->setEnabled(picture);
+    m_scale->setEnabled(index == PngIndex);
+    m_width->setToolTip(picture ? tr("Figure width [px] (PDF: points at 96 dpi)") : dataOnly);
+    m_height->setToolTip(picture ? tr("Figure height [px] (PDF: points at 96 dpi)") : dataOnly);
+    m_background->setToolTip(picture ? tr("Light: the light theme's colours on white whatever "
+                                          "the screen shows (for print and reports); current "
+                                          "theme: as on screen")
+                                     : dataOnly);
+    m_scale->setToolTip(!picture            ? dataOnly
+                        : index == PngIndex ? tr("Pixels per screen pixel (2 gives a sharp print)")
+                                            : tr("PNG only: PDF and SVG are vector drawings, sharp "
+                                                 "at any size"));
 }
 
 void ExportDialog::updateOkButton()
 {
     m_okButton->setEnabled(!m_path->text().trimmed().isEmpty());
+}
+
+void ExportDialog::accept()
+{
+    QSettings settings;
+    settings.setValue(kFolderKey, QFileInfo(filePath()).absolutePath());
+    if (!csvChosen())
+        settings.setValue(kLightBackgroundKey, m_background->currentData().toBool());
+    QDialog::accept();
 }
 
 QString ExportDialog::filePath() const
@@ -152,13 +244,18 @@ QString ExportDialog::filePath() const
     return path;
 }
 
+bool ExportDialog::csvChosen() const
+{
+    return m_format->currentIndex() == CsvIndex;
+}
+
 ExportOptions ExportDialog::options() const
 {
     ExportOptions options;
     options.width = m_width->value();
     options.height = m_height->value();
-    options.scale = m_format->currentIndex() == 0 ? m_scale->value() : 1.0;
-    options.lightTheme = m_light->isChecked();
+    options.scale = m_format->currentIndex() == PngIndex ? m_scale->value() : 1.0;
+    options.lightTheme = m_background->currentData().toBool();
     return options;
 }
 

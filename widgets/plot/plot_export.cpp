@@ -9,7 +9,6 @@
 
 #include <QApplication>
 #include <QClipboard>
-#include <QFileDialog>
 #include <QFileInfo>
 #include <QMessageBox>
 #include <QSaveFile>
@@ -42,6 +41,7 @@ bool PlotWidget::exportImage(const QString& path, ExportFormat format, const Exp
     const bool switchTheme = options.lightTheme && m_theme.isDark;
     if (switchTheme)
         applyTheme(PlotTheme::light());
+    m_titleFit = TitleFit::Wrap; // the title alone (no window hint), all of it
     fitTitle(options.width);
     bool ok = false;
     switch (format) {
@@ -68,6 +68,7 @@ bool PlotWidget::exportImage(const QString& path, ExportFormat format, const Exp
     }
     if (switchTheme)
         applyTheme(screenTheme);
+    m_titleFit = TitleFit::Elide;
     fitTitle(m_plot->width());
     // The export laid the plot out (legend, ticks) at its own size: back to the screen's.
     m_plot->replot(QCustomPlot::rpQueuedReplot);
@@ -124,24 +125,27 @@ bool PlotWidget::exportCsv(const QString& path, QString* error) const
 
 void PlotWidget::exportImageInteractive()
 {
-    ExportDialog dialog(m_title, size(), this);
-    if (dialog.exec() != QDialog::Accepted)
-        return;
-    QString error;
-    if (!exportImage(dialog.filePath(), dialog.options(), &error))
-        QMessageBox::warning(this, tr("Export figure"), error);
+    exportInteractive(false);
 }
 
 void PlotWidget::exportCsvInteractive()
 {
-    const QString suggested = ExportDialog::suggestedBaseName(m_title) + QStringLiteral(".csv");
-    const QString path = QFileDialog::getSaveFileName(this, tr("Export data as CSV"), suggested,
-                                                      tr("CSV files (*.csv)"));
-    if (path.isEmpty())
+    exportInteractive(true);
+}
+
+void PlotWidget::exportInteractive(bool csv)
+{
+    ExportDialog dialog(exportName(), size(), this);
+    dialog.offerCsv(csv);
+    if (dialog.exec() != QDialog::Accepted)
         return;
     QString error;
-    if (!exportCsv(path, &error))
-        QMessageBox::warning(this, tr("Export data"), error);
+    if (dialog.csvChosen()) {
+        if (!exportCsv(dialog.filePath(), &error))
+            QMessageBox::warning(this, tr("Export data"), error);
+    } else if (!exportImage(dialog.filePath(), dialog.options(), &error)) {
+        QMessageBox::warning(this, tr("Export figure"), error);
+    }
 }
 
 void PlotWidget::copyImageToClipboard()

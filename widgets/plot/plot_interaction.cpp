@@ -6,11 +6,13 @@
 #include "widgets/plot/plot_widget_private.h"
 
 #include <QAction>
+#include <QHelpEvent>
 #include <QLabel>
 #include <QMenu>
 #include <QMouseEvent>
 #include <QResizeEvent>
 #include <QTimer>
+#include <QToolTip>
 #include <QWheelEvent>
 
 #include <qcustomplot.h>
@@ -134,6 +136,8 @@ void PlotWidget::setViewRanges(const QCPRange& x, const QCPRange& y)
 
 bool PlotWidget::eventFilter(QObject* watched, QEvent* event)
 {
+    if (watched == m_toolBar && event->type() == QEvent::Resize)
+        fitToolButtons();
     if (watched != m_plot)
         return QWidget::eventFilter(watched, event);
     switch (event->type()) {
@@ -212,6 +216,19 @@ bool PlotWidget::eventFilter(QObject* watched, QEvent* event)
     case QEvent::Leave:
         m_cursorLabel->clear();
         break;
+    case QEvent::ToolTip: {
+        // Over an elided title: the whole title.
+        auto* help = static_cast<QHelpEvent*>(event);
+        const auto* title = m_plot->plotLayout()->rowCount() > 1
+                                ? qobject_cast<QCPTextElement*>(m_plot->plotLayout()->element(0, 0))
+                                : nullptr;
+        if (title && !titleToolTip().isEmpty() && title->outerRect().contains(help->pos())) {
+            QToolTip::showText(help->globalPos(), titleToolTip(), m_plot, title->outerRect());
+            return true;
+        }
+        QToolTip::hideText();
+        break;
+    }
     case QEvent::Resize:
         fitTitle(static_cast<QResizeEvent*>(event)->size().width());
         // One scale on both axes in the new shape: the automatic view framed again (all of it

@@ -1,11 +1,15 @@
 #include "widgets/plot/plot_widget.h"
 
+#include "widgets/plot/export_dialog.h"
 #include "widgets/plot/plot_widget_private.h"
 
 #include <QAction>
 #include <QFontMetrics>
 #include <QLabel>
+#include <QMenu>
+#include <QStyle>
 #include <QToolBar>
+#include <QToolButton>
 #include <QVBoxLayout>
 
 #include <qcustomplot.h>
@@ -55,48 +59,7 @@ PlotWidget::PlotWidget(QWidget* parent) : QWidget(parent), m_plot(new QCustomPlo
     layout->setContentsMargins(0, 0, 0, 0);
     layout->setSpacing(0);
 
-    m_toolBar = new QToolBar(this);
-    m_toolBar->setIconSize(QSize(16, 16));
-    m_toolBar->setToolButtonStyle(Qt::ToolButtonTextOnly);
-    m_toolBar->setStyleSheet(QStringLiteral("QToolBar { border: 0px; }"));
-
-    m_resetAction = new QAction(tr("Reset view"), this);
-    m_resetAction->setToolTip(tr("Show all the data again (R, Ctrl+0 or double click)"));
-    m_resetAction->setShortcuts({QKeySequence(Qt::Key_R), QKeySequence(Qt::CTRL | Qt::Key_0)});
-    m_resetAction->setShortcutContext(Qt::WidgetWithChildrenShortcut);
-    connect(m_resetAction, &QAction::triggered, this, &PlotWidget::resetView);
-
-    m_legendAction = new QAction(tr("Legend"), this);
-    m_legendAction->setCheckable(true);
-    m_legendAction->setChecked(true);
-    m_legendAction->setToolTip(tr("Show or hide the legend"));
-    connect(m_legendAction, &QAction::toggled, this, &PlotWidget::setLegendVisible);
-
-    m_exportAction = new QAction(tr("Export…"), this);
-    m_exportAction->setToolTip(tr("Save the figure as PNG, PDF or SVG at a chosen size"));
-    connect(m_exportAction, &QAction::triggered, this, &PlotWidget::exportImageInteractive);
-
-    m_csvAction = new QAction(tr("CSV…"), this);
-    m_csvAction->setToolTip(
-        tr("Save the plotted data as CSV (two columns per series, with units)"));
-    connect(m_csvAction, &QAction::triggered, this, &PlotWidget::exportCsvInteractive);
-
-    m_copyAction = new QAction(tr("Copy image"), this);
-    m_copyAction->setToolTip(tr("Copy the figure to the clipboard"));
-    connect(m_copyAction, &QAction::triggered, this, &PlotWidget::copyImageToClipboard);
-
-    m_toolBar->addAction(m_resetAction);
-    m_toolBar->addAction(m_legendAction);
-    m_toolBar->addAction(m_exportAction);
-    m_toolBar->addAction(m_csvAction);
-    auto* spacer = new QWidget(m_toolBar);
-    spacer->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Preferred);
-    m_toolBar->addWidget(spacer);
-    m_cursorLabel = new QLabel(m_toolBar);
-    m_cursorLabel->setToolTip(tr("Plot coordinates under the mouse"));
-    m_toolBar->addWidget(m_cursorLabel);
-    addAction(m_resetAction);
-
+    buildToolBar();
     layout->addWidget(m_toolBar);
     layout->addWidget(m_plot, 1);
     m_plot->setMinimumSize(kMinimumPlotWidth, kMinimumPlotHeight);
@@ -132,9 +95,101 @@ PlotWidget::PlotWidget(QWidget* parent) : QWidget(parent), m_plot(new QCustomPlo
 
 PlotWidget::~PlotWidget() = default;
 
-void PlotWidget::setTitle(const QString& title)
+void PlotWidget::buildToolBar()
+{
+    m_toolBar = new QToolBar(this);
+    m_toolBar->setMovable(false);
+    m_toolBar->setIconSize(QSize(16, 16));
+    m_toolBar->setToolButtonStyle(Qt::ToolButtonTextOnly);
+    m_toolBar->setStyleSheet(QStringLiteral("QToolBar { border: 0px; }"));
+
+    m_resetAction = new QAction(tr("Reset view"), this);
+    m_resetAction->setToolTip(tr("Show all the data again (R, Ctrl+0 or double click)"));
+    m_resetAction->setShortcuts({QKeySequence(Qt::Key_R), QKeySequence(Qt::CTRL | Qt::Key_0)});
+    m_resetAction->setShortcutContext(Qt::WidgetWithChildrenShortcut);
+    connect(m_resetAction, &QAction::triggered, this, &PlotWidget::resetView);
+
+    m_legendAction = new QAction(tr("Legend"), this);
+    m_legendAction->setCheckable(true);
+    m_legendAction->setChecked(true);
+    m_legendAction->setToolTip(tr("Show or hide the legend"));
+    connect(m_legendAction, &QAction::toggled, this, &PlotWidget::setLegendVisible);
+
+    m_exportAction = new QAction(tr("Export…"), this);
+    m_exportAction->setToolTip(tr("Save the figure as PNG, PDF or SVG at a chosen size"));
+    connect(m_exportAction, &QAction::triggered, this, &PlotWidget::exportImageInteractive);
+
+    m_csvAction = new QAction(tr("CSV…"), this);
+    m_csvAction->setToolTip(
+        tr("Save the plotted data as CSV (two columns per series, with units)"));
+    connect(m_csvAction, &QAction::triggered, this, &PlotWidget::exportCsvInteractive);
+
+    m_copyAction = new QAction(tr("Copy image"), this);
+    m_copyAction->setToolTip(tr("Copy the figure to the clipboard"));
+    connect(m_copyAction, &QAction::triggered, this, &PlotWidget::copyImageToClipboard);
+
+    // Buttons as widgets, so that a narrow plot hides them (and shows "⋯") rather than the tool
+    // bar clipping them behind its "»".
+    for (QAction* action : {m_resetAction, m_legendAction, m_exportAction, m_csvAction}) {
+        auto* button = new QToolButton(m_toolBar);
+        button->setDefaultAction(action);
+        button->setAutoRaise(true);
+        button->setToolButtonStyle(Qt::ToolButtonTextOnly);
+        m_toolButtonActions << m_toolBar->addWidget(button);
+    }
+    m_toolsMenuButton = new QToolButton(m_toolBar);
+    m_toolsMenuButton->setText(QStringLiteral("⋯"));
+    m_toolsMenuButton->setToolTip(tr("Plot tools: reset view, legend, export figure or data"));
+    m_toolsMenuButton->setAutoRaise(true);
+    m_toolsMenuButton->setPopupMode(QToolButton::InstantPopup);
+    m_toolsMenuButton->setStyleSheet(
+        QStringLiteral("QToolButton::menu-indicator { image: none; width: 0px; }"));
+    auto* toolsMenu = new QMenu(m_toolsMenuButton);
+    toolsMenu->addActions({m_resetAction, m_legendAction});
+    toolsMenu->addSeparator();
+    toolsMenu->addActions({m_exportAction, m_csvAction, m_copyAction});
+    m_toolsMenuButton->setMenu(toolsMenu);
+    m_toolsMenuAction = m_toolBar->addWidget(m_toolsMenuButton);
+    m_toolsMenuAction->setVisible(false);
+
+    // The readout takes the rest of the bar and is cut, never pushing the buttons out.
+    m_cursorLabel = new QLabel(m_toolBar);
+    m_cursorLabel->setToolTip(tr("Plot coordinates under the mouse"));
+    m_cursorLabel->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
+    m_cursorLabel->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Preferred);
+    m_cursorLabel->setMinimumWidth(1);
+    m_toolBar->addWidget(m_cursorLabel);
+    m_toolBar->installEventFilter(this);
+    addAction(m_resetAction);
+}
+
+void PlotWidget::fitToolButtons()
+{
+    const QStyle* style = m_toolBar->style();
+    const int frame = style->pixelMetric(QStyle::PM_ToolBarFrameWidth, nullptr, m_toolBar);
+    const int margin = style->pixelMetric(QStyle::PM_ToolBarItemMargin, nullptr, m_toolBar);
+    const int spacing = style->pixelMetric(QStyle::PM_ToolBarItemSpacing, nullptr, m_toolBar);
+    // Room for the buttons, their spacing and the bar's frame, plus the readout's least width.
+    int needed = 2 * (frame + margin) + m_cursorLabel->minimumWidth();
+    for (QAction* action : std::as_const(m_toolButtonActions))
+        needed += m_toolBar->widgetForAction(action)->sizeHint().width() + spacing;
+    const bool fold = needed > m_toolBar->width();
+    if (fold == toolsFolded())
+        return;
+    for (QAction* action : std::as_const(m_toolButtonActions))
+        action->setVisible(!fold);
+    m_toolsMenuAction->setVisible(fold);
+}
+
+bool PlotWidget::toolsFolded() const
+{
+    return m_toolsMenuAction->isVisible();
+}
+
+void PlotWidget::setTitle(const QString& title, const QString& windowHint)
 {
     m_title = title;
+    m_titleHint = title.isEmpty() ? QString() : windowHint;
     QCPTextElement* element = nullptr;
     if (m_plot->plotLayout()->rowCount() > 1)
         element = qobject_cast<QCPTextElement*>(m_plot->plotLayout()->element(0, 0));
@@ -143,9 +198,7 @@ void PlotWidget::setTitle(const QString& title)
             m_plot->plotLayout()->remove(element);
             m_plot->plotLayout()->simplify();
         }
-    } else if (element) {
-        element->setText(title);
-    } else {
+    } else if (!element) {
         m_plot->plotLayout()->insertRow(0);
         element = new QCPTextElement(m_plot, title,
                                      QFont(font().family(), font().pointSize() + 1, QFont::Bold));
@@ -157,30 +210,67 @@ void PlotWidget::setTitle(const QString& title)
     m_plot->replot(QCustomPlot::rpQueuedReplot);
 }
 
+QString PlotWidget::windowTitleText() const
+{
+    return m_titleHint.isEmpty() ? m_title : tr("%1 (%2)").arg(m_title, m_titleHint);
+}
+
+QString PlotWidget::shownTitle() const
+{
+    if (m_plot->plotLayout()->rowCount() < 2)
+        return {};
+    const auto* element = qobject_cast<QCPTextElement*>(m_plot->plotLayout()->element(0, 0));
+    return element ? element->text() : QString();
+}
+
+QString PlotWidget::titleToolTip() const
+{
+    return m_titleElided ? windowTitleText() : QString();
+}
+
+void PlotWidget::setExportName(const QString& baseName)
+{
+    m_exportName = baseName;
+}
+
+QString PlotWidget::exportName() const
+{
+    return m_exportName.isEmpty() ? ExportDialog::suggestedBaseName(m_title) : m_exportName;
+}
+
 void PlotWidget::fitTitle(int width)
 {
+    m_titleElided = false;
     if (m_title.isEmpty() || m_plot->plotLayout()->rowCount() < 2)
         return;
     auto* element = qobject_cast<QCPTextElement*>(m_plot->plotLayout()->element(0, 0));
     if (!element)
         return;
-    // A title wider than the figure is broken into lines at spaces (QCustomPlot clips it).
     const QFontMetrics metrics(element->font());
     const int available = width - 2 * metrics.averageCharWidth();
-    QStringList lines;
-    QString line;
-    for (const QString& word : m_title.split(' ', Qt::SkipEmptyParts)) {
-        const QString longer = line.isEmpty() ? word : line + ' ' + word;
-        if (!line.isEmpty() && metrics.horizontalAdvance(longer) > available) {
-            lines << line;
-            line = word;
-        } else {
-            line = longer;
+    QString text;
+    if (m_titleFit == TitleFit::Elide) {
+        // One line in the window: elided, the full title in the tooltip (eventFilter).
+        const QString full = windowTitleText();
+        text = metrics.elidedText(full, Qt::ElideRight, available);
+        m_titleElided = text != full;
+    } else {
+        // An exported figure has no tooltip: its title broken into lines at spaces.
+        QStringList lines;
+        QString line;
+        for (const QString& word : m_title.split(' ', Qt::SkipEmptyParts)) {
+            const QString longer = line.isEmpty() ? word : line + ' ' + word;
+            if (!line.isEmpty() && metrics.horizontalAdvance(longer) > available) {
+                lines << line;
+                line = word;
+            } else {
+                line = longer;
+            }
         }
+        if (!line.isEmpty())
+            lines << line;
+        text = lines.join('\n');
     }
-    if (!line.isEmpty())
-        lines << line;
-    const QString text = lines.join('\n');
     if (element->text() != text) {
         element->setText(text);
         ++m_layoutRevision;

@@ -21,6 +21,7 @@ class QCPAbstractPlottable;
 class QCPLayerable;
 class QLabel;
 class QToolBar;
+class QToolButton;
 class QMenu;
 
 namespace ardrone::widgets {
@@ -34,8 +35,20 @@ public:
     explicit PlotWidget(QWidget* parent = nullptr);
     ~PlotWidget() override;
 
-    void setTitle(const QString& title);
+    /// The figure's title; `windowHint` (how to use the plot: "drag to pick") is shown after it
+    /// in brackets in the window only, never in an exported figure or a list of figures.
+    void setTitle(const QString& title, const QString& windowHint = {});
     QString title() const { return m_title; }
+    QString titleHint() const { return m_titleHint; }
+    /// The title as drawn in the window: with its hint, elided with "…" where it does not fit.
+    QString shownTitle() const;
+    /// The full title (with its hint) while the window shows it elided, else empty.
+    QString titleToolTip() const;
+    /// The file name (without suffix) the export dialog suggests, from what the plot shows
+    /// ("experiments-table1-kp2.4"); the panel sets it again when the content changes. Empty:
+    /// one made from the title (ExportDialog::suggestedBaseName).
+    void setExportName(const QString& baseName);
+    QString exportName() const;
     void setAxisLabels(const AxisLabel& x, const AxisLabel& y);
     const AxisLabel& xLabel() const { return m_xLabel; }
     const AxisLabel& yLabel() const { return m_yLabel; }
@@ -109,6 +122,10 @@ public:
     QPointF pixelToCoord(QPointF pixel) const;
     QCustomPlot* customPlot() const { return m_plot; }
     QToolBar* toolBar() const { return m_toolBar; }
+    /// True when the tool bar is too narrow for its buttons: they are in the "⋯" menu.
+    bool toolsFolded() const;
+    /// The "⋯" button whose menu holds the tools of a narrow plot.
+    QToolButton* toolsMenuButton() const { return m_toolsMenuButton; }
 
     QAction* resetViewAction() const { return m_resetAction; }
     QAction* legendAction() const { return m_legendAction; }
@@ -116,7 +133,8 @@ public:
     QAction* exportCsvAction() const { return m_csvAction; }
 
 public slots:
-    /// File dialogs (the export dialog asks for the size).
+    /// The export dialog (ExportDialog: file, format, size, background), the figure chosen
+    /// first or the data as CSV.
     void exportImageInteractive();
     void exportCsvInteractive();
     void copyImageToClipboard();
@@ -147,8 +165,15 @@ private:
     void styleSeries(SeriesEntry& entry);
     void styleOverlay(OverlayEntry& entry);
     void updateAspect();
-    /// Breaks the title into lines that fit `width` [px].
+    void buildToolBar();
+    /// The tool buttons, or the "⋯" menu button when they do not fit the tool bar's width.
+    void fitToolButtons();
+    /// The title fitted to `width` [px] as m_titleFit says.
     void fitTitle(int width);
+    /// The title with its hint in brackets.
+    QString windowTitleText() const;
+    /// The export dialog with the figure (or with `csv`, the data) chosen; writes the file.
+    void exportInteractive(bool csv);
     void showContextMenu(const QPoint& position);
     void updateCursorReadout(QPointF pixel);
     enum class LegendPlace { Inside, Right, Below };
@@ -202,7 +227,17 @@ private:
     QAction* m_exportAction = nullptr;
     QAction* m_csvAction = nullptr;
     QAction* m_copyAction = nullptr;
+    QList<QAction*> m_toolButtonActions; ///< the tool bar's buttons (hidden while folded)
+    QToolButton* m_toolsMenuButton = nullptr;
+    QAction* m_toolsMenuAction = nullptr;
     QString m_title;
+    QString m_titleHint;
+    bool m_titleElided = false;
+    /// In the window the title (with its hint) is elided to one line; in an export the title
+    /// alone is broken into lines (a file has no tooltip).
+    enum class TitleFit { Elide, Wrap };
+    TitleFit m_titleFit = TitleFit::Elide;
+    QString m_exportName;
     AxisLabel m_xLabel;
     AxisLabel m_yLabel;
     PlotTheme m_theme;

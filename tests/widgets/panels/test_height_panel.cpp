@@ -5,6 +5,7 @@
 #include "core/height/height_control.h"
 #include "testutils.h"
 #include "widgets/common/log_scale_slider.h"
+#include "widgets/common/number_text.h"
 #include "widgets/panels/block_diagram_widget.h"
 #include "widgets/panels/height_control_panel.h"
 #include "widgets/plot/plot_widget.h"
@@ -99,7 +100,7 @@ private slots:
         QVERIFY(!marks.y.empty());
         ARDRONE_COMPARE_NEAR(100.0 * (maxOf(marks.y) - 1.0), formula, 1e-3);
         QVERIFY(panel.stepInfoText().contains(
-            QString::number(panel.response().step.info.overshootPercent, 'g', 4)));
+            percentText(panel.response().step.info.overshootPercent)));
     }
 
     void badGainIsRefusedInline()

@@ -1,0 +1,253 @@
+// Exports a student hands in (issue 14): default file names from the panel's content, no window
+// hints in exported titles, one dialog for figures and CSV with a remembered background, numbers
+// as a person writes them, narrow plots and tables that elide with the full text in a tooltip,
+// report tables that break file names at underscores.
+#include "app/report/report_table.h"
+#include "core/common/format.h"
+#include "testutils.h"
+#include "widgets/common/number_text.h"
+#include "widgets/common/table_cells.h"
+#include "widgets/panels/experiments_panel.h"
+#include "widgets/panels/identification_panel.h"
+#include "widgets/plot/export_dialog.h"
+#include "widgets/plot/plot_widget.h"
+
+#include <QApplication>
+#include <QComboBox>
+#include <QFile>
+#include <QLineEdit>
+#include <QMenu>
+#include <QScopeGuard>
+#include <QSpinBox>
+#include <QStandardPaths>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QToolBar>
+#include <QToolButton>
+
+#include <cmath>
+
+using namespace ardrone;
+using namespace ardrone::widgets;
+
+namespace {
+
+QString readText(const QString& path)
+{
+    QFile file(path);
+    return file.open(QIODevice::ReadOnly) ? QString::fromUtf8(file.readAll()) : QString();
+}
+
+void addLine(PlotWidget& plot)
+{
+    Series line;
+    line.name = QStringLiteral("k_p = 1");
+    line.x = {0.0, 0.5, 1.0};
+    line.y = {0.0, 1.0, 2.0};
+    plot.addSeries(line);
+}
+
+} // namespace
+
+class TestPlotExports : public QObject {
+    Q_OBJECT
+private slots:
+    void initTestCase() { QStandardPaths::setTestModeEnabled(true); } // QSettings aside
+    void exportedTitleHasNoWindowHint();
+    void experimentsExportNameFollowsTheTicks();
+    void fileNameFromPartsIsSafe();
+    void csvExportUsesTheExportDialog();
+    void backgroundChoiceIsRemembered();
+    void tinyOvershootFormatsAsZero();
+    void narrowPlotFoldsToolsAndElidesTitle();
+    void elidedCellShowsFullTextInToolTip();
+    void reportTableBreaksFileNamesAtUnderscores();
+};
+
+void TestPlotExports::exportedTitleHasNoWindowHint()
+{
+    IdentificationPanel panel;
+    panel.resize(1400, 900);
+    panel.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&panel));
+    PlotWidget* plot = panel.windowPlot();
+    QCOMPARE(plot->title(), QStringLiteral("Flight and identification window"));
+    QVERIFY(plot->shownTitle().contains(QStringLiteral("(drag to pick)")));
+    QCOMPARE(plot->exportName(), QStringLiteral("identification-flight-window"));
+
+    addLine(*plot);
+    const QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("window.svg"));
+    QString error;
+    QVERIFY2(plot->exportImage(path, ExportOptions{}, &error), qPrintable(error));
+    const QString svg = readText(path);
+    QVERIFY(svg.contains(QStringLiteral("Flight and identification window")));
+    QVERIFY(!svg.contains(QStringLiteral("drag to pick")));
+    // Back on screen with its hint.
+    QVERIFY(plot->shownTitle().contains(QStringLiteral("(drag to pick)")));
+}
+
+void TestPlotExports::experimentsExportNameFollowsTheTicks()
+{
+    ExperimentsPanel panel;
+    QCOMPARE(panel.plot()->exportName(), QStringLiteral("experiments-table1-kp0.5-1-2.4-3.2"));
+    for (int row : {0, 1, 3})
+        panel.setTable1Checked(row, false);
+    panel.runAll();
+    QCOMPARE(panel.plot()->exportName(), QStringLiteral("experiments-table1-kp2.4"));
+    panel.addCustomExperiment(1.5, QStringLiteral("5:1"));
+    panel.setPlant(QStringLiteral("scheme1"));
+    panel.runAll();
+    QCOMPARE(panel.plot()->exportName(),
+             QStringLiteral("experiments-table1-kp2.4-custom-kp1.5-scheme1"));
+}
+
+void TestPlotExports::fileNameFromPartsIsSafe()
+{
+    QCOMPARE(ExportDialog::fileNameFromParts({QStringLiteral("Root locus"), QStringLiteral("kit"),
+                                              QString(), QStringLiteral("pade3"),
+                                              QStringLiteral("kp1")}),
+             QStringLiteral("root-locus-kit-pade3-kp1"));
+    QCOMPARE(ExportDialog::fileNameFromParts({QStringLiteral("identification-flight-window"),
+                                              QStringLiteral("height_step_0_5_1_0")}),
+             QStringLiteral("identification-flight-window-height_step_0_5_1_0"));
+    QCOMPARE(ExportDialog::fileNameFromParts({QStringLiteral("a/b: c")}), QStringLiteral("a-b-c"));
+    QCOMPARE(ExportDialog::fileNameFromParts({}), QStringLiteral("figure"));
+    PlotWidget plot;
+    plot.setTitle(QStringLiteral("Residual autocorrelation (99 % band)"));
+    QCOMPARE(plot.exportName(), QStringLiteral("residual-autocorrelation-99-band"));
+    plot.setExportName(QStringLiteral("residual-autocorrelation-kp0.5"));
+    QCOMPARE(plot.exportName(), QStringLiteral("residual-autocorrelation-kp0.5"));
+}
+
+void TestPlotExports::csvExportUsesTheExportDialog()
+{
+    PlotWidget plot;
+    plot.setTitle(QStringLiteral("Step"));
+    plot.setExportName(QStringLiteral("step-kp1"));
+    addLine(plot);
+    const QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("data.csv"));
+    bool sawDialog = false;
+    bool sizeDisabled = false;
+    QString sizeToolTip, suggested;
+    QTimer::singleShot(0, this, [&] {
+        auto* dialog = qobject_cast<ExportDialog*>(QApplication::activeModalWidget());
+        if (!dialog)
+            return;
+        sawDialog = dialog->csvChosen();
+        auto* name = dialog->findChild<QLineEdit*>(QStringLiteral("exportPath"));
+        suggested = QFileInfo(name->text()).fileName();
+        const auto spins = dialog->findChildren<QSpinBox*>();
+        sizeDisabled = !spins.isEmpty() && !spins.front()->isEnabled();
+        sizeToolTip = spins.isEmpty() ? QString() : spins.front()->toolTip();
+        name->setText(path);
+        dialog->accept();
+    });
+    plot.exportCsvAction()->trigger();
+    QVERIFY(sawDialog);
+    QCOMPARE(suggested, QStringLiteral("step-kp1.csv"));
+    QVERIFY(sizeDisabled);
+    QVERIFY(sizeToolTip.contains(QStringLiteral("CSV")));
+    QCOMPARE(readText(path), plot.csvText());
+}
+
+void TestPlotExports::backgroundChoiceIsRemembered()
+{
+    const QTemporaryDir dir;
+    for (const bool light : {false, true}) {
+        ExportDialog dialog(QStringLiteral("figure"), QSize(640, 400));
+        auto* background = dialog.findChild<QComboBox*>(QStringLiteral("exportBackground"));
+        QVERIFY(background);
+        background->setCurrentIndex(background->findData(light));
+        dialog.findChild<QLineEdit*>(QStringLiteral("exportPath"))
+            ->setText(dir.filePath(QStringLiteral("figure.png")));
+        dialog.accept();
+        const ExportDialog next(QStringLiteral("other"), QSize(640, 400));
+        QCOMPARE(next.options().lightTheme, light);
+        // The folder of the last export is proposed again.
+        QCOMPARE(QFileInfo(next.filePath()).absolutePath(),
+                 QFileInfo(dir.path()).absoluteFilePath());
+    }
+}
+
+void TestPlotExports::tinyOvershootFormatsAsZero()
+{
+    QCOMPARE(formatPercent(1.747e-06), std::string("0.0"));
+    QCOMPARE(formatPercent(0.000188), std::string("0.0"));
+    QCOMPARE(formatPercent(-1e-9), std::string("0.0"));
+    QCOMPARE(formatPercent(16.2873), std::string("16.3"));
+    QCOMPARE(formatFixed(0.25, 2), std::string("0.25"));
+    QCOMPARE(formatFixed(NAN, 1), std::string("NaN"));
+    QCOMPARE(percentText(1.747e-06), QStringLiteral("0.0"));
+    QCOMPARE(percentText(NAN), QStringLiteral("—"));
+}
+
+void TestPlotExports::narrowPlotFoldsToolsAndElidesTitle()
+{
+    // Twice the usual font: the buttons no longer fit the plot's least width.
+    const QFont usual = QApplication::font();
+    QFont large = usual;
+    large.setPointSizeF(2.0 * QFontInfo(usual).pointSizeF());
+    QApplication::setFont(large);
+    const auto restore = qScopeGuard([&usual] { QApplication::setFont(usual); });
+    PlotWidget plot;
+    const QString title = QStringLiteral("Height steps: simulation, theory, reference and flights");
+    plot.setTitle(title, QStringLiteral("drag to pick"));
+    addLine(plot);
+    plot.resize(280, 320);
+    plot.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&plot));
+    QTRY_VERIFY(plot.toolsFolded());
+    QVERIFY(plot.toolsMenuButton()->isVisible());
+    const QList<QAction*> tools = plot.toolsMenuButton()->menu()->actions();
+    QVERIFY(tools.contains(plot.exportImageAction()) && tools.contains(plot.exportCsvAction()));
+    // No clipped "»": the bar's own overflow button stays hidden, every button shown fits.
+    const auto* overflow =
+        plot.toolBar()->findChild<QToolButton*>(QStringLiteral("qt_toolbar_ext_button"));
+    QVERIFY(!overflow || !overflow->isVisible());
+    for (QToolButton* button : plot.toolBar()->findChildren<QToolButton*>())
+        if (button->isVisible())
+            QVERIFY(plot.toolBar()->rect().contains(button->geometry()));
+    QVERIFY(plot.shownTitle().endsWith(QStringLiteral("…")));
+    QVERIFY(!plot.shownTitle().contains('\n'));
+    QCOMPARE(plot.titleToolTip(), title + QStringLiteral(" (drag to pick)"));
+
+    plot.resize(1600, 320);
+    QTRY_VERIFY(!plot.toolsFolded());
+    QCOMPARE(plot.shownTitle(), title + QStringLiteral(" (drag to pick)"));
+    QVERIFY(plot.titleToolTip().isEmpty());
+}
+
+void TestPlotExports::elidedCellShowsFullTextInToolTip()
+{
+    QTableWidget table(2, 1);
+    elideCellsWithToolTips(&table);
+    const QString name = QStringLiteral("height_step_2_4_0_25.mat");
+    table.setItem(0, 0, new QTableWidgetItem(name));
+    auto* own = new QTableWidgetItem(name);
+    own->setToolTip(QStringLiteral("its own"));
+    table.setItem(1, 0, own);
+    table.setColumnWidth(0, 40);
+    table.resize(300, 200);
+    table.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&table));
+    QCOMPARE(cellToolTip(&table, table.model()->index(0, 0)), name);
+    QCOMPARE(cellToolTip(&table, table.model()->index(1, 0)), QStringLiteral("its own"));
+    table.setColumnWidth(0, 280);
+    QVERIFY(cellToolTip(&table, table.model()->index(0, 0)).isEmpty());
+}
+
+void TestPlotExports::reportTableBreaksFileNamesAtUnderscores()
+{
+    report::ReportTable table;
+    table.headers = {"Flight", "k_p"};
+    table.rows = {{"height_step_2_4_0_25.mat", "2.4"}};
+    const std::string html = report::tableHtml(table);
+    QVERIFY(html.find("height_&#8203;step_&#8203;2_&#8203;4_&#8203;0_&#8203;25.mat") !=
+            std::string::npos);
+    QVERIFY(report::tableCsv(table).find("height_step_2_4_0_25.mat") != std::string::npos);
+}
+
+QTEST_MAIN(TestPlotExports)
+#include "test_plot_exports.moc"
