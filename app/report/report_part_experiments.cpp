@@ -2,6 +2,7 @@
 // simulation and experiment compare.
 #include "app/report/report_part.h"
 
+#include "core/common/format.h"
 #include "core/experiment/flight_comparison.h"
 #include "core/height/kit_loop.h"
 #include "core/sim/hover_simulation.h"
@@ -151,11 +152,12 @@ private:
             const experiment::FlightComparison& m = *r.comparison;
             cmp.rows.push_back(
                 {num(r.flight->row.kp), num(m.windowStart, 3) + "-" + num(m.windowEnd, 3),
-                 num(m.fitPercent, 3), num(m.rmse, 3), num(m.theoryFitPercent, 3),
-                 num(m.theoryRmse, 3), num(m.flightMetrics.overshootPercent, 3),
-                 num(m.simulationMetrics.overshootPercent, 3),
-                 num(m.theoryMetrics.overshootPercent, 3), num(m.flightMetrics.settlingTime, 3),
-                 num(m.simulationMetrics.settlingTime, 3), num(m.theoryMetrics.settlingTime, 3)});
+                 formatPercent(m.fitPercent), num(m.rmse, 3), formatPercent(m.theoryFitPercent),
+                 num(m.theoryRmse, 3), formatPercent(m.flightMetrics.overshootPercent),
+                 formatPercent(m.simulationMetrics.overshootPercent),
+                 formatPercent(m.theoryMetrics.overshootPercent),
+                 num(m.flightMetrics.settlingTime, 3), num(m.simulationMetrics.settlingTime, 3),
+                 num(m.theoryMetrics.settlingTime, 3)});
         }
         if (!cmp.rows.empty()) {
             cmp.note = "Fit = 100 (1 - |y - ŷ| / |y - mean y|) as MATLAB compare; settling band "
@@ -181,7 +183,7 @@ private:
                 if (std::abs(p) < kKitDominantRadius)
                     dominant.push_back(p);
             theory.rows.push_back({num(kp), num(t.naturalFrequency), num(t.dampingRatio),
-                                   num(t.overshootPercent, 3), rootsText(dominant)});
+                                   formatPercent(t.overshootPercent), rootsText(dominant)});
         }
         theory.note =
             "Poles with |s| < " + num(kKitDominantRadius) + " rad/s shown (the dominant ones).";

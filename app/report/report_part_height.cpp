@@ -2,6 +2,7 @@
 // kit's loop with its delay.
 #include "app/report/report_part.h"
 
+#include "core/common/format.h"
 #include "core/height/height_control.h"
 #include "core/lti/step_info.h"
 #include "core/lti/time_response.h"
@@ -80,7 +81,7 @@ private:
                               rootsText(f->zeros),
                               num(f->naturalFrequency) + " = " + f->naturalFrequencyText,
                               num(f->dampingRatio) + " = " + f->dampingRatioText,
-                              num(info.overshootPercent, 3), num(info.settlingTime, 3)});
+                              formatPercent(info.overshootPercent), num(info.settlingTime, 3)});
         }
         out.table(t);
         out.bullets(cmp.notes);
