@@ -4,6 +4,7 @@
 #include "widgets/plot/plot_widget_private.h"
 
 #include <QAction>
+#include <QFontInfo>
 #include <QFontMetrics>
 #include <QLabel>
 #include <QMenu>
@@ -24,6 +25,8 @@ constexpr double kWheelZoomFactor = 0.85;
 /// Default screen size of a new plot [px].
 constexpr int kMinimumPlotWidth = 260;
 constexpr int kMinimumPlotHeight = 180;
+/// The "⋯" of a narrow plot's tool menu, larger than the text of the buttons.
+constexpr double kToolsMenuFontScale = 1.3;
 
 QCPScatterStyle::ScatterShape toShape(MarkerShape marker)
 {
@@ -141,6 +144,10 @@ void PlotWidget::buildToolBar()
     m_toolsMenuButton->setText(QStringLiteral("⋯"));
     m_toolsMenuButton->setToolTip(tr("Plot tools: reset view, legend, export figure or data"));
     m_toolsMenuButton->setAutoRaise(true);
+    QFont larger = m_toolsMenuButton->font(); // a tiny "⋯" does not read as a button
+    larger.setBold(true);
+    larger.setPointSizeF(kToolsMenuFontScale * QFontInfo(larger).pointSizeF());
+    m_toolsMenuButton->setFont(larger);
     m_toolsMenuButton->setPopupMode(QToolButton::InstantPopup);
     m_toolsMenuButton->setStyleSheet(
         QStringLiteral("QToolButton::menu-indicator { image: none; width: 0px; }"));
