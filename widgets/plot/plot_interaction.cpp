@@ -136,7 +136,9 @@ void PlotWidget::setViewRanges(const QCPRange& x, const QCPRange& y)
 
 bool PlotWidget::eventFilter(QObject* watched, QEvent* event)
 {
-    if (watched == m_toolBar && event->type() == QEvent::Resize)
+    if (watched == m_toolBar &&
+        (event->type() == QEvent::Resize || event->type() == QEvent::FontChange ||
+         event->type() == QEvent::StyleChange))
         fitToolButtons();
     if (watched != m_plot)
         return QWidget::eventFilter(watched, event);
