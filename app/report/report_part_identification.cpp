@@ -3,7 +3,10 @@
 #include "app/report/report_part.h"
 
 #include "core/common/error.h"
+#include "core/common/format.h"
 #include "core/ident/identification.h"
+#include "core/ident/parameter_equality.h"
+#include "core/ident/structure_search.h"
 #include "core/io/flight_window.h"
 #include "core/rlocus/root_locus.h"
 
@@ -66,6 +69,9 @@ public:
             quality(out, id);
             out.text(id.summary);
             out.text(m_prose.text("3.3 against the root locus"));
+            structureSearch(out, data, request.mass, context);
+            if (id.greyBox && data.size() >= 2)
+                sameDrone(out, request);
         }
         context.progress.next();
     }
@@ -266,6 +272,88 @@ private:
                      "every parameter determined within its own size.");
         else
             out.bullets(items);
+    }
+
+    /// Every candidate structure, ranked by leave-one-flight-out fit, and the held-out table
+    /// (gain-independent structures x flights).
+    static void structureSearch(ReportWriter& out, const std::vector<ident::FlightData>& data,
+                                double mass, ReportContext& context)
+    {
+        if (data.size() < 2)
+            return;
+        ident::StructureSearchRequest request;
+        request.flights = data;
+        request.crossValidate = true;
+        request.mass = mass;
+        request.progress = [&context](int, int) {
+            context.progress.poll();
+            return true;
+        };
+        const ident::StructureSearchResult search = ident::searchStructures(request);
+        out.subheading("Choosing a structure");
+        ReportTable ranking;
+        ranking.name = "ident_structure_search";
+        ranking.title = "Candidate structures ranked by leave-one-flight-out fit (per-flight "
+                        "transfer functions cannot predict another gain's flight: ranked by AICc "
+                        "only)";
+        ranking.headers = {"Structure",        "In words", "k",       "Fit [%]",
+                           "Held-out fit [%]", "AICc",     "Warnings"};
+        ReportTable heldOut;
+        heldOut.name = "ident_held_out";
+        heldOut.title = "Held-out flights: each predicted by the structure fitted to the other "
+                        "three [%]";
+        heldOut.headers = {"Structure"};
+        for (const ident::FlightData& f : data)
+            heldOut.headers.push_back("k_p = " + num(f.kp));
+        for (const ident::SearchCandidate& c : search.candidates) {
+            if (!c.failure.empty()) {
+                ranking.rows.push_back({c.name, c.description, "", "", "", "", c.failure});
+                continue;
+            }
+            ranking.rows.push_back(
+                {c.name, c.description, std::to_string(c.freeParameters),
+                 formatPercent(c.estimationFitPercent),
+                 c.crossValidationFit ? formatPercent(*c.crossValidationFit) : "—", num(c.aicc, 6),
+                 std::to_string(c.warnings.size())});
+            if (c.crossValidationFits.size() == data.size()) {
+                std::vector<std::string> row = {c.name};
+                for (double fit : c.crossValidationFits)
+                    row.push_back(formatPercent(fit));
+                heldOut.rows.push_back(row);
+            }
+        }
+        out.table(ranking);
+        out.text(search.proposal);
+        out.table(heldOut);
+    }
+
+    /// One inner loop for all gains? Per-flight fits against the joint one.
+    static void sameDrone(ReportWriter& out, const ident::IdentificationRequest& request)
+    {
+        ident::EqualityRequest equality;
+        equality.identification = request;
+        const ident::EqualityResult r = ident::testParameterEquality(equality);
+        ReportTable t;
+        t.name = "ident_equality";
+        t.title = "Inner-loop parameters fitted to each flight alone (95 % intervals) and jointly";
+        t.headers = {"Parameter"};
+        for (double kp : r.kps)
+            t.headers.push_back("k_p = " + num(kp));
+        t.headers.insert(t.headers.end(), {"Joint", "p (equal)"});
+        for (const ident::ParameterSpread& p : r.parameters) {
+            std::vector<std::string> row = {p.name + (p.unit.empty() ? "" : " [" + p.unit + "]")};
+            for (std::size_t i = 0; i < p.values.size(); ++i)
+                row.push_back(!(p.stds[i] <= std::abs(p.values[i]))
+                                  ? num(p.values[i], 3) + " (this flight alone does not "
+                                                          "determine it)"
+                                  : num(p.values[i], 3) + " [" + num(p.intervals[i].first, 3) +
+                                        ", " + num(p.intervals[i].second, 3) + "]");
+            row.push_back(num(p.joint, 3) + " ± " + num(p.jointStd, 2));
+            row.push_back(num(p.pValue, 2));
+            t.rows.push_back(row);
+        }
+        out.table(t);
+        out.text(r.summary);
     }
 
     /// Residual whiteness.
