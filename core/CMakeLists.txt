@@ -18,7 +18,8 @@ set(ARDRONE_CORE_SOURCES
   ident/tf_estimation.cpp ident/tf_estimation.h
   io/csv_writer.cpp io/csv_writer.h io/flight_csv.cpp io/flight_file.cpp io/flight_file.h
   io/flight_window.cpp io/flight_window.h io/recording_writer.cpp
-  io/recording_writer.h io/workspace.cpp io/workspace.h
+  io/recording_writer.h io/workspace.cpp io/workspace.h io/workspace_identification.cpp
+  io/workspace_identification.h io/workspace_section.cpp io/workspace_section.h
   live/height_experiment.cpp live/height_experiment.h
   lti/balance.h lti/delayed_feedback.cpp lti/delayed_feedback.h lti/discretize.cpp
   lti/discretize.h lti/frequency_response.cpp lti/frequency_response.h lti/horner.h lti/pade.cpp

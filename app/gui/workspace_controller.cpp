@@ -5,6 +5,7 @@
 #include "core/common/error.h"
 #include "core/common/input_file.h"
 #include "core/io/workspace.h"
+#include "core/io/workspace_identification.h"
 
 #include "widgets/panels/experiments_panel.h"
 #include "widgets/panels/flight_files.h"
@@ -197,8 +198,12 @@ void WorkspaceController::connectPanels()
         connect(m_panels.rootLocus, &widgets::RootLocusPanel::userEdited, this, edited);
     if (m_panels.experiments)
         connect(m_panels.experiments, &widgets::ExperimentsPanel::userEdited, this, edited);
-    if (m_panels.identification)
+    if (m_panels.identification) {
         connect(m_panels.identification, &widgets::IdentificationPanel::userEdited, this, edited);
+        // New results are something to save, not a setting to undo.
+        connect(m_panels.identification, &widgets::IdentificationPanel::resultsChanged, this,
+                &WorkspaceController::updateTitle);
+    }
     // Flights loaded, removed or given a window (any panel, a drop, a live recording).
     widgets::FlightLibrary& library = widgets::FlightLibrary::instance();
     connect(&library, &widgets::FlightLibrary::flightsChanged, this, edited);
@@ -208,6 +213,7 @@ void WorkspaceController::connectPanels()
 io::Workspace WorkspaceController::collect() const
 {
     io::Workspace w = settingsOnly();
+    w.identificationResults = identificationResults();
     io::WindowWorkspace& win = w.window;
     if (m_tabs && m_tabs->currentIndex() >= 0)
         win.currentPanel = m_tabs->tabText(m_tabs->currentIndex()).toStdString();
@@ -220,6 +226,11 @@ io::Workspace WorkspaceController::collect() const
         win.height = g.height();
     }
     return w;
+}
+
+WorkspaceController::ResultsPointer WorkspaceController::identificationResults() const
+{
+    return m_panels.identification ? m_panels.identification->results() : nullptr;
 }
 
 io::Workspace WorkspaceController::settingsOnly() const
@@ -336,6 +347,8 @@ QStringList WorkspaceController::apply(const io::Workspace& w, bool includeWindo
     if (m_panels.identification)
         attempt(tr("Identification"),
                 [&] { m_panels.identification->restoreWorkspaceState(w.identification); });
+    if (m_panels.identification)
+        m_panels.identification->restoreResults(w.identificationResults);
 
     if (includeWindow) {
         const io::WindowWorkspace& win = w.window;
@@ -367,7 +380,7 @@ QStringList WorkspaceController::apply(const io::Workspace& w, bool includeWindo
 
 bool WorkspaceController::isModified() const
 {
-    return !m_savedValid || settingsOnly() != m_saved;
+    return !m_savedValid || settingsOnly() != m_saved || identificationResults() != m_savedResults;
 }
 
 void WorkspaceController::panelEdited()
@@ -404,7 +417,10 @@ void WorkspaceController::recordSnapshot()
 void WorkspaceController::applySnapshot(const io::Workspace& snapshot)
 {
     m_debounce->stop();
-    apply(snapshot, false);
+    // Undo takes back settings; the results stay (marked out of date when they no longer fit).
+    io::Workspace settings = snapshot;
+    settings.identificationResults = identificationResults();
+    apply(settings, false);
     m_last = settingsOnly();
     updateTitle();
 }
@@ -415,6 +431,7 @@ void WorkspaceController::resetHistory(bool savedState)
     m_undo->clear();
     m_last = settingsOnly();
     m_saved = m_last;
+    m_savedResults = identificationResults();
     m_savedValid = savedState;
     m_undoAction->setEnabled(false);
 }
@@ -557,6 +574,8 @@ bool WorkspaceController::saveToFile(const QString& path, QString* error)
     m_currentFile = QFileInfo(path).absoluteFilePath();
     m_saved = w;
     m_saved.window = {};
+    m_saved.identificationResults = nullptr;
+    m_savedResults = w.identificationResults;
     m_savedValid = true;
     addRecentFile(m_currentFile);
     removeAutosave();

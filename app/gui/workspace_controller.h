@@ -65,10 +65,12 @@ public:
     /// What "Save changes?" answers while dialogs are off (Discard by default).
     void setUnsavedChangesAnswer(QMessageBox::StandardButton answer);
 
-    /// Every panel's settings, the loaded flights and the window layout.
+    /// Every panel's settings, the loaded flights, the window layout and the identification
+    /// results.
     io::Workspace collect() const;
     /// Shows `workspace` in every panel (flights: loads the missing ones, unloads the others,
-    /// sets picked windows, taking flights from `preread` when read there already). Returns one
+    /// sets picked windows, taking flights from `preread` when read there already; the
+    /// identification results shown at once, without identifying). Returns one
     /// message per setting that could not be restored (missing flight files, refused windows),
     /// also shown in the status bar. Records no undo step.
     QStringList apply(const io::Workspace& workspace, bool includeWindow = true,
@@ -149,8 +151,12 @@ private:
     void recordSnapshot();
     /// Applies an undo/redo snapshot (no window layout, no recording).
     void applySnapshot(const io::Workspace& snapshot);
-    /// The workspace without the window layout (what undo and the modified flag compare).
+    /// The workspace without the window layout and the identification results (what undo
+    /// compares; the modified flag compares the results too, by identity).
     io::Workspace settingsOnly() const;
+    using ResultsPointer = std::shared_ptr<const io::IdentificationResultsWorkspace>;
+    /// The Identification panel's results (null: none, or no panel).
+    ResultsPointer identificationResults() const;
     void resetHistory(bool savedState);
     void updateTitle();
     void showMessage(const QString& message, int timeoutMs = 0) const;
@@ -170,8 +176,9 @@ private:
     bool m_ownsAutosave = false;  ///< this instance holds the session lock
     bool m_foundAutosave = false; ///< an autosave of an unclean exit was there at start
     QString m_currentFile;
-    io::Workspace m_last;  ///< the settings as of the last undo step
-    io::Workspace m_saved; ///< the settings as last saved or opened
+    io::Workspace m_last;          ///< the settings as of the last undo step
+    io::Workspace m_saved;         ///< the settings as last saved or opened
+    ResultsPointer m_savedResults; ///< the identification results as last saved or opened
     bool m_savedValid = true;
     bool m_applying = false;
     bool m_lastModified = false;

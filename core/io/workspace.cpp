@@ -6,16 +6,16 @@
 #include "core/io/flight_file.h"
 #include "core/io/mat_file.h"
 #include "core/io/output_file.h"
+#include "core/io/workspace_identification.h"
+#include "core/io/workspace_section.h"
 #include "core/rlocus/pole_zero_map.h"
 
-#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <set>
-#include <sstream>
 
 namespace ardrone::io {
 
@@ -24,6 +24,7 @@ using nlohmann::json;
 namespace {
 
 namespace fs = std::filesystem;
+using Section = WorkspaceSection;
 
 constexpr double kMaxGain = 1e6;             ///< largest k_p / k_d / k_max accepted
 constexpr double kMaxDelay = 10.0;           ///< s, loop delay tau
@@ -31,201 +32,6 @@ constexpr double kMaxDuration = 3600.0;      ///< s, step plot length
 constexpr int kMaxPadeOrder = 10;            ///< Pade order (0 = exact)
 constexpr double kTwoPi = 6.283185307179586; ///< rad, yaw range is [-2 pi, 2 pi]
 constexpr double kMaxFlightTime = 1e6;       ///< s, window bounds
-
-std::string join(const std::string& path, const std::string& key)
-{
-    return path.empty() ? key : path + "." + key;
-}
-
-std::string shortValue(const json& value)
-{
-    std::string text = value.dump();
-    constexpr std::size_t kMaxShown = 60;
-    if (text.size() > kMaxShown)
-        text = text.substr(0, kMaxShown) + "...";
-    return text;
-}
-
-/// Reads one JSON object of the workspace; every message names the source and the field path.
-class Section {
-public:
-    Section(const json& object, std::string source, std::string path)
-        : m_object(object), m_source(std::move(source)), m_path(std::move(path))
-    {
-    }
-
-    /// Refuses keys outside `known` (a typo must not pass silently).
-    void onlyKeys(const std::set<std::string>& known) const
-    {
-        for (const auto& item : m_object.items()) {
-            if (known.count(item.key()) != 0)
-                continue;
-            std::string list;
-            for (const std::string& k : known)
-                list += (list.empty() ? "" : ", ") + k;
-            throw InputError(label(item.key()) + " is not a workspace field (known here: " + list +
-                             ")");
-        }
-    }
-
-    const json* find(const std::string& key) const
-    {
-        const auto it = m_object.find(key);
-        return it == m_object.end() ? nullptr : &*it;
-    }
-
-    std::string label(const std::string& key) const
-    {
-        return m_source + ": field '" + join(m_path, key) + "'";
-    }
-    std::string path(const std::string& key) const { return join(m_path, key); }
-    const std::string& source() const { return m_source; }
-
-    [[noreturn]] void refuse(const std::string& key, const std::string& what, const json& got) const
-    {
-        const std::string shown = got.is_number() || got.is_boolean() || got.is_string()
-                                      ? shortValue(got)
-                                      : std::string(got.type_name());
-        throw InputError(label(key) + " must be " + what + " (got " + shown + ")");
-    }
-
-    /// A finite number in [low, high] (open at `low` when `lowOpen`).
-    void number(const std::string& key, double& out, double low, double high,
-                bool lowOpen = false) const
-    {
-        const json* value = find(key);
-        if (!value)
-            return;
-        std::ostringstream what;
-        what << "a number in " << (lowOpen ? "(" : "[") << low << ", " << high << "]";
-        if (!value->is_number())
-            refuse(key, what.str(), *value);
-        const double x = value->get<double>();
-        if (!std::isfinite(x) || x < low || x > high || (lowOpen && x == low))
-            refuse(key, what.str(), *value);
-        out = x;
-    }
-
-    void integer(const std::string& key, int& out, int low, int high) const
-    {
-        const json* value = find(key);
-        if (!value)
-            return;
-        const std::string what =
-            "an integer in " + std::to_string(low) + ".." + std::to_string(high);
-        const std::optional<long long> x = jsonInteger(*value, low, high);
-        if (!x)
-            refuse(key, what, *value);
-        out = int(*x);
-    }
-
-    void boolean(const std::string& key, bool& out) const
-    {
-        const json* value = find(key);
-        if (!value)
-            return;
-        if (!value->is_boolean())
-            refuse(key, "true or false", *value);
-        out = value->get<bool>();
-    }
-
-    void text(const std::string& key, std::string& out) const
-    {
-        const json* value = find(key);
-        if (!value)
-            return;
-        out = checkedText(key, *value);
-    }
-
-    /// A string of at most kMaxWorkspaceTextLength characters.
-    std::string checkedText(const std::string& key, const json& value) const
-    {
-        const std::string what =
-            "a string of at most " + std::to_string(kMaxWorkspaceTextLength) + " characters";
-        if (!value.is_string() ||
-            value.get_ref<const std::string&>().size() > kMaxWorkspaceTextLength)
-            refuse(key, what,
-                   value.is_string() ? json(value.get_ref<const std::string&>().size()) : value);
-        return value.get<std::string>();
-    }
-
-    /// An array of at most `maxItems` entries (refused naming the limit).
-    void checkArray(const std::string& key, const json& value, std::size_t maxItems,
-                    const std::string& items) const
-    {
-        const std::string what = "an array of at most " + std::to_string(maxItems) + " " + items;
-        if (!value.is_array())
-            refuse(key, what, value);
-        if (value.size() > maxItems)
-            throw InputError(label(key) + " must be " + what + " (got " +
-                             std::to_string(value.size()) + ")");
-    }
-
-    /// One of `allowed`.
-    void choice(const std::string& key, std::string& out,
-                const std::vector<std::string>& allowed) const
-    {
-        const json* value = find(key);
-        if (!value)
-            return;
-        std::string what = "one of";
-        for (const std::string& a : allowed)
-            what += " \"" + a + "\"";
-        if (!value->is_string())
-            refuse(key, what, *value);
-        const std::string got = value->get<std::string>();
-        for (const std::string& a : allowed)
-            if (got == a) {
-                out = got;
-                return;
-            }
-        refuse(key, what, *value);
-    }
-
-    void textArray(const std::string& key, std::vector<std::string>& out,
-                   std::size_t maxItems) const
-    {
-        const json* value = find(key);
-        if (!value)
-            return;
-        checkArray(key, *value, maxItems, "strings");
-        std::vector<std::string> result;
-        for (std::size_t i = 0; i < value->size(); ++i)
-            result.push_back(checkedText(key + "[" + std::to_string(i) + "]", (*value)[i]));
-        out = std::move(result);
-    }
-
-    /// An array of objects, each read by `read(section, index)`.
-    template <typename Read>
-    void objectArray(const std::string& key, std::size_t maxItems, Read read) const
-    {
-        const json* value = find(key);
-        if (!value)
-            return;
-        checkArray(key, *value, maxItems, "objects");
-        for (std::size_t i = 0; i < value->size(); ++i) {
-            const std::string itemKey = key + "[" + std::to_string(i) + "]";
-            const json& item = (*value)[i];
-            if (!item.is_object())
-                refuse(itemKey, "an object", item);
-            read(Section(item, m_source, join(m_path, itemKey)));
-        }
-    }
-
-    /// The sub-object `key`, or nullptr when absent (its fields then keep their defaults).
-    const json* object(const std::string& key) const
-    {
-        const json* value = find(key);
-        if (value && !value->is_object())
-            refuse(key, "an object", *value);
-        return value;
-    }
-
-private:
-    const json& m_object;
-    std::string m_source;
-    std::string m_path;
-};
 
 const std::vector<std::string> kLoopNames = {"scheme1", "scheme2", "kit"};
 const std::vector<std::string> kSchemeNames = {"scheme1", "scheme2"};
@@ -359,7 +165,7 @@ FlightWorkspace readFlight(const Section& s)
     s.number("windowStart", f.windowStart, 0.0, kMaxFlightTime);
     s.number("windowEnd", f.windowEnd, 0.0, kMaxFlightTime);
     if (f.windowPicked && !(f.windowEnd > f.windowStart))
-        s.refuse("windowEnd", "after windowStart (" + shortValue(json(f.windowStart)) + ")",
+        s.refuse("windowEnd", "after windowStart (" + shortJsonValue(json(f.windowStart)) + ")",
                  json(f.windowEnd));
     return f;
 }
@@ -387,6 +193,12 @@ template <typename Convert> void convertPaths(Workspace& w, Convert convert)
         p = convert(p);
     if (!w.identification.windowFlight.empty())
         w.identification.windowFlight = convert(w.identification.windowFlight);
+    if (w.identificationResults) {
+        auto results = std::make_shared<IdentificationResultsWorkspace>(*w.identificationResults);
+        for (IdentifiedFlightWorkspace& f : results->inputs.flights)
+            f.path = convert(f.path);
+        w.identificationResults = std::move(results);
+    }
 }
 
 std::string fileLabel(const std::string& path)
@@ -403,7 +215,10 @@ bool sameParameters(const model::QuadrotorParameters& a, const model::QuadrotorP
 
 } // namespace
 
-json workspaceToJson(const Workspace& w)
+namespace {
+
+/// Everything but the identification results.
+json settingsToJson(const Workspace& w)
 {
     json custom = json::array();
     for (const CustomExperimentWorkspace& c : w.experiments.customExperiments)
@@ -469,6 +284,16 @@ json workspaceToJson(const Workspace& w)
               {"maximized", win.maximized}}}};
 }
 
+} // namespace
+
+json workspaceToJson(const Workspace& w)
+{
+    json document = settingsToJson(w);
+    if (w.identificationResults)
+        document["identificationResults"] = identificationResultsToJson(*w.identificationResults);
+    return document;
+}
+
 Workspace workspaceFromJson(const json& document, const std::string& sourceName)
 {
     if (!document.is_object())
@@ -483,7 +308,7 @@ Workspace workspaceFromJson(const json& document, const std::string& sourceName)
     if (version == document.end() || !version->is_number_integer())
         throw InputError(
             sourceName + ": field 'version' must be an integer (got " +
-            (version == document.end() ? std::string("nothing") : shortValue(*version)) + ")");
+            (version == document.end() ? std::string("nothing") : shortJsonValue(*version)) + ")");
     // Range-checked, never cast: 18446744073709551615 is not -1.
     if (!jsonInteger(*version, 1, kWorkspaceVersion)) {
         const long long most = std::numeric_limits<long long>::max();
@@ -492,15 +317,16 @@ Workspace workspaceFromJson(const json& document, const std::string& sourceName)
             throw InputError(sourceName +
                              ": written by a newer version of the workbench (workspace "
                              "version " +
-                             shortValue(*version) + "; this one reads up to " +
+                             shortJsonValue(*version) + "; this one reads up to " +
                              std::to_string(kWorkspaceVersion) + ")");
         throw InputError(sourceName + ": field 'version' must be an integer in 1.." +
-                         std::to_string(kWorkspaceVersion) + " (got " + shortValue(*version) + ")");
+                         std::to_string(kWorkspaceVersion) + " (got " + shortJsonValue(*version) +
+                         ")");
     }
 
     const Section top(document, sourceName, "");
     top.onlyKeys({"format", "version", "model", "heightControl", "rootLocus", "experiments",
-                  "identification", "flights", "window"});
+                  "identification", "flights", "window", "identificationResults"});
     Workspace w;
     if (const json* s = top.object("model"))
         w.model = readModel(Section(*s, sourceName, "model"));
@@ -516,6 +342,9 @@ Workspace workspaceFromJson(const json& document, const std::string& sourceName)
                     [&w](const Section& item) { w.flights.push_back(readFlight(item)); });
     if (const json* s = top.object("window"))
         w.window = readWindow(Section(*s, sourceName, "window"));
+    if (const json* s = top.find("identificationResults"))
+        w.identificationResults = std::make_shared<const IdentificationResultsWorkspace>(
+            identificationResultsFromJson(*s, sourceName, "identificationResults"));
     return w;
 }
 
@@ -568,8 +397,12 @@ void saveWorkspace(const std::string& path, const Workspace& workspace)
             return p;
         return relative.generic_string();
     });
-    const std::string text = workspaceToJson(stored).dump(2) + "\n";
-
+    std::string text = workspaceToJson(stored).dump(2) + "\n";
+    // A file that could not be reopened is worse than results to compute again.
+    if (text.size() > kMaxWorkspaceBytes && stored.identificationResults) {
+        stored.identificationResults = nullptr;
+        text = workspaceToJson(stored).dump(2) + "\n";
+    }
     writeFileAtomically(path, text);
 }
 
@@ -694,7 +527,8 @@ bool operator==(const Workspace& a, const Workspace& b)
 {
     return a.model == b.model && a.heightControl == b.heightControl && a.rootLocus == b.rootLocus &&
            a.experiments == b.experiments && a.identification == b.identification &&
-           a.flights == b.flights && a.window == b.window;
+           a.flights == b.flights && a.window == b.window &&
+           sameIdentificationResults(a.identificationResults, b.identificationResults);
 }
 
 } // namespace ardrone::io

@@ -5,16 +5,18 @@
 ///
 /// Format: {"format": "ardrone-lab-workspace", "version": 1, "model": {...}, "heightControl":
 /// {...}, "rootLocus": {...}, "experiments": {...}, "identification": {...}, "flights": [...],
-/// "window": {...}}. Missing sections or fields take the defaults below (a workspace written by
-/// an older version still opens); a present field of the wrong type or out of range is refused
-/// naming the file and the field path ("lab.json: field 'rootLocus.padeOrder' must be an
-/// integer in 0..10 (got 12)").
+/// "window": {...}, "identificationResults": {...}} (the last results with what they were computed
+/// from: core/io/workspace_identification.h). Missing sections or fields take the defaults below (a
+/// workspace written by an older version still opens); a present field of the wrong type or out of
+/// range is refused naming the file and the field path ("lab.json: field 'rootLocus.padeOrder' must
+/// be an integer in 0..10 (got 12)").
 #include "core/height/kit_loop.h"
 #include "core/model/parameters.h"
 
 #include <nlohmann/json_fwd.hpp>
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -101,6 +103,9 @@ struct FlightWorkspace {
     double windowEnd = 0.0;   ///< [s], when picked
 };
 
+struct IdentificationInputsWorkspace;
+struct IdentificationResultsWorkspace;
+
 /// Main window (restored on opening; not part of undo or of the modified flag).
 struct WindowWorkspace {
     std::string currentPanel = "Model";      ///< tab title
@@ -116,6 +121,9 @@ struct Workspace {
     IdentificationWorkspace identification;
     std::vector<FlightWorkspace> flights;
     WindowWorkspace window;
+    /// The Identification panel's last results (absent: none). Not a setting: no undo step and
+    /// not in describeWorkspaceChange; shared, since undo snapshots copy the workspace.
+    std::shared_ptr<const IdentificationResultsWorkspace> identificationResults;
 };
 
 nlohmann::json workspaceToJson(const Workspace& workspace);
@@ -132,6 +140,8 @@ Workspace loadWorkspace(const std::string& path);
 void checkWorkspaceFlights(const Workspace& workspace, const std::string& path);
 /// Writes atomically (temporary file in the same folder, renamed over `path`): a crash never
 /// leaves a half-written workspace. Flight paths inside the file's folder are stored relative.
+/// Identification results that would take the file over kMaxWorkspaceBytes (dozens of long
+/// flights) are left out: the file always reopens.
 void saveWorkspace(const std::string& path, const Workspace& workspace);
 
 /// The name of the setting that differs between two workspaces, for "Undo change of k_p":
@@ -139,9 +149,9 @@ void saveWorkspace(const std::string& path, const Workspace& workspace);
 /// they are equal.
 std::string describeWorkspaceChange(const Workspace& before, const Workspace& after);
 
-/// Exact comparison of every field (a saved and reopened workspace compares equal: the JSON
-/// keeps every double to the last bit). A flight's window counts only when picked (otherwise it
-/// is the detected one, recomputed on loading).
+/// Exact comparison of every field, the identification results included (a saved and reopened
+/// workspace compares equal: the JSON keeps every double to the last bit). A flight's window counts
+/// only when picked (otherwise it is the detected one, recomputed on loading).
 bool operator==(const ModelWorkspace& a, const ModelWorkspace& b);
 bool operator==(const HeightControlWorkspace& a, const HeightControlWorkspace& b);
 bool operator==(const RootLocusWorkspace& a, const RootLocusWorkspace& b);

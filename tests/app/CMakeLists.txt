@@ -39,3 +39,7 @@ if(Python3_Interpreter_FOUND)
 else()
   message(STATUS "Python 3 not found: the protocol_client test is not registered")
 endif()
+# Identification results saved with the workspace and shown at once on reopening (the course's
+# flights, inner-loop), marked out of date when the inputs change; the structure box's words.
+ardrone_add_qtest(test_identification_workspace_gui SOURCES test_identification_workspace_gui.cpp
+                  LIBS ardrone_app)

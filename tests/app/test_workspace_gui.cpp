@@ -8,6 +8,7 @@
 #include "app/gui/main_window.h"
 #include "app/gui/workspace_controller.h"
 #include "core/io/workspace.h"
+#include "main_window_testing.h"
 #include "testutils.h"
 #include "widgets/common/parameter_form.h"
 #include "widgets/panels/experiments_panel.h"
@@ -59,27 +60,9 @@ QString realFlightPath()
     return QFileInfo::exists(path) ? path : QString();
 }
 
-/// Longest wait for a background workspace read [ms] (a signal, not a sleep).
-constexpr int kLoadTimeoutMs = 30000;
-
-/// Waits for the controller's loadFinished(); its `ok`, and the message in `message`.
-bool waitForLoad(QSignalSpy& finished, QString* message)
-{
-    if (finished.isEmpty() && !finished.wait(kLoadTimeoutMs))
-        return false;
-    const QList<QVariant> arguments = finished.takeFirst();
-    if (message)
-        *message = arguments.value(2).toString();
-    return arguments.value(1).toBool();
-}
-
-/// openFile(), then the background read: false if the open failed (message: the error), true
-/// with what was not restored.
-bool openAndWait(WorkspaceController* controller, const QString& file, QString* message)
-{
-    QSignalSpy finished(controller, &WorkspaceController::loadFinished);
-    return controller->openFile(file) && waitForLoad(finished, message);
-}
+using testwindow::newWindow;
+using testwindow::openAndWait;
+using testwindow::waitForLoad;
 
 /// restoreAutosave() and its background read.
 bool restoreAndWait(WorkspaceController* controller, QString* message)
@@ -169,17 +152,6 @@ private slots:
     void menuActionsHaveShortcutsAndTips();
     void modelMassReachesEveryPanel();
     void everyControlSaysWhatItDoes();
-
-private:
-    std::unique_ptr<MainWindow> newWindow()
-    {
-        auto window = std::make_unique<MainWindow>();
-        window->workspace()->setUnsavedChangesAnswer(QMessageBox::Discard);
-        // Within the screen: a reopened workspace never opens larger than the screen it is on.
-        if (const QScreen* screen = window->screen())
-            window->resize(window->size().boundedTo(screen->availableGeometry().size()));
-        return window;
-    }
 };
 
 void TestWorkspaceGui::initTestCase()

@@ -3,6 +3,7 @@
 #include "core/ident/identification.h"
 #include "core/io/flight_file.h"
 #include "core/io/flight_window.h"
+#include "core/io/workspace_identification.h"
 #include "core/model/parameters.h"
 #include "widgets/panels/identification_run.h"
 
@@ -13,6 +14,7 @@
 #include "widgets/panels/identification_panel.h"
 #include "widgets/panels/identification_results.h"
 #include "widgets/panels/identification_runner.h"
+#include "widgets/panels/identification_structures.h"
 #include "widgets/plot/plot_widget.h"
 
 #include <QCheckBox>
@@ -37,6 +39,8 @@
 #include <exception>
 #include <functional>
 #include <memory>
+#include <set>
+#include <string>
 
 namespace ardrone::widgets {
 
@@ -119,13 +123,14 @@ IdentificationPanel::IdentificationPanel(QWidget* parent) : QWidget(parent)
     m_windowDebounce->setInterval(kWindowDebounceMs);
     connect(m_windowDebounce, &QTimer::timeout, this, &IdentificationPanel::windowSpinEdited);
     connect(m_resultPlots, &IdentificationResultPlots::residualFlightChosen, this,
-            &IdentificationPanel::showResiduals);
+            [this] { showResiduals(true); });
 
     FlightLibrary& library = FlightLibrary::instance();
     connect(&library, &FlightLibrary::flightsChanged, this, &IdentificationPanel::refreshFlights);
     connect(&library, &FlightLibrary::windowChanged, this, [this] {
         if (!m_syncing)
             redrawWindowPlot();
+        updateOutOfDate();
     });
     refreshFlights();
     validateStructure();
@@ -177,15 +182,15 @@ QWidget* IdentificationPanel::buildControls()
     auto* modelForm = new QFormLayout(modelBox);
     m_structure = new QComboBox(modelBox);
     m_structure->setEditable(true);
-    m_structure->addItems({QStringLiteral("inner-loop"), QStringLiteral("inner-loop:zero"),
-                           QStringLiteral("inner-loop:limit"),
-                           QStringLiteral("inner-loop:zero,limit"), QStringLiteral("scheme1"),
-                           QStringLiteral("tf:2,0"), QStringLiteral("tf:2,0,delay"),
-                           QStringLiteral("tf:2,1,delay"), QStringLiteral("tf:3,1,delay")});
+    for (const QString& text : offeredStructures()) {
+        m_structure->addItem(structureTitle(text), text);
+        m_structure->setItemData(m_structure->count() - 1, text, Qt::ToolTipRole);
+    }
     m_structure->setToolTip(
-        tr("tf:NP,NZ[,delay]: closed-loop transfer function h_ref → h with NP poles, NZ zeros "
-           "(and a delay); scheme1: Fig. 2's inner loop a/(s(s+a)) behind the real controller; "
-           "inner-loop: K(s/z+1)/(s(τs+1)) with optional zero and speed limit"));
+        tr("Pick one, or type tf:NP,NZ[,delay] (closed-loop transfer function h_ref → h with NP "
+           "poles, NZ zeros and a delay, as tfest), scheme1 (Fig. 2's inner loop a/(s(s+a)) "
+           "behind the real controller) or inner-loop[:zero][,limit|,lag2] (the drone's "
+           "vertical-speed loop K(s/z+1)/(s(τs+1)), grey box)"));
     modelForm->addRow(tr("Structure:"), m_structure);
     m_structureError = new QLabel(modelBox);
     m_structureError->setWordWrap(true);
@@ -309,8 +314,28 @@ RootLocusPlot* IdentificationPanel::poleZeroPlot() const
 
 void IdentificationPanel::setStructure(const QString& text)
 {
-    m_structure->setEditText(text);
+    QString key = text.trimmed();
+    try {
+        key =
+            QString::fromStdString(ident::structureName(ident::parseStructure(key.toStdString())));
+    } catch (const InputError&) {
+        // Not a structure: shown as typed, with the parser's message.
+    }
+    const int index = m_structure->findData(key);
+    if (index >= 0) {
+        m_structure->setCurrentIndex(index);
+        m_structure->setEditText(m_structure->itemText(index));
+    } else {
+        m_structure->setEditText(text);
+    }
     validateStructure();
+}
+
+QString IdentificationPanel::structure() const
+{
+    const QString text = m_structure->currentText().trimmed();
+    const int index = m_structure->findText(text);
+    return index >= 0 ? m_structure->itemData(index).toString() : text;
 }
 
 void IdentificationPanel::setCrossValidation(bool on)
@@ -413,13 +438,13 @@ void IdentificationPanel::refreshFlights()
     m_windowFlight->setCurrentIndex(index >= 0 ? index : 0);
     m_syncing = false;
     redrawWindowPlot();
+    updateOutOfDate();
 }
 
 void IdentificationPanel::validateStructure()
 {
     try {
-        const ident::StructureSpec spec =
-            ident::parseStructure(m_structure->currentText().trimmed().toStdString());
+        const ident::StructureSpec spec = ident::parseStructure(structure().toStdString());
         m_structureError->clear();
         m_structureError->hide();
         m_crossValidate->setEnabled(spec.kind != ident::StructureKind::TransferFunction);
@@ -458,28 +483,19 @@ void IdentificationPanel::redrawWindowPlot()
     measured.lineWidth = 0.8;
     measured.color = color.darker(kFlightShadePercent);
     m_windowPlot->addSeries(measured);
-    // The model output over this flight's window, if the last run identified it.
-    const IdentificationRun* run = m_runner->finishedRun();
-    if (run && run->result) {
-        const auto& paths = run->paths;
-        for (std::size_t i = 0; i < paths.size(); ++i) {
-            if (paths[i] != flight->path || i >= run->result->flights.size())
-                continue;
-            const ident::FlightIdentification& f = run->result->flights[i];
-            Series model;
-            model.name = tr("Model (fit %1 %)").arg(f.fitPercent, 0, 'f', 1);
-            model.lineWidth = 2.2;
-            model.color = color;
-            if (f.transferFunction) {
-                model.x = run->request.flights[i].time;
-                model.y = f.transferFunction->simulated;
-            } else if (f.greyBox) {
-                model.x = f.greyBox->time;
-                model.y = f.greyBox->simulated;
-            }
-            if (model.x.size() == model.y.size() && !model.x.empty())
-                m_windowPlot->addSeries(model);
-        }
+    // The model output over this flight's window, if the results hold it.
+    for (std::size_t i = 0; m_results && i < m_results->inputs.flights.size(); ++i) {
+        if (QString::fromStdString(m_results->inputs.flights[i].path) != flight->path)
+            continue;
+        const ModelOutput output = modelOutput(*m_results, i);
+        Series model;
+        model.name = tr("Model (fit %1 %)").arg(m_results->result.flights[i].fitPercent, 0, 'f', 1);
+        model.lineWidth = 2.2;
+        model.color = color;
+        model.x = output.time;
+        model.y = output.height;
+        if (!model.x.empty())
+            m_windowPlot->addSeries(model);
     }
     QColor fill = color;
     fill.setAlpha(kWindowAlpha);
@@ -509,6 +525,7 @@ void IdentificationPanel::windowSpinEdited()
 
 void IdentificationPanel::edited()
 {
+    updateOutOfDate();
     if (!m_restoring)
         emit userEdited();
 }
@@ -516,7 +533,7 @@ void IdentificationPanel::edited()
 io::IdentificationWorkspace IdentificationPanel::workspaceState() const
 {
     io::IdentificationWorkspace state;
-    state.structure = m_structure->currentText().toStdString();
+    state.structure = structure().toStdString();
     state.crossValidation = m_crossValidate->isChecked();
     for (int i = 0; i < m_flights->count(); ++i)
         if (m_flights->item(i)->checkState() != Qt::Checked)
@@ -542,6 +559,7 @@ void IdentificationPanel::restoreWorkspaceState(const io::IdentificationWorkspac
         setWindowFlight(QString::fromStdString(state.windowFlight));
     m_restoring = false;
     redrawWindowPlot();
+    updateOutOfDate();
 }
 
 bool IdentificationPanel::pickWindow(double start, double end)
@@ -566,27 +584,56 @@ bool IdentificationPanel::pickWindow(double start, double end)
     }
 }
 
+io::IdentificationInputsWorkspace IdentificationPanel::currentInputs() const
+{
+    io::IdentificationInputsWorkspace inputs;
+    inputs.structure = structure().toStdString();
+    try {
+        const ident::StructureSpec spec = ident::parseStructure(inputs.structure);
+        inputs.structure = ident::structureName(spec);
+        inputs.crossValidation =
+            spec.kind != ident::StructureKind::TransferFunction && m_crossValidate->isChecked();
+    } catch (const InputError&) {
+        inputs.crossValidation = m_crossValidate->isChecked();
+    }
+    inputs.mass = model::defaultParameters().mass;
+    for (int i = 0; i < m_flights->count(); ++i) {
+        if (m_flights->item(i)->checkState() != Qt::Checked)
+            continue;
+        const auto flight =
+            FlightLibrary::instance().find(m_flights->item(i)->data(Qt::UserRole).toString());
+        if (!flight || !flight->experimentKnown)
+            continue;
+        io::IdentifiedFlightWorkspace f;
+        f.path = flight->path.toStdString();
+        f.windowStart = flight->windowStart;
+        f.windowEnd = flight->windowEnd;
+        inputs.flights.push_back(f);
+    }
+    return inputs;
+}
+
 void IdentificationPanel::run()
 {
     if (isRunning())
         return;
     auto state = std::make_shared<IdentificationRun>();
+    auto pending = std::make_shared<io::IdentificationResultsWorkspace>();
     try {
-        state->request.structure =
-            ident::parseStructure(m_structure->currentText().trimmed().toStdString());
-        state->request.crossValidate = m_crossValidate->isEnabled() && m_crossValidate->isChecked();
-        state->request.mass = model::defaultParameters().mass;
-        for (int i = 0; i < m_flights->count(); ++i) {
-            if (m_flights->item(i)->checkState() != Qt::Checked)
-                continue;
-            const auto flight =
-                FlightLibrary::instance().find(m_flights->item(i)->data(Qt::UserRole).toString());
-            if (!flight || !flight->experimentKnown)
-                continue;
-            state->request.flights.push_back(
-                ident::prepareFlight(*flight->record, flight->kp, flight->steps,
-                                     flight->windowStart, flight->windowEnd));
-            state->paths.push_back(flight->path);
+        pending->inputs = currentInputs();
+        io::IdentificationInputsWorkspace& inputs = pending->inputs;
+        state->request.structure = ident::parseStructure(inputs.structure);
+        state->request.crossValidate = inputs.crossValidation;
+        state->request.mass = inputs.mass;
+        state->request.maxDelay = inputs.maxDelay;
+        for (io::IdentifiedFlightWorkspace& f : inputs.flights) {
+            const QString path = QString::fromStdString(f.path);
+            const auto flight = FlightLibrary::instance().find(path);
+            state->request.flights.push_back(ident::prepareFlight(
+                *flight->record, flight->kp, flight->steps, f.windowStart, f.windowEnd));
+            f.firstSample = state->request.flights.back().time.front();
+            f.sampleTime = state->request.flights.back().sampleTime;
+            state->paths.push_back(path);
         }
         if (state->request.flights.empty())
             throw InputError("tick at least one flight with a known gain");
@@ -602,6 +649,7 @@ void IdentificationPanel::run()
     m_status->setMessages(MessageKind::Plain, {tr("Identifying %n flight(s)…", nullptr, flights)});
     m_run->setEnabled(false);
     m_cancel->setEnabled(true);
+    m_pending = std::move(pending);
     m_runner->start(std::move(state));
 }
 
@@ -622,47 +670,98 @@ void IdentificationPanel::finishRun()
     m_cancel->setEnabled(false);
     validateStructure();
     m_run->setEnabled(m_structureError->text().isEmpty());
+    std::shared_ptr<io::IdentificationResultsWorkspace> pending = std::move(m_pending);
     if (run.cancelled) {
         m_cancelled = true;
         m_status->setMessages(MessageKind::Plain, {tr("Identification cancelled.")});
     } else if (!run.error.isEmpty()) {
         m_status->setMessages(MessageKind::Error, {run.error});
-    } else if (run.result) {
+    } else if (run.result && pending) {
         m_progress->setValue(kProgressScale);
         m_status->setMessages(
             MessageKind::Plain,
             {tr("Done: %1 on %n flight(s).", nullptr, int(run.result->flights.size()))
                  .arg(QString::fromStdString(ident::structureName(run.result->structure)))});
+        pending->result = *run.result;
+        m_results = std::move(pending);
         showResults();
+        emit resultsChanged();
     }
     emit runFinished();
 }
 
-void IdentificationPanel::showResults()
+void IdentificationPanel::restoreResults(
+    std::shared_ptr<const io::IdentificationResultsWorkspace> results)
 {
-    const IdentificationRun& run = *m_runner->finishedRun();
-    m_resultTables->showRun(run);
-    const QString locusError = m_resultPlots->showResult(*run.result);
-    if (!locusError.isEmpty())
-        m_resultTables->appendSummary(locusError);
-    showResiduals();
-    redrawWindowPlot();
+    if (results == m_results) {
+        updateOutOfDate();
+        return;
+    }
+    m_results = std::move(results);
+    if (!m_results) {
+        m_resultTables->clear();
+        m_resultPlots->clear();
+        redrawWindowPlot();
+        return;
+    }
+    showResults();
 }
 
-void IdentificationPanel::showResiduals()
+void IdentificationPanel::showResults()
 {
-    const IdentificationRun* run = m_runner->finishedRun();
-    if (!run || !run->result)
+    m_resultTables->showResults(*m_results);
+    const QString locusError = m_resultPlots->showResult(m_results->result);
+    if (!locusError.isEmpty())
+        m_resultTables->appendSummary(locusError);
+    // The flight shown stays (a new result is no edit of the shown flight): its residuals first.
+    const std::string shown = m_windowFlight->currentData().toString().toStdString();
+    for (std::size_t i = 0; i < m_results->inputs.flights.size(); ++i)
+        if (m_results->inputs.flights[i].path == shown)
+            m_resultPlots->setResidualFlight(int(i));
+    showResiduals(false);
+    redrawWindowPlot();
+    updateOutOfDate();
+}
+
+void IdentificationPanel::showResiduals(bool followOnWindowPlot)
+{
+    if (!m_results)
         return;
     const int index = m_resultPlots->residualFlight();
-    const auto& flights = run->result->flights;
+    const auto& flights = m_results->result.flights;
     if (index < 0 || index >= int(flights.size()))
         return;
     m_resultPlots->showResiduals(flights[std::size_t(index)].residualAnalysis,
                                  flights[std::size_t(index)].kp);
-    const int shown = m_windowFlight->findData(run->paths[std::size_t(index)]);
-    if (shown >= 0 && shown != m_windowFlight->currentIndex())
+    const int shown = m_windowFlight->findData(
+        QString::fromStdString(m_results->inputs.flights[std::size_t(index)].path));
+    if (followOnWindowPlot && shown >= 0 && shown != m_windowFlight->currentIndex())
         m_windowFlight->setCurrentIndex(shown);
+}
+
+void IdentificationPanel::updateOutOfDate()
+{
+    if (!m_results) {
+        m_resultTables->setOutOfDate({});
+        return;
+    }
+    std::set<std::string> loaded;
+    for (const auto& flight : FlightLibrary::instance().flights())
+        loaded.insert(flight->path.toStdString());
+    const std::vector<std::string> changes =
+        io::identificationInputChanges(m_results->inputs, currentInputs(), loaded);
+    m_resultTables->setOutOfDate(changes.empty() ? QString()
+                                                 : outOfDateMessage(m_results->inputs, changes));
+}
+
+QString IdentificationPanel::outOfDateText() const
+{
+    return m_resultTables->outOfDateText();
+}
+
+QString IdentificationPanel::warningsText() const
+{
+    return m_resultTables->warningsText();
 }
 
 } // namespace ardrone::widgets

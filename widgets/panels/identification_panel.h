@@ -5,9 +5,13 @@
 /// results: parameters with standard deviations and fit %, the model over the flight, residual
 /// auto- and cross-correlation with their 99 % bands, the pole-zero map of each identified closed
 /// loop against the root locus of the identified inner loop, and the cross-validation table.
+/// The results stay shown, marked out of date, when the inputs change after the run; a workspace
+/// brings them back without identifying again.
 #include "core/io/workspace.h"
 
 #include <QWidget>
+
+#include <memory>
 
 class QCheckBox;
 class QComboBox;
@@ -35,8 +39,11 @@ public:
     explicit IdentificationPanel(QWidget* parent = nullptr);
     ~IdentificationPanel() override;
 
-    /// Structure text as parseStructure reads it ("tf:2,0", "inner-loop:zero", ...).
+    /// Structure text as parseStructure reads it ("tf:2,0", "inner-loop:zero", ...); the box
+    /// shows an offered structure by its plain-words title.
     void setStructure(const QString& text);
+    /// The parseStructure text of the structure box (a title chosen, or the text typed).
+    QString structure() const;
     void setCrossValidation(bool on);
     /// Ticks the loaded flight `path` for identification (all are ticked when loaded).
     void setFlightChecked(const QString& path, bool checked);
@@ -73,6 +80,16 @@ public:
     /// Shows `state` (flights not loaded are ignored); emits no userEdited.
     void restoreWorkspaceState(const io::IdentificationWorkspace& state);
 
+    /// The results shown with what they were computed from (the last run's or a workspace's),
+    /// null when none.
+    std::shared_ptr<const io::IdentificationResultsWorkspace> results() const { return m_results; }
+    /// Shows `results` (null: none) at once, without identifying; emits no signal.
+    void restoreResults(std::shared_ptr<const io::IdentificationResultsWorkspace> results);
+    /// The banner over the results when the inputs differ from theirs, empty when current.
+    QString outOfDateText() const;
+    /// The fit warnings under the results ("⚠ ..." lines), empty when none.
+    QString warningsText() const;
+
 public slots:
     /// Starts the identification in the background (no-op while one runs).
     void run();
@@ -84,6 +101,8 @@ signals:
     void runFinished();
     /// After every edit of the user (structure, cross-validation, ticks, shown flight, window).
     void userEdited();
+    /// A finished identification replaced the results shown.
+    void resultsChanged();
 
 protected:
     void changeEvent(QEvent* event) override;
@@ -101,9 +120,15 @@ private:
     void windowSpinEdited();
     void showProgress(int done, int total);
     void finishRun();
+    /// Draws m_results in every table and plot (the residuals of the flight shown, if in them).
     void showResults();
-    /// The residuals of the flight chosen under the results, and that flight on the window plot.
-    void showResiduals();
+    /// The residuals of the flight chosen under the results; that flight on the window plot when
+    /// `followOnWindowPlot`.
+    void showResiduals(bool followOnWindowPlot);
+    /// What an identification now would be computed from (the data left out).
+    io::IdentificationInputsWorkspace currentInputs() const;
+    /// The banner over the results, from what differs between their inputs and the panel's.
+    void updateOutOfDate();
     void edited();
 
     QListWidget* m_flights = nullptr;
@@ -124,6 +149,8 @@ private:
     IdentificationResultTables* m_resultTables = nullptr;
     IdentificationResultPlots* m_resultPlots = nullptr;
     IdentificationRunner* m_runner = nullptr;
+    std::shared_ptr<const io::IdentificationResultsWorkspace> m_results; ///< shown
+    std::shared_ptr<io::IdentificationResultsWorkspace> m_pending; ///< the running one's inputs
     QTimer* m_windowDebounce = nullptr;
     bool m_cancelled = false;
     bool m_syncing = false;

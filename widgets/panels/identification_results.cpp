@@ -1,10 +1,13 @@
 // core headers before any Qt header (see flight_files.h).
 #include "core/height/kit_loop.h"
+#include "core/ident/identification.h"
+#include "core/io/workspace_identification.h"
 #include "core/rlocus/root_locus.h"
-#include "widgets/panels/identification_run.h"
 
 #include "widgets/common/gain_colors.h"
+#include "widgets/common/inline_message.h"
 #include "widgets/panels/identification_results.h"
+#include "widgets/panels/identification_structures.h"
 #include "widgets/panels/locus_curves.h"
 
 #include "widgets/plot/plot_widget.h"
@@ -91,6 +94,43 @@ void drawCorrelation(PlotWidget* plot, const std::vector<int>& lags,
 
 } // namespace
 
+ModelOutput modelOutput(const io::IdentificationResultsWorkspace& results, std::size_t index)
+{
+    ModelOutput out;
+    if (index >= results.result.flights.size() || index >= results.inputs.flights.size())
+        return out;
+    const ident::FlightIdentification& f = results.result.flights[index];
+    if (f.greyBox) {
+        out.time = f.greyBox->time;
+        out.height = f.greyBox->simulated;
+    } else if (f.transferFunction) {
+        out.height = f.transferFunction->simulated;
+        out.time = io::identifiedSampleTimes(results.inputs.flights[index], out.height.size());
+    }
+    if (out.time.size() != out.height.size())
+        return {};
+    return out;
+}
+
+QString outOfDateMessage(const io::IdentificationInputsWorkspace& computed,
+                         const std::vector<std::string>& changes)
+{
+    QStringList flights;
+    for (const io::IdentifiedFlightWorkspace& f : computed.flights)
+        flights << fileName(f.path);
+    QStringList changed;
+    for (const std::string& c : changes)
+        changed << QString::fromStdString(c);
+    const QString structure = QString::fromStdString(computed.structure);
+    return IdentificationResultTables::tr(
+               "Out of date: computed with %1 (%2) on %3%4; since then %5. Press Identify to "
+               "recompute.")
+        .arg(structureTitle(structure), structure, flights.join(QStringLiteral(", ")),
+             computed.crossValidation ? IdentificationResultTables::tr(" with cross-validation")
+                                      : QString(),
+             changed.join(QStringLiteral("; ")));
+}
+
 // ---- tables ----
 
 IdentificationResultTables::IdentificationResultTables(QWidget* parent) : QTabWidget(parent)
@@ -98,6 +138,11 @@ IdentificationResultTables::IdentificationResultTables(QWidget* parent) : QTabWi
     auto* resultsPage = new QWidget(this);
     auto* resultsLayout = new QVBoxLayout(resultsPage);
     resultsLayout->setContentsMargins(2, 2, 2, 2);
+    m_outOfDate = new MessageLabel(resultsPage);
+    m_outOfDate->setObjectName(QStringLiteral("identificationOutOfDate"));
+    m_outOfDate->setToolTip(tr("The flights, windows or settings differ from those these results "
+                               "were computed from"));
+    resultsLayout->addWidget(m_outOfDate);
     auto* tables = new QHBoxLayout;
     m_parameters = makeTable(
         {tr("Flight"), tr("Parameter"), tr("Value"), tr("Std dev"), tr("Unit")}, resultsPage);
@@ -116,6 +161,10 @@ IdentificationResultTables::IdentificationResultTables(QWidget* parent) : QTabWi
     m_summary = new QLabel(resultsPage);
     m_summary->setWordWrap(true);
     resultsLayout->addWidget(m_summary);
+    m_warnings = new MessageLabel(resultsPage);
+    m_warnings->setObjectName(QStringLiteral("identificationWarnings"));
+    m_warnings->setToolTip(tr("What makes the fit doubtful, and what to try"));
+    resultsLayout->addWidget(m_warnings);
     addTab(resultsPage, tr("Results"));
     m_crossValidation = makeTable({tr("Held out"), tr("k_p"), tr("Validation fit [%]"),
                                    tr("Estimation fit [%]"), tr("Parameters")},
@@ -136,18 +185,58 @@ IdentificationResultTables::IdentificationResultTables(QWidget* parent) : QTabWi
     addTab(crossPage, tr("Cross-validation"));
 }
 
-void IdentificationResultTables::showRun(const IdentificationRun& run)
+void IdentificationResultTables::showResults(const io::IdentificationResultsWorkspace& results)
 {
-    const ident::IdentificationResult& result = *run.result;
+    const ident::IdentificationResult& result = results.result;
     fillParameters(result);
-    fillFlights(run);
+    fillFlights(results);
     fillCrossValidation(result);
+    fillWarnings(result);
     m_summary->setText(QString::fromStdString(result.summary));
+}
+
+void IdentificationResultTables::clear()
+{
+    for (QTableWidget* table : {m_parameters, m_flightResults, m_crossValidation})
+        table->setRowCount(0);
+    m_crossValidationHint->show();
+    m_summary->clear();
+    m_warnings->setLines({});
+    m_outOfDate->setLines({});
 }
 
 void IdentificationResultTables::appendSummary(const QString& line)
 {
     m_summary->setText(m_summary->text() + QStringLiteral("\n") + line);
+}
+
+void IdentificationResultTables::setOutOfDate(const QString& text)
+{
+    if (text.isEmpty())
+        m_outOfDate->setLines({});
+    else
+        m_outOfDate->setMessages(MessageKind::Warning, {text});
+}
+
+QString IdentificationResultTables::outOfDateText() const
+{
+    return m_outOfDate->plainText();
+}
+
+QString IdentificationResultTables::warningsText() const
+{
+    return m_warnings->plainText();
+}
+
+void IdentificationResultTables::fillWarnings(const ident::IdentificationResult& result)
+{
+    QStringList lines;
+    for (const ident::FitWarning& w : result.warnings)
+        lines << tr("⚠ %1").arg(QString::fromStdString(w.message));
+    for (const ident::FlightIdentification& f : result.flights)
+        for (const ident::FitWarning& w : f.warnings)
+            lines << tr("⚠ %1: %2").arg(fileName(f.name), QString::fromStdString(w.message));
+    m_warnings->setMessages(MessageKind::Warning, lines);
 }
 
 void IdentificationResultTables::fillParameters(const ident::IdentificationResult& result)
@@ -186,21 +275,23 @@ void IdentificationResultTables::fillParameters(const ident::IdentificationResul
     }
 }
 
-void IdentificationResultTables::fillFlights(const IdentificationRun& run)
+void IdentificationResultTables::fillFlights(const io::IdentificationResultsWorkspace& results)
 {
-    const ident::IdentificationResult& result = *run.result;
-    const auto& flights = run.request.flights;
+    const ident::IdentificationResult& result = results.result;
     m_flightResults->setRowCount(0);
     for (std::size_t i = 0; i < result.flights.size(); ++i) {
         const ident::FlightIdentification& f = result.flights[i];
+        const ModelOutput output = modelOutput(results, i);
         const int row = m_flightResults->rowCount();
         m_flightResults->insertRow(row);
         m_flightResults->setItem(row, 0, cell(fileName(f.name)));
         m_flightResults->setItem(row, 1, cell(number(f.kp)));
         m_flightResults->setItem(row, 2,
-                                 cell(QStringLiteral("%1–%2")
-                                          .arg(flights[i].time.front(), 0, 'f', 2)
-                                          .arg(flights[i].time.back(), 0, 'f', 2)));
+                                 cell(output.time.empty()
+                                          ? QStringLiteral("—")
+                                          : QStringLiteral("%1–%2")
+                                                .arg(output.time.front(), 0, 'f', 2)
+                                                .arg(output.time.back(), 0, 'f', 2)));
         m_flightResults->setItem(row, 3, cell(QString::number(f.fitPercent, 'f', 1)));
         m_flightResults->setItem(row, 4,
                                  cell(f.validationFitPercent
@@ -278,6 +369,20 @@ IdentificationResultPlots::IdentificationResultPlots(QWidget* parent) : QWidget(
     });
 }
 
+void IdentificationResultPlots::clear()
+{
+    for (PlotWidget* plot : {m_autoPlot, m_crossPlot}) {
+        plot->clearSeries();
+        plot->clearOverlays();
+        plot->replot();
+    }
+    m_poleZero->clearLocus();
+    m_poleZero->replot();
+    m_syncing = true;
+    m_residualFlight->clear();
+    m_syncing = false;
+}
+
 QString IdentificationResultPlots::showResult(const ident::IdentificationResult& result)
 {
     const QString locusError = drawPoleZeroMap(result);
@@ -295,6 +400,13 @@ QString IdentificationResultPlots::showResult(const ident::IdentificationResult&
 int IdentificationResultPlots::residualFlight() const
 {
     return m_residualFlight->currentIndex();
+}
+
+void IdentificationResultPlots::setResidualFlight(int index)
+{
+    m_syncing = true;
+    m_residualFlight->setCurrentIndex(index);
+    m_syncing = false;
 }
 
 void IdentificationResultPlots::showResiduals(const ident::ResidualAnalysis& r, double kp)

@@ -9,3 +9,6 @@ set_target_properties(test_io PROPERTIES DISABLE_PRECOMPILE_HEADERS ON)
 ardrone_add_qtest(test_workspace SOURCES test_workspace.cpp)
 # The one CSV writer: RFC 4180 quoting, shortest round-trip numbers, NaN and infinities.
 ardrone_add_qtest(test_csv_writer SOURCES test_csv_writer.cpp)
+# Identification results in workspace files: every bit kept, paths, validation by field path,
+# what changed since they were computed.
+ardrone_add_qtest(test_workspace_identification SOURCES test_workspace_identification.cpp)

@@ -4,6 +4,7 @@
 #include "core/common/json_file.h"
 #include "core/io/workspace.h"
 #include "testutils.h"
+#include "workspace_refusals.h"
 
 #include <QDir>
 #include <QFile>
@@ -18,6 +19,8 @@
 using namespace ardrone;
 using namespace ardrone::io;
 using nlohmann::json;
+using workspacetest::addRefusalRow;
+using workspacetest::inputErrorOf;
 
 namespace {
 
@@ -82,17 +85,6 @@ void writeText(const QString& path, const std::string& text)
 {
     std::ofstream out(path.toStdString(), std::ios::binary | std::ios::trunc);
     out << text;
-}
-
-/// The message of the InputError `f` throws ("" if none).
-template <typename F> QString inputErrorOf(F f)
-{
-    try {
-        f();
-    } catch (const InputError& e) {
-        return QString::fromStdString(e.what());
-    }
-    return {};
 }
 
 } // namespace
@@ -210,14 +202,8 @@ void TestWorkspace::relativePathsResolvedAgainstTheFileFolder()
 
 void TestWorkspace::badFieldRefusedNamingThePath_data()
 {
-    QTest::addColumn<QString>("pointer");
-    QTest::addColumn<QString>("value"); // JSON text
-    QTest::addColumn<QString>("expected");
-
-    auto row = [](const char* name, const char* pointer, const char* value, const char* expected) {
-        QTest::newRow(name) << QString::fromLatin1(pointer) << QString::fromUtf8(value)
-                            << QString::fromUtf8(expected);
-    };
+    workspacetest::addRefusalColumns();
+    const auto row = addRefusalRow;
     row("pade range", "/rootLocus/padeOrder", "12",
         "lab.json: field 'rootLocus.padeOrder' must be an integer in 0..10 (got 12)");
     row("pade type", "/rootLocus/padeOrder", "2.5",
@@ -286,14 +272,8 @@ void TestWorkspace::badFieldRefusedNamingThePath_data()
 
 void TestWorkspace::badFieldRefusedNamingThePath()
 {
-    QFETCH(QString, pointer);
-    QFETCH(QString, value);
-    QFETCH(QString, expected);
-    json j = workspaceToJson(Workspace{});
-    j[json::json_pointer(pointer.toStdString())] = json::parse(value.toStdString());
-    const QString message = inputErrorOf([&] { workspaceFromJson(j, "lab.json"); });
-    QVERIFY2(message.startsWith(QStringLiteral("lab.json: ")), qPrintable(message));
-    QVERIFY2(message.contains(expected), qPrintable(message));
+    workspacetest::checkRefusal(workspaceToJson(Workspace{}), "",
+                                [](const json& j) { workspaceFromJson(j, "lab.json"); });
 }
 
 void TestWorkspace::missingSectionsAndFieldsTakeDefaults()
