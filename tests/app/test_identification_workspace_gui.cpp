@@ -12,6 +12,7 @@
 #include "core/io/workspace.h"
 #include "main_window_testing.h"
 #include "testutils.h"
+#include "widgets/common/inline_message.h"
 #include "widgets/panels/experiments_panel.h"
 #include "widgets/panels/flight_files.h"
 #include "widgets/panels/identification_panel.h"
@@ -215,7 +216,7 @@ void TestIdentificationWorkspaceGui::resultsSurviveReopeningAndSayWhenOutOfDate(
     const int rows = panel->parameterTable()->rowCount();
     panel->setStructure(QStringLiteral("tf:2,0"));
     const QString banner = panel->outOfDateText();
-    QVERIFY2(banner.startsWith(QStringLiteral("Out of date: computed with Inner loop")),
+    QVERIFY2(banner.startsWith(QStringLiteral("Out of date: computed with “Inner loop")),
              qPrintable(banner));
     QVERIFY2(banner.contains(QStringLiteral("the structure (now tf:2,0)")), qPrintable(banner));
     QVERIFY2(banner.contains(QStringLiteral("Press Identify")), qPrintable(banner));
@@ -230,14 +231,26 @@ void TestIdentificationWorkspaceGui::resultsSurviveReopeningAndSayWhenOutOfDate(
     // Hand-made warnings are listed under the results, each with its marker.
     auto warned = std::make_shared<io::IdentificationResultsWorkspace>(*restored);
     warned->result.warnings = {{"at-bound", "delay at its bound"}};
+    for (ident::FlightIdentification& f : warned->result.flights)
+        f.warnings.clear();
     warned->result.flights[0].warnings = {{"far-zero", "zero far beyond the bandwidth"}};
     panel->restoreResults(warned);
-    const QString warnings = panel->warningsText();
-    QVERIFY2(warnings.contains(QStringLiteral("⚠ delay at its bound")), qPrintable(warnings));
     const QString first =
         QFileInfo(QString::fromStdString(restored->result.flights[0].name)).fileName();
-    QVERIFY2(warnings.contains(QStringLiteral("⚠ %1: zero far beyond").arg(first)),
-             qPrintable(warnings));
+    QCOMPARE(panel->warningsText(),
+             QStringLiteral("delay at its bound\n%1: zero far beyond the bandwidth").arg(first));
+    const auto* warnings =
+        panel->findChild<widgets::MessageLabel*>(QStringLiteral("identificationWarnings"));
+    QVERIFY(warnings && warnings->isVisibleTo(panel));
+    for (const widgets::MessageLabel::Line& line : warnings->lines())
+        QVERIFY(line.kind == widgets::MessageKind::Warning); // drawn after the ⚠ marker
+    // Empty when none.
+    auto quiet = std::make_shared<io::IdentificationResultsWorkspace>(*warned);
+    quiet->result.warnings.clear();
+    quiet->result.flights[0].warnings.clear();
+    panel->restoreResults(quiet);
+    QCOMPARE(panel->warningsText(), QString());
+    QVERIFY(!warnings->isVisibleTo(panel));
     panel->restoreResults(restored);
 
     // A flight file gone: reopened, the results are shown and say so.

@@ -60,6 +60,7 @@ QString realFlightPath()
     return QFileInfo::exists(path) ? path : QString();
 }
 
+using testwindow::kLoadTimeoutMs;
 using testwindow::newWindow;
 using testwindow::openAndWait;
 using testwindow::waitForLoad;

@@ -17,6 +17,7 @@
 #include "widgets/panels/identification_structures.h"
 #include "widgets/plot/plot_widget.h"
 
+#include <QAbstractItemView>
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
@@ -49,6 +50,7 @@ constexpr int kWindowDebounceMs = 200;  ///< typing in the window fields [ms]
 constexpr int kProgressScale = 1000;    ///< progress bar range
 constexpr int kWindowAlpha = 45;        ///< shading of the window (0..255)
 constexpr double kBandHalfHeight = 1e3; ///< m, the window band's half height (clipped by the view)
+constexpr int kStructureBoxCharacters = 20; ///< the structure box's width in characters
 
 } // namespace
 
@@ -186,6 +188,10 @@ QWidget* IdentificationPanel::buildControls()
         m_structure->addItem(structureTitle(text), text);
         m_structure->setItemData(m_structure->count() - 1, text, Qt::ToolTipRole);
     }
+    // The titles are long: the box keeps the side panel's width, its list shows them whole.
+    m_structure->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    m_structure->setMinimumContentsLength(kStructureBoxCharacters);
+    m_structure->view()->setMinimumWidth(m_structure->view()->sizeHintForColumn(0));
     m_structure->setToolTip(
         tr("Pick one, or type tf:NP,NZ[,delay] (closed-loop transfer function h_ref → h with NP "
            "poles, NZ zeros and a delay, as tfest), scheme1 (Fig. 2's inner loop a/(s(s+a)) "

@@ -87,7 +87,8 @@ public:
     void restoreResults(std::shared_ptr<const io::IdentificationResultsWorkspace> results);
     /// The banner over the results when the inputs differ from theirs, empty when current.
     QString outOfDateText() const;
-    /// The fit warnings under the results ("⚠ ..." lines), empty when none.
+    /// The fit warnings under the results, one line each (shown after the ⚠ marker); empty
+    /// when none.
     QString warningsText() const;
 
 public slots:

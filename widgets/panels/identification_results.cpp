@@ -123,8 +123,8 @@ QString outOfDateMessage(const io::IdentificationInputsWorkspace& computed,
         changed << QString::fromStdString(c);
     const QString structure = QString::fromStdString(computed.structure);
     return IdentificationResultTables::tr(
-               "Out of date: computed with %1 (%2) on %3%4; since then %5. Press Identify to "
-               "recompute.")
+               "Out of date: computed with “%1” (%2) on %3%4; since then %5. Press "
+               "Identify to recompute.")
         .arg(structureTitle(structure), structure, flights.join(QStringLiteral(", ")),
              computed.crossValidation ? IdentificationResultTables::tr(" with cross-validation")
                                       : QString(),
@@ -230,12 +230,12 @@ QString IdentificationResultTables::warningsText() const
 
 void IdentificationResultTables::fillWarnings(const ident::IdentificationResult& result)
 {
-    QStringList lines;
+    QStringList lines; // each shown after the warning marker ⚠
     for (const ident::FitWarning& w : result.warnings)
-        lines << tr("⚠ %1").arg(QString::fromStdString(w.message));
+        lines << QString::fromStdString(w.message);
     for (const ident::FlightIdentification& f : result.flights)
         for (const ident::FitWarning& w : f.warnings)
-            lines << tr("⚠ %1: %2").arg(fileName(f.name), QString::fromStdString(w.message));
+            lines << tr("%1: %2").arg(fileName(f.name), QString::fromStdString(w.message));
     m_warnings->setMessages(MessageKind::Warning, lines);
 }
 

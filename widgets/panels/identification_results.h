@@ -61,7 +61,8 @@ public:
     void setOutOfDate(const QString& text);
     /// The banner's text, empty when the results are current.
     QString outOfDateText() const;
-    /// The warnings under the results, one "⚠ ..." line each; empty when none.
+    /// The warnings under the results, one line each (shown after the ⚠ marker); empty when
+    /// none.
     QString warningsText() const;
 
 private:
