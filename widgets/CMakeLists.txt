@@ -14,7 +14,7 @@ set(ARDRONE_WIDGETS_SOURCES
   panels/height_control_panel.h panels/identification_panel.cpp panels/identification_panel.h
   panels/identification_results.cpp panels/identification_results.h panels/identification_run.h
   panels/identification_runner.cpp panels/identification_runner.h
-  panels/identification_structures.cpp panels/identification_structures.h panels/locus_curves.h
+  panels/identification_structures.cpp panels/structure_search_dialog.cpp panels/structure_search_dialog.h panels/identification_structures.h panels/locus_curves.h
   panels/model_panel.cpp panels/model_panel.h panels/pole_zero_map_box.cpp
   panels/pole_zero_map_box.h panels/root_locus_panel.cpp panels/root_locus_panel.h
   panels/rotor_layout_widget.cpp panels/rotor_layout_widget.h

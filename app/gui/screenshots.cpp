@@ -56,30 +56,35 @@ QStringList saveScreenshots(MainWindow& window, const QString& directory, QStrin
         written << path;
         return true;
     };
-    for (int i = 0; i < tabs->count(); ++i) {
-        tabs->setCurrentIndex(i);
-        settle();
-        const QString base =
-            QStringLiteral("%1-%2").arg(i + 1, 2, 10, QChar('0')).arg(slug(tabs->tabText(i)));
-        if (!grabTo(base + QStringLiteral(".png")))
-            return {};
-        // Pages of the panel's own tab widgets, one picture each.
-        for (QTabWidget* inner : tabs->widget(i)->findChildren<QTabWidget*>()) {
-            for (int j = 1; j < inner->count(); ++j) {
-                inner->setCurrentIndex(j);
-                settle();
-                if (!grabTo(base + QStringLiteral("-%1.png").arg(slug(inner->tabText(j)))))
-                    return {};
+    // Every panel and every page of its own tab widgets, one picture each, in each theme.
+    auto grabPanels = [&](const QString& suffix) {
+        for (int i = 0; i < tabs->count(); ++i) {
+            tabs->setCurrentIndex(i);
+            settle();
+            const QString base =
+                QStringLiteral("%1-%2").arg(i + 1, 2, 10, QChar('0')).arg(slug(tabs->tabText(i)));
+            if (!grabTo(base + suffix + QStringLiteral(".png")))
+                return false;
+            for (QTabWidget* inner : tabs->widget(i)->findChildren<QTabWidget*>()) {
+                for (int j = 1; j < inner->count(); ++j) {
+                    inner->setCurrentIndex(j);
+                    settle();
+                    if (!grabTo(base + QStringLiteral("-%1").arg(slug(inner->tabText(j))) + suffix +
+                                QStringLiteral(".png")))
+                        return false;
+                }
+                inner->setCurrentIndex(0);
             }
-            inner->setCurrentIndex(0);
         }
-    }
+        return true;
+    };
     const ThemeChoice before = currentTheme();
+    applyTheme(ThemeChoice::Light);
+    bool ok = grabPanels(QString());
     applyTheme(ThemeChoice::Dark);
-    tabs->setCurrentIndex(0);
-    settle();
-    const bool ok = grabTo(QStringLiteral("%1-dark.png").arg(slug(tabs->tabText(0))));
+    ok = ok && grabPanels(QStringLiteral("-dark"));
     applyTheme(before);
+    tabs->setCurrentIndex(0);
     return ok ? written : QStringList{};
 }
 

@@ -32,7 +32,7 @@ StartHereBar::StartHereBar(QWidget* parent) : QFrame(parent)
                          panelLink(QStringLiteral("3.1-3.2"), tr("Experiments")) +
                          tr(" (<a href=\"flights:course\">load the course's four flights</a>)") +
                          arrow + panelLink(QStringLiteral("3.3"), tr("Identification")) + arrow +
-                         tr("<a href=\"report:write\">write the lab report</a>");
+                         tr("<a href=\"report:write\">lab report</a>");
     auto* label = new QLabel(text, this);
     label->setObjectName(QStringLiteral("startHereText"));
     label->setTextFormat(Qt::RichText);

@@ -17,6 +17,7 @@
 #include <QPushButton>
 #include <QTemporaryDir>
 
+#include <functional>
 #include <iostream>
 
 namespace {
@@ -98,6 +99,20 @@ int main(int argc, char** argv)
             window.resize(size[0].toInt(), size[1].toInt());
     }
     prepareLabSession(window);
+    if (qEnvironmentVariableIsSet("ARDRONE_DEBUG_SIZES")) {
+        std::function<void(QWidget*, int)> dump = [&](QWidget* w, int depth) {
+            const QSize m = w->minimumSizeHint().expandedTo(w->minimumSize());
+            if (m.width() > 250 || m.height() > 300)
+                std::cerr << std::string(depth * 2, ' ') << w->metaObject()->className() << " "
+                          << w->objectName().toStdString() << " " << m.width() << "x" << m.height()
+                          << "\n";
+            if (depth < 9)
+                for (QObject* c : w->children())
+                    if (auto* cw = qobject_cast<QWidget*>(c))
+                        dump(cw, depth + 1);
+        };
+        dump(&window, 0);
+    }
     const QTemporaryDir recordings;
     startLiveFlight(window, recordings.path());
     QString error;

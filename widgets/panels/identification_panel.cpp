@@ -16,6 +16,7 @@
 #include "widgets/panels/identification_results.h"
 #include "widgets/panels/identification_runner.h"
 #include "widgets/panels/identification_structures.h"
+#include "widgets/panels/structure_search_dialog.h"
 #include "widgets/plot/export_dialog.h"
 #include "widgets/plot/plot_widget.h"
 #include "widgets/plot/root_locus_plot.h"
@@ -273,11 +274,17 @@ QWidget* IdentificationPanel::buildControls()
     m_cancel = new QPushButton(tr("Cancel"), runBox);
     m_cancel->setToolTip(tr("Stop the running identification"));
     m_cancel->setEnabled(false);
-    connect(m_run, &QPushButton::clicked, this, &IdentificationPanel::run);
+    connect(m_run, &QPushButton::clicked, this, [this] { run(); });
+    m_search = new QPushButton(tr("Search structures…"), runBox);
+    m_search->setObjectName(QStringLiteral("searchStructures"));
+    m_search->setToolTip(tr("Fit every candidate structure to the ticked flights (two or more), "
+                            "rank them by leave-one-flight-out fit and AICc, propose one"));
+    connect(m_search, &QPushButton::clicked, this, [this] { run(true); });
     connect(m_cancel, &QPushButton::clicked, this, &IdentificationPanel::cancel);
     runButtons->addWidget(m_run, 1);
     runButtons->addWidget(m_cancel);
     runLayout->addLayout(runButtons);
+    runLayout->addWidget(m_search);
     m_progress = new QProgressBar(runBox);
     m_progress->setRange(0, kProgressScale);
     m_progress->setValue(0);
@@ -327,28 +334,13 @@ RootLocusPlot* IdentificationPanel::poleZeroPlot() const
 
 void IdentificationPanel::setStructure(const QString& text)
 {
-    QString key = text.trimmed();
-    try {
-        key =
-            QString::fromStdString(ident::structureName(ident::parseStructure(key.toStdString())));
-    } catch (const InputError&) {
-        // Not a structure: shown as typed, with the parser's message.
-    }
-    const int index = m_structure->findData(key);
-    if (index >= 0) {
-        m_structure->setCurrentIndex(index);
-        m_structure->setEditText(m_structure->itemText(index));
-    } else {
-        m_structure->setEditText(text);
-    }
+    showStructure(m_structure, text);
     validateStructure();
 }
 
 QString IdentificationPanel::structure() const
 {
-    const QString text = m_structure->currentText().trimmed();
-    const int index = m_structure->findText(text);
-    return index >= 0 ? m_structure->itemData(index).toString() : text;
+    return shownStructure(m_structure);
 }
 
 void IdentificationPanel::setCrossValidation(bool on)
@@ -629,7 +621,7 @@ io::IdentificationInputsWorkspace IdentificationPanel::currentInputs() const
     return inputs;
 }
 
-void IdentificationPanel::run()
+void IdentificationPanel::run(bool searchStructures)
 {
     if (isRunning())
         return;
@@ -653,8 +645,10 @@ void IdentificationPanel::run()
         }
         if (state->request.flights.empty())
             throw InputError("tick at least one flight with a known gain");
-        if (state->request.crossValidate && state->request.flights.size() < 2)
-            throw InputError("cross-validation needs two or more flights");
+        if ((state->request.crossValidate || searchStructures) && state->request.flights.size() < 2)
+            throw InputError(searchStructures ? "the structure search needs two or more flights"
+                                              : "cross-validation needs two or more flights");
+        state->searchStructures = searchStructures;
     } catch (const std::exception& e) {
         m_status->setMessages(MessageKind::Error, {QString::fromStdString(e.what())});
         return;
@@ -664,8 +658,10 @@ void IdentificationPanel::run()
     m_progress->setValue(0);
     m_status->setMessages(MessageKind::Plain, {tr("Identifying %n flight(s)…", nullptr, flights)});
     m_run->setEnabled(false);
+    m_search->setEnabled(false);
     m_cancel->setEnabled(true);
-    m_pending = std::move(pending);
+    if (!searchStructures)
+        m_pending = std::move(pending);
     m_runner->start(std::move(state));
 }
 
@@ -686,12 +682,21 @@ void IdentificationPanel::finishRun()
     m_cancel->setEnabled(false);
     validateStructure();
     m_run->setEnabled(m_structureError->text().isEmpty());
+    m_search->setEnabled(true);
     std::shared_ptr<io::IdentificationResultsWorkspace> pending = std::move(m_pending);
     if (run.cancelled) {
         m_cancelled = true;
         m_status->setMessages(MessageKind::Plain, {tr("Identification cancelled.")});
     } else if (!run.error.isEmpty()) {
         m_status->setMessages(MessageKind::Error, {run.error});
+    } else if (run.search) {
+        m_progress->setValue(kProgressScale);
+        m_status->setMessages(MessageKind::Plain, {QString::fromStdString(run.search->proposal)});
+        const QString chosen = chooseStructure(*run.search, this);
+        if (!chosen.isEmpty() && chosen != structure()) {
+            setStructure(chosen);
+            emit userEdited();
+        }
     } else if (run.result && pending) {
         m_progress->setValue(kProgressScale);
         m_status->setMessages(

@@ -66,6 +66,7 @@ public:
     QProgressBar* progressBar() const { return m_progress; }
     QPushButton* runButton() const { return m_run; }
     QPushButton* cancelButton() const { return m_cancel; }
+    QPushButton* searchButton() const { return m_search; }
     QTableWidget* parameterTable() const;
     QTableWidget* flightTable() const;
     QTableWidget* crossValidationTable() const;
@@ -93,7 +94,8 @@ public:
 
 public slots:
     /// Starts the identification in the background (no-op while one runs).
-    void run();
+    /// Identifies the structure, or (`searchStructures`) ranks every default structure.
+    void run(bool searchStructures = false);
     /// Asks the running identification to stop (it reports "cancelled").
     void cancel();
 
@@ -142,6 +144,7 @@ private:
     QLabel* m_windowError = nullptr;
     QPushButton* m_run = nullptr;
     QPushButton* m_cancel = nullptr;
+    QPushButton* m_search = nullptr;
     QProgressBar* m_progress = nullptr;
     MessageLabel* m_status = nullptr;
     MessageLabel* m_flightStatus = nullptr; ///< loading and load errors, under the flight buttons

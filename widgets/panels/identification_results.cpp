@@ -28,6 +28,8 @@
 namespace ardrone::widgets {
 
 namespace {
+/// [px]: the three residual plots and the tables above them fit a 640 px window.
+constexpr int kResidualPlotMinimumHeight = 170;
 /// The inner loop's root locus runs to this multiple of the largest flight gain.
 constexpr double kLocusGainFactor = 2.0;
 constexpr double kLocusLineWidth = 1.2; ///< px, the inner-loop locus (dashed, behind the poles)
@@ -356,7 +358,7 @@ IdentificationResultPlots::IdentificationResultPlots(QWidget* parent) : QWidget(
     m_poleZero->setToolTip(tr("× identified closed-loop poles per flight, ○ zeros, ◇ the root "
                               "locus' prediction at the same k_p; the legend button names them"));
     for (PlotWidget* plot : {m_autoPlot, m_crossPlot, static_cast<PlotWidget*>(m_poleZero)}) {
-        plot->setMinimumHeight(220);
+        plot->setMinimumHeight(kResidualPlotMinimumHeight);
         plots->addWidget(plot, 1);
     }
     m_autoPlot->setLegendVisible(false);

@@ -15,6 +15,18 @@ namespace ardrone::widgets {
 
 namespace {
 constexpr int kPollMs = 50; ///< progress refresh [ms]
+
+/// The panel's flights, every default candidate, ranked by leave-one-flight-out.
+ident::StructureSearchRequest searchRequest(const ident::IdentificationRequest& request)
+{
+    ident::StructureSearchRequest search;
+    search.flights = request.flights;
+    search.crossValidate = true;
+    search.mass = request.mass;
+    search.maxDelay = request.maxDelay;
+    search.progress = request.progress;
+    return search;
+}
 } // namespace
 
 /// A run with the progress and the cancel request it shares with its worker.
@@ -59,7 +71,10 @@ bool IdentificationRunner::start(std::shared_ptr<IdentificationRun> run)
     task->future = QtConcurrent::run([task] {
         IdentificationRun& state = *task->run;
         try {
-            state.result = ident::identify(state.request);
+            if (state.searchStructures)
+                state.search = ident::searchStructures(searchRequest(state.request));
+            else
+                state.result = ident::identify(state.request);
         } catch (const Cancelled&) {
             state.cancelled = true;
         } catch (const std::exception& e) {

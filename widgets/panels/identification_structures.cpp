@@ -1,9 +1,11 @@
 // core headers before any Qt header (see flight_files.h).
 #include "core/common/error.h"
 #include "core/ident/identification.h"
+#include "core/ident/structure_search.h"
 
 #include "widgets/panels/identification_structures.h"
 
+#include <QComboBox>
 #include <QCoreApplication>
 
 namespace ardrone::widgets {
@@ -13,13 +15,6 @@ namespace {
 QString tr(const char* text)
 {
     return QCoreApplication::translate("IdentificationStructures", text);
-}
-
-QString countText(int count, const char* one, const char* many, const char* none)
-{
-    if (count == 0)
-        return tr(none);
-    return count == 1 ? tr(one) : tr(many).arg(count);
 }
 
 /// Inner loop: K (s/z + 1) / (s (τs + 1) [(τ₂s + 1)]) e^(−s·delay) [, |K w| ≤ v_max].
@@ -65,11 +60,11 @@ QString structureTitle(const ident::StructureSpec& spec)
     case ident::StructureKind::TransferFunction:
         break;
     }
-    const QString poles = countText(spec.numPoles, "1 pole", "%1 poles", "no pole");
-    const QString zeros = countText(spec.numZeros, "1 zero", "%1 zeros", "no zero");
+    // "2 poles, no zero, delay" in the core's words (the CLI's and the report's).
+    const QString words = QString::fromStdString(ident::describeStructure(spec));
     const QString tfest = QStringLiteral("tfest(%1,%2)").arg(spec.numPoles).arg(spec.numZeros);
-    return spec.estimateDelay ? tr("%1, %2, delay — %3 with ioDelay").arg(poles, zeros, tfest)
-                              : tr("%1, %2 — %3").arg(poles, zeros, tfest);
+    return spec.estimateDelay ? tr("%1 — %2 with ioDelay").arg(words, tfest)
+                              : tr("%1 — %2").arg(words, tfest);
 }
 
 QString structureTitle(const QString& text)
@@ -79,6 +74,31 @@ QString structureTitle(const QString& text)
     } catch (const InputError&) {
         return text;
     }
+}
+
+void showStructure(QComboBox* box, const QString& text)
+{
+    QString key = text.trimmed();
+    try {
+        key =
+            QString::fromStdString(ident::structureName(ident::parseStructure(key.toStdString())));
+    } catch (const InputError&) {
+        // Not a structure: shown as typed (the panel shows the parser's message).
+    }
+    const int index = box->findData(key);
+    if (index >= 0) {
+        box->setCurrentIndex(index);
+        box->setEditText(box->itemText(index));
+    } else {
+        box->setEditText(text);
+    }
+}
+
+QString shownStructure(const QComboBox* box)
+{
+    const QString text = box->currentText().trimmed();
+    const int index = box->findText(text);
+    return index >= 0 ? box->itemData(index).toString() : text;
 }
 
 } // namespace ardrone::widgets

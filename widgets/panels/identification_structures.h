@@ -5,6 +5,8 @@
 #include <QString>
 #include <QStringList>
 
+class QComboBox;
+
 namespace ardrone::ident {
 struct StructureSpec;
 }
@@ -17,5 +19,11 @@ QStringList offeredStructures();
 QString structureTitle(const ident::StructureSpec& spec);
 /// The title of parseStructure's `text`, or `text` itself when it is no structure.
 QString structureTitle(const QString& text);
+
+/// Shows `text` in a box filled from offeredStructures(): its entry when it is one of them (in
+/// any spelling parseStructure accepts), else the text as typed.
+void showStructure(QComboBox* box, const QString& text);
+/// The parseStructure text of the box's entry, or the text typed into it.
+QString shownStructure(const QComboBox* box);
 
 } // namespace ardrone::widgets

@@ -21,6 +21,16 @@ constexpr double kLegendClearancePx = 2.0;
 /// The legend goes below the axes rather than beside them when it is wider than this fraction
 /// of the figure.
 constexpr double kLegendSideFraction = 0.3;
+/// An outside legend goes below the axes when it is wide and that leaves the axes' shorter side
+/// at least as long as beside them would (a short plot takes a wide legend on its right).
+bool legendBelow(QSize legend, QSize figure)
+{
+    const bool wide = legend.width() > kLegendSideFraction * figure.width();
+    const int besideSide = std::min(figure.width() - legend.width(), figure.height());
+    const int belowSide = std::min(figure.width(), figure.height() - legend.height());
+    return wide && belowSide >= besideSide;
+}
+
 /// Opacity of a hidden entry in the legend.
 constexpr double kHiddenEntryOpacity = 0.35;
 /// Tick labels keep this much space between them [px]; at most this many ticks per axis.
@@ -291,9 +301,9 @@ void PlotWidget::placeLegend()
         fitTickCounts(); // the axis rect as it will be drawn, before the legend is tried on it
         if (m_autoLegend && legend->visible() && legend->itemCount() > 0) {
             if (!freeLegendCorner()) {
-                const bool narrow =
-                    legend->outerRect().width() > kLegendSideFraction * m_plot->viewport().width();
-                moveLegendOutside(narrow ? LegendPlace::Below : LegendPlace::Right);
+                moveLegendOutside(legendBelow(legend->outerRect().size(), m_plot->viewport().size())
+                                      ? LegendPlace::Below
+                                      : LegendPlace::Right);
                 relayoutForLegend(before);
                 fitTickCounts();
             }

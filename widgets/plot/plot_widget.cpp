@@ -22,9 +22,10 @@ namespace ardrone::widgets {
 namespace {
 /// Zoom factor per wheel step (QCustomPlot's default is 0.85).
 constexpr double kWheelZoomFactor = 0.85;
-/// Default screen size of a new plot [px].
-constexpr int kMinimumPlotWidth = 260;
-constexpr int kMinimumPlotHeight = 180;
+/// Smallest plot area [px]: three plots side by side beside a side panel still fit a 1024 px
+/// window, three stacked ones a 640 px one (tick counts follow the size).
+constexpr int kMinimumPlotWidth = 200;
+constexpr int kMinimumPlotHeight = 130;
 /// The "⋯" of a narrow plot's tool menu, larger than the text of the buttons.
 constexpr double kToolsMenuFontScale = 1.3;
 

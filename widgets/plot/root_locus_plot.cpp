@@ -316,9 +316,13 @@ void RootLocusPlot::redrawDecoration()
         const double s = *m_sigmaMax;
         addRegion({s, far, far, s}, {-far, -far, far, far}, kRequirementFill, kRequirementBorder);
     }
+    const std::vector<EdgeLabel> edges = edgeLabels(xr, yr);
     if (m_grid) {
-        // Grid labels [px] already placed: a label that would overlap one is left out.
+        // Labels [px] already placed (the edge marks first): a grid label that would overlap
+        // one is left out.
         std::vector<QRectF> placedLabels;
+        for (const EdgeLabel& e : edges)
+            placedLabels.push_back(e.box);
         const QFontMetricsF metrics(customPlot()->font());
         auto addGridLabel = [&](QPointF at, const QString& text, Qt::Alignment alignment) {
             const QRectF box = anchoredBox(
@@ -360,7 +364,8 @@ void RootLocusPlot::redrawDecoration()
         addHorizontalLine(0.0, {}, Qt::DotLine);
         addVerticalLine(0.0, {}, Qt::DotLine);
     }
-    markPointsOutside(xr, yr);
+    for (const EdgeLabel& e : edges)
+        addText(e.at, e.text, e.alignment, e.color, true);
     if (m_centroid && std::isfinite(*m_centroid)) {
         for (double angle : m_asymptoteAngles) {
             const double rad = angle * kPi / 180.0;
@@ -375,12 +380,14 @@ void RootLocusPlot::redrawDecoration()
     replot();
 }
 
-void RootLocusPlot::markPointsOutside(const QCPRange& xr, const QCPRange& yr)
+std::vector<RootLocusPlot::EdgeLabel> RootLocusPlot::edgeLabels(const QCPRange& xr,
+                                                                const QCPRange& yr)
 {
+    std::vector<EdgeLabel> labels;
     const QFontMetricsF metrics(customPlot()->font());
     const QRectF area = customPlot()->axisRect()->rect();
     if (area.isEmpty())
-        return;
+        return labels;
     std::vector<QRectF> placed;
     QStringList labelled;
     int left = 0; // marks that found no room
@@ -450,8 +457,9 @@ void RootLocusPlot::markPointsOutside(const QCPRange& xr, const QCPRange& yr)
                 anchorX = box.left();
             else if (alignment & Qt::AlignRight)
                 anchorX = box.right();
-            addText(pixelToCoord(QPointF(anchorX, box.center().y())), label,
-                    (alignment & Qt::AlignHorizontal_Mask) | Qt::AlignVCenter, s.color, true);
+            labels.push_back({pixelToCoord(QPointF(anchorX, box.center().y())), label,
+                              (alignment & Qt::AlignHorizontal_Mask) | Qt::AlignVCenter, s.color,
+                              box});
         }
     }
     if (left > 0) {
@@ -463,9 +471,12 @@ void RootLocusPlot::markPointsOutside(const QCPRange& xr, const QCPRange& yr)
                                             : tr("+ %n more outside the view", nullptr, left);
         const QRectF box = metrics.boundingRect(more);
         if (box.width() <= area.width() && top + box.height() <= area.bottom())
-            addText(pixelToCoord(QPointF(area.left() + kEdgeInsetPx, top + 0.5 * box.height())),
-                    more, Qt::AlignLeft | Qt::AlignVCenter, {}, true);
+            labels.push_back(
+                {pixelToCoord(QPointF(area.left() + kEdgeInsetPx, top + 0.5 * box.height())), more,
+                 Qt::AlignLeft | Qt::AlignVCenter, QColor(),
+                 QRectF(area.left() + kEdgeInsetPx, top, box.width(), box.height())});
     }
+    return labels;
 }
 
 bool RootLocusPlot::handleMousePress(QPointF pixel, Qt::MouseButton button)

@@ -73,9 +73,18 @@ protected:
     std::optional<QRectF> dataExtent() const override;
 
 private:
+    /// A text at the edge of the view for a point beyond it; `box` in pixels.
+    struct EdgeLabel {
+        QPointF at;
+        QString text;
+        Qt::Alignment alignment;
+        QColor color;
+        QRectF box;
+    };
     void redrawDecoration();
-    /// Every pole, zero or point outside the view: a mark at the edge with its value.
-    void markPointsOutside(const QCPRange& xr, const QCPRange& yr);
+    /// Every pole, zero or point outside the view: a mark at the edge with its value (placed
+    /// first, so that the grid's labels give way to them; drawn last, over the grid).
+    std::vector<EdgeLabel> edgeLabels(const QCPRange& xr, const QCPRange& yr);
     std::vector<int> m_branchSeries;
     int m_markerSeries = -1;
     std::optional<double> m_centroid;
