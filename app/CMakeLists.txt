@@ -7,7 +7,7 @@ set(ARDRONE_APP_SOURCES
   cli/command_emulate.cpp cli/command_fly.cpp cli/command_identify.cpp cli/command_model.cpp
   cli/command_report.cpp cli/quiet_output.cpp cli/quiet_output.h
   cli/command_rlocus.cpp cli/command_simulate.cpp cli/command_step.cpp cli/commands.cpp
-  cli/commands.h
+  cli/command_script.cpp cli/commands.h
   emulator/emulator_server.cpp emulator/emulator_server.h
   gui/lab_report_dialog.cpp gui/lab_report_dialog.h gui/live_panel.cpp gui/live_panel.h
   gui/main_window.cpp gui/main_window.h gui/screenshots.cpp gui/screenshots.h gui/start_here.cpp gui/start_here.h gui/shortcuts.cpp
@@ -22,7 +22,9 @@ set(ARDRONE_APP_SOURCES
   report/report_output.cpp report/report_output.h report/report_part_model.cpp
   report/report_plots.cpp report/report_plots.h
   report/report_table.cpp report/report_table.h report/report_text.cpp report/report_text.h
-  report/report_writer.cpp report/report_writer.h)
+  report/report_writer.cpp report/report_writer.h
+  script/script_builder.cpp script/script_builder.h script/script_functions.cpp
+  script/script_functions.h script/script_text.cpp script/script_text.h)
 # Everything but main() in a library so GUI and end-to-end tests can link it.
 # The icons (resources.qrc) live in the library too: the GUI tests show the same window.
 add_library(ardrone_app STATIC ${ARDRONE_APP_SOURCES}

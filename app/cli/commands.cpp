@@ -13,8 +13,9 @@ namespace ardrone::cli {
 const std::vector<const Command*>& allCommands()
 {
     static const std::vector<const Command*> commands = {
-        &modelCommand, &rlocusCommand,   &stepCommand,   &simulateCommand, &compareCommand,
-        &dataCommand,  &identifyCommand, &reportCommand, &emulateCommand,  &flyCommand};
+        &modelCommand,   &rlocusCommand,  &stepCommand,     &simulateCommand,
+        &compareCommand, &dataCommand,    &identifyCommand, &reportCommand,
+        &scriptCommand,  &emulateCommand, &flyCommand};
     return commands;
 }
 

@@ -33,6 +33,7 @@ extern const Command compareCommand;
 extern const Command dataCommand;
 extern const Command identifyCommand;
 extern const Command reportCommand;
+extern const Command scriptCommand;
 extern const Command emulateCommand;
 extern const Command flyCommand;
 

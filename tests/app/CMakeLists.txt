@@ -43,3 +43,6 @@ endif()
 # flights, inner-loop), marked out of date when the inputs change; the structure box's words.
 ardrone_add_qtest(test_identification_workspace_gui SOURCES test_identification_workspace_gui.cpp
                   LIBS ardrone_app)
+# `ardrone-lab script`: the exported MATLAB/Octave script of the four flights runs in GNU Octave
+# (package control) and agrees with the workbench (packaging/install-deps.sh --with-octave).
+ardrone_add_qtest(test_script_octave SOURCES test_script_octave.cpp LIBS ardrone_app LABELS octave)

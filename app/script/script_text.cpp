@@ -1,0 +1,112 @@
+#include "app/script/script_text.h"
+
+#include <cmath>
+#include <cstdio>
+#include <iomanip>
+#include <locale>
+#include <sstream>
+
+namespace ardrone::script {
+
+std::string literal(double value)
+{
+    if (std::isnan(value))
+        return "NaN";
+    if (std::isinf(value))
+        return value > 0 ? "Inf" : "-Inf";
+    // The shortest of 15..17 significant digits that reads back to the same double; the C
+    // locale whatever the program's (a decimal comma is no MATLAB).
+    std::string text;
+    for (int digits = 15; digits <= 17; ++digits) {
+        std::ostringstream out;
+        out.imbue(std::locale::classic());
+        out << std::setprecision(digits) << (value == 0.0 ? 0.0 : value); // -0 -> 0
+        text = out.str();
+        std::istringstream in(text);
+        in.imbue(std::locale::classic());
+        double back = 0.0;
+        if (in >> back && back == value)
+            break;
+    }
+    return text;
+}
+
+std::string rowLiteral(const std::vector<double>& values)
+{
+    std::string text = "[";
+    for (std::size_t i = 0; i < values.size(); ++i)
+        text += (i ? ", " : "") + literal(values[i]);
+    return text + "]";
+}
+
+std::string matrixLiteral(const Eigen::MatrixXd& matrix, bool multiline)
+{
+    std::string text = "[";
+    for (Eigen::Index r = 0; r < matrix.rows(); ++r) {
+        if (r > 0)
+            text += multiline ? ";\n    " : "; ";
+        for (Eigen::Index c = 0; c < matrix.cols(); ++c)
+            text += (c ? ", " : "") + literal(matrix(r, c));
+    }
+    return text + "]";
+}
+
+std::string rootsLiteral(const std::vector<std::complex<double>>& roots)
+{
+    std::string text = "[";
+    for (std::size_t i = 0; i < roots.size(); ++i) {
+        text += (i ? "; " : "") + literal(roots[i].real());
+        if (roots[i].imag() != 0.0) {
+            const std::string imaginary = literal(roots[i].imag());
+            text += (imaginary.front() == '-' ? "" : "+") + imaginary + "i";
+        }
+    }
+    return text + "]";
+}
+
+std::string quoted(const std::string& text)
+{
+    std::string out = "'";
+    for (char c : text)
+        out += c == '\'' ? std::string("''") : std::string(1, c);
+    return out + "'";
+}
+
+void ScriptText::section(const std::string& number, const std::string& title)
+{
+    m_text += "\n%% " + number + " " + title + "\n";
+}
+
+void ScriptText::comment(const std::string& text)
+{
+    std::istringstream lines(text);
+    for (std::string line; std::getline(lines, line);)
+        m_text += line.empty() ? "%\n" : "% " + line + "\n";
+}
+
+void ScriptText::code(const std::string& line)
+{
+    m_text += line + "\n";
+}
+
+void ScriptText::blank()
+{
+    m_text += "\n";
+}
+
+void ScriptText::check(const std::string& label, const std::string& expression,
+                       const std::string& workbenchName, const std::string& workbenchLiteral,
+                       CheckKind kind, double tolerance)
+{
+    const char* kindName = kind == CheckKind::Relative   ? "relative"
+                           : kind == CheckKind::Absolute ? "absolute"
+                                                         : "roots";
+    char toleranceText[16];
+    std::snprintf(toleranceText, sizeof toleranceText, "%.0e", tolerance);
+    code(workbenchName + " = " + workbenchLiteral + "; % the workbench's value");
+    code("checks = ardrone_lab_check(checks, " + quoted(label) + ", " + expression + ", " +
+         workbenchName + ", '" + kindName + "', " + toleranceText + ");");
+    ++m_checks;
+}
+
+} // namespace ardrone::script
