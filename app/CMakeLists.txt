@@ -7,7 +7,7 @@ set(ARDRONE_APP_SOURCES
   cli/command_emulate.cpp cli/command_fly.cpp cli/command_identify.cpp cli/command_model.cpp
   cli/command_report.cpp cli/quiet_output.cpp cli/quiet_output.h
   cli/command_rlocus.cpp cli/command_simulate.cpp cli/command_step.cpp cli/commands.cpp
-  cli/command_script.cpp cli/commands.h
+  cli/command_script.cpp cli/commands.h cli/report_settings.cpp cli/report_settings.h
   emulator/emulator_server.cpp emulator/emulator_server.h
   gui/lab_report_dialog.cpp gui/lab_report_dialog.h gui/live_panel.cpp gui/live_panel.h
   gui/main_window.cpp gui/main_window.h gui/screenshots.cpp gui/screenshots.h gui/start_here.cpp gui/start_here.h gui/shortcuts.cpp

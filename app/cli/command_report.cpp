@@ -1,6 +1,7 @@
 // `ardrone-lab report`: the one-click lab report (PDF, figures as PNG and SVG, tables as CSV,
 // report.json), headless. See app/report/report_builder.h.
 #include "app/cli/commands.h"
+#include "app/cli/report_settings.h"
 
 #include "app/report/report_builder.h"
 #include "core/common/error.h"
@@ -55,24 +56,9 @@ std::unique_ptr<QApplication> ensureApplication()
 
 int run(const CliArgs& args, std::ostream& out, std::ostream&)
 {
-    if (!args.has("out"))
-        throw InputError("--out DIR is required (the folder the report is written to)");
-    if (!args.has("data"))
-        throw InputError("--data DIR is required (the folder with the height_step_*.mat flights; "
-                         "an empty folder writes the report without them)");
-    report::ReportRequest request;
-    request.flightDataDir = args.text("data");
-    request.outDir = args.text("out");
-    request.parametersFile = args.text("params");
-    request.options.kp = args.number("kp", request.options.kp);
-    request.options.kd = args.number("kd", 0.0);
-    request.options.padeOrder = args.integer("pade", request.options.padeOrder);
-    request.options.identificationStructure =
-        args.text("structure", request.options.identificationStructure);
+    report::ReportRequest request = reportRequestFromArgs(args, "the report is written to");
     request.options.identification = !args.has("no-ident");
     request.options.authors = args.text("authors");
-    if (request.flightDataDir.empty())
-        throw InputError("--data: the folder name is empty");
 
     const QuietQtMessages quiet;
     const auto application = ensureApplication();
@@ -91,24 +77,15 @@ int run(const CliArgs& args, std::ostream& out, std::ostream&)
 } // namespace
 
 const Command reportCommand = {
-    "report",
-    "one-click lab report: PDF answering 2.1-3.3, figures (PNG, SVG), tables (CSV)",
+    "report", "one-click lab report: PDF answering 2.1-3.3, figures (PNG, SVG), tables (CSV)",
     "--data DIR --out DIR [--params FILE] [--kp K] [--kd KD] [--pade N] [--structure S] "
     "[--no-ident] [--authors TEXT]",
-    {valueOption("data", "DIR", "folder with the Table 1 flights height_step_*.mat"),
-     valueOption("out", "DIR", "output folder (report.pdf, figures/, tables/, report.json)"),
-     valueOption("params", "FILE", "parameter file (default data/ardrone2-indoor-hull.json)"),
-     numberOption("kp", "K", "k_p of the schemes' closed loops in 2.10 (default 1)",
-                  domains::gain()),
-     numberOption("kd", "KD", "k_d of scheme 1 [N s/m] (default m x 5.81998 1/s)",
-                  domains::gain("N s/m")),
-     numberOption("pade", "N", "Pade order of the kit loop's delay (default 3)",
-                  domains::padeOrder()),
-     valueOption("structure", "S",
-                 "identification structure of 3.3: inner-loop[:zero][,limit], scheme1, "
-                 "tf:NP,NZ[,delay] (default inner-loop)"),
-     flagOption("no-ident", "leave out the identification of 3.3 (faster)"),
-     valueOption("authors", "TEXT", "group and student names for the title page")},
+    reportSettingOptions(
+        "output folder (report.pdf, figures/, tables/, report.json)",
+        "identification structure of 3.3: inner-loop[:zero][,limit], "
+        "scheme1, tf:NP,NZ[,delay] (default inner-loop)",
+        {flagOption("no-ident", "leave out the identification of 3.3 (faster)"),
+         valueOption("authors", "TEXT", "group and student names for the title page")}),
     &run};
 
 } // namespace ardrone::cli

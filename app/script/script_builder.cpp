@@ -58,17 +58,16 @@ std::vector<double> coefficients(const lti::Polynomial& p)
     return p.coefficients();
 }
 
+/// InputError for settings the core refuses (messages of the core's validators).
 void checkOptions(const report::ReportRequest& request)
 {
     const report::ReportOptions& options = request.options;
     if (request.outDir.empty())
         throw InputError("--out DIR is required");
-    if (!(options.kp > 0.0) || !std::isfinite(options.kp))
-        throw InputError("--kp must be a positive number (got " + num(options.kp) + ")");
-    if (options.kd < 0.0 || !std::isfinite(options.kd))
-        throw InputError("--kd must be a positive number (got " + num(options.kd) + ")");
-    if (options.padeOrder < 1 || options.padeOrder > 10)
-        throw InputError("--pade must be 1..10 (got " + std::to_string(options.padeOrder) + ")");
+    height::validateGain(options.kp, "k_p");
+    if (options.kd != 0.0) // 0: the default m x 5.81998 1/s
+        height::validateGain(options.kd, "k_d");
+    height::kitClosedLoop(options.kp, height::kKitDelay, options.padeOrder); // order 1..10
     ident::parseStructure(options.identificationStructure);
     if (!request.flightDataDir.empty() &&
         !QFileInfo(QString::fromStdString(request.flightDataDir)).isDir())

@@ -121,7 +121,8 @@ private slots:
         const QString relative = QDir(dir.path()).relativeFilePath(data);
         for (const char* file : testutils::kRealFlightFiles)
             QVERIFY2(text.contains("'" + relative + "/" + file + "'"), file);
-        QVERIFY(!text.contains(data));
+        QVERIFY(!text.contains(QRegularExpression(R"([=(,]\s*'/)"))); // no absolute path string
+        QVERIFY(!text.contains("'" + data));
         QVERIFY(!text.contains(dir.path()));
         QVERIFY(!text.contains(QDir::homePath() + "/"));
         QCOMPARE(text.count("checks = ardrone_lab_check("), e.checks);
