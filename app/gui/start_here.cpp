@@ -1,5 +1,6 @@
 #include "app/gui/start_here.h"
 
+#include <QEvent>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QSettings>
@@ -24,16 +25,8 @@ StartHereBar::StartHereBar(QWidget* parent) : QFrame(parent)
     setFrameShape(QFrame::StyledPanel);
     auto* layout = new QHBoxLayout(this);
     layout->setContentsMargins(8, 2, 4, 2);
-    const QString arrow = QStringLiteral(" &rarr; ");
-    const QString text = tr("<b>Start here:</b> ") +
-                         panelLink(QStringLiteral("2.1-2.9"), tr("Model")) + arrow +
-                         panelLink(QStringLiteral("2.10"), tr("Height control")) + arrow +
-                         panelLink(QStringLiteral("2.11"), tr("Root locus")) + arrow +
-                         panelLink(QStringLiteral("3.1-3.2"), tr("Experiments")) +
-                         tr(" (<a href=\"flights:course\">load the course's four flights</a>)") +
-                         arrow + panelLink(QStringLiteral("3.3"), tr("Identification")) + arrow +
-                         tr("<a href=\"report:write\">lab report</a>");
-    auto* label = new QLabel(text, this);
+    auto* label = new QLabel(this);
+    m_text = label;
     label->setObjectName(QStringLiteral("startHereText"));
     label->setTextFormat(Qt::RichText);
     label->setWordWrap(true);
@@ -50,6 +43,30 @@ StartHereBar::StartHereBar(QWidget* parent) : QFrame(parent)
         emit dismissed();
     });
     layout->addWidget(hideButton, 0, Qt::AlignTop);
+    refreshText();
+}
+
+void StartHereBar::changeEvent(QEvent* event)
+{
+    QFrame::changeEvent(event);
+    if (event->type() == QEvent::PaletteChange || event->type() == QEvent::StyleChange)
+        refreshText();
+}
+
+/// The links in the palette's link colour (a rich-text label keeps the colour it was made with).
+void StartHereBar::refreshText()
+{
+    const QString link = palette().color(QPalette::Link).name();
+    const QString arrow = QStringLiteral(" &rarr; ");
+    QString text = tr("<b>Start here:</b> ") + panelLink(QStringLiteral("2.1-2.9"), tr("Model")) +
+                   arrow + panelLink(QStringLiteral("2.10"), tr("Height control")) + arrow +
+                   panelLink(QStringLiteral("2.11"), tr("Root locus")) + arrow +
+                   panelLink(QStringLiteral("3.1-3.2"), tr("Experiments")) +
+                   tr(" (<a href=\"flights:course\">course flights</a>)") + arrow +
+                   panelLink(QStringLiteral("3.3"), tr("Identification")) + arrow +
+                   tr("<a href=\"report:write\">lab report</a>");
+    text.replace(QStringLiteral("<a href"), QStringLiteral("<a style=\"color:%1\" href").arg(link));
+    m_text->setText(text);
 }
 
 bool StartHereBar::hiddenByUser()

@@ -24,8 +24,14 @@ signals:
     /// The user pressed Hide.
     void dismissed();
 
+protected:
+    void changeEvent(QEvent* event) override;
+
 private:
     void linkActivated(const QString& link);
+    void refreshText();
+
+    QLabel* m_text = nullptr;
 };
 
 } // namespace ardrone::app

@@ -244,6 +244,14 @@ void TestIdentificationWorkspaceGui::resultsSurviveReopeningAndSayWhenOutOfDate(
     QVERIFY(warnings && warnings->isVisibleTo(panel));
     for (const widgets::MessageLabel::Line& line : warnings->lines())
         QVERIFY(line.kind == widgets::MessageKind::Warning); // drawn after the ⚠ marker
+    // Residual notes: one plain line naming the flights, after the warnings.
+    auto noted = std::make_shared<io::IdentificationResultsWorkspace>(*warned);
+    noted->result.flights[1].warnings = {{"coloured-residuals", "not white", ident::kNoteSeverity}};
+    panel->restoreResults(noted);
+    QCOMPARE(int(warnings->lines().size()), 3);
+    QVERIFY(warnings->lines().back().kind == widgets::MessageKind::Plain);
+    QVERIFY(warnings->lines().back().text.contains(
+        QFileInfo(QString::fromStdString(restored->result.flights[1].name)).fileName()));
     // Empty when none.
     auto quiet = std::make_shared<io::IdentificationResultsWorkspace>(*warned);
     quiet->result.warnings.clear();

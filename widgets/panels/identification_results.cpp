@@ -232,13 +232,31 @@ QString IdentificationResultTables::warningsText() const
 
 void IdentificationResultTables::fillWarnings(const ident::IdentificationResult& result)
 {
-    QStringList lines; // each shown after the warning marker ⚠
-    for (const ident::FitWarning& w : result.warnings)
-        lines << QString::fromStdString(w.message);
+    // Warnings one a line after the ⚠ marker; the residual notes (true of every structure on
+    // real flights) in one plain line naming the flights.
+    std::vector<MessageLabel::Line> lines;
+    QStringList noted;
+    const auto add = [&](const QString& who, const std::vector<ident::FitWarning>& warnings) {
+        for (const ident::FitWarning& w : warnings) {
+            if (w.severity == ident::kWarningSeverity)
+                lines.push_back({MessageKind::Warning,
+                                 who.isEmpty()
+                                     ? QString::fromStdString(w.message)
+                                     : tr("%1: %2").arg(who, QString::fromStdString(w.message))});
+            else if (!noted.contains(who))
+                noted << who;
+        }
+    };
+    add(QString(), result.warnings);
     for (const ident::FlightIdentification& f : result.flights)
-        for (const ident::FitWarning& w : f.warnings)
-            lines << tr("%1: %2").arg(fileName(f.name), QString::fromStdString(w.message));
-    m_warnings->setMessages(MessageKind::Warning, lines);
+        add(fileName(f.name), f.warnings);
+    if (!noted.isEmpty())
+        lines.push_back({MessageKind::Plain,
+                         tr("Note: the residuals are not white or still follow the input on %1 "
+                            "(expected for an output-error fit of a noisy altimeter: compare "
+                            "structures by their validation fit; details in the residual plots)")
+                             .arg(noted.join(QStringLiteral(", ")))});
+    m_warnings->setLines(std::move(lines));
 }
 
 void IdentificationResultTables::fillParameters(const ident::IdentificationResult& result)

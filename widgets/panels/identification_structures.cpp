@@ -7,6 +7,7 @@
 
 #include <QComboBox>
 #include <QCoreApplication>
+#include <QLineEdit>
 
 namespace ardrone::widgets {
 
@@ -92,6 +93,8 @@ void showStructure(QComboBox* box, const QString& text)
     } else {
         box->setEditText(text);
     }
+    if (box->lineEdit()) // the start of a long title, not its end
+        box->lineEdit()->setCursorPosition(0);
 }
 
 QString shownStructure(const QComboBox* box)

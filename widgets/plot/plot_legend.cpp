@@ -21,14 +21,18 @@ constexpr double kLegendClearancePx = 2.0;
 /// The legend goes below the axes rather than beside them when it is wider than this fraction
 /// of the figure.
 constexpr double kLegendSideFraction = 0.3;
-/// An outside legend goes below the axes when it is wide and that leaves the axes' shorter side
-/// at least as long as beside them would (a short plot takes a wide legend on its right).
-bool legendBelow(QSize legend, QSize figure)
+/// An outside legend goes below the axes when it is wide; for an equal-aspect plot (a map,
+/// whose usable size is its shorter side) only if that leaves the shorter side at least as long
+/// as beside the axes would (a short map takes a wide legend on its right).
+bool legendBelow(QSize legend, QSize figure, bool equalAspect)
 {
-    const bool wide = legend.width() > kLegendSideFraction * figure.width();
+    if (legend.width() <= kLegendSideFraction * figure.width())
+        return false;
+    if (!equalAspect)
+        return true;
     const int besideSide = std::min(figure.width() - legend.width(), figure.height());
     const int belowSide = std::min(figure.width(), figure.height() - legend.height());
-    return wide && belowSide >= besideSide;
+    return belowSide >= besideSide;
 }
 
 /// Opacity of a hidden entry in the legend.
@@ -301,7 +305,8 @@ void PlotWidget::placeLegend()
         fitTickCounts(); // the axis rect as it will be drawn, before the legend is tried on it
         if (m_autoLegend && legend->visible() && legend->itemCount() > 0) {
             if (!freeLegendCorner()) {
-                moveLegendOutside(legendBelow(legend->outerRect().size(), m_plot->viewport().size())
+                moveLegendOutside(legendBelow(legend->outerRect().size(), m_plot->viewport().size(),
+                                              m_equalAspect)
                                       ? LegendPlace::Below
                                       : LegendPlace::Right);
                 relayoutForLegend(before);
