@@ -10,6 +10,7 @@
 #include "core/io/workspace_section.h"
 #include "core/rlocus/pole_zero_map.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -465,6 +466,17 @@ std::string describeWorkspaceChange(const Workspace& a, const Workspace& b)
           "shown flight");
     check(sameFiles && a.flights != b.flights, "identification window");
     check(a.window != b.window, "window layout");
+    // The mass carries the panels' m and their default k_d = m 5.82 along: one change.
+    if (pa.mass != pb.mass) {
+        const std::vector<std::string> followers = {"height-control k_d", "root-locus k_d",
+                                                    "experiment mass", "experiment k_d"};
+        changed.erase(std::remove_if(changed.begin(), changed.end(),
+                                     [&](const std::string& name) {
+                                         return std::find(followers.begin(), followers.end(),
+                                                          name) != followers.end();
+                                     }),
+                      changed.end());
+    }
     if (changed.empty())
         return {};
     return changed.size() == 1 ? changed.front() : "several settings";

@@ -145,6 +145,7 @@ private slots:
     void saveAndReopenRestoresEverySetting();
     void missingFlightReportedAndTheRestRestored();
     void undoRedoOfAGainEdit();
+    void undoOfAModelEdit();
     void modifiedFlagAndTitle();
     void unsavedChangesCancelKeepsTheSession();
     void autosaveWrittenAndRestorable();
@@ -383,6 +384,27 @@ void TestWorkspaceGui::undoRedoOfAGainEdit()
     controller->redoAction()->trigger();
     QCOMPARE(controller->collect().experiments.table1Rows.at(0), false);
     QVERIFY(!controller->undoStack()->canRedo());
+}
+
+void TestWorkspaceGui::undoOfAModelEdit()
+{
+    // Issue 14: "undo covers Model edits too": a mass typed into the Model panel is one step.
+    auto window = newWindow();
+    WorkspaceController* controller = window->workspace();
+    const double original = window->modelPanel()->parameters().mass;
+    auto* form = window->modelPanel()->findChild<widgets::ParameterForm*>();
+    QVERIFY(form && form->editor(QStringLiteral("mass")));
+    QLineEdit* mass = form->editor(QStringLiteral("mass"));
+    mass->selectAll();
+    QTest::keyClicks(mass, QStringLiteral("0.55"));
+    ARDRONE_COMPARE_NEAR(window->modelPanel()->parameters().mass, 0.55, 1e-12);
+    controller->flushPendingEdit();
+    QCOMPARE(controller->undoStack()->undoText(), QStringLiteral("change of mass m"));
+    controller->undoAction()->trigger();
+    ARDRONE_COMPARE_NEAR(window->modelPanel()->parameters().mass, original, 1e-12);
+    ARDRONE_COMPARE_NEAR(window->heightControlPanel()->mass(), original, 1e-12);
+    controller->redoAction()->trigger();
+    ARDRONE_COMPARE_NEAR(window->modelPanel()->parameters().mass, 0.55, 1e-12);
 }
 
 void TestWorkspaceGui::modifiedFlagAndTitle()
