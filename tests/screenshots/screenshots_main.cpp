@@ -99,6 +99,8 @@ int main(int argc, char** argv)
             window.resize(size[0].toInt(), size[1].toInt());
     }
     prepareLabSession(window);
+    // ARDRONE_DEBUG_SIZES=1: which widgets keep the window from shrinking (minimum sizes over
+    // 250x300 px, on stderr), to find what stops a 1024x640 window.
     if (qEnvironmentVariableIsSet("ARDRONE_DEBUG_SIZES")) {
         std::function<void(QWidget*, int)> dump = [&](QWidget* w, int depth) {
             const QSize m = w->minimumSizeHint().expandedTo(w->minimumSize());
