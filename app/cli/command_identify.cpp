@@ -130,10 +130,7 @@ json complexes(const std::vector<std::complex<double>>& values)
 
 json warningsJson(const std::vector<ident::FitWarning>& warnings)
 {
-    json list = json::array();
-    for (const ident::FitWarning& w : warnings)
-        list.push_back({{"code", w.code}, {"message", w.message}, {"severity", w.severity}});
-    return list;
+    return ident::fitWarningsToJson(warnings);
 }
 
 /// MATLAB's Report.Fit fields, and the parameter correlations.

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <nlohmann/json.hpp>
 
 namespace ardrone::ident {
 
@@ -62,10 +63,11 @@ void checkCancellations(const FitCheckInput& in, std::vector<FitWarning>& out)
         }
 }
 
-void checkParameters(const FitCheckInput& in, std::vector<FitWarning>& out)
+void checkParameters(const std::vector<EstimatedParameter>& parameters,
+                     std::vector<FitWarning>& out)
 {
     std::string undetermined;
-    for (const EstimatedParameter& p : in.parameters) {
+    for (const EstimatedParameter& p : parameters) {
         if (!std::isfinite(p.std))
             undetermined +=
                 (undetermined.empty() ? "" : ", ") + p.name + " = " + formatNumber(p.value, 4);
@@ -137,7 +139,7 @@ std::vector<FitWarning> checkFit(const FitCheckInput& input)
     checkBandwidth(input, input.poles, "pole", warnings);
     checkBandwidth(input, input.zeros, "zero", warnings);
     checkCancellations(input, warnings);
-    checkParameters(input, warnings);
+    checkParameters(input.parameters, warnings);
     checkDelay(input, warnings);
     checkResiduals(input, warnings);
     if (input.saturatedSamples > 0 && !input.modelsSaturation)
@@ -148,6 +150,21 @@ std::vector<FitWarning> checkFit(const FitCheckInput& input)
                  "follow: start the window after the saturation or use inner-loop (it models "
                  "the saturation)"});
     return warnings;
+}
+
+std::vector<FitWarning> parameterWarnings(const std::vector<EstimatedParameter>& parameters)
+{
+    std::vector<FitWarning> warnings;
+    checkParameters(parameters, warnings);
+    return warnings;
+}
+
+nlohmann::json fitWarningsToJson(const std::vector<FitWarning>& warnings)
+{
+    nlohmann::json list = nlohmann::json::array();
+    for (const FitWarning& w : warnings)
+        list.push_back({{"code", w.code}, {"message", w.message}, {"severity", w.severity}});
+    return list;
 }
 
 FitQuality fitQuality(const std::vector<double>& residuals, int freeParameters,

@@ -7,6 +7,7 @@
 #include "core/ident/residual_analysis.h"
 
 #include <Eigen/Dense>
+#include <nlohmann/json_fwd.hpp>
 
 #include <complex>
 #include <string>
@@ -65,6 +66,10 @@ constexpr double kCancellationFraction = 0.01; ///< |p - z| < 1 % of max(|p|, |z
 constexpr double kResidualLagFraction = 0.05;  ///< > 5 % of lags outside the 99 % band
 
 std::vector<FitWarning> checkFit(const FitCheckInput& input);
+/// The parameter part of checkFit: undetermined (no finite std) and uncertain (std > |value|).
+std::vector<FitWarning> parameterWarnings(const std::vector<EstimatedParameter>& parameters);
+/// [{code, message, severity}], as the command line and the workspace write them.
+nlohmann::json fitWarningsToJson(const std::vector<FitWarning>& warnings);
 
 /// Information criteria of `residuals` with `freeParameters` model parameters (MATLAB's
 /// definitions, ny = 1); the correlation matrix from `covariance` (empty when not given).

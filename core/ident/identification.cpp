@@ -251,12 +251,10 @@ std::vector<FitWarning> jointGreyBoxWarnings(const GreyBoxResult& joint)
     std::vector<FitWarning> warnings;
     for (const std::string& text : joint.warnings)
         warnings.push_back({"at-bound", text});
-    FitCheckInput check;
+    std::vector<EstimatedParameter> parameters;
     for (const NamedParameter& p : joint.params)
-        check.parameters.push_back({p.name, p.value, p.std});
-    check.sampleTime = 1.0; // only the parameters are checked here
-    check.windowLength = 1.0;
-    for (FitWarning& w : checkFit(check))
+        parameters.push_back({p.name, p.value, p.std});
+    for (FitWarning& w : parameterWarnings(parameters))
         warnings.push_back(std::move(w));
     return warnings;
 }

@@ -180,10 +180,7 @@ json greyBoxJson(const GreyBoxResult& g, const std::vector<FlightIdentification>
 
 json warningsJson(const std::vector<FitWarning>& warnings)
 {
-    json list = json::array();
-    for (const FitWarning& w : warnings)
-        list.push_back({{"code", w.code}, {"message", w.message}});
-    return list;
+    return ident::fitWarningsToJson(warnings);
 }
 
 json qualityJson(const FitQuality& q)
@@ -523,9 +520,10 @@ std::vector<FitWarning> readWarnings(const Section& s, const std::string& key)
     std::vector<FitWarning> warnings;
     s.objectArray(key, kMaxStoredListLength, [&warnings](const Section& item) {
         FitWarning w;
-        item.onlyKeys({"code", "message"});
+        item.onlyKeys({"code", "message", "severity"});
         item.text("code", w.code);
         item.text("message", w.message);
+        item.choice("severity", w.severity, {ident::kWarningSeverity, ident::kNoteSeverity});
         warnings.push_back(w);
     });
     return warnings;

@@ -97,7 +97,8 @@ IdentificationResultsWorkspace everyFieldSet(const std::string& folder)
     tf.closedLoop = {1.0, {{-1.0, 2.0}}, {{-3.0, 0.0}}, {{-1.5, 1.0}}, 0.44, 0.83};
     tf.residualAnalysis = residuals(1.0);
     tf.quality = quality();
-    tf.warnings = {{"far-zero", "zero at -40 rad/s beyond the data's bandwidth: try NZ 0"}};
+    tf.warnings = {{"far-zero", "zero at -40 rad/s beyond the data's bandwidth: try NZ 0"},
+                   {"coloured-residuals", "not white", ident::kNoteSeverity}};
     r.flights.push_back(tf);
 
     ident::FlightIdentification grey;
@@ -185,6 +186,9 @@ void TestWorkspaceIdentification::jsonRoundTripKeepsEveryBit()
     QCOMPARE(r.flights[0].quality.samples, 180);
     ARDRONE_COMPARE_NEAR(r.flights[0].quality.correlation(0, 1), -0.73, 0.0);
     QCOMPARE(QString::fromStdString(r.flights[0].warnings.at(0).code), QStringLiteral("far-zero"));
+    // A note stays a note (it was read back as a warning before severity was stored).
+    QCOMPARE(r.flights[0].warnings.at(1).severity, std::string(ident::kNoteSeverity));
+    QCOMPARE(r.flights[0].warnings.at(0).severity, std::string(ident::kWarningSeverity));
     QVERIFY(r.flights[1].greyBox && !r.flights[1].transferFunction);
     QVERIFY(r.flights[1].validationFitPercent && *r.flights[1].validationFitPercent == 80.125);
     QCOMPARE(r.flights[1].greyBox->saturatedSamples, 3);
@@ -277,6 +281,8 @@ void TestWorkspaceIdentification::badFieldRefusedNamingThePath_data()
         "field 'identificationResults.result.warnings[0]' must be an object");
     row("warning text", "/result/flights/0/warnings/0/message", "3",
         "field 'identificationResults.result.flights[0].warnings[0].message' must be a string");
+    row("warning severity", "/result/flights/0/warnings/0/severity", "\"loud\"",
+        "field 'identificationResults.result.flights[0].warnings[0].severity' must be one of");
     row("sample time", "/inputs/flights/0/sampleTime", "0",
         "field 'identificationResults.inputs.flights[0].sampleTime' must be a number in (0");
     row("flight path", "/inputs/flights/1/path", "null",
