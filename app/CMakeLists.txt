@@ -10,6 +10,7 @@ set(ARDRONE_APP_SOURCES
   cli/command_script.cpp cli/commands.h cli/report_settings.cpp cli/report_settings.h
   emulator/emulator_server.cpp emulator/emulator_server.h
   gui/lab_report_dialog.cpp gui/lab_report_dialog.h gui/live_panel.cpp gui/live_panel.h
+  gui/script_export.cpp gui/script_export.h
   gui/main_window.cpp gui/main_window.h gui/screenshots.cpp gui/screenshots.h gui/start_here.cpp gui/start_here.h gui/shortcuts.cpp
   gui/shortcuts.h gui/theme.cpp gui/theme.h gui/workspace_controller.cpp
   gui/workspace_controller.h gui/workspace_reader.cpp gui/workspace_reader.h
@@ -24,7 +25,8 @@ set(ARDRONE_APP_SOURCES
   report/report_table.cpp report/report_table.h report/report_text.cpp report/report_text.h
   report/report_writer.cpp report/report_writer.h
   script/script_builder.cpp script/script_builder.h script/script_functions.cpp
-  script/script_functions.h script/script_text.cpp script/script_text.h)
+  script/script_functions.h script/script_identification.cpp script/script_identification.h
+  script/script_text.cpp script/script_text.h script/script_workspace.cpp)
 # Everything but main() in a library so GUI and end-to-end tests can link it.
 # The icons (resources.qrc) live in the library too: the GUI tests show the same window.
 add_library(ardrone_app STATIC ${ARDRONE_APP_SOURCES}

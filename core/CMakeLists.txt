@@ -11,7 +11,7 @@ set(ARDRONE_CORE_SOURCES
   experiment/experiment_json.cpp experiment/experiment_json.h experiment/flight_comparison.cpp
   experiment/flight_comparison.h experiment/step_experiments.cpp experiment/step_experiments.h
   height/height_control.cpp height/height_control.h height/height_loops.cpp height/height_loops.h
-  height/kit_loop.cpp height/kit_loop.h height/scheme_response.cpp height/scheme_response.h
+  height/kit_loop.cpp height/kit_loop.h height/locus_ranges.h height/scheme_response.cpp height/scheme_response.h
   ident/flight_data.cpp ident/flight_data.h ident/greybox.cpp ident/greybox.h
   ident/fit_quality.cpp ident/fit_quality.h ident/structure_search.cpp ident/structure_search.h ident/parameter_equality.cpp ident/parameter_equality.h ident/identification.cpp ident/identification.h ident/levenberg_marquardt.cpp
   ident/levenberg_marquardt.h ident/residual_analysis.cpp ident/residual_analysis.h

@@ -31,17 +31,25 @@ report::ReportRequest reportRequestFromArgs(const CliArgs& args, const std::stri
         throw InputError("--data DIR is required (the folder with the height_step_*.mat flights; "
                          "an empty folder writes the report without them)");
     report::ReportRequest request;
-    request.flightDataDir = args.text("data");
-    request.outDir = args.text("out");
-    request.parametersFile = args.text("params");
-    request.options.kp = args.number("kp", request.options.kp);
-    request.options.kd = args.number("kd", 0.0);
-    request.options.padeOrder = args.integer("pade", request.options.padeOrder);
-    request.options.identificationStructure =
-        args.text("structure", request.options.identificationStructure);
+    applyReportSettings(args, request);
     if (request.flightDataDir.empty())
         throw InputError("--data: the folder name is empty");
     return request;
+}
+
+void applyReportSettings(const CliArgs& args, report::ReportRequest& request)
+{
+    request.flightDataDir = args.text("data", request.flightDataDir);
+    request.outDir = args.text("out", request.outDir);
+    if (args.has("params")) {
+        request.parametersFile = args.text("params");
+        request.parameters.reset();
+    }
+    report::ReportOptions& options = request.options;
+    options.kp = args.number("kp", options.kp);
+    options.kd = args.number("kd", options.kd);
+    options.padeOrder = args.integer("pade", options.padeOrder);
+    options.identificationStructure = args.text("structure", options.identificationStructure);
 }
 
 } // namespace ardrone::cli

@@ -19,4 +19,8 @@ std::vector<OptionSpec> reportSettingOptions(const std::string& outHelp,
 /// what --out receives) or --data is empty.
 report::ReportRequest reportRequestFromArgs(const CliArgs& args, const std::string& outWhat);
 
+/// The options given in `args` over `request` (those not given keep request's values; --params
+/// replaces request.parameters).
+void applyReportSettings(const CliArgs& args, report::ReportRequest& request);
+
 } // namespace ardrone::cli

@@ -2,6 +2,7 @@
 
 #include "app/gui/lab_report_dialog.h"
 #include "app/gui/live_panel.h"
+#include "app/gui/script_export.h"
 #include "app/gui/shortcuts.h"
 #include "app/gui/start_here.h"
 #include "app/gui/theme.h"
@@ -148,6 +149,10 @@ void MainWindow::buildMenus()
     reportAction->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
     reportAction->setStatusTip(tr("The handout answered question by question for this session: "
                                   "PDF, every figure as PNG and SVG, every table as CSV"));
+    QAction* scriptAction =
+        file->addAction(tr("Export &script…"), this, [this] { exportScriptInteractive(*this); });
+    scriptAction->setStatusTip(tr("ardrone_lab.m for MATLAB or Octave: this session's numbers "
+                                  "recomputed, each checked against the workbench's"));
     file->addSeparator();
     QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
     quit->setShortcut(QKeySequence::Quit);

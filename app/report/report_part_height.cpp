@@ -4,6 +4,7 @@
 
 #include "core/common/format.h"
 #include "core/height/height_control.h"
+#include "core/height/locus_ranges.h"
 #include "core/lti/step_info.h"
 #include "core/lti/time_response.h"
 #include "core/rlocus/delay_locus.h"
@@ -20,10 +21,8 @@ namespace {
 using Complex = std::complex<double>;
 using widgets::MarkerShape;
 
-constexpr double kStepDuration = 5.0;             ///< step responses of 2.10 [s]
-constexpr double kStepSampleTime = 0.005;         ///< their sample time [s]
-constexpr double kScheme1LocusMaxKp = 16.0;       ///< k_p range of the scheme-1 locus [(m/s)/m]
-constexpr double kScheme1LocusMaxKdFactor = 12.0; ///< k_d range: this many times m [N s/m]
+constexpr double kStepDuration = 5.0;       ///< step responses of 2.10 [s]
+constexpr double kStepSampleTime = 0.005;   ///< their sample time [s]
 constexpr double kKitLocusGainFactor = 2.0; ///< kit loci to this many times the stability limit
 constexpr int kLocusPoints = 300;           ///< gain grid hint of the plotted loci
 const QString kTable1Gains = QStringLiteral("k_p = 0.5, 1, 2.4, 3.2");
@@ -119,7 +118,7 @@ private:
         const double kp = context.kp, kd = context.kd, mass = context.parameters.mass;
         out.section(m_prose, "2.11");
         const height::LocusLoop loop = height::scheme1LocusInKp(kd, mass);
-        const rlocus::RootLocus locus = locusUpTo(loop, kScheme1LocusMaxKp);
+        const rlocus::RootLocus locus = locusUpTo(loop, height::kScheme1LocusMaxKp);
         const height::AnalyticBreakaway br = height::scheme1Breakaway(kd, mass);
         out.text(m_prose.text("2.11 locus in k_p", {{"characteristic", loop.characteristic},
                                                     {"lagPole", num(-kd / mass)},
@@ -133,8 +132,8 @@ private:
         extent.insert(extent.end(), gainRoots.begin(), gainRoots.end());
         out.sPlaneFigure(
             "rlocus_scheme1_kp",
-            "Root locus of scheme 1 in k_p (0..." + num(kScheme1LocusMaxKp) + ", k_d = " + num(kd) +
-                " N s/m); markers: closed-loop poles at the Table 1 gains",
+            "Root locus of scheme 1 in k_p (0..." + num(height::kScheme1LocusMaxKp) +
+                ", k_d = " + num(kd) + " N s/m); markers: closed-loop poles at the Table 1 gains",
             [&](widgets::RootLocusPlot& plot) {
                 setUpSPlane(plot, "Scheme 1: root locus in k_p", extent);
                 plot.addBranches(curvesOf(locus.branches), "Locus", kBlue);
@@ -147,7 +146,7 @@ private:
             });
 
         const height::LocusLoop inKd = height::scheme1LocusInKd(kp, mass);
-        const double kdMax = kScheme1LocusMaxKdFactor * mass;
+        const double kdMax = height::kScheme1LocusMaxKdFactor * mass;
         const rlocus::RootLocus locusKd = locusUpTo(inKd, kdMax);
         std::vector<Complex> extentKd = locusKd.poles;
         extentKd.insert(extentKd.end(), locusKd.zeros.begin(), locusKd.zeros.end());

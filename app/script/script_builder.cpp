@@ -6,16 +6,20 @@
 #include "core/experiment/step_experiments.h"
 #include "core/height/height_control.h"
 #include "core/height/kit_loop.h"
+#include "core/height/locus_ranges.h"
 #include "core/ident/identification.h"
 #include "core/io/flight_file.h"
+#include "core/io/flight_window.h"
 #include "core/lti/step_info.h"
 #include "core/model/equilibrium.h"
 #include "core/model/forces.h"
 #include "core/model/linearization.h"
 #include "core/model/transfer_functions.h"
+#include "core/rlocus/root_locus.h"
 #include "core/sim/hover_simulation.h"
 
 #include "app/script/script_functions.h"
+#include "app/script/script_identification.h"
 #include "app/script/script_text.h"
 
 #include <QDir>
@@ -26,6 +30,7 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <tuple>
 
 namespace ardrone::script {
 
@@ -38,10 +43,12 @@ constexpr double kPoleTolerance = 1e-6;      ///< closed-loop poles and zeros [1
 constexpr double kOvershootTolerance = 0.01; ///< percentage points (20000-step sampling)
 constexpr double kSettlingTolerance = 1e-3;  ///< [s]
 constexpr double kHeightTolerance = 1e-3;    ///< kit simulation [m]
+constexpr double kLocusGainTolerance = 1e-4; ///< breakaway and crossing gains: relative
 
 /// Everything the script's sections read.
 struct ScriptContext {
     const report::ReportRequest& request;
+    std::string source; ///< where the settings came from
     model::QuadrotorParameters parameters;
     double kd = 0.0; ///< the default resolved [N s/m]
     ScriptText& out;
@@ -98,11 +105,12 @@ void header(ScriptContext& context)
         "Every check prints the script's value beside the workbench's (also written below as\n"
         "wb_* literals); the last line says whether all agree. Tolerances: model matrices and\n"
         "transfer-function coefficients 1e-9 relative, closed-loop poles and zeros 1e-6 1/s,\n"
-        "overshoot 0.01 points, settling time 1 ms, kit simulation 1 mm.\n"
-        "Settings: k_p = " +
-        num(request.options.kp) + " (m/s)/m, k_d = " + num(context.kd) + " N s/m, Pade order " +
-        std::to_string(request.options.padeOrder) + ", identification structure " +
-        request.options.identificationStructure + ".");
+        "overshoot 0.01 points, settling time 1 ms, root-locus breakaway and crossing gains\n"
+        "1e-4 relative, kit simulation 1 mm, identification fits 0.5 points.\n"
+        "Settings (" +
+        context.source + "): k_p = " + num(request.options.kp) + " (m/s)/m, k_d = " +
+        num(context.kd) + " N s/m, Pade order " + std::to_string(request.options.padeOrder) +
+        ", identification structure " + request.options.identificationStructure + ".");
     out.code("if exist('OCTAVE_VERSION', 'builtin')");
     out.code("  pkg load control");
     out.code("end");
@@ -305,6 +313,81 @@ void kitLoop(ScriptContext& context)
     }
 }
 
+/// Sorted gains of `points` (breakaway gains are compared as a sorted list).
+std::string sortedGains(const std::vector<rlocus::Breakaway>& points)
+{
+    std::vector<double> gains;
+    for (const rlocus::Breakaway& b : points)
+        gains.push_back(b.k);
+    std::sort(gains.begin(), gains.end());
+    return rowLiteral(gains);
+}
+
+/// The breakaway and break-in points of 1 + k num/den up to kMax, against the workbench's.
+void breakawayChecks(ScriptText& out, const std::string& label, const std::string& loop,
+                     const std::string& call, const std::vector<rlocus::Breakaway>& workbench)
+{
+    out.comment(loop);
+    out.code("[points, gains] = " + call + ";");
+    std::vector<Complex> points;
+    for (const rlocus::Breakaway& b : workbench)
+        points.push_back(b.point);
+    out.check(label + " points", "points", "wb_points", rootsLiteral(points), CheckKind::Roots,
+              kPoleTolerance);
+    out.check(label + " gains", "gains", "wb_gains", sortedGains(workbench), CheckKind::Relative,
+              kLocusGainTolerance);
+}
+
+/// One stability limit (gain and frequency) against the workbench's.
+void limitChecks(ScriptText& out, const std::string& label, const std::string& call, double k,
+                 double omega)
+{
+    out.code("[k_limit, omega_limit] = " + call + ";");
+    out.check(label + " k_p", "k_limit", "wb_k", literal(k), CheckKind::Relative,
+              kLocusGainTolerance);
+    out.check(label + " omega [rad/s]", "omega_limit", "wb_omega", literal(omega),
+              CheckKind::Relative, kLocusGainTolerance);
+}
+
+/// 2.11: the loci's special points: scheme 1's breakaways in k_p and k_d, the kit loop's without
+/// the delay, and its stability limits with the exact delay and with Pade(1..5).
+void locusPoints(ScriptContext& context)
+{
+    ScriptText& out = context.out;
+    const double kp = context.request.options.kp, kd = context.kd, m = context.parameters.mass;
+    out.section("2.11", "Root-locus special points (see ardrone_lab_breakaways.m and "
+                        "ardrone_lab_crossing.m)");
+    out.comment("Breakaway / break-in: N D' - N' D = 0 with k = -D/N real in [0, k_max].\n"
+                "Stability limit: the smallest k > 0 with 1 + k N(jw)/D(jw) e^(-jw tau) = 0.");
+    const double kdMax = height::kScheme1LocusMaxKdFactor * m;
+    const height::LocusLoop inKp = height::scheme1LocusInKp(kd, m);
+    breakawayChecks(out, "2.11 scheme 1 in k_p: breakaway", "scheme 1: 1 + k_p k_d/(s (m s + k_d))",
+                    "ardrone_lab_breakaways(kd, [m, kd, 0], " +
+                        literal(height::kScheme1LocusMaxKp) + ")",
+                    rlocus::breakawayPoints(inKp.num, inKp.den, height::kScheme1LocusMaxKp));
+    const height::LocusLoop inKd = height::scheme1LocusInKd(kp, m);
+    breakawayChecks(out, "2.11 scheme 1 in k_d: breakaway", "scheme 1: 1 + k_d (s + k_p)/(m s^2)",
+                    "ardrone_lab_breakaways([1, kp], [m, 0, 0], " + literal(kdMax) + ")",
+                    rlocus::breakawayPoints(inKd.num, inKd.den, kdMax));
+    const height::KitLoopAnalysis kit = height::analyzeKitLoop(height::kKitDelay);
+    breakawayChecks(out, "2.11 kit without delay: breakaway", "the kit: 1 + k_p H(s)",
+                    "ardrone_lab_breakaways(num_H, den_H, 1e4)", kit.breakawaysWithoutDelay);
+    if (kit.exactLimit.found)
+        limitChecks(out, "2.11 kit limit, exact delay:",
+                    "ardrone_lab_crossing(num_H, den_H, " + literal(height::kKitDelay) + ")",
+                    kit.exactLimit.k, kit.exactLimit.omega);
+    for (const height::PadeLimit& limit : kit.padeLimits) {
+        if (!limit.found)
+            continue;
+        const std::string order = std::to_string(limit.order);
+        out.code("[num_Pn, den_Pn] = ardrone_lab_pade(" + literal(height::kKitDelay) + ", " +
+                 order + ");");
+        limitChecks(out, "2.11 kit limit, Pade(" + order + "):",
+                    "ardrone_lab_crossing(conv(num_H, num_Pn), conv(den_H, den_Pn), 0)", limit.k,
+                    limit.omega);
+    }
+}
+
 /// One Table 1 row as the report simulates it: over the flight (and its window) when there is
 /// one, else over 30 s.
 struct KitRow {
@@ -399,11 +482,70 @@ void kitSimulation(ScriptContext& context, ScriptResult& result)
     }
 }
 
+/// The flight of 3.3 at `path` prepared as the workbench does on loading it: k_p and steps from
+/// its file name, the window given or detected.
+IdentificationFlight identificationFlight(const ScriptFlight& flight, const QString& outDir)
+{
+    const auto experiment = experiment::inferFromFileName(flight.path);
+    if (!experiment || experiment->steps.empty())
+        throw InputError("its gain and steps are unknown (the file name is not "
+                         "height_step_<kp>_<step2>.mat)");
+    const io::FlightRecord record = io::readFlightFile(flight.path);
+    double start = 0.0, end = 0.0;
+    if (flight.window) {
+        std::tie(start, end) = *flight.window;
+    } else {
+        const io::FlightWindow w = io::detectFlightWindow(record, experiment->steps.back().time);
+        start = w.identificationStart;
+        end = w.identificationEnd;
+    }
+    IdentificationFlight out;
+    out.relativePath =
+        QDir(outDir).relativeFilePath(QString::fromStdString(flight.path)).toStdString();
+    out.data = ident::prepareFlight(record, experiment->kp, experiment->steps, start, end);
+    out.data.name = QFileInfo(QString::fromStdString(flight.path)).fileName().toStdString();
+    out.windowStart = start;
+    out.windowEnd = end;
+    return out;
+}
+
+/// 3.3's flights: the request's, else the Table 1 flights of the data folder. A flight that
+/// cannot be used is a line of result.missingData.
+IdentificationExport identificationInput(const ScriptContext& context, const ScriptRequest& request,
+                                         ScriptResult& result)
+{
+    IdentificationExport input;
+    input.structure = request.report.options.identificationStructure;
+    result.structure = input.structure;
+    input.progress = request.progress;
+    input.mass = context.parameters.mass;
+    std::vector<ScriptFlight> flights;
+    if (request.identificationFlights) {
+        flights = *request.identificationFlights;
+    } else if (!request.report.flightDataDir.empty()) {
+        const QDir dir(QString::fromStdString(request.report.flightDataDir));
+        for (const experiment::Table1Row& row : experiment::table1()) {
+            const QString path = dir.absoluteFilePath(QString::fromStdString(row.flightFile));
+            if (QFileInfo::exists(path))
+                flights.push_back({path.toStdString(), std::nullopt});
+        }
+    }
+    const QString outDir = QString::fromStdString(result.outDir);
+    for (const ScriptFlight& flight : flights) {
+        try {
+            input.flights.push_back(identificationFlight(flight, outDir));
+            const IdentificationFlight& added = input.flights.back();
+            result.identified.push_back(added.data.name + " (window " + num(added.windowStart) +
+                                        "-" + num(added.windowEnd) + " s)");
+        } catch (const InputError& error) {
+            result.missingData.push_back("3.3: " + flight.path + ": " + error.what());
+        }
+    }
+    return input;
+}
+
 void closing(ScriptText& out)
 {
-    out.section("3.3", "Identification");
-    out.comment("identification: not exported yet (neither are the root-locus breakaway and\n"
-                "crossing gains of 2.11).");
     out.section("Final check:", "do all numbers agree with the workbench's?");
     out.code("failed = checks(~[checks.ok]);");
     out.code("if isempty(failed)");
@@ -426,17 +568,19 @@ void writeText(const QString& path, const std::string& text)
 
 } // namespace
 
-std::string labScriptText(const report::ReportRequest& request, ScriptResult& result)
+std::string labScriptText(const ScriptRequest& scriptRequest, ScriptResult& result)
 {
+    const report::ReportRequest& request = scriptRequest.report;
     checkOptions(request);
     const model::QuadrotorParameters parameters = parametersOf(request);
     if (result.outDir.empty())
         result.outDir = QDir(QString::fromStdString(request.outDir)).absolutePath().toStdString();
     ScriptText text;
-    ScriptContext context{request, parameters,
-                          request.options.kd > 0.0 ? request.options.kd
-                                                   : height::defaultInnerGain(parameters.mass),
-                          text};
+    ScriptContext context{
+        request, scriptRequest.source.empty() ? "the report's defaults" : scriptRequest.source,
+        parameters,
+        request.options.kd > 0.0 ? request.options.kd : height::defaultInnerGain(parameters.mass),
+        text};
     header(context);
     parametersAndHover(context);
     const model::LinearModel linear = model::hoverLinearization(
@@ -445,26 +589,32 @@ std::string labScriptText(const report::ReportRequest& request, ScriptResult& re
     transferFunctions(context, linear);
     schemes(context);
     kitLoop(context);
+    locusPoints(context);
     kitSimulation(context, result);
+    writeIdentification(text, identificationInput(context, scriptRequest, result));
     closing(text);
     result.checks = text.checks();
     return text.text();
 }
 
-ScriptResult writeLabScript(const report::ReportRequest& request)
+ScriptResult writeLabScript(const ScriptRequest& scriptRequest)
 {
+    const report::ReportRequest& request = scriptRequest.report;
     checkOptions(request);
     const QString outDir = QString::fromStdString(request.outDir);
     if (!QDir().mkpath(outDir))
         throw InputError("--out " + request.outDir + ": cannot create the folder");
     ScriptResult result;
     result.outDir = QDir(outDir).absolutePath().toStdString();
-    const std::string text = labScriptText(request, result);
+    const std::string text = labScriptText(scriptRequest, result);
     const QDir dir(outDir);
     result.scriptPath = dir.absoluteFilePath("ardrone_lab.m").toStdString();
     writeText(QString::fromStdString(result.scriptPath), text);
     result.files.push_back("ardrone_lab.m");
-    for (const FunctionFile& f : functionFiles()) {
+    std::vector<FunctionFile> files = functionFiles();
+    const std::vector<FunctionFile>& identification = identificationFunctionFiles();
+    files.insert(files.end(), identification.begin(), identification.end());
+    for (const FunctionFile& f : files) {
         writeText(dir.absoluteFilePath(QString::fromStdString(f.name)), f.text);
         result.files.push_back(f.name);
     }

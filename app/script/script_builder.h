@@ -8,14 +8,41 @@
 ///
 /// Same settings as the report (report::ReportRequest: parameters, k_p, k_d, Pade order); the
 /// workbench's values come from the core functions the report calls. The flights are loaded by
-/// paths relative to <out>; no absolute path is written. Identification (3.3) and the root-locus
-/// special points of 2.11 are not exported yet.
+/// paths relative to <out>; no absolute path is written.
 #include "app/report/report_builder.h"
+#include "core/common/progress.h"
 
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace ardrone::script {
+
+/// One flight the script's identification (3.3) fits.
+struct ScriptFlight {
+    std::string path; ///< the .mat (absolute)
+    /// [s] the identification window; unset: detected as the workbench does on loading.
+    std::optional<std::pair<double, double>> window;
+};
+
+struct ScriptRequest {
+    /// Parameters, gains, Pade order, identification structure, the output folder and the folder
+    /// of the Table 1 flights that 3.1 simulates beside (may be empty).
+    report::ReportRequest report;
+    /// The flights 3.3 identifies; unset: the Table 1 flights found in report.flightDataDir with
+    /// their detected windows (as the report).
+    std::optional<std::vector<ScriptFlight>> identificationFlights;
+    std::string source; ///< where the settings came from, for the script's header
+    /// Polled by the identification; false cancels (labScriptText throws Cancelled).
+    ProgressCallback progress;
+};
+
+/// The request of a workspace (paths absolute, as io::loadWorkspace returns them): the Model
+/// panel's parameters, the report options of the session (report::reportOptionsFromWorkspace),
+/// the ticked flights of known gain with their windows (picked, else detected) and, for 3.1,
+/// the folder of its first flight of known gain. outDir is left empty.
+ScriptRequest scriptRequestFromWorkspace(const io::Workspace& workspace, const std::string& source);
 
 struct ScriptResult {
     std::string outDir;                    ///< absolute
@@ -23,16 +50,19 @@ struct ScriptResult {
     std::vector<std::string> files;        ///< written, relative to outDir (the script first)
     int checks = 0;                        ///< quantities the script compares
     std::vector<std::string> flightsFound; ///< Table 1 flight files read
-    std::vector<std::string> missingData;  ///< one line per Table 1 row without its flight
+    std::string structure;                 ///< of 3.3's identification
+    std::vector<std::string> identified;   ///< 3.3's flights: "name (window a-b s)"
+    std::vector<std::string> missingData;  ///< one line per Table 1 row without its flight, and
+                                           ///< per flight 3.3 could not use
 };
 
-/// The text of ardrone_lab.m for `request` (flights read from request.flightDataDir, paths
-/// written relative to request.outDir); `checks` receives the number of checked quantities.
-/// InputError as report::buildReport for bad options, parameters or a missing data folder.
-std::string labScriptText(const report::ReportRequest& request, ScriptResult& result);
+/// The text of ardrone_lab.m for `request` (flight paths written relative to the output folder);
+/// `checks` receives the number of checked quantities. InputError as report::buildReport for bad
+/// options, parameters or a missing data folder; Cancelled when request.progress returns false.
+std::string labScriptText(const ScriptRequest& request, ScriptResult& result);
 
-/// Writes ardrone_lab.m and its function files into request.outDir (created if missing);
+/// Writes ardrone_lab.m and its function files into request.report.outDir (created if missing);
 /// InputError when it cannot be created or written.
-ScriptResult writeLabScript(const report::ReportRequest& request);
+ScriptResult writeLabScript(const ScriptRequest& request);
 
 } // namespace ardrone::script

@@ -185,6 +185,50 @@ end
 end
 )";
 
+constexpr const char* kBreakaways =
+    R"(function [points, gains] = ardrone_lab_breakaways(num, den, kmax)
+%ARDRONE_LAB_BREAKAWAYS Breakaway and break-in points of the root locus of
+%   den(s) + k num(s) = 0, k in [0, kmax]: the roots of N D' - N' D = 0 where
+%   k = -D(s)/N(s) is real (|Im k| <= 1e-9 max(1, |k|)) and in [0, kmax].
+%   POINTS sorted by real part, GAINS sorted ascending (both columns).
+a = conv(num, polyder(den));
+b = conv(polyder(num), den);
+n = max(numel(a), numel(b));
+q = [zeros(1, n - numel(a)), a] - [zeros(1, n - numel(b)), b];
+r = roots(q);
+k = -polyval(den, r) ./ polyval(num, r);
+keep = abs(imag(k)) <= 1e-9 * max(1, abs(k)) & real(k) >= -1e-12 & real(k) <= kmax;
+[~, order] = sort(real(r(keep)));
+candidates = r(keep);
+points = candidates(order);
+gains = sort(max(0, real(k(keep)))) + 0; % + 0: no -0
+end
+)";
+
+constexpr const char* kCrossing = R"(function [k, omega] = ardrone_lab_crossing(num, den, delay)
+%ARDRONE_LAB_CROSSING Stability limit of 1 + k L(s) = 0, L(s) = num(s)/den(s) e^(-s delay),
+%   k > 0: the smallest gain at which a root reaches the imaginary axis at s = j omega,
+%   omega > 0, where L(j omega) is real and negative: k = -1 / L(j omega). Sign changes of
+%   Im L(j omega) on a logarithmic grid 1e-3..1e4 rad/s bracket each omega, fzero refines it.
+%   NaN, NaN when there is none.
+L = @(w) polyval(num, 1i * w) ./ polyval(den, 1i * w) .* exp(-1i * w * delay);
+w = logspace(-3, 4, 200001);
+v = L(w);
+s = imag(v);
+candidates = find(s(1:end - 1) .* s(2:end) <= 0 & real(v(1:end - 1)) < 0);
+k = NaN;
+omega = NaN;
+for i = candidates
+  wi = fzero(@(x) imag(L(x)), [w(i), w(i + 1)], optimset('TolX', 1e-14));
+  ki = -1 / real(L(wi));
+  if ki > 0 && (isnan(k) || ki < k)
+    k = ki;
+    omega = wi;
+  end
+end
+end
+)";
+
 } // namespace
 
 const std::vector<FunctionFile>& functionFiles()
@@ -194,7 +238,9 @@ const std::vector<FunctionFile>& functionFiles()
         {"ardrone_lab_tf_coefficients.m", kTfCoefficients},
         {"ardrone_lab_pade.m", kPade},
         {"ardrone_lab_step_characteristics.m", kStepCharacteristics},
-        {"ardrone_lab_kit_loop.m", kKitLoop}};
+        {"ardrone_lab_kit_loop.m", kKitLoop},
+        {"ardrone_lab_breakaways.m", kBreakaways},
+        {"ardrone_lab_crossing.m", kCrossing}};
     return files;
 }
 

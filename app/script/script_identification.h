@@ -4,6 +4,7 @@
 /// beside the script's.
 #include "app/script/script_functions.h"
 #include "app/script/script_text.h"
+#include "core/common/progress.h"
 #include "core/ident/flight_data.h"
 #include "core/ident/tf_estimation.h"
 
@@ -26,6 +27,7 @@ struct IdentificationExport {
     double mass = 0.0;                         ///< kg; > 0: scheme 1 also reports k_d
     double maxDelay = ident::kDefaultMaxDelay; ///< s
     std::vector<IdentificationFlight> flights; ///< may be empty (the section says why)
+    ProgressCallback progress; ///< passed to ident::identify (false cancels: Cancelled)
 };
 
 /// Writes section 3.3 into `out`: the workbench's identification (ident::identify) of

@@ -9,6 +9,7 @@ endforeach()
 ardrone_add_qtest(test_workspace_gui SOURCES test_workspace_gui.cpp LIBS ardrone_app)
 # File > Write lab report: the session's settings reach the report; cancel leaves nothing.
 ardrone_add_qtest(test_lab_report_gui SOURCES test_lab_report_gui.cpp LIBS ardrone_app)
+ardrone_add_qtest(test_script_export_gui SOURCES test_script_export_gui.cpp LIBS ardrone_app)
 # Legends never cover data in the report's figures (the course's flights, tf:2,1,delay).
 ardrone_add_qtest(test_report_legends_gui SOURCES test_report_legends_gui.cpp LIBS ardrone_app
                   LABELS slow)

@@ -1,7 +1,8 @@
 // `ardrone-lab script` (issue 16): the exported ardrone_lab.m of the course's four flights runs
 // in GNU Octave with the package control and agrees with the workbench on every checked number
 // (its last line); the text has its question headers, loads the flights by relative paths and
-// holds no absolute path. Octave missing: a failure under CI=true, a skip elsewhere.
+// holds no absolute path. A script exported from a workspace uses its gains, Pade order, structure,
+// ticked flights and windows. Octave missing: a failure under CI=true, a skip elsewhere.
 #include "app/cli/commands.h"
 #include "testutils.h"
 
@@ -13,6 +14,8 @@
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QtTest>
+
+#include <nlohmann/json.hpp>
 
 #include <sstream>
 
@@ -28,12 +31,11 @@ struct Export {
     int checks = 0; ///< "N quantities checked" of the command's output
 };
 
-Export exportScript(const std::string& dataDir, const QString& outDir)
+Export exportScript(const std::vector<std::string>& args)
 {
     Export e;
     std::ostringstream out, err;
-    e.code =
-        runCommand(scriptCommand, {"--data", dataDir, "--out", outDir.toStdString()}, out, err);
+    e.code = runCommand(scriptCommand, args, out, err);
     e.out = out.str();
     e.err = err.str();
     const QRegularExpressionMatch match =
@@ -42,10 +44,63 @@ Export exportScript(const std::string& dataDir, const QString& outDir)
     return e;
 }
 
+Export exportScript(const std::string& dataDir, const QString& outDir)
+{
+    return exportScript({"--data", dataDir, "--out", outDir.toStdString()});
+}
+
 QString readText(const QString& path)
 {
     QFile file(path);
     return file.open(QIODevice::ReadOnly) ? QString::fromUtf8(file.readAll()) : QString();
+}
+
+/// Octave's path, or empty after QFAIL (under CI) or QSKIP: check QTest::currentTestFailed().
+QString octaveOrSkip()
+{
+    const QString octave = QStandardPaths::findExecutable("octave");
+    if (octave.isEmpty()) {
+        const char* why = "octave is not on PATH (packaging/install-deps.sh --with-octave)";
+        if (testutils::runningInCi())
+            QTest::qFail(why, __FILE__, __LINE__);
+        else
+            QTest::qSkip(why, __FILE__, __LINE__);
+    }
+    return octave;
+}
+
+struct OctaveRun {
+    bool finished = false, succeeded = false;
+    QString output;
+};
+
+/// Runs ardrone_lab.m in `dir` with the package control.
+OctaveRun runScript(const QString& octave, const QString& dir)
+{
+    QProcess process;
+    process.setWorkingDirectory(dir);
+    process.setProcessChannelMode(QProcess::MergedChannels);
+    QElapsedTimer timer;
+    timer.start();
+    process.start(octave, {"--no-gui", "--quiet", "--no-init-file", "--eval",
+                           "pkg load control; run('ardrone_lab.m')"});
+    OctaveRun run;
+    if (!process.waitForStarted())
+        return run;
+    run.finished = process.waitForFinished(kOctaveTimeoutMs);
+    if (!run.finished)
+        process.kill();
+    run.output = QString::fromUtf8(process.readAll());
+    run.succeeded =
+        run.finished && process.exitStatus() == QProcess::NormalExit && process.exitCode() == 0;
+    qInfo("octave ran the script in %.1f s", double(timer.elapsed()) / 1000.0);
+    return run;
+}
+
+/// The script's last line says all `checks` quantities agree.
+QString agreement(int checks)
+{
+    return "check: all " + QString::number(checks) + " quantities agree with the workbench";
 }
 
 } // namespace
@@ -57,45 +112,32 @@ private slots:
     void scriptOfTheFourFlightsAgreesInOctave()
     {
         ARDRONE_REQUIRE_REAL_FLIGHTS();
-        const QString octave = QStandardPaths::findExecutable("octave");
-        if (octave.isEmpty()) {
-            const char* why = "octave is not on PATH (packaging/install-deps.sh --with-octave)";
-            if (testutils::runningInCi())
-                QFAIL(why);
-            QSKIP(why);
-        }
+        const QString octave = octaveOrSkip();
+        if (octave.isEmpty())
+            return;
         QTemporaryDir dir;
         QVERIFY(dir.isValid());
         const Export e = exportScript(testutils::realFlightDirectory(), dir.path());
         QCOMPARE(e.code, 0);
         QVERIFY2(e.out.find("flights: 4 of 4") != std::string::npos, e.out.c_str());
+        QVERIFY2(e.out.find("identification (3.3): inner-loop on 4 flights") != std::string::npos,
+                 e.out.c_str());
         QVERIFY2(e.checks > 0, e.out.c_str());
 
-        QProcess process;
-        process.setWorkingDirectory(dir.path());
-        process.setProcessChannelMode(QProcess::MergedChannels);
-        QElapsedTimer timer;
-        timer.start();
-        process.start(octave, {"--no-gui", "--quiet", "--no-init-file", "--eval",
-                               "pkg load control; run('ardrone_lab.m')"});
-        QVERIFY(process.waitForStarted());
-        const bool finished = process.waitForFinished(kOctaveTimeoutMs);
-        if (!finished)
-            process.kill();
-        const QString output = QString::fromUtf8(process.readAll());
-        qInfo("octave ran the script in %.1f s", double(timer.elapsed()) / 1000.0);
-        QVERIFY2(finished, "octave did not finish in time");
-        QVERIFY2(process.exitStatus() == QProcess::NormalExit && process.exitCode() == 0,
-                 qPrintable(output));
-        const QString verdict =
-            "check: all " + QString::number(e.checks) + " quantities agree with the workbench";
-        QVERIFY2(output.contains(verdict), qPrintable(output));
+        const OctaveRun run = runScript(octave, dir.path());
+        const QString& output = run.output;
+        QVERIFY2(run.finished, "octave did not finish in time");
+        QVERIFY2(run.succeeded, qPrintable(output));
+        QVERIFY2(output.contains(agreement(e.checks)), qPrintable(output));
         QVERIFY2(!output.contains("DIFFERS"), qPrintable(output));
         for (const char* label :
              {"2.7 A ", "2.7 B ", "2.8 G_phi numerator", "2.8 G_z denominator",
               "2.9 X_Nx numerator", "2.10 scheme1 poles", "2.10 scheme2 poles",
-              "2.10 scheme2 zeros", "2.11 kit poles k_p = 3.2", "3.1 k_p = 0.5 peak [m]",
-              "3.1 k_p = 2.4 final [m]", "3.1 k_p = 3.2 saturated samples"})
+              "2.10 scheme2 zeros", "2.11 kit poles k_p = 3.2",
+              "2.11 scheme 1 in k_p: breakaway gains", "2.11 scheme 1 in k_d: breakaway points",
+              "2.11 kit without delay: breakaway gains", "2.11 kit limit, exact delay: k_p",
+              "2.11 kit limit, Pade(5): omega", "3.1 k_p = 0.5 peak [m]", "3.1 k_p = 2.4 final [m]",
+              "3.1 k_p = 3.2 saturated samples"})
             QVERIFY2(output.contains(label), label);
         QVERIFY2(!output.contains("not found"), qPrintable(output)); // flights by relative path
     }
@@ -109,13 +151,13 @@ private slots:
         QCOMPARE(e.code, 0);
         for (const char* file : {"ardrone_lab.m", "ardrone_lab_check.m", "ardrone_lab_kit_loop.m",
                                  "ardrone_lab_pade.m", "ardrone_lab_step_characteristics.m",
-                                 "ardrone_lab_tf_coefficients.m"})
+                                 "ardrone_lab_tf_coefficients.m", "ardrone_lab_breakaways.m",
+                                 "ardrone_lab_crossing.m"})
             QVERIFY2(QFile::exists(QDir(dir.path()).filePath(file)), file);
         const QString text = readText(QDir(dir.path()).filePath("ardrone_lab.m"));
         for (const char* header : {"%% 2.1 ", "%% 2.3 ", "%% 2.6 ", "%% 2.7 ", "%% 2.8 ", "%% 2.9 ",
                                    "%% 2.10 ", "%% 2.11 ", "%% 3.1 ", "%% 3.3 "})
             QVERIFY2(text.contains(header), header);
-        QVERIFY(text.contains("identification: not exported yet"));
         const QString data =
             QDir(QString::fromStdString(testutils::realFlightDirectory())).absolutePath();
         const QString relative = QDir(dir.path()).relativeFilePath(data);
@@ -126,6 +168,62 @@ private slots:
         QVERIFY(!text.contains(dir.path()));
         QVERIFY(!text.contains(QDir::homePath() + "/"));
         QCOMPARE(text.count("checks = ardrone_lab_check("), e.checks);
+    }
+
+    void scriptOfAWorkspaceReproducesItsSettings()
+    {
+        ARDRONE_REQUIRE_REAL_FLIGHTS();
+        const QString octave = octaveOrSkip();
+        if (octave.isEmpty())
+            return;
+        QTemporaryDir dir;
+        QVERIFY(dir.isValid());
+        // Custom gains, Pade order and structure; two flights unticked, one with a picked window.
+        const QDir data(QString::fromStdString(testutils::realFlightDirectory()));
+        const auto flight = [&data](const char* file) {
+            return data.absoluteFilePath(file).toStdString();
+        };
+        nlohmann::json flights = nlohmann::json::array();
+        for (const char* file : testutils::kRealFlightFiles)
+            flights.push_back({{"path", flight(file)}});
+        flights[1]["windowPicked"] = true;
+        flights[1]["windowStart"] = 14.8;
+        flights[1]["windowEnd"] = 22.5;
+        const nlohmann::json workspace = {
+            {"format", "ardrone-lab-workspace"},
+            {"version", 1},
+            {"heightControl", {{"kp", 2.0}, {"kd", 3.0}}},
+            {"rootLocus", {{"padeOrder", 2}}},
+            {"identification",
+             {{"structure", "inner-loop:zero"},
+              {"uncheckedFlights",
+               {flight("height_step_0_5_1_0.mat"), flight("height_step_3_2_0_2.mat")}}}},
+            {"flights", flights}};
+        const QString path = QDir(dir.path()).filePath("custom.ardrone-lab.json");
+        QFile file(path);
+        QVERIFY(file.open(QIODevice::WriteOnly));
+        file.write(QByteArray::fromStdString(workspace.dump(2)));
+        file.close();
+        const QString out = QDir(dir.path()).filePath("script");
+        const Export e =
+            exportScript({"--workspace", path.toStdString(), "--out", out.toStdString()});
+        QVERIFY2(e.code == 0, e.err.c_str());
+        QVERIFY2(e.out.find("identification (3.3): inner-loop:zero on 2 flights: "
+                            "height_step_1_0_0_5.mat (window 14.8-22.5 s), "
+                            "height_step_2_4_0_25.mat (window 14.8-27.1 s)") != std::string::npos,
+                 e.out.c_str());
+        const QString text = readText(QDir(out).filePath("ardrone_lab.m"));
+        for (const char* setting :
+             {"Settings (workspace custom.ardrone-lab.json): k_p = 2 (m/s)/m, k_d = 3 N s/m, "
+              "Pade order 2, identification structure inner-loop:zero.",
+              "kp = 2; % outer gain", "kd = 3; % inner gain"})
+            QVERIFY2(text.contains(setting), setting);
+
+        const OctaveRun run = runScript(octave, out);
+        QVERIFY2(run.finished, "octave did not finish in time");
+        QVERIFY2(run.succeeded, qPrintable(run.output));
+        QVERIFY2(run.output.contains(agreement(e.checks)), qPrintable(run.output));
+        QVERIFY2(run.output.contains("2.11 kit limit, Pade(2): k_p"), qPrintable(run.output));
     }
 
     void withoutFlightsTheRowsSayWhy()
