@@ -24,7 +24,8 @@ set(ARDRONE_APP_SOURCES
   report/report_plots.cpp report/report_plots.h
   report/report_table.cpp report/report_table.h report/report_text.cpp report/report_text.h
   report/report_writer.cpp report/report_writer.h
-  script/script_builder.cpp script/script_builder.h script/script_functions.cpp
+  script/script_builder.cpp script/script_builder.h script/script_comparison.cpp
+  script/script_comparison.h script/script_functions.cpp
   script/script_functions.h script/script_identification.cpp script/script_identification.h
   script/script_text.cpp script/script_text.h script/script_workspace.cpp)
 # Everything but main() in a library so GUI and end-to-end tests can link it.

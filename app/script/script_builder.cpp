@@ -18,6 +18,7 @@
 #include "core/rlocus/root_locus.h"
 #include "core/sim/hover_simulation.h"
 
+#include "app/script/script_comparison.h"
 #include "app/script/script_functions.h"
 #include "app/script/script_identification.h"
 #include "app/script/script_text.h"
@@ -106,7 +107,8 @@ void header(ScriptContext& context)
         "wb_* literals); the last line says whether all agree. Tolerances: model matrices and\n"
         "transfer-function coefficients 1e-9 relative, closed-loop poles and zeros 1e-6 1/s,\n"
         "overshoot 0.01 points, settling time 1 ms, root-locus breakaway and crossing gains\n"
-        "1e-4 relative, kit simulation 1 mm, identification fits 0.5 points.\n"
+        "1e-4 relative, kit simulation 1 mm, its fit to the flights 0.01 points (RMSE 0.1 mm,\n"
+        "overshoot 0.01 points, settling 1 ms), identification fits 0.5 points.\n"
         "Settings (" +
         context.source + "): k_p = " + num(request.options.kp) + " (m/s)/m, k_d = " +
         num(context.kd) + " N s/m, Pade order " + std::to_string(request.options.padeOrder) +
@@ -392,15 +394,15 @@ void locusPoints(ScriptContext& context)
 /// one, else over 30 s.
 struct KitRow {
     experiment::Table1Row row;
-    std::optional<std::string> flightPath; ///< relative to the output folder
-    double windowEnd = 0.0;                ///< [s]
+    std::optional<std::string> flightPath;                  ///< relative to the output folder
+    std::optional<experiment::FlightComparison> comparison; ///< with a flight
     sim::HoverResult simulation;
 };
 
 KitRow simulateRow(const experiment::Table1Row& row, const QString& dataDir, const QString& outDir,
                    ScriptResult& result)
 {
-    KitRow kit{row, std::nullopt, 0.0, {}};
+    KitRow kit{row, std::nullopt, std::nullopt, {}};
     const QString path =
         dataDir.isEmpty() ? QString()
                           : QDir(dataDir).absoluteFilePath(QString::fromStdString(row.flightFile));
@@ -408,11 +410,10 @@ KitRow simulateRow(const experiment::Table1Row& row, const QString& dataDir, con
     if (!path.isEmpty() && QFileInfo::exists(path)) {
         try {
             const io::FlightRecord record = io::readFlightFile(path.toStdString());
-            const experiment::FlightComparison comparison =
+            kit.comparison =
                 experiment::compareWithFlight(record, experiment::table1Experiment(row));
             kit.flightPath = QDir(outDir).relativeFilePath(path).toStdString();
-            kit.windowEnd = comparison.windowEnd;
-            kit.simulation = comparison.simulation;
+            kit.simulation = kit.comparison->simulation;
             result.flightsFound.push_back(row.flightFile);
             return kit;
         } catch (const InputError& error) {
@@ -434,18 +435,24 @@ double maxHeight(const sim::HoverResult& r, double before)
     return peak;
 }
 
-/// 3.1: the kit's loop simulated for every Table 1 row, as an explicit loop.
-void kitSimulation(ScriptContext& context, ScriptResult& result)
+/// 3.1: the kit's loop simulated for every Table 1 row, as an explicit loop; the rows flown,
+/// for 3.2.
+std::vector<FlownRow> kitSimulation(ScriptContext& context, ScriptResult& result)
 {
+    std::vector<FlownRow> flown;
+    int index = 0;
     ScriptText& out = context.out;
     const QString dataDir = QString::fromStdString(context.request.flightDataDir);
     const QString outDir = QString::fromStdString(result.outDir);
     out.section("3.1", "Kit simulation of Table 1 (see ardrone_lab_kit_loop.m)");
+    out.code("kit_t = cell(1, 4); kit_h = cell(1, 4); kit_duration = cell(1, 4);");
+    out.code("kit_flight = cell(1, 4); % each flight's states, when found");
     out.comment("Over the flight (S.states.time, loaded by its path relative to this folder) or\n"
                 "to the end of its identification window, as the report; 30 s without a flight.");
     for (const experiment::Table1Row& row : experiment::table1()) {
         const KitRow kit = simulateRow(row, dataDir, outDir, result);
         const sim::HoverResult& r = kit.simulation;
+        ++index;
         const std::string label = "3.1 k_p = " + num(row.kp);
         out.blank();
         out.comment("k_p = " + num(row.kp) + ": " + num(row.firstStep) + " m at " +
@@ -456,17 +463,26 @@ void kitSimulation(ScriptContext& context, ScriptResult& result)
             out.code("flight_file = " + quoted(*kit.flightPath) + ";");
             out.code("if exist(flight_file, 'file')");
             out.code("  S = load(flight_file);");
-            out.code("  duration = max(S.states.time(end), " + literal(kit.windowEnd) +
+            out.code("  duration = max(S.states.time(end), " + literal(kit.comparison->windowEnd) +
                      "); % end of the flight or of the workbench's window [s]");
+            out.code("  kit_flight{" + std::to_string(index) + "} = S.states;");
             out.code("else");
             out.code("  fprintf('%s not found: simulated over %g s\\n', flight_file, duration);");
             out.code("end");
+            flown.push_back({row.kp,
+                             index,
+                             {experiment::kFirstStepTime, experiment::kSecondStepTime},
+                             {row.firstStep, row.secondStep},
+                             *kit.comparison});
         } else {
             out.comment("no flight at export time (" + row.flightFile + ")");
         }
         out.code("[t, h, reference, saturated] = ardrone_lab_kit_loop(" + literal(row.kp) + ", " +
                  rowLiteral({experiment::kFirstStepTime, experiment::kSecondStepTime}) + ", " +
                  rowLiteral({row.firstStep, row.secondStep}) + ", duration, A_kit, B_kit, C_kit);");
+        const std::string i = "{" + std::to_string(index) + "}";
+        out.code("kit_t" + i + " = t; kit_h" + i + " = h; kit_duration" + i +
+                 " = duration; % for 3.2");
         out.check(label + " samples", "numel(t)", "wb_samples",
                   literal(static_cast<double>(r.time.size())), CheckKind::Absolute, 0.0);
         out.check(label + " saturated samples", "saturated", "wb_saturated",
@@ -480,6 +496,7 @@ void kitSimulation(ScriptContext& context, ScriptResult& result)
         out.check(label + " final [m]", "h(end)", "wb_final", literal(r.height.back()),
                   CheckKind::Absolute, kHeightTolerance);
     }
+    return flown;
 }
 
 /// The flight of 3.3 at `path` prepared as the workbench does on loading it: k_p and steps from
@@ -590,7 +607,7 @@ std::string labScriptText(const ScriptRequest& scriptRequest, ScriptResult& resu
     schemes(context);
     kitLoop(context);
     locusPoints(context);
-    kitSimulation(context, result);
+    writeFlightComparison(text, kitSimulation(context, result));
     writeIdentification(text, identificationInput(context, scriptRequest, result));
     closing(text);
     result.checks = text.checks();
@@ -612,8 +629,9 @@ ScriptResult writeLabScript(const ScriptRequest& scriptRequest)
     writeText(QString::fromStdString(result.scriptPath), text);
     result.files.push_back("ardrone_lab.m");
     std::vector<FunctionFile> files = functionFiles();
-    const std::vector<FunctionFile>& identification = identificationFunctionFiles();
-    files.insert(files.end(), identification.begin(), identification.end());
+    for (const std::vector<FunctionFile>* more :
+         {&comparisonFunctionFiles(), &identificationFunctionFiles()})
+        files.insert(files.end(), more->begin(), more->end());
     for (const FunctionFile& f : files) {
         writeText(dir.absoluteFilePath(QString::fromStdString(f.name)), f.text);
         result.files.push_back(f.name);

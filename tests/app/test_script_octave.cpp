@@ -130,14 +130,27 @@ private slots:
         QVERIFY2(run.succeeded, qPrintable(output));
         QVERIFY2(output.contains(agreement(e.checks)), qPrintable(output));
         QVERIFY2(!output.contains("DIFFERS"), qPrintable(output));
-        for (const char* label :
-             {"2.7 A ", "2.7 B ", "2.8 G_phi numerator", "2.8 G_z denominator",
-              "2.9 X_Nx numerator", "2.10 scheme1 poles", "2.10 scheme2 poles",
-              "2.10 scheme2 zeros", "2.11 kit poles k_p = 3.2",
-              "2.11 scheme 1 in k_p: breakaway gains", "2.11 scheme 1 in k_d: breakaway points",
-              "2.11 kit without delay: breakaway gains", "2.11 kit limit, exact delay: k_p",
-              "2.11 kit limit, Pade(5): omega", "3.1 k_p = 0.5 peak [m]", "3.1 k_p = 2.4 final [m]",
-              "3.1 k_p = 3.2 saturated samples"})
+        for (const char* label : {"2.7 A ",
+                                  "2.7 B ",
+                                  "2.8 G_phi numerator",
+                                  "2.8 G_z denominator",
+                                  "2.9 X_Nx numerator",
+                                  "2.10 scheme1 poles",
+                                  "2.10 scheme2 poles",
+                                  "2.10 scheme2 zeros",
+                                  "2.11 kit poles k_p = 3.2",
+                                  "2.11 scheme 1 in k_p: breakaway gains",
+                                  "2.11 scheme 1 in k_d: breakaway points",
+                                  "2.11 kit without delay: breakaway gains",
+                                  "2.11 kit limit, exact delay: k_p",
+                                  "2.11 kit limit, Pade(5): omega",
+                                  "3.1 k_p = 0.5 peak [m]",
+                                  "3.2 k_p = 1 fit sim [%]",
+                                  "3.2 k_p = 2.4 RMSE theory [m]",
+                                  "3.2 k_p = 3.2 flight settling 5% [s]",
+                                  "3.2 k_p = 0.5 theory overshoot [%]",
+                                  "3.1 k_p = 2.4 final [m]",
+                                  "3.1 k_p = 3.2 saturated samples"})
             QVERIFY2(output.contains(label), label);
         QVERIFY2(!output.contains("not found"), qPrintable(output)); // flights by relative path
     }
@@ -156,7 +169,7 @@ private slots:
             QVERIFY2(QFile::exists(QDir(dir.path()).filePath(file)), file);
         const QString text = readText(QDir(dir.path()).filePath("ardrone_lab.m"));
         for (const char* header : {"%% 2.1 ", "%% 2.3 ", "%% 2.6 ", "%% 2.7 ", "%% 2.8 ", "%% 2.9 ",
-                                   "%% 2.10 ", "%% 2.11 ", "%% 3.1 ", "%% 3.3 "})
+                                   "%% 2.10 ", "%% 2.11 ", "%% 3.1 ", "%% 3.2 ", "%% 3.3 "})
             QVERIFY2(text.contains(header), header);
         const QString data =
             QDir(QString::fromStdString(testutils::realFlightDirectory())).absolutePath();
@@ -237,6 +250,7 @@ private slots:
                 std::string::npos);
         const QString text = readText(QDir(out.path()).filePath("ardrone_lab.m"));
         QVERIFY(text.contains("% no flight at export time (height_step_3_2_0_2.mat)"));
+        QVERIFY(text.contains("% no flights at export time: nothing to compare"));
         QVERIFY(!text.contains("load("));
     }
 
