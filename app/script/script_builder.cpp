@@ -150,6 +150,9 @@ void parametersAndHover(ScriptContext& context)
     out.code("L = [1, 1, 1, 1; P];");
     out.check("2.3 L", "L", "wb_L", matrixLiteral(model::inputMatrix(p), true), CheckKind::Relative,
               kMatrixTolerance);
+    out.check("2.3 L^-1 (f_T = L^-1 u)", "inv(L)", "wb_Linv",
+              matrixLiteral(model::inputMatrixInverse(p), true), CheckKind::Relative,
+              kMatrixTolerance);
 
     out.section("2.6", "Hover equilibrium: u0 = [m g; 0; 0; 0]");
     out.code("u0 = [m * g; 0; 0; 0];");
@@ -271,6 +274,12 @@ void schemes(ScriptContext& context)
         if (!f->zeros.empty())
             out.check(label + " zeros", "zero(" + name + ")", "wb_zeros", rootsLiteral(f->zeros),
                       CheckKind::Roots, kPoleTolerance);
+        out.code("[~, den] = ardrone_lab_tf_coefficients(" + name +
+                 "); % s^2 + 2 zeta w_n s + w_n^2");
+        out.check(label + " w_n [rad/s]", "sqrt(den(3))", "wb_wn", literal(f->naturalFrequency),
+                  CheckKind::Relative, kMatrixTolerance);
+        out.check(label + " zeta", "den(2) / (2 * sqrt(den(3)))", "wb_zeta",
+                  literal(f->dampingRatio), CheckKind::Relative, kMatrixTolerance);
         const lti::StepInfo info = lti::stepInfo(f->closedLoop);
         out.code("[overshoot, settling] = ardrone_lab_step_characteristics(" + name + ");");
         out.check(label + " overshoot [%]", "overshoot", "wb_overshoot",
@@ -367,6 +376,11 @@ void locusPoints(ScriptContext& context)
                     "ardrone_lab_breakaways(kd, [m, kd, 0], " +
                         literal(height::kScheme1LocusMaxKp) + ")",
                     rlocus::breakawayPoints(inKp.num, inKp.den, height::kScheme1LocusMaxKp));
+    out.code("centroid = (sum(roots([m, kd, 0])) - sum(roots(kd))) / (2 - 0); % (sum p - sum z)/(n "
+             "- m)");
+    out.check("2.11 scheme 1 in k_p: asymptote centroid", "centroid", "wb_centroid",
+              literal(rlocus::asymptotes(inKp.num, inKp.den).centroid), CheckKind::Relative,
+              kMatrixTolerance);
     const height::LocusLoop inKd = height::scheme1LocusInKd(kp, m);
     breakawayChecks(out, "2.11 scheme 1 in k_d: breakaway", "scheme 1: 1 + k_d (s + k_p)/(m s^2)",
                     "ardrone_lab_breakaways([1, kp], [m, 0, 0], " + literal(kdMax) + ")",
@@ -435,6 +449,26 @@ double maxHeight(const sim::HoverResult& r, double before)
     return peak;
 }
 
+/// 3.1: the theory's second-order figures at one gain (scheme 1 matched to ssH) and the largest
+/// step that does not saturate the command (|k_p step| <= 1).
+void theoryChecks(ScriptText& out, const std::string& label, double kp)
+{
+    const experiment::TheoryModel theory = experiment::theoryModel(kp);
+    out.code("a = -A_kit(1, 1); g_v = C_kit(2) * A_kit(2, 1) * B_kit(1) / a; % scheme 1 matched "
+             "to ssH");
+    out.code("w_n = sqrt(g_v * a * " + literal(kp) + "); zeta = a / (2 * w_n);");
+    out.check(label + " theory w_n [rad/s]", "w_n", "wb_wn", literal(theory.naturalFrequency),
+              CheckKind::Relative, kMatrixTolerance);
+    out.check(label + " theory zeta", "zeta", "wb_zeta", literal(theory.dampingRatio),
+              CheckKind::Relative, kMatrixTolerance);
+    out.check(label + " theory overshoot [%]",
+              "(zeta < 1) * 100 * exp(-pi * zeta / sqrt(max(1 - zeta^2, eps)))", "wb_overshoot",
+              literal(theory.overshootPercent), CheckKind::Absolute, kOvershootTolerance);
+    out.check(label + " largest unsaturated step [m]", "1 / " + literal(kp), "wb_step",
+              literal(experiment::largestUnsaturatedStep(kp)), CheckKind::Relative,
+              kMatrixTolerance);
+}
+
 /// 3.1: the kit's loop simulated for every Table 1 row, as an explicit loop; the rows flown,
 /// for 3.2.
 std::vector<FlownRow> kitSimulation(ScriptContext& context, ScriptResult& result)
@@ -477,6 +511,7 @@ std::vector<FlownRow> kitSimulation(ScriptContext& context, ScriptResult& result
         } else {
             out.comment("no flight at export time (" + row.flightFile + ")");
         }
+        theoryChecks(out, label, row.kp);
         out.code("[t, h, reference, saturated] = ardrone_lab_kit_loop(" + literal(row.kp) + ", " +
                  rowLiteral({experiment::kFirstStepTime, experiment::kSecondStepTime}) + ", " +
                  rowLiteral({row.firstStep, row.secondStep}) + ", duration, A_kit, B_kit, C_kit);");
