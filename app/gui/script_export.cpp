@@ -4,6 +4,7 @@
 #include "app/gui/workspace_controller.h"
 #include "core/common/error.h"
 #include "core/io/workspace.h"
+#include "widgets/panels/flight_files.h"
 
 #include <QDesktopServices>
 #include <QDir>
@@ -51,14 +52,16 @@ ScriptOutcome writeScript(const script::ScriptRequest& request)
 void showResult(MainWindow& window, const QString& title, const script::ScriptResult& result)
 {
     const QString folder = QDir::toNativeSeparators(QString::fromStdString(result.outDir));
+    const int flights = int(result.identified.size());
     const QString summary =
         QObject::tr("Wrote ardrone_lab.m and %1 function files in %2: %3 numbers, each checked "
-                    "against the workbench's. Identification (3.3): %4 on %n flight(s).",
-                    nullptr, int(result.identified.size()))
+                    "against the workbench's. Identification (3.3): %4 on %5 %6.")
             .arg(result.files.size() - 1)
             .arg(folder)
             .arg(result.checks)
-            .arg(QString::fromStdString(result.structure));
+            .arg(QString::fromStdString(result.structure))
+            .arg(flights)
+            .arg(flights == 1 ? QObject::tr("flight") : QObject::tr("flights"));
     window.statusBar()->showMessage(summary, 10000);
     QMessageBox box(QMessageBox::Information, title, summary, QMessageBox::Close, &window);
     box.setInformativeText(
@@ -85,6 +88,11 @@ script::ScriptRequest exportScriptRequest(const MainWindow& window, const QStrin
         window.workspace()->collect(),
         file.isEmpty() ? "this session" : "workspace " + QFileInfo(file).fileName().toStdString());
     request.report.outDir = outDir.toStdString();
+    if (request.report.flightDataDir.empty()) {
+        // No flight of known gain loaded: the course's flights, as File > Write lab report does.
+        request.report.flightDataDir = widgets::flightfiles::courseFlightDirectory().toStdString();
+        request.identificationFlights.reset();
+    }
     return request;
 }
 
@@ -95,9 +103,14 @@ void exportScriptInteractive(MainWindow& window)
     const QString proposed =
         stored.value(kOutDirKey, QDir::home().filePath(QStringLiteral("ardrone-lab-script")))
             .toString();
+    // The dialog picks existing folders: the proposed one is made for it, and removed again if
+    // it stays unused and empty.
+    const bool madeProposed = !QFileInfo::exists(proposed) && QDir().mkpath(proposed);
     const QString outDir = QFileDialog::getExistingDirectory(
         &window, QObject::tr("Folder for ardrone_lab.m and its function files"),
         QFileInfo(proposed).isDir() ? proposed : QDir::homePath());
+    if (madeProposed && QDir(outDir) != QDir(proposed))
+        QDir().rmdir(proposed); // only if empty
     if (outDir.isEmpty())
         return;
     stored.setValue(kOutDirKey, outDir);

@@ -5,6 +5,7 @@
 #include "app/gui/script_export.h"
 #include "app/gui/workspace_controller.h"
 #include "testutils.h"
+#include "widgets/panels/flight_files.h"
 #include "widgets/panels/height_control_panel.h"
 #include "widgets/panels/model_panel.h"
 #include "widgets/panels/root_locus_panel.h"
@@ -80,8 +81,10 @@ private slots:
         ARDRONE_COMPARE_NEAR(request.report.options.kp, kSessionKp, 1e-15);
         ARDRONE_COMPARE_NEAR(request.report.options.kd, kSessionKd, 1e-15);
         QCOMPARE(request.report.options.padeOrder, kSessionPade);
-        QVERIFY(request.identificationFlights.has_value()); // the panel's (none loaded here)
-        QVERIFY(request.identificationFlights->empty());
+        // No flight loaded: the course's flights with their detected windows, as the report.
+        QVERIFY(!request.identificationFlights.has_value());
+        QCOMPARE(QString::fromStdString(request.report.flightDataDir),
+                 widgets::flightfiles::courseFlightDirectory());
 
         const script::ScriptResult result = script::writeLabScript(request);
         QVERIFY(result.checks > 0);
