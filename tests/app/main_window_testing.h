@@ -4,6 +4,10 @@
 /// a sleep).
 #include "app/gui/main_window.h"
 #include "app/gui/workspace_controller.h"
+#include "core/io/workspace.h"
+#include "widgets/panels/height_control_panel.h"
+#include "widgets/panels/model_panel.h"
+#include "widgets/panels/root_locus_panel.h"
 
 #include <QList>
 #include <QScreen>
@@ -12,8 +16,33 @@
 #include <QVariant>
 
 #include <memory>
+#include <string>
 
 namespace testwindow {
+
+/// Session settings away from the defaults, as the report and script tests set them.
+struct SessionSettings {
+    double mass = 0.42; ///< [kg]
+    std::string scheme = "scheme1";
+    double kp = 1.0, kd = 0.0; ///< Height control gains
+    int padeOrder = 3;         ///< Root locus panel
+};
+
+/// Puts `settings` into the Model, Height control and Root locus panels.
+inline void setUpSession(ardrone::app::MainWindow& window, const SessionSettings& settings)
+{
+    ardrone::io::ModelWorkspace model = window.modelPanel()->workspaceState();
+    model.parameters.mass = settings.mass;
+    window.modelPanel()->restoreWorkspaceState(model);
+    ardrone::io::HeightControlWorkspace height = window.heightControlPanel()->workspaceState();
+    height.scheme = settings.scheme;
+    height.kp = settings.kp;
+    height.kd = settings.kd;
+    window.heightControlPanel()->restoreWorkspaceState(height);
+    ardrone::io::RootLocusWorkspace locus = window.rootLocusPanel()->workspaceState();
+    locus.padeOrder = settings.padeOrder;
+    window.rootLocusPanel()->restoreWorkspaceState(locus);
+}
 
 /// Longest wait for a background workspace read [ms].
 constexpr int kLoadTimeoutMs = 30000;

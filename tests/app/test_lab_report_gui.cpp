@@ -8,6 +8,7 @@
 #include "core/common/progress.h"
 #include "core/height/kit_loop.h"
 #include "core/io/workspace.h"
+#include "main_window_testing.h"
 #include "testutils.h"
 #include "widgets/panels/height_control_panel.h"
 #include "widgets/panels/model_panel.h"
@@ -42,17 +43,8 @@ app::LabReportSettings quickReportIn(const QTemporaryDir& out)
 /// A window whose session is away from every default the report would otherwise use.
 void setUpSession(app::MainWindow& window)
 {
-    io::ModelWorkspace model = window.modelPanel()->workspaceState();
-    model.parameters.mass = kSessionMass;
-    window.modelPanel()->restoreWorkspaceState(model);
-    io::HeightControlWorkspace height = window.heightControlPanel()->workspaceState();
-    height.scheme = "scheme2";
-    height.kp = kScheme2Kp;
-    height.kd = kSessionKd;
-    window.heightControlPanel()->restoreWorkspaceState(height);
-    io::RootLocusWorkspace locus = window.rootLocusPanel()->workspaceState();
-    locus.padeOrder = kSessionPade;
-    window.rootLocusPanel()->restoreWorkspaceState(locus);
+    testwindow::setUpSession(window,
+                             {kSessionMass, "scheme2", kScheme2Kp, kSessionKd, kSessionPade});
 }
 
 } // namespace

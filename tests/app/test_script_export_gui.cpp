@@ -4,11 +4,9 @@
 #include "app/gui/main_window.h"
 #include "app/gui/script_export.h"
 #include "app/gui/workspace_controller.h"
+#include "main_window_testing.h"
 #include "testutils.h"
 #include "widgets/panels/flight_files.h"
-#include "widgets/panels/height_control_panel.h"
-#include "widgets/panels/model_panel.h"
-#include "widgets/panels/root_locus_panel.h"
 
 #include <QAction>
 #include <QDir>
@@ -29,16 +27,8 @@ constexpr int kSessionPade = 4;
 
 void setUpSession(app::MainWindow& window)
 {
-    io::ModelWorkspace model = window.modelPanel()->workspaceState();
-    model.parameters.mass = kSessionMass;
-    window.modelPanel()->restoreWorkspaceState(model);
-    io::HeightControlWorkspace height = window.heightControlPanel()->workspaceState();
-    height.kp = kSessionKp;
-    height.kd = kSessionKd;
-    window.heightControlPanel()->restoreWorkspaceState(height);
-    io::RootLocusWorkspace locus = window.rootLocusPanel()->workspaceState();
-    locus.padeOrder = kSessionPade;
-    window.rootLocusPanel()->restoreWorkspaceState(locus);
+    testwindow::setUpSession(window,
+                             {kSessionMass, "scheme1", kSessionKp, kSessionKd, kSessionPade});
 }
 
 QString readText(const QString& path)
