@@ -24,7 +24,8 @@ set(ARDRONE_APP_SOURCES
   report/report_table.cpp report/report_table.h report/report_text.cpp report/report_text.h
   report/report_writer.cpp report/report_writer.h
   script/script_builder.cpp script/script_builder.h script/script_functions.cpp
-  script/script_functions.h script/script_text.cpp script/script_text.h)
+  script/script_functions.h script/script_identification.cpp script/script_identification.h
+  script/script_identification_functions.cpp script/script_text.cpp script/script_text.h)
 # Everything but main() in a library so GUI and end-to-end tests can link it.
 # The icons (resources.qrc) live in the library too: the GUI tests show the same window.
 add_library(ardrone_app STATIC ${ARDRONE_APP_SOURCES}

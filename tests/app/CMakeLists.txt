@@ -46,3 +46,7 @@ ardrone_add_qtest(test_identification_workspace_gui SOURCES test_identification_
 # `ardrone-lab script`: the exported MATLAB/Octave script of the four flights runs in GNU Octave
 # (package control) and agrees with the workbench (packaging/install-deps.sh --with-octave).
 ardrone_add_qtest(test_script_octave SOURCES test_script_octave.cpp LIBS ardrone_app LABELS octave)
+# Section 3.3 of the exported script alone: the identification refitted in GNU Octave agrees
+# with the workbench's (inner-loop on the four flights, inner-loop:zero in a custom window, tf:2,0).
+ardrone_add_qtest(test_script_identification_octave SOURCES test_script_identification_octave.cpp
+                  LIBS ardrone_app LABELS octave)

@@ -1,0 +1,210 @@
+// Section 3.3 of the exported script: the workbench's identification (ident::identify) and the
+// script's own fit of the same structure to the same samples (ardrone_lab_greybox_fit.m,
+// ardrone_lab_tf_fit.m), each flight's fit and the parameters checked against the workbench's.
+#include "app/script/script_identification.h"
+
+#include "core/common/error.h"
+#include "core/common/format.h"
+#include "core/ident/identification.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace ardrone::script {
+
+namespace {
+
+constexpr double kFitTolerance = 0.5;    ///< [points] of fit %
+constexpr double kSampleTolerance = 0.0; ///< the windows hold the same samples
+/// The script's fminsearch and the workbench's Levenberg-Marquardt stop at different points of a
+/// flat valley of the cost (tau and d trade off): a parameter is checked within this many of the
+/// workbench's standard deviations of it (what the flights determine), the offsets h0 to 2 mm.
+constexpr double kParameterDeviations = 2.0;
+constexpr double kOffsetTolerance = 2e-3; ///< [m]
+
+std::string num(double value)
+{
+    return formatNumber(value, 6);
+}
+
+std::string index(std::size_t i)
+{
+    return std::to_string(i + 1);
+}
+
+/// The structure in words (what is fitted).
+std::string structureWords(const ident::StructureSpec& spec)
+{
+    if (spec.kind == ident::StructureKind::TransferFunction)
+        return "per flight a transfer function from h_ref to h with " +
+               std::to_string(spec.numPoles) + " poles and " + std::to_string(spec.numZeros) +
+               " zeros" + (spec.estimateDelay ? ", times e^(-s d) with d estimated" : "") +
+               ",\nplus the free response of an estimated initial condition (output error, as "
+               "tfest)";
+    std::string words =
+        "one plant from the vertical-speed command w to the height h for all flights, behind "
+        "the\nkit's sampled P controller (k_p at Ts = 0.065 s, rate transition, saturation +-1, "
+        "transport\ndelay d on the 5 ms plant grid):\n";
+    if (spec.kind == ident::StructureKind::Scheme1)
+        return words + "  scheme 1: h/w = a / (s (s + a)), a = k_d/m; fitted: a and d";
+    words += "  inner loop: h/w = K " + std::string(spec.withZero ? "(s/z + 1)" : "") + " / (s " +
+             "(tau s + 1)" + (spec.withSecondLag ? " (tau2 s + 1)" : "") + ")";
+    if (spec.withVelocityLimit)
+        words += ", the commanded speed K w limited to +-v_max";
+    words += "; fitted: K, tau";
+    if (spec.withZero)
+        words += ", 1/z";
+    if (spec.withVelocityLimit)
+        words += ", v_max";
+    if (spec.withSecondLag)
+        words += ", tau2";
+    return words + " and d";
+}
+
+/// The flights' windows loaded into ident_flights{i}, with their sample counts checked.
+void loadFlights(ScriptText& out, const IdentificationExport& input)
+{
+    out.code("ident_flights = {};");
+    for (std::size_t i = 0; i < input.flights.size(); ++i) {
+        const IdentificationFlight& f = input.flights[i];
+        std::vector<double> times, amplitudes;
+        for (const sim::HoverStep& step : f.data.steps) {
+            times.push_back(step.time);
+            amplitudes.push_back(step.amplitude);
+        }
+        out.comment(f.data.name + ": k_p = " + num(f.data.kp) + ", window " + num(f.windowStart) +
+                    " to " + num(f.windowEnd) + " s");
+        out.code("ident_flights{" + index(i) + "} = ardrone_lab_ident_flight(" +
+                 quoted(f.relativePath) + ", " + literal(f.windowStart) + ", " +
+                 literal(f.windowEnd) + ", " + literal(f.data.kp) + ", " + rowLiteral(times) +
+                 ", " + rowLiteral(amplitudes) + ");");
+        out.check("3.3 " + f.data.name + " samples", "numel(ident_flights{" + index(i) + "}.t)",
+                  "wb_samples", literal(double(f.data.time.size())), CheckKind::Absolute,
+                  kSampleTolerance);
+    }
+}
+
+/// A fitted parameter beside the workbench's, checked within kParameterDeviations of its standard
+/// deviation (a plain line where the workbench has none).
+void checkParameter(ScriptText& out, const std::string& label, const std::string& expression,
+                    const std::string& name, double value, double std)
+{
+    const double tolerance = kParameterDeviations * std;
+    if (std::isfinite(tolerance) && tolerance > 0.0) {
+        out.check(label, expression, "wb_" + name, literal(value), CheckKind::Absolute, tolerance);
+        return;
+    }
+    out.code("fprintf('%-40s %-24.10g workbench %.10g (not determined: not checked)\\n', " +
+             quoted(label) + ", " + expression + ", " + literal(value) + ");");
+}
+
+/// The script's value of a workbench parameter from ardrone_lab_greybox_model.m's fields.
+std::string modelField(const std::string& parameter, double mass)
+{
+    if (parameter == "kd_over_m")
+        return "ident_model.a";
+    if (parameter == "kd")
+        return "ident_model.a * " + literal(mass);
+    if (parameter == "velocity_limit")
+        return "ident_model.limit";
+    return "ident_model." + parameter;
+}
+
+void greyBox(ScriptText& out, const IdentificationExport& input, const ident::StructureSpec& spec,
+             const ident::IdentificationResult& result)
+{
+    out.comment("The joint fit (ardrone_lab_greybox_fit.m): the closed loop of each flight "
+                "simulated as the workbench\ndoes (ardrone_lab_greybox_loop.m), h0 per flight by "
+                "least squares, two weighted passes of\nfminsearch from a scan of the delay.");
+    out.code("ident_start = tic;");
+    out.code("[ident_model, ident_fit, ident_offset] = ardrone_lab_greybox_fit(" +
+             quoted(ident::structureName(spec)) + ", ident_flights, " + literal(input.maxDelay) +
+             ");");
+    out.code("fprintf('3.3 grey box fitted in %.1f s\\n', toc(ident_start));");
+    const ident::GreyBoxResult& grey = *result.greyBox;
+    for (std::size_t i = 0; i < grey.flights.size(); ++i) {
+        const std::string label = "3.3 fit " + grey.flights[i].name + " [%]";
+        out.check(label, "ident_fit(" + index(i) + ")", "wb_fit",
+                  literal(grey.flights[i].fitPercent), CheckKind::Absolute, kFitTolerance);
+        out.check("3.3 h0 " + grey.flights[i].name + " [m]", "ident_offset(" + index(i) + ")",
+                  "wb_offset", literal(grey.flights[i].offset), CheckKind::Absolute,
+                  kOffsetTolerance);
+    }
+    for (const ident::NamedParameter& p : grey.params) {
+        checkParameter(out, "3.3 " + p.name + " [" + p.unit + "]", modelField(p.name, input.mass),
+                       p.name, p.value, p.std);
+    }
+}
+
+void transferFunctions(ScriptText& out, const IdentificationExport& input,
+                       const ident::StructureSpec& spec, const ident::IdentificationResult& result)
+{
+    out.comment("Per flight (ardrone_lab_tf_fit.m; MATLAB's tfest where it exists): variable "
+                "projection, the\nnumerator and the free response by least squares for given "
+                "poles" +
+                std::string(spec.estimateDelay ? " and delay" : "") +
+                ", those by a grid and fminsearch.");
+    out.code("ident_start = tic;");
+    for (std::size_t i = 0; i < result.flights.size(); ++i) {
+        const ident::FlightIdentification& f = result.flights[i];
+        const ident::TfFitResult& tf = *f.transferFunction;
+        out.code("[ident_num, ident_den, ident_delay, ident_fit] = ardrone_lab_tf_fit("
+                 "ident_flights{" +
+                 index(i) + "}, " + std::to_string(spec.numPoles) + ", " +
+                 std::to_string(spec.numZeros) + ", " + (spec.estimateDelay ? "true" : "false") +
+                 ", " + literal(input.maxDelay) + ");");
+        out.check("3.3 fit " + f.name + " [%]", "ident_fit", "wb_fit", literal(f.fitPercent),
+                  CheckKind::Absolute, kFitTolerance);
+        const std::vector<double>& den = tf.model.den.coefficients();
+        for (std::size_t j = 1; j < den.size(); ++j)
+            checkParameter(out, "3.3 a" + std::to_string(j) + " " + f.name,
+                           "ident_den(" + index(j) + ")", "a", den[j], tf.denominatorStd[j]);
+        const std::vector<double>& numerator = tf.model.num.coefficients();
+        for (std::size_t j = 0; j < numerator.size(); ++j)
+            checkParameter(out, "3.3 b" + std::to_string(j) + " " + f.name,
+                           "ident_num(" + index(j) + ")", "b", numerator[j], tf.numeratorStd[j]);
+        if (spec.estimateDelay)
+            checkParameter(out, "3.3 delay " + f.name + " [s]", "ident_delay", "delay",
+                           tf.model.delay, tf.delayStd);
+        out.code("wb_poles = " + rootsLiteral(tf.poles) + ";");
+        out.code("fprintf('%-40s %s\\n%40s workbench %s\\n', " + quoted("3.3 poles " + f.name) +
+                 ", mat2str(roots(ident_den).', 5), '', mat2str(wb_poles.', 5));");
+    }
+    out.code("fprintf('3.3 transfer functions fitted in %.1f s\\n', toc(ident_start));");
+}
+
+} // namespace
+
+void writeIdentification(ScriptText& out, const IdentificationExport& input)
+{
+    out.section("3.3",
+                "Identification of the closed-loop height dynamics (" + input.structure + ")");
+    if (input.flights.empty()) {
+        out.comment("no flights at export time: nothing to identify");
+        return;
+    }
+    ident::IdentificationRequest request;
+    ident::IdentificationResult result;
+    try {
+        request.structure = ident::parseStructure(input.structure);
+        request.mass = input.mass;
+        request.maxDelay = input.maxDelay;
+        for (const IdentificationFlight& f : input.flights)
+            request.flights.push_back(f.data);
+        result = ident::identify(request);
+    } catch (const std::runtime_error& error) {
+        out.comment("the workbench's identification failed: " + std::string(error.what()));
+        return;
+    }
+    out.comment(structureWords(request.structure) + ".\nThe delay d in [0, " + num(input.maxDelay) +
+                "] s. Each flight's window as the workbench cut it; fits " +
+                "[%] = 100 (1 - ||h - h_model|| / ||h - mean h||)\nchecked within " +
+                num(kFitTolerance) + " points.");
+    loadFlights(out, input);
+    if (result.greyBox)
+        greyBox(out, input, request.structure, result);
+    else
+        transferFunctions(out, input, request.structure, result);
+}
+
+} // namespace ardrone::script
