@@ -47,8 +47,8 @@ std::string structureWords(const ident::StructureSpec& spec)
         "transport\ndelay d on the 5 ms plant grid):\n";
     if (spec.kind == ident::StructureKind::Scheme1)
         return words + "  scheme 1: h/w = a / (s (s + a)), a = k_d/m; fitted: a and d";
-    words += "  inner loop: h/w = K " + std::string(spec.withZero ? "(s/z + 1)" : "") + " / (s " +
-             "(tau s + 1)" + (spec.withSecondLag ? " (tau2 s + 1)" : "") + ")";
+    words += std::string("  inner loop: h/w = K") + (spec.withZero ? " (s/z + 1)" : "") +
+             " / (s (tau s + 1)" + (spec.withSecondLag ? " (tau2 s + 1)" : "") + ")";
     if (spec.withVelocityLimit)
         words += ", the commanded speed K w limited to +-v_max";
     words += "; fitted: K, tau";
@@ -196,10 +196,13 @@ void writeIdentification(ScriptText& out, const IdentificationExport& input)
         out.comment("the workbench's identification failed: " + std::string(error.what()));
         return;
     }
-    out.comment(structureWords(request.structure) + ".\nThe delay d in [0, " + num(input.maxDelay) +
-                "] s. Each flight's window as the workbench cut it; fits " +
-                "[%] = 100 (1 - ||h - h_model|| / ||h - mean h||)\nchecked within " +
-                num(kFitTolerance) + " points.");
+    out.comment(
+        structureWords(request.structure) + ", d in [0, " + num(input.maxDelay) +
+        "] s.\nEach flight's window as the workbench cut it. Checked: each flight's fit [%] "
+        "= 100 (1 - ||h - h_model|| /\n||h - mean h||) within " +
+        num(kFitTolerance) + " points; each parameter within " + num(kParameterDeviations) +
+        " of the workbench's standard\ndeviations of it (what the flights determine: the two "
+        "optimizers stop at different points\nof a flat valley of the cost).");
     loadFlights(out, input);
     if (result.greyBox)
         greyBox(out, input, request.structure, result);

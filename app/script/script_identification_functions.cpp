@@ -288,7 +288,8 @@ constexpr const char* kGreyboxFit =
 %   (a = 5.81998 1/s, K = 0.88538, tau = 1/a, 1/z = 0, v_max = 0.5 m/s, tau2 = 0.05 s) and the
 %   best delay of 0:0.05:max_delay. Pass 1: w_i = 1/||h_i - mean h_i||; pass 2 from its result:
 %   w_i = 1 / rms(residual_i) (one noise level per flight). Each pass: fminsearch over
-%   z = (theta - theta_start) ./ scale (log parameters 0.1, 1/z and d 0.01 s); outside the bounds
+%   z = 1 + (theta - theta_start) ./ scale (log parameters 0.1, 1/z and d 0.01 s; z starts at 1:
+%   MATLAB's first simplex is 5 % of it, Octave's about 1); outside the bounds
 %   (logs of 1e-3..1e3 1/s, m/s; 1e-3..1e2 s, m/s) the cost is Inf.
 spec = ardrone_lab_greybox_spec(structure);
 theta = spec.start;
@@ -312,11 +313,11 @@ options = optimset('Display', 'off', 'TolX', 1e-6, 'TolFun', 1e-10, 'MaxFunEvals
                    'MaxIter', 4000);
 for pass = 1:2
   reference_cost = ardrone_lab_greybox_cost(theta, spec, flights, weights, max_delay);
-  objective = @(z) ardrone_lab_greybox_cost(theta + spec.scale .* z, spec, flights, weights, ...
+  objective = @(z) ardrone_lab_greybox_cost(theta + spec.scale .* (z - 1), spec, flights, weights, ...
                                             max_delay) / reference_cost;
-  [z, ~, ~, out] = fminsearch(objective, zeros(size(theta)), options);
+  [z, ~, ~, out] = fminsearch(objective, ones(size(theta)), options);
   evaluations = evaluations + out.funcCount;
-  theta = theta + spec.scale .* z;
+  theta = theta + spec.scale .* (z - 1);
   [~, residuals] = ardrone_lab_greybox_cost(theta, spec, flights, weights, max_delay);
   for i = 1:numel(flights)
     weights(i) = 1 / sqrt(mean(residuals{i} .^ 2));
@@ -425,8 +426,8 @@ constexpr const char* kTfFit =
 %   ||h - X X^+ h||^2. Start: the best of the pole patterns w = 0.2..30 rad/s (14, log spaced) x
 %   zeta in {0.15 0.35 0.6 0.85 1.2 2 3.5} (n/2 pairs s^2 + 2 zeta w s + w^2, and s + w for n
 %   odd) at each delay of 0:T/2:max_delay (or d = 0), the three best local minima over the
-%   delay refined by fminsearch over [a_1..a_n, d] (Inf when unstable or d outside
-%   [0, max_delay]), the best kept. fit = 100 (1 - ||h - yhat|| / ||h - mean h||).
+%   delay refined by fminsearch over [a_1..a_n, d] = start + (z - 1) max(|start|, T) from z = 1
+%   (Inf when unstable or d outside [0, max_delay]), the best kept. fit = 100 (1 - ||h - yhat|| / ||h - mean h||).
 %   Where tfest exists (MATLAB, System Identification Toolbox) it estimates B, A and d instead,
 %   and the fit is computed as above with the free response refitted by least squares.
 T = flight.T;
@@ -500,11 +501,11 @@ for j = minima
   end
   scale = max(abs(start), T);
   c0 = cost(best_den{j}, delays(j));
-  objective = @(z) parameter_cost(start + scale .* z, num_poles, estimate_delay, cost) / c0;
-  [z, value] = fminsearch(objective, zeros(size(start)), options);
+  objective = @(z) parameter_cost(start + scale .* (z - 1), num_poles, estimate_delay, cost) / c0;
+  [z, value] = fminsearch(objective, ones(size(start)), options);
   if value * c0 < best
     best = value * c0;
-    p = start + scale .* z;
+    p = start + scale .* (z - 1);
   end
 end
 den = [1, p(1:num_poles)];

@@ -114,15 +114,22 @@ class TestScriptIdentificationOctave : public QObject {
     Q_OBJECT
 
 private:
-    /// Runs `input`'s section in Octave and checks the verdict and each flight's fit line.
-    void agreesInOctave(const IdentificationExport& input, const QTemporaryDir& dir)
+    /// Section 3.3 of `structure` on the Table 1 flights `kps` (the detected windows or
+    /// `window`) run in Octave: the verdict agrees and each flight's fit is printed.
+    void agreesInOctave(const std::string& structure, const std::vector<double>& kps,
+                        std::optional<std::pair<double, double>> window = {})
     {
+        ARDRONE_REQUIRE_REAL_FLIGHTS();
         if (QStandardPaths::findExecutable("octave").isEmpty()) {
             const char* why = "octave is not on PATH (packaging/install-deps.sh --with-octave)";
             if (testutils::runningInCi())
                 QFAIL(why);
             QSKIP(why);
         }
+        QTemporaryDir dir;
+        QVERIFY(dir.isValid());
+        const IdentificationExport input = courseFlights(structure, dir.path(), kps, window);
+        QCOMPARE(input.flights.size(), kps.size());
         int checks = 0;
         const QString output = runInOctave(input, dir, checks);
         QVERIFY2(checks > int(input.flights.size()), qPrintable(output));
@@ -135,31 +142,16 @@ private:
     }
 
 private slots:
-    void innerLoopOfTheFourFlightsAgrees()
-    {
-        ARDRONE_REQUIRE_REAL_FLIGHTS();
-        QTemporaryDir dir;
-        QVERIFY(dir.isValid());
-        agreesInOctave(courseFlights("inner-loop", dir.path(), {0.5, 1.0, 2.4, 3.2}), dir);
-    }
+    void innerLoopOfTheFourFlightsAgrees() { agreesInOctave("inner-loop", {0.5, 1.0, 2.4, 3.2}); }
 
     void innerLoopWithZeroInACustomWindowAgrees()
     {
-        ARDRONE_REQUIRE_REAL_FLIGHTS();
-        QTemporaryDir dir;
-        QVERIFY(dir.isValid());
-        const IdentificationExport input =
-            courseFlights("inner-loop:zero", dir.path(), {1.0, 2.4}, std::pair(14.8, 25.0));
-        QCOMPARE(input.flights.size(), std::size_t(2));
-        agreesInOctave(input, dir);
+        agreesInOctave("inner-loop:zero", {1.0, 2.4}, std::pair(14.8, 25.0));
     }
 
     void transferFunctionOfTheFourFlightsAgrees()
     {
-        ARDRONE_REQUIRE_REAL_FLIGHTS();
-        QTemporaryDir dir;
-        QVERIFY(dir.isValid());
-        agreesInOctave(courseFlights("tf:2,0", dir.path(), {0.5, 1.0, 2.4, 3.2}), dir);
+        agreesInOctave("tf:2,0", {0.5, 1.0, 2.4, 3.2});
     }
 
     void withoutFlightsTheSectionSaysWhy()
