@@ -30,10 +30,15 @@ struct IdentificationExport {
 
 /// Writes section 3.3 into `out`: the workbench's identification (ident::identify) of
 /// `input`, and the script's own fit of the same structure to the same samples, each flight's
-/// fit [%] checked against the workbench's within 0.5 points.
+/// fit [%] checked against the workbench's within 0.5 points, each fitted parameter within two
+/// of the workbench's standard deviations (a plain line where it has none), the grey box's
+/// offsets h0 within 2 mm. No flights, or an identification the workbench refuses: a comment
+/// saying so, no code.
 void writeIdentification(ScriptText& out, const IdentificationExport& input);
 
-/// The function files writeIdentification's code calls.
+/// The function files writeIdentification's code calls (ardrone_lab_ident_flight.m,
+/// ardrone_lab_greybox_fit.m, ardrone_lab_tf_fit.m and theirs); functionFiles()'s
+/// ardrone_lab_check.m too.
 const std::vector<FunctionFile>& identificationFunctionFiles();
 
 } // namespace ardrone::script

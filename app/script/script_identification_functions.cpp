@@ -64,6 +64,20 @@ Gamma = E(1:n, n + 1);
 end
 )m";
 
+constexpr const char* kAdjugate = R"m(function V = ardrone_lab_adjugate(P, den, G)
+%ARDRONE_LAB_ADJUGATE With det(zI - P) = z^n + den(2) z^(n-1) + ... + den(n+1) (den = poly(P)):
+%   adj(zI - P) G = sum_k V_k z^(n-1-k), k = 0..n-1, by the Faddeev-LeVerrier recursion
+%   V_0 = G, V_k = P V_(k-1) + den(k+1) G; V = [V_0, V_1, ..., V_(n-1)] (G one column), so
+%   that e_i' (zI - P)^-1 G = V(i, :) [z^(n-1); ...; 1] / det(zI - P).
+n = size(P, 1);
+V = zeros(n, n);
+V(:, 1) = G;
+for k = 2:n
+  V(:, k) = P * V(:, k - 1) + den(k) * G;
+end
+end
+)m";
+
 constexpr const char* kGreyboxSpec = R"m(function spec = ardrone_lab_greybox_spec(structure)
 %ARDRONE_LAB_GREYBOX_SPEC The fitted parameters of a grey-box structure ('scheme1',
 %   'inner-loop' or 'inner-loop:' with options zero, limit, lag2): their names, start values,
@@ -158,7 +172,7 @@ constexpr const char* kGreyboxDiscrete =
 %   ardrone_lab_greybox_loop): Phi = Phi(13), M_a = Phi(13 - r) Gamma(r), M_b = Gamma(13 - r),
 %   and the loop's open-loop transfer function from c to y as num(z^-1) / den(z^-1):
 %   den = det(zI - Phi) z^-n, num = gain (C adj(zI - Phi) M_b z^-(q+1) + C adj(zI - Phi) M_a
-%   z^-(q+2)) z^-n, with C adj(zI - P) M = det(zI - P + M C) - det(zI - P).
+%   z^-(q+2)) z^-n (the adjugates by ardrone_lab_adjugate).
 h = 0.005;
 ratio = 13;
 q = floor(delay_steps / ratio);
@@ -174,11 +188,11 @@ loop.C = plant.C;
 loop.gain = plant.gain;
 loop.limit = plant.limit;
 base = poly(loop.Phi);
-through_b = poly(loop.Phi - loop.M_b * plant.C) - base;
-through_a = poly(loop.Phi - loop.M_a * plant.C) - base;
+V_b = ardrone_lab_adjugate(loop.Phi, base, loop.M_b);
+V_a = ardrone_lab_adjugate(loop.Phi, base, loop.M_a);
 loop.num = zeros(1, n + q + 3);
-loop.num(q + 2 + (1:n)) = plant.gain * through_b(2:end);
-loop.num(q + 3 + (1:n)) = loop.num(q + 3 + (1:n)) + plant.gain * through_a(2:end);
+loop.num(q + 2 + (1:n)) = plant.gain * plant.C * V_b;
+loop.num(q + 3 + (1:n)) = loop.num(q + 3 + (1:n)) + plant.gain * plant.C * V_a;
 loop.den = [base, zeros(1, q + 2)];
 end
 )m";
@@ -217,7 +231,19 @@ u = zeros(count + q + 2, 1); % u(j + q + 3) = the plant input of controller outp
 for k = 1:count
   y(k) = C * x;
   c(k) = kp * (reference(k) - y(k));
-  u(k + q + 2) = min(max(gain * min(max(c(k), -1), 1), -limit), limit);
+  w = c(k); % the two clamps as if-statements: a third faster than min/max in Octave
+  if w > 1
+    w = 1;
+  elseif w < -1
+    w = -1;
+  end
+  w = gain * w;
+  if w > limit
+    w = limit;
+  elseif w < -limit
+    w = -limit;
+  end
+  u(k + q + 2) = w;
   x = Phi * x + M_a * u(k) + M_b * u(k + 1);
 end
 end
@@ -357,8 +383,8 @@ constexpr const char* kTfRegressors =
 %   f = 0: Phi = e^(A T), G0 = Gamma(T), G1 = 0;  else Phi = e^(A (T-f)) e^(A f),
 %   G0 = Gamma(T - f), G1 = e^(A (T-f)) Gamma(f); starting at the rest of u(1), xi = u(1)/a_n.
 %   Columns: xi^(m) .. xi (m = num_zeros; xi^(n) = u(t - d) - sum a_(n-p) xi^(p)), then the n
-%   free-response columns e_1' Phi^k. Each state by filter: e_i' adj(zI - Phi) G = det(zI - Phi
-%   + G e_i') - det(zI - Phi).
+%   free-response columns e_1' Phi^k. Each column by filter from its transfer function
+%   e_i' (zI - Phi)^-1 G and z e_1' (zI - Phi)^-1 e_i (ardrone_lab_adjugate).
 n = numel(den) - 1;
 u = u(:);
 count = numel(u);
@@ -390,18 +416,17 @@ if den(end) ~= 0
 end
 deviation = u - before;
 base = poly(Phi);
+V0 = ardrone_lab_adjugate(Phi, base, G0);
+V1 = ardrone_lab_adjugate(Phi, base, G1);
+W = ardrone_lab_adjugate(Phi', base, [1; zeros(n - 1, 1)]);
 states = zeros(count, n);
 free = zeros(count, n);
 impulse = [1; zeros(count - 1, 1)];
+den_z = [base, zeros(1, whole + 1)];
 for i = 1:n
-  e = zeros(1, n);
-  e(i) = 1;
-  through0 = poly(Phi - G0 * e) - base;
-  through1 = poly(Phi - G1 * e) - base;
-  num = [zeros(1, whole), through0, 0] + [zeros(1, whole + 1), through1];
-  states(:, i) = rest(i) + filter(num, [base, zeros(1, whole + 1)], deviation);
-  row = poly(Phi - e' * [1, zeros(1, n - 1)]) - base;
-  free(:, i) = filter(row(2:end), base, impulse);
+  num = [zeros(1, whole + 1), V0(i, :), 0] + [zeros(1, whole + 2), V1(i, :)];
+  states(:, i) = rest(i) + filter(num, den_z, deviation);
+  free(:, i) = filter(W(i, :), base, impulse);
 end
 X = zeros(count, num_zeros + 1);
 for power = 0:num_zeros
@@ -557,6 +582,7 @@ const std::vector<FunctionFile>& identificationFunctionFiles()
         {"ardrone_lab_ident_flight.m", kIdentFlight},
         {"ardrone_lab_step_sample.m", kStepSample},
         {"ardrone_lab_zoh.m", kZoh},
+        {"ardrone_lab_adjugate.m", kAdjugate},
         {"ardrone_lab_greybox_spec.m", kGreyboxSpec},
         {"ardrone_lab_greybox_model.m", kGreyboxModel},
         {"ardrone_lab_greybox_plant.m", kGreyboxPlant},
