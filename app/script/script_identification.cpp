@@ -130,10 +130,9 @@ void greyBox(ScriptText& out, const IdentificationExport& input, const ident::St
                   "wb_offset", literal(grey.flights[i].offset), CheckKind::Absolute,
                   kOffsetTolerance);
     }
-    for (const ident::NamedParameter& p : grey.params) {
+    for (const ident::NamedParameter& p : grey.params)
         checkParameter(out, "3.3 " + p.name + " [" + p.unit + "]", modelField(p.name, input.mass),
                        p.name, p.value, p.std);
-    }
 }
 
 void transferFunctions(ScriptText& out, const IdentificationExport& input,
@@ -159,10 +158,13 @@ void transferFunctions(ScriptText& out, const IdentificationExport& input,
         for (std::size_t j = 1; j < den.size(); ++j)
             checkParameter(out, "3.3 a" + std::to_string(j) + " " + f.name,
                            "ident_den(" + index(j) + ")", "a", den[j], tf.denominatorStd[j]);
+        // Aligned from the constant term (the workbench drops an exactly zero leading one).
         const std::vector<double>& numerator = tf.model.num.coefficients();
+        const std::size_t dropped = tf.numeratorStd.size() - numerator.size();
         for (std::size_t j = 0; j < numerator.size(); ++j)
-            checkParameter(out, "3.3 b" + std::to_string(j) + " " + f.name,
-                           "ident_num(" + index(j) + ")", "b", numerator[j], tf.numeratorStd[j]);
+            checkParameter(out, "3.3 b" + std::to_string(j + dropped) + " " + f.name,
+                           "ident_num(" + index(j + dropped) + ")", "b", numerator[j],
+                           tf.numeratorStd[j + dropped]);
         if (spec.estimateDelay)
             checkParameter(out, "3.3 delay " + f.name + " [s]", "ident_delay", "delay",
                            tf.model.delay, tf.delayStd);

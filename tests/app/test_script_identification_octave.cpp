@@ -164,6 +164,21 @@ private slots:
         QCOMPARE(out.checks(), 0);
     }
 
+    void aStructureTheWorkbenchRefusesIsSaid()
+    {
+        IdentificationExport input;
+        input.structure = "tf:9,0"; // more poles than the workbench fits
+        input.flights.resize(1);
+        input.flights[0].relativePath = "flight.mat";
+        ScriptText out;
+        writeIdentification(out, input);
+        QVERIFY2(out.text().find("% the workbench's identification failed: structure 'tf:9,0'") !=
+                     std::string::npos,
+                 out.text().c_str());
+        QVERIFY(out.text().find("load(") == std::string::npos);
+        QCOMPARE(out.checks(), 0);
+    }
+
     void everyFunctionFileHasItsHelp()
     {
         for (const FunctionFile& f : identificationFunctionFiles()) {
