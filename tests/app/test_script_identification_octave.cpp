@@ -9,13 +9,11 @@
 #include "core/ident/flight_data.h"
 #include "core/io/flight_file.h"
 #include "core/io/flight_window.h"
+#include "octave_testing.h"
 #include "testutils.h"
 
 #include <QDir>
-#include <QElapsedTimer>
 #include <QFile>
-#include <QProcess>
-#include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -26,8 +24,6 @@ using namespace ardrone;
 using namespace ardrone::script;
 
 namespace {
-
-constexpr int kOctaveTimeoutMs = 300000; ///< a case takes seconds; a hang fails
 
 /// The Table 1 flights `kps` prepared as the report does (the detected identification window,
 /// or `window`), with paths relative to `outDir`.
@@ -81,31 +77,13 @@ std::string driverText(const IdentificationExport& input, int& checks)
 /// Writes the driver and the function files into `dir`, runs Octave there; its output.
 QString runInOctave(const IdentificationExport& input, const QTemporaryDir& dir, int& checks)
 {
-    const QString octave = QStandardPaths::findExecutable("octave");
-    if (octave.isEmpty())
-        return {};
     writeFile(QDir(dir.path()).filePath("ident_driver.m"), driverText(input, checks));
     for (const std::vector<FunctionFile>* files :
          {&functionFiles(), &identificationFunctionFiles()})
         for (const FunctionFile& f : *files)
             writeFile(QDir(dir.path()).filePath(QString::fromStdString(f.name)), f.text);
-    QProcess process;
-    process.setWorkingDirectory(dir.path());
-    process.setProcessChannelMode(QProcess::MergedChannels);
-    QElapsedTimer timer;
-    timer.start();
-    process.start(octave, {"--no-gui", "--quiet", "--no-init-file", "--eval",
-                           "pkg load control; run('ident_driver.m')"});
-    process.waitForStarted();
-    const bool finished = process.waitForFinished(kOctaveTimeoutMs);
-    if (!finished)
-        process.kill();
-    const QString output = QString::fromUtf8(process.readAll());
-    qInfo("octave ran section 3.3 (%s, %d flights) in %.1f s", input.structure.c_str(),
-          int(input.flights.size()), double(timer.elapsed()) / 1000.0);
-    return finished && process.exitStatus() == QProcess::NormalExit && process.exitCode() == 0
-               ? output
-               : "octave failed or timed out:\n" + output;
+    const testoctave::Run run = testoctave::runScript(dir.path(), "ident_driver.m");
+    return run.succeeded ? run.output : "octave failed or timed out:\n" + run.output;
 }
 
 } // namespace
@@ -120,12 +98,7 @@ private:
                         std::optional<std::pair<double, double>> window = {})
     {
         ARDRONE_REQUIRE_REAL_FLIGHTS();
-        if (QStandardPaths::findExecutable("octave").isEmpty()) {
-            const char* why = "octave is not on PATH (packaging/install-deps.sh --with-octave)";
-            if (testutils::runningInCi())
-                QFAIL(why);
-            QSKIP(why);
-        }
+        ARDRONE_REQUIRE_OCTAVE();
         QTemporaryDir dir;
         QVERIFY(dir.isValid());
         const IdentificationExport input = courseFlights(structure, dir.path(), kps, window);

@@ -4,14 +4,12 @@
 // holds no absolute path. A script exported from a workspace uses its gains, Pade order, structure,
 // ticked flights and windows. Octave missing: a failure under CI=true, a skip elsewhere.
 #include "app/cli/commands.h"
+#include "octave_testing.h"
 #include "testutils.h"
 
 #include <QDir>
-#include <QElapsedTimer>
 #include <QFile>
-#include <QProcess>
 #include <QRegularExpression>
-#include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -22,8 +20,6 @@
 using namespace ardrone::cli;
 
 namespace {
-
-constexpr int kOctaveTimeoutMs = 300000; ///< the run takes a few seconds; a hang fails
 
 struct Export {
     int code = 0;
@@ -55,48 +51,6 @@ QString readText(const QString& path)
     return file.open(QIODevice::ReadOnly) ? QString::fromUtf8(file.readAll()) : QString();
 }
 
-/// Octave's path, or empty after QFAIL (under CI) or QSKIP: check QTest::currentTestFailed().
-QString octaveOrSkip()
-{
-    const QString octave = QStandardPaths::findExecutable("octave");
-    if (octave.isEmpty()) {
-        const char* why = "octave is not on PATH (packaging/install-deps.sh --with-octave)";
-        if (testutils::runningInCi())
-            QTest::qFail(why, __FILE__, __LINE__);
-        else
-            QTest::qSkip(why, __FILE__, __LINE__);
-    }
-    return octave;
-}
-
-struct OctaveRun {
-    bool finished = false, succeeded = false;
-    QString output;
-};
-
-/// Runs ardrone_lab.m in `dir` with the package control.
-OctaveRun runScript(const QString& octave, const QString& dir)
-{
-    QProcess process;
-    process.setWorkingDirectory(dir);
-    process.setProcessChannelMode(QProcess::MergedChannels);
-    QElapsedTimer timer;
-    timer.start();
-    process.start(octave, {"--no-gui", "--quiet", "--no-init-file", "--eval",
-                           "pkg load control; run('ardrone_lab.m')"});
-    OctaveRun run;
-    if (!process.waitForStarted())
-        return run;
-    run.finished = process.waitForFinished(kOctaveTimeoutMs);
-    if (!run.finished)
-        process.kill();
-    run.output = QString::fromUtf8(process.readAll());
-    run.succeeded =
-        run.finished && process.exitStatus() == QProcess::NormalExit && process.exitCode() == 0;
-    qInfo("octave ran the script in %.1f s", double(timer.elapsed()) / 1000.0);
-    return run;
-}
-
 /// The script's last line says all `checks` quantities agree.
 QString agreement(int checks)
 {
@@ -112,9 +66,7 @@ private slots:
     void scriptOfTheFourFlightsAgreesInOctave()
     {
         ARDRONE_REQUIRE_REAL_FLIGHTS();
-        const QString octave = octaveOrSkip();
-        if (octave.isEmpty())
-            return;
+        ARDRONE_REQUIRE_OCTAVE();
         QTemporaryDir dir;
         QVERIFY(dir.isValid());
         const Export e = exportScript(testutils::realFlightDirectory(), dir.path());
@@ -124,7 +76,7 @@ private slots:
                  e.out.c_str());
         QVERIFY2(e.checks > 0, e.out.c_str());
 
-        const OctaveRun run = runScript(octave, dir.path());
+        const testoctave::Run run = testoctave::runScript(dir.path(), "ardrone_lab.m");
         const QString& output = run.output;
         QVERIFY2(run.finished, "octave did not finish in time");
         QVERIFY2(run.succeeded, qPrintable(output));
@@ -186,9 +138,7 @@ private slots:
     void scriptOfAWorkspaceReproducesItsSettings()
     {
         ARDRONE_REQUIRE_REAL_FLIGHTS();
-        const QString octave = octaveOrSkip();
-        if (octave.isEmpty())
-            return;
+        ARDRONE_REQUIRE_OCTAVE();
         QTemporaryDir dir;
         QVERIFY(dir.isValid());
         // Custom gains, Pade order and structure; two flights unticked, one with a picked window.
@@ -232,7 +182,7 @@ private slots:
               "kp = 2; % outer gain", "kd = 3; % inner gain"})
             QVERIFY2(text.contains(setting), setting);
 
-        const OctaveRun run = runScript(octave, out);
+        const testoctave::Run run = testoctave::runScript(out, "ardrone_lab.m");
         QVERIFY2(run.finished, "octave did not finish in time");
         QVERIFY2(run.succeeded, qPrintable(run.output));
         QVERIFY2(run.output.contains(agreement(e.checks)), qPrintable(run.output));
