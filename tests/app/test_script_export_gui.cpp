@@ -4,6 +4,7 @@
 #include "app/gui/main_window.h"
 #include "app/gui/script_export.h"
 #include "app/gui/workspace_controller.h"
+#include "core/common/progress.h"
 #include "main_window_testing.h"
 #include "testutils.h"
 #include "widgets/panels/flight_files.h"
@@ -84,6 +85,20 @@ private slots:
               "m = 0.5; % mass [kg]", "kp = 2.5; % outer gain", "kd = 2; % inner gain",
               "[num_P, den_P] = ardrone_lab_pade(0.26, 4);"})
             QVERIFY2(text.contains(line), line);
+    }
+
+    void cancellingWritesNothing()
+    {
+        ARDRONE_REQUIRE_REAL_FLIGHTS(); // the identification of the course's flights polls it
+        app::MainWindow window;
+        QTemporaryDir out;
+        QVERIFY(out.isValid());
+        script::ScriptRequest request = app::exportScriptRequest(window, out.path());
+        int polls = 0;
+        request.progress = [&polls](int, int) { return ++polls < 3; };
+        QVERIFY_THROWS_EXCEPTION(Cancelled, script::writeLabScript(request));
+        QCOMPARE(polls, 3);
+        QVERIFY(QDir(out.path()).isEmpty());
     }
 };
 
