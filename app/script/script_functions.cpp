@@ -1,6 +1,6 @@
 // The function files of the exported script, as text. Only functions MATLAB (Control System
 // Toolbox) and GNU Octave (package control) both have are called; pade and stepinfo only where
-// exist() finds them.
+// ardrone_lab_has.m finds them.
 #include "app/script/script_functions.h"
 
 namespace ardrone::script {
@@ -77,7 +77,7 @@ constexpr const char* kPade = R"(function [num, den] = ardrone_lab_pade(delay, o
 %ARDRONE_LAB_PADE Pade approximant num(s)/den(s) of e^(-s delay), den monic. Uses pade where it
 %   exists (MATLAB; the Octave control package 3.4 has none), otherwise the same coefficients:
 %   Q(x) = sum_k (2n-k)! n! / ((2n)! k! (n-k)!) x^k, e^(-x) ~ Q(-x) / Q(x), x = s delay.
-if exist('pade') == 2
+if ardrone_lab_has('pade')
   [num, den] = pade(delay, order);
 else
   n = order;
@@ -106,7 +106,7 @@ dt = duration / 20000;
 t = (0:20000)' * dt;
 y = step(G, t);
 y = y(:);
-if exist('stepinfo') == 2
+if ardrone_lab_has('stepinfo')
   info = stepinfo(y, t, final);
   overshoot = info.Overshoot;
   settling = info.SettlingTime;
@@ -185,6 +185,15 @@ end
 end
 )";
 
+constexpr const char* kHas = R"(function yes = ardrone_lab_has(name)
+%ARDRONE_LAB_HAS True when the toolbox function NAME exists (exist(name) is 2, 3, 5 or 6: a
+%   file, MEX, built-in or P-code). The script's own formulas stand in for pade, stepinfo and
+%   tfest where it is false (GNU Octave's control 3.4 has none of them); replace this file by
+%   one returning false to run those formulas anywhere.
+yes = any(exist(name) == [2, 3, 5, 6]);
+end
+)";
+
 constexpr const char* kBreakaways =
     R"(function [points, gains] = ardrone_lab_breakaways(num, den, kmax)
 %ARDRONE_LAB_BREAKAWAYS Breakaway and break-in points of the root locus of
@@ -235,6 +244,7 @@ const std::vector<FunctionFile>& functionFiles()
 {
     static const std::vector<FunctionFile> files = {
         {"ardrone_lab_check.m", kCheck},
+        {"ardrone_lab_has.m", kHas},
         {"ardrone_lab_tf_coefficients.m", kTfCoefficients},
         {"ardrone_lab_pade.m", kPade},
         {"ardrone_lab_step_characteristics.m", kStepCharacteristics},

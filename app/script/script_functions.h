@@ -11,7 +11,7 @@ struct FunctionFile {
     std::string text;
 };
 
-/// ardrone_lab_check.m, ardrone_lab_tf_coefficients.m, ardrone_lab_pade.m,
+/// ardrone_lab_check.m, ardrone_lab_has.m, ardrone_lab_tf_coefficients.m, ardrone_lab_pade.m,
 /// ardrone_lab_step_characteristics.m, ardrone_lab_kit_loop.m, ardrone_lab_breakaways.m and
 /// ardrone_lab_crossing.m.
 const std::vector<FunctionFile>& functionFiles();

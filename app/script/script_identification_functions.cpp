@@ -1,7 +1,7 @@
 // The function files of section 3.3 of the exported script (the identification), as text: the
 // flights' windows, the kit's closed loop of a grey-box plant, the joint grey-box fit and the
 // per-flight transfer-function fit, with only functions MATLAB and GNU Octave both have
-// (fminsearch, expm, poly, filter); tfest only where exist() finds it.
+// (fminsearch, expm, poly, filter); tfest only where ardrone_lab_has.m finds it.
 #include "app/script/script_identification.h"
 
 namespace ardrone::script {
@@ -458,7 +458,7 @@ constexpr const char* kTfFit =
 T = flight.T;
 y = flight.h(:);
 u = flight.reference(:);
-if exist('tfest') == 2 && exist('iddata') == 2
+if ardrone_lab_has('tfest') && ardrone_lab_has('iddata')
   data = iddata(y, u, T);
   options = tfestOptions('InitialCondition', 'estimate');
   if estimate_delay

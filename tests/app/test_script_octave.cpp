@@ -2,7 +2,8 @@
 // in GNU Octave with the package control and agrees with the workbench on every checked number
 // (its last line); the text has its question headers, loads the flights by relative paths and
 // holds no absolute path. A script exported from a workspace uses its gains, Pade order, structure,
-// ticked flights and windows. Octave missing: a failure under CI=true, a skip elsewhere.
+// ticked flights and windows, and agrees also with its own formulas for pade, stepinfo and tfest.
+// Octave missing: a failure under CI=true, a skip elsewhere.
 #include "app/cli/commands.h"
 #include "octave_testing.h"
 #include "testutils.h"
@@ -182,11 +183,19 @@ private slots:
               "kp = 2; % outer gain", "kd = 3; % inner gain"})
             QVERIFY2(text.contains(setting), setting);
 
+        // As on an installation without pade, stepinfo or tfest: the script's own formulas.
+        QFile has(QDir(out).filePath("ardrone_lab_has.m"));
+        QVERIFY(has.open(QIODevice::WriteOnly | QIODevice::Truncate));
+        has.write("function yes = ardrone_lab_has(name)\nyes = false;\nend\n");
+        has.close();
         const testoctave::Run run = testoctave::runScript(out, "ardrone_lab.m");
         QVERIFY2(run.finished, "octave did not finish in time");
         QVERIFY2(run.succeeded, qPrintable(run.output));
         QVERIFY2(run.output.contains(agreement(e.checks)), qPrintable(run.output));
-        QVERIFY2(run.output.contains("2.11 kit limit, Pade(2): k_p"), qPrintable(run.output));
+        for (const char* label :
+             {"2.11 kit limit, Pade(2): k_p", "2.10 scheme2 overshoot [%]",
+              "3.3 fit height_step_1_0_0_5.mat [%]", "3.3 fit height_step_2_4_0_25.mat [%]"})
+            QVERIFY2(run.output.contains(label), label);
     }
 
     void withoutFlightsTheRowsSayWhy()
