@@ -203,11 +203,11 @@ void writeIdentification(ScriptText& out, const IdentificationExport& input)
     }
     out.comment(
         structureWords(request.structure) + ", d in [0, " + num(input.maxDelay) +
-        "] s.\nEach flight's window as the workbench cut it. Checked: each flight's fit [%] "
-        "= 100 (1 - ||h - h_model|| /\n||h - mean h||) within " +
+        "] s.\nEach flight's window as the workbench cut it. Checked: each flight's fit\n"
+        "[%] = 100 (1 - ||h - h_model|| / ||h - mean h||) within " +
         num(kFitTolerance) + " points; each parameter within " + num(kParameterDeviations) +
-        " of the workbench's standard\ndeviations of it (what the flights determine: the two "
-        "optimizers stop at different points\nof a flat valley of the cost).");
+        "\nstandard deviations of the workbench's estimate (what the flights determine: the two\n"
+        "optimizers stop at different points of a flat valley of the cost).");
     loadFlights(out, input);
     if (result.greyBox)
         greyBox(out, input, request.structure, result);
