@@ -570,6 +570,7 @@ IdentificationExport identificationInput(const ScriptContext& context, const Scr
     input.structure = request.report.options.identificationStructure;
     result.structure = input.structure;
     input.progress = request.progress;
+    input.crossValidate = request.crossValidate;
     input.mass = context.parameters.mass;
     std::vector<ScriptFlight> flights;
     if (request.identificationFlights) {

@@ -33,14 +33,16 @@ struct ScriptRequest {
     /// The flights 3.3 identifies; unset: the Table 1 flights found in report.flightDataDir with
     /// their detected windows (as the report).
     std::optional<std::vector<ScriptFlight>> identificationFlights;
-    std::string source; ///< where the settings came from, for the script's header
+    bool crossValidate = false; ///< 3.3 also leave-one-flight-out (grey-box structures)
+    std::string source;         ///< where the settings came from, for the script's header
     /// Polled by the identification; false cancels (labScriptText throws Cancelled).
     ProgressCallback progress;
 };
 
 /// The request of a workspace (paths absolute, as io::loadWorkspace returns them): the Model
 /// panel's parameters, the report options of the session (report::reportOptionsFromWorkspace),
-/// the ticked flights of known gain with their windows (picked, else detected) and, for 3.1,
+/// the ticked flights of known gain with their windows (picked, else detected), the
+/// Identification panel's cross-validation and, for 3.1,
 /// the folder of its first flight of known gain. outDir is left empty.
 ScriptRequest scriptRequestFromWorkspace(const io::Workspace& workspace, const std::string& source);
 

@@ -135,6 +135,38 @@ void greyBox(ScriptText& out, const IdentificationExport& input, const ident::St
                        p.name, p.value, p.std);
 }
 
+/// Leave-one-flight-out: the structure fitted to the other flights predicts the held-out one
+/// (its h0 by least squares, as ident::predictGreyBox).
+void crossValidation(ScriptText& out, const IdentificationExport& input,
+                     const ident::StructureSpec& spec, const ident::IdentificationResult& result)
+{
+    if (result.crossValidation.empty())
+        return;
+    out.comment(
+        "Leave-one-flight-out cross-validation: fitted to the other flights, predicting the\n"
+        "held-out one (its h0 by least squares).");
+    out.code("ident_validation = zeros(numel(ident_flights), 1);");
+    out.code("for held = 1:numel(ident_flights)");
+    out.code("  fold_model = ardrone_lab_greybox_fit(" + quoted(ident::structureName(spec)) +
+             ", ident_flights(setdiff(1:numel(ident_flights), held)), " + literal(input.maxDelay) +
+             ");");
+    out.code("  fold_response = ardrone_lab_greybox_response(fold_model, ident_flights(held));");
+    out.code("  h = ident_flights{held}.h;");
+    out.code("  predicted = fold_response{1} + mean(h - fold_response{1});");
+    out.code("  ident_validation(held) = 100 * (1 - norm(h - predicted) / norm(h - mean(h)));");
+    out.code("end");
+    for (const ident::CrossValidationFold& fold : result.crossValidation) {
+        std::size_t held = 0;
+        while (held < input.flights.size() && input.flights[held].data.name != fold.heldOut)
+            ++held;
+        if (held == input.flights.size())
+            continue; // every fold holds out one of the input flights
+        out.check("3.3 held-out fit " + fold.heldOut + " [%]",
+                  "ident_validation(" + index(held) + ")", "wb_validation",
+                  literal(fold.validationFitPercent), CheckKind::Absolute, kFitTolerance);
+    }
+}
+
 void transferFunctions(ScriptText& out, const IdentificationExport& input,
                        const ident::StructureSpec& spec, const ident::IdentificationResult& result)
 {
@@ -192,6 +224,9 @@ void writeIdentification(ScriptText& out, const IdentificationExport& input)
         request.mass = input.mass;
         request.maxDelay = input.maxDelay;
         request.progress = input.progress;
+        request.crossValidate = input.crossValidate &&
+                                request.structure.kind != ident::StructureKind::TransferFunction &&
+                                input.flights.size() >= 2;
         for (const IdentificationFlight& f : input.flights)
             request.flights.push_back(f.data);
         result = ident::identify(request);
@@ -209,9 +244,10 @@ void writeIdentification(ScriptText& out, const IdentificationExport& input)
         "\nstandard deviations of the workbench's estimate (what the flights determine: the two\n"
         "optimizers stop at different points of a flat valley of the cost).");
     loadFlights(out, input);
-    if (result.greyBox)
+    if (result.greyBox) {
         greyBox(out, input, request.structure, result);
-    else
+        crossValidation(out, input, request.structure, result);
+    } else
         transferFunctions(out, input, request.structure, result);
 }
 

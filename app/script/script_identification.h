@@ -27,6 +27,9 @@ struct IdentificationExport {
     double mass = 0.0;                         ///< kg; > 0: scheme 1 also reports k_d
     double maxDelay = ident::kDefaultMaxDelay; ///< s
     std::vector<IdentificationFlight> flights; ///< may be empty (the section says why)
+    /// Grey box on two or more flights: also leave-one-flight-out, each held-out flight's
+    /// predicted fit checked as the fits.
+    bool crossValidate = false;
     ProgressCallback progress; ///< passed to ident::identify (false cancels: Cancelled)
 };
 

@@ -14,6 +14,7 @@ ScriptRequest scriptRequestFromWorkspace(const io::Workspace& workspace, const s
     request.source = source;
     request.report.parameters = workspace.model.parameters;
     request.report.options = report::reportOptionsFromWorkspace(workspace);
+    request.crossValidate = workspace.identification.crossValidation;
     std::vector<ScriptFlight> flights;
     const std::vector<std::string>& unchecked = workspace.identification.uncheckedFlights;
     for (const io::FlightWorkspace& flight : workspace.flights) {

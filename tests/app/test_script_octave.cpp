@@ -142,7 +142,8 @@ private slots:
         ARDRONE_REQUIRE_OCTAVE();
         QTemporaryDir dir;
         QVERIFY(dir.isValid());
-        // Custom gains, Pade order and structure; two flights unticked, one with a picked window.
+        // Custom gains, Pade order, structure and cross-validation; two flights unticked, one
+        // with a picked window.
         const QDir data(QString::fromStdString(testutils::realFlightDirectory()));
         const auto flight = [&data](const char* file) {
             return data.absoluteFilePath(file).toStdString();
@@ -160,6 +161,7 @@ private slots:
             {"rootLocus", {{"padeOrder", 2}}},
             {"identification",
              {{"structure", "inner-loop:zero"},
+              {"crossValidation", true},
               {"uncheckedFlights",
                {flight("height_step_0_5_1_0.mat"), flight("height_step_3_2_0_2.mat")}}}},
             {"flights", flights}};
@@ -172,7 +174,8 @@ private slots:
         const Export e =
             exportScript({"--workspace", path.toStdString(), "--out", out.toStdString()});
         QVERIFY2(e.code == 0, e.err.c_str());
-        QVERIFY2(e.out.find("identification (3.3): inner-loop:zero on 2 flights: "
+        QVERIFY2(e.out.find("identification (3.3): inner-loop:zero with leave-one-flight-out on 2 "
+                            "flights: "
                             "height_step_1_0_0_5.mat (window 14.8-22.5 s), "
                             "height_step_2_4_0_25.mat (window 14.8-27.1 s)") != std::string::npos,
                  e.out.c_str());
