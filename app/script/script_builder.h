@@ -1,14 +1,15 @@
 #pragma once
 /// \file `ardrone-lab script`: the MATLAB/Octave script behind the lab report (issue 16).
 ///
-///   <out>/ardrone_lab.m                 the report's core numbers recomputed question by
-///                                       question (2.1-3.1), each printed beside the workbench's,
-///                                       and a last line "check: all N quantities agree ..."
+///   <out>/ardrone_lab.m                 the report's numbers recomputed question by question
+///                                       (2.1-3.3), each printed beside the workbench's, and a
+///                                       last line "check: all N quantities agree ..."
 ///   <out>/ardrone_lab_<helper>.m        its function files (see script_functions.h)
 ///
-/// Same settings as the report (report::ReportRequest: parameters, k_p, k_d, Pade order); the
-/// workbench's values come from the core functions the report calls. The flights are loaded by
-/// paths relative to <out>; no absolute path is written.
+/// Same settings as the report (report::ReportRequest: parameters, k_p, k_d, Pade order,
+/// structure) or a workspace's (scriptRequestFromWorkspace); the workbench's values come from the
+/// core functions the report calls. The flights are loaded by paths relative to <out>; no
+/// absolute path is written.
 #include "app/report/report_builder.h"
 #include "core/common/progress.h"
 
