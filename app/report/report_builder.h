@@ -23,6 +23,11 @@
 
 namespace ardrone::report {
 
+/// Poles of the identified sampled loops beyond this radius are the delay's (aliased) poles, not
+/// the height dynamics: left out of the pole-zero map's view and the PDF table of 3.3 (kept in the
+/// CSV), and out of the exported script's comparison [rad/s].
+constexpr double kDominantPoleRadius = 12.0;
+
 struct ReportOptions {
     double kp = 1.0;   ///< k_p of the schemes' closed loops in 2.10 [(m/s)/m]
     double kd = 0.0;   ///< k_d of scheme 1 [N s/m]; 0 = m * 5.81998 1/s (the kit's lag pole)

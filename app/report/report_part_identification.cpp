@@ -24,9 +24,6 @@ namespace {
 using Complex = std::complex<double>;
 using widgets::MarkerShape;
 
-/// Poles of the sampled loops beyond this radius are the delay's (aliased) poles, not the height
-/// dynamics: left out of the pole-zero map's view and the PDF table (kept in the CSV) [rad/s].
-constexpr double kDominantRadius = 12.0;
 constexpr double kSquareMetresToMm2 = 1e6;
 /// The inner loop's locus up to this many times the largest Table 1 gain.
 constexpr double kInnerLocusGainFactor = 2.0;
@@ -36,7 +33,7 @@ std::vector<Complex> dominantRoots(const std::vector<Complex>& roots)
 {
     std::vector<Complex> out;
     for (const auto& r : roots)
-        if (std::abs(r) < kDominantRadius)
+        if (std::abs(r) < kDominantPoleRadius)
             out.push_back(r);
     return out;
 }
@@ -116,7 +113,7 @@ private:
             out.table(p);
         }
         ReportTable fl;
-        fl.note = "Identified poles with |s| < " + num(kDominantRadius) +
+        fl.note = "Identified poles with |s| < " + num(kDominantPoleRadius) +
                   " rad/s (the dominant ones); tables/ident_pole_zero.csv lists all.";
         fl.name = "ident_flights";
         fl.title = "Per flight: fit, closed-loop poles identified and predicted by the delay-free "
@@ -212,7 +209,7 @@ private:
             "Pole-zero map of the identified closed loops (crosses, one colour per k_p) and the "
             "poles the delay-free root locus predicts (diamonds); the identified poles with |s| "
             "< " +
-                num(kDominantRadius) + " rad/s, tables/ident_pole_zero.csv lists all",
+                num(kDominantPoleRadius) + " rad/s, tables/ident_pole_zero.csv lists all",
             [&](widgets::RootLocusPlot& plot) {
                 setUpSPlane(plot, "Identified closed loops against the root locus", extent);
                 if (innerLocus)

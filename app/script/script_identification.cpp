@@ -3,6 +3,7 @@
 // ardrone_lab_tf_fit.m), each flight's fit and the parameters checked against the workbench's.
 #include "app/script/script_identification.h"
 
+#include "app/report/report_builder.h"
 #include "core/common/error.h"
 #include "core/common/format.h"
 #include "core/ident/identification.h"
@@ -21,6 +22,7 @@ constexpr double kSampleTolerance = 0.0; ///< the windows hold the same samples
 /// workbench's standard deviations of it (what the flights determine), the offsets h0 to 2 mm.
 constexpr double kParameterDeviations = 2.0;
 constexpr double kOffsetTolerance = 2e-3; ///< [m]
+constexpr double kPoleTolerance = 1e-6;   ///< closed-loop poles [1/s], damping [-]
 
 std::string num(double value)
 {
@@ -135,6 +137,48 @@ void greyBox(ScriptText& out, const IdentificationExport& input, const ident::St
                        p.name, p.value, p.std);
 }
 
+/// The report's poles of each flight's closed loop, from the workbench's parameters: the
+/// sampled loop (ZOH plant, exact delay d + Ts) and the delay-free continuous one of the root
+/// locus, and the damping of the least damped identified pole.
+void closedLoopPoles(ScriptText& out, const ident::IdentificationResult& result)
+{
+    const ident::GreyBoxModel& m = result.greyBox->model;
+    out.comment(
+        "Closed-loop poles at the workbench's parameters (the report's table): the sampled\n"
+        "loop, z from den(z) + k_p num(z) of ardrone_lab_greybox_discrete.m at the delay\n"
+        "d/h plant steps (fractional: exact), s = ln(z)/Ts (z = 0: a pure delay, left\n"
+        "out); those with |s| < " +
+        num(report::kDominantPoleRadius) +
+        " rad/s compared (the others are the delay's). Root locus:\n"
+        "D(s) + k_p N(s) of the delay-free plant (companion form: D from A's last row,\n"
+        "N from C).");
+    out.code("wb_model = struct('structure', ident_model.structure, 'a', " + literal(m.kdOverMass) +
+             ", 'K', " + literal(m.gain) + ", 'tau', " + literal(m.lag) + ", 'zero_inverse', " +
+             literal(m.zeroInverse) + ", 'limit', " + literal(m.velocityLimit) + ", 'tau2', " +
+             literal(m.secondLag) + ", 'delay', " + literal(m.delay) + ");");
+    out.code("wb_plant = ardrone_lab_greybox_plant(wb_model);");
+    out.code("wb_loop = ardrone_lab_greybox_discrete(wb_plant, wb_model.delay / 0.005);");
+    out.code("den_c = [1, -fliplr(wb_plant.A(end, :))];");
+    out.code("num_c = [0, wb_plant.gain * fliplr(wb_plant.C)];");
+    for (const ident::FlightIdentification& f : result.flights) {
+        const std::string kp = literal(f.kp);
+        out.code("z = roots(wb_loop.den + " + kp + " * wb_loop.num);");
+        out.code("s = log(z(z ~= 0)) / 0.065;");
+        std::vector<std::complex<double>> dominant;
+        for (const std::complex<double>& p : f.closedLoop.poles)
+            if (std::abs(p) < report::kDominantPoleRadius)
+                dominant.push_back(p);
+        const std::string label = "3.3 k_p = " + num(f.kp);
+        out.check(label + " identified poles",
+                  "s(abs(s) < " + num(report::kDominantPoleRadius) + ")", "wb_poles",
+                  rootsLiteral(dominant), CheckKind::Roots, kPoleTolerance);
+        out.check(label + " zeta identified", "min([1; -real(s) ./ abs(s)])", "wb_zeta",
+                  literal(f.closedLoop.dampingRatio), CheckKind::Absolute, kPoleTolerance);
+        out.check(label + " root-locus poles", "roots(den_c + " + kp + " * num_c)", "wb_poles",
+                  rootsLiteral(f.closedLoop.rootLocusPoles), CheckKind::Roots, kPoleTolerance);
+    }
+}
+
 /// Leave-one-flight-out: the structure fitted to the other flights predicts the held-out one
 /// (its h0 by least squares, as ident::predictGreyBox).
 void crossValidation(ScriptText& out, const IdentificationExport& input,
@@ -246,6 +290,7 @@ void writeIdentification(ScriptText& out, const IdentificationExport& input)
     loadFlights(out, input);
     if (result.greyBox) {
         greyBox(out, input, request.structure, result);
+        closedLoopPoles(out, result);
         crossValidation(out, input, request.structure, result);
     } else
         transferFunctions(out, input, request.structure, result);
