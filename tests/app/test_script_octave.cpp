@@ -102,6 +102,10 @@ private slots:
                                   "3.2 k_p = 2.4 RMSE theory [m]",
                                   "3.2 k_p = 3.2 flight settling 5% [s]",
                                   "3.2 k_p = 0.5 theory overshoot [%]",
+                                  "3.3 fit height_step_3_2_0_2.mat [%]",
+                                  "3.3 k_p = 3.2 identified poles",
+                                  "3.3 k_p = 1 zeta identified",
+                                  "3.3 k_p = 2.4 root-locus poles",
                                   "3.1 k_p = 2.4 final [m]",
                                   "3.1 k_p = 3.2 saturated samples"})
             QVERIFY2(output.contains(label), label);
