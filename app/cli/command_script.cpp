@@ -40,7 +40,7 @@ int run(const CliArgs& args, std::ostream& out, std::ostream&)
     out << "wrote " << result.scriptPath << " and " << result.files.size() - 1
         << " function files: " << result.checks << " quantities checked against the workbench\n"
         << "flights: " << result.flightsFound.size() << " of 4 Table 1 flights found\n"
-        << "identification (3.3): " << result.structure
+        << "identification (3.3): " << request.report.options.identificationStructure
         << (request.crossValidate ? " with leave-one-flight-out" : "") << " on "
         << result.identified.size() << " flights";
     for (std::size_t i = 0; i < result.identified.size(); ++i)

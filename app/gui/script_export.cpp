@@ -49,7 +49,8 @@ ScriptOutcome writeScript(const script::ScriptRequest& request)
     return outcome;
 }
 
-void showResult(MainWindow& window, const QString& title, const script::ScriptResult& result)
+void showResult(MainWindow& window, const QString& title, const script::ScriptRequest& request,
+                const script::ScriptResult& result)
 {
     const QString folder = QDir::toNativeSeparators(QString::fromStdString(result.outDir));
     const int flights = int(result.identified.size());
@@ -59,7 +60,7 @@ void showResult(MainWindow& window, const QString& title, const script::ScriptRe
             .arg(result.files.size() - 1)
             .arg(folder)
             .arg(result.checks)
-            .arg(QString::fromStdString(result.structure))
+            .arg(QString::fromStdString(request.report.options.identificationStructure))
             .arg(flights)
             .arg(flights == 1 ? QObject::tr("flight") : QObject::tr("flights"));
     window.statusBar()->showMessage(summary, 10000);
@@ -141,7 +142,7 @@ void exportScriptInteractive(MainWindow& window)
         QMessageBox::warning(&window, title, outcome.error);
         return;
     }
-    showResult(window, title, outcome.result);
+    showResult(window, title, request, outcome.result);
 }
 
 } // namespace ardrone::app

@@ -30,6 +30,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <optional>
 #include <tuple>
 
@@ -46,6 +47,23 @@ constexpr double kSettlingTolerance = 1e-3;  ///< [s]
 constexpr double kHeightTolerance = 1e-3;    ///< kit simulation [m]
 constexpr double kLocusGainTolerance = 1e-4; ///< breakaway and crossing gains: relative
 
+/// The flight files 3.1-3.3 read, each read once (keyed by absolute path).
+class FlightRecords {
+public:
+    const io::FlightRecord& read(const std::string& path)
+    {
+        const std::string key =
+            QFileInfo(QString::fromStdString(path)).absoluteFilePath().toStdString();
+        auto found = m_records.find(key);
+        if (found == m_records.end())
+            found = m_records.emplace(key, io::readFlightFile(key)).first;
+        return found->second;
+    }
+
+private:
+    std::map<std::string, io::FlightRecord> m_records;
+};
+
 /// Everything the script's sections read.
 struct ScriptContext {
     const report::ReportRequest& request;
@@ -53,6 +71,7 @@ struct ScriptContext {
     model::QuadrotorParameters parameters;
     double kd = 0.0; ///< the default resolved [N s/m]
     ScriptText& out;
+    FlightRecords& flights;
 };
 
 /// For comments, labels and messages (6 significant digits); code uses literal().
@@ -414,7 +433,7 @@ struct KitRow {
 };
 
 KitRow simulateRow(const experiment::Table1Row& row, const QString& dataDir, const QString& outDir,
-                   ScriptResult& result)
+                   FlightRecords& flights, ScriptResult& result)
 {
     KitRow kit{row, std::nullopt, std::nullopt, {}};
     const QString path =
@@ -423,9 +442,8 @@ KitRow simulateRow(const experiment::Table1Row& row, const QString& dataDir, con
     std::string problem = dataDir.isEmpty() ? "no flight-data folder given" : "";
     if (!path.isEmpty() && QFileInfo::exists(path)) {
         try {
-            const io::FlightRecord record = io::readFlightFile(path.toStdString());
-            kit.comparison =
-                experiment::compareWithFlight(record, experiment::table1Experiment(row));
+            kit.comparison = experiment::compareWithFlight(flights.read(path.toStdString()),
+                                                           experiment::table1Experiment(row));
             kit.flightPath = QDir(outDir).relativeFilePath(path).toStdString();
             kit.simulation = kit.comparison->simulation;
             result.flightsFound.push_back(row.flightFile);
@@ -484,7 +502,7 @@ std::vector<FlownRow> kitSimulation(ScriptContext& context, ScriptResult& result
     out.comment("Over the flight (S.states.time, loaded by its path relative to this folder) or\n"
                 "to the end of its identification window, as the report; 30 s without a flight.");
     for (const experiment::Table1Row& row : experiment::table1()) {
-        const KitRow kit = simulateRow(row, dataDir, outDir, result);
+        const KitRow kit = simulateRow(row, dataDir, outDir, context.flights, result);
         const sim::HoverResult& r = kit.simulation;
         ++index;
         const std::string label = "3.1 k_p = " + num(row.kp);
@@ -503,18 +521,13 @@ std::vector<FlownRow> kitSimulation(ScriptContext& context, ScriptResult& result
             out.code("else");
             out.code("  fprintf('%s not found: simulated over %g s\\n', flight_file, duration);");
             out.code("end");
-            flown.push_back({row.kp,
-                             index,
-                             {experiment::kFirstStepTime, experiment::kSecondStepTime},
-                             {row.firstStep, row.secondStep},
-                             *kit.comparison});
+            flown.push_back({row.kp, index, experiment::table1Steps(row), *kit.comparison});
         } else {
             out.comment("no flight at export time (" + row.flightFile + ")");
         }
         theoryChecks(out, label, row.kp);
         out.code("[t, h, reference, saturated] = ardrone_lab_kit_loop(" + literal(row.kp) + ", " +
-                 rowLiteral({experiment::kFirstStepTime, experiment::kSecondStepTime}) + ", " +
-                 rowLiteral({row.firstStep, row.secondStep}) + ", duration, A_kit, B_kit, C_kit);");
+                 stepsLiteral(experiment::table1Steps(row)) + ", duration, A_kit, B_kit, C_kit);");
         const std::string i = "{" + std::to_string(index) + "}";
         out.code("kit_t" + i + " = t; kit_h" + i + " = h; kit_duration" + i +
                  " = duration; % for 3.2");
@@ -536,13 +549,14 @@ std::vector<FlownRow> kitSimulation(ScriptContext& context, ScriptResult& result
 
 /// The flight of 3.3 at `path` prepared as the workbench does on loading it: k_p and steps from
 /// its file name, the window given or detected.
-IdentificationFlight identificationFlight(const ScriptFlight& flight, const QString& outDir)
+IdentificationFlight identificationFlight(const ScriptFlight& flight, const QString& outDir,
+                                          FlightRecords& flights)
 {
     const auto experiment = experiment::inferFromFileName(flight.path);
     if (!experiment || experiment->steps.empty())
         throw InputError("its gain and steps are unknown (the file name is not "
                          "height_step_<kp>_<step2>.mat)");
-    const io::FlightRecord record = io::readFlightFile(flight.path);
+    const io::FlightRecord& record = flights.read(flight.path);
     double start = 0.0, end = 0.0;
     if (flight.window) {
         std::tie(start, end) = *flight.window;
@@ -568,7 +582,6 @@ IdentificationExport identificationInput(const ScriptContext& context, const Scr
 {
     IdentificationExport input;
     input.structure = request.report.options.identificationStructure;
-    result.structure = input.structure;
     input.progress = request.progress;
     input.crossValidate = request.crossValidate;
     input.mass = context.parameters.mass;
@@ -586,7 +599,7 @@ IdentificationExport identificationInput(const ScriptContext& context, const Scr
     const QString outDir = QString::fromStdString(result.outDir);
     for (const ScriptFlight& flight : flights) {
         try {
-            input.flights.push_back(identificationFlight(flight, outDir));
+            input.flights.push_back(identificationFlight(flight, outDir, context.flights));
             const IdentificationFlight& added = input.flights.back();
             result.identified.push_back(added.data.name + " (window " + num(added.windowStart) +
                                         "-" + num(added.windowEnd) + " s)");
@@ -629,11 +642,14 @@ std::string labScriptText(const ScriptRequest& scriptRequest, ScriptResult& resu
     if (result.outDir.empty())
         result.outDir = QDir(QString::fromStdString(request.outDir)).absolutePath().toStdString();
     ScriptText text;
+    FlightRecords flights;
     ScriptContext context{
-        request, scriptRequest.source.empty() ? "the report's defaults" : scriptRequest.source,
+        request,
+        scriptRequest.source.empty() ? "the report's defaults" : scriptRequest.source,
         parameters,
         request.options.kd > 0.0 ? request.options.kd : height::defaultInnerGain(parameters.mass),
-        text};
+        text,
+        flights};
     header(context);
     parametersAndHover(context);
     const model::LinearModel linear = model::hoverLinearization(

@@ -53,7 +53,6 @@ struct ScriptResult {
     std::vector<std::string> files;        ///< written, relative to outDir (the script first)
     int checks = 0;                        ///< quantities the script compares
     std::vector<std::string> flightsFound; ///< Table 1 flight files read
-    std::string structure;                 ///< of 3.3's identification
     std::vector<std::string> identified;   ///< 3.3's flights: "name (window a-b s)"
     std::vector<std::string> missingData;  ///< one line per Table 1 row without its flight, and
                                            ///< per flight 3.3 could not use

@@ -109,8 +109,8 @@ void writeRow(ScriptText& out, const FlownRow& row)
     out.code("hs = interp1(" + cell("kit_t", row.index) + ", " + cell("kit_h", row.index) +
              ", th); % the kit simulation of 3.1 at the flight's samples");
     out.code("[t_theory, h_theory] = ardrone_lab_theory(" + literal(row.kp) + ", " +
-             rowLiteral(row.stepTimes) + ", " + rowLiteral(row.stepAmplitudes) + ", " +
-             cell("kit_duration", row.index) + ", A_kit, B_kit, C_kit);");
+             stepsLiteral(row.steps) + ", " + cell("kit_duration", row.index) +
+             ", A_kit, B_kit, C_kit);");
     out.code("ht = interp1(t_theory, h_theory, th);");
     out.check(label + " fit sim [%]", "fit_percent(hf, hs)", "wb_fit", literal(c.fitPercent),
               CheckKind::Absolute, kFitTolerance);

@@ -14,7 +14,7 @@ namespace ardrone::script {
 struct FlownRow {
     double kp = 0.0;
     int index = 0; ///< 1-based: 3.1 stored kit_t{index}, kit_h{index}, kit_flight{index}
-    std::vector<double> stepTimes, stepAmplitudes; ///< the row's reference steps [s], [m]
+    std::vector<sim::HoverStep> steps; ///< the row's reference steps
     experiment::FlightComparison comparison;
 };
 

@@ -69,17 +69,12 @@ void loadFlights(ScriptText& out, const IdentificationExport& input)
     out.code("ident_flights = {};");
     for (std::size_t i = 0; i < input.flights.size(); ++i) {
         const IdentificationFlight& f = input.flights[i];
-        std::vector<double> times, amplitudes;
-        for (const sim::HoverStep& step : f.data.steps) {
-            times.push_back(step.time);
-            amplitudes.push_back(step.amplitude);
-        }
         out.comment(f.data.name + ": k_p = " + num(f.data.kp) + ", window " + num(f.windowStart) +
                     " to " + num(f.windowEnd) + " s");
         out.code("ident_flights{" + index(i) + "} = ardrone_lab_ident_flight(" +
                  quoted(f.relativePath) + ", " + literal(f.windowStart) + ", " +
-                 literal(f.windowEnd) + ", " + literal(f.data.kp) + ", " + rowLiteral(times) +
-                 ", " + rowLiteral(amplitudes) + ");");
+                 literal(f.windowEnd) + ", " + literal(f.data.kp) + ", " +
+                 stepsLiteral(f.data.steps) + ");");
         out.check("3.3 " + f.data.name + " samples", "numel(ident_flights{" + index(i) + "}.t)",
                   "wb_samples", literal(double(f.data.time.size())), CheckKind::Absolute,
                   kSampleTolerance);

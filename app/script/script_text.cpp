@@ -39,6 +39,16 @@ std::string rowLiteral(const std::vector<double>& values)
     return text + "]";
 }
 
+std::string stepsLiteral(const std::vector<sim::HoverStep>& steps)
+{
+    std::vector<double> times, amplitudes;
+    for (const sim::HoverStep& step : steps) {
+        times.push_back(step.time);
+        amplitudes.push_back(step.amplitude);
+    }
+    return rowLiteral(times) + ", " + rowLiteral(amplitudes);
+}
+
 std::string matrixLiteral(const Eigen::MatrixXd& matrix, bool multiline)
 {
     std::string text = "[";

@@ -2,6 +2,8 @@
 /// \file MATLAB/Octave source text: number literals that read back bit for bit (the shortest of
 /// 15..17 significant digits), matrices, root lists, quoted strings, and the script's sections and
 /// checks.
+#include "core/sim/hover_simulation.h"
+
 #include <Eigen/Dense>
 
 #include <complex>
@@ -15,6 +17,9 @@ namespace ardrone::script {
 std::string literal(double value);
 /// [a, b, c] (a row).
 std::string rowLiteral(const std::vector<double>& values);
+/// "[t1, t2], [a1, a2]": the times [s] and amplitudes [m] of reference steps, as the script's
+/// functions take them.
+std::string stepsLiteral(const std::vector<sim::HoverStep>& steps);
 /// [a, b; c, d], one matrix row per line after the first when `multiline`.
 std::string matrixLiteral(const Eigen::MatrixXd& matrix, bool multiline = false);
 /// [r1; r2; ...] with complex entries written re+imi (no spaces, so a row stays one element).
