@@ -3,7 +3,7 @@
 // one frame at 60 Hz); (b) opening the main window until its first paint (target < 1 s).
 #include "app/gui/main_window.h"
 #include "bench/gui_bench_main.h"
-#include "widgets/panels/root_locus_panel.h"
+#include "widgets/panels/root_locus/root_locus_panel.h"
 #include "widgets/plot/plot_widget.h"
 #include "widgets/plot/root_locus_plot.h"
 

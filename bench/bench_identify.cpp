@@ -1,8 +1,8 @@
 // Identification speed (issue 5): the four real flights identified, plus leave-one-flight-out
 // cross-validation of the inner loop, must take under 1 s.
 #include "core/experiment/step_experiments.h"
+#include "core/flightdata/flight_file.h"
 #include "core/ident/identification.h"
-#include "core/io/flight_file.h"
 
 #include <benchmark/benchmark.h>
 #include <filesystem>

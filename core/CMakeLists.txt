@@ -11,15 +11,16 @@ set(ARDRONE_CORE_SOURCES
   experiment/experiment_json.cpp experiment/experiment_json.h experiment/flight_comparison.cpp
   experiment/flight_comparison.h experiment/step_experiments.cpp experiment/step_experiments.h
   height/height_control.cpp height/height_control.h height/height_loops.cpp height/height_loops.h
-  height/kit_loop.cpp height/kit_loop.h height/locus_ranges.h height/scheme_response.cpp height/scheme_response.h
+  height/kit_loop.cpp height/kit_loop.h height/locus_ranges.h height/pole_zero_map.cpp
+  height/pole_zero_map.h height/scheme_response.cpp height/scheme_response.h
   ident/flight_data.cpp ident/flight_data.h ident/greybox.cpp ident/greybox.h
   ident/fit_quality.cpp ident/fit_quality.h ident/structure_search.cpp ident/structure_search.h ident/parameter_equality.cpp ident/parameter_equality.h ident/identification.cpp ident/identification.h ident/levenberg_marquardt.cpp
   ident/levenberg_marquardt.h ident/residual_analysis.cpp ident/residual_analysis.h
   ident/tf_estimation.cpp ident/tf_estimation.h
-  io/csv_writer.cpp io/csv_writer.h io/flight_csv.cpp io/flight_file.cpp io/flight_file.h
-  io/flight_window.cpp io/flight_window.h io/recording_writer.cpp
-  io/recording_writer.h io/workspace.cpp io/workspace.h io/workspace_identification.cpp
-  io/workspace_identification.h io/workspace_section.cpp io/workspace_section.h
+  flightdata/flight_csv.cpp flightdata/flight_file.cpp flightdata/flight_file.h
+  flightdata/flight_window.cpp flightdata/flight_window.h flightdata/recording_writer.cpp
+  flightdata/recording_writer.h
+  io/csv_writer.cpp io/csv_writer.h
   live/height_experiment.cpp live/height_experiment.h
   lti/balance.h lti/delayed_feedback.cpp lti/delayed_feedback.h lti/discretize.cpp
   lti/discretize.h lti/frequency_response.cpp lti/frequency_response.h lti/horner.h lti/pade.cpp
@@ -36,14 +37,16 @@ set(ARDRONE_CORE_SOURCES
   protocol/navdata.cpp protocol/navdata.h
   rlocus/aberth.cpp rlocus/aberth.h rlocus/assignment.cpp rlocus/assignment.h
   rlocus/delay_locus.cpp rlocus/delay_locus.h rlocus/locus_json.cpp rlocus/locus_json.h
-  rlocus/locus_math.cpp rlocus/locus_math.h rlocus/pole_zero_map.cpp rlocus/pole_zero_map.h
+  rlocus/locus_math.cpp rlocus/locus_math.h
   rlocus/root_locus.cpp rlocus/root_locus.h
-  sim/hover_simulation.cpp sim/hover_simulation.h sim/nonlinear_plant.cpp sim/nonlinear_plant.h)
+  sim/hover_simulation.cpp sim/hover_simulation.h sim/nonlinear_plant.cpp sim/nonlinear_plant.h
+  workspace/workspace.cpp workspace/workspace.h workspace/workspace_identification.cpp
+  workspace/workspace_identification.h workspace/workspace_section.cpp workspace/workspace_section.h)
 # matio access shared by the library and the helper program ardrone-mat-copy, which reads every
-# MAT file in a process of its own (io/mat_file.h): compiled once, linked into both.
+# MAT file in a process of its own (flightdata/mat_file.h): compiled once, linked into both.
 add_library(ardrone_core_mat OBJECT common/format.cpp common/format.h common/input_file.cpp
-            common/input_file.h io/mat_copy.cpp io/output_file.cpp io/output_file.h
-            io/mat_copy.h io/mat_file.cpp io/mat_file.h)
+            common/input_file.h flightdata/mat_copy.cpp flightdata/mat_copy.h
+            flightdata/mat_file.cpp flightdata/mat_file.h io/output_file.cpp io/output_file.h)
 ardrone_layer_include_dirs(ardrone_core_mat core)
 target_link_libraries(ardrone_core_mat PUBLIC Eigen3::Eigen PkgConfig::MATIO)
 set_target_properties(ardrone_core_mat PROPERTIES POSITION_INDEPENDENT_CODE ON)

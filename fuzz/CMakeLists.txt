@@ -17,7 +17,8 @@ endif()
 
 set(ARDRONE_FUZZ_SANITIZERS "fuzzer-no-link,address,undefined")
 # The core sources the loaders need, instrumented (matio itself is the system library).
-file(GLOB ARDRONE_FUZZ_IO_SOURCES CONFIGURE_DEPENDS ${ARDRONE_FUZZ_ROOT}/core/io/*.cpp)
+file(GLOB ARDRONE_FUZZ_IO_SOURCES CONFIGURE_DEPENDS ${ARDRONE_FUZZ_ROOT}/core/flightdata/*.cpp
+     ${ARDRONE_FUZZ_ROOT}/core/io/*.cpp)
 add_library(ardrone_fuzz_io STATIC ${ARDRONE_FUZZ_IO_SOURCES}
             ${ARDRONE_FUZZ_ROOT}/core/common/format.cpp
             ${ARDRONE_FUZZ_ROOT}/core/common/input_file.cpp)
@@ -35,8 +36,8 @@ target_link_options(flight_file_fuzzer PRIVATE -fsanitize=fuzzer)
 add_executable(flight_corpus_generator make_flight_corpus.cpp)
 target_link_libraries(flight_corpus_generator PRIVATE ardrone_fuzz_io)
 
-# The loaders read MAT files through the helper program (core/io/mat_file.h), looked up beside
-# the running fuzzer; it is instrumented too but runs as a process of its own.
+# The loaders read MAT files through the helper program (core/flightdata/mat_file.h), looked up
+# beside the running fuzzer; it is instrumented too but runs as a process of its own.
 add_executable(ardrone-mat-copy ${ARDRONE_FUZZ_ROOT}/core/tools/mat_copy_main.cpp)
 target_link_libraries(ardrone-mat-copy PRIVATE ardrone_fuzz_io)
 add_dependencies(flight_file_fuzzer ardrone-mat-copy)

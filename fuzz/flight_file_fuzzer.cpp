@@ -3,8 +3,8 @@
 // on it. InputError is the expected answer to bad bytes; anything else (a crash, a sanitizer
 // report, another exception) is a finding.
 #include "core/common/error.h"
-#include "core/io/flight_file.h"
-#include "core/io/flight_window.h"
+#include "core/flightdata/flight_file.h"
+#include "core/flightdata/flight_window.h"
 
 #include <cstdint>
 #include <cstdio>

@@ -1,6 +1,6 @@
 // Writes the fuzzer's seed corpus: small flight files made with the project's own writers
 // (never the real flights). Usage: flight_corpus_generator OUTPUT_DIR
-#include "core/io/flight_file.h"
+#include "core/flightdata/flight_file.h"
 
 #include <matio.h>
 

@@ -8,16 +8,24 @@ set(ARDRONE_WIDGETS_SOURCES
   common/matrix_table.h common/message_colors.h common/number_text.cpp common/number_text.h
   common/parameter_form.cpp common/parameter_form.h common/table_cells.cpp common/table_cells.h
   common/wheel_guard.cpp common/wheel_guard.h
-  panels/block_diagram_widget.cpp panels/block_diagram_widget.h panels/experiment_jobs.cpp
-  panels/experiment_jobs.h panels/experiments_panel.cpp panels/experiments_panel.h
-  panels/flight_files.cpp panels/flight_files.h panels/height_control_panel.cpp
-  panels/height_control_panel.h panels/identification_panel.cpp panels/identification_panel.h
-  panels/identification_results.cpp panels/identification_results.h panels/identification_run.h
-  panels/identification_runner.cpp panels/identification_runner.h
-  panels/identification_structures.cpp panels/structure_search_dialog.cpp panels/structure_search_dialog.h panels/identification_structures.h panels/locus_curves.h
-  panels/model_panel.cpp panels/model_panel.h panels/pole_zero_map_box.cpp
-  panels/pole_zero_map_box.h panels/root_locus_panel.cpp panels/root_locus_panel.h
-  panels/rotor_layout_widget.cpp panels/rotor_layout_widget.h
+  panels/experiments/experiment_jobs.cpp panels/experiments/experiment_jobs.h
+  panels/experiments/experiments_panel.cpp panels/experiments/experiments_panel.h
+  panels/height_control/block_diagram_widget.cpp panels/height_control/block_diagram_widget.h
+  panels/height_control/height_control_panel.cpp panels/height_control/height_control_panel.h
+  panels/identification/identification_panel.cpp panels/identification/identification_panel.h
+  panels/identification/identification_results.cpp
+  panels/identification/identification_results.h panels/identification/identification_run.h
+  panels/identification/identification_runner.cpp
+  panels/identification/identification_runner.h
+  panels/identification/identification_structures.cpp
+  panels/identification/identification_structures.h
+  panels/identification/structure_search_dialog.cpp
+  panels/identification/structure_search_dialog.h
+  panels/model/model_panel.cpp panels/model/model_panel.h panels/model/rotor_layout_widget.cpp
+  panels/model/rotor_layout_widget.h
+  panels/root_locus/pole_zero_map_box.cpp panels/root_locus/pole_zero_map_box.h
+  panels/root_locus/root_locus_panel.cpp panels/root_locus/root_locus_panel.h
+  panels/shared/flight_files.cpp panels/shared/flight_files.h panels/shared/locus_curves.h
   plot/drawing_export.cpp plot/drawing_export.h plot/export_dialog.cpp plot/export_dialog.h
   plot/plot_export.cpp plot/plot_interaction.cpp plot/plot_legend.cpp plot/plot_theme.cpp
   plot/plot_theme.h plot/plot_types.h plot/plot_widget.cpp plot/plot_widget.h

@@ -5,8 +5,8 @@
 #include "core/experiment/experiment_json.h"
 #include "core/experiment/flight_comparison.h"
 #include "core/experiment/step_experiments.h"
-#include "core/io/flight_file.h"
-#include "core/io/flight_window.h"
+#include "core/flightdata/flight_file.h"
+#include "core/flightdata/flight_window.h"
 
 #include <nlohmann/json.hpp>
 #include <ostream>

@@ -3,8 +3,8 @@
 
 #include "core/common/error.h"
 #include "core/common/format.h"
-#include "core/io/flight_file.h"
-#include "core/io/flight_window.h"
+#include "core/flightdata/flight_file.h"
+#include "core/flightdata/flight_window.h"
 
 #include <nlohmann/json.hpp>
 

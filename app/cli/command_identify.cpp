@@ -4,11 +4,11 @@
 #include "core/common/format.h"
 #include "core/common/json_eigen.h"
 #include "core/experiment/step_experiments.h"
+#include "core/flightdata/flight_file.h"
+#include "core/flightdata/flight_window.h"
 #include "core/ident/identification.h"
 #include "core/ident/parameter_equality.h"
 #include "core/ident/structure_search.h"
-#include "core/io/flight_file.h"
-#include "core/io/flight_window.h"
 #include "core/model/parameters.h"
 
 #include <algorithm>

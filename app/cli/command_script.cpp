@@ -5,7 +5,7 @@
 
 #include "app/script/script_builder.h"
 #include "core/common/error.h"
-#include "core/io/workspace.h"
+#include "core/workspace/workspace.h"
 
 #include <filesystem>
 #include <ostream>

@@ -1,6 +1,6 @@
 #include "app/cli/quiet_output.h"
 
-#include "core/io/mat_file.h"
+#include "core/flightdata/mat_file.h"
 
 #include <QtGlobal>
 

@@ -7,11 +7,11 @@
 #include "app/gui/start_here.h"
 #include "app/gui/theme.h"
 #include "app/gui/workspace_controller.h"
-#include "widgets/panels/experiments_panel.h"
-#include "widgets/panels/height_control_panel.h"
-#include "widgets/panels/identification_panel.h"
-#include "widgets/panels/model_panel.h"
-#include "widgets/panels/root_locus_panel.h"
+#include "widgets/panels/experiments/experiments_panel.h"
+#include "widgets/panels/height_control/height_control_panel.h"
+#include "widgets/panels/identification/identification_panel.h"
+#include "widgets/panels/model/model_panel.h"
+#include "widgets/panels/root_locus/root_locus_panel.h"
 #include "widgets/plot/plot_widget.h"
 
 #include <QAction>

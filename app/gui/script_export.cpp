@@ -3,8 +3,8 @@
 #include "app/gui/main_window.h"
 #include "app/gui/workspace_controller.h"
 #include "core/common/error.h"
-#include "core/io/workspace.h"
-#include "widgets/panels/flight_files.h"
+#include "core/workspace/workspace.h"
+#include "widgets/panels/shared/flight_files.h"
 
 #include <QDesktopServices>
 #include <QDir>

@@ -4,15 +4,15 @@
 
 #include "core/common/error.h"
 #include "core/common/input_file.h"
-#include "core/io/workspace.h"
-#include "core/io/workspace_identification.h"
+#include "core/workspace/workspace.h"
+#include "core/workspace/workspace_identification.h"
 
-#include "widgets/panels/experiments_panel.h"
-#include "widgets/panels/flight_files.h"
-#include "widgets/panels/height_control_panel.h"
-#include "widgets/panels/identification_panel.h"
-#include "widgets/panels/model_panel.h"
-#include "widgets/panels/root_locus_panel.h"
+#include "widgets/panels/experiments/experiments_panel.h"
+#include "widgets/panels/height_control/height_control_panel.h"
+#include "widgets/panels/identification/identification_panel.h"
+#include "widgets/panels/model/model_panel.h"
+#include "widgets/panels/root_locus/root_locus_panel.h"
+#include "widgets/panels/shared/flight_files.h"
 
 #include <QAction>
 #include <QDateTime>

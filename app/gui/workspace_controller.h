@@ -3,9 +3,9 @@
 /// window's layout) and applies one; workspace files (New, Open, Save, Save As, Open Recent),
 /// the modified flag in the window title, undo/redo of every edit, autosave and the restore
 /// after a crash. MainWindow only hosts the panels and the menus this controller fills.
-#include "core/io/workspace.h"
+#include "core/workspace/workspace.h"
 
-#include "widgets/panels/flight_files.h"
+#include "widgets/panels/shared/flight_files.h"
 
 #include <QMessageBox>
 #include <QObject>

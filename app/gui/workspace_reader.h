@@ -1,9 +1,9 @@
 #pragma once
 /// \file Reading a workspace file and the flights it names off the GUI thread (a damaged MAT
 /// file can take seconds); WorkspaceController applies the result on the GUI thread.
-#include "core/io/workspace.h"
+#include "core/workspace/workspace.h"
 
-#include "widgets/panels/flight_files.h"
+#include "widgets/panels/shared/flight_files.h"
 
 #include <QString>
 

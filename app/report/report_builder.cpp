@@ -2,12 +2,12 @@
 
 #include "core/common/error.h"
 #include "core/common/format.h"
+#include "core/flightdata/flight_file.h"
 #include "core/height/height_control.h"
 #include "core/height/kit_loop.h"
 #include "core/ident/identification.h"
-#include "core/io/flight_file.h"
-#include "core/io/workspace.h"
 #include "core/model/parameters.h"
+#include "core/workspace/workspace.h"
 
 #include "app/report/report_part.h"
 #include "app/report/report_text.h"

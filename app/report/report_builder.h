@@ -14,8 +14,8 @@
 /// GUI calls buildReport() from a worker-free slot or the command line `ardrone-lab report`.
 #include "app/report/report_layout.h"
 #include "core/common/progress.h"
-#include "core/io/workspace.h"
 #include "core/model/parameters.h"
+#include "core/workspace/workspace.h"
 
 #include <optional>
 #include <string>

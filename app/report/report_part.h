@@ -3,8 +3,8 @@
 /// control, 3.1-3.2 experiments, 3.3 identification), each behind ReportPart and writing
 /// through the shared ReportContext. Their fixed text is in resources/report/<part>.md.
 #include "core/experiment/step_experiments.h"
+#include "core/flightdata/flight_file.h"
 #include "core/height/kit_loop.h"
-#include "core/io/flight_file.h"
 #include "core/model/parameters.h"
 
 #include "app/report/report_builder.h"

@@ -4,10 +4,10 @@
 
 #include "core/common/error.h"
 #include "core/common/format.h"
+#include "core/flightdata/flight_window.h"
 #include "core/ident/identification.h"
 #include "core/ident/parameter_equality.h"
 #include "core/ident/structure_search.h"
-#include "core/io/flight_window.h"
 #include "core/rlocus/root_locus.h"
 
 #include "app/report/report_plots.h"

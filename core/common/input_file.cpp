@@ -141,4 +141,9 @@ std::string readInputFile(const std::string& path, const std::string& label,
     return text;
 }
 
+std::string fileLabel(const std::string& path)
+{
+    return "file '" + path + "'";
+}
+
 } // namespace ardrone

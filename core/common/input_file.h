@@ -17,6 +17,9 @@ struct InputFileLimit {
 /// "1.5 GB", "300 kB", "12 bytes".
 std::string byteSizeText(std::uintmax_t bytes);
 
+/// "file '/path/x.mat'" : the prefix of every message about a file.
+std::string fileLabel(const std::string& path);
+
 /// What a file of `mode` (stat's st_mode) is when it is not a regular file: "a folder", "a FIFO
 /// (named pipe)", ...; empty for a regular file.
 std::string kindOfMode(unsigned mode);

@@ -1,8 +1,8 @@
 #pragma once
 /// \file Simulation against flight (handout 3.1, 3.2): overlay on the flight's samples, fit,
 /// step-response metrics of both, and the "theory" (scheme 1 matched to ssH, no delay).
-#include "core/io/flight_file.h"
-#include "core/io/flight_window.h"
+#include "core/flightdata/flight_file.h"
+#include "core/flightdata/flight_window.h"
 #include "core/sim/hover_simulation.h"
 
 #include <optional>

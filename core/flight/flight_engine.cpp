@@ -3,7 +3,7 @@
 #include "core/common/error.h"
 #include "core/common/format.h"
 #include "core/flight/flight_summary.h"
-#include "core/io/recording_writer.h"
+#include "core/flightdata/recording_writer.h"
 
 #include <algorithm>
 #include <cmath>

@@ -2,7 +2,7 @@
 
 #include "core/common/error.h"
 #include "core/common/format.h"
-#include "core/io/flight_window.h"
+#include "core/flightdata/flight_window.h"
 
 #include <cmath>
 

@@ -1,7 +1,7 @@
 #pragma once
 /// \file One flight prepared for identification: the samples of the identification window,
 /// the reference h_ref the controller saw at each of them, and the controller gain.
-#include "core/io/flight_file.h"
+#include "core/flightdata/flight_file.h"
 #include "core/sim/hover_simulation.h"
 
 #include <string>

@@ -2,7 +2,6 @@
 
 #include "core/common/error.h"
 #include "core/common/input_file.h"
-#include "core/io/mat_file.h"
 
 #include <fcntl.h>
 #include <signal.h>
@@ -21,7 +20,6 @@
 namespace ardrone::io {
 
 namespace fs = std::filesystem;
-using detail::fileLabel;
 
 namespace {
 

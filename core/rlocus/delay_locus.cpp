@@ -429,4 +429,29 @@ DelayLocus delayRootLocus(const lti::Polynomial& num, const lti::Polynomial& den
     return result;
 }
 
+std::vector<Complex> dominantDelayRoots(const lti::Polynomial& num, const lti::Polynomial& den,
+                                        double delay, const lti::Polynomial& padeNum,
+                                        const lti::Polynomial& padeDen, double k, double radius)
+{
+    /// Two refined roots closer than this (relative to the region) are one root.
+    constexpr double kMergeFraction = 1e-7;
+    std::vector<Complex> roots;
+    for (Complex root : closedLoopRoots(padeNum, padeDen, k)) {
+        if (std::abs(root) > radius)
+            continue;
+        if (!refineDelayRoot(num, den, delay, k, LocusSign::Positive, root) ||
+            std::abs(root) > radius)
+            continue;
+        const bool duplicate = std::any_of(roots.begin(), roots.end(), [&](const Complex& r) {
+            return std::abs(r - root) <= kMergeFraction * radius;
+        });
+        if (!duplicate)
+            roots.push_back(root);
+    }
+    std::sort(roots.begin(), roots.end(), [](const Complex& a, const Complex& b) {
+        return a.real() != b.real() ? a.real() > b.real() : a.imag() > b.imag();
+    });
+    return roots;
+}
+
 } // namespace ardrone::rlocus

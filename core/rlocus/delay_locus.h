@@ -90,4 +90,12 @@ std::vector<Breakaway> delayBreakawayPoints(const lti::Polynomial& num, const lt
 bool refineDelayRoot(const lti::Polynomial& num, const lti::Polynomial& den, double delay, double k,
                      LocusSign sign, Complex& root);
 
+/// The dominant closed-loop roots of D(s) + k N(s) e^(-s tau) = 0 (exact delay): the roots of
+/// the Pade loop padeNum/padeDen at k with |s| <= radius, each refined by Newton on the exact
+/// quasi-polynomial (refineDelayRoot); kept when converged inside the region, duplicates
+/// merged, sorted by decreasing real part.
+std::vector<Complex> dominantDelayRoots(const lti::Polynomial& num, const lti::Polynomial& den,
+                                        double delay, const lti::Polynomial& padeNum,
+                                        const lti::Polynomial& padeDen, double k, double radius);
+
 } // namespace ardrone::rlocus

@@ -672,4 +672,15 @@ GainAtPoint gainAt(const RootLocus& locus, Complex s)
     return g;
 }
 
+double automaticGainLimit(const lti::Polynomial& num, const lti::Polynomial& den)
+{
+    const std::vector<Crossing> crossings = boundaryCrossings(num, den, kAutoSearchGain);
+    if (!crossings.empty())
+        return std::max(kAutoMinimumGain, kAutoGainMargin * crossings.front().k);
+    double largest = 0.0;
+    for (const Breakaway& b : breakawayPoints(num, den, kAutoSearchGain))
+        largest = std::max(largest, b.k);
+    return std::max(kAutoMinimumGain, kAutoGainMargin * largest);
+}
+
 } // namespace ardrone::rlocus

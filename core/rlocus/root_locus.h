@@ -141,4 +141,12 @@ std::string signName(LocusSign sign);
 std::string domainName(TimeDomain domain);
 std::string kindName(BreakawayKind kind);
 
+/// A k_max for drawing a locus when the user asks for "automatic": the larger of
+/// kAutoMinimumGain and kAutoGainMargin times the first stability-boundary crossing gain (or
+/// times the largest breakaway gain below kAutoSearchGain when the locus never crosses).
+double automaticGainLimit(const lti::Polynomial& num, const lti::Polynomial& den);
+constexpr double kAutoMinimumGain = 10.0;
+constexpr double kAutoGainMargin = 3.0;
+constexpr double kAutoSearchGain = 1e4;
+
 } // namespace ardrone::rlocus

@@ -1,10 +1,10 @@
 /// ardrone-mat-copy FROM TO [--v73]: copies the MAT file FROM into the MAT v5 (v7.3) file TO in a
 /// process of its own, so that matio or HDF5 looping, crashing or exhausting memory on a damaged
-/// file cannot take the workbench with it (core/io/mat_file.cpp starts it and kills it after a
-/// timeout). Exit 0 on success; 1 (damaged) or 3 (above a limit) with the reason as the last line
-/// of stderr, after "ardrone-mat-copy: "; 2 on wrong usage.
-#include "core/io/mat_copy.h"
-#include "core/io/mat_file.h"
+/// file cannot take the workbench with it (core/flightdata/mat_file.cpp starts it and kills it
+/// after a timeout). Exit 0 on success; 1 (damaged) or 3 (above a limit) with the reason as the
+/// last line of stderr, after "ardrone-mat-copy: "; 2 on wrong usage.
+#include "core/flightdata/mat_copy.h"
+#include "core/flightdata/mat_file.h"
 
 #include <signal.h>
 #include <sys/prctl.h>

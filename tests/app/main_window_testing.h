@@ -4,10 +4,10 @@
 /// a sleep).
 #include "app/gui/main_window.h"
 #include "app/gui/workspace_controller.h"
-#include "core/io/workspace.h"
-#include "widgets/panels/height_control_panel.h"
-#include "widgets/panels/model_panel.h"
-#include "widgets/panels/root_locus_panel.h"
+#include "core/workspace/workspace.h"
+#include "widgets/panels/height_control/height_control_panel.h"
+#include "widgets/panels/model/model_panel.h"
+#include "widgets/panels/root_locus/root_locus_panel.h"
 
 #include <QList>
 #include <QScreen>

@@ -1,5 +1,5 @@
 #include "app/cli/commands.h"
-#include "core/io/flight_file.h"
+#include "core/flightdata/flight_file.h"
 #include "core/sim/independent_kit_hover.h"
 #include "testutils.h"
 

@@ -1,8 +1,8 @@
 // `ardrone-lab data`: --info (text and JSON), --export-csv, --export-mat, other layouts, and
 // the exit-code contract for bad files (exit 2, one line naming the file and the problem).
 #include "app/cli/commands.h"
-#include "core/io/flight_file.h"
-#include "core/io/recording_writer.h"
+#include "core/flightdata/flight_file.h"
+#include "core/flightdata/recording_writer.h"
 #include "testutils.h"
 
 #include <QDir>

@@ -4,7 +4,7 @@
 // drone at all (exit 3 naming the cause).
 #include "app/cli/commands.h"
 #include "app/emulator/emulator_server.h"
-#include "core/io/flight_file.h"
+#include "core/flightdata/flight_file.h"
 #include "testutils.h"
 
 #include <QFileInfo>

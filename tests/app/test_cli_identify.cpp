@@ -2,8 +2,8 @@
 // cross-validation, and exit code 2 with one line for bad input.
 #include "app/cli/commands.h"
 #include "core/common/error.h"
+#include "core/flightdata/flight_file.h"
 #include "core/ident/identification.h"
-#include "core/io/flight_file.h"
 #include "testutils.h"
 
 #include <QTemporaryDir>

@@ -4,19 +4,19 @@
 // a new run is something to save but no undo step; the structure box speaks plain words; fit
 // warnings are listed under the results.
 // core/io before any Qt header: keep Qt's keyword macros away from the flight record.
-#include "core/io/flight_file.h"
-#include "core/io/workspace_identification.h"
+#include "core/flightdata/flight_file.h"
+#include "core/workspace/workspace_identification.h"
 
 #include "app/gui/main_window.h"
 #include "app/gui/workspace_controller.h"
-#include "core/io/workspace.h"
+#include "core/workspace/workspace.h"
 #include "main_window_testing.h"
 #include "testutils.h"
 #include "widgets/common/inline_message.h"
-#include "widgets/panels/experiments_panel.h"
-#include "widgets/panels/flight_files.h"
-#include "widgets/panels/identification_panel.h"
-#include "widgets/panels/identification_runner.h"
+#include "widgets/panels/experiments/experiments_panel.h"
+#include "widgets/panels/identification/identification_panel.h"
+#include "widgets/panels/identification/identification_runner.h"
+#include "widgets/panels/shared/flight_files.h"
 #include "widgets/plot/plot_widget.h"
 #include "widgets/plot/root_locus_plot.h"
 

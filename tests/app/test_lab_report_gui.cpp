@@ -7,12 +7,12 @@
 #include "app/gui/workspace_controller.h"
 #include "core/common/progress.h"
 #include "core/height/kit_loop.h"
-#include "core/io/workspace.h"
+#include "core/workspace/workspace.h"
 #include "main_window_testing.h"
 #include "testutils.h"
-#include "widgets/panels/height_control_panel.h"
-#include "widgets/panels/model_panel.h"
-#include "widgets/panels/root_locus_panel.h"
+#include "widgets/panels/height_control/height_control_panel.h"
+#include "widgets/panels/model/model_panel.h"
+#include "widgets/panels/root_locus/root_locus_panel.h"
 
 #include <QDir>
 #include <QFile>

@@ -4,7 +4,7 @@
 #include "app/emulator/emulator_server.h"
 #include "app/gui/live_panel.h"
 #include "app/link/flight_session.h"
-#include "core/io/flight_file.h"
+#include "core/flightdata/flight_file.h"
 #include "testutils.h"
 #include "widgets/plot/plot_widget.h"
 

@@ -7,7 +7,7 @@
 #include "core/common/progress.h"
 #include "main_window_testing.h"
 #include "testutils.h"
-#include "widgets/panels/flight_files.h"
+#include "widgets/panels/shared/flight_files.h"
 
 #include <QAction>
 #include <QDir>

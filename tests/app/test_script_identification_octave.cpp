@@ -6,9 +6,9 @@
 #include "app/script/script_identification.h"
 
 #include "core/experiment/step_experiments.h"
+#include "core/flightdata/flight_file.h"
+#include "core/flightdata/flight_window.h"
 #include "core/ident/flight_data.h"
-#include "core/io/flight_file.h"
-#include "core/io/flight_window.h"
 #include "octave_testing.h"
 #include "testutils.h"
 

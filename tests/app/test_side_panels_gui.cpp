@@ -4,7 +4,7 @@
 // and leaves the modified flag alone; k_p 0.5 has one colour in every panel whatever rows are
 // ticked. Screenshots of the failed load go to $TMPDIR.
 // core/io before any Qt header: keep Qt's keyword macros away from the flight record.
-#include "core/io/flight_file.h"
+#include "core/flightdata/flight_file.h"
 
 #include "app/gui/main_window.h"
 #include "app/gui/workspace_controller.h"
@@ -12,9 +12,9 @@
 #include "widgets/common/gain_colors.h"
 #include "widgets/common/inline_message.h"
 #include "widgets/common/wheel_guard.h"
-#include "widgets/panels/experiments_panel.h"
-#include "widgets/panels/flight_files.h"
-#include "widgets/panels/identification_panel.h"
+#include "widgets/panels/experiments/experiments_panel.h"
+#include "widgets/panels/identification/identification_panel.h"
+#include "widgets/panels/shared/flight_files.h"
 #include "widgets/plot/plot_widget.h"
 #include "widgets/plot/root_locus_plot.h"
 

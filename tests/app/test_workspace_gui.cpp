@@ -3,20 +3,20 @@
 // (a burst of edits is one step); the modified flag and title; autosave and restore after a
 // session that did not exit cleanly. QStandardPaths test mode: the user's settings stay untouched.
 // core/io before any Qt header: keep Qt's keyword macros away from the flight record.
-#include "core/io/flight_file.h"
+#include "core/flightdata/flight_file.h"
 
 #include "app/gui/main_window.h"
 #include "app/gui/workspace_controller.h"
-#include "core/io/workspace.h"
+#include "core/workspace/workspace.h"
 #include "main_window_testing.h"
 #include "testutils.h"
 #include "widgets/common/parameter_form.h"
-#include "widgets/panels/experiments_panel.h"
-#include "widgets/panels/flight_files.h"
-#include "widgets/panels/height_control_panel.h"
-#include "widgets/panels/identification_panel.h"
-#include "widgets/panels/model_panel.h"
-#include "widgets/panels/root_locus_panel.h"
+#include "widgets/panels/experiments/experiments_panel.h"
+#include "widgets/panels/height_control/height_control_panel.h"
+#include "widgets/panels/identification/identification_panel.h"
+#include "widgets/panels/model/model_panel.h"
+#include "widgets/panels/root_locus/root_locus_panel.h"
+#include "widgets/panels/shared/flight_files.h"
 #include "widgets/plot/plot_widget.h"
 
 #include <QAbstractButton>

@@ -1,9 +1,9 @@
 // Issue 13, "unbounded memory" for flight files: a flight holds at most kMaxFlightSamples
-// samples (core/io/flight_file.h), checked from a MAT file's declared dimensions before any
+// samples (core/flightdata/flight_file.h), checked from a MAT file's declared dimensions before any
 // data are read (a small compressed file can declare millions) and from a CSV's line count
 // before it is parsed. Refused files cost the child little memory; accepted ones stay within
 // a stated multiple of their data.
-#include "core/io/flight_file.h"
+#include "core/flightdata/flight_file.h"
 #include "probe_inputs_util.h"
 
 #include <matio.h>

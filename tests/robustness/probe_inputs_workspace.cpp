@@ -1,10 +1,10 @@
 // Issue 13, "silently wrong answers" (integers beyond their type) and "the window": every
 // number of a workspace is range-checked, never cast (core/common/json_file.h jsonInteger),
-// list lengths and strings have stated limits (core/io/workspace.h), and what opening would
+// list lengths and strings have stated limits (core/workspace/workspace.h), and what opening would
 // read (its flights) is checked first, so a workspace never freezes the window. In-process:
 // each call runs with a wall-time limit.
 #include "app/gui/workspace_reader.h"
-#include "core/io/workspace.h"
+#include "core/workspace/workspace.h"
 #include "probe_inputs_util.h"
 
 #include <nlohmann/json.hpp>

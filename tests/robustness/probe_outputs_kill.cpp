@@ -4,7 +4,7 @@
 // the child's TMPDIR).
 #include "probe_outputs.h"
 
-#include "core/io/flight_file.h"
+#include "core/flightdata/flight_file.h"
 
 #include <QTemporaryDir>
 

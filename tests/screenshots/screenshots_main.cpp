@@ -4,10 +4,10 @@
 #include "app/gui/live_panel.h"
 #include "app/gui/main_window.h"
 #include "app/gui/screenshots.h"
-#include "widgets/panels/experiments_panel.h"
-#include "widgets/panels/height_control_panel.h"
-#include "widgets/panels/identification_panel.h"
-#include "widgets/panels/root_locus_panel.h"
+#include "widgets/panels/experiments/experiments_panel.h"
+#include "widgets/panels/height_control/height_control_panel.h"
+#include "widgets/panels/identification/identification_panel.h"
+#include "widgets/panels/root_locus/root_locus_panel.h"
 
 #include <QApplication>
 #include <QComboBox>

@@ -5,12 +5,12 @@
 // click on a legend entry hides its curve, a second click shows it again.
 #include "testutils.h"
 #include "widgets/legend_coverage.h"
-#include "widgets/panels/experiments_panel.h"
-#include "widgets/panels/flight_files.h"
-#include "widgets/panels/height_control_panel.h"
-#include "widgets/panels/identification_panel.h"
-#include "widgets/panels/model_panel.h"
-#include "widgets/panels/root_locus_panel.h"
+#include "widgets/panels/experiments/experiments_panel.h"
+#include "widgets/panels/height_control/height_control_panel.h"
+#include "widgets/panels/identification/identification_panel.h"
+#include "widgets/panels/model/model_panel.h"
+#include "widgets/panels/root_locus/root_locus_panel.h"
+#include "widgets/panels/shared/flight_files.h"
 #include "widgets/plot/plot_widget.h"
 #include "widgets/plot/root_locus_plot.h"
 

@@ -7,8 +7,8 @@
 #include "testutils.h"
 #include "widgets/common/number_text.h"
 #include "widgets/common/table_cells.h"
-#include "widgets/panels/experiments_panel.h"
-#include "widgets/panels/identification_panel.h"
+#include "widgets/panels/experiments/experiments_panel.h"
+#include "widgets/panels/identification/identification_panel.h"
 #include "widgets/plot/export_dialog.h"
 #include "widgets/plot/plot_widget.h"
 

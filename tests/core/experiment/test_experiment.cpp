@@ -2,7 +2,7 @@
 #include "core/experiment/experiment_json.h"
 #include "core/experiment/flight_comparison.h"
 #include "core/experiment/step_experiments.h"
-#include "core/io/flight_file.h"
+#include "core/flightdata/flight_file.h"
 #include "core/sim/independent_kit_hover.h"
 #include "testutils.h"
 

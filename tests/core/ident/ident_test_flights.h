@@ -2,8 +2,8 @@
 // Flights for the identification tests: simulated ones of the kit's loop with sonar-like
 // noise, and the four real flights on the windows of Octave's reference fits.
 #include "core/experiment/step_experiments.h"
+#include "core/flightdata/flight_file.h"
 #include "core/ident/identification.h"
-#include "core/io/flight_file.h"
 #include "testutils.h"
 
 #include <nlohmann/json.hpp>

@@ -3,11 +3,11 @@
 // an independent Octave output-error fit; nested model sets never fit worse.
 #include "core/common/error.h"
 #include "core/experiment/step_experiments.h"
+#include "core/flightdata/flight_file.h"
 #include "core/ident/identification.h"
 #include "core/ident/levenberg_marquardt.h"
 #include "core/ident/residual_analysis.h"
 #include "core/ident/tf_estimation.h"
-#include "core/io/flight_file.h"
 #include "core/lti/state_space.h"
 #include "core/lti/time_response.h"
 #include "ident_test_flights.h"

@@ -1,8 +1,8 @@
 // The one CSV writer: RFC 4180 quoting, row layout, shortest round-trip numbers read back
 // bit for bit by the flight CSV reader, and what it does with NaN and infinities.
 #include "core/common/error.h"
+#include "core/flightdata/flight_file.h"
 #include "core/io/csv_writer.h"
-#include "core/io/flight_file.h"
 #include "testutils.h"
 
 #include <QTemporaryDir>

@@ -2,7 +2,7 @@
 // saturation warnings, background identification with progress and cancel, screenshots.
 // core/io before any Qt header: io::FlightRecord has a member named `signals`, Qt's macro.
 #include "core/experiment/step_experiments.h"
-#include "core/io/flight_file.h"
+#include "core/flightdata/flight_file.h"
 #include "core/sim/hover_simulation.h"
 
 namespace {
@@ -20,9 +20,9 @@ void setLabSignals(ardrone::io::FlightRecord& record)
 } // namespace
 
 #include "testutils.h"
-#include "widgets/panels/experiments_panel.h"
-#include "widgets/panels/flight_files.h"
-#include "widgets/panels/identification_panel.h"
+#include "widgets/panels/experiments/experiments_panel.h"
+#include "widgets/panels/identification/identification_panel.h"
+#include "widgets/panels/shared/flight_files.h"
 #include "widgets/plot/plot_widget.h"
 #include "widgets/plot/root_locus_plot.h"
 

@@ -2,8 +2,8 @@
 // panel (what its Open, Recent and drop do) while a 10 ms timer measures the longest gap between
 // its ticks, i.e. the longest stall of the event loop. The panel says "loading NAME ..." at
 // once and then the error naming the file and its fault.
-#include "widgets/panels/experiments_panel.h"
-#include "widgets/panels/flight_files.h"
+#include "widgets/panels/experiments/experiments_panel.h"
+#include "widgets/panels/shared/flight_files.h"
 
 #include <QElapsedTimer>
 #include <QFile>

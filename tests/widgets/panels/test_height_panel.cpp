@@ -6,8 +6,8 @@
 #include "testutils.h"
 #include "widgets/common/log_scale_slider.h"
 #include "widgets/common/number_text.h"
-#include "widgets/panels/block_diagram_widget.h"
-#include "widgets/panels/height_control_panel.h"
+#include "widgets/panels/height_control/block_diagram_widget.h"
+#include "widgets/panels/height_control/height_control_panel.h"
 #include "widgets/plot/plot_widget.h"
 
 #include <QApplication>

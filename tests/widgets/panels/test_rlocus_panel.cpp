@@ -4,9 +4,9 @@
 
 #include "core/height/height_control.h"
 #include "core/height/height_loops.h"
+#include "core/height/pole_zero_map.h"
 #include "core/lti/delayed_feedback.h"
-#include "core/rlocus/pole_zero_map.h"
-#include "widgets/panels/root_locus_panel.h"
+#include "widgets/panels/root_locus/root_locus_panel.h"
 #include "widgets/plot/plot_widget.h"
 #include "widgets/plot/root_locus_plot.h"
 
@@ -24,6 +24,7 @@
 using ardrone::widgets::RootLocusPanel;
 namespace io = ardrone::io;
 namespace rlocus = ardrone::rlocus;
+namespace height = ardrone::height;
 
 namespace {
 
@@ -275,7 +276,7 @@ void TestRlocusPanel::poleZeroMapOverlaysTwoLoops()
                                 QStringLiteral("scheme1, k_p = 1.5")};
     const ardrone::widgets::RootLocusPlot& plot = *panel.poleZeroPlot();
     for (int i = 0; i < 2; ++i) {
-        const rlocus::PoleZeroMap core = rlocus::closedLoopPoleZero(panel.poleZeroEntryConfig(i));
+        const height::PoleZeroMap core = height::closedLoopPoleZero(panel.poleZeroEntryConfig(i));
         QVERIFY(!core.poles.empty());
         const int poles = seriesNamed(plot, labels[i]);
         QVERIFY2(poles >= 0, qPrintable(labels[i]));
@@ -316,13 +317,13 @@ void TestRlocusPanel::poleZeroMapFollowsTheGainLive()
     config.delay = ardrone::height::kKitDelay;
     config.padeOrder = 3;
     QString why;
-    QVERIFY2(samePoints(plot.series(index), rlocus::closedLoopPoleZero(config).poles, 1e-9, &why),
+    QVERIFY2(samePoints(plot.series(index), height::closedLoopPoleZero(config).poles, 1e-9, &why),
              qPrintable(why));
     panel.setKp(3.0);
     config.kp = 3.0;
     index = seriesNamed(plot, QStringLiteral("now: kit, k_p = 3, Pade 3"));
     QVERIFY(index >= 0);
-    QVERIFY2(samePoints(plot.series(index), rlocus::closedLoopPoleZero(config).poles, 1e-9, &why),
+    QVERIFY2(samePoints(plot.series(index), height::closedLoopPoleZero(config).poles, 1e-9, &why),
              qPrintable(why));
 }
 
@@ -362,15 +363,15 @@ void TestRlocusPanel::poleZeroEntryTextRoundTrips()
 {
     for (const std::string text :
          {"kit:3.2", "kit:3.2:5", "kit:0.1:3:0.195", "kit:2:1:0", "scheme1:1.5", "scheme2:4:0.3"}) {
-        const rlocus::PoleZeroEntry entry = rlocus::parsePoleZeroEntry(text);
-        QCOMPARE(rlocus::formatPoleZeroEntry(entry), text);
+        const height::PoleZeroEntry entry = height::parsePoleZeroEntry(text);
+        QCOMPARE(height::formatPoleZeroEntry(entry), text);
     }
     // Defaults spelt out parse to the short form.
-    QCOMPARE(rlocus::formatPoleZeroEntry(rlocus::parsePoleZeroEntry("kit:3.2:3:0.26")),
+    QCOMPARE(height::formatPoleZeroEntry(height::parsePoleZeroEntry("kit:3.2:3:0.26")),
              std::string("kit:3.2"));
-    QCOMPARE(rlocus::poleZeroLabel(rlocus::parsePoleZeroEntry("kit:3.2:3")),
+    QCOMPARE(height::poleZeroLabel(height::parsePoleZeroEntry("kit:3.2:3")),
              std::string("kit, k_p = 3.2, Pade 3"));
-    QCOMPARE(rlocus::poleZeroLabel(rlocus::parsePoleZeroEntry("kit:3.2:3:0")),
+    QCOMPARE(height::poleZeroLabel(height::parsePoleZeroEntry("kit:3.2:3:0")),
              std::string("kit, k_p = 3.2, no delay"));
 }
 

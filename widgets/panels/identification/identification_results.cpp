@@ -1,0 +1,479 @@
+// core headers before any Qt header (see flight_files.h).
+#include "core/height/kit_loop.h"
+#include "core/ident/identification.h"
+#include "core/rlocus/root_locus.h"
+#include "core/workspace/workspace_identification.h"
+
+#include "widgets/common/gain_colors.h"
+#include "widgets/common/inline_message.h"
+#include "widgets/panels/identification/identification_results.h"
+#include "widgets/panels/identification/identification_structures.h"
+#include "widgets/panels/shared/locus_curves.h"
+
+#include "widgets/plot/plot_widget.h"
+#include "widgets/plot/root_locus_plot.h"
+
+#include <QComboBox>
+#include <QFileInfo>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QTableWidget>
+#include <QVBoxLayout>
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+
+namespace ardrone::widgets {
+
+namespace {
+/// [px]: the three residual plots and the tables above them fit a 640 px window.
+constexpr int kResidualPlotMinimumHeight = 170;
+/// The inner loop's root locus runs to this multiple of the largest flight gain.
+constexpr double kLocusGainFactor = 2.0;
+constexpr double kLocusLineWidth = 1.2; ///< px, the inner-loop locus (dashed, behind the poles)
+/// The residual plots' 99 % band lines.
+const QColor kBandColor(198, 40, 40);
+
+QTableWidgetItem* cell(const QString& text)
+{
+    auto* item = new QTableWidgetItem(text);
+    item->setFlags(item->flags() & ~Qt::ItemIsEditable);
+    return item;
+}
+
+QString number(double value, int significant = 4)
+{
+    return std::isfinite(value) ? QString::number(value, 'g', significant) : QStringLiteral("—");
+}
+
+QString fileName(const std::string& path)
+{
+    return QFileInfo(QString::fromStdString(path)).fileName();
+}
+
+QTableWidget* makeTable(const QStringList& headers, QWidget* parent)
+{
+    auto* table = new QTableWidget(0, int(headers.size()), parent);
+    table->setHorizontalHeaderLabels(headers);
+    table->verticalHeader()->setVisible(false);
+    table->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    table->horizontalHeader()->setStretchLastSection(true);
+    table->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    table->setAlternatingRowColors(true);
+    return table;
+}
+
+/// One correlation with its band ±`band` and the zero line.
+void drawCorrelation(PlotWidget* plot, const std::vector<int>& lags,
+                     const std::vector<double>& values, double band, const QString& name, double kp)
+{
+    plot->clearSeries();
+    plot->clearOverlays();
+    Series series;
+    series.name = name;
+    series.x.assign(lags.begin(), lags.end());
+    series.y = values;
+    series.style = SeriesStyle::LineAndMarkers;
+    series.marker = MarkerShape::Circle;
+    series.markerSize = 5.0;
+    series.color = gainColor(plot->theme(), kp);
+    plot->addSeries(series);
+    plot->addHorizontalLine(band, kBandColor);
+    plot->addHorizontalLine(-band, kBandColor);
+    plot->addHorizontalLine(0.0, QColor(), Qt::SolidLine);
+    // The view holds the data and both band lines.
+    constexpr double kMargin = 1.15;
+    double low = -band, high = band;
+    for (double v : values) {
+        low = std::min(low, v);
+        high = std::max(high, v);
+    }
+    plot->setHomeRange(std::nullopt, std::make_pair(kMargin * low, kMargin * high));
+    plot->resetView();
+}
+
+} // namespace
+
+ModelOutput modelOutput(const io::IdentificationResultsWorkspace& results, std::size_t index)
+{
+    ModelOutput out;
+    if (index >= results.result.flights.size() || index >= results.inputs.flights.size())
+        return out;
+    const ident::FlightIdentification& f = results.result.flights[index];
+    if (f.greyBox) {
+        out.time = f.greyBox->time;
+        out.height = f.greyBox->simulated;
+    } else if (f.transferFunction) {
+        out.height = f.transferFunction->simulated;
+        out.time = io::identifiedSampleTimes(results.inputs.flights[index], out.height.size());
+    }
+    if (out.time.size() != out.height.size())
+        return {};
+    return out;
+}
+
+QString outOfDateMessage(const io::IdentificationInputsWorkspace& computed,
+                         const std::vector<std::string>& changes)
+{
+    QStringList flights;
+    for (const io::IdentifiedFlightWorkspace& f : computed.flights)
+        flights << fileName(f.path);
+    QStringList changed;
+    for (const std::string& c : changes)
+        changed << QString::fromStdString(c);
+    const QString structure = QString::fromStdString(computed.structure);
+    return IdentificationResultTables::tr(
+               "Out of date: computed with “%1” (%2) on %3%4; since then %5. Press "
+               "Identify to recompute.")
+        .arg(structureTitle(structure), structure, flights.join(QStringLiteral(", ")),
+             computed.crossValidation ? IdentificationResultTables::tr(" with cross-validation")
+                                      : QString(),
+             changed.join(QStringLiteral("; ")));
+}
+
+// ---- tables ----
+
+IdentificationResultTables::IdentificationResultTables(QWidget* parent) : QTabWidget(parent)
+{
+    auto* resultsPage = new QWidget(this);
+    auto* resultsLayout = new QVBoxLayout(resultsPage);
+    resultsLayout->setContentsMargins(2, 2, 2, 2);
+    m_outOfDate = new MessageLabel(resultsPage);
+    m_outOfDate->setObjectName(QStringLiteral("identificationOutOfDate"));
+    m_outOfDate->setToolTip(tr("The flights, windows or settings differ from those these results "
+                               "were computed from"));
+    resultsLayout->addWidget(m_outOfDate);
+    auto* tables = new QHBoxLayout;
+    m_parameters = makeTable(
+        {tr("Flight"), tr("Parameter"), tr("Value"), tr("Std dev"), tr("Unit")}, resultsPage);
+    m_parameters->setToolTip(tr("Estimated parameters with one standard deviation "
+                                "(cov = s² (JᵀJ)⁻¹)"));
+    m_flightResults =
+        makeTable({tr("Flight"), tr("k_p"), tr("Window [s]"), tr("Fit [%]"), tr("Validation [%]"),
+                   tr("ζ ident."), tr("ζ locus"), tr("Residuals")},
+                  resultsPage);
+    m_flightResults->setToolTip(tr("Fit = 100 (1 − ‖y − ŷ‖/‖y − mean y‖) per flight; ζ of the "
+                                   "slowest identified closed-loop pair and of the root-locus "
+                                   "prediction at the same k_p"));
+    tables->addWidget(m_parameters, 2);
+    tables->addWidget(m_flightResults, 3);
+    resultsLayout->addLayout(tables);
+    m_summary = new QLabel(resultsPage);
+    m_summary->setWordWrap(true);
+    resultsLayout->addWidget(m_summary);
+    m_warnings = new MessageLabel(resultsPage);
+    m_warnings->setObjectName(QStringLiteral("identificationWarnings"));
+    m_warnings->setToolTip(tr("What makes the fit doubtful, and what to try"));
+    resultsLayout->addWidget(m_warnings);
+    addTab(resultsPage, tr("Results"));
+    m_crossValidation = makeTable({tr("Held out"), tr("k_p"), tr("Validation fit [%]"),
+                                   tr("Estimation fit [%]"), tr("Parameters")},
+                                  this);
+    m_crossValidation->setToolTip(tr("Leave one flight out: fitted on the others, predicting "
+                                     "the held-out flight (grey-box structures)"));
+    auto* crossPage = new QWidget(this);
+    auto* crossLayout = new QVBoxLayout(crossPage);
+    crossLayout->setContentsMargins(0, 0, 0, 0);
+    m_crossValidationHint = new QLabel(
+        tr("Tick \u201cLeave-one-flight-out cross-validation\u201d and press Identify: each "
+           "flight is then predicted by a model fitted on the other flights (grey-box "
+           "structures inner-loop and scheme1)."),
+        crossPage);
+    m_crossValidationHint->setWordWrap(true);
+    crossLayout->addWidget(m_crossValidationHint);
+    crossLayout->addWidget(m_crossValidation, 1);
+    addTab(crossPage, tr("Cross-validation"));
+}
+
+void IdentificationResultTables::showResults(const io::IdentificationResultsWorkspace& results)
+{
+    const ident::IdentificationResult& result = results.result;
+    fillParameters(result);
+    fillFlights(results);
+    fillCrossValidation(result);
+    fillWarnings(result);
+    m_summary->setText(QString::fromStdString(result.summary));
+}
+
+void IdentificationResultTables::clear()
+{
+    for (QTableWidget* table : {m_parameters, m_flightResults, m_crossValidation})
+        table->setRowCount(0);
+    m_crossValidationHint->show();
+    m_summary->clear();
+    m_warnings->setLines({});
+    m_outOfDate->setLines({});
+}
+
+void IdentificationResultTables::appendSummary(const QString& line)
+{
+    m_summary->setText(m_summary->text() + QStringLiteral("\n") + line);
+}
+
+void IdentificationResultTables::setOutOfDate(const QString& text)
+{
+    if (text.isEmpty())
+        m_outOfDate->setLines({});
+    else
+        m_outOfDate->setMessages(MessageKind::Warning, {text});
+}
+
+QString IdentificationResultTables::outOfDateText() const
+{
+    return m_outOfDate->plainText();
+}
+
+QString IdentificationResultTables::warningsText() const
+{
+    return m_warnings->plainText();
+}
+
+void IdentificationResultTables::fillWarnings(const ident::IdentificationResult& result)
+{
+    // Warnings one a line after the ⚠ marker; the residual notes (true of every structure on
+    // real flights) in one plain line naming the flights.
+    std::vector<MessageLabel::Line> lines;
+    QStringList noted;
+    const auto add = [&](const QString& who, const std::vector<ident::FitWarning>& warnings) {
+        for (const ident::FitWarning& w : warnings) {
+            if (w.severity == ident::kWarningSeverity)
+                lines.push_back({MessageKind::Warning,
+                                 who.isEmpty()
+                                     ? QString::fromStdString(w.message)
+                                     : tr("%1: %2").arg(who, QString::fromStdString(w.message))});
+            else if (!noted.contains(who))
+                noted << who;
+        }
+    };
+    add(QString(), result.warnings);
+    for (const ident::FlightIdentification& f : result.flights)
+        add(fileName(f.name), f.warnings);
+    if (!noted.isEmpty())
+        lines.push_back({MessageKind::Plain,
+                         tr("Note: the residuals are not white or still follow the input on %1 "
+                            "(expected for an output-error fit of a noisy altimeter: compare "
+                            "structures by their validation fit; details in the residual plots)")
+                             .arg(noted.join(QStringLiteral(", ")))});
+    m_warnings->setLines(std::move(lines));
+}
+
+void IdentificationResultTables::fillParameters(const ident::IdentificationResult& result)
+{
+    m_parameters->setRowCount(0);
+    auto addParam = [this](const QString& flight, const QString& name, double value, double std,
+                           const QString& unit) {
+        const int row = m_parameters->rowCount();
+        m_parameters->insertRow(row);
+        m_parameters->setItem(row, 0, cell(flight));
+        m_parameters->setItem(row, 1, cell(name));
+        m_parameters->setItem(row, 2, cell(number(value, 5)));
+        m_parameters->setItem(row, 3, cell(QStringLiteral("± ") + number(std, 3)));
+        m_parameters->setItem(row, 4, cell(unit));
+    };
+    if (result.greyBox) {
+        for (const ident::NamedParameter& p : result.greyBox->params)
+            addParam(tr("all (joint)"), QString::fromStdString(p.name), p.value, p.std,
+                     QString::fromStdString(p.unit));
+    }
+    for (const ident::FlightIdentification& f : result.flights) {
+        if (!f.transferFunction)
+            continue;
+        const ident::TfFitResult& tf = *f.transferFunction;
+        const std::vector<double>& num = tf.model.num.coefficients();
+        const std::vector<double>& den = tf.model.den.coefficients();
+        const QString name = fileName(f.name);
+        for (std::size_t i = 0; i < num.size(); ++i)
+            addParam(name, QStringLiteral("b%1 (s^%2)").arg(i).arg(num.size() - 1 - i), num[i],
+                     i < tf.numeratorStd.size() ? tf.numeratorStd[i] : NAN, QString());
+        for (std::size_t i = 1; i < den.size(); ++i)
+            addParam(name, QStringLiteral("a%1 (s^%2)").arg(i).arg(den.size() - 1 - i), den[i],
+                     i < tf.denominatorStd.size() ? tf.denominatorStd[i] : NAN, QString());
+        if (ident::parseStructure(ident::structureName(result.structure)).estimateDelay)
+            addParam(name, tr("delay"), tf.model.delay, tf.delayStd, QStringLiteral("s"));
+    }
+}
+
+void IdentificationResultTables::fillFlights(const io::IdentificationResultsWorkspace& results)
+{
+    const ident::IdentificationResult& result = results.result;
+    m_flightResults->setRowCount(0);
+    for (std::size_t i = 0; i < result.flights.size(); ++i) {
+        const ident::FlightIdentification& f = result.flights[i];
+        const ModelOutput output = modelOutput(results, i);
+        const int row = m_flightResults->rowCount();
+        m_flightResults->insertRow(row);
+        m_flightResults->setItem(row, 0, cell(fileName(f.name)));
+        m_flightResults->setItem(row, 1, cell(number(f.kp)));
+        m_flightResults->setItem(row, 2,
+                                 cell(output.time.empty()
+                                          ? QStringLiteral("—")
+                                          : QStringLiteral("%1–%2")
+                                                .arg(output.time.front(), 0, 'f', 2)
+                                                .arg(output.time.back(), 0, 'f', 2)));
+        m_flightResults->setItem(row, 3, cell(QString::number(f.fitPercent, 'f', 1)));
+        m_flightResults->setItem(row, 4,
+                                 cell(f.validationFitPercent
+                                          ? QString::number(*f.validationFitPercent, 'f', 1)
+                                          : QStringLiteral("—")));
+        m_flightResults->setItem(row, 5, cell(number(f.closedLoop.dampingRatio, 3)));
+        m_flightResults->setItem(row, 6, cell(number(f.closedLoop.rootLocusDampingRatio, 3)));
+        const ident::ResidualAnalysis& r = f.residualAnalysis;
+        m_flightResults->setItem(
+            row, 7,
+            cell(tr("%1, %2")
+                     .arg(r.whiteResiduals ? tr("white")
+                                           : tr("%1 lags out").arg(r.autocorrelationOutside))
+                     .arg(r.independentOfInput
+                              ? tr("indep. of input")
+                              : tr("%1 cross lags out").arg(r.crossCorrelationOutside))));
+    }
+}
+
+void IdentificationResultTables::fillCrossValidation(const ident::IdentificationResult& result)
+{
+    m_crossValidation->setRowCount(0);
+    m_crossValidationHint->setVisible(result.crossValidation.empty());
+    for (const ident::CrossValidationFold& fold : result.crossValidation) {
+        const int row = m_crossValidation->rowCount();
+        m_crossValidation->insertRow(row);
+        QStringList params;
+        for (const ident::NamedParameter& p : fold.params)
+            params << QStringLiteral("%1 = %2").arg(QString::fromStdString(p.name),
+                                                    number(p.value));
+        m_crossValidation->setItem(row, 0, cell(fileName(fold.heldOut)));
+        m_crossValidation->setItem(row, 1, cell(number(fold.kp)));
+        m_crossValidation->setItem(row, 2,
+                                   cell(QString::number(fold.validationFitPercent, 'f', 1)));
+        m_crossValidation->setItem(row, 3,
+                                   cell(QString::number(fold.estimationFitPercent, 'f', 1)));
+        m_crossValidation->setItem(row, 4, cell(params.join(QStringLiteral(", "))));
+    }
+}
+
+// ---- plots ----
+
+IdentificationResultPlots::IdentificationResultPlots(QWidget* parent) : QWidget(parent)
+{
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    auto* residualRow = new QHBoxLayout;
+    residualRow->addWidget(new QLabel(tr("Residuals of:"), this));
+    m_residualFlight = new QComboBox(this);
+    m_residualFlight->setToolTip(tr("The flight whose residuals and model output are shown"));
+    residualRow->addWidget(m_residualFlight, 1);
+    layout->addLayout(residualRow);
+    auto* plots = new QHBoxLayout;
+    m_autoPlot = new PlotWidget(this);
+    m_autoPlot->setTitle(tr("Residual autocorrelation (99 % band)"));
+    m_autoPlot->setAxisLabels({tr("Lag"), tr("samples")}, {tr("r_ee / r_ee(0)"), QString()});
+    m_crossPlot = new PlotWidget(this);
+    m_crossPlot->setTitle(tr("Cross-correlation residual–input (99 % band)"));
+    m_crossPlot->setAxisLabels({tr("Lag"), tr("samples")}, {tr("r_eu normalized"), QString()});
+    m_poleZero = new RootLocusPlot(this);
+    m_poleZero->setTitle(tr("Closed-loop poles × vs inner-loop locus ◇"));
+    m_poleZero->setToolTip(tr("× identified closed-loop poles per flight, ○ zeros, ◇ the root "
+                              "locus' prediction at the same k_p; the legend button names them"));
+    for (PlotWidget* plot : {m_autoPlot, m_crossPlot, static_cast<PlotWidget*>(m_poleZero)}) {
+        plot->setMinimumHeight(kResidualPlotMinimumHeight);
+        plots->addWidget(plot, 1);
+    }
+    m_autoPlot->setLegendVisible(false);
+    m_crossPlot->setLegendVisible(false);
+    m_poleZero->setLegendVisible(false);
+    layout->addLayout(plots, 1);
+    connect(m_residualFlight, &QComboBox::currentIndexChanged, this, [this] {
+        if (!m_syncing)
+            emit residualFlightChosen();
+    });
+}
+
+void IdentificationResultPlots::clear()
+{
+    for (PlotWidget* plot : {m_autoPlot, m_crossPlot}) {
+        plot->clearSeries();
+        plot->clearOverlays();
+        plot->replot();
+    }
+    m_poleZero->clearLocus();
+    m_poleZero->replot();
+    m_syncing = true;
+    m_residualFlight->clear();
+    m_syncing = false;
+}
+
+QString IdentificationResultPlots::showResult(const ident::IdentificationResult& result)
+{
+    const QString locusError = drawPoleZeroMap(result);
+    m_syncing = true;
+    const QString previous = m_residualFlight->currentText();
+    m_residualFlight->clear();
+    for (const ident::FlightIdentification& f : result.flights)
+        m_residualFlight->addItem(fileName(f.name));
+    const int index = m_residualFlight->findText(previous);
+    m_residualFlight->setCurrentIndex(index >= 0 ? index : 0);
+    m_syncing = false;
+    return locusError;
+}
+
+int IdentificationResultPlots::residualFlight() const
+{
+    return m_residualFlight->currentIndex();
+}
+
+void IdentificationResultPlots::setResidualFlight(int index)
+{
+    m_syncing = true;
+    m_residualFlight->setCurrentIndex(index);
+    m_syncing = false;
+}
+
+void IdentificationResultPlots::showResiduals(const ident::ResidualAnalysis& r, double kp)
+{
+    drawCorrelation(m_autoPlot, r.autoLags, r.autocorrelation, r.autocorrelationBand,
+                    tr("autocorrelation"), kp);
+    drawCorrelation(m_crossPlot, r.crossLags, r.crossCorrelation, r.crossCorrelationBand,
+                    tr("cross-correlation"), kp);
+}
+
+QString IdentificationResultPlots::drawPoleZeroMap(const ident::IdentificationResult& result)
+{
+    // Each flight's closed loop against the inner loop's locus in k_p.
+    QString locusError;
+    m_poleZero->clearLocus();
+    const lti::TransferFunction inner =
+        result.innerLoop ? *result.innerLoop : height::kitHeightTransferFunction();
+    double maxKp = 0.0;
+    for (const ident::FlightIdentification& f : result.flights)
+        maxKp = std::max(maxKp, f.kp);
+    try {
+        rlocus::RootLocusOptions options;
+        options.kMax = std::max(1.0, kLocusGainFactor * maxKp);
+        const rlocus::RootLocus locus = rlocus::rootLocus(inner.num, inner.den, options);
+        // In the overlay grey: the series colours belong to the gains.
+        m_poleZero->addBranches(locusCurves(locus.branches),
+                                result.innerLoop ? tr("Locus of the identified inner loop")
+                                                 : tr("Locus of the kit's ssH"),
+                                m_poleZero->theme().overlay, Qt::DashLine, kLocusLineWidth);
+        m_poleZero->addPoles(locus.poles, tr("Inner-loop poles"));
+        if (!locus.zeros.empty())
+            m_poleZero->addZeros(locus.zeros, tr("Inner-loop zeros"));
+    } catch (const std::exception& e) {
+        locusError = QString::fromStdString(e.what());
+    }
+    const PlotTheme& theme = m_poleZero->theme();
+    for (std::size_t i = 0; i < result.flights.size(); ++i) {
+        const ident::FlightIdentification& f = result.flights[i];
+        const QColor color = gainColor(theme, f.kp);
+        m_poleZero->addPoles(f.closedLoop.poles, tr("k_p %1 identified").arg(f.kp), color);
+        if (!f.closedLoop.zeros.empty())
+            m_poleZero->addZeros(f.closedLoop.zeros, tr("k_p %1 zeros").arg(f.kp), color);
+        m_poleZero->addPoints(f.closedLoop.rootLocusPoles, tr("k_p %1 on the locus").arg(f.kp),
+                              color);
+    }
+    m_poleZero->resetView();
+    return locusError;
+}
+
+} // namespace ardrone::widgets
