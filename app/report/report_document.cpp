@@ -27,7 +27,7 @@ namespace ardrone::report {
 namespace {
 
 /// Width of a figure on the page [px at 96 dpi]: the A4 text width less a little.
-constexpr int kFigureDisplayWidth = 600;
+constexpr int kFigureDisplayWidth = 520;
 /// Printer resolution [dpi]; images keep their own pixels (kFigureScale x 96 dpi).
 constexpr int kPdfResolution = 300;
 constexpr double kMmPerInch = 25.4;
@@ -51,6 +51,10 @@ constexpr double kTopToleranceMm = 8.0;
 constexpr double kTallPageFactor = 50.0;
 /// Pagination passes (contents page numbers checked after each); one suffices in practice.
 constexpr int kMaxPaginationPasses = 3;
+/// Empty lines of a discussion space.
+constexpr int kDiscussionLines = 7;
+/// Where the title block ends: the contents go there.
+constexpr const char* kContentsMarker = "<!--contents-->";
 
 const char* kStyle = "body { font-family: 'DejaVu Sans'; font-size: 9pt; }"
                      "h1 { font-size: 15pt; color: #1f3b66; margin-top: 6px; }"
@@ -61,17 +65,14 @@ const char* kStyle = "body { font-family: 'DejaVu Sans'; font-size: 9pt; }"
                      "p.figcaption { font-size: 8.5pt; color: #333333; margin-bottom: 10px; }"
                      "p.note { font-size: 7.5pt; color: #444444; }"
                      "p.missing { color: #9a1010; font-weight: bold; }"
+                     "p.evidence { font-size: 7pt; color: #505050; margin-top: 1px; }"
+                     "span.command { font-family: 'DejaVu Sans Mono'; }"
+                     "h3.discussion { font-size: 9.5pt; color: #1f3b66; margin-top: 12px; }"
+                     "h3.staff { font-size: 9pt; color: #6a3d00; margin-top: 10px; }"
+                     "p.staff { color: #4a3000; margin-left: 8px; }"
+                     "p.space { color: #9a9a9a; font-size: 8pt; }"
                      "table.data { margin-bottom: 4px; }"
                      "table.contents { margin-top: 2px; }";
-
-std::string partHeading(const std::string& number)
-{
-    if (number.rfind("2.", 0) == 0)
-        return "2 Modeling";
-    if (number.rfind("3.", 0) == 0)
-        return "3 Identification of the closed-loop height dynamics";
-    return {};
-}
 
 /// One top-level piece of the document: a paragraph or a table.
 struct Element {
@@ -311,10 +312,11 @@ HeadingBlocks headingBlocks(const QTextDocument& document, int headings)
     return blocks;
 }
 
-/// Paginates and writes each heading's page into the contents until the numbers hold (they can
-/// move the text); returns the page breaks inserted.
+/// Paginates and writes each heading's page (counting `pagesBefore` in front of the document)
+/// into the contents until the numbers hold (they can move the text); returns the page breaks
+/// inserted.
 int paginateAndNumber(const QTextDocument& document, const Geometry& g, HeadingBlocks& blocks,
-                      const std::function<void()>& step)
+                      int pagesBefore, const std::function<void()>& step)
 {
     const double tolerance = kTopToleranceMm * kPdfResolution / kMmPerInch;
     const std::size_t headings = blocks.headings.size();
@@ -326,7 +328,7 @@ int paginateAndNumber(const QTextDocument& document, const Geometry& g, HeadingB
         std::vector<int> pages(headings, 0);
         for (std::size_t k = 0; k < headings; ++k)
             if (blocks.headings[k].isValid())
-                pages[k] = g.pageOf(g.blockTop(blocks.headings[k])) + 1;
+                pages[k] = g.pageOf(g.blockTop(blocks.headings[k])) + 1 + pagesBefore;
         if (pages == printed)
             break;
         for (std::size_t k = 0; k < headings; ++k) {
@@ -346,7 +348,7 @@ int paginateAndNumber(const QTextDocument& document, const Geometry& g, HeadingB
 std::vector<TablePlacement> tablePlacements(const QTextDocument& document, const Geometry& g,
                                             QPdfWriter& writer,
                                             const std::vector<std::string>& names,
-                                            double bodyHeightMm)
+                                            double bodyHeightMm, int pagesBefore)
 {
     const double pxPerMm = kPdfResolution / kMmPerInch;
     auto mm = [&](double y) { return (g.onPage(y) - kMarginTopMm * pxPerMm) / pxPerMm; };
@@ -363,16 +365,16 @@ std::vector<TablePlacement> tablePlacements(const QTextDocument& document, const
         const double captionTop = g.blockTop(elements[i - 1].block);
         const double headEnd = g.rowBottom(table, g.headRows(table) - 1);
         const double end = g.tableBottom(table);
-        t.firstPage = g.pageOf(captionTop) + 1;
-        t.lastPage = g.pageOf(end - 1.0) + 1;
+        t.firstPage = g.pageOf(captionTop) + 1 + pagesBefore;
+        t.lastPage = g.pageOf(end - 1.0) + 1 + pagesBefore;
         t.captionTopMm = mm(captionTop);
-        t.headEndMm =
-            g.pageOf(headEnd - 1.0) + 1 == t.firstPage ? mm(headEnd - 1.0) : bodyHeightMm + 1;
+        t.headEndMm = g.pageOf(headEnd - 1.0) + 1 + pagesBefore == t.firstPage ? mm(headEnd - 1.0)
+                                                                               : bodyHeightMm + 1;
         t.bottomMm = mm(end - 1.0);
         t.headerRows = table->format().headerRowCount();
         t.rows = table->rows() - t.headerRows;
         for (int r = t.headerRows; r < table->rows(); ++r)
-            if (g.pageOf(g.rowBottom(table, r) - 1.0) + 1 == t.firstPage)
+            if (g.pageOf(g.rowBottom(table, r) - 1.0) + 1 + pagesBefore == t.firstPage)
                 ++t.rowsOnFirstPage;
         t.heightMm = index < natural.size() ? natural[index] / pxPerMm : 0.0;
         placements.push_back(t);
@@ -380,9 +382,10 @@ std::vector<TablePlacement> tablePlacements(const QTextDocument& document, const
     return placements;
 }
 
-/// Paints page by page: the body clipped to its page, then header and footer "n / N".
+/// Paints page by page: the body clipped to its page, then header and footer "n / N" (the
+/// layout's pages and numbers count `pagesBefore` pages in front of the document).
 void paintPages(QTextDocument& document, QPdfWriter& writer, const PrintedLayout& layout,
-                const QString& runningTitle, const std::function<void()>& step)
+                int pagesBefore, const QString& runningTitle, const std::function<void()>& step)
 {
     const double pxPerMm = kPdfResolution / kMmPerInch;
     const QSizeF page(writer.width(), writer.height());
@@ -391,7 +394,8 @@ void paintPages(QTextDocument& document, QPdfWriter& writer, const PrintedLayout
     small.setPointSizeF(kHeaderFontPt);
     const QFontMetricsF metrics(small, &writer);
     const QColor grey(90, 90, 90);
-    for (int p = 0; p < layout.pages; ++p) {
+    for (int p = 0; p < layout.pages - pagesBefore; ++p) {
+        const int printed = p + 1 + pagesBefore;
         if (p > 0)
             writer.newPage();
         painter.save();
@@ -412,7 +416,7 @@ void paintPages(QTextDocument& document, QPdfWriter& writer, const PrintedLayout
             // Header: the lab's title and the part the page belongs to.
             QString part;
             for (const SectionPlacement& s : layout.sections)
-                if (s.part && s.page <= p + 1)
+                if (s.part && s.page <= printed)
                     part = QString::fromStdString(s.number + " " + s.title);
             const double baseline = kHeaderBaselineMm * pxPerMm;
             painter.drawText(QPointF(left, baseline), runningTitle);
@@ -420,7 +424,7 @@ void paintPages(QTextDocument& document, QPdfWriter& writer, const PrintedLayout
             painter.drawLine(QPointF(left, kHeaderRuleMm * pxPerMm),
                              QPointF(right, kHeaderRuleMm * pxPerMm));
         }
-        const QString number = QStringLiteral("%1 / %2").arg(p + 1).arg(layout.pages);
+        const QString number = QStringLiteral("%1 / %2").arg(printed).arg(layout.pages);
         painter.drawText(QPointF(0.5 * (left + right - metrics.horizontalAdvance(number)),
                                  page.height() - kFooterBaselineMm * pxPerMm),
                          number);
@@ -431,26 +435,23 @@ void paintPages(QTextDocument& document, QPdfWriter& writer, const PrintedLayout
 
 } // namespace
 
-void ReportDocument::titlePage(const std::string& course, const std::string& title,
-                               const std::string& authors, const std::string& date,
-                               const std::vector<std::string>& status)
+void ReportDocument::titleBlock(const TitleBlock& block)
 {
-    m_title = title;
+    m_title = block.title;
     std::ostringstream out;
-    out << "<p>&nbsp;</p><p>&nbsp;</p><p align=\"center\" style=\"font-size:12pt;\">"
-        << escapeHtml(course) << "</p>"
-        << "<p align=\"center\" style=\"font-size:20pt; font-weight:bold; color:#1f3b66;\">"
-        << escapeHtml(title) << "</p>"
-        << "<p align=\"center\" style=\"font-size:13pt;\">Laboratory report</p>";
-    if (!authors.empty())
-        out << "<p align=\"center\" style=\"font-size:11pt;\">" << escapeHtml(authors) << "</p>";
-    out << "<p align=\"center\">" << escapeHtml(date) << "</p>"
-        << "<p align=\"center\" style=\"color:#555555;\">Generated by the AR.Drone Lab Workbench "
-        << ARDRONE_VERSION
-        << " (ardrone-lab report)</p><p>&nbsp;</p><h3>Data and settings</h3><ul>";
-    for (const auto& line : status)
+    out << "<p align=\"center\" style=\"font-size:11pt;\">" << escapeHtml(block.course) << "</p>"
+        << "<p align=\"center\" style=\"font-size:17pt; font-weight:bold; color:#1f3b66;\">"
+        << escapeHtml(block.title) << "</p>"
+        << "<p align=\"center\" style=\"font-size:12pt;\">Laboratory report</p>";
+    if (!block.authors.empty())
+        out << "<p align=\"center\" style=\"font-size:11pt;\">" << escapeHtml(block.authors)
+            << "</p>";
+    out << "<p align=\"center\">" << escapeHtml(block.date) << "</p>"
+        << "<p align=\"center\" style=\"color:#555555; font-size:8pt;\">Generated by the "
+        << escapeHtml(block.generator) << "</p><h3>Data and settings</h3><ul>";
+    for (const auto& line : block.settings)
         out << "<li>" << escapeHtml(line) << "</li>";
-    out << "</ul>";
+    out << "</ul>" << kContentsMarker;
     m_body = out.str() + m_body;
 }
 
@@ -463,9 +464,9 @@ void ReportDocument::section(const std::string& number, const std::string& title
     if (newPart && !part.empty()) {
         const std::size_t space = part.find(' ');
         m_headings.push_back({part.substr(0, space), part.substr(space + 1), true});
-        out << "<h1 style=\"page-break-before: always; "
-            << roleStyle(kRolePartBase + int(m_headings.size() - 1)) << "\">" << escapeHtml(part)
-            << "</h1>";
+        // A part follows what precedes it (no page of its own: no half-empty pages).
+        out << "<h1 style=\"" << roleStyle(kRolePartBase + int(m_headings.size() - 1)) << "\">"
+            << escapeHtml(part) << "</h1>";
     }
     m_headings.push_back({number, title, false});
     out << "<h2 style=\"" << roleStyle(kRoleSectionBase + int(m_headings.size() - 1)) << "\">"
@@ -478,11 +479,6 @@ void ReportDocument::section(const std::string& number, const std::string& title
 void ReportDocument::paragraph(const std::string& text)
 {
     m_body += "<p>" + escapeHtml(text) + "</p>\n";
-}
-
-void ReportDocument::html(const std::string& html)
-{
-    m_body += html;
 }
 
 void ReportDocument::subheading(const std::string& text)
@@ -501,6 +497,29 @@ void ReportDocument::bullets(const std::vector<std::string>& items)
 void ReportDocument::missing(const std::string& why)
 {
     m_body += "<p class=\"missing\">Data missing: " + escapeHtml(why) + "</p>\n";
+}
+
+void ReportDocument::discussion(const std::vector<std::string>& staff, bool space)
+{
+    // The space: a framed cell of empty lines, kept with its heading.
+    std::ostringstream out;
+    if (space) {
+        out << "<h3 class=\"discussion\" style=\"" << roleStyle(kRoleKeepWithNext) << "\">"
+            << kOwnDiscussionHeading << "</h3>"
+            << "<table width=\"100%\" border=\"1\" cellspacing=\"0\" cellpadding=\"6\" "
+               "style=\"border-collapse:collapse; border-color:#9a9a9a;\"><tr><td>";
+        for (int line = 0; line < kDiscussionLines; ++line)
+            out << "<p class=\"space\">&nbsp;</p>";
+        out << "</td></tr></table>\n";
+    }
+    if (!staff.empty()) {
+        out << "<h3 class=\"staff\" style=\"" << roleStyle(kRoleKeepWithNext) << "\">"
+            << kStaffDiscussionHeading << "</h3>";
+        for (const std::string& text : staff)
+            out << "<p class=\"staff\">" << escapeHtml(text) << "</p>";
+        out << "\n";
+    }
+    m_body += out.str();
 }
 
 void ReportDocument::table(const ReportTable& table)
@@ -544,16 +563,17 @@ std::string ReportDocument::contentsHtml() const
 }
 
 PrintedLayout ReportDocument::print(const QString& path, const std::string& title,
-                                    const std::function<void()>& betweenSteps) const
+                                    const std::function<void()>& betweenSteps,
+                                    int pagesBefore) const
 {
     const auto step = [&betweenSteps] {
         if (betweenSteps)
             betweenSteps();
     };
-    // The contents go after the title page's status list, before the first part.
+    // The contents go after the title block's settings, before the first part.
     std::string body = m_body;
-    const std::size_t firstPart = body.find("<h1 style=\"page-break-before");
-    body.insert(firstPart == std::string::npos ? body.size() : firstPart, contentsHtml());
+    const std::size_t marker = body.find(kContentsMarker);
+    body.insert(marker == std::string::npos ? 0 : marker, contentsHtml());
 
     QSaveFile file(path);
     if (!file.open(QIODevice::WriteOnly))
@@ -575,9 +595,9 @@ PrintedLayout ReportDocument::print(const QString& path, const std::string& titl
         setUpDocument(document, writer, body, m_figures);
         const Geometry g(document, page.height(), kMarginTopMm * pxPerMm);
         HeadingBlocks blocks = headingBlocks(document, int(m_headings.size()));
-        result.pageBreaksAdded = paginateAndNumber(document, g, blocks, step);
+        result.pageBreaksAdded = paginateAndNumber(document, g, blocks, pagesBefore, step);
 
-        result.pages = document.pageCount();
+        result.pages = document.pageCount() + pagesBefore;
         result.pageHeightMm = page.height() / pxPerMm;
         result.bodyTopMm = kMarginTopMm;
         result.bodyHeightMm = result.pageHeightMm - kMarginTopMm - kMarginBottomMm;
@@ -586,13 +606,15 @@ PrintedLayout ReportDocument::print(const QString& path, const std::string& titl
             s.number = m_headings[k].number;
             s.title = m_headings[k].title;
             s.part = m_headings[k].part;
-            s.page =
-                blocks.headings[k].isValid() ? g.pageOf(g.blockTop(blocks.headings[k])) + 1 : 0;
+            s.page = blocks.headings[k].isValid()
+                         ? g.pageOf(g.blockTop(blocks.headings[k])) + 1 + pagesBefore
+                         : 0;
             s.contentsPage = blocks.pageCells[k].isValid() ? blocks.pageCells[k].text().toInt() : 0;
             result.sections.push_back(s);
         }
-        result.tables = tablePlacements(document, g, writer, m_tableNames, result.bodyHeightMm);
-        paintPages(document, writer, result, QString::fromStdString(title), step);
+        result.tables =
+            tablePlacements(document, g, writer, m_tableNames, result.bodyHeightMm, pagesBefore);
+        paintPages(document, writer, result, pagesBefore, QString::fromStdString(title), step);
     }
     if (!file.commit())
         throw InputError(path.toStdString() + ": cannot write (" +

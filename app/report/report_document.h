@@ -12,6 +12,7 @@
 /// checked against where each heading is finally drawn.
 #include "app/report/report_figures.h"
 #include "app/report/report_layout.h"
+#include "app/report/report_sink.h"
 #include "app/report/report_table.h"
 
 #include <functional>
@@ -20,30 +21,28 @@
 
 namespace ardrone::report {
 
-class ReportDocument {
+class ReportDocument : public ReportSink {
 public:
-    void titlePage(const std::string& course, const std::string& title, const std::string& authors,
-                   const std::string& date, const std::vector<std::string>& status);
-    /// "2.11", "Root locus of scheme 1", the question in brief.
-    void section(const std::string& number, const std::string& title, const std::string& quote);
+    void titleBlock(const TitleBlock& block) override;
+    void section(const std::string& number, const std::string& title,
+                 const std::string& quote) override;
     /// Plain text (escaped).
-    void paragraph(const std::string& text);
-    /// Trusted HTML (paragraphs and lists).
-    void html(const std::string& html);
-    /// A sub-heading kept with what follows it.
-    void subheading(const std::string& text);
-    void bullets(const std::vector<std::string>& items);
-    /// A highlighted "data missing" note.
-    void missing(const std::string& why);
-    void table(const ReportTable& table);
-    void figure(const RenderedFigure& figure);
+    void paragraph(const std::string& text) override;
+    void subheading(const std::string& text) override;
+    void bullets(const std::vector<std::string>& items) override;
+    void missing(const std::string& why) override;
+    void table(const ReportTable& table) override;
+    void figure(const RenderedFigure& figure) override;
+    void discussion(const std::vector<std::string>& staff, bool space) override;
 
     /// Lays out, paginates and prints to `path` (A4). Throws InputError naming the file if it
     /// cannot be written.
     /// `betweenSteps` (optional) is called after each pagination pass and each printed page, so
-    /// a caller can keep its window alive and cancel (by throwing).
+    /// a caller can keep its window alive and cancel (by throwing). `pagesBefore` pages (a cover)
+    /// will be put in front of the file: the printed page numbers, the contents and the layout
+    /// count them.
     PrintedLayout print(const QString& path, const std::string& title,
-                        const std::function<void()>& betweenSteps = {}) const;
+                        const std::function<void()>& betweenSteps = {}, int pagesBefore = 0) const;
 
 private:
     struct Heading {

@@ -12,19 +12,25 @@ namespace {
 
 /// Cells up to this many bytes (numbers, names) are kept on one line in the PDF.
 constexpr std::size_t kShortCellChars = 14;
+/// Characters of a command line in the PDF (7 pt DejaVu Sans Mono: 1.49 mm each, 170 mm wide):
+/// a command is broken into lines of at most this many at its spaces, never inside an option.
+constexpr std::size_t kCommandLineChars = 104;
 
-/// `html` with a break opportunity (a zero-width space) after each '_': a file name such as
-/// "height_step_2_4_0_25.mat" wraps only between its parts, never inside one.
-std::string breakableAtUnderscores(const std::string& html)
+/// `command` broken at spaces into lines of at most kCommandLineChars, continuation lines
+/// indented, as HTML.
+std::string commandHtml(const std::string& command)
 {
-    std::string out;
-    out.reserve(html.size());
-    for (char c : html) {
-        out += c;
-        if (c == '_')
-            out += "&#8203;";
+    std::string html, line;
+    std::istringstream words(command);
+    for (std::string word; words >> word;) {
+        if (!line.empty() && line.size() + 1 + word.size() > kCommandLineChars) {
+            html += escapeHtml(line) + "<br>&nbsp;&nbsp;";
+            line = word;
+            continue;
+        }
+        line += (line.empty() ? "" : " ") + word;
     }
-    return out;
+    return html + escapeHtml(line);
 }
 
 } // namespace
@@ -68,32 +74,37 @@ std::string tableCsv(const ReportTable& table)
     return csv.take();
 }
 
+DisplayedTable displayedTable(const ReportTable& table)
+{
+    DisplayedTable shown{table.headers, table.rows};
+    if (!table.transposed || table.headers.empty())
+        return shown;
+    shown.headers = {""};
+    const std::string& name = table.headers[0];
+    for (const auto& row : table.rows) {
+        const std::string cell = row.empty() ? "" : row[0];
+        if (cell.rfind(name, 0) == 0)
+            shown.headers.push_back(cell);
+        else if (!cell.empty() && std::isdigit(static_cast<unsigned char>(cell[0])))
+            shown.headers.push_back(name + " = " + cell);
+        else
+            shown.headers.push_back(name + " " + cell);
+    }
+    shown.rows.clear();
+    for (std::size_t c = 1; c < table.headers.size(); ++c) {
+        std::vector<std::string> line = {table.headers[c]};
+        for (const auto& row : table.rows)
+            line.push_back(c < row.size() ? row[c] : "");
+        shown.rows.push_back(std::move(line));
+    }
+    return shown;
+}
+
 std::string tableHtml(const ReportTable& table)
 {
-    // What the PDF shows: the table, or for a transposed one its columns as rows.
-    std::vector<std::string> headers = table.headers;
-    std::vector<std::vector<std::string>> rows = table.rows;
-    if (table.transposed && !headers.empty()) {
-        headers = {""};
-        // "k_p" and "0.5" head a column as "k_p = 0.5"; "Scheme 1" stays as it is.
-        const std::string& name = table.headers[0];
-        for (const auto& row : table.rows) {
-            const std::string cell = row.empty() ? "" : row[0];
-            if (cell.rfind(name, 0) == 0)
-                headers.push_back(cell);
-            else if (!cell.empty() && std::isdigit(static_cast<unsigned char>(cell[0])))
-                headers.push_back(name + " = " + cell);
-            else
-                headers.push_back(name + " " + cell);
-        }
-        rows.clear();
-        for (std::size_t c = 1; c < table.headers.size(); ++c) {
-            std::vector<std::string> line = {table.headers[c]};
-            for (const auto& row : table.rows)
-                line.push_back(c < row.size() ? row[c] : "");
-            rows.push_back(std::move(line));
-        }
-    }
+    const DisplayedTable shown = displayedTable(table);
+    const std::vector<std::string>& headers = shown.headers;
+    const std::vector<std::vector<std::string>>& rows = shown.rows;
     std::ostringstream out;
     const char* size = table.compact ? "7pt" : "8.5pt";
     out << "<p class=\"caption\" style=\"" << roleStyle(kRoleTableCaption) << "\"><b>Table:</b> "
@@ -119,9 +130,7 @@ std::string tableHtml(const ReportTable& table)
             const bool right = i > 0 && i < rightAligned.size() && rightAligned[i];
             out << "<td" << (right ? " align=\"right\"" : "")
                 << (shortCell ? " style=\"white-space:nowrap;\"" : "") << ">"
-                << (i == 0 ? "<b>" : "")
-                << (shortCell ? escapeHtml(row[i]) : breakableAtUnderscores(escapeHtml(row[i])))
-                << (i == 0 ? "</b>" : "") << "</td>";
+                << (i == 0 ? "<b>" : "") << escapeHtml(row[i]) << (i == 0 ? "</b>" : "") << "</td>";
         }
         out << "</tr>\n";
     }
@@ -129,6 +138,13 @@ std::string tableHtml(const ReportTable& table)
     if (!table.note.empty())
         out << "<p class=\"note\" style=\"" << roleStyle(kRoleKeepWithPrevious) << "\">"
             << escapeHtml(table.note) << "</p>\n";
+    if (!table.commands.empty()) {
+        out << "<p class=\"evidence\" style=\"" << roleStyle(kRoleKeepWithPrevious)
+            << "\">Reproduced by:";
+        for (const std::string& command : table.commands)
+            out << "<br><span class=\"command\">" << commandHtml(command) << "</span>";
+        out << "</p>\n";
+    }
     return out.str();
 }
 

@@ -18,7 +18,18 @@ struct ReportTable {
     /// The PDF shows the columns as rows ("<first header> <first cell>" heads each column), for
     /// a few rows with many columns; the CSV keeps the rows.
     bool transposed = false;
+    /// The evidence: `ardrone-lab` command lines that print every number of the table (printed
+    /// small under it; run from the folder that holds the flights' folder).
+    std::vector<std::string> commands;
 };
+
+/// What a document shows of a table: its rows, or for a transposed one its columns as rows
+/// ("k_p" and "0.5" head a column as "k_p = 0.5"; "Scheme 1" stays as it is).
+struct DisplayedTable {
+    std::vector<std::string> headers;
+    std::vector<std::vector<std::string>> rows;
+};
+DisplayedTable displayedTable(const ReportTable& table);
 
 /// Roles of the PDF's paragraphs, carried through the HTML as `-qt-user-state` (the block's
 /// user state) and read by ReportDocument's pagination.
@@ -45,6 +56,13 @@ ReportTable matrixTable(std::string name, std::string title, const Eigen::Matrix
                         const std::vector<std::string>& rowNames,
                         const std::vector<std::string>& columnNames, const std::string& corner = "",
                         int digits = 5);
+
+/// `table` with its evidence.
+inline ReportTable withCommands(ReportTable table, std::vector<std::string> commands)
+{
+    table.commands = std::move(commands);
+    return table;
+}
 
 /// HTML-escaped text (&, <, >, ").
 std::string escapeHtml(const std::string& text);

@@ -52,22 +52,51 @@ void Progress::poll() const
         throw Cancelled{};
 }
 
-ReportWriter::ReportWriter(const Staging& staging, ReportResult& result, const Progress& progress)
+ReportWriter::ReportWriter(const Staging& staging, ReportResult& result, const Progress& progress,
+                           bool withDiscussion, const std::string& cover)
     : m_staging(staging), m_renderer(staging.path() + "/figures"), m_result(result),
-      m_progress(progress)
+      m_progress(progress), m_withDiscussion(withDiscussion), m_latex(cover)
 {
+}
+
+template <typename Element> void ReportWriter::toBoth(const Element& element)
+{
+    element(static_cast<ReportSink&>(m_document));
+    element(static_cast<ReportSink&>(m_latex));
+}
+
+void ReportWriter::titleBlock(const TitleBlock& block)
+{
+    toBoth([&](ReportSink& sink) { sink.titleBlock(block); });
 }
 
 void ReportWriter::section(const Prose& prose, const std::string& number)
 {
     m_section = number;
-    m_document.section(number, prose.text(number + " title"), prose.text(number + " question"));
+    const std::string title = prose.text(number + " title");
+    const std::string question = prose.text(number + " question");
+    toBoth([&](ReportSink& sink) { sink.section(number, title, question); });
+}
+
+void ReportWriter::text(const std::string& paragraph)
+{
+    toBoth([&](ReportSink& sink) { sink.paragraph(paragraph); });
+}
+
+void ReportWriter::subheading(const std::string& text)
+{
+    toBoth([&](ReportSink& sink) { sink.subheading(text); });
+}
+
+void ReportWriter::bullets(const std::vector<std::string>& items)
+{
+    toBoth([&](ReportSink& sink) { sink.bullets(items); });
 }
 
 void ReportWriter::missing(const std::string& why)
 {
     m_result.missingData.push_back(m_section + ": " + why);
-    m_document.missing(why);
+    toBoth([&](ReportSink& sink) { sink.missing(why); });
 }
 
 void ReportWriter::csvOnly(const ReportTable& table)
@@ -81,7 +110,8 @@ void ReportWriter::csvOnly(const ReportTable& table)
 void ReportWriter::table(const ReportTable& table)
 {
     csvOnly(table);
-    m_document.table(table);
+    m_result.evidence.push_back({table.name, table.commands});
+    toBoth([&](ReportSink& sink) { sink.table(table); });
     m_progress.poll();
 }
 
@@ -97,12 +127,25 @@ void ReportWriter::sPlaneFigure(const std::string& name, const std::string& capt
     added(m_renderer.renderSPlane(name, caption, draw));
 }
 
+void ReportWriter::discussion(const std::vector<std::string>& staff)
+{
+    m_discussed.push_back(m_section);
+    const std::vector<std::string> shown = m_withDiscussion ? staff : std::vector<std::string>{};
+    toBoth([&](ReportSink& sink) { sink.discussion(shown, true); });
+}
+
+void ReportWriter::staffNote(const std::vector<std::string>& staff)
+{
+    if (m_withDiscussion && !staff.empty())
+        toBoth([&](ReportSink& sink) { sink.discussion(staff, false); });
+}
+
 void ReportWriter::added(const RenderedFigure& figure)
 {
     m_result.files.push_back({"figures/" + figure.name + ".png", "png", figure.caption, m_section});
     m_result.files.push_back({"figures/" + figure.name + ".svg", "svg", figure.caption, m_section});
     ++m_result.figures;
-    m_document.figure(figure);
+    toBoth([&](ReportSink& sink) { sink.figure(figure); });
     m_progress.poll();
 }
 
