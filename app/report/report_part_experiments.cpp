@@ -73,6 +73,13 @@ void drawRow(widgets::PlotWidget& plot, const RowResult& r)
     plot.setLegendAlignment(Qt::AlignTop | Qt::AlignLeft);
 }
 
+/// Some flight file is there (read or not).
+bool anyPresent(const ReportContext& context)
+{
+    return std::any_of(context.flights.begin(), context.flights.end(),
+                       [](const RowFlight& f) { return f.present; });
+}
+
 class ExperimentsPart : public ReportPart {
 public:
     void write(ReportContext& context) const override
@@ -91,8 +98,12 @@ private:
         out.section(m_prose, "3.1");
         const bool anyFlight = std::any_of(context.flights.begin(), context.flights.end(),
                                            [](const RowFlight& f) { return bool(f.record); });
-        if (!anyFlight)
+        if (!anyFlight && !anyPresent(context))
             out.missing(m_prose.text("3.1 no flights"));
+        for (const RowFlight& f : context.flights)
+            if (f.present && !f.record)
+                out.missing("k_p = " + num(f.row.kp) + ": " + f.problem +
+                            " (the row shows the simulation only)");
         std::vector<RowResult> rows;
         for (const RowFlight& f : context.flights)
             rows.push_back(simulateRow(f));
@@ -109,7 +120,11 @@ private:
                                 s.size() > 0 ? num(s[0].demand, 3) : "",
                                 s.size() > 1 ? num(s[1].demand, 3) : "",
                                 num(experiment::largestUnsaturatedStep(row.kp), 3),
-                                r.flight->record ? row.flightFile : "missing"});
+                                r.flight->record    ? row.flightFile
+                                : r.flight->present ? "unreadable"
+                                                    : "missing"});
+            sat.commands.push_back(context.evidence.plain(
+                "simulate", "--table1 " + std::to_string(&r - rows.data() + 1)));
         }
         out.table(sat);
         out.text(m_prose.text("3.1 saturation"));
@@ -122,6 +137,7 @@ private:
             out.figure("table1_kp_" + fileStem(f.row.kp), caption,
                        [&](widgets::PlotWidget& plot) { drawRow(plot, r); });
         }
+        out.discussion(m_prose.items("3.1 discussion"));
         return rows;
     }
 
@@ -158,13 +174,16 @@ private:
                  formatPercent(m.theoryMetrics.overshootPercent),
                  num(m.flightMetrics.settlingTime, 3), num(m.simulationMetrics.settlingTime, 3),
                  num(m.theoryMetrics.settlingTime, 3)});
+            cmp.commands.push_back(
+                context.evidence.plain("compare", context.evidence.data(r.flight->row.flightFile)));
         }
         if (!cmp.rows.empty()) {
             cmp.note = "Fit = 100 (1 - |y - ŷ| / |y - mean y|) as MATLAB compare; settling band "
                        "±5 % of the step; NaN = does not settle inside the window.";
             out.table(cmp);
         } else {
-            out.missing(m_prose.text("3.2 no flights"));
+            out.missing(
+                m_prose.text(anyPresent(context) ? "3.2 no readable flights" : "3.2 no flights"));
         }
         const int padeOrder = context.options.padeOrder;
         ReportTable theory;
@@ -184,12 +203,24 @@ private:
                     dominant.push_back(p);
             theory.rows.push_back({num(kp), num(t.naturalFrequency), num(t.dampingRatio),
                                    formatPercent(t.overshootPercent), rootsText(dominant)});
+            theory.commands.push_back(
+                context.evidence.plain("step", "--loop kit --kp " + commandNumber(kp) +
+                                                   (padeOrder == height::kDefaultPadeOrder
+                                                        ? std::string()
+                                                        : " --pade " + std::to_string(padeOrder))));
         }
+        for (const RowResult& r : rows)
+            if (r.flight->record)
+                theory.commands.push_back(context.evidence.plain(
+                    "compare", context.evidence.data(r.flight->row.flightFile)));
         theory.note =
             "Poles with |s| < " + num(kKitDominantRadius) + " rad/s shown (the dominant ones).";
         out.table(theory);
-        out.text(m_prose.text("3.2 consistency", {{"loopDelay", num(sim::kKitLoopDelay)},
-                                                  {"limit", num(context.kit.exactLimit.k, 3)}}));
+        out.text(m_prose.text("3.2 consistency", {{"delay", num(context.kit.delay)},
+                                                  {"limit", num(context.kit.exactLimit.k)},
+                                                  {"period", num(sim::kKitControllerPeriod)},
+                                                  {"loopDelay", num(sim::kKitLoopDelay)}}));
+        out.discussion(m_prose.items("3.2 discussion"));
     }
 
     Prose m_prose{":/report/experiments.md"};

@@ -9,10 +9,16 @@
 #include "core/lti/time_response.h"
 #include "core/rlocus/delay_locus.h"
 #include "core/rlocus/root_locus.h"
+#include "core/sim/hover_simulation.h"
 
 #include "app/report/report_plots.h"
 #include "app/report/report_text.h"
+#include "widgets/common/gain_colors.h"
 #include "widgets/plot/plot_widget.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
 
 namespace ardrone::report {
 
@@ -25,7 +31,28 @@ constexpr double kStepDuration = 5.0;       ///< step responses of 2.10 [s]
 constexpr double kStepSampleTime = 0.005;   ///< their sample time [s]
 constexpr double kKitLocusGainFactor = 2.0; ///< kit loci to this many times the stability limit
 constexpr int kLocusPoints = 300;           ///< gain grid hint of the plotted loci
-const QString kTable1Gains = QStringLiteral("k_p = 0.5, 1, 2.4, 3.2");
+/// Two step responses closer than this everywhere are one curve [m].
+constexpr double kSameCurveTolerance = 1e-3;
+
+double maxDifference(const std::vector<double>& a, const std::vector<double>& b)
+{
+    double largest = a.size() == b.size() ? 0.0 : std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < a.size() && i < b.size(); ++i)
+        largest = std::max(largest, std::abs(a[i] - b[i]));
+    return largest;
+}
+
+/// The stability limit as the text and its table print it (one rounding for both).
+std::string limitText(double value)
+{
+    return num(value);
+}
+
+/// " --kd KD" when k_d is not the commands' default (m x 5.81998 1/s).
+std::string kdOption(const ReportContext& context)
+{
+    return context.options.kd > 0.0 ? " --kd " + commandNumber(context.kd) : std::string();
+}
 
 rlocus::RootLocus locusUpTo(const height::LocusLoop& loop, double kMax)
 {
@@ -35,14 +62,28 @@ rlocus::RootLocus locusUpTo(const height::LocusLoop& loop, double kMax)
     return rlocus::rootLocus(loop.num, loop.den, options);
 }
 
-/// Closed-loop roots of `loop` at the gains of Table 1.
-std::vector<Complex> table1Roots(const height::LocusLoop& loop)
+/// Closed-loop roots of `loop` at each gain of Table 1, in its order.
+std::vector<std::vector<Complex>> table1Roots(const height::LocusLoop& loop)
 {
-    std::vector<Complex> roots;
+    std::vector<std::vector<Complex>> roots;
     for (const auto& row : experiment::table1())
-        for (const auto& r : rlocus::closedLoopRoots(loop.num, loop.den, row.kp))
-            roots.push_back(r);
+        roots.push_back(rlocus::closedLoopRoots(loop.num, loop.den, row.kp));
     return roots;
+}
+
+void addAll(std::vector<Complex>& to, const std::vector<std::vector<Complex>>& from)
+{
+    for (const auto& roots : from)
+        to.insert(to.end(), roots.begin(), roots.end());
+}
+
+/// The closed-loop poles at the Table 1 gains, each gain in its colour (as on every view).
+void addTable1Markers(widgets::RootLocusPlot& plot, const std::vector<std::vector<Complex>>& roots)
+{
+    const std::vector<experiment::Table1Row>& rows = experiment::table1();
+    for (std::size_t i = 0; i < rows.size() && i < roots.size(); ++i)
+        plot.addPoints(roots[i], "k_p = " + QString::fromStdString(num(rows[i].kp)),
+                       widgets::gainColor(plot.theme(), rows[i].kp), MarkerShape::Diamond, 8.0);
 }
 
 class HeightControlPart : public ReportPart {
@@ -82,8 +123,10 @@ private:
                               num(f->dampingRatio) + " = " + f->dampingRatioText,
                               formatPercent(info.overshootPercent), num(info.settlingTime, 3)});
         }
+        const std::string gains = "--kp " + commandNumber(kp) + kdOption(context);
+        t.commands = {context.evidence.loop("step", "--loop scheme1 " + gains),
+                      context.evidence.loop("step", "--loop scheme2 " + gains)};
         out.table(t);
-        out.bullets(cmp.notes);
         const auto step = [&](const lti::TransferFunction& closedLoop) {
             return lti::step(closedLoop, kStepDuration, kStepSampleTime);
         };
@@ -91,6 +134,9 @@ private:
         const lti::TimeResponse s2 = step(height::scheme2ClosedLoop(kp, kd, mass));
         const lti::TimeResponse s2eq =
             step(height::scheme2ClosedLoop(cmp.equivalentScheme2Kp, kd, mass));
+        // With k_d = 1 the gain with scheme 1's poles is k_p itself: one curve, not two on top
+        // of each other.
+        const bool sameCurve = maxDifference(s2.output, s2eq.output) < kSameCurveTolerance;
         out.figure(
             "schemes_step",
             "Unit step responses of the closed loops of both schemes (k_p = " + num(kp) +
@@ -99,16 +145,26 @@ private:
                 plot.setTitle("Height step responses, schemes 1 and 2");
                 plot.setAxisLabels({"Time t", "s"}, {"Height h", "m"});
                 plot.addSeries(line("Scheme 1", s1.time, s1.output, kBlue));
-                plot.addSeries(line("Scheme 2, same gains", s2.time, s2.output, kOrange));
-                plot.addSeries(
-                    line("Scheme 2, k_p = " + QString::fromStdString(num(cmp.equivalentScheme2Kp)) +
-                             " (scheme 1's poles)",
-                         s2eq.time, s2eq.output, kGreen, Qt::DashLine));
+                plot.addSeries(line(sameCurve
+                                        ? QStringLiteral("Scheme 2, same gains (scheme 1's poles)")
+                                        : QStringLiteral("Scheme 2, same gains"),
+                                    s2.time, s2.output, kOrange));
+                if (!sameCurve)
+                    plot.addSeries(line(
+                        "Scheme 2, k_p = " + QString::fromStdString(num(cmp.equivalentScheme2Kp)) +
+                            " (scheme 1's poles)",
+                        s2eq.time, s2eq.output, kGreen, Qt::DashLine));
                 plot.addHorizontalLine(1.0, kGrey, Qt::DotLine);
                 plot.setHomeRange(std::make_pair(0.0, kStepDuration),
                                   valueRange({&s1.output, &s2.output, &s2eq.output}));
                 plot.setLegendAlignment(Qt::AlignBottom | Qt::AlignRight);
             });
+        std::vector<std::string> staff;
+        for (const std::string& note : cmp.notes)
+            staff.push_back(asSentence(note));
+        for (const std::string& paragraph : m_prose.items("2.10 discussion"))
+            staff.push_back(paragraph);
+        out.discussion(staff);
     }
 
     /// 2.11: the loci of scheme 1 in k_p and in k_d and their special points.
@@ -120,16 +176,21 @@ private:
         const height::LocusLoop loop = height::scheme1LocusInKp(kd, mass);
         const rlocus::RootLocus locus = locusUpTo(loop, height::kScheme1LocusMaxKp);
         const height::AnalyticBreakaway br = height::scheme1Breakaway(kd, mass);
+        // The text quotes the table's numbers: the locus' own breakaway and poles.
+        const double breakaway =
+            locus.breakaways.empty() ? br.point : locus.breakaways.front().point.real();
+        const double breakawayGain =
+            locus.breakaways.empty() ? br.gain : locus.breakaways.front().k;
         out.text(m_prose.text("2.11 locus in k_p", {{"characteristic", loop.characteristic},
                                                     {"lagPole", num(-kd / mass)},
-                                                    {"breakaway", num(br.point)},
-                                                    {"breakawayGain", num(br.gain)},
+                                                    {"breakaway", num(breakaway)},
+                                                    {"breakawayGain", num(breakawayGain)},
                                                     {"centroid", num(locus.asymptotes.centroid)}}));
-        const std::vector<Complex> gainRoots = table1Roots(loop);
+        const std::vector<std::vector<Complex>> gainRoots = table1Roots(loop);
         std::vector<Complex> extent = locus.poles;
         extent.push_back(locus.breakaways.empty() ? Complex(br.point, 0.0)
                                                   : locus.breakaways.front().point);
-        extent.insert(extent.end(), gainRoots.begin(), gainRoots.end());
+        addAll(extent, gainRoots);
         out.sPlaneFigure(
             "rlocus_scheme1_kp",
             "Root locus of scheme 1 in k_p (0..." + num(height::kScheme1LocusMaxKp) +
@@ -142,7 +203,7 @@ private:
                 for (const auto& b : locus.breakaways)
                     breakaways.push_back(b.point);
                 plot.addPoints(breakaways, "Breakaway", kPurple, MarkerShape::Square, 9.0);
-                plot.addPoints(gainRoots, kTable1Gains, kGreen, MarkerShape::Diamond, 8.0);
+                addTable1Markers(plot, gainRoots);
             });
 
         const height::LocusLoop inKd = height::scheme1LocusInKd(kp, mass);
@@ -167,14 +228,22 @@ private:
         pts.name = "rlocus_scheme1_points";
         pts.title = "Special points of the scheme-1 loci";
         pts.headers = {"Locus", "Kind", "Point [1/s]", "Gain"};
+        pts.rows.push_back({"in k_p", "open-loop poles", rootsText(locus.poles), "k_p = 0"});
         for (const auto& b : locus.breakaways)
             pts.rows.push_back(
                 {"in k_p", rlocus::kindName(b.kind), complexText(b.point), "k_p = " + num(b.k)});
-        pts.rows.push_back({"in k_p", "asymptote centroid", num(locus.asymptotes.centroid),
-                            std::to_string(locus.asymptotes.count) + " asymptotes"});
+        std::string angles;
+        for (double angle : locus.asymptotes.anglesDeg)
+            angles += (angles.empty() ? "" : ", ") + num(angle);
+        pts.rows.push_back(
+            {"in k_p", "asymptote centroid", num(locus.asymptotes.centroid),
+             std::to_string(locus.asymptotes.count) + " asymptotes at " + angles + " deg"});
         for (const auto& b : locusKd.breakaways)
             pts.rows.push_back(
                 {"in k_d", rlocus::kindName(b.kind), complexText(b.point), "k_d = " + num(b.k)});
+        pts.commands = {
+            context.evidence.loop("rlocus", "--loop scheme1" + kdOption(context)),
+            context.evidence.loop("rlocus", "--loop scheme1 --gain kd --kp " + commandNumber(kp))};
         out.table(pts);
     }
 
@@ -185,31 +254,50 @@ private:
         const height::KitLoopAnalysis& kit = context.kit;
         const int padeOrder = context.options.padeOrder;
         out.subheading(m_prose.text("2.11 kit heading"));
-        out.text(m_prose.text("2.11 kit loop",
-                              {{"plant", tfText(kit.plant)}, {"delay", num(kit.delay)}}));
+        out.text(m_prose.text("2.11 kit loop", {{"plant", tfText(kit.plant)},
+                                                {"delay", num(kit.delay)},
+                                                {"limit", limitText(kit.exactLimit.k)},
+                                                {"omega", limitText(kit.exactLimit.omega)}}));
+        ReportTable plant;
+        plant.name = "kit_loop";
+        plant.title = "The kit's loop k_p H(s) e^(-s tau)";
+        plant.headers = {"Quantity", "Value"};
+        plant.rows = {
+            {"H(s)", tfText(kit.plant)},
+            {"poles of H [1/s]", rootsText(kit.plant.poles())},
+            {"zeros of H [1/s]", rootsText(kit.plant.zeros())},
+            {"delay tau [s]", num(kit.delay)},
+            {"controller period Ts of the simulation [s]", num(sim::kKitControllerPeriod)},
+            {"loop delay of the simulation, tau + Ts [s]", num(sim::kKitLoopDelay)}};
+        plant.note = "The simulation (3.1, 3.2) samples the P controller every Ts and hands its "
+                     "output to the plant one period later (the rate transition).";
+        plant.commands = {context.evidence.plain("rlocus", "--loop kit"),
+                          context.evidence.plain("simulate", "--table1 1")};
+        out.table(plant);
         const double kMax = kKitLocusGainFactor * (kit.exactLimit.found ? kit.exactLimit.k : 5.0);
         const height::LocusLoop pade = height::kitLocus(height::kKitDelay, padeOrder);
         const rlocus::RootLocus padeLocus = locusUpTo(pade, kMax);
         const rlocus::RootLocus freeLocus = locusUpTo(height::kitLocus(0.0, padeOrder), kMax);
-        const std::vector<Complex> gainRoots = table1Roots(pade);
+        const std::vector<std::vector<Complex>> gainRoots = table1Roots(pade);
         std::vector<Complex> extent = padeLocus.poles;
+        addAll(extent, gainRoots); // every marked pole in view: no label at the edge
         extent.insert(extent.end(), padeLocus.zeros.begin(), padeLocus.zeros.end());
         for (const auto& cr : padeLocus.crossings)
             extent.push_back(cr.root);
         const QString padeName = QString::fromStdString("Pade(" + std::to_string(padeOrder) + ")");
-        out.sPlaneFigure(
-            "rlocus_kit_pade",
-            "Root locus of the kit loop k_p H(s) with the delay as " + padeName.toStdString() +
-                " (k_p 0..." + num(kMax) + "), beside the delay-free locus; markers: Table 1 gains",
-            [&](widgets::RootLocusPlot& plot) {
-                setUpSPlane(plot, "Kit loop, delay as " + padeName, extent);
-                plot.addBranches(curvesOf(freeLocus.branches), "Without delay", kGrey, Qt::DashLine,
-                                 1.2);
-                plot.addBranches(curvesOf(padeLocus.branches), padeName, kBlue);
-                plot.addPoles(padeLocus.poles, "Open-loop poles", kRed);
-                plot.addZeros(padeLocus.zeros, "Open-loop zeros", kRed);
-                plot.addPoints(gainRoots, kTable1Gains, kGreen, MarkerShape::Diamond, 8.0);
-            });
+        out.sPlaneFigure("rlocus_kit_pade",
+                         "Root locus of the kit loop k_p H(s) with the delay as " +
+                             padeName.toStdString() + " (k_p 0..." + num(kMax) +
+                             "), beside the delay-free locus; markers: Table 1 gains",
+                         [&](widgets::RootLocusPlot& plot) {
+                             setUpSPlane(plot, "Kit loop, delay as " + padeName, extent);
+                             plot.addBranches(curvesOf(freeLocus.branches), "Without delay", kGrey,
+                                              Qt::DashLine, 1.2);
+                             plot.addBranches(curvesOf(padeLocus.branches), padeName, kBlue);
+                             plot.addPoles(padeLocus.poles, "Open-loop poles", kRed);
+                             plot.addZeros(padeLocus.zeros, "Open-loop zeros", kRed);
+                             addTable1Markers(plot, gainRoots);
+                         });
 
         rlocus::DelayLocusOptions options;
         options.kMax = kMax;
@@ -252,15 +340,20 @@ private:
         lim.title = "Stability limit of the kit loop (first imaginary-axis crossing)";
         lim.headers = {"Delay model", "k_p limit", "ω [rad/s]", "Error vs exact [%]"};
         lim.rows.push_back({"exact e^(-s tau)",
-                            kit.exactLimit.found ? num(kit.exactLimit.k) : "none",
-                            kit.exactLimit.found ? num(kit.exactLimit.omega) : "", "0"});
+                            kit.exactLimit.found ? limitText(kit.exactLimit.k) : "none",
+                            kit.exactLimit.found ? limitText(kit.exactLimit.omega) : "", "0"});
         for (const auto& p : kit.padeLimits)
             lim.rows.push_back({"Pade(" + std::to_string(p.order) + ")",
                                 p.found ? num(p.k) : "none", p.found ? num(p.omega) : "",
                                 p.found ? num(100.0 * p.relativeError, 3) : ""});
         lim.note = "Without the delay: breakaway at s = " + num(kit.breakawayPoint) +
                    " 1/s for k_p = " + num(kit.breakawayGain) + ", no crossing.";
+        lim.commands = {
+            context.evidence.plain("rlocus", "--loop kit --pade exact --compare 1,2,3,4,5"),
+            context.evidence.plain("rlocus", "--loop kit --delay 0")};
         context.out.table(lim);
+        std::vector<std::string> staff = m_prose.items("2.11 discussion");
+        context.out.discussion(staff);
     }
 
     Prose m_prose{":/report/height_control.md"};

@@ -25,6 +25,8 @@ using Complex = std::complex<double>;
 using widgets::MarkerShape;
 
 constexpr double kSquareMetresToMm2 = 1e6;
+/// Significant digits of the identified parameters (table and text).
+constexpr int kParameterDigits = 4;
 /// The inner loop's locus up to this many times the largest Table 1 gain.
 constexpr double kInnerLocusGainFactor = 2.0;
 constexpr int kLocusPoints = 300; ///< gain grid hint of the plotted locus
@@ -38,70 +40,72 @@ std::vector<Complex> dominantRoots(const std::vector<Complex>& roots)
     return out;
 }
 
+/// "--data flight-data/A.mat --data ..." of the identified flights.
+std::string dataOptions(const ReportContext& context, const std::vector<ident::FlightData>& data)
+{
+    std::string options;
+    for (const ident::FlightData& f : data)
+        options += (options.empty() ? "" : " ") + context.evidence.data(f.name);
+    return options;
+}
+
 class IdentificationPart : public ReportPart {
 public:
     void write(ReportContext& context) const override
     {
         ReportWriter& out = context.out;
         out.section(m_prose, "3.3");
-        const std::vector<ident::FlightData> data = flightData(context);
+        for (const std::string& problem : context.identificationProblems)
+            out.missing(problem);
+        IdentificationJobs* jobs = context.identification;
         if (!context.options.identification) {
             out.missing(m_prose.text("3.3 switched off"));
-        } else if (data.empty()) {
-            out.missing(m_prose.text("3.3 no flights"));
+        } else if (!jobs) {
+            const bool present = std::any_of(context.flights.begin(), context.flights.end(),
+                                             [](const RowFlight& f) { return f.present; });
+            out.missing(m_prose.text(present ? "3.3 no readable flights" : "3.3 no flights"));
         } else {
-            ident::IdentificationRequest request;
-            request.flights = data;
-            request.structure = ident::parseStructure(context.options.identificationStructure);
-            request.mass = context.parameters.mass;
-            request.progress = [&context](int, int) {
-                context.progress.poll();
-                return true;
-            };
-            const ident::IdentificationResult id = ident::identify(request);
-            tables(out, id, ident::structureName(request.structure));
-            fits(out, id, data);
+            const ident::IdentificationRequest& request = jobs->request();
+            const ident::IdentificationResult& id = jobs->identification(context.progress);
+            const std::string data = dataOptions(context, request.flights);
+            const std::string structure = data + " --structure " +
+                                          context.options.identificationStructure +
+                                          context.evidence.identifyMass();
+            const std::string identify = context.evidence.plain("identify", structure);
+            tables(out, id, ident::structureName(request.structure), identify);
+            fits(out, id, request.flights);
             poleZeroMap(out, id);
             residuals(out, id);
-            quality(out, id);
-            out.text(id.summary);
-            out.text(m_prose.text("3.3 against the root locus"));
-            structureSearch(out, data, request.mass, context);
-            if (id.greyBox && data.size() >= 2)
-                sameDrone(out, request);
+            quality(out, id, identify);
+            if (const auto& search = jobs->search(context.progress))
+                structureSearch(
+                    out, request.flights, *search,
+                    context.evidence.plain("identify", data +
+                                                           " --structure-search "
+                                                           "--crossval" +
+                                                           context.evidence.identifyMass()));
+            if (const auto& equality = jobs->equality(context.progress))
+                sameDrone(out, *equality,
+                          context.evidence.plain("identify", structure + " --equality"));
+            std::vector<std::string> staff = {id.summary};
+            for (const std::string& paragraph : m_prose.items("3.3 discussion"))
+                staff.push_back(paragraph);
+            out.discussion(staff);
         }
         context.progress.next();
     }
 
 private:
-    /// The identification windows of the flights there are; a flight without one is noted.
-    static std::vector<ident::FlightData> flightData(ReportContext& context)
-    {
-        std::vector<ident::FlightData> data;
-        for (const RowFlight& f : context.flights) {
-            if (!f.record)
-                continue;
-            try {
-                const io::FlightWindow w = io::detectFlightWindow(*f.record);
-                data.push_back(ident::prepareFlight(*f.record, f.row.kp,
-                                                    experiment::table1Steps(f.row),
-                                                    w.identificationStart, w.identificationEnd));
-                data.back().name = f.row.flightFile;
-            } catch (const InputError& error) {
-                context.out.missing(f.row.flightFile + ": " + error.what());
-            }
-        }
-        return data;
-    }
-
     /// The structure in words, the parameters, the per-flight table and the pole-zero CSV.
     void tables(ReportWriter& out, const ident::IdentificationResult& id,
-                const std::string& structureName) const
+                const std::string& structureName, const std::string& command) const
     {
         const ProseFields structure = {{"structure", structureName}};
         std::string text = m_prose.text(id.greyBox ? "3.3 grey box" : "3.3 per flight", structure);
         if (id.innerLoop)
-            text += " " + m_prose.text("3.3 inner loop", {{"innerLoop", tfText(*id.innerLoop)}});
+            // The parameters' digits (the table's): one number, one rounding.
+            text += " " + m_prose.text("3.3 inner loop",
+                                       {{"innerLoop", tfText(*id.innerLoop, kParameterDigits)}});
         out.text(text);
         if (id.greyBox) {
             ReportTable p;
@@ -109,7 +113,9 @@ private:
             p.title = "Identified parameters (± one standard deviation)";
             p.headers = {"Parameter", "Value", "Std", "Unit"};
             for (const auto& np : id.greyBox->params)
-                p.rows.push_back({np.name, num(np.value), num(np.std, 2), np.unit});
+                p.rows.push_back(
+                    {np.name, num(np.value, kParameterDigits), num(np.std, 2), np.unit});
+            p.commands = {command};
             out.table(p);
         }
         ReportTable fl;
@@ -131,6 +137,7 @@ private:
                  rootsText(dominantRoots(f.closedLoop.poles)), num(f.closedLoop.dampingRatio, 3),
                  rootsText(f.closedLoop.rootLocusPoles),
                  num(f.closedLoop.rootLocusDampingRatio, 3)});
+        fl.commands = {command};
         out.table(fl);
         ReportTable pz;
         pz.name = "ident_pole_zero";
@@ -232,7 +239,8 @@ private:
 
     /// How far each model can be trusted: MATLAB's criteria, then every warning in words (the
     /// residual notes only counted: they hold for every structure on these flights).
-    static void quality(ReportWriter& out, const ident::IdentificationResult& id)
+    static void quality(ReportWriter& out, const ident::IdentificationResult& id,
+                        const std::string& command)
     {
         ReportTable q;
         q.name = "ident_quality";
@@ -263,6 +271,17 @@ private:
                               num(fq.fpe * kSquareMetresToMm2, 3), num(fq.aicc, 5), num(fq.bic, 5),
                               std::to_string(items.size() - before), std::to_string(notes)});
         }
+        if (id.greyBox && !id.flights.empty()) {
+            int shared = 0;
+            for (const auto& np : id.greyBox->params)
+                shared += np.name == "kd" ? 0 : 1;
+            q.note = "n_p = " + std::to_string(id.flights.front().quality.freeParameters) +
+                     ": the joint model's " + std::to_string(shared) +
+                     " parameters and this flight's own initial height h0. The structure search's "
+                     "k counts the joint parameters only (" +
+                     std::to_string(shared) + " for " + ident::structureName(id.structure) + ").";
+        }
+        q.commands = {command};
         out.table(q);
         if (items.empty())
             out.text("No warning: no pole or zero outside the data's band, no near cancellation, "
@@ -274,19 +293,9 @@ private:
     /// Every candidate structure, ranked by leave-one-flight-out fit, and the held-out table
     /// (gain-independent structures x flights).
     static void structureSearch(ReportWriter& out, const std::vector<ident::FlightData>& data,
-                                double mass, ReportContext& context)
+                                const ident::StructureSearchResult& search,
+                                const std::string& command)
     {
-        if (data.size() < 2)
-            return;
-        ident::StructureSearchRequest request;
-        request.flights = data;
-        request.crossValidate = true;
-        request.mass = mass;
-        request.progress = [&context](int, int) {
-            context.progress.poll();
-            return true;
-        };
-        const ident::StructureSearchResult search = ident::searchStructures(request);
         out.subheading("Choosing a structure");
         ReportTable ranking;
         ranking.name = "ident_structure_search";
@@ -319,17 +328,17 @@ private:
                 heldOut.rows.push_back(row);
             }
         }
+        ranking.commands = {command};
+        heldOut.commands = {command};
         out.table(ranking);
         out.text(search.proposal);
         out.table(heldOut);
     }
 
     /// One inner loop for all gains? Per-flight fits against the joint one.
-    static void sameDrone(ReportWriter& out, const ident::IdentificationRequest& request)
+    static void sameDrone(ReportWriter& out, const ident::EqualityResult& r,
+                          const std::string& command)
     {
-        ident::EqualityRequest equality;
-        equality.identification = request;
-        const ident::EqualityResult r = ident::testParameterEquality(equality);
         ReportTable t;
         t.name = "ident_equality";
         t.title = "Inner-loop parameters fitted to each flight alone (95 % intervals) and jointly";
@@ -349,6 +358,7 @@ private:
             row.push_back(num(p.pValue, 2));
             t.rows.push_back(row);
         }
+        t.commands = {command};
         out.table(t);
         out.text(r.summary);
     }
@@ -381,6 +391,25 @@ private:
 };
 
 } // namespace
+
+std::vector<ident::FlightData> identificationFlights(const std::vector<RowFlight>& flights,
+                                                     std::vector<std::string>& problems)
+{
+    std::vector<ident::FlightData> data;
+    for (const RowFlight& f : flights) {
+        if (!f.record)
+            continue;
+        try {
+            const io::FlightWindow w = io::detectFlightWindow(*f.record);
+            data.push_back(ident::prepareFlight(*f.record, f.row.kp, experiment::table1Steps(f.row),
+                                                w.identificationStart, w.identificationEnd));
+            data.back().name = f.row.flightFile;
+        } catch (const InputError& error) {
+            problems.push_back(f.shown + ": " + error.what());
+        }
+    }
+    return data;
+}
 
 std::unique_ptr<ReportPart> identificationPart()
 {

@@ -53,17 +53,27 @@ std::string rootsText(std::vector<std::complex<double>> roots, int digits)
     return text.empty() ? "none" : text;
 }
 
-std::string tfText(const lti::TransferFunction& tf)
+std::string tfText(const lti::TransferFunction& tf, int digits)
 {
-    std::string text = "(" + tf.num.toString("s", 5) + ") / (" + tf.den.toString("s", 5) + ")";
+    std::string text =
+        "(" + tf.num.toString("s", digits) + ") / (" + tf.den.toString("s", digits) + ")";
     if (tf.delay > 0.0)
-        text += " e^(-" + num(tf.delay) + " s)";
+        text += " e^(-" + num(tf.delay, digits) + " s)";
     return text;
 }
 
 std::string polyText(const std::vector<double>& coefficients)
 {
     return lti::Polynomial(coefficients).toString("s", 5);
+}
+
+std::string asSentence(std::string text)
+{
+    if (!text.empty() && text.front() >= 'a' && text.front() <= 'z')
+        text.front() = char(text.front() - 'a' + 'A');
+    if (!text.empty() && text.back() != '.')
+        text += '.';
+    return text;
 }
 
 std::string fileStem(double kp)

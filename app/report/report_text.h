@@ -21,9 +21,11 @@ std::string num(double value, int digits = 4);
 std::string complexText(std::complex<double> c, int digits = 4);
 /// Roots as text, a conjugate pair once as "a ± bj"; "none" when empty.
 std::string rootsText(std::vector<std::complex<double>> roots, int digits = 4);
-/// "(num) / (den)" with " e^(-tau s)" for a delay.
-std::string tfText(const lti::TransferFunction& tf);
+/// "(num) / (den)" with " e^(-tau s)" for a delay, coefficients to `digits` significant digits.
+std::string tfText(const lti::TransferFunction& tf, int digits = 5);
 std::string polyText(const std::vector<double>& coefficients);
+/// A note ("both loops have DC gain 1") as a sentence: capital first letter, final full stop.
+std::string asSentence(std::string text);
 /// A gain as a file-name part: 2.4 -> "2_4", 1 -> "1_0".
 std::string fileStem(double kp);
 
