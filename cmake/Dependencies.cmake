@@ -27,3 +27,8 @@ endforeach()
 
 find_package(QCustomPlotQt6 QUIET)
 ardrone_require(QCustomPlotQt6_FOUND libqcustomplot-dev "QCustomPlot (Qt 6 build)")
+
+# The report's --cover: the course's cover page put in front of report.pdf (qpdf copies a page of
+# another PDF with its fonts and images).
+find_package(qpdf QUIET)
+ardrone_require(qpdf_FOUND libqpdf-dev "qpdf")
