@@ -16,8 +16,13 @@ set(ARDRONE_APP_SOURCES
   gui/workspace_controller.h gui/workspace_reader.cpp gui/workspace_reader.h
   link/flight_session.cpp link/flight_session.h link/flight_worker.cpp link/flight_worker.h
   link/real_time.cpp link/real_time.h
-  report/report_builder.cpp report/report_builder.h report/report_document.cpp
-  report/report_document.h report/report_figures.cpp report/report_figures.h
+  report/report_builder.cpp report/report_builder.h report/report_cover.cpp
+  report/report_cover.h report/report_document.cpp report/report_document.h
+  report/report_evidence.cpp report/report_evidence.h report/report_figures.cpp
+  report/report_figures.h report/report_identification_jobs.cpp
+  report/report_identification_jobs.h report/report_latex.cpp report/report_latex.h
+  report/report_search_cache.cpp report/report_search_cache.h
+  report/report_sink.h
   report/report_layout.h report/report_part.h report/report_part_experiments.cpp
   report/report_part_height.cpp report/report_part_identification.cpp
   report/report_output.cpp report/report_output.h report/report_part_model.cpp
@@ -34,7 +39,7 @@ set(ARDRONE_APP_SOURCES
 add_library(ardrone_app STATIC ${ARDRONE_APP_SOURCES}
   ${CMAKE_SOURCE_DIR}/resources/resources.qrc)
 ardrone_layer_include_dirs(ardrone_app app)
-target_link_libraries(ardrone_app PUBLIC ardrone_widgets Qt6::Network)
+target_link_libraries(ardrone_app PUBLIC ardrone_widgets Qt6::Network PRIVATE qpdf::libqpdf)
 target_compile_definitions(ardrone_app PUBLIC ARDRONE_VERSION="${PROJECT_VERSION}")
 target_precompile_headers(ardrone_app REUSE_FROM ardrone_widgets)
 ardrone_set_warnings(ardrone_app)

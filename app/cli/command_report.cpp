@@ -54,11 +54,15 @@ std::unique_ptr<QApplication> ensureApplication()
     return std::make_unique<QApplication>(argc, argv);
 }
 
-int run(const CliArgs& args, std::ostream& out, std::ostream&)
+int run(const CliArgs& args, std::ostream& out, std::ostream& err)
 {
     report::ReportRequest request = reportRequestFromArgs(args, "the report is written to");
     request.options.identification = !args.has("no-ident");
     request.options.authors = args.text("authors");
+    request.options.discussion = args.has("discussion");
+    request.coverPdf = args.text("cover");
+    if (args.has("cover") && request.coverPdf.empty())
+        throw InputError("--cover: the file name is empty");
 
     const QuietQtMessages quiet;
     const auto application = ensureApplication();
@@ -67,25 +71,44 @@ int run(const CliArgs& args, std::ostream& out, std::ostream&)
     out << "wrote " << result.pdfPath << " (" << result.pages << " pages), " << result.figures
         << " figures (PNG and SVG) and " << result.tables << " tables (CSV) in "
         << formatNumber(result.seconds, 3) << " s\n"
-        << "flights: " << result.flightsFound.size() << " of 4 Table 1 flights found\n";
+        << "flights: " << result.flightsFound.size() << " of 4 Table 1 flights read"
+        << (result.unreadableFlights.empty()
+                ? std::string()
+                : ", " + std::to_string(result.unreadableFlights.size()) + " unreadable")
+        << "\n";
     for (const std::string& line : result.missingData)
         out << "missing data: " << line << "\n";
     out << "index: " << result.outDir << "/report.json\n";
-    return 0;
+    if (result.unreadableFlights.empty())
+        return 0;
+    // The report is whole, but an input is bad: say which, and exit as for bad input.
+    std::string flights;
+    for (const std::string& problem : result.unreadableFlights)
+        flights += (flights.empty() ? "" : "; ") + problem;
+    err << "ardrone-lab report: " << result.unreadableFlights.size()
+        << " of 4 flights cannot be read (" << flights
+        << "); the report was written without them\n";
+    return kExitBadInput;
 }
 
 } // namespace
 
 const Command reportCommand = {
-    "report", "one-click lab report: PDF answering 2.1-3.3, figures (PNG, SVG), tables (CSV)",
+    "report",
+    "lab report: the results of 2.1-3.3 with a space for your discussion, as PDF and LaTeX, "
+    "figures (PNG, SVG), tables (CSV)",
     "--data DIR --out DIR [--params FILE] [--kp K] [--kd KD] [--pade N] [--structure S] "
-    "[--no-ident] [--authors TEXT]",
+    "[--no-ident] [--authors TEXT] [--discussion] [--cover FILE.pdf]",
     reportSettingOptions(
         "output folder (report.pdf, figures/, tables/, report.json)",
         "identification structure of 3.3: inner-loop[:zero][,limit], "
         "scheme1, tf:NP,NZ[,delay] (default inner-loop)",
         {flagOption("no-ident", "leave out the identification of 3.3 (faster)"),
-         valueOption("authors", "TEXT", "group and student names for the title page")}),
+         valueOption("authors", "TEXT", "group and student names for the title block"),
+         flagOption("discussion", "add the workbench's own discussion under each discussion "
+                                  "space, marked for teaching staff (students write their own)"),
+         valueOption("cover", "FILE.pdf",
+                     "put the first page of FILE.pdf (the course's cover page) first")}),
     &run};
 
 } // namespace ardrone::cli

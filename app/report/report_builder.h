@@ -1,17 +1,27 @@
 #pragma once
-/// \file The one-click lab report: every answer of the handout (2.1-2.11, 3.1-3.3) computed by the
-/// cores, written as one PDF (A4, title page, a section per question, page numbers) plus every
-/// figure as PNG and SVG, every table as CSV and an index report.json:
+/// \file The one-click lab report: the workbench's results for every question of the handout
+/// (2.1-2.11, 3.1-3.3) computed by the cores, written as one PDF (A4, a plain title block, a
+/// section per question, page numbers), the same as editable LaTeX (report.tex), every figure as
+/// PNG and SVG, every table as CSV and an index report.json:
 ///
-///   <out>/report.pdf, <out>/figures/<name>.png|.svg, <out>/tables/<name>.csv, <out>/report.json
+///   <out>/report.pdf, <out>/report.tex, <out>/figures/<name>.png|.svg,
+///   <out>/tables/<name>.csv, <out>/report.json [, <out>/cover.pdf, <out>/parameters.json]
+///
+/// Results, not answers: the report gives numbers, tables, figures and facts, and under every
+/// question that asks to discuss, comment, relate or interpret an empty space "Discussion (your
+/// own words)"; the workbench's own discussion is added only on request (ReportOptions::
+/// discussion, for teaching staff). Under each table the `ardrone-lab` commands that print its
+/// numbers. With a cover (the course's), its first page comes first.
 ///
 /// report.json lists the files and, under "layout", the page each section starts on (and the
 /// number the contents print for it) and where each table landed.
 ///
 /// Everything is first written into a staging folder inside <out> and moved into place when
-/// complete, so an interrupted run never leaves a half-written report. Missing flights do not stop
-/// the report: the sections that need them say so. Needs a QApplication (offscreen works); the
-/// GUI calls buildReport() from a worker-free slot or the command line `ardrone-lab report`.
+/// complete, so an interrupted or failed run never leaves a half-written report and keeps the
+/// previous one whole. Missing or unreadable flights do not stop the report: the sections that
+/// need them say so, an unreadable one with its error (ReportResult::unreadableFlights). Needs a
+/// QApplication (offscreen works); the GUI calls buildReport() from a worker-free slot or the
+/// command line `ardrone-lab report`.
 #include "app/report/report_layout.h"
 #include "core/common/progress.h"
 #include "core/model/parameters.h"
@@ -34,7 +44,9 @@ struct ReportOptions {
     int padeOrder = 3; ///< Pade order of the kit loop's delay (1..10)
     bool identification = true;                         ///< section 3.3's grey-box identification
     std::string identificationStructure = "inner-loop"; ///< see ident::parseStructure
-    std::string authors;                                ///< group line on the title page (optional)
+    std::string authors; ///< group line of the title block (optional)
+    /// The workbench's own discussion under each discussion space, marked for teaching staff.
+    bool discussion = false;
 };
 
 struct ReportRequest {
@@ -44,6 +56,7 @@ struct ReportRequest {
     /// When set, used instead of parametersFile (the workbench's current model).
     std::optional<model::QuadrotorParameters> parameters;
     ReportOptions options;
+    std::string coverPdf; ///< its first page goes first (the course's cover); empty: none
 };
 
 /// The report options of a workbench session: k_p and k_d of the Height control panel (the
@@ -60,6 +73,12 @@ struct ReportFile {
     std::string section; ///< handout question ("2.11"), empty for the PDF and the index
 };
 
+/// The commands that print a table's numbers.
+struct TableEvidence {
+    std::string table; ///< ReportTable::name (tables/<name>.csv)
+    std::vector<std::string> commands;
+};
+
 struct ReportResult {
     std::string outDir;
     std::string pdfPath; ///< absolute
@@ -67,10 +86,17 @@ struct ReportResult {
     int figures = 0;     ///< figures (each as PNG and SVG)
     int tables = 0;      ///< tables (each as CSV)
     std::vector<ReportFile> files;
-    std::vector<std::string> flightsFound;
-    std::vector<std::string> missingData; ///< one line per section that lacks data, and why
-    double seconds = 0.0;                 ///< wall-clock time of the whole build [s]
-    PrintedLayout layout; ///< pagination of report.pdf (also in report.json under "layout")
+    std::vector<std::string> flightsFound; ///< read
+    /// Present but unreadable: "flight-data/height_step_2_4_0_25.mat: <error>".
+    std::vector<std::string> unreadableFlights;
+    std::vector<std::string> missingData;        ///< one line per section that lacks data, and why
+    std::vector<std::string> discussionSections; ///< the questions given a discussion space
+    std::vector<TableEvidence> evidence;         ///< per table of the documents, in order
+    double seconds = 0.0;                        ///< wall-clock time of the whole build [s]
+    /// 3.3's structure search came from the cache of an identical earlier run.
+    bool structureSearchFromCache = false;
+    std::string latexSha256; ///< of report.tex as written (a later edit is then recognized)
+    PrintedLayout layout;    ///< pagination of report.pdf (also in report.json under "layout")
 };
 
 /// Builds the report. InputError for a data folder that exists but cannot be read, an out
