@@ -1,8 +1,9 @@
 #pragma once
 /// \file File > Write lab report: the report of `ardrone-lab report` for the session on screen
 /// (the Model panel's parameters, the Height control gains, the Root locus Pade order, the
-/// Identification structure), with the flights' folder, the output folder and the group line
-/// asked in one dialog, a progress dialog that can cancel, and the PDF offered at the end.
+/// Identification structure), with the flights' folder, the output folder, the group line, the
+/// course's cover page and (for teaching staff) the workbench's own discussion asked in one
+/// dialog, a progress dialog that can cancel, and the PDF offered at the end.
 #include "app/report/report_builder.h"
 
 #include <QDialog>
@@ -18,15 +19,19 @@ class MainWindow;
 struct LabReportSettings {
     QString flightDataDir; ///< the Table 1 flights height_step_*.mat (may be empty)
     QString outDir;        ///< report.pdf, figures/, tables/, report.json
-    QString authors;       ///< group line of the title page
+    QString authors;       ///< group line of the title block
+    QString coverPdf;      ///< the course's cover page (its first page goes first); may be empty
     bool identification = true;
+    /// The workbench's own discussion under each discussion space (teaching staff); never
+    /// remembered: every report starts without it.
+    bool discussion = false;
 };
 
 /// The request for the window's session (no dialogs).
 report::ReportRequest labReportRequest(const MainWindow& window, const LabReportSettings& settings);
 
 /// Proposed settings: the folder of the loaded Table 1 flights (else the course's folder), the
-/// last output folder used (else ~/ardrone-lab-report) and the last group line.
+/// last output folder used (else ~/ardrone-lab-report), the last group line and cover.
 LabReportSettings proposedLabReportSettings();
 
 /// The dialog that asks for the settings.
@@ -40,7 +45,9 @@ private:
     QLineEdit* m_flights = nullptr;
     QLineEdit* m_out = nullptr;
     QLineEdit* m_authors = nullptr;
+    QLineEdit* m_cover = nullptr;
     QCheckBox* m_identification = nullptr;
+    QCheckBox* m_discussion = nullptr;
 };
 
 /// The whole action: dialog, report with progress and cancel, result message. The figures are
