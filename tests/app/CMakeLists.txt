@@ -51,3 +51,8 @@ ardrone_add_qtest(test_script_octave SOURCES test_script_octave.cpp LIBS ardrone
 # with the workbench's (inner-loop on the four flights, inner-loop:zero in a custom window, tf:2,0).
 ardrone_add_qtest(test_script_identification_octave SOURCES test_script_identification_octave.cpp
                   LIBS ardrone_app LABELS octave)
+# The commands under the report's tables are run by the test: the program must be there.
+add_dependencies(test_cli_report_evidence ardrone-lab)
+# report.tex compiled with pdflatex (packaging/install-deps.sh --with-tex): default,
+# --discussion and --cover on the course's flights.
+ardrone_add_qtest(test_report_latex SOURCES test_report_latex.cpp LIBS ardrone_app LABELS tex)

@@ -14,8 +14,10 @@
 #include "widgets/panels/model/model_panel.h"
 #include "widgets/panels/root_locus/root_locus_panel.h"
 
+#include <QCheckBox>
 #include <QDir>
 #include <QFile>
+#include <QSettings>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
@@ -82,19 +84,51 @@ private slots:
         proposed.flightDataDir = QStringLiteral("/data/flights");
         proposed.outDir = QStringLiteral("/home/student/report");
         proposed.authors = QStringLiteral("Group 7: A. Student");
+        proposed.coverPdf = QStringLiteral("/home/student/cover.pdf");
         proposed.identification = false;
+        proposed.discussion = true;
         app::LabReportDialog dialog(proposed);
         const app::LabReportSettings shown = dialog.settings();
         QCOMPARE(shown.flightDataDir, proposed.flightDataDir);
         QCOMPARE(shown.outDir, proposed.outDir);
         QCOMPARE(shown.authors, proposed.authors);
+        QCOMPARE(shown.coverPdf, proposed.coverPdf);
         QCOMPARE(shown.identification, proposed.identification);
+        QCOMPARE(shown.discussion, proposed.discussion);
         const QString shots = qEnvironmentVariable("ARDRONE_SCREENSHOT_DIR");
         if (!shots.isEmpty()) {
             dialog.show();
             QVERIFY(
                 dialog.grab().save(QDir(shots).filePath(QStringLiteral("lab-report-dialog.png"))));
         }
+    }
+
+    // The workbench's own discussion is for teaching staff: its check box says so, is off when
+    // the dialog opens (also after a report with it), and reaches the request with the cover.
+    void discussionIsOffAndForTeachingStaff()
+    {
+        QSettings().setValue(QStringLiteral("report/discussion"), true); // never read
+        const app::LabReportSettings proposed = app::proposedLabReportSettings();
+        QVERIFY(!proposed.discussion);
+        app::LabReportDialog dialog(proposed);
+        QCheckBox* discussion = nullptr;
+        for (QCheckBox* box : dialog.findChildren<QCheckBox*>())
+            if (box->text().contains(QStringLiteral("teaching staff")))
+                discussion = box;
+        QVERIFY(discussion);
+        QVERIFY(!discussion->isChecked());
+        QVERIFY(discussion->text().contains(QStringLiteral("discussion")));
+        discussion->setChecked(true);
+        QVERIFY(dialog.settings().discussion);
+
+        app::MainWindow window;
+        app::LabReportSettings settings;
+        settings.outDir = QStringLiteral("/tmp/unused");
+        settings.discussion = true;
+        settings.coverPdf = QStringLiteral("/tmp/cover.pdf");
+        const report::ReportRequest request = app::labReportRequest(window, settings);
+        QVERIFY(request.options.discussion);
+        QCOMPARE(request.coverPdf, std::string("/tmp/cover.pdf"));
     }
 
     void exactDelayFallsBackToTheDefaultPadeOrder()
@@ -134,6 +168,41 @@ private slots:
         QVERIFY2(tableText("schemes_closed_loop.csv").find("(2 s + 3) / (0.5 s^2 + 2 s + 3)") !=
                      std::string::npos,
                  tableText("schemes_closed_loop.csv").c_str());
+        // The commands under the tables compute with the session's numbers: its parameters are
+        // written beside the report, the schemes' commands take its mass and gains.
+        QFile parameters(QDir(out.path()).filePath(QStringLiteral("parameters.json")));
+        QVERIFY(parameters.open(QIODevice::ReadOnly));
+        const nlohmann::json written = nlohmann::json::parse(parameters.readAll().toStdString());
+        ARDRONE_COMPARE_NEAR(written.at("mass").at("value").get<double>(), kSessionMass, 1e-15);
+        QFile index(QDir(out.path()).filePath(QStringLiteral("report.json")));
+        QVERIFY(index.open(QIODevice::ReadOnly));
+        const std::string evidence =
+            nlohmann::json::parse(index.readAll().toStdString()).at("evidence").dump();
+        QVERIFY2(evidence.find("ardrone-lab model --params parameters.json --json") !=
+                     std::string::npos,
+                 evidence.c_str());
+        QVERIFY2(evidence.find("ardrone-lab step --loop scheme2 --kp 3 --kd 2 --m 0.5 --json") !=
+                     std::string::npos,
+                 evidence.c_str());
+    }
+
+    // Cancelled while 3.3's identification runs on its worker threads: the jobs stop, nothing
+    // is left behind.
+    void cancelDuringTheIdentificationLeavesNothing()
+    {
+        ARDRONE_REQUIRE_REAL_FLIGHTS();
+        app::MainWindow window;
+        QTemporaryDir out, cache;
+        qputenv("ARDRONE_CACHE_DIR", cache.path().toLocal8Bit());
+        app::LabReportSettings settings;
+        settings.flightDataDir = QString::fromStdString(testutils::realFlightDirectory());
+        settings.outDir = QDir(out.path()).filePath(QStringLiteral("report"));
+        settings.identification = true;
+        QVERIFY_THROWS_EXCEPTION(Cancelled,
+                                 report::buildReport(app::labReportRequest(window, settings),
+                                                     [](int done, int) { return done < 1; }));
+        QVERIFY(!QFile::exists(QDir(settings.outDir).filePath(QStringLiteral("report.pdf"))));
+        QCOMPARE(QDir(cache.path()).entryList(QDir::Files).size(), 0); // the search did not end
     }
 
     void cancelLeavesNothing()
