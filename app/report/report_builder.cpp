@@ -206,6 +206,8 @@ nlohmann::json layoutJson(const PrintedLayout& layout)
             {"body_top_mm", layout.bodyTopMm},
             {"body_height_mm", layout.bodyHeightMm},
             {"page_breaks_added", layout.pageBreaksAdded},
+            {"keep_whole_mm", layout.keepWholeMm},
+            {"rows_with_header", layout.rowsWithHeader},
             {"sections", sections},
             {"tables", tables}};
 }

@@ -49,10 +49,15 @@ constexpr double kTopToleranceMm = 8.0;
 /// Page height of the copy that measures tables without page ends, in A4 pages (kept well
 /// inside QFixed's range).
 constexpr double kTallPageFactor = 50.0;
+/// A table taller than this fraction of the page may start on the page of what precedes it and
+/// go on on the next (its header repeated) with kRowsWithHeader rows on the first; a shorter one
+/// is kept on one page.
+constexpr double kSplitTableFraction = 0.4;
+constexpr int kRowsWithHeader = 3;
 /// Pagination passes (contents page numbers checked after each); one suffices in practice.
 constexpr int kMaxPaginationPasses = 3;
 /// Empty lines of a discussion space.
-constexpr int kDiscussionLines = 7;
+constexpr int kDiscussionLines = 5;
 /// Where the title block ends: the contents go there.
 constexpr const char* kContentsMarker = "<!--contents-->";
 
@@ -151,14 +156,28 @@ public:
     {
         return std::min(table->rows(), table->format().headerRowCount() + 1);
     }
+    /// Bottom of the header and the first kRowsWithHeader data rows.
+    double firstRowsBottom(QTextTable* table) const
+    {
+        return rowBottom(
+            table, std::min(table->rows(), table->format().headerRowCount() + kRowsWithHeader) - 1);
+    }
+    /// The rows' heights added up: the table's height without the gaps of page ends.
+    double tableHeight(QTextTable* table) const
+    {
+        double height = 0.0;
+        for (int r = 0; r < table->rows(); ++r)
+            height += rowBottom(table, r) - rowTop(table, r);
+        return height;
+    }
 
     double top(const Element& e) const { return e.table ? rowTop(e.table, 0) : blockTop(e.block); }
     /// The part of the last element of a group that must share the page of the group's start:
-    /// a whole short block or table, else its first line or header and first row.
-    double anchor(const Element& e, bool whole) const
+    /// a whole table or short block, else the block's first line.
+    double anchor(const Element& e) const
     {
         if (e.table)
-            return whole ? tableBottom(e.table) : rowBottom(e.table, headRows(e.table) - 1);
+            return tableBottom(e.table);
         const double bottom = blockBottom(e.block);
         if (bottom - blockTop(e.block) <= kShortBlockFraction * m_pageHeight)
             return bottom;
@@ -242,18 +261,17 @@ int paginate(const QTextDocument& document, const Geometry& g, double tolerance)
             continue;
         const int firstPage = g.pageOf(g.top(first));
         auto onFirstPage = [&](double y) { return g.pageOf(y - 1.0) == firstPage; };
-        // The group's last element (a table: the whole of it) shares the page of its start.
-        if (onFirstPage(g.anchor(last, true)) || g.atPageTop(first, tolerance))
+        // The group's last element (a table: the whole of it) shares the page of its start; a
+        // table taller than kSplitTableFraction of a page only its header and first rows (moved
+        // whole it would leave most of a page empty).
+        const double needed =
+            table && g.tableHeight(table->table) > kSplitTableFraction * g.pageHeight()
+                ? g.firstRowsBottom(table->table)
+                : g.anchor(last);
+        if (onFirstPage(needed) || g.atPageTop(first, tolerance))
             continue;
-        const bool headOnPage = table && onFirstPage(g.anchor(*table, false));
         setBreakBefore(first.block, true);
         ++breaks;
-        // A table longer than a page that already started with its header and a row on the
-        // page stays where it was: the break would only leave a gap.
-        if (headOnPage && g.pageOf(g.anchor(last, true) - 1.0) != g.pageOf(g.top(first))) {
-            setBreakBefore(first.block, false);
-            --breaks;
-        }
     }
     return breaks;
 }
@@ -601,6 +619,8 @@ PrintedLayout ReportDocument::print(const QString& path, const std::string& titl
         result.pageHeightMm = page.height() / pxPerMm;
         result.bodyTopMm = kMarginTopMm;
         result.bodyHeightMm = result.pageHeightMm - kMarginTopMm - kMarginBottomMm;
+        result.keepWholeMm = kSplitTableFraction * result.pageHeightMm;
+        result.rowsWithHeader = kRowsWithHeader;
         for (std::size_t k = 0; k < m_headings.size(); ++k) {
             SectionPlacement s;
             s.number = m_headings[k].number;

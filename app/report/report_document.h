@@ -5,10 +5,11 @@
 /// "n / N".
 ///
 /// Pagination rules: a heading, a question quote and a table caption stay on the page of what
-/// follows them; a table shorter than a page is kept on one page with its caption (a page break
-/// goes before the caption when needed); a longer table starts with its caption, header and at
-/// least one row on the page and repeats its header row on every page; a figure stays with its
-/// caption. The contents' page numbers are filled in after pagination (a second layout pass) and
+/// follows them; a table up to 0.4 of a page is kept on one page with its caption (a page break
+/// goes before the caption when needed); a taller one starts with its caption, header and at
+/// least three rows on the page (moved whole it would leave most of a page empty) and repeats its
+/// header row on every page; a figure stays with its caption; a discussion space with its
+/// heading. The contents' page numbers are filled in after pagination (a second layout pass) and
 /// checked against where each heading is finally drawn.
 #include "app/report/report_figures.h"
 #include "app/report/report_layout.h"

@@ -1,5 +1,6 @@
 #include "app/report/report_latex.h"
 
+#include <QRegularExpression>
 #include <QString>
 
 #include <algorithm>
@@ -20,6 +21,8 @@ constexpr double kCharWidthMm = 1.75, kCompactCharWidthMm = 1.35;
 constexpr double kColumnPaddingMm = 2.5;
 /// A column narrower than this is never wrapped [characters].
 constexpr std::size_t kMinWrapChars = 10;
+/// Tables up to this many rows are kept on one page (a tabular); longer ones are longtables.
+constexpr std::size_t kWholeTableRows = 24;
 
 /// The characters the workbench writes that LaTeX's default (OT1) fonts lack, in LaTeX.
 const std::map<char32_t, const char*>& symbols()
@@ -56,6 +59,14 @@ bool isLatinLetter(char32_t c)
     return (c >= 0xC0 && c <= 0x17F && c != 0xD7 && c != 0xF7);
 }
 
+/// A plain number ("-0.4091", "6.75e-06", "nan"): right-aligned in its column.
+bool isNumber(const std::string& text)
+{
+    static const QRegularExpression number(QStringLiteral(
+        "^[-+]?([0-9]+\\.?[0-9]*|\\.[0-9]+)([eE][-+]?[0-9]+)?$|^(nan|NaN|inf|-inf)$"));
+    return number.match(QString::fromStdString(text)).hasMatch();
+}
+
 std::string fontSize(const ReportTable& table)
 {
     return table.compact ? "\\scriptsize" : "\\small";
@@ -80,7 +91,7 @@ std::string columnSpec(const DisplayedTable& shown, bool compact)
     for (const auto& cells : shown.rows)
         for (std::size_t c = 0; c < columns && c < cells.size(); ++c) {
             measure(c, cells[c]);
-            if (!cells[c].empty() && cells[c].find_first_of("0123456789") == std::string::npos)
+            if (!cells[c].empty() && !isNumber(cells[c]))
                 numeric[c] = false;
         }
     const double charMm = compact ? kCompactCharWidthMm : kCharWidthMm;
@@ -115,7 +126,8 @@ std::string columnSpec(const DisplayedTable& shown, bool compact)
         }
         const double share = extra > 0.0 ? (widest[c] - longestWord[c]) / extra : 0.0;
         char buffer[96];
-        std::snprintf(buffer, sizeof buffer, ">{\\raggedright\\arraybackslash}p{%.1fmm}",
+        std::snprintf(buffer, sizeof buffer, ">{\\%s\\arraybackslash}p{%.1fmm}",
+                      c > 0 && numeric[c] ? "raggedleft" : "raggedright",
                       mm(longestWord[c]) - kColumnPaddingMm + spare * share);
         spec += buffer;
     }
@@ -152,16 +164,17 @@ constexpr const char* kPreamble = R"(\documentclass[a4paper,10pt]{article}
 \setlength{\parskip}{4pt}
 \setlength{\LTpre}{4pt}
 \setlength{\LTpost}{2pt}
-\newcommand{\question}[1]{\begin{quote}\itshape Question: ``#1''\end{quote}}
+\newcommand{\question}[1]{\begin{quote}\itshape Question: ``#1''\end{quote}\nopagebreak}
 \newcommand{\tablecaption}[1]{\textbf{Table:} #1}
 \newcommand{\tablenote}[1]{{\footnotesize #1\par}}
-\newcommand{\evidence}[1]{{\raggedright\scriptsize\color{darkgray}Reproduced by:\\#1\par}}
+\newcommand{\evidence}[1]{{\raggedright\scriptsize\color{darkgray}Reproduced by:\\#1\par}\smallskip}
 \newcommand{\command}[1]{\texttt{#1}\\}
 \newcommand{\missing}[1]{{\color{red!60!black}\textbf{Data missing: #1}\par}}
-% The space for your discussion: replace {} by {your text}.
+% The space for your discussion: replace {} by {your text}. Empty, it is a framed space.
 \newcommand{\discussion}[1]{\par\medskip\textbf{\color{blue!40!black}Discussion (your own words)}\par
-  \noindent\fbox{\parbox{\dimexpr\linewidth-2\fboxsep-2\fboxrule\relax}{%
-    \if\relax\detokenize{#1}\relax\vspace*{7\baselineskip}\else#1\fi}}\par}
+  \nopagebreak\if\relax\detokenize{#1}\relax
+  \noindent\fbox{\parbox{\dimexpr\linewidth-2\fboxsep-2\fboxrule\relax}{\strut\vspace*{5\baselineskip}}}%
+  \else#1\fi\par\medskip}
 \newcommand{\staffdiscussion}[1]{\par\textbf{\color{orange!50!black}Workbench's discussion (for
   teaching staff)}\par{\color{orange!30!black}#1}\par}
 )";
@@ -283,21 +296,37 @@ void LatexDocument::missing(const std::string& why)
 void LatexDocument::table(const ReportTable& table)
 {
     const DisplayedTable shown = displayedTable(table);
-    std::ostringstream out;
-    out << "\\tablecaption{" << escapeLatex(table.title) << "}\n"
-        << "{" << fontSize(table) << (table.compact ? "\\setlength{\\tabcolsep}{3pt}" : "")
-        << "\n\\begin{longtable}{" << columnSpec(shown, table.compact) << "}\n\\toprule\n"
-        << row(shown.headers, false) << "\\midrule\n\\endhead\n";
-    for (const auto& cells : shown.rows)
-        out << row(cells, true);
-    out << "\\bottomrule\n\\end{longtable}}\n";
+    std::string evidence;
     if (!table.note.empty())
-        out << "\\tablenote{" << escapeLatex(table.note) << "}\n";
+        evidence += "\\tablenote{" + escapeLatex(table.note) + "}\n";
     if (!table.commands.empty()) {
-        out << "\\evidence{";
+        evidence += "\\evidence{";
         for (const std::string& command : table.commands)
-            out << "\\command{" << escapeLatex(command) << "}";
-        out << "}\n";
+            evidence += "\\command{" + escapeLatex(command) + "}";
+        evidence += "}\n";
+    }
+    std::ostringstream out;
+    const std::string spec = columnSpec(shown, table.compact);
+    const std::string size =
+        fontSize(table) + (table.compact ? "\\setlength{\\tabcolsep}{3pt}" : "");
+    const std::string head = "\\toprule\n" + row(shown.headers, false) + "\\midrule\n";
+    std::string body;
+    for (const auto& cells : shown.rows)
+        body += row(cells, true);
+    if (shown.rows.size() <= kWholeTableRows) {
+        // A short table stays on one page with its caption and evidence.
+        out << "\\par\\noindent\\begin{minipage}{\\linewidth}\n\\tablecaption{"
+            << escapeLatex(table.title) << "}\\par\n{" << size << "\n\\begin{tabular}{" << spec
+            << "}\n"
+            << head << body << "\\bottomrule\n\\end{tabular}\\par}\n"
+            << evidence << "\\end{minipage}\\par\\medskip\n";
+    } else {
+        // A long one runs over pages, its header on each.
+        out << "\\tablecaption{" << escapeLatex(table.title) << "}\\par\\nopagebreak\n{" << size
+            << "\n\\begin{longtable}[l]{" << spec << "}\n"
+            << head << "\\endhead\n"
+            << body << "\\bottomrule\n\\end{longtable}}\n"
+            << evidence << "\\medskip\n";
     }
     m_body += out.str() + "\n";
 }

@@ -33,9 +33,13 @@ struct TablePlacement {
 /// The printed PDF's layout.
 struct PrintedLayout {
     int pages = 0;
-    double pageHeightMm = 0;                ///< A4
-    double bodyTopMm = 0;                   ///< top margin: the text body starts here [mm]
-    double bodyHeightMm = 0;                ///< height of the text body of every page [mm]
+    double pageHeightMm = 0; ///< A4
+    double bodyTopMm = 0;    ///< top margin: the text body starts here [mm]
+    double bodyHeightMm = 0; ///< height of the text body of every page [mm]
+    /// A table up to this tall is kept on one page; a taller one may start on the page of what
+    /// precedes it with its header and its first rows there [mm].
+    double keepWholeMm = 0;
+    int rowsWithHeader = 0; ///< data rows a split table has on its first page, at least
     std::vector<SectionPlacement> sections; ///< in reading order, parts included
     std::vector<TablePlacement> tables;     ///< in reading order
     int pageBreaksAdded = 0;                ///< breaks the pagination rules inserted

@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 namespace ardrone::report {
 
@@ -33,6 +34,9 @@ constexpr double kKitLocusGainFactor = 2.0; ///< kit loci to this many times the
 constexpr int kLocusPoints = 300;           ///< gain grid hint of the plotted loci
 /// Two step responses closer than this everywhere are one curve [m].
 constexpr double kSameCurveTolerance = 1e-3;
+/// A Pade locus whose stability limit is this close to the exact one (relative) is drawn on
+/// top of it: not drawn.
+constexpr double kVisibleLimitError = 0.01;
 
 double maxDifference(const std::vector<double>& a, const std::vector<double>& b)
 {
@@ -315,14 +319,26 @@ private:
             crossings.push_back(cr.root);
             crossings.push_back(std::conj(cr.root));
         }
+        // A Pade locus on top of the exact one would be a legend entry for a hidden curve: it is
+        // drawn only where it differs visibly (its stability limit off by a per cent or more).
+        std::optional<double> padeError;
+        for (const auto& p : kit.padeLimits)
+            if (p.order == padeOrder && p.found)
+                padeError = p.relativeError;
+        const bool padeVisible = padeError && std::abs(*padeError) >= kVisibleLimitError;
+        const std::string against =
+            padeVisible ? " against " + padeName.toStdString()
+                        : "; " + padeName.toStdString() + " lies on it at this scale" +
+                              (padeError ? " (its stability limit within " +
+                                               num(100.0 * std::abs(*padeError), 3) + " %)"
+                                         : std::string());
         out.sPlaneFigure(
             "rlocus_kit_exact",
             "Root locus of the kit loop with the exact delay e^(-" + num(height::kKitDelay) +
-                " s) (dominant roots, |s| < " + num(exact.regionRadius, 3) + " rad/s) against " +
-                padeName.toStdString(),
+                " s) (dominant roots, |s| < " + num(exact.regionRadius, 3) + " rad/s)" + against,
             [&](widgets::RootLocusPlot& plot) {
                 setUpSPlane(plot, "Kit loop, exact delay", exactExtent);
-                if (!exact.pade.empty())
+                if (padeVisible && !exact.pade.empty())
                     plot.addBranches(curvesOf(exact.pade.front().locus.branches), padeName, kOrange,
                                      Qt::DashLine, 1.2);
                 plot.addBranches(curvesOf(exact.branches), "Exact delay", kBlue);

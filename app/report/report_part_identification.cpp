@@ -120,7 +120,10 @@ private:
         }
         ReportTable fl;
         fl.note = "Identified poles with |s| < " + num(kDominantPoleRadius) +
-                  " rad/s (the dominant ones); tables/ident_pole_zero.csv lists all.";
+                  " rad/s (the dominant ones); tables/ident_pole_zero.csv lists all. ζ identified "
+                  "is that of the slowest-decaying complex pole of all of them (identify --json's "
+                  "damping_ratio), which may lie beyond " +
+                  num(kDominantPoleRadius) + " rad/s.";
         fl.name = "ident_flights";
         fl.title = "Per flight: fit, closed-loop poles identified and predicted by the delay-free "
                    "root locus";
@@ -128,7 +131,7 @@ private:
                       "Fit [%]",
                       "Residuals white",
                       "Identified poles [1/s]",
-                      "ζ identified",
+                      "ζ identified (all poles)",
                       "Root-locus poles [1/s]",
                       "ζ root locus"};
         for (const auto& f : id.flights)

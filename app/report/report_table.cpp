@@ -116,8 +116,8 @@ std::string tableHtml(const ReportTable& table)
     for (const auto& header : headers)
         out << "<th bgcolor=\"#e8e8e8\">" << escapeHtml(header) << "</th>";
     out << "</tr></thead>\n<tbody>";
-    // Columns of short cells (numbers) are right-aligned; short cells never break, long text
-    // wraps.
+    // Columns of short cells (numbers) are right-aligned; short cells and single words never
+    // break, long text wraps at its spaces.
     std::vector<bool> rightAligned(headers.size(), true);
     for (const auto& row : rows)
         for (std::size_t i = 0; i < row.size() && i < rightAligned.size(); ++i)
@@ -126,7 +126,9 @@ std::string tableHtml(const ReportTable& table)
     for (const auto& row : rows) {
         out << "<tr>";
         for (std::size_t i = 0; i < row.size(); ++i) {
-            const bool shortCell = row[i].size() <= kShortCellChars;
+            // Short cells and single words (file names) never break.
+            const bool shortCell =
+                row[i].size() <= kShortCellChars || row[i].find(' ') == std::string::npos;
             const bool right = i > 0 && i < rightAligned.size() && rightAligned[i];
             out << "<td" << (right ? " align=\"right\"" : "")
                 << (shortCell ? " style=\"white-space:nowrap;\"" : "") << ">"

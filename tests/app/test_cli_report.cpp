@@ -129,11 +129,17 @@ void checkLayout(const nlohmann::json& layout, int pages)
                  what.c_str());
         QVERIFY2(t.at("caption_top_mm").get<double>() >= -1.0, what.c_str());
         QVERIFY2(t.at("head_end_mm").get<double>() <= body, what.c_str());
-        QVERIFY2(t.at("rows_on_first_page").get<int>() >= std::min(1, t.at("rows").get<int>()),
-                 what.c_str());
         QVERIFY2(t.at("header_rows").get<int>() == 1, what.c_str());
-        if (t.at("height_mm").get<double>() < body)
+        // A table up to keep_whole_mm is on one page; a taller one starts with its header and
+        // rows_with_header rows (no page left mostly empty for it).
+        const int rows = t.at("rows").get<int>();
+        if (t.at("height_mm").get<double>() < layout.at("keep_whole_mm").get<double>())
             QVERIFY2(t.at("last_page").get<int>() == first, what.c_str());
+        else
+            QVERIFY2(t.at("rows_on_first_page").get<int>() >=
+                         std::min(rows, layout.at("rows_with_header").get<int>()),
+                     what.c_str());
+        QVERIFY2(t.at("rows_on_first_page").get<int>() >= std::min(1, rows), what.c_str());
     }
 }
 
@@ -531,6 +537,7 @@ private slots:
                          (what + " " + h.number).c_str());
         }
         // Some filler lengths put the short table across a page end: the rules moved it.
+        // (12 rows are well below PrintedLayout::keepWholeMm.)
         QVERIFY(moved > 0);
     }
 
