@@ -48,9 +48,12 @@ void checkOptions(const ReportRequest& request)
     ident::parseStructure(options.identificationStructure);
 }
 
-/// The name the report gives the flights' folder: its own name, never the path to it.
+/// The name the report gives the flights' folder: its own name, never the path to it (none
+/// given: the course's name for it).
 std::string folderName(const std::string& flightDataDir)
 {
+    if (flightDataDir.empty())
+        return "flight-data";
     const QString name =
         QFileInfo(QDir::cleanPath(QDir(QString::fromStdString(flightDataDir)).absolutePath()))
             .fileName();
@@ -171,7 +174,8 @@ TitleBlock titleBlock(const ReportContext& context, const ReportRequest& request
                     (context.evidence.customParameters() ? std::string(" with this report's ") +
                                                                kParametersFileName + " copied there"
                                                          : std::string()) +
-                    ". The exported script (ardrone-lab script) recomputes them in MATLAB/Octave.");
+                    ". The exported script (ardrone-lab script) recomputes the report's numbers in "
+                    "MATLAB/Octave.");
     if (request.options.discussion)
         lines.push_back("This copy is for teaching staff: it adds the workbench's own discussion "
                         "under each discussion space.");

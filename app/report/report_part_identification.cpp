@@ -58,6 +58,7 @@ public:
         for (const std::string& problem : context.identificationProblems)
             out.missing(problem);
         IdentificationJobs* jobs = context.identification;
+        std::vector<std::string> staff; ///< the workbench's discussion, once there are results
         if (!context.options.identification) {
             out.missing(m_prose.text("3.3 switched off"));
         } else if (!jobs) {
@@ -87,11 +88,12 @@ public:
             if (const auto& equality = jobs->equality(context.progress))
                 sameDrone(out, *equality,
                           context.evidence.plain("identify", structure + " --equality"));
-            std::vector<std::string> staff = {id.summary};
+            staff = {id.summary};
             for (const std::string& paragraph : m_prose.items("3.3 discussion"))
                 staff.push_back(paragraph);
-            out.discussion(staff);
         }
+        // The question asks to compare and explain, identified or not.
+        out.discussion(staff);
         context.progress.next();
     }
 

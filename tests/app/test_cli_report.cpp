@@ -473,6 +473,9 @@ private slots:
         const nlohmann::json index = readIndex(out.path());
         QVERIFY(index.at("flights_found").empty());
         QVERIFY(index.at("missing_data").size() >= 3);
+        // Without results the questions still ask to discuss: every space is there.
+        QCOMPARE(index.at("discussion_sections").get<std::vector<std::string>>(),
+                 testreport::kDiscussedQuestions);
         const std::set<std::string> figures = checkFiles(out.path(), index);
         // The model, schemes, loci and the simulated Table 1 still come out; identification not.
         QVERIFY(figures.count("rlocus_kit_exact"));
