@@ -15,14 +15,29 @@
 #include <cstring>
 #include <iostream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace {
 
+bool isSet(const char* variable)
+{
+    const char* value = std::getenv(variable);
+    return value && *value;
+}
+
 bool displayAvailable()
 {
-    return std::getenv("DISPLAY") || std::getenv("WAYLAND_DISPLAY") ||
-           std::getenv("QT_QPA_PLATFORM");
+    return isSet("DISPLAY") || isSet("WAYLAND_DISPLAY") || isSet("QT_QPA_PLATFORM");
+}
+
+/// The display the window was to open on, for the message when it cannot.
+std::string displayName()
+{
+    for (const char* variable : {"DISPLAY", "WAYLAND_DISPLAY", "QT_QPA_PLATFORM"})
+        if (isSet(variable))
+            return std::getenv(variable);
+    return "(none)";
 }
 
 /// `ardrone-lab lab.ardrone-lab.json` (a double-click in the file manager) opens the workspace.
@@ -55,6 +70,49 @@ int printText(const std::string& text)
     return ardrone::cli::kExitBadInput;
 }
 
+/// Qt's messages while the QApplication starts: kept back, and replayed once it has started.
+/// A fatal one is a platform plugin that could not start (a display that is gone): Qt would
+/// abort, so the program says which display and exits 2 instead (with the help text when the
+/// window was asked for without a file).
+struct StartupMessages {
+    QtMessageHandler previous = nullptr;
+    std::vector<std::pair<QtMsgType, QString>> kept;
+    bool helpOnFailure = false;
+};
+StartupMessages startupMessages;
+
+void keepStartupMessage(QtMsgType type, const QMessageLogContext&, const QString& message)
+{
+    if (type != QtFatalMsg) {
+        startupMessages.kept.emplace_back(type, message);
+        return;
+    }
+    QString reason = message.section(QLatin1Char('\n'), 0, 0);
+    for (const auto& [keptType, text] : startupMessages.kept)
+        if (text.contains(QLatin1String("display"), Qt::CaseInsensitive)) {
+            reason = text;
+            break;
+        }
+    reason.replace(QLatin1Char('\n'), QLatin1Char(' '))
+        .replace(QLatin1Char('\r'), QLatin1Char(' '));
+    std::cerr << "ardrone-lab: cannot open the display " << displayName()
+              << " (Qt: " << reason.trimmed().toStdString()
+              << "); the commands run without a display (ardrone-lab --help)\n";
+    if (startupMessages.helpOnFailure)
+        printText(ardrone::cli::programHelp());
+    std::_Exit(ardrone::cli::kExitBadInput);
+}
+
+/// Arguments that neither Qt nor the program took (QApplication removes its own, e.g.
+/// -platform, -style): refused rather than ignored.
+std::vector<std::string> leftOverArguments(int argc, char** argv, bool workspace)
+{
+    std::vector<std::string> left;
+    for (int i = workspace ? 2 : 1; i < argc; ++i)
+        left.emplace_back(argv[i]);
+    return left;
+}
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -69,6 +127,9 @@ int main(int argc, char** argv)
             return kExitBadInput;
         }
         ardrone::cli::quietLibraryOutput();
+        // Commands never need a display: what they draw (the report's figures) is drawn
+        // offscreen, whatever DISPLAY or WAYLAND_DISPLAY say.
+        setenv("QT_QPA_PLATFORM", "offscreen", 1);
         // Line by line on a terminal (a live flight's progress), in blocks otherwise.
         ardrone::io::FdOutputBuffer buffer(STDOUT_FILENO, isatty(STDOUT_FILENO) == 1);
         std::ostream out(&buffer);
@@ -86,7 +147,19 @@ int main(int argc, char** argv)
                          "Everything it shows can be computed headless:\n\n" +
                          programHelp());
     }
+    startupMessages.helpOnFailure = !workspaceFile && argc == 1;
+    startupMessages.previous = qInstallMessageHandler(keepStartupMessage);
     QApplication application(argc, argv);
+    qInstallMessageHandler(startupMessages.previous);
+    for (const auto& [type, message] : startupMessages.kept)
+        QMessageLogger().warning("%s", qPrintable(message));
+    if (const std::vector<std::string> left =
+            leftOverArguments(argc, argv, workspaceFile != nullptr);
+        !left.empty()) {
+        std::cerr << "ardrone-lab: unknown option or argument '" << left.front()
+                  << "' (see ardrone-lab --help)\n";
+        return kExitBadInput;
+    }
     QApplication::setApplicationName(QStringLiteral("ardrone-lab"));
     QApplication::setOrganizationName(QStringLiteral("ardrone-lab"));
     QApplication::setApplicationDisplayName(QStringLiteral("AR.Drone Lab Workbench"));
