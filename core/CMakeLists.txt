@@ -1,7 +1,7 @@
 # The Qt-free core: C++17, Eigen, matio, nlohmann/json. One folder per feature.
 # Listed, not globbed: a new file is added here on purpose.
 set(ARDRONE_CORE_SOURCES
-  common/error.h common/json_eigen.h common/json_file.cpp
+  common/decimal.cpp common/decimal.h common/error.h common/json_eigen.h common/json_file.cpp
   common/json_file.h common/progress.h
   emulator/drone_emulator.cpp emulator/drone_emulator.h emulator/emulator_station.cpp
   emulator/emulator_station.h

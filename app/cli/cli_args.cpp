@@ -1,11 +1,10 @@
 #include "app/cli/cli_args.h"
 
+#include "core/common/decimal.h"
 #include "core/common/error.h"
 #include "core/common/format.h"
 
-#include <cerrno>
 #include <cmath>
-#include <cstdlib>
 #include <optional>
 #include <sstream>
 
@@ -35,25 +34,18 @@ std::vector<std::string> splitItems(const std::string& value, char separator)
     }
 }
 
-/// strtod/strtoll over the whole text; nullopt when it is not a number at all.
+/// The number of a plain decimal text (core/common/decimal.h); nullopt when it is none. A whole
+/// number beyond long long is outside every whole-number domain: +-HUGE_VAL.
 std::optional<double> parseWhole(const std::string& text, bool integer)
 {
-    if (text.empty())
-        return std::nullopt;
-    errno = 0;
-    char* end = nullptr;
     if (integer) {
-        const long long value = std::strtoll(text.c_str(), &end, 10);
-        if (end != text.c_str() + text.size())
-            return std::nullopt;
-        if (errno == ERANGE) // beyond long long: outside every whole-number domain
-            return value < 0 ? -HUGE_VAL : HUGE_VAL;
-        return double(value);
-    }
-    const double value = std::strtod(text.c_str(), &end);
-    if (end != text.c_str() + text.size())
+        if (const std::optional<long long> value = parseWholeDecimal(text))
+            return double(*value);
+        if (isPlainDecimal(text, true))
+            return text.front() == '-' ? -HUGE_VAL : HUGE_VAL;
         return std::nullopt;
-    return value; // ERANGE: +-HUGE_VAL or a denormal, judged by the bounds and finiteness
+    }
+    return parseDecimal(text);
 }
 } // namespace
 
@@ -184,10 +176,9 @@ CliArgs::CliArgs(const std::vector<std::string>& arguments, const std::vector<Op
             m_domains.emplace(option.name, *option.domain);
     for (std::size_t i = 0; i < arguments.size(); ++i) {
         const std::string& argument = arguments[i];
-        if (argument.rfind("--", 0) != 0 || argument.size() == 2) {
-            m_positional.push_back(argument);
-            continue;
-        }
+        if (argument.rfind("--", 0) != 0 || argument.size() == 2)
+            throw InputError("unexpected argument '" + argument +
+                             "': every value follows its option (--name VALUE)");
         std::string name = argument.substr(2);
         std::string value;
         bool hasInlineValue = false;
@@ -213,6 +204,19 @@ CliArgs::CliArgs(const std::vector<std::string>& arguments, const std::vector<Op
             option->domain->checkValue(value, "--" + name);
         values.push_back(value);
     }
+}
+
+void CliArgs::requireContext(const std::string& name, bool applies, const std::string& when) const
+{
+    if (has(name) && !applies)
+        throw InputError("--" + name + " applies only " + when);
+}
+
+void CliArgs::refuseTogether(const std::string& a, const std::string& b,
+                             const std::string& why) const
+{
+    if (has(a) && has(b))
+        throw InputError("--" + a + " and --" + b + " exclude each other: " + why);
 }
 
 const NumericDomain& CliArgs::domain(const std::string& name) const
@@ -259,25 +263,19 @@ std::uint16_t CliArgs::port(const std::string& name, int fallback) const
 
 double parseNumber(const std::string& text, const std::string& what)
 {
-    errno = 0;
-    char* end = nullptr;
-    const double value = std::strtod(text.c_str(), &end);
-    if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE)
-        throw InputError(what + ": '" + text + "' is not a number");
-    if (!std::isfinite(value))
-        throw InputError(what + ": '" + text + "' is not a finite number");
-    return value;
+    const std::optional<double> value = parseDecimal(text);
+    if (!value)
+        throw InputError(what + ": '" + text + "' is not a plain decimal number" +
+                         (isPlainDecimal(text) ? " within the range of a double" : ""));
+    return *value;
 }
 
 int parseInteger(const std::string& text, const std::string& what)
 {
-    errno = 0;
-    char* end = nullptr;
-    const long value = std::strtol(text.c_str(), &end, 10);
-    if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE ||
-        value < -1000000000L || value > 1000000000L)
+    const std::optional<long long> value = parseWholeDecimal(text);
+    if (!value || *value < -1000000000LL || *value > 1000000000LL)
         throw InputError(what + ": '" + text + "' is not a whole number");
-    return static_cast<int>(value);
+    return static_cast<int>(*value);
 }
 
 std::string usageText(const std::string& command, const std::string& synopsis,

@@ -93,10 +93,17 @@ inline OptionSpec flagOption(std::string name, std::string help)
 }
 
 /// Parsed options; every value of a numeric option is checked against its domain on
-/// construction; every accessor that converts throws InputError naming the option.
+/// construction, and an argument that is no option (or no option's value) is refused; every
+/// accessor that converts throws InputError naming the option.
 class CliArgs {
 public:
     CliArgs(const std::vector<std::string>& arguments, const std::vector<OptionSpec>& spec);
+
+    /// An option either acts or is refused (called before any work starts):
+    /// InputError "--NAME applies only <when>" when --NAME is given and `applies` is false.
+    void requireContext(const std::string& name, bool applies, const std::string& when) const;
+    /// InputError "--A and --B exclude each other: <why>" when both are given.
+    void refuseTogether(const std::string& a, const std::string& b, const std::string& why) const;
 
     bool has(const std::string& name) const;
     std::string text(const std::string& name, const std::string& fallback = {}) const;
@@ -105,17 +112,16 @@ public:
     int integer(const std::string& name, int fallback) const;
     /// A UDP/TCP port 0..65535 (InputError naming the option otherwise).
     std::uint16_t port(const std::string& name, int fallback) const;
-    const std::vector<std::string>& positional() const { return m_positional; }
     /// The declared domain of a numeric option (e.g. to check a value given elsewhere).
     const NumericDomain& domain(const std::string& name) const;
 
 private:
     std::map<std::string, std::vector<std::string>> m_values;
     std::map<std::string, NumericDomain> m_domains;
-    std::vector<std::string> m_positional;
 };
 
-/// Parses a whole decimal number; throws InputError "<what>: '<text>' is not a number".
+/// Parses a plain decimal number (core/common/decimal.h); throws InputError "<what>: '<text>' is
+/// not a plain decimal number".
 double parseNumber(const std::string& text, const std::string& what);
 int parseInteger(const std::string& text, const std::string& what);
 

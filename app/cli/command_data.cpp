@@ -252,9 +252,6 @@ int runExport(const std::string& path, const CliArgs& args, std::ostream& out, b
 
 int run(const CliArgs& args, std::ostream& out, std::ostream&)
 {
-    if (!args.positional().empty())
-        throw InputError("unexpected argument '" + args.positional().front() +
-                         "' (give the file with --info, --export-csv or --export-mat)");
     const int modes =
         int(args.has("info")) + int(args.has("export-csv")) + int(args.has("export-mat"));
     if (modes != 1)
