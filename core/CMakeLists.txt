@@ -2,6 +2,7 @@
 # Listed, not globbed: a new file is added here on purpose.
 set(ARDRONE_CORE_SOURCES
   common/decimal.cpp common/decimal.h common/error.h common/json_eigen.h common/json_file.cpp
+  common/utf8.cpp common/utf8.h
   common/json_file.h common/progress.h
   emulator/drone_emulator.cpp emulator/drone_emulator.h emulator/emulator_station.cpp
   emulator/emulator_station.h

@@ -129,9 +129,9 @@ void header(ScriptContext& context)
         "1e-4 relative, kit simulation 1 mm, its fit to the flights 0.01 points (RMSE 0.1 mm,\n"
         "overshoot 0.01 points, settling 1 ms), identification fits 0.5 points.\n"
         "Settings (" +
-        context.source + "): k_p = " + num(request.options.kp) + " (m/s)/m, k_d = " +
+        commentText(context.source) + "): k_p = " + num(request.options.kp) + " (m/s)/m, k_d = " +
         num(context.kd) + " N s/m, Pade order " + std::to_string(request.options.padeOrder) +
-        ", identification structure " + request.options.identificationStructure + ".");
+        ", identification structure " + commentText(request.options.identificationStructure) + ".");
     out.code("if exist('OCTAVE_VERSION', 'builtin')");
     out.code("  pkg load control");
     out.code("end");

@@ -1,10 +1,13 @@
 #include "app/script/script_text.h"
 
+#include "core/common/utf8.h"
+
 #include <cmath>
 #include <cstdio>
 #include <iomanip>
 #include <locale>
 #include <sstream>
+#include <vector>
 
 namespace ardrone::script {
 
@@ -74,24 +77,82 @@ std::string rootsLiteral(const std::vector<std::complex<double>>& roots)
     return text + "]";
 }
 
+namespace {
+
+/// The bytes of `text` from `at` that may stand as they are in a literal or a comment: a whole
+/// UTF-8 sequence that is not a control character (0 when the byte at `at` may not).
+std::size_t plainLength(const std::string& text, std::size_t at)
+{
+    const auto byte = static_cast<unsigned char>(text[at]);
+    if (byte < 0x20 || byte == 0x7f)
+        return 0;
+    return utf8SequenceLength(text, at);
+}
+
+} // namespace
+
 std::string quoted(const std::string& text)
 {
-    std::string out = "'";
-    for (char c : text)
-        out += c == '\'' ? std::string("''") : std::string(1, c);
-    return out + "'";
+    std::vector<std::string> parts; // 'runs' and char(N)
+    std::string run;
+    bool plain = true;
+    for (std::size_t at = 0; at < text.size();) {
+        const std::size_t length = plainLength(text, at);
+        if (length == 0) {
+            if (!run.empty())
+                parts.push_back("'" + run + "'");
+            run.clear();
+            parts.push_back("char(" + std::to_string(static_cast<unsigned char>(text[at])) + ")");
+            plain = false;
+            ++at;
+            continue;
+        }
+        for (std::size_t i = at; i < at + length; ++i)
+            run += text[i] == '\'' ? std::string("''") : std::string(1, text[i]);
+        at += length;
+    }
+    if (plain)
+        return "'" + run + "'";
+    if (!run.empty())
+        parts.push_back("'" + run + "'");
+    std::string out = "[";
+    for (std::size_t i = 0; i < parts.size(); ++i)
+        out += (i ? ", " : "") + parts[i];
+    return out + "]";
+}
+
+std::string commentText(const std::string& text)
+{
+    std::string out;
+    for (std::size_t at = 0; at < text.size();) {
+        const std::size_t length = plainLength(text, at);
+        if (length > 0) {
+            out.append(text, at, length);
+            at += length;
+            continue;
+        }
+        const auto byte = static_cast<unsigned char>(text[at++]);
+        if (byte == '\n' || byte == '\r' || byte == '\t') {
+            out += byte == '\n' ? "\\n" : byte == '\r' ? "\\r" : "\\t";
+        } else {
+            char hex[8];
+            std::snprintf(hex, sizeof hex, "\\x%02X", unsigned(byte));
+            out += hex;
+        }
+    }
+    return out;
 }
 
 void ScriptText::section(const std::string& number, const std::string& title)
 {
-    m_text += "\n%% " + number + " " + title + "\n";
+    m_text += "\n%% " + commentText(number + " " + title) + "\n";
 }
 
 void ScriptText::comment(const std::string& text)
 {
     std::istringstream lines(text);
     for (std::string line; std::getline(lines, line);)
-        m_text += line.empty() ? "%\n" : "% " + line + "\n";
+        m_text += line.empty() ? "%\n" : "% " + commentText(line) + "\n";
 }
 
 void ScriptText::code(const std::string& line)

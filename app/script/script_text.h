@@ -24,8 +24,14 @@ std::string stepsLiteral(const std::vector<sim::HoverStep>& steps);
 std::string matrixLiteral(const Eigen::MatrixXd& matrix, bool multiline = false);
 /// [r1; r2; ...] with complex entries written re+imi (no spaces, so a row stays one element).
 std::string rootsLiteral(const std::vector<std::complex<double>>& roots);
-/// 'text' with ' doubled.
+/// The one rule for text in a string literal: 'text' with ' doubled; a character that may not
+/// stand between quotes (a line break or another control character, a byte that is not UTF-8)
+/// becomes char(N) in a concatenation, ['a', char(10), 'b'], so no name can end the literal.
 std::string quoted(const std::string& text);
+/// The one rule for text in a comment: line breaks, other control characters and bytes that are
+/// not UTF-8 are written \n, \r, \t, \xHH, so a comment line stays one comment line whatever
+/// a name holds (section() and comment() apply it to every line).
+std::string commentText(const std::string& text);
 
 /// How a check compares (see ardrone_lab_check.m).
 enum class CheckKind { Relative, Absolute, Roots };
@@ -33,9 +39,10 @@ enum class CheckKind { Relative, Absolute, Roots };
 /// The script being written: sections, comments, code and checks.
 class ScriptText {
 public:
-    /// "%% 2.7 title" after a blank line (a MATLAB cell, an Octave comment).
+    /// "%% 2.7 title" after a blank line (a MATLAB cell, an Octave comment); the title through
+    /// commentText.
     void section(const std::string& number, const std::string& title);
-    /// One "% " line per line of `text`.
+    /// One "% " line per line of `text` (split at '\n'), each through commentText.
     void comment(const std::string& text);
     void code(const std::string& line);
     void blank();

@@ -9,6 +9,7 @@
 #include "testutils.h"
 
 #include <QDir>
+#include <QDirIterator>
 #include <QFile>
 #include <QRegularExpression>
 #include <QTemporaryDir>
@@ -50,6 +51,22 @@ QString readText(const QString& path)
 {
     QFile file(path);
     return file.open(QIODevice::ReadOnly) ? QString::fromUtf8(file.readAll()) : QString();
+}
+
+/// Names that would be code if they reached the script unescaped (issue 26): line breaks (LF, CR)
+/// before a command, a quote that would end a literal, a block comment, a continuation, a tab
+/// and text that is not ASCII.
+const std::string kHostile = "x'\n%{\nsystem('touch pwned_lf')\r%}\r'); system('touch pwned_q'); "
+                             "%\t... \xc3\xa9\xe2\x80\xa8";
+
+/// Every file below `dir` whose name starts with "pwned": the code a name smuggled in ran.
+QStringList pwnedFiles(const QString& dir)
+{
+    QStringList found;
+    QDirIterator it(dir, {"pwned*"}, QDir::Files, QDirIterator::Subdirectories);
+    while (it.hasNext())
+        found << it.next();
+    return found;
 }
 
 /// The script's last line says all `checks` quantities agree.
@@ -203,6 +220,57 @@ private slots:
              {"2.11 kit limit, Pade(2): k_p", "2.10 scheme2 overshoot [%]",
               "3.3 fit height_step_1_0_0_5.mat [%]", "3.3 fit height_step_2_4_0_25.mat [%]"})
             QVERIFY2(run.output.contains(label), label);
+    }
+
+    void hostileNamesStayText()
+    {
+        // A folder of the four flights, a parameter file and a workspace, each named kHostile:
+        // the scripts run to their last line in Octave and nothing else runs.
+        ARDRONE_REQUIRE_REAL_FLIGHTS();
+        ARDRONE_REQUIRE_OCTAVE();
+        QTemporaryDir root;
+        QVERIFY(root.isValid());
+        const std::string data = root.path().toStdString() + "/data " + kHostile;
+        QVERIFY(QDir().mkpath(QString::fromStdString(data)));
+        for (const char* file : testutils::kRealFlightFiles)
+            QVERIFY(QFile::link(QString::fromStdString(testutils::realFlightPath(file)),
+                                QString::fromStdString(data + "/" + file)));
+        const std::string params = data + "/params " + kHostile + ".json";
+        QVERIFY(QFile::copy(ARDRONE_DATA_DIR "/ardrone2-indoor-hull.json",
+                            QString::fromStdString(params)));
+        const QString out = root.filePath("out");
+        const Export e =
+            exportScript({"--data", data, "--out", out.toStdString(), "--params", params});
+        QVERIFY2(e.code == 0, e.err.c_str());
+        QVERIFY2(e.out.find("flights: 4 of 4") != std::string::npos, e.out.c_str());
+        const testoctave::Run run = testoctave::runScript(out, "ardrone_lab.m");
+        QVERIFY2(run.finished, "octave did not finish in time");
+        QVERIFY2(run.succeeded, qPrintable(run.output));
+        QVERIFY2(run.output.contains(agreement(e.checks)), qPrintable(run.output));
+        QVERIFY2(!run.output.contains("not found"), qPrintable(run.output)); // the paths held
+        QCOMPARE(pwnedFiles(root.path()), QStringList());
+
+        // A workspace of that name in that folder: its name reaches the "% Settings" comment.
+        const nlohmann::json workspace = {{"format", "ardrone-lab-workspace"},
+                                          {"version", 1},
+                                          {"identification", {{"structure", "tf:1,0"}}},
+                                          {"flights",
+                                           {{{"path", data + "/height_step_1_0_0_5.mat"}},
+                                            {{"path", data + "/height_step_2_4_0_25.mat"}}}}};
+        const std::string path = data + "/" + kHostile + ".ardrone-lab.json";
+        QFile file(QString::fromStdString(path));
+        QVERIFY(file.open(QIODevice::WriteOnly));
+        file.write(QByteArray::fromStdString(workspace.dump()));
+        file.close();
+        const QString fromWorkspace = root.filePath("workspace-out");
+        const Export w = exportScript({"--workspace", path, "--out", fromWorkspace.toStdString()});
+        QVERIFY2(w.code == 0, w.err.c_str());
+        const testoctave::Run second = testoctave::runScript(fromWorkspace, "ardrone_lab.m");
+        QVERIFY2(second.succeeded, qPrintable(second.output));
+        QVERIFY2(second.output.contains(agreement(w.checks)), qPrintable(second.output));
+        QVERIFY2(second.output.contains("3.3 fit height_step_2_4_0_25.mat [%]"),
+                 qPrintable(second.output));
+        QCOMPARE(pwnedFiles(root.path()), QStringList());
     }
 
     void withoutFlightsTheRowsSayWhy()

@@ -80,11 +80,11 @@ inline std::string program()
     return ARDRONE_CLI_EXECUTABLE;
 }
 
-inline Result run(const QStringList& arguments, const Options& options = {})
+/// `arguments` as bytes (a file name that is not UTF-8 stays what it is).
+inline Result runBytes(const std::vector<std::string>& arguments, const Options& options = {})
 {
     std::vector<std::string> args = {program()};
-    for (const QString& argument : arguments)
-        args.push_back(argument.toStdString());
+    args.insert(args.end(), arguments.begin(), arguments.end());
     std::vector<char*> argv;
     for (std::string& argument : args)
         argv.push_back(argument.data());
@@ -191,6 +191,14 @@ inline Result run(const QStringList& arguments, const Options& options = {})
     if (WIFSIGNALED(status))
         result.signal = WTERMSIG(status);
     return result;
+}
+
+inline Result run(const QStringList& arguments, const Options& options = {})
+{
+    std::vector<std::string> bytes;
+    for (const QString& argument : arguments)
+        bytes.push_back(argument.toStdString());
+    return runBytes(bytes, options);
 }
 
 /// Every entry below `folder` (files and folders, hidden ones too) as sorted relative paths,
