@@ -19,6 +19,7 @@ set(ARDRONE_CORE_SOURCES
   ident/levenberg_marquardt.h ident/residual_analysis.cpp ident/residual_analysis.h
   ident/tf_estimation.cpp ident/tf_estimation.h
   flightdata/flight_csv.cpp flightdata/flight_file.cpp flightdata/flight_file.h
+  flightdata/flight_plausibility.cpp
   flightdata/flight_window.cpp flightdata/flight_window.h flightdata/recording_writer.cpp
   flightdata/recording_writer.h
   io/csv_writer.cpp io/csv_writer.h
@@ -47,9 +48,12 @@ set(ARDRONE_CORE_SOURCES
 # MAT file in a process of its own (flightdata/mat_file.h): compiled once, linked into both.
 add_library(ardrone_core_mat OBJECT common/format.cpp common/format.h common/input_file.cpp
             common/input_file.h flightdata/mat_copy.cpp flightdata/mat_copy.h
-            flightdata/mat_file.cpp flightdata/mat_file.h io/output_file.cpp io/output_file.h)
+            flightdata/mat_file.cpp flightdata/mat_file.h flightdata/mat_integrity.cpp
+            io/output_file.cpp io/output_file.h)
 ardrone_layer_include_dirs(ardrone_core_mat core)
-target_link_libraries(ardrone_core_mat PUBLIC Eigen3::Eigen PkgConfig::MATIO)
+# zlib: the integrity check of compressed MAT variables (flightdata/mat_integrity.cpp).
+find_package(ZLIB REQUIRED)
+target_link_libraries(ardrone_core_mat PUBLIC Eigen3::Eigen PkgConfig::MATIO ZLIB::ZLIB)
 set_target_properties(ardrone_core_mat PROPERTIES POSITION_INDEPENDENT_CODE ON)
 ardrone_set_warnings(ardrone_core_mat)
 

@@ -278,7 +278,7 @@ const Command dataCommand = {
      valueOption("time", "VAR[:COL]", "other layouts: the time variable or matrix column"),
      valueOption("height", "VAR[:COL]", "other layouts: the height [m], e.g. log.h or data:9"),
      numberOption("sample-time", "S", "other layouts without time: time = k * S seconds",
-                  numberIn(1e-6, 1e3, "s")),
+                  numberIn(1e-6, io::kMaxFlightSampleInterval, "s")),
      numberOption("step-time", "S", "time of the second reference step [s] (default 15)",
                   numberIn(0.0, 1e6, "s")),
      valueOption("window", "A:B", "check a user identification window [s] against the flight")},

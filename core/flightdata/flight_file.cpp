@@ -560,6 +560,7 @@ FlightRecord readFlightFile(const std::string& path)
     record.layout = "Simulink Structure With Time '" + name + "' (" + name + ".time, " + name +
                     ".signals.values " + dimensionsText(dimsOf(valuesVar)) + ", h = column 9)";
     validateFlightRecord(record, fileLabel(path));
+    checkPlausibleFlight(record, fileLabel(path));
     addSamplingWarnings(record);
     return record;
 }
@@ -686,6 +687,7 @@ FlightRecord readFlightFile(const std::string& path, const SignalSelection& sele
                                      : refText(selection.time)) +
         ", height = " + refText(selection.height);
     validateFlightRecord(record, fileLabel(path));
+    checkPlausibleFlight(record, fileLabel(path));
     addSamplingWarnings(record);
     return record;
 }

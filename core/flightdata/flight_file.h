@@ -23,6 +23,16 @@ constexpr std::size_t kMaxFlightSamples = 2000000;
 /// kMaxFlightSamples x 16 columns.
 constexpr std::uintmax_t kMaxVariableBytes = 256ull * 1024 * 1024;
 
+/// Most signal columns of a CSV flight (the lab layout has 9, a live navdata log 6).
+constexpr std::size_t kMaxCsvSignals = 1000;
+
+/// What a flight can be: beyond these a file is damaged or in another unit, and is refused
+/// (checkPlausibleFlight) rather than read as a flight of 4.4e303 m.
+constexpr double kMaxFlightHeight = 1000.0;      ///< |h| [m]
+constexpr double kMaxFlightTime = 1e6;           ///< |t| [s] (11.6 days)
+constexpr double kMaxFlightSampleInterval = 1.0; ///< median interval [s] (the lab's is 0.065 s)
+constexpr double kMaxLabSignalValue = 1e4;       ///< |phi|..|y_e| of the lab layout [rad, m/s, m]
+
 /// Column names and units of the lab layout (states.signals.values, N x 9).
 const std::vector<std::string>& labSignalNames();
 const std::vector<std::string>& labSignalUnits();
@@ -94,6 +104,14 @@ FlightRecord readFlightFile(const std::string& path, const SignalSelection& sele
 /// throws InputError "<what>: <problem>" naming the first bad row. Used by the loaders.
 void validateFlightRecord(const FlightRecord& record, const std::string& what);
 
+/// The limits above, for a record that passed validateFlightRecord: every height within
+/// kMaxFlightHeight, every time within kMaxFlightTime, the median sample interval at most
+/// kMaxFlightSampleInterval, and every signal in rad, m/s or m (the lab layout's units) within
+/// kMaxLabSignalValue. InputError "<what>: height sample 12 (t = 3.2 s) is 4.4e+303 m, beyond
+/// the 1000 m a flight can reach (a damaged file, or a height in another unit?)". Every reader
+/// applies it.
+void checkPlausibleFlight(const FlightRecord& record, const std::string& what);
+
 /// Median sample interval [s] (0 for fewer than 2 samples).
 double sampleInterval(const FlightRecord& record);
 /// True when every interval is within 1e-6 relative of the median.
@@ -123,9 +141,12 @@ void writeFlightCsv(std::ostream& out, const FlightRecord& record);
 /// Same, to a file (atomic as writeFlightFile).
 void writeFlightCsv(const std::string& path, const FlightRecord& record);
 
-/// Reads a CSV written by writeFlightCsv or RecordingWriter: first column time, the column
-/// named "h" (or "height") is the height. A truncated last line (a crash while writing) is
-/// dropped with a warning.
+/// Reads a CSV written by writeFlightCsv or RecordingWriter: the first column is the time
+/// ("time" or "t"), the one column named "h", "height" or "altitude" (any case) is the height;
+/// two such columns are refused naming both. Units in the header ("h [cm]", "time [ms]", "phi
+/// [deg]") are converted to s, m, rad and m/s with a warning, and a unit of another quantity is
+/// refused naming the column. At most kMaxCsvSignals columns; memory follows the rows read. A
+/// truncated last line (a crash while writing) is dropped with a warning.
 FlightRecord readFlightCsv(const std::string& path);
 
 } // namespace ardrone::io

@@ -264,6 +264,8 @@ MatKind checkMatFile(const std::string& path)
                              " declares " + std::to_string(bytes) + " bytes at byte " +
                              std::to_string(offset) + " but the file ends at byte " +
                              std::to_string(size));
+        if (type == kMiCompressed)
+            checkCompressedVariable(path, in, offset, bytes, bigEndian, index);
         offset = next;
     }
     return MatKind::Mat5;

@@ -4,6 +4,7 @@
 #include "core/common/input_file.h"
 
 #include <cstdint>
+#include <iosfwd>
 #include <memory>
 #include <string>
 #include <vector>
@@ -28,8 +29,16 @@ std::string matKindName(MatKind kind);
 /// within kMaxFlightFileBytes; returns its size. InputError "file '<path>' ...".
 std::uintmax_t checkFlightFile(const std::string& path);
 /// checkFlightFile, then the 128-byte MAT header and, for v5, that every top-level variable fits
-/// in the file (a truncated copy is named as such). Throws InputError naming the file.
+/// in the file (a truncated copy is named as such) and every compressed one passes
+/// checkCompressedVariable. Throws InputError naming the file.
 MatKind checkMatFile(const std::string& path);
+
+/// A compressed variable (miCOMPRESSED, `bytes` after its 8-byte tag at `offset`) holds one zlib
+/// stream: it must inflate whole with its Adler-32 check intact, to one miMATRIX element, with
+/// nothing after it. InputError "file 'x.mat' is damaged: compressed variable 1 (at byte 128)
+/// fails zlib's check (incorrect data check)". Called by checkMatFile; memory stays at 128 kB.
+void checkCompressedVariable(const std::string& path, std::istream& in, std::uintmax_t offset,
+                             std::uint32_t bytes, bool bigEndian, int index);
 
 /// Runs matio with its log captured: installs the log function once, clears the capture.
 /// The last messages matio logged (joined by "; "), empty if none.

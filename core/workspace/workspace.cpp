@@ -32,7 +32,6 @@ constexpr double kMaxDelay = 10.0;           ///< s, loop delay tau
 constexpr double kMaxDuration = 3600.0;      ///< s, step plot length
 constexpr int kMaxPadeOrder = 10;            ///< Pade order (0 = exact)
 constexpr double kTwoPi = 6.283185307179586; ///< rad, yaw range is [-2 pi, 2 pi]
-constexpr double kMaxFlightTime = 1e6;       ///< s, window bounds
 
 const std::vector<std::string> kLoopNames = {"scheme1", "scheme2", "kit"};
 const std::vector<std::string> kSchemeNames = {"scheme1", "scheme2"};

@@ -143,7 +143,7 @@ private slots:
     void zeroSampleTimeNamesTheOption()
     {
         PROBE_EXPECT(runBounded({"data", "--info", "none.mat", "--sample-time", "0"}), 2,
-                     "--sample-time must be a number from 1e-06 to 1000 s");
+                     "--sample-time must be a number from 1e-06 to 1 s");
     }
     void percentBeyondHundredNamesTheOption()
     {
