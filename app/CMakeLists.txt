@@ -3,7 +3,8 @@ set(CMAKE_AUTOMOC ON)
 set(CMAKE_AUTORCC ON)
 # Listed, not globbed: a new file is added here on purpose.
 set(ARDRONE_APP_SOURCES
-  cli/cli_args.cpp cli/cli_args.h cli/command_compare.cpp cli/command_data.cpp
+  cli/cli_args.cpp cli/cli_args.h cli/cli_values.cpp cli/cli_values.h cli/command_compare.cpp
+  cli/command_data.cpp
   cli/command_emulate.cpp cli/command_fly.cpp cli/command_identify.cpp cli/command_model.cpp
   cli/command_report.cpp cli/quiet_output.cpp cli/quiet_output.h
   cli/command_rlocus.cpp cli/command_simulate.cpp cli/command_step.cpp cli/commands.cpp

@@ -1,3 +1,4 @@
+#include "app/cli/cli_values.h"
 #include "app/cli/commands.h"
 
 #include "core/common/error.h"
@@ -37,7 +38,6 @@ int run(const CliArgs& args, std::ostream& out, std::ostream&)
     if (!args.has("data"))
         throw InputError("--data FILE.mat is required");
     const std::string path = args.text("data");
-    const io::FlightRecord flight = io::readFlightFile(path);
 
     const auto inferred = experiment::inferFromFileName(path);
     sim::HoverExperiment experiment;
@@ -49,7 +49,7 @@ int run(const CliArgs& args, std::ostream& out, std::ostream&)
         throw InputError("--kp is required (the file name '" + path +
                          "' is not height_step_<kp>_<step2>.mat)");
     if (args.has("steps"))
-        experiment.steps = experiment::parseSteps(args.text("steps"));
+        experiment.steps = parseStepsOption(args.text("steps"), "--steps");
     else if (inferred)
         experiment.steps = inferred->steps;
     else if (const auto row = experiment::table1Row(experiment.kp))
@@ -62,6 +62,9 @@ int run(const CliArgs& args, std::ostream& out, std::ostream&)
         options.window = io::parseWindowText(args.text("window"), "--window");
     options.settlingThreshold = args.number("settling", experiment::kDefaultSettlingThreshold);
 
+    const io::FlightRecord flight = io::readFlightFile(path);
+    io::checkStepsInFlight(flight, experiment.steps, "--data " + path);
+
     const experiment::FlightComparison comparison =
         experiment::compareWithFlight(flight, experiment, options);
 
@@ -70,7 +73,7 @@ int run(const CliArgs& args, std::ostream& out, std::ostream&)
         json["kp"] = experiment.kp;
         json["steps"] = experiment::stepsToJson(experiment.steps, experiment.controllerPeriod);
         json["parameters_from_file_name"] = !args.has("kp") || !args.has("steps");
-        out << json.dump(2) << "\n";
+        writeJson(out, json);
         return 0;
     }
     const io::FlightWindow& w = comparison.flightWindow;

@@ -1,4 +1,5 @@
 // `ardrone-lab data`: what a flight file holds and what the loader recognizes; CSV/MAT export.
+#include "app/cli/cli_values.h"
 #include "app/cli/commands.h"
 
 #include "core/common/error.h"
@@ -174,7 +175,7 @@ int runInfo(const std::string& path, const CliArgs& args, std::ostream& out)
         report["problem"] = problem;
 
     if (json) {
-        out << report.dump(2) << "\n";
+        writeJson(out, report);
     } else {
         out << "file        " << path << " (" << format
             << (ec ? std::string() : ", " + std::to_string(bytes) + " bytes") << ")\n";
@@ -256,6 +257,13 @@ int run(const CliArgs& args, std::ostream& out, std::ostream&)
         int(args.has("info")) + int(args.has("export-csv")) + int(args.has("export-mat"));
     if (modes != 1)
         throw InputError("give exactly one of --info FILE, --export-csv FILE, --export-mat FILE");
+    const bool info = args.has("info");
+    args.requireContext("json", info, "with --info");
+    args.requireContext("out", !info, "with --export-csv or --export-mat");
+    args.requireContext("v73", args.has("export-mat"), "with --export-mat");
+    args.requireContext("step-time", info || args.has("window"),
+                        "with --info or --window (it places the identification window)");
+    args.refuseTogether("time", "sample-time", "time is the variable's, or k * S");
     if (args.has("info"))
         return runInfo(args.text("info"), args, out);
     if (args.has("export-csv"))

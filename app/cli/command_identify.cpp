@@ -1,3 +1,4 @@
+#include "app/cli/cli_values.h"
 #include "app/cli/commands.h"
 
 #include "core/common/error.h"
@@ -10,6 +11,7 @@
 #include "core/ident/parameter_equality.h"
 #include "core/ident/structure_search.h"
 #include "core/model/parameters.h"
+#include "core/workspace/workspace.h"
 
 #include <algorithm>
 #include <nlohmann/json.hpp>
@@ -24,6 +26,8 @@ using nlohmann::json;
 
 /// [s]: the delay search and the simulation's delay buffer grow with it.
 constexpr double kMaxEstimatedDelay = 5.0;
+/// Most --candidates of a search (the default list has 29): each is a fit of seconds.
+constexpr std::size_t kMaxCandidates = 40;
 
 /// One --data argument: FILE[:kp=K][:steps=T:A,...][:window=A:B|auto].
 struct DataSpec {
@@ -58,21 +62,11 @@ DataSpec parseDataSpec(const std::string& text, const NumericDomain& kpDomain)
         if (key == ":kp=")
             spec.kp = kpDomain.check(value, "--data " + spec.path + ": kp");
         else if (key == ":steps=")
-            spec.steps = experiment::parseSteps(value, "--data " + spec.path + ": steps");
+            spec.steps = parseStepsOption(value, "--data " + spec.path + ": steps");
         else
             spec.window = value;
     }
     return spec;
-}
-
-std::vector<std::string> splitList(const std::string& text, char separator)
-{
-    std::vector<std::string> parts;
-    std::stringstream stream(text);
-    std::string part;
-    while (std::getline(stream, part, separator))
-        parts.push_back(part);
-    return parts;
 }
 
 /// One flight's identification window, and its held-out first step when asked for.
@@ -104,6 +98,7 @@ LoadedFlight loadFlight(const DataSpec& spec, const std::string& windowText, boo
                          ": steps=T:A,... is required (e.g. steps=5:1.0,15:0.25)");
     if (steps.empty())
         throw InputError("--data " + spec.path + ": no reference steps");
+    io::checkStepsInFlight(record, steps, "--data " + spec.path);
     double start = 0.0, end = 0.0;
     if (windowText.empty() || windowText == "auto") {
         const double lastStep = steps.back().time;
@@ -300,9 +295,13 @@ std::vector<LoadedFlight> loadFlights(const CliArgs& args, bool withHeldOutSteps
     const std::vector<std::string> data = args.all("data");
     if (data.empty())
         throw InputError("--data FILE.mat[:kp=K][:steps=T:A,...] is required");
+    if (data.size() > io::kMaxWorkspaceFlights)
+        throw InputError("--data given " + std::to_string(data.size()) +
+                         " times, above the limit of " + std::to_string(io::kMaxWorkspaceFlights) +
+                         " flights (as for a workspace)");
     std::vector<std::string> windows;
     if (args.has("window")) {
-        windows = splitList(args.text("window"), ',');
+        windows = splitOptionList(args.text("window"), ',', "--window", io::kMaxWorkspaceFlights);
         if (windows.size() != 1 && windows.size() != data.size())
             throw InputError(
                 "--window: give one window A:B (or auto) for all flights, or one per --data (" +
@@ -311,6 +310,9 @@ std::vector<LoadedFlight> loadFlights(const CliArgs& args, bool withHeldOutSteps
     std::vector<LoadedFlight> flights;
     for (std::size_t i = 0; i < data.size(); ++i) {
         const DataSpec spec = parseDataSpec(data[i], domains::gain());
+        if (spec.window && args.has("window"))
+            throw InputError("--window and :window= in --data " + spec.path +
+                             " exclude each other: give each flight's window in one place");
         std::string window = windows.empty() ? "auto" : windows[windows.size() == 1 ? 0 : i];
         if (spec.window)
             window = *spec.window;
@@ -322,19 +324,20 @@ std::vector<LoadedFlight> loadFlights(const CliArgs& args, bool withHeldOutSteps
 int runSearch(const CliArgs& args, std::ostream& out)
 {
     ident::StructureSearchRequest request;
+    if (args.has("candidates"))
+        for (const std::string& text :
+             splitOptionList(args.text("candidates"), ';', "--candidates", kMaxCandidates))
+            request.candidates.push_back(ident::parseStructure(text));
     for (LoadedFlight& f : loadFlights(args, true)) {
         request.flights.push_back(std::move(f.window));
         request.heldOutSteps.push_back(std::move(*f.heldOutStep));
     }
-    if (args.has("candidates"))
-        for (const std::string& text : splitList(args.text("candidates"), ';'))
-            request.candidates.push_back(ident::parseStructure(text));
     request.crossValidate = args.has("crossval");
     request.mass = args.number("mass", model::defaultParameters().mass);
     request.maxDelay = args.number("max-delay", ident::kDefaultMaxDelay);
     const ident::StructureSearchResult result = ident::searchStructures(request);
     if (args.has("json"))
-        out << searchJson(result).dump(2) << "\n";
+        writeJson(out, searchJson(result));
     else
         printSearch(result, out);
     return 0;
@@ -399,20 +402,42 @@ int runEquality(const CliArgs& args, ident::IdentificationRequest request, std::
     equality.confidence = args.number("confidence", 0.95);
     const ident::EqualityResult result = ident::testParameterEquality(equality);
     if (args.has("json"))
-        out << equalityJson(result).dump(2) << "\n";
+        writeJson(out, equalityJson(result));
     else
         printEquality(result, out);
     return 0;
 }
 
+/// Options that would not act are refused before any flight is read.
+void checkOptionsAct(const CliArgs& args, const std::optional<ident::StructureSpec>& structure)
+{
+    const bool search = args.has("structure-search");
+    args.refuseTogether("structure", "structure-search", "the search fits --candidates");
+    args.refuseTogether("equality", "structure-search", "the equality test fits one structure");
+    args.refuseTogether("equality", "crossval", "the equality test fits each flight alone");
+    args.requireContext("candidates", search, "with --structure-search");
+    args.requireContext("confidence", args.has("equality"), "with --equality");
+    args.requireContext("crossval", !search || args.all("data").size() >= 2,
+                        "with two or more --data flights (leave-one-flight-out)");
+    const bool greyBox = structure && structure->kind != ident::StructureKind::TransferFunction;
+    args.requireContext("mass", search || greyBox,
+                        "to grey-box structures (scheme1, inner-loop): k_d = (k_d/m) m");
+    args.requireContext("max-delay", search || greyBox || (structure && structure->estimateDelay),
+                        "to structures that estimate a delay (tf:NP,NZ,delay, grey-box)");
+}
+
 int run(const CliArgs& args, std::ostream& out, std::ostream&)
 {
+    const std::optional<ident::StructureSpec> structure =
+        args.has("structure") ? std::optional(ident::parseStructure(args.text("structure")))
+                              : std::nullopt;
+    checkOptionsAct(args, structure);
     if (args.has("structure-search"))
         return runSearch(args, out);
-    if (!args.has("structure"))
+    if (!structure)
         throw InputError(std::string("--structure is required: ") + ident::kStructureGrammar);
     ident::IdentificationRequest request;
-    request.structure = ident::parseStructure(args.text("structure"));
+    request.structure = *structure;
     request.crossValidate = args.has("crossval");
     request.mass = args.number("mass", model::defaultParameters().mass);
     request.maxDelay = args.number("max-delay", ident::kDefaultMaxDelay);
@@ -423,7 +448,7 @@ int run(const CliArgs& args, std::ostream& out, std::ostream&)
     const ident::IdentificationResult result = ident::identify(request);
 
     if (args.has("json")) {
-        out << resultJson(result, request.flights).dump(2) << "\n";
+        writeJson(out, resultJson(result, request.flights));
         return 0;
     }
     out << "structure  " << ident::structureName(result.structure) << "\n";

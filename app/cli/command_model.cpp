@@ -1,5 +1,6 @@
 // `ardrone-lab model`: the quadrotor model of handout 2.1-2.9 (M, N, P, L, L^-1, hover
 // equilibrium, A, B and the transfer functions) as JSON or as a readable summary.
+#include "app/cli/cli_values.h"
 #include "app/cli/commands.h"
 
 #include "core/common/error.h"
@@ -157,7 +158,7 @@ int run(const CliArgs& args, std::ostream& out, std::ostream&)
              {{"G_y_vs_G_phi", tf.yVersusPhi},
               {"G_x_vs_G_theta", tf.xVersusTheta},
               {"interpretation", tf.interpretation}}}};
-        out << result.dump(2) << "\n";
+        writeJson(out, result);
         return 0;
     }
 

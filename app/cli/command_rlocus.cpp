@@ -1,5 +1,6 @@
 // ardrone-lab rlocus: root locus of a height loop (handout 2.11, 3.3), rational or with the exact
 // delay, as JSON or a short text summary.
+#include "app/cli/cli_values.h"
 #include "app/cli/commands.h"
 
 #include "core/common/error.h"
@@ -63,6 +64,13 @@ int run(const CliArgs& args, std::ostream& out, std::ostream&)
     const double delay =
         args.number("delay", kind == height::LoopKind::Kit ? height::kKitDelay : 0.0);
     const int order = padeOrder(args, height::kDefaultPadeOrder);
+    const bool kit = kind == height::LoopKind::Kit;
+    args.requireContext("kp", inKd, "with --gain kd (the fixed k_p while k_d varies)");
+    args.requireContext("kd", !inKd && !kit,
+                        "to scheme1 and scheme2 while k_p varies (the fixed k_d)");
+    args.requireContext("m", !kit, "to scheme1 and scheme2 (the kit's inner loop is ssH)");
+    args.requireContext("pade", delay > 0.0, "with a loop delay (--delay > 0, or the kit)");
+    args.requireContext("compare", delay > 0.0 && order == 0, "with --pade exact");
     const int points = args.integer("points", kDefaultPoints);
     const rlocus::LocusSign sign =
         args.has("negative") ? rlocus::LocusSign::Negative : rlocus::LocusSign::Positive;
@@ -145,7 +153,7 @@ int run(const CliArgs& args, std::ostream& out, std::ostream&)
     }
 
     if (args.has("json")) {
-        out << j.dump(2) << "\n";
+        writeJson(out, j);
         return 0;
     }
     out << j["description"].get<std::string>() << "\n"

@@ -1,3 +1,4 @@
+#include "app/cli/cli_values.h"
 #include "app/cli/commands.h"
 
 #include "core/common/error.h"
@@ -84,6 +85,8 @@ void writeCsv(std::ostream& out, const sim::HoverResult& result)
 
 int run(const CliArgs& args, std::ostream& out, std::ostream&)
 {
+    args.requireContext("json", args.text("csv") != "-",
+                        "without --csv - (stdout carries the CSV)");
     sim::HoverExperiment experiment;
     if (args.has("table1")) {
         const int row = args.integer("table1", 1); // 1..4 by the option's domain
@@ -94,7 +97,7 @@ int run(const CliArgs& args, std::ostream& out, std::ostream&)
     }
     experiment.kp = args.number("kp", experiment.kp);
     if (args.has("steps")) {
-        experiment.steps = experiment::parseSteps(args.text("steps"));
+        experiment.steps = parseStepsOption(args.text("steps"), "--steps");
     } else if (!args.has("table1")) {
         const auto row = experiment::table1Row(experiment.kp);
         if (!row)
@@ -160,7 +163,7 @@ int run(const CliArgs& args, std::ostream& out, std::ostream&)
             list.push_back(experiment::metricsToJson(m));
         json["metrics"] = list;
         json["warnings"] = warnings;
-        out << json.dump(2) << "\n";
+        writeJson(out, json);
         return 0;
     }
 

@@ -1,5 +1,6 @@
 // ardrone-lab step: closed-loop step response of a height loop (handout 2.11, 3.1-3.3): the
 // closed loop (num, den, poles, zeros) and the step characteristics.
+#include "app/cli/cli_values.h"
 #include "app/cli/commands.h"
 
 #include "core/common/error.h"
@@ -58,6 +59,12 @@ int run(const CliArgs& args, std::ostream& out, std::ostream&)
     config.delay =
         args.number("delay", config.loop == height::LoopKind::Kit ? height::kKitDelay : 0.0);
     config.padeOrder = args.integer("pade", height::kDefaultPadeOrder);
+    const bool kit = config.loop == height::LoopKind::Kit;
+    args.requireContext("kd", !kit, "to scheme1 and scheme2 (the kit's inner loop is ssH)");
+    args.requireContext("m", !kit, "to scheme1 and scheme2 (the kit's inner loop is ssH)");
+    args.refuseTogether("pade", "exact-delay", "the exact delay is simulated, not approximated");
+    args.requireContext("pade", config.delay > 0.0, "with a loop delay (--delay > 0, or the kit)");
+    args.requireContext("samples", args.has("json"), "with --json (the text summary has none)");
     const double duration = args.number("duration", 0.0);
     const double dt = args.number("dt", kDefaultDt);
     if (duration > 0.0 && duration / dt > kMaxSamples)
@@ -134,7 +141,7 @@ int run(const CliArgs& args, std::ostream& out, std::ostream&)
     }
 
     if (args.has("json")) {
-        out << j.dump(2) << "\n";
+        writeJson(out, j);
         return 0;
     }
     if (exact)

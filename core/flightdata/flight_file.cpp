@@ -1,5 +1,6 @@
 #include "core/flightdata/flight_file.h"
 
+#include "core/common/decimal.h"
 #include "core/common/error.h"
 #include "core/common/format.h"
 #include "core/flightdata/mat_file.h"
@@ -401,12 +402,10 @@ SignalRef parseSignalRef(const std::string& text)
         return ref;
     }
     ref.path = text.substr(0, colon);
-    const std::string column = text.substr(colon + 1);
-    char* end = nullptr;
-    const long value = std::strtol(column.c_str(), &end, 10);
-    if (column.empty() || *end != '\0' || value < 1 || value > 1000000)
+    const std::optional<long long> value = parseWholeDecimal(text.substr(colon + 1));
+    if (!value || *value < 1 || *value > 1000000)
         throw InputError("signal '" + text + "': the column after ':' must be a whole number >= 1");
-    ref.column = static_cast<int>(value);
+    ref.column = static_cast<int>(*value);
     if (ref.path.empty())
         throw InputError("signal '" + text + "': no variable name before ':'");
     return ref;

@@ -1,11 +1,11 @@
 #include "core/flightdata/flight_window.h"
 
+#include "core/common/decimal.h"
 #include "core/common/error.h"
 #include "core/common/format.h"
 
-#include <cerrno>
 #include <cmath>
-#include <cstdlib>
+#include <optional>
 
 namespace ardrone::io {
 
@@ -18,13 +18,11 @@ std::string seconds(double t)
 
 double parseTime(const std::string& text, const std::string& what)
 {
-    errno = 0;
-    char* end = nullptr;
-    const double value = std::strtod(text.c_str(), &end);
-    if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE ||
-        !std::isfinite(value))
-        throw InputError(what + ": '" + text + "' is not a time in seconds");
-    return value;
+    const std::optional<double> value = parseDecimal(text);
+    if (!value)
+        throw InputError(what + ": '" + text +
+                         "' is not a time in seconds (a plain decimal number)");
+    return *value;
 }
 
 } // namespace
@@ -138,6 +136,19 @@ FlightWindow overrideIdentificationWindow(const FlightRecord& record, FlightWind
     window.notes.push_back("identification window set by the user: " + seconds(start) + " to " +
                            seconds(end));
     return window;
+}
+
+void checkStepTimeInFlight(const FlightRecord& record, double stepTime, const std::string& what)
+{
+    if (record.time.empty())
+        throw InputError(what + ": the flight has no samples");
+    const double t0 = record.time.front(), t1 = record.time.back();
+    if (!(stepTime <= t1))
+        throw InputError(what + ": the reference step at " + seconds(stepTime) +
+                         " is after the end of the flight (" + seconds(t1) + ")");
+    if (stepTime < t0)
+        throw InputError(what + ": the reference step at " + seconds(stepTime) +
+                         " is before the flight's first sample (" + seconds(t0) + ")");
 }
 
 std::pair<double, double> parseWindowText(const std::string& text, const std::string& what)

@@ -43,6 +43,19 @@ FlightWindow detectFlightWindow(const FlightRecord& record, double secondStepTim
 FlightWindow overrideIdentificationWindow(const FlightRecord& record, FlightWindow window,
                                           double start, double end);
 
+/// The rule every use of a flight with its reference steps follows (`compare`, `identify`, the
+/// script): each step time lies inside the record, t_0 <= T <= t_end, since a step outside it
+/// never reached the flown reference. InputError "<what>: the reference step at 40 s is after
+/// the end of the flight (30.81 s)".
+void checkStepTimeInFlight(const FlightRecord& record, double stepTime, const std::string& what);
+/// checkStepTimeInFlight for every step (anything with a `time` [s], e.g. sim::HoverStep).
+template <typename Steps>
+void checkStepsInFlight(const FlightRecord& record, const Steps& steps, const std::string& what)
+{
+    for (const auto& step : steps)
+        checkStepTimeInFlight(record, step.time, what);
+}
+
 /// "14.8:26.6" -> {14.8, 26.6}; throws InputError naming `what`.
 std::pair<double, double> parseWindowText(const std::string& text, const std::string& what);
 

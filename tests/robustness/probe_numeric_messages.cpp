@@ -62,7 +62,7 @@ private slots:
     void notANumberAmplitudeIsRefused()
     {
         PROBE_EXPECT(runBounded({"simulate", "--kp", "1", "--steps", "5:nan"}), 2,
-                     "amplitude 'nan' is not a number");
+                     "'5:nan' in --steps: 'nan' is not a plain decimal number");
     }
     void farFlightStepIsRefused()
     {
