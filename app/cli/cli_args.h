@@ -2,6 +2,8 @@
 /// \file Command-line options of one subcommand: `--name value`, `--name=value`, `--flag`.
 /// A numeric option declares its domain (NumericDomain); CliArgs checks every given value
 /// against it before any work starts, and usageText() shows it.
+#include "core/model/parameters.h"
+
 #include <cstdint>
 #include <limits>
 #include <map>
@@ -49,9 +51,9 @@ NumericDomain wholeIn(long long min, long long max);
 namespace domains {
 constexpr double kMaxGain = 1e4; ///< k_p, k_d, K: [1e-6, 1e4]
 constexpr double kMinGain = 1e-6;
-constexpr double kMinMass = 1e-3;  ///< [kg]
-constexpr double kMaxMass = 1e3;   ///< [kg]
-constexpr double kMaxDelay = 10.0; ///< loop delay [s]
+constexpr double kMinMass = model::kMinMass; ///< [kg], the model's range
+constexpr double kMaxMass = model::kMaxMass; ///< [kg]
+constexpr double kMaxDelay = 10.0;           ///< loop delay [s]
 constexpr int kMaxPadeOrder = 10;
 NumericDomain gain(std::string unit = {});
 NumericDomain mass();

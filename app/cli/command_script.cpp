@@ -26,8 +26,10 @@ script::ScriptRequest scriptRequest(const CliArgs& args)
     const std::string path = args.text("workspace");
     if (!args.has("out"))
         throw InputError("--out DIR is required (the folder the script is written to)");
+    const io::Workspace workspace = io::loadWorkspace(path);
+    io::requireWorkspaceFlights(workspace, path); // none is dropped without a word
     script::ScriptRequest request = script::scriptRequestFromWorkspace(
-        io::loadWorkspace(path), "workspace " + std::filesystem::path(path).filename().string());
+        workspace, "workspace " + std::filesystem::path(path).filename().string());
     applyReportSettings(args, request.report);
     request.crossValidate = request.crossValidate || args.has("crossval");
     return request;

@@ -442,8 +442,11 @@ KitRow simulateRow(const experiment::Table1Row& row, const QString& dataDir, con
     std::string problem = dataDir.isEmpty() ? "no flight-data folder given" : "";
     if (!path.isEmpty() && QFileInfo::exists(path)) {
         try {
-            kit.comparison = experiment::compareWithFlight(flights.read(path.toStdString()),
-                                                           experiment::table1Experiment(row));
+            const io::FlightRecord& record = flights.read(path.toStdString());
+            io::checkStepsInFlight(record, experiment::table1Steps(row),
+                                   row.flightFile + " (its Table 1 steps)");
+            kit.comparison =
+                experiment::compareWithFlight(record, experiment::table1Experiment(row));
             kit.flightPath = QDir(outDir).relativeFilePath(path).toStdString();
             kit.simulation = kit.comparison->simulation;
             result.flightsFound.push_back(row.flightFile);
@@ -557,6 +560,7 @@ IdentificationFlight identificationFlight(const ScriptFlight& flight, const QStr
         throw InputError("its gain and steps are unknown (the file name is not "
                          "height_step_<kp>_<step2>.mat)");
     const io::FlightRecord& record = flights.read(flight.path);
+    io::checkStepsInFlight(record, experiment->steps, "its steps (from the file name)");
     double start = 0.0, end = 0.0;
     if (flight.window) {
         std::tie(start, end) = *flight.window;
@@ -604,6 +608,10 @@ IdentificationExport identificationInput(const ScriptContext& context, const Scr
             result.identified.push_back(added.data.name + " (window " + num(added.windowStart) +
                                         "-" + num(added.windowEnd) + " s)");
         } catch (const InputError& error) {
+            // A flight the settings name (a workspace's) is never dropped: the script is refused.
+            if (request.identificationFlights)
+                throw InputError(request.source + ": flight '" + flight.path +
+                                 "': " + error.what());
             result.missingData.push_back("3.3: " + flight.path + ": " + error.what());
         }
     }
@@ -641,6 +649,7 @@ std::string labScriptText(const ScriptRequest& scriptRequest, ScriptResult& resu
     const model::QuadrotorParameters parameters = parametersOf(request);
     if (result.outDir.empty())
         result.outDir = QDir(QString::fromStdString(request.outDir)).absolutePath().toStdString();
+    result.missingData = scriptRequest.leftOut;
     ScriptText text;
     FlightRecords flights;
     ScriptContext context{
@@ -671,11 +680,12 @@ ScriptResult writeLabScript(const ScriptRequest& scriptRequest)
     const report::ReportRequest& request = scriptRequest.report;
     checkOptions(request);
     const QString outDir = QString::fromStdString(request.outDir);
-    if (!QDir().mkpath(outDir))
-        throw InputError("--out " + request.outDir + ": cannot create the folder");
     ScriptResult result;
     result.outDir = QDir(outDir).absolutePath().toStdString();
+    // The whole text first: input that is refused leaves nothing on disk, not even the folder.
     const std::string text = labScriptText(scriptRequest, result);
+    if (!QDir().mkpath(outDir))
+        throw InputError("--out " + request.outDir + ": cannot create the folder");
     const QDir dir(outDir);
     result.scriptPath = dir.absoluteFilePath("ardrone_lab.m").toStdString();
     writeText(QString::fromStdString(result.scriptPath), text);

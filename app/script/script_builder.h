@@ -36,15 +36,20 @@ struct ScriptRequest {
     std::optional<std::vector<ScriptFlight>> identificationFlights;
     bool crossValidate = false; ///< 3.3 also leave-one-flight-out (grey-box structures)
     std::string source;         ///< where the settings came from, for the script's header
+    /// Said on the command's output (ScriptResult::missingData): flights of the settings that
+    /// the script cannot use, with the reason (a workspace's flight of unknown gain).
+    std::vector<std::string> leftOut;
     /// Polled by the identification; false cancels (labScriptText throws Cancelled).
     ProgressCallback progress;
 };
 
 /// The request of a workspace (paths absolute, as io::loadWorkspace returns them): the Model
 /// panel's parameters, the report options of the session (report::reportOptionsFromWorkspace),
-/// the ticked flights of known gain with their windows (picked, else detected), the
-/// Identification panel's cross-validation and, for 3.1,
-/// the folder of its first flight of known gain. outDir is left empty.
+/// the ticked flights of known gain with their windows (picked, else detected; one of unknown
+/// gain is a line of leftOut), the Identification panel's cross-validation and, for 3.1, the
+/// folder of its first flight of known gain. outDir is left empty. A gain or structure the
+/// script cannot use is an InputError naming `source` and the field ("workspace lab.json: field
+/// 'heightControl.kp' (k_p) must be a finite number > 0 (got 0)").
 ScriptRequest scriptRequestFromWorkspace(const io::Workspace& workspace, const std::string& source);
 
 struct ScriptResult {
@@ -60,7 +65,8 @@ struct ScriptResult {
 
 /// The text of ardrone_lab.m for `request` (flight paths written relative to the output folder);
 /// `checks` receives the number of checked quantities. InputError as report::buildReport for bad
-/// options, parameters or a missing data folder; Cancelled when request.progress returns false.
+/// options, parameters or a missing data folder, and naming the flight when one of
+/// request.identificationFlights cannot be read; Cancelled when request.progress returns false.
 std::string labScriptText(const ScriptRequest& request, ScriptResult& result);
 
 /// Writes ardrone_lab.m and its function files into request.report.outDir (created if missing);

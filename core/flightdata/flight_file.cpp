@@ -246,7 +246,14 @@ void openAndList(const std::string& path, OpenedFile& file)
     const detail::MatKind kind = detail::checkMatFile(path);
     file.converted.path = detail::copyToMat5InHelper(path, kind);
     file.lock.emplace();
-    file.mat = detail::openMatForReading(file.converted.path);
+    try {
+        file.mat = detail::openMatForReading(file.converted.path);
+    } catch (const InputError&) { // the copy is the helper's work: name the flight and it
+        throw InputError(fileLabel(path) + " cannot be read: the MAT reader helper '" +
+                         detail::matCopyHelperPath() +
+                         "' finished without a readable copy of it (is it ardrone-mat-copy? see "
+                         "ARDRONE_MAT_COPY)");
+    }
     Mat_Rewind(file.mat.get());
     while (file.infos.size() <= detail::kMaxVariables) {
         matvar_t* var = Mat_VarReadNextInfo(file.mat.get());

@@ -529,10 +529,17 @@ std::string copyToMat5InHelper(const std::string& path, MatKind kind)
                          " reader (signal " + std::to_string(WTERMSIG(status)) +
                          "): it is damaged");
     const std::string message = helperMessage(output);
+    if (message.empty()) // not ardrone-mat-copy's own words: the helper, not the file, failed
+        throw InputError(fileLabel(path) + " cannot be read: the MAT reader helper '" + helper +
+                         "' failed" +
+                         (status >= 0 && WIFEXITED(status)
+                              ? " (exit " + std::to_string(WEXITSTATUS(status)) + ")"
+                              : std::string()) +
+                         " without saying why (is it ardrone-mat-copy? see ARDRONE_MAT_COPY)");
     if (status >= 0 && WIFEXITED(status) && WEXITSTATUS(status) == kMatCopyAboveLimit)
         throw InputError(fileLabel(path) + " is an intact " + matKindName(kind) + " file, but " +
                          message);
-    throw InputError(what + ": " + (message.empty() ? std::string("it cannot be read") : message));
+    throw InputError(what + ": " + message);
 }
 
 std::string writeMat73InHelper(const std::string& mat5, const std::string& to)

@@ -151,16 +151,21 @@ RotorConfiguration parseConfiguration(const std::string& text, const std::string
 
 void QuadrotorParameters::validate(const std::string& sourceName) const
 {
-    const auto positive = [&](double value, const std::string& key) {
+    const auto inRange = [&](double value, const std::string& key, double low, double high,
+                             const char* unit) {
         if (!std::isfinite(value))
             throw InputError(prefix(sourceName, key) + " must be a finite number (got " +
                              formatNumber(value) + ")");
         if (!(value > 0.0))
             throw InputError(prefix(sourceName, key) + " must be > 0 (got " + formatNumber(value) +
                              ")");
+        if (value < low || value > high)
+            throw InputError(prefix(sourceName, key) + " must be from " + formatNumber(low) +
+                             " to " + formatNumber(high) + " " + unit + " (got " +
+                             formatNumber(value) + ")");
     };
-    positive(mass, "mass");
-    positive(gravity, "gravity");
+    inRange(mass, "mass", kMinMass, kMaxMass, "kg");
+    inRange(gravity, "gravity", kMinGravity, kMaxGravity, "m/s^2");
     if (!inertia.allFinite())
         throw InputError(prefix(sourceName, "inertia") + " must contain finite numbers only");
     const double scale = inertia.cwiseAbs().maxCoeff();
@@ -174,13 +179,25 @@ void QuadrotorParameters::validate(const std::string& sourceName) const
         throw InputError(prefix(sourceName, "inertia") +
                          " must be positive definite (smallest eigenvalue " +
                          formatNumber(smallest) + " kg m^2)");
-    positive(armLength, "arm_length");
+    const double largest = eigen.eigenvalues().maxCoeff();
+    if (smallest < kMinInertia || largest > kMaxInertia)
+        throw InputError(prefix(sourceName, "inertia") + " must have eigenvalues from " +
+                         formatNumber(kMinInertia) + " to " + formatNumber(kMaxInertia) +
+                         " kg m^2 (got " + formatNumber(smallest) + " to " + formatNumber(largest) +
+                         ")");
+    inRange(armLength, "arm_length", kMinArmLength, kMaxArmLength, "m");
     if (!std::isfinite(torqueCoefficient))
         throw InputError(prefix(sourceName, "torque_coefficient") +
                          " must be a finite number (got " + formatNumber(torqueCoefficient) + ")");
     if (torqueCoefficient == 0.0)
         throw InputError(prefix(sourceName, "torque_coefficient") +
                          " must be != 0 (yaw would be uncontrollable)");
+    const double size = std::abs(torqueCoefficient);
+    if (size < kMinTorqueCoefficient || size > kMaxTorqueCoefficient)
+        throw InputError(prefix(sourceName, "torque_coefficient") + " must have a size from " +
+                         formatNumber(kMinTorqueCoefficient) + " to " +
+                         formatNumber(kMaxTorqueCoefficient) + " m (got " +
+                         formatNumber(torqueCoefficient) + ")");
 }
 
 bool QuadrotorParameters::inertiaIsDiagonal() const

@@ -27,6 +27,14 @@ std::string configurationName(RotorConfiguration configuration);
 /// Parses "plus"/"x" (also "+", "X"); throws InputError naming `what` otherwise.
 RotorConfiguration parseConfiguration(const std::string& text, const std::string& what);
 
+/// The ranges validate() accepts: wide around a small quadrotor, narrow enough that m g, J^-1
+/// and L^-1 stay far from overflow and underflow (a mass of 5e-324 kg is a typo, not a drone).
+constexpr double kMinMass = 1e-3, kMaxMass = 1e3;           ///< [kg]
+constexpr double kMinGravity = 1e-2, kMaxGravity = 1e2;     ///< [m/s^2]
+constexpr double kMinInertia = 1e-9, kMaxInertia = 1e3;     ///< eigenvalues of J [kg m^2]
+constexpr double kMinArmLength = 1e-3, kMaxArmLength = 1e2; ///< [m]
+constexpr double kMinTorqueCoefficient = 1e-6, kMaxTorqueCoefficient = 10.0; ///< |c| [m]
+
 struct QuadrotorParameters {
     double mass = 0.0;                                 ///< m [kg]
     double gravity = 0.0;                              ///< g [m/s^2], along +z of the NED frame
@@ -35,8 +43,8 @@ struct QuadrotorParameters {
     double torqueCoefficient = 0.0;                    ///< c [m], rotor reaction torque n_i = c f_i
     RotorConfiguration configuration = RotorConfiguration::X;
 
-    /// Throws InputError "<sourceName>: field '<key>' must be ... (got ...)" unless m > 0, g > 0,
-    /// J symmetric positive definite, l > 0, c != 0 and every number finite.
+    /// Throws InputError "<sourceName>: field '<key>' must be ... (got ...)" unless every number
+    /// is finite and m, g, l, |c| and the eigenvalues of J (symmetric) lie in the ranges above.
     void validate(const std::string& sourceName = "parameters") const;
     /// True when the products of inertia are zero (the transfer functions of 2.8 assume it).
     bool inertiaIsDiagonal() const;

@@ -365,21 +365,39 @@ Workspace loadWorkspace(const std::string& path)
     return w;
 }
 
-void checkWorkspaceFlights(const Workspace& workspace, const std::string& path)
+namespace {
+
+/// What opening the flights would read; `requireAll`: a missing flight is refused too.
+void checkFlights(const Workspace& workspace, const std::string& path, bool requireAll)
 {
     std::uintmax_t total = 0;
-    for (const FlightWorkspace& flight : workspace.flights) {
+    for (std::size_t i = 0; i < workspace.flights.size(); ++i) {
+        const std::string& flight = workspace.flights[i].path;
         // Missing flights are reported when applied; what is there must be a readable file.
         std::error_code ec;
-        if (!fs::exists(flight.path, ec))
+        if (!requireAll && !fs::exists(flight, ec))
             continue;
-        total += checkInputFile(flight.path, fileLabel(path) + ": flight '" + flight.path + "'",
+        total += checkInputFile(flight,
+                                fileLabel(path) + ": flight '" + flight + "'" +
+                                    (requireAll ? " (flights[" + std::to_string(i) + "])" : ""),
                                 {kMaxFlightFileBytes, "flight files"});
     }
     if (total > kMaxWorkspaceFlightBytes)
         throw InputError(fileLabel(path) + ": its flights total " + byteSizeText(total) +
                          ", above the " + byteSizeText(kMaxWorkspaceFlightBytes) +
                          " limit for one workspace (not opened; open the flights one by one)");
+}
+
+} // namespace
+
+void checkWorkspaceFlights(const Workspace& workspace, const std::string& path)
+{
+    checkFlights(workspace, path, false);
+}
+
+void requireWorkspaceFlights(const Workspace& workspace, const std::string& path)
+{
+    checkFlights(workspace, path, true);
 }
 
 void saveWorkspace(const std::string& path, const Workspace& workspace)

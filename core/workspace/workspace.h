@@ -138,6 +138,10 @@ Workspace loadWorkspace(const std::string& path);
 /// InputError names the workspace and the flight ("lab.json: flight '/dev/zero' is a character
 /// device, not a regular file (not read)").
 void checkWorkspaceFlights(const Workspace& workspace, const std::string& path);
+/// checkWorkspaceFlights, and every listed flight exists: for a command that reads them all
+/// (`script --workspace`), where a flight left out would be dropped without a word.
+/// InputError "lab.json: flight '/x/height_step_1_0_0_5.mat' (flights[1]) does not exist".
+void requireWorkspaceFlights(const Workspace& workspace, const std::string& path);
 /// Writes atomically (temporary file in the same folder, renamed over `path`): a crash never
 /// leaves a half-written workspace. Flight paths inside the file's folder are stored relative.
 /// Identification results that would take the file over kMaxWorkspaceBytes (dozens of long

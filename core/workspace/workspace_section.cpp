@@ -127,6 +127,11 @@ std::string WorkspaceSection::checkedText(const std::string& key, const json& va
     if (!value.is_string() || value.get_ref<const std::string&>().size() > kMaxWorkspaceTextLength)
         refuse(key, what,
                value.is_string() ? json(value.get_ref<const std::string&>().size()) : value);
+    // A path "a\u0000b" would be opened as "a": refused, never cut.
+    if (const auto nul = value.get_ref<const std::string&>().find('\0'); nul != std::string::npos)
+        throw InputError(label(key) +
+                         " must be a string without NUL characters (one at character " +
+                         std::to_string(nul + 1) + ")");
     return value.get<std::string>();
 }
 

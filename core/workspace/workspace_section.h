@@ -40,7 +40,7 @@ public:
     void integer(const std::string& key, int& out, int low, int high) const;
     void boolean(const std::string& key, bool& out) const;
     void text(const std::string& key, std::string& out) const;
-    /// A string of at most kMaxWorkspaceTextLength characters.
+    /// A string of at most kMaxWorkspaceTextLength characters and without NUL.
     std::string checkedText(const std::string& key, const nlohmann::json& value) const;
     /// An array of at most `maxItems` entries (refused naming the limit).
     void checkArray(const std::string& key, const nlohmann::json& value, std::size_t maxItems,
