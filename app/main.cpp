@@ -151,8 +151,6 @@ int main(int argc, char** argv)
     startupMessages.previous = qInstallMessageHandler(keepStartupMessage);
     QApplication application(argc, argv);
     qInstallMessageHandler(startupMessages.previous);
-    for (const auto& [type, message] : startupMessages.kept)
-        QMessageLogger().warning("%s", qPrintable(message));
     if (const std::vector<std::string> left =
             leftOverArguments(argc, argv, workspaceFile != nullptr);
         !left.empty()) {
@@ -160,6 +158,8 @@ int main(int argc, char** argv)
                   << "' (see ardrone-lab --help)\n";
         return kExitBadInput;
     }
+    for (const auto& [type, message] : startupMessages.kept)
+        QMessageLogger().warning("%s", qPrintable(message));
     QApplication::setApplicationName(QStringLiteral("ardrone-lab"));
     QApplication::setOrganizationName(QStringLiteral("ardrone-lab"));
     QApplication::setApplicationDisplayName(QStringLiteral("AR.Drone Lab Workbench"));
