@@ -763,6 +763,71 @@ private Q_SLOTS:
         EXPECT_INPUT_ERROR(readFlightCsv(path("nan.csv")), "nan.csv", "height sample 2");
     }
 
+    void csvUnitsAreConvertedToTheWorkbenchs()
+    {
+        // Issue 26: "h [cm]" was read as metres. Exact factors: cm and ms are powers of ten.
+        {
+            std::ofstream out(path("units.csv"));
+            out << "time [ms],phi [deg],h [cm]\n0,180,0\n65,90,150\n130,0,25\n";
+        }
+        const FlightRecord record = readFlightCsv(path("units.csv"));
+        ARDRONE_COMPARE_NEAR(record.time[1], 0.065, 1e-15);
+        ARDRONE_COMPARE_NEAR(record.height[1], 1.5, 1e-15);
+        ARDRONE_COMPARE_NEAR(record.height[2], 0.25, 1e-15);
+        ARDRONE_COMPARE_NEAR(record.channels(0, 0), M_PI, 1e-15);
+        QCOMPARE(record.signalUnits, (std::vector<std::string>{"rad", "m"}));
+        QCOMPARE(record.warnings.size(), std::size_t(3)); // each conversion said
+        QVERIFY(record.warnings[2].find("'h [cm]' converted from cm to m") != std::string::npos);
+    }
+    void csvHeadersThatSayAnotherThingAreRefused()
+    {
+        const auto refused = [this](const char* name, const char* header, const char* problem) {
+            {
+                std::ofstream out(path(name));
+                out << header << "\n0,1,1\n1,2,2\n";
+            }
+            EXPECT_INPUT_ERROR(readFlightCsv(path(name)), name, problem);
+        };
+        refused("speed.csv", "time [s],h [m/s],x",
+                "'h [m/s]' has the unit 'm/s', which is not a "
+                "length");
+        refused("two.csv", "time [s],h [m],Height [cm]",
+                "columns 2 'h [m]' and 3 'Height [cm]' both name the height");
+        refused("first.csv", "h [m],time [s],x", "the first column must be the time");
+        refused("angle.csv", "time [s],theta [m/s],h", "which is not an angle");
+    }
+    void flippedBitInACompressedVariableIsRefused()
+    {
+        // Issue 26: matio stops before the zlib stream's Adler-32 and reads a flipped bit as
+        // data; the check inflates the whole stream first.
+        writeFlightFile(path("zlib.mat"), syntheticFlight()); // compressed by default
+        QCOMPARE(readFlightFile(path("zlib.mat")).time.size(), syntheticFlight().time.size());
+        std::string bytes;
+        {
+            std::ifstream in(path("zlib.mat"), std::ios::binary);
+            bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+        }
+        bytes[bytes.size() / 2] ^= 0x04;
+        std::ofstream(path("zlib_flipped.mat"), std::ios::binary) << bytes;
+        EXPECT_INPUT_ERROR(readFlightFile(path("zlib_flipped.mat")), "zlib_flipped.mat",
+                           "is damaged: compressed variable 1 (at byte 128) fails zlib's check");
+    }
+    void implausibleValuesAreRefusedNamingTheSample()
+    {
+        FlightRecord record = syntheticFlight();
+        record.height[40] = 4.4e303;
+        record.channels(40, kLabHeightColumn) = 4.4e303;
+        writeFlightFile(path("huge.mat"), record); // writing checks finiteness only
+        EXPECT_INPUT_ERROR(readFlightFile(path("huge.mat")), "huge.mat",
+                           "height sample 41 (t = 2.6 s) is 4.4e+303 m, beyond the 1000 m");
+        record = syntheticFlight();
+        for (double& t : record.time)
+            t *= 1000.0; // milliseconds
+        writeFlightFile(path("ms.mat"), record);
+        EXPECT_INPUT_ERROR(readFlightFile(path("ms.mat")), "ms.mat",
+                           "the median sample interval is 65 s, above the 1 s");
+    }
+
     // --- flight windows ---------------------------------------------------------------------
     void windowOfSyntheticFlight()
     {

@@ -131,17 +131,21 @@ void TestCsvWriter::numbersAreShortest()
 
 void TestCsvWriter::doublesRoundTripThroughTheFlightReaderExactly()
 {
+    // The awkward doubles in two signals of no unit (a height of 1e300 m is refused as
+    // implausible, core/flightdata/flight_file.h), forwards and backwards.
     const std::vector<double> values = awkwardDoubles();
     FlightRecord record;
-    record.signalNames = {"x", "h"};
-    record.signalUnits = {"", "m"};
-    record.heightColumn = 1;
-    record.channels.resize(static_cast<Eigen::Index>(values.size()), 2);
+    record.signalNames = {"x", "y", "h"};
+    record.signalUnits = {"", "", "m"};
+    record.heightColumn = 2;
+    record.channels.resize(static_cast<Eigen::Index>(values.size()), 3);
     for (std::size_t i = 0; i < values.size(); ++i) {
+        const auto row = static_cast<Eigen::Index>(i);
         record.time.push_back(0.1 * static_cast<double>(i));
-        record.height.push_back(values[values.size() - 1 - i]);
-        record.channels(static_cast<Eigen::Index>(i), 0) = values[i];
-        record.channels(static_cast<Eigen::Index>(i), 1) = record.height.back();
+        record.height.push_back(0.1 + 0.01 * static_cast<double>(i));
+        record.channels(row, 0) = values[i];
+        record.channels(row, 1) = values[values.size() - 1 - i];
+        record.channels(row, 2) = record.height.back();
     }
     QTemporaryDir dir;
     const std::string path = dir.filePath(QStringLiteral("awkward.csv")).toStdString();
@@ -151,7 +155,9 @@ void TestCsvWriter::doublesRoundTripThroughTheFlightReaderExactly()
     for (std::size_t i = 0; i < values.size(); ++i) {
         const auto row = static_cast<Eigen::Index>(i);
         QVERIFY2(bitsOf(back.time[i]) == bitsOf(record.time[i]), csvNumber(record.time[i]).c_str());
-        QVERIFY2(bitsOf(back.channels(row, 0)) == bitsOf(values[i]), csvNumber(values[i]).c_str());
+        for (Eigen::Index column = 0; column < 2; ++column)
+            QVERIFY2(bitsOf(back.channels(row, column)) == bitsOf(record.channels(row, column)),
+                     csvNumber(record.channels(row, column)).c_str());
         QVERIFY2(bitsOf(back.height[i]) == bitsOf(record.height[i]),
                  csvNumber(record.height[i]).c_str());
     }
