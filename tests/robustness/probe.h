@@ -201,6 +201,14 @@ inline Result run(const QStringList& arguments, const Options& options = {})
     return runBytes(bytes, options);
 }
 
+/// run() killed after `seconds` of wall time.
+inline Result runWithin(double seconds, const QStringList& arguments)
+{
+    Options options;
+    options.timeoutSeconds = seconds;
+    return run(arguments, options);
+}
+
 /// Every entry below `folder` (files and folders, hidden ones too) as sorted relative paths,
 /// folders with a trailing '/': the exact contents a probe expects after a run.
 inline QStringList folderContents(const QString& folder)

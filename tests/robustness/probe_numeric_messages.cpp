@@ -12,9 +12,7 @@ constexpr double kIdentifyTimeout = 60.0; ///< [s] a real identification
 
 probe::Result runBounded(const QStringList& arguments, double timeout = kTimeout)
 {
-    probe::Options options;
-    options.timeoutSeconds = timeout;
-    return probe::run(arguments, options);
+    return probe::runWithin(timeout, arguments);
 }
 
 QString flight(const char* name)

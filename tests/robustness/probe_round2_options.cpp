@@ -13,11 +13,9 @@ namespace {
 
 constexpr double kTimeout = 20.0; ///< [s] wall-time kill of one probe
 
-probe::Result runBounded(const QStringList& arguments, double timeout = kTimeout)
+probe::Result runBounded(const QStringList& arguments)
 {
-    probe::Options options;
-    options.timeoutSeconds = timeout;
-    return probe::run(arguments, options);
+    return probe::runWithin(kTimeout, arguments);
 }
 
 QString flight(const char* name)
