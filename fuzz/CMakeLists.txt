@@ -20,10 +20,13 @@ set(ARDRONE_FUZZ_SANITIZERS "fuzzer-no-link,address,undefined")
 file(GLOB ARDRONE_FUZZ_IO_SOURCES CONFIGURE_DEPENDS ${ARDRONE_FUZZ_ROOT}/core/flightdata/*.cpp
      ${ARDRONE_FUZZ_ROOT}/core/io/*.cpp)
 add_library(ardrone_fuzz_io STATIC ${ARDRONE_FUZZ_IO_SOURCES}
+            ${ARDRONE_FUZZ_ROOT}/core/common/decimal.cpp
             ${ARDRONE_FUZZ_ROOT}/core/common/format.cpp
             ${ARDRONE_FUZZ_ROOT}/core/common/input_file.cpp)
 target_include_directories(ardrone_fuzz_io PUBLIC ${ARDRONE_FUZZ_ROOT})
-target_link_libraries(ardrone_fuzz_io PUBLIC Eigen3::Eigen PkgConfig::MATIO)
+# zlib: the integrity check of compressed MAT variables (core/flightdata/mat_integrity.cpp).
+find_package(ZLIB REQUIRED)
+target_link_libraries(ardrone_fuzz_io PUBLIC Eigen3::Eigen PkgConfig::MATIO ZLIB::ZLIB)
 target_compile_options(ardrone_fuzz_io PUBLIC -g -O1 -fno-omit-frame-pointer
                        -fsanitize=${ARDRONE_FUZZ_SANITIZERS} -fno-sanitize-recover=undefined)
 target_link_options(ardrone_fuzz_io PUBLIC -fsanitize=address,undefined)
