@@ -3,6 +3,7 @@
 #include "core/common/error.h"
 #include "core/protocol/byte_order.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -59,7 +60,59 @@ void appendOption(std::vector<std::uint8_t>& out, std::uint16_t tag, const std::
     out.insert(out.end(), payload, payload + payloadSize);
 }
 
+/// Bytes of the senders payload before its text: u16 count, u16 text length.
+constexpr std::size_t kSendersFixedBytes = 4;
+
+bool printable(char c)
+{
+    return c >= 0x20 && c <= 0x7E;
+}
+
+/// The senders option whose payload is [p, p + payloadSize); nullopt when malformed.
+std::optional<NavdataSenders> readSenders(const std::uint8_t* p, std::size_t payloadSize)
+{
+    if (payloadSize < kSendersFixedBytes)
+        return std::nullopt;
+    NavdataSenders senders;
+    senders.commanding = readLe16(p);
+    const std::size_t length = readLe16(p + 2);
+    if (length > kMaxSendersText || length > payloadSize - kSendersFixedBytes)
+        return std::nullopt;
+    for (std::size_t i = 0; i < length; ++i) {
+        const char c = char(p[kSendersFixedBytes + i]);
+        if (!printable(c))
+            return std::nullopt;
+        senders.text[i] = c;
+    }
+    senders.textLength = std::uint16_t(length);
+    return senders;
+}
+
+void appendSenders(std::vector<std::uint8_t>& out, const NavdataSenders& senders)
+{
+    std::vector<std::uint8_t> payload;
+    appendLe16(payload, senders.commanding);
+    appendLe16(payload, senders.textLength);
+    payload.insert(payload.end(), senders.text.begin(), senders.text.begin() + senders.textLength);
+    appendOption(out, kSendersTag, payload.data(), payload.size());
+}
+
 } // namespace
+
+void NavdataSenders::setText(std::string_view value)
+{
+    textLength = std::uint16_t(std::min(value.size(), kMaxSendersText));
+    for (std::size_t i = 0; i < textLength; ++i)
+        text[i] = printable(value[i]) ? value[i] : '?';
+}
+
+std::string commandSendersText(const NavdataSenders& senders)
+{
+    if (senders.commanding < 2)
+        return {};
+    return (senders.commanding == 2 ? std::string("two") : std::to_string(senders.commanding)) +
+           " programs are commanding this drone: " + std::string(senders.textView());
+}
 
 double NavdataDemo::thetaRad() const
 {
@@ -101,6 +154,8 @@ const char* rejectName(NavdataReject reason)
         return "duplicate demo option";
     case NavdataReject::NonFiniteValue:
         return "non-finite value";
+    case NavdataReject::BadSendersOption:
+        return "bad command-senders option";
     case NavdataReject::OldSequence:
         return "old sequence";
     }
@@ -157,6 +212,11 @@ NavdataPacket decodeNavdata(const std::uint8_t* data, std::size_t size,
             if (!allFinite(demo))
                 return rejectAt(packet, NavdataReject::NonFiniteValue, offset);
             packet.demo = demo;
+        } else if (tag == kSendersTag) {
+            packet.senders =
+                readSenders(data + offset + kOptionHeaderSize, optionSize - kOptionHeaderSize);
+            if (!packet.senders)
+                return rejectAt(packet, NavdataReject::BadSendersOption, offset);
         } else {
             if (packet.unknownOptionsListed < kMaxListedOptions)
                 packet.unknownOptions[packet.unknownOptionsListed++] = {tag, optionSize};
@@ -222,12 +282,14 @@ std::uint64_t NavdataReceiver::rejectedTotal() const
 
 std::vector<std::uint8_t> encodeNavdata(const NavdataFrame& frame)
 {
-    std::size_t total = kNavdataHeaderSize + (frame.demo ? kDemoOptionSize : 0) +
-                        (frame.withChecksum ? kChecksumOptionSize : 0);
+    std::size_t total =
+        kNavdataHeaderSize + (frame.demo ? kDemoOptionSize : 0) +
+        (frame.withChecksum ? kChecksumOptionSize : 0) +
+        (frame.senders ? kOptionHeaderSize + kSendersFixedBytes + kMaxSendersText : 0);
     for (const auto& [tag, payload] : frame.extraOptions) {
-        if (tag == kDemoTag || tag == kChecksumTag)
+        if (tag == kDemoTag || tag == kChecksumTag || tag == kSendersTag)
             throw InputError("navdata option tag " + std::to_string(tag) +
-                             " is reserved (demo or checksum)");
+                             " is reserved (demo, checksum or command senders)");
         if (payload.size() > 0xFFFFu - kOptionHeaderSize)
             throw InputError("navdata option " + std::to_string(tag) + " payload of " +
                              std::to_string(payload.size()) + " bytes does not fit a u16 size");
@@ -255,6 +317,8 @@ std::vector<std::uint8_t> encodeNavdata(const NavdataFrame& frame)
         writeLe32(payload + 36, d.frameCount);
         appendOption(out, kDemoTag, payload, sizeof payload);
     }
+    if (frame.senders)
+        appendSenders(out, *frame.senders);
     for (const auto& [tag, payload] : frame.extraOptions)
         appendOption(out, tag, payload.data(), payload.size());
     if (frame.withChecksum) {

@@ -13,13 +13,20 @@
 ///
 /// Known options: demo (tag 0, size 148, see NavdataDemo) and checksum (tag 0xFFFF, size 8,
 /// payload u32 = sum of every byte of the packet before the checksum option, wrapping at 2^32;
-/// it is the last option). All other options are listed by tag and size only.
+/// it is the last option). All other options are listed by tag and size only, except one:
+///
+/// Command senders (tag 0xE5E1, EMULATOR ONLY: a vendor tag outside the SDK's 0..27 that a real
+/// AR.Drone never sends; `ardrone-lab emulate` and the built-in emulator add it to every demo
+/// packet). It says how many programs sent the drone AT commands within the last second, so a
+/// client can tell that a second program is commanding the drone (see NavdataSenders).
 ///
 /// The decoder never reads outside [data, data + size) and never allocates.
 #include <array>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -42,6 +49,10 @@ constexpr std::uint16_t kDemoMinimumSize = 44;
 constexpr std::uint16_t kChecksumTag = 0xFFFF;
 /// Size of the checksum option [bytes, header included].
 constexpr std::uint16_t kChecksumOptionSize = 8;
+/// Tag of the emulator-only command-senders option (see NavdataSenders).
+constexpr std::uint16_t kSendersTag = 0xE5E1;
+/// Longest text of the command-senders option [bytes].
+constexpr std::size_t kMaxSendersText = 160;
 
 /// The drone state word (navdata bytes 4..7). Bit numbers from the SDK's ARDRONE_*_MASK.
 class DroneState {
@@ -149,6 +160,32 @@ struct NavdataDemo {
     double vzMps() const { return vzMmPerS / 1000.0; }       ///< [m/s]
 };
 
+/// The emulator-only command-senders option (tag 0xE5E1). Payload after the option header:
+///
+///     offset  size  field
+///     0       2     u16 programs (sender address:port) whose AT commands arrived within the
+///                   last second
+///     2       2     u16 n, length of the text, at most kMaxSendersText
+///     4       n     printable ASCII: the senders, most recent first, "A:port and B:port"
+///                   (empty when fewer than two)
+///
+/// The option is at least 8 bytes (header, the two u16) and n fits in it; anything else is a
+/// BadSendersOption reject.
+struct NavdataSenders {
+    std::uint16_t commanding = 0; ///< programs that commanded within the last second
+    std::uint16_t textLength = 0;
+    std::array<char, kMaxSendersText> text{}; ///< not NUL-terminated: textLength characters
+
+    std::string_view textView() const { return std::string_view(text.data(), textLength); }
+    /// Sets the text, cut at kMaxSendersText and with non-printable bytes as '?'.
+    void setText(std::string_view value);
+};
+
+/// "two programs are commanding this drone: A:port and B:port" ("3 programs ..." for more);
+/// empty when fewer than two programs command it. The emulator's log and the workbench's
+/// panel say it in these words.
+std::string commandSendersText(const NavdataSenders& senders);
+
 /// Why a packet was rejected. None = accepted.
 enum class NavdataReject : std::uint8_t {
     None = 0,
@@ -163,6 +200,7 @@ enum class NavdataReject : std::uint8_t {
     BadDemoSize,       ///< demo option shorter than 44 bytes
     DuplicateDemo,     ///< more than one demo option
     NonFiniteValue,    ///< NaN or infinite angle or velocity in the demo option
+    BadSendersOption,  ///< command-senders option too short, text too long or not printable
     OldSequence,       ///< (NavdataReceiver only) sequence not newer than the last accepted
 };
 /// Number of NavdataReject values (for per-reason counters).
@@ -195,6 +233,7 @@ struct NavdataPacket {
     std::uint32_t sequence = 0;
     std::uint32_t visionFlag = 0;
     std::optional<NavdataDemo> demo;
+    std::optional<NavdataSenders> senders; ///< emulator only
     std::optional<std::uint32_t> checksum; ///< the (verified) checksum option's value
 
     std::array<NavdataOptionInfo, kMaxListedOptions> unknownOptions{};
@@ -268,10 +307,12 @@ struct NavdataFrame {
     /// Extra options written after the demo option: tag and payload (size = payload + 4).
     std::vector<std::pair<std::uint16_t, std::vector<std::uint8_t>>> extraOptions;
     bool withChecksum = true; ///< append the checksum option
+    /// The emulator's command-senders option, written after the demo option.
+    std::optional<NavdataSenders> senders;
 };
 
 /// The datagram for \p frame (layout above). Throws InputError if an extra option's payload
-/// does not fit a u16 size or uses a reserved tag (0 or 0xFFFF).
+/// does not fit a u16 size or uses a reserved tag (0, 0xFFFF or the senders tag).
 std::vector<std::uint8_t> encodeNavdata(const NavdataFrame& frame);
 
 /// Shorthand: header, optional demo option, optional checksum.

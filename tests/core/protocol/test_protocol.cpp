@@ -447,11 +447,11 @@ private slots:
         QCOMPARE(p.unknownOptions[2].size, std::uint16_t(4 + 3));
         QVERIFY_THROWS_EXCEPTION(
             ardrone::InputError,
-            encodeNavdata(NavdataFrame{{}, 1, 0, std::nullopt, {{kChecksumTag, {}}}, true}));
+            encodeNavdata(NavdataFrame{{}, 1, 0, std::nullopt, {{kChecksumTag, {}}}, true, {}}));
         QVERIFY_THROWS_EXCEPTION(
             ardrone::InputError,
             encodeNavdata(NavdataFrame{
-                {}, 1, 0, std::nullopt, {{7, std::vector<std::uint8_t>(70000)}}, true}));
+                {}, 1, 0, std::nullopt, {{7, std::vector<std::uint8_t>(70000)}}, true, {}}));
     }
 
     void everyPrefixIsSafe()
