@@ -3,10 +3,14 @@
 set(ARDRONE_CORE_SOURCES
   common/error.h common/json_eigen.h common/json_file.cpp
   common/json_file.h common/progress.h
+  emulator/command_senders.cpp emulator/command_senders.h
   emulator/drone_emulator.cpp emulator/drone_emulator.h emulator/emulator_station.cpp
-  emulator/emulator_station.h
+  emulator/emulator_station.h emulator/vertical_plant.cpp emulator/vertical_plant.h
+  flight/command_follow_up.cpp flight/command_follow_up.h flight/drone_status.cpp
+  flight/drone_status.h
   flight/flight_engine.cpp flight/flight_engine.h flight/flight_summary.cpp flight/flight_summary.h
-  flight/link_session.cpp flight/link_session.h flight/link_types.h flight/tick_timing.cpp
+  flight/link_session.cpp flight/link_session.h flight/link_types.h
+  flight/recording_outputs.cpp flight/recording_outputs.h flight/tick_timing.cpp
   flight/tick_timing.h
   experiment/experiment_json.cpp experiment/experiment_json.h experiment/flight_comparison.cpp
   experiment/flight_comparison.h experiment/step_experiments.cpp experiment/step_experiments.h

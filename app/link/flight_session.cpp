@@ -53,12 +53,14 @@ bool FlightSession::open()
             failure = m_worker->open();
         },
         Qt::BlockingQueuedConnection);
+    m_openError = failure;
     if (!failure.isEmpty()) {
         emit message(failure);
         close();
         return false;
     }
     m_boundNavdataPort = m_worker->boundNavdataPort();
+    m_boundAtPort = m_worker->boundAtPort();
     if (!scheduling.isEmpty())
         emit message(tr("The flight engine runs at normal priority (real-time scheduling refused: "
                         "%1); a busy computer may delay its commands by a few milliseconds.")
@@ -87,7 +89,7 @@ void FlightSession::takeOff()
 {
     if (m_worker)
         QMetaObject::invokeMethod(m_worker, [worker = m_worker] {
-            worker->apply([](flight::FlightEngine& engine, double) { engine.takeOff(); });
+            worker->apply([](flight::FlightEngine& engine, double t) { engine.takeOff(t); });
         });
 }
 
@@ -138,6 +140,14 @@ void FlightSession::abortExperiment(const QString& reason)
         });
 }
 
+QString FlightSession::commandPath() const
+{
+    return tr("from local UDP port %1 to %2:%3")
+        .arg(m_boundAtPort)
+        .arg(m_config.droneAddress.toString())
+        .arg(m_config.atPort);
+}
+
 flight::FlightSnapshot FlightSession::snapshot() const
 {
     return m_worker ? m_worker->snapshot() : flight::FlightSnapshot{};
@@ -152,7 +162,10 @@ void FlightSession::dispatch(const std::vector<flight::FlightEvent>& events)
                 [this](const flight::ControlRecord& record) { emit controlStep(record); },
                 [this](flight::LinkState state) { emit stateChanged(state); },
                 [this](const flight::FlightMessage& text) {
-                    emit message(QString::fromStdString(text.text));
+                    if (text.alert)
+                        emit alert(QString::fromStdString(text.text), text.offerEmergency);
+                    else
+                        emit message(QString::fromStdString(text.text));
                 },
                 [this](const flight::FlightOutcome& outcome) { emit experimentFinished(outcome); }},
             event);

@@ -1,7 +1,6 @@
 #include "core/emulator/drone_emulator.h"
 
 #include "core/common/error.h"
-#include "core/sim/hover_simulation.h"
 
 #include <algorithm>
 #include <cmath>
@@ -43,10 +42,18 @@ const char* flightPhaseName(FlightPhase phase)
     return "unknown";
 }
 
-DroneEmulator::DroneEmulator(const EmulatorConfig& config) : m_config(config)
+namespace {
+double checkedStep(double step)
 {
-    if (!(config.plantStep > 0.0) || !std::isfinite(config.plantStep))
+    if (!(step > 0.0) || !std::isfinite(step))
         throw InputError("emulator: plant step must be > 0 s");
+    return step;
+}
+} // namespace
+
+DroneEmulator::DroneEmulator(const EmulatorConfig& config)
+    : m_config(config), m_plant(checkedStep(config.plantStep))
+{
     if (!(config.takeoffHeight > 0.0))
         throw InputError("emulator: take-off height must be > 0 m");
     if (!(config.watchdogTimeout > 0.0))
@@ -56,15 +63,6 @@ DroneEmulator::DroneEmulator(const EmulatorConfig& config) : m_config(config)
     requireLevel(config.batteryLandingLevel, "batteryLandingLevel");
     if (!(config.batteryDrainFlying >= 0.0) || !(config.batteryDrainIdle >= 0.0))
         throw InputError("emulator: batteryDrainFlying and batteryDrainIdle must be >= 0 %/s");
-    const sim::LinearPlant ssH = sim::kitPlant().linear;
-    m_a = ssH.a;
-    m_b = ssH.b;
-    m_c = ssH.c;
-    Eigen::MatrixXd phi;
-    Eigen::VectorXd gamma;
-    sim::stepMatrices(ssH, config.plantStep, sim::PlantSolver::Exact, phi, gamma);
-    m_phi = phi;
-    m_gamma = gamma;
     m_battery = config.initialBattery;
 }
 
@@ -87,14 +85,19 @@ void DroneEmulator::reboot()
     m_lastRefEmergency = false;
     m_watchdogFired = false;
     m_configValues.clear();
+    m_senders.clear();
 }
 
-void DroneEmulator::receiveAtDatagram(std::string_view datagram, double now)
+void DroneEmulator::receiveAtDatagram(std::string_view datagram, double now,
+                                      const std::string& sender)
 {
     advanceTo(now);
     ++m_counters.atDatagrams;
     const protocol::AtParseResult parsed = protocol::parseAtDatagram(datagram);
     m_counters.malformedCommands += parsed.malformed;
+    // Every well-formed command counts for its sender, stale or not: a second program whose
+    // commands the drone ignores is still commanding it.
+    m_senders.note(sender, parsed.commands.size(), m_time);
     for (const AtCommand& command : parsed.commands) {
         // The drone ignores commands that are not newer; sequence 1 restarts the count.
         if (m_sequenceKnown && command.sequence != 1 && command.sequence <= m_lastAtSequence) {
@@ -184,9 +187,20 @@ double DroneEmulator::plantCommand() const
 
 void DroneEmulator::setGround()
 {
-    m_x.setZero();
+    m_plant.reset();
     m_height = kGroundLevel;
     m_climbRate = 0.0;
+}
+
+void DroneEmulator::fall(double h)
+{
+    // Motors cut: free fall, h'' = -g, until the ground.
+    if (m_height <= kGroundLevel)
+        return;
+    m_climbRate -= m_config.gravity * h;
+    m_height = std::max(kGroundLevel, m_height + m_climbRate * h);
+    if (m_height <= kGroundLevel)
+        setGround();
 }
 
 void DroneEmulator::step(double h)
@@ -203,27 +217,14 @@ void DroneEmulator::step(double h)
         m_battery <= m_config.batteryLandingLevel)
         m_phase = FlightPhase::Landing; // critically low battery: the drone lands by itself
     if (m_phase == FlightPhase::Emergency) {
-        // Motors cut: free fall, h'' = -g, until the ground.
-        if (m_height > kGroundLevel) {
-            m_climbRate -= m_config.gravity * h;
-            m_height = std::max(kGroundLevel, m_height + m_climbRate * h);
-            if (m_height <= kGroundLevel)
-                setGround();
-        }
+        fall(h);
         return;
     }
     if (!motorsOn)
         return;
-    const double u = plantCommand();
-    if (h == m_config.plantStep) {
-        m_x = m_phi * m_x + m_gamma * u;
-    } else {
-        // A shorter last step: explicit midpoint is accurate enough for h < plantStep.
-        const Eigen::Vector2d half = m_x + 0.5 * h * (m_a * m_x + m_b * u);
-        m_x += h * (m_a * half + m_b * u);
-    }
-    m_height = m_c * m_x;
-    m_climbRate = m_c * (m_a * m_x + m_b * u);
+    m_plant.advance(plantCommand(), h);
+    m_height = m_plant.height();
+    m_climbRate = m_plant.climbRate();
     if (m_height < kGroundLevel) {
         setGround();
         if (m_phase == FlightPhase::Landing)
@@ -264,7 +265,9 @@ DroneState DroneEmulator::droneState() const
 std::vector<std::uint8_t> DroneEmulator::nextNavdataPacket()
 {
     ++m_counters.navdataPackets;
-    std::optional<protocol::NavdataDemo> demo;
+    protocol::NavdataFrame frame;
+    frame.state = droneState();
+    frame.sequence = ++m_navdataSequence;
     if (m_demoMode) {
         protocol::NavdataDemo values;
         ControlState control = ControlState::Landed;
@@ -289,9 +292,10 @@ std::vector<std::uint8_t> DroneEmulator::nextNavdataPacket()
         values.batteryPercent = static_cast<std::uint32_t>(std::lround(m_battery));
         values.altitudeMm = static_cast<std::int32_t>(std::lround(m_height * 1000.0));
         values.vzMmPerS = static_cast<float>(m_climbRate * 1000.0);
-        demo = values;
+        frame.demo = values;
+        frame.senders = m_senders.navdataOption(m_time);
     }
-    return protocol::encodeNavdata(droneState(), ++m_navdataSequence, demo, true);
+    return protocol::encodeNavdata(frame);
 }
 
 } // namespace ardrone::emulator

@@ -3,25 +3,27 @@
 /// model and produces navdata packets. The UDP server in app/emulator/ wraps it; tests drive it
 /// directly with a simulated clock.
 ///
-/// Vertical dynamics: the kit's identified ssH (devkit.md) from the PCMD gaz command, which on
-/// the drone is the onboard vertical-speed reference, to the height:
-///     x' = A x + B u,  h = C x,   u = gaz in [-1, 1]
-/// advanced exactly (zero-order hold) in fixed plant steps. The drone sits on the ground
-/// (h = 0) while landed, climbs to `takeoffHeight` on take-off, descends on land and falls
-/// freely when the motors are cut (emergency).
+/// Vertical dynamics: VerticalPlant (core/emulator/vertical_plant.h, the kit's ssH from the
+/// PCMD gaz command) in fixed plant steps. The drone sits on the ground (h = 0) while landed,
+/// climbs to `takeoffHeight` on take-off, descends on land and falls freely when the motors are
+/// cut (emergency).
 ///
 /// Com watchdog (as on the real drone): after `watchdogTimeout` without any AT command the
 /// state bit 30 is set and the drone hovers where it is (gaz taken as 0); it does not land by
 /// itself. Any new command (AT*COMWDG included) clears the bit; the drone then obeys the
 /// commands again (a new PCMD is needed to move again).
 ///
+/// Senders: AT commands are counted by sender (CommandSenders); every demo packet carries the
+/// emulator-only command-senders option, so a client sees a second program commanding.
+///
 /// Battery: drains at `batteryDrainFlying` with the motors on, `batteryDrainIdle` otherwise;
 /// below `lowBatteryLevel` the low-battery bit is set and take-off is refused; at
 /// `batteryLandingLevel` the drone lands by itself (the real drone does so when critically low).
+#include "core/emulator/command_senders.h"
+#include "core/emulator/vertical_plant.h"
 #include "core/protocol/at_commands.h"
 #include "core/protocol/navdata.h"
 
-#include <Eigen/Dense>
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -79,8 +81,12 @@ public:
     /// mode, any AT sequence number accepted again; the clock and the stream keep running.
     void reboot();
 
-    /// Handles one AT datagram that arrived at `now` [s] (advances to `now` first).
-    void receiveAtDatagram(std::string_view datagram, double now);
+    /// Handles one AT datagram that arrived at `now` [s] from `sender` ("address:port"; advances
+    /// to `now` first).
+    void receiveAtDatagram(std::string_view datagram, double now,
+                           const std::string& sender = kDefaultSender);
+    /// The sender of datagrams given without one.
+    static inline const std::string kDefaultSender = "client";
 
     /// Integrates up to `now` [s] in plant steps (time never goes back).
     void advanceTo(double now);
@@ -98,6 +104,9 @@ public:
     FlightPhase phase() const { return m_phase; }
     protocol::DroneState droneState() const;
     const EmulatorCounters& counters() const { return m_counters; }
+    const CommandSenders& senders() const { return m_senders; }
+    /// Once per episode, the log line of a second program commanding (CommandSenders).
+    std::string takeSendersReport() { return m_senders.takeConflictReport(); }
     /// Value of a CONFIG key the client set ("" if never set).
     std::string configValue(const std::string& key) const;
     /// Number of CONFIG keys held (<= kMaxConfigKeys).
@@ -107,16 +116,13 @@ private:
     void apply(const protocol::AtCommand& command);
     void applyConfig(const std::string& key, const std::string& value);
     void step(double h);
+    void fall(double h);
     double plantCommand() const;
     void setGround();
 
     EmulatorConfig m_config;
-    Eigen::Matrix2d m_phi;   ///< e^{A h}
-    Eigen::Vector2d m_gamma; ///< int_0^h e^{A s} ds B
-    Eigen::RowVector2d m_c;
-    Eigen::Matrix2d m_a;
-    Eigen::Vector2d m_b;
-    Eigen::Vector2d m_x = Eigen::Vector2d::Zero();
+    VerticalPlant m_plant;
+    CommandSenders m_senders;
 
     FlightPhase m_phase = FlightPhase::Landed;
     double m_time = 0.0;

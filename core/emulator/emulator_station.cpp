@@ -38,6 +38,7 @@ void validate(const StationFaults& faults)
         throw InputError("station: latency " + std::to_string(faults.latency) + " s is negative");
     requireFinite(faults.silentAfter, "silentAfter");
     requireFinite(faults.rebootAfter, "rebootAfter");
+    requireFinite(faults.deafAfter, "deafAfter");
     if (!(faults.navdataPeriod > 0.0) || !std::isfinite(faults.navdataPeriod))
         throw InputError("station: navdataPeriod " + std::to_string(faults.navdataPeriod) +
                          " s must be > 0");
@@ -61,10 +62,14 @@ void EmulatorStation::navdataPing(double now)
     }
 }
 
-void EmulatorStation::atDatagram(std::string_view datagram, double now)
+void EmulatorStation::atDatagram(std::string_view datagram, double now, const std::string& sender)
 {
     produceUpTo(now); // the packets of earlier periods show the drone before this command
-    m_drone.receiveAtDatagram(datagram, now);
+    if (deafAt(now)) {
+        ++m_ignored;
+        return;
+    }
+    m_drone.receiveAtDatagram(datagram, now, sender);
 }
 
 std::vector<OutgoingPacket> EmulatorStation::runDue(double now)

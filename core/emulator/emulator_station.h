@@ -15,11 +15,14 @@
 namespace ardrone::emulator {
 
 struct StationFaults {
-    double lossPercent = 0.0;     ///< navdata packets dropped [%]
-    double corruptPercent = 0.0;  ///< navdata packets sent with a wrong checksum [%]
-    double latency = 0.0;         ///< every navdata packet arrives this much later [s]
-    double silentAfter = -1.0;    ///< no navdata from this time on [s] (< 0: never)
-    double rebootAfter = -1.0;    ///< the drone power-cycles at this time [s] (< 0: never)
+    double lossPercent = 0.0;    ///< navdata packets dropped [%]
+    double corruptPercent = 0.0; ///< navdata packets sent with a wrong checksum [%]
+    double latency = 0.0;        ///< every navdata packet arrives this much later [s]
+    double silentAfter = -1.0;   ///< no navdata from this time on [s] (< 0: never)
+    double rebootAfter = -1.0;   ///< the drone power-cycles at this time [s] (< 0: never)
+    /// From this time on every AT datagram is ignored, as when another program holds the drone
+    /// (its com watchdog fires 2 s later) [s] (< 0: never).
+    double deafAfter = -1.0;
     double navdataPeriod = 0.065; ///< demo navdata period, about 15 Hz [s]
     unsigned seed = 1;            ///< loss/corruption draws (fixed: reproducible runs)
 };
@@ -37,15 +40,17 @@ struct OutgoingPacket {
 /// Navdata is produced at t0 + n * navdataPeriod from the first ping t0 on (absolute times: no
 /// drift). A period that falls in a silence (silentAfter, setSilent) produces nothing (the
 /// sequence number does not advance); a lost packet is produced and dropped; a corrupted one
-/// has a byte of its checksum value flipped. rebootAfter power-cycles the drone once.
+/// has a byte of its checksum value flipped. rebootAfter power-cycles the drone once; from
+/// deafAfter on the AT datagrams are dropped unread (counted in ignoredDatagrams()).
 class EmulatorStation {
 public:
     EmulatorStation(const StationFaults& faults, const EmulatorConfig& drone);
 
     /// A client pinged the navdata port at `now` [s].
     void navdataPing(double now);
-    /// One AT datagram arrived at `now` [s].
-    void atDatagram(std::string_view datagram, double now);
+    /// One AT datagram arrived at `now` [s] from `sender` ("address:port").
+    void atDatagram(std::string_view datagram, double now,
+                    const std::string& sender = DroneEmulator::kDefaultSender);
     /// Advances the drone to `now`, produces the navdata packets of every period up to `now`
     /// (with loss, corruption, silence, reboot applied) and returns those whose send time
     /// (production time + latency) is <= now, oldest first.
@@ -57,6 +62,12 @@ public:
     DroneEmulator& drone() { return m_drone; }
     std::uint64_t droppedPackets() const { return m_dropped; }
     std::uint64_t corruptedPackets() const { return m_corrupted; }
+    /// AT datagrams dropped because of deafAfter.
+    std::uint64_t ignoredDatagrams() const { return m_ignored; }
+    bool deafAt(double time) const
+    {
+        return m_faults.deafAfter >= 0.0 && time >= m_faults.deafAfter;
+    }
     bool rebooted() const { return m_rebooted; }
     /// Goes silent now (or speaks again), independent of silentAfter.
     void setSilent(bool silent) { m_silent = silent; }
@@ -84,6 +95,7 @@ private:
     bool m_rebooted = false;
     std::uint64_t m_dropped = 0;
     std::uint64_t m_corrupted = 0;
+    std::uint64_t m_ignored = 0;
 };
 
 } // namespace ardrone::emulator

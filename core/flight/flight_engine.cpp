@@ -2,7 +2,9 @@
 
 #include "core/common/error.h"
 #include "core/common/format.h"
+#include "core/flight/drone_status.h"
 #include "core/flight/flight_summary.h"
+#include "core/flight/recording_outputs.h"
 #include "core/flightdata/recording_writer.h"
 
 #include <algorithm>
@@ -48,7 +50,10 @@ const char* experimentPhaseName(ExperimentPhase phase)
     return "unknown";
 }
 
-FlightEngine::FlightEngine(LinkConfig link, DatagramSink& sink) : m_link(link, sink) {}
+FlightEngine::FlightEngine(LinkConfig link, DatagramSink& sink, FollowUpConfig followUp)
+    : m_link(link, sink), m_followUp(followUp)
+{
+}
 
 FlightEngine::~FlightEngine() = default;
 
@@ -78,10 +83,12 @@ void FlightEngine::open(double now)
 
 void FlightEngine::close(double now)
 {
-    if (m_phase == ExperimentPhase::TakingOff || m_phase == ExperimentPhase::Running)
+    if (active())
         abortExperiment("the link was closed", now);
     m_link.land(now);
     m_link.close();
+    m_followUp.clear();
+    m_secondProgramReported = false;
     noteLinkState();
 }
 
@@ -93,21 +100,34 @@ void FlightEngine::receiveNavdata(const std::uint8_t* data, std::size_t size, do
         return;
     logNavdata(*sample);
     post(*sample);
+    watchDrone(now);
     if (m_phase == ExperimentPhase::TakingOff)
         checkTakeoff(now);
+}
+
+void FlightEngine::watchDrone(double now)
+{
+    if (active() && m_link.state() == LinkState::Unheard)
+        abortExperiment(kCommandsUnheardReason, now);
+    const bool linkUp = m_link.state() != LinkState::Lost && m_link.state() != LinkState::Closed;
+    if (const auto note = m_followUp.check(m_link.lastSample(), now, linkUp))
+        post(FlightMessage{note->text, note->alert, note->alert});
+    const bool second = secondProgramCommanding(m_link.lastSample());
+    if (second && !m_secondProgramReported)
+        post(FlightMessage{protocol::commandSendersText(*m_link.lastSample()->senders), true});
+    m_secondProgramReported = second;
 }
 
 double FlightEngine::runDue(double now)
 {
     double next = m_link.runDue(now);
     noteLinkState();
-    const bool active =
-        m_phase == ExperimentPhase::TakingOff || m_phase == ExperimentPhase::Running;
-    if (active && m_link.state() == LinkState::Lost) {
+    if (active() && m_link.state() == LinkState::Lost) {
         abortExperiment(
             "link lost: no navdata for " + millisecondsText(m_link.config().lossTimeout), now);
         return m_link.commandSchedule().nextDeadline();
     }
+    watchDrone(now);
     if (m_phase == ExperimentPhase::TakingOff)
         checkTakeoff(now);
     long sample = 0;
@@ -118,25 +138,33 @@ double FlightEngine::runDue(double now)
     return next;
 }
 
-void FlightEngine::takeOff()
+void FlightEngine::takeOff(double now)
 {
     m_link.takeOff();
+    m_followUp.commanded(DroneCommand::TakeOff, m_link.lastSample(), now);
+}
+
+void FlightEngine::commandLand(double now)
+{
+    m_link.land(now);
+    m_followUp.commanded(DroneCommand::Land, m_link.lastSample(), now);
 }
 
 void FlightEngine::land(double now)
 {
-    if (m_phase == ExperimentPhase::TakingOff || m_phase == ExperimentPhase::Running)
+    if (active())
         abortExperiment("landing requested", now);
     else
-        m_link.land(now);
+        commandLand(now);
 }
 
 void FlightEngine::emergency(double now)
 {
-    if (m_phase == ExperimentPhase::TakingOff || m_phase == ExperimentPhase::Running)
+    if (active())
         abortExperiment("emergency stop", now);
     m_link.emergency(now);
-    post(FlightMessage{"EMERGENCY: motors cut"});
+    m_followUp.clear();
+    post(FlightMessage{"EMERGENCY: motor cut-off sent"});
 }
 
 void FlightEngine::startExperiment(const ExperimentPlan& plan, double now)
@@ -144,16 +172,25 @@ void FlightEngine::startExperiment(const ExperimentPlan& plan, double now)
     live::validate(plan.controller);
     if (!(plan.takeoffTimeout > 0.0))
         throw InputError("live experiment: take-off timeout must be > 0 s");
-    if (m_phase == ExperimentPhase::TakingOff || m_phase == ExperimentPhase::Running)
+    if (active())
         throw InputError("live experiment: an experiment is already running");
+    if (m_link.state() == LinkState::Unheard)
+        throw InputError(std::string("live experiment: ") + kCommandsUnheardReason);
     if (m_link.state() != LinkState::Streaming)
         throw InputError(std::string("live experiment: the link is not streaming navdata "
                                      "(state: ") +
                          linkStateName(m_link.state()) + ")");
+    if (m_link.lastSample() && m_link.lastSample()->state.comWatchdog())
+        throw InputError("live experiment: the drone reports its com watchdog (no command has "
+                         "reached it for 2 s); wait until the link shows it hears us");
+    if (!plan.recordingBase.empty())
+        requireWritableOutputs(plan.recordingBase); // before anything is created
     m_plan = plan;
     m_controller.reset();
     m_failure.clear();
+    m_recordingFailure.clear();
     m_samples = 0;
+    m_lastNavdataLogged = -1.0;
     m_recording.reset();
     m_navdataLog.reset();
     if (!plan.recordingBase.empty()) {
@@ -168,8 +205,8 @@ void FlightEngine::startExperiment(const ExperimentPlan& plan, double now)
     }
     m_phase = ExperimentPhase::TakingOff;
     m_takeoffStart = now;
-    m_link.takeOff();
-    post(FlightMessage{"taking off"});
+    takeOff(now);
+    post(FlightMessage{"take-off commanded"});
 }
 
 void FlightEngine::checkTakeoff(double now)
@@ -232,7 +269,13 @@ void FlightEngine::controlTick(long sample, double now)
     record.height = height;
     record.command = output.command;
     record.saturated = output.saturated;
-    recordControl(record);
+    try {
+        recordControl(record);
+    } catch (const InputError& error) {
+        m_recordingFailure = error.what();
+        abortExperiment(kRecordingFailedPrefix + std::string(error.what()), now);
+        return;
+    }
     ++m_samples;
     post(record);
 }
@@ -256,37 +299,40 @@ void FlightEngine::recordControl(const ControlRecord& record)
 
 void FlightEngine::logNavdata(const NavdataSample& sample)
 {
-    if (!m_navdataLog || m_phase == ExperimentPhase::Idle || m_phase == ExperimentPhase::Done)
+    // Two samples at the same clock reading: the log keeps the first.
+    if (!m_navdataLog || !active() || !(sample.receiveTime > m_lastNavdataLogged))
         return;
+    m_lastNavdataLogged = sample.receiveTime;
     const protocol::NavdataDemo demo = sample.demo.value_or(protocol::NavdataDemo{});
     try {
         m_navdataLog->append(sample.receiveTime,
                              {double(sample.sequence), double(sample.state.bits()),
                               demo.altitudeM(), demo.vzMps(), double(demo.batteryPercent),
                               double(demo.ctrlStateWord())});
-    } catch (const InputError&) {
-        // Two samples at the same clock reading: the log keeps the first.
+    } catch (const InputError& error) {
+        m_recordingFailure = error.what();
+        abortExperiment(kRecordingFailedPrefix + std::string(error.what()), sample.receiveTime);
     }
 }
 
 void FlightEngine::abortExperiment(const std::string& reason, double now)
 {
-    if (m_phase != ExperimentPhase::TakingOff && m_phase != ExperimentPhase::Running) {
-        m_link.land(now);
+    if (!active()) {
+        commandLand(now);
         return;
     }
     if (m_controller)
         m_controller->abort(reason);
     else
         m_failure = reason;
-    post(FlightMessage{"aborted: " + reason + "; landing"});
+    post(FlightMessage{"aborted: " + reason + "; land commanded"});
     finishExperiment(now);
 }
 
 void FlightEngine::finishExperiment(double now)
 {
     m_controlTicks.stop();
-    m_link.land(now);
+    commandLand(now);
     m_phase = ExperimentPhase::Done;
     FlightOutcome outcome;
     outcome.aborted = !m_failure.empty() ||
@@ -295,22 +341,54 @@ void FlightEngine::finishExperiment(double now)
         !m_failure.empty() ? m_failure : (m_controller ? m_controller->abortReason() : "");
     outcome.controllerSamples = m_samples;
     outcome.timing = timing();
-    if (m_recording) {
+    if (m_recording)
+        writeRecording(outcome);
+    for (const std::string& error : outcome.recordingErrors)
+        post(FlightMessage{"recording: " + error, true});
+    post(outcome);
+}
+
+void FlightEngine::writeRecording(FlightOutcome& outcome)
+{
+    const std::string& base = m_plan.recordingBase;
+    std::vector<std::string>& errors = outcome.recordingErrors;
+    const auto note = [&errors](const std::string& error) {
+        if (std::find(errors.begin(), errors.end(), error) == errors.end())
+            errors.push_back(error); // a failed stream fails its flush again: said once
+    };
+    const auto attempt = [&note](const auto& write) {
         try {
+            write();
+        } catch (const InputError& error) {
+            note(error.what());
+        }
+    };
+    if (!m_recordingFailure.empty())
+        note(m_recordingFailure);
+    attempt([&] {
+        if (m_recordingFailure.empty()) {
             if (m_recording->sampleCount() >= 2) {
-                m_recording->finalize(m_plan.recordingBase + ".mat");
-                outcome.recordedFile = m_plan.recordingBase + ".mat";
+                m_recording->finalize(base + ".mat");
+                outcome.recordedFile = base + ".mat";
             } else {
                 m_recording->flush();
             }
-            m_navdataLog->flush();
-            writeTickFile(m_plan.recordingBase + "-ticks.csv", m_controlTicks);
-            writeTimingFile(m_plan.recordingBase + "-timing.json", outcome);
-        } catch (const InputError& error) {
-            post(FlightMessage{std::string("recording: ") + error.what()});
+            return;
         }
-    }
-    post(outcome);
+        // The CSV stopped at the failed write: its complete rows become BASE.mat if they can.
+        m_recording.reset();
+        io::FlightRecord record = io::recoverRecording(base + ".csv");
+        if (record.time.size() >= 2) {
+            io::writeFlightFile(base + ".mat", record);
+            outcome.recordedFile = base + ".mat";
+        }
+    });
+    attempt([&] {
+        if (m_navdataLog)
+            m_navdataLog->flush();
+    });
+    attempt([&] { writeTickFile(base + "-ticks.csv", m_controlTicks); });
+    attempt([&] { writeTimingFile(base + "-timing.json", outcome); });
 }
 
 FlightTiming FlightEngine::timing() const

@@ -63,6 +63,10 @@ std::vector<std::string> linkLines(const LinkStatistics& s)
             std::to_string(s.demoRequests) + " time(s)"};
     if (s.latencyMs > 0.0)
         lines.push_back("CONFIG round trip " + milliseconds(s.latencyMs));
+    if (s.foreignDatagrams > 0)
+        lines.push_back(std::to_string(s.foreignDatagrams) +
+                        " datagram(s) on the navdata port from another sender than the drone "
+                        "(ignored)");
     return lines;
 }
 
@@ -82,7 +86,7 @@ nlohmann::json linkJson(const LinkStatistics& s)
             {"rejected", s.rejected},          {"rejected_by_reason", rejects},
             {"loss_percent", s.lossPercent},   {"latency_ms", s.latencyMs},
             {"commands_sent", s.commandsSent}, {"command_datagrams", s.commandDatagrams},
-            {"demo_requests", s.demoRequests}};
+            {"demo_requests", s.demoRequests}, {"foreign_datagrams", s.foreignDatagrams}};
 }
 
 nlohmann::json outcomeJson(const FlightOutcome& outcome)
@@ -90,6 +94,7 @@ nlohmann::json outcomeJson(const FlightOutcome& outcome)
     return {{"aborted", outcome.aborted},
             {"reason", outcome.reason},
             {"recording", outcome.recordedFile},
+            {"recording_errors", outcome.recordingErrors},
             {"controller_samples", outcome.controllerSamples},
             {"timing", timingJson(outcome.timing)}};
 }

@@ -27,6 +27,8 @@ const char* linkStateName(LinkState state)
         return "streaming";
     case LinkState::Lost:
         return "link lost";
+    case LinkState::Unheard:
+        return "commands not arriving";
     }
     return "unknown";
 }
@@ -41,6 +43,7 @@ void validate(const LinkConfig& config)
     positive(config.lossTimeout, "loss timeout");
     positive(config.retryPeriod, "navdata retry period");
     positive(config.demoRetry, "demo-mode retry period");
+    positive(config.unheardAfter, "unheard-after time");
     if (config.commandPeriod > 0.25)
         throw InputError("link: command period must be <= 0.25 s (the drone's com watchdog)");
 }
@@ -66,6 +69,8 @@ void LinkSession::open(double now)
     m_commandsSent = 0;
     m_datagrams = 0;
     m_demoRequests = 0;
+    m_foreignDatagrams = 0;
+    m_lastDatagramAt = -1.0;
     m_openedAt = now;
     setState(LinkState::Connecting);
     requestNavdata(now);
@@ -115,11 +120,25 @@ std::optional<NavdataSample> LinkSession::receive(const std::uint8_t* data, std:
         m_ackSeen = true;
         m_latencyMs = (now - m_configSentAt) * 1000.0;
     }
+    sample.senders = packet.senders;
     m_recentTimes[m_recentCount % m_recentTimes.size()] = now;
     ++m_recentCount;
+    if (!m_lastSample || m_state == LinkState::Lost)
+        m_streamSince = now;
     m_lastSample = sample;
-    setState(sample.demo ? LinkState::Streaming : LinkState::Bootstrap);
+    const bool unheard = sample.state.comWatchdog() &&
+                         sendingSteadily(now, m_config.unheardAfter) &&
+                         now - m_streamSince >= m_config.unheardAfter;
+    setState(unheard       ? LinkState::Unheard
+             : sample.demo ? LinkState::Streaming
+                           : LinkState::Bootstrap);
     return sample;
+}
+
+bool LinkSession::sendingSteadily(double now, double forAtLeast) const
+{
+    return m_lastDatagramAt >= 0.0 && now - m_lastDatagramAt <= kSteadySendingGap &&
+           now - m_sendingSince >= forAtLeast;
 }
 
 double LinkSession::runDue(double now)
@@ -182,8 +201,11 @@ void LinkSession::requestNavdata(double now)
     m_sink.sendNavdataRequest(protocol::kNavdataWakeUp, sizeof protocol::kNavdataWakeUp);
 }
 
-void LinkSession::sendAt(std::vector<std::string> commands, double)
+void LinkSession::sendAt(std::vector<std::string> commands, double now)
 {
+    if (m_lastDatagramAt < 0.0 || now - m_lastDatagramAt > kSteadySendingGap)
+        m_sendingSince = now;
+    m_lastDatagramAt = now;
     for (const std::string& datagram : protocol::packDatagrams(commands)) {
         m_sink.sendAtDatagram(datagram);
         ++m_datagrams;
@@ -247,6 +269,7 @@ LinkStatistics LinkSession::statistics(double now) const
     stats.commandsSent = m_commandsSent;
     stats.commandDatagrams = m_datagrams;
     stats.demoRequests = m_demoRequests;
+    stats.foreignDatagrams = m_foreignDatagrams;
     return stats;
 }
 

@@ -5,6 +5,10 @@
 /// quality figures. Time is always passed in, so a simulated clock drives it exactly.
 /// A drone that reports bootstrap mode again (it rebooted) is asked for demo navdata again; a
 /// lost link commands landing, so a drone that hears the workbench again lands.
+/// The drone's com-watchdog bit while we have sent steadily (no gap of kSteadySendingGap) for
+/// `unheardAfter`, counted from the later of the steady sending's and the navdata stream's
+/// start, means our commands do not arrive: LinkState::Unheard. A gap of our own, a fresh
+/// connection or navdata back after a loss explain the bit for that long (a round trip).
 #include "core/flight/link_types.h"
 #include "core/flight/tick_timing.h"
 #include "core/protocol/at_commands.h"
@@ -20,7 +24,14 @@ struct LinkConfig {
     double lossTimeout = 0.5;     ///< no navdata for this long: LinkState::Lost [s]
     double retryPeriod = 0.25;    ///< re-send the navdata wake-up after this long without any [s]
     double demoRetry = 1.0;       ///< still bootstrap this long after the request: ask again [s]
+    /// The watchdog bit means "not arriving" once we sent steadily and navdata flowed this long
+    /// (longer than a command's round trip, shorter than the drone's 2 s watchdog) [s].
+    double unheardAfter = 1.0;
 };
+
+/// Two command datagrams further apart than this break steady sending: such a gap of ours may
+/// itself have fired the drone's 2 s com watchdog [s].
+constexpr double kSteadySendingGap = 1.0;
 
 /// Validates a link configuration (InputError naming the field).
 void validate(const LinkConfig& config);
@@ -33,6 +44,8 @@ public:
     void close();
     /// Decodes one navdata datagram received at `now`; the sample when it was accepted.
     std::optional<NavdataSample> receive(const std::uint8_t* data, std::size_t size, double now);
+    /// A datagram reached the navdata port from another sender than the drone (not decoded).
+    void noteForeignDatagram() { ++m_foreignDatagrams; }
     /// Runs the command cycle and the loss check if due; returns the next deadline [s].
     double runDue(double now);
 
@@ -53,6 +66,8 @@ public:
     /// The 30 ms command cycle's timing (every datagram counts for the gap).
     const TickSchedule& commandSchedule() const { return m_commands; }
     bool takingOff() const { return m_refTakeOff; }
+    /// We have sent every command period without a gap since at least `now - forAtLeast`.
+    bool sendingSteadily(double now, double forAtLeast) const;
 
 private:
     void sendCycle(double now);
@@ -81,9 +96,13 @@ private:
     bool m_ackSeen = false;
     bool m_ackCleared = false;
     double m_lastWakeUp = -1.0;
+    double m_lastDatagramAt = -1.0; ///< < 0: nothing sent since open()
+    double m_sendingSince = 0.0;    ///< the first datagram after the last gap [s]
+    double m_streamSince = 0.0;     ///< the first sample after open() or a loss [s]
     std::uint64_t m_commandsSent = 0;
     std::uint64_t m_datagrams = 0;
     std::uint64_t m_demoRequests = 0;
+    std::uint64_t m_foreignDatagrams = 0;
 };
 
 } // namespace ardrone::flight

@@ -18,6 +18,8 @@ struct NavdataSample {
     std::uint32_t sequence = 0; ///< the drone's navdata sequence number
     protocol::DroneState state;
     std::optional<protocol::NavdataDemo> demo; ///< absent in bootstrap mode
+    /// Who commands the drone (the emulator's vendor option; a real drone does not send it).
+    std::optional<protocol::NavdataSenders> senders;
 };
 
 enum class LinkState {
@@ -25,11 +27,19 @@ enum class LinkState {
     Connecting, ///< waiting for the first navdata packet
     Bootstrap,  ///< navdata flows without options; demo mode requested
     Streaming,  ///< demo navdata flows
-    Lost        ///< no navdata for longer than the loss timeout
+    Lost,       ///< no navdata for longer than the loss timeout
+    /// Navdata flows but the drone reports its com watchdog (bit 30) while we send steadily:
+    /// our commands do not reach it (another program may hold it).
+    Unheard
 };
 
-/// "closed", "connecting", "bootstrap", "streaming", "link lost".
+/// "closed", "connecting", "bootstrap", "streaming", "link lost", "commands not arriving".
 const char* linkStateName(LinkState state);
+
+/// Why a flight aborts when the drone reports its com watchdog while we send (LinkState::Unheard).
+constexpr const char* kCommandsUnheardReason =
+    "the drone is not receiving our commands (com watchdog); another program may be connected "
+    "to it";
 
 /// Link quality figures.
 struct LinkStatistics {
@@ -43,6 +53,8 @@ struct LinkStatistics {
     std::uint64_t commandsSent = 0;
     std::uint64_t commandDatagrams = 0;
     std::uint64_t demoRequests = 0; ///< navdata_demo CONFIGs sent (more than 1: the drone rebooted)
+    /// Datagrams on the navdata port from another address:port than the drone's (ignored).
+    std::uint64_t foreignDatagrams = 0;
 };
 
 /// Where the engine's datagrams go: UDP sockets in the program, an in-process network in the

@@ -313,7 +313,8 @@ private slots:
             SimulatedFlight drone;
             connectToDrone(drone);
             if (state == "taking off" || state == "hovering") {
-                drone.request([](flight::FlightEngine& engine, double) { engine.takeOff(); });
+                drone.request(
+                    [](flight::FlightEngine& engine, double now) { engine.takeOff(now); });
                 drone.runUntil(drone.now() + (state == "hovering" ? 4.0 : 0.2));
             } else if (state == "running") {
                 start(drone, plan(1.0, {{0.5, 0.8}}, 20.0));
