@@ -15,7 +15,7 @@ set(ARDRONE_APP_SOURCES
   gui/shortcuts.h gui/theme.cpp gui/theme.h gui/workspace_controller.cpp
   gui/workspace_controller.h gui/workspace_reader.cpp gui/workspace_reader.h
   link/flight_session.cpp link/flight_session.h link/flight_worker.cpp link/flight_worker.h
-  link/real_time.cpp link/real_time.h
+  link/real_time.cpp link/real_time.h link/udp_ports.cpp link/udp_ports.h
   report/report_builder.cpp report/report_builder.h report/report_document.cpp
   report/report_document.h report/report_figures.cpp report/report_figures.h
   report/report_layout.h report/report_part.h report/report_part_experiments.cpp

@@ -52,6 +52,7 @@ int run(const CliArgs& args, std::ostream& out, std::ostream&)
     config.latencyMs = int(args.number("latency", 0.0));
     config.silentAfter = timeOption(args, "silent-after", -1.0);
     config.rebootAfter = timeOption(args, "reboot-after", -1.0);
+    config.deafAfter = timeOption(args, "deaf-after", -1.0);
     readBatteryOptions(args, config.drone);
     config.seed = unsigned(args.integer("seed", 1));
     const double duration = args.number("duration", 0.0);
@@ -81,7 +82,7 @@ const Command emulateCommand = {
     "emulate",
     "a fake AR.Drone 2.0 on UDP (navdata, AT) flying the kit's vertical model",
     "[--bind ADDR] [--navdata-port P] [--at-port P] [--loss PCT] [--latency MS] "
-    "[--reboot-after S] [--battery PCT] [--battery-drain PCT_PER_S]",
+    "[--reboot-after S] [--deaf-after S] [--battery PCT] [--battery-drain PCT_PER_S]",
     {valueOption("bind", "ADDR", "address to listen on (default 127.0.0.1)"),
      numberOption("navdata-port", "P", "navdata UDP port (default 5554)", domains::port()),
      numberOption("at-port", "P", "AT command UDP port (default 5556)", domains::port()),
@@ -93,6 +94,10 @@ const Command emulateCommand = {
      numberOption("silent-after", "S", "stop sending navdata after S seconds",
                   numberIn(0.0, kMaxSeconds, "s")),
      numberOption("reboot-after", "S", "power-cycle the drone after S seconds (lands, bootstrap)",
+                  numberIn(0.0, kMaxSeconds, "s")),
+     numberOption("deaf-after", "S",
+                  "ignore every AT command from S seconds on (another program holding the "
+                  "drone): its com watchdog fires 2 s later",
                   numberIn(0.0, kMaxSeconds, "s")),
      numberOption("battery", "PCT", "initial battery level (default 100)", domains::percent()),
      numberOption("battery-drain", "PCT_PER_S",

@@ -6,6 +6,7 @@
 #include "core/common/format.h"
 #include "core/experiment/step_experiments.h"
 #include "core/flight/flight_summary.h"
+#include "core/flight/recording_outputs.h"
 
 #include <QCoreApplication>
 #include <QElapsedTimer>
@@ -19,6 +20,7 @@
 #include <memory>
 #include <optional>
 #include <ostream>
+#include <sstream>
 
 namespace ardrone::cli {
 
@@ -100,6 +102,12 @@ bool droneFlying(const link::FlightSession& session)
     return sample && sample->state.flying();
 }
 
+/// No navdata, or the drone does not hear us: a landing cannot be seen or commanded.
+bool blind(flight::LinkState state)
+{
+    return state == flight::LinkState::Lost || state == flight::LinkState::Unheard;
+}
+
 void printSummary(const flight::FlightOutcome& outcome, const flight::LinkStatistics& statistics,
                   bool json, std::ostream& out)
 {
@@ -119,9 +127,93 @@ void printSummary(const flight::FlightOutcome& outcome, const flight::LinkStatis
         out << "recording: " << outcome.recordedFile << "\n";
 }
 
+/// Waits for demo navdata from a drone that hears us; the exit code and stderr line when none.
+std::optional<int> connect(const link::FlightSession& session, const FlyOptions& options,
+                           std::ostream& err)
+{
+    const auto ready = [&] {
+        const flight::FlightSnapshot snapshot = session.snapshot();
+        return snapshot.linkState == flight::LinkState::Unheard ||
+               (snapshot.linkState == flight::LinkState::Streaming && snapshot.lastSample &&
+                !snapshot.lastSample->state.comWatchdog());
+    };
+    const bool done = runUntil(ready, options.connectTimeout, {});
+    const flight::LinkState state = session.snapshot().linkState;
+    if (done && state != flight::LinkState::Unheard && !g_interrupted)
+        return std::nullopt;
+    if (state == flight::LinkState::Unheard || state == flight::LinkState::Streaming)
+        err << "ardrone-lab fly: flight aborted: " << flight::kCommandsUnheardReason
+            << " (our AT commands go " << session.commandPath().toStdString() << ")\n";
+    else
+        err << "ardrone-lab fly: flight aborted: no demo navdata from "
+            << options.link.droneAddress.toString().toStdString() << ":" << options.link.navdataPort
+            << " within " << formatNumber(options.connectTimeout)
+            << " s (is the drone on and this computer on its Wi-Fi?)\n";
+    return kExitFlightAborted;
+}
+
+/// After the flight: waits until the drone reports it is down; without navdata, or with a drone
+/// that does not hear us, the engine keeps commanding the landing for a while. Warnings on
+/// stderr when the landing could not be confirmed.
+void waitForLanding(link::FlightSession& session, std::ostream& err)
+{
+    QElapsedTimer sinceBlind;
+    const auto settled = [&] {
+        if (!blind(session.snapshot().linkState)) {
+            sinceBlind.invalidate();
+            return !droneFlying(session);
+        }
+        if (!sinceBlind.isValid())
+            sinceBlind.start();
+        return double(sinceBlind.elapsed()) > kBlindLandingCommands * 1000.0;
+    };
+    runUntil(settled, kLandingWait, {});
+    const flight::LinkState state = session.snapshot().linkState;
+    if (state == flight::LinkState::Lost)
+        err << "ardrone-lab fly: warning: no navdata, the landing could not be confirmed (land "
+               "commands were sent for "
+            << kBlindLandingCommands << " s); check the drone\n";
+    else if (state == flight::LinkState::Unheard)
+        err << "ardrone-lab fly: warning: the drone does not receive our land commands; it hovers "
+               "on its com watchdog: land it with the program that holds it, or by hand\n";
+    else if (droneFlying(session))
+        err << "ardrone-lab fly: warning: the drone still reported flying " << kLandingWait
+            << " s after the flight; land it by hand\n";
+}
+
+/// The exit code of a flown (or aborted) flight, with its one stderr line.
+int finish(const flight::FlightOutcome& outcome, const link::FlightSession& session,
+           std::ostream& err)
+{
+    std::string errors;
+    for (const std::string& error : outcome.recordingErrors)
+        if (outcome.reason.find(error) == std::string::npos)
+            errors += (errors.empty() ? "" : "; ") + error;
+    const bool recordingAbort =
+        outcome.aborted && outcome.reason.rfind(flight::kRecordingFailedPrefix, 0) == 0;
+    if (outcome.aborted) {
+        err << "ardrone-lab fly: flight aborted: " << outcome.reason;
+        if (outcome.reason == flight::kCommandsUnheardReason)
+            err << " (our AT commands go " << session.commandPath().toStdString() << ")";
+        if (!errors.empty())
+            err << "; recording: " << errors;
+        if (!outcome.recordedFile.empty())
+            err << "; kept: " << outcome.recordedFile;
+        err << "\n";
+        return recordingAbort ? kExitBadInput : kExitFlightAborted;
+    }
+    if (!errors.empty()) {
+        err << "ardrone-lab fly: recording: " << errors << "\n";
+        return kExitBadInput;
+    }
+    return kExitSuccess;
+}
+
 int run(const CliArgs& args, std::ostream& out, std::ostream& err)
 {
     const FlyOptions options = parseOptions(args);
+    // Every output proven writable before the drone is even asked for navdata.
+    flight::requireWritableOutputs(options.plan.recordingBase);
     std::ostream& progress = options.json ? err : out;
     std::unique_ptr<QCoreApplication> application;
     int argc = 1;
@@ -135,28 +227,22 @@ int run(const CliArgs& args, std::ostream& out, std::ostream& err)
     std::optional<QString> rejected;
     QObject::connect(&session, &link::FlightSession::message,
                      [&](const QString& text) { progress << text.toStdString() << std::endl; });
+    QObject::connect(&session, &link::FlightSession::alert, [&](const QString& text, bool) {
+        progress << "warning: " << text.toStdString() << std::endl;
+    });
     QObject::connect(&session, &link::FlightSession::experimentFinished,
                      [&](const flight::FlightOutcome& result) { outcome = result; });
     QObject::connect(&session, &link::FlightSession::experimentRejected,
                      [&](const QString& reason) { rejected = reason; });
     if (!session.open())
-        throw InputError("cannot open the link to " +
-                         options.link.droneAddress.toString().toStdString());
+        throw InputError(session.openError().toStdString());
     g_interrupted = false;
     std::signal(SIGINT, onInterrupt);
     std::signal(SIGTERM, onInterrupt);
-    const auto streaming = [&] {
-        return session.snapshot().linkState == flight::LinkState::Streaming;
-    };
-    const std::string where = options.link.droneAddress.toString().toStdString() + ":" +
-                              std::to_string(options.link.navdataPort);
-    if (!runUntil(streaming, options.connectTimeout, {}) || g_interrupted) {
-        err << "ardrone-lab fly: flight aborted: no demo navdata from " << where << " within "
-            << formatNumber(options.connectTimeout) << " s (is the drone on and this computer on "
-            << "its Wi-Fi?)\n";
-        return kExitFlightAborted;
-    }
-    progress << "streaming navdata from " << where << std::endl;
+    if (const std::optional<int> failed = connect(session, options, err))
+        return *failed;
+    progress << "streaming navdata from " << options.link.droneAddress.toString().toStdString()
+             << ":" << options.link.navdataPort << std::endl;
     session.startExperiment(options.plan);
     const double flightLimit =
         options.plan.takeoffTimeout + options.plan.controller.duration + kLandingWait;
@@ -168,20 +254,8 @@ int run(const CliArgs& args, std::ostream& out, std::ostream& err)
         session.abortExperiment(QStringLiteral("the flight did not end in time"));
         runUntil([&] { return bool(outcome); }, 1.0, {});
     }
-    // Without navdata the landing cannot be seen: the engine keeps commanding it for a while.
-    QElapsedTimer sinceLost;
-    const auto settled = [&] {
-        if (session.snapshot().linkState != flight::LinkState::Lost) {
-            sinceLost.invalidate();
-            return !droneFlying(session);
-        }
-        if (!sinceLost.isValid())
-            sinceLost.start();
-        return double(sinceLost.elapsed()) > kBlindLandingCommands * 1000.0;
-    };
-    runUntil(settled, kLandingWait, {});
-    const bool linkLost = session.snapshot().linkState == flight::LinkState::Lost;
-    const bool stillFlying = !linkLost && droneFlying(session);
+    std::ostringstream warnings;
+    waitForLanding(session, warnings);
     const flight::LinkStatistics statistics = session.snapshot().statistics;
     session.close();
     if (!outcome) {
@@ -189,18 +263,8 @@ int run(const CliArgs& args, std::ostream& out, std::ostream& err)
         return kExitFlightAborted;
     }
     printSummary(*outcome, statistics, options.json, out);
-    if (linkLost)
-        err << "ardrone-lab fly: warning: no navdata, the landing could not be confirmed (land "
-               "commands were sent for "
-            << kBlindLandingCommands << " s); check the drone\n";
-    if (stillFlying)
-        err << "ardrone-lab fly: warning: the drone still reported flying " << kLandingWait
-            << " s after the flight; land it by hand\n";
-    if (outcome->aborted) {
-        err << "ardrone-lab fly: flight aborted: " << outcome->reason << "\n";
-        return kExitFlightAborted;
-    }
-    return kExitSuccess;
+    err << warnings.str();
+    return finish(*outcome, session, err);
 }
 
 } // namespace

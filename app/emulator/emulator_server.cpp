@@ -1,5 +1,6 @@
 #include "app/emulator/emulator_server.h"
 #include "app/link/real_time.h"
+#include "app/link/udp_ports.h"
 
 #include <QElapsedTimer>
 #include <QNetworkDatagram>
@@ -14,10 +15,7 @@
 namespace ardrone::app {
 
 namespace {
-constexpr int kMaxTickMs = 5; ///< the drone advances at least this often [ms]
-/// Datagrams taken from a port before the navdata due is sent: a flood of AT commands (or of
-/// pings) never holds the worker in its read loop past a navdata period.
-constexpr int kMaxDatagramsPerRead = 64;
+constexpr int kMaxTickMs = 5; ///< the drone advances (and the sockets are read) this often [ms]
 } // namespace
 
 emulator::StationFaults stationFaults(const EmulatorServerConfig& config)
@@ -28,6 +26,7 @@ emulator::StationFaults stationFaults(const EmulatorServerConfig& config)
     faults.latency = config.latencyMs / 1000.0;
     faults.silentAfter = config.silentAfter;
     faults.rebootAfter = config.rebootAfter;
+    faults.deafAfter = config.deafAfter;
     faults.navdataPeriod = config.navdataPeriodMs / 1000.0;
     faults.seed = config.seed;
     return faults;
@@ -62,9 +61,13 @@ public:
     void close();
 
 private:
-    QString bindSocket(QUdpSocket& socket, quint16 port, const char* what);
     void readNavdataPort();
     void readAtPort();
+    /// Up to kMaxDatagramsPerRead datagrams of each port into the station.
+    void takeNavdataPings();
+    void takeAtDatagrams();
+    /// The timer: both ports (whatever their notifications do), then service().
+    void poll();
     /// Advances the station to now, sends what is due and re-arms the timer.
     void service();
     void transmit(const std::vector<std::uint8_t>& bytes);
@@ -80,17 +83,8 @@ private:
     QHostAddress m_clientAddress;
     quint16 m_clientPort = 0;
     emulator::FlightPhase m_loggedPhase = emulator::FlightPhase::Landed;
+    bool m_loggedDeaf = false;
 };
-
-QString EmulatorWorker::bindSocket(QUdpSocket& socket, quint16 port, const char* what)
-{
-    if (socket.bind(m_config.bindAddress, port))
-        return {};
-    return EmulatorServer::tr("cannot bind %1 port %2:%3: %4")
-        .arg(QString::fromLatin1(what), m_config.bindAddress.toString())
-        .arg(port)
-        .arg(socket.errorString());
-}
 
 QString EmulatorWorker::open(quint16& navdataPort, quint16& atPort)
 {
@@ -98,9 +92,11 @@ QString EmulatorWorker::open(quint16& navdataPort, quint16& atPort)
     link::requestRealTimeScheduling(link::kEmulatorRealTimePriority);
     m_navdataSocket = new QUdpSocket(this);
     m_atSocket = new QUdpSocket(this);
-    QString error = bindSocket(*m_navdataSocket, m_config.navdataPort, "navdata");
+    QString error = link::bindExclusively(*m_navdataSocket, m_config.bindAddress,
+                                          m_config.navdataPort, EmulatorServer::tr("navdata"));
     if (error.isEmpty())
-        error = bindSocket(*m_atSocket, m_config.atPort, "AT");
+        error = link::bindExclusively(*m_atSocket, m_config.bindAddress, m_config.atPort,
+                                      EmulatorServer::tr("AT"));
     if (!error.isEmpty()) {
         close();
         return error;
@@ -112,7 +108,7 @@ QString EmulatorWorker::open(quint16& navdataPort, quint16& atPort)
     m_timer = new QTimer(this);
     m_timer->setTimerType(Qt::PreciseTimer);
     m_timer->setSingleShot(true);
-    connect(m_timer, &QTimer::timeout, this, &EmulatorWorker::service);
+    connect(m_timer, &QTimer::timeout, this, &EmulatorWorker::poll);
     service();
     return {};
 }
@@ -129,38 +125,52 @@ void EmulatorWorker::close()
 
 void EmulatorWorker::readNavdataPort()
 {
-    for (int taken = 0; taken < kMaxDatagramsPerRead && m_navdataSocket->hasPendingDatagrams();
-         ++taken) {
-        const QNetworkDatagram datagram = m_navdataSocket->receiveDatagram();
-        {
-            const std::lock_guard<std::mutex> lock(m_shared->mutex);
-            m_shared->station.navdataPing(m_shared->now());
-        }
-        if (datagram.senderPort() != m_clientPort || datagram.senderAddress() != m_clientAddress)
-            report(EmulatorServer::tr("navdata requested by %1:%2")
-                       .arg(datagram.senderAddress().toString())
-                       .arg(datagram.senderPort()));
-        m_clientAddress = datagram.senderAddress();
-        m_clientPort = quint16(datagram.senderPort());
-    }
+    takeNavdataPings();
     service(); // the first packet answers the ping at once
-    if (m_navdataSocket->hasPendingDatagrams())
-        QMetaObject::invokeMethod(this, &EmulatorWorker::readNavdataPort, Qt::QueuedConnection);
 }
 
 void EmulatorWorker::readAtPort()
 {
-    for (int taken = 0; taken < kMaxDatagramsPerRead && m_atSocket->hasPendingDatagrams();
-         ++taken) {
-        const QNetworkDatagram datagram = m_atSocket->receiveDatagram();
+    takeAtDatagrams();
+    service();
+}
+
+void EmulatorWorker::poll()
+{
+    takeNavdataPings();
+    takeAtDatagrams();
+    service();
+}
+
+void EmulatorWorker::takeNavdataPings()
+{
+    link::readDatagrams(*m_navdataSocket, [this](const QNetworkDatagram& datagram) {
+        {
+            const std::lock_guard<std::mutex> lock(m_shared->mutex);
+            m_shared->station.navdataPing(m_shared->now());
+        }
+        if (!link::sameEndpoint(datagram.senderAddress(), quint16(datagram.senderPort()),
+                                m_clientAddress, m_clientPort))
+            report(EmulatorServer::tr("navdata requested by %1").arg(link::senderText(datagram)));
+        m_clientAddress = datagram.senderAddress();
+        m_clientPort = quint16(datagram.senderPort());
+    });
+}
+
+void EmulatorWorker::takeAtDatagrams()
+{
+    std::string conflict;
+    link::readDatagrams(*m_atSocket, [this, &conflict](const QNetworkDatagram& datagram) {
         const QByteArray bytes = datagram.data();
         const std::lock_guard<std::mutex> lock(m_shared->mutex);
         m_shared->station.atDatagram(std::string_view(bytes.constData(), std::size_t(bytes.size())),
-                                     m_shared->now());
-    }
-    service();
-    if (m_atSocket->hasPendingDatagrams()) // the rest after the event loop's other work
-        QMetaObject::invokeMethod(this, &EmulatorWorker::readAtPort, Qt::QueuedConnection);
+                                     m_shared->now(), link::senderText(datagram).toStdString());
+        const std::string report = m_shared->station.drone().takeSendersReport();
+        if (!report.empty())
+            conflict = report;
+    });
+    if (!conflict.empty())
+        report(QString::fromStdString(conflict));
 }
 
 void EmulatorWorker::service()
@@ -169,6 +179,7 @@ void EmulatorWorker::service()
     double wait = 0.0;
     emulator::FlightPhase phase = m_loggedPhase;
     double time = 0.0, height = 0.0, battery = 0.0;
+    bool deaf = false;
     {
         const std::lock_guard<std::mutex> lock(m_shared->mutex);
         const double now = m_shared->now();
@@ -179,6 +190,7 @@ void EmulatorWorker::service()
         time = drone.time();
         height = drone.height();
         battery = drone.battery();
+        deaf = m_shared->station.deafAt(now);
     }
     for (const emulator::OutgoingPacket& packet : due)
         transmit(packet.bytes);
@@ -189,6 +201,12 @@ void EmulatorWorker::service()
                    .arg(QString::fromLatin1(emulator::flightPhaseName(phase)))
                    .arg(height, 0, 'f', 3)
                    .arg(battery, 0, 'f', 1));
+    }
+    if (deaf && !m_loggedDeaf) {
+        m_loggedDeaf = true;
+        report(EmulatorServer::tr("t = %1 s: deaf: every AT command is ignored from now on "
+                                  "(--deaf-after)")
+                   .arg(time, 0, 'f', 2));
     }
     // Wake at the next deadline (rounded up: never early), at the latest after kMaxTickMs.
     const double waitMs = std::ceil(std::max(0.0, wait) * 1000.0);
@@ -293,6 +311,12 @@ std::uint64_t EmulatorServer::corruptedPackets() const
 {
     const std::lock_guard<std::mutex> lock(m_shared->mutex);
     return m_shared->station.corruptedPackets();
+}
+
+std::uint64_t EmulatorServer::ignoredDatagrams() const
+{
+    const std::lock_guard<std::mutex> lock(m_shared->mutex);
+    return m_shared->station.ignoredDatagrams();
 }
 
 } // namespace ardrone::app

@@ -3,6 +3,11 @@
 /// around core/emulator/EmulatorStation (which owns the drone and every injected fault). The
 /// sockets and the station's clock run on a thread of their own, so a busy GUI thread does not
 /// freeze the emulated drone; the public API is called from the thread that owns the server.
+/// Both ports are bound exclusively (a port in use is an error naming it); the sockets are read
+/// in bounded batches from their notifications and from the service timer, so no flood of any
+/// content leaves them unread. AT commands are counted by sender ("address:port"); when a second
+/// program commands the drone the log says "two programs are commanding this drone: ..." and
+/// the navdata carries it (the emulator-only command-senders option).
 #include "core/emulator/emulator_station.h"
 #include "core/protocol/drone_defaults.h"
 
@@ -24,6 +29,7 @@ struct EmulatorServerConfig {
     int latencyMs = 0;           ///< every navdata packet leaves this much later [ms]
     double silentAfter = -1.0;   ///< stop sending navdata after this many seconds (< 0: never)
     double rebootAfter = -1.0;   ///< the drone power-cycles after this many seconds (< 0: never)
+    double deafAfter = -1.0;     ///< ignore every AT command after this many seconds (< 0: never)
     int navdataPeriodMs = 65;    ///< demo navdata rate, about 15 Hz [ms]
     unsigned seed = 1;           ///< loss/corruption draws (fixed: reproducible runs)
     emulator::EmulatorConfig drone;
@@ -57,6 +63,8 @@ public:
     void rebootDrone();
     std::uint64_t droppedPackets() const;
     std::uint64_t corruptedPackets() const;
+    /// AT datagrams ignored because of deafAfter.
+    std::uint64_t ignoredDatagrams() const;
 
 signals:
     void log(const QString& line);

@@ -59,12 +59,21 @@ public:
     const UdpLinkConfig& config() const { return m_config; }
     /// The local port navdata arrives on (after open()).
     quint16 boundNavdataPort() const { return m_boundNavdataPort; }
+    /// The local port AT commands leave from (after open()).
+    quint16 boundAtPort() const { return m_boundAtPort; }
+    /// Why the last open() failed ("" after a successful one).
+    const QString& openError() const { return m_openError; }
+    /// "from local UDP port 40001 to 127.0.0.1:5556": where our AT commands go (after open()).
+    QString commandPath() const;
 
 signals:
     void sampleReceived(const ardrone::flight::NavdataSample& sample);
     void controlStep(const ardrone::flight::ControlRecord& record);
     void stateChanged(ardrone::flight::LinkState state);
     void message(const QString& text);
+    /// The drone does not do what we asked, another program commands it, or the recording
+    /// failed (FlightMessage::alert); `offerEmergency` when EMERGENCY STOP is the way out.
+    void alert(const QString& text, bool offerEmergency);
     void experimentRejected(const QString& reason);
     void experimentFinished(const ardrone::flight::FlightOutcome& outcome);
 
@@ -75,6 +84,8 @@ private:
     QThread* m_thread = nullptr;
     FlightWorker* m_worker = nullptr; ///< lives in m_thread
     quint16 m_boundNavdataPort = 0;
+    quint16 m_boundAtPort = 0;
+    QString m_openError;
 };
 
 } // namespace ardrone::link

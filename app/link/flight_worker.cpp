@@ -1,4 +1,5 @@
 #include "app/link/flight_worker.h"
+#include "app/link/udp_ports.h"
 
 #include <QNetworkDatagram>
 
@@ -22,14 +23,12 @@ QString FlightWorker::open()
     m_deadlineTimer->setSingleShot(true);
     m_deadlineTimer->setTimerType(Qt::PreciseTimer);
     connect(m_deadlineTimer.get(), &QTimer::timeout, this, &FlightWorker::runDue);
-    if (!m_navdataSocket->bind(m_config.localAddress, m_config.localNavdataPort))
-        return tr("Cannot bind the navdata socket to %1:%2: %3")
-            .arg(m_config.localAddress.toString())
-            .arg(m_config.localNavdataPort)
-            .arg(m_navdataSocket->errorString());
-    if (!m_atSocket->bind(m_config.localAddress, 0))
-        return tr("Cannot bind the AT command socket to %1: %2")
-            .arg(m_config.localAddress.toString(), m_atSocket->errorString());
+    QString error = bindExclusively(*m_navdataSocket, m_config.localAddress,
+                                    m_config.localNavdataPort, tr("the link's navdata"));
+    if (error.isEmpty())
+        error = bindExclusively(*m_atSocket, m_config.localAddress, 0, tr("the link's AT command"));
+    if (!error.isEmpty())
+        return tr("The link did not open: %1.").arg(error);
     connect(m_navdataSocket.get(), &QUdpSocket::readyRead, this, &FlightWorker::readNavdata);
     m_engine = std::make_unique<flight::FlightEngine>(m_config.link, *this);
     m_engine->open(now());
@@ -77,17 +76,29 @@ void FlightWorker::sendAtDatagram(const std::string& datagram)
 
 void FlightWorker::readNavdata()
 {
-    while (m_navdataSocket->hasPendingDatagrams()) {
-        const QNetworkDatagram datagram = m_navdataSocket->receiveDatagram();
+    takeNavdata();
+    afterEngineCall();
+}
+
+void FlightWorker::takeNavdata()
+{
+    // Navdata counts only from the drone's navdata port: another program (a second emulator,
+    // a stray sender) can neither feed the engine nor hold its thread with a flood.
+    readDatagrams(*m_navdataSocket, [this](const QNetworkDatagram& datagram) {
+        if (!sameEndpoint(datagram.senderAddress(), quint16(datagram.senderPort()),
+                          m_config.droneAddress, m_config.navdataPort)) {
+            m_engine->noteForeignDatagram();
+            return;
+        }
         const QByteArray bytes = datagram.data();
         m_engine->receiveNavdata(reinterpret_cast<const std::uint8_t*>(bytes.constData()),
                                  std::size_t(bytes.size()), now());
-    }
-    afterEngineCall();
+    });
 }
 
 void FlightWorker::runDue()
 {
+    takeNavdata(); // also from the timer: a stalled read notification cannot starve the engine
     afterEngineCall();
 }
 

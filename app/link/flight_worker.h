@@ -30,6 +30,7 @@ public:
     }
     flight::FlightSnapshot snapshot() const;
     quint16 boundNavdataPort() const { return m_navdataSocket->localPort(); }
+    quint16 boundAtPort() const { return m_atSocket->localPort(); }
 
 signals:
     void eventsReady(const std::vector<ardrone::flight::FlightEvent>& events);
@@ -39,6 +40,8 @@ private:
     void sendNavdataRequest(const std::uint8_t* data, std::size_t size) override;
     void sendAtDatagram(const std::string& datagram) override;
     void readNavdata();
+    /// Up to kMaxDatagramsPerRead navdata datagrams into the engine.
+    void takeNavdata();
     void runDue();
     void afterEngineCall();
     void publishSnapshot(double now);
