@@ -3,6 +3,7 @@
 #include "app/emulator/emulator_server.h"
 #include "core/common/error.h"
 #include "core/experiment/step_experiments.h"
+#include "core/flight/drone_status.h"
 #include "core/flight/flight_summary.h"
 #include "core/protocol/drone_defaults.h"
 #include "widgets/common/message_colors.h"
@@ -16,6 +17,7 @@
 #include <QDoubleSpinBox>
 #include <QEvent>
 #include <QFormLayout>
+#include <QGridLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -35,9 +37,11 @@
 namespace ardrone::app {
 
 namespace {
-constexpr double kPlotWindow = 60.0; ///< seconds of telemetry kept on the plots [s]
-constexpr int kPlotRefreshMs = 100;  ///< plots redraw at 10 Hz, not per packet [ms]
-constexpr int kControlsWidth = 360;  ///< the column of controls left of the plots [px]
+constexpr double kPlotWindow = 60.0;    ///< seconds of telemetry kept on the plots [s]
+constexpr int kPlotRefreshMs = 100;     ///< plots redraw at 10 Hz, not per packet [ms]
+constexpr int kControlsWidth = 360;     ///< the column of controls left of the plots [px]
+constexpr int kMessageLines = 7;        ///< the message box's height at most [lines]
+constexpr int kMessageMinimumLines = 3; ///< ... and at least [lines]
 constexpr double kDegreesPerRadian = 180.0 / M_PI;
 
 enum Target { RealDrone, BuiltInEmulator, ExternalEmulator };
@@ -63,26 +67,27 @@ widgets::Series namedSeries(const QString& name, Qt::PenStyle penStyle = Qt::Sol
     return series;
 }
 
-QString controlStateText(const flight::NavdataSample& sample)
+/// What the message line says before Connect, for each target.
+QString idleMessage(int target)
 {
-    if (sample.state.emergency())
-        return QObject::tr("EMERGENCY (motors cut)");
-    if (!sample.demo)
-        return QObject::tr("bootstrap (no telemetry yet)");
-    switch (sample.demo->controlState()) {
-    case protocol::ControlState::Landed:
-        return QObject::tr("landed");
-    case protocol::ControlState::TakingOff:
-        return QObject::tr("taking off");
-    case protocol::ControlState::Flying:
-        return QObject::tr("flying");
-    case protocol::ControlState::Hovering:
-        return QObject::tr("hovering");
-    case protocol::ControlState::Landing:
-        return QObject::tr("landing");
+    switch (target) {
+    case BuiltInEmulator:
+        return QObject::tr("Not connected. Connect starts the built-in emulator on free ports of "
+                           "its own and flies it.");
+    case ExternalEmulator:
+        return QObject::tr("Not connected. Start `ardrone-lab emulate` in a terminal, give its "
+                           "address and ports, then Connect.");
     default:
-        return QObject::tr("state %1").arg(int(sample.demo->ctrlState));
+        return QObject::tr("Not connected. To fly the real drone, join its Wi-Fi network "
+                           "(ardrone2_xxxx); it is at 192.168.1.1.");
     }
+}
+
+QString styleFor(bool alert, const QPalette& palette)
+{
+    return alert ? QStringLiteral("color: %1; font-weight: bold;")
+                       .arg(widgets::errorTextColor(palette).name())
+                 : QString();
 }
 } // namespace
 
@@ -107,19 +112,22 @@ LivePanel::LivePanel(QWidget* parent) : QWidget(parent)
     controls->addWidget(buildConnectionBox());
     controls->addWidget(buildFlightBox());
     controls->addWidget(buildExperimentBox());
-    m_messages = new QLabel(tr("Not connected. To fly the real drone, join its Wi-Fi network "
-                               "(ardrone2_xxxx); it is at 192.168.1.1."));
-    m_messages->setWordWrap(true);
-    m_messages->setObjectName(QStringLiteral("liveMessages"));
-    controls->addWidget(m_messages);
     controls->addStretch(1);
     auto* controlsWidget = new QWidget;
     controlsWidget->setLayout(controls);
-    // Scrolls on a small screen (1280x720) instead of making the whole window taller.
+    // The settings scroll on a small screen (1024x640) instead of making the window taller;
+    // the flight commands and the message line below them are pinned, always in view.
     QScrollArea* controlsScroll = widgets::sidePanelScrollArea(controlsWidget);
+    controlsScroll->setObjectName(QStringLiteral("liveSettingsScroll"));
     controlsScroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-    controlsScroll->setFixedWidth(kControlsWidth +
-                                  controlsScroll->verticalScrollBar()->sizeHint().width());
+    auto* column = new QVBoxLayout;
+    column->setContentsMargins(0, 0, 0, 0);
+    column->addWidget(controlsScroll, 1);
+    column->addWidget(buildCommandBar());
+    auto* columnWidget = new QWidget;
+    columnWidget->setLayout(column);
+    columnWidget->setFixedWidth(kControlsWidth +
+                                controlsScroll->verticalScrollBar()->sizeHint().width());
 
     m_heightPlot = new widgets::PlotWidget;
     m_heightPlot->setObjectName(QStringLiteral("liveHeightPlot"));
@@ -159,7 +167,7 @@ LivePanel::LivePanel(QWidget* parent) : QWidget(parent)
     plots->addWidget(m_velocityPlot, 1);
 
     auto* layout = new QHBoxLayout(this);
-    layout->addWidget(controlsScroll);
+    layout->addWidget(columnWidget);
     layout->addLayout(plots, 1);
 
     m_plotTimer = new QTimer(this);
@@ -178,6 +186,7 @@ LivePanel::LivePanel(QWidget* parent) : QWidget(parent)
     abortShortcut->setWhatsThis(tr("Stop the experiment and land"));
     connect(abortShortcut, &QShortcut::activated, this, &LivePanel::abortExperiment);
     onStateChanged(flight::LinkState::Closed);
+    showMessage(idleMessage(m_target->currentIndex()));
 }
 
 LivePanel::~LivePanel()
@@ -219,6 +228,14 @@ QWidget* LivePanel::buildConnectionBox()
         m_address->setEnabled(index != BuiltInEmulator);
         m_navdataPort->setEnabled(index != BuiltInEmulator);
         m_atPort->setEnabled(index != BuiltInEmulator);
+        if (index == RealDrone || m_portsOfBuiltIn) {
+            // The drone's ports, not those the built-in emulator happened to get.
+            m_navdataPort->setValue(protocol::kNavdataPort);
+            m_atPort->setValue(protocol::kAtPort);
+            m_portsOfBuiltIn = false;
+        }
+        if (!m_session)
+            showMessage(idleMessage(index));
     });
     m_connect = new QPushButton(tr("Connect"));
     m_connect->setObjectName(QStringLiteral("liveConnect"));
@@ -247,9 +264,13 @@ QWidget* LivePanel::buildConnectionBox()
 
 QWidget* LivePanel::buildFlightBox()
 {
-    auto* box = new QGroupBox(tr("Flight"));
+    auto* box = new QGroupBox(tr("Flight (as the drone reports it)"));
     auto* form = new QFormLayout(box);
     m_flight = new QLabel(QStringLiteral("-"));
+    m_flight->setObjectName(QStringLiteral("liveFlightState"));
+    m_flight->setWordWrap(true);
+    m_flight->setToolTip(tr("The drone's own state from its navdata (landed, taking off, flying, "
+                            "hovering, landing, emergency, com watchdog), never what was asked"));
     m_battery = new QLabel(QStringLiteral("-"));
     m_altitude = new QLabel(QStringLiteral("-"));
     m_altitude->setObjectName(QStringLiteral("liveAltitude"));
@@ -257,7 +278,15 @@ QWidget* LivePanel::buildFlightBox()
     form->addRow(tr("State"), m_flight);
     form->addRow(tr("Battery"), m_battery);
     form->addRow(tr("Altitude"), m_altitude);
-    auto* buttons = new QHBoxLayout;
+    return box;
+}
+
+QWidget* LivePanel::buildCommandBar()
+{
+    auto* bar = new QWidget;
+    bar->setObjectName(QStringLiteral("liveCommandBar"));
+    auto* grid = new QGridLayout(bar);
+    grid->setContentsMargins(0, 4, 0, 0);
     m_takeOff = new QPushButton(tr("Take off"));
     m_land = new QPushButton(tr("Land"));
     m_takeOff->setObjectName(QStringLiteral("liveTakeOff"));
@@ -272,18 +301,45 @@ QWidget* LivePanel::buildFlightBox()
         if (m_session)
             m_session->land();
     });
-    buttons->addWidget(m_takeOff);
-    buttons->addWidget(m_land);
-    form->addRow(buttons);
+    m_run = new QPushButton(tr("Run experiment"));
+    m_stop = new QPushButton(tr("Stop and land (Esc)"));
+    m_run->setObjectName(QStringLiteral("liveRun"));
+    m_stop->setObjectName(QStringLiteral("liveStop"));
+    m_run->setToolTip(tr("Fly the steps with the proportional height controller k_p and "
+                         "record the flight; it opens in Experiments when it ends"));
+    m_stop->setToolTip(tr("Abort the experiment: stop the steps and land (Esc)"));
+    connect(m_run, &QPushButton::clicked, this, &LivePanel::runExperiment);
+    connect(m_stop, &QPushButton::clicked, this, &LivePanel::abortExperiment);
     m_emergency = new QPushButton(tr("EMERGENCY STOP  (Ctrl+Space)"));
+    m_emergency->setObjectName(QStringLiteral("liveEmergency"));
     m_emergency->setStyleSheet(
         QStringLiteral(
             "QPushButton { background: %1; color: white; font-weight: bold; padding: 8px; }")
             .arg(widgets::emergencyButtonColor().name()));
     m_emergency->setToolTip(tr("Cuts the motors at once: the drone falls. Always available."));
     connect(m_emergency, &QPushButton::clicked, this, &LivePanel::emergencyStop);
-    form->addRow(m_emergency);
-    return box;
+    grid->addWidget(m_takeOff, 0, 0);
+    grid->addWidget(m_land, 0, 1);
+    grid->addWidget(m_run, 1, 0);
+    grid->addWidget(m_stop, 1, 1);
+    grid->addWidget(m_emergency, 2, 0, 1, 2);
+    m_messages = new QLabel;
+    m_messages->setWordWrap(true);
+    m_messages->setObjectName(QStringLiteral("liveMessages"));
+    m_messages->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    m_messages->setAlignment(Qt::AlignTop | Qt::AlignLeft);
+    // Below the buttons, in a box of its own: a long message scrolls there and never pushes a
+    // button out of the window.
+    auto* messageScroll = new QScrollArea;
+    messageScroll->setObjectName(QStringLiteral("liveMessagesScroll"));
+    messageScroll->setWidget(m_messages);
+    messageScroll->setWidgetResizable(true);
+    messageScroll->setFrameShape(QFrame::NoFrame);
+    messageScroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    messageScroll->setMaximumHeight(kMessageLines * fontMetrics().lineSpacing() + 8);
+    messageScroll->setMinimumHeight(kMessageMinimumLines * fontMetrics().lineSpacing() + 8);
+    grid->addWidget(messageScroll, 3, 0, 1, 2);
+    return bar;
 }
 
 QWidget* LivePanel::buildExperimentBox()
@@ -323,19 +379,6 @@ QWidget* LivePanel::buildExperimentBox()
     form->addRow(tr("Max height"), m_maxHeight);
     form->addRow(tr("Max |command|"), m_maxCommand);
     form->addRow(tr("Record to"), m_recordingFolder);
-    auto* buttons = new QHBoxLayout;
-    m_run = new QPushButton(tr("Run experiment"));
-    m_stop = new QPushButton(tr("Stop and land (Esc)"));
-    m_run->setObjectName(QStringLiteral("liveRun"));
-    m_stop->setObjectName(QStringLiteral("liveStop"));
-    m_run->setToolTip(tr("Fly the steps with the proportional height controller k_p and "
-                         "record the flight; it opens in Experiments when it ends"));
-    m_stop->setToolTip(tr("Abort the experiment: stop the steps and land (Esc)"));
-    connect(m_run, &QPushButton::clicked, this, &LivePanel::runExperiment);
-    connect(m_stop, &QPushButton::clicked, this, &LivePanel::abortExperiment);
-    buttons->addWidget(m_run);
-    buttons->addWidget(m_stop);
-    form->addRow(buttons);
     return box;
 }
 
@@ -349,9 +392,21 @@ void LivePanel::applyPreset(int index)
         experiment::formatSteps(experiment::table1Steps(rows[std::size_t(index)]))));
 }
 
-void LivePanel::showMessage(const QString& text)
+void LivePanel::showMessage(const QString& text, bool alert)
 {
     m_messages->setText(text);
+    m_messageIsAlert = alert;
+    m_messages->setStyleSheet(styleFor(alert, palette()));
+}
+
+void LivePanel::showAlert(const QString& text, bool offerEmergency)
+{
+    showMessage(offerEmergency
+                    ? tr("%1. If it must come down now: EMERGENCY STOP (Ctrl+Space) cuts the "
+                         "motors and the drone falls.")
+                          .arg(text)
+                    : text + QLatin1Char('.'),
+                true);
 }
 
 void LivePanel::connectToDrone()
@@ -366,7 +421,8 @@ void LivePanel::connectToDrone()
         m_emulator = std::make_unique<EmulatorServer>(emulatorConfig);
         if (!m_emulator->start()) {
             showMessage(
-                tr("The built-in emulator did not start: %1").arg(m_emulator->errorString()));
+                tr("The built-in emulator did not start: %1.").arg(m_emulator->errorString()),
+                true);
             m_emulator.reset();
             return;
         }
@@ -374,10 +430,14 @@ void LivePanel::connectToDrone()
         config.localAddress = QHostAddress::LocalHost;
         config.navdataPort = m_emulator->navdataPort();
         config.atPort = m_emulator->atPort();
+        // Its own free ports, shown where the drone's would be.
+        m_navdataPort->setValue(config.navdataPort);
+        m_atPort->setValue(config.atPort);
+        m_portsOfBuiltIn = true;
     } else {
         config.droneAddress = QHostAddress(m_address->text().trimmed());
         if (config.droneAddress.isNull()) {
-            showMessage(tr("'%1' is not an IP address").arg(m_address->text()));
+            showMessage(tr("'%1' is not an IP address").arg(m_address->text()), true);
             return;
         }
         if (config.droneAddress.isLoopback())
@@ -390,7 +450,9 @@ void LivePanel::connectToDrone()
     connect(m_session.get(), &link::FlightSession::controlStep, this,
             [this](const flight::ControlRecord& record) { m_reference = record.reference; });
     connect(m_session.get(), &link::FlightSession::stateChanged, this, &LivePanel::onStateChanged);
-    connect(m_session.get(), &link::FlightSession::message, this, &LivePanel::showMessage);
+    connect(m_session.get(), &link::FlightSession::message, this,
+            [this](const QString& text) { showMessage(text); });
+    connect(m_session.get(), &link::FlightSession::alert, this, &LivePanel::showAlert);
     connect(m_session.get(), &link::FlightSession::experimentRejected, this,
             &LivePanel::onExperimentRejected);
     connect(m_session.get(), &link::FlightSession::experimentFinished, this,
@@ -398,11 +460,15 @@ void LivePanel::connectToDrone()
     m_trace.clear();
     m_reference = std::numeric_limits<double>::quiet_NaN();
     if (!m_session->open()) {
-        disconnectFromDrone(); // open() showed why in the messages
+        const QString error = m_session->openError();
+        disconnectFromDrone();
+        showMessage(error, true);
         return;
     }
     m_plotTimer->start();
-    showMessage(tr("Connecting to %1 ...").arg(config.droneAddress.toString()));
+    m_connectingText =
+        tr("Connecting to %1:%2 ...").arg(config.droneAddress.toString()).arg(config.navdataPort);
+    showMessage(m_connectingText);
 }
 
 void LivePanel::closeSession()
@@ -426,13 +492,24 @@ void LivePanel::disconnectFromDrone()
     }
     m_plotTimer->stop();
     onStateChanged(flight::LinkState::Closed);
+    // What the drone last reported is no longer known.
+    for (QLabel* label : {m_flight, m_battery, m_altitude})
+        label->setText(QStringLiteral("-"));
+    m_flight->setStyleSheet(QString());
+    if (m_messages->text() == m_connectingText || m_messages->text().isEmpty())
+        showMessage(idleMessage(m_target->currentIndex()));
 }
 
 void LivePanel::emergencyStop()
 {
-    if (m_session)
-        m_session->emergency(); // the engine aborts a running experiment first
-    showMessage(tr("EMERGENCY: motors cut."));
+    if (!m_session) {
+        showMessage(tr("EMERGENCY STOP: not connected, nothing was sent."), true);
+        return;
+    }
+    m_session->emergency(); // the engine aborts a running experiment first
+    showMessage(tr("EMERGENCY STOP sent: motor cut-off. The Flight box shows whether the drone "
+                   "reports it."),
+                true);
 }
 
 void LivePanel::abortExperiment()
@@ -492,7 +569,7 @@ void LivePanel::endExperiment()
 void LivePanel::onExperimentRejected(const QString& reason)
 {
     endExperiment();
-    showMessage(tr("Experiment not started: %1").arg(reason));
+    showMessage(tr("Experiment not started: %1").arg(reason), true);
 }
 
 void LivePanel::onExperimentFinished(const flight::FlightOutcome& outcome)
@@ -503,10 +580,18 @@ void LivePanel::onExperimentFinished(const flight::FlightOutcome& outcome)
     for (const std::string& line : flight::timingLines(outcome.timing))
         lines << QStringLiteral("- ") + QString::fromStdString(line);
     m_timing->setText(lines.join(QLatin1Char('\n')));
-    showMessage(
-        outcome.aborted
-            ? tr("Experiment aborted: %1. Landing.").arg(QString::fromStdString(outcome.reason))
-            : tr("Experiment finished. Landing."));
+    QString text = outcome.aborted ? tr("Experiment aborted: %1; land commanded.")
+                                         .arg(QString::fromStdString(outcome.reason))
+                                   : tr("Experiment finished; land commanded.");
+    if (outcome.reason == flight::kCommandsUnheardReason)
+        text += QLatin1Char(' ') +
+                tr("Land cannot reach it either: close the other program (FreeFlight on a phone, "
+                   "another workbench) or land the drone by hand. The recording is kept.");
+    else
+        text += QLatin1Char(' ') + tr("The Flight box shows what the drone does.");
+    for (const std::string& error : outcome.recordingErrors)
+        text += QLatin1Char(' ') + tr("Recording: %1.").arg(QString::fromStdString(error));
+    showMessage(text, outcome.aborted || !outcome.recordingErrors.empty());
     if (!outcome.recordedFile.empty())
         emit recordingFinished(QString::fromStdString(outcome.recordedFile));
 }
@@ -528,31 +613,50 @@ void LivePanel::onSample(const flight::NavdataSample& sample)
 void LivePanel::onStateChanged(flight::LinkState state)
 {
     const bool open = state != flight::LinkState::Closed;
-    m_linkState->setText(link::linkStateText(state));
     m_shownLinkState = state;
+    m_linkState->setText(QString::fromStdString(flight::linkStatusText(
+        state, m_session ? m_session->snapshot().lastSample : std::nullopt)));
     styleLinkState();
     m_connect->setText(open ? tr("Disconnect") : tr("Connect"));
     m_takeOff->setEnabled(open);
     m_land->setEnabled(open);
     m_run->setEnabled(state == flight::LinkState::Streaming && !m_experimentActive);
-    if (state == flight::LinkState::Lost && m_session)
-        showMessage(tr("Link lost: no navdata for %1 ms. A running experiment was aborted.")
-                        .arg(std::lround(m_session->config().link.lossTimeout * 1000.0)));
+    if (!m_session)
+        return;
+    const QString where = QStringLiteral("%1:%2")
+                              .arg(m_session->config().droneAddress.toString())
+                              .arg(m_session->config().navdataPort);
+    if (state == flight::LinkState::Lost)
+        showMessage(
+            tr("Link lost: no navdata from %1 for %2 ms.%3 Land is commanded until it answers.")
+                .arg(where)
+                .arg(std::lround(m_session->config().link.lossTimeout * 1000.0))
+                .arg(m_experimentActive ? tr(" The experiment was aborted.") : QString()),
+            true);
+    else if (state == flight::LinkState::Unheard && !m_experimentActive)
+        showMessage(tr("The drone is not receiving our commands (its com watchdog is set while we "
+                       "send %1); another program may be connected to it. Close it (FreeFlight "
+                       "on a phone, another workbench) before flying.")
+                        .arg(m_session->commandPath()),
+                    true);
+    else if (state == flight::LinkState::Streaming && m_messages->text() == m_connectingText)
+        showMessage(tr("Streaming navdata from %1.").arg(where));
 }
 
 void LivePanel::styleLinkState()
 {
-    m_linkState->setStyleSheet(m_shownLinkState == flight::LinkState::Lost
-                                   ? QStringLiteral("color: %1; font-weight: bold;")
-                                         .arg(widgets::errorTextColor(palette()).name())
-                                   : QString());
+    const bool attention =
+        m_session && flight::linkNeedsAttention(m_shownLinkState, m_session->snapshot().lastSample);
+    m_linkState->setStyleSheet(styleFor(attention, palette()));
 }
 
 void LivePanel::changeEvent(QEvent* event)
 {
     QWidget::changeEvent(event);
-    if (event->type() == QEvent::PaletteChange)
-        styleLinkState(); // the "link lost" red follows the theme
+    if (event->type() == QEvent::PaletteChange) {
+        styleLinkState(); // the error red follows the theme
+        m_messages->setStyleSheet(styleFor(m_messageIsAlert, palette()));
+    }
 }
 
 void LivePanel::refreshStatus()
@@ -566,9 +670,13 @@ void LivePanel::refreshStatus()
                            .arg(stats.lossPercent, 0, 'f', 1)
                            .arg(stats.latencyMs, 0, 'f', 1));
     const auto& sample = snapshot.lastSample;
+    m_linkState->setText(QString::fromStdString(flight::linkStatusText(m_shownLinkState, sample)));
+    styleLinkState();
     if (!sample)
         return;
-    m_flight->setText(controlStateText(*sample));
+    m_flight->setText(QString::fromStdString(flight::droneStateText(*sample)));
+    m_flight->setStyleSheet(
+        styleFor(sample->state.emergency() || sample->state.comWatchdog(), palette()));
     if (sample->demo) {
         m_battery->setText(tr("%1 %").arg(sample->demo->batteryPercent) +
                            (sample->state.lowBattery() ? tr(" (low)") : QString()));

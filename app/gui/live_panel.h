@@ -57,6 +57,9 @@ private:
     QWidget* buildConnectionBox();
     QWidget* buildFlightBox();
     QWidget* buildExperimentBox();
+    /// Take off, Land, Run, Stop and land, EMERGENCY STOP and the message line: pinned below
+    /// the scrolled settings, in view at any window size down to 1024x640.
+    QWidget* buildCommandBar();
     void runExperiment();
     /// The plan from the experiment box (InputError on bad steps).
     flight::ExperimentPlan experimentPlan() const;
@@ -67,12 +70,16 @@ private:
     void endExperiment();
     /// Closes the session; its queued events (a final outcome) are shown before it goes.
     void closeSession();
-    /// The link-state label: bold in the theme's error red while the link is lost.
+    /// The link-state label: bold in the theme's error red while the link is lost, commands do
+    /// not arrive or a second program commands the drone (flight::linkNeedsAttention).
     void styleLinkState();
     void refreshStatus();
     void refreshPlots();
     void applyPreset(int index);
-    void showMessage(const QString& text);
+    /// The message line; `alert` in the theme's error red.
+    void showMessage(const QString& text, bool alert = false);
+    /// An engine alert (FlightMessage::alert); with EMERGENCY STOP offered when asked.
+    void showAlert(const QString& text, bool offerEmergency);
 
     std::unique_ptr<link::FlightSession> m_session;
     std::unique_ptr<EmulatorServer> m_emulator;
@@ -82,6 +89,7 @@ private:
     QLineEdit* m_address = nullptr;
     QSpinBox* m_navdataPort = nullptr;
     QSpinBox* m_atPort = nullptr;
+    bool m_portsOfBuiltIn = false; ///< the port boxes show the built-in emulator's ports
     QPushButton* m_connect = nullptr;
     QLabel* m_linkState = nullptr;
     flight::LinkState m_shownLinkState = flight::LinkState::Closed;
@@ -103,6 +111,8 @@ private:
     QPushButton* m_stop = nullptr;
     QLabel* m_timing = nullptr; ///< the last flight's controller and command timing
     QLabel* m_messages = nullptr;
+    bool m_messageIsAlert = false;
+    QString m_connectingText; ///< replaced by "Streaming ..." when navdata flows
     widgets::PlotWidget* m_heightPlot = nullptr;
     widgets::PlotWidget* m_attitudePlot = nullptr;
     widgets::PlotWidget* m_velocityPlot = nullptr;
