@@ -1,3 +1,4 @@
 ardrone_add_qtest(test_emulator SOURCES test_emulator.cpp)
 ardrone_add_qtest(test_emulator_station SOURCES test_emulator_station.cpp)
 ardrone_add_qtest(test_emulator_flood SOURCES test_emulator_flood.cpp)
+ardrone_add_qtest(test_emulator_senders SOURCES test_emulator_senders.cpp)

@@ -1,1 +1,2 @@
 ardrone_add_qtest(test_flight_engine SOURCES test_flight_engine.cpp simulated_flight.h)
+ardrone_add_qtest(test_flight_safety SOURCES test_flight_safety.cpp simulated_flight.h)

@@ -1,7 +1,8 @@
 #pragma once
 // The flight engine and the emulated drone joined by an in-process network, in simulated time:
 // a discrete-event loop jumps from one deadline (engine, station, datagram in flight) to the
-// next, so loss, latency, silence, stalls and reboots are exact and repeatable.
+// next, so loss, latency, silence, stalls and reboots are exact and repeatable. Another program
+// can command the drone too (a phone running FreeFlight), from a sender of its own.
 #include "core/emulator/emulator_station.h"
 #include "core/flight/flight_engine.h"
 
@@ -13,6 +14,9 @@
 #include <vector>
 
 namespace ardrone::testing {
+
+/// The engine's AT datagrams reach the drone from this sender.
+inline const std::string kEngineSender = "192.168.1.2:40000";
 
 class SimulatedFlight : public flight::DatagramSink {
 public:
@@ -37,6 +41,13 @@ public:
     /// The engine's thread is held up until `until` [s]: no receive, no runDue; navdata waits
     /// in the socket and is read when it runs again.
     void stallEngineUntil(double until) { m_stalledUntil = until; }
+    /// Another program sends `datagram()` from `sender` every `period` [s] from `start` until
+    /// `stop` [s]: it reaches the drone without latency.
+    void addOtherProgram(std::string sender, double start, double stop, double period,
+                         std::function<std::string()> datagram)
+    {
+        m_other = OtherProgram{std::move(sender), start, stop, period, std::move(datagram)};
+    }
 
     void open()
     {
@@ -86,6 +97,8 @@ private:
             double next = std::min({until, m_station.nextDeadline(), engineDeadline()});
             if (!m_atInFlight.empty())
                 next = std::min(next, m_atInFlight.front().first);
+            if (m_other.next() < m_other.stop)
+                next = std::min(next, m_other.next());
             m_now = std::max(m_now, next);
             step();
         }
@@ -95,8 +108,12 @@ private:
 
     void step()
     {
+        while (m_other.next() < m_other.stop && m_other.next() <= m_now) {
+            m_station.atDatagram(m_other.datagram(), m_now, m_other.sender);
+            ++m_other.sent;
+        }
         while (!m_atInFlight.empty() && m_atInFlight.front().first <= m_now) {
-            m_station.atDatagram(m_atInFlight.front().second, m_now);
+            m_station.atDatagram(m_atInFlight.front().second, m_now, kEngineSender);
             m_atLog.emplace_back(m_now, m_atInFlight.front().second);
             m_atInFlight.pop_front();
         }
@@ -119,8 +136,20 @@ private:
             m_events.push_back(std::move(event));
     }
 
+    struct OtherProgram {
+        std::string sender;
+        double start = 0.0;
+        double stop = -1.0; ///< < start: none
+        double period = 1.0;
+        std::function<std::string()> datagram;
+        long sent = 0;
+        /// Absolute times: start + n period.
+        double next() const { return start + double(sent) * period; }
+    };
+
     emulator::EmulatorStation m_station;
     flight::FlightEngine m_engine;
+    OtherProgram m_other;
     double m_now = 0.0;
     double m_engineNext = 0.0;
     double m_stalledUntil = 0.0;

@@ -620,6 +620,61 @@ private slots:
                  std::uint64_t(NavdataReceiver::kResyncAfter - 1));
     }
 
+    // The emulator-only command-senders option: round trip, its sentence, and every malformed
+    // form rejected by name (a hand-made option: tag 0xE5E1, u16 count, u16 n, n bytes).
+    void sendersOptionRoundTripAndMalformedForms()
+    {
+        NavdataFrame frame;
+        frame.sequence = 3;
+        frame.demo = sampleDemo();
+        NavdataSenders senders;
+        senders.commanding = 2;
+        senders.setText("192.168.1.3:5556 and 192.168.1.2:40000");
+        frame.senders = senders;
+        const auto bytes = encodeNavdata(frame);
+        const NavdataPacket p = decodeNavdata(bytes.data(), bytes.size());
+        QVERIFY2(p.ok(), rejectName(p.reject));
+        QVERIFY(p.senders && p.demo && p.checksum);
+        QCOMPARE(p.senders->commanding, std::uint16_t(2));
+        QCOMPARE(std::string(p.senders->textView()),
+                 std::string("192.168.1.3:5556 and 192.168.1.2:40000"));
+        QCOMPARE(commandSendersText(*p.senders),
+                 std::string("two programs are commanding this drone: 192.168.1.3:5556 and "
+                             "192.168.1.2:40000"));
+        senders.commanding = 1;
+        QCOMPARE(commandSendersText(senders), std::string());
+        senders.commanding = 3;
+        QVERIFY(commandSendersText(senders).rfind("3 programs are commanding", 0) == 0);
+        // setText cuts at the limit and replaces what is not printable.
+        senders.setText(std::string(500, 'x') + "\n");
+        QCOMPARE(std::size_t(senders.textLength), kMaxSendersText);
+        senders.setText("a\tb");
+        QCOMPARE(std::string(senders.textView()), std::string("a?b"));
+
+        const auto withOption = [](std::vector<std::uint8_t> payload) {
+            std::vector<std::uint8_t> packet = encodeNavdata(DroneState(), 4, std::nullopt, false);
+            packet.push_back(std::uint8_t(kSendersTag & 0xFF));
+            packet.push_back(std::uint8_t(kSendersTag >> 8));
+            packet.push_back(std::uint8_t((payload.size() + 4) & 0xFF));
+            packet.push_back(std::uint8_t((payload.size() + 4) >> 8));
+            packet.insert(packet.end(), payload.begin(), payload.end());
+            return decodeNavdata(packet.data(), packet.size()).reject;
+        };
+        QCOMPARE(withOption({2, 0, 3, 0, 'a', ':', '1'}), NavdataReject::None);
+        QCOMPARE(withOption({2, 0}), NavdataReject::BadSendersOption);             // too short
+        QCOMPARE(withOption({2, 0, 9, 0, 'a'}), NavdataReject::BadSendersOption);  // n too big
+        QCOMPARE(withOption({2, 0, 2, 0, 'a', 0}), NavdataReject::BadSendersOption); // NUL
+        std::vector<std::uint8_t> tooLong = {2, 0, std::uint8_t(kMaxSendersText + 1), 0};
+        tooLong.resize(4 + kMaxSendersText + 1, 'x');
+        QCOMPARE(withOption(tooLong), NavdataReject::BadSendersOption);
+        QCOMPARE(std::string(rejectName(NavdataReject::BadSendersOption)),
+                 std::string("bad command-senders option"));
+        // The tag is reserved for it: an extra option may not use it.
+        NavdataFrame reserved;
+        reserved.extraOptions.push_back({kSendersTag, {1, 2, 3, 4}});
+        QVERIFY_THROWS_EXCEPTION(ardrone::InputError, encodeNavdata(reserved));
+    }
+
     void rejectNamesAreDistinct()
     {
         QSet<QString> names;
