@@ -34,6 +34,14 @@ void CommandFollowUp::commanded(DroneCommand command, const std::optional<Navdat
     m_waiting = !(last && follows(*last, command));
 }
 
+bool CommandFollowUp::takeRetryDue(double now)
+{
+    if (!overdue() || now - m_lastRetry < timeout())
+        return false;
+    m_lastRetry = now;
+    return true;
+}
+
 double CommandFollowUp::timeout() const
 {
     return m_command == DroneCommand::Land ? m_config.landTimeout : m_config.takeOffTimeout;
@@ -55,6 +63,7 @@ std::optional<FollowUpNote> CommandFollowUp::check(const std::optional<NavdataSa
     if (m_alerted || now - m_since < timeout())
         return std::nullopt;
     m_alerted = true;
+    m_lastRetry = -1e300; // the first retry is due with the alert
     return FollowUpNote{"the drone did not follow " + name + ": " + formatNumber(timeout()) +
                             " s later it still reports " + droneStateText(*last) + "; " + name +
                             " is repeated every command period",

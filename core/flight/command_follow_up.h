@@ -2,8 +2,11 @@
 /// \file Does the drone follow us? After Land its own navdata must report landing or landed
 /// within `landTimeout`, after Take off taking off or flying within `takeOffTimeout`; otherwise
 /// the engine says so (an alert: the command keeps being repeated every command period) and
-/// says again when the drone follows after all. Judged from the drone's reported state only,
-/// never from what was asked. Qt-free and clock-free like the engine.
+/// says again when the drone follows after all. While it does not follow, the engine restarts
+/// its AT sequence at 1 every timeout (retryDue): a drone whose count another program raised
+/// ignores our commands as stale until then, and the SDK's sequence 1 resets that count. Judged
+/// from the drone's reported state only, never from what was asked. Qt-free and clock-free like the
+/// engine.
 #include "core/flight/link_types.h"
 
 #include <optional>
@@ -45,6 +48,8 @@ public:
     bool waiting() const { return m_waiting; }
     /// The time is up and the drone has not followed yet.
     bool overdue() const { return m_waiting && m_alerted; }
+    /// True once per timeout while overdue (from the alert on): time to restart the sequence.
+    bool takeRetryDue(double now);
     const FollowUpConfig& config() const { return m_config; }
 
 private:
@@ -55,6 +60,7 @@ private:
     double m_since = 0.0;
     bool m_waiting = false;
     bool m_alerted = false;
+    double m_lastRetry = 0.0;
 };
 
 } // namespace ardrone::flight

@@ -112,6 +112,8 @@ void FlightEngine::watchDrone(double now)
     const bool linkUp = m_link.state() != LinkState::Lost && m_link.state() != LinkState::Closed;
     if (const auto note = m_followUp.check(m_link.lastSample(), now, linkUp))
         post(FlightMessage{note->text, note->alert, note->alert});
+    if (m_followUp.takeRetryDue(now))
+        m_link.restartSequence();
     const bool second = secondProgramCommanding(m_link.lastSample());
     if (second && !m_secondProgramReported)
         post(FlightMessage{protocol::commandSendersText(*m_link.lastSample()->senders), true});

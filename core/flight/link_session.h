@@ -54,6 +54,9 @@ public:
     void land(double now = -1.0);
     /// Cuts the motors: the REF emergency bit goes out now and in the next cycles (rising edge).
     void emergency(double now);
+    /// The next command goes out with sequence 1, which resets the drone's count (another
+    /// program's higher numbers make it ignore ours as stale).
+    void restartSequence() { m_encoder.reset(); }
     /// Vertical-speed command (gaz) in [-1, 1], 0 holds the height; sent at once when `now` >= 0.
     void setVerticalSpeed(double gaz, double now = -1.0);
 
