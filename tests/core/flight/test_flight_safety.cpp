@@ -51,9 +51,9 @@ void start(SimulatedFlight& flight, const flight::ExperimentPlan& plan)
 {
     flight.request(
         [&](flight::FlightEngine& engine, double t) { engine.startExperiment(plan, t); });
-    QVERIFY(flight.runUntil(
-        [&] { return flight.engine().phase() == flight::ExperimentPhase::Running; },
-        flight.now() + 10.0));
+    QVERIFY(
+        flight.runUntil([&] { return flight.engine().phase() == flight::ExperimentPhase::Running; },
+                        flight.now() + 10.0));
 }
 
 /// The Flight box's text now: the drone's last reported state.
@@ -115,9 +115,7 @@ std::function<std::string()> phoneHolding()
     auto encoder = std::make_shared<protocol::AtCommandEncoder>();
     for (int i = 0; i < 100000; ++i)
         encoder->ftrim(); // its counter is far ahead of ours
-    return [encoder] {
-        return encoder->ref(protocol::RefAction::TakeOff) + encoder->hover();
-    };
+    return [encoder] { return encoder->ref(protocol::RefAction::TakeOff) + encoder->hover(); };
 }
 } // namespace
 
@@ -279,7 +277,9 @@ private slots:
         const double takeOffTime = flight.now();
         flight.request([](flight::FlightEngine& engine, double now) { engine.takeOff(now); });
         QVERIFY(flight.runUntil(
-            [&] { return alertWith(messages(flight, true), "did not follow Take off").has_value(); },
+            [&] {
+                return alertWith(messages(flight, true), "did not follow Take off").has_value();
+            },
             takeOffTime + 7.0));
         const double reported = flight.now();
         QVERIFY(reported - takeOffTime >= 6.0 && reported - takeOffTime <= 6.1);
@@ -298,7 +298,8 @@ private slots:
         QVERIFY(flight.runUntil([&] { return flightBox(flight) == "taking off"; }, 1.5));
         QVERIFY(flight.runUntil([&] { return flightBox(flight) == "hovering"; }, 6.0));
         flight.request([](flight::FlightEngine& engine, double now) { engine.land(now); });
-        QVERIFY(flight.runUntil([&] { return flightBox(flight) == "landing"; }, flight.now() + 0.5));
+        QVERIFY(
+            flight.runUntil([&] { return flightBox(flight) == "landing"; }, flight.now() + 0.5));
         QVERIFY(flight.runUntil([&] { return flightBox(flight) == "landed"; }, flight.now() + 5.0));
         flight.runUntil(flight.now() + 3.0);
         QVERIFY(messages(flight, true).empty());

@@ -661,8 +661,8 @@ private slots:
             return decodeNavdata(packet.data(), packet.size()).reject;
         };
         QCOMPARE(withOption({2, 0, 3, 0, 'a', ':', '1'}), NavdataReject::None);
-        QCOMPARE(withOption({2, 0}), NavdataReject::BadSendersOption);             // too short
-        QCOMPARE(withOption({2, 0, 9, 0, 'a'}), NavdataReject::BadSendersOption);  // n too big
+        QCOMPARE(withOption({2, 0}), NavdataReject::BadSendersOption);               // too short
+        QCOMPARE(withOption({2, 0, 9, 0, 'a'}), NavdataReject::BadSendersOption);    // n too big
         QCOMPARE(withOption({2, 0, 2, 0, 'a', 0}), NavdataReject::BadSendersOption); // NUL
         std::vector<std::uint8_t> tooLong = {2, 0, std::uint8_t(kMaxSendersText + 1), 0};
         tooLong.resize(4 + kMaxSendersText + 1, 'x');
