@@ -1,9 +1,16 @@
 // ardrone-lab emulate: bad options give exit code 2 and one line naming the option (no sockets:
-// every check fails before the server starts).
+// every check fails before the server starts); a port pair another `emulate` holds is exit 2
+// naming the port (two child processes on free ports the test picks).
 #include "app/cli/commands.h"
+#include "app/emulator/emulator_server.h"
+#include "emulator_process.h"
 #include "testutils.h"
 
+#include <QProcess>
+#include <QUdpSocket>
+
 #include <sstream>
+#include <tuple>
 
 using namespace ardrone::cli;
 
@@ -40,6 +47,8 @@ private slots:
                               << "101";
         QTest::newRow("latency") << "latency"
                                  << "-3";
+        QTest::newRow("deaf-after") << "deaf-after"
+                                    << "-1";
     }
 
     void badOptionsNameTheOption()
@@ -57,10 +66,57 @@ private slots:
         std::ostringstream out, err;
         runCommand(emulateCommand, {"--help"}, out, err);
         const std::string help = out.str() + err.str();
-        for (const char* option : {"--reboot-after", "--battery ", "--battery-drain"})
+        for (const char* option :
+             {"--reboot-after", "--battery ", "--battery-drain", "--deaf-after"})
             QVERIFY2(help.find(option) != std::string::npos, option);
+    }
+
+    // Issue 22: a second `emulate` on a port pair the first holds exits 2 naming the port and
+    // that it is in use (both ports, one at a time); the first keeps running.
+    void secondEmulatorOnTheSamePortsIsExitTwoNamingThePort()
+    {
+        const auto [navdataPort, atPort] = testemulator::freeUdpPorts();
+        testemulator::EmulatorProcess first;
+        QVERIFY2(
+            first.start(navdataPort, atPort, {QStringLiteral("--duration"), QStringLiteral("30")}),
+            qPrintable(first.output() + first.errors()));
+        const auto [spareNavdata, spareAt] = testemulator::freeUdpPorts();
+        const std::vector<std::tuple<quint16, quint16, quint16, const char*>> cases = {
+            {navdataPort, spareAt, navdataPort, "navdata"}, {spareNavdata, atPort, atPort, "AT"}};
+        for (const auto& [navdata, at, taken, what] : cases) {
+            QProcess second;
+            second.start(testemulator::program(),
+                         {QStringLiteral("emulate"), QStringLiteral("--navdata-port"),
+                          QString::number(navdata), QStringLiteral("--at-port"),
+                          QString::number(at), QStringLiteral("--duration"), QStringLiteral("5")});
+            QVERIFY(second.waitForFinished(testemulator::kChildTimeoutMs));
+            const QString err = QString::fromUtf8(second.readAllStandardError());
+            QCOMPARE(second.exitCode(), 2);
+            QCOMPARE(err.count(QLatin1Char('\n')), 1);
+            const QString expected = QStringLiteral("cannot use %1 port 127.0.0.1:%2: it is in use "
+                                                    "by another program")
+                                         .arg(QString::fromLatin1(what))
+                                         .arg(taken);
+            QVERIFY2(err.contains(expected), qPrintable(err));
+        }
+        QCOMPARE(first.process().state(), QProcess::Running);
+    }
+
+    // The server itself (the built-in emulator's path) names the port the same way.
+    void serverOnATakenPortNamesIt()
+    {
+        QUdpSocket holder;
+        QVERIFY(holder.bind(QHostAddress::LocalHost, 0));
+        ardrone::app::EmulatorServerConfig config;
+        config.navdataPort = 0;
+        config.atPort = holder.localPort();
+        ardrone::app::EmulatorServer server(config);
+        QVERIFY(!server.start());
+        QCOMPARE(server.errorString(),
+                 QStringLiteral("cannot use AT port 127.0.0.1:%1: it is in use by another program")
+                     .arg(holder.localPort()));
     }
 };
 
-QTEST_APPLESS_MAIN(TestCliEmulate)
+QTEST_GUILESS_MAIN(TestCliEmulate)
 #include "test_cli_emulate.moc"

@@ -1,11 +1,17 @@
 // `ardrone-lab fly` over real sockets on loopback against the emulator (the one real-socket
 // smoke test of the link; its logic is tested in simulated time in tests/core/flight): a short
 // flight with every recording file, the JSON summary, bad input (exit 2), a silent drone and no
-// drone at all (exit 3 naming the cause).
+// drone at all (exit 3 naming the cause); issue 22: a deaf drone (`emulate --deaf-after`, a child
+// process) is exit 3 naming the command path with BASE.mat kept; an output that cannot be
+// written is exit 2 before anything is sent; the link's own port in use is named.
 #include "app/cli/commands.h"
 #include "app/emulator/emulator_server.h"
+#include "app/link/flight_session.h"
 #include "core/flightdata/flight_file.h"
+#include "emulator_process.h"
 #include "testutils.h"
+
+#include <QDir>
 
 #include <QFileInfo>
 #include <QTemporaryDir>
@@ -138,6 +144,67 @@ private slots:
                  dir.filePath(QStringLiteral("none")).toStdString()});
         QCOMPARE(run.code, cli::kExitFlightAborted);
         QVERIFY2(contains(run.err, "no demo navdata from 127.0.0.1:"), run.err.c_str());
+    }
+
+    void deafDroneIsExitThreeNamingTheCommandPathAndKeepsTheRecording()
+    {
+        const auto [navdataPort, atPort] = testemulator::freeUdpPorts();
+        testemulator::EmulatorProcess emulator;
+        QVERIFY2(emulator.start(navdataPort, atPort,
+                                {QStringLiteral("--deaf-after"), QStringLiteral("12"),
+                                 QStringLiteral("--duration"), QStringLiteral("60")}),
+                 qPrintable(emulator.output() + emulator.errors()));
+        QTemporaryDir dir;
+        const std::string base = dir.filePath(QStringLiteral("deaf")).toStdString();
+        const Run run =
+            fly({"--address", "127.0.0.1", "--navdata-port", std::to_string(navdataPort),
+                 "--at-port", std::to_string(atPort), "--kp", "1", "--steps", "0.5:0.8",
+                 "--duration", "30", "--record", base});
+        QCOMPARE(run.code, cli::kExitFlightAborted);
+        const std::string expected = std::string("ardrone-lab fly: flight aborted: ") +
+                                     flight::kCommandsUnheardReason +
+                                     " (our AT commands go from local UDP port ";
+        QVERIFY2(contains(run.err, expected.c_str()), run.err.c_str());
+        const std::string path = " to 127.0.0.1:" + std::to_string(atPort) + ")";
+        QVERIFY2(contains(run.err, path.c_str()), run.err.c_str());
+        // The recording up to the abort: the flight ran from about 2 s to 14 s.
+        const io::FlightRecord record = io::readFlightFile(base + ".mat");
+        qInfo("recorded %zu samples, %.2f s", record.time.size(), record.time.back());
+        QVERIFY(record.time.back() > 8.0);
+        emulator.stop();
+        QVERIFY2(emulator.output().contains(QStringLiteral("deaf: every AT command is ignored")),
+                 qPrintable(emulator.output()));
+    }
+
+    void unwritableOutputIsExitTwoBeforeAnythingIsSent()
+    {
+        auto emulator = startEmulator();
+        QTemporaryDir dir;
+        QVERIFY(QDir(dir.path()).mkdir(QStringLiteral("row-timing.json")));
+        const Run run = fly(target(*emulator) +
+                            std::vector<std::string>{"--kp", "1", "--steps", "0.5:0.8", "--record",
+                                                     dir.filePath("row").toStdString()});
+        QCOMPARE(run.code, cli::kExitBadInput);
+        QVERIFY2(contains(run.err, "row-timing.json': it is a folder"), run.err.c_str());
+        QCOMPARE(emulator->droneSnapshot().counters().atDatagrams, std::uint64_t(0));
+        QCOMPARE(QDir(dir.path()).entryList(QDir::AllEntries | QDir::NoDotAndDotDot | QDir::Hidden),
+                 QStringList{QStringLiteral("row-timing.json")});
+    }
+
+    void linkPortInUseIsNamed()
+    {
+        QUdpSocket holder;
+        QVERIFY(holder.bind(QHostAddress::LocalHost, 0));
+        link::UdpLinkConfig config;
+        config.droneAddress = QHostAddress::LocalHost;
+        config.localAddress = QHostAddress::LocalHost;
+        config.localNavdataPort = holder.localPort();
+        link::FlightSession session(config);
+        QVERIFY(!session.open());
+        QCOMPARE(session.openError(),
+                 QStringLiteral("The link did not open: cannot use the link's navdata port "
+                                "127.0.0.1:%1: it is in use by another program.")
+                     .arg(holder.localPort()));
     }
 
     void badInputIsExitTwoNamingTheOption()

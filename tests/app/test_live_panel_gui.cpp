@@ -1,12 +1,20 @@
 // The Live drone panel flown against the emulator, offscreen: connect, stream, fly a short
 // height step with the panel's controls, get the recording and the flight's timing, disconnect;
 // and the issue-12 check that a GUI thread held for 3 s mid-flight does not hold the commands.
+// Issue 22: the built-in emulator flies on ports of its own when another `ardrone-lab emulate`
+// holds some (it never meets the other one), the Flight box follows the drone and clears on
+// Disconnect, and EMERGENCY, Stop and land and Land stay in the window at 1024x640 and 1280x720.
 #include "app/emulator/emulator_server.h"
 #include "app/gui/live_panel.h"
+#include "app/gui/main_window.h"
 #include "app/link/flight_session.h"
 #include "core/flightdata/flight_file.h"
+#include "emulator_process.h"
 #include "testutils.h"
 #include "widgets/plot/plot_widget.h"
+
+#include <QScrollArea>
+#include <QTabWidget>
 
 #include <QComboBox>
 #include <QDoubleSpinBox>
@@ -229,6 +237,82 @@ private slots:
         QVERIFY(outcome.timing.controller.p99LateMs < kControllerLatenessLimitMs);
         QVERIFY(outcome.timing.controller.maxLateMs < kControllerLatenessLimitMs);
         QCOMPARE(outcome.timing.controller.skipped, std::size_t(0));
+    }
+
+    void builtInEmulatorNeverMeetsAnotherEmulator()
+    {
+        const auto [navdataPort, atPort] = testemulator::freeUdpPorts();
+        testemulator::EmulatorProcess other;
+        QVERIFY2(
+            other.start(navdataPort, atPort, {QStringLiteral("--duration"), QStringLiteral("60")}),
+            qPrintable(other.output() + other.errors()));
+        app::LivePanel panel;
+        panel.resize(1280, 800);
+        panel.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&panel));
+        auto* messages = child<QLabel>(panel, "liveMessages");
+        child<QComboBox>(panel, "liveTarget")->setCurrentIndex(kBuiltInEmulator);
+        QVERIFY2(messages->text().contains(QStringLiteral("built-in emulator")),
+                 qPrintable(messages->text()));
+        QVERIFY(!messages->text().contains(QStringLiteral("Wi-Fi")));
+        QVERIFY(connectAndStream(panel));
+        const link::UdpLinkConfig& link = panel.flightSession()->config();
+        QVERIFY(link.navdataPort != navdataPort && link.navdataPort != atPort);
+        QVERIFY(link.atPort != navdataPort && link.atPort != atPort);
+        // The port boxes show the built-in emulator's own ports; the message says it streams.
+        QCOMPARE(child<QSpinBox>(panel, "liveNavdataPort")->value(), int(link.navdataPort));
+        QCOMPARE(child<QSpinBox>(panel, "liveAtPort")->value(), int(link.atPort));
+        QVERIFY2(messages->text().startsWith(QStringLiteral("Streaming navdata from 127.0.0.1:")),
+                 qPrintable(messages->text()));
+
+        // Take off and land with the pinned buttons; the Flight box says what the drone says.
+        auto* state = child<QLabel>(panel, "liveFlightState");
+        QTRY_COMPARE_WITH_TIMEOUT(state->text(), QStringLiteral("landed"), kStreamingTimeoutMs);
+        QTest::mouseClick(child<QPushButton>(panel, "liveTakeOff"), Qt::LeftButton);
+        QTRY_COMPARE_WITH_TIMEOUT(state->text(), QStringLiteral("hovering"), kExperimentTimeoutMs);
+        QTest::mouseClick(child<QPushButton>(panel, "liveLand"), Qt::LeftButton);
+        QTRY_COMPARE_WITH_TIMEOUT(state->text(), QStringLiteral("landed"), kExperimentTimeoutMs);
+        QTest::mouseClick(child<QPushButton>(panel, "liveConnect"), Qt::LeftButton);
+        QCOMPARE(state->text(), QStringLiteral("-"));
+        QCOMPARE(child<QLabel>(panel, "liveAltitude")->text(), QStringLiteral("-"));
+
+        // The other emulator saw nothing of it: no navdata request, no take-off.
+        other.stop();
+        QVERIFY2(!other.output().contains(QStringLiteral("navdata requested")) &&
+                     !other.output().contains(QStringLiteral("taking off")),
+                 qPrintable(other.output()));
+    }
+
+    void flightCommandsStayInViewAtSmallWindowSizes_data()
+    {
+        QTest::addColumn<QSize>("size");
+        QTest::newRow("1024x640") << QSize(1024, 640);
+        QTest::newRow("1280x720") << QSize(1280, 720);
+    }
+    void flightCommandsStayInViewAtSmallWindowSizes()
+    {
+        QFETCH(QSize, size);
+        app::MainWindow window;
+        auto* panel = window.findChild<app::LivePanel*>();
+        QVERIFY(panel);
+        window.tabs()->setCurrentWidget(panel);
+        window.resize(size);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        QCOMPARE(window.size(), size);
+        QVERIFY(panel->isVisible());
+        const auto* settings = child<QScrollArea>(*panel, "liveSettingsScroll");
+        for (const char* name : {"liveEmergency", "liveStop", "liveLand"}) {
+            auto* button = child<QPushButton>(*panel, name);
+            const QRect inWindow(button->mapTo(&window, QPoint(0, 0)), button->size());
+            qInfo("%s at %d,%d %dx%d in %dx%d", name, inWindow.x(), inWindow.y(), inWindow.width(),
+                  inWindow.height(), window.width(), window.height());
+            QVERIFY2(button->isVisible(), name);
+            QVERIFY2(window.rect().contains(inWindow), name);
+            // Whole, not clipped by a parent, and not in the scrolled settings.
+            QVERIFY2(button->visibleRegion() == QRegion(button->rect()), name);
+            QVERIFY2(!settings->isAncestorOf(button), name);
+        }
     }
 
     void badAddressNamedAndNothingOpened()
