@@ -207,6 +207,37 @@ private slots:
                      .arg(holder.localPort()));
     }
 
+    // Issue 26 item 11's sibling on the workbench's side: 8000 datagrams from another sender at
+    // the link's own navdata port are counted and ignored; the link keeps streaming the drone.
+    void floodAtTheLinkPortFromAnotherSenderIsIgnored()
+    {
+        auto emulator = startEmulator();
+        link::UdpLinkConfig config;
+        config.droneAddress = QHostAddress::LocalHost;
+        config.localAddress = QHostAddress::LocalHost;
+        config.navdataPort = emulator->navdataPort();
+        config.atPort = emulator->atPort();
+        link::FlightSession session(config);
+        QVERIFY2(session.open(), qPrintable(session.openError()));
+        const auto streaming = [&] {
+            return session.snapshot().linkState == flight::LinkState::Streaming;
+        };
+        QTRY_VERIFY_WITH_TIMEOUT(streaming(), 5000);
+        QUdpSocket flooder;
+        QVERIFY(flooder.bind(QHostAddress::LocalHost, 0));
+        const QByteArray garbage(16, '\x55');
+        for (int i = 0; i < 8000; ++i)
+            flooder.writeDatagram(garbage, QHostAddress::LocalHost, session.boundNavdataPort());
+        QTRY_VERIFY_WITH_TIMEOUT(session.snapshot().statistics.foreignDatagrams > 0, 5000);
+        const std::uint64_t accepted = session.snapshot().statistics.accepted;
+        QTRY_VERIFY_WITH_TIMEOUT(session.snapshot().statistics.accepted > accepted + 10, 5000);
+        QVERIFY(streaming());
+        QCOMPARE(session.snapshot().statistics.rejected, std::uint64_t(0));
+        qInfo("foreign datagrams counted: %llu",
+              static_cast<unsigned long long>(session.snapshot().statistics.foreignDatagrams));
+        session.close();
+    }
+
     void badInputIsExitTwoNamingTheOption()
     {
         const std::vector<std::pair<std::vector<std::string>, const char*>> cases = {
