@@ -26,12 +26,25 @@ bool follows(const NavdataSample& sample, DroneCommand command)
 void CommandFollowUp::commanded(DroneCommand command, const std::optional<NavdataSample>& last,
                                 double now)
 {
-    if (m_waiting && m_command == command)
+    if (command == m_command && m_disagreeSince)
         return; // the same request again: the first one's time runs
     m_command = command;
-    m_since = now;
     m_alerted = false;
-    m_waiting = !(last && follows(*last, command));
+    m_disagreeSince.reset();
+    if (!(last && follows(*last, command)))
+        m_disagreeSince = now;
+}
+
+void CommandFollowUp::reset()
+{
+    m_command = DroneCommand::Land;
+    m_alerted = false;
+    m_disagreeSince.reset();
+}
+
+double CommandFollowUp::timeout() const
+{
+    return m_command == DroneCommand::Land ? m_config.landTimeout : m_config.takeOffTimeout;
 }
 
 bool CommandFollowUp::takeRetryDue(double now)
@@ -42,32 +55,40 @@ bool CommandFollowUp::takeRetryDue(double now)
     return true;
 }
 
-double CommandFollowUp::timeout() const
-{
-    return m_command == DroneCommand::Land ? m_config.landTimeout : m_config.takeOffTimeout;
-}
-
 std::optional<FollowUpNote> CommandFollowUp::check(const std::optional<NavdataSample>& last,
                                                    double now, bool linkUp)
 {
-    if (!m_waiting || !linkUp || !last)
+    if (!linkUp || !last)
         return std::nullopt;
     const std::string name = droneCommandName(m_command);
-    if (last->receiveTime >= m_since && follows(*last, m_command)) {
-        m_waiting = false;
-        if (!m_alerted)
+    if (follows(*last, m_command)) {
+        const bool wasAlerted = m_alerted;
+        m_disagreeSince.reset();
+        m_alerted = false;
+        if (!wasAlerted)
             return std::nullopt;
-        return FollowUpNote{
-            "the drone follows " + name + " now: it reports " + droneStateText(*last), false};
+        return FollowUpNote{"the drone follows " + name + " now: it reports " +
+                                droneStateText(*last),
+                            false, false};
     }
-    if (m_alerted || now - m_since < timeout())
+    if (!m_disagreeSince) {
+        // It followed and turned away without a new command of ours: another program, or the
+        // drone itself (a critically low battery lands it).
+        m_disagreeSince = last->receiveTime;
+        return FollowUpNote{"the drone turned away from " + name + ": it reports " +
+                                droneStateText(*last) + "; another program may be commanding it",
+                            true, false};
+    }
+    if (m_alerted || now - *m_disagreeSince < timeout())
         return std::nullopt;
     m_alerted = true;
     m_lastRetry = -1e300; // the first retry is due with the alert
-    return FollowUpNote{"the drone did not follow " + name + ": " + formatNumber(timeout()) +
-                            " s later it still reports " + droneStateText(*last) + "; " + name +
-                            " is repeated every command period",
-                        true};
+    const std::string wanted =
+        m_command == DroneCommand::Land ? "landing or landed" : "taking off or flying";
+    return FollowUpNote{"the drone does not follow " + name + ": " + formatNumber(timeout()) +
+                            " s without " + wanted + ", it reports " + droneStateText(*last) +
+                            "; " + name + " is repeated every command period",
+                        true, true};
 }
 
 } // namespace ardrone::flight

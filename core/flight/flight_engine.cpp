@@ -77,6 +77,8 @@ void FlightEngine::noteLinkState()
 
 void FlightEngine::open(double now)
 {
+    m_followUp.reset(); // the link repeats Land from the start
+    m_secondProgramReported = false;
     m_link.open(now);
     noteLinkState();
 }
@@ -87,7 +89,7 @@ void FlightEngine::close(double now)
         abortExperiment("the link was closed", now);
     m_link.land(now);
     m_link.close();
-    m_followUp.clear();
+    m_followUp.reset();
     m_secondProgramReported = false;
     noteLinkState();
 }
@@ -109,9 +111,12 @@ void FlightEngine::watchDrone(double now)
 {
     if (active() && m_link.state() == LinkState::Unheard)
         abortExperiment(kCommandsUnheardReason, now);
-    const bool linkUp = m_link.state() != LinkState::Lost && m_link.state() != LinkState::Closed;
+    // No judgement without navdata, nor while our commands do not arrive: that is said already,
+    // and no command (EMERGENCY neither) would help.
+    const bool linkUp = m_link.state() != LinkState::Lost && m_link.state() != LinkState::Closed &&
+                        m_link.state() != LinkState::Unheard;
     if (const auto note = m_followUp.check(m_link.lastSample(), now, linkUp))
-        post(FlightMessage{note->text, note->alert, note->alert});
+        post(FlightMessage{note->text, note->alert, note->offerEmergency});
     if (m_followUp.takeRetryDue(now))
         m_link.restartSequence();
     const bool second = secondProgramCommanding(m_link.lastSample());
@@ -165,7 +170,7 @@ void FlightEngine::emergency(double now)
     if (active())
         abortExperiment("emergency stop", now);
     m_link.emergency(now);
-    m_followUp.clear();
+    m_followUp.reset();
     post(FlightMessage{"EMERGENCY: motor cut-off sent"});
 }
 

@@ -167,9 +167,9 @@ private slots:
         QVERIFY(flight::linkNeedsAttention(flight.engine().link().state(),
                                            flight.engine().link().lastSample()));
         QCOMPARE(flightBox(flight), std::string("hovering, com watchdog: no commands arrive"));
-        // ... and the land that does not arrive is reported too, with EMERGENCY offered.
-        const auto notFollowed = alertWith(messages(flight, true), "did not follow Land");
-        QVERIFY(notFollowed && notFollowed->offerEmergency);
+        // No "does not follow Land" on top: it cannot hear Land (nor EMERGENCY), which is said.
+        QVERIFY(!alertWith(messages(flight, true), "does not follow Land"));
+        QVERIFY(flight.engine().followUp().waiting());
     }
 
     // The same outside a flight: the link shows it (red), and no experiment can start.
@@ -234,14 +234,14 @@ private slots:
         const double landTime = flight.now();
         flight.request([](flight::FlightEngine& engine, double now) { engine.land(now); });
         QVERIFY(flight.runUntil(
-            [&] { return alertWith(messages(flight, true), "did not follow Land").has_value(); },
+            [&] { return alertWith(messages(flight, true), "does not follow Land").has_value(); },
             landTime + 3.0));
         const double reported = flight.now();
         qInfo("Land at %.3f s, reported not followed at %.3f s", landTime, reported);
         QVERIFY(reported - landTime >= 2.0 && reported - landTime <= 2.0 + 0.1);
-        const auto notFollowed = alertWith(messages(flight, true), "did not follow Land");
+        const auto notFollowed = alertWith(messages(flight, true), "does not follow Land");
         QVERIFY(notFollowed->offerEmergency);
-        QVERIFY2(contains(notFollowed->text, "2 s later it still reports hovering"),
+        QVERIFY2(contains(notFollowed->text, "2 s without landing or landed, it reports hovering"),
                  notFollowed->text.c_str());
         QCOMPARE(flightBox(flight), std::string("hovering"));
         QVERIFY(landRefsBetween(flight, landTime, reported) >= long(2.0 / kCommandPeriod) - 1);
@@ -261,6 +261,25 @@ private slots:
         QVERIFY2(contains(all.back().text, "the drone follows Land now: it reports landing"),
                  all.back().text.c_str());
         QVERIFY(!all.back().alert);
+        // The phone, still sending take-off, lifts it again while we command Land: that is a
+        // drone not following us too, reported 2 s after it turned away.
+        QVERIFY(
+            flight.runUntil([&] { return flightBox(flight) == "taking off"; }, phoneStart + 6.0));
+        const double lifted = flight.engine().link().lastSample()->receiveTime;
+        const auto turnedAway = alertWith(messages(flight, true), "turned away from Land");
+        QVERIFY(turnedAway && !turnedAway->offerEmergency);
+        QVERIFY2(contains(turnedAway->text, "it reports taking off; another program may be "
+                                            "commanding it"),
+                 turnedAway->text.c_str());
+        const auto notFollowing = [&] {
+            long count = 0;
+            for (const auto& message : messages(flight, true))
+                count += contains(message.text, "does not follow Land");
+            return count;
+        };
+        QVERIFY(flight.runUntil([&] { return notFollowing() == 2; }, lifted + 2.5));
+        qInfo("lifted again at %.3f s, reported at %.3f s", lifted, flight.now());
+        QVERIFY(flight.now() - lifted >= 2.0 && flight.now() - lifted <= 2.1);
         // One second after the phone's last command the drone reports one program again.
         flight.runUntil(phoneStart + 6.0 + 1.2);
         QVERIFY(!flight::secondProgramCommanding(flight.engine().link().lastSample()));
@@ -278,14 +297,16 @@ private slots:
         flight.request([](flight::FlightEngine& engine, double now) { engine.takeOff(now); });
         QVERIFY(flight.runUntil(
             [&] {
-                return alertWith(messages(flight, true), "did not follow Take off").has_value();
+                return alertWith(messages(flight, true), "does not follow Take off").has_value();
             },
             takeOffTime + 7.0));
         const double reported = flight.now();
         QVERIFY(reported - takeOffTime >= 6.0 && reported - takeOffTime <= 6.1);
-        const auto alert = alertWith(messages(flight, true), "did not follow Take off");
-        QVERIFY2(contains(alert->text, "6 s later it still reports landed, battery too low to fly"),
-                 alert->text.c_str());
+        const auto alert = alertWith(messages(flight, true), "does not follow Take off");
+        QVERIFY2(
+            contains(alert->text,
+                     "6 s without taking off or flying, it reports landed, battery too low to fly"),
+            alert->text.c_str());
         QVERIFY(alert->offerEmergency);
     }
 
