@@ -16,6 +16,7 @@
 #include <QDir>
 #include <QDoubleSpinBox>
 #include <QEvent>
+#include <QFileInfo>
 #include <QFormLayout>
 #include <QGridLayout>
 #include <QGroupBox>
@@ -37,11 +38,12 @@
 namespace ardrone::app {
 
 namespace {
-constexpr double kPlotWindow = 60.0;    ///< seconds of telemetry kept on the plots [s]
-constexpr int kPlotRefreshMs = 100;     ///< plots redraw at 10 Hz, not per packet [ms]
-constexpr int kControlsWidth = 360;     ///< the column of controls left of the plots [px]
-constexpr int kMessageLines = 7;        ///< the message box's height at most [lines]
-constexpr int kMessageMinimumLines = 3; ///< ... and at least [lines]
+constexpr double kPlotWindow = 60.0;        ///< seconds of telemetry kept on the plots [s]
+constexpr int kPlotRefreshMs = 100;         ///< plots redraw at 10 Hz, not per packet [ms]
+constexpr int kControlsWidth = 360;         ///< the column of controls left of the plots [px]
+constexpr int kMessageLines = 8;            ///< the message box's height at most [lines]
+constexpr int kMessageMinimumLines = 6;     ///< ... and at least [lines]
+constexpr std::size_t kHistoryMessages = 3; ///< earlier messages kept below the newest
 constexpr double kDegreesPerRadian = 180.0 / M_PI;
 
 enum Target { RealDrone, BuiltInEmulator, ExternalEmulator };
@@ -186,7 +188,7 @@ LivePanel::LivePanel(QWidget* parent) : QWidget(parent)
     abortShortcut->setWhatsThis(tr("Stop the experiment and land"));
     connect(abortShortcut, &QShortcut::activated, this, &LivePanel::abortExperiment);
     onStateChanged(flight::LinkState::Closed);
-    showMessage(idleMessage(m_target->currentIndex()));
+    showMessage(idleMessage(m_target->currentIndex()), false, true);
 }
 
 LivePanel::~LivePanel()
@@ -234,8 +236,8 @@ QWidget* LivePanel::buildConnectionBox()
             m_atPort->setValue(protocol::kAtPort);
             m_portsOfBuiltIn = false;
         }
-        if (!m_session)
-            showMessage(idleMessage(index));
+        if (!m_session && m_messageIsTransient)
+            showMessage(idleMessage(index), false, true);
     });
     m_connect = new QPushButton(tr("Connect"));
     m_connect->setObjectName(QStringLiteral("liveConnect"));
@@ -249,6 +251,7 @@ QWidget* LivePanel::buildConnectionBox()
     });
     m_linkState = new QLabel;
     m_linkState->setObjectName(QStringLiteral("liveLinkState"));
+    m_linkState->setWordWrap(true); // "streaming; two programs are commanding this drone: .."
     m_quality = new QLabel;
     m_quality->setToolTip(tr("Navdata packets per second, packets lost or rejected, and the "
                              "CONFIG-to-acknowledgement round trip"));
@@ -294,12 +297,18 @@ QWidget* LivePanel::buildCommandBar()
     m_takeOff->setToolTip(tr("Take off and hover in place"));
     m_land->setToolTip(tr("Land gently where the drone is"));
     connect(m_takeOff, &QPushButton::clicked, this, [this] {
-        if (m_session)
-            m_session->takeOff();
+        if (!m_session)
+            return;
+        m_session->takeOff();
+        showMessage(tr("Take off sent, repeated every 30 ms; the Flight box shows what the drone "
+                       "does."));
     });
     connect(m_land, &QPushButton::clicked, this, [this] {
-        if (m_session)
-            m_session->land();
+        if (!m_session)
+            return;
+        m_session->land();
+        showMessage(tr("Land sent, repeated every 30 ms; the Flight box shows what the drone "
+                       "does."));
     });
     m_run = new QPushButton(tr("Run experiment"));
     m_stop = new QPushButton(tr("Stop and land (Esc)"));
@@ -332,7 +341,19 @@ QWidget* LivePanel::buildCommandBar()
     // button out of the window.
     auto* messageScroll = new QScrollArea;
     messageScroll->setObjectName(QStringLiteral("liveMessagesScroll"));
-    messageScroll->setWidget(m_messages);
+    m_historyLabel = new QLabel;
+    m_historyLabel->setObjectName(QStringLiteral("liveMessageHistory"));
+    m_historyLabel->setWordWrap(true);
+    m_historyLabel->setTextFormat(Qt::RichText);
+    m_historyLabel->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    m_historyLabel->setVisible(false);
+    auto* messageBox = new QWidget;
+    auto* messageLayout = new QVBoxLayout(messageBox);
+    messageLayout->setContentsMargins(0, 0, 0, 0);
+    messageLayout->addWidget(m_messages);
+    messageLayout->addWidget(m_historyLabel);
+    messageLayout->addStretch(1);
+    messageScroll->setWidget(messageBox);
     messageScroll->setWidgetResizable(true);
     messageScroll->setFrameShape(QFrame::NoFrame);
     messageScroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
@@ -392,11 +413,32 @@ void LivePanel::applyPreset(int index)
         experiment::formatSteps(experiment::table1Steps(rows[std::size_t(index)]))));
 }
 
-void LivePanel::showMessage(const QString& text, bool alert)
+void LivePanel::showMessage(const QString& text, bool alert, bool transient)
 {
+    // The message it replaces moves to the history below (a hint that is replaced does not).
+    if (!m_messageIsTransient && !m_messages->text().isEmpty()) {
+        m_history.insert(m_history.begin(), {m_messages->text(), m_messageIsAlert});
+        if (m_history.size() > kHistoryMessages)
+            m_history.pop_back();
+    }
     m_messages->setText(text);
     m_messageIsAlert = alert;
-    m_messages->setStyleSheet(styleFor(alert, palette()));
+    m_messageIsTransient = transient;
+    styleMessages();
+}
+
+void LivePanel::styleMessages()
+{
+    m_messages->setStyleSheet(styleFor(m_messageIsAlert, palette()));
+    QString html;
+    for (const auto& [text, alert] : m_history)
+        html += QStringLiteral("<p style=\"color: %1; margin: 0 0 4px 0;\">%2</p>")
+                    .arg((alert ? widgets::errorTextColor(palette())
+                                : palette().color(QPalette::WindowText))
+                             .name(),
+                         text.toHtmlEscaped());
+    m_historyLabel->setText(html.isEmpty() ? QString() : tr("<b>Earlier:</b>") + html);
+    m_historyLabel->setVisible(!html.isEmpty());
 }
 
 void LivePanel::showAlert(const QString& text, bool offerEmergency)
@@ -450,9 +492,17 @@ void LivePanel::connectToDrone()
     connect(m_session.get(), &link::FlightSession::controlStep, this,
             [this](const flight::ControlRecord& record) { m_reference = record.reference; });
     connect(m_session.get(), &link::FlightSession::stateChanged, this, &LivePanel::onStateChanged);
-    connect(m_session.get(), &link::FlightSession::message, this,
-            [this](const QString& text) { showMessage(text); });
-    connect(m_session.get(), &link::FlightSession::alert, this, &LivePanel::showAlert);
+    // The engine's "aborted: ..." is said again, with what to do, when the outcome arrives.
+    // Each message comes with the state it speaks of: the Flight box is refreshed with it.
+    connect(m_session.get(), &link::FlightSession::message, this, [this](const QString& text) {
+        refreshStatus();
+        showMessage(text, false, text.startsWith(QStringLiteral("aborted: ")));
+    });
+    connect(m_session.get(), &link::FlightSession::alert, this,
+            [this](const QString& text, bool offerEmergency) {
+                refreshStatus();
+                showAlert(text, offerEmergency);
+            });
     connect(m_session.get(), &link::FlightSession::experimentRejected, this,
             &LivePanel::onExperimentRejected);
     connect(m_session.get(), &link::FlightSession::experimentFinished, this,
@@ -468,7 +518,8 @@ void LivePanel::connectToDrone()
     m_plotTimer->start();
     m_connectingText =
         tr("Connecting to %1:%2 ...").arg(config.droneAddress.toString()).arg(config.navdataPort);
-    showMessage(m_connectingText);
+    m_history.clear();
+    showMessage(m_connectingText, false, true);
 }
 
 void LivePanel::closeSession()
@@ -495,9 +546,10 @@ void LivePanel::disconnectFromDrone()
     // What the drone last reported is no longer known.
     for (QLabel* label : {m_flight, m_battery, m_altitude})
         label->setText(QStringLiteral("-"));
+    m_quality->clear();
     m_flight->setStyleSheet(QString());
-    if (m_messages->text() == m_connectingText || m_messages->text().isEmpty())
-        showMessage(idleMessage(m_target->currentIndex()));
+    if (m_messageIsTransient)
+        showMessage(idleMessage(m_target->currentIndex()), false, true);
 }
 
 void LivePanel::emergencyStop()
@@ -586,9 +638,13 @@ void LivePanel::onExperimentFinished(const flight::FlightOutcome& outcome)
     if (outcome.reason == flight::kCommandsUnheardReason)
         text += QLatin1Char(' ') +
                 tr("Land cannot reach it either: close the other program (FreeFlight on a phone, "
-                   "another workbench) or land the drone by hand. The recording is kept.");
+                   "another workbench) or land the drone by hand.");
     else
         text += QLatin1Char(' ') + tr("The Flight box shows what the drone does.");
+    if (!outcome.recordedFile.empty())
+        text += QLatin1Char(' ') +
+                tr("Recording: %1 (opens in Experiments).")
+                    .arg(QFileInfo(QString::fromStdString(outcome.recordedFile)).fileName());
     for (const std::string& error : outcome.recordingErrors)
         text += QLatin1Char(' ') + tr("Recording: %1.").arg(QString::fromStdString(error));
     showMessage(text, outcome.aborted || !outcome.recordingErrors.empty());
@@ -640,7 +696,7 @@ void LivePanel::onStateChanged(flight::LinkState state)
                         .arg(m_session->commandPath()),
                     true);
     else if (state == flight::LinkState::Streaming && m_messages->text() == m_connectingText)
-        showMessage(tr("Streaming navdata from %1.").arg(where));
+        showMessage(tr("Streaming navdata from %1.").arg(where), false, true);
 }
 
 void LivePanel::styleLinkState()
@@ -655,7 +711,7 @@ void LivePanel::changeEvent(QEvent* event)
     QWidget::changeEvent(event);
     if (event->type() == QEvent::PaletteChange) {
         styleLinkState(); // the error red follows the theme
-        m_messages->setStyleSheet(styleFor(m_messageIsAlert, palette()));
+        styleMessages();
     }
 }
 

@@ -76,8 +76,10 @@ private:
     void refreshStatus();
     void refreshPlots();
     void applyPreset(int index);
-    /// The message line; `alert` in the theme's error red.
-    void showMessage(const QString& text, bool alert = false);
+    /// The message line; `alert` in the theme's error red. The message it replaces moves to
+    /// the history below it, unless that one was `transient` (a hint, "Connecting ...").
+    void showMessage(const QString& text, bool alert = false, bool transient = false);
+    void styleMessages();
     /// An engine alert (FlightMessage::alert); with EMERGENCY STOP offered when asked.
     void showAlert(const QString& text, bool offerEmergency);
 
@@ -112,6 +114,9 @@ private:
     QLabel* m_timing = nullptr; ///< the last flight's controller and command timing
     QLabel* m_messages = nullptr;
     bool m_messageIsAlert = false;
+    bool m_messageIsTransient = true;
+    QLabel* m_historyLabel = nullptr;                ///< the earlier messages, newest first
+    std::vector<std::pair<QString, bool>> m_history; ///< (text, alert)
     QString m_connectingText; ///< replaced by "Streaming ..." when navdata flows
     widgets::PlotWidget* m_heightPlot = nullptr;
     widgets::PlotWidget* m_attitudePlot = nullptr;
