@@ -54,8 +54,7 @@ bool FlightSession::open()
         },
         Qt::BlockingQueuedConnection);
     m_openError = failure;
-    if (!failure.isEmpty()) {
-        emit message(failure);
+    if (!failure.isEmpty()) { // the caller shows openError()
         close();
         return false;
     }

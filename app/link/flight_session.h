@@ -39,7 +39,7 @@ public:
     /// Lands (the command goes out before the thread stops) and stops the engine thread.
     ~FlightSession() override;
 
-    /// Starts the engine thread and binds the sockets; false (with message()) when a socket
+    /// Starts the engine thread and binds the sockets; false (with openError()) when a socket
     /// cannot be bound. Returns after the engine thread has opened the link.
     bool open();
     /// Lands, closes the link and stops the engine thread (returns when it has stopped).

@@ -80,11 +80,11 @@ void FlightWorker::readNavdata()
     afterEngineCall();
 }
 
-void FlightWorker::takeNavdata()
+int FlightWorker::takeNavdata()
 {
     // Navdata counts only from the drone's navdata port: another program (a second emulator,
     // a stray sender) can neither feed the engine nor hold its thread with a flood.
-    readDatagrams(*m_navdataSocket, [this](const QNetworkDatagram& datagram) {
+    return readDatagrams(*m_navdataSocket, [this](const QNetworkDatagram& datagram) {
         if (!sameEndpoint(datagram.senderAddress(), quint16(datagram.senderPort()),
                           m_config.droneAddress, m_config.navdataPort)) {
             m_engine->noteForeignDatagram();
@@ -98,8 +98,10 @@ void FlightWorker::takeNavdata()
 
 void FlightWorker::runDue()
 {
-    takeNavdata(); // also from the timer: a stalled read notification cannot starve the engine
-    afterEngineCall();
+    afterEngineCall(); // the commands due first, then what waits in the socket
+    // Also from the timer: a read notification stalled by a flood cannot starve the engine.
+    if (takeNavdata() > 0)
+        afterEngineCall();
 }
 
 void FlightWorker::afterEngineCall()

@@ -40,8 +40,8 @@ private:
     void sendNavdataRequest(const std::uint8_t* data, std::size_t size) override;
     void sendAtDatagram(const std::string& datagram) override;
     void readNavdata();
-    /// Up to kMaxDatagramsPerRead navdata datagrams into the engine.
-    void takeNavdata();
+    /// Up to kMaxDatagramsPerRead navdata datagrams into the engine; how many were read.
+    int takeNavdata();
     void runDue();
     void afterEngineCall();
     void publishSnapshot(double now);
