@@ -244,10 +244,12 @@ QWidget* LivePanel::buildConnectionBox()
     m_connect->setToolTip(tr("Open the link to the target (navdata in, AT commands out); "
                              "pressed again, close it"));
     connect(m_connect, &QPushButton::clicked, this, [this] {
-        if (m_session)
-            disconnectFromDrone();
-        else
+        if (!m_session) {
             connectToDrone();
+            return;
+        }
+        disconnectFromDrone();
+        showMessage(tr("Disconnected; Land went out before the link closed."), false, true);
     });
     m_linkState = new QLabel;
     m_linkState->setObjectName(QStringLiteral("liveLinkState"));
