@@ -37,10 +37,19 @@ public:
     EmulatorProcess& operator=(const EmulatorProcess&) = delete;
     ~EmulatorProcess() { stop(); }
 
+    /// start() on two free ports the test picks (navdataPort(), atPort()).
+    bool startOnFreePorts(const QStringList& arguments = {})
+    {
+        const auto [navdata, at] = freeUdpPorts();
+        return start(navdata, at, arguments);
+    }
+
     /// Starts `ardrone-lab emulate --navdata-port N --at-port A ARGS` and waits until it says it
-    /// listens; false (with output() telling why) when it does not.
+    /// listens; false (with output() and errors() telling why) when it does not.
     bool start(quint16 navdataPort, quint16 atPort, const QStringList& arguments = {})
     {
+        m_navdataPort = navdataPort;
+        m_atPort = atPort;
         m_process.setProgram(program());
         m_process.setArguments(QStringList{QStringLiteral("emulate"),
                                            QStringLiteral("--navdata-port"),
@@ -84,9 +93,15 @@ public:
     }
 
     QProcess& process() { return m_process; }
+    quint16 navdataPort() const { return m_navdataPort; }
+    quint16 atPort() const { return m_atPort; }
+    /// "why it did not start", for a failed start().
+    QString failure() { return output() + errors(); }
 
 private:
     QProcess m_process;
+    quint16 m_navdataPort = 0;
+    quint16 m_atPort = 0;
     QString m_out;
     QString m_err;
 };

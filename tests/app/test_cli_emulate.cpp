@@ -75,11 +75,10 @@ private slots:
     // that it is in use (both ports, one at a time); the first keeps running.
     void secondEmulatorOnTheSamePortsIsExitTwoNamingThePort()
     {
-        const auto [navdataPort, atPort] = testemulator::freeUdpPorts();
         testemulator::EmulatorProcess first;
-        QVERIFY2(
-            first.start(navdataPort, atPort, {QStringLiteral("--duration"), QStringLiteral("30")}),
-            qPrintable(first.output() + first.errors()));
+        QVERIFY2(first.startOnFreePorts({QStringLiteral("--duration"), QStringLiteral("30")}),
+                 qPrintable(first.failure()));
+        const quint16 navdataPort = first.navdataPort(), atPort = first.atPort();
         const auto [spareNavdata, spareAt] = testemulator::freeUdpPorts();
         const std::vector<std::tuple<quint16, quint16, quint16, const char*>> cases = {
             {navdataPort, spareAt, navdataPort, "navdata"}, {spareNavdata, atPort, atPort, "AT"}};

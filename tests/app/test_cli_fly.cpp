@@ -148,12 +148,11 @@ private slots:
 
     void deafDroneIsExitThreeNamingTheCommandPathAndKeepsTheRecording()
     {
-        const auto [navdataPort, atPort] = testemulator::freeUdpPorts();
         testemulator::EmulatorProcess emulator;
-        QVERIFY2(emulator.start(navdataPort, atPort,
-                                {QStringLiteral("--deaf-after"), QStringLiteral("12"),
-                                 QStringLiteral("--duration"), QStringLiteral("60")}),
-                 qPrintable(emulator.output() + emulator.errors()));
+        QVERIFY2(emulator.startOnFreePorts({QStringLiteral("--deaf-after"), QStringLiteral("12"),
+                                            QStringLiteral("--duration"), QStringLiteral("60")}),
+                 qPrintable(emulator.failure()));
+        const quint16 navdataPort = emulator.navdataPort(), atPort = emulator.atPort();
         QTemporaryDir dir;
         const std::string base = dir.filePath(QStringLiteral("deaf")).toStdString();
         const Run run =

@@ -241,11 +241,10 @@ private slots:
 
     void builtInEmulatorNeverMeetsAnotherEmulator()
     {
-        const auto [navdataPort, atPort] = testemulator::freeUdpPorts();
         testemulator::EmulatorProcess other;
-        QVERIFY2(
-            other.start(navdataPort, atPort, {QStringLiteral("--duration"), QStringLiteral("60")}),
-            qPrintable(other.output() + other.errors()));
+        QVERIFY2(other.startOnFreePorts({QStringLiteral("--duration"), QStringLiteral("60")}),
+                 qPrintable(other.failure()));
+        const quint16 navdataPort = other.navdataPort(), atPort = other.atPort();
         app::LivePanel panel;
         panel.resize(1280, 800);
         panel.show();

@@ -28,17 +28,17 @@ const QStringList kSuffixes = {QStringLiteral(".csv"), QStringLiteral("-navdata.
                                QStringLiteral(".mat"), QStringLiteral("-ticks.csv"),
                                QStringLiteral("-timing.json")};
 
-/// A short Table-1-like flight against the emulator on `ports`, recorded to `base`.
-QStringList flyArguments(const std::pair<quint16, quint16>& ports, const QString& base,
+/// A short Table-1-like flight against `emulator`, recorded to `base`.
+QStringList flyArguments(const testemulator::EmulatorProcess& emulator, const QString& base,
                          const QString& duration = QStringLiteral("2"))
 {
     return {QStringLiteral("fly"),
             QStringLiteral("--address"),
             QStringLiteral("127.0.0.1"),
             QStringLiteral("--navdata-port"),
-            QString::number(ports.first),
+            QString::number(emulator.navdataPort()),
             QStringLiteral("--at-port"),
-            QString::number(ports.second),
+            QString::number(emulator.atPort()),
             QStringLiteral("--kp"),
             QStringLiteral("1"),
             QStringLiteral("--steps"),
@@ -107,13 +107,12 @@ private slots:
     void outputInTheWayIsExitTwoBeforeTakeOff()
     {
         QFETCH(QString, suffix);
-        const auto ports = testemulator::freeUdpPorts();
         testemulator::EmulatorProcess emulator;
-        QVERIFY2(emulator.start(ports.first, ports.second), qPrintable(emulator.errors()));
+        QVERIFY2(emulator.startOnFreePorts(), qPrintable(emulator.failure()));
         QTemporaryDir dir;
         QVERIFY(QDir(dir.path()).mkdir(QStringLiteral("row") + suffix));
         const probe::Result result =
-            probe::run(flyArguments(ports, dir.filePath(QStringLiteral("row"))), flightTime());
+            probe::run(flyArguments(emulator, dir.filePath(QStringLiteral("row"))), flightTime());
         PROBE_EXPECT(result, 2, ("row" + suffix + "': it is a folder").toStdString().c_str());
         QCOMPARE(entries(dir.path()), QStringList{QStringLiteral("row") + suffix + "/"});
         emulator.stop();
@@ -123,18 +122,17 @@ private slots:
 
     void missingFolderOrFifoIsExitTwoNamingTheFile()
     {
-        const auto ports = testemulator::freeUdpPorts();
         testemulator::EmulatorProcess emulator;
-        QVERIFY2(emulator.start(ports.first, ports.second), qPrintable(emulator.errors()));
+        QVERIFY2(emulator.startOnFreePorts(), qPrintable(emulator.failure()));
         QTemporaryDir dir;
         const QString missing = dir.filePath(QStringLiteral("no-such-folder/row"));
-        PROBE_EXPECT(probe::run(flyArguments(ports, missing), flightTime()), 2,
+        PROBE_EXPECT(probe::run(flyArguments(emulator, missing), flightTime()), 2,
                      "no-such-folder/row.csv': no file can be created in its folder");
         const QString fifo = dir.filePath(QStringLiteral("pipe-navdata.csv"));
         QCOMPARE(::mkfifo(fifo.toLocal8Bit().constData(), 0600), 0);
         PROBE_EXPECT(
-            probe::run(flyArguments(ports, dir.filePath(QStringLiteral("pipe"))), flightTime()), 2,
-            "pipe-navdata.csv': it is a FIFO (named pipe)");
+            probe::run(flyArguments(emulator, dir.filePath(QStringLiteral("pipe"))), flightTime()),
+            2, "pipe-navdata.csv': it is a FIFO (named pipe)");
         QCOMPARE(entries(dir.path()), QStringList{QStringLiteral("pipe-navdata.csv")});
     }
 
@@ -143,13 +141,12 @@ private slots:
     // CSV up to the failure, BASE.mat from it, the ticks and the timing stay readable.
     void writeFailingInFlightAbortsAndKeepsWhatWasWritten()
     {
-        const auto ports = testemulator::freeUdpPorts();
         testemulator::EmulatorProcess emulator;
-        QVERIFY2(emulator.start(ports.first, ports.second), qPrintable(emulator.errors()));
+        QVERIFY2(emulator.startOnFreePorts(), qPrintable(emulator.failure()));
         QTemporaryDir dir;
         const QString base = dir.filePath(QStringLiteral("full"));
         const probe::Result result =
-            probe::run(flyArguments(ports, base, QStringLiteral("30")), flightTime(10 * 1024));
+            probe::run(flyArguments(emulator, base, QStringLiteral("30")), flightTime(10 * 1024));
         PROBE_EXPECT(result, 2, "flight aborted: the recording failed: cannot write the recording");
         // The navdata log or the recording, whichever reaches the limit first.
         QVERIFY2(result.err.find("full-navdata.csv'") != std::string::npos ||
@@ -186,13 +183,12 @@ private slots:
     {
         QFETCH(bool, atPort);
         QFETCH(int, size);
-        const auto ports = testemulator::freeUdpPorts();
         testemulator::EmulatorProcess emulator;
-        QVERIFY2(emulator.start(ports.first, ports.second), qPrintable(emulator.errors()));
-        flood(atPort ? ports.second : ports.first, size);
+        QVERIFY2(emulator.startOnFreePorts(), qPrintable(emulator.failure()));
+        flood(atPort ? emulator.atPort() : emulator.navdataPort(), size);
         QTemporaryDir dir;
         const QString base = dir.filePath(QStringLiteral("after-flood"));
-        PROBE_EXPECT(probe::run(flyArguments(ports, base), flightTime()), 0, "");
+        PROBE_EXPECT(probe::run(flyArguments(emulator, base), flightTime()), 0, "");
         expectReadableRecording(base);
         QCOMPARE(emulator.process().state(), QProcess::Running);
     }

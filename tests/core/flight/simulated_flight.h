@@ -6,6 +6,8 @@
 #include "core/emulator/emulator_station.h"
 #include "core/flight/flight_engine.h"
 
+#include <QTest>
+
 #include <algorithm>
 #include <deque>
 #include <functional>
@@ -160,6 +162,28 @@ private:
     std::vector<flight::FlightEvent> m_events;
     std::vector<std::pair<double, std::string>> m_atLog;
 };
+
+/// An experiment plan: k_p, the steps, the duration [s], the recording base ("": none).
+inline flight::ExperimentPlan experimentPlan(double kp, std::vector<sim::HoverStep> steps,
+                                             double duration, const std::string& base = {})
+{
+    flight::ExperimentPlan plan;
+    plan.controller.kp = kp;
+    plan.controller.steps = std::move(steps);
+    plan.controller.duration = duration;
+    plan.recordingBase = base;
+    return plan;
+}
+
+/// Starts `plan` now and runs until the experiment runs (at most 10 s).
+inline void startExperiment(SimulatedFlight& flight, const flight::ExperimentPlan& plan)
+{
+    flight.request(
+        [&](flight::FlightEngine& engine, double t) { engine.startExperiment(plan, t); });
+    QVERIFY(
+        flight.runUntil([&] { return flight.engine().phase() == flight::ExperimentPhase::Running; },
+                        flight.now() + 10.0));
+}
 
 /// The outcome among the events, if the experiment ended.
 inline const flight::FlightOutcome* outcomeOf(const SimulatedFlight& flight)

@@ -32,11 +32,6 @@ bool streaming(SimulatedFlight& flight)
     return flight.engine().link().state() == flight::LinkState::Streaming;
 }
 
-bool running(SimulatedFlight& flight)
-{
-    return flight.engine().phase() == flight::ExperimentPhase::Running;
-}
-
 /// Opens and waits for demo navdata (the handshake takes a few packets).
 void connectToDrone(SimulatedFlight& flight)
 {
@@ -44,22 +39,12 @@ void connectToDrone(SimulatedFlight& flight)
     QVERIFY(flight.runUntil([&] { return streaming(flight); }, 2.0));
 }
 
+using testing::startExperiment;
+
 flight::ExperimentPlan plan(double kp, std::vector<sim::HoverStep> steps, double duration,
                             const std::string& base = {})
 {
-    flight::ExperimentPlan plan;
-    plan.controller.kp = kp;
-    plan.controller.steps = std::move(steps);
-    plan.controller.duration = duration;
-    plan.recordingBase = base;
-    return plan;
-}
-
-void start(SimulatedFlight& flight, const flight::ExperimentPlan& plan)
-{
-    flight.request(
-        [&](flight::FlightEngine& engine, double t) { engine.startExperiment(plan, t); });
-    QVERIFY(flight.runUntil([&] { return running(flight); }, flight.now() + 10.0));
+    return testing::experimentPlan(kp, std::move(steps), duration, base);
 }
 
 long controlRecords(const SimulatedFlight& flight)
@@ -161,7 +146,7 @@ private slots:
         QTemporaryDir dir;
         const auto thePlan = plan(row.kp, experiment::table1Steps(row), 30.0,
                                   dir.filePath(QStringLiteral("row3")).toStdString());
-        start(flight, thePlan);
+        startExperiment(flight, thePlan);
         QVERIFY(flight.runUntil([&] { return testing::outcomeOf(flight) != nullptr; },
                                 flight.now() + 40.0));
         const flight::FlightOutcome outcome = *testing::outcomeOf(flight);
@@ -199,7 +184,8 @@ private slots:
         SimulatedFlight flight(faults);
         connectToDrone(flight);
         QTemporaryDir dir;
-        start(flight, plan(1.0, {{1.0, 0.8}}, 20.0, dir.filePath("silent").toStdString()));
+        startExperiment(flight,
+                        plan(1.0, {{1.0, 0.8}}, 20.0, dir.filePath("silent").toStdString()));
         const double experimentStart = firstControlTime(flight);
         QVERIFY(experimentStart < faults.silentAfter);
         QVERIFY(flight.runUntil([&] { return testing::outcomeOf(flight) != nullptr; }, 30.0));
@@ -224,7 +210,7 @@ private slots:
     {
         SimulatedFlight flight;
         connectToDrone(flight);
-        start(flight, plan(1.0, {{1.0, 0.8}}, 6.0));
+        startExperiment(flight, plan(1.0, {{1.0, 0.8}}, 6.0));
         QVERIFY(flight.runUntil([&] { return controlRecords(flight) == 40; }, flight.now() + 5.0));
         const double stallStart = flight.now(); // right after tick 39 ran and sent its PCMD
         flight.stallEngineUntil(stallStart + 0.3);
@@ -244,7 +230,7 @@ private slots:
     {
         SimulatedFlight flight;
         connectToDrone(flight);
-        start(flight, plan(1.0, {{0.5, 0.8}}, 20.0));
+        startExperiment(flight, plan(1.0, {{0.5, 0.8}}, 20.0));
         QVERIFY(flight.runUntil([&] { return controlRecords(flight) == 40; }, flight.now() + 5.0));
         const double stallStart = flight.now();
         flight.stallEngineUntil(stallStart + 2.5);
@@ -270,7 +256,7 @@ private slots:
     {
         SimulatedFlight flight;
         connectToDrone(flight);
-        start(flight, plan(1.0, {{0.5, 0.8}}, 20.0));
+        startExperiment(flight, plan(1.0, {{0.5, 0.8}}, 20.0));
         flight.runUntil(flight.now() + 3.0);
         const double down = flight.now();
         flight.setNetworkDown(true);
@@ -292,7 +278,7 @@ private slots:
         faults.rebootAfter = 5.0;
         SimulatedFlight flight(faults);
         connectToDrone(flight);
-        start(flight, plan(1.0, {{1.0, 0.8}}, 20.0));
+        startExperiment(flight, plan(1.0, {{1.0, 0.8}}, 20.0));
         QVERIFY(flight.runUntil([&] { return testing::outcomeOf(flight) != nullptr; }, 10.0));
         const flight::FlightOutcome outcome = *testing::outcomeOf(flight);
         QVERIFY(outcome.aborted);
@@ -317,7 +303,7 @@ private slots:
                     [](flight::FlightEngine& engine, double now) { engine.takeOff(now); });
                 drone.runUntil(drone.now() + (state == "hovering" ? 4.0 : 0.2));
             } else if (state == "running") {
-                start(drone, plan(1.0, {{0.5, 0.8}}, 20.0));
+                startExperiment(drone, plan(1.0, {{0.5, 0.8}}, 20.0));
             }
             const double t = drone.now();
             drone.request([](flight::FlightEngine& engine, double now) { engine.land(now); });

@@ -19,6 +19,7 @@
 
 using namespace ardrone;
 using testing::SimulatedFlight;
+using testing::startExperiment;
 
 namespace {
 constexpr double kWatchdog = 2.0;       ///< the drone's com watchdog [s]
@@ -37,23 +38,10 @@ void connectToDrone(SimulatedFlight& flight)
     QVERIFY(flight.runUntil([&] { return streaming(flight); }, flight.now() + 2.0));
 }
 
+/// k_p 1, h_ref 0.8 m from 1 s.
 flight::ExperimentPlan plan(double duration, const std::string& base = {})
 {
-    flight::ExperimentPlan plan;
-    plan.controller.kp = 1.0;
-    plan.controller.steps = {{1.0, 0.8}};
-    plan.controller.duration = duration;
-    plan.recordingBase = base;
-    return plan;
-}
-
-void start(SimulatedFlight& flight, const flight::ExperimentPlan& plan)
-{
-    flight.request(
-        [&](flight::FlightEngine& engine, double t) { engine.startExperiment(plan, t); });
-    QVERIFY(
-        flight.runUntil([&] { return flight.engine().phase() == flight::ExperimentPhase::Running; },
-                        flight.now() + 10.0));
+    return testing::experimentPlan(1.0, {{1.0, 0.8}}, duration, base);
 }
 
 /// The Flight box's text now: the drone's last reported state.
@@ -131,7 +119,7 @@ private slots:
         SimulatedFlight flight(faults);
         connectToDrone(flight);
         QTemporaryDir dir;
-        start(flight, plan(20.0, dir.filePath(QStringLiteral("deaf")).toStdString()));
+        startExperiment(flight, plan(20.0, dir.filePath(QStringLiteral("deaf")).toStdString()));
         qInfo("Flight box at the start: %s", flightBox(flight).c_str());
         QVERIFY(flight.runUntil([&] { return testing::outcomeOf(flight) != nullptr; }, 20.0));
         const double abortTime = flight.now();
