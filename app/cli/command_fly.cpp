@@ -133,13 +133,17 @@ std::optional<int> connect(const link::FlightSession& session, const FlyOptions&
 {
     const auto ready = [&] {
         const flight::FlightSnapshot snapshot = session.snapshot();
-        return snapshot.linkState == flight::LinkState::Unheard ||
+        return g_interrupted || snapshot.linkState == flight::LinkState::Unheard ||
                (snapshot.linkState == flight::LinkState::Streaming && snapshot.lastSample &&
                 !snapshot.lastSample->state.comWatchdog());
     };
     const bool done = runUntil(ready, options.connectTimeout, {});
     const flight::LinkState state = session.snapshot().linkState;
-    if (done && state != flight::LinkState::Unheard && !g_interrupted)
+    if (g_interrupted) {
+        err << "ardrone-lab fly: flight aborted: interrupted (Ctrl-C) before take-off\n";
+        return kExitFlightAborted;
+    }
+    if (done && state != flight::LinkState::Unheard)
         return std::nullopt;
     if (state == flight::LinkState::Unheard || state == flight::LinkState::Streaming)
         err << "ardrone-lab fly: flight aborted: " << flight::kCommandsUnheardReason
