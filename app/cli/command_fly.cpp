@@ -1,10 +1,10 @@
 // `ardrone-lab fly`: the handout's height experiment flown headless, with the same flight engine
 // (on its own thread) as the Live drone panel: take off, the steps under k_p, land, record.
+#include "app/cli/cli_values.h"
 #include "app/cli/commands.h"
 #include "app/link/flight_session.h"
 #include "core/common/error.h"
 #include "core/common/format.h"
-#include "core/experiment/step_experiments.h"
 #include "core/flight/flight_summary.h"
 #include "core/flight/recording_outputs.h"
 
@@ -68,7 +68,7 @@ FlyOptions parseOptions(const CliArgs& args)
                          "BASE-navdata.csv)");
     auto& controller = options.plan.controller;
     controller.kp = args.number("kp", 0.0);
-    controller.steps = experiment::parseSteps(args.text("steps"));
+    controller.steps = parseStepsOption(args.text("steps"), "--steps");
     controller.duration = args.number("duration", 30.0);
     controller.limits.maxHeight = args.number("max-height", controller.limits.maxHeight);
     controller.limits.maxCommand = args.number("max-command", controller.limits.maxCommand);

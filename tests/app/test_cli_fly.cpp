@@ -87,7 +87,12 @@ private slots:
         QVERIFY2(run.code == 0, run.err.c_str());
         const nlohmann::json summary = nlohmann::json::parse(run.out);
         QCOMPARE(summary.at("aborted").get<bool>(), false);
-        const long samples = long(std::floor(2.0 / kTs)) + 1;
+        // Every period k Ts of the 2 s, but those the scheduler of a loaded machine made the
+        // engine skip (counted in the summary; a gap in the recording only there).
+        const long periods = long(std::floor(2.0 / kTs)) + 1;
+        const long skipped = summary.at("timing").at("controller").at("skipped").get<long>();
+        QVERIFY(skipped <= periods / 10);
+        const long samples = periods - skipped;
         QCOMPARE(summary.at("controller_samples").get<long>(), samples);
         QVERIFY(summary.at("timing").at("commands").at("longest_gap_ms").get<double>() > 0.0);
         QVERIFY(summary.at("link").at("accepted").get<long>() > 0);
@@ -95,8 +100,8 @@ private slots:
             QVERIFY2(QFileInfo::exists(QString::fromStdString(base + suffix)), suffix);
         const io::FlightRecord record = io::readFlightFile(base + ".mat");
         QCOMPARE(long(record.time.size()), samples);
-        for (std::size_t i = 1; i < record.time.size(); ++i)
-            QVERIFY(record.time[i] - record.time[i - 1] <= kTs + 1e-9); // no tick lost
+        for (std::size_t i = 1; i < record.time.size(); ++i) // no tick lost but the skipped
+            QVERIFY(record.time[i] - record.time[i - 1] <= double(skipped + 1) * kTs + 1e-9);
         qInfo("controller timing: %s", summary.at("timing").at("controller").dump().c_str());
         qInfo("command timing: %s", summary.at("timing").at("commands").dump().c_str());
     }

@@ -156,6 +156,9 @@ private slots:
             "'0x5:1' in --steps: '0x5' is not a plain decimal number");
         row("blank step amplitude", {"simulate", "--kp", "1", "--steps", "5:1, 15:inf"},
             "'15:inf' in --steps: 'inf' is not a plain decimal number");
+        row("hexadecimal step time in fly",
+            {"fly", "--kp", "1", "--steps", "0x5:1", "--record", "flight"},
+            "'0x5:1' in --steps: '0x5' is not a plain decimal number");
         row("hexadecimal step in --data",
             {"identify", "--data", f + ":kp=1:steps=0x5:1", "--structure", "tf:2,0"},
             "'0x5:1' in --data flight.mat: steps: '0x5' is not a plain decimal number");
