@@ -1,12 +1,17 @@
 # The Qt-free core: C++17, Eigen, matio, nlohmann/json. One folder per feature.
 # Listed, not globbed: a new file is added here on purpose.
 set(ARDRONE_CORE_SOURCES
-  common/error.h common/json_eigen.h common/json_file.cpp
+  common/decimal.cpp common/decimal.h common/error.h common/json_eigen.h common/json_file.cpp
+  common/utf8.cpp common/utf8.h
   common/json_file.h common/progress.h
+  emulator/command_senders.cpp emulator/command_senders.h
   emulator/drone_emulator.cpp emulator/drone_emulator.h emulator/emulator_station.cpp
-  emulator/emulator_station.h
+  emulator/emulator_station.h emulator/vertical_plant.cpp emulator/vertical_plant.h
+  flight/command_follow_up.cpp flight/command_follow_up.h flight/drone_status.cpp
+  flight/drone_status.h
   flight/flight_engine.cpp flight/flight_engine.h flight/flight_summary.cpp flight/flight_summary.h
-  flight/link_session.cpp flight/link_session.h flight/link_types.h flight/tick_timing.cpp
+  flight/link_session.cpp flight/link_session.h flight/link_types.h
+  flight/recording_outputs.cpp flight/recording_outputs.h flight/tick_timing.cpp
   flight/tick_timing.h
   experiment/experiment_json.cpp experiment/experiment_json.h experiment/flight_comparison.cpp
   experiment/flight_comparison.h experiment/step_experiments.cpp experiment/step_experiments.h
@@ -18,6 +23,7 @@ set(ARDRONE_CORE_SOURCES
   ident/levenberg_marquardt.h ident/residual_analysis.cpp ident/residual_analysis.h
   ident/tf_estimation.cpp ident/tf_estimation.h
   flightdata/flight_csv.cpp flightdata/flight_file.cpp flightdata/flight_file.h
+  flightdata/flight_plausibility.cpp
   flightdata/flight_window.cpp flightdata/flight_window.h flightdata/recording_writer.cpp
   flightdata/recording_writer.h
   io/csv_writer.cpp io/csv_writer.h
@@ -46,9 +52,12 @@ set(ARDRONE_CORE_SOURCES
 # MAT file in a process of its own (flightdata/mat_file.h): compiled once, linked into both.
 add_library(ardrone_core_mat OBJECT common/format.cpp common/format.h common/input_file.cpp
             common/input_file.h flightdata/mat_copy.cpp flightdata/mat_copy.h
-            flightdata/mat_file.cpp flightdata/mat_file.h io/output_file.cpp io/output_file.h)
+            flightdata/mat_file.cpp flightdata/mat_file.h flightdata/mat_integrity.cpp
+            io/output_file.cpp io/output_file.h)
 ardrone_layer_include_dirs(ardrone_core_mat core)
-target_link_libraries(ardrone_core_mat PUBLIC Eigen3::Eigen PkgConfig::MATIO)
+# zlib: the integrity check of compressed MAT variables (flightdata/mat_integrity.cpp).
+find_package(ZLIB REQUIRED)
+target_link_libraries(ardrone_core_mat PUBLIC Eigen3::Eigen PkgConfig::MATIO ZLIB::ZLIB)
 set_target_properties(ardrone_core_mat PROPERTIES POSITION_INDEPENDENT_CODE ON)
 ardrone_set_warnings(ardrone_core_mat)
 

@@ -12,9 +12,7 @@ constexpr double kIdentifyTimeout = 60.0; ///< [s] a real identification
 
 probe::Result runBounded(const QStringList& arguments, double timeout = kTimeout)
 {
-    probe::Options options;
-    options.timeoutSeconds = timeout;
-    return probe::run(arguments, options);
+    return probe::runWithin(timeout, arguments);
 }
 
 QString flight(const char* name)
@@ -62,7 +60,7 @@ private slots:
     void notANumberAmplitudeIsRefused()
     {
         PROBE_EXPECT(runBounded({"simulate", "--kp", "1", "--steps", "5:nan"}), 2,
-                     "amplitude 'nan' is not a number");
+                     "'5:nan' in --steps: 'nan' is not a plain decimal number");
     }
     void farFlightStepIsRefused()
     {
@@ -143,7 +141,7 @@ private slots:
     void zeroSampleTimeNamesTheOption()
     {
         PROBE_EXPECT(runBounded({"data", "--info", "none.mat", "--sample-time", "0"}), 2,
-                     "--sample-time must be a number from 1e-06 to 1000 s");
+                     "--sample-time must be a number from 1e-06 to 1 s");
     }
     void percentBeyondHundredNamesTheOption()
     {
