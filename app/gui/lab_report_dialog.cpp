@@ -74,6 +74,7 @@ report::ReportRequest labReportRequest(const MainWindow& window, const LabReport
     request.options.authors = settings.authors.toStdString();
     request.options.discussion = settings.discussion;
     request.coverPdf = settings.coverPdf.toStdString();
+    request.optionNames = report::sessionOptionNames(); // a refusal names the panel's field
     return request;
 }
 

@@ -33,19 +33,28 @@ constexpr const char* kLabTitle = "Modeling and Identification of the Parrot AR.
 /// Progress steps: the parts' eight, report.json and one to spare.
 constexpr int kProgressSteps = 10;
 
-/// InputError for options out of range.
+/// InputError for options out of range, naming the option or field they came from.
 void checkOptions(const ReportRequest& request)
 {
     const ReportOptions& options = request.options;
+    const ReportOptionNames& names = request.optionNames;
     if (request.outDir.empty())
         throw InputError("--out DIR is required");
     if (!(options.kp > 0.0) || !std::isfinite(options.kp))
-        throw InputError("--kp must be a positive number (got " + num(options.kp) + ")");
+        throw InputError(names.kp + " must be a positive number (got " + num(options.kp) + ")");
     if (options.kd < 0.0 || !std::isfinite(options.kd))
-        throw InputError("--kd must be a positive number (got " + num(options.kd) + ")");
+        throw InputError(names.kd + " must be a positive number, or 0 for the kit's (got " +
+                         num(options.kd) + ")");
     if (options.padeOrder < 1 || options.padeOrder > 10)
-        throw InputError("--pade must be 1..10 (got " + std::to_string(options.padeOrder) + ")");
-    ident::parseStructure(options.identificationStructure);
+        throw InputError(names.padeOrder + " must be 1..10 (got " +
+                         std::to_string(options.padeOrder) + ")");
+    try {
+        ident::parseStructure(options.identificationStructure);
+    } catch (const InputError& error) {
+        if (names.structure.empty())
+            throw;
+        throw InputError(names.structure + ": " + error.what());
+    }
 }
 
 /// The name the report gives the flights' folder: its own name, never the path to it (none
@@ -309,6 +318,16 @@ ReportOptions reportOptionsFromWorkspace(const io::Workspace& workspace)
                                                           : height::kDefaultPadeOrder;
     options.identificationStructure = workspace.identification.structure;
     return options;
+}
+
+ReportOptionNames sessionOptionNames()
+{
+    ReportOptionNames names;
+    names.kp = "k_p of the Height control panel";
+    names.kd = "k_d of the Height control panel";
+    names.padeOrder = "the Pade order of the Root locus panel";
+    names.structure = "the structure of the Identification panel";
+    return names;
 }
 
 ReportResult buildReport(const ReportRequest& request, const ProgressCallback& progress)

@@ -49,6 +49,18 @@ struct ReportOptions {
     bool discussion = false;
 };
 
+/// What a refused option is called where the user set it: the command line's option, or the
+/// workbench session's field (sessionOptionNames(), for the Write lab report dialog).
+struct ReportOptionNames {
+    std::string kp = "--kp";
+    std::string kd = "--kd";
+    std::string padeOrder = "--pade";
+    std::string structure; ///< empty: the structure's own message ("structure 'tf:x': ...")
+};
+
+/// The fields of the session that reportOptionsFromWorkspace() reads the options from.
+ReportOptionNames sessionOptionNames();
+
 struct ReportRequest {
     std::string flightDataDir;  ///< folder with the height_step_*.mat flights (may be empty)
     std::string outDir;         ///< created if missing
@@ -57,6 +69,7 @@ struct ReportRequest {
     std::optional<model::QuadrotorParameters> parameters;
     ReportOptions options;
     std::string coverPdf; ///< its first page goes first (the course's cover); empty: none
+    ReportOptionNames optionNames; ///< named by a refusal of the options
 };
 
 /// The report options of a workbench session: k_p and k_d of the Height control panel (the

@@ -5,6 +5,7 @@
 #include "app/gui/lab_report_dialog.h"
 #include "app/gui/main_window.h"
 #include "app/gui/workspace_controller.h"
+#include "core/common/error.h"
 #include "core/common/progress.h"
 #include "core/height/kit_loop.h"
 #include "core/workspace/workspace.h"
@@ -141,6 +142,26 @@ private slots:
         session.identification.structure = "tf:2,0,delay";
         QCOMPARE(report::reportOptionsFromWorkspace(session).identificationStructure,
                  std::string("tf:2,0,delay"));
+    }
+
+    // A session gain the report refuses is named by the panel's field, not by a command-line
+    // option the user of the dialog never typed (the panel itself keeps k_p > 0: the request's
+    // gain is set here).
+    void refusedSessionGainNamesItsField()
+    {
+        app::MainWindow window;
+        QTemporaryDir out;
+        report::ReportRequest request = app::labReportRequest(window, quickReportIn(out));
+        request.options.kp = 0.0;
+        try {
+            report::buildReport(request);
+            QFAIL("k_p = 0 was accepted");
+        } catch (const InputError& error) {
+            QCOMPARE(std::string(error.what()),
+                     std::string("k_p of the Height control panel must be a positive number "
+                                 "(got 0)"));
+        }
+        QVERIFY(!QFile::exists(QDir(out.path()).filePath(QStringLiteral("report"))));
     }
 
     void reportIsWrittenWithTheSessionsModel()
