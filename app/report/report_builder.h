@@ -68,7 +68,7 @@ struct ReportRequest {
     /// When set, used instead of parametersFile (the workbench's current model).
     std::optional<model::QuadrotorParameters> parameters;
     ReportOptions options;
-    std::string coverPdf; ///< its first page goes first (the course's cover); empty: none
+    std::string coverPdf;          ///< its first page goes first (the course's cover); empty: none
     ReportOptionNames optionNames; ///< named by a refusal of the options
 };
 
