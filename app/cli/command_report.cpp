@@ -100,7 +100,7 @@ const Command reportCommand = {
     "--data DIR --out DIR [--params FILE] [--kp K] [--kd KD] [--pade N] [--structure S] "
     "[--no-ident] [--authors TEXT] [--discussion] [--cover FILE.pdf]",
     reportSettingOptions(
-        "output folder (report.pdf, figures/, tables/, report.json)",
+        "output folder (report.pdf, report.tex, figures/, tables/, report.json)",
         "identification structure of 3.3: inner-loop[:zero][,limit], "
         "scheme1, tf:NP,NZ[,delay] (default inner-loop)",
         {flagOption("no-ident", "leave out the identification of 3.3 (faster)"),
