@@ -40,6 +40,8 @@ set(ARDRONE_CORE_SOURCES
   rlocus/locus_math.cpp rlocus/locus_math.h
   rlocus/root_locus.cpp rlocus/root_locus.h
   sim/hover_simulation.cpp sim/hover_simulation.h sim/nonlinear_plant.cpp sim/nonlinear_plant.h
+  sim/limited_plant.cpp sim/limited_plant.h sim/sampled_loop.cpp sim/sampled_loop.h
+  sim/identified_plant.cpp sim/identified_plant.h
   workspace/workspace.cpp workspace/workspace.h workspace/workspace_identification.cpp
   workspace/workspace_identification.h workspace/workspace_section.cpp workspace/workspace_section.h)
 # matio access shared by the library and the helper program ardrone-mat-copy, which reads every

@@ -59,29 +59,6 @@ void validatePlant(const LinearPlant& plant)
         throw InputError("hover simulation: plant matrices contain NaN or Inf");
 }
 
-/// Rest state with output `height`: along the eigenvector of A's eigenvalue of smallest
-/// magnitude (the integrator), scaled so that C x0 = height. Exact for a plant with an
-/// integrator; for ssH (eigenvalue -2.4e-12) the drift is below 1e-10 m over 100 s.
-Eigen::VectorXd restState(const LinearPlant& plant, double height)
-{
-    const Eigen::Index n = plant.a.rows();
-    if (height == 0.0)
-        return Eigen::VectorXd::Zero(n);
-    Eigen::EigenSolver<Eigen::MatrixXd> solver(plant.a);
-    if (solver.info() != Eigen::Success)
-        throw ComputationError("hover simulation: eigen-decomposition of plant A failed");
-    Eigen::Index slowest = 0;
-    solver.eigenvalues().cwiseAbs().minCoeff(&slowest);
-    const Eigen::VectorXd v = solver.eigenvectors().col(slowest).real();
-    const double cv = plant.c.dot(v);
-    if (std::abs(cv) < 1e-12 * plant.c.norm() * v.norm() ||
-        std::abs(solver.eigenvalues()(slowest)) > 1e-6)
-        throw InputError("hover simulation: the plant has no integrator whose output is the "
-                         "height, so it cannot rest at initial height " +
-                         formatNumber(height) + " m");
-    return v * (height / cv);
-}
-
 } // namespace
 
 std::string plantKindName(PlantKind kind)
@@ -197,6 +174,29 @@ MatchedScheme1 matchedScheme1()
     // Numerator constant of C (sI - A)^-1 B for B = [b; 0]: C(1) A(1,0) b; denominator s-term: a.
     const double n0 = ssH.c(1) * ssH.a(1, 0) * ssH.b(0);
     return {a, n0 / a};
+}
+
+/// Rest state with output `height`: along the eigenvector of A's eigenvalue of smallest
+/// magnitude (the integrator), scaled so that C x0 = height. Exact for a plant with an
+/// integrator; for ssH (eigenvalue -2.4e-12) the drift is below 1e-10 m over 100 s.
+Eigen::VectorXd restState(const LinearPlant& plant, double height)
+{
+    const Eigen::Index n = plant.a.rows();
+    if (height == 0.0)
+        return Eigen::VectorXd::Zero(n);
+    Eigen::EigenSolver<Eigen::MatrixXd> solver(plant.a);
+    if (solver.info() != Eigen::Success)
+        throw ComputationError("hover simulation: eigen-decomposition of plant A failed");
+    Eigen::Index slowest = 0;
+    solver.eigenvalues().cwiseAbs().minCoeff(&slowest);
+    const Eigen::VectorXd v = solver.eigenvectors().col(slowest).real();
+    const double cv = plant.c.dot(v);
+    if (std::abs(cv) < 1e-12 * plant.c.norm() * v.norm() ||
+        std::abs(solver.eigenvalues()(slowest)) > 1e-6)
+        throw InputError("hover simulation: the plant has no integrator whose output is the "
+                         "height, so it cannot rest at initial height " +
+                         formatNumber(height) + " m");
+    return v * (height / cv);
 }
 
 int delaySteps(const HoverExperiment& experiment)

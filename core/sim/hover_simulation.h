@@ -123,6 +123,11 @@ struct MatchedScheme1 {
 };
 MatchedScheme1 matchedScheme1();
 
+/// The state of `plant` at rest with output `height` [m]: along the eigenvector of A's eigenvalue
+/// of smallest magnitude (the integrator), scaled so that C x0 = height. InputError when the
+/// plant has no integrator whose output is the height (and height != 0).
+Eigen::VectorXd restState(const LinearPlant& plant, double height);
+
 /// One simulation of the height loop; defaults are the kit's.
 struct HoverExperiment {
     double kp = 1.0;              ///< proportional gain [(m/s) per m, or N/m for scheme 2]
