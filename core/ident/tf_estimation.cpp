@@ -22,6 +22,8 @@ constexpr double kStartDampings[] = {0.15, 0.35, 0.6, 0.85, 1.2, 2.0, 3.5};
 /// Delay grid step as a fraction of the sample time, and how many grid minima are refined.
 constexpr double kDelayGridStepSamples = 0.5;
 constexpr int kRefinedStarts = 3;
+/// Pole patterns of the start grid between two progress reports.
+constexpr std::size_t kStartPatternsPerReport = 8;
 
 /// ZOH discretization of x' = A x + B u(t - d) on the sample grid:
 /// x[k+1] = Phi x[k] + G1 u[k - kd - 1] + G0 u[k - kd], d = kd T + f, 0 <= f < T.
@@ -90,73 +92,121 @@ struct RegressorSpec {
     double sampleTime = 0.0;
 };
 
-Eigen::MatrixXd regressors(const std::vector<double>& den, double delay,
-                           const std::vector<double>& u, const RegressorSpec& spec)
+/// The delay-independent part of the regressors for one fractional delay f: the forced states
+/// of 1/A(s) for the delay f alone (whole samples 0), row-major x[k n + i], and the free
+/// response's rows e1^T Phi^k. The regressors of the delay kd T + f are these states delayed by
+/// kd samples (the state rests at the equilibrium of the held first input before them).
+struct ForcedStates {
+    int n = 0;
+    bool fractional = false;
+    std::vector<double> states; ///< N x n, row-major
+    std::vector<double> free;   ///< N x n, row-major (empty without an initial condition)
+    std::vector<double> rest;   ///< n: the equilibrium of the held first input
+};
+
+ForcedStates forcedStates(const std::vector<double>& den, double fraction,
+                          const std::vector<double>& u, const RegressorSpec& spec)
 {
     const int n = int(den.size()) - 1;
-    const int m = spec.numZeros;
-    const Eigen::Index count = Eigen::Index(u.size());
+    const std::size_t count = u.size();
     Eigen::MatrixXd a;
     Eigen::VectorXd b;
     companion(den, a, b);
-    const DelayedZoh zoh = discretizeWithDelay(a, b, spec.sampleTime, delay);
+    const DelayedZoh zoh = discretizeWithDelay(a, b, spec.sampleTime, fraction);
+    ForcedStates f;
+    f.n = n;
+    f.fractional = zoh.fractional;
     const double before = spec.initialCondition ? u.front() : 0.0;
-    auto input = [&](Eigen::Index k) { return k < 0 ? before : u[std::size_t(k)]; };
-
-    Eigen::MatrixXd x(count, n);
-    Eigen::VectorXd state = Eigen::VectorXd::Zero(n);
-    if (spec.initialCondition) {
-        // The forced part starts at the equilibrium of the held first input (xi = u0 / a_n),
-        // so that the free-response columns only describe the deviation from it.
-        if (std::abs(den.back()) > 0.0)
-            state(0) = before / den.back();
+    f.rest.assign(std::size_t(n), 0.0);
+    // The forced part starts at the equilibrium of the held first input (xi = u0 / a_n), so
+    // that the free-response columns only describe the deviation from it.
+    if (spec.initialCondition && std::abs(den.back()) > 0.0)
+        f.rest[0] = before / den.back();
+    const std::size_t order = static_cast<std::size_t>(n);
+    std::vector<double> phi(order * order), g0(order), g1(order);
+    for (int i = 0; i < n; ++i) {
+        g0[std::size_t(i)] = zoh.g0(i);
+        g1[std::size_t(i)] = zoh.g1(i);
+        for (int l = 0; l < n; ++l)
+            phi[std::size_t(i * n + l)] = zoh.phi(i, l);
     }
-    Eigen::VectorXd next(n);
-    for (Eigen::Index k = 0; k < count; ++k) {
-        const Eigen::Index j = k - zoh.wholeSamples;
-        const double u0 = input(j), u1 = input(j - 1);
+    f.states.resize(count * std::size_t(n));
+    std::vector<double> state = f.rest, next(order);
+    for (std::size_t k = 0; k < count; ++k) {
+        const double u0 = u[k], u1 = k == 0 ? before : u[k - 1];
         for (int i = 0; i < n; ++i) {
-            x(k, i) = state(i);
-            double sum = zoh.g0(i) * u0 + zoh.g1(i) * u1;
+            f.states[k * std::size_t(n) + std::size_t(i)] = state[std::size_t(i)];
+            double sum = g0[std::size_t(i)] * u0 + g1[std::size_t(i)] * u1;
+            const double* row = &phi[std::size_t(i * n)];
             for (int l = 0; l < n; ++l)
-                sum += zoh.phi(i, l) * state(l);
-            next(i) = sum;
+                sum += row[l] * state[std::size_t(l)];
+            next[std::size_t(i)] = sum;
         }
         state.swap(next);
     }
+    if (spec.initialCondition) {
+        // Row k of the free response is e1^T Phi^k.
+        f.free.resize(count * std::size_t(n));
+        std::vector<double> row(order, 0.0), nextRow(order);
+        row[0] = 1.0;
+        for (std::size_t k = 0; k < count; ++k) {
+            for (int l = 0; l < n; ++l) {
+                f.free[k * std::size_t(n) + std::size_t(l)] = row[std::size_t(l)];
+                double sum = 0.0;
+                for (int i = 0; i < n; ++i)
+                    sum += row[std::size_t(i)] * phi[std::size_t(i * n + l)];
+                nextRow[std::size_t(l)] = sum;
+            }
+            row.swap(nextRow);
+        }
+    }
+    return f;
+}
+
+/// The regressors for the delay wholeSamples T + (the states' fraction): columns for s^m ..
+/// s^0 (descending, as the numerator), then the n free-response columns.
+Eigen::MatrixXd assembleRegressors(const std::vector<double>& den, const ForcedStates& f,
+                                   int wholeSamples, const std::vector<double>& u,
+                                   const RegressorSpec& spec)
+{
+    const int n = f.n;
+    const int m = spec.numZeros;
+    const Eigen::Index count = Eigen::Index(u.size());
+    const double before = spec.initialCondition ? u.front() : 0.0;
+    auto input = [&](Eigen::Index k) { return k < 0 ? before : u[std::size_t(k)]; };
+    auto state = [&](Eigen::Index k, int i) {
+        const Eigen::Index j = k - wholeSamples;
+        return j < 0 ? f.rest[std::size_t(i)] : f.states[std::size_t(j * n + i)];
+    };
     const int freeColumns = spec.initialCondition ? n : 0;
     Eigen::MatrixXd result(count, m + 1 + freeColumns);
     for (int power = 0; power <= m; ++power) {
         const int column = m - power;
         if (power < n) {
-            result.col(column) = x.col(power);
+            for (Eigen::Index k = 0; k < count; ++k)
+                result(k, column) = state(k, power);
         } else {
             // xi^(n) = u(t - d) - sum a_(n-j) xi^(j)
             for (Eigen::Index k = 0; k < count; ++k) {
-                const Eigen::Index j = k - zoh.wholeSamples - (zoh.fractional ? 1 : 0);
-                double value = input(j);
+                double value = input(k - wholeSamples - (f.fractional ? 1 : 0));
                 for (int p = 0; p < n; ++p)
-                    value -= den[std::size_t(n - p)] * x(k, p);
+                    value -= den[std::size_t(n - p)] * state(k, p);
                 result(k, column) = value;
             }
         }
     }
-    if (freeColumns > 0) {
-        // Row k of the free response is e1^T Phi^k.
-        Eigen::VectorXd row = Eigen::VectorXd::Zero(n), nextRow(n);
-        row(0) = 1.0;
-        for (Eigen::Index k = 0; k < count; ++k) {
-            for (int l = 0; l < n; ++l) {
-                result(k, m + 1 + l) = row(l);
-                double sum = 0.0;
-                for (int i = 0; i < n; ++i)
-                    sum += row(i) * zoh.phi(i, l);
-                nextRow(l) = sum;
-            }
-            row.swap(nextRow);
-        }
-    }
+    for (int l = 0; l < freeColumns; ++l)
+        for (Eigen::Index k = 0; k < count; ++k)
+            result(k, m + 1 + l) = f.free[std::size_t(k * n + l)];
     return result;
+}
+
+Eigen::MatrixXd regressors(const std::vector<double>& den, double delay,
+                           const std::vector<double>& u, const RegressorSpec& spec)
+{
+    const lti::DelaySplit split = lti::splitDelay(delay, spec.sampleTime);
+    return assembleRegressors(den, forcedStates(den, split.fraction, u, spec), split.samples, u,
+                              spec);
 }
 
 /// Least squares with column scaling; returns the coefficients.
@@ -265,7 +315,17 @@ struct FitContext {
     {
         if (!isHurwitz(den) || !(delay >= 0.0))
             return false;
-        const Eigen::MatrixXd x = regressors(den, delay, request.input, spec);
+        return projectedRegressors(regressors(den, delay, request.input, spec), r);
+    }
+    /// The same from the delay-independent states (the start grid: one per fraction).
+    bool projected(const std::vector<double>& den, const ForcedStates& states, int wholeSamples,
+                   Eigen::VectorXd& r) const
+    {
+        return projectedRegressors(
+            assembleRegressors(den, states, wholeSamples, request.input, spec), r);
+    }
+    bool projectedRegressors(const Eigen::MatrixXd& x, Eigen::VectorXd& r) const
+    {
         if (!x.allFinite())
             return false;
         r = y - x * solveLinear(x, y);
@@ -349,28 +409,47 @@ TfFitResult fitTransferFunction(const TfFitRequest& request)
     const bool estimateDelay = fit.estimateDelay;
     const Eigen::VectorXd& y = fit.y;
 
-    // Progress: the start grid, then the refinements.
+    // Progress: the start grid's pole patterns, then the refinements.
     const std::vector<double> delays = delayGrid(fit);
     const std::vector<std::vector<double>> dens = startDenominators(n);
-    const int total = int(delays.size()) + kRefinedStarts;
+    const int total = int(dens.size()) + kRefinedStarts;
     int done = 0;
     auto report = [&]() {
         if (request.progress && !request.progress(done, total))
             throw Cancelled{};
     };
 
-    // The best pole pattern at each grid delay.
-    std::vector<Candidate> profile;
+    // The best pole pattern at each grid delay: per pattern, the states of each fractional part
+    // of the grid's delays once, shifted for the whole samples.
+    std::vector<Candidate> profile(delays.size());
+    std::vector<lti::DelaySplit> splits;
+    for (double delay : delays)
+        splits.push_back(lti::splitDelay(delay, request.sampleTime));
     Eigen::VectorXd r;
-    for (double delay : delays) {
-        report();
-        Candidate bestHere;
-        for (const auto& den : dens)
-            if (fit.projected(den, delay, r) && r.squaredNorm() < bestHere.cost)
-                bestHere = {den, delay, r.squaredNorm()};
-        profile.push_back(bestHere);
-        ++done;
+    for (std::size_t p = 0; p < dens.size(); ++p) {
+        if (p % kStartPatternsPerReport == 0) {
+            done = int(p);
+            report();
+        }
+        const std::vector<double>& den = dens[p];
+        if (!isHurwitz(den))
+            continue;
+        std::vector<std::pair<double, ForcedStates>> byFraction;
+        for (std::size_t d = 0; d < delays.size(); ++d) {
+            auto states = std::find_if(byFraction.begin(), byFraction.end(), [&](const auto& f) {
+                return f.first == splits[d].fraction;
+            });
+            if (states == byFraction.end()) {
+                byFraction.emplace_back(splits[d].fraction, forcedStates(den, splits[d].fraction,
+                                                                         request.input, fit.spec));
+                states = byFraction.end() - 1;
+            }
+            if (fit.projected(den, states->second, splits[d].samples, r) &&
+                r.squaredNorm() < profile[d].cost)
+                profile[d] = {den, delays[d], r.squaredNorm()};
+        }
     }
+    done = int(dens.size());
     const std::vector<Candidate> candidates = localMinima(profile);
 
     LmProblem problem;
