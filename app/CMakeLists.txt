@@ -9,6 +9,7 @@ set(ARDRONE_APP_SOURCES
   cli/command_report.cpp cli/quiet_output.cpp cli/quiet_output.h
   cli/command_rlocus.cpp cli/command_simulate.cpp cli/command_step.cpp cli/commands.cpp
   cli/command_script.cpp cli/commands.h cli/report_settings.cpp cli/report_settings.h
+  emulator/emulator_dynamics.cpp emulator/emulator_dynamics.h
   emulator/emulator_server.cpp emulator/emulator_server.h
   gui/lab_report_dialog.cpp gui/lab_report_dialog.h gui/live_panel.cpp gui/live_panel.h
   gui/script_export.cpp gui/script_export.h
@@ -37,6 +38,8 @@ add_library(ardrone_app STATIC ${ARDRONE_APP_SOURCES}
 ardrone_layer_include_dirs(ardrone_app app)
 target_link_libraries(ardrone_app PUBLIC ardrone_widgets Qt6::Network)
 target_compile_definitions(ardrone_app PUBLIC ARDRONE_VERSION="${PROJECT_VERSION}")
+# The emulator's default model in the source tree, where an uninstalled build finds it.
+target_compile_definitions(ardrone_app PRIVATE ARDRONE_SOURCE_DATA_DIR="${CMAKE_SOURCE_DIR}/data")
 target_precompile_headers(ardrone_app REUSE_FROM ardrone_widgets)
 ardrone_set_warnings(ardrone_app)
 

@@ -4,7 +4,7 @@ set(ARDRONE_CORE_SOURCES
   common/decimal.cpp common/decimal.h common/error.h common/json_eigen.h common/json_file.cpp
   common/utf8.cpp common/utf8.h
   common/json_file.h common/progress.h
-  emulator/command_senders.cpp emulator/command_senders.h
+  emulator/altimeter.cpp emulator/altimeter.h emulator/command_senders.cpp emulator/command_senders.h
   emulator/drone_emulator.cpp emulator/drone_emulator.h emulator/emulator_station.cpp
   emulator/emulator_station.h emulator/vertical_plant.cpp emulator/vertical_plant.h
   flight/command_follow_up.cpp flight/command_follow_up.h flight/drone_status.cpp

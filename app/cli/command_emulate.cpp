@@ -1,5 +1,6 @@
 // `ardrone-lab emulate`: a fake AR.Drone 2.0 on loopback (or any address) for the live panel.
 #include "app/cli/commands.h"
+#include "app/emulator/emulator_dynamics.h"
 #include "app/emulator/emulator_server.h"
 #include "core/common/error.h"
 
@@ -38,6 +39,16 @@ void readBatteryOptions(const CliArgs& args, emulator::EmulatorConfig& drone)
     drone.batteryDrainFlying = drain;
 }
 
+/// --freeze-at S --freeze-for S: the navdata height held for that span (both or neither).
+void readFreezeOptions(const CliArgs& args, emulator::AltimeterConfig& altimeter)
+{
+    if (args.has("freeze-at") != args.has("freeze-for"))
+        throw InputError(args.has("freeze-at") ? "--freeze-at needs --freeze-for S (how long)"
+                                               : "--freeze-for needs --freeze-at S (when)");
+    altimeter.freezeAt = timeOption(args, "freeze-at", -1.0);
+    altimeter.freezeFor = args.number("freeze-for", 0.0);
+}
+
 int run(const CliArgs& args, std::ostream& out, std::ostream&)
 {
     app::EmulatorServerConfig config;
@@ -54,6 +65,10 @@ int run(const CliArgs& args, std::ostream& out, std::ostream&)
     config.rebootAfter = timeOption(args, "reboot-after", -1.0);
     config.deafAfter = timeOption(args, "deaf-after", -1.0);
     readBatteryOptions(args, config.drone);
+    readFreezeOptions(args, config.drone.altimeter);
+    config.dynamics = args.text("dynamics", "");
+    if (args.has("dynamics") && config.dynamics.empty())
+        throw InputError("--dynamics: give 'kit' or a model file (FILE.json)");
     config.seed = unsigned(args.integer("seed", 1));
     const double duration = args.number("duration", 0.0);
 
@@ -80,10 +95,15 @@ int run(const CliArgs& args, std::ostream& out, std::ostream&)
 
 const Command emulateCommand = {
     "emulate",
-    "a fake AR.Drone 2.0 on UDP (navdata, AT) flying the kit's vertical model",
-    "[--bind ADDR] [--navdata-port P] [--at-port P] [--loss PCT] [--latency MS] "
-    "[--reboot-after S] [--deaf-after S] [--battery PCT] [--battery-drain PCT_PER_S]",
+    "a fake AR.Drone 2.0 on UDP (navdata, AT) flying the drone's identified vertical model",
+    "[--bind ADDR] [--navdata-port P] [--at-port P] [--dynamics kit|FILE.json] [--loss PCT] "
+    "[--latency MS] [--freeze-at S --freeze-for S] [--reboot-after S] [--deaf-after S] "
+    "[--battery PCT] [--battery-drain PCT_PER_S] [--seed N]",
     {valueOption("bind", "ADDR", "address to listen on (default 127.0.0.1)"),
+     valueOption("dynamics", "kit|FILE.json",
+                 "vertical model: 'kit' (the development kit's ssH) or an identified model "
+                 "(identify --save-model; default data/inner-loop-osc.json, identified from the "
+                 "course's flights, with its altimeter noise and stale navdata)"),
      numberOption("navdata-port", "P", "navdata UDP port (default 5554)", domains::port()),
      numberOption("at-port", "P", "AT command UDP port (default 5556)", domains::port()),
      numberOption("loss", "PCT", "drop this percentage of navdata packets", domains::percent()),
@@ -104,7 +124,13 @@ const Command emulateCommand = {
                   "battery drain in flight (default 0.1 %/s); below 20 % no take-off, at 10 % "
                   "the drone lands",
                   numberIn(0.0, 100.0, "%/s")),
-     numberOption("seed", "N", "seed of the loss and corruption draws (default 1)",
+     numberOption("freeze-at", "S",
+                  "freeze the navdata height from S seconds on (with --freeze-for), as the k_p "
+                  "1.0 flight's 3.4 s freeze",
+                  numberIn(0.0, kMaxSeconds, "s")),
+     numberOption("freeze-for", "S", "length of the navdata freeze (with --freeze-at)",
+                  numberIn(0.0, kMaxSeconds, "s")),
+     numberOption("seed", "N", "seed of the loss, corruption and altimeter draws (default 1)",
                   wholeIn(0, 1000000000)),
      numberOption("duration", "S", "stop after S seconds (default 0: until Ctrl-C)",
                   numberIn(0.0, kMaxSeconds, "s"))},

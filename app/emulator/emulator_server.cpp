@@ -1,4 +1,6 @@
 #include "app/emulator/emulator_server.h"
+#include "app/emulator/emulator_dynamics.h"
+#include "core/common/error.h"
 #include "app/link/real_time.h"
 #include "app/link/udp_ports.h"
 
@@ -16,6 +18,26 @@ namespace ardrone::app {
 
 namespace {
 constexpr int kMaxTickMs = 5; ///< the drone advances (and the sockets are read) this often [ms]
+/// The latency the server adds to the loop [s]: a navdata packet leaves up to 1 ms after its
+/// production (the timer is armed in whole milliseconds, rounded up), 0.5 ms on average; AT
+/// datagrams are read on arrival and loopback adds tens of microseconds.
+constexpr double kServerOwnLatency = 0.0005;
+
+/// The drone of `config` with the plant and altimeter of its `dynamics`; `error` set (and the
+/// kit plant kept) when the model cannot be read.
+emulator::EmulatorConfig droneOf(const EmulatorServerConfig& config, QString& error)
+{
+    emulator::EmulatorConfig drone = config.drone;
+    drone.altimeter.seed = config.seed;
+    drone.ownLatency = kServerOwnLatency;
+    try {
+        applyDynamics(config.dynamics, drone);
+    } catch (const InputError& failure) {
+        error = QString::fromStdString(failure.what());
+        drone.identifiedPlant.reset();
+    }
+    return drone;
+}
 } // namespace
 
 emulator::StationFaults stationFaults(const EmulatorServerConfig& config)
@@ -229,9 +251,10 @@ void EmulatorWorker::report(const QString& line)
 }
 
 EmulatorServer::EmulatorServer(EmulatorServerConfig config, QObject* parent)
-    : QObject(parent), m_config(std::move(config)),
-      m_shared(std::make_shared<EmulatorShared>(stationFaults(m_config), m_config.drone))
+    : QObject(parent), m_config(std::move(config))
 {
+    m_config.drone = droneOf(m_config, m_dynamicsError);
+    m_shared = std::make_shared<EmulatorShared>(stationFaults(m_config), m_config.drone);
 }
 
 EmulatorServer::~EmulatorServer()
@@ -243,6 +266,10 @@ bool EmulatorServer::start()
 {
     if (m_thread)
         return true;
+    if (!m_dynamicsError.isEmpty()) {
+        m_error = m_dynamicsError;
+        return false;
+    }
     if (!m_shared->clock.isValid())
         m_shared->clock.start();
     m_thread = std::make_unique<QThread>();
@@ -265,6 +292,7 @@ bool EmulatorServer::start()
                  .arg(m_config.bindAddress.toString())
                  .arg(m_navdataPort)
                  .arg(m_atPort));
+    emit log(QString::fromStdString(dynamicsDescription(m_config.drone)));
     return true;
 }
 

@@ -15,6 +15,7 @@
 #include <QObject>
 
 #include <memory>
+#include <string>
 
 class QThread;
 
@@ -31,8 +32,11 @@ struct EmulatorServerConfig {
     double rebootAfter = -1.0;   ///< the drone power-cycles after this many seconds (< 0: never)
     double deafAfter = -1.0;     ///< ignore every AT command after this many seconds (< 0: never)
     int navdataPeriodMs = 65;    ///< demo navdata rate, about 15 Hz [ms]
-    unsigned seed = 1;           ///< loss/corruption draws (fixed: reproducible runs)
-    emulator::EmulatorConfig drone;
+    unsigned seed = 1; ///< loss, corruption and altimeter draws (fixed: reproducible runs)
+    /// What the drone flies (app/emulator/emulator_dynamics.h): "" the default identified
+    /// model data/inner-loop-osc.json, "kit" the kit's ssH, or an identified model's file.
+    std::string dynamics;
+    emulator::EmulatorConfig drone; ///< its plant and altimeter noise are set from `dynamics`
 };
 
 /// The station's faults of a server configuration.
@@ -44,7 +48,8 @@ class EmulatorWorker;
 class EmulatorServer : public QObject {
     Q_OBJECT
 public:
-    /// Throws InputError for faults the station refuses.
+    /// Throws InputError for faults the station refuses; a model that cannot be read (see
+    /// `dynamics`) makes start() fail, naming the file and field.
     explicit EmulatorServer(EmulatorServerConfig config, QObject* parent = nullptr);
     ~EmulatorServer() override;
 
@@ -77,6 +82,7 @@ private:
     quint16 m_navdataPort = 0;
     quint16 m_atPort = 0;
     QString m_error;
+    QString m_dynamicsError; ///< the model of `dynamics` could not be read
 };
 
 } // namespace ardrone::app

@@ -52,7 +52,9 @@ double checkedStep(double step)
 } // namespace
 
 DroneEmulator::DroneEmulator(const EmulatorConfig& config)
-    : m_config(config), m_plant(checkedStep(config.plantStep))
+    : m_config(config), m_plant(makeVerticalPlant(config.identifiedPlant,
+                                                  checkedStep(config.plantStep), config.ownLatency)),
+      m_altimeter(config.altimeter)
 {
     if (!(config.takeoffHeight > 0.0))
         throw InputError("emulator: take-off height must be > 0 m");
@@ -187,7 +189,7 @@ double DroneEmulator::plantCommand() const
 
 void DroneEmulator::setGround()
 {
-    m_plant.reset();
+    m_plant->reset();
     m_height = kGroundLevel;
     m_climbRate = 0.0;
 }
@@ -222,9 +224,9 @@ void DroneEmulator::step(double h)
     }
     if (!motorsOn)
         return;
-    m_plant.advance(plantCommand(), h);
-    m_height = m_plant.height();
-    m_climbRate = m_plant.climbRate();
+    m_plant->advance(plantCommand(), h);
+    m_height = m_plant->height();
+    m_climbRate = m_plant->climbRate();
     if (m_height < kGroundLevel) {
         setGround();
         if (m_phase == FlightPhase::Landing)
@@ -290,8 +292,10 @@ std::vector<std::uint8_t> DroneEmulator::nextNavdataPacket()
         }
         values.ctrlState = static_cast<std::uint16_t>(control);
         values.batteryPercent = static_cast<std::uint32_t>(std::lround(m_battery));
-        values.altitudeMm = static_cast<std::int32_t>(std::lround(m_height * 1000.0));
-        values.vzMmPerS = static_cast<float>(m_climbRate * 1000.0);
+        const bool airborne = m_phase != FlightPhase::Landed && m_height > kGroundLevel;
+        const AltimeterReading shown = m_altimeter.read(m_time, m_height, m_climbRate, airborne);
+        values.altitudeMm = static_cast<std::int32_t>(std::lround(shown.height * 1000.0));
+        values.vzMmPerS = static_cast<float>(shown.climbRate * 1000.0);
         frame.demo = values;
         frame.senders = m_senders.navdataOption(m_time);
     }

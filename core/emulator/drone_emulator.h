@@ -1,10 +1,11 @@
 #pragma once
-/// \file A fake AR.Drone 2.0, without sockets: it takes AT datagrams, flies the kit's vertical
-/// model and produces navdata packets. The UDP server in app/emulator/ wraps it; tests drive it
+/// \file A fake AR.Drone 2.0, without sockets: it takes AT datagrams, flies a vertical model
+/// (the kit's ssH or one identified from flights) and produces navdata packets. The UDP server in app/emulator/ wraps it; tests drive it
 /// directly with a simulated clock.
 ///
-/// Vertical dynamics: VerticalPlant (core/emulator/vertical_plant.h, the kit's ssH from the
-/// PCMD gaz command) in fixed plant steps. The drone sits on the ground (h = 0) while landed,
+/// Vertical dynamics: a VerticalPlant (core/emulator/vertical_plant.h: the kit's ssH, or the
+/// identified plant of `identifiedPlant`, from the PCMD gaz command) in fixed plant steps; the
+/// navdata show its height through the Altimeter (noise, resolution, stale packets, freeze). The drone sits on the ground (h = 0) while landed,
 /// climbs to `takeoffHeight` on take-off, descends on land and falls freely when the motors are
 /// cut (emergency).
 ///
@@ -19,12 +20,14 @@
 /// Battery: drains at `batteryDrainFlying` with the motors on, `batteryDrainIdle` otherwise;
 /// below `lowBatteryLevel` the low-battery bit is set and take-off is refused; at
 /// `batteryLandingLevel` the drone lands by itself (the real drone does so when critically low).
+#include "core/emulator/altimeter.h"
 #include "core/emulator/command_senders.h"
 #include "core/emulator/vertical_plant.h"
 #include "core/protocol/at_commands.h"
 #include "core/protocol/navdata.h"
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -44,6 +47,11 @@ struct EmulatorConfig {
     double lowBatteryLevel = 20.0;     ///< below this: low-battery bit, no take-off [%]
     double batteryLandingLevel = 10.0; ///< at or below this the drone lands by itself [%]
     double gravity = 9.81;             ///< free fall after an emergency cut [m/s^2]
+    std::optional<sim::IdentifiedPlant> identifiedPlant; ///< unset: the kit's ssH
+    /// Latency the emulator's surroundings add to the loop (its tick, its network) [s]: the
+    /// identified plant's own latency is shortened by it.
+    double ownLatency = 0.0;
+    AltimeterConfig altimeter; ///< the kit plant's default: exact heights (to the millimetre)
 };
 
 /// The emulator's flight phase (mapped to navdata's ControlState).
@@ -104,6 +112,7 @@ public:
     FlightPhase phase() const { return m_phase; }
     protocol::DroneState droneState() const;
     const EmulatorCounters& counters() const { return m_counters; }
+    const Altimeter& altimeter() const { return m_altimeter; }
     const CommandSenders& senders() const { return m_senders; }
     /// Once per episode, the log line of a second program commanding (CommandSenders).
     std::string takeSendersReport() { return m_senders.takeConflictReport(); }
@@ -121,7 +130,8 @@ private:
     void setGround();
 
     EmulatorConfig m_config;
-    VerticalPlant m_plant;
+    VerticalPlantHolder m_plant;
+    Altimeter m_altimeter;
     CommandSenders m_senders;
 
     FlightPhase m_phase = FlightPhase::Landed;

@@ -1,10 +1,14 @@
 #include "core/emulator/vertical_plant.h"
 
+#include "core/common/error.h"
+#include "core/common/format.h"
 #include "core/sim/hover_simulation.h"
+
+#include <cmath>
 
 namespace ardrone::emulator {
 
-VerticalPlant::VerticalPlant(double step) : m_step(step)
+KitVerticalPlant::KitVerticalPlant(double step) : m_step(step)
 {
     const sim::LinearPlant ssH = sim::kitPlant().linear;
     m_a = ssH.a;
@@ -17,13 +21,13 @@ VerticalPlant::VerticalPlant(double step) : m_step(step)
     m_gamma = gamma;
 }
 
-void VerticalPlant::reset()
+void KitVerticalPlant::reset()
 {
     m_x.setZero();
     m_climbRate = 0.0;
 }
 
-void VerticalPlant::advance(double gaz, double h)
+void KitVerticalPlant::advance(double gaz, double h)
 {
     if (h == m_step) {
         m_x = m_phi * m_x + m_gamma * gaz;
@@ -32,6 +36,59 @@ void VerticalPlant::advance(double gaz, double h)
         m_x += h * (m_a * half + m_b * gaz);
     }
     m_climbRate = m_c * (m_a * m_x + m_b * gaz);
+}
+
+std::unique_ptr<VerticalPlant> KitVerticalPlant::clone() const
+{
+    return std::make_unique<KitVerticalPlant>(*this);
+}
+
+namespace {
+sim::IdentifiedPlant withoutOwnLatency(sim::IdentifiedPlant plant, double step, double ownLatency)
+{
+    if (!(ownLatency >= 0.0) || !std::isfinite(ownLatency))
+        throw InputError("emulator: its own latency must be >= 0 s (got " +
+                         formatNumber(ownLatency) + ")");
+    if (ownLatency > plant.latency + 0.5 * step)
+        throw InputError(plant.source + ": the model's latency " + formatNumber(plant.latency) +
+                         " s is shorter than the emulator's own " + formatNumber(ownLatency) +
+                         " s");
+    plant.latency = std::max(0.0, plant.latency - ownLatency);
+    return plant;
+}
+} // namespace
+
+IdentifiedVerticalPlant::IdentifiedVerticalPlant(const sim::IdentifiedPlant& plant, double step,
+                                                 double ownLatency)
+    : m_drone(withoutOwnLatency(plant, step, ownLatency), step)
+{
+    m_drone.reset(0.0);
+}
+
+void IdentifiedVerticalPlant::reset()
+{
+    m_drone.reset(0.0);
+    m_climbRate = 0.0;
+}
+
+void IdentifiedVerticalPlant::advance(double gaz, double h)
+{
+    const double before = m_drone.height();
+    m_drone.advance(gaz, h);
+    m_climbRate = (m_drone.height() - before) / h;
+}
+
+std::unique_ptr<VerticalPlant> IdentifiedVerticalPlant::clone() const
+{
+    return std::make_unique<IdentifiedVerticalPlant>(*this);
+}
+
+std::unique_ptr<VerticalPlant> makeVerticalPlant(const std::optional<sim::IdentifiedPlant>& plant,
+                                                 double step, double ownLatency)
+{
+    if (plant)
+        return std::make_unique<IdentifiedVerticalPlant>(*plant, step, ownLatency);
+    return std::make_unique<KitVerticalPlant>(step);
 }
 
 } // namespace ardrone::emulator

@@ -1,0 +1,65 @@
+#include "app/emulator/emulator_dynamics.h"
+
+#include "core/common/error.h"
+#include "core/common/format.h"
+
+#include <filesystem>
+
+namespace ardrone::app {
+
+std::vector<std::string> defaultDynamicsCandidates()
+{
+    std::vector<std::string> candidates;
+    std::error_code ec;
+    const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
+    if (!ec)
+        candidates.push_back(
+            (self.parent_path().parent_path() / "share" / "ardrone-lab" / kDefaultDynamicsFile)
+                .string());
+    candidates.push_back(std::string(ARDRONE_SOURCE_DATA_DIR) + "/" + kDefaultDynamicsFile);
+    return candidates;
+}
+
+std::string defaultDynamicsFile()
+{
+    std::string looked;
+    for (const std::string& candidate : defaultDynamicsCandidates()) {
+        std::error_code ec;
+        if (std::filesystem::is_regular_file(candidate, ec))
+            return candidate;
+        looked += (looked.empty() ? "" : ", ") + candidate;
+    }
+    throw InputError(std::string("the emulator's model ") + kDefaultDynamicsFile +
+                     " was not found (looked for " + looked +
+                     "); give --dynamics FILE.json or --dynamics kit");
+}
+
+void applyDynamics(const std::string& choice, emulator::EmulatorConfig& drone)
+{
+    if (choice == kKitDynamics) {
+        drone.identifiedPlant.reset();
+        return;
+    }
+    const sim::IdentifiedPlant plant =
+        sim::readIdentifiedPlant(choice.empty() ? defaultDynamicsFile() : choice);
+    const emulator::AltimeterConfig fromFile = emulator::altimeterOf(plant, drone.altimeter.seed);
+    drone.altimeter.noise = fromFile.noise;
+    drone.altimeter.resolution = fromFile.resolution;
+    drone.altimeter.staleFraction = fromFile.staleFraction;
+    emulator::validate(drone.altimeter);
+    drone.identifiedPlant = plant;
+}
+
+std::string dynamicsDescription(const emulator::EmulatorConfig& drone)
+{
+    if (!drone.identifiedPlant)
+        return "flying the kit's vertical model ssH";
+    const sim::IdentifiedPlant& p = *drone.identifiedPlant;
+    return "flying " + p.structure + " from " + p.source + " (K " + formatNumber(p.gain) +
+           " m/s, wn " + formatNumber(p.naturalFrequency) + " rad/s, zeta " +
+           formatNumber(p.dampingRatio) + ", latency " + formatNumber(p.latency) +
+           " s; altimeter noise " + formatNumber(drone.altimeter.noise * 1000.0) +
+           " mm, stale " + formatNumber(drone.altimeter.staleFraction * 100.0) + " %)";
+}
+
+} // namespace ardrone::app

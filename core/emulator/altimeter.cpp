@@ -1,0 +1,75 @@
+#include "core/emulator/altimeter.h"
+
+#include "core/common/error.h"
+#include "core/common/format.h"
+
+#include <cmath>
+#include <string>
+
+namespace ardrone::emulator {
+
+namespace {
+void requireNonNegative(double value, const char* field)
+{
+    if (!(value >= 0.0) || !std::isfinite(value))
+        throw InputError(std::string("altimeter: ") + field + " must be a number >= 0 (got " +
+                         formatNumber(value) + ")");
+}
+} // namespace
+
+AltimeterConfig altimeterOf(const sim::IdentifiedPlant& plant, std::uint32_t seed)
+{
+    AltimeterConfig config;
+    config.noise = plant.altimeterNoise;
+    config.resolution = plant.altimeterResolution;
+    config.staleFraction = plant.staleFraction;
+    config.seed = seed;
+    return config;
+}
+
+void validate(const AltimeterConfig& config)
+{
+    requireNonNegative(config.noise, "noise");
+    requireNonNegative(config.resolution, "resolution");
+    requireNonNegative(config.staleFraction, "staleFraction");
+    if (!(config.staleFraction < 1.0))
+        throw InputError("altimeter: staleFraction must be < 1 (got " +
+                         formatNumber(config.staleFraction) + ")");
+    if (!std::isfinite(config.freezeAt))
+        throw InputError("altimeter: freezeAt must be a finite number of seconds");
+    requireNonNegative(config.freezeFor, "freezeFor");
+}
+
+Altimeter::Altimeter(const AltimeterConfig& config) : m_config(config), m_random(config.seed)
+{
+    validate(config);
+}
+
+bool Altimeter::frozenAt(double time) const
+{
+    return m_config.freezeAt >= 0.0 && time >= m_config.freezeAt &&
+           time < m_config.freezeAt + m_config.freezeFor;
+}
+
+AltimeterReading Altimeter::read(double time, double height, double climbRate, bool airborne)
+{
+    // One draw per packet whatever the outcome, so the sequence does not depend on the flight.
+    const bool staleDraw = m_uniform(m_random) < m_config.staleFraction;
+    const double noise = m_config.noise * m_noise(m_random);
+    if (m_haveLast && (frozenAt(time) || (airborne && staleDraw))) {
+        ++m_repeated;
+        return m_last;
+    }
+    AltimeterReading reading{height, climbRate};
+    if (airborne) {
+        reading.height += noise;
+        if (m_config.resolution > 0.0)
+            reading.height = std::round(reading.height / m_config.resolution) *
+                             m_config.resolution;
+    }
+    m_last = reading;
+    m_haveLast = true;
+    return reading;
+}
+
+} // namespace ardrone::emulator

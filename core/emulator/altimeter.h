@@ -1,0 +1,62 @@
+#pragma once
+/// \file What the emulated drone's navdata say of its height, as the course's flights show the
+/// real one's ultrasound altimeter (core/sim/identified_plant.h reads the figures):
+///
+///   shown_k = round((h(t_k) + n_k) / resolution) resolution,   n_k ~ N(0, noise^2),
+///
+/// except that with probability `staleFraction` a packet repeats the previous packet's height
+/// and climb rate (stale navdata), and during the freeze [freezeAt, freezeAt + freezeFor) every
+/// packet repeats the last one before it (the k_p 1.0 flight's 3.4 s freeze). All draws come
+/// from one generator seeded with `seed`: a run is repeatable.
+#include "core/sim/identified_plant.h"
+
+#include <cstdint>
+#include <random>
+
+namespace ardrone::emulator {
+
+struct AltimeterConfig {
+    double noise = 0.0;         ///< white noise std [m] (0: none)
+    double resolution = 0.0;    ///< the shown height's step [m] (0: none beyond navdata's mm)
+    double staleFraction = 0.0; ///< share of packets repeating the previous one [0, 1)
+    double freezeAt = -1.0;     ///< emulator time the freeze starts [s] (< 0: never)
+    double freezeFor = 0.0;     ///< its length [s]
+    std::uint32_t seed = 1;
+};
+
+/// The altimeter an identified plant file describes (noise, resolution, stale fraction).
+AltimeterConfig altimeterOf(const sim::IdentifiedPlant& plant, std::uint32_t seed);
+
+/// InputError naming the field for a negative or non-finite value, a stale fraction outside
+/// [0, 1) or a freeze of negative length.
+void validate(const AltimeterConfig& config);
+
+/// One navdata reading of the height and climb rate.
+struct AltimeterReading {
+    double height = 0.0;    ///< [m]
+    double climbRate = 0.0; ///< [m/s]
+};
+
+class Altimeter {
+public:
+    explicit Altimeter(const AltimeterConfig& config = {});
+
+    /// The reading of the packet produced at `time` [s] for the drone's true height and climb
+    /// rate; `airborne` false: the drone stands on the ground and reads exactly 0 (no noise).
+    AltimeterReading read(double time, double height, double climbRate, bool airborne);
+    /// Whether the packet at `time` falls in the freeze.
+    bool frozenAt(double time) const;
+    /// Packets that repeated the previous one (stale draws and freeze).
+    std::uint64_t repeatedPackets() const { return m_repeated; }
+
+private:
+    AltimeterConfig m_config;
+    std::mt19937 m_random;
+    std::normal_distribution<double> m_noise{0.0, 1.0};
+    std::uniform_real_distribution<double> m_uniform{0.0, 1.0};
+    AltimeterReading m_last;
+    bool m_haveLast = false;
+    std::uint64_t m_repeated = 0;
+};
+
+} // namespace ardrone::emulator
