@@ -6,6 +6,7 @@ set(ARDRONE_CORE_SOURCES
   common/json_file.h common/progress.h
   emulator/altimeter.cpp emulator/altimeter.h emulator/command_senders.cpp emulator/command_senders.h
   emulator/drone_emulator.cpp emulator/drone_emulator.h emulator/emulator_station.cpp
+  emulator/flight_likeness.cpp emulator/flight_likeness.h
   emulator/emulator_station.h emulator/vertical_plant.cpp emulator/vertical_plant.h
   flight/command_follow_up.cpp flight/command_follow_up.h flight/drone_status.cpp
   flight/drone_status.h

@@ -1,0 +1,256 @@
+// The emulated drone flying an identified inner-loop:osc model (core/emulator/vertical_plant.h)
+// and its altimeter (core/emulator/altimeter.h): the analytic step response with the latency,
+// the navdata's noise, resolution, stale packets and freeze measured from long hovers (fixed
+// seeds, binomial tolerances).
+#include "core/common/error.h"
+#include "core/emulator/drone_emulator.h"
+#include "core/protocol/at_commands.h"
+#include "core/protocol/navdata.h"
+#include "testutils.h"
+
+#include <cmath>
+#include <functional>
+
+using namespace ardrone;
+using emulator::DroneEmulator;
+
+namespace {
+
+constexpr double kStep = 0.005;         ///< the emulator's plant step [s]
+constexpr double kCommandPeriod = 0.03; ///< the link's AT period [s]
+constexpr double kNavdataPeriod = 0.065; ///< [s]
+
+/// Issue 24's values (the test copy tests/fixtures/emulator/inner-loop-osc.json holds them).
+sim::IdentifiedPlant issuePlant()
+{
+    sim::IdentifiedPlant p;
+    p.structure = "inner-loop:osc";
+    p.gain = 0.72;
+    p.naturalFrequency = 3.4;
+    p.dampingRatio = 0.55;
+    p.latency = 0.03;
+    p.source = "test";
+    return p;
+}
+
+/// h(t) of K wn^2 / (s^2 (s^2 + 2 zeta wn s + wn^2)) for a unit command held from t = 0:
+/// K [t - 2 zeta/wn + e^(-zeta wn t) ((2 zeta/wn) cos wd t + ((2 zeta^2 - 1)/wd) sin wd t)].
+double rampOfSecondOrder(const sim::IdentifiedPlant& p, double t)
+{
+    if (t <= 0.0)
+        return 0.0;
+    const double z = p.dampingRatio, wn = p.naturalFrequency;
+    const double wd = wn * std::sqrt(1.0 - z * z);
+    return p.gain * (t - 2.0 * z / wn +
+                     std::exp(-z * wn * t) *
+                         (2.0 * z / wn * std::cos(wd * t) + (2.0 * z * z - 1.0) / wd * std::sin(wd * t)));
+}
+
+void keepSending(DroneEmulator& drone, double from, double to,
+                 const std::function<std::string()>& command)
+{
+    for (double t = from; t < to - 1e-9; t += kCommandPeriod)
+        drone.receiveAtDatagram(command(), t);
+    drone.advanceTo(to);
+}
+
+std::string takeOffWithGaz(protocol::AtCommandEncoder& encoder, float gaz)
+{
+    std::string text = encoder.ref(protocol::RefAction::TakeOff);
+    text += gaz == 0.0f ? encoder.hover() : encoder.pcmd(true, 0.0f, 0.0f, gaz, 0.0f);
+    return text;
+}
+
+/// Demo mode on, take-off, `settle` s of hover; returns the time reached.
+double takeOffAndHover(DroneEmulator& drone, protocol::AtCommandEncoder& encoder, double settle)
+{
+    drone.navdataRequested();
+    drone.receiveAtDatagram(encoder.config("general:navdata_demo", "TRUE"), 0.0);
+    keepSending(drone, 0.0, 6.0, [&] { return encoder.ref(protocol::RefAction::TakeOff); });
+    keepSending(drone, 6.0, 6.0 + settle, [&] { return takeOffWithGaz(encoder, 0.0f); });
+    return 6.0 + settle;
+}
+
+/// Hovers from `from` for `packets` navdata periods and returns each packet's altitude [m]
+/// with the true height at its production.
+std::vector<std::pair<double, double>> hoverPackets(DroneEmulator& drone,
+                                                    protocol::AtCommandEncoder& encoder,
+                                                    double from, int packets, float gaz = 0.0f)
+{
+    std::vector<std::pair<double, double>> shown;
+    double next = from;
+    for (int k = 0; k < packets; ++k) {
+        const double t = from + k * kNavdataPeriod;
+        while (next <= t) {
+            drone.receiveAtDatagram(takeOffWithGaz(encoder, gaz), next);
+            next += kCommandPeriod;
+        }
+        drone.advanceTo(t);
+        const std::vector<std::uint8_t> bytes = drone.nextNavdataPacket();
+        const protocol::NavdataPacket packet = protocol::decodeNavdata(bytes.data(), bytes.size());
+        shown.emplace_back(packet.demo->altitudeMm / 1000.0, drone.height());
+    }
+    return shown;
+}
+
+} // namespace
+
+class TestEmulatorDynamics : public QObject {
+    Q_OBJECT
+private slots:
+    void identifiedPlantFollowsTheAnalyticStepAfterItsLatency()
+    {
+        const sim::IdentifiedPlant plant = issuePlant();
+        for (const double ownLatency : {0.0, 0.01}) {
+            emulator::IdentifiedVerticalPlant vertical(plant, kStep, ownLatency);
+            const double delay = plant.latency - ownLatency; // 6 and 4 steps
+            for (int k = 1; k <= 600; ++k) {
+                vertical.advance(0.4, kStep);
+                const double t = k * kStep;
+                ARDRONE_COMPARE_NEAR(vertical.height(), 0.4 * rampOfSecondOrder(plant, t - delay),
+                                     1e-9);
+            }
+            // After 3 s the climb rate has settled at K gaz (e^(-zeta wn 3) = 4e-3 of it left).
+            ARDRONE_COMPARE_NEAR(vertical.climbRate(), 0.4 * plant.gain, 0.01);
+        }
+    }
+
+    void ownLatencyBeyondTheModelsIsRefused()
+    {
+        QVERIFY_THROWS_EXCEPTION(InputError,
+                                 emulator::IdentifiedVerticalPlant(issuePlant(), kStep, 0.05));
+        QVERIFY_THROWS_EXCEPTION(InputError,
+                                 emulator::IdentifiedVerticalPlant(issuePlant(), kStep, -0.001));
+    }
+
+    void emulatorFliesTheIdentifiedPlantFromPcmd()
+    {
+        emulator::EmulatorConfig config;
+        config.identifiedPlant = issuePlant();
+        DroneEmulator drone(config);
+        protocol::AtCommandEncoder encoder;
+        const double t0 = takeOffAndHover(drone, encoder, 4.0);
+        const double h0 = drone.height();
+        QVERIFY(h0 > 0.25 && h0 < 0.35); // took off to about 0.3 m
+        keepSending(drone, t0, t0 + 1.5, [&] { return takeOffWithGaz(encoder, 0.5f); });
+        // The first PCMD reaches the dynamics the model's latency later; the hover's remaining
+        // motion is below 1 mm after 4 s.
+        ARDRONE_COMPARE_NEAR(drone.height() - h0, 0.5 * rampOfSecondOrder(issuePlant(), 1.5 - 0.03),
+                             1e-3);
+    }
+
+    void altimeterNoiseAndResolutionFromALongHover()
+    {
+        emulator::EmulatorConfig config;
+        config.identifiedPlant = issuePlant();
+        config.altimeter.noise = 0.004;
+        config.altimeter.resolution = 0.001;
+        config.altimeter.seed = 7;
+        DroneEmulator drone(config);
+        protocol::AtCommandEncoder encoder;
+        const double t0 = takeOffAndHover(drone, encoder, 4.0);
+        const auto shown = hoverPackets(drone, encoder, t0, 4000);
+        double sum = 0.0, squares = 0.0;
+        for (const auto& [altitude, truth] : shown) {
+            sum += altitude - truth;
+            squares += (altitude - truth) * (altitude - truth);
+        }
+        const double n = double(shown.size());
+        const double mean = sum / n;
+        const double std = std::sqrt(squares / n - mean * mean);
+        // The std of a std estimate is sigma / sqrt(2 n) = 1.1 %; millimetre rounding adds
+        // 1 mm^2 / 12 to the variance (4.004 mm). 4 sigma: 5 %.
+        ARDRONE_COMPARE_REL(std, std::sqrt(0.004 * 0.004 + 1e-6 / 12.0), 0.0, 0.05);
+        ARDRONE_COMPARE_NEAR(mean, 0.0, 4.0 * 0.004 / std::sqrt(n));
+
+        // The resolution itself, coarser than navdata's millimetre so that it shows.
+        emulator::AltimeterConfig coarse;
+        coarse.noise = 0.004;
+        coarse.resolution = 0.01;
+        emulator::Altimeter altimeter(coarse);
+        for (int k = 0; k < 200; ++k) {
+            const double h = altimeter.read(k * kNavdataPeriod, 1.0 + 0.001 * k, 0.0, true).height;
+            ARDRONE_COMPARE_NEAR(h / 0.01, std::round(h / 0.01), 1e-9);
+        }
+    }
+
+    void stalePacketsRepeatAtTheirRate()
+    {
+        emulator::AltimeterConfig config;
+        config.noise = 0.004;
+        config.resolution = 0.001;
+        config.staleFraction = 0.03;
+        config.seed = 11;
+        emulator::Altimeter altimeter(config);
+        const int n = 20000;
+        int repeats = 0;
+        emulator::AltimeterReading previous = altimeter.read(0.0, 1.0, 0.1, true);
+        for (int k = 1; k < n; ++k) {
+            // A climbing drone: a fresh reading never equals the previous one exactly.
+            const double t = k * kNavdataPeriod;
+            const emulator::AltimeterReading r = altimeter.read(t, 1.0 + 0.1 * t, 0.1 + t, true);
+            repeats += (r.height == previous.height && r.climbRate == previous.climbRate) ? 1 : 0;
+            previous = r;
+        }
+        QCOMPARE(std::uint64_t(repeats), altimeter.repeatedPackets());
+        // Binomial: mean n p = 600, std sqrt(n p (1 - p)) = 24.1; 4 std.
+        const double expected = (n - 1) * 0.03;
+        const double spread = std::sqrt((n - 1) * 0.03 * 0.97);
+        QVERIFY2(std::abs(repeats - expected) <= 4.0 * spread, qPrintable(QString::number(repeats)));
+    }
+
+    void freezeHoldsExactlyTheGivenSpan()
+    {
+        emulator::EmulatorConfig config;
+        config.identifiedPlant = issuePlant();
+        config.altimeter.freezeAt = 12.0;
+        config.altimeter.freezeFor = 3.4;
+        DroneEmulator drone(config);
+        protocol::AtCommandEncoder encoder;
+        const double t0 = takeOffAndHover(drone, encoder, 4.0); // 10 s
+        // Climbing at 0.72 * 0.2 m/s from 1 s on: a fresh packet always shows a new height.
+        const auto shown = hoverPackets(drone, encoder, t0, 150, 0.2f);
+        int frozen = 0;
+        for (std::size_t k = 16; k < shown.size(); ++k) {
+            const double t = t0 + double(k) * kNavdataPeriod;
+            const bool inFreeze = t >= 12.0 && t < 15.4;
+            const bool repeated = shown[k].first == shown[k - 1].first;
+            QVERIFY2(repeated == inFreeze, qPrintable(QString("t = %1").arg(t)));
+            frozen += repeated ? 1 : 0;
+        }
+        // Packets at 10 + 0.065 k in [12, 15.4): k = 31 .. 83.
+        QCOMPARE(frozen, 53);
+        QCOMPARE(drone.altimeter().repeatedPackets(), std::uint64_t(53));
+    }
+
+    void kitIsTheCoreDefaultWithExactHeights()
+    {
+        // Without an identified plant the emulator is today's: ssH, heights to the millimetre.
+        DroneEmulator drone;
+        protocol::AtCommandEncoder encoder;
+        const double t0 = takeOffAndHover(drone, encoder, 3.0);
+        for (const auto& [altitude, truth] : hoverPackets(drone, encoder, t0, 100, 0.3f))
+            ARDRONE_COMPARE_NEAR(altitude, truth, 0.0005 + 1e-12);
+        QCOMPARE(drone.altimeter().repeatedPackets(), std::uint64_t(0));
+    }
+
+    void badAltimeterSettingsAreRefusedNamingTheField()
+    {
+        for (const auto& [field, config] :
+             std::vector<std::pair<std::string, emulator::AltimeterConfig>>{
+                 {"noise", {-0.001, 0.0, 0.0, -1.0, 0.0, 1}},
+                 {"resolution", {0.0, std::nan(""), 0.0, -1.0, 0.0, 1}},
+                 {"staleFraction", {0.0, 0.0, 1.0, -1.0, 0.0, 1}},
+                 {"freezeFor", {0.0, 0.0, 0.0, 1.0, -2.0, 1}}}) {
+            try {
+                emulator::Altimeter altimeter(config);
+                QFAIL(("accepted a bad " + field).c_str());
+            } catch (const InputError& error) {
+                QVERIFY2(std::string(error.what()).find(field) != std::string::npos, error.what());
+            }
+        }
+    }
+};
+
+QTEST_GUILESS_MAIN(TestEmulatorDynamics)
+#include "test_emulator_dynamics.moc"
