@@ -47,8 +47,9 @@ add_executable(ardrone-lab main.cpp)
 target_link_libraries(ardrone-lab PRIVATE ardrone_app)
 ardrone_set_warnings(ardrone-lab)
 # Installed layout (packaging/ adds the desktop entry, metainfo and icons): bin/ardrone-lab and
-# share/ardrone-lab/ with the parameter file.
+# share/ardrone-lab/ with the parameter file and the emulator's model (emulator_dynamics.h).
 include(GNUInstallDirs)
 install(TARGETS ardrone-lab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES ${CMAKE_SOURCE_DIR}/data/ardrone2-indoor-hull.json
+              ${CMAKE_SOURCE_DIR}/data/inner-loop-osc.json
         DESTINATION ${CMAKE_INSTALL_DATADIR}/ardrone-lab)

@@ -15,3 +15,8 @@ foreach(source ${ARDRONE_BENCH_SOURCES})
     ARDRONE_FLIGHT_DATA_DIR="${ARDRONE_SHARED_DIR}/flight-data")
   ardrone_set_warnings(${name})
 endforeach()
+
+# Not a benchmark: the figure of issue 24's emulator measure (real vs emulated Table 1 flights).
+add_executable(emulated_flights_figure emulated_flights_figure.cpp)
+target_link_libraries(emulated_flights_figure PRIVATE ardrone_widgets)
+ardrone_set_warnings(emulated_flights_figure)

@@ -69,6 +69,10 @@ int run(const CliArgs& args, std::ostream& out, std::ostream&)
     config.dynamics = args.text("dynamics", "");
     if (args.has("dynamics") && config.dynamics.empty())
         throw InputError("--dynamics: give 'kit' or a model file (FILE.json)");
+    // A model that cannot be read is exit 2 before any socket or event loop (the server reads
+    // it again when it is made).
+    emulator::EmulatorConfig probe = config.drone;
+    app::applyDynamics(config.dynamics, probe);
     config.seed = unsigned(args.integer("seed", 1));
     const double duration = args.number("duration", 0.0);
 

@@ -7,8 +7,11 @@
 #include "testutils.h"
 
 #include <QProcess>
+#include <QTemporaryDir>
 #include <QUdpSocket>
 
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <tuple>
 
@@ -49,14 +52,29 @@ private slots:
                                  << "-3";
         QTest::newRow("deaf-after") << "deaf-after"
                                     << "-1";
+        QTest::newRow("freeze-at") << "freeze-at"
+                                   << "-1";
+        QTest::newRow("freeze-at nan") << "freeze-at"
+                                       << "nan";
+        QTest::newRow("freeze-for") << "freeze-for"
+                                    << "-3.4";
+        QTest::newRow("freeze-at alone") << "freeze-for"
+                                         << "";
+        QTest::newRow("dynamics empty") << "dynamics"
+                                        << "";
     }
 
     void badOptionsNameTheOption()
     {
         QFETCH(QString, option);
         QFETCH(QString, value);
-        const auto [code, err] =
-            runEmulate({"--" + option.toStdString(), value.toStdString(), "--duration", "0.1"});
+        // "freeze-at alone": --freeze-at without --freeze-for, refused naming the missing one.
+        const std::vector<std::string> args =
+            value.isEmpty() && option == QLatin1String("freeze-for")
+                ? std::vector<std::string>{"--freeze-at", "5", "--duration", "0.1"}
+                : std::vector<std::string>{"--" + option.toStdString(), value.toStdString(),
+                                           "--duration", "0.1"};
+        const auto [code, err] = runEmulate(args);
         QCOMPARE(code, 2);
         QVERIFY2(err.find("--" + option.toStdString()) != std::string::npos, err.c_str());
     }
@@ -66,9 +84,57 @@ private slots:
         std::ostringstream out, err;
         runCommand(emulateCommand, {"--help"}, out, err);
         const std::string help = out.str() + err.str();
-        for (const char* option :
-             {"--reboot-after", "--battery ", "--battery-drain", "--deaf-after"})
+        for (const char* option : {"--reboot-after", "--battery ", "--battery-drain",
+                                   "--deaf-after", "--dynamics", "--freeze-at", "--freeze-for"})
             QVERIFY2(help.find(option) != std::string::npos, option);
+    }
+
+    // Issue 24: a model file that is missing, of a structure without a resonance or with a
+    // field that is not a number is exit 2 naming the file (and the field).
+    void badModelFilesAreExitTwoNamingTheFile()
+    {
+        QTemporaryDir dir;
+        const std::string missing = dir.filePath(QStringLiteral("missing.json")).toStdString();
+        auto [code, err] = runEmulate({"--dynamics", missing, "--duration", "0.1"});
+        QCOMPARE(code, 2);
+        QVERIFY2(err.find(missing) != std::string::npos, err.c_str());
+
+        nlohmann::json model = testutils::readFixture("emulator/inner-loop-osc.json");
+        const std::string wrong = dir.filePath(QStringLiteral("wrong.json")).toStdString();
+        for (const auto& [field, value] :
+             std::vector<std::pair<std::string, nlohmann::json>>{{"structure", "inner-loop"},
+                                                                 {"wn", "fast"}}) {
+            nlohmann::json broken = model;
+            if (field == "structure")
+                broken["structure"] = value;
+            else
+                broken["parameters"][field]["value"] = value;
+            std::ofstream(wrong) << broken.dump();
+            std::tie(code, err) = runEmulate({"--dynamics", wrong, "--duration", "0.1"});
+            QCOMPARE(code, 2);
+            QVERIFY2(err.find(wrong) != std::string::npos, err.c_str());
+            QVERIFY2(err.find(field) != std::string::npos, err.c_str());
+        }
+    }
+
+    // The model the emulator flies is said when it starts: the identified one from its file, or
+    // the kit's ssH with --dynamics kit.
+    void startSaysWhichModelItFlies()
+    {
+        const QString fixture =
+            QStringLiteral(ARDRONE_TEST_FIXTURES_DIR "/emulator/inner-loop-osc.json");
+        for (const auto& [dynamics, expected] : std::vector<std::pair<QString, QString>>{
+                 {fixture, QStringLiteral("flying inner-loop:osc from ") + fixture +
+                               QStringLiteral(" (K 0.72 m/s, wn 3.4 rad/s, zeta 0.55, latency "
+                                              "0.03 s; altimeter noise 4 mm, stale 3 %)")},
+                 {QStringLiteral("kit"), QStringLiteral("flying the kit's vertical model ssH")}}) {
+            testemulator::EmulatorProcess emulator;
+            QVERIFY2(emulator.startOnFreePorts({QStringLiteral("--dynamics"), dynamics,
+                                                QStringLiteral("--duration"), QStringLiteral("30")}),
+                     qPrintable(emulator.failure()));
+            emulator.stop(); // the line follows "emulated AR.Drone on" at once
+            QVERIFY2(emulator.output().contains(expected), qPrintable(emulator.output()));
+        }
     }
 
     // Issue 22: a second `emulate` on a port pair the first holds exits 2 naming the port and
