@@ -53,8 +53,7 @@ void drawPair(QCPAxisRect* rect, QCustomPlot& plot, const emulator::FlightLikene
     real->setLineStyle(QCPGraph::lsNone);
     real->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDisc, 3.5));
     real->setName(QStringLiteral("real flight"));
-    QCPGraph* emulated =
-        plot.addGraph(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
+    QCPGraph* emulated = plot.addGraph(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
     emulated->setData(toVector(likeness.time), toVector(likeness.emulatedChange));
     emulated->setPen(QPen(colour, 2.0));
     emulated->setName(QStringLiteral("emulated (fly against emulate)"));

@@ -58,8 +58,8 @@ std::string dynamicsDescription(const emulator::EmulatorConfig& drone)
     return "flying " + p.structure + " from " + p.source + " (K " + formatNumber(p.gain) +
            " m/s, wn " + formatNumber(p.naturalFrequency) + " rad/s, zeta " +
            formatNumber(p.dampingRatio) + ", latency " + formatNumber(p.latency) +
-           " s; altimeter noise " + formatNumber(drone.altimeter.noise * 1000.0) +
-           " mm, stale " + formatNumber(drone.altimeter.staleFraction * 100.0) + " %)";
+           " s; altimeter noise " + formatNumber(drone.altimeter.noise * 1000.0) + " mm, stale " +
+           formatNumber(drone.altimeter.staleFraction * 100.0) + " %)";
 }
 
 } // namespace ardrone::app

@@ -1,8 +1,8 @@
 #include "app/emulator/emulator_server.h"
 #include "app/emulator/emulator_dynamics.h"
-#include "core/common/error.h"
 #include "app/link/real_time.h"
 #include "app/link/udp_ports.h"
+#include "core/common/error.h"
 
 #include <QElapsedTimer>
 #include <QNetworkDatagram>

@@ -64,8 +64,7 @@ AltimeterReading Altimeter::read(double time, double height, double climbRate, b
     if (airborne) {
         reading.height += noise;
         if (m_config.resolution > 0.0)
-            reading.height = std::round(reading.height / m_config.resolution) *
-                             m_config.resolution;
+            reading.height = std::round(reading.height / m_config.resolution) * m_config.resolution;
     }
     m_last = reading;
     m_haveLast = true;

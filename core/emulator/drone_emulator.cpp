@@ -52,8 +52,9 @@ double checkedStep(double step)
 } // namespace
 
 DroneEmulator::DroneEmulator(const EmulatorConfig& config)
-    : m_config(config), m_plant(makeVerticalPlant(config.identifiedPlant,
-                                                  checkedStep(config.plantStep), config.ownLatency)),
+    : m_config(config),
+      m_plant(makeVerticalPlant(config.identifiedPlant, checkedStep(config.plantStep),
+                                config.ownLatency)),
       m_altimeter(config.altimeter)
 {
     if (!(config.takeoffHeight > 0.0))

@@ -1,13 +1,13 @@
 #pragma once
 /// \file A fake AR.Drone 2.0, without sockets: it takes AT datagrams, flies a vertical model
-/// (the kit's ssH or one identified from flights) and produces navdata packets. The UDP server in app/emulator/ wraps it; tests drive it
-/// directly with a simulated clock.
+/// (the kit's ssH or one identified from flights) and produces navdata packets. The UDP server in
+/// app/emulator/ wraps it; tests drive it directly with a simulated clock.
 ///
 /// Vertical dynamics: a VerticalPlant (core/emulator/vertical_plant.h: the kit's ssH, or the
 /// identified plant of `identifiedPlant`, from the PCMD gaz command) in fixed plant steps; the
-/// navdata show its height through the Altimeter (noise, resolution, stale packets, freeze). The drone sits on the ground (h = 0) while landed,
-/// climbs to `takeoffHeight` on take-off, descends on land and falls freely when the motors are
-/// cut (emergency).
+/// navdata show its height through the Altimeter (noise, resolution, stale packets, freeze). The
+/// drone sits on the ground (h = 0) while landed, climbs to `takeoffHeight` on take-off, descends
+/// on land and falls freely when the motors are cut (emergency).
 ///
 /// Com watchdog (as on the real drone): after `watchdogTimeout` without any AT command the
 /// state bit 30 is set and the drone hovers where it is (gaz taken as 0); it does not land by

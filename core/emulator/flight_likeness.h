@@ -17,11 +17,11 @@ namespace ardrone::emulator {
 constexpr double kLevelSpan = 1.0;
 
 struct FlightLikeness {
-    double fitPercent = 0.0; ///< emulated against real [%]
-    double start = 0.0;      ///< [s]
-    double end = 0.0;        ///< [s]
-    std::vector<double> time;          ///< the real flight's samples in [start, end] [s]
-    std::vector<double> realChange;    ///< y of the real flight [m]
+    double fitPercent = 0.0;            ///< emulated against real [%]
+    double start = 0.0;                 ///< [s]
+    double end = 0.0;                   ///< [s]
+    std::vector<double> time;           ///< the real flight's samples in [start, end] [s]
+    std::vector<double> realChange;     ///< y of the real flight [m]
     std::vector<double> emulatedChange; ///< y of the emulated flight [m]
 };
 

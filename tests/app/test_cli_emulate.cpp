@@ -101,9 +101,8 @@ private slots:
 
         nlohmann::json model = testutils::readFixture("emulator/inner-loop-osc.json");
         const std::string wrong = dir.filePath(QStringLiteral("wrong.json")).toStdString();
-        for (const auto& [field, value] :
-             std::vector<std::pair<std::string, nlohmann::json>>{{"structure", "inner-loop"},
-                                                                 {"wn", "fast"}}) {
+        for (const auto& [field, value] : std::vector<std::pair<std::string, nlohmann::json>>{
+                 {"structure", "inner-loop"}, {"wn", "fast"}}) {
             nlohmann::json broken = model;
             if (field == "structure")
                 broken["structure"] = value;
@@ -129,9 +128,10 @@ private slots:
                                               "0.03 s; altimeter noise 4 mm, stale 3 %)")},
                  {QStringLiteral("kit"), QStringLiteral("flying the kit's vertical model ssH")}}) {
             testemulator::EmulatorProcess emulator;
-            QVERIFY2(emulator.startOnFreePorts({QStringLiteral("--dynamics"), dynamics,
-                                                QStringLiteral("--duration"), QStringLiteral("30")}),
-                     qPrintable(emulator.failure()));
+            QVERIFY2(
+                emulator.startOnFreePorts({QStringLiteral("--dynamics"), dynamics,
+                                           QStringLiteral("--duration"), QStringLiteral("30")}),
+                qPrintable(emulator.failure()));
             emulator.stop(); // the line follows "emulated AR.Drone on" at once
             QVERIFY2(emulator.output().contains(expected), qPrintable(emulator.output()));
         }

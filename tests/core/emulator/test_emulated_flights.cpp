@@ -77,8 +77,7 @@ private slots:
         QFETCH(int, row);
         QFETCH(double, targetFit);
         const experiment::Table1Row table1Row = experiment::table1()[std::size_t(row)];
-        const io::FlightRecord real =
-            io::readFlightFile(testutils::realFlightPath(table1Row.file));
+        const io::FlightRecord real = io::readFlightFile(testutils::realFlightPath(table1Row.file));
         const double end = io::detectFlightWindow(real).identificationEnd;
         QTemporaryDir dir;
         const io::FlightRecord emulated = flyRow(table1Row, end + 0.5, identifiedDrone(),

@@ -16,8 +16,8 @@ using emulator::DroneEmulator;
 
 namespace {
 
-constexpr double kStep = 0.005;         ///< the emulator's plant step [s]
-constexpr double kCommandPeriod = 0.03; ///< the link's AT period [s]
+constexpr double kStep = 0.005;          ///< the emulator's plant step [s]
+constexpr double kCommandPeriod = 0.03;  ///< the link's AT period [s]
 constexpr double kNavdataPeriod = 0.065; ///< [s]
 
 /// Issue 24's values (the test copy tests/fixtures/emulator/inner-loop-osc.json holds them).
@@ -42,8 +42,8 @@ double rampOfSecondOrder(const sim::IdentifiedPlant& p, double t)
     const double z = p.dampingRatio, wn = p.naturalFrequency;
     const double wd = wn * std::sqrt(1.0 - z * z);
     return p.gain * (t - 2.0 * z / wn +
-                     std::exp(-z * wn * t) *
-                         (2.0 * z / wn * std::cos(wd * t) + (2.0 * z * z - 1.0) / wd * std::sin(wd * t)));
+                     std::exp(-z * wn * t) * (2.0 * z / wn * std::cos(wd * t) +
+                                              (2.0 * z * z - 1.0) / wd * std::sin(wd * t)));
 }
 
 void keepSending(DroneEmulator& drone, double from, double to,
@@ -196,7 +196,8 @@ private slots:
         // Binomial: mean n p = 600, std sqrt(n p (1 - p)) = 24.1; 4 std.
         const double expected = (n - 1) * 0.03;
         const double spread = std::sqrt((n - 1) * 0.03 * 0.97);
-        QVERIFY2(std::abs(repeats - expected) <= 4.0 * spread, qPrintable(QString::number(repeats)));
+        QVERIFY2(std::abs(repeats - expected) <= 4.0 * spread,
+                 qPrintable(QString::number(repeats)));
     }
 
     void freezeHoldsExactlyTheGivenSpan()
