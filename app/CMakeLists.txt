@@ -38,8 +38,10 @@ add_library(ardrone_app STATIC ${ARDRONE_APP_SOURCES}
 ardrone_layer_include_dirs(ardrone_app app)
 target_link_libraries(ardrone_app PUBLIC ardrone_widgets Qt6::Network)
 target_compile_definitions(ardrone_app PUBLIC ARDRONE_VERSION="${PROJECT_VERSION}")
-# The emulator's default model in the source tree, where an uninstalled build finds it.
-target_compile_definitions(ardrone_app PRIVATE ARDRONE_SOURCE_DATA_DIR="${CMAKE_SOURCE_DIR}/data")
+# The emulator's default model in the source tree, where an uninstalled build finds it (on the
+# one file that needs it: the other sources keep their flags).
+set_source_files_properties(emulator/emulator_dynamics.cpp PROPERTIES
+  COMPILE_DEFINITIONS ARDRONE_SOURCE_DATA_DIR="${CMAKE_SOURCE_DIR}/data")
 target_precompile_headers(ardrone_app REUSE_FROM ardrone_widgets)
 ardrone_set_warnings(ardrone_app)
 

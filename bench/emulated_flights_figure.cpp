@@ -75,6 +75,7 @@ int run(int argc, char** argv)
         return 2;
     }
     QCustomPlot plot;
+    plot.setAutoAddPlottableToLegend(false); // each panel has a legend of its own
     plot.plotLayout()->clear();
     const int pairs = (argc - 2) / 2;
     std::printf("| k_p | fit emulated vs real, height change after 15 s [%%] | window [s] |\n");

@@ -7,6 +7,10 @@
 
 namespace ardrone::app {
 
+namespace {
+constexpr int kShownDigits = 3; ///< significant digits of the model's figures in the log line
+} // namespace
+
 std::vector<std::string> defaultDynamicsCandidates()
 {
     std::vector<std::string> candidates;
