@@ -89,9 +89,11 @@ int run(int argc, char** argv)
             emulator::secondStepLikeness(real, emulated, kStepTime);
         std::printf("| %.1f | %.1f | %.2f-%.2f |\n", kp, likeness.fitPercent, likeness.start,
                     likeness.end);
-        auto* title = new QCPTextElement(
-            &plot, QStringLiteral("k_p %1: fit %2 %").arg(kp).arg(likeness.fitPercent, 0, 'f', 1),
-            QFont(QStringLiteral("Sans"), 10, QFont::Bold));
+        auto* title = new QCPTextElement(&plot,
+                                         QStringLiteral("k_p %1: fit %2 %")
+                                             .arg(kp, 0, 'f', 1)
+                                             .arg(likeness.fitPercent, 0, 'f', 1),
+                                         QFont(QStringLiteral("Sans"), 10, QFont::Bold));
         auto* rect = new QCPAxisRect(&plot);
         plot.plotLayout()->addElement(2 * (i / 2), i % 2, title);
         plot.plotLayout()->addElement(2 * (i / 2) + 1, i % 2, rect);

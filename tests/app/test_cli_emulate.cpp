@@ -6,6 +6,7 @@
 #include "emulator_process.h"
 #include "testutils.h"
 
+#include <QElapsedTimer>
 #include <QProcess>
 #include <QTemporaryDir>
 #include <QUdpSocket>
@@ -132,7 +133,14 @@ private slots:
                 emulator.startOnFreePorts({QStringLiteral("--dynamics"), dynamics,
                                            QStringLiteral("--duration"), QStringLiteral("30")}),
                 qPrintable(emulator.failure()));
-            emulator.stop(); // the line follows "emulated AR.Drone on" at once
+            // The line follows "emulated AR.Drone on"; stop only once the signal handler is in
+            // place ("press Ctrl-C"), or SIGTERM would end the child before it is written.
+            QElapsedTimer waited;
+            waited.start();
+            while (!emulator.output().contains(QStringLiteral("press Ctrl-C")) &&
+                   waited.elapsed() < testemulator::kChildTimeoutMs)
+                emulator.process().waitForReadyRead(200);
+            emulator.stop();
             QVERIFY2(emulator.output().contains(expected), qPrintable(emulator.output()));
         }
     }
