@@ -129,8 +129,8 @@ const Command emulateCommand = {
                   "the drone lands",
                   numberIn(0.0, 100.0, "%/s")),
      numberOption("freeze-at", "S",
-                  "freeze the navdata height from S seconds on (with --freeze-for), as the k_p "
-                  "1.0 flight's 3.4 s freeze",
+                  "freeze the navdata height S seconds after the emulator started (with "
+                  "--freeze-for), as the k_p 1.0 flight's 3.4 s freeze",
                   numberIn(0.0, kMaxSeconds, "s")),
      numberOption("freeze-for", "S", "length of the navdata freeze (with --freeze-at)",
                   numberIn(0.0, kMaxSeconds, "s")),

@@ -117,6 +117,22 @@ private slots:
         }
     }
 
+    // The built-in emulator's path: a model that cannot be read makes start() fail naming the
+    // file (the panel shows errorString()), before any socket is bound.
+    void serverWithAnUnreadableModelDoesNotStart()
+    {
+        QTemporaryDir dir;
+        ardrone::app::EmulatorServerConfig config;
+        config.navdataPort = 0;
+        config.atPort = 0;
+        config.dynamics = dir.filePath(QStringLiteral("absent.json")).toStdString();
+        ardrone::app::EmulatorServer server(config);
+        QVERIFY(!server.start());
+        QVERIFY2(server.errorString().contains(QString::fromStdString(config.dynamics)),
+                 qPrintable(server.errorString()));
+        QCOMPARE(server.navdataPort(), quint16(0));
+    }
+
     // The model the emulator flies is said when it starts: the identified one from its file, or
     // the kit's ssH with --dynamics kit.
     void startSaysWhichModelItFlies()
