@@ -13,20 +13,15 @@
 #include <QTemporaryDir>
 #include <QTest>
 
-#include <filesystem>
-
 using namespace ardrone;
 using testing::SimulatedFlight;
 
 namespace {
 
-/// The model the emulator flies by default (the ident deliverable), else the test copy of it.
+/// The model the emulator flies by default (identified by `identify --save-model`).
 std::string modelFile()
 {
-    const std::string shipped = std::string(ARDRONE_DATA_DIR) + "/inner-loop-osc.json";
-    if (std::filesystem::exists(shipped))
-        return shipped;
-    return std::string(ARDRONE_TEST_FIXTURES_DIR) + "/emulator/inner-loop-osc.json";
+    return std::string(ARDRONE_DATA_DIR) + "/inner-loop-osc.json";
 }
 
 /// The emulated drone `emulate` starts by default: the model, its altimeter, seed 1.
