@@ -9,6 +9,7 @@ set(ARDRONE_APP_SOURCES
   cli/command_report.cpp cli/quiet_output.cpp cli/quiet_output.h
   cli/command_rlocus.cpp cli/command_simulate.cpp cli/command_step.cpp cli/commands.cpp
   cli/command_script.cpp cli/commands.h cli/report_settings.cpp cli/report_settings.h
+  emulator/emulator_dynamics.cpp emulator/emulator_dynamics.h
   emulator/emulator_server.cpp emulator/emulator_server.h
   gui/lab_report_dialog.cpp gui/lab_report_dialog.h gui/live_panel.cpp gui/live_panel.h
   gui/script_export.cpp gui/script_export.h
@@ -42,6 +43,10 @@ add_library(ardrone_app STATIC ${ARDRONE_APP_SOURCES}
 ardrone_layer_include_dirs(ardrone_app app)
 target_link_libraries(ardrone_app PUBLIC ardrone_widgets Qt6::Network PRIVATE qpdf::libqpdf)
 target_compile_definitions(ardrone_app PUBLIC ARDRONE_VERSION="${PROJECT_VERSION}")
+# The emulator's default model in the source tree, where an uninstalled build finds it (on the
+# one file that needs it: the other sources keep their flags).
+set_source_files_properties(emulator/emulator_dynamics.cpp PROPERTIES
+  COMPILE_DEFINITIONS ARDRONE_SOURCE_DATA_DIR="${CMAKE_SOURCE_DIR}/data")
 target_precompile_headers(ardrone_app REUSE_FROM ardrone_widgets)
 ardrone_set_warnings(ardrone_app)
 
@@ -49,8 +54,9 @@ add_executable(ardrone-lab main.cpp)
 target_link_libraries(ardrone-lab PRIVATE ardrone_app)
 ardrone_set_warnings(ardrone-lab)
 # Installed layout (packaging/ adds the desktop entry, metainfo and icons): bin/ardrone-lab and
-# share/ardrone-lab/ with the parameter file.
+# share/ardrone-lab/ with the parameter file and the emulator's model (emulator_dynamics.h).
 include(GNUInstallDirs)
 install(TARGETS ardrone-lab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES ${CMAKE_SOURCE_DIR}/data/ardrone2-indoor-hull.json
+              ${CMAKE_SOURCE_DIR}/data/inner-loop-osc.json
         DESTINATION ${CMAKE_INSTALL_DATADIR}/ardrone-lab)

@@ -4,8 +4,9 @@ set(ARDRONE_CORE_SOURCES
   common/decimal.cpp common/decimal.h common/error.h common/json_eigen.h common/json_file.cpp
   common/utf8.cpp common/utf8.h
   common/json_file.h common/progress.h
-  emulator/command_senders.cpp emulator/command_senders.h
+  emulator/altimeter.cpp emulator/altimeter.h emulator/command_senders.cpp emulator/command_senders.h
   emulator/drone_emulator.cpp emulator/drone_emulator.h emulator/emulator_station.cpp
+  emulator/flight_likeness.cpp emulator/flight_likeness.h
   emulator/emulator_station.h emulator/vertical_plant.cpp emulator/vertical_plant.h
   flight/command_follow_up.cpp flight/command_follow_up.h flight/drone_status.cpp
   flight/drone_status.h
@@ -46,6 +47,8 @@ set(ARDRONE_CORE_SOURCES
   rlocus/locus_math.cpp rlocus/locus_math.h
   rlocus/root_locus.cpp rlocus/root_locus.h
   sim/hover_simulation.cpp sim/hover_simulation.h sim/nonlinear_plant.cpp sim/nonlinear_plant.h
+  sim/limited_plant.cpp sim/limited_plant.h sim/sampled_loop.cpp sim/sampled_loop.h
+  sim/identified_plant.cpp sim/identified_plant.h
   workspace/workspace.cpp workspace/workspace.h workspace/workspace_identification.cpp
   workspace/workspace_identification.h workspace/workspace_section.cpp workspace/workspace_section.h)
 # matio access shared by the library and the helper program ardrone-mat-copy, which reads every
