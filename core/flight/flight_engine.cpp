@@ -13,6 +13,10 @@
 namespace ardrone::flight {
 
 namespace {
+
+/// The first control tick comes this long after the navdata packet that started the
+/// experiment (more than the packets' timer jitter, small beside the loop's delay) [s].
+constexpr double kTickAfterNavdata = 0.002;
 const std::vector<std::string> kNavdataLogColumns = {"sequence", "state",   "h",
                                                      "vz",       "battery", "ctrl_state"};
 const std::vector<std::string> kNavdataLogUnits = {"", "", "m", "m/s", "%", ""};
@@ -233,7 +237,11 @@ void FlightEngine::beginExperiment(double now)
                                                                       last ? heightOf(*last) : 0.0);
     m_phase = ExperimentPhase::Running;
     m_samples = 0;
-    m_controlTicks.start(now, m_plan.controller.controllerPeriod);
+    // The ticks follow the navdata that started the experiment by a guard: with navdata at the
+    // controller's own period (the emulator), a tick on the packet's instant would race it and
+    // read the previous packet about half the time.
+    const double start = last ? std::max(now, last->receiveTime + kTickAfterNavdata) : now;
+    m_controlTicks.start(start, m_plan.controller.controllerPeriod);
     post(FlightMessage{"experiment running: k_p = " + formatNumber(m_plan.controller.kp)});
     long sample = 0;
     if (m_controlTicks.takeDue(now, sample))

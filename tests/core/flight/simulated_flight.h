@@ -13,6 +13,7 @@
 #include <functional>
 #include <limits>
 #include <string>
+#include <variant>
 #include <vector>
 
 namespace ardrone::testing {
@@ -180,9 +181,18 @@ inline void startExperiment(SimulatedFlight& flight, const flight::ExperimentPla
 {
     flight.request(
         [&](flight::FlightEngine& engine, double t) { engine.startExperiment(plan, t); });
-    QVERIFY(
-        flight.runUntil([&] { return flight.engine().phase() == flight::ExperimentPhase::Running; },
-                        flight.now() + 10.0));
+    // Running, and its first control tick taken (it follows the navdata that started it).
+    const std::size_t before = flight.events().size();
+    QVERIFY(flight.runUntil(
+        [&] {
+            if (flight.engine().phase() != flight::ExperimentPhase::Running)
+                return false;
+            for (std::size_t i = before; i < flight.events().size(); ++i)
+                if (std::holds_alternative<flight::ControlRecord>(flight.events()[i]))
+                    return true;
+            return false;
+        },
+        flight.now() + 10.0));
 }
 
 /// The outcome among the events, if the experiment ended.
