@@ -209,8 +209,11 @@ QWidget* LivePanel::buildConnectionBox()
     m_target->setObjectName(QStringLiteral("liveTarget"));
     m_target->addItems({tr("AR.Drone 2.0 over Wi-Fi"), tr("Built-in emulator"),
                         tr("Emulator (ardrone-lab emulate)")});
-    m_target->setToolTip(tr("What to connect to. The built-in emulator flies the kit's vertical "
-                            "model inside the workbench."));
+    m_target->setToolTip(
+        tr("What to connect to. The built-in emulator flies, inside the workbench, "
+           "the vertical dynamics identified from the course's four flights "
+           "(inner-loop:osc, data/inner-loop-osc.json) with the drone's "
+           "altimeter noise."));
     m_address = new QLineEdit(QString::fromLatin1(protocol::kDefaultDroneAddress));
     m_address->setObjectName(QStringLiteral("liveAddress"));
     m_address->setToolTip(tr("The drone's IP address (192.168.1.1 on its own Wi-Fi)"));
