@@ -1,8 +1,11 @@
 // Identification speed (issue 5): the four real flights identified, plus leave-one-flight-out
-// cross-validation of the inner loop, must take under 1 s.
+// cross-validation of the inner loop, must take under 1 s; the structure search with
+// cross-validation (issue 24, every default candidate, side by side on the machine's cores)
+// under 2.5 s.
 #include "core/experiment/step_experiments.h"
 #include "core/flightdata/flight_file.h"
 #include "core/ident/identification.h"
+#include "core/ident/structure_search.h"
 
 #include <benchmark/benchmark.h>
 #include <filesystem>
@@ -49,7 +52,34 @@ void identifyAll(benchmark::State& state, const std::string& structure, bool cro
     }
 }
 
+/// `identify --structure-search --crossval` on the four flights: the default candidates ranked by
+/// leave-one-flight-out, on `threads` threads (0: the machine's cores).
+void structureSearch(benchmark::State& state, int threads)
+{
+    if (!std::filesystem::exists(std::string(ARDRONE_FLIGHT_DATA_DIR) + "/" + kFlights[0].file)) {
+        state.SkipWithError("the real flights are absent");
+        return;
+    }
+    ident::StructureSearchRequest request;
+    request.flights = loadFlights();
+    request.crossValidate = true;
+    request.threads = threads;
+    for (auto _ : state) {
+        const ident::StructureSearchResult result = ident::searchStructures(request);
+        benchmark::DoNotOptimize(result.proposed);
+    }
+}
+
 } // namespace
+
+BENCHMARK_CAPTURE(structureSearch, crossval_all_cores, 0)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(structureSearch, crossval_one_thread, 1)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(identifyAll, osc_crossval, std::string("inner-loop:osc"), true)
+    ->Unit(benchmark::kMillisecond);
 
 /// The issue's figure: four flights, one inner-loop model, and the four folds.
 BENCHMARK_CAPTURE(identifyAll, inner_loop_crossval, std::string("inner-loop"), true)

@@ -17,6 +17,8 @@ set(ARDRONE_CORE_SOURCES
   ident/fit_quality.cpp ident/fit_quality.h ident/structure_search.cpp ident/structure_search.h ident/parameter_equality.cpp ident/parameter_equality.h ident/identification.cpp ident/identification.h ident/levenberg_marquardt.cpp
   ident/levenberg_marquardt.h ident/residual_analysis.cpp ident/residual_analysis.h
   ident/tf_estimation.cpp ident/tf_estimation.h
+  ident/greybox_plant.cpp ident/greybox_structures.cpp ident/greybox_structures.h
+  ident/navdata_repeats.cpp ident/navdata_repeats.h ident/parallel_work.cpp ident/parallel_work.h
   flightdata/flight_csv.cpp flightdata/flight_file.cpp flightdata/flight_file.h
   flightdata/flight_window.cpp flightdata/flight_window.h flightdata/recording_writer.cpp
   flightdata/recording_writer.h
@@ -43,7 +45,8 @@ set(ARDRONE_CORE_SOURCES
   sim/limited_plant.cpp sim/limited_plant.h sim/sampled_loop.cpp sim/sampled_loop.h
   sim/identified_plant.cpp sim/identified_plant.h
   workspace/workspace.cpp workspace/workspace.h workspace/workspace_identification.cpp
-  workspace/workspace_identification.h workspace/workspace_section.cpp workspace/workspace_section.h)
+  workspace/workspace_identification.h workspace/workspace_identification_changes.cpp
+  workspace/workspace_section.cpp workspace/workspace_section.h)
 # matio access shared by the library and the helper program ardrone-mat-copy, which reads every
 # MAT file in a process of its own (flightdata/mat_file.h): compiled once, linked into both.
 add_library(ardrone_core_mat OBJECT common/format.cpp common/format.h common/input_file.cpp
@@ -67,6 +70,9 @@ target_link_libraries(ardrone_core PUBLIC ardrone_core_mat)
 add_dependencies(ardrone_core ardrone-mat-copy)
 ardrone_layer_include_dirs(ardrone_core core)
 target_link_libraries(ardrone_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PkgConfig::MATIO)
+# std::thread: the identification runs its candidates and folds side by side.
+find_package(Threads REQUIRED)
+target_link_libraries(ardrone_core PUBLIC Threads::Threads)
 set_target_properties(ardrone_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_precompile_headers(ardrone_core PRIVATE ${ARDRONE_PCH_CORE})
 ardrone_set_warnings(ardrone_core)

@@ -9,9 +9,15 @@
 #include "core/ident/identification.h"
 #include "core/ident/parameter_equality.h"
 #include "core/ident/structure_search.h"
+#include "core/io/output_file.h"
 #include "core/model/parameters.h"
 
+#include <QCryptographicHash>
+#include <QFile>
+
 #include <algorithm>
+#include <ctime>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <ostream>
 #include <sstream>
@@ -21,6 +27,7 @@ namespace ardrone::cli {
 namespace {
 
 using nlohmann::json;
+using nlohmann::ordered_json;
 
 /// [s]: the delay search and the simulation's delay buffer grow with it.
 constexpr double kMaxEstimatedDelay = 5.0;
@@ -79,6 +86,9 @@ std::vector<std::string> splitList(const std::string& text, char separator)
 struct LoadedFlight {
     ident::FlightData window;
     std::optional<ident::FlightData> heldOutStep;
+    std::string path;
+    std::vector<sim::HoverStep> steps;
+    ident::NavdataRepeats airborne; ///< from take-off to touch-down
 };
 
 LoadedFlight loadFlight(const DataSpec& spec, const std::string& windowText, bool withHeldOutStep)
@@ -117,9 +127,19 @@ LoadedFlight loadFlight(const DataSpec& spec, const std::string& windowText, boo
         start = w.identificationStart;
         end = w.identificationEnd;
     }
-    LoadedFlight loaded{ident::prepareFlight(record, kp, steps, start, end), std::nullopt};
+    LoadedFlight loaded{
+        ident::prepareFlight(record, kp, steps, start, end), std::nullopt, spec.path, steps, {}};
     if (withHeldOutStep)
         loaded.heldOutStep = ident::heldOutStep(record, kp, steps, start);
+    const io::FlightWindow airborne = io::detectFlightWindow(record, steps.back().time);
+    const auto [first, last] =
+        io::windowIndices(record, airborne.airborneStart, airborne.touchdownTime);
+    const std::vector<bool> stale = ident::staleSamples(record);
+    loaded.airborne = ident::navdataRepeats(
+        std::vector<bool>(stale.begin() + long(first), stale.begin() + long(last) + 1),
+        std::vector<double>(record.time.begin() + long(first),
+                            record.time.begin() + long(last) + 1),
+        ident::staleSamplesDetectable(record));
     return loaded;
 }
 
@@ -175,6 +195,19 @@ json residualJson(const ident::ResidualAnalysis& r)
             {"independent_of_input", r.independentOfInput}};
 }
 
+json navdataJson(const ident::NavdataRepeats& n)
+{
+    return {{"stale_detectable", n.detectable},
+            {"samples", n.samples},
+            {"stale_samples", n.repeats},
+            {"stale_percent", n.samples > 0 ? 100.0 * n.repeats / n.samples : 0.0},
+            {"freezes", n.freezes},
+            {"frozen_samples", n.frozen},
+            {"longest_freeze_samples", n.longestRun},
+            {"longest_freeze_start", n.longestStart},
+            {"longest_freeze_seconds", n.longestDuration}};
+}
+
 json tfJson(const lti::TransferFunction& tf)
 {
     return {{"num", tf.num.coefficients()}, {"den", tf.den.coefficients()}, {"delay", tf.delay}};
@@ -194,6 +227,7 @@ json resultJson(const ident::IdentificationResult& result,
         j["window"] = {flights[i].time.front(), flights[i].time.back()};
         j["samples"] = flights[i].time.size();
         j["fit_percent"] = f.fitPercent;
+        j["navdata"] = navdataJson(f.navdata);
         if (f.transferFunction) {
             const ident::TfFitResult& t = *f.transferFunction;
             json m = tfJson(t.model);
@@ -319,7 +353,7 @@ std::vector<LoadedFlight> loadFlights(const CliArgs& args, bool withHeldOutSteps
     return flights;
 }
 
-int runSearch(const CliArgs& args, std::ostream& out)
+int runSearch(const CliArgs& args, std::ostream& out, std::ostream& err)
 {
     ident::StructureSearchRequest request;
     for (LoadedFlight& f : loadFlights(args, true)) {
@@ -337,6 +371,16 @@ int runSearch(const CliArgs& args, std::ostream& out)
         out << searchJson(result).dump(2) << "\n";
     else
         printSearch(result, out);
+    const auto fitted =
+        std::find_if(result.candidates.begin(), result.candidates.end(),
+                     [](const ident::SearchCandidate& c) { return c.failure.empty(); });
+    if (fitted == result.candidates.end() && !result.candidates.empty()) {
+        // Nothing fitted: a computation that failed, not a result (exit 4, as a failed fit).
+        err << "ardrone-lab identify: every one of the " << result.candidates.size()
+            << " candidate structures failed (" << result.candidates.front().name << ": "
+            << result.candidates.front().failure << ")\n";
+        return 4;
+    }
     return 0;
 }
 
@@ -405,22 +449,160 @@ int runEquality(const CliArgs& args, ident::IdentificationRequest request, std::
     return 0;
 }
 
-int run(const CliArgs& args, std::ostream& out, std::ostream&)
+/// The command as given: its options in the order of their declaration.
+std::string commandLine(const CliArgs& args)
+{
+    const auto quote = [](const std::string& v) {
+        return v.find_first_of(" '\"\\") == std::string::npos ? v : "'" + v + "'";
+    };
+    std::string line = "ardrone-lab identify";
+    for (const OptionSpec& o : identifyCommand.options) {
+        if (!args.has(o.name))
+            continue;
+        if (!o.takesValue) {
+            line += " --" + o.name;
+            continue;
+        }
+        for (const std::string& value : args.all(o.name))
+            line += " --" + o.name + " " + quote(value);
+    }
+    return line;
+}
+
+std::string sha256Of(const std::string& path)
+{
+    QFile file(QString::fromStdString(path));
+    if (!file.open(QIODevice::ReadOnly))
+        throw InputError("--save-model: cannot read '" + path + "' again for its sha256");
+    return QCryptographicHash::hash(file.readAll(), QCryptographicHash::Sha256)
+        .toHex()
+        .toStdString();
+}
+
+std::string utcNow()
+{
+    const std::time_t now = std::time(nullptr);
+    std::tm utc{};
+    gmtime_r(&now, &utc);
+    char text[32];
+    std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &utc);
+    return text;
+}
+
+/// The stale navdata of the flights pooled: the isolated repeats per sample outside the
+/// freezes, the freezes per second of flight (an emulator draws the two apart).
+ordered_json pooledNavdata(const std::vector<LoadedFlight>& loaded)
+{
+    int samples = 0, repeats = 0, freezes = 0, frozen = 0, longest = 0;
+    double seconds = 0.0;
+    for (const LoadedFlight& f : loaded) {
+        samples += f.airborne.samples;
+        repeats += f.airborne.repeats;
+        freezes += f.airborne.freezes;
+        frozen += f.airborne.frozen;
+        longest = std::max(longest, f.airborne.longestRun);
+        seconds += f.airborne.samples * f.window.sampleTime;
+    }
+    const auto share = [](int part, int whole) { return whole > 0 ? double(part) / whole : 0.0; };
+    return {{"what", "stale samples (every navdata channel equal to the previous sample's) from "
+                     "take-off to touch-down of the flights above; stale_fraction leaves the "
+                     "freezes' samples out"},
+            {"stale_fraction", share(repeats - frozen, samples - frozen)},
+            {"stale_fraction_with_freezes", share(repeats, samples)},
+            {"freezes_per_second", seconds > 0.0 ? freezes / seconds : 0.0},
+            {"freeze_min_samples", ident::kFreezeSamples},
+            {"freezes", freezes},
+            {"longest_freeze_samples", longest},
+            {"airborne_seconds", seconds}};
+}
+
+/// --save-model: the joint grey-box model with what it was made from (the emulator's
+/// parameters, data/inner-loop-osc.json).
+void saveModel(const CliArgs& args, const ident::IdentificationRequest& request,
+               const ident::IdentificationResult& result, const std::vector<LoadedFlight>& loaded)
+{
+    const ident::GreyBoxResult& g = *result.greyBox;
+    const ident::GreyBoxStructure& s = ident::greyBoxStructure(g.model.structure);
+    ordered_json parameters = ordered_json::object();
+    for (const ident::NamedParameter& p : g.params)
+        parameters[p.name] = {{"value", p.value}, {"std", p.std}, {"unit", p.unit}};
+    ordered_json flights = ordered_json::array();
+    for (std::size_t i = 0; i < loaded.size(); ++i) {
+        const ident::FlightIdentification& f = result.flights[i];
+        const ident::ResidualNoise noise = ident::residualNoise(*f.greyBox);
+        ordered_json steps = ordered_json::array();
+        for (const sim::HoverStep& step : loaded[i].steps)
+            steps.push_back({step.time, step.amplitude});
+        ordered_json flight = {
+            {"file", std::filesystem::path(loaded[i].path).filename().string()},
+            {"sha256", sha256Of(loaded[i].path)},
+            {"kp", f.kp},
+            {"steps", steps},
+            {"window", {loaded[i].window.time.front(), loaded[i].window.time.back()}},
+            {"fit_percent", f.fitPercent},
+            {"residual_rms", noise.rms},
+            {"altimeter_noise", noise.white},
+            {"navdata_window", navdataJson(f.navdata)},
+            {"navdata_airborne", navdataJson(loaded[i].airborne)}};
+        if (f.validationFitPercent)
+            flight["validation_fit_percent"] = *f.validationFitPercent;
+        flights.push_back(flight);
+    }
+    double noise = 0.0;
+    for (const ident::FlightIdentification& f : result.flights)
+        noise += ident::residualNoise(*f.greyBox).white / double(result.flights.size());
+    const ordered_json model = {
+        {"format", "ardrone-lab identified plant, version 1"},
+        {"structure", s.name},
+        {"words", s.words},
+        {"transfer_function", s.transferFunction + " e^(-s delay)"},
+        {"loop",
+         {{"controller_period", sim::kKitControllerPeriod},
+          {"command_saturation", sim::kKitCommandSaturation},
+          {"kit_rate_transition", s.rateTransition},
+          {"delay_meaning", s.rateTransition
+                                ? "transport delay after the kit's one-period rate transition"
+                                : "the loop's whole latency from the controller's sample to "
+                                  "the drone's response"}}},
+        {"parameters", parameters},
+        {"altimeter",
+         {{"resolution", 0.001},
+          {"noise_std", noise},
+          {"what", "the white part of the fit's residuals, sqrt(mean(diff(r)^2)/2) "
+                   "over consecutive fresh samples, averaged over the flights"}}},
+        {"navdata", pooledNavdata(loaded)},
+        {"flights", flights},
+        {"provenance",
+         {{"command", commandLine(args)},
+          {"date", utcNow()},
+          {"program", std::string("ardrone-lab ") + ARDRONE_VERSION},
+          {"max_delay", request.maxDelay},
+          {"cross_validation", request.crossValidate}}}};
+    io::writeFileAtomically(args.text("save-model"), model.dump(2) + "\n");
+}
+
+int run(const CliArgs& args, std::ostream& out, std::ostream& err)
 {
     if (args.has("structure-search"))
-        return runSearch(args, out);
+        return runSearch(args, out, err);
     if (!args.has("structure"))
-        throw InputError(std::string("--structure is required: ") + ident::kStructureGrammar);
+        throw InputError(std::string("--structure is required: ") + ident::structureGrammar());
     ident::IdentificationRequest request;
     request.structure = ident::parseStructure(args.text("structure"));
     request.crossValidate = args.has("crossval");
     request.mass = args.number("mass", model::defaultParameters().mass);
     request.maxDelay = args.number("max-delay", ident::kDefaultMaxDelay);
-    for (LoadedFlight& f : loadFlights(args, false))
-        request.flights.push_back(std::move(f.window));
+    const std::vector<LoadedFlight> loaded = loadFlights(args, false);
+    for (const LoadedFlight& f : loaded)
+        request.flights.push_back(f.window);
     if (args.has("equality"))
         return runEquality(args, std::move(request), out);
+    if (args.has("save-model") && request.structure.kind != ident::StructureKind::GreyBox)
+        throw InputError("--save-model needs a grey-box structure (a transfer function is "
+                         "fitted per flight)");
     const ident::IdentificationResult result = ident::identify(request);
+    if (args.has("save-model"))
+        saveModel(args, request, result, loaded);
 
     if (args.has("json")) {
         out << resultJson(result, request.flights).dump(2) << "\n";
@@ -460,12 +642,12 @@ const Command identifyCommand = {
     "inner loops, fit %, residuals, poles, cross-validation (handout 3.3)",
     "--data FILE.mat[:kp=K][:steps=T:A,...][:window=A:B] [--data ...] (--structure S | "
     "--structure-search [--candidates S;S;...]) [--equality [--confidence C]] [--window "
-    "A:B|auto[,...]] [--crossval] [--json]",
+    "A:B|auto[,...]] [--crossval] [--json] [--save-model FILE]",
     {
         repeatedOption(
             "data", "FILE[:kp=K][:steps=T:A,...][:window=A:B]",
             "flight record; kp and steps may be left out for height_step_<kp>_<step2>.mat"),
-        valueOption("structure", "S", ident::kStructureGrammar),
+        valueOption("structure", "S", ident::structureGrammar()),
         flagOption("structure-search",
                    "fit every candidate, rank by the held-out first steps' fit and AICc, and "
                    "propose the simplest without a warning within 1 point of the best"),
@@ -486,8 +668,12 @@ const Command identifyCommand = {
                      domains::mass()),
         numberOption("max-delay", "D", "upper bound of an estimated delay [s] (default 1)",
                      positiveUpTo(kMaxEstimatedDelay, "s")),
-        flagOption("json", "print fit_percent, model, closed-loop poles, residual analysis and "
-                           "validation_fit_percent as JSON"),
+        flagOption("json", "print fit_percent, model, closed-loop poles, residual analysis, "
+                           "stale navdata and validation_fit_percent as JSON"),
+        valueOption("save-model", "FILE",
+                    "write the grey-box model fitted to all flights, with its standard "
+                    "deviations, the altimeter noise, the stale navdata and where it came from "
+                    "(flights, sha256, command, date) as JSON: the emulator's parameters"),
     },
     &run};
 

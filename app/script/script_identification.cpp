@@ -34,7 +34,7 @@ std::string index(std::size_t i)
     return std::to_string(i + 1);
 }
 
-/// The structure in words (what is fitted).
+/// The structure in words (what is fitted), from the table of grey-box structures.
 std::string structureWords(const ident::StructureSpec& spec)
 {
     if (spec.kind == ident::StructureKind::TransferFunction)
@@ -43,24 +43,15 @@ std::string structureWords(const ident::StructureSpec& spec)
                " zeros" + (spec.estimateDelay ? ", times e^(-s d) with d estimated" : "") +
                ",\nplus the free response of an estimated initial condition (output error, as "
                "tfest)";
-    std::string words =
-        "one plant from the vertical-speed command w to the height h for all flights, behind "
-        "the\nkit's sampled P controller (k_p at Ts = 0.065 s, rate transition, saturation +-1, "
-        "transport\ndelay d on the 5 ms plant grid):\n";
-    if (spec.kind == ident::StructureKind::Scheme1)
-        return words + "  scheme 1: h/w = a / (s (s + a)), a = k_d/m; fitted: a and d";
-    words += std::string("  inner loop: h/w = K") + (spec.withZero ? " (s/z + 1)" : "") +
-             " / (s (tau s + 1)" + (spec.withSecondLag ? " (tau2 s + 1)" : "") + ")";
-    if (spec.withVelocityLimit)
-        words += ", the commanded speed K w limited to +-v_max";
-    words += "; fitted: K, tau";
-    if (spec.withZero)
-        words += ", 1/z";
-    if (spec.withVelocityLimit)
-        words += ", v_max";
-    if (spec.withSecondLag)
-        words += ", tau2";
-    return words + " and d";
+    const ident::GreyBoxStructure& s = spec.greyBoxStructure();
+    std::string fitted;
+    for (const ident::PlantParameter& p : s.parameters)
+        fitted += (fitted.empty() ? "" : ", ") + p.name;
+    return "one plant from the vertical-speed command w to the height h for all flights, behind "
+           "the\nkit's sampled P controller (k_p at Ts = 0.065 s, rate transition, saturation "
+           "+-1, transport\ndelay d on the 5 ms plant grid; its measurement held where the "
+           "navdata were stale):\n  " +
+           s.name + ": h/w = " + s.transferFunction + "; fitted: " + fitted + " and d";
 }
 
 /// The flights' windows loaded into ident_flights{i}, with their sample counts checked.
@@ -95,15 +86,12 @@ void checkParameter(ScriptText& out, const std::string& label, const std::string
              quoted(label) + ", " + expression + ", " + literal(value) + ");");
 }
 
-/// The script's value of a workbench parameter from ardrone_lab_greybox_model.m's fields.
+/// The script's value of a workbench parameter from ardrone_lab_greybox_model.m's fields (the
+/// table's names; k_d derived from k_d/m).
 std::string modelField(const std::string& parameter, double mass)
 {
-    if (parameter == "kd_over_m")
-        return "ident_model.a";
     if (parameter == "kd")
-        return "ident_model.a * " + literal(mass);
-    if (parameter == "velocity_limit")
-        return "ident_model.limit";
+        return "ident_model.kd_over_m * " + literal(mass);
     return "ident_model." + parameter;
 }
 
@@ -147,10 +135,11 @@ void closedLoopPoles(ScriptText& out, const ident::IdentificationResult& result)
         " rad/s compared (the others are the delay's). Root locus:\n"
         "D(s) + k_p N(s) of the delay-free plant (companion form: D from A's last row,\n"
         "N from C).");
-    out.code("wb_model = struct('structure', ident_model.structure, 'a', " + literal(m.kdOverMass) +
-             ", 'K', " + literal(m.gain) + ", 'tau', " + literal(m.lag) + ", 'zero_inverse', " +
-             literal(m.zeroInverse) + ", 'limit', " + literal(m.velocityLimit) + ", 'tau2', " +
-             literal(m.secondLag) + ", 'delay', " + literal(m.delay) + ");");
+    std::string fields = "'structure', ident_model.structure";
+    const ident::GreyBoxStructure& structure = ident::greyBoxStructure(m.structure);
+    for (std::size_t i = 0; i < structure.parameters.size(); ++i)
+        fields += ", " + quoted(structure.parameters[i].name) + ", " + literal(m.values[i]);
+    out.code("wb_model = struct(" + fields + ", 'delay', " + literal(m.delay) + ");");
     out.code("wb_plant = ardrone_lab_greybox_plant(wb_model);");
     out.code("wb_loop = ardrone_lab_greybox_discrete(wb_plant, wb_model.delay / 0.005);");
     out.code("den_c = [1, -fliplr(wb_plant.A(end, :))];");
@@ -183,15 +172,17 @@ void crossValidation(ScriptText& out, const IdentificationExport& input,
         return;
     out.comment(
         "Leave-one-flight-out cross-validation: fitted to the other flights, predicting the\n"
-        "held-out one (its h0 by least squares).");
+        "held-out one (its h0 by least squares; fits over the fresh samples).");
     out.code("ident_validation = zeros(numel(ident_flights), 1);");
     out.code("for held = 1:numel(ident_flights)");
     out.code("  fold_model = ardrone_lab_greybox_fit(" + quoted(ident::structureName(spec)) +
              ", ident_flights(setdiff(1:numel(ident_flights), held)), " + literal(input.maxDelay) +
              ");");
     out.code("  fold_response = ardrone_lab_greybox_response(fold_model, ident_flights(held));");
-    out.code("  h = ident_flights{held}.h;");
-    out.code("  predicted = fold_response{1} + mean(h - fold_response{1});");
+    out.code("  fresh = ident_flights{held}.fresh;");
+    out.code("  h = ident_flights{held}.h(fresh);");
+    out.code("  y = fold_response{1}(fresh);");
+    out.code("  predicted = y + mean(h - y);");
     out.code("  ident_validation(held) = 100 * (1 - norm(h - predicted) / norm(h - mean(h)));");
     out.code("end");
     for (const ident::CrossValidationFold& fold : result.crossValidation) {

@@ -4,9 +4,19 @@
 // (fminsearch, expm, poly, filter); tfest only where ardrone_lab_has.m finds it.
 #include "app/script/script_identification.h"
 
+#include "app/script/script_text.h"
+#include "core/ident/greybox_structures.h"
+#include "core/sim/hover_simulation.h"
+
+#include <cmath>
+
 namespace ardrone::script {
 
 namespace {
+
+/// fminsearch's scale of a fitted coordinate: 0.1 for a logarithm, 0.01 (s) for 1/z and d.
+constexpr double kLogScale = 0.1;
+constexpr double kLinearScale = 0.01;
 constexpr const char* kIdentFlight =
     R"m(function flight = ardrone_lab_ident_flight(file, window_start, window_end, kp, step_times, step_amplitudes)
 %ARDRONE_LAB_IDENT_FLIGHT One flight's identification window, prepared as the workbench does
@@ -16,14 +26,21 @@ constexpr const char* kIdentFlight =
 %   amplitudes whose controller sample ceil(t_step / T) (1e-9 tolerance) is <= round(t_k / T).
 %   loop_reference: the reference of the grey-box loop, which starts at rest at 0 on the window's
 %   first sample k0 = round(t_1 / Ts): the steps after k0, at their samples relative to k0.
+%   fresh: false where the navdata were stale (ident::staleSamples): every navdata column (the
+%   angles, velocities and the height: all but the integrated positions x_e, y_e, columns 7-8)
+%   equal to the previous sample's; the controller kept its last measurement there.
 S = load(file);
 t_all = S.states.time(:);
-h_all = S.states.signals.values(:, 9);
+values = S.states.signals.values;
+h_all = values(:, 9);
+navdata = values(:, [1:6, 9:size(values, 2)]);
+stale_all = [false; all(diff(navdata) == 0, 2)];
 intervals = sort(diff(t_all));
 T = intervals(floor(numel(intervals) / 2) + 1);
 inside = t_all >= window_start & t_all <= window_end;
 flight.t = t_all(inside);
 flight.h = h_all(inside);
+flight.fresh = ~stale_all(inside);
 flight.T = T;
 flight.kp = kp;
 flight.step_times = step_times(:)';
@@ -78,49 +95,11 @@ end
 end
 )m";
 
-constexpr const char* kGreyboxSpec = R"m(function spec = ardrone_lab_greybox_spec(structure)
-%ARDRONE_LAB_GREYBOX_SPEC The fitted parameters of a grey-box structure ('scheme1',
-%   'inner-loop' or 'inner-loop:' with options zero, limit, lag2): their names, start values,
-%   bounds and search scales (see ardrone_lab_greybox_fit), the delay last.
-spec.structure = structure;
-spec.names = {};
-spec.start = [];
-spec.lower = [];
-spec.upper = [];
-spec.scale = [];
-if strcmp(structure, 'scheme1')
-  spec = add(spec, 'log_a', log(5.81998), log(1e-3), log(1e3), 0.1);
-else
-  options = strsplit(strrep(structure, 'inner-loop', ''), {':', ','});
-  spec = add(spec, 'log_K', log(0.88538), log(1e-3), log(1e3), 0.1);
-  spec = add(spec, 'log_tau', log(1 / 5.81998), log(1e-3), log(1e2), 0.1);
-  if any(strcmp(options, 'zero'))
-    spec = add(spec, 'zero_inverse', 0, -Inf, Inf, 0.01);
-  end
-  if any(strcmp(options, 'limit'))
-    spec = add(spec, 'log_limit', log(0.5), log(1e-3), log(1e2), 0.1);
-  end
-  if any(strcmp(options, 'lag2'))
-    spec = add(spec, 'log_tau2', log(0.05), log(1e-3), log(1e2), 0.1);
-  end
-end
-spec = add(spec, 'delay', 0.26, 0, Inf, 0.01);
-end
-
-function spec = add(spec, name, start, lower, upper, scale)
-spec.names{end + 1} = name;
-spec.start(end + 1) = start;
-spec.lower(end + 1) = lower;
-spec.upper(end + 1) = upper;
-spec.scale(end + 1) = scale;
-end
-)m";
-
 constexpr const char* kGreyboxModel = R"m(function model = ardrone_lab_greybox_model(theta, spec)
-%ARDRONE_LAB_GREYBOX_MODEL The physical parameters of THETA (see ardrone_lab_greybox_spec):
-%   a, K, tau, tau2, v_max = exp(log ...), zero_inverse and delay as they are; 0 when absent.
-model = struct('structure', spec.structure, 'a', 0, 'K', 0, 'tau', 0, 'zero_inverse', 0, ...
-               'limit', 0, 'tau2', 0, 'delay', 0);
+%ARDRONE_LAB_GREYBOX_MODEL The physical parameters of THETA (see ardrone_lab_greybox_spec), one
+%   field per parameter of the structure (the workbench's names: K, tau, wn, zeta, zero_inverse,
+%   velocity_limit, tau2, kd_over_m, delay): exp(log_NAME), the others as they are.
+model = struct('structure', spec.structure);
 for j = 1:numel(spec.names)
   name = spec.names{j};
   if strncmp(name, 'log_', 4)
@@ -134,27 +113,36 @@ end
 
 constexpr const char* kGreyboxPlant = R"m(function plant = ardrone_lab_greybox_plant(model)
 %ARDRONE_LAB_GREYBOX_PLANT The grey-box plant from the command w to the height h as
-%   x' = A x + B u, h = C x with u = min(max(gain w, -limit), limit) (limit Inf: none):
-%   scheme1:    h/u = a / (s (s + a)),                         gain 1
-%   inner-loop: h/u = (s zero_inverse + 1) / (s (tau s + 1)),  gain K  [times 1/(tau2 s + 1)]
-%   with the speed limit v_max on K w (inner-loop:limit); the controllable companion form of
-%   num/den (the output does not depend on the realization).
-if strcmp(model.structure, 'scheme1')
-  num = model.a;
-  den = [1, model.a, 0];
+%   x' = A x + B u, h = C x with u = min(max(gain w, -limit), limit) (limit Inf: none), from
+%   the parameters the model has (core/ident/greybox_structures.h):
+%   kd_over_m a:     h/u = a / (s (s + a)),                          gain 1   (scheme1)
+%   tau [, tau2]:    h/u = 1 / (s (tau s + 1) [(tau2 s + 1)]),        gain K   (inner-loop)
+%   wn, zeta:        h/u = wn^2 / (s (s^2 + 2 zeta wn s + wn^2)),     gain K   (inner-loop:osc)
+%   times (zero_inverse s + 1) with a zero, velocity_limit v_max on K w with a limit; the
+%   controllable companion form of num/den (the output does not depend on the realization).
+if isfield(model, 'kd_over_m')
+  num = model.kd_over_m;
+  den = [1, model.kd_over_m, 0];
   plant.gain = 1;
 else
-  num = [model.zero_inverse, 1];
-  den = [model.tau, 1, 0];
-  if model.tau2 > 0
-    den = conv(den, [model.tau2, 1]);
+  if isfield(model, 'wn')
+    num = model.wn^2;
+    den = conv([1, 2 * model.zeta * model.wn, model.wn^2], [1, 0]);
+  else
+    num = 1;
+    den = [model.tau, 1, 0];
+    if isfield(model, 'tau2')
+      den = conv(den, [model.tau2, 1]);
+    end
+  end
+  if isfield(model, 'zero_inverse')
+    num = conv(num, [model.zero_inverse, 1]);
   end
   plant.gain = model.K;
 end
-if model.limit > 0
-  plant.limit = model.limit;
-else
-  plant.limit = Inf;
+plant.limit = Inf;
+if isfield(model, 'velocity_limit')
+  plant.limit = model.velocity_limit;
 end
 num = num / den(1);
 den = den / den(1);
@@ -198,22 +186,37 @@ end
 )m";
 
 constexpr const char* kGreyboxLoop =
-    R"m(function [y, c] = ardrone_lab_greybox_loop(loop, kp, reference)
-%ARDRONE_LAB_GREYBOX_LOOP The kit's loop (sim::HoverSimulator, plant solver exact) from rest at
-%   h = 0, on the controller grid t_k = k Ts (Ts = 0.065 s = 13 plant steps of 0.005 s), the
-%   plant stepped per interval by LOOP (ardrone_lab_greybox_discrete):
-%   y_k = C x_k;  c_k = kp (reference_k - y_k);  w(c) = min(max(c, -1), 1);
-%   u(c) = min(max(gain w(c), -limit), limit) (the plant's input, held);
+    R"m(function [y, c] = ardrone_lab_greybox_loop(loop, kp, reference, fresh)
+%ARDRONE_LAB_GREYBOX_LOOP The kit's loop (sim::SampledLoop) from rest at h = 0, on the
+%   controller grid t_k = k Ts (Ts = 0.065 s = 13 plant steps of 0.005 s), the plant stepped per
+%   interval by LOOP (ardrone_lab_greybox_discrete):
+%   y_k = C x_k;  m_k = y_k where FRESH(k) (and at k = 1), else m_(k-1): the controller keeps
+%   its last measurement where the navdata were stale;  c_k = kp (reference_k - m_k);
+%   w(c) = min(max(c, -1), 1);  u(c) = min(max(gain w(c), -limit), limit) (the plant's input);
 %   the rate transition holds c_(k-1) over [t_k, t_k+1) and the delay of D = 13 q + r plant
 %   steps shifts it by D steps: the plant gets u(c_(k-q-2)) for r steps, then u(c_(k-q-1))
 %   (c_j = 0 for j < 0), exactly:  x_k+1 = Phi x_k + M_a u(c_(k-q-2)) + M_b u(c_(k-q-1)).
-%   Where nothing saturates (max |c| <= 1 and gain max |c| <= limit) the loop is linear: y =
-%   filter(kp num, den + kp num, reference) with LOOP's num/den (the same numbers to rounding,
-%   30 times faster in Octave); otherwise the explicit loop below.
+%   Where nothing saturates (max |c| <= 1 and gain max |c| <= limit) the loop is linear: with
+%   G the open loop's impulse response matrix (y = G c, LOOP's num/den) and m = G(last, :) c,
+%   last(k) the latest fresh sample <= k, (I + kp G(last, :)) c = kp reference (triangular);
+%   without stale samples y = filter(kp num, den + kp num, reference). The same numbers to
+%   rounding as the explicit loop below, 30 times faster in Octave.
 reference = reference(:);
 count = numel(reference);
-y = filter(kp * loop.num, loop.den + kp * loop.num, reference);
-c = kp * (reference - y);
+fresh = logical(fresh(:));
+fresh(1) = true;
+if all(fresh)
+  y = filter(kp * loop.num, loop.den + kp * loop.num, reference);
+  c = kp * (reference - y);
+else
+  index = (1:count)';
+  index(~fresh) = 0;
+  last = cummax(index);
+  g = filter(loop.num, loop.den, [1; zeros(count - 1, 1)]);
+  G = toeplitz(g, [g(1), zeros(1, count - 1)]);
+  c = (eye(count) + kp * G(last, :)) \ (kp * reference);
+  y = G * c;
+end
 if max(abs(c)) <= 1 && loop.gain * max(abs(c)) <= loop.limit
   return;
 end
@@ -228,9 +231,13 @@ x = zeros(size(Phi, 1), 1);
 y = zeros(count, 1);
 c = zeros(count, 1);
 u = zeros(count + q + 2, 1); % u(j + q + 3) = the plant input of controller output c_j
+measured = 0;
 for k = 1:count
   y(k) = C * x;
-  c(k) = kp * (reference(k) - y(k));
+  if fresh(k)
+    measured = y(k);
+  end
+  c(k) = kp * (reference(k) - measured);
   w = c(k); % the two clamps as if-statements: a third faster than min/max in Octave
   if w > 1
     w = 1;
@@ -253,7 +260,8 @@ constexpr const char* kGreyboxResponse =
     R"m(function [responses, max_command, saturated] = ardrone_lab_greybox_response(model, flights)
 %ARDRONE_LAB_GREYBOX_RESPONSE The closed loop's height response (without the offset h0) at each
 %   flight's samples, as ident::simulateWindow: from rest at 0 at the window's first sample,
-%   the steps after it (flight.loop_reference, ardrone_lab_ident_flight); a delay between two
+%   the steps after it (flight.loop_reference, ardrone_lab_ident_flight), the measurement held
+%   where the navdata were stale (flight.fresh false); a delay between two
 %   plant steps (h = 0.005 s) interpolated linearly between the neighbouring whole steps:
 %   D = delay / h, y = (1 - (D - floor D)) y(floor D) + (D - floor D) y(floor D + 1).
 %   MAX_COMMAND: max |c_k|, SATURATED: samples with |c_k| > 1, per flight (the larger of the two).
@@ -275,7 +283,8 @@ for side = 0:1
   end
   loop = ardrone_lab_greybox_discrete(plant, below + side);
   for i = 1:numel(flights)
-    [y, c] = ardrone_lab_greybox_loop(loop, flights{i}.kp, flights{i}.loop_reference);
+    [y, c] = ardrone_lab_greybox_loop(loop, flights{i}.kp, flights{i}.loop_reference, ...
+                                      flights{i}.fresh);
     responses{i} = responses{i} + w * y;
     max_command(i) = max(max_command(i), max(abs(c)));
     saturated(i) = max(saturated(i), sum(abs(c) > 1));
@@ -286,9 +295,10 @@ end
 
 constexpr const char* kGreyboxCost =
     R"m(function [cost, residuals] = ardrone_lab_greybox_cost(theta, spec, flights, weights, max_delay)
-%ARDRONE_LAB_GREYBOX_COST sum_i w_i^2 ||h_i - h0_i - y_i(theta)||^2 with h0_i = mean(h_i - y_i);
+%ARDRONE_LAB_GREYBOX_COST sum_i w_i^2 ||h_i - h0_i - y_i(theta)||^2 over the fresh samples
+%   (flights{i}.fresh: a stale sample is no measurement) with h0_i = mean(h_i - y_i) there;
 %   Inf outside the bounds spec.lower <= theta <= spec.upper, 0 <= delay <= max_delay.
-%   RESIDUALS{i} = h_i - h0_i - y_i (unweighted).
+%   RESIDUALS{i} = h_i - h0_i - y_i at the fresh samples (unweighted).
 residuals = cell(numel(flights), 1);
 if any(theta < spec.lower) || any(theta > spec.upper) || theta(end) > max_delay
   cost = Inf;
@@ -298,7 +308,8 @@ model = ardrone_lab_greybox_model(theta, spec);
 responses = ardrone_lab_greybox_response(model, flights);
 cost = 0;
 for i = 1:numel(flights)
-  difference = flights{i}.h - responses{i};
+  fresh = flights{i}.fresh;
+  difference = flights{i}.h(fresh) - responses{i}(fresh);
   residuals{i} = difference - mean(difference);
   cost = cost + weights(i)^2 * sum(residuals{i} .^ 2);
 end
@@ -308,21 +319,22 @@ end
 constexpr const char* kGreyboxFit =
     R"m(function [model, fit, offset, evaluations] = ardrone_lab_greybox_fit(structure, flights, max_delay)
 %ARDRONE_LAB_GREYBOX_FIT The joint grey-box fit of one plant to all flights (ident::fitGreyBox):
-%   minimise sum_i w_i^2 sum_k (h_ik - h0_i - y_ik(theta))^2 over theta = [log a] (scheme1) or
-%   [log K, log tau, (zero_inverse), (log v_max), (log tau2)] (inner-loop) and the delay d in
-%   [0, max_delay], h0_i = mean(h_i - y_i) (least squares). The start: the kit's ssH
-%   (a = 5.81998 1/s, K = 0.88538, tau = 1/a, 1/z = 0, v_max = 0.5 m/s, tau2 = 0.05 s) and the
-%   best delay of 0:0.05:max_delay. Pass 1: w_i = 1/||h_i - mean h_i||; pass 2 from its result:
+%   minimise sum_i w_i^2 sum_k (h_ik - h0_i - y_ik(theta))^2 over the fresh samples k, theta the
+%   structure's parameters (ardrone_lab_greybox_spec: the logarithms of the positive ones) and
+%   the delay d in [0, max_delay], h0_i = mean(h_i - y_i) (least squares). The start: the spec's
+%   values (the kit's ssH where the structure has its parameters) and the best delay of
+%   0:0.05:max_delay. Pass 1: w_i = 1/||h_i - mean h_i||; pass 2 from its result:
 %   w_i = 1 / rms(residual_i) (one noise level per flight). Each pass: fminsearch over
 %   z = 1 + (theta - theta_start) ./ scale (log parameters 0.1, 1/z and d 0.01 s; z starts at 1:
-%   MATLAB's first simplex is 5 % of it, Octave's about 1); outside the bounds
-%   (logs of 1e-3..1e3 1/s, m/s; 1e-3..1e2 s, m/s) the cost is Inf.
+%   MATLAB's first simplex is 5 % of it, Octave's about 1); outside the spec's bounds the cost
+%   is Inf.
 spec = ardrone_lab_greybox_spec(structure);
 theta = spec.start;
 scan = min((0:floor(max_delay / 0.05)) * 0.05, max_delay);
 weights = zeros(numel(flights), 1);
 for i = 1:numel(flights)
-  weights(i) = 1 / norm(flights{i}.h - mean(flights{i}.h));
+  h = flights{i}.h(flights{i}.fresh);
+  weights(i) = 1 / norm(h - mean(h));
 end
 best = Inf;
 for d = scan
@@ -354,9 +366,11 @@ fit = zeros(numel(flights), 1);
 offset = zeros(numel(flights), 1);
 responses = ardrone_lab_greybox_response(model, flights);
 for i = 1:numel(flights)
-  offset(i) = mean(flights{i}.h - responses{i});
-  simulated = responses{i} + offset(i);
-  fit(i) = 100 * (1 - norm(flights{i}.h - simulated) / norm(flights{i}.h - mean(flights{i}.h)));
+  fresh = flights{i}.fresh;
+  h = flights{i}.h(fresh);
+  offset(i) = mean(h - responses{i}(fresh));
+  simulated = responses{i}(fresh) + offset(i);
+  fit(i) = 100 * (1 - norm(h - simulated) / norm(h - mean(h)));
 end
 end
 )m";
@@ -574,6 +588,48 @@ coefficients = ((X ./ scale) \ y) ./ scale';
 end
 )m";
 
+/// ardrone_lab_greybox_spec.m from the workbench's table of grey-box structures: one case per
+/// structure, its parameters with their start values, bounds and fminsearch scales.
+std::string greyboxSpecText()
+{
+    const auto number = [](double v) {
+        return std::isinf(v) ? std::string(v > 0 ? "Inf" : "-Inf") : literal(v);
+    };
+    const auto line = [&](const ident::PlantParameter& p) {
+        if (p.logarithmic)
+            return "    spec = add(spec, 'log_" + p.name + "', log(" + number(p.start) + "), log(" +
+                   number(p.lower) + "), log(" + number(p.upper) + "), " + literal(kLogScale) +
+                   ");\n";
+        return "    spec = add(spec, '" + p.name + "', " + number(p.start) + ", " +
+               number(p.lower) + ", " + number(p.upper) + ", " + literal(kLinearScale) + ");\n";
+    };
+    std::string text =
+        "function spec = ardrone_lab_greybox_spec(structure)\n"
+        "%ARDRONE_LAB_GREYBOX_SPEC The fitted parameters of a grey-box structure (the "
+        "workbench's table of\n"
+        "%   structures, core/ident/greybox_structures.cpp): their names, start values, bounds "
+        "and search\n"
+        "%   scales (see ardrone_lab_greybox_fit), the delay last; a positive parameter is "
+        "fitted as its\n"
+        "%   logarithm log_NAME.\n"
+        "spec.structure = structure;\nspec.names = {};\nspec.start = [];\nspec.lower = [];\n"
+        "spec.upper = [];\nspec.scale = [];\nswitch structure\n";
+    for (const ident::GreyBoxStructure& s : ident::greyBoxStructures()) {
+        text += "  case '" + s.name + "'\n";
+        for (const ident::PlantParameter& p : s.parameters)
+            text += line(p);
+    }
+    text += "  otherwise\n    error('ardrone_lab_greybox_spec: no grey-box structure %s', "
+            "structure);\nend\n";
+    ident::PlantParameter delay = ident::delayParameter();
+    delay.start = sim::kKitTransportDelay;
+    return text + line(delay) +
+           "end\n\nfunction spec = add(spec, name, start, lower, upper, scale)\n"
+           "spec.names{end + 1} = name;\nspec.start(end + 1) = start;\n"
+           "spec.lower(end + 1) = lower;\nspec.upper(end + 1) = upper;\n"
+           "spec.scale(end + 1) = scale;\nend\n";
+}
+
 } // namespace
 
 const std::vector<FunctionFile>& identificationFunctionFiles()
@@ -583,7 +639,7 @@ const std::vector<FunctionFile>& identificationFunctionFiles()
         {"ardrone_lab_step_sample.m", kStepSample},
         {"ardrone_lab_zoh.m", kZoh},
         {"ardrone_lab_adjugate.m", kAdjugate},
-        {"ardrone_lab_greybox_spec.m", kGreyboxSpec},
+        {"ardrone_lab_greybox_spec.m", greyboxSpecText()},
         {"ardrone_lab_greybox_model.m", kGreyboxModel},
         {"ardrone_lab_greybox_plant.m", kGreyboxPlant},
         {"ardrone_lab_greybox_discrete.m", kGreyboxDiscrete},

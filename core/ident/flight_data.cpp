@@ -35,12 +35,19 @@ FlightData prepareFlight(const io::FlightRecord& record, double kp,
         throw InputError(what + ": the window " + formatNumber(windowStart) + ":" +
                          formatNumber(windowEnd) + " holds fewer than " +
                          std::to_string(io::kMinWindowSamples) + " samples");
+    const std::vector<bool> stale = staleSamples(record);
     for (std::size_t i = first; i <= last; ++i) {
         const double t = record.time[i];
         const double k = t / data.sampleTime;
         if (std::abs(k - std::round(k)) > kGridTolerance)
             throw InputError(what + ": sample time " + formatNumber(t) +
                              " s is not on the grid k * " + formatNumber(data.sampleTime) + " s");
+        const double h = record.height[i];
+        if (!std::isfinite(h) || std::abs(h) > kMaxFlightHeight)
+            throw InputError(
+                what + ": height " + formatNumber(h) + " m at " + formatNumber(t) +
+                " s is not a height a drone flies at (|h| <= " + formatNumber(kMaxFlightHeight) +
+                " m): is the file in another unit, or damaged?");
         double reference = 0.0;
         for (const sim::HoverStep& step : steps)
             if (sim::stepSampleIndex(step.time, data.sampleTime) <= long(std::llround(k)))
@@ -48,8 +55,10 @@ FlightData prepareFlight(const io::FlightRecord& record, double kp,
         data.time.push_back(t);
         data.height.push_back(record.height[i]);
         data.reference.push_back(reference);
+        data.stale.push_back(stale[i]);
     }
     data.windowStart = data.time.front();
+    data.navdata = navdataRepeats(data.stale, data.time, staleSamplesDetectable(record));
     return data;
 }
 

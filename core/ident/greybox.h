@@ -1,80 +1,82 @@
 #pragma once
 /// \file Grey-box identification through the real controller: the plant behind the kit's
 /// sampled P controller (k_p at Ts = 0.065 s, ZOH, rate transition, saturation +-1, transport
-/// delay d) is fitted so that the closed loop, simulated with sim::HoverSimulator, reproduces
-/// the flights. Several flights with different k_p are fitted jointly (one plant).
+/// delay d) is fitted so that the closed loop, simulated exactly at the controller samples
+/// (sim::SampledLoop), reproduces the flights. Several flights with different k_p are fitted
+/// jointly (one plant). The structures and their parameters are the table of
+/// greybox_structures.h (scheme1, inner-loop with its options zero, limit, lag2 and osc).
 ///
-/// Structures (plant from the vertical-speed command w to the height h):
-///  - Scheme 1 (handout Fig. 2, inner loop with unit velocity gain):
-///        h/w = a / (s (s + a)),  a = k_d/m [1/s]  (k_d = a m for a given mass m)
-///  - Inner loop (the drone's onboard vertical-speed loop, kit-like):
-///        h/w = K (s/z + 1) / (s (tau s + 1))   (the zero optional: 1/z = 0)
-///    K [m/s per unit command], tau [s], 1/z [s]; the kit's ssH is K = 0.885, tau = 0.172 s,
-///    1/z = 0.0296 s. Optionally with a limit v_max [m/s] on the commanded speed K w (the
-///    drone's own vertical-speed limit: all four flights climb at ~0.38 m/s although their
-///    commands ask for 0.44-0.57 m/s):  tau v_c' = sat(K w, v_max) - v_c,  h' = v_c + (1/z) v_c'.
-///    Or with a second lag: h/w = K (s/z + 1) / (s (tau s + 1) (tau2 s + 1)).
-/// Both with the transport delay d [s] fixed (the kit's 0.26 s) or estimated.
+/// What the controller saw is simulated: where a flight's navdata were stale (FlightData::stale)
+/// the simulated controller keeps its previous measurement too, and the simulated record repeats
+/// it; the stale samples carry no new measurement and are left out of the cost, the offset and
+/// the fit %.
 ///
 /// Per flight the output is h0 + simulated response (h0 [m] estimated by least squares: the
 /// flight starts the window in hover near, not exactly at, the reference). Positive parameters
-/// are fitted as logarithms (stability by construction). The simulator rounds delays up to its
-/// 5 ms plant step, so the output for a delay between two plant steps is interpolated linearly
+/// are fitted as logarithms (stability by construction). The delay lives on the simulator's
+/// 5 ms plant grid, so the output for a delay between two plant steps is interpolated linearly
 /// between the outputs at the neighbouring steps (continuous in d; error O(h^2 y'')).
 /// Weights: each flight's residuals divided by its residual standard deviation from a first
 /// pass (flights with step-normalized weights), then refitted: the joint maximum-likelihood fit
-/// with one noise level per flight; cov = s^2 (J_w^T J_w)^-1.
+/// with one noise level per flight; cov = s^2 (J_w^T J_w)^-1 (MATLAB's, for white residuals:
+/// where the controller feeds the altimeter's noise back, as on the drone, the estimates scatter
+/// 1.4 to 2 times that, unbiased; tests/core/ident/test_greybox_osc.cpp).
 #include "core/common/progress.h"
 #include "core/ident/flight_data.h"
+#include "core/ident/greybox_structures.h"
 #include "core/ident/levenberg_marquardt.h"
 #include "core/ident/residual_analysis.h"
 #include "core/lti/transfer_function.h"
 #include "core/sim/hover_simulation.h"
+#include "core/sim/limited_plant.h"
 
 #include <Eigen/Dense>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace ardrone::ident {
 
-enum class GreyBoxStructure { Scheme1, InnerLoop };
-
-/// "scheme1", "inner-loop".
-std::string greyBoxStructureName(GreyBoxStructure structure);
-
-/// The plant of a structure with its parameter values (delay separate).
+/// The plant of a structure with its parameter values.
 struct GreyBoxModel {
-    GreyBoxStructure structure = GreyBoxStructure::InnerLoop;
-    double kdOverMass = 0.0;    ///< a [1/s], scheme 1
-    double gain = 0.0;          ///< K [m/s per unit command], inner loop
-    double lag = 0.0;           ///< tau [s], inner loop
-    double zeroInverse = 0.0;   ///< 1/z [s], inner loop (0: no zero)
-    double velocityLimit = 0.0; ///< v_max [m/s] on K w, inner loop (0: none)
-    double secondLag = 0.0;     ///< tau2 [s] of a second lag 1/(tau2 s + 1), inner loop (0: none)
+    std::string structure = "inner-loop";   ///< a name of greyBoxStructures()
+    std::vector<double> values;             ///< one per parameter of the structure, in its order
     double delay = sim::kKitTransportDelay; ///< transport delay d [s] (the loop adds Ts)
+
+    /// The value of the parameter `name` ("K", "wn", ...); InputError if the structure has none.
+    double value(const std::string& name) const;
+    /// Whether the structure has a parameter `name`.
+    bool has(const std::string& name) const;
 };
 
+/// A model of `structure` with every one of its parameters named once (no other); InputError
+/// naming a missing, repeated or unknown one.
+GreyBoxModel makeGreyBoxModel(const std::string& structure,
+                              const std::vector<std::pair<std::string, double>>& values,
+                              double delay);
+/// The structure's start values (the kit's ssH where it has them), delay `delay`.
+GreyBoxModel startModel(const std::string& structure, double delay = sim::kKitTransportDelay);
+
+/// The plant: the velocity loop behind the limited input gain (sim::LimitedLinearPlant), in the
+/// controllable companion form of its transfer function. InputError for a value outside the
+/// structure's range (a lag or frequency that is not > 0).
+sim::LimitedLinearPlant plantOf(const GreyBoxModel& model);
 /// The plant h/w as a transfer function (with the transport delay; without the velocity limit:
 /// the small-signal plant).
 lti::TransferFunction plantTransferFunction(const GreyBoxModel& model);
-/// The plant as the simulator's LinearPlant (states [lag state or h'; h]); without the limit.
-sim::LinearPlant plantStateSpace(const GreyBoxModel& model);
 /// The plant for sim::HoverExperiment: linear, or stepped (exact per step) with the limit.
 sim::HoverPlant hoverPlant(const GreyBoxModel& model);
 
 struct GreyBoxRequest {
-    GreyBoxStructure structure = GreyBoxStructure::InnerLoop;
+    std::string structure = "inner-loop"; ///< a name of greyBoxStructures()
     std::vector<FlightData> flights;
     bool estimateDelay = true;
     double delay = sim::kKitTransportDelay; ///< s, the fixed value or the start
     double maxDelay = 0.8;                  ///< s, upper bound of an estimated delay
-    bool withZero = false;                  ///< inner loop: estimate 1/z
-    bool withVelocityLimit = false;         ///< inner loop: estimate v_max
-    bool withSecondLag = false;             ///< inner loop: estimate tau2 (not with v_max)
     double mass = 0.0;                      ///< kg, > 0: scheme 1 also reports k_d = a m
-    /// Starting values (the structure's fields that are estimated); unset: the kit's ssH
-    /// (K 0.885, tau 0.172 s, a 5.82 1/s, v_max 0.5 m/s), the delay from a scan of [0, maxDelay].
+    /// Starting values (a model of the request's structure); unset: the table's start values,
+    /// the delay from a scan of [0, maxDelay].
     std::optional<GreyBoxModel> start;
     double saturation = sim::kKitCommandSaturation;
     double controllerPeriod = sim::kKitControllerPeriod;
@@ -84,7 +86,7 @@ struct GreyBoxRequest {
 };
 
 struct NamedParameter {
-    std::string name; ///< "kd_over_m", "kd", "K", "tau", "zero_inverse", "velocity_limit", "delay"
+    std::string name; ///< a PlantParameter's name, "kd" (derived: k_d = a m) or "delay"
     std::string unit;
     double value = 0.0;
     double std = 0.0;
@@ -98,9 +100,10 @@ struct GreyBoxFlight {
     std::vector<double> time;      ///< s
     std::vector<double> measured;  ///< m
     std::vector<double> simulated; ///< m
-    std::vector<double> residuals; ///< m
-    double fitPercent = 0.0;
-    double maxAbsCommand = 0.0; ///< max |k_p e| before saturation
+    std::vector<double> residuals; ///< m (at a stale sample: the last fresh sample's)
+    std::vector<bool> stale;       ///< the samples left out of the cost and the fit %
+    double fitPercent = 0.0;       ///< over the fresh samples
+    double maxAbsCommand = 0.0;    ///< max |k_p e| before saturation
     int saturatedSamples = 0;
     ResidualAnalysis residualAnalysis;
 };
@@ -119,7 +122,18 @@ struct GreyBoxResult {
 /// if the fit fails; Cancelled if `progress` returned false.
 GreyBoxResult fitGreyBox(const GreyBoxRequest& request);
 
-/// The model's closed loop on one flight (h0 estimated by least squares, as `compare`).
+/// The noise left in one flight's residuals: their RMS over the fresh samples, and the white
+/// part sqrt(mean (r_k - r_(k-1))^2 / 2) over consecutive fresh samples, in which a slowly
+/// varying model error cancels (the altimeter's own noise, its millimetre steps included).
+struct ResidualNoise {
+    double rms = 0.0;   ///< m
+    double white = 0.0; ///< m
+    int pairs = 0;      ///< consecutive fresh samples behind `white`
+};
+ResidualNoise residualNoise(const GreyBoxFlight& flight);
+
+/// The model's closed loop on one flight (h0 estimated by least squares, as `compare`; the
+/// controller's measurement held where the flight's navdata were stale).
 GreyBoxFlight predictGreyBox(const GreyBoxModel& model, const FlightData& flight,
                              double saturation = sim::kKitCommandSaturation,
                              double controllerPeriod = sim::kKitControllerPeriod,

@@ -2,6 +2,7 @@
 
 #include "core/common/error.h"
 #include "core/common/format.h"
+#include "core/ident/parallel_work.h"
 #include "core/lti/discretize.h"
 #include "core/rlocus/root_locus.h"
 #include "core/sim/hover_simulation.h"
@@ -62,17 +63,20 @@ std::string number(double value, int digits = 3)
 
 } // namespace
 
+const GreyBoxStructure& StructureSpec::greyBoxStructure() const
+{
+    if (kind != StructureKind::GreyBox)
+        throw InputError("structure " + structureName(*this) + " is not a grey box");
+    return ident::greyBoxStructure(greyBox);
+}
+
 GreyBoxRequest greyBoxRequest(const IdentificationRequest& r, std::vector<FlightData> flights)
 {
     GreyBoxRequest g;
-    g.structure = r.structure.kind == StructureKind::Scheme1 ? GreyBoxStructure::Scheme1
-                                                             : GreyBoxStructure::InnerLoop;
+    g.structure = r.structure.greyBoxStructure().name;
     g.flights = std::move(flights);
     g.estimateDelay = true;
     g.maxDelay = r.maxDelay;
-    g.withZero = r.structure.withZero;
-    g.withVelocityLimit = r.structure.withVelocityLimit;
-    g.withSecondLag = r.structure.withSecondLag;
     g.mass = r.mass;
     return g;
 }
@@ -80,38 +84,28 @@ GreyBoxRequest greyBoxRequest(const IdentificationRequest& r, std::vector<Flight
 StructureSpec parseStructure(const std::string& text)
 {
     StructureSpec spec;
-    if (text == "scheme1") {
-        spec.kind = StructureKind::Scheme1;
-        spec.estimateDelay = true;
-        return spec;
-    }
-    if (text.rfind("inner-loop", 0) == 0) {
-        spec.kind = StructureKind::InnerLoop;
-        spec.estimateDelay = true;
-        std::string rest = text.substr(std::string("inner-loop").size());
-        if (rest.empty())
+    const std::string family = text.substr(0, text.find(':'));
+    if (family == "scheme1" || family == "inner-loop") {
+        if (const GreyBoxStructure* s = findGreyBoxStructure(text)) {
+            spec.kind = StructureKind::GreyBox;
+            spec.estimateDelay = true;
+            spec.greyBox = s->name;
             return spec;
-        if (rest[0] != ':')
-            throw InputError("structure '" + text + "': expected " + kStructureGrammar);
-        std::stringstream options(rest.substr(1));
-        std::string option;
-        while (std::getline(options, option, ',')) {
-            if (option == "zero")
-                spec.withZero = true;
-            else if (option == "limit")
-                spec.withVelocityLimit = true;
-            else if (option == "lag2")
-                spec.withSecondLag = true;
-            else
-                throw InputError("structure '" + text + "': unknown inner-loop option '" + option +
-                                 "': expected " + kStructureGrammar);
         }
-        if (spec.withVelocityLimit && spec.withSecondLag)
-            throw InputError("structure '" + text + "': limit and lag2 cannot be combined");
-        return spec;
+        std::stringstream options(text.size() > family.size() ? text.substr(family.size() + 1)
+                                                              : std::string());
+        const std::vector<std::string>& known = innerLoopOptions();
+        std::string option;
+        while (family == "inner-loop" && std::getline(options, option, ','))
+            if (std::find(known.begin(), known.end(), option) == known.end())
+                throw InputError("structure '" + text + "': unknown inner-loop option '" + option +
+                                 "': expected " + structureGrammar());
+        throw InputError("structure '" + text +
+                         "': no such grey-box structure (each option once; " +
+                         "lag2 goes with neither limit nor osc): expected " + structureGrammar());
     }
     if (text.rfind("tf:", 0) != 0)
-        throw InputError("structure '" + text + "': expected " + kStructureGrammar);
+        throw InputError("structure '" + text + "': expected " + structureGrammar());
     std::stringstream parts(text.substr(3));
     std::vector<std::string> fields;
     std::string field;
@@ -132,34 +126,19 @@ StructureSpec parseStructure(const std::string& text)
 
 std::string structureName(const StructureSpec& spec)
 {
-    switch (spec.kind) {
-    case StructureKind::Scheme1:
-        return "scheme1";
-    case StructureKind::InnerLoop: {
-        std::vector<std::string> options;
-        if (spec.withZero)
-            options.push_back("zero");
-        if (spec.withVelocityLimit)
-            options.push_back("limit");
-        if (spec.withSecondLag)
-            options.push_back("lag2");
-        std::string name = "inner-loop";
-        for (std::size_t i = 0; i < options.size(); ++i)
-            name += (i == 0 ? ":" : ",") + options[i];
-        return name;
-    }
-    case StructureKind::TransferFunction:
-        break;
-    }
+    if (spec.kind == StructureKind::GreyBox)
+        return spec.greyBox;
     return "tf:" + std::to_string(spec.numPoles) + "," + std::to_string(spec.numZeros) +
            (spec.estimateDelay ? ",delay" : "");
 }
 
 std::vector<std::complex<double>> sampledClosedLoopPoles(const lti::TransferFunction& plant,
-                                                         double kp, double controllerPeriod)
+                                                         double kp, double controllerPeriod,
+                                                         bool rateTransition)
 {
     lti::TransferFunction delayed = plant;
-    delayed.delay += controllerPeriod; // the slow-to-fast rate transition
+    if (rateTransition)
+        delayed.delay += controllerPeriod; // the slow-to-fast rate transition
     const lti::TransferFunction g =
         lti::absorbDiscreteDelay(lti::discretize(delayed, controllerPeriod));
     std::vector<std::complex<double>> poles;
@@ -225,15 +204,20 @@ void assessTransferFunction(FlightIdentification& out, const FlightData& flight,
 
 /// A grey-box flight: the joint parameters (plus this flight's offset h0) are its free
 /// parameters; its own warnings concern its closed loop and residuals, the parameters' go to
-/// the joint result.
+/// the joint result. Its quality is that of the fresh samples (the stale ones are no
+/// measurement).
 void assessGreyBoxFlight(FlightIdentification& out, const FlightData& flight,
                          const GreyBoxResult& joint)
 {
     std::vector<std::string> names;
     for (const NamedParameter& p : joint.params)
         names.push_back(p.name);
-    out.quality =
-        fitQuality(out.greyBox->residuals, int(names.size()) + 1, names, joint.covariance);
+    std::vector<double> fresh;
+    const GreyBoxFlight& g = *out.greyBox;
+    for (std::size_t k = 0; k < g.residuals.size(); ++k)
+        if (g.stale.empty() || !g.stale[k])
+            fresh.push_back(g.residuals[k]);
+    out.quality = fitQuality(fresh, int(names.size()) + 1, names, joint.covariance);
     FitCheckInput check;
     check.sampleTime = flight.sampleTime;
     check.windowLength = windowLength(flight);
@@ -252,127 +236,163 @@ std::vector<FitWarning> jointGreyBoxWarnings(const GreyBoxResult& joint)
     for (const std::string& text : joint.warnings)
         warnings.push_back({"at-bound", text});
     std::vector<EstimatedParameter> parameters;
-    for (const NamedParameter& p : joint.params)
-        parameters.push_back({p.name, p.value, p.std});
+    for (const NamedParameter& p : joint.params) // a delay of 0 +- 7 ms is determined: only an
+        if (p.name != "delay" || !std::isfinite(p.std)) // undetermined one is flagged
+            parameters.push_back({p.name, p.value, p.std});
     for (FitWarning& w : parameterWarnings(parameters))
         warnings.push_back(std::move(w));
     return warnings;
 }
 
-} // namespace
-
-IdentificationResult identify(const IdentificationRequest& request)
+/// The kit's ssH as a transfer function (the root locus the handout draws).
+lti::TransferFunction kitTransferFunction()
 {
-    if (request.flights.empty())
-        throw InputError("identify: no flights given");
-    const bool grey = request.structure.kind != StructureKind::TransferFunction;
-    if (request.crossValidate && !grey)
-        throw InputError(
-            "identify: cross-validation needs a grey-box structure (scheme1 or inner-loop): "
-            "a transfer function is fitted to one flight at a time");
-    if (request.crossValidate && request.flights.size() < 2)
-        throw InputError("identify: cross-validation needs at least two flights");
-
-    IdentificationResult result;
-    result.structure = request.structure;
-    const int folds = request.crossValidate ? int(request.flights.size()) : 0;
-    const int stages = (grey ? 1 : int(request.flights.size())) + folds;
-    const double ts = sim::kKitControllerPeriod;
     const sim::LinearPlant kit = sim::kitPlant().linear;
-    const lti::TransferFunction kitTf = lti::toTransferFunction(lti::StateSpace{
+    return lti::toTransferFunction(lti::StateSpace{
         kit.a, Eigen::MatrixXd(kit.b), Eigen::MatrixXd(kit.c), Eigen::MatrixXd::Zero(1, 1)});
+}
 
-    if (!grey) {
-        for (std::size_t i = 0; i < request.flights.size(); ++i) {
-            const FlightData& f = request.flights[i];
-            TfFitRequest tf;
-            tf.input = f.reference;
-            tf.output = f.height;
-            tf.sampleTime = f.sampleTime;
-            tf.numPoles = request.structure.numPoles;
-            tf.numZeros = request.structure.numZeros;
-            tf.delayMode = request.structure.estimateDelay ? DelayMode::Estimate : DelayMode::None;
-            tf.maxDelay = request.maxDelay;
-            tf.progress = stageProgress(request.progress, int(i), stages);
-            FlightIdentification out;
-            out.name = f.name;
-            out.kp = f.kp;
+/// One transfer function per flight.
+void identifyTransferFunctions(const IdentificationRequest& request, int stages,
+                               IdentificationResult& result)
+{
+    const lti::TransferFunction kitTf = kitTransferFunction();
+    for (std::size_t i = 0; i < request.flights.size(); ++i) {
+        const FlightData& f = request.flights[i];
+        TfFitRequest tf;
+        tf.input = f.reference;
+        tf.output = f.height;
+        tf.sampleTime = f.sampleTime;
+        tf.numPoles = request.structure.numPoles;
+        tf.numZeros = request.structure.numZeros;
+        tf.delayMode = request.structure.estimateDelay ? DelayMode::Estimate : DelayMode::None;
+        tf.maxDelay = request.maxDelay;
+        tf.progress = stageProgress(request.progress, int(i), stages);
+        FlightIdentification out;
+        out.name = f.name;
+        out.kp = f.kp;
+        out.navdata = f.navdata;
+        try { // the message names the flight: "no stable start model fits" of which?
             out.transferFunction = fitTransferFunction(tf);
-            out.fitPercent = out.transferFunction->fitPercent;
-            out.residualAnalysis = out.transferFunction->residualAnalysis;
-            out.closedLoop.kp = f.kp;
-            out.closedLoop.poles = out.transferFunction->poles;
-            out.closedLoop.zeros = out.transferFunction->zeros;
-            out.closedLoop.rootLocusPoles = rlocus::closedLoopRoots(kitTf.num, kitTf.den, f.kp);
-            out.closedLoop.dampingRatio = leastDamping(out.closedLoop.poles);
-            out.closedLoop.rootLocusDampingRatio = leastDamping(out.closedLoop.rootLocusPoles);
-            assessTransferFunction(out, f, request);
-            result.flights.push_back(std::move(out));
+        } catch (const ComputationError& error) {
+            throw ComputationError("flight '" + f.name + "': " + error.what());
+        } catch (const InputError& error) {
+            throw InputError("flight '" + f.name + "': " + error.what());
         }
-    } else {
-        GreyBoxRequest g = greyBoxRequest(request, request.flights);
-        g.progress = stageProgress(request.progress, 0, stages);
-        result.greyBox = fitGreyBox(g);
-        result.warnings = jointGreyBoxWarnings(*result.greyBox);
-        const lti::TransferFunction plant = plantTransferFunction(result.greyBox->model);
-        result.innerLoop = plant;
-        lti::TransferFunction delayFree = plant;
-        delayFree.delay = 0.0;
-        for (const GreyBoxFlight& gf : result.greyBox->flights) {
-            FlightIdentification out;
-            out.name = gf.name;
-            out.kp = gf.kp;
-            out.fitPercent = gf.fitPercent;
-            out.greyBox = gf;
-            out.residualAnalysis = gf.residualAnalysis;
-            out.closedLoop.kp = gf.kp;
-            out.closedLoop.poles = sampledClosedLoopPoles(plant, gf.kp, ts);
-            out.closedLoop.zeros = plant.zeros();
-            out.closedLoop.rootLocusPoles =
-                rlocus::closedLoopRoots(delayFree.num, delayFree.den, gf.kp);
-            out.closedLoop.dampingRatio = leastDamping(out.closedLoop.poles);
-            out.closedLoop.rootLocusDampingRatio = leastDamping(out.closedLoop.rootLocusPoles);
-            assessGreyBoxFlight(out, request.flights[result.flights.size()], *result.greyBox);
-            result.flights.push_back(std::move(out));
-        }
-        for (int held = 0; held < folds; ++held) {
-            std::vector<FlightData> training;
-            for (int i = 0; i < int(request.flights.size()); ++i)
-                if (i != held)
-                    training.push_back(request.flights[std::size_t(i)]);
-            GreyBoxRequest fold = greyBoxRequest(request, training);
-            fold.progress = stageProgress(request.progress, 1 + held, stages);
-            const GreyBoxResult fitted = fitGreyBox(fold);
-            const GreyBoxFlight predicted =
-                predictGreyBox(fitted.model, request.flights[std::size_t(held)]);
-            CrossValidationFold c;
-            c.heldOut = request.flights[std::size_t(held)].name;
-            c.kp = request.flights[std::size_t(held)].kp;
-            c.validationFitPercent = predicted.fitPercent;
-            for (const GreyBoxFlight& f : fitted.flights)
-                c.estimationFitPercent += f.fitPercent / double(fitted.flights.size());
-            c.params = fitted.params;
-            result.flights[std::size_t(held)].validationFitPercent = predicted.fitPercent;
-            result.crossValidation.push_back(std::move(c));
-        }
+        out.fitPercent = out.transferFunction->fitPercent;
+        out.residualAnalysis = out.transferFunction->residualAnalysis;
+        out.closedLoop.kp = f.kp;
+        out.closedLoop.poles = out.transferFunction->poles;
+        out.closedLoop.zeros = out.transferFunction->zeros;
+        out.closedLoop.rootLocusPoles = rlocus::closedLoopRoots(kitTf.num, kitTf.den, f.kp);
+        out.closedLoop.dampingRatio = leastDamping(out.closedLoop.poles);
+        out.closedLoop.rootLocusDampingRatio = leastDamping(out.closedLoop.rootLocusPoles);
+        assessTransferFunction(out, f, request);
+        for (FitWarning& w : navdataWarnings(f.navdata, false))
+            out.warnings.push_back(std::move(w));
+        result.flights.push_back(std::move(out));
     }
-    if (request.progress && !request.progress(stages * kStageResolution, stages * kStageResolution))
-        throw Cancelled{};
+}
 
-    // Plain language: delay, zero, damping against the delay-free root locus, saturation.
+/// The joint fit's flights with their closed-loop poles and warnings.
+void greyBoxFlights(const IdentificationRequest& request, IdentificationResult& result)
+{
+    const double ts = sim::kKitControllerPeriod;
+    const lti::TransferFunction plant = plantTransferFunction(result.greyBox->model);
+    const bool rateTransition = greyBoxStructure(result.greyBox->model.structure).rateTransition;
+    result.innerLoop = plant;
+    lti::TransferFunction delayFree = plant;
+    delayFree.delay = 0.0;
+    for (std::size_t i = 0; i < result.greyBox->flights.size(); ++i) {
+        const GreyBoxFlight& gf = result.greyBox->flights[i];
+        FlightIdentification out;
+        out.name = gf.name;
+        out.kp = gf.kp;
+        out.fitPercent = gf.fitPercent;
+        out.greyBox = gf;
+        out.residualAnalysis = gf.residualAnalysis;
+        out.navdata = request.flights[i].navdata;
+        out.closedLoop.kp = gf.kp;
+        out.closedLoop.poles = sampledClosedLoopPoles(plant, gf.kp, ts, rateTransition);
+        out.closedLoop.zeros = plant.zeros();
+        out.closedLoop.rootLocusPoles =
+            rlocus::closedLoopRoots(delayFree.num, delayFree.den, gf.kp);
+        out.closedLoop.dampingRatio = leastDamping(out.closedLoop.poles);
+        out.closedLoop.rootLocusDampingRatio = leastDamping(out.closedLoop.rootLocusPoles);
+        assessGreyBoxFlight(out, request.flights[i], *result.greyBox);
+        for (FitWarning& w : navdataWarnings(out.navdata, true))
+            out.warnings.push_back(std::move(w));
+        result.flights.push_back(std::move(out));
+    }
+}
+
+/// The joint fit (task 0) and the leave-one-flight-out folds (task 1 + i holds out flight i),
+/// side by side.
+void identifyGreyBox(const IdentificationRequest& request, int folds, IdentificationResult& result)
+{
+    std::vector<GreyBoxResult> fits(std::size_t(1 + folds));
+    std::vector<GreyBoxFlight> predicted(static_cast<std::size_t>(folds));
+    const auto task = [&](int index, const ProgressCallback& progress) {
+        std::vector<FlightData> training;
+        for (int i = 0; i < int(request.flights.size()); ++i)
+            if (i != index - 1)
+                training.push_back(request.flights[std::size_t(i)]);
+        GreyBoxRequest g = greyBoxRequest(request, std::move(training));
+        g.progress = progress;
+        fits[std::size_t(index)] = fitGreyBox(g);
+        if (index > 0)
+            predicted[std::size_t(index - 1)] = predictGreyBox(
+                fits[std::size_t(index)].model, request.flights[std::size_t(index - 1)]);
+    };
+    runInParallel(1 + folds, request.threads, task, request.progress);
+    result.greyBox = std::move(fits.front());
+    result.warnings = jointGreyBoxWarnings(*result.greyBox);
+    greyBoxFlights(request, result);
+    for (int held = 0; held < folds; ++held) {
+        const GreyBoxResult& fitted = fits[std::size_t(1 + held)];
+        CrossValidationFold c;
+        c.heldOut = request.flights[std::size_t(held)].name;
+        c.kp = request.flights[std::size_t(held)].kp;
+        c.validationFitPercent = predicted[std::size_t(held)].fitPercent;
+        for (const GreyBoxFlight& f : fitted.flights)
+            c.estimationFitPercent += f.fitPercent / double(fitted.flights.size());
+        c.params = fitted.params;
+        result.flights[std::size_t(held)].validationFitPercent = c.validationFitPercent;
+        result.crossValidation.push_back(std::move(c));
+    }
+}
+
+/// Plain language: delay, zero, damping against the delay-free root locus, saturation.
+std::string summaryOf(const IdentificationRequest& request, const IdentificationResult& result)
+{
+    const double ts = sim::kKitControllerPeriod;
     std::ostringstream s;
     const FlightIdentification& worst =
         *std::min_element(result.flights.begin(), result.flights.end(),
                           [](const FlightIdentification& a, const FlightIdentification& b) {
                               return a.closedLoop.dampingRatio < b.closedLoop.dampingRatio;
                           });
-    if (grey) {
+    if (result.greyBox) {
         const GreyBoxModel& m = result.greyBox->model;
-        s << "The loop has a delay of " << number(m.delay + ts) << " s (" << number(m.delay)
-          << " s transport + " << number(ts)
-          << " s rate transition) that the handout's root locus lacks";
-        if (m.structure == GreyBoxStructure::InnerLoop && m.zeroInverse != 0.0)
-            s << ", and a zero at " << number(-1.0 / m.zeroInverse) << " rad/s";
+        if (greyBoxStructure(m.structure).rateTransition)
+            s << "The loop has a delay of " << number(m.delay + ts) << " s (" << number(m.delay)
+              << " s transport + " << number(ts)
+              << " s rate transition) that the handout's root locus lacks";
+        else if (m.delay > 0.0)
+            s << "The loop has a latency of " << number(m.delay)
+              << " s from the controller's sample to the drone's response, on top of the "
+                 "sampling at Ts = "
+              << number(ts) << " s, that the handout's root locus lacks";
+        else
+            s << "The loop's latency from the controller's sample to the drone's response is at "
+                 "its lower bound 0 s (the flights would have the drone respond earlier than a "
+                 "loop sampled at Ts = "
+              << number(ts) << " s can), a delay the handout's root locus lacks";
+        if (m.has("zero_inverse") && m.value("zero_inverse") != 0.0)
+            s << ", and a zero at " << number(-1.0 / m.value("zero_inverse")) << " rad/s";
+        if (m.has("zeta"))
+            s << "; the drone's own velocity loop has a damping ratio of "
+              << number(m.value("zeta"), 2) << " at " << number(m.value("wn"), 3) << " rad/s";
         s << "; at k_p = " << number(worst.kp) << " it leaves a damping ratio of "
           << number(worst.closedLoop.dampingRatio, 2) << " where the delay-free locus predicts "
           << number(worst.closedLoop.rootLocusDampingRatio, 2) << ".";
@@ -387,26 +407,55 @@ IdentificationResult identify(const IdentificationRequest& request)
               << " < 1)";
         else
             s << " The command saturated in " << saturated << " samples";
-        if (m.velocityLimit > 0.0)
-            s << ", but the climb speed is limited to " << number(m.velocityLimit, 2) << " m/s";
+        if (m.has("velocity_limit"))
+            s << ", but the climb speed is limited to " << number(m.value("velocity_limit"), 2)
+              << " m/s";
         s << ".";
-    } else {
-        double delay = 0.0;
-        for (const FlightIdentification& f : result.flights)
-            delay = std::max(delay, f.transferFunction->model.delay);
-        if (request.structure.estimateDelay)
-            s << "The identified closed loops have delays up to " << number(delay)
-              << " s, which the handout's root locus lacks; ";
-        else
-            s << "Without a delay the model must mimic the loop's dead time with its poles; ";
-        s << "at k_p = " << number(worst.kp) << " the identified damping ratio is "
-          << number(worst.closedLoop.dampingRatio, 2) << " against "
-          << number(worst.closedLoop.rootLocusDampingRatio, 2)
-          << " on the delay-free root locus of the kit's ssH (the delay, not a zero, erodes the "
-             "damping"
-          << " as k_p grows).";
+        return s.str();
     }
-    result.summary = s.str();
+    double delay = 0.0;
+    for (const FlightIdentification& f : result.flights)
+        delay = std::max(delay, f.transferFunction->model.delay);
+    if (request.structure.estimateDelay)
+        s << "The identified closed loops have delays up to " << number(delay)
+          << " s, which the handout's root locus lacks; ";
+    else
+        s << "Without a delay the model must mimic the loop's dead time with its poles; ";
+    s << "at k_p = " << number(worst.kp) << " the identified damping ratio is "
+      << number(worst.closedLoop.dampingRatio, 2) << " against "
+      << number(worst.closedLoop.rootLocusDampingRatio, 2)
+      << " on the delay-free root locus of the kit's ssH (the delay, not a zero, erodes the "
+         "damping as k_p grows).";
+    return s.str();
+}
+
+} // namespace
+
+IdentificationResult identify(const IdentificationRequest& request)
+{
+    if (request.flights.empty())
+        throw InputError("identify: no flights given");
+    const bool grey = request.structure.kind == StructureKind::GreyBox;
+    if (request.crossValidate && !grey)
+        throw InputError(
+            "identify: cross-validation needs a grey-box structure (scheme1 or inner-loop): "
+            "a transfer function is fitted to one flight at a time");
+    if (request.crossValidate && request.flights.size() < 2)
+        throw InputError("identify: cross-validation needs at least two flights");
+
+    IdentificationResult result;
+    result.structure = request.structure;
+    const int folds = request.crossValidate ? int(request.flights.size()) : 0;
+    if (grey) {
+        identifyGreyBox(request, folds, result);
+    } else {
+        const int stages = int(request.flights.size());
+        identifyTransferFunctions(request, stages, result);
+        if (request.progress &&
+            !request.progress(stages * kStageResolution, stages * kStageResolution))
+            throw Cancelled{};
+    }
+    result.summary = summaryOf(request, result);
     return result;
 }
 

@@ -16,26 +16,22 @@
 
 namespace ardrone::ident {
 
-enum class StructureKind { TransferFunction, Scheme1, InnerLoop };
+enum class StructureKind { TransferFunction, GreyBox };
 
 struct StructureSpec {
     StructureKind kind = StructureKind::TransferFunction;
-    int numPoles = 2;               ///< transfer function
-    int numZeros = 0;               ///< transfer function
-    bool estimateDelay = false;     ///< transfer function: "tf:NP,NZ,delay"; grey-box: always
-    bool withZero = false;          ///< inner loop: "inner-loop:zero"
-    bool withVelocityLimit = false; ///< inner loop: "inner-loop:limit" (or "inner-loop:zero,limit")
-    bool withSecondLag = false;     ///< inner loop: "inner-loop:lag2" (not with limit)
+    int numPoles = 2;           ///< transfer function
+    int numZeros = 0;           ///< transfer function
+    bool estimateDelay = false; ///< transfer function: "tf:NP,NZ,delay"; grey-box: always
+    std::string greyBox;        ///< grey box: its name in greyBoxStructures()
+
+    /// The grey box's row of the table (InputError for a transfer function).
+    const GreyBoxStructure& greyBoxStructure() const;
 };
 
-/// The structure grammar, as help and error messages state it (one text: they cannot differ).
-constexpr const char* kStructureGrammar =
-    "tf:NP,NZ | tf:NP,NZ,delay | scheme1 | inner-loop[:OPTIONS] with OPTIONS a comma-separated "
-    "list of zero, limit, lag2 (limit and lag2 exclude each other), e.g. inner-loop:zero,limit";
-
-/// "tf:NP,NZ", "tf:NP,NZ,delay", "scheme1", "inner-loop", "inner-loop:zero", "inner-loop:limit",
-/// "inner-loop:zero,limit", "inner-loop:lag2", "inner-loop:zero,lag2". InputError naming the text
-/// otherwise (NP 1..8, 0 <= NZ <= NP).
+/// "tf:NP,NZ", "tf:NP,NZ,delay" or a grey-box structure of greyBoxStructures() ("scheme1",
+/// "inner-loop[:OPTIONS]", the options in any order). InputError naming the text and
+/// structureGrammar() otherwise (NP 1..8, 0 <= NZ <= NP).
 StructureSpec parseStructure(const std::string& text);
 /// The inverse of parseStructure.
 std::string structureName(const StructureSpec& spec);
@@ -62,7 +58,8 @@ struct FlightIdentification {
     ClosedLoopPoles closedLoop;
     std::optional<double> validationFitPercent; ///< cross-validation: held out, predicted
     ResidualAnalysis residualAnalysis;
-    FitQuality quality; ///< of this flight's fit (grey-box: its share of the joint fit)
+    NavdataRepeats navdata; ///< the window's stale samples and freezes
+    FitQuality quality;     ///< of this flight's fit (grey-box: its share of the joint fit)
     std::vector<FitWarning> warnings; ///< degenerate-fit flags of this flight's model
 };
 
@@ -78,7 +75,10 @@ struct CrossValidationFold {
 struct IdentificationRequest {
     std::vector<FlightData> flights;
     StructureSpec structure;
-    bool crossValidate = false;         ///< grey-box structures only (needs >= 2 flights)
+    bool crossValidate = false; ///< grey-box structures only (needs >= 2 flights)
+    /// Threads for the cross-validation's folds: 0 all the machine has, 1 none; the result is
+    /// the same whatever the count.
+    int threads = 0;
     double mass = 0.0;                  ///< kg; > 0: scheme 1 also reports k_d
     double maxDelay = kDefaultMaxDelay; ///< s, estimated delays in [0, maxDelay]
     ProgressCallback progress;
@@ -103,9 +103,10 @@ GreyBoxRequest greyBoxRequest(const IdentificationRequest& request,
 /// Cancelled if `progress` returned false.
 IdentificationResult identify(const IdentificationRequest& request);
 
-/// Closed-loop poles of the sampled loop k_p G(z) (plant ZOH-discretized at Ts with its delay
-/// plus the rate-transition period), as s = ln(z)/Ts.
+/// Closed-loop poles of the sampled loop k_p G(z) (plant ZOH-discretized at Ts with its delay,
+/// plus the rate-transition period when `rateTransition`), as s = ln(z)/Ts.
 std::vector<std::complex<double>> sampledClosedLoopPoles(const lti::TransferFunction& plant,
-                                                         double kp, double controllerPeriod);
+                                                         double kp, double controllerPeriod,
+                                                         bool rateTransition = true);
 
 } // namespace ardrone::ident

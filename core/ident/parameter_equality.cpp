@@ -2,6 +2,7 @@
 
 #include "core/common/error.h"
 #include "core/common/format.h"
+#include "core/ident/parallel_work.h"
 
 #include <Eigen/Dense>
 
@@ -49,7 +50,8 @@ double upperGammaFraction(double a, double x)
     return std::exp(-x + a * std::log(x) - std::lgamma(a)) * h;
 }
 
-/// The indices of the fitted parameters in GreyBoxResult::params (the derived k_d left out).
+/// The indices of the fitted parameters in GreyBoxResult::params (the derived k_d left out):
+/// in the order of GreyBoxResult::covariance.
 std::vector<std::size_t> fittedIndices(const GreyBoxResult& fit)
 {
     std::vector<std::size_t> indices;
@@ -57,17 +59,6 @@ std::vector<std::size_t> fittedIndices(const GreyBoxResult& fit)
         if (fit.params[i].name != "kd")
             indices.push_back(i);
     return indices;
-}
-
-Eigen::MatrixXd subCovariance(const GreyBoxResult& fit, const std::vector<std::size_t>& indices)
-{
-    const Eigen::Index p = Eigen::Index(indices.size());
-    Eigen::MatrixXd c(p, p);
-    for (Eigen::Index r = 0; r < p; ++r)
-        for (Eigen::Index k = 0; k < p; ++k)
-            c(r, k) = fit.covariance(Eigen::Index(indices[std::size_t(r)]),
-                                     Eigen::Index(indices[std::size_t(k)]));
-    return c;
 }
 
 Eigen::MatrixXd pseudoInverse(const Eigen::MatrixXd& m)
@@ -153,25 +144,29 @@ EqualityResult testParameterEquality(const EqualityRequest& request)
     if (!(request.confidence > 0.0 && request.confidence < 1.0))
         throw InputError("equality test: confidence must be in (0, 1) (got " +
                          formatNumber(request.confidence) + ")");
-    GreyBoxRequest joint = greyBoxRequest(id, id.flights);
-    joint.progress = id.progress;
-    const GreyBoxResult jointFit = fitGreyBox(joint);
+    // The joint fit (task 0) and each flight alone (task 1 + i), side by side.
+    std::vector<GreyBoxResult> fits(id.flights.size() + 1);
+    const auto task = [&](int index, const ProgressCallback& progress) {
+        GreyBoxRequest g = index == 0 ? greyBoxRequest(id, id.flights)
+                                      : greyBoxRequest(id, {id.flights[std::size_t(index - 1)]});
+        g.progress = progress;
+        fits[std::size_t(index)] = fitGreyBox(g);
+    };
+    runInParallel(int(fits.size()), id.threads, task, id.progress);
+    const GreyBoxResult& jointFit = fits.front();
+    const std::vector<GreyBoxResult> alone(fits.begin() + 1, fits.end());
     const std::vector<std::size_t> indices = fittedIndices(jointFit);
     std::vector<Eigen::VectorXd> thetas;
     std::vector<Eigen::MatrixXd> covariances;
-    std::vector<GreyBoxResult> alone;
     EqualityResult result;
-    for (const FlightData& flight : id.flights) {
-        GreyBoxRequest single = greyBoxRequest(id, {flight});
-        single.progress = id.progress;
-        alone.push_back(fitGreyBox(single));
+    for (std::size_t i = 0; i < id.flights.size(); ++i) {
         Eigen::VectorXd theta(Eigen::Index(indices.size()));
         for (std::size_t k = 0; k < indices.size(); ++k)
-            theta(Eigen::Index(k)) = alone.back().params[indices[k]].value;
+            theta(Eigen::Index(k)) = alone[i].params[indices[k]].value;
         thetas.push_back(theta);
-        covariances.push_back(subCovariance(alone.back(), indices));
-        result.flights.push_back(flight.name);
-        result.kps.push_back(flight.kp);
+        covariances.push_back(alone[i].covariance);
+        result.flights.push_back(id.flights[i].name);
+        result.kps.push_back(id.flights[i].kp);
     }
     const double z = twoSidedNormalQuantile(request.confidence);
     const int flights = int(id.flights.size());

@@ -2,6 +2,7 @@
 
 #include "core/common/error.h"
 #include "core/common/format.h"
+#include "core/ident/parallel_work.h"
 
 #include <algorithm>
 #include <cmath>
@@ -60,8 +61,8 @@ std::vector<FitWarning> blockingWarnings(const IdentificationResult& fit)
 {
     std::vector<FitWarning> out;
     const auto add = [&out](const std::string& who, const std::vector<FitWarning>& list) {
-        for (const FitWarning& w : list)
-            if (w.severity == kWarningSeverity)
+        for (const FitWarning& w : list) // a fault of the data is every candidate's
+            if (w.severity == kWarningSeverity && !isNavdataWarning(w))
                 out.push_back({w.code, who + w.message, w.severity});
     };
     add("joint model: ", fit.warnings);
@@ -77,12 +78,16 @@ std::vector<double> heldOutStepFits(const IdentificationResult& fit,
     std::vector<double> fits;
     for (std::size_t i = 0; i < steps.size() && i < fit.flights.size(); ++i) {
         const FlightData& step = steps[i];
-        if (fit.greyBox)
-            fits.push_back(predictGreyBox(fit.greyBox->model, step).fitPercent);
-        else
-            fits.push_back(predictTransferFunction(fit.flights[i].transferFunction->model,
-                                                   step.reference, step.height, step.sampleTime)
-                               .fitPercent);
+        try {
+            if (fit.greyBox)
+                fits.push_back(predictGreyBox(fit.greyBox->model, step).fitPercent);
+            else
+                fits.push_back(predictTransferFunction(fit.flights[i].transferFunction->model,
+                                                       step.reference, step.height, step.sampleTime)
+                                   .fitPercent);
+        } catch (const InputError& error) {
+            throw InputError("the held-out step of '" + step.name + "': " + error.what());
+        }
     }
     return fits;
 }
@@ -99,9 +104,9 @@ SearchCandidate evaluate(const StructureSearchRequest& request, const StructureS
     fitRequest.structure = spec;
     fitRequest.mass = request.mass;
     fitRequest.maxDelay = request.maxDelay;
-    fitRequest.crossValidate = request.crossValidate &&
-                               spec.kind != StructureKind::TransferFunction &&
-                               request.flights.size() >= 2;
+    fitRequest.crossValidate =
+        request.crossValidate && spec.kind == StructureKind::GreyBox && request.flights.size() >= 2;
+    fitRequest.threads = 1; // the candidates run side by side
     fitRequest.progress = progress;
     try {
         const IdentificationResult fit = identify(fitRequest);
@@ -207,30 +212,18 @@ std::vector<StructureSpec> defaultSearchCandidates()
                 s.estimateDelay = delay;
                 list.push_back(s);
             }
-    for (const char* grey : {"scheme1", "inner-loop", "inner-loop:zero", "inner-loop:limit",
-                             "inner-loop:lag2", "inner-loop:zero,limit", "inner-loop:zero,lag2"})
-        list.push_back(parseStructure(grey));
+    // scheme1 first, then the inner loops in the table's order
+    list.push_back(parseStructure("scheme1"));
+    for (const GreyBoxStructure& grey : greyBoxStructures())
+        if (grey.shape != PlantShape::Scheme1)
+            list.push_back(parseStructure(grey.name));
     return list;
 }
 
 std::string describeStructure(const StructureSpec& spec)
 {
-    switch (spec.kind) {
-    case StructureKind::Scheme1:
-        return "scheme 1: velocity loop a/(s (s + a)) with delay";
-    case StructureKind::InnerLoop: {
-        std::string text = "inner loop K/(s (tau s + 1))";
-        if (spec.withZero)
-            text += ", a zero";
-        if (spec.withVelocityLimit)
-            text += ", a speed limit";
-        if (spec.withSecondLag)
-            text += ", a second lag";
-        return text + ", delay";
-    }
-    case StructureKind::TransferFunction:
-        break;
-    }
+    if (spec.kind == StructureKind::GreyBox)
+        return spec.greyBoxStructure().words;
     return plural(spec.numPoles, "pole", "poles") + ", " +
            (spec.numZeros == 0 ? std::string("no zero") : plural(spec.numZeros, "zero", "zeros")) +
            (spec.estimateDelay ? ", delay" : "");
@@ -249,18 +242,14 @@ StructureSearchResult searchStructures(const StructureSearchRequest& request)
     StructureSearchResult result;
     const bool leaveOneOut = request.crossValidate && request.flights.size() >= 2;
     result.validationBasis = leaveOneOut ? "leave-one-flight-out" : "held-out step";
-    const int total = int(candidates.size());
-    for (int i = 0; i < total; ++i) {
-        ProgressCallback stage;
-        if (request.progress)
-            stage = [&request, i, total](int done, int all) {
-                return request.progress(i * 1000 + (all > 0 ? 999 * done / all : 0), total * 1000);
-            };
-        SearchCandidate c = evaluate(request, candidates[std::size_t(i)], stage);
+    result.candidates.resize(candidates.size());
+    const auto task = [&](int i, const ProgressCallback& progress) {
+        SearchCandidate c = evaluate(request, candidates[std::size_t(i)], progress);
         if (c.failure.empty())
             c.validationFit = leaveOneOut ? c.crossValidationFit : c.heldOutStepFit;
-        result.candidates.push_back(std::move(c));
-    }
+        result.candidates[std::size_t(i)] = std::move(c);
+    };
+    runInParallel(int(candidates.size()), request.threads, task, request.progress);
     std::stable_sort(result.candidates.begin(), result.candidates.end(),
                      [](const SearchCandidate& a, const SearchCandidate& b) {
                          const double fa = a.validationFit.value_or(-1e300);

@@ -31,6 +31,9 @@ struct StructureSearchRequest {
     bool crossValidate = false;            ///< leave-one-flight-out for grey-box candidates
     double mass = 0.0;
     double maxDelay = kDefaultMaxDelay;
+    /// Candidates fitted side by side on this many threads (0: the machine's cores); the result
+    /// is the same whatever the count.
+    int threads = 0;
     ProgressCallback progress;
 };
 
@@ -65,11 +68,11 @@ struct StructureSearchResult {
 FlightData heldOutStep(const io::FlightRecord& record, double kp,
                        const std::vector<sim::HoverStep>& steps, double windowStart);
 
-/// tf:NP,NZ for NP 1..4 and NZ 0..min(2, NP), with and without a delay, then scheme1 and the
-/// inner-loop variants.
+/// tf:NP,NZ for NP 1..4 and NZ 0..min(2, NP), with and without a delay, then scheme1 and every
+/// inner-loop structure of greyBoxStructures().
 std::vector<StructureSpec> defaultSearchCandidates();
-/// Plain words for a structure: "2 poles, 1 zero, delay", "inner loop K/(s (tau s + 1)) with a
-/// zero and a speed limit".
+/// Plain words for a structure: "2 poles, 1 zero, delay", "inner loop K/(s (tau s + 1)), a
+/// zero, a speed limit, delay" (a grey box: its table row's words).
 std::string describeStructure(const StructureSpec& spec);
 
 /// InputError for no flights or a held-out list of another length; Cancelled if `progress`

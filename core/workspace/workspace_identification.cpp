@@ -6,8 +6,8 @@
 #include "core/workspace/workspace_section.h"
 
 #include <cmath>
-#include <filesystem>
 #include <limits>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
 
@@ -121,6 +121,27 @@ json transferFunctionFitJson(const TfFitResult& tf)
             {"evaluations", tf.evaluations}};
 }
 
+/// The indices of the stale samples.
+std::vector<std::size_t> staleIndices(const std::vector<bool>& stale)
+{
+    std::vector<std::size_t> indices;
+    for (std::size_t k = 0; k < stale.size(); ++k)
+        if (stale[k])
+            indices.push_back(k);
+    return indices;
+}
+
+json navdataJson(const ident::NavdataRepeats& n)
+{
+    return {{"detectable", n.detectable},
+            {"samples", n.samples},
+            {"repeats", n.repeats},
+            {"freezes", n.freezes},
+            {"longestRun", n.longestRun},
+            {"longestStart", real(n.longestStart)},
+            {"longestDuration", real(n.longestDuration)}};
+}
+
 json greyBoxFlightJson(const GreyBoxFlight& f)
 {
     return {{"name", f.name},
@@ -133,6 +154,7 @@ json greyBoxFlightJson(const GreyBoxFlight& f)
             {"fitPercent", real(f.fitPercent)},
             {"maxAbsCommand", real(f.maxAbsCommand)},
             {"saturatedSamples", f.saturatedSamples},
+            {"staleSamples", staleIndices(f.stale)},
             {"residualAnalysis", residualsJson(f.residualAnalysis)}};
 }
 
@@ -158,18 +180,19 @@ json jointFlightsJson(const GreyBoxResult& g, const std::vector<FlightIdentifica
     return same && !flights.empty() ? json(kSameAsResultFlights) : flights;
 }
 
+/// {"structure": "inner-loop:osc", "parameters": {"K": .., "wn": .., "zeta": ..}, "delay": ..}
+json greyBoxModelJson(const GreyBoxModel& m)
+{
+    json parameters = json::object();
+    const ident::GreyBoxStructure& s = ident::greyBoxStructure(m.structure);
+    for (std::size_t i = 0; i < s.parameters.size() && i < m.values.size(); ++i)
+        parameters[s.parameters[i].name] = real(m.values[i]);
+    return {{"structure", m.structure}, {"parameters", parameters}, {"delay", real(m.delay)}};
+}
+
 json greyBoxJson(const GreyBoxResult& g, const std::vector<FlightIdentification>& perFlight)
 {
-    const GreyBoxModel& m = g.model;
-    return {{"model",
-             {{"structure", ident::greyBoxStructureName(m.structure)},
-              {"kdOverMass", real(m.kdOverMass)},
-              {"gain", real(m.gain)},
-              {"lag", real(m.lag)},
-              {"zeroInverse", real(m.zeroInverse)},
-              {"velocityLimit", real(m.velocityLimit)},
-              {"secondLag", real(m.secondLag)},
-              {"delay", real(m.delay)}}},
+    return {{"model", greyBoxModelJson(g.model)},
             {"params", parametersJson(g.params)},
             {"covariance", matrix(g.covariance)},
             {"flights", jointFlightsJson(g, perFlight)},
@@ -210,6 +233,7 @@ json flightJson(const FlightIdentification& f)
                 {"dampingRatio", real(c.dampingRatio)},
                 {"rootLocusDampingRatio", real(c.rootLocusDampingRatio)}}},
               {"residualAnalysis", residualsJson(f.residualAnalysis)},
+              {"navdata", navdataJson(f.navdata)},
               {"quality", qualityJson(f.quality)},
               {"warnings", warningsJson(f.warnings)}};
     if (f.transferFunction)
@@ -285,15 +309,16 @@ void readReals(const Section& s, const std::string& key, std::vector<double>& ou
         out.push_back(realValue(s, itemKey(key, i), (*value)[i]));
 }
 
-void readIntegers(const Section& s, const std::string& key, std::vector<int>& out)
+void readIntegers(const Section& s, const std::string& key, std::vector<int>& out,
+                  std::size_t maxItems = kMaxStoredListLength, long long lowest = -kMaxCount)
 {
     const json* value = s.find(key);
     if (!value)
         return;
-    s.checkArray(key, *value, kMaxStoredListLength, "integers");
+    s.checkArray(key, *value, maxItems, "integers");
     out.clear();
     for (std::size_t i = 0; i < value->size(); ++i) {
-        const std::optional<long long> x = jsonInteger((*value)[i], -kMaxCount, kMaxCount);
+        const std::optional<long long> x = jsonInteger((*value)[i], lowest, kMaxCount);
         if (!x)
             s.refuse(itemKey(key, i), "an integer", (*value)[i]);
         out.push_back(int(*x));
@@ -432,7 +457,7 @@ GreyBoxFlight readGreyBoxFlight(const Section& s)
 {
     GreyBoxFlight f;
     s.onlyKeys({"name", "kp", "offset", "time", "measured", "simulated", "residuals", "fitPercent",
-                "maxAbsCommand", "saturatedSamples", "residualAnalysis"});
+                "maxAbsCommand", "saturatedSamples", "staleSamples", "residualAnalysis"});
     s.text("name", f.name);
     readReal(s, "kp", f.kp);
     readReal(s, "offset", f.offset);
@@ -447,7 +472,31 @@ GreyBoxFlight readGreyBoxFlight(const Section& s)
     checkSameLength(s, "measured", f.measured.size(), "time", f.time.size());
     checkSameLength(s, "simulated", f.simulated.size(), "time", f.time.size());
     checkSameLength(s, "residuals", f.residuals.size(), "time", f.time.size());
+    std::vector<int> stale; // absent in workspaces before the stale navdata were seen
+    readIntegers(s, "staleSamples", stale, kMaxStoredSamples, 0);
+    f.stale.assign(stale.empty() ? 0 : f.time.size(), false);
+    for (std::size_t i = 0; i < stale.size(); ++i) {
+        if (std::size_t(stale[i]) >= f.time.size())
+            s.refuse(itemKey("staleSamples", i),
+                     "a sample index below " + std::to_string(f.time.size()), stale[i]);
+        f.stale[std::size_t(stale[i])] = true;
+    }
     return f;
+}
+
+ident::NavdataRepeats readNavdata(const Section& s)
+{
+    ident::NavdataRepeats n;
+    s.onlyKeys({"detectable", "samples", "repeats", "freezes", "longestRun", "longestStart",
+                "longestDuration"});
+    s.boolean("detectable", n.detectable);
+    readCount(s, "samples", n.samples);
+    readCount(s, "repeats", n.repeats);
+    readCount(s, "freezes", n.freezes);
+    readCount(s, "longestRun", n.longestRun);
+    readReal(s, "longestStart", n.longestStart);
+    readReal(s, "longestDuration", n.longestDuration);
+    return n;
 }
 
 std::vector<NamedParameter> readParameters(const Section& s, const std::string& key)
@@ -465,34 +514,67 @@ std::vector<NamedParameter> readParameters(const Section& s, const std::string& 
     return params;
 }
 
-GreyBoxModel readGreyBoxModel(const Section& s)
+/// {"structure", "parameters": {name: value}, "delay"}, or the format before the table of
+/// structures: {"structure": "scheme1" | "inner-loop", "kdOverMass", "gain", "lag",
+/// "zeroInverse", "velocityLimit", "secondLag", "delay"} with 0 for an absent part, whose
+/// options are the result's `structure`.
+GreyBoxModel readGreyBoxModel(const Section& s, const ident::StructureSpec& resultStructure)
 {
     GreyBoxModel m;
+    std::string structure = m.structure;
+    s.text("structure", structure);
+    readReal(s, "delay", m.delay);
+    if (s.find("parameters")) {
+        s.onlyKeys({"structure", "parameters", "delay"});
+        const ident::GreyBoxStructure* row = ident::findGreyBoxStructure(structure);
+        if (!row)
+            s.refuse("structure", "a grey-box structure (" + ident::structureGrammar() + ")",
+                     structure);
+        m.structure = row->name;
+        const Section values = s.child("parameters");
+        std::vector<std::string> names;
+        for (const ident::PlantParameter& p : row->parameters)
+            names.push_back(p.name);
+        values.onlyKeys(std::set<std::string>(names.begin(), names.end()));
+        for (const std::string& name : names) {
+            values.required(name);
+            m.values.push_back(0.0);
+            readReal(values, name, m.values.back());
+        }
+        return m;
+    }
     s.onlyKeys({"structure", "kdOverMass", "gain", "lag", "zeroInverse", "velocityLimit",
                 "secondLag", "delay"});
-    const std::string scheme1 = ident::greyBoxStructureName(ident::GreyBoxStructure::Scheme1);
-    const std::string inner = ident::greyBoxStructureName(ident::GreyBoxStructure::InnerLoop);
-    std::string structure = ident::greyBoxStructureName(m.structure);
-    s.choice("structure", structure, {scheme1, inner});
-    m.structure = structure == scheme1 ? ident::GreyBoxStructure::Scheme1
-                                       : ident::GreyBoxStructure::InnerLoop;
-    readReal(s, "kdOverMass", m.kdOverMass);
-    readReal(s, "gain", m.gain);
-    readReal(s, "lag", m.lag);
-    readReal(s, "zeroInverse", m.zeroInverse);
-    readReal(s, "velocityLimit", m.velocityLimit);
-    readReal(s, "secondLag", m.secondLag);
-    readReal(s, "delay", m.delay);
+    s.choice("structure", structure, {"scheme1", "inner-loop"});
+    // The old fields by the table's parameter names.
+    const std::map<std::string, std::string> legacy = {{"kd_over_m", "kdOverMass"},
+                                                       {"K", "gain"},
+                                                       {"tau", "lag"},
+                                                       {"zero_inverse", "zeroInverse"},
+                                                       {"velocity_limit", "velocityLimit"},
+                                                       {"tau2", "secondLag"}};
+    m.structure = resultStructure.kind == ident::StructureKind::GreyBox &&
+                          resultStructure.greyBox.rfind(structure, 0) == 0
+                      ? resultStructure.greyBox
+                      : structure;
+    const ident::GreyBoxStructure& row = ident::greyBoxStructure(m.structure);
+    m.values = ident::startModel(m.structure).values;
+    for (std::size_t i = 0; i < row.parameters.size(); ++i) {
+        const auto key = legacy.find(row.parameters[i].name);
+        if (key != legacy.end())
+            readReal(s, key->second, m.values[i]);
+    }
     return m;
 }
 
-GreyBoxResult readGreyBox(const Section& s, const std::vector<FlightIdentification>& perFlight)
+GreyBoxResult readGreyBox(const Section& s, const std::vector<FlightIdentification>& perFlight,
+                          const ident::StructureSpec& structure)
 {
     GreyBoxResult g;
     s.onlyKeys(
         {"model", "params", "covariance", "flights", "iterations", "simulations", "warnings"});
     if (s.find("model"))
-        g.model = readGreyBoxModel(s.child("model"));
+        g.model = readGreyBoxModel(s.child("model"), structure);
     g.params = readParameters(s, "params");
     readMatrix(s, "covariance", g.covariance);
     const json* flights = s.find("flights");
@@ -563,7 +645,7 @@ FlightIdentification readFlightResult(const Section& s)
 {
     FlightIdentification f;
     s.onlyKeys({"name", "kp", "fitPercent", "transferFunction", "greyBox", "closedLoop",
-                "validationFitPercent", "residualAnalysis", "quality", "warnings"});
+                "validationFitPercent", "residualAnalysis", "navdata", "quality", "warnings"});
     s.text("name", f.name);
     readReal(s, "kp", f.kp);
     readReal(s, "fitPercent", f.fitPercent);
@@ -579,6 +661,8 @@ FlightIdentification readFlightResult(const Section& s)
         f.validationFitPercent = validation;
     }
     f.residualAnalysis = readResidualsField(s);
+    if (s.find("navdata"))
+        f.navdata = readNavdata(s.child("navdata"));
     if (s.find("quality"))
         f.quality = readQuality(s.child("quality"));
     f.warnings = readWarnings(s, "warnings");
@@ -606,7 +690,7 @@ ident::IdentificationResult readResult(const Section& s)
     s.objectArray("flights", kMaxWorkspaceFlights,
                   [&r](const Section& item) { r.flights.push_back(readFlightResult(item)); });
     if (s.find("greyBox"))
-        r.greyBox = readGreyBox(s.child("greyBox"), r.flights);
+        r.greyBox = readGreyBox(s.child("greyBox"), r.flights, r.structure);
     if (s.find("innerLoop"))
         r.innerLoop = readTransferFunction(s.child("innerLoop"));
     s.objectArray("crossValidation", kMaxWorkspaceFlights, [&r](const Section& item) {
@@ -645,29 +729,6 @@ IdentificationInputsWorkspace readInputs(const Section& s)
         in.flights.push_back(f);
     });
     return in;
-}
-
-std::string fileName(const std::string& path)
-{
-    return std::filesystem::path(path).filename().string();
-}
-
-std::string normalizedStructure(const std::string& text)
-{
-    try {
-        return ident::structureName(ident::parseStructure(text));
-    } catch (const InputError&) {
-        return text;
-    }
-}
-
-const IdentifiedFlightWorkspace* findFlight(const IdentificationInputsWorkspace& inputs,
-                                            const std::string& path)
-{
-    for (const IdentifiedFlightWorkspace& f : inputs.flights)
-        if (f.path == path)
-            return &f;
-    return nullptr;
 }
 
 } // namespace
@@ -717,44 +778,6 @@ std::vector<double> identifiedSampleTimes(const IdentifiedFlightWorkspace& fligh
     for (std::size_t k = 0; k < count; ++k)
         times[k] = flight.firstSample + double(k) * flight.sampleTime;
     return times;
-}
-
-std::vector<std::string> identificationInputChanges(const IdentificationInputsWorkspace& computed,
-                                                    const IdentificationInputsWorkspace& now,
-                                                    const std::set<std::string>& loaded)
-{
-    std::vector<std::string> changes;
-    if (normalizedStructure(computed.structure) != normalizedStructure(now.structure))
-        changes.push_back("the structure (now " + now.structure + ")");
-    if (computed.crossValidation != now.crossValidation)
-        changes.push_back(std::string("cross-validation (now ") +
-                          (now.crossValidation ? "on" : "off") + ")");
-    if (computed.mass != now.mass)
-        changes.emplace_back("the mass");
-    if (computed.maxDelay != now.maxDelay)
-        changes.emplace_back("the largest delay");
-    for (const IdentifiedFlightWorkspace& f : computed.flights) {
-        const IdentifiedFlightWorkspace* current = findFlight(now, f.path);
-        if (!current)
-            changes.push_back(fileName(f.path) +
-                              (loaded.count(f.path) ? " is not ticked" : " is not loaded"));
-        else if (current->windowStart != f.windowStart || current->windowEnd != f.windowEnd)
-            changes.push_back("the window of " + fileName(f.path));
-    }
-    for (const IdentifiedFlightWorkspace& f : now.flights)
-        if (!findFlight(computed, f.path))
-            changes.push_back(fileName(f.path) + " is ticked");
-    return changes;
-}
-
-bool sameIdentificationResults(const std::shared_ptr<const IdentificationResultsWorkspace>& a,
-                               const std::shared_ptr<const IdentificationResultsWorkspace>& b)
-{
-    if (a == b)
-        return true;
-    if (!a || !b)
-        return false;
-    return identificationResultsToJson(*a) == identificationResultsToJson(*b);
 }
 
 } // namespace ardrone::io

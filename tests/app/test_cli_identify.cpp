@@ -10,6 +10,7 @@
 #include <QtTest/QtTest>
 
 #include <algorithm>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -71,12 +72,15 @@ private slots:
         // "inner-loop,limit". Every form the help names parses; the rest is refused quoting it.
         const Run help = identify({"--help"});
         QCOMPARE(help.code, 0);
-        QVERIFY(help.out.find(ident::kStructureGrammar) != std::string::npos);
-        for (const char* form : {"tf:2,0", "tf:3,1,delay", "scheme1", "inner-loop",
-                                 "inner-loop:zero", "inner-loop:limit", "inner-loop:lag2",
-                                 "inner-loop:zero,limit", "inner-loop:zero,lag2"})
+        QVERIFY(help.out.find(ident::structureGrammar()) != std::string::npos);
+        for (const char* form :
+             {"tf:2,0", "tf:3,1,delay", "scheme1", "inner-loop", "inner-loop:zero",
+              "inner-loop:limit", "inner-loop:lag2", "inner-loop:zero,limit",
+              "inner-loop:zero,lag2", "inner-loop:osc", "inner-loop:osc,zero",
+              "inner-loop:osc,limit", "inner-loop:osc,zero,limit"})
             QCOMPARE(ident::structureName(ident::parseStructure(form)), std::string(form));
-        for (const char* refused : {"inner-loop,limit", "inner-loop:limit,lag2", "inner-loop:fast"})
+        for (const char* refused : {"inner-loop,limit", "inner-loop:limit,lag2", "inner-loop:fast",
+                                    "inner-loop:osc,lag2"})
             try {
                 ident::parseStructure(refused);
                 QFAIL(refused);
@@ -161,6 +165,53 @@ private slots:
         }
         QCOMPARE(json["cross_validation"].size(), std::size_t(4));
         QVERIFY(!json["summary"].get<std::string>().empty());
+    }
+    void resonantInnerLoopPredictsEveryHeldOutFlight()
+    {
+        // Issue 24's bar: inner-loop:osc fitted to three flights predicts the fourth at >= 88 /
+        // 88 / 85 / 80 % (k_p 0.5 / 1 / 2.4 / 3.2), the windows detected (measured: 94.0 / 94.5 /
+        // 89.1 / 82.9 %); the stale navdata are reported per flight, and --save-model writes the
+        // joint model with where it came from.
+        ARDRONE_REQUIRE_REAL_FLIGHTS();
+        QTemporaryDir dir;
+        const std::string model = dir.filePath("model.json").toStdString();
+        std::vector<std::string> args;
+        for (const char* file : kFiles)
+            args.insert(args.end(), {"--data", flight(file)});
+        args.insert(args.end(), {"--structure", "inner-loop:osc", "--crossval", "--json",
+                                 "--save-model", model});
+        const Run run = identify(args);
+        QCOMPARE(run.code, 0);
+        const auto json = nlohmann::json::parse(run.out);
+        const double bar[] = {88.0, 88.0, 85.0, 80.0};
+        for (std::size_t i = 0; i < 4; ++i) {
+            const auto& f = json["flights"][i];
+            qInfo("k_p %.1f: held out %.2f %%", f["kp"].get<double>(),
+                  f["validation_fit_percent"].get<double>());
+            QVERIFY2(f["validation_fit_percent"].get<double>() >= bar[i], kFiles[i]);
+            QVERIFY(f["navdata"]["stale_detectable"].get<bool>());
+        }
+        QCOMPARE(json["flights"][1]["navdata"]["longest_freeze_samples"].get<int>(), 52);
+        bool freezeWarned = false;
+        for (const auto& w : json["flights"][1]["warnings"])
+            freezeWarned = freezeWarned || w["code"] == "navdata-freeze";
+        QVERIFY(freezeWarned);
+        std::ifstream in(model);
+        const auto saved = nlohmann::json::parse(in);
+        QCOMPARE(saved["structure"].get<std::string>(), std::string("inner-loop:osc"));
+        for (const char* name : {"K", "wn", "zeta", "delay"})
+            QVERIFY2(saved["parameters"][name]["std"].get<double>() > 0.0, name);
+        ARDRONE_COMPARE_NEAR(saved["parameters"]["K"]["value"].get<double>(),
+                             json["model"]["params"][0]["value"].get<double>(), 0.0);
+        QCOMPARE(saved["flights"][0]["sha256"].get<std::string>(),
+                 std::string("3a35e40e44342fcb94eeb794f2946ee9a58062cfa714a046a660168e70403527"));
+        QVERIFY(saved["provenance"]["command"].get<std::string>().find(
+                    "--structure inner-loop:osc --crossval") != std::string::npos);
+        QVERIFY(saved["altimeter"]["noise_std"].get<double>() > 0.001);
+        QVERIFY(saved["navdata"]["stale_fraction"].get<double>() > 0.01);
+        verifyOneLineError(
+            identify({"--data", flight(kFiles[0]), "--structure", "tf:2,0", "--save-model", model}),
+            "--save-model");
     }
     void autoWindowAndTextOutput()
     {

@@ -95,13 +95,15 @@ private:
     /// Section 3.3 of `structure` on the Table 1 flights `kps` (the detected windows or
     /// `window`) run in Octave: the verdict agrees and each flight's fit is printed.
     void agreesInOctave(const std::string& structure, const std::vector<double>& kps,
-                        std::optional<std::pair<double, double>> window = {})
+                        std::optional<std::pair<double, double>> window = {},
+                        bool crossValidate = false)
     {
         ARDRONE_REQUIRE_REAL_FLIGHTS();
         ARDRONE_REQUIRE_OCTAVE();
         QTemporaryDir dir;
         QVERIFY(dir.isValid());
-        const IdentificationExport input = courseFlights(structure, dir.path(), kps, window);
+        IdentificationExport input = courseFlights(structure, dir.path(), kps, window);
+        input.crossValidate = crossValidate;
         QCOMPARE(input.flights.size(), kps.size());
         int checks = 0;
         const QString output = runInOctave(input, dir, checks);
@@ -109,9 +111,14 @@ private:
         QVERIFY2(output.contains("check: all " + QString::number(checks) + " quantities agree"),
                  qPrintable(output));
         QVERIFY2(!output.contains("DIFFERS"), qPrintable(output));
-        for (const IdentificationFlight& f : input.flights)
+        for (const IdentificationFlight& f : input.flights) {
             QVERIFY2(output.contains(QString::fromStdString("3.3 fit " + f.data.name + " [%]")),
                      qPrintable(output));
+            if (crossValidate)
+                QVERIFY2(output.contains(
+                             QString::fromStdString("3.3 held-out fit " + f.data.name + " [%]")),
+                         qPrintable(output));
+        }
     }
 
 private slots:
@@ -120,6 +127,11 @@ private slots:
     void innerLoopWithZeroInACustomWindowAgrees()
     {
         agreesInOctave("inner-loop:zero", {1.0, 2.4}, std::pair(14.8, 25.0));
+    }
+
+    void resonantInnerLoopWithCrossValidationAgrees()
+    {
+        agreesInOctave("inner-loop:osc", {0.5, 1.0, 2.4, 3.2}, std::nullopt, true);
     }
 
     void transferFunctionOfTheFourFlightsAgrees()

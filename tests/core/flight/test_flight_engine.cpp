@@ -176,7 +176,7 @@ private slots:
         const io::FlightRecord record = io::readFlightFile(outcome.recordedFile);
         QCOMPARE(long(record.time.size()), outcome.controllerSamples);
         ident::GreyBoxRequest request;
-        request.structure = ident::GreyBoxStructure::InnerLoop;
+        request.structure = "inner-loop";
         request.flights = {
             ident::prepareFlight(record, row.kp, thePlan.controller.steps, 14.8, 29.9)};
         const ident::GreyBoxResult fit = ident::fitGreyBox(request);
@@ -185,10 +185,10 @@ private slots:
         // latency minus Ts minus the lead of ssH's zero.
         const double expectedDelay = faults.latency - kTs - kZeroLead;
         qInfo("identified K = %.4f, tau = %.4f s, d = %.4f s (expected %.4f, %.4f, %.4f)",
-              fit.model.gain, fit.model.lag, fit.model.delay, kEmulatorGain, kEmulatorLag,
-              expectedDelay);
-        ARDRONE_COMPARE_REL(fit.model.gain, kEmulatorGain, 0.0, 0.10);
-        ARDRONE_COMPARE_REL(fit.model.lag, kEmulatorLag, 0.0, 0.10);
+              fit.model.value("K"), fit.model.value("tau"), fit.model.delay, kEmulatorGain,
+              kEmulatorLag, expectedDelay);
+        ARDRONE_COMPARE_REL(fit.model.value("K"), kEmulatorGain, 0.0, 0.10);
+        ARDRONE_COMPARE_REL(fit.model.value("tau"), kEmulatorLag, 0.0, 0.10);
         ARDRONE_COMPARE_NEAR(fit.model.delay, expectedDelay, kTs);
     }
 

@@ -20,11 +20,12 @@ bool hasCode(const std::vector<ident::FitWarning>& warnings, const std::string& 
                        [&](const ident::FitWarning& w) { return w.code == code; });
 }
 
+/// The warnings about the model (not the notes, not the data's stale navdata).
 std::vector<ident::FitWarning> onlyWarnings(const std::vector<ident::FitWarning>& all)
 {
     std::vector<ident::FitWarning> out;
     for (const ident::FitWarning& w : all)
-        if (w.severity == ident::kWarningSeverity)
+        if (w.severity == ident::kWarningSeverity && !ident::isNavdataWarning(w))
             out.push_back(w);
     return out;
 }
@@ -141,6 +142,9 @@ private slots:
 
         const ident::IdentificationResult noZero =
             ident::identify(identtest::realFlightRequest("tf:2,0"));
+        // k_p 1.0's navdata froze for 3.4 s inside its window: said whatever the structure.
+        QVERIFY(hasCode(noZero.flights[1].warnings, "navdata-freeze"));
+        QVERIFY(!hasCode(noZero.flights[0].warnings, "navdata-freeze"));
         for (const ident::FlightIdentification& f : noZero.flights) {
             QVERIFY2(onlyWarnings(f.warnings).empty(), f.name.c_str());
             QCOMPARE(f.quality.freeParameters, 3);

@@ -248,18 +248,15 @@ private slots:
     }
     void greyBoxScheme1RecoversKdAndDelay()
     {
-        ident::GreyBoxModel truth;
-        truth.structure = ident::GreyBoxStructure::Scheme1;
-        truth.kdOverMass = 3.0;
-        truth.delay = 0.12;
+        const ident::GreyBoxModel truth =
+            ident::makeGreyBoxModel("scheme1", {{"kd_over_m", 3.0}}, 0.12);
         ident::GreyBoxRequest request;
-        request.structure = ident::GreyBoxStructure::Scheme1;
+        request.structure = "scheme1";
         request.flights = simulatedTable1(truth, truth.delay);
         request.mass = 0.42;
         const ident::GreyBoxResult fit = ident::fitGreyBox(request);
-        verifyWithin(param(fit, "kd_over_m").value, truth.kdOverMass, param(fit, "kd_over_m").std,
-                     "k_d/m");
-        verifyWithin(param(fit, "kd").value, truth.kdOverMass * 0.42, param(fit, "kd").std, "k_d");
+        verifyWithin(param(fit, "kd_over_m").value, 3.0, param(fit, "kd_over_m").std, "k_d/m");
+        verifyWithin(param(fit, "kd").value, 3.0 * 0.42, param(fit, "kd").std, "k_d");
         verifyWithin(param(fit, "delay").value, truth.delay, param(fit, "delay").std, "delay");
         // 5 mm of noise on steps of 0.2-1 m leaves fits of 90-98 %.
         for (const ident::GreyBoxFlight& f : fit.flights)
@@ -267,34 +264,27 @@ private slots:
     }
     void greyBoxInnerLoopRecoversGainLagAndDelay()
     {
-        ident::GreyBoxModel truth;
-        truth.structure = ident::GreyBoxStructure::InnerLoop;
-        truth.gain = 0.8;
-        truth.lag = 0.15;
-        truth.delay = 0.26;
+        const ident::GreyBoxModel truth =
+            ident::makeGreyBoxModel("inner-loop", {{"K", 0.8}, {"tau", 0.15}}, 0.26);
         ident::GreyBoxRequest request;
         request.flights = simulatedTable1(truth, truth.delay);
         const ident::GreyBoxResult fit = ident::fitGreyBox(request);
-        verifyWithin(param(fit, "K").value, truth.gain, param(fit, "K").std, "K");
-        verifyWithin(param(fit, "tau").value, truth.lag, param(fit, "tau").std, "tau");
+        verifyWithin(param(fit, "K").value, 0.8, param(fit, "K").std, "K");
+        verifyWithin(param(fit, "tau").value, 0.15, param(fit, "tau").std, "tau");
         verifyWithin(param(fit, "delay").value, truth.delay, param(fit, "delay").std, "delay");
     }
     void greyBoxInnerLoopWithLimitRecoversTheLimit()
     {
-        ident::GreyBoxModel truth;
-        truth.structure = ident::GreyBoxStructure::InnerLoop;
-        truth.gain = 1.0;
-        truth.lag = 0.2;
-        truth.velocityLimit = 0.4;
-        truth.delay = 0.26;
+        const ident::GreyBoxModel truth = ident::makeGreyBoxModel(
+            "inner-loop:limit", {{"K", 1.0}, {"tau", 0.2}, {"velocity_limit", 0.4}}, 0.26);
         ident::GreyBoxRequest request;
         request.flights = simulatedTable1(truth, truth.delay);
-        request.withVelocityLimit = true;
+        request.structure = "inner-loop:limit";
         const ident::GreyBoxResult fit = ident::fitGreyBox(request);
-        verifyWithin(param(fit, "K").value, truth.gain, param(fit, "K").std, "K");
-        verifyWithin(param(fit, "tau").value, truth.lag, param(fit, "tau").std, "tau");
-        verifyWithin(param(fit, "velocity_limit").value, truth.velocityLimit,
-                     param(fit, "velocity_limit").std, "v_max");
+        verifyWithin(param(fit, "K").value, 1.0, param(fit, "K").std, "K");
+        verifyWithin(param(fit, "tau").value, 0.2, param(fit, "tau").std, "tau");
+        verifyWithin(param(fit, "velocity_limit").value, 0.4, param(fit, "velocity_limit").std,
+                     "v_max");
         verifyWithin(param(fit, "delay").value, truth.delay, param(fit, "delay").std, "delay");
     }
     void sampledClosedLoopOfAnIntegratorIsExact()

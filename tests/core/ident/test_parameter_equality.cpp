@@ -16,12 +16,7 @@ namespace {
 
 ident::GreyBoxModel innerLoop(double gain, double lag)
 {
-    ident::GreyBoxModel m;
-    m.structure = ident::GreyBoxStructure::InnerLoop;
-    m.gain = gain;
-    m.lag = lag;
-    m.delay = 0.26;
-    return m;
+    return ident::makeGreyBoxModel("inner-loop", {{"K", gain}, {"tau", lag}}, 0.26);
 }
 
 ident::EqualityRequest twoFlights(const ident::GreyBoxModel& first,

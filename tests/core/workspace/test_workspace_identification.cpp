@@ -116,18 +116,18 @@ IdentificationResultsWorkspace everyFieldSet(const std::string& folder)
     gf.fitPercent = 88.5;
     gf.maxAbsCommand = 0.57;
     gf.saturatedSamples = 3;
+    gf.stale = {false, true, false};
     gf.residualAnalysis = residuals(2.0);
     grey.greyBox = gf;
+    grey.navdata = {true, 3, 1, 0, 1, 15.08, 0.065};
     grey.validationFitPercent = 80.125;
     grey.residualAnalysis = residuals(2.0);
     r.flights.push_back(grey);
 
     ident::GreyBoxResult joint;
-    joint.model.gain = 0.885;
-    joint.model.lag = 0.172;
-    joint.model.zeroInverse = 0.0296;
-    joint.model.velocityLimit = 0.38;
-    joint.model.delay = 0.8;
+    joint.model = ident::makeGreyBoxModel(
+        "inner-loop:zero,limit",
+        {{"K", 0.885}, {"tau", 0.172}, {"zero_inverse", 0.0296}, {"velocity_limit", 0.38}}, 0.8);
     joint.params = {{"K", "m/s", 0.885, 0.01}, {"delay", "s", 0.8, kNaN}};
     joint.covariance = Eigen::MatrixXd::Constant(2, 2, 1e-5);
     joint.flights = {gf};
@@ -146,6 +146,15 @@ bool sameBits(double a, double b)
     return (std::isnan(a) && std::isnan(b)) || a == b;
 }
 
+/// The section `document` is refused with a message naming `mention`.
+void verifyRefused(const json& document, const std::string& mention)
+{
+    const QString message = inputErrorOf(
+        [&] { identificationResultsFromJson(document, "lab.json", "identificationResults"); });
+    QVERIFY2(message.startsWith(QStringLiteral("lab.json: ")), qPrintable(message));
+    QVERIFY2(message.contains(QString::fromStdString(mention)), qPrintable(message));
+}
+
 } // namespace
 
 class TestWorkspaceIdentification : public QObject {
@@ -154,6 +163,8 @@ private slots:
     void jsonRoundTripKeepsEveryBit();
     void workspaceFileRoundTripWithRelativePaths();
     void workspaceWithoutResultsStillOpens();
+    void workspaceOfTheFormerModelFieldsStillOpens();
+    void resonanceModelRoundTrips();
     void badFieldRefusedNamingThePath_data();
     void badFieldRefusedNamingThePath();
     void inputChangesInWords();
@@ -193,7 +204,11 @@ void TestWorkspaceIdentification::jsonRoundTripKeepsEveryBit()
     QVERIFY(r.flights[1].validationFitPercent && *r.flights[1].validationFitPercent == 80.125);
     QCOMPARE(r.flights[1].greyBox->saturatedSamples, 3);
     QVERIFY(sameBits(r.greyBox->params[1].std, kNaN));
-    QVERIFY(r.greyBox->model.velocityLimit == 0.38);
+    QVERIFY(r.greyBox->model.value("velocity_limit") == 0.38);
+    QCOMPARE(r.greyBox->model.structure, std::string("inner-loop:zero,limit"));
+    QVERIFY(r.flights[1].greyBox->stale == std::vector<bool>({false, true, false}));
+    QCOMPARE(r.flights[1].navdata.longestRun, 1);
+    QVERIFY(r.flights[1].navdata.longestStart == 15.08);
     QCOMPARE(r.greyBox->flights.size(), std::size_t(1));
     QVERIFY(r.innerLoop && r.innerLoop->delay == 0.8);
     QCOMPARE(QString::fromStdString(r.crossValidation.at(0).params.at(0).name),
@@ -247,6 +262,65 @@ void TestWorkspaceIdentification::workspaceWithoutResultsStillOpens()
     QVERIFY(w == Workspace{});
 }
 
+void TestWorkspaceIdentification::workspaceOfTheFormerModelFieldsStillOpens()
+{
+    // The grey-box model as workspaces stored it before the table of structures: one field per
+    // part, 0 for an absent one, the options only in the result's structure.
+    json j = identificationResultsToJson(everyFieldSet("/data"));
+    j["result"]["greyBox"]["model"] = {
+        {"structure", "inner-loop"}, {"kdOverMass", 0.0},     {"gain", 0.885},    {"lag", 0.172},
+        {"zeroInverse", 0.0296},     {"velocityLimit", 0.38}, {"secondLag", 0.0}, {"delay", 0.8}};
+    for (json& flight : j["result"]["flights"]) {
+        flight.erase("navdata");
+        if (flight.contains("greyBox"))
+            flight["greyBox"].erase("staleSamples");
+    }
+    const IdentificationResultsWorkspace back =
+        identificationResultsFromJson(j, "old.json", "identificationResults");
+    const ident::GreyBoxModel& m = back.result.greyBox->model;
+    QCOMPARE(m.structure, std::string("inner-loop:zero,limit"));
+    QVERIFY(m.value("K") == 0.885 && m.value("tau") == 0.172);
+    QVERIFY(m.value("zero_inverse") == 0.0296 && m.value("velocity_limit") == 0.38);
+    QVERIFY(m.delay == 0.8);
+    QVERIFY(!m.has("tau2"));
+    QVERIFY(back.result.flights[1].greyBox->stale.empty());
+    QVERIFY(!back.result.flights[1].navdata.detectable);
+    // A scheme-1 model of that format.
+    j["result"]["structure"] = "scheme1";
+    j["inputs"]["structure"] = "scheme1";
+    j["result"]["greyBox"]["model"] = {
+        {"structure", "scheme1"}, {"kdOverMass", 5.8}, {"gain", 0.0}, {"lag", 0.0}, {"delay", 0.3}};
+    const ident::GreyBoxModel scheme1 =
+        identificationResultsFromJson(j, "old.json", "identificationResults").result.greyBox->model;
+    QCOMPARE(scheme1.structure, std::string("scheme1"));
+    QVERIFY(scheme1.value("kd_over_m") == 5.8 && scheme1.delay == 0.3);
+}
+
+void TestWorkspaceIdentification::resonanceModelRoundTrips()
+{
+    IdentificationResultsWorkspace w = everyFieldSet("/data");
+    w.inputs.structure = "inner-loop:osc";
+    w.result.structure = ident::parseStructure("inner-loop:osc");
+    w.result.greyBox->model = ident::makeGreyBoxModel(
+        "inner-loop:osc", {{"K", 0.725}, {"wn", 3.28}, {"zeta", 0.544}}, 0.0);
+    const json text = identificationResultsToJson(w);
+    QCOMPARE(text["result"]["greyBox"]["model"]["parameters"].size(), std::size_t(3));
+    QVERIFY(text["result"]["greyBox"]["model"]["parameters"]["wn"].get<double>() == 3.28);
+    const auto back =
+        std::make_shared<const IdentificationResultsWorkspace>(identificationResultsFromJson(
+            json::parse(text.dump()), "lab.json", "identificationResults"));
+    QVERIFY(
+        sameIdentificationResults(std::make_shared<const IdentificationResultsWorkspace>(w), back));
+    QVERIFY(back->result.greyBox->model.value("zeta") == 0.544);
+    // A parameter the structure does not have, or one missing, is refused naming it.
+    json extra = text;
+    extra["result"]["greyBox"]["model"]["parameters"]["tau"] = 0.1;
+    verifyRefused(extra, "tau");
+    json missing = text;
+    missing["result"]["greyBox"]["model"]["parameters"].erase("zeta");
+    verifyRefused(missing, "zeta");
+}
+
 void TestWorkspaceIdentification::badFieldRefusedNamingThePath_data()
 {
     addRefusalColumns();
@@ -272,7 +346,15 @@ void TestWorkspaceIdentification::badFieldRefusedNamingThePath_data()
     row("structure", "/result/structure", "\"tf:9,0\"",
         "field 'identificationResults.result.structure' is not a model structure");
     row("grey-box structure", "/result/greyBox/model/structure", "\"scheme2\"",
-        "field 'identificationResults.result.greyBox.model.structure' must be one of");
+        "field 'identificationResults.result.greyBox.model.structure' must be a grey-box "
+        "structure");
+    row("model parameter", "/result/greyBox/model/parameters/K", "\"fast\"",
+        "field 'identificationResults.result.greyBox.model.parameters.K' must be a number");
+    row("stale sample", "/result/flights/1/greyBox/staleSamples/0", "7",
+        "field 'identificationResults.result.flights[1].greyBox.staleSamples[0]' must be a "
+        "sample index below 3");
+    row("navdata", "/result/flights/1/navdata/repeats", "-1",
+        "field 'identificationResults.result.flights[1].navdata.repeats' must be");
     row("transfer function", "/result/innerLoop/den", "[0]",
         "field 'identificationResults.result.innerLoop' is not a transfer function");
     row("unknown key", "/result/flights/0/fit", "1",

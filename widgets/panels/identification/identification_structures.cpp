@@ -1,5 +1,6 @@
 // core headers before any Qt header (see flight_files.h).
 #include "core/common/error.h"
+#include "core/ident/greybox_structures.h"
 #include "core/ident/identification.h"
 #include "core/ident/structure_search.h"
 
@@ -18,48 +19,25 @@ QString tr(const char* text)
     return QCoreApplication::translate("IdentificationStructures", text);
 }
 
-/// Inner loop: K (s/z + 1) / (s (τs + 1) [(τ₂s + 1)]) e^(−s·delay) [, |K w| ≤ v_max].
-QString innerLoopTitle(const ident::StructureSpec& spec)
-{
-    QStringList extras;
-    if (spec.withZero)
-        extras << tr("zero");
-    if (spec.withSecondLag)
-        extras << tr("second lag");
-    if (spec.withVelocityLimit)
-        extras << tr("speed limit");
-    const QString name = extras.isEmpty() ? tr("Inner loop")
-                                          : tr("Inner loop with %1").arg(extras.join(tr(" and ")));
-    const QString numerator = spec.withZero ? QStringLiteral("K(s/z+1)") : QStringLiteral("K");
-    const QString lags =
-        spec.withSecondLag ? QStringLiteral("(τs+1)(τ₂s+1)") : QStringLiteral("(τs+1)");
-    QString formula = QStringLiteral("%1/(s%2) e^(−s·delay)").arg(numerator, lags);
-    if (spec.withVelocityLimit)
-        formula += tr(", |K w| ≤ v_max");
-    return tr("%1 (grey box): %2").arg(name, formula);
-}
-
 } // namespace
 
 QStringList offeredStructures()
 {
-    return {QStringLiteral("inner-loop"),       QStringLiteral("inner-loop:zero"),
-            QStringLiteral("inner-loop:limit"), QStringLiteral("inner-loop:zero,limit"),
-            QStringLiteral("inner-loop:lag2"),  QStringLiteral("inner-loop:zero,lag2"),
-            QStringLiteral("scheme1"),          QStringLiteral("tf:2,0"),
-            QStringLiteral("tf:2,0,delay"),     QStringLiteral("tf:2,1,delay"),
-            QStringLiteral("tf:3,1,delay")};
+    QStringList list;
+    for (const ident::GreyBoxStructure& s : ident::greyBoxStructures())
+        list << QString::fromStdString(s.name);
+    return list << QStringLiteral("tf:2,0") << QStringLiteral("tf:2,0,delay")
+                << QStringLiteral("tf:2,1,delay") << QStringLiteral("tf:3,1,delay");
 }
 
 QString structureTitle(const ident::StructureSpec& spec)
 {
-    switch (spec.kind) {
-    case ident::StructureKind::Scheme1:
-        return tr("Scheme 1 (grey box, Fig. 2): a/(s(s+a)) e^(−s·delay), a = k_d/m");
-    case ident::StructureKind::InnerLoop:
-        return innerLoopTitle(spec);
-    case ident::StructureKind::TransferFunction:
-        break;
+    if (spec.kind == ident::StructureKind::GreyBox) {
+        // The table's words: "Inner loop with a resonance (grey box): K ωn²/(s(s²+2ζωn s+ωn²))..."
+        const ident::GreyBoxStructure& s = spec.greyBoxStructure();
+        const QString fig =
+            s.shape == ident::PlantShape::Scheme1 ? tr("grey box, Fig. 2") : tr("grey box");
+        return tr("%1 (%2): %3").arg(tr(s.title.c_str()), fig, QString::fromStdString(s.formula));
     }
     // "2 poles, no zero, delay" in the core's words (the CLI's and the report's).
     const QString words = QString::fromStdString(ident::describeStructure(spec));

@@ -1,0 +1,57 @@
+#pragma once
+/// \file Stale navdata in a flight: the drone sends its navdata at about 15 Hz over Wi-Fi and the
+/// kit's controller runs at 1/0.065 s; when no new packet has arrived the controller keeps the
+/// last one, and the recording repeats it exactly. The course's flights repeat 3-6 % of their
+/// samples (k_p 1.0 also freezes for 52 samples, 3.4 s, from 19.96 s).
+///
+/// A sample is stale when every navdata channel equals the previous sample's: the angles, the
+/// body velocities and the height (the lab layout's x_e, y_e are integrated on the ground from
+/// the velocities and change even then). The altimeter's millimetre resolution makes equal
+/// heights common in hover, so a record with the height only cannot tell a stale sample from an
+/// equal reading: nothing is marked there (NavdataRepeats::detectable false).
+#include "core/flightdata/flight_file.h"
+#include "core/ident/fit_quality.h"
+
+#include <vector>
+
+namespace ardrone::ident {
+
+/// Repeats in a row from which the navdata count as frozen: 0.26 s at Ts = 0.065 s, the kit's
+/// whole communication delay.
+constexpr int kFreezeSamples = 4;
+/// Warnings: a freeze of at least this long [s], or more than this share of stale samples.
+constexpr double kFreezeWarningSeconds = 0.5;
+constexpr double kStaleWarningFraction = 0.10;
+
+struct NavdataRepeats {
+    bool detectable = false;      ///< the record has navdata channels besides the height
+    int samples = 0;              ///< samples looked at
+    int repeats = 0;              ///< stale samples among them
+    int freezes = 0;              ///< runs of at least kFreezeSamples stale samples
+    int frozen = 0;               ///< stale samples inside those runs
+    int longestRun = 0;           ///< stale samples in a row, at most
+    double longestStart = 0.0;    ///< [s] the first stale sample of the longest run
+    double longestDuration = 0.0; ///< [s] longestRun sample intervals
+};
+
+/// Per sample of `record`: true where it repeats the previous sample in every navdata channel
+/// (the first sample never is). All false when only the height is recorded.
+std::vector<bool> staleSamples(const io::FlightRecord& record);
+
+/// The runs of `stale` at `time` (same length; `detectable` as the record's).
+NavdataRepeats navdataRepeats(const std::vector<bool>& stale, const std::vector<double>& time,
+                              bool detectable);
+
+/// Whether `record` has navdata channels that tell a stale sample (see staleSamples).
+bool staleSamplesDetectable(const io::FlightRecord& record);
+
+/// "navdata-freeze" and "stale-navdata" warnings above the thresholds (one flight's).
+/// `modelsHeldMeasurement`: the fit simulates the controller's held measurement (grey box), else
+/// it takes the repeats as measurements (a transfer function).
+std::vector<FitWarning> navdataWarnings(const NavdataRepeats& repeats, bool modelsHeldMeasurement);
+
+/// The codes of the data warnings above: they concern the flight, not the structure, so a
+/// structure search does not hold them against a candidate.
+bool isNavdataWarning(const FitWarning& warning);
+
+} // namespace ardrone::ident

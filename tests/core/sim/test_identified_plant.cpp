@@ -1,0 +1,108 @@
+// The shipped identified plant (data/inner-loop-osc.json, `identify --save-model`) read for the
+// emulator: its parameters, the drone flown on a fixed tick with the latency, the climb speed
+// K w at rest, the files refused naming the field.
+#include "core/common/error.h"
+#include "core/sim/identified_plant.h"
+#include "testutils.h"
+
+#include <QTemporaryDir>
+#include <QtTest/QtTest>
+
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+using namespace ardrone;
+using namespace ardrone::sim;
+
+namespace {
+
+const std::string kShipped = std::string(ARDRONE_DATA_DIR) + "/inner-loop-osc.json";
+
+nlohmann::json shipped()
+{
+    std::ifstream in(kShipped);
+    return nlohmann::json::parse(in);
+}
+
+QString refusal(const nlohmann::json& document)
+{
+    try {
+        identifiedPlantFromJson(document, "plant.json");
+    } catch (const InputError& error) {
+        return QString::fromStdString(error.what());
+    }
+    return {};
+}
+
+} // namespace
+
+class TestIdentifiedPlant : public QObject {
+    Q_OBJECT
+private slots:
+    void shippedFileIsTheCourseModel()
+    {
+        const IdentifiedPlant p = readIdentifiedPlant(kShipped);
+        const nlohmann::json j = shipped();
+        QCOMPARE(p.structure, std::string("inner-loop:osc"));
+        ARDRONE_COMPARE_NEAR(p.gain, j["parameters"]["K"]["value"].get<double>(), 0.0);
+        ARDRONE_COMPARE_NEAR(p.naturalFrequency, j["parameters"]["wn"]["value"].get<double>(), 0.0);
+        ARDRONE_COMPARE_NEAR(p.dampingRatio, j["parameters"]["zeta"]["value"].get<double>(), 0.0);
+        ARDRONE_COMPARE_NEAR(p.latency, j["parameters"]["delay"]["value"].get<double>(), 0.0);
+        // What the course's flights show: K ~ 0.72 (m/s)/unit, an underdamped loop near 3.3 rad/s,
+        // millimetre heights with a few millimetres of noise, 3-6 % stale samples, one freeze.
+        QVERIFY(p.gain > 0.6 && p.gain < 0.85);
+        QVERIFY(p.naturalFrequency > 2.5 && p.naturalFrequency < 4.5);
+        QVERIFY(p.dampingRatio > 0.3 && p.dampingRatio < 0.8);
+        ARDRONE_COMPARE_NEAR(p.altimeterResolution, 0.001, 0.0);
+        QVERIFY(p.altimeterNoise > 0.001 && p.altimeterNoise < 0.01);
+        QVERIFY(p.staleFraction > 0.01 && p.staleFraction < 0.1);
+        QCOMPARE(p.longestFreezeSamples, 52);
+        QCOMPARE(j["flights"].size(), std::size_t(4));
+        QVERIFY(j["provenance"]["command"].get<std::string>().rfind("ardrone-lab identify", 0) ==
+                0);
+    }
+
+    void droneClimbsAtTheGainAfterItsLatency()
+    {
+        IdentifiedPlant p = readIdentifiedPlant(kShipped);
+        p.latency = 0.03; // 6 ticks of 5 ms
+        IdentifiedDrone drone(p, 0.005);
+        drone.reset(1.0);
+        ARDRONE_COMPARE_NEAR(drone.height(), 1.0, 1e-15);
+        for (int i = 0; i < 6; ++i) // the command reaches the dynamics after 6 ticks
+            drone.advance(0.5, 0.005);
+        ARDRONE_COMPARE_NEAR(drone.height(), 1.0, 1e-15);
+        drone.advance(0.5, 0.005);
+        QVERIFY(drone.height() > 1.0);
+        for (int i = 0; i < 2000; ++i)
+            drone.advance(0.5, 0.005);
+        const double before = drone.height();
+        for (int i = 0; i < 200; ++i) // 1 s more
+            drone.advance(0.5, 0.005);
+        ARDRONE_COMPARE_NEAR(drone.height() - before, p.gain * 0.5, 1e-6);
+        QVERIFY_THROWS_EXCEPTION(InputError, drone.advance(0.5, 0.01));
+        const std::unique_ptr<SteppedPlant> copy = drone.clone();
+        ARDRONE_COMPARE_NEAR(copy->height(), drone.height(), 0.0);
+    }
+
+    void badFilesAreRefusedNamingTheField()
+    {
+        nlohmann::json j = shipped();
+        j["structure"] = "inner-loop";
+        QVERIFY(refusal(j).contains(QStringLiteral("no resonance")));
+        j = shipped();
+        j["parameters"]["wn"]["value"] = -3.0;
+        QVERIFY(refusal(j).contains(QStringLiteral("'parameters.wn.value' must be > 0")));
+        j = shipped();
+        j["parameters"].erase("zeta");
+        QVERIFY(refusal(j).contains(QStringLiteral("'parameters.zeta.value' is missing")));
+        j = shipped();
+        j["parameters"]["K"]["value"] = "fast";
+        QVERIFY(refusal(j).startsWith(QStringLiteral("plant.json: field 'parameters.K.value'")));
+        QVERIFY_THROWS_EXCEPTION(InputError, readIdentifiedPlant("/nonexistent/plant.json"));
+    }
+};
+
+QTEST_APPLESS_MAIN(TestIdentifiedPlant)
+#include "test_identified_plant.moc"
