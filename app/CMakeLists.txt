@@ -3,7 +3,8 @@ set(CMAKE_AUTOMOC ON)
 set(CMAKE_AUTORCC ON)
 # Listed, not globbed: a new file is added here on purpose.
 set(ARDRONE_APP_SOURCES
-  cli/cli_args.cpp cli/cli_args.h cli/command_compare.cpp cli/command_data.cpp
+  cli/cli_args.cpp cli/cli_args.h cli/cli_values.cpp cli/cli_values.h cli/command_compare.cpp
+  cli/command_data.cpp
   cli/command_emulate.cpp cli/command_fly.cpp cli/command_identify.cpp cli/command_model.cpp
   cli/command_report.cpp cli/quiet_output.cpp cli/quiet_output.h
   cli/command_rlocus.cpp cli/command_simulate.cpp cli/command_step.cpp cli/commands.cpp
@@ -15,7 +16,7 @@ set(ARDRONE_APP_SOURCES
   gui/shortcuts.h gui/theme.cpp gui/theme.h gui/workspace_controller.cpp
   gui/workspace_controller.h gui/workspace_reader.cpp gui/workspace_reader.h
   link/flight_session.cpp link/flight_session.h link/flight_worker.cpp link/flight_worker.h
-  link/real_time.cpp link/real_time.h
+  link/real_time.cpp link/real_time.h link/udp_ports.cpp link/udp_ports.h
   report/report_builder.cpp report/report_builder.h report/report_document.cpp
   report/report_document.h report/report_figures.cpp report/report_figures.h
   report/report_layout.h report/report_part.h report/report_part_experiments.cpp

@@ -1,4 +1,5 @@
 // `ardrone-lab data`: what a flight file holds and what the loader recognizes; CSV/MAT export.
+#include "app/cli/cli_values.h"
 #include "app/cli/commands.h"
 
 #include "core/common/error.h"
@@ -174,7 +175,7 @@ int runInfo(const std::string& path, const CliArgs& args, std::ostream& out)
         report["problem"] = problem;
 
     if (json) {
-        out << report.dump(2) << "\n";
+        writeJson(out, report);
     } else {
         out << "file        " << path << " (" << format
             << (ec ? std::string() : ", " + std::to_string(bytes) + " bytes") << ")\n";
@@ -252,13 +253,17 @@ int runExport(const std::string& path, const CliArgs& args, std::ostream& out, b
 
 int run(const CliArgs& args, std::ostream& out, std::ostream&)
 {
-    if (!args.positional().empty())
-        throw InputError("unexpected argument '" + args.positional().front() +
-                         "' (give the file with --info, --export-csv or --export-mat)");
     const int modes =
         int(args.has("info")) + int(args.has("export-csv")) + int(args.has("export-mat"));
     if (modes != 1)
         throw InputError("give exactly one of --info FILE, --export-csv FILE, --export-mat FILE");
+    const bool info = args.has("info");
+    args.requireContext("json", info, "with --info");
+    args.requireContext("out", !info, "with --export-csv or --export-mat");
+    args.requireContext("v73", args.has("export-mat"), "with --export-mat");
+    args.requireContext("step-time", info || args.has("window"),
+                        "with --info or --window (it places the identification window)");
+    args.refuseTogether("time", "sample-time", "time is the variable's, or k * S");
     if (args.has("info"))
         return runInfo(args.text("info"), args, out);
     if (args.has("export-csv"))
@@ -281,7 +286,7 @@ const Command dataCommand = {
      valueOption("time", "VAR[:COL]", "other layouts: the time variable or matrix column"),
      valueOption("height", "VAR[:COL]", "other layouts: the height [m], e.g. log.h or data:9"),
      numberOption("sample-time", "S", "other layouts without time: time = k * S seconds",
-                  numberIn(1e-6, 1e3, "s")),
+                  numberIn(1e-6, io::kMaxFlightSampleInterval, "s")),
      numberOption("step-time", "S", "time of the second reference step [s] (default 15)",
                   numberIn(0.0, 1e6, "s")),
      valueOption("window", "A:B", "check a user identification window [s] against the flight")},

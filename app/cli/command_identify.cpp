@@ -1,3 +1,4 @@
+#include "app/cli/cli_values.h"
 #include "app/cli/commands.h"
 
 #include "core/common/error.h"
@@ -11,6 +12,7 @@
 #include "core/ident/structure_search.h"
 #include "core/io/output_file.h"
 #include "core/model/parameters.h"
+#include "core/workspace/workspace.h"
 
 #include <QCryptographicHash>
 #include <QFile>
@@ -31,6 +33,8 @@ using nlohmann::ordered_json;
 
 /// [s]: the delay search and the simulation's delay buffer grow with it.
 constexpr double kMaxEstimatedDelay = 5.0;
+/// Most --candidates of a search (the default list has 29): each is a fit of seconds.
+constexpr std::size_t kMaxCandidates = 40;
 
 /// One --data argument: FILE[:kp=K][:steps=T:A,...][:window=A:B|auto].
 struct DataSpec {
@@ -65,21 +69,11 @@ DataSpec parseDataSpec(const std::string& text, const NumericDomain& kpDomain)
         if (key == ":kp=")
             spec.kp = kpDomain.check(value, "--data " + spec.path + ": kp");
         else if (key == ":steps=")
-            spec.steps = experiment::parseSteps(value, "--data " + spec.path + ": steps");
+            spec.steps = parseStepsOption(value, "--data " + spec.path + ": steps");
         else
             spec.window = value;
     }
     return spec;
-}
-
-std::vector<std::string> splitList(const std::string& text, char separator)
-{
-    std::vector<std::string> parts;
-    std::stringstream stream(text);
-    std::string part;
-    while (std::getline(stream, part, separator))
-        parts.push_back(part);
-    return parts;
 }
 
 /// One flight's identification window, and its held-out first step when asked for.
@@ -114,6 +108,7 @@ LoadedFlight loadFlight(const DataSpec& spec, const std::string& windowText, boo
                          ": steps=T:A,... is required (e.g. steps=5:1.0,15:0.25)");
     if (steps.empty())
         throw InputError("--data " + spec.path + ": no reference steps");
+    io::checkStepsInFlight(record, steps, "--data " + spec.path);
     double start = 0.0, end = 0.0;
     if (windowText.empty() || windowText == "auto") {
         const double lastStep = steps.back().time;
@@ -334,9 +329,13 @@ std::vector<LoadedFlight> loadFlights(const CliArgs& args, bool withHeldOutSteps
     const std::vector<std::string> data = args.all("data");
     if (data.empty())
         throw InputError("--data FILE.mat[:kp=K][:steps=T:A,...] is required");
+    if (data.size() > io::kMaxWorkspaceFlights)
+        throw InputError("--data given " + std::to_string(data.size()) +
+                         " times, above the limit of " + std::to_string(io::kMaxWorkspaceFlights) +
+                         " flights (as for a workspace)");
     std::vector<std::string> windows;
     if (args.has("window")) {
-        windows = splitList(args.text("window"), ',');
+        windows = splitOptionList(args.text("window"), ',', "--window", io::kMaxWorkspaceFlights);
         if (windows.size() != 1 && windows.size() != data.size())
             throw InputError(
                 "--window: give one window A:B (or auto) for all flights, or one per --data (" +
@@ -345,6 +344,9 @@ std::vector<LoadedFlight> loadFlights(const CliArgs& args, bool withHeldOutSteps
     std::vector<LoadedFlight> flights;
     for (std::size_t i = 0; i < data.size(); ++i) {
         const DataSpec spec = parseDataSpec(data[i], domains::gain());
+        if (spec.window && args.has("window"))
+            throw InputError("--window and :window= in --data " + spec.path +
+                             " exclude each other: give each flight's window in one place");
         std::string window = windows.empty() ? "auto" : windows[windows.size() == 1 ? 0 : i];
         if (spec.window)
             window = *spec.window;
@@ -356,19 +358,20 @@ std::vector<LoadedFlight> loadFlights(const CliArgs& args, bool withHeldOutSteps
 int runSearch(const CliArgs& args, std::ostream& out, std::ostream& err)
 {
     ident::StructureSearchRequest request;
+    if (args.has("candidates"))
+        for (const std::string& text :
+             splitOptionList(args.text("candidates"), ';', "--candidates", kMaxCandidates))
+            request.candidates.push_back(ident::parseStructure(text));
     for (LoadedFlight& f : loadFlights(args, true)) {
         request.flights.push_back(std::move(f.window));
         request.heldOutSteps.push_back(std::move(*f.heldOutStep));
     }
-    if (args.has("candidates"))
-        for (const std::string& text : splitList(args.text("candidates"), ';'))
-            request.candidates.push_back(ident::parseStructure(text));
     request.crossValidate = args.has("crossval");
     request.mass = args.number("mass", model::defaultParameters().mass);
     request.maxDelay = args.number("max-delay", ident::kDefaultMaxDelay);
     const ident::StructureSearchResult result = ident::searchStructures(request);
     if (args.has("json"))
-        out << searchJson(result).dump(2) << "\n";
+        writeJson(out, searchJson(result));
     else
         printSearch(result, out);
     const auto fitted =
@@ -443,7 +446,7 @@ int runEquality(const CliArgs& args, ident::IdentificationRequest request, std::
     equality.confidence = args.number("confidence", 0.95);
     const ident::EqualityResult result = ident::testParameterEquality(equality);
     if (args.has("json"))
-        out << equalityJson(result).dump(2) << "\n";
+        writeJson(out, equalityJson(result));
     else
         printEquality(result, out);
     return 0;
@@ -581,14 +584,38 @@ void saveModel(const CliArgs& args, const ident::IdentificationRequest& request,
     io::writeFileAtomically(args.text("save-model"), model.dump(2) + "\n");
 }
 
+/// Options that would not act are refused before any flight is read.
+void checkOptionsAct(const CliArgs& args, const std::optional<ident::StructureSpec>& structure)
+{
+    const bool search = args.has("structure-search");
+    args.refuseTogether("structure", "structure-search", "the search fits --candidates");
+    args.refuseTogether("equality", "structure-search", "the equality test fits one structure");
+    args.refuseTogether("equality", "crossval", "the equality test fits each flight alone");
+    args.requireContext("candidates", search, "with --structure-search");
+    args.requireContext("confidence", args.has("equality"), "with --equality");
+    args.requireContext("crossval", !search || args.all("data").size() >= 2,
+                        "with two or more --data flights (leave-one-flight-out)");
+    const bool greyBox = structure && structure->kind != ident::StructureKind::TransferFunction;
+    args.requireContext("mass", search || greyBox,
+                        "to grey-box structures (scheme1, inner-loop): k_d = (k_d/m) m");
+    args.requireContext("max-delay", search || greyBox || (structure && structure->estimateDelay),
+                        "to structures that estimate a delay (tf:NP,NZ,delay, grey-box)");
+    args.requireContext("save-model", greyBox && !args.has("equality"),
+                        "with a grey-box --structure (the joint model; not with --equality)");
+}
+
 int run(const CliArgs& args, std::ostream& out, std::ostream& err)
 {
+    const std::optional<ident::StructureSpec> structure =
+        args.has("structure") ? std::optional(ident::parseStructure(args.text("structure")))
+                              : std::nullopt;
+    checkOptionsAct(args, structure);
     if (args.has("structure-search"))
         return runSearch(args, out, err);
-    if (!args.has("structure"))
+    if (!structure)
         throw InputError(std::string("--structure is required: ") + ident::structureGrammar());
     ident::IdentificationRequest request;
-    request.structure = ident::parseStructure(args.text("structure"));
+    request.structure = *structure;
     request.crossValidate = args.has("crossval");
     request.mass = args.number("mass", model::defaultParameters().mass);
     request.maxDelay = args.number("max-delay", ident::kDefaultMaxDelay);
@@ -597,15 +624,12 @@ int run(const CliArgs& args, std::ostream& out, std::ostream& err)
         request.flights.push_back(f.window);
     if (args.has("equality"))
         return runEquality(args, std::move(request), out);
-    if (args.has("save-model") && request.structure.kind != ident::StructureKind::GreyBox)
-        throw InputError("--save-model needs a grey-box structure (a transfer function is "
-                         "fitted per flight)");
     const ident::IdentificationResult result = ident::identify(request);
     if (args.has("save-model"))
         saveModel(args, request, result, loaded);
 
     if (args.has("json")) {
-        out << resultJson(result, request.flights).dump(2) << "\n";
+        writeJson(out, resultJson(result, request.flights));
         return 0;
     }
     out << "structure  " << ident::structureName(result.structure) << "\n";

@@ -1,5 +1,6 @@
 #include "core/flightdata/flight_file.h"
 
+#include "core/common/decimal.h"
 #include "core/common/error.h"
 #include "core/common/format.h"
 #include "core/flightdata/mat_file.h"
@@ -245,7 +246,14 @@ void openAndList(const std::string& path, OpenedFile& file)
     const detail::MatKind kind = detail::checkMatFile(path);
     file.converted.path = detail::copyToMat5InHelper(path, kind);
     file.lock.emplace();
-    file.mat = detail::openMatForReading(file.converted.path);
+    try {
+        file.mat = detail::openMatForReading(file.converted.path);
+    } catch (const InputError&) { // the copy is the helper's work: name the flight and it
+        throw InputError(fileLabel(path) + " cannot be read: the MAT reader helper '" +
+                         detail::matCopyHelperPath() +
+                         "' finished without a readable copy of it (is it ardrone-mat-copy? see "
+                         "ARDRONE_MAT_COPY)");
+    }
     Mat_Rewind(file.mat.get());
     while (file.infos.size() <= detail::kMaxVariables) {
         matvar_t* var = Mat_VarReadNextInfo(file.mat.get());
@@ -401,12 +409,10 @@ SignalRef parseSignalRef(const std::string& text)
         return ref;
     }
     ref.path = text.substr(0, colon);
-    const std::string column = text.substr(colon + 1);
-    char* end = nullptr;
-    const long value = std::strtol(column.c_str(), &end, 10);
-    if (column.empty() || *end != '\0' || value < 1 || value > 1000000)
+    const std::optional<long long> value = parseWholeDecimal(text.substr(colon + 1));
+    if (!value || *value < 1 || *value > 1000000)
         throw InputError("signal '" + text + "': the column after ':' must be a whole number >= 1");
-    ref.column = static_cast<int>(value);
+    ref.column = static_cast<int>(*value);
     if (ref.path.empty())
         throw InputError("signal '" + text + "': no variable name before ':'");
     return ref;
@@ -560,6 +566,7 @@ FlightRecord readFlightFile(const std::string& path)
     record.layout = "Simulink Structure With Time '" + name + "' (" + name + ".time, " + name +
                     ".signals.values " + dimensionsText(dimsOf(valuesVar)) + ", h = column 9)";
     validateFlightRecord(record, fileLabel(path));
+    checkPlausibleFlight(record, fileLabel(path));
     addSamplingWarnings(record);
     return record;
 }
@@ -686,6 +693,7 @@ FlightRecord readFlightFile(const std::string& path, const SignalSelection& sele
                                      : refText(selection.time)) +
         ", height = " + refText(selection.height);
     validateFlightRecord(record, fileLabel(path));
+    checkPlausibleFlight(record, fileLabel(path));
     addSamplingWarnings(record);
     return record;
 }

@@ -32,7 +32,6 @@ constexpr double kMaxDelay = 10.0;           ///< s, loop delay tau
 constexpr double kMaxDuration = 3600.0;      ///< s, step plot length
 constexpr int kMaxPadeOrder = 10;            ///< Pade order (0 = exact)
 constexpr double kTwoPi = 6.283185307179586; ///< rad, yaw range is [-2 pi, 2 pi]
-constexpr double kMaxFlightTime = 1e6;       ///< s, window bounds
 
 const std::vector<std::string> kLoopNames = {"scheme1", "scheme2", "kit"};
 const std::vector<std::string> kSchemeNames = {"scheme1", "scheme2"};
@@ -366,21 +365,39 @@ Workspace loadWorkspace(const std::string& path)
     return w;
 }
 
-void checkWorkspaceFlights(const Workspace& workspace, const std::string& path)
+namespace {
+
+/// What opening the flights would read; `requireAll`: a missing flight is refused too.
+void checkFlights(const Workspace& workspace, const std::string& path, bool requireAll)
 {
     std::uintmax_t total = 0;
-    for (const FlightWorkspace& flight : workspace.flights) {
+    for (std::size_t i = 0; i < workspace.flights.size(); ++i) {
+        const std::string& flight = workspace.flights[i].path;
         // Missing flights are reported when applied; what is there must be a readable file.
         std::error_code ec;
-        if (!fs::exists(flight.path, ec))
+        if (!requireAll && !fs::exists(flight, ec))
             continue;
-        total += checkInputFile(flight.path, fileLabel(path) + ": flight '" + flight.path + "'",
+        total += checkInputFile(flight,
+                                fileLabel(path) + ": flight '" + flight + "'" +
+                                    (requireAll ? " (flights[" + std::to_string(i) + "])" : ""),
                                 {kMaxFlightFileBytes, "flight files"});
     }
     if (total > kMaxWorkspaceFlightBytes)
         throw InputError(fileLabel(path) + ": its flights total " + byteSizeText(total) +
                          ", above the " + byteSizeText(kMaxWorkspaceFlightBytes) +
                          " limit for one workspace (not opened; open the flights one by one)");
+}
+
+} // namespace
+
+void checkWorkspaceFlights(const Workspace& workspace, const std::string& path)
+{
+    checkFlights(workspace, path, false);
+}
+
+void requireWorkspaceFlights(const Workspace& workspace, const std::string& path)
+{
+    checkFlights(workspace, path, true);
 }
 
 void saveWorkspace(const std::string& path, const Workspace& workspace)
