@@ -25,6 +25,7 @@ FlightData prepareFlight(const io::FlightRecord& record, double kp,
                          formatNumber(windowEnd) + " must have start < end");
     if (!io::isUniformlySampled(record))
         throw InputError(what + ": identification needs uniformly sampled data");
+    io::checkStepsInFlight(record, steps, what); // the rule `compare` follows
     FlightData data;
     data.name = record.sourcePath;
     data.kp = kp;

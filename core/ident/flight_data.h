@@ -34,7 +34,8 @@ struct FlightData {
 /// The samples of `record` inside [windowStart, windowEnd] (inclusive, 1e-9 s tolerance), with
 /// h_ref(t_k) = sum of the steps whose controller sample index is <= k (sim::stepSampleIndex).
 /// InputError naming the file if the record is not uniformly sampled at a multiple-free grid
-/// t_k = k T, the gain is not positive, the window holds fewer than 10 samples or a height that
+/// t_k = k T, a step lies outside the record (io::checkStepsInFlight, as `compare`), the gain
+/// is not positive, the window holds fewer than 10 samples or a height that
 /// is not finite or beyond kMaxFlightHeight. The stale
 /// samples are read from the record's navdata channels (staleSamples).
 FlightData prepareFlight(const io::FlightRecord& record, double kp,
