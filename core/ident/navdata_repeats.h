@@ -28,10 +28,10 @@ struct NavdataRepeats {
     int samples = 0;              ///< samples looked at
     int repeats = 0;              ///< stale samples among them
     int freezes = 0;              ///< runs of at least kFreezeSamples stale samples
-    int frozen = 0;               ///< stale samples inside those runs
     int longestRun = 0;           ///< stale samples in a row, at most
     double longestStart = 0.0;    ///< [s] the first stale sample of the longest run
     double longestDuration = 0.0; ///< [s] longestRun sample intervals
+    int frozen = 0;               ///< stale samples inside the freezes
 };
 
 /// Per sample of `record`: true where it repeats the previous sample in every navdata channel

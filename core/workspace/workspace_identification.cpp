@@ -137,6 +137,7 @@ json navdataJson(const ident::NavdataRepeats& n)
             {"samples", n.samples},
             {"repeats", n.repeats},
             {"freezes", n.freezes},
+            {"frozen", n.frozen},
             {"longestRun", n.longestRun},
             {"longestStart", real(n.longestStart)},
             {"longestDuration", real(n.longestDuration)}};
@@ -487,12 +488,13 @@ GreyBoxFlight readGreyBoxFlight(const Section& s)
 ident::NavdataRepeats readNavdata(const Section& s)
 {
     ident::NavdataRepeats n;
-    s.onlyKeys({"detectable", "samples", "repeats", "freezes", "longestRun", "longestStart",
-                "longestDuration"});
+    s.onlyKeys({"detectable", "samples", "repeats", "freezes", "frozen", "longestRun",
+                "longestStart", "longestDuration"});
     s.boolean("detectable", n.detectable);
     readCount(s, "samples", n.samples);
     readCount(s, "repeats", n.repeats);
     readCount(s, "freezes", n.freezes);
+    readCount(s, "frozen", n.frozen); // absent before the emulator's freeze statistics
     readCount(s, "longestRun", n.longestRun);
     readReal(s, "longestStart", n.longestStart);
     readReal(s, "longestDuration", n.longestDuration);
