@@ -6,6 +6,7 @@
 // cross-validation give the same result on one thread and on several.
 #include "core/common/error.h"
 #include "core/experiment/step_experiments.h"
+#include "core/flightdata/flight_window.h"
 #include "core/ident/greybox_structures.h"
 #include "core/ident/identification.h"
 #include "core/ident/navdata_repeats.h"
@@ -169,6 +170,25 @@ const nlohmann::json& oscReference()
     return reference;
 }
 
+/// The joint fit of `request` has K, wn and zeta within one of its standard deviations of
+/// Octave's, and each flight's fit % within 0.2 points.
+void verifyAgreesWithOctave(const ident::IdentificationRequest& request,
+                            const nlohmann::json& octave)
+{
+    const ident::IdentificationResult r = ident::identify(request);
+    for (const char* name : {"K", "wn", "zeta"}) {
+        const ident::NamedParameter& p = param(*r.greyBox, name);
+        const double reference = octave[name].get<double>();
+        qInfo("%s = %.6f +- %.6f, Octave %.6f (%.2f sigma)", name, p.value, p.std, reference,
+              std::abs(p.value - reference) / p.std);
+        QVERIFY2(std::abs(p.value - reference) <= p.std,
+                 testutils::describe(p.value, reference, p.std, 0.0).c_str());
+    }
+    for (std::size_t i = 0; i < r.flights.size(); ++i)
+        ARDRONE_COMPARE_NEAR(r.flights[i].fitPercent,
+                             octave["flights"][i]["fit_percent"].get<double>(), 0.2);
+}
+
 } // namespace
 
 class TestGreyBoxOsc : public QObject {
@@ -320,20 +340,28 @@ private slots:
     void courseJointFitAgreesWithOctave()
     {
         ARDRONE_REQUIRE_REAL_FLIGHTS();
-        const ident::IdentificationResult r =
-            ident::identify(identtest::realFlightRequest("inner-loop:osc"));
-        const nlohmann::json& octave = oscReference();
-        for (const char* name : {"K", "wn", "zeta"}) {
-            const ident::NamedParameter& p = param(*r.greyBox, name);
-            const double reference = octave[name].get<double>();
-            qInfo("%s = %.6f +- %.6f, Octave %.6f (%.2f sigma)", name, p.value, p.std, reference,
-                  std::abs(p.value - reference) / p.std);
-            QVERIFY2(std::abs(p.value - reference) <= p.std,
-                     testutils::describe(p.value, reference, p.std, 0.0).c_str());
+        verifyAgreesWithOctave(identtest::realFlightRequest("inner-loop:osc"), oscReference());
+    }
+
+    void courseJointFitOnTheProposedWindowsAgreesWithOctave()
+    {
+        // The windows `identify` proposes by itself (--window auto), as Octave fitted them.
+        ARDRONE_REQUIRE_REAL_FLIGHTS();
+        const nlohmann::json& octave = oscReference()["auto_windows"];
+        ident::IdentificationRequest request;
+        request.structure = ident::parseStructure("inner-loop:osc");
+        for (std::size_t i = 0; i < std::size(testutils::kRealFlightFiles); ++i) {
+            const std::string path = testutils::realFlightPath(testutils::kRealFlightFiles[i]);
+            const auto inferred = experiment::inferFromFileName(path);
+            const io::FlightRecord record = io::readFlightFile(path);
+            const io::FlightWindow w = io::detectFlightWindow(record, inferred->steps.back().time);
+            request.flights.push_back(ident::prepareFlight(
+                record, inferred->kp, inferred->steps, w.identificationStart, w.identificationEnd));
+            // Octave's window ends at the last sample inside the proposed one.
+            ARDRONE_COMPARE_NEAR(request.flights.back().time.back(),
+                                 octave["flights"][i]["window_end"].get<double>(), 1e-9);
         }
-        for (std::size_t i = 0; i < r.flights.size(); ++i)
-            ARDRONE_COMPARE_NEAR(r.flights[i].fitPercent,
-                                 octave["flights"][i]["fit_percent"].get<double>(), 0.2);
+        verifyAgreesWithOctave(request, octave);
     }
 
     void resultsDoNotDependOnTheThreadCount()
