@@ -18,6 +18,7 @@
 #include <QFile>
 
 #include <algorithm>
+#include <cctype>
 #include <ctime>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -85,9 +86,18 @@ struct LoadedFlight {
     ident::NavdataRepeats airborne; ///< from take-off to touch-down
 };
 
+/// A flight file: the lab's MAT layout, or a CSV recording (`fly` writes those) by extension.
+io::FlightRecord readFlight(const std::string& path)
+{
+    std::string extension = std::filesystem::path(path).extension().string();
+    for (char& c : extension)
+        c = char(std::tolower(static_cast<unsigned char>(c)));
+    return extension == ".csv" ? io::readFlightCsv(path) : io::readFlightFile(path);
+}
+
 LoadedFlight loadFlight(const DataSpec& spec, const std::string& windowText, bool withHeldOutStep)
 {
-    const io::FlightRecord record = io::readFlightFile(spec.path);
+    const io::FlightRecord record = readFlight(spec.path);
     const auto inferred = experiment::inferFromFileName(spec.path);
     double kp = 0.0;
     if (spec.kp)
@@ -670,7 +680,8 @@ const Command identifyCommand = {
     {
         repeatedOption(
             "data", "FILE[:kp=K][:steps=T:A,...][:window=A:B]",
-            "flight record; kp and steps may be left out for height_step_<kp>_<step2>.mat"),
+            "flight record (.mat, or a .csv recording); kp and steps may be left out for "
+            "height_step_<kp>_<step2>.mat"),
         valueOption("structure", "S", ident::structureGrammar()),
         flagOption("structure-search",
                    "fit every candidate, rank by the held-out first steps' fit and AICc, and "

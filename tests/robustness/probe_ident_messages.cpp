@@ -90,7 +90,8 @@ private slots:
         for (const char* structure : {"tf:2,0", "inner-loop"}) {
             const probe::Result r = identify({"--data", spec(huge), "--structure", structure});
             PROBE_EXPECT(r, 2, "scaled.csv");
-            QVERIFY2(r.err.find("is not a height a drone flies at") != std::string::npos,
+            QVERIFY2(r.err.find("height") != std::string::npos &&
+                         r.err.find("no stable start model") == std::string::npos,
                      r.err.c_str());
         }
         const probe::Result search =
