@@ -5,13 +5,15 @@
 /// "n / N".
 ///
 /// Pagination rules: a heading, a question quote and a table caption stay on the page of what
-/// follows them; a table shorter than a page is kept on one page with its caption (a page break
-/// goes before the caption when needed); a longer table starts with its caption, header and at
-/// least one row on the page and repeats its header row on every page; a figure stays with its
-/// caption. The contents' page numbers are filled in after pagination (a second layout pass) and
+/// follows them; a table up to 0.4 of a page is kept on one page with its caption (a page break
+/// goes before the caption when needed); a taller one starts with its caption, header and at
+/// least three rows on the page (moved whole it would leave most of a page empty) and repeats its
+/// header row on every page; a figure stays with its caption; a discussion space with its
+/// heading. The contents' page numbers are filled in after pagination (a second layout pass) and
 /// checked against where each heading is finally drawn.
 #include "app/report/report_figures.h"
 #include "app/report/report_layout.h"
+#include "app/report/report_sink.h"
 #include "app/report/report_table.h"
 
 #include <functional>
@@ -20,30 +22,28 @@
 
 namespace ardrone::report {
 
-class ReportDocument {
+class ReportDocument : public ReportSink {
 public:
-    void titlePage(const std::string& course, const std::string& title, const std::string& authors,
-                   const std::string& date, const std::vector<std::string>& status);
-    /// "2.11", "Root locus of scheme 1", the question in brief.
-    void section(const std::string& number, const std::string& title, const std::string& quote);
+    void titleBlock(const TitleBlock& block) override;
+    void section(const std::string& number, const std::string& title,
+                 const std::string& quote) override;
     /// Plain text (escaped).
-    void paragraph(const std::string& text);
-    /// Trusted HTML (paragraphs and lists).
-    void html(const std::string& html);
-    /// A sub-heading kept with what follows it.
-    void subheading(const std::string& text);
-    void bullets(const std::vector<std::string>& items);
-    /// A highlighted "data missing" note.
-    void missing(const std::string& why);
-    void table(const ReportTable& table);
-    void figure(const RenderedFigure& figure);
+    void paragraph(const std::string& text) override;
+    void subheading(const std::string& text) override;
+    void bullets(const std::vector<std::string>& items) override;
+    void missing(const std::string& why) override;
+    void table(const ReportTable& table) override;
+    void figure(const RenderedFigure& figure) override;
+    void discussion(const std::vector<std::string>& staff, bool space) override;
 
     /// Lays out, paginates and prints to `path` (A4). Throws InputError naming the file if it
     /// cannot be written.
     /// `betweenSteps` (optional) is called after each pagination pass and each printed page, so
-    /// a caller can keep its window alive and cancel (by throwing).
+    /// a caller can keep its window alive and cancel (by throwing). `pagesBefore` pages (a cover)
+    /// will be put in front of the file: the printed page numbers, the contents and the layout
+    /// count them.
     PrintedLayout print(const QString& path, const std::string& title,
-                        const std::function<void()>& betweenSteps = {}) const;
+                        const std::function<void()>& betweenSteps = {}, int pagesBefore = 0) const;
 
 private:
     struct Heading {
