@@ -326,8 +326,9 @@ constexpr const char* kGreyboxFit =
 %   0:0.05:max_delay. Pass 1: w_i = 1/||h_i - mean h_i||; pass 2 from its result:
 %   w_i = 1 / rms(residual_i) (one noise level per flight). Each pass: fminsearch over
 %   z = 1 + (theta - theta_start) ./ scale (log parameters 0.1, 1/z and d 0.01 s; z starts at 1:
-%   MATLAB's first simplex is 5 % of it, Octave's about 1); outside the spec's bounds the cost
-%   is Inf.
+%   MATLAB's first simplex is 5 % of it, Octave's about 1), restarted from where it stopped
+%   until the cost stops falling (it stalls on the resonant structures); outside the spec's
+%   bounds the cost is Inf.
 spec = ardrone_lab_greybox_spec(structure);
 theta = spec.start;
 scan = min((0:floor(max_delay / 0.05)) * 0.05, max_delay);
@@ -353,9 +354,17 @@ for pass = 1:2
   reference_cost = ardrone_lab_greybox_cost(theta, spec, flights, weights, max_delay);
   objective = @(z) ardrone_lab_greybox_cost(theta + spec.scale .* (z - 1), spec, flights, weights, ...
                                             max_delay) / reference_cost;
-  [z, ~, ~, out] = fminsearch(objective, ones(size(theta)), options);
-  evaluations = evaluations + out.funcCount;
-  theta = theta + spec.scale .* (z - 1);
+  for restart = 1:6 % Nelder-Mead can stall on the resonance: restart until the cost stops falling
+    [z, cost, ~, out] = fminsearch(objective, ones(size(theta)), options);
+    evaluations = evaluations + out.funcCount;
+    theta = theta + spec.scale .* (z - 1);
+    if 1 - cost <= 1e-9 % the cost relative to this restart's start
+      break;
+    end
+    reference_cost = ardrone_lab_greybox_cost(theta, spec, flights, weights, max_delay);
+    objective = @(z) ardrone_lab_greybox_cost(theta + spec.scale .* (z - 1), spec, flights, ...
+                                              weights, max_delay) / reference_cost;
+  end
   [~, residuals] = ardrone_lab_greybox_cost(theta, spec, flights, weights, max_delay);
   for i = 1:numel(flights)
     weights(i) = 1 / sqrt(mean(residuals{i} .^ 2));
