@@ -140,6 +140,9 @@ else
   end
   plant.gain = model.K;
 end
+% The kit-like structures keep the kit's rate transition (one controller period before the
+% delay); the resonant ones (inner-loop:osc) are the drone's loop, their delay its whole latency.
+plant.rate_transition = ~isfield(model, 'wn');
 plant.limit = Inf;
 if isfield(model, 'velocity_limit')
   plant.limit = model.velocity_limit;
@@ -157,7 +160,8 @@ constexpr const char* kGreyboxDiscrete =
     R"m(function loop = ardrone_lab_greybox_discrete(plant, delay_steps)
 %ARDRONE_LAB_GREYBOX_DISCRETE The plant of ardrone_lab_greybox_plant over one controller interval
 %   (13 plant steps of h = 0.005 s) behind a delay of D = 13 q + r plant steps (see
-%   ardrone_lab_greybox_loop): Phi = Phi(13), M_a = Phi(13 - r) Gamma(r), M_b = Gamma(13 - r),
+%   ardrone_lab_greybox_loop; q = -1 for a structure without the rate transition): Phi = Phi(13),
+%   M_a = Phi(13 - r) Gamma(r), M_b = Gamma(13 - r),
 %   and the loop's open-loop transfer function from c to y as num(z^-1) / den(z^-1):
 %   den = det(zI - Phi) z^-n, num = gain (C adj(zI - Phi) M_b z^-(q+1) + C adj(zI - Phi) M_a
 %   z^-(q+2)) z^-n (the adjugates by ardrone_lab_adjugate).
@@ -281,7 +285,8 @@ for side = 0:1
   if w <= 0
     continue;
   end
-  loop = ardrone_lab_greybox_discrete(plant, below + side);
+  % without the rate transition the command acts one controller period (13 steps) sooner
+  loop = ardrone_lab_greybox_discrete(plant, below + side - 13 * ~plant.rate_transition);
   for i = 1:numel(flights)
     [y, c] = ardrone_lab_greybox_loop(loop, flights{i}.kp, flights{i}.loop_reference, ...
                                       flights{i}.fresh);
@@ -326,9 +331,8 @@ constexpr const char* kGreyboxFit =
 %   0:0.05:max_delay. Pass 1: w_i = 1/||h_i - mean h_i||; pass 2 from its result:
 %   w_i = 1 / rms(residual_i) (one noise level per flight). Each pass: fminsearch over
 %   z = 1 + (theta - theta_start) ./ scale (log parameters 0.1, 1/z and d 0.01 s; z starts at 1:
-%   MATLAB's first simplex is 5 % of it, Octave's about 1), restarted from where it stopped
-%   until the cost stops falling (it stalls on the resonant structures); outside the spec's
-%   bounds the cost is Inf.
+%   MATLAB's first simplex is 5 % of it, Octave's about 1); outside the spec's bounds the cost
+%   is Inf.
 spec = ardrone_lab_greybox_spec(structure);
 theta = spec.start;
 scan = min((0:floor(max_delay / 0.05)) * 0.05, max_delay);
@@ -354,17 +358,9 @@ for pass = 1:2
   reference_cost = ardrone_lab_greybox_cost(theta, spec, flights, weights, max_delay);
   objective = @(z) ardrone_lab_greybox_cost(theta + spec.scale .* (z - 1), spec, flights, weights, ...
                                             max_delay) / reference_cost;
-  for restart = 1:6 % Nelder-Mead can stall on the resonance: restart until the cost stops falling
-    [z, cost, ~, out] = fminsearch(objective, ones(size(theta)), options);
-    evaluations = evaluations + out.funcCount;
-    theta = theta + spec.scale .* (z - 1);
-    if 1 - cost <= 1e-9 % the cost relative to this restart's start
-      break;
-    end
-    reference_cost = ardrone_lab_greybox_cost(theta, spec, flights, weights, max_delay);
-    objective = @(z) ardrone_lab_greybox_cost(theta + spec.scale .* (z - 1), spec, flights, ...
-                                              weights, max_delay) / reference_cost;
-  end
+  [z, ~, ~, out] = fminsearch(objective, ones(size(theta)), options);
+  evaluations = evaluations + out.funcCount;
+  theta = theta + spec.scale .* (z - 1);
   [~, residuals] = ardrone_lab_greybox_cost(theta, spec, flights, weights, max_delay);
   for i = 1:numel(flights)
     weights(i) = 1 / sqrt(mean(residuals{i} .^ 2));
