@@ -121,8 +121,9 @@ void greyBox(ScriptText& out, const IdentificationExport& input, const ident::St
 }
 
 /// The report's poles of each flight's closed loop, from the workbench's parameters: the
-/// sampled loop (ZOH plant, exact delay d + Ts) and the delay-free continuous one of the root
-/// locus, and the damping of the least damped identified pole.
+/// sampled loop (ZOH plant, exact delay d + Ts, d alone without the rate transition) and the
+/// delay-free continuous one of the root locus, and the damping of the least damped identified
+/// pole.
 void closedLoopPoles(ScriptText& out, const ident::IdentificationResult& result)
 {
     const ident::GreyBoxModel& m = result.greyBox->model;
@@ -141,7 +142,8 @@ void closedLoopPoles(ScriptText& out, const ident::IdentificationResult& result)
         fields += ", " + quoted(structure.parameters[i].name) + ", " + literal(m.values[i]);
     out.code("wb_model = struct(" + fields + ", 'delay', " + literal(m.delay) + ");");
     out.code("wb_plant = ardrone_lab_greybox_plant(wb_model);");
-    out.code("wb_loop = ardrone_lab_greybox_discrete(wb_plant, wb_model.delay / 0.005);");
+    out.code("wb_loop = ardrone_lab_greybox_discrete(wb_plant, wb_model.delay / 0.005 - 13 * "
+             "~wb_plant.rate_transition);");
     out.code("den_c = [1, -fliplr(wb_plant.A(end, :))];");
     out.code("num_c = [0, wb_plant.gain * fliplr(wb_plant.C)];");
     for (const ident::FlightIdentification& f : result.flights) {

@@ -107,6 +107,9 @@ private:
         QCOMPARE(input.flights.size(), kps.size());
         int checks = 0;
         const QString output = runInOctave(input, dir, checks);
+        for (const QString& line : output.split('\n')) // QtTest cuts a long message: the verdicts
+            if (line.contains("DIFFERS"))
+                qWarning("%s", qPrintable(line));
         QVERIFY2(checks > int(input.flights.size()), qPrintable(output));
         QVERIFY2(output.contains("check: all " + QString::number(checks) + " quantities agree"),
                  qPrintable(output));
