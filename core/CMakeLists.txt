@@ -11,7 +11,8 @@ set(ARDRONE_CORE_SOURCES
   experiment/experiment_json.cpp experiment/experiment_json.h experiment/flight_comparison.cpp
   experiment/flight_comparison.h experiment/step_experiments.cpp experiment/step_experiments.h
   height/height_control.cpp height/height_control.h height/height_loops.cpp height/height_loops.h
-  height/kit_loop.cpp height/kit_loop.h height/locus_ranges.h height/pole_zero_map.cpp
+  height/kit_loop.cpp height/kit_loop.h height/locus_ranges.h height/loop_step.cpp
+  height/loop_step.h height/pole_zero_map.cpp
   height/pole_zero_map.h height/scheme_response.cpp height/scheme_response.h
   ident/flight_data.cpp ident/flight_data.h ident/greybox.cpp ident/greybox.h
   ident/fit_quality.cpp ident/fit_quality.h ident/structure_search.cpp ident/structure_search.h ident/parameter_equality.cpp ident/parameter_equality.h ident/identification.cpp ident/identification.h ident/levenberg_marquardt.cpp
@@ -41,7 +42,8 @@ set(ARDRONE_CORE_SOURCES
   rlocus/root_locus.cpp rlocus/root_locus.h
   sim/hover_simulation.cpp sim/hover_simulation.h sim/nonlinear_plant.cpp sim/nonlinear_plant.h
   workspace/workspace.cpp workspace/workspace.h workspace/workspace_identification.cpp
-  workspace/workspace_identification.h workspace/workspace_section.cpp workspace/workspace_section.h)
+  workspace/workspace_identification.h workspace/workspace_section.cpp workspace/workspace_section.h
+  workspace/workspace_views.cpp workspace/workspace_views.h)
 # matio access shared by the library and the helper program ardrone-mat-copy, which reads every
 # MAT file in a process of its own (flightdata/mat_file.h): compiled once, linked into both.
 add_library(ardrone_core_mat OBJECT common/format.cpp common/format.h common/input_file.cpp

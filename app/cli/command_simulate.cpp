@@ -159,6 +159,16 @@ int run(const CliArgs& args, std::ostream& out, std::ostream&)
         for (const auto& m : metrics)
             list.push_back(experiment::metricsToJson(m));
         json["metrics"] = list;
+        // Against the theory (scheme 1 with the matched k_d/m and velocity gain), as the
+        // Experiments panel shows a run without a flight.
+        const experiment::TheoryComparison theory =
+            experiment::compareWithTheory(result, experiment);
+        nlohmann::json theoryMetrics = nlohmann::json::array();
+        for (const auto& m : theory.theoryMetrics)
+            theoryMetrics.push_back(experiment::metricsToJson(m));
+        json["theory"] = {{"fit_percent", theory.fitPercent},
+                          {"rmse", theory.rmse},
+                          {"metrics", theoryMetrics}};
         json["warnings"] = warnings;
         out << json.dump(2) << "\n";
         return 0;

@@ -5,6 +5,7 @@
 #include "core/common/error.h"
 #include "core/common/format.h"
 #include "core/height/height_loops.h"
+#include "core/height/loop_step.h"
 #include "core/lti/step_info.h"
 #include "core/lti/time_response.h"
 #include "core/lti/transfer_function.h"
@@ -17,18 +18,24 @@ namespace ardrone::cli {
 
 namespace {
 
-constexpr double kDefaultDt = 0.005; ///< [s], the kit's plant step simDT
-constexpr double kMaxSamples = 5e6;  ///< duration/dt bound
-constexpr double kMaxDuration = 1e4; ///< [s]
-/// Automatic window with --exact-delay: this many times the stand-in's settling time [s].
-constexpr double kExactWindowSettlingTimes = 3.0;
-constexpr double kFallbackWindow = 30.0; ///< [s], for a response that never settles
+constexpr double kDefaultDt = height::kDefaultStepDt; ///< [s], the kit's plant step simDT
+constexpr double kMaxSamples = 5e6;                    ///< duration/dt bound
+constexpr double kMaxDuration = 1e4;                   ///< [s]
 
 nlohmann::json complexList(const std::vector<lti::Complex>& values)
 {
     nlohmann::json list = nlohmann::json::array();
     for (const lti::Complex& z : values)
         list.push_back({{"re", z.real()}, {"im", z.imag()}});
+    return list;
+}
+
+nlohmann::json dampingJson(const std::vector<lti::Complex>& poles)
+{
+    nlohmann::json list = nlohmann::json::array();
+    for (const lti::DampingInfo& d : lti::damping(poles))
+        list.push_back(
+            {{"re", d.pole.real()}, {"im", d.pole.imag()}, {"wn", d.wn}, {"zeta", d.zeta}});
     return list;
 }
 
@@ -67,34 +74,19 @@ int run(const CliArgs& args, std::ostream& out, std::ostream&)
     const bool exact = args.has("exact-delay");
     if (exact && !(config.delay > 0.0))
         throw InputError("--exact-delay needs a loop delay > 0 s (--delay)");
-    if (exact)
-        config.padeOrder = height::kExactDelayStandInOrder; // for the printed closed loop
 
-    const lti::TransferFunction open = height::openLoop(config);
-    const lti::TransferFunction closed = height::closedLoop(config);
-
-    lti::StepInfoOptions options;
-    options.settling = lti::SettlingDefinition::RelativeToFinal;
-    options.refinePeak = true;
-    lti::StepInfo info = lti::stepInfo(closed, options, duration, dt);
-    // The exact delay: the characteristics of the simulated delay-differential loop, over a
-    // window from the stand-in (an unstable stand-in means an unstable loop).
-    std::optional<lti::TimeResponse> exactResponse;
-    if (exact && std::isfinite(info.peak)) {
-        const double window = duration > 0.0 ? duration
-                              : std::isfinite(info.settlingTime)
-                                  ? kExactWindowSettlingTimes * info.settlingTime
-                                  : kFallbackWindow;
-        height::HeightLoopConfig exactConfig = config;
-        exactConfig.padeOrder = 0;
-        exactResponse = height::closedLoopStep(exactConfig, window, dt);
-        options.finalValue = closed.dcGain();
-        info = lti::stepInfo(exactResponse->time, exactResponse->output, options);
-    }
-    options.settling = lti::SettlingDefinition::MatlabPeakError;
-    const lti::StepInfo matlab =
-        exactResponse ? lti::stepInfo(exactResponse->time, exactResponse->output, options)
-                      : lti::stepInfo(closed, options, duration, dt);
+    // The panels' computation (core/height/loop_step.h): one number, one source.
+    height::LoopStepOptions stepOptions;
+    stepOptions.exactDelay = exact;
+    stepOptions.duration = duration;
+    stepOptions.dt = dt;
+    const height::LoopStep step = height::loopStep(config, stepOptions);
+    config = step.config; // the printed closed loop: the Pade(10) stand-in with the exact delay
+    const lti::TransferFunction& open = step.open;
+    const lti::TransferFunction& closed = step.closed;
+    const lti::StepInfo& info = step.info;
+    const lti::StepInfo& matlab = step.infoPeakError;
+    const std::optional<lti::TimeResponse>& exactResponse = step.exactResponse;
 
     nlohmann::json j;
     j["loop"] = height::loopName(config.loop);
@@ -113,14 +105,15 @@ int run(const CliArgs& args, std::ostream& out, std::ostream&)
             ") stand-in (the exact closed loop is not rational); info and response are "
             "simulated with the exact delay";
     j["open_loop"] = {{"num", open.num.coefficients()}, {"den", open.den.coefficients()}};
-    nlohmann::json damping = nlohmann::json::array();
-    for (const lti::DampingInfo& d : lti::damping(closed.poles()))
-        damping.push_back(
-            {{"re", d.pole.real()}, {"im", d.pole.imag()}, {"wn", d.wn}, {"zeta", d.zeta}});
     j["closed_loop"] = {
         {"num", closed.num.coefficients()},     {"den", closed.den.coefficients()},
         {"poles", complexList(closed.poles())}, {"zeros", complexList(closed.zeros())},
-        {"dc_gain", closed.dcGain()},           {"damping", damping}};
+        {"dc_gain", closed.dcGain()},           {"damping", dampingJson(closed.poles())}};
+    if (exact) {
+        // What the Root locus panel lists with the exact delay.
+        j["dominant_roots"] = dampingJson(step.poles);
+        j["dominant_roots_radius"] = step.exactRadius;
+    }
     j["info"] = infoJson(info, matlab);
     j["settling_definition"] = "settling_time: 2 % of the final value (MATLAB >= R2021b); "
                                "settling_time_peak_error: 2 % of the peak error (MATLAB <= R2021a)";
@@ -129,7 +122,7 @@ int run(const CliArgs& args, std::ostream& out, std::ostream&)
     } else if (args.has("samples")) {
         const double window = duration > 0.0 ? duration : std::max(info.settlingTime * 1.5, 1.0);
         const lti::TimeResponse r =
-            lti::step(closed, std::isfinite(window) ? window : kFallbackWindow, dt);
+            lti::step(closed, std::isfinite(window) ? window : height::kExactFallbackWindow, dt);
         j["response"] = {{"time", r.time}, {"output", r.output}};
     }
 

@@ -1,5 +1,7 @@
 #include "core/experiment/flight_comparison.h"
 
+#include "core/experiment/experiment_json.h"
+
 #include "core/common/error.h"
 #include "core/common/format.h"
 #include "core/experiment/step_experiments.h"
@@ -329,6 +331,21 @@ std::vector<Table1Comparison> compareTable1(const std::string& flightDirectory,
         rows.push_back(std::move(line));
     }
     return rows;
+}
+
+TheoryComparison compareWithTheory(const sim::HoverResult& simulation,
+                                   const sim::HoverExperiment& experiment)
+{
+    TheoryComparison c;
+    c.theory = simulateTheory(experiment.kp, experiment.steps, experiment.duration,
+                              experiment.plantStep);
+    c.simulationMetrics = simulationStepMetrics(simulation, experiment);
+    c.theoryMetrics = simulationStepMetrics(c.theory, experiment);
+    const std::vector<double> theoryOnSimulation =
+        interpolateLinear(c.theory.time, c.theory.height, simulation.time);
+    c.fitPercent = fitPercent(simulation.height, theoryOnSimulation);
+    c.rmse = rootMeanSquareError(simulation.height, theoryOnSimulation);
+    return c;
 }
 
 } // namespace ardrone::experiment

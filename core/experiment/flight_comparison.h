@@ -107,6 +107,20 @@ FlightComparison compareWithFlight(const io::FlightRecord& flight,
                                    const sim::HoverExperiment& experiment,
                                    const ComparisonOptions& options = {});
 
+/// A simulation without a flight, against the theory: the theory's response, each step's
+/// metrics of both (simulationStepMetrics), and the theory's fit and RMSE against the simulation
+/// (the theory interpolated on the simulation's samples). What the Experiments panel and
+/// `ardrone-lab simulate --json` show for a run without a flight.
+struct TheoryComparison {
+    sim::HoverResult theory;
+    std::vector<ResponseMetrics> simulationMetrics; ///< one per step
+    std::vector<ResponseMetrics> theoryMetrics;     ///< one per step
+    double fitPercent = 0.0;                        ///< theory vs simulation [%]
+    double rmse = 0.0;                              ///< m
+};
+TheoryComparison compareWithTheory(const sim::HoverResult& simulation,
+                                   const sim::HoverExperiment& experiment);
+
 /// One line of the four-gain table.
 struct Table1Comparison {
     double kp = 0.0;

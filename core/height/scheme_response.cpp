@@ -2,6 +2,7 @@
 
 #include "core/common/error.h"
 #include "core/common/format.h"
+#include "core/height/loop_step.h"
 #include "core/lti/time_response.h"
 
 #include <algorithm>
@@ -16,12 +17,6 @@ namespace {
 constexpr int kMaxStepSamples = 200000;
 /// Fallback window when no settling time is defined [s].
 constexpr double kFallbackDuration = 5.0;
-/// Characteristics window: the slowest closed-loop mode decays by e^-kInfoWindowDecay (as
-/// lti::stepInfo's automatic window), sampled kInfoSamples times; lti::stepInfo refines rise,
-/// peak and settling exactly between samples, so a coarser grid than its default 20000 loses
-/// nothing and keeps a slider move cheap.
-constexpr double kInfoWindowDecay = 15.0;
-constexpr double kInfoSamples = 2000.0;
 /// Window / settling time of suggestedStepDuration.
 constexpr double kWindowPerSettling = 1.5;
 
@@ -59,16 +54,10 @@ StepCurve stepCurve(const SchemeFigures& figures, double duration, int samples)
     const lti::TimeResponse r = lti::step(closed, duration, duration / (samples - 1));
     curve.time = r.time;
     curve.output = r.output;
-    lti::StepInfoOptions options;
-    options.settling = lti::SettlingDefinition::RelativeToFinal;
-    options.settlingThreshold = kSettlingBand;
-    options.refinePeak = true;
-    // Their own window: the characteristics do not depend on the plotted one.
-    double slowest = std::numeric_limits<double>::infinity(); // [1/s]
-    for (const Complex& p : figures.poles)
-        slowest = std::min(slowest, -p.real());
-    const double window = kInfoWindowDecay / slowest;
-    curve.info = lti::stepInfo(closed, options, window, window / kInfoSamples);
+    // The characteristics as `ardrone-lab step` computes them (their own window: they do not
+    // depend on the plotted one).
+    curve.info = closedLoopStepInfo(closed, lti::SettlingDefinition::RelativeToFinal);
+    const lti::StepInfoOptions options;
     const double y0 = options.initialValue;
     const double yf = curve.info.steadyState;
     curve.riseLowLevel = y0 + options.riseLow * (yf - y0);

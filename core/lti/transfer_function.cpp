@@ -1,6 +1,7 @@
 #include "core/lti/transfer_function.h"
 
 #include "core/common/error.h"
+#include "core/common/format.h"
 
 #include <algorithm>
 #include <cmath>
@@ -332,6 +333,20 @@ std::vector<DampingInfo> damping(const std::vector<Complex>& poles, double sampl
         result.push_back(info);
     }
     return result;
+}
+
+std::string formatComplex(Complex z, int significantDigits, bool pair)
+{
+    const std::string minus = "\u2212";
+    const auto signed_ = [&](double value) {
+        const std::string text = formatNumber(value, significantDigits);
+        return !text.empty() && text.front() == '-' ? minus + text.substr(1) : text;
+    };
+    if (!(std::abs(z.imag()) > 1e-9 * std::abs(z)))
+        return signed_(z.real());
+    const std::string sign = pair ? "\u00b1" : z.imag() < 0.0 ? minus : "+";
+    return signed_(z.real()) + " " + sign + " " +
+           formatNumber(std::abs(z.imag()), significantDigits) + "j";
 }
 
 } // namespace ardrone::lti

@@ -75,4 +75,9 @@ struct DampingInfo {
 };
 std::vector<DampingInfo> damping(const std::vector<Complex>& poles, double sampleTime = 0.0);
 
+/// A pole or zero as every view writes it: each part by formatNumber(part, significantDigits)
+/// with a proper minus sign (U+2212), "−13.9 + 17.55j", the real part alone when
+/// |Im z| <= 1e-9 |z| (root-finder noise); `pair` writes a conjugate pair once, "−13.9 ± 17.55j".
+std::string formatComplex(Complex z, int significantDigits, bool pair = false);
+
 } // namespace ardrone::lti

@@ -276,6 +276,7 @@ json settingsToJson(const Workspace& w)
               {"uncheckedFlights", id.uncheckedFlights},
               {"windowFlight", id.windowFlight}}},
             {"flights", flights},
+            {"plots", plotViewsToJson(w.plots)},
             {"window",
              {{"currentPanel", win.currentPanel},
               {"x", win.x},
@@ -327,7 +328,7 @@ Workspace workspaceFromJson(const json& document, const std::string& sourceName)
 
     const Section top(document, sourceName, "");
     top.onlyKeys({"format", "version", "model", "heightControl", "rootLocus", "experiments",
-                  "identification", "flights", "window", "identificationResults"});
+                  "identification", "flights", "plots", "window", "identificationResults"});
     Workspace w;
     if (const json* s = top.object("model"))
         w.model = readModel(Section(*s, sourceName, "model"));
@@ -341,6 +342,8 @@ Workspace workspaceFromJson(const json& document, const std::string& sourceName)
         w.identification = readIdentification(Section(*s, sourceName, "identification"));
     top.objectArray("flights", kMaxWorkspaceFlights,
                     [&w](const Section& item) { w.flights.push_back(readFlight(item)); });
+    if (const json* s = top.object("plots"))
+        w.plots = readPlotViews(Section(*s, sourceName, "plots"));
     if (const json* s = top.object("window"))
         w.window = readWindow(Section(*s, sourceName, "window"));
     if (const json* s = top.find("identificationResults"))
@@ -465,6 +468,7 @@ std::string describeWorkspaceChange(const Workspace& a, const Workspace& b)
     check(sameFiles && a.identification.windowFlight != b.identification.windowFlight,
           "shown flight");
     check(sameFiles && a.flights != b.flights, "identification window");
+    check(a.plots != b.plots, "shown curves");
     check(a.window != b.window, "window layout");
     // The mass carries the panels' m and their default k_d = m 5.82 along: one change.
     if (pa.mass != pb.mass) {
@@ -539,7 +543,7 @@ bool operator==(const Workspace& a, const Workspace& b)
 {
     return a.model == b.model && a.heightControl == b.heightControl && a.rootLocus == b.rootLocus &&
            a.experiments == b.experiments && a.identification == b.identification &&
-           a.flights == b.flights && a.window == b.window &&
+           a.flights == b.flights && a.plots == b.plots && a.window == b.window &&
            sameIdentificationResults(a.identificationResults, b.identificationResults);
 }
 

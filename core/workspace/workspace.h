@@ -12,6 +12,7 @@
 /// 'rootLocus.padeOrder' must be an integer in 0..10 (got 12)").
 #include "core/height/kit_loop.h"
 #include "core/model/parameters.h"
+#include "core/workspace/workspace_views.h"
 
 #include <nlohmann/json_fwd.hpp>
 
@@ -120,6 +121,7 @@ struct Workspace {
     ExperimentsWorkspace experiments;
     IdentificationWorkspace identification;
     std::vector<FlightWorkspace> flights;
+    PlotViewsWorkspace plots; ///< the curves hidden on each plot (core/workspace/workspace_views.h)
     WindowWorkspace window;
     /// The Identification panel's last results (absent: none). Not a setting: no undo step and
     /// not in describeWorkspaceChange; shared, since undo snapshots copy the workspace.
