@@ -31,7 +31,15 @@ void LogScaleSlider::setLogValue(double value)
 
 double LogScaleSlider::valueAt(int position) const
 {
-    return std::pow(10.0, static_cast<double>(position) / m_stepsPerDecade);
+    const double exact = std::pow(10.0, static_cast<double>(position) / m_stepsPerDecade);
+    // Divided by a power of ten that is an exact integer: 241 / 100 is the double nearest 2.41.
+    const double decimals = 2.0 - std::floor(std::log10(exact));
+    if (decimals > 0.0) {
+        const double scale = std::pow(10.0, decimals);
+        return std::round(exact * scale) / scale;
+    }
+    const double unit = std::pow(10.0, -decimals);
+    return std::round(exact / unit) * unit;
 }
 
 } // namespace ardrone::widgets

@@ -14,7 +14,8 @@ public:
     void setValueRange(double minimum, double maximum);
     /// Moves to the position nearest to `value` (clamped to the range).
     void setLogValue(double value);
-    /// The value of a position.
+    /// The value of a position, in three significant digits (a gain the user can read and
+    /// type again: 2.41, not 2.4109660...).
     double valueAt(int position) const;
     int positionOf(double value) const;
 

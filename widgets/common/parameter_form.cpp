@@ -1,6 +1,7 @@
 #include "widgets/common/parameter_form.h"
 
 #include "widgets/common/message_colors.h"
+#include "widgets/common/number_text.h"
 
 #include <QEvent>
 #include <QGridLayout>
@@ -12,11 +13,6 @@
 #include <cmath>
 
 namespace ardrone::widgets {
-
-namespace {
-/// Digits shown when a value is set programmatically.
-constexpr int kDisplayDigits = 10;
-} // namespace
 
 ParameterForm::ParameterForm(QWidget* parent) : QWidget(parent), m_grid(new QGridLayout(this))
 {
@@ -45,7 +41,7 @@ void ParameterForm::addField(const ParameterField& field)
     edit->setToolTip(field.toolTip);
     unit->setToolTip(field.toolTip);
     edit->setObjectName(field.key);
-    edit->setText(QString::number(field.value, 'g', kDisplayDigits));
+    edit->setText(exactText(field.value));
     edit->setAlignment(Qt::AlignRight);
     m_grid->addWidget(label, m_nextRow, 0);
     m_grid->addWidget(edit, m_nextRow, 1);
@@ -53,32 +49,28 @@ void ParameterForm::addField(const ParameterField& field)
     ++m_nextRow;
     m_grid->addWidget(error, m_nextRow++, 0, 1, 3);
 
-    Row row{edit, error, field.errorKey};
+    Row row{edit, error, field.errorKey, edit->text()};
     m_rows.insert(field.key, row);
     m_order << field.key;
     const QString key = field.key;
+    // While typing: only whether the text is a number. The value counts when it is committed
+    // (Enter, leaving the field), never half-typed ("3," of "3,2" is not 3).
     connect(edit, &QLineEdit::textEdited, this, [this, key] {
         Row& current = m_rows[key];
-        if (!parse(current.edit->text()))
-            showError(current, tr("not a number"));
-        else
-            showError(current, QString());
+        showError(current, parse(current.edit->text()) ? QString() : tr("not a number"));
+    });
+    connect(edit, &QLineEdit::editingFinished, this, [this, key] {
+        Row& current = m_rows[key];
+        if (current.edit->text() == current.committed)
+            return;
+        current.committed = current.edit->text();
         emit edited(key);
     });
 }
 
 std::optional<double> ParameterForm::parse(const QString& text)
 {
-    const QString trimmed = text.trimmed();
-    if (trimmed.isEmpty())
-        return std::nullopt;
-    bool ok = false;
-    double value = QLocale::c().toDouble(trimmed, &ok);
-    if (!ok)
-        value = QLocale().toDouble(trimmed, &ok);
-    if (!ok)
-        return std::nullopt;
-    return value;
+    return parseNumber(text);
 }
 
 std::optional<double> ParameterForm::value(const QString& key) const
@@ -103,7 +95,8 @@ void ParameterForm::setValue(const QString& key, double value)
     if (it == m_rows.end())
         return;
     const QSignalBlocker blocker(it->edit);
-    it->edit->setText(QString::number(value, 'g', kDisplayDigits));
+    it->edit->setText(exactText(value));
+    it->committed = it->edit->text();
     showError(*it, QString());
 }
 

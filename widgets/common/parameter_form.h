@@ -52,7 +52,8 @@ public:
     bool hasErrors() const;
 
 signals:
-    /// The user changed a field (emitted on every keystroke).
+    /// The user committed a new text in a field (Enter, or leaving it); while typing, the field
+    /// only says whether its text is a number.
     void edited(const QString& key);
 
 private:
@@ -60,6 +61,7 @@ private:
         QLineEdit* edit = nullptr;
         QLabel* error = nullptr;
         QString errorKey;
+        QString committed; ///< the text last committed (edited() once per change)
     };
     QString fieldForKey(const QString& key) const;
     void showError(Row& row, const QString& message);
