@@ -10,12 +10,16 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
+#include <QLocale>
+#include <QMessageBox>
 #include <QPushButton>
 #include <QRegularExpression>
 #include <QSettings>
 #include <QSignalBlocker>
 #include <QSpinBox>
 #include <QVBoxLayout>
+
+#include <utility>
 
 namespace ardrone::widgets {
 
@@ -180,8 +184,10 @@ void ExportDialog::browse()
                            tr("SVG drawing (*.svg)"), tr("CSV data (*.csv)")};
     filters = filters.mid(0, m_format->count());
     QString selected = filters.value(m_format->currentIndex());
+    // The replace question comes once, when the dialog is accepted.
     const QString path = QFileDialog::getSaveFileName(
-        this, windowTitle(), m_path->text(), filters.join(QStringLiteral(";;")), &selected);
+        this, windowTitle(), m_path->text(), filters.join(QStringLiteral(";;")), &selected,
+        QFileDialog::DontConfirmOverwrite);
     if (path.isEmpty())
         return;
     m_path->setText(path);
@@ -226,8 +232,31 @@ void ExportDialog::updateOkButton()
     m_okButton->setEnabled(!m_path->text().trimmed().isEmpty());
 }
 
+std::function<bool(QWidget*, const QString&)>& ExportDialog::replaceQuestion()
+{
+    static std::function<bool(QWidget*, const QString&)> question = [](QWidget* parent,
+                                                                      const QString& path) {
+        const QFileInfo existing(path);
+        return QMessageBox::question(
+                   parent, tr("Replace the file?"),
+                   tr("%1 already exists (written %2).\nReplace it with this figure?")
+                       .arg(existing.fileName(),
+                            QLocale().toString(existing.lastModified(), QLocale::ShortFormat)),
+                   QMessageBox::Yes | QMessageBox::No, QMessageBox::No) == QMessageBox::Yes;
+    };
+    return question;
+}
+
+void ExportDialog::setReplaceQuestion(std::function<bool(QWidget*, const QString&)> question)
+{
+    replaceQuestion() = std::move(question);
+}
+
 void ExportDialog::accept()
 {
+    // An export never replaces an earlier one without asking (No: back to the dialog).
+    if (QFileInfo::exists(filePath()) && !replaceQuestion()(this, filePath()))
+        return;
     QSettings settings;
     settings.setValue(kFolderKey, QFileInfo(filePath()).absolutePath());
     if (!csvChosen())

@@ -4,6 +4,8 @@
 #include <QDialog>
 #include <QStringList>
 
+#include <functional>
+
 class QComboBox;
 class QDoubleSpinBox;
 class QLineEdit;
@@ -35,11 +37,15 @@ public:
     /// letters, digits, '.' and '_' kept and any other run as one '-', empty parts dropped,
     /// joined by '-': {"Root locus", "kit", "pade3", "kp1"} -> "root-locus-kit-pade3-kp1".
     static QString fileNameFromParts(const QStringList& parts);
+    /// What accept() asks when the file exists: true = replace it. By default a question box;
+    /// tests answer it themselves.
+    static void setReplaceQuestion(std::function<bool(QWidget*, const QString&)> question);
 
 public slots:
     void accept() override;
 
 private:
+    static std::function<bool(QWidget*, const QString&)>& replaceQuestion();
     void browse();
     void formatChanged();
     /// A suffix typed into the path (.png, .pdf, .svg, .csv) selects that format.

@@ -43,6 +43,8 @@ bool PlotWidget::exportImage(const QString& path, ExportFormat format, const Exp
         applyTheme(PlotTheme::light());
     m_titleFit = TitleFit::Wrap; // the title alone (no window hint), all of it
     fitTitle(options.width);
+    m_exporting = true; // the figure is what is shown: no "n hidden" line in its legend
+    refreshLegendItems();
     bool ok = false;
     switch (format) {
     case ExportFormat::Png:
@@ -70,6 +72,8 @@ bool PlotWidget::exportImage(const QString& path, ExportFormat format, const Exp
         applyTheme(screenTheme);
     m_titleFit = TitleFit::Elide;
     fitTitle(m_plot->width());
+    m_exporting = false;
+    refreshLegendItems();
     // The export laid the plot out (legend, ticks) at its own size: back to the screen's.
     m_plot->replot(QCustomPlot::rpQueuedReplot);
     if (!ok && error)
@@ -84,7 +88,8 @@ QString PlotWidget::csvText() const
     std::size_t rows = 0;
     std::vector<const Series*> exported;
     for (const SeriesEntry& entry : m_series) {
-        if (!entry.spec.exported)
+        // A hidden curve is not part of the figure, nor of its data.
+        if (!entry.spec.exported || !entry.plottable->visible())
             continue;
         exported.push_back(&entry.spec);
         const QString name =

@@ -149,7 +149,8 @@ bool PlotWidget::eventFilter(QObject* watched, QEvent* event)
         // A press on a legend entry is the entry's: no pan, no pick, no reset.
         m_legendPress =
             mouse->button() == Qt::LeftButton ? legendEntryAt(mouse->position()) : nullptr;
-        if (m_legendPress)
+        m_hiddenPress = mouse->button() == Qt::LeftButton && hiddenItemAt(mouse->position());
+        if (m_legendPress || m_hiddenPress)
             return true;
         if (event->type() == QEvent::MouseButtonDblClick)
             break;
@@ -172,12 +173,19 @@ bool PlotWidget::eventFilter(QObject* watched, QEvent* event)
     }
     case QEvent::MouseButtonRelease: {
         auto* mouse = static_cast<QMouseEvent*>(event);
+        if (m_hiddenPress) {
+            m_hiddenPress = false;
+            if (hiddenItemAt(mouse->position()))
+                showHiddenEntriesMenu(mouse->position());
+            return true;
+        }
         if (m_legendPress) {
             QCPAbstractPlottable* released = legendEntryAt(mouse->position());
             if (released == m_legendPress)
                 for (const SeriesEntry& entry : m_series)
                     if (entry.plottable == released) {
                         setLegendEntryShown(legendEntryOf(entry.spec), !released->visible());
+                        emit legendEntriesToggled();
                         break;
                     }
             m_legendPress = nullptr;
@@ -272,6 +280,13 @@ void PlotWidget::showContextMenu(const QPoint& position)
     QMenu menu(this);
     menu.addAction(m_resetAction);
     menu.addAction(m_legendAction);
+    if (!m_hiddenEntries.isEmpty())
+        menu.addAction(tr("Show all curves (%n hidden)", nullptr,
+                          static_cast<int>(m_hiddenEntries.size())),
+                       this, [this] {
+                           setHiddenEntries({});
+                           emit legendEntriesToggled();
+                       });
     menu.addSeparator();
     menu.addAction(m_exportAction);
     menu.addAction(m_csvAction);

@@ -7,6 +7,7 @@
 
 #include <QAction>
 #include <QFontMetricsF>
+#include <QMenu>
 
 #include <qcustomplot.h>
 
@@ -21,11 +22,17 @@ constexpr double kLegendClearancePx = 2.0;
 /// The legend goes below the axes rather than beside them when it is wider than this fraction
 /// of the figure.
 constexpr double kLegendSideFraction = 0.3;
+/// ... and when beside them it would be taller than this fraction of the figure.
+constexpr double kLegendSideHeightFraction = 0.85;
 /// An outside legend goes below the axes when it is wide; for an equal-aspect plot (a map,
 /// whose usable size is its shorter side) only if that leaves the shorter side at least as long
 /// as beside the axes would (a short map takes a wide legend on its right).
 bool legendBelow(QSize legend, QSize figure, bool equalAspect)
 {
+    // A legend taller than the figure beside the axes would be cut at the bottom (seven flights
+    // in a short export): below the axes its entries go side by side.
+    if (legend.height() > kLegendSideHeightFraction * figure.height())
+        return true;
     if (legend.width() <= kLegendSideFraction * figure.width())
         return false;
     if (!equalAspect)
@@ -35,25 +42,37 @@ bool legendBelow(QSize legend, QSize figure, bool equalAspect)
     return belowSide >= besideSide;
 }
 
-/// Opacity of a hidden entry in the legend.
-constexpr double kHiddenEntryOpacity = 0.35;
 /// Tick labels keep this much space between them [px]; at most this many ticks per axis.
 constexpr double kTickLabelGapPx = 12.0;
 constexpr int kMaxTickCount = 5;
 constexpr int kTickFitPasses = 3;
 
-/// A legend entry drawn faded while its curve is hidden.
-class ToggleLegendItem : public QCPPlottableLegendItem {
+/// The legend's last line in the window while entries are hidden: "3 hidden: click to show".
+class HiddenEntriesItem : public QCPAbstractLegendItem {
 public:
-    using QCPPlottableLegendItem::QCPPlottableLegendItem;
+    HiddenEntriesItem(QCPLegend* legend, const QString& text)
+        : QCPAbstractLegendItem(legend), m_text(text)
+    {
+        QFont italic = mFont;
+        italic.setItalic(true);
+        setFont(italic);
+    }
 
 protected:
     void draw(QCPPainter* painter) override
     {
-        if (!mPlottable->visible())
-            painter->setOpacity(kHiddenEntryOpacity);
-        QCPPlottableLegendItem::draw(painter);
+        painter->setFont(mFont);
+        painter->setPen(QPen(mTextColor));
+        painter->drawText(mRect, Qt::AlignLeft | Qt::AlignVCenter, m_text);
     }
+    QSize minimumOuterSizeHint() const override
+    {
+        const QSize text = QFontMetrics(mFont).size(0, m_text);
+        return text + QSize(mMargins.left() + mMargins.right(), mMargins.top() + mMargins.bottom());
+    }
+
+private:
+    QString m_text;
 };
 
 /// True when the segment a-b meets `area`.
@@ -403,12 +422,96 @@ QString PlotWidget::legendEntryOf(const Series& series)
     return series.legendEntry.isEmpty() ? series.name : series.legendEntry;
 }
 
-void PlotWidget::addToggleLegendItem(QCPAbstractPlottable* plottable)
+void PlotWidget::refreshLegendItems()
 {
     QCPLegend* legend = m_plot->legend;
-    if (QCPPlottableLegendItem* standard = legend->itemWithPlottable(plottable))
-        legend->removeItem(standard);
-    legend->addItem(new ToggleLegendItem(legend, plottable));
+    legend->clearItems();
+    QStringList hidden;
+    for (const SeriesEntry& entry : m_series) {
+        const Series& spec = entry.spec;
+        if (m_hiddenEntries.contains(legendEntryOf(spec))) {
+            if (!hidden.contains(legendEntryOf(spec)))
+                hidden << legendEntryOf(spec);
+            continue;
+        }
+        if (spec.inLegend && !spec.name.isEmpty() && entry.plottable->visible())
+            legend->addItem(new QCPPlottableLegendItem(legend, entry.plottable));
+    }
+    if (!hidden.isEmpty() && !m_exporting)
+        legend->addItem(new HiddenEntriesItem(
+            legend, tr("%n hidden: click to show", nullptr, static_cast<int>(hidden.size()))));
+    ++m_layoutRevision;
+}
+
+QStringList PlotWidget::legendEntries() const
+{
+    QStringList entries;
+    for (const SeriesEntry& entry : m_series)
+        if (entry.spec.inLegend && !entry.spec.name.isEmpty() &&
+            !entries.contains(legendEntryOf(entry.spec)))
+            entries << legendEntryOf(entry.spec);
+    return entries;
+}
+
+void PlotWidget::applyHiddenEntries()
+{
+    for (SeriesEntry& series : m_series)
+        series.plottable->setVisible(!m_hiddenEntries.contains(legendEntryOf(series.spec)));
+    for (OverlayEntry& overlay : m_overlays)
+        if (!overlay.owner.isEmpty())
+            overlay.object->setVisible(!m_hiddenEntries.contains(overlay.owner));
+    refreshLegendItems();
+}
+
+void PlotWidget::setHiddenEntries(const QStringList& entries)
+{
+    QStringList wanted = entries;
+    wanted.removeDuplicates();
+    if (wanted == m_hiddenEntries)
+        return;
+    m_hiddenEntries = wanted;
+    applyHiddenEntries();
+    visibilityChanged();
+}
+
+void PlotWidget::visibilityChanged()
+{
+    emit hiddenEntriesChanged();
+    // The automatic view frames what is shown (a hidden 42 s flight no longer stretches it).
+    if (m_viewIsHome)
+        resetView();
+    m_plot->replot(QCustomPlot::rpQueuedReplot);
+}
+
+bool PlotWidget::hiddenItemAt(QPointF pixel) const
+{
+    const QCPLegend* legend = m_plot->legend;
+    if (!legend->visible() || !legend->outerRect().contains(pixel.toPoint()))
+        return false;
+    for (int i = 0; i < legend->itemCount(); ++i)
+        if (dynamic_cast<const HiddenEntriesItem*>(legend->item(i)) &&
+            legend->item(i)->rect().contains(pixel.toPoint()))
+            return true;
+    return false;
+}
+
+void PlotWidget::showHiddenEntriesMenu(QPointF pixel)
+{
+    QMenu menu(this);
+    for (const QString& entry : m_hiddenEntries) {
+        if (!legendEntries().contains(entry))
+            continue;
+        menu.addAction(tr("Show %1").arg(entry), this, [this, entry] {
+            setLegendEntryShown(entry, true);
+            emit legendEntriesToggled();
+        });
+    }
+    menu.addSeparator();
+    menu.addAction(tr("Show all"), this, [this] {
+        setHiddenEntries({});
+        emit legendEntriesToggled();
+    });
+    menu.exec(m_plot->mapToGlobal(pixel.toPoint()));
 }
 
 QCPAbstractPlottable* PlotWidget::legendEntryAt(QPointF pixel) const
@@ -425,14 +528,13 @@ QCPAbstractPlottable* PlotWidget::legendEntryAt(QPointF pixel) const
 
 void PlotWidget::setLegendEntryShown(const QString& entry, bool shown)
 {
-    for (SeriesEntry& series : m_series)
-        if (legendEntryOf(series.spec) == entry)
-            series.plottable->setVisible(shown);
+    if (shown != m_hiddenEntries.contains(entry))
+        return; // already so
     m_hiddenEntries.removeAll(entry);
     if (!shown)
         m_hiddenEntries << entry;
-    ++m_layoutRevision;
-    m_plot->replot(QCustomPlot::rpQueuedReplot);
+    applyHiddenEntries();
+    visibilityChanged();
 }
 
 } // namespace ardrone::widgets

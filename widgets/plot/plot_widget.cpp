@@ -311,14 +311,12 @@ int PlotWidget::addSeries(const Series& series)
     entry.plottable->setName(series.name);
     entry.colorSlot = series.color.isValid() ? -1 : m_nextColorSlot++;
     styleSeries(entry);
-    if (!series.inLegend || series.name.isEmpty())
-        entry.plottable->removeFromLegend();
-    else
-        addToggleLegendItem(entry.plottable);
+    entry.plottable->removeFromLegend();
     // An entry hidden by a click stays hidden when the panel draws its series again.
     if (m_hiddenEntries.contains(legendEntryOf(series)))
         entry.plottable->setVisible(false);
     m_series.push_back(entry);
+    refreshLegendItems();
     ++m_layoutRevision;
     m_plot->replot(QCustomPlot::rpQueuedReplot);
     return static_cast<int>(m_series.size()) - 1;
@@ -341,6 +339,7 @@ void PlotWidget::setSeriesData(int index, const std::vector<double>& x,
 void PlotWidget::setSeriesVisible(int index, bool visible)
 {
     m_series.at(static_cast<std::size_t>(index)).plottable->setVisible(visible);
+    refreshLegendItems();
     ++m_layoutRevision;
     m_plot->replot(QCustomPlot::rpQueuedReplot);
 }
@@ -365,6 +364,7 @@ void PlotWidget::clearSeries()
     for (SeriesEntry& entry : m_series)
         m_plot->removePlottable(entry.plottable);
     m_series.clear();
+    refreshLegendItems();
     m_nextColorSlot = 0;
     ++m_layoutRevision;
     m_plot->replot(QCustomPlot::rpQueuedReplot);
@@ -425,6 +425,15 @@ void PlotWidget::styleOverlay(OverlayEntry& entry)
     }
 }
 
+void PlotWidget::pushOverlay(OverlayEntry& entry)
+{
+    entry.owner = m_overlayOwner;
+    if (!entry.owner.isEmpty() && m_hiddenEntries.contains(entry.owner))
+        entry.object->setVisible(false);
+    styleOverlay(entry);
+    m_overlays.push_back(entry);
+}
+
 void PlotWidget::addStraightLine(QPointF through1, QPointF through2, QColor color,
                                  Qt::PenStyle style, double width)
 {
@@ -433,9 +442,8 @@ void PlotWidget::addStraightLine(QPointF through1, QPointF through2, QColor colo
     line->point2->setCoords(through2);
     line->setSelectable(false);
     line->setClipToAxisRect(true);
-    OverlayEntry entry{OverlayEntry::Kind::Line, line, color, {}, style, width};
-    styleOverlay(entry);
-    m_overlays.push_back(entry);
+    OverlayEntry entry{OverlayEntry::Kind::Line, line, color, {}, style, width, false, {}};
+    pushOverlay(entry);
 }
 
 void PlotWidget::addSegment(QPointF from, QPointF to, QColor color, Qt::PenStyle style,
@@ -445,9 +453,8 @@ void PlotWidget::addSegment(QPointF from, QPointF to, QColor color, Qt::PenStyle
     line->start->setCoords(from);
     line->end->setCoords(to);
     line->setSelectable(false);
-    OverlayEntry entry{OverlayEntry::Kind::Line, line, color, {}, style, width};
-    styleOverlay(entry);
-    m_overlays.push_back(entry);
+    OverlayEntry entry{OverlayEntry::Kind::Line, line, color, {}, style, width, false, {}};
+    pushOverlay(entry);
 }
 
 void PlotWidget::addHorizontalLine(double y, QColor color, Qt::PenStyle style)
@@ -474,9 +481,9 @@ void PlotWidget::addRegion(const std::vector<double>& x, const std::vector<doubl
     curve->setData(xs, ys);
     curve->removeFromLegend();
     curve->setSelectable(QCP::stNone);
-    OverlayEntry entry{OverlayEntry::Kind::Region, curve, fill, border, Qt::SolidLine, 1.0};
-    styleOverlay(entry);
-    m_overlays.push_back(entry);
+    OverlayEntry entry{OverlayEntry::Kind::Region, curve, fill, border, Qt::SolidLine, 1.0,
+                       false, {}};
+    pushOverlay(entry);
 }
 
 void PlotWidget::addOverlayCurve(const std::vector<double>& x, const std::vector<double>& y,
@@ -487,9 +494,8 @@ void PlotWidget::addOverlayCurve(const std::vector<double>& x, const std::vector
     curve->setData(toQVector(x), toQVector(y));
     curve->removeFromLegend();
     curve->setSelectable(QCP::stNone);
-    OverlayEntry entry{OverlayEntry::Kind::Curve, curve, color, {}, style, width};
-    styleOverlay(entry);
-    m_overlays.push_back(entry);
+    OverlayEntry entry{OverlayEntry::Kind::Curve, curve, color, {}, style, width, false, {}};
+    pushOverlay(entry);
 }
 
 void PlotWidget::addText(QPointF at, const QString& text, Qt::Alignment alignment, QColor color,
@@ -501,9 +507,9 @@ void PlotWidget::addText(QPointF at, const QString& text, Qt::Alignment alignmen
     item->setPositionAlignment(alignment);
     item->setSelectable(false);
     item->setClipToAxisRect(true);
-    OverlayEntry entry{OverlayEntry::Kind::Text, item, color, {}, Qt::SolidLine, 1.0, keepClear};
-    styleOverlay(entry);
-    m_overlays.push_back(entry);
+    OverlayEntry entry{OverlayEntry::Kind::Text, item, color, {}, Qt::SolidLine, 1.0, keepClear,
+                       {}};
+    pushOverlay(entry);
 }
 
 void PlotWidget::clearOverlays()

@@ -100,9 +100,21 @@ public:
     Qt::Alignment legendAlignment() const;
     /// True when the last layout put the legend outside the axes (beside or below them).
     bool legendOutside() const;
-    /// Shows or hides the curves of one legend entry, as a click on the entry does (a hidden
-    /// entry is greyed out; it stays hidden when the panel redraws its series).
+    /// Shows or hides the curves of one legend entry, as a click on the entry does. A hidden
+    /// entry leaves the figure: its curves, the decoration it owns (setOverlayOwner), its place
+    /// in the legend, the automatic view and every export (picture and CSV); the window's legend
+    /// ends with "n hidden: click to show" to bring them back. It stays hidden when the panel
+    /// redraws its series (and a workspace keeps it: hiddenEntries()).
     void setLegendEntryShown(const QString& entry, bool shown);
+    /// The legend entries hidden (by a click or setHiddenEntries), in the order hidden.
+    QStringList hiddenEntries() const { return m_hiddenEntries; }
+    /// Hides exactly these entries (others shown), e.g. from a workspace; no signal.
+    void setHiddenEntries(const QStringList& entries);
+    /// Every legend entry of the series plotted now, shown or hidden, in legend order.
+    QStringList legendEntries() const;
+    /// Decoration added from now on (lines, regions, texts) belongs to the legend entry `entry`
+    /// and hides with it (a flight's identification window); empty: to none.
+    void setOverlayOwner(const QString& entry) { m_overlayOwner = entry; }
     void resetView();
     void replot();
 
@@ -144,6 +156,10 @@ signals:
     void clicked(double x, double y);
     /// The visible range changed (zoom, pan, reset).
     void viewChanged();
+    /// The user showed or hid curves (a legend click, the hidden entries' menu).
+    void legendEntriesToggled();
+    /// The hidden entries changed (by the user or setHiddenEntries, e.g. from a workspace).
+    void hiddenEntriesChanged();
 
 protected:
     void changeEvent(QEvent* event) override;
@@ -164,6 +180,8 @@ private:
     void applyTheme(const PlotTheme& theme);
     void styleSeries(SeriesEntry& entry);
     void styleOverlay(OverlayEntry& entry);
+    /// Adds a decoration owned by m_overlayOwner (hidden with it).
+    void pushOverlay(OverlayEntry& entry);
     void updateAspect();
     void buildToolBar();
     /// The tool buttons, or the "⋯" menu button when they do not fit the tool bar's width.
@@ -216,8 +234,17 @@ private:
     QCPAbstractPlottable* legendEntryAt(QPointF pixel) const;
     /// The legend entry that shows and hides `series`.
     static QString legendEntryOf(const Series& series);
-    /// Puts a series' plottable under a legend item that greys out while hidden.
-    void addToggleLegendItem(QCPAbstractPlottable* plottable);
+    /// The legend again from the series: the shown entries in order, then (in the window, not
+    /// in an export) the item that brings the hidden ones back.
+    void refreshLegendItems();
+    /// Curves and owned decoration shown or hidden as m_hiddenEntries says.
+    void applyHiddenEntries();
+    /// The item "n hidden: click to show" under `pixel`.
+    bool hiddenItemAt(QPointF pixel) const;
+    /// The menu of the hidden entries (each shows its curves) and "Show all".
+    void showHiddenEntriesMenu(QPointF pixel);
+    /// After curves were shown or hidden: the automatic view follows them.
+    void visibilityChanged();
 
     QCustomPlot* m_plot = nullptr;
     QToolBar* m_toolBar = nullptr;
@@ -256,6 +283,9 @@ private:
     quint64 m_layoutRevision = 0; ///< bumped by every change that can move the legend
     bool m_placingLegend = false;
     QStringList m_hiddenEntries;                   ///< legend entries hidden by a click
+    QString m_overlayOwner;                        ///< legend entry of the decoration added now
+    bool m_exporting = false; ///< drawing an export: no "n hidden" legend item
+    bool m_hiddenPress = false; ///< a press landed on the "n hidden" legend item
     QCPAbstractPlottable* m_legendPress = nullptr; ///< the entry a press landed on
     bool m_applyingAspect = false;
     bool m_subclassGesture = false;

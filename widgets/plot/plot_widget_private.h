@@ -40,6 +40,7 @@ struct PlotWidget::OverlayEntry {
     Qt::PenStyle style = Qt::DashLine;
     double width = 1.0;
     bool keepClear = false; ///< a text the legend must not cover
+    QString owner;          ///< the legend entry it hides with (empty: none)
 };
 
 } // namespace ardrone::widgets

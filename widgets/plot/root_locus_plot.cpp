@@ -1,5 +1,6 @@
 #include "widgets/plot/root_locus_plot.h"
 
+#include "core/lti/transfer_function.h"
 #include "widgets/plot/plot_widget_private.h"
 
 #include <QFontMetricsF>
@@ -27,6 +28,8 @@ constexpr double kFarGap = 100.0;
 constexpr double kFarFloor = 1.0;
 /// Branches are framed within this many times the framed points' largest |s|.
 constexpr double kBranchReach = 3.0;
+/// Significant digits of an edge label's value (as the panels' readouts: number_text.h).
+constexpr int kEdgeDigits = 4;
 /// Marks at the edge of the view: at most this many, this far inside the edge [px].
 constexpr int kMaxEdgeMarks = 8;
 constexpr double kEdgeInsetPx = 4.0;
@@ -53,15 +56,6 @@ split(const std::vector<std::complex<double>>& z)
         im.push_back(value.imag());
     }
     return {re, im};
-}
-
-/// "-5.067e+06" or "-13.42 ± 24.45j" (a conjugate pair in one label).
-QString complexText(std::complex<double> z)
-{
-    const QString re = QString::number(z.real(), 'g', 4);
-    if (std::abs(z.imag()) <= 1e-9 * std::abs(z))
-        return re;
-    return QStringLiteral("%1 ± %2j").arg(re, QString::number(std::abs(z.imag()), 'g', 4));
 }
 
 QString markerGlyph(MarkerShape shape)
@@ -261,6 +255,13 @@ void RootLocusPlot::setMarkers(const std::vector<Complex>& poles)
     } else {
         setSeriesData(m_markerSeries, re, im);
     }
+    refreshDecoration(); // edge labels of the markers outside the view follow the gain
+}
+
+void RootLocusPlot::refreshDecoration()
+{
+    if (!m_redrawing)
+        redrawDecoration();
 }
 
 void RootLocusPlot::setAsymptotes(std::optional<double> centroid,
@@ -364,8 +365,11 @@ void RootLocusPlot::redrawDecoration()
         addHorizontalLine(0.0, {}, Qt::DotLine);
         addVerticalLine(0.0, {}, Qt::DotLine);
     }
-    for (const EdgeLabel& e : edges)
+    m_edgeTexts.clear();
+    for (const EdgeLabel& e : edges) {
         addText(e.at, e.text, e.alignment, e.color, true);
+        m_edgeTexts << e.text;
+    }
     if (m_centroid && std::isfinite(*m_centroid)) {
         for (double angle : m_asymptoteAngles) {
             const double rad = angle * kPi / 180.0;
@@ -400,7 +404,8 @@ std::vector<RootLocusPlot::EdgeLabel> RootLocusPlot::edgeLabels(const QCPRange& 
             if (!std::isfinite(z.real()) || !std::isfinite(z.imag()) ||
                 (xr.contains(z.real()) && yr.contains(z.imag())))
                 continue;
-            const QString text = markerGlyph(s.marker) + QLatin1Char(' ') + complexText(z);
+            const QString text = markerGlyph(s.marker) + QLatin1Char(' ') +
+                                 QString::fromStdString(lti::formatComplex(z, kEdgeDigits, true));
             if (labelled.contains(text)) // the conjugate, or the same point twice
                 continue;
             // At the edge the point lies beyond, pointing at it.

@@ -48,6 +48,11 @@ public:
     void setRequirements(std::optional<double> zetaMin, std::optional<double> sigmaMax);
     void setGridVisible(bool visible);
     bool gridVisible() const { return m_grid; }
+    /// Draws the grid, regions, asymptotes and the edge labels of the points outside the view
+    /// again (after the points changed without the view moving).
+    void refreshDecoration();
+    /// The labels at the edge of the view ("← × −13.9 ± 17.55j") as drawn now.
+    QStringList edgeLabelTexts() const { return m_edgeTexts; }
     /// Dotted lines along the real and imaginary axes (off by default).
     void setAxisLinesVisible(bool visible);
 
@@ -94,6 +99,7 @@ private:
     bool m_grid = true;
     bool m_axisLines = false;
     bool m_redrawing = false;
+    QStringList m_edgeTexts;
 };
 
 } // namespace ardrone::widgets
