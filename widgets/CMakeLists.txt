@@ -5,13 +5,16 @@ set(CMAKE_AUTORCC ON)
 set(ARDRONE_WIDGETS_SOURCES
   common/gain_colors.cpp common/gain_colors.h common/inline_message.cpp common/inline_message.h
   common/log_scale_slider.cpp common/log_scale_slider.h common/matrix_table.cpp
-  common/matrix_table.h common/message_colors.h common/number_text.cpp common/number_text.h
+  common/matrix_table.h common/message_colors.h common/number_field.cpp common/number_field.h
+  common/number_text.cpp common/number_text.h
   common/parameter_form.cpp common/parameter_form.h common/table_cells.cpp common/table_cells.h
   common/wheel_guard.cpp common/wheel_guard.h
   panels/experiments/experiment_jobs.cpp panels/experiments/experiment_jobs.h
   panels/experiments/experiments_panel.cpp panels/experiments/experiments_panel.h
+  panels/experiments/experiments_runs.cpp panels/experiments/experiments_tables.h
   panels/height_control/block_diagram_widget.cpp panels/height_control/block_diagram_widget.h
   panels/height_control/height_control_panel.cpp panels/height_control/height_control_panel.h
+  panels/height_control/height_control_text.cpp panels/height_control/height_control_text.h
   panels/identification/identification_panel.cpp panels/identification/identification_panel.h
   panels/identification/identification_results.cpp
   panels/identification/identification_results.h panels/identification/identification_run.h
@@ -21,11 +24,17 @@ set(ARDRONE_WIDGETS_SOURCES
   panels/identification/identification_structures.h
   panels/identification/structure_search_dialog.cpp
   panels/identification/structure_search_dialog.h
-  panels/model/model_panel.cpp panels/model/model_panel.h panels/model/rotor_layout_widget.cpp
+  panels/identification/identification_window.cpp
+  panels/identification/identification_window.h
+  panels/model/model_panel.cpp panels/model/model_panel.h panels/model/model_results.cpp
+  panels/model/model_results.h panels/model/rotor_layout_widget.cpp
   panels/model/rotor_layout_widget.h
   panels/root_locus/pole_zero_map_box.cpp panels/root_locus/pole_zero_map_box.h
+  panels/root_locus/root_locus_controls.cpp panels/root_locus/root_locus_controls.h
   panels/root_locus/root_locus_panel.cpp panels/root_locus/root_locus_panel.h
-  panels/shared/flight_files.cpp panels/shared/flight_files.h panels/shared/locus_curves.h
+  panels/root_locus/root_locus_readout.cpp panels/root_locus/root_locus_readout.h
+  panels/shared/flight_files.cpp panels/shared/flight_files.h
+  panels/shared/flight_load_bar.cpp panels/shared/flight_load_bar.h panels/shared/locus_curves.h
   plot/drawing_export.cpp plot/drawing_export.h plot/export_dialog.cpp plot/export_dialog.h
   plot/plot_export.cpp plot/plot_interaction.cpp plot/plot_legend.cpp plot/plot_theme.cpp
   plot/plot_theme.h plot/plot_types.h plot/plot_widget.cpp plot/plot_widget.h

@@ -18,6 +18,7 @@ struct ExperimentJob {
     std::vector<sim::HoverStep> steps;
     std::shared_ptr<const LoadedFlight> flight; ///< the flight of this gain and steps, if loaded
     bool table1 = false;                        ///< a Table 1 preset (else a custom row)
+    QString shortLabel;                         ///< "Row 3", "Custom 1" (legend entries)
 };
 
 /// The plant behind the controller and the controller's derivative gain (scheme 2 only).

@@ -11,10 +11,13 @@
 
 #include "widgets/common/gain_colors.h"
 #include "widgets/common/inline_message.h"
+#include "widgets/common/number_field.h"
 #include "widgets/common/number_text.h"
 #include "widgets/common/table_cells.h"
 #include "widgets/common/wheel_guard.h"
 #include "widgets/panels/experiments/experiment_jobs.h"
+#include "widgets/panels/experiments/experiments_tables.h"
+#include "widgets/panels/shared/flight_load_bar.h"
 #include "widgets/panels/shared/flight_files.h"
 #include "widgets/plot/export_dialog.h"
 #include "widgets/plot/plot_widget.h"
@@ -47,87 +50,13 @@
 
 namespace ardrone::widgets {
 
+using namespace experiments;
+
 namespace {
 
 /// Delay between the last edit and the re-run [ms] (the nonlinear plant takes a while).
 constexpr int kDebounceMs = 250;
 constexpr int kControlsWidth = 450; ///< px, the controls column
-constexpr double kMaxGain = 100.0;  ///< largest k_p the spin boxes accept [(m/s)/m]
-/// Alpha of the identification-window shading (0..255).
-constexpr int kWindowAlpha = 16;
-/// Background of a custom-experiment cell that does not parse (light red).
-const QColor kInvalidCellBackground(255, 205, 210);
-
-/// A cell that does not parse: light red with dark text, readable on both themes (the dark
-/// theme's light text on light red was not).
-void markInvalid(QTableWidgetItem* item, bool invalid)
-{
-    item->setBackground(invalid ? QBrush(kInvalidCellBackground) : QBrush());
-    item->setForeground(invalid ? QBrush(Qt::black) : QBrush());
-}
-
-/// Half height of the window band [m]: far outside any flight, the view clips it.
-constexpr double kBandHalfHeight = 1e3;
-
-enum Table1Column { T1Run, T1Kp, T1First, T1Second, T1Flight, T1Count };
-enum CustomColumn { CKp, CSteps, CCount };
-enum ComparisonColumn {
-    CmpExperiment,
-    CmpKp,
-    CmpSource,
-    CmpFit,
-    CmpRmse,
-    CmpOvershoot,
-    CmpSettling,
-    CmpSteadyState,
-    CmpAgainst,
-    CmpCount
-};
-
-/// "experiments-table1-kp0.5-2.4": the ticked Table 1 gains, then "-custom-kp1.5" for the
-/// custom rows and the plant when it is not the kit ("-scheme1").
-QString experimentsExportName(const std::vector<ExperimentJob>& jobs, const QString& plant)
-{
-    QStringList table1, custom;
-    for (const ExperimentJob& job : jobs)
-        (job.table1 ? table1 : custom) << QString::number(job.kp);
-    QStringList parts = {QStringLiteral("experiments")};
-    if (!table1.isEmpty())
-        parts << QStringLiteral("table1-kp") + table1.join('-');
-    if (!custom.isEmpty())
-        parts << QStringLiteral("custom-kp") + custom.join('-');
-    if (plant != QLatin1String("kit"))
-        parts << plant;
-    return ExportDialog::fileNameFromParts(parts);
-}
-
-QTableWidgetItem* readOnly(const QString& text)
-{
-    auto* item = new QTableWidgetItem(text);
-    item->setFlags(item->flags() & ~Qt::ItemIsEditable);
-    return item;
-}
-
-/// A theory curve: dotted in the colour of its simulation, out of the legend.
-Series theorySeries(const QString& name, const std::vector<double>& time,
-                    const std::vector<double>& height, const QColor& color)
-{
-    Series series;
-    series.name = name;
-    series.x = time;
-    series.y = height;
-    series.color = color;
-    series.penStyle = Qt::DotLine;
-    series.lineWidth = 1.4;
-    series.inLegend = false;
-    return series;
-}
-
-QString labelled(const QString& label, const std::string& message)
-{
-    return label + QStringLiteral(": ") + QString::fromStdString(message);
-}
-
 } // namespace
 
 ExperimentsPanel::ExperimentsPanel(QWidget* parent) : QWidget(parent)
@@ -142,11 +71,16 @@ ExperimentsPanel::ExperimentsPanel(QWidget* parent) : QWidget(parent)
 
     auto* splitter = new QSplitter(Qt::Vertical, this);
     m_plot = new PlotWidget(splitter);
-    m_plot->setTitle(tr("Height steps: simulation (solid), theory (dotted), reference (dashed), "
-                        "flights (dots), identification windows (shaded)"));
+    m_plot->setTitle(tr("Height steps: simulation (solid), theory (dotted), flights (dots)"));
     m_plot->setAxisLabels({tr("Time t"), QStringLiteral("s")},
                           {tr("Height h"), QStringLiteral("m")});
     m_plot->setLegendAlignment(Qt::AlignTop | Qt::AlignLeft);
+    m_plot->setObjectName(QStringLiteral("experimentsPlot"));
+    // A subset shown is a figure of its own: its name, and the window labelled on a flight shown.
+    connect(m_plot, &PlotWidget::hiddenEntriesChanged, this, [this] {
+        updateExportName();
+        scheduleRun();
+    });
     splitter->addWidget(m_plot);
 
     m_comparison = new QTableWidget(0, CmpCount, splitter);
@@ -164,8 +98,9 @@ ExperimentsPanel::ExperimentsPanel(QWidget* parent) : QWidget(parent)
            "the last 2 s). Fit = 100 (1 − ‖y − ŷ‖ / ‖y − mean y‖) on the identification window "
            "against the flight, or against the simulation when no flight is loaded."));
     splitter->addWidget(m_comparison);
+    // The figure first: the table scrolls (a 640 px window still shows the plot readable).
     splitter->setStretchFactor(0, 3);
-    splitter->setStretchFactor(1, 2);
+    splitter->setStretchFactor(1, 1);
     outer->addWidget(splitter, 1);
 
     m_debounce = new QTimer(this);
@@ -293,22 +228,24 @@ QGroupBox* ExperimentsPanel::buildPlantBox(QWidget* parent)
                            "transition, ±1 saturation and 0.26 s transport delay"));
     plantForm->addRow(tr("Plant:"), m_plant);
     const double mass = model::defaultParameters().mass;
-    m_mass = new QDoubleSpinBox(plantBox);
-    m_mass->setRange(0.01, 100.0);
-    m_mass->setDecimals(4);
-    m_mass->setValue(mass);
+    m_mass = new NumberSpinBox(plantBox);
+    m_mass->setQuantityName(tr("Mass m"));
+    m_mass->setDomain(0.01, 100.0);
+    m_mass->setNumber(mass);
     m_mass->setSuffix(QStringLiteral(" kg"));
     m_mass->setToolTip(tr("Mass m [kg] of schemes 1, 2 and the nonlinear model; follows the "
                           "Model panel, edit it here to try another m"));
     plantForm->addRow(tr("Mass m:"), m_mass);
-    m_kd = new QDoubleSpinBox(plantBox);
-    m_kd->setRange(0.001, 1000.0);
-    m_kd->setDecimals(4);
-    m_kd->setValue(sim::matchedScheme1().kdOverMass * mass);
+    plantForm->addRow(m_mass->messageLabel());
+    m_kd = new NumberSpinBox(plantBox);
+    m_kd->setQuantityName(tr("k_d"));
+    m_kd->setDomain(kGainMinimum, kGainMaximum);
+    m_kd->setNumber(sim::matchedScheme1().kdOverMass * mass);
     m_kd->setSuffix(QStringLiteral(" N s/m"));
     m_kd->setToolTip(tr("k_d [N s/m]: inner-loop gain of scheme 1 and the nonlinear model "
                         "(k_d/m = 5.82 1/s matches ssH), derivative gain of scheme 2"));
     plantForm->addRow(tr("k_d:"), m_kd);
+    plantForm->addRow(m_kd->messageLabel());
     auto updatePlantFields = [this] {
         const bool kit = m_plant->currentData().toString() == QLatin1String("kit");
         m_mass->setEnabled(!kit);
@@ -319,8 +256,8 @@ QGroupBox* ExperimentsPanel::buildPlantBox(QWidget* parent)
         updatePlantFields();
         edited();
     });
-    connect(m_mass, &QDoubleSpinBox::valueChanged, this, &ExperimentsPanel::edited);
-    connect(m_kd, &QDoubleSpinBox::valueChanged, this, &ExperimentsPanel::edited);
+    connect(m_mass, &NumberSpinBox::numberCommitted, this, &ExperimentsPanel::edited);
+    connect(m_kd, &NumberSpinBox::numberCommitted, this, &ExperimentsPanel::edited);
     m_runButton = new QPushButton(tr("Run all"), plantBox);
     m_runButton->setToolTip(tr("Simulate every ticked preset and custom row now (F5); edits "
                                "re-run by themselves"));
@@ -334,37 +271,8 @@ QGroupBox* ExperimentsPanel::buildFlightBox(QWidget* parent)
 {
     auto* flightBox = new QGroupBox(tr("Real flights (drop .mat files here)"), parent);
     auto* flightLayout = new QVBoxLayout(flightBox);
-    auto* flightButtons = new QHBoxLayout;
-    auto* open = new QPushButton(tr("Open…"), flightBox);
-    open->setToolTip(tr("Overlay recorded flights (.mat or .csv)"));
-    connect(open, &QPushButton::clicked, this, &ExperimentsPanel::openFlights);
-    m_recentButton = new QToolButton(flightBox);
-    m_recentButton->setText(tr("Recent"));
-    m_recentButton->setPopupMode(QToolButton::InstantPopup);
-    m_recentButton->setToolTip(tr("Flights opened before"));
-    auto* recentMenu = new QMenu(m_recentButton);
-    m_recentButton->setMenu(recentMenu);
-    connect(recentMenu, &QMenu::aboutToShow, this, [this, recentMenu] {
-        flightfiles::populateRecentMenu(
-            recentMenu, [this](const QString& path) { loadFlightsInBackground({path}); });
-    });
-    auto* course = new QPushButton(tr("Load the course's four flights"), flightBox);
-    course->setToolTip(tr("The Table 1 flights from ../shared/flight-data"));
-    connect(course, &QPushButton::clicked, this, [this] {
-        const QStringList files = flightfiles::courseFlightFiles();
-        if (files.isEmpty())
-            loadCourseFlights(); // says that the folder is missing
-        else
-            loadFlightsInBackground(files);
-    });
-    flightButtons->addWidget(open);
-    flightButtons->addWidget(m_recentButton);
-    flightButtons->addWidget(course, 1);
-    flightLayout->addLayout(flightButtons);
-    // Next to the buttons that load: a failed load is read where it was started.
-    m_flightStatus = new MessageLabel(flightBox);
-    m_flightStatus->setObjectName(QStringLiteral("flightStatus"));
-    flightLayout->addWidget(m_flightStatus);
+    m_flightLoad = new FlightLoadBar(true, flightBox);
+    flightLayout->addWidget(m_flightLoad);
     m_flightList = new QListWidget(flightBox);
     m_flightList->setMinimumHeight(80);
     m_flightList->setToolTip(tr("Loaded flights with their gain and identification window "
@@ -400,16 +308,15 @@ void ExperimentsPanel::addCustomExperiment(double kp, const QString& steps)
 
 void ExperimentsPanel::setMass(double mass)
 {
-    if (!(mass > 0.0) || mass == m_mass->value())
+    if (!(mass > 0.0) || mass == m_mass->number())
         return;
-    const QSignalBlocker quiet(m_mass);
-    m_mass->setValue(mass);
+    m_mass->setNumber(mass);
     scheduleRun();
 }
 
 double ExperimentsPanel::mass() const
 {
-    return m_mass->value();
+    return m_mass->number();
 }
 
 void ExperimentsPanel::setPlant(const QString& name)
@@ -421,32 +328,22 @@ void ExperimentsPanel::setPlant(const QString& name)
 
 bool ExperimentsPanel::loadFlights(const QStringList& paths)
 {
-    const QStringList errors = FlightLibrary::instance().load(paths);
-    showFlightErrors(errors);
-    return errors.isEmpty();
+    return m_flightLoad->loadNow(paths);
 }
 
 void ExperimentsPanel::loadFlightsInBackground(const QStringList& paths)
 {
-    m_flightStatus->setMessages(MessageKind::Plain, {loadingText(paths)});
-    FlightLibrary::instance().loadInBackground(
-        paths, this, [this](const QStringList& errors) { showFlightErrors(errors); });
-}
-
-void ExperimentsPanel::showFlightErrors(const QStringList& errors)
-{
-    showFlightLoadErrors(m_flightStatus, errors);
+    m_flightLoad->loadInBackground(paths);
 }
 
 bool ExperimentsPanel::loadCourseFlights()
 {
-    const QStringList files = flightfiles::courseFlightFiles();
-    if (files.isEmpty()) {
-        showFlightErrors({tr("No ../shared/flight-data folder with the four flights next to the "
-                             "working directory or the program.")});
-        return false;
-    }
-    return loadFlights(files);
+    return m_flightLoad->loadCourseFlightsNow();
+}
+
+void ExperimentsPanel::loadCourseFlightsInBackground()
+{
+    m_flightLoad->loadCourseFlights();
 }
 
 QString ExperimentsPanel::warningText() const
@@ -456,7 +353,7 @@ QString ExperimentsPanel::warningText() const
 
 QString ExperimentsPanel::flightStatusText() const
 {
-    return m_flightStatus->plainText();
+    return m_flightLoad->statusText();
 }
 
 void ExperimentsPanel::changeEvent(QEvent* event)
@@ -502,14 +399,12 @@ io::ExperimentsWorkspace ExperimentsPanel::workspaceState() const
         const QTableWidgetItem* kpItem = m_custom->item(r, CKp);
         const QTableWidgetItem* stepsItem = m_custom->item(r, CSteps);
         io::CustomExperimentWorkspace row;
-        bool ok = false;
-        const double kp = kpItem ? kpItem->text().trimmed().toDouble(&ok) : 0.0;
-        row.kp = ok && std::isfinite(kp) ? kp : 0.0;
+        row.kp = kpItem ? parseNumber(kpItem->text(), locale()).value_or(0.0) : 0.0;
         row.steps = stepsItem ? stepsItem->text().toStdString() : std::string();
         state.customExperiments.push_back(row);
     }
-    state.mass = m_mass->value();
-    state.kd = m_kd->value();
+    state.mass = m_mass->number();
+    state.kd = m_kd->number();
     return state;
 }
 
@@ -526,17 +421,10 @@ void ExperimentsPanel::restoreWorkspaceState(const io::ExperimentsWorkspace& sta
     m_filling = false;
     for (const io::CustomExperimentWorkspace& row : state.customExperiments)
         addCustomExperiment(row.kp, QString::fromStdString(row.steps));
-    m_mass->setValue(state.mass > 0.0 ? state.mass : defaultMass);
-    m_kd->setValue(state.kd > 0.0 ? state.kd : sim::matchedScheme1().kdOverMass * m_mass->value());
+    m_mass->setNumber(state.mass > 0.0 ? state.mass : defaultMass);
+    m_kd->setNumber(state.kd > 0.0 ? state.kd : sim::matchedScheme1().kdOverMass * m_mass->number());
     m_restoring = false;
     runAll();
-}
-
-void ExperimentsPanel::openFlights()
-{
-    const QStringList files = flightfiles::askForFlightFiles(this);
-    if (!files.isEmpty())
-        loadFlightsInBackground(files);
 }
 
 void ExperimentsPanel::refreshFlightList()
@@ -546,227 +434,13 @@ void ExperimentsPanel::refreshFlightList()
         QString text = flight->name;
         if (flight->experimentKnown)
             text += tr("   k_p %1").arg(flight->kp);
-        text += tr("   window %1–%2 s")
-                    .arg(flight->windowStart, 0, 'f', 2)
-                    .arg(flight->windowEnd, 0, 'f', 2);
+        text += tr("   window %1 s").arg(windowText(flight->windowStart, flight->windowEnd));
         auto* item = new QListWidgetItem(text, m_flightList);
         item->setData(Qt::UserRole, flight->path);
         item->setToolTip(flight->path + (flight->notes.isEmpty()
                                              ? QString()
                                              : QStringLiteral("\n") + flight->notes.join('\n')));
     }
-}
-
-void ExperimentsPanel::runAll()
-{
-    m_debounce->stop();
-    QStringList warnings;
-    QStringList errors;
-    std::vector<ExperimentJob> jobs = collectJobs(errors);
-    PlantChoice plant;
-    try {
-        plant = choosePlant(m_plant->currentData().toString(), m_mass->value(), m_kd->value());
-    } catch (const std::exception& e) {
-        errors << QString::fromStdString(e.what());
-        jobs.clear();
-    }
-
-    // Simulate, compare, plot.
-    m_plot->clearSeries();
-    m_plot->clearOverlays();
-    m_filling = true;
-    m_comparison->setRowCount(0);
-    const PlotTheme& theme = m_plot->theme();
-    m_runCount = 0;
-    for (const ExperimentJob& job : jobs) {
-        const QColor color = gainColor(theme, job.kp);
-        const sim::HoverExperiment exp = experimentFor(job, plant);
-        const experiment::SaturationCheck saturation =
-            experiment::checkSaturation(job.kp, job.steps, exp.saturation);
-        for (const std::string& w : saturation.warnings)
-            warnings << labelled(job.label, w);
-        try {
-            simulateJob(job, exp, color, warnings);
-            ++m_runCount;
-        } catch (const std::exception& e) {
-            errors << labelled(job.label, e.what());
-        }
-    }
-    m_filling = false;
-    plotFlights();
-    m_plot->setExportName(experimentsExportName(jobs, m_plant->currentData().toString()));
-    m_plot->resetView();
-    showMessages(warnings, errors);
-}
-
-std::vector<ExperimentJob> ExperimentsPanel::collectJobs(QStringList& errors)
-{
-    std::vector<ExperimentJob> jobs;
-    const auto& rows = experiment::table1();
-    for (int r = 0; r < int(rows.size()); ++r) {
-        if (m_table1->item(r, T1Run)->checkState() != Qt::Checked)
-            continue;
-        ExperimentJob job;
-        job.label = tr("Table 1 row %1").arg(r + 1);
-        job.kp = rows[std::size_t(r)].kp;
-        job.steps = experiment::table1Steps(rows[std::size_t(r)]);
-        job.table1 = true;
-        jobs.push_back(job);
-    }
-    m_filling = true;
-    for (int r = 0; r < m_custom->rowCount(); ++r) {
-        QTableWidgetItem* kpItem = m_custom->item(r, CKp);
-        QTableWidgetItem* stepsItem = m_custom->item(r, CSteps);
-        if (!kpItem || !stepsItem)
-            continue;
-        const QString label = tr("Custom %1").arg(r + 1);
-        bool ok = false;
-        const double kp = kpItem->text().trimmed().toDouble(&ok);
-        const bool kpValid = ok && std::isfinite(kp) && kp > 0.0 && kp <= kMaxGain;
-        markInvalid(kpItem, !kpValid);
-        if (!kpValid)
-            errors << tr("%1: k_p '%2' must be a number in (0, %3]")
-                          .arg(label, kpItem->text())
-                          .arg(kMaxGain);
-        std::vector<sim::HoverStep> steps;
-        bool stepsValid = true;
-        try {
-            steps = experiment::parseSteps(stepsItem->text().trimmed().toStdString(),
-                                           label.toStdString() + " steps");
-            if (steps.empty())
-                throw InputError(label.toStdString() + " steps: no step given");
-        } catch (const std::exception& e) {
-            stepsValid = false;
-            errors << QString::fromStdString(e.what());
-        }
-        markInvalid(stepsItem, !stepsValid);
-        if (!kpValid || !stepsValid)
-            continue;
-        jobs.push_back({label, kp, steps, nullptr});
-    }
-    m_filling = false;
-    for (ExperimentJob& job : jobs)
-        job.flight = matchingFlight(job.kp, job.steps);
-    return jobs;
-}
-
-void ExperimentsPanel::simulateJob(const ExperimentJob& job, const sim::HoverExperiment& exp,
-                                   const QColor& color, QStringList& warnings)
-{
-    sim::HoverResult simulation;
-    if (job.flight) {
-        experiment::ComparisonOptions options;
-        options.window = std::make_pair(job.flight->windowStart, job.flight->windowEnd);
-        const experiment::FlightComparison cmp =
-            experiment::compareWithFlight(*job.flight->record, exp, options);
-        simulation = cmp.simulation;
-        addComparisonRow(job, tr("Simulation"), cmp.fitPercent, cmp.rmse, cmp.simulationMetrics,
-                         tr("flight"));
-        addComparisonRow(job, tr("Experiment"), NAN, NAN, cmp.flightMetrics, job.flight->name);
-        addComparisonRow(job, tr("Theory"), cmp.theoryFitPercent, cmp.theoryRmse, cmp.theoryMetrics,
-                         tr("flight"));
-        for (const std::string& w : cmp.warnings)
-            warnings << labelled(job.label, w);
-        m_plot->addSeries(theorySeries(tr("Theory k_p %1 (window)").arg(job.kp), cmp.time,
-                                       cmp.theoryHeight, color));
-    } else {
-        simulation = sim::simulateHover(exp);
-        const sim::HoverResult theory =
-            experiment::simulateTheory(job.kp, job.steps, exp.duration, exp.plantStep);
-        const auto simMetrics = experiment::simulationStepMetrics(simulation, exp);
-        const auto theoryMetrics = experiment::simulationStepMetrics(theory, exp);
-        const std::vector<double> theoryOnSim =
-            experiment::interpolateLinear(theory.time, theory.height, simulation.time);
-        addComparisonRow(job, tr("Simulation"), NAN, NAN, simMetrics.back(), tr("(no flight)"));
-        addComparisonRow(job, tr("Theory"), experiment::fitPercent(simulation.height, theoryOnSim),
-                         experiment::rootMeanSquareError(simulation.height, theoryOnSim),
-                         theoryMetrics.back(), tr("simulation"));
-        m_plot->addSeries(
-            theorySeries(tr("Theory k_p %1").arg(job.kp), theory.time, theory.height, color));
-    }
-    for (const std::string& w : simulation.warnings)
-        warnings << labelled(job.label, w);
-    Series reference;
-    reference.name = tr("h_ref k_p %1").arg(job.kp);
-    reference.x = simulation.time;
-    reference.y = simulation.heightReference;
-    reference.color = color;
-    reference.penStyle = Qt::DashLine;
-    reference.lineWidth = 1.0;
-    reference.inLegend = false;
-    m_plot->addSeries(reference);
-    Series height;
-    height.name = tr("%1, k_p %2 (%3)")
-                      .arg(job.label)
-                      .arg(job.kp)
-                      .arg(QString::fromStdString(sim::plantKindName(exp.plant.kind)));
-    height.x = simulation.time;
-    height.y = simulation.height;
-    height.color = color;
-    m_plot->addSeries(height);
-}
-
-void ExperimentsPanel::addComparisonRow(const ExperimentJob& job, const QString& source, double fit,
-                                        double rmse, const experiment::ResponseMetrics& metrics,
-                                        const QString& against)
-{
-    const int row = m_comparison->rowCount();
-    m_comparison->insertRow(row);
-    m_comparison->setItem(row, CmpExperiment, readOnly(job.label));
-    m_comparison->setItem(row, CmpKp, readOnly(QString::number(job.kp)));
-    m_comparison->setItem(row, CmpSource, readOnly(source));
-    m_comparison->setItem(row, CmpFit, readOnly(percentText(fit)));
-    m_comparison->setItem(row, CmpRmse, readOnly(fixedText(rmse, 4)));
-    m_comparison->setItem(row, CmpOvershoot, readOnly(percentText(metrics.overshootPercent)));
-    m_comparison->setItem(row, CmpSettling, readOnly(fixedText(metrics.settlingTime, 2)));
-    m_comparison->setItem(row, CmpSteadyState, readOnly(fixedText(metrics.steadyStateError, 4)));
-    m_comparison->setItem(row, CmpAgainst, readOnly(against));
-}
-
-void ExperimentsPanel::plotFlights()
-{
-    // Every loaded flight with its identification window, in its gain's colour (the colour of
-    // its simulation).
-    const PlotTheme& theme = m_plot->theme();
-    for (const auto& flight : FlightLibrary::instance().flights()) {
-        const QColor color =
-            flightGainColor(theme, flight->experimentKnown, flight->kp, flight->path);
-        Series series;
-        series.name = tr("Flight %1").arg(flight->name);
-        series.x = flight->time;
-        series.y = flight->height;
-        series.style = SeriesStyle::LineAndMarkers;
-        series.marker = MarkerShape::Dot;
-        series.markerSize = 4.0;
-        series.lineWidth = 0.8;
-        series.color = color.darker(kFlightShadePercent);
-        m_plot->addSeries(series);
-        QColor fill = color;
-        fill.setAlpha(kWindowAlpha);
-        m_plot->addRegion(
-            {flight->windowStart, flight->windowEnd, flight->windowEnd, flight->windowStart},
-            {-kBandHalfHeight, -kBandHalfHeight, kBandHalfHeight, kBandHalfHeight}, fill);
-        m_plot->addVerticalLine(flight->windowStart, color, Qt::DotLine);
-        m_plot->addVerticalLine(flight->windowEnd, color, Qt::DotLine);
-    }
-    if (!FlightLibrary::instance().flights().empty()) {
-        const auto& first = FlightLibrary::instance().flights().front();
-        m_plot->addText(QPointF(0.5 * (first->windowStart + first->windowEnd), 0.1),
-                        tr("identification window"));
-    }
-}
-
-void ExperimentsPanel::showMessages(QStringList warnings, const QStringList& errors)
-{
-    warnings.removeDuplicates();
-    std::vector<MessageLabel::Line> lines;
-    for (const QString& e : errors)
-        lines.push_back({MessageKind::Error, e});
-    for (const QString& w : warnings)
-        lines.push_back({MessageKind::Warning, w});
-    if (lines.empty() && m_runCount > 0)
-        lines.push_back({MessageKind::Ok, tr("No step saturates the ±1 command.")});
-    m_warnings->setLines(std::move(lines));
 }
 
 } // namespace ardrone::widgets

@@ -12,14 +12,12 @@
 #include <vector>
 
 class QComboBox;
-class QDoubleSpinBox;
 class QGroupBox;
 class QLabel;
 class QListWidget;
 class QPushButton;
 class QTableWidget;
 class QTimer;
-class QToolButton;
 
 namespace ardrone::experiment {
 struct ResponseMetrics;
@@ -31,7 +29,9 @@ struct HoverExperiment;
 namespace ardrone::widgets {
 
 struct ExperimentJob;
+class FlightLoadBar;
 class MessageLabel;
+class NumberSpinBox;
 class PlotWidget;
 
 class ExperimentsPanel : public QWidget {
@@ -54,8 +54,11 @@ public:
     /// The same with the files read off the GUI thread ("loading NAME ..." shown meanwhile;
     /// FlightLibrary::loadFinished tells when it is done): what the panel's buttons and drops do.
     void loadFlightsInBackground(const QStringList& paths);
-    /// Loads the four flights from ../shared/flight-data; false if the folder is absent.
+    /// Loads the course's four flights now (from their folder in the Preferences, else the
+    /// file dialog); false (the panel says why) when one failed or none was chosen.
     bool loadCourseFlights();
+    /// The same off the GUI thread (the button, the Start here link, File > Load course flights).
+    void loadCourseFlightsInBackground();
 
     PlotWidget* plot() const { return m_plot; }
     QTableWidget* comparisonTable() const { return m_comparison; }
@@ -66,6 +69,13 @@ public:
     QString flightStatusText() const;
     /// Number of simulations plotted by the last run.
     int runCount() const { return m_runCount; }
+
+    /// A simulation of the last run: its legend entry, gain and kind (for the export's name).
+    struct ShownJob {
+        QString entry;
+        double kp = 0.0;
+        bool table1 = false;
+    };
 
     /// The panel's settings (plant, mass, k_d, Table 1 ticks, custom rows as typed; a k_p that is
     /// not a number is stored as 0). The flights are the library's (the workspace controller's).
@@ -90,8 +100,6 @@ private:
     void scheduleRun();
     /// An edit of the user: re-run soon and tell the workspace.
     void edited();
-    void openFlights();
-    void showFlightErrors(const QStringList& errors);
     void refreshFlightList();
     QWidget* buildControls();
     QGroupBox* buildPresetBox(QWidget* parent);
@@ -108,24 +116,29 @@ private:
                      QStringList& warnings);
     void addComparisonRow(const ExperimentJob& job, const QString& source, double fit, double rmse,
                           const experiment::ResponseMetrics& metrics, const QString& against);
-    /// Every loaded flight and its window, in the colour of its gain.
+    /// Every loaded flight and its window, in the colour of its gain (drawn first: the
+    /// simulations' lines stay on top of the flights' dots).
     void plotFlights();
+    /// The legend entry of a job's simulation (its theory and reference hide with it).
+    static QString simulationEntry(const ExperimentJob& job, const QString& plantName);
     void showMessages(QStringList warnings, const QStringList& errors);
+    /// The export's name from the simulations shown ("experiments-table1-kp2.4").
+    void updateExportName();
 
     QTableWidget* m_table1 = nullptr;
     QTableWidget* m_custom = nullptr;
     QComboBox* m_plant = nullptr;
-    QDoubleSpinBox* m_kd = nullptr;
-    QDoubleSpinBox* m_mass = nullptr;
+    NumberSpinBox* m_kd = nullptr;
+    NumberSpinBox* m_mass = nullptr;
     QPushButton* m_runButton = nullptr;
-    QToolButton* m_recentButton = nullptr;
     QListWidget* m_flightList = nullptr;
     MessageLabel* m_warnings = nullptr;
-    MessageLabel* m_flightStatus = nullptr; ///< under the buttons that load flights
+    FlightLoadBar* m_flightLoad = nullptr; ///< Open…, Recent, the course's flights, the outcome
     PlotWidget* m_plot = nullptr;
     QTableWidget* m_comparison = nullptr;
     QTimer* m_debounce = nullptr;
     int m_runCount = 0;
+    std::vector<ShownJob> m_shownJobs;
     bool m_filling = false;
     bool m_restoring = false; ///< restoreWorkspaceState() is running: no userEdited
 };

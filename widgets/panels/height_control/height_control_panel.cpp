@@ -2,8 +2,10 @@
 
 #include "core/common/error.h"
 #include "widgets/common/log_scale_slider.h"
+#include "widgets/common/number_field.h"
 #include "widgets/common/message_colors.h"
 #include "widgets/common/number_text.h"
+#include "widgets/panels/height_control/height_control_text.h"
 #include "widgets/common/table_cells.h"
 #include "widgets/common/wheel_guard.h"
 #include "widgets/panels/height_control/block_diagram_widget.h"
@@ -32,58 +34,14 @@ namespace ardrone::widgets {
 
 namespace {
 
-/// Gain sliders are logarithmic from kMinGain to kMaxGain, this many steps per decade.
+/// Gain sliders are logarithmic over these gains, this many steps per decade (the boxes take
+/// every gain of kGainMinimum..kGainMaximum).
 constexpr int kSliderStepsPerDecade = 100;
-constexpr double kMinGain = 1e-3;
-constexpr double kMaxGain = 1e3;
-/// Spin boxes accept 0 so that a zero gain can be typed and refused inline.
-constexpr double kMaxSpin = 1e4;
-constexpr int kGainDecimals = 4;
+constexpr double kMinSliderGain = 1e-3;
+constexpr double kMaxSliderGain = 1e3;
 constexpr double kMinDuration = 0.1;   ///< [s]
 constexpr double kMaxDuration = 600.0; ///< [s]
 constexpr int kControlsWidth = 390;    ///< [px] of the left column
-/// Significant digits of the numbers shown.
-constexpr int kDigits = 4;
-/// Plot labels start this fraction of the window right of their point.
-constexpr double kLabelGap = 0.012;
-/// A mark further right than this fraction of the window gets its label on its left.
-constexpr double kLabelFlip = 0.7;
-/// The step plot's y range: kHeadroom times the highest peak, down to -kFloor times that;
-/// the overshoot label sits kLabelLift of it above the peak.
-constexpr double kHeadroom = 1.15;
-constexpr double kFloor = 0.04;
-constexpr double kLabelLift = 0.01;
-
-QString number(double value)
-{
-    if (std::isnan(value))
-        return QStringLiteral("—");
-    return QString::number(value, 'g', kDigits);
-}
-
-QString complexText(std::complex<double> z)
-{
-    if (std::abs(z.imag()) < 1e-12 * std::max(1.0, std::abs(z.real())))
-        return number(z.real());
-    return QStringLiteral("%1 %2 %3j")
-        .arg(number(z.real()), z.imag() < 0 ? QStringLiteral("−") : QStringLiteral("+"),
-             number(std::abs(z.imag())));
-}
-
-/// Plain core text ("k_p k_d / (m s^2 + ...)", "sqrt(k_p / m)") as rich text: subscripts,
-/// superscripts, a proper minus and the square root sign.
-QString richMath(const std::string& plain)
-{
-    QString text = QString::fromStdString(plain).toHtmlEscaped();
-    text.replace(QStringLiteral("h_ref"), QStringLiteral("h<sub>ref</sub>"));
-    text.replace(QStringLiteral("k_p"), QStringLiteral("<i>k</i><sub>p</sub>"));
-    text.replace(QStringLiteral("k_d"), QStringLiteral("<i>k</i><sub>d</sub>"));
-    text.replace(QStringLiteral("sqrt"), QStringLiteral("√"));
-    for (int power = 9; power >= 2; --power)
-        text.replace(QStringLiteral("^%1").arg(power), QStringLiteral("<sup>%1</sup>").arg(power));
-    text.replace(QStringLiteral(" - "), QStringLiteral(" − "));
-    return text;
-}
 
 /// The table's columns (its rows are the chosen and the overlaid scheme).
 enum StepColumn {
@@ -169,15 +127,15 @@ QGroupBox* HeightControlPanel::buildGainBox(QWidget* parent)
 {
     auto* gainBox = new QGroupBox(tr("Gains and plant"), parent);
     auto* gainForm = new QFormLayout(gainBox);
-    auto gainRow = [&](QDoubleSpinBox*& spin, LogScaleSlider*& slider, const QString& label) {
-        spin = new QDoubleSpinBox(gainBox);
-        spin->setRange(0.0, kMaxSpin);
-        spin->setDecimals(kGainDecimals);
+    auto gainRow = [&](NumberSpinBox*& spin, LogScaleSlider*& slider, const QString& label,
+                       const QString& quantity) {
+        spin = new NumberSpinBox(gainBox);
+        spin->setQuantityName(quantity);
+        spin->setDomain(kGainMinimum, kGainMaximum);
         spin->setStepType(QAbstractSpinBox::AdaptiveDecimalStepType);
-        spin->setAccelerated(true);
         spin->setMinimumWidth(130);
         slider = new LogScaleSlider(kSliderStepsPerDecade, gainBox);
-        slider->setValueRange(kMinGain, kMaxGain);
+        slider->setValueRange(kMinSliderGain, kMaxSliderGain);
         auto* row = new QWidget(gainBox);
         auto* rowLayout = new QHBoxLayout(row);
         rowLayout->setContentsMargins(0, 0, 0, 0);
@@ -186,15 +144,25 @@ QGroupBox* HeightControlPanel::buildGainBox(QWidget* parent)
         auto* name = new QLabel(label, gainBox);
         name->setBuddy(spin);
         gainForm->addRow(name, row);
+        gainForm->addRow(spin->messageLabel());
     };
-    gainRow(m_kpSpin, m_kpSlider, tr("k_&p:"));
-    gainRow(m_kdSpin, m_kdSlider, tr("k_&d:"));
+    gainRow(m_kpSpin, m_kpSlider, tr("k_&p:"), tr("k_p"));
+    m_unitNote = new QLabel(gainBox);
+    m_unitNote->setObjectName(QStringLiteral("kpUnitNote"));
+    m_unitNote->setWordWrap(true);
+    m_unitNote->setVisible(false);
+    gainForm->addRow(m_unitNote);
+    gainRow(m_kdSpin, m_kdSlider, tr("k_&d:"), tr("k_d"));
     m_kdSpin->setSuffix(QStringLiteral(" N s/m"));
     m_kdSpin->setToolTip(tr("Derivative gain k_d [N s/m]: scheme 1's inner speed-loop gain "
-                            "(inner bandwidth k_d/m), scheme 2's derivative gain. Must be > 0; "
-                            "follows the mass (m · 5.82 1/s) until you change it"));
+                            "(inner bandwidth k_d/m), scheme 2's derivative gain. Follows the "
+                            "mass (m · 5.82 1/s) until you change it; the Root locus panel uses "
+                            "the same k_d"));
     m_kdSlider->setToolTip(tr("k_d [N s/m] on a logarithmic scale from 0.001 to 1000 (arrow "
                               "keys: fine, Page Up/Down: coarse)"));
+    // Typing order: k_p, k_d, plot length; the sliders after them (Tab never lands on a slider
+    // between two boxes, where typed digits would be lost).
+    QWidget::setTabOrder(m_kpSpin, m_kdSpin);
     m_massLabel = new QLabel(gainBox);
     m_massLabel->setTextInteractionFlags(Qt::TextSelectableByMouse);
     m_massLabel->setToolTip(tr("Mass m [kg] of the plant 1/(m s) · 1/s, taken from the Model "
@@ -203,10 +171,10 @@ QGroupBox* HeightControlPanel::buildGainBox(QWidget* parent)
     auto* durationRow = new QWidget(gainBox);
     auto* durationLayout = new QHBoxLayout(durationRow);
     durationLayout->setContentsMargins(0, 0, 0, 0);
-    m_duration = new QDoubleSpinBox(durationRow);
-    m_duration->setRange(kMinDuration, kMaxDuration);
-    m_duration->setDecimals(2);
-    m_duration->setValue(5.0);
+    m_duration = new NumberSpinBox(durationRow);
+    m_duration->setQuantityName(tr("Plot length"));
+    m_duration->setDomain(kMinDuration, kMaxDuration);
+    m_duration->setNumber(5.0);
     m_duration->setSuffix(QStringLiteral(" s"));
     m_duration->setStepType(QAbstractSpinBox::AdaptiveDecimalStepType);
     m_duration->setToolTip(tr("Length of the plotted step response [s] (the step "
@@ -219,6 +187,11 @@ QGroupBox* HeightControlPanel::buildGainBox(QWidget* parent)
     auto* durationName = new QLabel(tr("Plo&t length:"), gainBox);
     durationName->setBuddy(m_duration);
     gainForm->addRow(durationName, durationRow);
+    gainForm->addRow(m_duration->messageLabel());
+    QWidget::setTabOrder(m_kdSpin, m_duration);
+    QWidget::setTabOrder(m_duration, m_fitDuration);
+    QWidget::setTabOrder(m_fitDuration, m_kpSlider);
+    QWidget::setTabOrder(m_kpSlider, m_kdSlider);
     m_error = new QLabel(gainBox);
     m_error->setWordWrap(true);
     styleErrorLabel();
@@ -275,6 +248,7 @@ QWidget* HeightControlPanel::buildResultsColumn()
 
     m_stepPlot = new PlotWidget(right);
     m_stepPlot->setTitle(tr("Closed-loop step response, h_ref = 1 m"));
+    m_stepPlot->setObjectName(QStringLiteral("heightStepPlot"));
     m_stepPlot->setAxisLabels({tr("Time t"), QStringLiteral("s")}, {tr("Height h"), "m"});
     m_stepPlot->setLegendAlignment(Qt::AlignBottom | Qt::AlignRight);
     m_stepPlot->setMinimumHeight(240);
@@ -318,6 +292,7 @@ void HeightControlPanel::connectControls()
         if (m_syncing)
             return;
         syncControls();
+        showUnitNote();
         recompute();
         emit userEdited();
     });
@@ -327,27 +302,23 @@ void HeightControlPanel::connectControls()
         recompute();
         emit userEdited();
     });
-    connect(m_duration, &QDoubleSpinBox::valueChanged, this, [this] {
-        if (m_syncing)
-            return;
+    connect(m_duration, &NumberSpinBox::numberCommitted, this, [this] {
         recompute();
         emit userEdited();
     });
     connect(m_fitDuration, &QPushButton::clicked, this, [this] {
-        const double fitted = height::suggestedStepDuration(m_response);
-        if (std::abs(fitted - m_duration->value()) > 0.0)
-            m_duration->setValue(std::clamp(fitted, kMinDuration, kMaxDuration));
-    });
-    connect(m_kpSpin, &QDoubleSpinBox::valueChanged, this, [this](double value) {
-        if (m_syncing)
+        const double fitted =
+            std::clamp(height::suggestedStepDuration(m_response), kMinDuration, kMaxDuration);
+        if (fitted == m_duration->number())
             return;
-        editGains(value, m_kd, false);
+        m_duration->setNumber(fitted);
+        recompute();
+        emit userEdited();
     });
-    connect(m_kdSpin, &QDoubleSpinBox::valueChanged, this, [this](double value) {
-        if (m_syncing)
-            return;
-        editGains(m_kp, value, true);
-    });
+    connect(m_kpSpin, &NumberSpinBox::numberCommitted, this,
+            [this](double value) { editGains(value, m_kd, false); });
+    connect(m_kdSpin, &NumberSpinBox::numberCommitted, this,
+            [this](double value) { editGains(m_kp, value, true); });
     connect(m_kpSlider, &LogScaleSlider::valueChanged, this, [this](int position) {
         if (m_syncing)
             return;
@@ -382,10 +353,12 @@ int HeightControlPanel::schemeNumber() const
 
 void HeightControlPanel::editGains(double kp, double kd, bool kdEdited)
 {
+    m_unitNote->setVisible(false);
     if (tryGains(kp, kd)) {
         if (kdEdited)
             m_kdFollowsMass = false;
         syncControls();
+        tellKdSetting();
     }
     emit userEdited();
 }
@@ -414,7 +387,49 @@ void HeightControlPanel::setKd(double kd)
     if (tryGains(m_kp, kd)) {
         m_kdFollowsMass = false;
         syncControls();
+        tellKdSetting();
     }
+}
+
+void HeightControlPanel::setKdSetting(double kd)
+{
+    if (kd == kdSetting())
+        return;
+    if (kd > 0.0) {
+        setKd(kd);
+        return;
+    }
+    if (tryGains(m_kp, height::defaultInnerGain(m_mass))) {
+        m_kdFollowsMass = true;
+        syncControls();
+        tellKdSetting();
+    }
+}
+
+void HeightControlPanel::tellKdSetting()
+{
+    if (kdSetting() == m_toldKdSetting)
+        return;
+    m_toldKdSetting = kdSetting();
+    emit kdSettingChanged(m_toldKdSetting);
+}
+
+void HeightControlPanel::showUnitNote()
+{
+    const bool first = schemeNumber() == 1;
+    m_unitNote->setText(
+        first ? tr("Scheme 1: k_p = %1 is now the outer loop's gain in 1/s (the speed reference "
+                   "is k_p (h_ref − h)); the number is kept.")
+                    .arg(numberText(m_kp))
+              : tr("Scheme 2: k_p = %1 is now the PD controller's gain in N/m (the thrust is "
+                   "k_p e + k_d ė); the number is kept.")
+                    .arg(numberText(m_kp)));
+    m_unitNote->setVisible(true);
+}
+
+QString HeightControlPanel::unitNoteText() const
+{
+    return m_unitNote->isHidden() ? QString() : m_unitNote->text();
 }
 
 void HeightControlPanel::setScheme(const QString& name)
@@ -443,16 +458,13 @@ bool HeightControlPanel::compareSchemes() const
 
 void HeightControlPanel::setStepDuration(double duration)
 {
-    {
-        const QSignalBlocker blocker(m_duration);
-        m_duration->setValue(std::clamp(duration, kMinDuration, kMaxDuration));
-    }
+    m_duration->setNumber(std::clamp(duration, kMinDuration, kMaxDuration));
     recompute();
 }
 
 double HeightControlPanel::stepDuration() const
 {
-    return m_duration->value();
+    return m_duration->number();
 }
 
 void HeightControlPanel::setMass(double mass)
@@ -477,7 +489,7 @@ io::HeightControlWorkspace HeightControlPanel::workspaceState() const
     state.kp = m_kp;
     state.kd = m_kdFollowsMass ? 0.0 : m_kd;
     state.compareSchemes = m_compare->isChecked();
-    state.stepDuration = m_duration->value();
+    state.stepDuration = m_duration->number();
     return state;
 }
 
@@ -486,16 +498,17 @@ void HeightControlPanel::restoreWorkspaceState(const io::HeightControlWorkspace&
     {
         const QSignalBlocker schemeBlocker(m_scheme);
         const QSignalBlocker compareBlocker(m_compare);
-        const QSignalBlocker durationBlocker(m_duration);
         m_scheme->setCurrentIndex(state.scheme == "scheme2" ? 1 : 0);
         m_compare->setChecked(state.compareSchemes);
-        m_duration->setValue(std::clamp(state.stepDuration, kMinDuration, kMaxDuration));
+        m_duration->setNumber(std::clamp(state.stepDuration, kMinDuration, kMaxDuration));
     }
     const bool followMass = !(state.kd > 0.0);
     const double kd = followMass ? height::defaultInnerGain(m_mass) : state.kd;
     if (tryGains(state.kp, kd))
         m_kdFollowsMass = followMass;
+    m_unitNote->setVisible(false);
     syncControls();
+    tellKdSetting();
 }
 
 QString HeightControlPanel::transferFunctionText() const
@@ -519,6 +532,11 @@ QString HeightControlPanel::stepInfoText() const
     return lines.join(QLatin1Char('\n'));
 }
 
+QString HeightControlPanel::figuresText() const
+{
+    return m_figures->text();
+}
+
 QString HeightControlPanel::errorText() const
 {
     return m_error->isHidden() ? QString() : m_error->text();
@@ -540,14 +558,14 @@ void HeightControlPanel::syncControls()
     m_kpSlider->setToolTip(tr("k_p [%1] on a logarithmic scale from 0.001 to 1000 (arrow keys: "
                               "fine, Page Up/Down: coarse)")
                                .arg(first ? QStringLiteral("1/s") : QStringLiteral("N/m")));
-    // Not the spin box being typed into (a rewrite would move its cursor).
-    if (m_kpSpin->value() != m_kp)
-        m_kpSpin->setValue(m_kp);
-    if (m_kdSpin->value() != m_kd)
-        m_kdSpin->setValue(m_kd);
+    // The boxes show the gains exactly (committed values only: never mid-typing).
+    if (m_kpSpin->number() != m_kp)
+        m_kpSpin->setNumber(m_kp);
+    if (m_kdSpin->number() != m_kd)
+        m_kdSpin->setNumber(m_kd);
     m_kpSlider->setLogValue(m_kp);
     m_kdSlider->setLogValue(m_kd);
-    m_massLabel->setText(tr("%1 kg  (from the Model panel)").arg(number(m_mass)));
+    m_massLabel->setText(tr("%1 kg  (from the Model panel)").arg(numberText(m_mass)));
     m_syncing = false;
 }
 
@@ -558,7 +576,7 @@ bool HeightControlPanel::recompute()
     config.kp = m_kp;
     config.kd = m_kd;
     config.mass = m_mass;
-    config.duration = m_duration->value();
+    config.duration = m_duration->number();
     config.withOther = m_compare->isChecked();
     try {
         // 0 means "default" in the core config; here a zero typed by the user is an error.
@@ -586,80 +604,28 @@ void HeightControlPanel::showResponse()
     m_diagram->setScheme(scheme);
     m_diagram->setValues(r.config.kp, r.config.kd, r.config.mass);
     m_stepPlot->setExportName(ExportDialog::fileNameFromParts(
-        {QStringLiteral("height-step-scheme%1").arg(scheme), "kp" + number(r.config.kp),
-         "kd" + number(r.config.kd), r.config.withOther ? QStringLiteral("both") : QString()}));
+        {QStringLiteral("height-step-scheme%1").arg(scheme), "kp" + numberText(r.config.kp),
+         "kd" + numberText(r.config.kd), r.config.withOther ? QStringLiteral("both") : QString()}));
 
-    const QString kpUnit = first ? QStringLiteral("1/s") : QStringLiteral("N/m");
-    // Two stacked fractions: symbols, then numbers. The fraction bar is the numerator cell's
-    // bottom border, in the text colour of the palette.
-    const QString bar = palette().color(QPalette::WindowText).name();
-    const auto fraction = [&bar](const QString& lead, const QString& num, const QString& den) {
-        return QStringLiteral("<tr><td rowspan='2' valign='middle' align='right' "
-                              "style='padding-right:4px'>%1</td><td align='center' "
-                              "style='border-bottom:1px solid %2'>%3</td></tr>"
-                              "<tr><td align='center'>%4</td></tr>")
-            .arg(lead, bar, num, den);
-    };
-    m_tfText->setText(
-        QStringLiteral("<table cellspacing='0' cellpadding='1'>") +
-        fraction(QStringLiteral("h/h<sub>ref</sub> ="), richMath(r.figures.symbolic.num),
-                 richMath(r.figures.symbolic.den)) +
-        QStringLiteral("<tr><td colspan='2' style='font-size:4px'>&nbsp;</td></tr>") +
-        fraction(QStringLiteral("="), richMath(r.figures.closedLoop.num.toString()),
-                 richMath(r.figures.closedLoop.den.toString())) +
-        QStringLiteral("</table><p style='margin-top:6px'>k<sub>p</sub> = %1 %2, "
-                       "k<sub>d</sub> = %3 N s/m, m = %4 kg</p>")
-            .arg(number(r.config.kp), kpUnit, number(r.config.kd), number(r.config.mass)));
-
-    QStringList poles;
-    for (const std::complex<double>& p : r.figures.poles)
-        poles << complexText(p);
-    QString figures =
-        QStringLiteral("<table cellspacing='2'>"
-                       "<tr><td>Poles:</td><td>%1 rad/s</td></tr>"
-                       "<tr><td>ω<sub>n</sub> = %2</td><td>= %3 rad/s</td></tr>"
-                       "<tr><td>ζ = %4</td><td>= %5</td></tr>")
-            .arg(poles.join(QStringLiteral(", ")), richMath(r.figures.naturalFrequencyText),
-                 number(r.figures.naturalFrequency), richMath(r.figures.dampingRatioText),
-                 number(r.figures.dampingRatio));
-    if (!first)
-        figures += QStringLiteral("<tr><td>Zero −k<sub>p</sub>/k<sub>d</sub></td>"
-                                  "<td>= %1 rad/s</td></tr>")
-                       .arg(number(r.zero));
-    figures += QStringLiteral("<tr><td>Pole-pair overshoot</td><td>= %1 %</td></tr>")
-                   .arg(percentText(r.figures.polePairOvershootPercent));
-    if (first)
-        figures += QStringLiteral("<tr><td>Inner bandwidth k<sub>d</sub>/m</td>"
-                                  "<td>= %1 rad/s</td></tr>")
-                       .arg(number(r.comparison.innerLoopBandwidth));
-    figures +=
-        QStringLiteral("<tr><td>Critical k<sub>p</sub> (ζ = 1)</td><td>= %1 %2</td></tr>")
-            .arg(number(first ? r.comparison.scheme1CriticalKp : r.comparison.scheme2CriticalKp),
-                 kpUnit);
-    figures += QStringLiteral("</table>");
-    m_figures->setText(figures);
-
-    QString notes = QStringLiteral("<ul style='margin-left:-20px'>");
-    for (const std::string& note : r.comparison.notes)
-        notes += QStringLiteral("<li>%1</li>").arg(richMath(note));
-    notes += QStringLiteral("</ul>");
-    m_notes->setText(notes);
+    m_tfText->setText(closedLoopHtml(r, palette().color(QPalette::WindowText)));
+    m_figures->setText(schemeFiguresHtml(r));
+    m_notes->setText(comparisonNotesHtml(r));
     m_notesBox->setVisible(r.config.withOther);
 
     // Table: row 0 the chosen scheme, row 1 the overlay.
     const auto fillRow = [this](int row, const lti::StepInfo& info) {
-        m_stepTable->item(row, RiseColumn)->setText(number(info.riseTime));
+        m_stepTable->item(row, RiseColumn)->setText(numberText(info.riseTime));
         m_stepTable->item(row, OvershootColumn)->setText(percentText(info.overshootPercent));
-        m_stepTable->item(row, SettlingColumn)->setText(number(info.settlingTime));
+        m_stepTable->item(row, SettlingColumn)->setText(numberText(info.settlingTime));
         // A monotone response has no peak: its maximum is only the end of the window.
         const bool peaks = info.overshootPercent > 0.0;
         QTableWidgetItem* peakTime = m_stepTable->item(row, PeakTimeColumn);
-        peakTime->setText(peaks ? number(info.peakTime) : tr("— (monotone)"));
+        peakTime->setText(peaks ? numberText(info.peakTime) : tr("— (monotone)"));
         peakTime->setToolTip(peaks ? QString()
                                    : tr("No overshoot: h approaches its final value from below, "
                                         "so there is no peak time"));
-        m_stepTable->item(row, PeakColumn)->setText(number(info.peak));
-        m_stepTable->item(row, SteadyColumn)->setText(number(info.steadyState));
+        m_stepTable->item(row, PeakColumn)->setText(numberText(info.peak));
+        m_stepTable->item(row, SteadyColumn)->setText(numberText(info.steadyState));
     };
     m_stepTable->setVerticalHeaderLabels(
         {schemeTitle(scheme), schemeTitle(first ? 2 : 1) + tr(", same gains")});
@@ -722,63 +688,7 @@ void HeightControlPanel::rebuildSeries(int scheme, bool withOther)
 
 void HeightControlPanel::drawMarks()
 {
-    const height::SchemeResponse& r = m_response;
-    const lti::StepInfo& info = r.step.info;
-    const double window = r.config.duration;
-    m_stepPlot->clearOverlays();
-    std::vector<double> x, y;
-    const auto inWindow = [window](double t) { return std::isfinite(t) && t <= window; };
-    // Room above the highest peak shown for the labels [m].
-    double highest = 1.0;
-    for (const lti::StepInfo* shown : {&info, &r.otherStep.info})
-        if (std::isfinite(shown->peak) && (shown == &info || r.config.withOther))
-            highest = std::max(highest, shown->peak);
-    const double top = kHeadroom * highest;
-    const double t10 = r.step.riseLowTime;
-    const double t90 = r.step.riseHighTime;
-    if (std::isfinite(t10) && std::isfinite(t90)) {
-        x.insert(x.end(), {t10, t90});
-        y.insert(y.end(), {r.step.riseLowLevel, r.step.riseHighLevel});
-        m_stepPlot->addSegment({t10, r.step.riseLowLevel}, {t90, r.step.riseLowLevel}, {},
-                               Qt::DotLine);
-        m_stepPlot->addText({t90 + kLabelGap * window, r.step.riseLowLevel},
-                            tr("rise t_r = %1 s").arg(number(info.riseTime)),
-                            Qt::AlignLeft | Qt::AlignVCenter);
-    }
-    if (inWindow(info.peakTime) && info.overshootPercent > 0.0) {
-        x.push_back(info.peakTime);
-        y.push_back(info.peak);
-        // Above the peak and the 2 % band, so no line crosses the text.
-        const double above = std::max(info.peak, info.steadyState * (1.0 + height::kSettlingBand));
-        m_stepPlot->addText({info.peakTime + kLabelGap * window, above + kLabelLift * top},
-                            tr("overshoot %1 %, peak t_p = %2 s")
-                                .arg(percentText(info.overshootPercent), number(info.peakTime)),
-                            Qt::AlignLeft | Qt::AlignBottom);
-    }
-    const double yf = info.steadyState;
-    if (std::isfinite(yf)) {
-        m_stepPlot->addHorizontalLine(yf, {}, Qt::DashLine);
-        m_stepPlot->addHorizontalLine(yf * (1.0 + height::kSettlingBand), {}, Qt::DotLine);
-        m_stepPlot->addHorizontalLine(yf * (1.0 - height::kSettlingBand), {}, Qt::DotLine);
-    }
-    if (inWindow(info.settlingTime)) {
-        x.push_back(info.settlingTime);
-        y.push_back(r.step.settlingValue);
-        m_stepPlot->addVerticalLine(info.settlingTime, {}, Qt::DotLine);
-        // Right of the line, or left of it near the end of the window.
-        const bool leftOfLine = info.settlingTime > kLabelFlip * window;
-        m_stepPlot->addText({info.settlingTime + (leftOfLine ? -kLabelGap : kLabelGap) * window,
-                             yf * (1.0 - 2.0 * height::kSettlingBand)},
-                            tr("settled (2 %) t_s = %1 s").arg(number(info.settlingTime)),
-                            (leftOfLine ? Qt::AlignRight : Qt::AlignLeft) | Qt::AlignTop);
-    } else if (std::isfinite(info.settlingTime) && std::isfinite(yf))
-        m_stepPlot->addText({(1.0 - kLabelGap) * window, yf * (1.0 - 2.0 * height::kSettlingBand)},
-                            tr("settles (2 %) at t_s = %1 s, beyond the plot: press Fit")
-                                .arg(number(info.settlingTime)),
-                            Qt::AlignRight | Qt::AlignTop);
-    m_stepPlot->setSeriesData(kMarkSeries, x, y);
-    m_stepPlot->setHomeRange(std::make_pair(0.0, window), std::make_pair(-kFloor * top, top));
-    m_stepPlot->resetView();
+    drawStepMarks(*m_stepPlot, m_response, kMarkSeries);
 }
 
 } // namespace ardrone::widgets

@@ -11,7 +11,6 @@
 
 class QCheckBox;
 class QComboBox;
-class QDoubleSpinBox;
 class QGroupBox;
 class QLabel;
 class QPushButton;
@@ -20,6 +19,7 @@ class QTableWidget;
 namespace ardrone::widgets {
 
 class LogScaleSlider;
+class NumberSpinBox;
 class BlockDiagramWidget;
 class PlotWidget;
 
@@ -42,6 +42,13 @@ public:
     void setScheme(const QString& name);
     void setCompareSchemes(bool on);
     void setStepDuration(double duration);
+    /// k_d as the workspace holds it: 0 while it follows the mass (m * 5.82 1/s), else the
+    /// value. Shared with the Root locus panel (MainWindow links them).
+    double kdSetting() const { return m_kdFollowsMass ? 0.0 : m_kd; }
+    /// Sets k_d (0: follow the mass again); no userEdited.
+    void setKdSetting(double kd);
+    /// The note under k_p after a change of scheme (its unit changes), empty when hidden.
+    QString unitNoteText() const;
 
     /// kd is 0 while k_d still follows the mass (m * 5.82 1/s), as the workspace defines.
     io::HeightControlWorkspace workspaceState() const;
@@ -50,8 +57,9 @@ public:
 
     PlotWidget* stepPlot() const { return m_stepPlot; }
     BlockDiagramWidget* blockDiagram() const { return m_diagram; }
-    QDoubleSpinBox* kpSpinBox() const { return m_kpSpin; }
-    QDoubleSpinBox* kdSpinBox() const { return m_kdSpin; }
+    NumberSpinBox* kpSpinBox() const { return m_kpSpin; }
+    NumberSpinBox* kdSpinBox() const { return m_kdSpin; }
+    NumberSpinBox* durationSpinBox() const { return m_duration; }
     LogScaleSlider* kpSlider() const { return m_kpSlider; }
     LogScaleSlider* kdSlider() const { return m_kdSlider; }
     QComboBox* schemeComboBox() const { return m_scheme; }
@@ -62,6 +70,8 @@ public:
     /// The step-characteristics table as text, one "name [unit]: value" line per quantity
     /// ("... | overlay value" when the other scheme is overlaid).
     QString stepInfoText() const;
+    /// The closed loop's figures as shown (rich text): poles, w_n, zeta, zero, overshoots.
+    QString figuresText() const;
     /// The inline message (empty when the gains are valid).
     QString errorText() const;
     /// The last valid result (the one on screen).
@@ -72,6 +82,8 @@ public slots:
     void setMass(double mass);
 
 signals:
+    /// k_d's setting changed (kdSetting(); by the user, the mass it follows, a workspace).
+    void kdSettingChanged(double kd);
     /// After every edit the user makes (slider, spin box, scheme, overlay checkbox, plot
     /// length, Fit), refused ones included.
     void userEdited();
@@ -105,6 +117,10 @@ private:
     void syncControls();
     /// The inline error's red for the current palette.
     void styleErrorLabel();
+    /// After a change of scheme: k_p keeps its number, its unit and meaning change.
+    void showUnitNote();
+    /// kdSettingChanged when the setting differs from the last one told.
+    void tellKdSetting();
 
     double m_mass = 0.0; ///< [kg]
     double m_kp = 0.0;
@@ -112,13 +128,14 @@ private:
     bool m_kdFollowsMass = true; ///< k_d = m * 5.82 until the user sets it
     QComboBox* m_scheme = nullptr;
     BlockDiagramWidget* m_diagram = nullptr;
-    QDoubleSpinBox* m_kpSpin = nullptr;
+    NumberSpinBox* m_kpSpin = nullptr;
     LogScaleSlider* m_kpSlider = nullptr;
-    QDoubleSpinBox* m_kdSpin = nullptr;
+    NumberSpinBox* m_kdSpin = nullptr;
     LogScaleSlider* m_kdSlider = nullptr;
     QLabel* m_massLabel = nullptr;
     QCheckBox* m_compare = nullptr;
-    QDoubleSpinBox* m_duration = nullptr;
+    NumberSpinBox* m_duration = nullptr;
+    QLabel* m_unitNote = nullptr; ///< what k_p's number means after a change of scheme
     QPushButton* m_fitDuration = nullptr;
     QLabel* m_error = nullptr;
     QLabel* m_tfText = nullptr;
@@ -131,6 +148,7 @@ private:
     bool m_seriesWithOther = false;
     height::SchemeResponse m_response;
     bool m_syncing = false;
+    double m_toldKdSetting = 0.0; ///< the k_d setting last sent by kdSettingChanged
 };
 
 } // namespace ardrone::widgets

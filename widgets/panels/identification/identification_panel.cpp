@@ -9,14 +9,17 @@
 
 #include "widgets/common/gain_colors.h"
 #include "widgets/common/inline_message.h"
+#include "widgets/common/number_text.h"
 #include "widgets/common/table_cells.h"
 #include "widgets/common/wheel_guard.h"
 #include "widgets/panels/identification/identification_panel.h"
 #include "widgets/panels/identification/identification_results.h"
 #include "widgets/panels/identification/identification_runner.h"
 #include "widgets/panels/identification/identification_structures.h"
+#include "widgets/panels/identification/identification_window.h"
 #include "widgets/panels/identification/structure_search_dialog.h"
 #include "widgets/panels/shared/flight_files.h"
+#include "widgets/panels/shared/flight_load_bar.h"
 #include "widgets/plot/export_dialog.h"
 #include "widgets/plot/plot_widget.h"
 #include "widgets/plot/root_locus_plot.h"
@@ -52,66 +55,29 @@
 namespace ardrone::widgets {
 
 namespace {
-constexpr int kWindowDebounceMs = 200;  ///< typing in the window fields [ms]
 constexpr int kProgressScale = 1000;    ///< progress bar range
-constexpr int kWindowAlpha = 45;        ///< shading of the window (0..255)
-constexpr double kBandHalfHeight = 1e3; ///< m, the window band's half height (clipped by the view)
 constexpr int kStructureBoxCharacters = 20; ///< the structure box's width in characters
 
 } // namespace
-
-/// A plot on which a left drag picks a time interval (pan with the right... the wheel zooms).
-class WindowPickPlot : public PlotWidget {
-public:
-    using Callback = std::function<void(double, double, bool)>;
-    explicit WindowPickPlot(QWidget* parent = nullptr) : PlotWidget(parent) {}
-    void setCallback(Callback callback) { m_callback = std::move(callback); }
-    void setPicking(bool on) { m_picking = on; }
-
-protected:
-    bool handleMousePress(QPointF pixel, Qt::MouseButton button) override
-    {
-        if (!m_picking || button != Qt::LeftButton || !m_callback)
-            return false;
-        m_start = pixelToCoord(pixel).x();
-        return true;
-    }
-    void handleMouseDrag(QPointF pixel) override
-    {
-        const double t = pixelToCoord(pixel).x();
-        m_callback(std::min(m_start, t), std::max(m_start, t), false);
-    }
-    void handleMouseRelease(QPointF pixel) override
-    {
-        const double t = pixelToCoord(pixel).x();
-        m_callback(std::min(m_start, t), std::max(m_start, t), true);
-    }
-
-private:
-    Callback m_callback;
-    bool m_picking = true;
-    double m_start = 0.0;
-};
 
 IdentificationPanel::IdentificationPanel(QWidget* parent) : QWidget(parent)
 {
     setAcceptDrops(true);
     auto* outer = new QHBoxLayout(this);
     outer->setContentsMargins(4, 4, 4, 4);
+    auto* splitter = new QSplitter(Qt::Vertical, this);
+    m_windowPlot = new WindowPickPlot(splitter); // before the controls: the window box draws on it
     QScrollArea* scroll = sidePanelScrollArea(buildControls(), this);
     styleErrorLabels();
     scroll->setMinimumWidth(360);
     scroll->setMaximumWidth(420);
     outer->addWidget(scroll);
 
-    auto* splitter = new QSplitter(Qt::Vertical, this);
-    m_windowPlot = new WindowPickPlot(splitter);
     m_windowPlot->setTitle(tr("Flight and identification window"), tr("drag to pick"));
     m_windowPlot->setAxisLabels({tr("Time t"), QStringLiteral("s")},
                                 {tr("Height h"), QStringLiteral("m")});
     m_windowPlot->setLegendAlignment(Qt::AlignBottom | Qt::AlignRight);
-    m_windowPlot->setCallback(
-        [this](double a, double b, bool finished) { windowDragged(a, b, finished); });
+    m_windowPlot->setObjectName(QStringLiteral("identificationWindowPlot"));
     splitter->addWidget(m_windowPlot);
 
     m_resultTables = new IdentificationResultTables(splitter);
@@ -128,10 +94,6 @@ IdentificationPanel::IdentificationPanel(QWidget* parent) : QWidget(parent)
     m_runner = new IdentificationRunner(this);
     connect(m_runner, &IdentificationRunner::progressed, this, &IdentificationPanel::showProgress);
     connect(m_runner, &IdentificationRunner::finished, this, &IdentificationPanel::finishRun);
-    m_windowDebounce = new QTimer(this);
-    m_windowDebounce->setSingleShot(true);
-    m_windowDebounce->setInterval(kWindowDebounceMs);
-    connect(m_windowDebounce, &QTimer::timeout, this, &IdentificationPanel::windowSpinEdited);
     connect(m_resultPlots, &IdentificationResultPlots::residualFlightChosen, this,
             [this] { showResiduals(true); });
 
@@ -139,7 +101,7 @@ IdentificationPanel::IdentificationPanel(QWidget* parent) : QWidget(parent)
     connect(&library, &FlightLibrary::flightsChanged, this, &IdentificationPanel::refreshFlights);
     connect(&library, &FlightLibrary::windowChanged, this, [this] {
         if (!m_syncing)
-            redrawWindowPlot();
+            m_window->redraw();
         updateOutOfDate();
     });
     refreshFlights();
@@ -166,26 +128,8 @@ QWidget* IdentificationPanel::buildControls()
     m_flights->setToolTip(tr("Ticked flights are identified together (grey-box: one plant for "
                              "all gains; transfer function: one model per flight)"));
     flightLayout->addWidget(m_flights);
-    auto* flightButtons = new QHBoxLayout;
-    auto* open = new QPushButton(tr("Open…"), flightBox);
-    open->setToolTip(tr("Load flights (.mat or .csv)"));
-    connect(open, &QPushButton::clicked, this,
-            [this] { loadFlightsInBackground(flightfiles::askForFlightFiles(this)); });
-    auto* course = new QPushButton(tr("Course's four flights"), flightBox);
-    course->setToolTip(tr("The Table 1 flights from ../shared/flight-data"));
-    connect(course, &QPushButton::clicked, this, [this] {
-        const QStringList files = flightfiles::courseFlightFiles();
-        if (files.isEmpty())
-            showFlightLoadErrors(m_flightStatus, {tr("No ../shared/flight-data folder found.")});
-        else
-            loadFlightsInBackground(files);
-    });
-    flightButtons->addWidget(open);
-    flightButtons->addWidget(course, 1);
-    flightLayout->addLayout(flightButtons);
-    m_flightStatus = new MessageLabel(flightBox);
-    m_flightStatus->setObjectName(QStringLiteral("flightStatus"));
-    flightLayout->addWidget(m_flightStatus);
+    m_flightLoad = new FlightLoadBar(false, flightBox);
+    flightLayout->addWidget(m_flightLoad);
     layout->addWidget(flightBox);
 
     auto* modelBox = new QGroupBox(tr("Model structure"), controls);
@@ -220,51 +164,10 @@ QWidget* IdentificationPanel::buildControls()
     connect(m_crossValidate, &QCheckBox::toggled, this, &IdentificationPanel::edited);
     layout->addWidget(modelBox);
 
-    auto* windowBox = new QGroupBox(tr("Identification window"), controls);
-    auto* windowForm = new QFormLayout(windowBox);
-    m_windowFlight = new QComboBox(windowBox);
-    m_windowFlight->setToolTip(tr("The flight shown on the plot; drag on the plot to pick its "
-                                  "window"));
-    windowForm->addRow(tr("Flight:"), m_windowFlight);
-    auto makeTime = [windowBox](const QString& tip) {
-        auto* box = new QDoubleSpinBox(windowBox);
-        box->setRange(0.0, 1e5);
-        box->setDecimals(3);
-        box->setSingleStep(0.065);
-        box->setSuffix(QStringLiteral(" s"));
-        box->setToolTip(tip);
-        return box;
-    };
-    m_windowStart = makeTime(tr("Start of the window [s] (the clean second step: 14.8 s)"));
-    m_windowEnd = makeTime(tr("End of the window [s], before the landing descent"));
-    windowForm->addRow(tr("Start:"), m_windowStart);
-    windowForm->addRow(tr("End:"), m_windowEnd);
-    auto* detect = new QPushButton(tr("Detected window"), windowBox);
-    detect->setToolTip(tr("Back to the window proposed from take-off and landing detection"));
-    connect(detect, &QPushButton::clicked, this, [this] {
-        QString error;
-        const auto fresh = loadFlightFile(m_windowFlight->currentData().toString(), &error);
-        if (fresh)
-            pickWindow(fresh->windowStart, fresh->windowEnd);
-    });
-    windowForm->addRow(detect);
-    m_windowError = new QLabel(windowBox);
-    m_windowError->setWordWrap(true);
-    windowForm->addRow(m_windowError);
-    connect(m_windowFlight, &QComboBox::currentIndexChanged, this, [this] {
-        redrawWindowPlot();
-        if (!m_syncing)
-            edited();
-    });
-    connect(m_windowStart, &QDoubleSpinBox::valueChanged, this, [this] {
-        if (!m_syncing)
-            m_windowDebounce->start();
-    });
-    connect(m_windowEnd, &QDoubleSpinBox::valueChanged, this, [this] {
-        if (!m_syncing)
-            m_windowDebounce->start();
-    });
-    layout->addWidget(windowBox);
+    m_window = new IdentificationWindowBox(m_windowPlot, controls);
+    connect(m_window, &IdentificationWindowBox::flightChosen, this, &IdentificationPanel::edited);
+    connect(m_window, &IdentificationWindowBox::windowPicked, this, &IdentificationPanel::edited);
+    layout->addWidget(m_window);
 
     auto* runBox = new QGroupBox(tr("Run"), controls);
     auto* runLayout = new QVBoxLayout(runBox);
@@ -357,9 +260,7 @@ void IdentificationPanel::setFlightChecked(const QString& path, bool checked)
 
 void IdentificationPanel::setWindowFlight(const QString& path)
 {
-    const int index = m_windowFlight->findData(path);
-    if (index >= 0)
-        m_windowFlight->setCurrentIndex(index);
+    m_window->setFlightPath(path);
 }
 
 bool IdentificationPanel::isRunning() const
@@ -374,7 +275,7 @@ QString IdentificationPanel::statusText() const
 
 QString IdentificationPanel::flightStatusText() const
 {
-    return m_flightStatus->plainText();
+    return m_flightLoad->statusText();
 }
 
 void IdentificationPanel::changeEvent(QEvent* event)
@@ -386,9 +287,7 @@ void IdentificationPanel::changeEvent(QEvent* event)
 
 void IdentificationPanel::styleErrorLabels()
 {
-    const QString style = errorStyleSheet(palette());
-    m_structureError->setStyleSheet(style);
-    m_windowError->setStyleSheet(style);
+    m_structureError->setStyleSheet(errorStyleSheet(palette()));
 }
 
 void IdentificationPanel::dragEnterEvent(QDragEnterEvent* event)
@@ -406,12 +305,7 @@ void IdentificationPanel::dropEvent(QDropEvent* event)
 
 void IdentificationPanel::loadFlightsInBackground(const QStringList& paths)
 {
-    if (paths.isEmpty())
-        return;
-    m_flightStatus->setMessages(MessageKind::Plain, {loadingText(paths)});
-    FlightLibrary::instance().loadInBackground(paths, this, [this](const QStringList& errors) {
-        showFlightLoadErrors(m_flightStatus, errors);
-    });
+    m_flightLoad->loadInBackground(paths);
 }
 
 void IdentificationPanel::refreshFlights()
@@ -420,14 +314,12 @@ void IdentificationPanel::refreshFlights()
     for (int i = 0; i < m_flights->count(); ++i)
         if (m_flights->item(i)->checkState() != Qt::Checked)
             unticked << m_flights->item(i)->data(Qt::UserRole).toString();
-    const QString shown = m_windowFlight->currentData().toString();
     m_syncing = true;
     m_flights->clear();
-    m_windowFlight->clear();
     for (const auto& flight : FlightLibrary::instance().flights()) {
         QString text = flight->name;
         if (flight->experimentKnown)
-            text += tr("  (k_p %1)").arg(flight->kp);
+            text += tr("  (k_p %1)").arg(numberText(flight->kp));
         else
             text += tr("  (gain unknown: name it height_step_<kp>_<step>.mat)");
         auto* item = new QListWidgetItem(text, m_flights);
@@ -437,12 +329,9 @@ void IdentificationPanel::refreshFlights()
                                 ? Qt::Unchecked
                                 : Qt::Checked);
         item->setToolTip(flight->path);
-        m_windowFlight->addItem(flight->name, flight->path);
     }
-    const int index = m_windowFlight->findData(shown);
-    m_windowFlight->setCurrentIndex(index >= 0 ? index : 0);
     m_syncing = false;
-    redrawWindowPlot();
+    m_window->refreshFlights();
     updateOutOfDate();
 }
 
@@ -461,76 +350,6 @@ void IdentificationPanel::validateStructure()
     }
 }
 
-void IdentificationPanel::redrawWindowPlot()
-{
-    if (m_syncing)
-        return;
-    m_windowPlot->clearSeries();
-    m_windowPlot->clearOverlays();
-    const auto flight = FlightLibrary::instance().find(m_windowFlight->currentData().toString());
-    m_windowPlot->setExportName(ExportDialog::fileNameFromParts(
-        {QStringLiteral("identification-flight-window"),
-         flight ? QFileInfo(flight->name).completeBaseName() : QString()}));
-    if (!flight) {
-        m_windowPlot->replot();
-        return;
-    }
-    m_syncing = true;
-    m_windowStart->setValue(flight->windowStart);
-    m_windowEnd->setValue(flight->windowEnd);
-    m_syncing = false;
-    const QColor color =
-        flightGainColor(m_windowPlot->theme(), flight->experimentKnown, flight->kp, flight->path);
-    Series measured;
-    measured.name = tr("Flight %1").arg(flight->name);
-    measured.x = flight->time;
-    measured.y = flight->height;
-    measured.style = SeriesStyle::LineAndMarkers;
-    measured.marker = MarkerShape::Dot;
-    measured.markerSize = 4.0;
-    measured.lineWidth = 0.8;
-    measured.color = color.darker(kFlightShadePercent);
-    m_windowPlot->addSeries(measured);
-    // The model output over this flight's window, if the results hold it.
-    for (std::size_t i = 0; m_results && i < m_results->inputs.flights.size(); ++i) {
-        if (QString::fromStdString(m_results->inputs.flights[i].path) != flight->path)
-            continue;
-        const ModelOutput output = modelOutput(*m_results, i);
-        Series model;
-        model.name = tr("Model (fit %1 %)").arg(m_results->result.flights[i].fitPercent, 0, 'f', 1);
-        model.lineWidth = 2.2;
-        model.color = color;
-        model.x = output.time;
-        model.y = output.height;
-        if (!model.x.empty())
-            m_windowPlot->addSeries(model);
-    }
-    QColor fill = color;
-    fill.setAlpha(kWindowAlpha);
-    m_windowPlot->addRegion(
-        {flight->windowStart, flight->windowEnd, flight->windowEnd, flight->windowStart},
-        {-kBandHalfHeight, -kBandHalfHeight, kBandHalfHeight, kBandHalfHeight}, fill);
-    m_windowPlot->addVerticalLine(flight->windowStart);
-    m_windowPlot->addVerticalLine(flight->windowEnd);
-    m_windowPlot->resetView();
-}
-
-void IdentificationPanel::windowDragged(double t0, double t1, bool finished)
-{
-    m_syncing = true;
-    m_windowStart->setValue(t0);
-    m_windowEnd->setValue(t1);
-    m_syncing = false;
-    if (finished && pickWindow(t0, t1))
-        edited();
-}
-
-void IdentificationPanel::windowSpinEdited()
-{
-    if (pickWindow(m_windowStart->value(), m_windowEnd->value()))
-        edited();
-}
-
 void IdentificationPanel::edited()
 {
     updateOutOfDate();
@@ -547,7 +366,7 @@ io::IdentificationWorkspace IdentificationPanel::workspaceState() const
         if (m_flights->item(i)->checkState() != Qt::Checked)
             state.uncheckedFlights.push_back(
                 m_flights->item(i)->data(Qt::UserRole).toString().toStdString());
-    state.windowFlight = m_windowFlight->currentData().toString().toStdString();
+    state.windowFlight = m_window->flightPath().toStdString();
     return state;
 }
 
@@ -566,30 +385,13 @@ void IdentificationPanel::restoreWorkspaceState(const io::IdentificationWorkspac
     if (!state.windowFlight.empty())
         setWindowFlight(QString::fromStdString(state.windowFlight));
     m_restoring = false;
-    redrawWindowPlot();
+    m_window->redraw();
     updateOutOfDate();
 }
 
 bool IdentificationPanel::pickWindow(double start, double end)
 {
-    const QString path = m_windowFlight->currentData().toString();
-    const auto flight = FlightLibrary::instance().find(path);
-    if (!flight)
-        return false;
-    try {
-        const io::FlightWindow detected = io::detectFlightWindow(
-            *flight->record, flight->steps.empty() ? 15.0 : flight->steps.back().time);
-        const io::FlightWindow window =
-            io::overrideIdentificationWindow(*flight->record, detected, start, end);
-        m_windowError->clear();
-        FlightLibrary::instance().setWindow(path, window.identificationStart,
-                                            window.identificationEnd);
-        redrawWindowPlot();
-        return true;
-    } catch (const std::exception& e) {
-        m_windowError->setText(QString::fromStdString(e.what()));
-        return false;
-    }
+    return m_window->pickWindow(start, end);
 }
 
 io::IdentificationInputsWorkspace IdentificationPanel::currentInputs() const
@@ -722,7 +524,7 @@ void IdentificationPanel::restoreResults(
     if (!m_results) {
         m_resultTables->clear();
         m_resultPlots->clear();
-        redrawWindowPlot();
+        m_window->setResults(nullptr);
         return;
     }
     showResults();
@@ -738,12 +540,12 @@ void IdentificationPanel::showResults()
     if (!locusError.isEmpty())
         m_resultTables->appendSummary(locusError);
     // The flight shown stays (a new result is no edit of the shown flight): its residuals first.
-    const std::string shown = m_windowFlight->currentData().toString().toStdString();
+    const std::string shown = m_window->flightPath().toStdString();
     for (std::size_t i = 0; i < m_results->inputs.flights.size(); ++i)
         if (m_results->inputs.flights[i].path == shown)
             m_resultPlots->setResidualFlight(int(i));
     showResiduals(false);
-    redrawWindowPlot();
+    m_window->setResults(m_results);
     updateOutOfDate();
 }
 
@@ -762,10 +564,12 @@ void IdentificationPanel::showResiduals(bool followOnWindowPlot)
         ExportDialog::fileNameFromParts({QStringLiteral("residual-autocorrelation"), kp}));
     crossCorrelationPlot()->setExportName(
         ExportDialog::fileNameFromParts({QStringLiteral("residual-input-correlation"), kp}));
-    const int shown = m_windowFlight->findData(
-        QString::fromStdString(m_results->inputs.flights[std::size_t(index)].path));
-    if (followOnWindowPlot && shown >= 0 && shown != m_windowFlight->currentIndex())
-        m_windowFlight->setCurrentIndex(shown);
+    QComboBox* flight = m_window->flightBox();
+    const int shown =
+        flight->findData(QString::fromStdString(m_results->inputs.flights[std::size_t(index)].path));
+    if (followOnWindowPlot && shown >= 0 && shown != flight->currentIndex())
+        flight->setCurrentIndex(shown); // as the user choosing it: the plot follows
+
 }
 
 void IdentificationPanel::updateOutOfDate()

@@ -27,7 +27,9 @@ namespace ardrone::widgets {
 
 class IdentificationResultPlots;
 class IdentificationResultTables;
+class FlightLoadBar;
 class IdentificationRunner;
+class IdentificationWindowBox;
 class MessageLabel;
 class PlotWidget;
 class RootLocusPlot;
@@ -67,6 +69,7 @@ public:
     QPushButton* runButton() const { return m_run; }
     QPushButton* cancelButton() const { return m_cancel; }
     QPushButton* searchButton() const { return m_search; }
+    IdentificationWindowBox* windowBox() const { return m_window; }
     QTableWidget* parameterTable() const;
     QTableWidget* flightTable() const;
     QTableWidget* crossValidationTable() const;
@@ -118,9 +121,6 @@ private:
     void styleErrorLabels();
     void refreshFlights();
     void validateStructure();
-    void redrawWindowPlot();
-    void windowDragged(double t0, double t1, bool finished);
-    void windowSpinEdited();
     void showProgress(int done, int total);
     void finishRun();
     /// Draws m_results in every table and plot (the residuals of the flight shown, if in them).
@@ -138,16 +138,13 @@ private:
     QComboBox* m_structure = nullptr;
     QLabel* m_structureError = nullptr;
     QCheckBox* m_crossValidate = nullptr;
-    QComboBox* m_windowFlight = nullptr;
-    QDoubleSpinBox* m_windowStart = nullptr;
-    QDoubleSpinBox* m_windowEnd = nullptr;
-    QLabel* m_windowError = nullptr;
+    IdentificationWindowBox* m_window = nullptr; ///< the shown flight and its window
     QPushButton* m_run = nullptr;
     QPushButton* m_cancel = nullptr;
     QPushButton* m_search = nullptr;
     QProgressBar* m_progress = nullptr;
     MessageLabel* m_status = nullptr;
-    MessageLabel* m_flightStatus = nullptr; ///< loading and load errors, under the flight buttons
+    FlightLoadBar* m_flightLoad = nullptr; ///< Open…, the course's flights, the outcome
     QLabel* m_summary = nullptr;
     WindowPickPlot* m_windowPlot = nullptr;
     IdentificationResultTables* m_resultTables = nullptr;
@@ -155,7 +152,6 @@ private:
     IdentificationRunner* m_runner = nullptr;
     std::shared_ptr<const io::IdentificationResultsWorkspace> m_results; ///< shown
     std::shared_ptr<io::IdentificationResultsWorkspace> m_pending; ///< the running one's inputs
-    QTimer* m_windowDebounce = nullptr;
     bool m_cancelled = false;
     bool m_syncing = false;
     bool m_restoring = false; ///< restoreWorkspaceState() is running: no userEdited

@@ -6,6 +6,7 @@
 
 #include "widgets/common/gain_colors.h"
 #include "widgets/common/inline_message.h"
+#include "widgets/common/number_text.h"
 #include "widgets/panels/identification/identification_results.h"
 #include "widgets/panels/identification/identification_structures.h"
 #include "widgets/panels/shared/locus_curves.h"
@@ -18,6 +19,7 @@
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
+#include <QScrollArea>
 #include <QTableWidget>
 #include <QVBoxLayout>
 
@@ -28,8 +30,14 @@
 namespace ardrone::widgets {
 
 namespace {
-/// [px]: the three residual plots and the tables above them fit a 640 px window.
-constexpr int kResidualPlotMinimumHeight = 170;
+/// [px]: the residual plots (stacked) and the tables above them fit a 640 px window.
+constexpr int kResidualPlotMinimumHeight = 110;
+/// Lines of the summary and warnings shown before they scroll.
+constexpr int kNoteLines = 4;
+/// The pole-zero map frames each flight's this many slowest poles (a pair and the real pole of
+/// the inner loop), with this much room around them.
+constexpr std::size_t kDominantPolesPerFlight = 3;
+constexpr double kPoleViewMargin = 1.25;
 /// The inner loop's root locus runs to this multiple of the largest flight gain.
 constexpr double kLocusGainFactor = 2.0;
 constexpr double kLocusLineWidth = 1.2; ///< px, the inner-loop locus (dashed, behind the poles)
@@ -43,9 +51,9 @@ QTableWidgetItem* cell(const QString& text)
     return item;
 }
 
-QString number(double value, int significant = 4)
+QString number(double value, int significant = kShownDigits)
 {
-    return std::isfinite(value) ? QString::number(value, 'g', significant) : QStringLiteral("—");
+    return numberText(value, significant);
 }
 
 QString fileName(const std::string& path)
@@ -159,14 +167,30 @@ IdentificationResultTables::IdentificationResultTables(QWidget* parent) : QTabWi
                                    "prediction at the same k_p"));
     tables->addWidget(m_parameters, 2);
     tables->addWidget(m_flightResults, 3);
-    resultsLayout->addLayout(tables);
-    m_summary = new QLabel(resultsPage);
+    resultsLayout->addLayout(tables, 1);
+    // The summary and the warnings (ten of them for tf:2,1,delay on four flights) must not
+    // squeeze the tables to one row: they scroll in a few lines of their own.
+    auto* notes = new QWidget;
+    auto* notesLayout = new QVBoxLayout(notes);
+    notesLayout->setContentsMargins(0, 0, 0, 0);
+    m_summary = new QLabel(notes);
     m_summary->setWordWrap(true);
-    resultsLayout->addWidget(m_summary);
-    m_warnings = new MessageLabel(resultsPage);
+    m_summary->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    notesLayout->addWidget(m_summary);
+    m_warnings = new MessageLabel(notes);
     m_warnings->setObjectName(QStringLiteral("identificationWarnings"));
     m_warnings->setToolTip(tr("What makes the fit doubtful, and what to try"));
-    resultsLayout->addWidget(m_warnings);
+    notesLayout->addWidget(m_warnings);
+    notesLayout->addStretch(1);
+    m_warningsArea = new QScrollArea(resultsPage);
+    m_warningsArea->setObjectName(QStringLiteral("identificationNotes"));
+    m_warningsArea->setWidget(notes);
+    m_warningsArea->setWidgetResizable(true);
+    m_warningsArea->setFrameShape(QFrame::NoFrame);
+    m_warningsArea->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    m_warningsArea->setMaximumHeight(kNoteLines * fontMetrics().lineSpacing() + 6);
+    resultsLayout->addWidget(m_warningsArea);
+    resultsLayout->setStretch(resultsLayout->indexOf(m_warningsArea), 0);
     addTab(resultsPage, tr("Results"));
     m_crossValidation = makeTable({tr("Held out"), tr("k_p"), tr("Validation fit [%]"),
                                    tr("Estimation fit [%]"), tr("Parameters")},
@@ -306,17 +330,23 @@ void IdentificationResultTables::fillFlights(const io::IdentificationResultsWork
         m_flightResults->insertRow(row);
         m_flightResults->setItem(row, 0, cell(fileName(f.name)));
         m_flightResults->setItem(row, 1, cell(number(f.kp)));
-        m_flightResults->setItem(row, 2,
-                                 cell(output.time.empty()
-                                          ? QStringLiteral("—")
-                                          : QStringLiteral("%1–%2")
-                                                .arg(output.time.front(), 0, 'f', 2)
-                                                .arg(output.time.back(), 0, 'f', 2)));
-        m_flightResults->setItem(row, 3, cell(QString::number(f.fitPercent, 'f', 1)));
-        m_flightResults->setItem(row, 4,
-                                 cell(f.validationFitPercent
-                                          ? QString::number(*f.validationFitPercent, 'f', 1)
-                                          : QStringLiteral("—")));
+        // The window as picked (the fields and the Experiments list show the same), its first
+        // and last sample (identify --json's "window") in the tooltip.
+        QTableWidgetItem* window = cell(QStringLiteral("—"));
+        if (i < results.inputs.flights.size()) {
+            const io::IdentifiedFlightWorkspace& input = results.inputs.flights[i];
+            window->setText(windowText(input.windowStart, input.windowEnd));
+            if (!output.time.empty())
+                window->setToolTip(tr("Window %1 s as picked; its samples run %2 s (%n samples)",
+                                      nullptr, static_cast<int>(output.time.size()))
+                                       .arg(windowText(input.windowStart, input.windowEnd),
+                                            windowText(output.time.front(), output.time.back())));
+        }
+        m_flightResults->setItem(row, 2, window);
+        m_flightResults->setItem(row, 3, cell(percentText(f.fitPercent)));
+        m_flightResults->setItem(
+            row, 4,
+            cell(percentText(f.validationFitPercent ? *f.validationFitPercent : NAN)));
         m_flightResults->setItem(row, 5, cell(number(f.closedLoop.dampingRatio, 3)));
         m_flightResults->setItem(row, 6, cell(number(f.closedLoop.rootLocusDampingRatio, 3)));
         const ident::ResidualAnalysis& r = f.residualAnalysis;
@@ -344,10 +374,8 @@ void IdentificationResultTables::fillCrossValidation(const ident::Identification
                                                     number(p.value));
         m_crossValidation->setItem(row, 0, cell(fileName(fold.heldOut)));
         m_crossValidation->setItem(row, 1, cell(number(fold.kp)));
-        m_crossValidation->setItem(row, 2,
-                                   cell(QString::number(fold.validationFitPercent, 'f', 1)));
-        m_crossValidation->setItem(row, 3,
-                                   cell(QString::number(fold.estimationFitPercent, 'f', 1)));
+        m_crossValidation->setItem(row, 2, cell(percentText(fold.validationFitPercent)));
+        m_crossValidation->setItem(row, 3, cell(percentText(fold.estimationFitPercent)));
         m_crossValidation->setItem(row, 4, cell(params.join(QStringLiteral(", "))));
     }
 }
@@ -364,21 +392,29 @@ IdentificationResultPlots::IdentificationResultPlots(QWidget* parent) : QWidget(
     m_residualFlight->setToolTip(tr("The flight whose residuals and model output are shown"));
     residualRow->addWidget(m_residualFlight, 1);
     layout->addLayout(residualRow);
+    // The residual plots stacked on the left, the pole-zero map beside them twice as wide.
     auto* plots = new QHBoxLayout;
+    auto* residualPlots = new QVBoxLayout;
     m_autoPlot = new PlotWidget(this);
     m_autoPlot->setTitle(tr("Residual autocorrelation (99 % band)"));
+    m_autoPlot->setObjectName(QStringLiteral("residualAutocorrelationPlot"));
     m_autoPlot->setAxisLabels({tr("Lag"), tr("samples")}, {tr("r_ee / r_ee(0)"), QString()});
     m_crossPlot = new PlotWidget(this);
     m_crossPlot->setTitle(tr("Cross-correlation residual–input (99 % band)"));
+    m_crossPlot->setObjectName(QStringLiteral("residualCrossCorrelationPlot"));
     m_crossPlot->setAxisLabels({tr("Lag"), tr("samples")}, {tr("r_eu normalized"), QString()});
     m_poleZero = new RootLocusPlot(this);
     m_poleZero->setTitle(tr("Closed-loop poles × vs inner-loop locus ◇"));
+    m_poleZero->setObjectName(QStringLiteral("identificationPoleZeroPlot"));
     m_poleZero->setToolTip(tr("× identified closed-loop poles per flight, ○ zeros, ◇ the root "
                               "locus' prediction at the same k_p; the legend button names them"));
-    for (PlotWidget* plot : {m_autoPlot, m_crossPlot, static_cast<PlotWidget*>(m_poleZero)}) {
+    for (PlotWidget* plot : {m_autoPlot, m_crossPlot}) {
         plot->setMinimumHeight(kResidualPlotMinimumHeight);
-        plots->addWidget(plot, 1);
+        residualPlots->addWidget(plot, 1);
     }
+    m_poleZero->setMinimumHeight(2 * kResidualPlotMinimumHeight);
+    plots->addLayout(residualPlots, 1);
+    plots->addWidget(m_poleZero, 2);
     m_autoPlot->setLegendVisible(false);
     m_crossPlot->setLegendVisible(false);
     m_poleZero->setLegendVisible(false);
@@ -472,6 +508,24 @@ QString IdentificationResultPlots::drawPoleZeroMap(const ident::IdentificationRe
         m_poleZero->addPoints(f.closedLoop.rootLocusPoles, tr("k_p %1 on the locus").arg(f.kp),
                               color);
     }
+    // The view frames the poles that shape the responses (each flight's slowest ones and the
+    // locus' prediction); the fast ones of the delay's approximation are marked at its edge.
+    std::vector<std::complex<double>> dominant;
+    for (const ident::FlightIdentification& f : result.flights) {
+        std::vector<std::complex<double>> poles = f.closedLoop.poles;
+        std::sort(poles.begin(), poles.end(),
+                  [](const auto& a, const auto& b) { return std::abs(a) < std::abs(b); });
+        poles.resize(std::min<std::size_t>(poles.size(), kDominantPolesPerFlight));
+        dominant.insert(dominant.end(), poles.begin(), poles.end());
+        dominant.insert(dominant.end(), f.closedLoop.rootLocusPoles.begin(),
+                        f.closedLoop.rootLocusPoles.end());
+    }
+    double reach = 1.0;
+    for (const auto& z : dominant)
+        reach = std::max(reach, std::abs(z));
+    reach *= kPoleViewMargin;
+    m_poleZero->setHomeRange(std::make_pair(-reach, 0.35 * reach),
+                             std::make_pair(-0.7 * reach, 0.7 * reach));
     m_poleZero->resetView();
     return locusError;
 }

@@ -13,6 +13,7 @@
 
 class QComboBox;
 class QLabel;
+class QScrollArea;
 class QTableWidget;
 
 namespace ardrone::ident {
@@ -78,6 +79,7 @@ private:
     QLabel* m_summary = nullptr;
     MessageLabel* m_outOfDate = nullptr;
     MessageLabel* m_warnings = nullptr;
+    QScrollArea* m_warningsArea = nullptr; ///< the summary and warnings: a few lines, then scroll
 };
 
 /// The flight chooser over the residual auto- and cross-correlation plots and the pole-zero map.

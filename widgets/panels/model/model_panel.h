@@ -8,25 +8,16 @@
 
 class QCheckBox;
 class QComboBox;
-class QDoubleSpinBox;
 class QGroupBox;
 class QLabel;
-class QTabWidget;
-class QVBoxLayout;
-
-namespace ardrone::model {
-struct Equilibrium;
-struct HoverTransferFunctions;
-struct LinearModel;
-enum class StateVector;
-} // namespace ardrone::model
 
 namespace ardrone::widgets {
 
 class MatrixTable;
 class MessageLabel;
+class ModelResultsView;
+class NumberSpinBox;
 class ParameterForm;
-class RotorLayoutWidget;
 
 class ModelPanel : public QWidget {
     Q_OBJECT
@@ -75,14 +66,6 @@ private:
     QGroupBox* buildParametersBox(QWidget* parent);
     QGroupBox* buildPointBox(QWidget* parent);
     QWidget* buildResultsColumn();
-    /// A scrolled tab of m_tabs; its layout.
-    QVBoxLayout* addPage(const QString& title, const QString& toolTip);
-    /// A caption (returned) and the MatrixTable `name` below it.
-    QLabel* addTable(QVBoxLayout* layout, const QString& name, const QString& html);
-    void buildForcesPage();
-    void buildEquilibriumPage();
-    void buildLinearizationPage();
-    void buildTransferFunctionPage();
     void connectControls();
     void buildForm();
     void onEdited();
@@ -92,11 +75,6 @@ private:
     bool showFieldErrors(const model::QuadrotorParameters& candidate);
     /// Tables, transfer functions and rotor layout of m_parameters.
     void showModel();
-    void showMatrices(const model::QuadrotorParameters& p, model::StateVector state,
-                      const model::Equilibrium& eq, const model::LinearModel& lin);
-    QString transferFunctionHtml(const model::QuadrotorParameters& p,
-                                 const model::HoverTransferFunctions& tf) const;
-    void showRotorLayout(const model::QuadrotorParameters& p);
     void showFormValues(const model::QuadrotorParameters& parameters);
     void loadInteractive();
     void saveInteractive();
@@ -106,17 +84,10 @@ private:
     ParameterForm* m_form = nullptr;
     QComboBox* m_configuration = nullptr;
     QComboBox* m_state = nullptr;
-    QDoubleSpinBox* m_yawDegrees = nullptr;
+    NumberSpinBox* m_yawDegrees = nullptr;
     MessageLabel* m_status = nullptr;
-    RotorLayoutWidget* m_layout = nullptr;
-    QLabel* m_layoutCaption = nullptr;
-    QTabWidget* m_tabs = nullptr;
-    QLabel* m_transferFunctions = nullptr;
-    QLabel* m_mCaption = nullptr;
-    QLabel* m_forcesSymbols = nullptr; ///< symbol legend under L^-1
-    QLabel* m_linearSymbols = nullptr; ///< symbol legend under B
+    ModelResultsView* m_results = nullptr;
     QCheckBox* m_showSymbols = nullptr;
-    std::vector<std::pair<QString, MatrixTable*>> m_tables;
 };
 
 } // namespace ardrone::widgets

@@ -1,5 +1,6 @@
 #include "widgets/panels/root_locus/pole_zero_map_box.h"
 
+#include "widgets/common/gain_colors.h"
 #include "widgets/common/message_colors.h"
 #include "widgets/plot/root_locus_plot.h"
 
@@ -151,7 +152,8 @@ bool PoleZeroMapBox::addText(const std::string& text, QString* error)
         item.entry = height::parsePoleZeroEntry(text);
         item.text = text;
         item.map = height::closedLoopPoleZero(height::poleZeroConfig(item.entry, m_mass));
-        item.color = m_plot->theme().seriesColor(m_nextColor++);
+        // One gain, one colour (the Table 1 gains' own, as in every panel).
+        item.color = gainColor(m_plot->theme(), item.entry.kp);
         m_items.push_back(std::move(item));
         return true;
     } catch (const std::exception& e) {
@@ -191,7 +193,6 @@ void PoleZeroMapBox::removeEntry(int index)
 void PoleZeroMapBox::clear()
 {
     m_items.clear();
-    m_nextColor = 0;
     refreshList();
     redraw(true);
 }
@@ -199,7 +200,6 @@ void PoleZeroMapBox::clear()
 void PoleZeroMapBox::restoreEntries(const std::vector<std::string>& texts)
 {
     m_items.clear();
-    m_nextColor = 0;
     QStringList refused;
     for (const std::string& text : texts) {
         QString error;
@@ -302,6 +302,8 @@ void PoleZeroMapBox::redraw(bool refit)
         m_homeValid = true;
         m_plot->setHomeRange(m_homeX, m_homeY);
         m_plot->resetView();
+    } else {
+        m_plot->refreshDecoration(); // the edge labels of the points now outside the view
     }
 }
 

@@ -86,7 +86,6 @@ private:
     height::PoleZeroMap m_currentMap;
     QString m_currentLabel;
     double m_mass;
-    int m_nextColor = 0;
     std::pair<double, double> m_homeX, m_homeY; ///< home view of the map
     bool m_homeValid = false;
 };

@@ -5,6 +5,7 @@
 /// kit loop the Pade order with the exact-delay locus overlaid. Beside them a closed-loop
 /// pole-zero map: the current loop live, plus loops the user adds at their gains, overlaid.
 #include "core/height/height_loops.h"
+#include "core/height/loop_step.h"
 #include "core/rlocus/root_locus.h"
 #include "core/workspace/workspace.h"
 
@@ -12,17 +13,13 @@
 
 #include <complex>
 
-class QCheckBox;
-class QComboBox;
-class QDoubleSpinBox;
-class QGroupBox;
 class QLabel;
 
 namespace ardrone::widgets {
 
-class LogScaleSlider;
 class PlotWidget;
 class PoleZeroMapBox;
+class RootLocusControls;
 class RootLocusPlot;
 
 class RootLocusPanel : public QWidget {
@@ -37,6 +34,9 @@ public:
     void setMass(double mass); ///< m [kg] of the schemes (from the Model panel; not a user edit)
     /// 1..10, or 0 = the exact delay.
     void setPadeOrder(int order);
+    /// k_d of the schemes as Height control holds it (0: the default m * 5.82); no userEdited.
+    void setKdSetting(double kd);
+    double kdSetting() const;
 
     /// Every setting of the panel (mass excepted: it belongs to the Model panel).
     io::RootLocusWorkspace workspaceState() const;
@@ -61,7 +61,10 @@ public:
     PlotWidget* stepPlot() const { return m_stepPlot; }
     RootLocusPlot* poleZeroPlot() const { return m_poleZeroPlot; }
     const rlocus::RootLocus& locus() const { return m_locus; }
+    /// The figures at the current gain (closed-loop poles, step characteristics), as shown.
     QString readoutText() const;
+    /// What the readout and the step plot were computed from (core/height/loop_step.h).
+    const height::LoopStep& currentStep() const { return m_step; }
     /// The inline message of the pole-zero box (last refused entry), empty when none.
     QString poleZeroMessage() const;
 
@@ -71,6 +74,8 @@ public slots:
 
 signals:
     void kpChanged(double kp);
+    /// The user set k_d here (0: the default): Height control takes it (one k_d, two panels).
+    void kdEdited(double kd);
     /// After every edit the user makes in the panel (not after restoreWorkspaceState or setMass).
     void userEdited();
 
@@ -80,36 +85,22 @@ protected:
 private:
     void showLoopError();
     QWidget* buildControls(QWidget* parent);
-    QGroupBox* buildLoopBox(QWidget* parent);
-    QGroupBox* buildGainBox(QWidget* parent);
-    QGroupBox* buildRequirementsBox(QWidget* parent);
     QWidget* buildPlots(QWidget* parent);
-    void nameControls();
     void connectControls();
     height::HeightLoopConfig config() const;
     bool exactDelay() const;
     void rebuildLocus();
+    /// The special points (breakaways, crossings) and the default view; the exact-delay locus.
+    void drawLocusDecoration(const height::HeightLoopConfig& c);
     void updateGain();
+    void drawStep(const height::LoopStep& step);
+    void showCurrentOnPoleZeroMap(const height::LoopStep& step);
     void updateRequirements();
-    void syncSlider();
     void setKpValue(double kp);
     void edited();
     void setReadout(const QString& text, bool error);
 
-    QComboBox* m_loop = nullptr;
-    QDoubleSpinBox* m_kd = nullptr;
-    QDoubleSpinBox* m_mass = nullptr;
-    QDoubleSpinBox* m_delay = nullptr;
-    QComboBox* m_pade = nullptr;
-    QCheckBox* m_exactOverlay = nullptr;
-    QDoubleSpinBox* m_kMax = nullptr;
-    QDoubleSpinBox* m_kp = nullptr;
-    LogScaleSlider* m_kpSlider = nullptr;
-    QCheckBox* m_overshootOn = nullptr;
-    QDoubleSpinBox* m_overshoot = nullptr;
-    QCheckBox* m_settlingOn = nullptr;
-    QDoubleSpinBox* m_settling = nullptr;
-    QCheckBox* m_grid = nullptr;
+    RootLocusControls* m_controls = nullptr;
     QLabel* m_readout = nullptr;
     QLabel* m_loopText = nullptr;
     PoleZeroMapBox* m_poleZero = nullptr;
@@ -119,10 +110,8 @@ private:
     rlocus::RootLocus m_locus;
     height::LocusLoop m_loopData;
     height::LocusLoop m_exactLoop; ///< kit with the exact delay (exact mode and overlay)
-    double m_exactRadius = 0.0;    ///< |s| bound [rad/s] of the exact roots followed
-    double m_kpValue = 1.0;        ///< the exact gain (the spin box shows it rounded)
+    height::LoopStep m_step;       ///< at the current gain
     double m_kMaxUsed = 10.0;      ///< the k_max the locus was drawn to (automatic resolved)
-    bool m_syncing = false;
     bool m_readoutError = false;
     QString m_loopError;  ///< the loop's error shown in m_loopText (empty: none)
     bool m_quiet = false; ///< programmatic change: no userEdited

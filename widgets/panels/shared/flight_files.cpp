@@ -13,10 +13,12 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFutureWatcher>
+#include <QMainWindow>
 #include <QMenu>
 #include <QMimeData>
 #include <QPointer>
 #include <QSettings>
+#include <QStatusBar>
 #include <QUrl>
 #include <QtConcurrent/QtConcurrent>
 
@@ -28,6 +30,7 @@ namespace ardrone::widgets {
 namespace {
 const QString kRecentKey = QStringLiteral("flights/recent");
 const QString kLastFolderKey = QStringLiteral("flights/lastFolder");
+const QString kCourseFolderKey = QStringLiteral("flights/courseFolder");
 /// How many parent folders of the executable are searched for ../shared/flight-data.
 constexpr int kExecutableParentLevels = 5;
 
@@ -46,7 +49,9 @@ std::shared_ptr<const LoadedFlight> loadFlightFile(const QString& path, QString*
             QFileInfo(path).suffix().toLower() == QLatin1String("csv") ? io::readFlightCsv(file)
                                                                        : io::readFlightFile(file));
         auto flight = std::make_shared<LoadedFlight>();
-        flight->path = QFileInfo(path).absoluteFilePath();
+        // One spelling per file (a link or "../" loads the same flight once, not twice).
+        const QString canonical = QFileInfo(path).canonicalFilePath();
+        flight->path = canonical.isEmpty() ? QFileInfo(path).absoluteFilePath() : canonical;
         flight->name = QFileInfo(path).fileName();
         flight->time = record->time;
         flight->height = record->height;
@@ -106,10 +111,15 @@ QString loadingText(const QStringList& paths)
 void showFlightLoadErrors(MessageLabel* label, const QStringList& errors)
 {
     label->setMessages(MessageKind::Error, errors);
-    if (errors.isEmpty())
+    const QString notLoaded = QCoreApplication::translate("FlightFiles", "Not loaded: %1");
+    if (errors.isEmpty()) {
+        // A load that worked takes back the error of the one before.
+        if (auto* window = qobject_cast<QMainWindow*>(label->window()))
+            if (window->statusBar()->currentMessage().startsWith(notLoaded.section('%', 0, 0)))
+                window->statusBar()->clearMessage();
         return;
-    label->reveal(QCoreApplication::translate("FlightFiles", "Not loaded: %1")
-                      .arg(errors.join(QStringLiteral("; "))));
+    }
+    label->reveal(notLoaded.arg(errors.join(QStringLiteral("; "))));
 }
 
 QStringList FlightLibrary::load(const QStringList& paths)
@@ -155,6 +165,13 @@ QStringList FlightLibrary::addLoaded(const std::vector<FlightLoad>& loads)
     }
     if (!loaded.isEmpty()) {
         flightfiles::addRecentFiles(loaded);
+        // The first folder the course's four flights come from becomes their home.
+        if (flightfiles::courseFolderSetting().isEmpty())
+            for (const QString& path : loaded)
+                if (flightfiles::holdsCourseFlights(QFileInfo(path).absolutePath())) {
+                    flightfiles::setCourseFolderSetting(QFileInfo(path).absolutePath());
+                    break;
+                }
         emit flightsChanged();
     }
     return errors;
@@ -300,7 +317,31 @@ QStringList takeFlightDrop(QDropEvent* event)
     return files;
 }
 
-QString courseFlightDirectory()
+bool holdsCourseFlights(const QString& folder)
+{
+    if (folder.isEmpty())
+        return false;
+    const QDir dir(folder);
+    bool all = dir.exists();
+    for (const experiment::Table1Row& row : experiment::table1())
+        all = all && dir.exists(QString::fromStdString(row.flightFile));
+    return all;
+}
+
+QString courseFolderSetting()
+{
+    return QSettings().value(kCourseFolderKey).toString();
+}
+
+void setCourseFolderSetting(const QString& folder)
+{
+    if (folder.isEmpty())
+        QSettings().remove(kCourseFolderKey);
+    else
+        QSettings().setValue(kCourseFolderKey, QDir(folder).absolutePath());
+}
+
+QString detectedCourseFolder()
 {
     QStringList bases{QDir::currentPath()};
     QDir exe(QCoreApplication::applicationDirPath());
@@ -311,13 +352,29 @@ QString courseFlightDirectory()
     }
     for (const QString& base : bases) {
         const QDir dir(QDir(base).absoluteFilePath(QStringLiteral("../shared/flight-data")));
-        bool all = dir.exists();
-        for (const experiment::Table1Row& row : experiment::table1())
-            all = all && dir.exists(QString::fromStdString(row.flightFile));
-        if (all)
+        if (holdsCourseFlights(dir.path()))
             return dir.canonicalPath();
     }
     return {};
+}
+
+QString courseFlightDirectory()
+{
+    const QString setting = courseFolderSetting();
+    if (holdsCourseFlights(setting))
+        return QDir(setting).canonicalPath();
+    const QString detected = detectedCourseFolder();
+    if (!detected.isEmpty() && setting.isEmpty())
+        setCourseFolderSetting(detected);
+    return detected;
+}
+
+QStringList askForCourseFlights(QWidget* parent)
+{
+    const QStringList files = courseFlightFiles();
+    if (!files.isEmpty())
+        return files;
+    return askForFlightFiles(parent);
 }
 
 QStringList courseFlightFiles()

@@ -124,11 +124,23 @@ QStringList droppedFlightFiles(const QMimeData* mime);
 void acceptFlightDrag(QDragEnterEvent* event);
 /// The flight files of a drop, accepting the drop when there are any (a panel's dropEvent).
 QStringList takeFlightDrop(QDropEvent* event);
-/// The course's flight folder: ../shared/flight-data seen from the working directory, from the
-/// executable's folder or one of its parents. Empty if none has the four files.
+/// True when `folder` holds the four Table 1 flights (height_step_0_5_1_0.mat, ...).
+bool holdsCourseFlights(const QString& folder);
+/// The course's flight folder of the Preferences (QSettings "flights/courseFolder"), empty
+/// when unset. Filled the first time flights are loaded from a folder that holds the four.
+QString courseFolderSetting();
+void setCourseFolderSetting(const QString& folder);
+/// ../shared/flight-data seen from the working directory, from the executable's folder or one
+/// of its parents, when it holds the four flights; empty otherwise (an installed program).
+QString detectedCourseFolder();
+/// The course's flight folder: the Preferences' when it holds the four flights, else the
+/// detected one (which then becomes the setting); empty when neither.
 QString courseFlightDirectory();
 /// The four Table 1 flights in courseFlightDirectory() (empty if absent).
 QStringList courseFlightFiles();
+/// The course's four flights to load: courseFlightFiles(), or when there are none the open
+/// dialog (in the last folder used) for the user to find them; empty when cancelled.
+QStringList askForCourseFlights(QWidget* parent);
 
 } // namespace flightfiles
 
