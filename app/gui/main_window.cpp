@@ -2,6 +2,7 @@
 
 #include "app/gui/lab_report_dialog.h"
 #include "app/gui/live_panel.h"
+#include "app/gui/preferences_dialog.h"
 #include "app/gui/script_export.h"
 #include "app/gui/shortcuts.h"
 #include "app/gui/start_here.h"
@@ -46,6 +47,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_tabs(new QTabWi
 {
     setWindowTitle(tr("AR.Drone Lab Workbench"));
     registerAppResources();
+    // The theme chosen last time (View > Theme), before anything is drawn.
+    if (savedTheme() != currentTheme())
+        applyTheme(savedTheme());
     setWindowIcon(QIcon(QStringLiteral(":/icons/ardrone-lab.svg")));
     m_tabs->setDocumentMode(true);
     auto* central = new QWidget(this);
@@ -76,6 +80,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_tabs(new QTabWi
                 m_heightControl->setMass(p.mass);
                 m_experiments->setMass(p.mass);
             });
+    linkGains();
     m_identification = new widgets::IdentificationPanel;
     addPanel(m_identification, tr("Identification"));
     auto* live = new LivePanel;
@@ -94,6 +99,24 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_tabs(new QTabWi
     resize(kDefaultWidth, kDefaultHeight);
     // After the window is up: offer the session a crash left behind (no dialog in tests).
     QTimer::singleShot(0, m_workspace, &WorkspaceController::offerAutosaveRestore);
+}
+
+void MainWindow::linkGains()
+{
+    // One k_d for the schemes: Height control holds it, Root locus shows and sets the same.
+    m_rootLocus->setKdSetting(m_heightControl->kdSetting());
+    connect(m_heightControl, &widgets::HeightControlPanel::kdSettingChanged, m_rootLocus,
+            &widgets::RootLocusPanel::setKdSetting);
+    connect(m_rootLocus, &widgets::RootLocusPanel::kdEdited, m_heightControl,
+            &widgets::HeightControlPanel::setKdSetting);
+}
+
+void MainWindow::showEvent(QShowEvent* event)
+{
+    QMainWindow::showEvent(event);
+    // The keys (Alt+1 ... Alt+6) work at once, before a first click in the window.
+    activateWindow();
+    raise();
 }
 
 void MainWindow::closeEvent(QCloseEvent* event)
@@ -121,12 +144,24 @@ void MainWindow::showPanel(const QString& title)
 void MainWindow::connectStartHere()
 {
     connect(m_startHere, &StartHereBar::panelRequested, this, &MainWindow::showPanel);
-    connect(m_startHere, &StartHereBar::courseFlightsRequested, this, [this] {
-        showPanel(tr("Experiments"));
-        m_experiments->loadCourseFlights();
-    });
+    connect(m_startHere, &StartHereBar::courseFlightsRequested, this,
+            &MainWindow::loadCourseFlights);
+    // A message of one panel (a failed load) does not stay under the next one.
+    connect(m_tabs, &QTabWidget::currentChanged, statusBar(), &QStatusBar::clearMessage);
     connect(m_startHere, &StartHereBar::reportRequested, this,
             [this] { writeLabReportInteractive(*this); });
+}
+
+void MainWindow::loadCourseFlights()
+{
+    showPanel(tr("Experiments"));
+    m_experiments->loadCourseFlightsInBackground();
+}
+
+void MainWindow::showPreferences()
+{
+    PreferencesDialog dialog(this);
+    dialog.exec();
 }
 
 void MainWindow::buildMenus()
@@ -140,6 +175,12 @@ void MainWindow::buildMenus()
             [this, recent] { m_workspace->populateRecentMenu(recent); });
     file->addAction(m_workspace->saveAction());
     file->addAction(m_workspace->saveAsAction());
+    file->addSeparator();
+    QAction* course =
+        file->addAction(tr("Load the &course's four flights"), this, &MainWindow::loadCourseFlights);
+    course->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_L));
+    course->setStatusTip(tr("The Table 1 flights from their folder (Edit > Preferences), into "
+                            "Experiments and Identification"));
     file->addSeparator();
     QAction* exportAction = file->addAction(tr("&Export figure…"), this, &MainWindow::exportFigure);
     exportAction->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
@@ -161,6 +202,11 @@ void MainWindow::buildMenus()
     QMenu* edit = menuBar()->addMenu(tr("&Edit"));
     edit->addAction(m_workspace->undoAction());
     edit->addAction(m_workspace->redoAction());
+    edit->addSeparator();
+    QAction* preferences =
+        edit->addAction(tr("&Preferences…"), this, &MainWindow::showPreferences);
+    preferences->setShortcut(QKeySequence::Preferences);
+    preferences->setStatusTip(tr("The folder of the course's flights"));
 
     QMenu* view = menuBar()->addMenu(tr("&View"));
     QMenu* theme = view->addMenu(tr("&Theme"));
@@ -175,7 +221,10 @@ void MainWindow::buildMenus()
         action->setStatusTip(tr("Colours of the window and of every plot"));
         m_themeGroup->addAction(action);
         const ThemeChoice wanted = choice;
-        connect(action, &QAction::triggered, this, [wanted] { applyTheme(wanted); });
+        connect(action, &QAction::triggered, this, [wanted] {
+            applyTheme(wanted);
+            saveTheme(wanted); // the next session opens in it
+        });
     }
     QAction* startHere = view->addAction(tr("&Start here"));
     startHere->setCheckable(true);
@@ -191,6 +240,7 @@ void MainWindow::buildMenus()
     for (int i = 0; i < m_tabs->count() && i < 9; ++i) {
         QAction* go = view->addAction(tr("%1 panel").arg(m_tabs->tabText(i)));
         go->setShortcut(QKeySequence(Qt::ALT | static_cast<Qt::Key>(Qt::Key_1 + i)));
+        go->setShortcutContext(Qt::ApplicationShortcut);
         go->setStatusTip(tr("Show the %1 panel").arg(m_tabs->tabText(i)));
         connect(go, &QAction::triggered, this, [this, i] { m_tabs->setCurrentIndex(i); });
     }

@@ -41,14 +41,20 @@ public:
 public slots:
     void exportFigure();
     void showAbout();
+    /// The course's four flights into Experiments (Start here, File menu).
+    void loadCourseFlights();
+    void showPreferences();
 
 protected:
     /// Asks to save unsaved changes; a clean close removes the autosave.
     void closeEvent(QCloseEvent* event) override;
+    void showEvent(QShowEvent* event) override;
 
 private:
     void buildMenus();
     void connectStartHere();
+    /// k_d shared by Height control and Root locus.
+    void linkGains();
     /// Shows the tab titled `title`.
     void showPanel(const QString& title);
 

@@ -2,6 +2,7 @@
 
 #include <QApplication>
 #include <QPalette>
+#include <QSettings>
 #include <QStyle>
 
 #include <optional>
@@ -18,6 +19,8 @@ std::optional<QPalette>& systemPalette()
 
 /// Selection blue of both themes: white text on it is 5.9:1.
 const QColor kHighlight(30, 100, 180);
+
+constexpr const char* kThemeKey = "view/theme";
 
 ThemeChoice& choiceStorage()
 {
@@ -59,6 +62,10 @@ QPalette darkPalette()
     p.setColor(QPalette::LinkVisited, QColor(170, 130, 255));
     for (QPalette::ColorRole role : {QPalette::WindowText, QPalette::Text, QPalette::ButtonText})
         p.setColor(QPalette::Disabled, role, disabledText);
+    // A disabled field loses its dark well and sinks into the window (it looked enabled).
+    p.setColor(QPalette::Disabled, QPalette::Base, window);
+    p.setColor(QPalette::Disabled, QPalette::Button, window);
+    p.setColor(QPalette::Disabled, QPalette::AlternateBase, window);
     return p;
 }
 
@@ -76,6 +83,8 @@ QPalette lightPalette()
     p.setColor(QPalette::HighlightedText, QColor(255, 255, 255));
     p.setColor(QPalette::LinkVisited, QColor(128, 0, 128));
     p.setColor(QPalette::BrightText, QColor(0, 0, 0));
+    // As in the dark theme: a disabled field's well is the window's colour.
+    p.setColor(QPalette::Disabled, QPalette::Base, p.color(QPalette::Disabled, QPalette::Window));
     return p;
 }
 
@@ -100,6 +109,16 @@ void applyTheme(ThemeChoice choice)
 ThemeChoice currentTheme()
 {
     return choiceStorage();
+}
+
+ThemeChoice savedTheme()
+{
+    return parseThemeName(QSettings().value(QLatin1String(kThemeKey)).toString());
+}
+
+void saveTheme(ThemeChoice choice)
+{
+    QSettings().setValue(QLatin1String(kThemeKey), themeName(choice));
 }
 
 QString themeName(ThemeChoice choice)

@@ -11,6 +11,10 @@ enum class ThemeChoice { System, Light, Dark };
 /// Sets the application palette (the system palette is remembered on the first call).
 void applyTheme(ThemeChoice choice);
 ThemeChoice currentTheme();
+/// The choice made in View > Theme, remembered between sessions (QSettings "view/theme";
+/// System when never made).
+ThemeChoice savedTheme();
+void saveTheme(ThemeChoice choice);
 /// The workbench's dark palette (what applyTheme(Dark) sets).
 QPalette darkPalette();
 /// The style's standard palette with its low-contrast text roles darkened (what

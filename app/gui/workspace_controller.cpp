@@ -1,6 +1,7 @@
 #include "app/gui/workspace_controller.h"
 
 #include "app/gui/workspace_reader.h"
+#include "widgets/plot/plot_widget.h"
 
 #include "core/common/error.h"
 #include "core/common/input_file.h"
@@ -94,7 +95,7 @@ private:
 
 WorkspaceController::WorkspaceController(QMainWindow* window, QTabWidget* tabs,
                                          const Panels& panels, QObject* parent)
-    : QObject(parent), m_window(window), m_tabs(tabs), m_panels(panels),
+    : QObject(parent), m_window(window), m_tabs(tabs), m_binding(panels),
       m_undo(new QUndoStack(this)), m_debounce(new QTimer(this)), m_autosave(new QTimer(this))
 {
     m_debounce->setSingleShot(true);
@@ -189,21 +190,25 @@ void WorkspaceController::createActions()
 
 void WorkspaceController::connectPanels()
 {
+    const Panels& panels = m_binding.panels();
     auto edited = [this] { panelEdited(); };
-    if (m_panels.model)
-        connect(m_panels.model, &widgets::ModelPanel::userEdited, this, edited);
-    if (m_panels.heightControl)
-        connect(m_panels.heightControl, &widgets::HeightControlPanel::userEdited, this, edited);
-    if (m_panels.rootLocus)
-        connect(m_panels.rootLocus, &widgets::RootLocusPanel::userEdited, this, edited);
-    if (m_panels.experiments)
-        connect(m_panels.experiments, &widgets::ExperimentsPanel::userEdited, this, edited);
-    if (m_panels.identification) {
-        connect(m_panels.identification, &widgets::IdentificationPanel::userEdited, this, edited);
+    if (panels.model)
+        connect(panels.model, &widgets::ModelPanel::userEdited, this, edited);
+    if (panels.heightControl)
+        connect(panels.heightControl, &widgets::HeightControlPanel::userEdited, this, edited);
+    if (panels.rootLocus)
+        connect(panels.rootLocus, &widgets::RootLocusPanel::userEdited, this, edited);
+    if (panels.experiments)
+        connect(panels.experiments, &widgets::ExperimentsPanel::userEdited, this, edited);
+    if (panels.identification) {
+        connect(panels.identification, &widgets::IdentificationPanel::userEdited, this, edited);
         // New results are something to save, not a setting to undo.
-        connect(m_panels.identification, &widgets::IdentificationPanel::resultsChanged, this,
+        connect(panels.identification, &widgets::IdentificationPanel::resultsChanged, this,
                 &WorkspaceController::updateTitle);
     }
+    // Curves shown or hidden on a plot (a legend click): part of the figure, saved.
+    for (widgets::PlotWidget* plot : m_binding.plots())
+        connect(plot, &widgets::PlotWidget::legendEntriesToggled, this, edited);
     // Flights loaded, removed or given a window (any panel, a drop, a live recording).
     widgets::FlightLibrary& library = widgets::FlightLibrary::instance();
     connect(&library, &widgets::FlightLibrary::flightsChanged, this, edited);
@@ -230,125 +235,19 @@ io::Workspace WorkspaceController::collect() const
 
 WorkspaceController::ResultsPointer WorkspaceController::identificationResults() const
 {
-    return m_panels.identification ? m_panels.identification->results() : nullptr;
+    return m_binding.identificationResults();
 }
 
 io::Workspace WorkspaceController::settingsOnly() const
 {
-    io::Workspace w;
-    if (m_panels.model)
-        w.model = m_panels.model->workspaceState();
-    if (m_panels.heightControl)
-        w.heightControl = m_panels.heightControl->workspaceState();
-    if (m_panels.rootLocus)
-        w.rootLocus = m_panels.rootLocus->workspaceState();
-    if (m_panels.experiments)
-        w.experiments = m_panels.experiments->workspaceState();
-    if (m_panels.identification)
-        w.identification = m_panels.identification->workspaceState();
-    for (const auto& flight : widgets::FlightLibrary::instance().flights())
-        w.flights.push_back({flight->path.toStdString(), flight->windowPicked, flight->windowStart,
-                             flight->windowEnd});
-    return w;
-}
-
-QStringList WorkspaceController::applyFlights(const std::vector<io::FlightWorkspace>& flights,
-                                              const std::vector<widgets::FlightLoad>& preread)
-{
-    widgets::FlightLibrary& library = widgets::FlightLibrary::instance();
-    QStringList messages;
-    QStringList wanted;
-    for (const io::FlightWorkspace& f : flights)
-        wanted << QString::fromStdString(f.path);
-    QStringList loaded;
-    for (const auto& flight : library.flights())
-        loaded << flight->path;
-    for (const QString& path : loaded)
-        if (!wanted.contains(path))
-            library.remove(path);
-
-    QStringList toLoad;
-    for (const io::FlightWorkspace& f : flights) {
-        const QString path = QString::fromStdString(f.path);
-        const auto present = library.find(path);
-        // A picked window cannot be un-picked in place: read the file again for the detected one.
-        if (present && !(present->windowPicked && !f.windowPicked))
-            continue;
-        if (!QFileInfo(path).isFile()) {
-            const std::string kind = nonRegularKind(f.path);
-            messages << (kind.empty()
-                             ? tr("flight %1 not found (%2)").arg(QFileInfo(path).fileName(), path)
-                             : tr("flight %1 is %2, not a regular file (not read)")
-                                   .arg(path, QString::fromStdString(kind)));
-            continue;
-        }
-        toLoad << path;
-    }
-    // Read now only what was not read in the background.
-    std::vector<widgets::FlightLoad> loads;
-    for (const QString& path : toLoad) {
-        const auto read =
-            std::find_if(preread.begin(), preread.end(),
-                         [&](const widgets::FlightLoad& l) { return l.path == path; });
-        loads.push_back(read != preread.end() ? *read : widgets::readFlightFiles({path}).front());
-    }
-    if (!loads.empty())
-        messages << library.addLoaded(loads);
-
-    for (const io::FlightWorkspace& f : flights) {
-        if (!f.windowPicked)
-            continue;
-        const QString path = QString::fromStdString(f.path);
-        const auto present = library.find(path);
-        if (!present || (present->windowPicked && present->windowStart == f.windowStart &&
-                         present->windowEnd == f.windowEnd))
-            continue;
-        bool accepted = true;
-        if (m_panels.identification) {
-            // The panel checks the window with the core, as when the user drags it.
-            m_panels.identification->setWindowFlight(path);
-            accepted = m_panels.identification->pickWindow(f.windowStart, f.windowEnd);
-        } else {
-            library.setWindow(path, f.windowStart, f.windowEnd);
-        }
-        if (!accepted)
-            messages << tr("%1: the saved identification window %2–%3 s was refused, the "
-                           "detected one is kept")
-                            .arg(present->name)
-                            .arg(f.windowStart)
-                            .arg(f.windowEnd);
-    }
-    return messages;
+    return m_binding.settings();
 }
 
 QStringList WorkspaceController::apply(const io::Workspace& w, bool includeWindow,
                                        const std::vector<widgets::FlightLoad>& preread)
 {
     const QScopedValueRollback<bool> applying(m_applying, true);
-    QStringList messages = applyFlights(w.flights, preread);
-    auto attempt = [&messages](const QString& panel, auto&& restore) {
-        try {
-            restore();
-        } catch (const std::exception& e) {
-            messages << tr("%1: %2").arg(panel, QString::fromStdString(e.what()));
-        }
-    };
-    // The model first: the other panels follow its mass.
-    if (m_panels.model)
-        attempt(tr("Model"), [&] { m_panels.model->restoreWorkspaceState(w.model); });
-    if (m_panels.heightControl)
-        attempt(tr("Height control"),
-                [&] { m_panels.heightControl->restoreWorkspaceState(w.heightControl); });
-    if (m_panels.rootLocus)
-        attempt(tr("Root locus"), [&] { m_panels.rootLocus->restoreWorkspaceState(w.rootLocus); });
-    if (m_panels.experiments)
-        attempt(tr("Experiments"),
-                [&] { m_panels.experiments->restoreWorkspaceState(w.experiments); });
-    if (m_panels.identification)
-        attempt(tr("Identification"),
-                [&] { m_panels.identification->restoreWorkspaceState(w.identification); });
-    if (m_panels.identification)
-        m_panels.identification->restoreResults(w.identificationResults);
+    QStringList messages = m_binding.apply(w, preread);
 
     if (includeWindow) {
         const io::WindowWorkspace& win = w.window;

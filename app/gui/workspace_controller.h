@@ -3,6 +3,7 @@
 /// window's layout) and applies one; workspace files (New, Open, Save, Save As, Open Recent),
 /// the modified flag in the window title, undo/redo of every edit, autosave and the restore
 /// after a crash. MainWindow only hosts the panels and the menus this controller fills.
+#include "app/gui/workspace_binding.h"
 #include "core/workspace/workspace.h"
 
 #include "widgets/panels/shared/flight_files.h"
@@ -39,13 +40,7 @@ struct WorkspaceRead;
 class WorkspaceController : public QObject {
     Q_OBJECT
 public:
-    struct Panels {
-        widgets::ModelPanel* model = nullptr;
-        widgets::HeightControlPanel* heightControl = nullptr;
-        widgets::RootLocusPanel* rootLocus = nullptr;
-        widgets::ExperimentsPanel* experiments = nullptr;
-        widgets::IdentificationPanel* identification = nullptr;
-    };
+    using Panels = WorkspaceBinding::Panels;
 
     /// Quiet period after the last edit before it becomes one undo step [ms] (a slider drag is
     /// one step).
@@ -161,14 +156,12 @@ private:
     void updateTitle();
     void showMessage(const QString& message, int timeoutMs = 0) const;
     void warn(const QString& title, const QString& message) const;
-    QStringList applyFlights(const std::vector<io::FlightWorkspace>& flights,
-                             const std::vector<widgets::FlightLoad>& preread);
     static void addRecentFile(const QString& path);
     void removeAutosave();
 
     QMainWindow* m_window = nullptr;
     QTabWidget* m_tabs = nullptr;
-    Panels m_panels;
+    WorkspaceBinding m_binding; ///< the panels and their settings
     QUndoStack* m_undo = nullptr;
     QTimer* m_debounce = nullptr;
     QTimer* m_autosave = nullptr;

@@ -16,6 +16,12 @@ ardrone_add_qtest(test_report_legends_gui SOURCES test_report_legends_gui.cpp LI
 set_tests_properties(test_report_legends_gui PROPERTIES TIMEOUT 1800)
 # The Live drone panel against the built-in emulator.
 ardrone_add_qtest(test_live_panel_gui SOURCES test_live_panel_gui.cpp LIBS ardrone_app)
+# One number, one source: every number each panel shows, in sampled states, against the
+# command line's --json (the course's flights for Experiments and Identification).
+ardrone_add_qtest(test_panel_numbers_gui SOURCES test_panel_numbers_gui.cpp LIBS ardrone_app
+                  LABELS slow)
+# Typed values are kept: every numeric field of every panel, values typed and read back.
+ardrone_add_qtest(test_typed_values_gui SOURCES test_typed_values_gui.cpp LIBS ardrone_app)
 # Keyboard shortcuts: none ambiguous, Help > Keyboard shortcuts lists them.
 ardrone_add_qtest(test_shortcuts_gui SOURCES test_shortcuts_gui.cpp LIBS ardrone_app)
 # Side panels: the wheel without focus changes no control, a failed load is shown in view and

@@ -10,6 +10,7 @@
 #include <QTabWidget>
 #include <QTableWidget>
 #include <QTest>
+#include <QAction>
 #include <QTimer>
 
 using namespace ardrone;
@@ -71,6 +72,24 @@ private slots:
         QCOMPARE(resets, 1);
         for (const app::ShortcutEntry& e : entries)
             QVERIFY2(!e.what.isEmpty(), qPrintable(e.keys + QStringLiteral(" does nothing named")));
+    }
+
+    void panelKeysWorkBeforeAnyClick()
+    {
+        // Alt+1 ... Alt+6 are the window's from the start: no click into it needed first.
+        app::MainWindow window;
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        int panelActions = 0;
+        for (QAction* action : window.findChildren<QAction*>())
+            if (action->text().endsWith(QStringLiteral(" panel")) &&
+                action->shortcut().toString().startsWith(QStringLiteral("Alt+"))) {
+                QCOMPARE(action->shortcutContext(), Qt::ApplicationShortcut);
+                ++panelActions;
+            }
+        QCOMPARE(panelActions, window.tabs()->count());
+        QTest::keyClick(&window, Qt::Key_3, Qt::AltModifier);
+        QCOMPARE(window.tabs()->currentIndex(), 2);
     }
 
     void helpMenuOpensTheTable()

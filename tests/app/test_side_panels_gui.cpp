@@ -14,6 +14,7 @@
 #include "widgets/common/wheel_guard.h"
 #include "widgets/panels/experiments/experiments_panel.h"
 #include "widgets/panels/identification/identification_panel.h"
+#include "widgets/panels/root_locus/root_locus_panel.h"
 #include "widgets/panels/shared/flight_files.h"
 #include "widgets/plot/plot_widget.h"
 #include "widgets/plot/root_locus_plot.h"
@@ -24,6 +25,7 @@
 #include <QComboBox>
 #include <QDir>
 #include <QFile>
+#include <QListWidget>
 #include <QScrollArea>
 #include <QScrollBar>
 #include <QSignalSpy>
@@ -46,6 +48,8 @@ namespace {
 constexpr int kLoadTimeoutMs = 30000; ///< longest wait for a background load (a signal)
 constexpr int kRunTimeoutMs = 120000; ///< longest wait for an identification run (a signal)
 const QString kHalfGainFlight = QStringLiteral("height_step_0_5_1_0.mat");
+/// Its entry in the Experiments legend (short: the only flight of its gain).
+const QString kHalfGainFlightEntry = QStringLiteral("Flight k_p 0.5");
 
 /// What the wheel could change in a control: its shown value.
 QString valueOf(const QWidget* control)
@@ -117,6 +121,8 @@ private slots:
     void failedLoadShowsItsMessageInView_data();
     void failedLoadShowsItsMessageInView();
     void halfGainHasOneColourEverywhere();
+    void poleZeroListTakesTheGainColours();
+    void courseFlightsHaveAHome();
 
 private:
     std::unique_ptr<MainWindow> newWindow(QSize size)
@@ -274,17 +280,17 @@ void TestSidePanelsGui::halfGainHasOneColourEverywhere()
     const QColor half = widgets::gainColor(experiments->plot()->theme(), 0.5);
     const QColor halfFlight = half.darker(widgets::kFlightShadePercent);
     QCOMPARE(seriesColorNamed(experiments->plot(), QStringLiteral("k_p 0.5 (")), half);
-    QCOMPARE(seriesColorNamed(experiments->plot(), kHalfGainFlight), halfFlight);
+    QCOMPARE(seriesColorNamed(experiments->plot(), kHalfGainFlightEntry), halfFlight);
     // Unticking the other rows, then k_p 0.5's own row, re-colours nothing.
     for (int row = 1; row < 4; ++row)
         experiments->setTable1Checked(row, false);
     experiments->runAll();
     QCOMPARE(seriesColorNamed(experiments->plot(), QStringLiteral("k_p 0.5 (")), half);
-    QCOMPARE(seriesColorNamed(experiments->plot(), kHalfGainFlight), halfFlight);
+    QCOMPARE(seriesColorNamed(experiments->plot(), kHalfGainFlightEntry), halfFlight);
     experiments->setTable1Checked(0, false);
     experiments->setTable1Checked(2, true);
     experiments->runAll();
-    QCOMPARE(seriesColorNamed(experiments->plot(), kHalfGainFlight), halfFlight);
+    QCOMPARE(seriesColorNamed(experiments->plot(), kHalfGainFlightEntry), halfFlight);
     QVERIFY(seriesColorNamed(experiments->plot(), QStringLiteral("k_p 2.4 (")) != half);
 
     // Identification: the window plot, the pole-zero map and the residuals of k_p 0.5.
@@ -304,6 +310,51 @@ void TestSidePanelsGui::halfGainHasOneColourEverywhere()
             half);
     QCOMPARE(seriesColorNamed(identification->autocorrelationPlot(), QStringLiteral("auto")), half);
     QCOMPARE(seriesColorNamed(identification->windowPlot(), QStringLiteral("Model")), half);
+}
+
+void TestSidePanelsGui::poleZeroListTakesTheGainColours()
+{
+    const auto window = newWindow(QSize(1400, 900));
+    widgets::RootLocusPanel* locus = window->rootLocusPanel();
+    // Added out of order: each keeps its gain's colour (0.5 blue, 1 orange, 2.4 green, 3.2 purple).
+    for (const char* entry : {"kit:2.4", "kit:0.5", "kit:3.2", "kit:1"})
+        QVERIFY(locus->addPoleZeroEntry(QString::fromLatin1(entry)));
+    auto* list = locus->findChild<QListWidget*>(QStringLiteral("poleZeroList"));
+    QVERIFY(list);
+    const widgets::PlotTheme theme = widgets::PlotTheme::fromPalette(list->palette());
+    const double gains[] = {2.4, 0.5, 3.2, 1.0};
+    for (int row = 0; row < list->count(); ++row) {
+        const QImage swatch = list->item(row)->icon().pixmap(12, 12).toImage();
+        const QColor expected = theme.adapt(widgets::gainColor(theme, gains[row]));
+        QCOMPARE(swatch.pixelColor(6, 6).name(), expected.name());
+    }
+}
+
+void TestSidePanelsGui::courseFlightsHaveAHome()
+{
+    ARDRONE_REQUIRE_REAL_FLIGHTS();
+    namespace ff = widgets::flightfiles;
+    const QString folder = QString::fromStdString(testutils::realFlightDirectory());
+    // Unset: the first load from a folder that holds the four fills it in.
+    ff::setCourseFolderSetting(QString());
+    const auto window = newWindow(QSize(1400, 900));
+    QStringList paths;
+    for (const char* file : testutils::kRealFlightFiles)
+        paths << QString::fromStdString(testutils::realFlightPath(file));
+    QVERIFY(window->experimentsPanel()->loadFlights(paths.mid(0, 1)));
+    QCOMPARE(QDir(ff::courseFolderSetting()).canonicalPath(), QDir(folder).canonicalPath());
+    FlightLibrary::instance().clear();
+    // Set: the link of Start here (and File > Load the course's four flights) loads from it.
+    QSignalSpy finished(&FlightLibrary::instance(), &FlightLibrary::loadFinished);
+    window->loadCourseFlights();
+    QVERIFY(finished.wait(kLoadTimeoutMs));
+    QCOMPARE(int(FlightLibrary::instance().flights().size()), 4);
+    QCOMPARE(window->tabs()->tabText(window->tabs()->currentIndex()), QStringLiteral("Experiments"));
+    // An error in the status bar goes when the user moves on to another panel.
+    window->statusBar()->showMessage(QStringLiteral("Not loaded: x.mat"));
+    window->tabs()->setCurrentIndex(0);
+    QVERIFY(window->statusBar()->currentMessage().isEmpty());
+    FlightLibrary::instance().clear();
 }
 
 QTEST_MAIN(TestSidePanelsGui)

@@ -86,6 +86,8 @@ private slots:
     void messageColors();
     void plotTextColors();
     void darkThemeScreenshot();
+    void themeChoiceIsRemembered();
+    void disabledFieldsLookDisabled();
 
 private:
     void addThemes();
@@ -186,6 +188,40 @@ void TestThemeContrastGui::darkThemeScreenshot()
         qInfo("screenshot %s", qPrintable(shot));
     }
     app::applyTheme(app::ThemeChoice::Light);
+}
+
+void TestThemeContrastGui::themeChoiceIsRemembered()
+{
+    QStandardPaths::setTestModeEnabled(true);
+    app::WorkspaceController::setDialogsEnabled(false);
+    {
+        app::MainWindow window;
+        QAction* dark = nullptr;
+        for (QAction* action : window.findChildren<QAction*>())
+            if (action->text() == QStringLiteral("&Dark"))
+                dark = action;
+        QVERIFY(dark);
+        dark->trigger();
+    }
+    QCOMPARE(app::savedTheme(), app::ThemeChoice::Dark);
+    app::applyTheme(app::ThemeChoice::System);
+    {
+        app::MainWindow next; // a new session opens in the theme chosen last
+        QCOMPARE(app::currentTheme(), app::ThemeChoice::Dark);
+    }
+    app::saveTheme(app::ThemeChoice::System);
+    app::applyTheme(app::ThemeChoice::Light);
+}
+
+void TestThemeContrastGui::disabledFieldsLookDisabled()
+{
+    // A disabled field's well is the window's colour, not the dark base of an enabled one.
+    for (const QPalette& palette : {app::darkPalette(), app::lightPalette()}) {
+        QCOMPARE(palette.color(QPalette::Disabled, QPalette::Base),
+                 palette.color(QPalette::Disabled, QPalette::Window));
+        QVERIFY(palette.color(QPalette::Disabled, QPalette::Base) !=
+                palette.color(QPalette::Active, QPalette::Base));
+    }
 }
 
 QTEST_MAIN(TestThemeContrastGui)

@@ -10,6 +10,7 @@
 #include "core/workspace/workspace.h"
 #include "main_window_testing.h"
 #include "testutils.h"
+#include "widgets/common/number_field.h"
 #include "widgets/common/parameter_form.h"
 #include "widgets/panels/experiments/experiments_panel.h"
 #include "widgets/panels/height_control/height_control_panel.h"
@@ -132,6 +133,7 @@ void typeInto(QLineEdit* edit, const QString& text)
     edit->selectAll();
     QTest::keyClick(edit, Qt::Key_Backspace);
     QTest::keyClicks(edit, text);
+    QTest::keyClick(edit, Qt::Key_Return); // a typed value counts once committed
 }
 
 } // namespace
@@ -185,6 +187,7 @@ void TestWorkspaceGui::saveAndReopenRestoresEverySetting()
     const double goodMass = 0.512;
     const QString flight = realFlightPath();
     double windowStart = 0.0, windowEnd = 0.0;
+    QString hidden; // the curve hidden by a legend click
     {
         auto window = newWindow();
         const io::Workspace defaults = window->workspace()->collect();
@@ -224,6 +227,13 @@ void TestWorkspaceGui::saveAndReopenRestoresEverySetting()
         experiments->setTable1Checked(3, false);
         experiments->addCustomExperiment(1.5, QStringLiteral("5:1,15:0.25"));
         experiments->addCustomExperiment(0.75, QStringLiteral("3:0.5"));
+        // Curves hidden by a legend click are part of the figure: saved with it.
+        experiments->runAll();
+        const QStringList rowOne = experiments->plot()->legendEntries().filter(
+            QRegularExpression(QStringLiteral("^Row 1, k_p 0.5 ")));
+        QCOMPARE(rowOne.size(), 1);
+        hidden = rowOne.front();
+        experiments->plot()->setLegendEntryShown(hidden, false);
 
         // Identification: structure, cross-validation.
         widgets::IdentificationPanel* identification = window->identificationPanel();
@@ -252,6 +262,8 @@ void TestWorkspaceGui::saveAndReopenRestoresEverySetting()
         QVERIFY(saved.window != defaults.window);
         QCOMPARE(saved.rootLocus.padeOrder, 5);
         QCOMPARE(saved.experiments.customExperiments.size(), std::size_t(2));
+        QCOMPARE(saved.plots.hiddenCurves.at("experimentsPlot"),
+                 std::vector<std::string>{hidden.toStdString()});
 
         QVERIFY(window->workspace()->isModified());
         QString error;
@@ -285,6 +297,8 @@ void TestWorkspaceGui::saveAndReopenRestoresEverySetting()
     QCOMPARE(fresh->experimentsPanel()->customTable()->item(1, 1)->text(), QStringLiteral("3:0.5"));
     QCOMPARE(fresh->tabs()->currentIndex(), 2);
     QVERIFY(fresh->windowTitle().contains(QStringLiteral("lab.ardrone-lab.json")));
+    QCOMPARE(fresh->experimentsPanel()->plot()->hiddenEntries(),
+             QStringList{hidden});
 
     ARDRONE_REQUIRE_REAL_FLIGHTS(); // the flight part below
     const auto restored = widgets::FlightLibrary::instance().find(flight);
@@ -292,12 +306,12 @@ void TestWorkspaceGui::saveAndReopenRestoresEverySetting()
     QVERIFY(restored->windowPicked);
     ARDRONE_COMPARE_NEAR(restored->windowStart, windowStart, 0.0);
     ARDRONE_COMPARE_NEAR(restored->windowEnd, windowEnd, 0.0);
-    // The flight sits in the Experiments plot again.
+    // The flight sits in the Experiments plot again (named by its gain, k_p 1).
     bool plotted = false;
     fresh->experimentsPanel()->runAll();
     for (int i = 0; i < fresh->experimentsPanel()->plot()->seriesCount(); ++i)
-        plotted =
-            plotted || fresh->experimentsPanel()->plot()->series(i).name.contains(kFlightName);
+        plotted = plotted || fresh->experimentsPanel()->plot()->series(i).name ==
+                                 QStringLiteral("Flight k_p 1");
     QVERIFY(plotted);
 }
 
@@ -397,6 +411,7 @@ void TestWorkspaceGui::undoOfAModelEdit()
     QLineEdit* mass = form->editor(QStringLiteral("mass"));
     mass->selectAll();
     QTest::keyClicks(mass, QStringLiteral("0.55"));
+    QTest::keyClick(mass, Qt::Key_Return);
     ARDRONE_COMPARE_NEAR(window->modelPanel()->parameters().mass, 0.55, 1e-12);
     controller->flushPendingEdit();
     QCOMPARE(controller->undoStack()->undoText(), QStringLiteral("change of mass m"));

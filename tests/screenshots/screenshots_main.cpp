@@ -3,16 +3,20 @@
 // Table 1 run, the inner loop identified, the four gains on the pole-zero map.
 #include "app/gui/live_panel.h"
 #include "app/gui/main_window.h"
+#include "app/gui/preferences_dialog.h"
 #include "app/gui/screenshots.h"
 #include "widgets/panels/experiments/experiments_panel.h"
 #include "widgets/panels/height_control/height_control_panel.h"
 #include "widgets/panels/identification/identification_panel.h"
 #include "widgets/panels/root_locus/root_locus_panel.h"
+#include "widgets/plot/plot_widget.h"
 
 #include <QApplication>
 #include <QComboBox>
+#include <QDir>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
+#include <QKeyEvent>
 #include <QLineEdit>
 #include <QPushButton>
 #include <QTemporaryDir>
@@ -81,6 +85,88 @@ void prepareLabSession(ardrone::app::MainWindow& window)
     window.heightControlPanel()->restoreWorkspaceState(height);
 }
 
+/// "Only k_p 2.4" on the Experiments plot (every other legend entry hidden, as legend clicks
+/// do), exported as the export dialog writes it: PNG, SVG, PDF and CSV into `folder`.
+void exportOnlyKp24(ardrone::app::MainWindow& window, const QString& folder)
+{
+    ardrone::widgets::PlotWidget* plot = window.experimentsPanel()->plot();
+    QStringList hidden;
+    for (const QString& entry : plot->legendEntries())
+        if (!entry.contains(QStringLiteral("k_p 2.4")) && !entry.contains(QStringLiteral("2_4")))
+            hidden << entry;
+    plot->setHiddenEntries(hidden);
+    waitFor(1000); // the panel draws the subset again (its window label on a flight shown)
+    QDir().mkpath(folder);
+    ardrone::widgets::ExportOptions options;
+    options.width = 1000;
+    options.height = 620;
+    const QString base = QDir(folder).filePath(plot->exportName());
+    for (const char* suffix : {".png", ".svg", ".pdf"}) {
+        QString error;
+        if (!plot->exportImage(base + QLatin1String(suffix), options, &error))
+            std::cerr << "ardrone-screenshots: " << error.toStdString() << "\n";
+        else
+            std::cout << (base + QLatin1String(suffix)).toStdString() << "\n";
+    }
+    QString error;
+    if (plot->exportCsv(base + QStringLiteral(".csv"), &error))
+        std::cout << (base + QStringLiteral(".csv")).toStdString() << "\n";
+}
+
+/// The states issue 23 is about, one picture each in `folder` (light theme): the root locus at
+/// k_p = 5.6431 (Pade 3) and with a typed 3.25, scheme 1 with the shared k_d, Height control's
+/// scheme 2 after the switch, tf:2,1,delay's warnings, the Preferences.
+void saveIssueStates(ardrone::app::MainWindow& window, const QString& folder)
+{
+    QDir().mkpath(folder);
+    const auto grab = [&](int tab, const QString& name) {
+        window.tabs()->setCurrentIndex(tab);
+        waitFor(500);
+        window.grab().save(QDir(folder).filePath(name));
+        std::cout << QDir(folder).filePath(name).toStdString() << "\n";
+    };
+    ardrone::widgets::RootLocusPanel* locus = window.rootLocusPanel();
+    ardrone::io::RootLocusWorkspace state = locus->workspaceState();
+    state.loop = "kit";
+    state.padeOrder = 3;
+    locus->restoreWorkspaceState(state);
+    locus->setKp(1.0);
+    locus->setKp(5.6431);
+    grab(2, QStringLiteral("rlocus-kit-pade3-kp5.6431.png"));
+    auto* kp = locus->findChild<QDoubleSpinBox*>(QStringLiteral("kp"));
+    kp->setFocus();
+    kp->findChild<QLineEdit*>()->selectAll();
+    for (const QChar c : QStringLiteral("3.25")) {
+        QKeyEvent key(QEvent::KeyPress, 0, Qt::NoModifier, QString(c));
+        QApplication::sendEvent(kp->findChild<QLineEdit*>(), &key);
+    }
+    QKeyEvent enter(QEvent::KeyPress, Qt::Key_Return, Qt::NoModifier);
+    QApplication::sendEvent(kp, &enter);
+    grab(2, QStringLiteral("rlocus-kit-typed-3.25.png"));
+    state.loop = "scheme1";
+    state.kp = 1.5;
+    locus->restoreWorkspaceState(state);
+    grab(2, QStringLiteral("rlocus-scheme1-shared-kd.png"));
+    auto* scheme = window.heightControlPanel()->schemeComboBox();
+    window.tabs()->setCurrentIndex(1);
+    scheme->setCurrentIndex(1); // as the user picking scheme 2
+    grab(1, QStringLiteral("height-control-scheme2.png"));
+    ardrone::widgets::IdentificationPanel* identification = window.identificationPanel();
+    identification->setStructure(QStringLiteral("tf:2,1,delay"));
+    identification->setCrossValidation(false);
+    identification->run();
+    QElapsedTimer waited;
+    waited.start();
+    while (identification->isRunning() && waited.elapsed() < kIdentificationTimeoutMs)
+        QApplication::processEvents(QEventLoop::AllEvents, 50);
+    grab(4, QStringLiteral("identification-tf21delay.png"));
+    auto* preferences = new ardrone::app::PreferencesDialog(&window);
+    preferences->show();
+    waitFor(500);
+    preferences->grab().save(QDir(folder).filePath(QStringLiteral("preferences.png")));
+    preferences->close();
+}
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -117,6 +203,8 @@ int main(int argc, char** argv)
     }
     const QTemporaryDir recordings;
     startLiveFlight(window, recordings.path());
+    // ARDRONE_ONLY_KP24_DIR=DIR: after the screenshots, the "only k_p 2.4" figure exported.
+    const QString onlyKp24 = qEnvironmentVariable("ARDRONE_ONLY_KP24_DIR");
     QString error;
     const QStringList files =
         ardrone::app::saveScreenshots(window, QString::fromLocal8Bit(argv[1]), &error);
@@ -126,5 +214,15 @@ int main(int argc, char** argv)
     }
     for (const QString& file : files)
         std::cout << file.toStdString() << "\n";
+    const QString states = qEnvironmentVariable("ARDRONE_ISSUE_STATES_DIR");
+    if (!states.isEmpty())
+        saveIssueStates(window, states);
+    if (!onlyKp24.isEmpty()) {
+        exportOnlyKp24(window, onlyKp24);
+        // The panel with the subset shown, as the student sees it before exporting.
+        window.tabs()->setCurrentIndex(3);
+        QApplication::processEvents();
+        window.grab().save(QDir(onlyKp24).filePath(QStringLiteral("experiments-window.png")));
+    }
     return 0;
 }

@@ -12,12 +12,15 @@
 #include "widgets/plot/export_dialog.h"
 #include "widgets/plot/plot_widget.h"
 
+#include <qcustomplot.h>
+
 #include <QApplication>
 #include <QComboBox>
 #include <QFile>
 #include <QLineEdit>
 #include <QMenu>
 #include <QScopeGuard>
+#include <QSignalSpy>
 #include <QSpinBox>
 #include <QStandardPaths>
 #include <QTableWidget>
@@ -62,6 +65,8 @@ private slots:
     void narrowPlotFoldsToolsAndElidesTitle();
     void elidedCellShowsFullTextInToolTip();
     void reportTableBreaksFileNamesAtUnderscores();
+    void hiddenCurvesLeaveTheFigure();
+    void exportOverAnExistingFileAsks();
 };
 
 void TestPlotExports::exportedTitleHasNoWindowHint()
@@ -150,6 +155,100 @@ void TestPlotExports::csvExportUsesTheExportDialog()
     QVERIFY(sizeDisabled);
     QVERIFY(sizeToolTip.contains(QStringLiteral("CSV")));
     QCOMPARE(readText(path), plot.csvText());
+}
+
+void TestPlotExports::hiddenCurvesLeaveTheFigure()
+{
+    // "Only k_p 2.4": two curves and a shaded window each; k_p 0.5 hidden.
+    PlotWidget plot;
+    plot.resize(800, 500);
+    plot.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&plot));
+    for (const auto& [name, end] : {std::pair{QStringLiteral("k_p 0.5"), 42.0},
+                                    std::pair{QStringLiteral("k_p 2.4"), 30.0}}) {
+        Series curve;
+        curve.name = name;
+        curve.x = {0.0, end};
+        curve.y = {0.0, 1.0};
+        plot.addSeries(curve);
+        Series theory = curve; // out of the legend, hidden with its entry
+        theory.name = name + QStringLiteral(" theory");
+        theory.inLegend = false;
+        theory.legendEntry = name;
+        plot.addSeries(theory);
+        plot.setOverlayOwner(name);
+        plot.addRegion({end - 5.0, end, end, end - 5.0}, {-1.0, -1.0, 2.0, 2.0}, Qt::gray);
+        plot.setOverlayOwner(QString());
+    }
+    plot.resetView();
+    QSignalSpy changed(&plot, &PlotWidget::hiddenEntriesChanged);
+    plot.setLegendEntryShown(QStringLiteral("k_p 0.5"), false);
+    QCOMPARE(changed.count(), 1);
+    QCOMPARE(plot.hiddenEntries(), QStringList{QStringLiteral("k_p 0.5")});
+    QApplication::processEvents();
+    // The automatic view frames what is shown: 30 s, not the hidden curve's 42 s.
+    QVERIFY2(testutils::near(plot.customPlot()->xAxis->range().upper, 30.0, 1e-9),
+             qPrintable(QString::number(plot.customPlot()->xAxis->range().upper)));
+    // The legend: the shown entry, then the line that brings the hidden one back (window only).
+    QCOMPARE(plot.customPlot()->legend->itemCount(), 2);
+    // The data and the pictures: only k_p 2.4.
+    QVERIFY(!plot.csvText().contains(QStringLiteral("k_p 0.5")));
+    QVERIFY(plot.csvText().contains(QStringLiteral("k_p 2.4")));
+    const QTemporaryDir dir;
+    const QString svg = dir.filePath(QStringLiteral("only.svg"));
+    QVERIFY(plot.exportImage(svg));
+    const QString drawn = readText(svg);
+    QVERIFY(!drawn.contains(QStringLiteral("k_p 0.5")));
+    QVERIFY(!drawn.contains(QStringLiteral("hidden")));
+    QVERIFY(drawn.contains(QStringLiteral("k_p 2.4")));
+    // Back to the window: the legend line is there again; shown again, the view is 42 s.
+    QCOMPARE(plot.customPlot()->legend->itemCount(), 2);
+    plot.setHiddenEntries({});
+    QCOMPARE(plot.customPlot()->legend->itemCount(), 2);
+    QVERIFY(testutils::near(plot.customPlot()->xAxis->range().upper, 42.0, 1e-9));
+    // A redrawn series keeps its entry hidden.
+    plot.setHiddenEntries({QStringLiteral("k_p 2.4")});
+    plot.clearSeries();
+    addLine(plot);
+    Series again;
+    again.name = QStringLiteral("k_p 2.4");
+    again.x = {0.0, 1.0};
+    again.y = {0.0, 1.0};
+    const int index = plot.addSeries(again);
+    QVERIFY(!plot.seriesVisible(index));
+}
+
+void TestPlotExports::exportOverAnExistingFileAsks()
+{
+    const QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("figure.png"));
+    QFile existing(path);
+    QVERIFY(existing.open(QIODevice::WriteOnly));
+    existing.write("first export");
+    existing.close();
+    QStringList asked;
+    bool answer = false;
+    ExportDialog::setReplaceQuestion([&](QWidget*, const QString& file) {
+        asked << file;
+        return answer;
+    });
+    const auto restore = qScopeGuard([] {
+        ExportDialog::setReplaceQuestion([](QWidget*, const QString&) { return true; });
+    });
+    ExportDialog dialog(QStringLiteral("figure"), QSize(640, 400));
+    dialog.findChild<QLineEdit*>(QStringLiteral("exportPath"))->setText(path);
+    dialog.accept();
+    QCOMPARE(asked, QStringList{path});
+    QCOMPARE(dialog.result(), int(QDialog::Rejected)); // "No": back to the dialog
+    answer = true;
+    dialog.accept();
+    QCOMPARE(dialog.result(), int(QDialog::Accepted));
+    QCOMPARE(asked.size(), 2);
+    // A new file is not asked about.
+    dialog.findChild<QLineEdit*>(QStringLiteral("exportPath"))
+        ->setText(dir.filePath(QStringLiteral("new.png")));
+    dialog.accept();
+    QCOMPARE(asked.size(), 2);
 }
 
 void TestPlotExports::backgroundChoiceIsRemembered()

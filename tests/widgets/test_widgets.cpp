@@ -185,14 +185,19 @@ void TestWidgets::logScaleSliderMultipliesEqually()
     QCOMPARE(slider.minimum(), -3 * kSteps);
     QCOMPARE(slider.maximum(), 3 * kSteps);
     QCOMPARE(slider.pageStep(), kSteps / 10);
-    // One step multiplies the value by 10^(1/100); a round trip lands within half a step.
-    const double halfStep = std::pow(10.0, 0.5 / kSteps) - 1.0;
+    // One step multiplies the value by 10^(1/100), in three significant digits (a gain a
+    // student can read and type again); a round trip lands within half a step and the rounding.
+    const double halfStep = std::pow(10.0, 0.5 / kSteps) - 1.0 + 5e-3;
     for (const double value : {1e-3, 0.0421, 1.0, 2.4, 777.0}) {
         slider.setLogValue(value);
         ARDRONE_COMPARE_REL(slider.valueAt(slider.value()), value, 0.0, halfStep);
     }
     ARDRONE_COMPARE_REL(slider.valueAt(slider.value() + 1) / slider.valueAt(slider.value()),
-                        std::pow(10.0, 1.0 / kSteps), 0.0, 1e-12);
+                        std::pow(10.0, 1.0 / kSteps), 0.0, 1e-2);
+    for (int position = slider.minimum(); position <= slider.maximum(); ++position) {
+        const double value = slider.valueAt(position);
+        QCOMPARE(QString::number(value, 'g', 3).toDouble(), value); // exactly 3 digits
+    }
     slider.setLogValue(1e6); // beyond the range: the end
     QCOMPARE(slider.value(), slider.maximum());
     slider.setLogValue(-1.0); // not a gain: the start
@@ -411,12 +416,14 @@ void TestWidgets::parameterFormShowsInlineErrors()
     QVERIFY(mass);
     mass->selectAll();
     QTest::keyClicks(mass, "abc");
+    QTest::keyClick(mass, Qt::Key_Return); // committed
     QVERIFY(spy.count() >= 1);
     QVERIFY(!form.value("mass").has_value());
     QCOMPARE(form.error("mass"), QStringLiteral("not a number"));
     QVERIFY(!form.allNumbers());
     mass->selectAll();
     QTest::keyClicks(mass, "1.5e-1");
+    QTest::keyClick(mass, Qt::Key_Return); // committed
     ARDRONE_COMPARE_NEAR(*form.value("mass"), 0.15, 1e-15);
     QVERIFY(form.error("mass").isEmpty());
     // An error for "inertia" lands on the field that carries it.
@@ -449,6 +456,7 @@ void TestWidgets::modelPanelBadMassKeepsPreviousModel()
     QLineEdit* edit = panel.form()->editor("mass");
     edit->selectAll();
     QTest::keyClicks(edit, "-1");
+    QTest::keyClick(edit, Qt::Key_Return); // committed
     // The core's validation message, next to the field.
     QCOMPARE(panel.form()->error("mass"), QStringLiteral("must be > 0 (got -1)"));
     QVERIFY(panel.statusText().contains(QStringLiteral("last valid model")));
@@ -458,19 +466,23 @@ void TestWidgets::modelPanelBadMassKeepsPreviousModel()
     // Not a number at all: also inline, model unchanged.
     edit->selectAll();
     QTest::keyClicks(edit, "heavy");
+    QTest::keyClick(edit, Qt::Key_Return); // committed
     QCOMPARE(panel.form()->error("mass"), QStringLiteral("not a number"));
     ARDRONE_COMPARE_NEAR(panel.parameters().mass, mass, 0.0);
     // A second bad field shows its own error at the same time.
     QLineEdit* jxx = panel.form()->editor("jxx");
     jxx->selectAll();
     QTest::keyClicks(jxx, "-0.002");
+    QTest::keyClick(jxx, Qt::Key_Return); // committed
     QVERIFY(panel.form()->error("jxx").contains(QStringLiteral("positive definite")));
     QCOMPARE(panel.form()->error("mass"), QStringLiteral("not a number"));
     // Fixing both brings the model back, with the new mass: B(w, T) = -1/m.
     jxx->selectAll();
     QTest::keyClicks(jxx, "0.0022");
+    QTest::keyClick(jxx, Qt::Key_Return); // committed
     edit->selectAll();
     QTest::keyClicks(edit, "0.5");
+    QTest::keyClick(edit, Qt::Key_Return); // committed
     QVERIFY(!panel.form()->hasErrors());
     ARDRONE_COMPARE_NEAR(panel.parameters().mass, 0.5, 1e-15);
     ARDRONE_COMPARE_NEAR(panel.table("B")->matrix()(5, 0), -1.0 / 0.5, 1e-12);
@@ -495,6 +507,7 @@ void TestWidgets::modelPanelFollowsTypingAndConfiguration()
     QLineEdit* arm = panel.form()->editor("arm_length");
     arm->selectAll();
     QTest::keyClicks(arm, "0.25");
+    QTest::keyClick(arm, Qt::Key_Return); // committed
     ARDRONE_COMPARE_NEAR(panel.table("P")->matrix()(1, 0), 0.25, 1e-12); // n_y = l (f1 - f3)
     // Transfer functions show the symbolic text of the core.
     QVERIFY(panel.transferFunctionText().contains(QStringLiteral("1/(Jxx s^2)")));
@@ -569,21 +582,24 @@ void TestWidgets::modelPanelUserEditedOnlyOnUserEdits()
     QCOMPARE(edited.count(), 0);
     ARDRONE_COMPARE_NEAR(panel.yaw(), 0.3, 0.0);
 
-    // A typed valid value: one signal per keystroke that changes the model.
+    // A typed valid value, committed: one signal.
     QLineEdit* mass = panel.form()->editor("mass");
     mass->selectAll();
-    QTest::keyClicks(mass, "0.5"); // "0" is rejected (m > 0), "0." too, "0.5" is accepted
+    QTest::keyClicks(mass, "0.5"); // nothing counts before it is committed
+    QTest::keyClick(mass, Qt::Key_Return); // committed
     QCOMPARE(edited.count(), 1);
     ARDRONE_COMPARE_NEAR(panel.workspaceState().parameters.mass, 0.5, 0.0);
     // A rejected value changes nothing and emits nothing.
     mass->selectAll();
     QTest::keyClicks(mass, "-");
+    QTest::keyClick(mass, Qt::Key_Return); // committed
     QCOMPARE(edited.count(), 1);
     ARDRONE_COMPARE_NEAR(panel.workspaceState().parameters.mass, 0.5, 0.0);
 
     // Retyping the same valid value is no change.
     mass->selectAll();
     QTest::keyClicks(mass, "0.5");
+    QTest::keyClick(mass, Qt::Key_Return); // committed
     QCOMPARE(edited.count(), 1);
 
     // Layout, yaw and state vector chosen by the user.

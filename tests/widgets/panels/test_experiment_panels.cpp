@@ -128,7 +128,8 @@ private slots:
         QVERIFY(n > 100);
         QCOMPARE(seriesWithPoints(panel.plot(), n, QStringLiteral("Flight")), -1);
         QVERIFY(panel.loadFlights({m_synthetic[2]}));
-        QTRY_VERIFY(seriesWithPoints(panel.plot(), n, QStringLiteral("height_step_2_4_0_25")) >= 0);
+        // In the legend by its gain (the only flight of k_p 2.4).
+        QTRY_VERIFY(seriesWithPoints(panel.plot(), n, QStringLiteral("Flight k_p 2.4")) >= 0);
         QCOMPARE(flightfiles::recentFiles().value(0), QFileInfo(m_synthetic[2]).absoluteFilePath());
         // A file that is not a flight is refused inline, the overlay stays.
         const QString junk = m_dir.filePath(QStringLiteral("junk.mat"));
@@ -149,9 +150,11 @@ private slots:
             files << realFlightDir() + '/' + QString::fromStdString(row.flightFile);
         QVERIFY(panel.loadFlights(files));
         panel.runAll();
-        for (const QString& path : files) {
+        for (const experiment::Table1Row& row : experiment::table1()) {
+            const QString path = realFlightDir() + '/' + QString::fromStdString(row.flightFile);
             const std::size_t n = io::readFlightFile(path.toStdString()).time.size();
-            QVERIFY2(seriesWithPoints(panel.plot(), n, QFileInfo(path).fileName()) >= 0,
+            QVERIFY2(seriesWithPoints(panel.plot(), n,
+                                      QStringLiteral("Flight k_p %1").arg(row.kp)) >= 0,
                      qPrintable(path));
         }
         // Row 3 against its real flight: a fit between 0 and 100 %.

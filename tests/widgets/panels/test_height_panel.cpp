@@ -5,6 +5,7 @@
 #include "core/height/height_control.h"
 #include "testutils.h"
 #include "widgets/common/log_scale_slider.h"
+#include "widgets/common/number_field.h"
 #include "widgets/common/number_text.h"
 #include "widgets/panels/height_control/block_diagram_widget.h"
 #include "widgets/panels/height_control/height_control_panel.h"
@@ -53,6 +54,20 @@ void setUp(HeightControlPanel& panel)
 class TestHeightPanel : public QObject {
     Q_OBJECT
 private slots:
+    void schemeChangeSaysWhatKpNowMeans()
+    {
+        HeightControlPanel panel;
+        setUp(panel);
+        QVERIFY(panel.unitNoteText().isEmpty());
+        panel.schemeComboBox()->setCurrentIndex(1); // as the user choosing scheme 2
+        QVERIFY2(panel.unitNoteText().contains(QStringLiteral("N/m")),
+                 qPrintable(panel.unitNoteText()));
+        QCOMPARE(panel.kpSpinBox()->suffix(), QStringLiteral(" N/m"));
+        ARDRONE_COMPARE_NEAR(panel.kp(), kKp, 0.0); // the number is kept
+        panel.schemeComboBox()->setCurrentIndex(0);
+        QVERIFY(panel.unitNoteText().contains(QStringLiteral("1/s")));
+    }
+
     void movingKpUpdatesTheClosedLoopAndThePlot()
     {
         HeightControlPanel panel;
@@ -68,7 +83,7 @@ private slots:
         ARDRONE_COMPARE_REL(panel.kp(), kKp / 10.0, 0.0, 1e-9);
         QVERIFY(edited.count() >= 1);
         QVERIFY(panel.transferFunctionText() != before);
-        ARDRONE_COMPARE_REL(panel.kpSpinBox()->value(), kKp / 10.0, 0.0, 1e-4);
+        ARDRONE_COMPARE_REL(panel.kpSpinBox()->number(), kKp / 10.0, 0.0, 1e-12);
         // The numbers of the new closed loop: k_p k_d = 2.5.
         QVERIFY(panel.transferFunctionText().contains(QStringLiteral("2.5")));
         const std::vector<double> yAfter = panel.stepPlot()->series(0).y;
@@ -112,9 +127,11 @@ private slots:
         const std::vector<double> y = panel.stepPlot()->series(0).y;
         QVERIFY(panel.errorText().isEmpty());
 
-        // Typed by the user: 0 in the spin box.
+        // Typed by the user: 0 in the spin box, refused beside it (never clamped to its minimum).
         panel.kpSpinBox()->setValue(0.0);
-        QVERIFY(panel.errorText().contains(QStringLiteral("k_p")));
+        QVERIFY2(panel.kpSpinBox()->message().contains(QStringLiteral("k_p = 0")),
+                 qPrintable(panel.kpSpinBox()->message()));
+        ARDRONE_COMPARE_NEAR(panel.kpSpinBox()->number(), kKp, 0.0);
         ARDRONE_COMPARE_NEAR(panel.kp(), kKp, 0.0);
         QCOMPARE(panel.transferFunctionText(), tf);
         QCOMPARE(panel.stepInfoText(), info);
@@ -196,6 +213,8 @@ private slots:
         QDoubleSpinBox* kd = panel.kdSpinBox();
         kd->selectAll();
         QTest::keyClicks(kd, QStringLiteral("1.75"));
+        QCOMPARE(edited.count(), 0); // nothing half-typed is used
+        QTest::keyClick(kd, Qt::Key_Return);
         QVERIFY(edited.count() >= 1);
         ARDRONE_COMPARE_NEAR(panel.kd(), 1.75, 1e-12);
         const int afterTyping = edited.count();
@@ -210,8 +229,8 @@ private slots:
 
     void typingKpKeepsEveryKeystroke()
     {
-        // Each keystroke recomputes the loop; the spin box must keep the text being typed
-        // (a rewrite of its suffix used to turn "2.5" into 2).
+        // The gain is committed with Enter: never a half-typed "2" of "2.5" (a rewrite of the
+        // box while typing used to turn "2.5" into 2).
         HeightControlPanel panel;
         setUp(panel);
         for (const QString& scheme : {QStringLiteral("scheme1"), QStringLiteral("scheme2")}) {
@@ -219,10 +238,12 @@ private slots:
             QDoubleSpinBox* kp = panel.kpSpinBox();
             kp->selectAll();
             QTest::keyClicks(kp, QStringLiteral("2.5"));
-            ARDRONE_COMPARE_NEAR(panel.kp(), 2.5, 1e-12);
+            QTest::keyClick(kp, Qt::Key_Return);
+            ARDRONE_COMPARE_NEAR(panel.kp(), 2.5, 0.0);
             kp->selectAll();
             QTest::keyClicks(kp, QStringLiteral("0.75"));
-            ARDRONE_COMPARE_NEAR(panel.kp(), 0.75, 1e-12);
+            QTest::keyClick(kp, Qt::Key_Return);
+            ARDRONE_COMPARE_NEAR(panel.kp(), 0.75, 0.0);
             QVERIFY(panel.errorText().isEmpty());
         }
     }

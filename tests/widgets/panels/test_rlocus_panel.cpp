@@ -135,7 +135,7 @@ void TestRlocusPanel::workspaceRoundTripsEveryField()
     ARDRONE_COMPARE_NEAR(panel.locus().kMax, 25.0, 0.0);
     QVERIFY(!panel.locusPlot()->gridVisible());
     QVERIFY(!panel.poleZeroPlot()->gridVisible());
-    QVERIFY(panel.readoutText().contains(QStringLiteral("k_p = 2.7183")));
+    QVERIFY(panel.readoutText().contains(QStringLiteral("k_p = 2.718281828459045\n")));
     QCOMPARE(panel.poleZeroEntries().size(), 3);
     // A second panel restored from the first one's state says the same.
     RootLocusPanel other;
