@@ -48,8 +48,8 @@ json cliJson(QStringList arguments)
     QProcess process;
     process.start(QStringLiteral(ARDRONE_CLI_EXECUTABLE), arguments);
     if (!process.waitForFinished(kCommandTimeoutMs) || process.exitCode() != 0) {
-        qWarning("ardrone-lab %s: exit %d, %s", qPrintable(arguments.join(' ')),
-                 process.exitCode(), process.readAllStandardError().constData());
+        qWarning("ardrone-lab %s: exit %d, %s", qPrintable(arguments.join(' ')), process.exitCode(),
+                 process.readAllStandardError().constData());
         return json();
     }
     return json::parse(process.readAllStandardOutput().toStdString());
@@ -99,13 +99,31 @@ QString cellText(const QTableWidget* table, int row, int column)
     return item ? item->text() : QString();
 }
 
-/// The value of "name [unit]: value" in HeightControlPanel::stepInfoText() (the chosen scheme).
-QString stepValue(const QString& text, const QString& name)
+/// The value of "name [unit]: value | other" in HeightControlPanel::stepInfoText(): the chosen
+/// scheme's (`column` 0) or the overlaid other scheme's (1).
+QString stepValue(const QString& text, const QString& name, int column = 0)
 {
     for (const QString& line : text.split('\n'))
         if (line.startsWith(name))
-            return line.section(QStringLiteral(": "), 1).section(QStringLiteral(" | "), 0, 0);
+            return line.section(QStringLiteral(": "), 1)
+                .section(QStringLiteral(" | "), column, column);
     return QStringLiteral("(no %1)").arg(name);
+}
+
+/// Every step characteristic of `info` (step --json) in column `column` of the panel's table.
+void compareStepTable(const QString& table, const json& info, int column)
+{
+    QCOMPARE(stepValue(table, QStringLiteral("Rise time"), column), number(info.at("rise_time")));
+    QCOMPARE(stepValue(table, QStringLiteral("Overshoot"), column),
+             percent(info.at("overshoot_percent")));
+    QCOMPARE(stepValue(table, QStringLiteral("Settling time"), column),
+             number(info.at("settling_time")));
+    QCOMPARE(stepValue(table, QStringLiteral("Peak h"), column), number(info.at("peak")));
+    QCOMPARE(stepValue(table, QStringLiteral("Steady state"), column),
+             number(info.at("steady_state")));
+    if (info.at("overshoot_percent").get<double>() > 0.0)
+        QCOMPARE(stepValue(table, QStringLiteral("Peak time"), column),
+                 number(info.at("peak_time")));
 }
 
 } // namespace
@@ -156,18 +174,28 @@ void TestPanelNumbers::heightControl()
     QVERIFY2(panel.errorText().isEmpty(), qPrintable(panel.errorText()));
     const double usedKd = panel.kd();
     const json cli = cliJson({QStringLiteral("step"), QStringLiteral("--loop"), scheme,
-                              QStringLiteral("--kp"), arg(kp), QStringLiteral("--kd"),
-                              arg(usedKd), QStringLiteral("--m"), arg(panel.mass())});
+                              QStringLiteral("--kp"), arg(kp), QStringLiteral("--kd"), arg(usedKd),
+                              QStringLiteral("--m"), arg(panel.mass())});
     QVERIFY(cli.is_object());
     const json& info = cli.at("info");
     const QString table = panel.stepInfoText();
-    QCOMPARE(stepValue(table, QStringLiteral("Rise time")), number(info.at("rise_time")));
-    QCOMPARE(stepValue(table, QStringLiteral("Overshoot")), percent(info.at("overshoot_percent")));
-    QCOMPARE(stepValue(table, QStringLiteral("Settling time")), number(info.at("settling_time")));
-    QCOMPARE(stepValue(table, QStringLiteral("Peak h")), number(info.at("peak")));
-    QCOMPARE(stepValue(table, QStringLiteral("Steady state")), number(info.at("steady_state")));
-    if (info.at("overshoot_percent").get<double>() > 0.0)
-        QCOMPARE(stepValue(table, QStringLiteral("Peak time")), number(info.at("peak_time")));
+    compareStepTable(table, info, 0);
+    if (QTest::currentTestFailed())
+        return;
+    // The other scheme overlaid at the same gains: its column is step's for that scheme.
+    panel.setCompareSchemes(true);
+    const QString other =
+        scheme == QLatin1String("scheme1") ? QStringLiteral("scheme2") : QStringLiteral("scheme1");
+    const json otherCli = cliJson({QStringLiteral("step"), QStringLiteral("--loop"), other,
+                                   QStringLiteral("--kp"), arg(kp), QStringLiteral("--kd"),
+                                   arg(usedKd), QStringLiteral("--m"), arg(panel.mass())});
+    QVERIFY(otherCli.is_object());
+    const QString compared = panel.stepInfoText();
+    compareStepTable(compared, info, 0);
+    compareStepTable(compared, otherCli.at("info"), 1);
+    if (QTest::currentTestFailed())
+        return;
+    panel.setCompareSchemes(false);
     // The closed loop in numbers and its poles.
     const QString figures = panel.figuresText();
     for (const json& pole : cli.at("closed_loop").at("poles"))
@@ -226,8 +254,8 @@ void TestPanelNumbers::rootLocus()
         QStringList arguments = {QStringLiteral("step"), QStringLiteral("--loop"), loop,
                                  QStringLiteral("--kp"), arg(gain)};
         if (loop != QLatin1String("kit"))
-            arguments << QStringLiteral("--kd") << QStringLiteral("0.35")
-                      << QStringLiteral("--m") << arg(ardrone::height::defaultMass());
+            arguments << QStringLiteral("--kd") << QStringLiteral("0.35") << QStringLiteral("--m")
+                      << arg(ardrone::height::defaultMass());
         if (pade == 0)
             arguments << QStringLiteral("--exact-delay");
         else if (loop == QLatin1String("kit"))
@@ -301,9 +329,9 @@ void TestPanelNumbers::model()
     workspace.yaw = yaw;
     workspace.stateVector = state.toStdString();
     panel.restoreWorkspaceState(workspace);
-    const json cli = cliJson({QStringLiteral("model"), QStringLiteral("--config"), config,
-                              QStringLiteral("--psi0"), arg(yaw), QStringLiteral("--state"),
-                              state});
+    const json cli =
+        cliJson({QStringLiteral("model"), QStringLiteral("--config"), config,
+                 QStringLiteral("--psi0"), arg(yaw), QStringLiteral("--state"), state});
     QVERIFY(cli.is_object());
     for (const char* name : {"N", "P", "L", "L_inv", "A", "B", "x0", "u0"}) {
         const widgets::MatrixTable* table = panel.table(QString::fromLatin1(name));
@@ -365,11 +393,14 @@ void TestPanelNumbers::experiments()
             theory["fit_percent"] = cli.at("theory").at("fit_percent");
             theory["rmse"] = cli.at("theory").at("rmse");
         } else {
-            QStringList arguments = {QStringLiteral("simulate"), QStringLiteral("--plant"), plant,
-                                     QStringLiteral("--kp"), arg(row.kp),
-                                     QStringLiteral("--steps"),
-                                     QStringLiteral("5:%1,15:%2")
-                                         .arg(arg(row.firstStep), arg(row.secondStep))};
+            QStringList arguments = {
+                QStringLiteral("simulate"),
+                QStringLiteral("--plant"),
+                plant,
+                QStringLiteral("--kp"),
+                arg(row.kp),
+                QStringLiteral("--steps"),
+                QStringLiteral("5:%1,15:%2").arg(arg(row.firstStep), arg(row.secondStep))};
             if (plant != QLatin1String("kit"))
                 arguments << QStringLiteral("--kd") << arg(kd) << QStringLiteral("--m")
                           << arg(panel.mass());
@@ -456,18 +487,34 @@ void TestPanelNumbers::identification()
         const auto flight = library.flights().at(std::size_t(i));
         QCOMPARE(cellText(flights, i, 2),
                  widgets::windowText(flight->windowStart, flight->windowEnd));
-        QVERIFY2(flights->item(i, 2)->toolTip().contains(
-                     widgets::windowText(f.at("window").at(0).get<double>(),
-                                         f.at("window").at(1).get<double>())),
+        QVERIFY2(flights->item(i, 2)->toolTip().contains(widgets::windowText(
+                     f.at("window").at(0).get<double>(), f.at("window").at(1).get<double>())),
                  qPrintable(flights->item(i, 2)->toolTip()));
         QCOMPARE(cellText(flights, i, 5), number(f.at("closed_loop").at("damping_ratio"), 3));
+        QCOMPARE(cellText(flights, i, 6),
+                 number(f.at("closed_loop").at("root_locus_damping_ratio"), 3));
+        // The residual tests: the lags outside the 99 % band, as identify counts them.
+        const json& r = f.at("residuals");
+        const QString residuals = cellText(flights, i, 7);
+        if (!r.at("white").get<bool>())
+            QVERIFY2(
+                residuals.startsWith(
+                    QStringLiteral("%1 lags out").arg(r.at("autocorrelation_outside").get<int>())),
+                qPrintable(residuals));
+        if (!r.at("independent_of_input").get<bool>())
+            QVERIFY2(residuals.endsWith(QStringLiteral("%1 cross lags out")
+                                            .arg(r.at("cross_correlation_outside").get<int>())),
+                     qPrintable(residuals));
     }
+    // The summary under the tables is identify's.
+    QVERIFY2(panel.summaryText().startsWith(QString::fromStdString(cli.at("summary"))),
+             qPrintable(panel.summaryText()));
     // The parameters: grey box jointly, transfer functions per flight.
     const QTableWidget* parameters = panel.parameterTable();
     if (cli.contains("model") && cli.at("model").contains("params")) {
         for (const json& p : cli.at("model").at("params")) {
-            const int row = findRow(parameters, {QStringLiteral("all (joint)"),
-                                                 QString::fromStdString(p.at("name"))});
+            const int row = findRow(
+                parameters, {QStringLiteral("all (joint)"), QString::fromStdString(p.at("name"))});
             QVERIFY2(row >= 0, qPrintable(QString::fromStdString(p.at("name"))));
             QCOMPARE(cellText(parameters, row, 2), number(p.at("value"), 5));
             QCOMPARE(cellText(parameters, row, 3), QStringLiteral("± ") + number(p.at("std"), 3));
@@ -477,9 +524,9 @@ void TestPanelNumbers::identification()
             const QString name = QFileInfo(QString::fromStdString(f.at("file"))).fileName();
             const std::vector<double> num = f.at("model").at("num");
             for (std::size_t k = 0; k < num.size(); ++k) {
-                const int row = findRow(
-                    parameters,
-                    {name, QStringLiteral("b%1 (s^%2)").arg(k).arg(num.size() - 1 - k)});
+                const int row =
+                    findRow(parameters,
+                            {name, QStringLiteral("b%1 (s^%2)").arg(k).arg(num.size() - 1 - k)});
                 QVERIFY(row >= 0);
                 QCOMPARE(cellText(parameters, row, 2), widgets::numberText(num[k], 5));
             }

@@ -38,9 +38,12 @@ struct Typed {
 /// The values of the issue, as typed in `locale`.
 std::vector<Typed> typedValues(bool commaLocale)
 {
-    return {{QStringLiteral("3.25"), 3.25},    {QStringLiteral("2.45"), 2.45},
-            {QStringLiteral("5.75"), 5.75},    {QStringLiteral("0.001"), 0.001},
-            {QStringLiteral("1e-6"), 1e-6},    {QStringLiteral("10000"), 10000.0},
+    return {{QStringLiteral("3.25"), 3.25},
+            {QStringLiteral("2.45"), 2.45},
+            {QStringLiteral("5.75"), 5.75},
+            {QStringLiteral("0.001"), 0.001},
+            {QStringLiteral("1e-6"), 1e-6},
+            {QStringLiteral("10000"), 10000.0},
             {QStringLiteral("3,2"), commaLocale ? 3.2 : NAN}};
 }
 
@@ -142,12 +145,12 @@ std::vector<Field> TestTypedValues::fields(ardrone::app::MainWindow& window) con
             if (!box->isEnabled() || box->isReadOnly())
                 continue;
             Field field;
-            field.name = box->objectName().isEmpty() ? QStringLiteral("(unnamed field)")
-                                                     : box->objectName();
+            field.name =
+                box->objectName().isEmpty() ? QStringLiteral("(unnamed field)") : box->objectName();
             field.editor = box;
             field.line = box->findChild<QLineEdit*>();
-            const auto* windowBox = qobject_cast<widgets::IdentificationWindowBox*>(
-                box->parentWidget());
+            const auto* windowBox =
+                qobject_cast<widgets::IdentificationWindowBox*>(box->parentWidget());
             field.refusal = [box, windowBox] {
                 return box->message() + (windowBox ? windowBox->errorText() : QString());
             };
@@ -213,8 +216,7 @@ void TestTypedValues::everyFieldKeepsWhatIsTyped()
             // The field again after apply (the panels' widgets stay; their values are reset).
             const std::map<std::string, double> before = sessionNumbers(*window);
             typeInto(field.editor, field.line, typed.text);
-            const std::map<std::string, double> changed =
-                changes(before, sessionNumbers(*window));
+            const std::map<std::string, double> changed = changes(before, sessionNumbers(*window));
             const QString what = QStringLiteral("%1 <- \"%2\": ").arg(field.name, typed.text);
             if (changed.empty()) {
                 // Refused: said beside the field, the field back to the value kept.
@@ -223,8 +225,8 @@ void TestTypedValues::everyFieldKeepsWhatIsTyped()
                 ++refused;
                 continue;
             }
-            QVERIFY2(!std::isnan(typed.value), qPrintable(what + "no number, yet " +
-                                                          describe(changed)));
+            QVERIFY2(!std::isnan(typed.value),
+                     qPrintable(what + "no number, yet " + describe(changed)));
             const double expected = field.modelValue(typed.value);
             for (const auto& [path, value] : changed)
                 QVERIFY2(testutils::near(value, expected, 0.0),
@@ -255,7 +257,8 @@ void TestTypedValues::customGainCellKeepsWhatIsTyped()
             table->setCurrentCell(0, 0);
             table->editItem(table->item(0, 0));
             // The open editor of that cell (the one closed before may still await deletion).
-            auto* editor = qobject_cast<QLineEdit*>(table->indexWidget(table->model()->index(0, 0)));
+            auto* editor =
+                qobject_cast<QLineEdit*>(table->indexWidget(table->model()->index(0, 0)));
             QVERIFY(editor);
             editor->selectAll();
             QTest::keyClicks(editor, typed.text);

@@ -297,8 +297,7 @@ void TestWorkspaceGui::saveAndReopenRestoresEverySetting()
     QCOMPARE(fresh->experimentsPanel()->customTable()->item(1, 1)->text(), QStringLiteral("3:0.5"));
     QCOMPARE(fresh->tabs()->currentIndex(), 2);
     QVERIFY(fresh->windowTitle().contains(QStringLiteral("lab.ardrone-lab.json")));
-    QCOMPARE(fresh->experimentsPanel()->plot()->hiddenEntries(),
-             QStringList{hidden});
+    QCOMPARE(fresh->experimentsPanel()->plot()->hiddenEntries(), QStringList{hidden});
 
     ARDRONE_REQUIRE_REAL_FLIGHTS(); // the flight part below
     const auto restored = widgets::FlightLibrary::instance().find(flight);

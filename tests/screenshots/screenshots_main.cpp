@@ -59,6 +59,16 @@ void startLiveFlight(ardrone::app::MainWindow& window, const QString& recordings
     waitFor(kLiveFlightMs);
 }
 
+/// Identifies in the background and waits for the result (at most kIdentificationTimeoutMs).
+void runIdentification(ardrone::widgets::IdentificationPanel& identification)
+{
+    identification.run();
+    QElapsedTimer waited;
+    waited.start();
+    while (identification.isRunning() && waited.elapsed() < kIdentificationTimeoutMs)
+        QApplication::processEvents(QEventLoop::AllEvents, 50);
+}
+
 void prepareLabSession(ardrone::app::MainWindow& window)
 {
     if (!window.experimentsPanel()->loadCourseFlights())
@@ -69,11 +79,7 @@ void prepareLabSession(ardrone::app::MainWindow& window)
     ardrone::widgets::IdentificationPanel* identification = window.identificationPanel();
     identification->setStructure(QStringLiteral("inner-loop"));
     identification->setCrossValidation(true);
-    identification->run();
-    QElapsedTimer waited;
-    waited.start();
-    while (identification->isRunning() && waited.elapsed() < kIdentificationTimeoutMs)
-        QApplication::processEvents(QEventLoop::AllEvents, 50);
+    runIdentification(*identification);
 
     ardrone::io::RootLocusWorkspace locus = window.rootLocusPanel()->workspaceState();
     locus.kp = 2.4;
@@ -154,11 +160,7 @@ void saveIssueStates(ardrone::app::MainWindow& window, const QString& folder)
     ardrone::widgets::IdentificationPanel* identification = window.identificationPanel();
     identification->setStructure(QStringLiteral("tf:2,1,delay"));
     identification->setCrossValidation(false);
-    identification->run();
-    QElapsedTimer waited;
-    waited.start();
-    while (identification->isRunning() && waited.elapsed() < kIdentificationTimeoutMs)
-        QApplication::processEvents(QEventLoop::AllEvents, 50);
+    runIdentification(*identification);
     grab(4, QStringLiteral("identification-tf21delay.png"));
     auto* preferences = new ardrone::app::PreferencesDialog(&window);
     preferences->show();

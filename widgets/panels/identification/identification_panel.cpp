@@ -55,7 +55,7 @@
 namespace ardrone::widgets {
 
 namespace {
-constexpr int kProgressScale = 1000;    ///< progress bar range
+constexpr int kProgressScale = 1000;        ///< progress bar range
 constexpr int kStructureBoxCharacters = 20; ///< the structure box's width in characters
 
 } // namespace
@@ -565,11 +565,10 @@ void IdentificationPanel::showResiduals(bool followOnWindowPlot)
     crossCorrelationPlot()->setExportName(
         ExportDialog::fileNameFromParts({QStringLiteral("residual-input-correlation"), kp}));
     QComboBox* flight = m_window->flightBox();
-    const int shown =
-        flight->findData(QString::fromStdString(m_results->inputs.flights[std::size_t(index)].path));
+    const int shown = flight->findData(
+        QString::fromStdString(m_results->inputs.flights[std::size_t(index)].path));
     if (followOnWindowPlot && shown >= 0 && shown != flight->currentIndex())
         flight->setCurrentIndex(shown); // as the user choosing it: the plot follows
-
 }
 
 void IdentificationPanel::updateOutOfDate()
@@ -595,6 +594,11 @@ QString IdentificationPanel::outOfDateText() const
 QString IdentificationPanel::warningsText() const
 {
     return m_resultTables->warningsText();
+}
+
+QString IdentificationPanel::summaryText() const
+{
+    return m_resultTables->summaryText();
 }
 
 } // namespace ardrone::widgets

@@ -94,6 +94,8 @@ public:
     /// The fit warnings under the results, one line each (shown after the ⚠ marker); empty
     /// when none.
     QString warningsText() const;
+    /// The summary under the results (plain text), empty when none.
+    QString summaryText() const;
 
 public slots:
     /// Starts the identification in the background (no-op while one runs).
@@ -145,7 +147,6 @@ private:
     QProgressBar* m_progress = nullptr;
     MessageLabel* m_status = nullptr;
     FlightLoadBar* m_flightLoad = nullptr; ///< Open…, the course's flights, the outcome
-    QLabel* m_summary = nullptr;
     WindowPickPlot* m_windowPlot = nullptr;
     IdentificationResultTables* m_resultTables = nullptr;
     IdentificationResultPlots* m_resultPlots = nullptr;

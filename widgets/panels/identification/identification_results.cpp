@@ -254,6 +254,11 @@ QString IdentificationResultTables::warningsText() const
     return m_warnings->plainText();
 }
 
+QString IdentificationResultTables::summaryText() const
+{
+    return m_summary->text();
+}
+
 void IdentificationResultTables::fillWarnings(const ident::IdentificationResult& result)
 {
     // Warnings one a line after the ⚠ marker; the residual notes (true of every structure on
@@ -345,8 +350,7 @@ void IdentificationResultTables::fillFlights(const io::IdentificationResultsWork
         m_flightResults->setItem(row, 2, window);
         m_flightResults->setItem(row, 3, cell(percentText(f.fitPercent)));
         m_flightResults->setItem(
-            row, 4,
-            cell(percentText(f.validationFitPercent ? *f.validationFitPercent : NAN)));
+            row, 4, cell(percentText(f.validationFitPercent ? *f.validationFitPercent : NAN)));
         m_flightResults->setItem(row, 5, cell(number(f.closedLoop.dampingRatio, 3)));
         m_flightResults->setItem(row, 6, cell(number(f.closedLoop.rootLocusDampingRatio, 3)));
         const ident::ResidualAnalysis& r = f.residualAnalysis;

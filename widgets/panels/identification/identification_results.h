@@ -65,6 +65,8 @@ public:
     /// The warnings under the results, one line each (shown after the ⚠ marker); empty when
     /// none.
     QString warningsText() const;
+    /// The summary under the tables (the core's, as identify prints it), plain text.
+    QString summaryText() const;
 
 private:
     void fillParameters(const ident::IdentificationResult& result);
