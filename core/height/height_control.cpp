@@ -3,6 +3,7 @@
 #include "core/common/error.h"
 #include "core/common/format.h"
 #include "core/model/parameters.h"
+#include "core/sim/hover_simulation.h"
 
 #include <cmath>
 #include <sstream>
@@ -56,7 +57,8 @@ double defaultMass()
 double defaultInnerGain(double mass)
 {
     validateGain(mass, "m");
-    return mass * kDefaultInnerBandwidth;
+    // One default k_d for every view: the scheme 1 matched to ssH (k_d/m = -A(0,0) of ssH).
+    return mass * sim::matchedScheme1().kdOverMass;
 }
 
 void validateGain(double value, const std::string& field)

@@ -32,13 +32,13 @@ namespace ardrone::height {
 
 using Complex = std::complex<double>;
 
-/// ssH's lag pole 5.81998 1/s (devkit.md): the default inner-loop bandwidth k_d/m of scheme 1,
-/// i.e. the default k_d = m * kDefaultInnerBandwidth [N s/m].
+/// ssH's lag pole 5.81998 1/s as devkit.md rounds it; the default k_d/m of scheme 1 is its
+/// exact value -A(0,0) = 5.81998045 of ssH (defaultInnerGain).
 constexpr double kDefaultInnerBandwidth = 5.81998; // [rad/s]
 
 /// m of the model's default parameter file (data/ardrone2-indoor-hull.json) [kg].
 double defaultMass();
-/// m * kDefaultInnerBandwidth [N s/m].
+/// m * 5.81998045 [N s/m]: m sim::matchedScheme1().kdOverMass, as `simulate` and Experiments.
 double defaultInnerGain(double mass);
 
 /// InputError naming the field ("k_p", "k_d" or "m") unless finite and > 0.

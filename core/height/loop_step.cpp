@@ -17,6 +17,10 @@ namespace {
 constexpr double kWindowDecay = 15.0;
 /// Plot window / settling time.
 constexpr double kPlotWindowPerSettling = 1.5;
+/// A plotted oscillation counts while it is above e^-5 of its start.
+constexpr double kOscillationDecay = 5.0;
+constexpr double kLastingPeriods = 10.0;
+constexpr double kPi = 3.14159265358979323846;
 
 /// The window lti::stepInfo would pick for `closed` (0 when unstable: it returns at once).
 double automaticWindow(const lti::TransferFunction& closed)
@@ -64,8 +68,8 @@ LoopStep loopStep(HeightLoopConfig config, const LoopStepOptions& options)
     step.info = closedLoopStepInfo(step.closed, SettlingDefinition::RelativeToFinal,
                                    options.duration, options.dt);
     if (options.withPeakError)
-        step.infoPeakError = closedLoopStepInfo(
-            step.closed, SettlingDefinition::MatlabPeakError, options.duration, options.dt);
+        step.infoPeakError = closedLoopStepInfo(step.closed, SettlingDefinition::MatlabPeakError,
+                                                options.duration, options.dt);
     if (!options.exactDelay) {
         step.poles = step.closed.poles();
         std::sort(step.poles.begin(), step.poles.end(),
@@ -79,8 +83,8 @@ LoopStep loopStep(HeightLoopConfig config, const LoopStepOptions& options)
     // (rlocus::delayRootLocus' default), refined on the quasi-polynomial.
     step.exactRadius = rlocus::DelayLocusOptions{}.trackingOrder / config.delay;
     const lti::TransferFunction standIn = lti::withPadeDelay(step.open, kExactDelayStandInOrder);
-    step.poles = rlocus::dominantDelayRoots(step.open.num, step.open.den, config.delay,
-                                            standIn.num, standIn.den, 1.0, step.exactRadius);
+    step.poles = rlocus::dominantDelayRoots(step.open.num, step.open.den, config.delay, standIn.num,
+                                            standIn.den, 1.0, step.exactRadius);
     // The characteristics of the simulated delay-differential loop, over a window from the
     // stand-in (an unstable stand-in means an unstable loop: its infinite peak stays).
     if (!std::isfinite(step.info.peak))
@@ -103,10 +107,29 @@ LoopStep loopStep(HeightLoopConfig config, const LoopStepOptions& options)
     return step;
 }
 
+int loopStepCurveSamples(const LoopStep& step, double duration, int samples)
+{
+    double wanted = samples;
+    for (const lti::Complex& p : step.poles) {
+        if (!(std::abs(p.imag()) > 0.0))
+            continue;
+        // An oscillation lasts until it has decayed by e^-kOscillationDecay; one that lasts
+        // kLastingPeriods periods or more is drawn with kPlotSamplesPerPeriod a period.
+        const double periods = std::abs(p.imag()) / (2.0 * kPi);
+        const double lasts =
+            p.real() < 0.0 ? std::min(duration, kOscillationDecay / -p.real()) : duration;
+        if (lasts * periods >= kLastingPeriods)
+            wanted = std::max(wanted, kPlotSamplesPerPeriod * duration * periods);
+    }
+    return static_cast<int>(
+        std::min<double>(std::ceil(wanted), std::max(samples, kMaxPlotSamples)));
+}
+
 lti::TimeResponse loopStepCurve(const LoopStep& step, double duration, int samples)
 {
     if (!(std::isfinite(duration) && duration > 0.0) || samples < 2)
         throw InputError("a plotted step needs a duration > 0 s and >= 2 samples");
+    samples = loopStepCurveSamples(step, duration, samples);
     const double dt = duration / (samples - 1);
     if (step.exactDelay) {
         HeightLoopConfig exact = step.config;

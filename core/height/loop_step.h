@@ -43,8 +43,8 @@ struct LoopStep {
     /// Closed-loop poles: of `closed`, or with the exact delay its dominant exact roots
     /// (|s| <= exactRadius), sorted by decreasing real part.
     std::vector<lti::Complex> poles;
-    double exactRadius = 0.0; ///< [rad/s], 0 unless exactDelay
-    lti::StepInfo info;       ///< settling: 2 % of the final value
+    double exactRadius = 0.0;    ///< [rad/s], 0 unless exactDelay
+    lti::StepInfo info;          ///< settling: 2 % of the final value
     lti::StepInfo infoPeakError; ///< settling: 2 % of the peak error (the rest as info)
     /// With the exact delay: the simulated step the characteristics come from.
     std::optional<lti::TimeResponse> exactResponse;
@@ -53,9 +53,18 @@ struct LoopStep {
 /// InputError (naming the value) for bad gains, delay, Pade order or exactDelay without a delay.
 LoopStep loopStep(HeightLoopConfig config, const LoopStepOptions& options = {});
 
-/// The plotted step: over `duration` [s] with `samples` samples (>= 2), of `closed` or (exact
-/// delay) simulated with the delay.
+/// Samples a period of the plotted step's oscillations get at least (fewer draw a lightly
+/// damped response over a long window as aliased stripes), and the most samples a curve gets.
+constexpr double kPlotSamplesPerPeriod = 20.0;
+constexpr int kMaxPlotSamples = 20000;
+
+/// The plotted step: over `duration` [s], of `closed` or (exact delay) simulated with the
+/// delay, with at least `samples` samples (>= 2), more when a closed-loop pole oscillates for
+/// 10 periods 2 pi / |Im p| or more before it decays by e^-5 (or the window ends):
+/// kPlotSamplesPerPeriod per period over the window, at most kMaxPlotSamples.
 lti::TimeResponse loopStepCurve(const LoopStep& step, double duration, int samples);
+/// The number of samples loopStepCurve draws.
+int loopStepCurveSamples(const LoopStep& step, double duration, int samples);
 /// A plot window that shows the response settled: 1.5 times the settling time, at least
 /// `minimum`, at most `maximum` [s]; `maximum` when a stable loop never settles within the
 /// characteristics window, kUnstablePlotWindow (or `maximum` if shorter) for an unstable loop.

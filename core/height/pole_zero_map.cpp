@@ -14,6 +14,9 @@ namespace ardrone::height {
 
 namespace {
 
+/// Significant digits that give back any value typed with up to 15 digits.
+constexpr int kTypedDigits = 15;
+
 std::vector<std::string> splitFields(const std::string& text)
 {
     std::vector<std::string> fields;
@@ -126,8 +129,9 @@ std::string formatPoleZeroEntry(const PoleZeroEntry& entry)
 
 std::string poleZeroLabel(const PoleZeroEntry& entry)
 {
+    // The entry's values as typed (15 digits: a typed 5.6431 stays 5.6431, never 5.643).
     std::ostringstream label;
-    label.precision(4);
+    label.precision(kTypedDigits);
     label << loopName(entry.loop) << ", k_p = " << entry.kp;
     if (entry.loop == LoopKind::Kit) {
         if (entry.delay > 0.0) {

@@ -95,6 +95,10 @@ void prepareLabSession(ardrone::app::MainWindow& window)
 /// do), exported as the export dialog writes it: PNG, SVG, PDF and CSV into `folder`.
 void exportOnlyKp24(ardrone::app::MainWindow& window, const QString& folder)
 {
+    // The panel shown and drawn with every flight loaded by then (the Live drone panel's
+    // recording too), so that every entry but k_p 2.4's is hidden.
+    window.tabs()->setCurrentIndex(3);
+    waitFor(1000);
     ardrone::widgets::PlotWidget* plot = window.experimentsPanel()->plot();
     QStringList hidden;
     for (const QString& entry : plot->legendEntries())

@@ -6,6 +6,7 @@
 #include "core/height/kit_loop.h"
 #include "core/height/loop_step.h"
 #include "core/height/scheme_response.h"
+#include "core/sim/hover_simulation.h"
 #include "testutils.h"
 
 #include <cmath>
@@ -28,8 +29,8 @@ HeightLoopConfig scheme1(double kp, double kd, double mass)
     return c;
 }
 
-/// The overshoot [%] of the kit loop k_p H(s) e^(-s tau) in unity feedback for a unit step, Euler at h: the
-/// plant x' = A x + B u(t - tau) with H's state space, u = k_p (1 - y).
+/// The overshoot [%] of the kit loop k_p H(s) e^(-s tau) in unity feedback for a unit step, Euler
+/// at h: the plant x' = A x + B u(t - tau) with H's state space, u = k_p (1 - y).
 double eulerKitOvershoot(double kp, double tau, double h, double duration)
 {
     // H(s) = (b1 s + b0) / (s^2 + a1 s + a0) in controllable form.
@@ -60,6 +61,8 @@ private slots:
     void slowLoopStaysWithinItsSamples();
     void heightControlSharesTheComputation();
     void refusesTheExactDelayWithoutDelay();
+    void lightlyDampedCurveHasSamplesEveryPeriod();
+    void oneDefaultKd();
 };
 
 void TestLoopStep::secondOrderCharacteristics()
@@ -143,6 +146,46 @@ void TestLoopStep::refusesTheExactDelayWithoutDelay()
         refused = std::string(e.what()).find("delay") != std::string::npos;
     }
     QVERIFY(refused);
+}
+
+void TestLoopStep::lightlyDampedCurveHasSamplesEveryPeriod()
+{
+    // The kit loop at k_p = 5.6431 (Pade 3) rings for minutes at about 4.1 rad/s: over its
+    // 500 s plot window 1500 samples would be 3 a period (aliased stripes); it gets 20.
+    HeightLoopConfig kit;
+    kit.loop = LoopKind::Kit;
+    kit.kp = 5.6431;
+    kit.delay = kKitDelay;
+    kit.padeOrder = 3;
+    const LoopStep step = loopStep(kit);
+    const double duration = 500.0;
+    const lti::TimeResponse curve = loopStepCurve(step, duration, 1500);
+    // The oscillation's angular frequency from the curve itself: its upward crossings of the
+    // final value over the first 100 s.
+    int crossings = 0;
+    double first = NAN, last = NAN;
+    for (std::size_t i = 1; i < curve.time.size() && curve.time[i] < 100.0; ++i)
+        if (curve.output[i - 1] < 1.0 && curve.output[i] >= 1.0) {
+            first = std::isnan(first) ? curve.time[i] : first;
+            last = curve.time[i];
+            ++crossings;
+        }
+    QVERIFY(crossings > 10);
+    const double period = (last - first) / (crossings - 1);
+    const double dt = curve.time[1] - curve.time[0];
+    QVERIFY2(period / dt >= 19.5,
+             qPrintable(QStringLiteral("%1 samples a period").arg(period / dt)));
+    QVERIFY(int(curve.time.size()) <= kMaxPlotSamples);
+    // A well damped loop keeps the samples asked for.
+    QCOMPARE(loopStepCurveSamples(loopStep(scheme1(1.0, 2.4443916, 0.42)), 10.0, 1500), 1500);
+}
+
+void TestLoopStep::oneDefaultKd()
+{
+    // The default k_d of step, rlocus and the panels (m * 5.81998045) is simulate's and the
+    // Experiments panel's (m k_d/m of scheme 1 matched to ssH): the same double, not 5.81998.
+    const double mass = defaultMass();
+    QVERIFY(testutils::near(defaultInnerGain(mass), sim::matchedScheme1().kdOverMass * mass, 0.0));
 }
 
 QTEST_APPLESS_MAIN(TestLoopStep)

@@ -13,10 +13,13 @@
 #include "widgets/panels/model/rotor_layout_widget.h"
 
 #include <QGroupBox>
+#include <QResizeEvent>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QScrollArea>
 #include <QVBoxLayout>
+
+#include <algorithm>
 
 namespace ardrone::widgets {
 
@@ -27,6 +30,8 @@ constexpr int kCoefficientDigits = 5;
 /// without scrolling sideways.
 constexpr int kRotorLayoutSide = 230;
 constexpr int kRotorBoxWidth = 290;
+/// The tab page's frame, layout margins and vertical scroll bar [px].
+constexpr int kPageMarginsPx = 48;
 
 QString polynomialText(const std::vector<double>& coefficients)
 {
@@ -102,6 +107,30 @@ void ModelResultsView::setSymbolicVisible(bool visible)
 {
     for (const auto& entry : m_tables)
         entry.second->setSymbolicVisible(visible);
+    placeRotorLayout();
+}
+
+void ModelResultsView::resizeEvent(QResizeEvent* event)
+{
+    QTabWidget::resizeEvent(event);
+    placeRotorLayout();
+}
+
+void ModelResultsView::placeRotorLayout()
+{
+    if (!m_forcesRow)
+        return;
+    int widest = 0;
+    for (const char* name : {"P", "L", "L_inv"})
+        if (const MatrixTable* t = table(QLatin1String(name)))
+            widest = std::max(widest, t->sizeHint().width());
+    // The page's width less the scroll area's margins and bar.
+    const int available = width() - kPageMarginsPx;
+    const bool beside = widest + m_forcesRow->spacing() + kRotorBoxWidth <= available;
+    const QBoxLayout::Direction direction =
+        beside ? QBoxLayout::LeftToRight : QBoxLayout::TopToBottom;
+    if (m_forcesRow->direction() != direction)
+        m_forcesRow->setDirection(direction);
 }
 
 QVBoxLayout* ModelResultsView::addPage(const QString& title, const QString& toolTip)
@@ -131,10 +160,12 @@ void ModelResultsView::buildForcesPage()
         tr("Forces and torques (2.1-2.3)"),
         tr("M, N, P (f = M f_g + N f_T, n = P f_T), L and L^-1 (u = L f_T) with the rotor layout"));
     auto* forcesRow = new QHBoxLayout;
+    m_forcesRow = forcesRow;
     forcesPage->addLayout(forcesRow, 1);
     auto* forces = new QVBoxLayout;
     forcesRow->addLayout(forces, 1);
     auto* layoutBox = new QGroupBox(tr("Rotor layout (seen from above)"));
+    m_layoutBox = layoutBox;
     layoutBox->setMaximumWidth(kRotorBoxWidth);
     auto* layoutLayout = new QVBoxLayout(layoutBox);
     m_layout = new RotorLayoutWidget(layoutBox);
@@ -144,7 +175,7 @@ void ModelResultsView::buildForcesPage()
     layoutLayout->addWidget(m_layout);
     layoutLayout->addWidget(m_layoutCaption);
     layoutLayout->addStretch(1);
-    forcesRow->addWidget(layoutBox, 0, Qt::AlignTop);
+    forcesRow->addWidget(layoutBox, 0, Qt::AlignTop | Qt::AlignLeft);
     m_mCaption = addTable(forces, QStringLiteral("M"), QString());
     addTable(forces, QStringLiteral("N"),
              tr("<b>N</b> (3×4): every rotor thrust f<sub>i</sub> acts along −z<sub>B</sub>."));
@@ -213,6 +244,7 @@ void ModelResultsView::showModel(const model::QuadrotorParameters& p, model::Sta
            "in {I}.")
             .arg(numberText(yaw)));
     showMatrices(p, state, eq, lin);
+    placeRotorLayout();
     m_transferFunctions->setText(transferFunctionHtml(
         p, tf, state == model::StateVector::X1 ? QStringLiteral("x1") : QStringLiteral("x"), yaw));
     showRotorLayout(p);

@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+class QBoxLayout;
 class QLabel;
 class QVBoxLayout;
 
@@ -40,7 +41,13 @@ public:
     /// The symbolic expression beside each number (the tooltips always have it).
     void setSymbolicVisible(bool visible);
 
+protected:
+    void resizeEvent(QResizeEvent* event) override;
+
 private:
+    /// The rotor layout beside the matrices when P and L fit beside it, else below them (a
+    /// 1024 px window shows them whole, no sideways scrolling).
+    void placeRotorLayout();
     /// A scrolled tab; its layout.
     QVBoxLayout* addPage(const QString& title, const QString& toolTip);
     /// A caption (returned) and the MatrixTable `name` below it.
@@ -56,6 +63,8 @@ private:
                                  double yaw) const;
     void showRotorLayout(const model::QuadrotorParameters& p);
 
+    QBoxLayout* m_forcesRow = nullptr; ///< the matrices and the rotor layout
+    QWidget* m_layoutBox = nullptr;
     RotorLayoutWidget* m_layout = nullptr;
     QLabel* m_layoutCaption = nullptr;
     QLabel* m_transferFunctions = nullptr;
