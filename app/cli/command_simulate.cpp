@@ -169,9 +169,8 @@ int run(const CliArgs& args, std::ostream& out, std::ostream&)
         nlohmann::json theoryMetrics = nlohmann::json::array();
         for (const auto& m : theory.theoryMetrics)
             theoryMetrics.push_back(experiment::metricsToJson(m));
-        json["theory"] = {{"fit_percent", theory.fitPercent},
-                          {"rmse", theory.rmse},
-                          {"metrics", theoryMetrics}};
+        json["theory"] = {
+            {"fit_percent", theory.fitPercent}, {"rmse", theory.rmse}, {"metrics", theoryMetrics}};
         json["warnings"] = warnings;
         writeJson(out, json);
         return 0;

@@ -20,8 +20,8 @@ namespace ardrone::cli {
 namespace {
 
 constexpr double kDefaultDt = height::kDefaultStepDt; ///< [s], the kit's plant step simDT
-constexpr double kMaxSamples = 5e6;                    ///< duration/dt bound
-constexpr double kMaxDuration = 1e4;                   ///< [s]
+constexpr double kMaxSamples = 5e6;                   ///< duration/dt bound
+constexpr double kMaxDuration = 1e4;                  ///< [s]
 
 nlohmann::json complexList(const std::vector<lti::Complex>& values)
 {

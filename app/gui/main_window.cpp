@@ -176,8 +176,8 @@ void MainWindow::buildMenus()
     file->addAction(m_workspace->saveAction());
     file->addAction(m_workspace->saveAsAction());
     file->addSeparator();
-    QAction* course =
-        file->addAction(tr("Load the &course's four flights"), this, &MainWindow::loadCourseFlights);
+    QAction* course = file->addAction(tr("Load the &course's four flights"), this,
+                                      &MainWindow::loadCourseFlights);
     course->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_L));
     course->setStatusTip(tr("The Table 1 flights from their folder (Edit > Preferences), into "
                             "Experiments and Identification"));
@@ -203,8 +203,7 @@ void MainWindow::buildMenus()
     edit->addAction(m_workspace->undoAction());
     edit->addAction(m_workspace->redoAction());
     edit->addSeparator();
-    QAction* preferences =
-        edit->addAction(tr("&Preferences…"), this, &MainWindow::showPreferences);
+    QAction* preferences = edit->addAction(tr("&Preferences…"), this, &MainWindow::showPreferences);
     preferences->setShortcut(QKeySequence::Preferences);
     preferences->setStatusTip(tr("The folder of the course's flights"));
 

@@ -35,8 +35,8 @@ PreferencesDialog::PreferencesDialog(QWidget* parent) : QDialog(parent)
     m_folder = new QLineEdit(this);
     m_folder->setObjectName(QStringLiteral("courseFolder"));
     m_folder->setPlaceholderText(tr("not known yet: found the first time you load the four"));
-    m_folder->setToolTip(tr("The folder holding the course's four flights (%1)")
-                             .arg(courseFileNames()));
+    m_folder->setToolTip(
+        tr("The folder holding the course's four flights (%1)").arg(courseFileNames()));
     auto* browse = new QPushButton(tr("Browse…"), this);
     auto* detect = new QPushButton(tr("Find ../shared/flight-data"), this);
     detect->setToolTip(tr("The course's folder next to the working directory or the program"));
@@ -96,10 +96,10 @@ void PreferencesDialog::browse()
 void PreferencesDialog::check()
 {
     const QString folder = courseFolder();
-    m_message->setText(folder.isEmpty() || widgets::flightfiles::holdsCourseFlights(folder)
-                           ? QString()
-                           : tr("%1 does not hold the four flights (%2).")
-                                 .arg(folder, courseFileNames()));
+    m_message->setText(
+        folder.isEmpty() || widgets::flightfiles::holdsCourseFlights(folder)
+            ? QString()
+            : tr("%1 does not hold the four flights (%2).").arg(folder, courseFileNames()));
 }
 
 void PreferencesDialog::accept()

@@ -337,8 +337,8 @@ TheoryComparison compareWithTheory(const sim::HoverResult& simulation,
                                    const sim::HoverExperiment& experiment)
 {
     TheoryComparison c;
-    c.theory = simulateTheory(experiment.kp, experiment.steps, experiment.duration,
-                              experiment.plantStep);
+    c.theory =
+        simulateTheory(experiment.kp, experiment.steps, experiment.duration, experiment.plantStep);
     c.simulationMetrics = simulationStepMetrics(simulation, experiment);
     c.theoryMetrics = simulationStepMetrics(c.theory, experiment);
     const std::vector<double> theoryOnSimulation =

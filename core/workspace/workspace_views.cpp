@@ -23,9 +23,8 @@ PlotViewsWorkspace readPlotViews(const WorkspaceSection& s)
     if (!hidden)
         return views;
     if (hidden->size() > kMaxWorkspacePlots)
-        s.refuse("hiddenCurves", "an object of at most " + std::to_string(kMaxWorkspacePlots) +
-                                     " plots",
-                 *hidden);
+        s.refuse("hiddenCurves",
+                 "an object of at most " + std::to_string(kMaxWorkspacePlots) + " plots", *hidden);
     const WorkspaceSection plots = s.child("hiddenCurves");
     for (const auto& item : hidden->items()) {
         std::vector<std::string> entries;

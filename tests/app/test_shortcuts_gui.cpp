@@ -4,13 +4,13 @@
 #include "app/gui/shortcuts.h"
 #include "testutils.h"
 
+#include <QAction>
 #include <QApplication>
 #include <QDir>
 #include <QStandardPaths>
 #include <QTabWidget>
 #include <QTableWidget>
 #include <QTest>
-#include <QAction>
 #include <QTimer>
 
 using namespace ardrone;

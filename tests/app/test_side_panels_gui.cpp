@@ -349,7 +349,8 @@ void TestSidePanelsGui::courseFlightsHaveAHome()
     window->loadCourseFlights();
     QVERIFY(finished.wait(kLoadTimeoutMs));
     QCOMPARE(int(FlightLibrary::instance().flights().size()), 4);
-    QCOMPARE(window->tabs()->tabText(window->tabs()->currentIndex()), QStringLiteral("Experiments"));
+    QCOMPARE(window->tabs()->tabText(window->tabs()->currentIndex()),
+             QStringLiteral("Experiments"));
     // An error in the status bar goes when the user moves on to another panel.
     window->statusBar()->showMessage(QStringLiteral("Not loaded: x.mat"));
     window->tabs()->setCurrentIndex(0);

@@ -164,8 +164,8 @@ void TestPlotExports::hiddenCurvesLeaveTheFigure()
     plot.resize(800, 500);
     plot.show();
     QVERIFY(QTest::qWaitForWindowExposed(&plot));
-    for (const auto& [name, end] : {std::pair{QStringLiteral("k_p 0.5"), 42.0},
-                                    std::pair{QStringLiteral("k_p 2.4"), 30.0}}) {
+    for (const auto& [name, end] :
+         {std::pair{QStringLiteral("k_p 0.5"), 42.0}, std::pair{QStringLiteral("k_p 2.4"), 30.0}}) {
         Series curve;
         curve.name = name;
         curve.x = {0.0, end};
@@ -232,9 +232,8 @@ void TestPlotExports::exportOverAnExistingFileAsks()
         asked << file;
         return answer;
     });
-    const auto restore = qScopeGuard([] {
-        ExportDialog::setReplaceQuestion([](QWidget*, const QString&) { return true; });
-    });
+    const auto restore = qScopeGuard(
+        [] { ExportDialog::setReplaceQuestion([](QWidget*, const QString&) { return true; }); });
     ExportDialog dialog(QStringLiteral("figure"), QSize(640, 400));
     dialog.findChild<QLineEdit*>(QStringLiteral("exportPath"))->setText(path);
     dialog.accept();

@@ -507,7 +507,7 @@ void TestWidgets::modelPanelFollowsTypingAndConfiguration()
     QLineEdit* arm = panel.form()->editor("arm_length");
     arm->selectAll();
     QTest::keyClicks(arm, "0.25");
-    QTest::keyClick(arm, Qt::Key_Return); // committed
+    QTest::keyClick(arm, Qt::Key_Return);                                // committed
     ARDRONE_COMPARE_NEAR(panel.table("P")->matrix()(1, 0), 0.25, 1e-12); // n_y = l (f1 - f3)
     // Transfer functions show the symbolic text of the core.
     QVERIFY(panel.transferFunctionText().contains(QStringLiteral("1/(Jxx s^2)")));
@@ -585,7 +585,7 @@ void TestWidgets::modelPanelUserEditedOnlyOnUserEdits()
     // A typed valid value, committed: one signal.
     QLineEdit* mass = panel.form()->editor("mass");
     mass->selectAll();
-    QTest::keyClicks(mass, "0.5"); // nothing counts before it is committed
+    QTest::keyClicks(mass, "0.5");         // nothing counts before it is committed
     QTest::keyClick(mass, Qt::Key_Return); // committed
     QCOMPARE(edited.count(), 1);
     ARDRONE_COMPARE_NEAR(panel.workspaceState().parameters.mass, 0.5, 0.0);

@@ -118,8 +118,8 @@ QString NumberSpinBox::domainText() const
                             textFromValue(m_minimum).remove(suffix()),
                             textFromValue(m_maximum).remove(suffix()));
     if (m_hasSpecial && m_minimum != m_specialValue)
-        text += tr(" or %1 (%2)").arg(textFromValue(m_specialValue).remove(suffix()),
-                                      m_specialText);
+        text +=
+            tr(" or %1 (%2)").arg(textFromValue(m_specialValue).remove(suffix()), m_specialText);
     return unit.isEmpty() ? text : text + QLatin1Char(' ') + unit;
 }
 
@@ -205,9 +205,9 @@ void NumberSpinBox::commitValue(double value, const QString& typed)
 
 void NumberSpinBox::stepBy(int steps)
 {
-    const double step =
-        stepType() == QAbstractSpinBox::AdaptiveDecimalStepType ? adaptiveStep(m_accepted, steps)
-                                                                : singleStep();
+    const double step = stepType() == QAbstractSpinBox::AdaptiveDecimalStepType
+                            ? adaptiveStep(m_accepted, steps)
+                            : singleStep();
     const double next = tidy(m_accepted + steps * step);
     if (!inDomain(next))
         return; // the arrows stop at the domain's edge

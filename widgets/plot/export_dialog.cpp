@@ -185,9 +185,9 @@ void ExportDialog::browse()
     filters = filters.mid(0, m_format->count());
     QString selected = filters.value(m_format->currentIndex());
     // The replace question comes once, when the dialog is accepted.
-    const QString path = QFileDialog::getSaveFileName(
-        this, windowTitle(), m_path->text(), filters.join(QStringLiteral(";;")), &selected,
-        QFileDialog::DontConfirmOverwrite);
+    const QString path = QFileDialog::getSaveFileName(this, windowTitle(), m_path->text(),
+                                                      filters.join(QStringLiteral(";;")), &selected,
+                                                      QFileDialog::DontConfirmOverwrite);
     if (path.isEmpty())
         return;
     m_path->setText(path);
@@ -235,7 +235,7 @@ void ExportDialog::updateOkButton()
 std::function<bool(QWidget*, const QString&)>& ExportDialog::replaceQuestion()
 {
     static std::function<bool(QWidget*, const QString&)> question = [](QWidget* parent,
-                                                                      const QString& path) {
+                                                                       const QString& path) {
         const QFileInfo existing(path);
         return QMessageBox::question(
                    parent, tr("Replace the file?"),

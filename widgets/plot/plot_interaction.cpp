@@ -281,12 +281,12 @@ void PlotWidget::showContextMenu(const QPoint& position)
     menu.addAction(m_resetAction);
     menu.addAction(m_legendAction);
     if (!m_hiddenEntries.isEmpty())
-        menu.addAction(tr("Show all curves (%n hidden)", nullptr,
-                          static_cast<int>(m_hiddenEntries.size())),
-                       this, [this] {
-                           setHiddenEntries({});
-                           emit legendEntriesToggled();
-                       });
+        menu.addAction(
+            tr("Show all curves (%n hidden)", nullptr, static_cast<int>(m_hiddenEntries.size())),
+            this, [this] {
+                setHiddenEntries({});
+                emit legendEntriesToggled();
+            });
     menu.addSeparator();
     menu.addAction(m_exportAction);
     menu.addAction(m_csvAction);

@@ -481,8 +481,8 @@ void PlotWidget::addRegion(const std::vector<double>& x, const std::vector<doubl
     curve->setData(xs, ys);
     curve->removeFromLegend();
     curve->setSelectable(QCP::stNone);
-    OverlayEntry entry{OverlayEntry::Kind::Region, curve, fill, border, Qt::SolidLine, 1.0,
-                       false, {}};
+    OverlayEntry entry{
+        OverlayEntry::Kind::Region, curve, fill, border, Qt::SolidLine, 1.0, false, {}};
     pushOverlay(entry);
 }
 
@@ -507,8 +507,8 @@ void PlotWidget::addText(QPointF at, const QString& text, Qt::Alignment alignmen
     item->setPositionAlignment(alignment);
     item->setSelectable(false);
     item->setClipToAxisRect(true);
-    OverlayEntry entry{OverlayEntry::Kind::Text, item, color, {}, Qt::SolidLine, 1.0, keepClear,
-                       {}};
+    OverlayEntry entry{
+        OverlayEntry::Kind::Text, item, color, {}, Qt::SolidLine, 1.0, keepClear, {}};
     pushOverlay(entry);
 }
 

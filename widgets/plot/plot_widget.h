@@ -284,8 +284,8 @@ private:
     bool m_placingLegend = false;
     QStringList m_hiddenEntries;                   ///< legend entries hidden by a click
     QString m_overlayOwner;                        ///< legend entry of the decoration added now
-    bool m_exporting = false; ///< drawing an export: no "n hidden" legend item
-    bool m_hiddenPress = false; ///< a press landed on the "n hidden" legend item
+    bool m_exporting = false;                      ///< drawing an export: no "n hidden" legend item
+    bool m_hiddenPress = false;                    ///< a press landed on the "n hidden" legend item
     QCPAbstractPlottable* m_legendPress = nullptr; ///< the entry a press landed on
     bool m_applyingAspect = false;
     bool m_subclassGesture = false;

@@ -153,9 +153,9 @@ private slots:
         for (const experiment::Table1Row& row : experiment::table1()) {
             const QString path = realFlightDir() + '/' + QString::fromStdString(row.flightFile);
             const std::size_t n = io::readFlightFile(path.toStdString()).time.size();
-            QVERIFY2(seriesWithPoints(panel.plot(), n,
-                                      QStringLiteral("Flight k_p %1").arg(row.kp)) >= 0,
-                     qPrintable(path));
+            QVERIFY2(
+                seriesWithPoints(panel.plot(), n, QStringLiteral("Flight k_p %1").arg(row.kp)) >= 0,
+                qPrintable(path));
         }
         // Row 3 against its real flight: a fit between 0 and 100 %.
         for (int r = 0; r < 4; ++r)

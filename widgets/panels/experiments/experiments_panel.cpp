@@ -17,8 +17,8 @@
 #include "widgets/common/wheel_guard.h"
 #include "widgets/panels/experiments/experiment_jobs.h"
 #include "widgets/panels/experiments/experiments_tables.h"
-#include "widgets/panels/shared/flight_load_bar.h"
 #include "widgets/panels/shared/flight_files.h"
+#include "widgets/panels/shared/flight_load_bar.h"
 #include "widgets/plot/export_dialog.h"
 #include "widgets/plot/plot_widget.h"
 
@@ -422,7 +422,8 @@ void ExperimentsPanel::restoreWorkspaceState(const io::ExperimentsWorkspace& sta
     for (const io::CustomExperimentWorkspace& row : state.customExperiments)
         addCustomExperiment(row.kp, QString::fromStdString(row.steps));
     m_mass->setNumber(state.mass > 0.0 ? state.mass : defaultMass);
-    m_kd->setNumber(state.kd > 0.0 ? state.kd : sim::matchedScheme1().kdOverMass * m_mass->number());
+    m_kd->setNumber(state.kd > 0.0 ? state.kd
+                                   : sim::matchedScheme1().kdOverMass * m_mass->number());
     m_restoring = false;
     runAll();
 }

@@ -83,7 +83,6 @@ QString labelled(const QString& label, const std::string& message)
     return label + QStringLiteral(": ") + QString::fromStdString(message);
 }
 
-
 } // namespace
 
 void ExperimentsPanel::runAll()

@@ -2,13 +2,13 @@
 
 #include "core/common/error.h"
 #include "widgets/common/log_scale_slider.h"
-#include "widgets/common/number_field.h"
 #include "widgets/common/message_colors.h"
+#include "widgets/common/number_field.h"
 #include "widgets/common/number_text.h"
-#include "widgets/panels/height_control/height_control_text.h"
 #include "widgets/common/table_cells.h"
 #include "widgets/common/wheel_guard.h"
 #include "widgets/panels/height_control/block_diagram_widget.h"
+#include "widgets/panels/height_control/height_control_text.h"
 #include "widgets/plot/export_dialog.h"
 #include "widgets/plot/plot_widget.h"
 

@@ -100,11 +100,10 @@ QString schemeFiguresHtml(const height::SchemeResponse& r)
     if (first)
         figures += tr("<tr><td>Inner bandwidth k<sub>d</sub>/m</td><td>= %1 rad/s</td></tr>")
                        .arg(numberText(r.comparison.innerLoopBandwidth));
-    figures +=
-        tr("<tr><td>Critical k<sub>p</sub> (ζ = 1)</td><td>= %1 %2</td></tr>")
-            .arg(numberText(first ? r.comparison.scheme1CriticalKp
-                                  : r.comparison.scheme2CriticalKp),
-                 kpUnit);
+    figures += tr("<tr><td>Critical k<sub>p</sub> (ζ = 1)</td><td>= %1 %2</td></tr>")
+                   .arg(numberText(first ? r.comparison.scheme1CriticalKp
+                                         : r.comparison.scheme2CriticalKp),
+                        kpUnit);
     return figures + QStringLiteral("</table>");
 }
 
@@ -118,7 +117,7 @@ QString comparisonNotesHtml(const height::SchemeResponse& r)
 
 void drawStepMarks(PlotWidget& plot, const height::SchemeResponse& r, int markSeries)
 {
-        const lti::StepInfo& info = r.step.info;
+    const lti::StepInfo& info = r.step.info;
     const double window = r.config.duration;
     plot.clearOverlays();
     std::vector<double> x, y;
@@ -134,11 +133,10 @@ void drawStepMarks(PlotWidget& plot, const height::SchemeResponse& r, int markSe
     if (std::isfinite(t10) && std::isfinite(t90)) {
         x.insert(x.end(), {t10, t90});
         y.insert(y.end(), {r.step.riseLowLevel, r.step.riseHighLevel});
-        plot.addSegment({t10, r.step.riseLowLevel}, {t90, r.step.riseLowLevel}, {},
-                               Qt::DotLine);
+        plot.addSegment({t10, r.step.riseLowLevel}, {t90, r.step.riseLowLevel}, {}, Qt::DotLine);
         plot.addText({t90 + kLabelGap * window, r.step.riseLowLevel},
-                            tr("rise t_r = %1 s").arg(numberText(info.riseTime)),
-                            Qt::AlignLeft | Qt::AlignVCenter);
+                     tr("rise t_r = %1 s").arg(numberText(info.riseTime)),
+                     Qt::AlignLeft | Qt::AlignVCenter);
     }
     if (inWindow(info.peakTime) && info.overshootPercent > 0.0) {
         x.push_back(info.peakTime);
@@ -146,9 +144,9 @@ void drawStepMarks(PlotWidget& plot, const height::SchemeResponse& r, int markSe
         // Above the peak and the 2 % band, so no line crosses the text.
         const double above = std::max(info.peak, info.steadyState * (1.0 + height::kSettlingBand));
         plot.addText({info.peakTime + kLabelGap * window, above + kLabelLift * top},
-                            tr("overshoot %1 %, peak t_p = %2 s")
-                                .arg(percentText(info.overshootPercent), numberText(info.peakTime)),
-                            Qt::AlignLeft | Qt::AlignBottom);
+                     tr("overshoot %1 %, peak t_p = %2 s")
+                         .arg(percentText(info.overshootPercent), numberText(info.peakTime)),
+                     Qt::AlignLeft | Qt::AlignBottom);
     }
     const double yf = info.steadyState;
     if (std::isfinite(yf)) {
@@ -163,14 +161,14 @@ void drawStepMarks(PlotWidget& plot, const height::SchemeResponse& r, int markSe
         // Right of the line, or left of it near the end of the window.
         const bool leftOfLine = info.settlingTime > kLabelFlip * window;
         plot.addText({info.settlingTime + (leftOfLine ? -kLabelGap : kLabelGap) * window,
-                             yf * (1.0 - 2.0 * height::kSettlingBand)},
-                            tr("settled (2 %) t_s = %1 s").arg(numberText(info.settlingTime)),
-                            (leftOfLine ? Qt::AlignRight : Qt::AlignLeft) | Qt::AlignTop);
+                      yf * (1.0 - 2.0 * height::kSettlingBand)},
+                     tr("settled (2 %) t_s = %1 s").arg(numberText(info.settlingTime)),
+                     (leftOfLine ? Qt::AlignRight : Qt::AlignLeft) | Qt::AlignTop);
     } else if (std::isfinite(info.settlingTime) && std::isfinite(yf))
         plot.addText({(1.0 - kLabelGap) * window, yf * (1.0 - 2.0 * height::kSettlingBand)},
-                            tr("settles (2 %) at t_s = %1 s, beyond the plot: press Fit")
-                                .arg(numberText(info.settlingTime)),
-                            Qt::AlignRight | Qt::AlignTop);
+                     tr("settles (2 %) at t_s = %1 s, beyond the plot: press Fit")
+                         .arg(numberText(info.settlingTime)),
+                     Qt::AlignRight | Qt::AlignTop);
     plot.setSeriesData(markSeries, x, y);
     plot.setHomeRange(std::make_pair(0.0, window), std::make_pair(-kFloor * top, top));
     plot.resetView();

@@ -100,8 +100,7 @@ IdentificationWindowBox::IdentificationWindowBox(WindowPickPlot* plot, QWidget* 
     });
     connect(m_start, &NumberSpinBox::numberCommitted, this, &IdentificationWindowBox::typed);
     connect(m_end, &NumberSpinBox::numberCommitted, this, &IdentificationWindowBox::typed);
-    m_plot->setCallback(
-        [this](double t0, double t1, bool finished) { dragged(t0, t1, finished); });
+    m_plot->setCallback([this](double t0, double t1, bool finished) { dragged(t0, t1, finished); });
 }
 
 QString IdentificationWindowBox::flightPath() const
@@ -161,7 +160,8 @@ bool IdentificationWindowBox::pickWindow(double start, double end)
         return false;
     try {
         const io::FlightWindow detected = io::detectFlightWindow(
-            *flight->record, flight->steps.empty() ? kDefaultSecondStep : flight->steps.back().time);
+            *flight->record,
+            flight->steps.empty() ? kDefaultSecondStep : flight->steps.back().time);
         const io::FlightWindow window =
             io::overrideIdentificationWindow(*flight->record, detected, start, end);
         m_error->clear();

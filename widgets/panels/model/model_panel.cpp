@@ -171,12 +171,11 @@ void ModelPanel::connectControls()
         recompute();
         emit userEdited();
     });
-    connect(m_yawDegrees, &NumberSpinBox::numberCommitted, this,
-            [this](double degrees) {
-                m_yaw = degrees / kDegreesPerRadian;
-                recompute();
-                emit userEdited();
-            });
+    connect(m_yawDegrees, &NumberSpinBox::numberCommitted, this, [this](double degrees) {
+        m_yaw = degrees / kDegreesPerRadian;
+        recompute();
+        emit userEdited();
+    });
     connect(m_showSymbols, &QCheckBox::toggled, m_results, &ModelResultsView::setSymbolicVisible);
 }
 
@@ -336,12 +335,12 @@ void ModelPanel::showModel()
                                              ? model::StateVector::X1
                                              : model::StateVector::X;
         m_results->showModel(m_parameters, state, yaw());
-        m_status->setMessages(
-            MessageKind::Plain,
-            {tr("Model of %1 kg, %2 configuration: every table below follows the "
-                "parameters you enter (Enter, or Tab to the next field).")
-                 .arg(numberText(m_parameters.mass, 6),
-                      QString::fromStdString(model::configurationName(m_parameters.configuration)))});
+        m_status->setMessages(MessageKind::Plain,
+                              {tr("Model of %1 kg, %2 configuration: every table below follows the "
+                                  "parameters you enter (Enter, or Tab to the next field).")
+                                   .arg(numberText(m_parameters.mass, 6),
+                                        QString::fromStdString(model::configurationName(
+                                            m_parameters.configuration)))});
     } catch (const std::exception& error) {
         m_status->setMessages(MessageKind::Error, {QString::fromUtf8(error.what())});
     }

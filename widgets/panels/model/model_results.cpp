@@ -13,9 +13,9 @@
 #include "widgets/panels/model/rotor_layout_widget.h"
 
 #include <QGroupBox>
-#include <QResizeEvent>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QResizeEvent>
 #include <QScrollArea>
 #include <QVBoxLayout>
 
@@ -251,7 +251,7 @@ void ModelResultsView::showModel(const model::QuadrotorParameters& p, model::Sta
 }
 
 void ModelResultsView::showMatrices(const model::QuadrotorParameters& p, model::StateVector state,
-                              const model::Equilibrium& eq, const model::LinearModel& lin)
+                                    const model::Equilibrium& eq, const model::LinearModel& lin)
 {
     const Eigen::Vector3d lambda0 = eq.x0.segment<3>(model::index::Phi);
     // Numbers from the numeric core, symbols (and labels, units) from the symbolic one.

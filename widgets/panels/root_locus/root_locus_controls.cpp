@@ -130,7 +130,7 @@ QGroupBox* RootLocusControls::buildGainBox()
     m_kpBox->setStepType(QAbstractSpinBox::AdaptiveDecimalStepType);
     m_kpBox->setNumber(m_kpValue);
     m_kpBox->setToolTip(tr("Proportional height gain k_p [1/s] (scheme 2: [N/m]); kept exactly as "
-                        "typed; also set by clicking or dragging along the locus"));
+                           "typed; also set by clicking or dragging along the locus"));
     m_kpSlider = new LogScaleSlider(kSliderStepsPerDecade, gainBox);
     m_kpSlider->setToolTip(tr("k_p on a logarithmic scale from 0.001 to k_p max (arrow keys: "
                               "fine, Page Up/Down: coarse)"));
@@ -284,8 +284,7 @@ double RootLocusControls::kp() const
 
 std::optional<double> RootLocusControls::overshootLimit() const
 {
-    return m_overshootOn->isChecked() ? std::optional<double>(m_overshoot->number())
-                                      : std::nullopt;
+    return m_overshootOn->isChecked() ? std::optional<double>(m_overshoot->number()) : std::nullopt;
 }
 
 std::optional<double> RootLocusControls::settlingLimit() const

@@ -29,12 +29,12 @@ public:
     /// k_d [N s/m] as set: 0 = the default m * 5.82.
     double kdSetting() const;
     double mass() const;
-    double delay() const;     ///< tau [s], kit
-    int padeOrder() const;    ///< 1..10, 0 = exact
-    bool exactDelay() const;  ///< kit, tau > 0, exact
+    double delay() const;    ///< tau [s], kit
+    int padeOrder() const;   ///< 1..10, 0 = exact
+    bool exactDelay() const; ///< kit, tau > 0, exact
     bool exactOverlay() const;
-    double kMaxSetting() const; ///< 0 = automatic
-    double kp() const;          ///< exactly as typed, picked or slid
+    double kMaxSetting() const;                   ///< 0 = automatic
+    double kp() const;                            ///< exactly as typed, picked or slid
     std::optional<double> overshootLimit() const; ///< [%], when the requirement is on
     std::optional<double> settlingLimit() const;  ///< [s], when the requirement is on
     bool grid() const;

@@ -248,8 +248,7 @@ void RootLocusPanel::rebuildLocus()
                      : c.loop == height::LoopKind::Scheme1 ? height::scheme1LocusInKp(c.kd, c.mass)
                                                            : height::scheme2LocusInKp(c.kd, c.mass);
         const double kMax = m_controls->kMaxSetting();
-        m_kMaxUsed =
-            kMax > 0.0 ? kMax : rlocus::automaticGainLimit(m_loopData.num, m_loopData.den);
+        m_kMaxUsed = kMax > 0.0 ? kMax : rlocus::automaticGainLimit(m_loopData.num, m_loopData.den);
         rlocus::RootLocusOptions options;
         options.kMax = m_kMaxUsed;
         m_locus = rlocus::rootLocus(m_loopData.num, m_loopData.den, options);
@@ -422,12 +421,11 @@ void RootLocusPanel::showCurrentOnPoleZeroMap(const height::LoopStep& step)
     entry.kd = c.loop == height::LoopKind::Kit ? 0.0 : m_controls->kdSetting();
     entry.padeOrder = c.padeOrder;
     entry.delay = c.delay;
-    m_poleZero->setCurrentLoop(current,
-                               step.exactDelay
-                                   ? tr("now: kit, k_p = %1, exact delay (|s| ≤ %2)")
-                                         .arg(exactText(c.kp), numberText(step.exactRadius, 3))
-                                   : tr("now: %1").arg(QString::fromStdString(
-                                         height::poleZeroLabel(entry))));
+    m_poleZero->setCurrentLoop(
+        current, step.exactDelay
+                     ? tr("now: kit, k_p = %1, exact delay (|s| ≤ %2)")
+                           .arg(exactText(c.kp), numberText(step.exactRadius, 3))
+                     : tr("now: %1").arg(QString::fromStdString(height::poleZeroLabel(entry))));
 }
 
 // ---- pole-zero map ----
