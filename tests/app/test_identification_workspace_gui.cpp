@@ -102,7 +102,7 @@ void TestIdentificationWorkspaceGui::cleanup()
 void TestIdentificationWorkspaceGui::structureBoxSpeaksPlainWords()
 {
     widgets::IdentificationPanel panel;
-    auto* box = panel.findChild<QComboBox*>();
+    auto* box = panel.findChild<QComboBox*>(QStringLiteral("identificationStructure"));
     QVERIFY(box && box->isEditable());
     panel.setStructure(QStringLiteral("tf:2,0,delay"));
     QCOMPARE(box->currentText(),

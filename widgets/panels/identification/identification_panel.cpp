@@ -135,6 +135,7 @@ QWidget* IdentificationPanel::buildControls()
     auto* modelBox = new QGroupBox(tr("Model structure"), controls);
     auto* modelForm = new QFormLayout(modelBox);
     m_structure = new QComboBox(modelBox);
+    m_structure->setObjectName(QStringLiteral("identificationStructure"));
     m_structure->setEditable(true);
     for (const QString& text : offeredStructures()) {
         m_structure->addItem(structureTitle(text), text);

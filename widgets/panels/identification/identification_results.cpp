@@ -34,9 +34,9 @@ namespace {
 constexpr int kResidualPlotMinimumHeight = 110;
 /// Lines of the summary and warnings shown before they scroll.
 constexpr int kNoteLines = 4;
-/// The pole-zero map frames each flight's this many slowest poles (the inner loop's pair and
-/// real pole, the delay approximation's slowest pair), with this much room around them.
-constexpr std::size_t kDominantPolesPerFlight = 5;
+/// The pole-zero map frames each flight's this many slowest poles (a pair and the real pole of
+/// the inner loop), with this much room around them.
+constexpr std::size_t kDominantPolesPerFlight = 3;
 constexpr double kPoleViewMargin = 1.25;
 /// The inner loop's root locus runs to this multiple of the largest flight gain.
 constexpr double kLocusGainFactor = 2.0;
@@ -529,7 +529,7 @@ QString IdentificationResultPlots::drawPoleZeroMap(const ident::IdentificationRe
         reach = std::max(reach, std::abs(z));
     reach *= kPoleViewMargin;
     m_poleZero->setHomeRange(std::make_pair(-reach, 0.35 * reach),
-                             std::make_pair(-0.9 * reach, 0.9 * reach));
+                             std::make_pair(-0.7 * reach, 0.7 * reach));
     m_poleZero->resetView();
     return locusError;
 }
