@@ -86,8 +86,9 @@ IdentificationPanel::IdentificationPanel(QWidget* parent) : QWidget(parent)
     for (QTableWidget* table : {parameterTable(), flightTable(), crossValidationTable()})
         elideCellsWithToolTips(table);
     splitter->addWidget(m_resultPlots);
-    splitter->setStretchFactor(0, 3);
-    splitter->setStretchFactor(1, 2);
+    // The flight strip gives the tables room: at 1280x720 they show the four flights' rows.
+    splitter->setStretchFactor(0, 2);
+    splitter->setStretchFactor(1, 3);
     splitter->setStretchFactor(2, 3);
     outer->addWidget(splitter, 1);
 

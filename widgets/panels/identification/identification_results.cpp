@@ -33,7 +33,7 @@ namespace {
 /// [px]: the residual plots (stacked) and the tables above them fit a 640 px window.
 constexpr int kResidualPlotMinimumHeight = 110;
 /// Lines of the summary and warnings shown before they scroll.
-constexpr int kNoteLines = 4;
+constexpr int kNoteLines = 3;
 /// The pole-zero map frames each flight's this many slowest poles (a pair and the real pole of
 /// the inner loop), with this much room around them.
 constexpr std::size_t kDominantPolesPerFlight = 3;
