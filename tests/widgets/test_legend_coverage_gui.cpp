@@ -14,8 +14,12 @@
 #include "widgets/plot/plot_widget.h"
 #include "widgets/plot/root_locus_plot.h"
 
+#include <QAction>
+#include <QApplication>
 #include <QDir>
+#include <QMenu>
 #include <QSignalSpy>
+#include <QTimer>
 #include <QtTest/QtTest>
 #include <qcustomplot.h>
 
@@ -223,9 +227,26 @@ private slots:
         QVERIFY(!curve->visible());
         QVERIFY(plot.customPlot()->plottable(0)->visible());
         QCOMPARE(clicks.count(), 0); // not a click on the plot
+        // The hidden curve has left the legend; its last line says so and brings it back.
         plot.customPlot()->replot();
+        QCOMPARE(legend->itemCount(), 2);
+        QCOMPARE(plot.hiddenEntries(), QStringList{QStringLiteral("falling")});
+        // The line opens a menu of the hidden curves: "Show falling" (answered once it is open).
+        QString offered;
+        QTimer::singleShot(0, &plot, [&offered] {
+            auto* menu = qobject_cast<QMenu*>(QApplication::activePopupWidget());
+            if (!menu)
+                return;
+            QAction* show = menu->actions().value(0);
+            offered = show ? show->text() : QString();
+            if (show)
+                show->trigger();
+            menu->close();
+        });
         QTest::mouseClick(plot.customPlot(), Qt::LeftButton, {}, legend->item(1)->rect().center());
+        QCOMPARE(offered, QStringLiteral("Show falling"));
         QVERIFY(curve->visible());
+        QVERIFY(plot.hiddenEntries().isEmpty());
     }
 
     void cleanupTestCase() { qInfo("data points under a legend, all panels: %d", m_total); }
