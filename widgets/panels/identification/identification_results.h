@@ -13,6 +13,7 @@
 
 class QComboBox;
 class QLabel;
+class QScrollArea;
 class QTableWidget;
 
 namespace ardrone::ident {
@@ -64,6 +65,8 @@ public:
     /// The warnings under the results, one line each (shown after the ⚠ marker); empty when
     /// none.
     QString warningsText() const;
+    /// The summary under the tables (the core's, as identify prints it), plain text.
+    QString summaryText() const;
 
 private:
     void fillParameters(const ident::IdentificationResult& result);
@@ -78,6 +81,7 @@ private:
     QLabel* m_summary = nullptr;
     MessageLabel* m_outOfDate = nullptr;
     MessageLabel* m_warnings = nullptr;
+    QScrollArea* m_warningsArea = nullptr; ///< the summary and warnings: a few lines, then scroll
 };
 
 /// The flight chooser over the residual auto- and cross-correlation plots and the pole-zero map.
