@@ -365,6 +365,15 @@ private:
         }
         t.commands = {command};
         out.table(t);
+        // The test over all parameters, so the sentence below quotes a table.
+        ReportTable test;
+        test.name = "ident_equality_test";
+        test.title = "Wald test of equal parameters over all flights";
+        test.headers = {"W", "Degrees of freedom", "p", "Equal parameters"};
+        test.rows = {{formatNumber(r.statistic, 4), std::to_string(r.degreesOfFreedom),
+                      formatNumber(r.pValue, 3), r.equal ? "not rejected" : "rejected"}};
+        test.commands = {command};
+        out.table(test);
         out.text(r.summary);
     }
 

@@ -166,14 +166,17 @@ def fly(client):
     check(client.run(6.0, client.hover,
                      until=lambda p: p.bit(BIT_FLYING) and abs(p.altitude - 0.3) < 0.03),
           "take-off by AT*REF reaches about 0.3 m")
-    client.run(0.5, client.hover)
+    # The identified drone (the default) settles its take-off climb in about 2 s (zeta wn = 1.8/s).
+    client.run(2.5, client.hover)
     start = client.last.altitude
     client.run(1.0, client.hover)
     check(abs(client.last.altitude - start) < 0.02, "hover PCMD holds the height (%.3f m -> %.3f m)"
           % (start, client.last.altitude))
 
     client.run(1.0, lambda: client.gaz(0.3))
-    check(client.last.altitude > start + 0.15, "gaz 0.3 for 1 s climbs (%.3f m)" % client.last.altitude)
+    # At least a third of 0.3 of a 0.7 m/s vertical-speed limit for 1 s, far above the altimeter's
+    # few millimetres of noise (the identified drone climbs 0.11 m, the kit's ssH 0.2 m).
+    check(client.last.altitude > start + 0.07, "gaz 0.3 for 1 s climbs (%.3f m)" % client.last.altitude)
 
     silence_start = time.monotonic()
     client.run(3.0)  # no commands at all

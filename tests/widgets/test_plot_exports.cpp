@@ -64,7 +64,7 @@ private slots:
     void tinyOvershootFormatsAsZero();
     void narrowPlotFoldsToolsAndElidesTitle();
     void elidedCellShowsFullTextInToolTip();
-    void reportTableBreaksFileNamesAtUnderscores();
+    void reportTableKeepsFileNamesWhole();
     void hiddenCurvesLeaveTheFigure();
     void exportOverAnExistingFileAsks();
 };
@@ -336,14 +336,15 @@ void TestPlotExports::elidedCellShowsFullTextInToolTip()
     QVERIFY(cellToolTip(&table, table.model()->index(0, 0)).isEmpty());
 }
 
-void TestPlotExports::reportTableBreaksFileNamesAtUnderscores()
+void TestPlotExports::reportTableKeepsFileNamesWhole()
 {
     report::ReportTable table;
     table.headers = {"Flight", "k_p"};
     table.rows = {{"height_step_2_4_0_25.mat", "2.4"}};
     const std::string html = report::tableHtml(table);
-    QVERIFY(html.find("height_&#8203;step_&#8203;2_&#8203;4_&#8203;0_&#8203;25.mat") !=
-            std::string::npos);
+    // Whole: a break at an underscore was the defect ("height_step_0_/5_1_0.mat", issue 25).
+    QVERIFY(html.find("height_step_2_4_0_25.mat") != std::string::npos);
+    QVERIFY(html.find("&#8203;") == std::string::npos);
     QVERIFY(report::tableCsv(table).find("height_step_2_4_0_25.mat") != std::string::npos);
 }
 

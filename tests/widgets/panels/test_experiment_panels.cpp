@@ -230,18 +230,27 @@ private slots:
         panel.setStructure(QStringLiteral("inner-loop:zero,limit"));
         panel.setCrossValidation(true);
         QSignalSpy finished(&panel, &IdentificationPanel::runFinished);
+        // A whole run: run() returns at once (the work is on another thread), the progress bar
+        // ends full and the results arrive.
         panel.run();
         QVERIFY(panel.isRunning());
         QVERIFY(panel.cancelButton()->isEnabled());
-        QTRY_VERIFY_WITH_TIMEOUT(panel.progressBar()->value() > 0, 60000);
+        QTRY_VERIFY_WITH_TIMEOUT(finished.count() == 1, 60000);
+        QVERIFY2(!panel.wasCancelled(), qPrintable(panel.statusText()));
+        QCOMPARE(panel.progressBar()->value(), panel.progressBar()->maximum());
+        const int rowsOfTheWholeRun = panel.parameterTable()->rowCount();
+        QVERIFY(rowsOfTheWholeRun > 0);
+        // Cancelled while it runs (the parallel fits take far longer than this call): the panel
+        // says so and keeps the whole run's results, nothing of the cancelled one.
+        panel.run();
         QVERIFY(panel.isRunning());
         panel.cancel();
-        QTRY_VERIFY_WITH_TIMEOUT(finished.count() == 1, 60000);
+        QTRY_VERIFY_WITH_TIMEOUT(finished.count() == 2, 60000);
         QVERIFY(!panel.isRunning());
         QVERIFY(panel.wasCancelled());
         QVERIFY2(panel.statusText().contains(QStringLiteral("cancelled")),
                  qPrintable(panel.statusText()));
-        QCOMPARE(panel.parameterTable()->rowCount(), 0);
+        QCOMPARE(panel.parameterTable()->rowCount(), rowsOfTheWholeRun);
     }
 
     void identificationFillsTheResults()

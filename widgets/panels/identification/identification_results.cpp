@@ -30,8 +30,9 @@
 namespace ardrone::widgets {
 
 namespace {
-/// [px]: the residual plots (stacked) and the tables above them fit a 640 px window.
-constexpr int kResidualPlotMinimumHeight = 110;
+/// [px]: the residual plots (stacked), the tables above them and the flight strip fit a 640 px
+/// window (the main window's minimum height: test_live_panel_gui at 1024x640).
+constexpr int kResidualPlotMinimumHeight = 85;
 /// Lines of the summary and warnings shown before they scroll.
 constexpr int kNoteLines = 3;
 /// The pole-zero map frames each flight's this many slowest poles (a pair and the real pole of
