@@ -5,12 +5,16 @@
 
 #include <chrono>
 
+#include <sys/resource.h>
+
 namespace ardrone::report {
 
 namespace {
 
 /// How often a wait for a job lets the window repaint and see Cancel.
 constexpr std::chrono::milliseconds kPollInterval(20);
+/// The search's threads' nice value (0 the drawing thread's, 19 the lowest).
+constexpr int kSearchNiceness = 10;
 
 } // namespace
 
@@ -32,6 +36,9 @@ IdentificationJobs::IdentificationJobs(std::vector<ident::FlightData> flights,
         search.mass = mass;
         search.progress = request.progress;
         m_searchJob = std::async(std::launch::async, [this, search = std::move(search)] {
+            // Below the drawing thread (Linux: per thread, inherited by the search's workers):
+            // the figures keep a whole core and the search takes what is left.
+            setpriority(PRIO_PROCESS, 0, kSearchNiceness);
             return cachedSearch(search, m_searchCached);
         });
     }
