@@ -370,8 +370,8 @@ private:
         test.name = "ident_equality_test";
         test.title = "Wald test of equal parameters over all flights";
         test.headers = {"W", "Degrees of freedom", "p", "Equal parameters"};
-        test.rows = {{formatNumber(r.statistic, 4), std::to_string(r.degreesOfFreedom),
-                      formatNumber(r.pValue, 3), r.equal ? "not rejected" : "rejected"}};
+        test.rows = {{ident::equalityStatisticText(r), std::to_string(r.degreesOfFreedom),
+                      ident::equalityPValueText(r), r.equal ? "not rejected" : "rejected"}};
         test.commands = {command};
         out.table(test);
         out.text(r.summary);

@@ -98,9 +98,9 @@ std::string describe(const EqualityResult& r, double confidence)
             differing += (differing.empty() ? "" : ", ") + p.name;
     const std::string level = formatNumber(100.0 * confidence, 3) + " %";
     std::string text = "Wald test of equal parameters over " + std::to_string(r.flights.size()) +
-                       " flights: W = " + formatNumber(r.statistic, 4) + " on " +
+                       " flights: W = " + equalityStatisticText(r) + " on " +
                        std::to_string(r.degreesOfFreedom) +
-                       " degrees of freedom, p = " + formatNumber(r.pValue, 3) + ": ";
+                       " degrees of freedom, p = " + equalityPValueText(r) + ": ";
     if (r.equal)
         return text + "one inner loop for all gains is not rejected at " + level + ".";
     return text + "rejected at " + level + "; the flights differ in " +
@@ -109,6 +109,16 @@ std::string describe(const EqualityResult& r, double confidence)
 }
 
 } // namespace
+
+std::string equalityStatisticText(const EqualityResult& result)
+{
+    return formatNumber(result.statistic, 4);
+}
+
+std::string equalityPValueText(const EqualityResult& result)
+{
+    return formatNumber(result.pValue, 3);
+}
 
 double chiSquareSurvival(double x, int dof)
 {

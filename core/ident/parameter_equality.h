@@ -49,6 +49,10 @@ struct EqualityResult {
 /// outside (0, 1); Cancelled when the request's progress returns false.
 EqualityResult testParameterEquality(const EqualityRequest& request);
 
+/// W and p as the summary prints them (a table beside it quotes the same text).
+std::string equalityStatisticText(const EqualityResult& result);
+std::string equalityPValueText(const EqualityResult& result);
+
 /// P(X > x) for X ~ chi^2(dof): the regularized upper incomplete gamma Q(dof/2, x/2).
 double chiSquareSurvival(double x, int dof);
 /// The standard normal quantile for a two-sided interval: 1.96 for 0.95.

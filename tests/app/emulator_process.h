@@ -59,12 +59,19 @@ public:
         m_process.start();
         if (!m_process.waitForStarted(kChildTimeoutMs))
             return false;
+        return waitForOutput(QStringLiteral("emulated AR.Drone on"));
+    }
+
+    /// Reads the child's stdout until it holds `text` (true), the child ends or kChildTimeoutMs
+    /// pass (a bound for a hung child, not a timing under test).
+    bool waitForOutput(const QString& text)
+    {
         QElapsedTimer waited;
         waited.start();
-        while (!output().contains(QStringLiteral("emulated AR.Drone on")) &&
-               waited.elapsed() < kChildTimeoutMs && m_process.state() == QProcess::Running)
+        while (!output().contains(text) && waited.elapsed() < kChildTimeoutMs &&
+               m_process.state() == QProcess::Running)
             m_process.waitForReadyRead(200);
-        return output().contains(QStringLiteral("emulated AR.Drone on"));
+        return output().contains(text);
     }
 
     /// Everything it wrote to stdout so far.

@@ -174,8 +174,8 @@ def fly(client):
           % (start, client.last.altitude))
 
     client.run(1.0, lambda: client.gaz(0.3))
-    # At least a third of 0.3 of a 0.7 m/s vertical-speed limit for 1 s, far above the altimeter's
-    # few millimetres of noise (the identified drone climbs 0.11 m, the kit's ssH 0.2 m).
+    # A third of 0.3 x 0.7 m/s (the vertical-speed limit) for 1 s, far above the altimeter's few
+    # millimetres of noise (the identified drone climbed 0.111 m here).
     check(client.last.altitude > start + 0.07, "gaz 0.3 for 1 s climbs (%.3f m)" % client.last.altitude)
 
     silence_start = time.monotonic()

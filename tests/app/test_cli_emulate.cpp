@@ -6,7 +6,6 @@
 #include "emulator_process.h"
 #include "testutils.h"
 
-#include <QElapsedTimer>
 #include <QProcess>
 #include <QTemporaryDir>
 #include <QUdpSocket>
@@ -151,11 +150,8 @@ private slots:
                 qPrintable(emulator.failure()));
             // The line follows "emulated AR.Drone on"; stop only once the signal handler is in
             // place ("press Ctrl-C"), or SIGTERM would end the child before it is written.
-            QElapsedTimer waited;
-            waited.start();
-            while (!emulator.output().contains(QStringLiteral("press Ctrl-C")) &&
-                   waited.elapsed() < testemulator::kChildTimeoutMs)
-                emulator.process().waitForReadyRead(200);
+            QVERIFY2(emulator.waitForOutput(QStringLiteral("press Ctrl-C")),
+                     qPrintable(emulator.output()));
             emulator.stop();
             QVERIFY2(emulator.output().contains(expected), qPrintable(emulator.output()));
         }
