@@ -333,7 +333,7 @@ HeadingBlocks headingBlocks(const QTextDocument& document, int headings)
 /// Paginates and writes each heading's page (counting `pagesBefore` in front of the document)
 /// into the contents until the numbers hold (they can move the text); returns the page breaks
 /// inserted.
-int paginateAndNumber(const QTextDocument& document, const Geometry& g, HeadingBlocks& blocks,
+int paginateAndNumber(QTextDocument& document, const Geometry& g, HeadingBlocks& blocks,
                       int pagesBefore, const std::function<void()>& step)
 {
     const double tolerance = kTopToleranceMm * kPdfResolution / kMmPerInch;
@@ -349,6 +349,9 @@ int paginateAndNumber(const QTextDocument& document, const Geometry& g, HeadingB
                 pages[k] = g.pageOf(g.blockTop(blocks.headings[k])) + 1 + pagesBefore;
         if (pages == printed)
             break;
+        // One edit block: the document is laid out again once, not after every number.
+        QTextCursor edit(&document);
+        edit.beginEditBlock();
         for (std::size_t k = 0; k < headings; ++k) {
             if (!blocks.pageCells[k].isValid())
                 continue;
@@ -356,6 +359,7 @@ int paginateAndNumber(const QTextDocument& document, const Geometry& g, HeadingB
             cursor.movePosition(QTextCursor::EndOfBlock, QTextCursor::KeepAnchor);
             cursor.insertText(QString::number(pages[k]));
         }
+        edit.endEditBlock();
         printed = pages;
     }
     return breaks;

@@ -4,6 +4,7 @@
 #include <QString>
 
 #include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <map>
 #include <numeric>
@@ -181,11 +182,37 @@ constexpr const char* kPreamble = R"(\documentclass[a4paper,10pt]{article}
 
 } // namespace
 
+namespace {
+
+/// The exponent after a caret at `at`: "(...)" to its closing parenthesis, else a run of
+/// letters, digits, '.', '+' and '-' ("2" of s^2, "-1" of L^-1, "T" of R^T); empty if none.
+std::u32string exponentAt(const std::u32string& text, std::size_t at)
+{
+    std::size_t end = at;
+    if (at < text.size() && text[at] == U'(') {
+        int depth = 0;
+        for (; end < text.size(); ++end) {
+            depth += text[end] == U'(' ? 1 : text[end] == U')' ? -1 : 0;
+            if (depth == 0)
+                return text.substr(at, end + 1 - at);
+        }
+        return {};
+    }
+    while (end < text.size() && text[end] < 0x80 &&
+           (std::isalnum(int(text[end])) || text[end] == U'.' || text[end] == U'+' ||
+            (text[end] == U'-' && end == at)))
+        ++end;
+    return text.substr(at, end - at);
+}
+
+} // namespace
+
 std::string escapeLatex(const std::string& text)
 {
     std::string out;
     const std::u32string wide = QString::fromStdString(text).toStdU32String();
-    for (char32_t c : wide) {
+    for (std::size_t i = 0; i < wide.size(); ++i) {
+        const char32_t c = wide[i];
         switch (c) {
         case U'\\':
             out += "\\textbackslash{}";
@@ -200,11 +227,24 @@ std::string escapeLatex(const std::string& text)
             out += '\\';
             out += char(c);
             continue;
-        case U'^':
-            out += "\\^{}";
+        case U'^': {
+            // s^2 as s², L^-1 as L⁻¹: OT1 fonts have no caret (\^{} prints an accent).
+            const std::u32string exponent = exponentAt(wide, i + 1);
+            if (exponent.empty()) {
+                out += "\\textasciicircum{}";
+                continue;
+            }
+            // e^(-s tau): the raised exponent needs no parentheses.
+            const bool grouped = exponent.front() == U'(';
+            const std::u32string raised =
+                grouped ? exponent.substr(1, exponent.size() - 2) : exponent;
+            out += "\\textsuperscript{" +
+                   escapeLatex(QString::fromStdU32String(raised).toStdString()) + "}";
+            i += exponent.size();
             continue;
+        }
         case U'~':
-            out += "\\~{}";
+            out += "\\textasciitilde{}";
             continue;
         case U'<':
             out += "\\textless{}";

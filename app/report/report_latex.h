@@ -6,7 +6,8 @@
 /// quoted and each discussion space is a `\discussion{}` for the students to fill in.
 ///
 /// Text is escaped for LaTeX; the Greek letters and symbols the workbench writes become math
-/// (λ -> $\lambda$), Latin letters with accents stay UTF-8 (inputenc), and any other character
+/// (λ -> $\lambda$), an exponent after a caret a superscript (s^2 -> s\textsuperscript{2}), Latin
+/// letters with accents stay UTF-8 (inputenc), and any other character
 /// is written as its code point "[U+XXXX]" so the file always compiles.
 #include "app/report/report_sink.h"
 

@@ -128,6 +128,9 @@ private slots:
         QCOMPARE(testreport::occurrences(text, "discussion (for teaching") > 0, staff);
         const QString tex =
             QString::fromUtf8(testreport::readAll(QDir(out).filePath("report.tex")));
+        // Exponents are superscripts: no caret, no circumflex accent (U+02C6) in the PDF.
+        QVERIFY(tex.contains("m/s\\textsuperscript{2}"));
+        QVERIFY(!text.contains(QChar(0x02C6)) && !text.contains('^'));
         const int figures = int(tex.count("\\includegraphics"));
         QVERIFY(figures >= 12);
         QCOMPARE(figures, int(QDir(QDir(out).filePath("figures")).entryList({"*.png"}).size()));
