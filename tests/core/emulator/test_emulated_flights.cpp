@@ -64,10 +64,10 @@ private slots:
         QTest::newRow("kp 0.5") << 0 << 85.0;
         QTest::newRow("kp 1.0") << 1 << 85.0;
         QTest::newRow("kp 2.4") << 2 << 85.0;
-        // Not the 80 %: 72.7 % here. The model itself (sim::SampledLoop) reaches 80.7 %
-        // only with the real flights' first step from the floor; `fly` holds the take-off height
-        // (0.3 m) until 5 s, and the k_p 3.2 loop (zeta ~ 0.1) still rings from that 0.7 m step
-        // at 15 s. A regression bar, not the target.
+        // Not the 80 %: 72.7 % here. The k_p 3.2 loop still rings from the first step at
+        // 15 s, and the measure follows that ringing: 72.6-80.6 % for the same model from other
+        // starts of the first step, 77.4 % from rest, 80.8 % at best with K, wn, zeta chosen for
+        // the measure (bench/octave/emulator_second_step_sensitivity.m). A regression bar.
         QTest::newRow("kp 3.2") << 3 << 70.0;
     }
 
