@@ -369,8 +369,11 @@ private slots:
                              sentence.contains("(" + printed.text + ")")))
                             continue; // a reference to a question ("the table of 2.11")
                         numeric = true;
-                        // A delay in "e^(-0.2782 s)" is the table's delay 0.2782.
-                        const bool exponent = sentence.contains("(" + printed.text + " s)");
+                        // A delay in "e^(-0.2782 s)" (LaTeX: raised, without the
+                        // parentheses) is the table's delay 0.2782.
+                        const bool exponent =
+                            sentence.contains("(" + printed.text + " s)") ||
+                            sentence.contains("\\textsuperscript{" + printed.text + " s}");
                         const bool found = std::any_of(tabled.begin(), tabled.end(), [&](double v) {
                             return testreport::shows(printed, v) ||
                                    (exponent && testreport::shows(printed, -v));
