@@ -1,8 +1,11 @@
 #pragma once
-/// \file For GUI tests: how many plotted data points a plot's legend covers. A point counts when
-/// it is drawn (inside the axis rect, on a visible plottable of the "main" layer: series, not
-/// the s-plane grid or shaded regions) and its pixel, or its marker's box, falls inside the
-/// legend's outer rectangle (the legend box and its margins).
+/// \file For GUI tests: how many plotted data points a plot's legend, or its s-plane grid's labels,
+/// cover. A point counts when it is drawn (inside the axis rect, on a visible plottable of the
+/// "main" layer: series, not the s-plane grid or shaded regions) and its pixel, or its marker's
+/// box, falls inside the legend's outer rectangle (the legend box and its margins) or a label.
+#include "widgets/plot/plot_widget_private.h"
+
+#include <QFontMetricsF>
 #include <QRectF>
 #include <QString>
 #include <QStringList>
@@ -13,7 +16,7 @@ namespace testutils {
 /// Covered points of one plottable's data; `markerHalf` [px]: half a scatter marker (0: none).
 template <typename Data>
 int coveredPointsOf(const QCPAbstractPlottable* plottable, const QCPDataContainer<Data>& data,
-                    const QRectF& legend, double markerHalf)
+                    const QRectF& area, double markerHalf)
 {
     const QRectF drawn = plottable->keyAxis()->axisRect()->rect();
     int covered = 0;
@@ -23,19 +26,16 @@ int coveredPointsOf(const QCPAbstractPlottable* plottable, const QCPDataContaine
             continue;
         const QRectF mark(pixel.x() - markerHalf, pixel.y() - markerHalf, 2.0 * markerHalf,
                           2.0 * markerHalf);
-        if (markerHalf > 0.0 ? legend.intersects(mark) : legend.contains(pixel))
+        if (markerHalf > 0.0 ? area.intersects(mark) : area.contains(pixel))
             ++covered;
     }
     return covered;
 }
 
-/// Data points of `plot` under its legend (0 when the legend is hidden); `names` gets the
-/// covered plottables' names with their counts.
-inline int coveredByLegend(QCustomPlot* plot, QStringList* names = nullptr)
+/// Data points of `plot` inside `area` [px]; `names` gets the covered plottables' names with
+/// their counts.
+inline int coveredPoints(QCustomPlot* plot, const QRectF& area, QStringList* names = nullptr)
 {
-    if (!plot->legend->visible() || plot->legend->itemCount() == 0)
-        return 0;
-    const QRectF legend = plot->legend->outerRect();
     int total = 0;
     for (int i = 0; i < plot->plottableCount(); ++i) {
         QCPAbstractPlottable* plottable = plot->plottable(i);
@@ -46,14 +46,43 @@ inline int coveredByLegend(QCustomPlot* plot, QStringList* names = nullptr)
         if (auto* graph = qobject_cast<QCPGraph*>(plottable)) {
             const double half =
                 graph->scatterStyle().isNone() ? 0.0 : graph->scatterStyle().size() / 2;
-            covered = coveredPointsOf(graph, *graph->data(), legend, half);
+            covered = coveredPointsOf(graph, *graph->data(), area, half);
         } else if (auto* curve = qobject_cast<QCPCurve*>(plottable)) {
             const double half =
                 curve->scatterStyle().isNone() ? 0.0 : curve->scatterStyle().size() / 2;
-            covered = coveredPointsOf(curve, *curve->data(), legend, half);
+            covered = coveredPointsOf(curve, *curve->data(), area, half);
         }
         if (covered > 0 && names)
             *names << QStringLiteral("%1: %2").arg(plottable->name()).arg(covered);
+        total += covered;
+    }
+    return total;
+}
+
+/// Data points of `plot` under its legend (0 when the legend is hidden); `names` as above.
+inline int coveredByLegend(QCustomPlot* plot, QStringList* names = nullptr)
+{
+    if (!plot->legend->visible() || plot->legend->itemCount() == 0)
+        return 0;
+    return coveredPoints(plot, plot->legend->outerRect(), names);
+}
+
+/// Data points under the s-plane grid's labels of `plot` (the texts that are plain numbers:
+/// damping ratios and natural frequencies); `names` gets each covering label.
+inline int coveredByGridLabels(QCustomPlot* plot, QStringList* names = nullptr)
+{
+    int total = 0;
+    for (int i = 0; i < plot->itemCount(); ++i) {
+        auto* text = qobject_cast<QCPItemText*>(plot->item(i));
+        bool number = false;
+        if (!text || !text->visible() || (text->text().toDouble(&number), !number))
+            continue;
+        const QRectF box = ardrone::widgets::anchoredBox(
+            QFontMetricsF(text->font()).boundingRect(text->text()), text->position->pixelPosition(),
+            text->positionAlignment());
+        const int covered = coveredPoints(plot, box);
+        if (covered > 0 && names)
+            *names << QStringLiteral("grid label %1: %2").arg(text->text()).arg(covered);
         total += covered;
     }
     return total;

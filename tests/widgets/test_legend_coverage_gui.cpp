@@ -1,8 +1,9 @@
 // Legends never cover data (issue 14): every plot of every panel, set up as a student would
 // (the course's four flights, Table 1, identifications with tf:2,1,delay and inner-loop, the
 // root locus with the exact delay at k_p 4.489), at two window sizes, counts the data points
-// under its legend: zero, with the legends as shown and with every legend switched on. And a
-// click on a legend entry hides its curve, a second click shows it again.
+// under its legend: zero, with the legends as shown and with every legend switched on; the
+// s-plane grid's labels cover none either. And a click on a legend entry hides its curve, a
+// second click shows it again.
 #include "testutils.h"
 #include "widgets/legend_coverage.h"
 #include "widgets/panels/experiments/experiments_panel.h"
@@ -56,7 +57,8 @@ int coveredIn(QWidget* panel, const QString& label, QStringList* where)
         if (!plot->isVisibleTo(panel))
             continue;
         QStringList names;
-        const int covered = testutils::coveredByLegend(plot, &names);
+        const int covered =
+            testutils::coveredByLegend(plot, &names) + testutils::coveredByGridLabels(plot, &names);
         if (covered > 0) {
             auto* owner = qobject_cast<PlotWidget*>(plot->parentWidget());
             *where << QStringLiteral("%1 '%2' (%3x%4): %5")

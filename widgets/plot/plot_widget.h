@@ -173,6 +173,9 @@ protected:
     /// The box [plot coordinates] "reset view" fits without a home range: by default every
     /// finite point of the visible series; nullopt without data.
     virtual std::optional<QRectF> dataExtent() const;
+    /// True when `area` [px] covers a data point, a line segment or marker of a visible series,
+    /// or a keep-clear text.
+    bool coversData(const QRectF& area) const;
 
 private:
     struct SeriesEntry;
@@ -223,9 +226,6 @@ private:
     /// The corner where the legend covers no data (fewest texts first), nullopt when none is.
     /// Tries the legend in each corner; leaves it in the one it picks.
     std::optional<Qt::Alignment> freeLegendCorner();
-    /// True when `area` [px] covers a data point, a line segment or marker of a visible series,
-    /// or a keep-clear text.
-    bool coversData(const QRectF& area) const;
     /// How many of the other texts `area` [px] covers.
     int coveredTexts(const QRectF& area) const;
     /// Fewer ticks where their labels would touch (the count follows the axis length).

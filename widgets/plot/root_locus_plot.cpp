@@ -15,10 +15,14 @@ namespace ardrone::widgets {
 
 namespace {
 constexpr double kPi = 3.14159265358979323846;
-/// Free space kept either side of a grid label [px].
+/// Free space kept either side of an edge label [px].
 constexpr double kLabelPaddingPx = 3.0;
+/// ... and of a grid label: two side by side never read as one number ("0.60.5").
+constexpr double kGridLabelPaddingPx = 6.0;
 /// Damping ratios of the grid rays.
 constexpr double kGridDamping[] = {0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9};
+/// Where a damping ray's label may go, as fractions of the ray's length in the view.
+constexpr double kGridLabelPlaces[] = {0.85, 0.72, 0.6};
 /// About this many natural-frequency circles across the view.
 constexpr double kGridCircles = 5.0;
 constexpr int kCircleSegments = 90;
@@ -319,21 +323,27 @@ void RootLocusPlot::redrawDecoration()
     }
     const std::vector<EdgeLabel> edges = edgeLabels(xr, yr);
     if (m_grid) {
-        // Labels [px] already placed (the edge marks first): a grid label that would overlap
-        // one is left out.
+        // Labels [px] already placed (the edge marks first): a grid label that would overlap one
+        // is left out; one on a curve or marker moves to its next place (further in).
         std::vector<QRectF> placedLabels;
         for (const EdgeLabel& e : edges)
             placedLabels.push_back(e.box);
         const QFontMetricsF metrics(customPlot()->font());
-        auto addGridLabel = [&](QPointF at, const QString& text, Qt::Alignment alignment) {
-            const QRectF box = anchoredBox(
-                metrics.boundingRect(text).adjusted(-kLabelPaddingPx, 0, kLabelPaddingPx, 0),
-                coordToPixel(at.x(), at.y()), alignment);
-            for (const QRectF& placed : placedLabels)
-                if (placed.intersects(box))
+        auto addGridLabel = [&](const std::vector<QPointF>& places, const QString& text,
+                                Qt::Alignment alignment) {
+            for (const QPointF& at : places) {
+                const QRectF box = anchoredBox(metrics.boundingRect(text).adjusted(
+                                                   -kGridLabelPaddingPx, 0, kGridLabelPaddingPx, 0),
+                                               coordToPixel(at.x(), at.y()), alignment);
+                if (std::any_of(placedLabels.begin(), placedLabels.end(),
+                                [&](const QRectF& placed) { return placed.intersects(box); }))
                     return;
-            placedLabels.push_back(box);
-            addText(at, text, alignment);
+                if (!coversData(box)) {
+                    placedLabels.push_back(box);
+                    addText(at, text, alignment);
+                    return;
+                }
+            }
         };
         const double radius = std::max(std::hypot(std::max(std::abs(xr.lower), std::abs(xr.upper)),
                                                   std::max(std::abs(yr.lower), std::abs(yr.upper))),
@@ -342,10 +352,13 @@ void RootLocusPlot::redrawDecoration()
             const double w = std::sqrt(1.0 - zeta * zeta);
             addOverlayCurve({-zeta * far, 0.0, -zeta * far}, {w * far, 0.0, -w * far}, {},
                             Qt::DotLine);
-            // Label where the ray leaves the upper part of the view.
-            const double t = 0.85 * std::min(yr.upper / w, (xr.lower < 0 ? -xr.lower / zeta : far));
+            // Label near where the ray leaves the upper part of the view, else further in.
+            const double t = std::min(yr.upper / w, (xr.lower < 0 ? -xr.lower / zeta : far));
+            std::vector<QPointF> places;
+            for (double along : kGridLabelPlaces)
+                places.emplace_back(-zeta * along * t, w * along * t);
             if (t > 0.0)
-                addGridLabel(QPointF(-zeta * t, w * t), QString::number(zeta), Qt::AlignCenter);
+                addGridLabel(places, QString::number(zeta), Qt::AlignCenter);
         }
         const double step = niceStep(radius / kGridCircles);
         for (double wn = step; wn <= radius * 1.0001; wn += step) {
@@ -357,7 +370,7 @@ void RootLocusPlot::redrawDecoration()
             }
             addOverlayCurve(re, im, {}, Qt::DotLine);
             if (-wn > xr.lower)
-                addGridLabel(QPointF(-wn, 0.0), QString::number(wn, 'g', 3),
+                addGridLabel({QPointF(-wn, 0.0)}, QString::number(wn, 'g', 3),
                              Qt::AlignRight | Qt::AlignTop);
         }
     }
