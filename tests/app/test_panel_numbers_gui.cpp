@@ -297,11 +297,13 @@ void TestPanelNumbers::rootLocus()
     const bool overflow = joined.contains(QStringLiteral("more outside"));
     for (const QString& pole : outside)
         QVERIFY2(overflow || joined.contains(pole), qPrintable(pole + " not in\n" + joined));
+    // Closed-loop poles are the legend's squares, not its breakaway diamonds.
+    QVERIFY2(outside.isEmpty() || joined.contains(QStringLiteral("■ ")), qPrintable(joined));
     for (const json& root : rootsOf(before)) {
         const QString old = widgets::complexText(complexOf(root), widgets::kShownDigits, true);
         if (!outside.contains(old) && !readout.contains(old))
             for (const QString& edge : edges)
-                QVERIFY2(!edge.endsWith(QStringLiteral("◇ ") + old),
+                QVERIFY2(!edge.endsWith(QStringLiteral("■ ") + old),
                          qPrintable(edge + ": a k_p = 1 pole after k_p = " + arg(kp)));
     }
 }

@@ -36,6 +36,7 @@
 #include <QWheelEvent>
 #include <QtTest>
 
+#include <cmath>
 #include <memory>
 
 using namespace ardrone;
@@ -123,6 +124,7 @@ private slots:
     void halfGainHasOneColourEverywhere();
     void poleZeroListTakesTheGainColours();
     void courseFlightsHaveAHome();
+    void identificationWindowPicksByDragOnly();
 
 private:
     std::unique_ptr<MainWindow> newWindow(QSize size)
@@ -356,6 +358,55 @@ void TestSidePanelsGui::courseFlightsHaveAHome()
     window->tabs()->setCurrentIndex(0);
     QVERIFY(window->statusBar()->currentMessage().isEmpty());
     FlightLibrary::instance().clear();
+}
+
+// The Identification window's fields show its bounds to the millisecond, as its texts do (not
+// a sample time's 37.434999999999995); a click on the flight keeps the window, a drag picks one.
+void TestSidePanelsGui::identificationWindowPicksByDragOnly()
+{
+    ARDRONE_REQUIRE_REAL_FLIGHTS();
+    const auto window = newWindow(QSize(1400, 900));
+    widgets::IdentificationPanel* identification = window->identificationPanel();
+    const QString path =
+        QFileInfo(QString::fromStdString(testutils::realFlightPath(testutils::kRealFlightFiles[0])))
+            .absoluteFilePath();
+    QVERIFY(window->experimentsPanel()->loadFlights({path}));
+    window->tabs()->setCurrentWidget(identification);
+    identification->setWindowFlight(path);
+    QApplication::processEvents();
+    const auto before = FlightLibrary::instance().find(path);
+    QVERIFY(before);
+    const double start = before->windowStart, end = before->windowEnd;
+    auto* endField = identification->findChild<QAbstractSpinBox*>(QStringLiteral("windowEnd"));
+    QVERIFY(endField);
+    // The detected end, 0.2 s before the landing at 37.635 s (compare --json: 37.435).
+    QCOMPARE(endField->text(), QStringLiteral("37.435 s"));
+
+    QCustomPlot* plot = identification->windowPlot()->customPlot();
+    const QRect area = plot->axisRect()->rect();
+    QTest::mouseClick(plot, Qt::LeftButton, {}, area.center());
+    QApplication::processEvents();
+    const auto clicked = FlightLibrary::instance().find(path);
+    ARDRONE_COMPARE_NEAR(clicked->windowStart, start, 0.0); // exact: nothing was recomputed
+    ARDRONE_COMPARE_NEAR(clicked->windowEnd, end, 0.0);
+    QCOMPARE(endField->text(), QStringLiteral("37.435 s"));
+
+    const QPoint from(area.left() + area.width() * 3 / 10, area.center().y());
+    const QPoint to(area.left() + area.width() * 6 / 10, area.center().y());
+    // The times under the press and the release, to the millisecond.
+    const auto ms = [](double t) { return std::round(t * 1000.0) / 1000.0; };
+    const widgets::PlotWidget* windowPlot = identification->windowPlot();
+    const double pressed = ms(windowPlot->pixelToCoord(from).x());
+    const double released = ms(windowPlot->pixelToCoord(to).x());
+    QTest::mousePress(plot, Qt::LeftButton, {}, from);
+    QTest::mouseMove(plot, to);
+    QTest::mouseRelease(plot, Qt::LeftButton, {}, to);
+    QApplication::processEvents();
+    const auto dragged = FlightLibrary::instance().find(path);
+    ARDRONE_COMPARE_NEAR(dragged->windowStart, pressed, 1e-9);
+    ARDRONE_COMPARE_NEAR(dragged->windowEnd, released, 1e-9);
+    QVERIFY(std::abs(dragged->windowStart - start) > 1.0);
+    QCOMPARE(endField->text(), QString::number(dragged->windowEnd, 'f', 3) + " s");
 }
 
 QTEST_MAIN(TestSidePanelsGui)

@@ -69,9 +69,18 @@ QString markerGlyph(MarkerShape shape)
         return QStringLiteral("×");
     case MarkerShape::Circle:
         return QStringLiteral("○");
-    default:
-        return QStringLiteral("◇");
+    case MarkerShape::Square: // the legend's closed-loop poles, not its breakaways (◇)
+        return QStringLiteral("■");
+    case MarkerShape::Triangle:
+        return QStringLiteral("△");
+    case MarkerShape::Plus:
+        return QStringLiteral("+");
+    case MarkerShape::Dot:
+        return QStringLiteral("•");
+    case MarkerShape::Diamond:
+        break;
     }
+    return QStringLiteral("◇");
 }
 
 } // namespace

@@ -19,6 +19,7 @@
 #include <QSlider>
 #include <QTest>
 
+#include <cmath>
 #include <complex>
 
 using ardrone::widgets::RootLocusPanel;
@@ -117,6 +118,7 @@ private slots:
     void poleZeroMapFollowsTheGainLive();
     void badPoleZeroEntriesRefused();
     void poleZeroEntryTextRoundTrips();
+    void pickedGainHasFourDigits();
 };
 
 void TestRlocusPanel::workspaceRoundTripsEveryField()
@@ -373,6 +375,20 @@ void TestRlocusPanel::poleZeroEntryTextRoundTrips()
              std::string("kit, k_p = 3.2, Pade 3"));
     QCOMPARE(height::poleZeroLabel(height::parsePoleZeroEntry("kit:3.2:3:0")),
              std::string("kit, k_p = 3.2, no delay"));
+}
+
+// A gain picked on the locus is the pick's gain to 4 significant digits, shown so everywhere
+// (it was 4.4110275689223055 in the field and 4.41102756892231 in the pole-zero legend).
+void TestRlocusPanel::pickedGainHasFourDigits()
+{
+    RootLocusPanel panel;
+    panel.setLoop(QStringLiteral("scheme1"));
+    // Scheme 1 with the default k_d/m = 5.82 1/s: s^2 + 5.82 s + 5.82 k_p = 0, so the pole
+    // -2.91 + 4.15j sits at k_p = (2.91^2 + 4.15^2) / 5.82 = 4.41419.
+    emit panel.locusPlot()->pointPicked({-2.91, 4.15}, true);
+    const double kp = panel.kp();
+    ARDRONE_COMPARE_NEAR(kp, 4.41419, 0.005);
+    ARDRONE_COMPARE_NEAR(kp * 1000.0, std::round(kp * 1000.0), 1e-6);
 }
 
 QTEST_MAIN(TestRlocusPanel)

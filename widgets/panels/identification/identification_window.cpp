@@ -21,6 +21,7 @@
 #include <QPushButton>
 
 #include <algorithm>
+#include <cmath>
 #include <exception>
 
 namespace ardrone::widgets {
@@ -31,6 +32,16 @@ constexpr double kBandHalfHeight = 1e3; ///< m, the window band's half height (c
 constexpr double kMaxWindowTime = 1e6;  ///< [s], as a workspace's window bounds
 /// Without known steps the second step is taken at the handout's 15 s.
 constexpr double kDefaultSecondStep = 15.0;
+/// A press that moves less than this is a click and picks nothing [px].
+constexpr double kClickPixels = 4.0;
+
+/// A window bound as its fields and texts show it (windowText's whole milliseconds), not the
+/// sample time's binary noise (37.434999999999995).
+double shownBound(double t)
+{
+    const double scale = std::pow(10.0, kWindowDecimals);
+    return std::round(t * scale) / scale;
+}
 } // namespace
 
 bool WindowPickPlot::handleMousePress(QPointF pixel, Qt::MouseButton button)
@@ -38,17 +49,24 @@ bool WindowPickPlot::handleMousePress(QPointF pixel, Qt::MouseButton button)
     if (button != Qt::LeftButton || !m_callback)
         return false;
     m_start = pixelToCoord(pixel).x();
+    m_pressPixel = pixel;
+    m_dragging = false;
     return true;
 }
 
 void WindowPickPlot::handleMouseDrag(QPointF pixel)
 {
+    m_dragging = m_dragging || std::abs(pixel.x() - m_pressPixel.x()) >= kClickPixels;
+    if (!m_dragging)
+        return;
     const double t = pixelToCoord(pixel).x();
     m_callback(std::min(m_start, t), std::max(m_start, t), false);
 }
 
 void WindowPickPlot::handleMouseRelease(QPointF pixel)
 {
+    if (!m_dragging)
+        return; // a click on the curve keeps the window
     const double t = pixelToCoord(pixel).x();
     m_callback(std::min(m_start, t), std::max(m_start, t), true);
 }
@@ -138,7 +156,13 @@ QString IdentificationWindowBox::errorText() const
 
 void IdentificationWindowBox::typed()
 {
-    if (pickWindow(m_start->number(), m_end->number()))
+    // A bound still as shown keeps its exact value (the field shows it to the millisecond).
+    double start = m_start->number(), end = m_end->number();
+    if (const auto flight = FlightLibrary::instance().find(flightPath())) {
+        start = start == shownBound(flight->windowStart) ? flight->windowStart : start;
+        end = end == shownBound(flight->windowEnd) ? flight->windowEnd : end;
+    }
+    if (pickWindow(start, end))
         emit windowPicked();
     else
         redraw(); // the fields show the window kept
@@ -146,6 +170,8 @@ void IdentificationWindowBox::typed()
 
 void IdentificationWindowBox::dragged(double t0, double t1, bool finished)
 {
+    t0 = shownBound(t0);
+    t1 = shownBound(t1);
     m_start->setNumber(t0);
     m_end->setNumber(t1);
     if (finished && pickWindow(t0, t1))
@@ -198,8 +224,8 @@ void IdentificationWindowBox::redraw()
         m_plot->replot();
         return;
     }
-    m_start->setNumber(flight->windowStart);
-    m_end->setNumber(flight->windowEnd);
+    m_start->setNumber(shownBound(flight->windowStart));
+    m_end->setNumber(shownBound(flight->windowEnd));
     const QColor color =
         flightGainColor(m_plot->theme(), flight->experimentKnown, flight->kp, flight->path);
     Series measured;

@@ -37,6 +37,8 @@ protected:
 private:
     Callback m_callback;
     double m_start = 0.0;
+    QPointF m_pressPixel;
+    bool m_dragging = false; ///< moved far enough from the press to be a drag, not a click
 };
 
 class IdentificationWindowBox : public QGroupBox {
