@@ -646,10 +646,13 @@ void LivePanel::onExperimentFinished(const flight::FlightOutcome& outcome)
                    "another workbench) or land the drone by hand.");
     else
         text += QLatin1Char(' ') + tr("The Flight box shows what the drone does.");
-    if (!outcome.recordedFile.empty())
+    if (!outcome.recordedFile.empty()) {
+        // The folder too: the student hands the file in or opens it again later.
+        const QFileInfo recorded(QString::fromStdString(outcome.recordedFile));
         text += QLatin1Char(' ') +
-                tr("Recording: %1 (opens in Experiments).")
-                    .arg(QFileInfo(QString::fromStdString(outcome.recordedFile)).fileName());
+                tr("Recording: %1 in %2 (opens in Experiments).")
+                    .arg(recorded.fileName(), QDir::toNativeSeparators(recorded.absolutePath()));
+    }
     for (const std::string& error : outcome.recordingErrors)
         text += QLatin1Char(' ') + tr("Recording: %1.").arg(QString::fromStdString(error));
     showMessage(text, outcome.aborted || !outcome.recordingErrors.empty());

@@ -274,7 +274,9 @@ private:
             {"controller period Ts of the simulation [s]", num(sim::kKitControllerPeriod)},
             {"loop delay of the simulation, tau + Ts [s]", num(sim::kKitLoopDelay)}};
         plant.note = "The simulation (3.1, 3.2) samples the P controller every Ts and hands its "
-                     "output to the plant one period later (the rate transition).";
+                     "output to the plant one period later (the rate transition). H's pole next "
+                     "to 0 is the kit's identified ssH as given (its A's off-diagonal product): "
+                     "an integrator to within the kit's numbers, drawn at the origin.";
         plant.commands = {context.evidence.plain("rlocus", "--loop kit"),
                           context.evidence.plain("simulate", "--table1 1")};
         out.table(plant);

@@ -17,8 +17,10 @@
 #include <QTabWidget>
 
 #include <QComboBox>
+#include <QDir>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
+#include <QFileInfo>
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
@@ -224,6 +226,14 @@ private slots:
         // The recording holds every tick the engine ran: k Ts for k = 0 .. floor(T / Ts) but the
         // periods the summary counts as skipped, and a gap only where one was skipped.
         const io::FlightRecord record = io::readFlightFile(outcome.recordedFile);
+        // The message names the recording and its folder (to hand it in or open it again).
+        QCoreApplication::processEvents();
+        const QFileInfo recorded(QString::fromStdString(outcome.recordedFile));
+        const QString shown = child<QLabel>(panel, "liveMessages")->text() +
+                              child<QLabel>(panel, "liveMessageHistory")->text();
+        QVERIFY2(shown.contains(recorded.fileName() + " in " +
+                                QDir::toNativeSeparators(recorded.absolutePath())),
+                 qPrintable(shown));
         const auto expectedSamples = std::size_t(std::floor(kExperimentSeconds / kTs + 1e-9)) + 1;
         const std::size_t skipped = outcome.timing.controller.skipped;
         qInfo("recording: %zu samples (%zu periods, %zu skipped)", record.time.size(),

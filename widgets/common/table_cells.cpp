@@ -2,6 +2,7 @@
 
 #include <QAbstractItemView>
 #include <QApplication>
+#include <QHeaderView>
 #include <QHelpEvent>
 #include <QStyledItemDelegate>
 #include <QTableView>
@@ -12,6 +13,9 @@
 namespace ardrone::widgets {
 
 namespace {
+
+/// Space above and below a compact row's line [px].
+constexpr int kRowAirPx = 6;
 
 /// Draws as the standard delegate, eliding a name in the middle and words at the end, and gives
 /// an elided cell its full text as tooltip.
@@ -85,6 +89,11 @@ QString cellToolTip(const QAbstractItemView* view, const QModelIndex& index)
     option.rect = view->visualRect(index);
     option.widget = view;
     return delegate->elidedFullText(option, index);
+}
+
+void setCompactRows(QTableView* table)
+{
+    table->verticalHeader()->setDefaultSectionSize(table->fontMetrics().height() + kRowAirPx);
 }
 
 } // namespace ardrone::widgets

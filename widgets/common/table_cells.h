@@ -1,10 +1,12 @@
 #pragma once
-/// \file Table cells too narrow for their text: a name elided in the middle ("height_s…_0_25.mat"
-/// keeps both ends of a file name), words at the end, the full text in the cell's tooltip.
+/// \file Table rows one line high; table cells too narrow for their text: a name elided in the
+/// middle ("height_s…_0_25.mat" keeps both ends of a file name), words at the end, the full text in
+/// the cell's tooltip.
 #include <QString>
 
 class QAbstractItemView;
 class QModelIndex;
+class QTableView;
 
 namespace ardrone::widgets {
 
@@ -17,5 +19,8 @@ void elideCellsWithToolTips(QAbstractItemView* view);
 /// The tooltip the cell at `index` shows: its own, else its full text when the cell elides it,
 /// else empty.
 QString cellToolTip(const QAbstractItemView* view, const QModelIndex& index);
+
+/// Rows one text line high (plus a little air), so a small window shows every row it can.
+void setCompactRows(QTableView* table);
 
 } // namespace ardrone::widgets

@@ -86,10 +86,15 @@ ExperimentsPanel::ExperimentsPanel(QWidget* parent) : QWidget(parent)
     m_comparison = new QTableWidget(0, CmpCount, splitter);
     m_comparison->setHorizontalHeaderLabels(
         {tr("Experiment"), tr("k_p"), tr("Source"), tr("Fit [%]"), tr("RMSE [m]"),
-         tr("Overshoot [%]"), tr("Settling [s]"), tr("SS error [m]"), tr("Compared with")});
+         tr("Overshoot [%]"),
+         // The band says which settling time: Height control's is the 2 % one.
+         tr("Settling %1 % band [s]")
+             .arg(numberText(100.0 * experiment::kDefaultSettlingThreshold)),
+         tr("SS error [m]"), tr("Compared with")});
     m_comparison->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     m_comparison->horizontalHeader()->setStretchLastSection(true);
     m_comparison->verticalHeader()->setVisible(false);
+    setCompactRows(m_comparison);
     m_comparison->setEditTriggers(QAbstractItemView::NoEditTriggers);
     m_comparison->setAlternatingRowColors(true);
     elideCellsWithToolTips(m_comparison);

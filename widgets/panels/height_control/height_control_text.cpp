@@ -75,8 +75,8 @@ QString schemeFiguresHtml(const height::SchemeResponse& r)
     const bool first = r.config.scheme == 1;
     const QString kpUnit = first ? QStringLiteral("1/s") : QStringLiteral("N/m");
     QStringList poles;
-    for (const std::complex<double>& p : r.figures.poles)
-        poles << complexText(p);
+    for (const std::complex<double>& p : r.figures.poles) // one pole never wraps inside
+        poles << QStringLiteral("<span style='white-space:nowrap'>%1</span>").arg(complexText(p));
     QString figures =
         tr("<table cellspacing='2'>"
            "<tr><td>Poles:</td><td>%1 rad/s</td></tr>"

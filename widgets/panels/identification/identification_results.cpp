@@ -7,6 +7,7 @@
 #include "widgets/common/gain_colors.h"
 #include "widgets/common/inline_message.h"
 #include "widgets/common/number_text.h"
+#include "widgets/common/table_cells.h"
 #include "widgets/panels/identification/identification_results.h"
 #include "widgets/panels/identification/identification_structures.h"
 #include "widgets/panels/shared/locus_curves.h"
@@ -67,8 +68,7 @@ QTableWidget* makeTable(const QStringList& headers, QWidget* parent)
     auto* table = new QTableWidget(0, int(headers.size()), parent);
     table->setHorizontalHeaderLabels(headers);
     table->verticalHeader()->setVisible(false);
-    // Rows one text line high: the four flights (and osc's four parameters) fit at 720 px.
-    table->verticalHeader()->setDefaultSectionSize(table->fontMetrics().height() + 6);
+    setCompactRows(table); // the four flights (and osc's four parameters) fit at 720 px
     table->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     table->horizontalHeader()->setStretchLastSection(true);
     table->setEditTriggers(QAbstractItemView::NoEditTriggers);
