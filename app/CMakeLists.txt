@@ -14,7 +14,8 @@ set(ARDRONE_APP_SOURCES
   gui/lab_report_dialog.cpp gui/lab_report_dialog.h gui/live_panel.cpp gui/live_panel.h
   gui/script_export.cpp gui/script_export.h
   gui/main_window.cpp gui/main_window.h gui/preferences_dialog.cpp gui/preferences_dialog.h
-  gui/screenshots.cpp gui/screenshots.h gui/start_here.cpp gui/start_here.h gui/shortcuts.cpp
+  gui/screen_fit.h gui/screenshots.cpp gui/screenshots.h gui/start_here.cpp gui/start_here.h
+  gui/shortcuts.cpp
   gui/shortcuts.h gui/theme.cpp gui/theme.h gui/workspace_binding.cpp gui/workspace_binding.h
   gui/workspace_controller.cpp
   gui/workspace_controller.h gui/workspace_reader.cpp gui/workspace_reader.h

@@ -3,6 +3,7 @@
 #include "app/gui/lab_report_dialog.h"
 #include "app/gui/live_panel.h"
 #include "app/gui/preferences_dialog.h"
+#include "app/gui/screen_fit.h"
 #include "app/gui/script_export.h"
 #include "app/gui/shortcuts.h"
 #include "app/gui/start_here.h"
@@ -96,7 +97,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_tabs(new QTabWi
     connectStartHere();
     buildMenus();
     statusBar()->showMessage(tr("Ready"));
-    resize(kDefaultWidth, kDefaultHeight);
+    resize(fittedToScreen(this, QSize(kDefaultWidth, kDefaultHeight)));
     // After the window is up: offer the session a crash left behind (no dialog in tests).
     QTimer::singleShot(0, m_workspace, &WorkspaceController::offerAutosaveRestore);
 }

@@ -1,5 +1,6 @@
 #include "app/gui/workspace_controller.h"
 
+#include "app/gui/screen_fit.h"
 #include "app/gui/workspace_reader.h"
 #include "widgets/plot/plot_widget.h"
 
@@ -256,12 +257,7 @@ QStringList WorkspaceController::apply(const io::Workspace& w, bool includeWindo
                 if (m_tabs->tabText(i).toStdString() == win.currentPanel)
                     m_tabs->setCurrentIndex(i);
         if (m_window && win.width > 0 && win.height > 0) {
-            // Never larger than the screen it opens on (the file may come from a wall display).
-            const QScreen* screen = m_window->screen();
-            const QSize room =
-                screen ? screen->availableGeometry().size() : QSize(win.width, win.height);
-            m_window->resize(std::min(win.width, room.width()),
-                             std::min(win.height, room.height()));
+            m_window->resize(fittedToScreen(m_window, QSize(win.width, win.height)));
             // Only onto a screen that exists now (the file may come from another computer).
             const QPoint centre(win.x + win.width / 2, win.y + win.height / 2);
             if (QGuiApplication::screenAt(centre))
