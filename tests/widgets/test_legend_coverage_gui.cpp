@@ -4,6 +4,7 @@
 // under its legend: zero, with the legends as shown and with every legend switched on; the
 // s-plane grid's labels cover none either. And a click on a legend entry hides its curve, a
 // second click shows it again.
+#include "core/workspace/workspace_identification.h"
 #include "testutils.h"
 #include "widgets/legend_coverage.h"
 #include "widgets/panels/experiments/experiments_panel.h"
@@ -23,6 +24,10 @@
 #include <QTimer>
 #include <QtTest/QtTest>
 #include <qcustomplot.h>
+
+#include <algorithm>
+#include <complex>
+#include <vector>
 
 using namespace ardrone;
 using namespace ardrone::widgets;
@@ -178,6 +183,41 @@ private slots:
         check(measure(&panel, QStringLiteral("identification-innerloop"), &m_where));
     }
 
+    // 3.3 compares the identified poles with the locus: the pole map's view holds each flight's
+    // slowest identified poles (inner-loop:osc's light pairs at |Im| ~ |s| were cut at 0.7 |s|).
+    void identificationPoleMapShowsTheSlowestPoles()
+    {
+        ARDRONE_REQUIRE_REAL_FLIGHTS();
+        QVERIFY(FlightLibrary::instance().load(courseFlights()).isEmpty());
+        IdentificationPanel panel;
+        QVERIFY2(identify(panel, QStringLiteral("inner-loop:osc")), qPrintable(panel.statusText()));
+        auto* map = panel.findChild<RootLocusPlot*>(QStringLiteral("identificationPoleZeroPlot"));
+        QVERIFY(map);
+        for (const QSize& size : kWindowSizes) {
+            panel.resize(size);
+            panel.show();
+            QVERIFY(QTest::qWaitForWindowExposed(&panel));
+            replotAll(&panel);
+            const QCPRange re = map->customPlot()->xAxis->range();
+            const QCPRange im = map->customPlot()->yAxis->range();
+            for (const auto& flight : panel.results()->result.flights) {
+                std::vector<std::complex<double>> poles = flight.closedLoop.poles;
+                std::sort(poles.begin(), poles.end(),
+                          [](const auto& a, const auto& b) { return std::abs(a) < std::abs(b); });
+                for (std::size_t k = 0; k < std::min<std::size_t>(2, poles.size()); ++k)
+                    QVERIFY2(re.contains(poles[k].real()) && im.contains(poles[k].imag()),
+                             qPrintable(QStringLiteral("k_p %1: %2%3%4j outside %5..%6, +-%7")
+                                            .arg(flight.kp)
+                                            .arg(poles[k].real())
+                                            .arg(poles[k].imag() < 0 ? "" : "+")
+                                            .arg(poles[k].imag())
+                                            .arg(re.lower)
+                                            .arg(re.upper)
+                                            .arg(im.upper)));
+            }
+        }
+    }
+
     void rootLocusExactDelay()
     {
         RootLocusPanel panel;
@@ -233,7 +273,8 @@ private slots:
         plot.customPlot()->replot();
         QCOMPARE(legend->itemCount(), 2);
         QCOMPARE(plot.hiddenEntries(), QStringList{QStringLiteral("falling")});
-        // The line opens a menu of the hidden curves: "Show falling" (answered once it is open).
+        // The line opens a menu of the hidden curves: "Show falling" (answered once it is
+        // open).
         QString offered;
         QTimer::singleShot(0, &plot, [&offered] {
             auto* menu = qobject_cast<QMenu*>(QApplication::activePopupWidget());

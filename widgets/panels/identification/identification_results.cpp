@@ -527,12 +527,15 @@ QString IdentificationResultPlots::drawPoleZeroMap(const ident::IdentificationRe
         dominant.insert(dominant.end(), f.closedLoop.rootLocusPoles.begin(),
                         f.closedLoop.rootLocusPoles.end());
     }
-    double reach = 1.0;
-    for (const auto& z : dominant)
+    double reach = 1.0, imaginary = 0.0;
+    for (const auto& z : dominant) {
         reach = std::max(reach, std::abs(z));
+        imaginary = std::max(imaginary, std::abs(z.imag()));
+    }
+    // Every dominant pole inside, a lightly damped pair too (|Im| close to |s|).
+    const double height = kPoleViewMargin * std::max(0.7 * reach, imaginary);
     reach *= kPoleViewMargin;
-    m_poleZero->setHomeRange(std::make_pair(-reach, 0.35 * reach),
-                             std::make_pair(-0.7 * reach, 0.7 * reach));
+    m_poleZero->setHomeRange(std::make_pair(-reach, 0.35 * reach), std::make_pair(-height, height));
     m_poleZero->resetView();
     return locusError;
 }
