@@ -26,6 +26,7 @@
 #include <QDir>
 #include <QFile>
 #include <QListWidget>
+#include <QProgressBar>
 #include <QScrollArea>
 #include <QScrollBar>
 #include <QSignalSpy>
@@ -125,6 +126,7 @@ private slots:
     void poleZeroListTakesTheGainColours();
     void courseFlightsHaveAHome();
     void identificationWindowPicksByDragOnly();
+    void searchProgressInViewOnASmallScreen();
 
 private:
     std::unique_ptr<MainWindow> newWindow(QSize size)
@@ -407,6 +409,42 @@ void TestSidePanelsGui::identificationWindowPicksByDragOnly()
     ARDRONE_COMPARE_NEAR(dragged->windowEnd, released, 1e-9);
     QVERIFY(std::abs(dragged->windowStart - start) > 1.0);
     QCOMPARE(endField->text(), QString::number(dragged->windowEnd, 'f', 3) + " s");
+}
+
+// At 1024x640 the Identification column scrolls: a structure search started from its button
+// brings its progress bar and status into view (it looked like a hang).
+void TestSidePanelsGui::searchProgressInViewOnASmallScreen()
+{
+    ARDRONE_REQUIRE_REAL_FLIGHTS();
+    const auto window = newWindow(QSize(1024, 640));
+    widgets::IdentificationPanel* identification = window->identificationPanel();
+    QStringList paths;
+    for (const char* file : testutils::kRealFlightFiles)
+        paths << QString::fromStdString(testutils::realFlightPath(file));
+    QVERIFY(window->experimentsPanel()->loadFlights(paths));
+    window->tabs()->setCurrentWidget(identification);
+    QVERIFY(QTest::qWaitForWindowExposed(window.get()));
+    auto* progress = identification->findChild<QProgressBar*>();
+    QVERIFY(progress);
+    auto* column = qobject_cast<QScrollArea*>(progress->parentWidget()->parentWidget());
+    for (QWidget* w = progress->parentWidget(); w && !column; w = w->parentWidget())
+        column = qobject_cast<QScrollArea*>(w);
+    QVERIFY(column);
+    column->verticalScrollBar()->setValue(0);
+    QApplication::processEvents();
+    const auto fullyInView = [&] {
+        const int top = progress->mapTo(column->viewport(), QPoint(0, 0)).y();
+        return top >= 0 && top + progress->height() <= column->viewport()->height();
+    };
+    QVERIFY2(!fullyInView(), "at the top of the column the progress bar is already in view");
+
+    QSignalSpy finished(identification, &widgets::IdentificationPanel::runFinished);
+    identification->run(true);
+    QApplication::processEvents();
+    const bool inView = fullyInView();
+    identification->cancel(); // no proposal dialog
+    QVERIFY(finished.wait(kLoadTimeoutMs));
+    QVERIFY2(inView, "the running search's progress bar is out of view");
 }
 
 QTEST_MAIN(TestSidePanelsGui)

@@ -464,6 +464,15 @@ void IdentificationPanel::run(bool searchStructures)
     m_run->setEnabled(false);
     m_search->setEnabled(false);
     m_cancel->setEnabled(true);
+    // The progress, Cancel and the status in view: on a small screen the column scrolls, and a
+    // search with no visible progress looks like a hang. Once the column is laid out again with
+    // the new status (a queued call, after the layout's own).
+    for (QWidget* w = m_status->parentWidget(); w; w = w->parentWidget())
+        if (auto* area = qobject_cast<QScrollArea*>(w)) {
+            QTimer::singleShot(0, area,
+                               [area, status = m_status] { area->ensureWidgetVisible(status); });
+            break;
+        }
     if (!searchStructures)
         m_pending = std::move(pending);
     m_runner->start(std::move(state));
