@@ -382,6 +382,7 @@ void TestPanelNumbers::experiments()
     for (const auto& row : ardrone::experiment::table1()) {
         const QString kp = widgets::numberText(row.kp);
         json sim, theory, flight;
+        QString window; ///< the span the row's metrics are taken over
         if (withFlights) {
             const json cli =
                 cliJson({QStringLiteral("compare"), QStringLiteral("--data"),
@@ -394,6 +395,8 @@ void TestPanelNumbers::experiments()
             theory = cli.at("theory").at("metrics");
             theory["fit_percent"] = cli.at("theory").at("fit_percent");
             theory["rmse"] = cli.at("theory").at("rmse");
+            window = widgets::windowText(cli.at("window")[0].get<double>(),
+                                         cli.at("window")[1].get<double>());
         } else {
             QStringList arguments = {
                 QStringLiteral("simulate"),
@@ -412,6 +415,9 @@ void TestPanelNumbers::experiments()
             theory = cli.at("theory").at("metrics").back();
             theory["fit_percent"] = cli.at("theory").at("fit_percent");
             theory["rmse"] = cli.at("theory").at("rmse");
+            // The last step to the end of the simulation.
+            window = widgets::windowText(sim.at("step_time").get<double>(),
+                                         cli.at("duration").get<double>());
         }
         const auto check = [&](const QString& source, const json& m, bool fit) {
             int found = -1;
@@ -426,6 +432,7 @@ void TestPanelNumbers::experiments()
             QCOMPARE(cellText(table, found, 5), percent(m.at("overshoot_percent")));
             QCOMPARE(cellText(table, found, 6), fixed(m.at("settling_time"), 2));
             QCOMPARE(cellText(table, found, 7), fixed(m.at("steady_state_error"), 4));
+            QCOMPARE(cellText(table, found, 8), window);
         };
         check(QStringLiteral("Simulation"), sim, withFlights);
         check(QStringLiteral("Theory"), theory, true);

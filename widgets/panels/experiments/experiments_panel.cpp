@@ -90,7 +90,7 @@ ExperimentsPanel::ExperimentsPanel(QWidget* parent) : QWidget(parent)
          // The band says which settling time: Height control's is the 2 % one.
          tr("Settling %1 % band [s]")
              .arg(numberText(100.0 * experiment::kDefaultSettlingThreshold)),
-         tr("SS error [m]"), tr("Compared with")});
+         tr("SS error [m]"), tr("Metrics over [s]"), tr("Compared with")});
     m_comparison->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     m_comparison->horizontalHeader()->setStretchLastSection(true);
     m_comparison->verticalHeader()->setVisible(false);

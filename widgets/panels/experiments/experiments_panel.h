@@ -114,8 +114,10 @@ private:
     /// curves; throws the core's error.
     void simulateJob(const ExperimentJob& job, const sim::HoverExperiment& exp, const QColor& color,
                      QStringList& warnings);
+    /// One row; `window` the span its metrics were taken over ("14.800–37.435").
     void addComparisonRow(const ExperimentJob& job, const QString& source, double fit, double rmse,
-                          const experiment::ResponseMetrics& metrics, const QString& against);
+                          const experiment::ResponseMetrics& metrics, const QString& window,
+                          const QString& against);
     /// Every loaded flight and its window, in the colour of its gain (drawn first: the
     /// simulations' lines stay on top of the flights' dots).
     void plotFlights();

@@ -196,11 +196,14 @@ void ExperimentsPanel::simulateJob(const ExperimentJob& job, const sim::HoverExp
         const experiment::FlightComparison cmp =
             experiment::compareWithFlight(*job.flight->record, exp, options);
         simulation = cmp.simulation;
+        // Every row's metrics over the flight's window: loading a flight moves them there.
+        const QString window = windowText(cmp.windowStart, cmp.windowEnd);
         addComparisonRow(job, tr("Simulation"), cmp.fitPercent, cmp.rmse, cmp.simulationMetrics,
-                         tr("flight"));
-        addComparisonRow(job, tr("Experiment"), NAN, NAN, cmp.flightMetrics, job.flight->name);
+                         window, tr("flight"));
+        addComparisonRow(job, tr("Experiment"), NAN, NAN, cmp.flightMetrics, window,
+                         job.flight->name);
         addComparisonRow(job, tr("Theory"), cmp.theoryFitPercent, cmp.theoryRmse, cmp.theoryMetrics,
-                         tr("flight"));
+                         window, tr("flight"));
         for (const std::string& w : cmp.warnings)
             warnings << labelled(job.label, w);
         m_plot->addSeries(theorySeries(tr("Theory k_p %1 (window)").arg(job.kp), cmp.time,
@@ -209,10 +212,13 @@ void ExperimentsPanel::simulateJob(const ExperimentJob& job, const sim::HoverExp
         simulation = sim::simulateHover(exp);
         // `ardrone-lab simulate --json`'s metrics and "theory", from the same function.
         const experiment::TheoryComparison theory = experiment::compareWithTheory(simulation, exp);
-        addComparisonRow(job, tr("Simulation"), NAN, NAN, theory.simulationMetrics.back(),
+        // The last step's metrics: from that step to the end of the simulation.
+        const QString window = windowText(theory.simulationMetrics.back().stepTime,
+                                          simulation.time.empty() ? 0.0 : simulation.time.back());
+        addComparisonRow(job, tr("Simulation"), NAN, NAN, theory.simulationMetrics.back(), window,
                          tr("(no flight)"));
         addComparisonRow(job, tr("Theory"), theory.fitPercent, theory.rmse,
-                         theory.theoryMetrics.back(), tr("simulation"));
+                         theory.theoryMetrics.back(), window, tr("simulation"));
         m_plot->addSeries(theorySeries(tr("Theory k_p %1").arg(job.kp), theory.theory.time,
                                        theory.theory.height, color, entry));
     }
@@ -239,7 +245,7 @@ void ExperimentsPanel::simulateJob(const ExperimentJob& job, const sim::HoverExp
 
 void ExperimentsPanel::addComparisonRow(const ExperimentJob& job, const QString& source, double fit,
                                         double rmse, const experiment::ResponseMetrics& metrics,
-                                        const QString& against)
+                                        const QString& window, const QString& against)
 {
     const int row = m_comparison->rowCount();
     m_comparison->insertRow(row);
@@ -251,6 +257,7 @@ void ExperimentsPanel::addComparisonRow(const ExperimentJob& job, const QString&
     m_comparison->setItem(row, CmpOvershoot, readOnly(percentText(metrics.overshootPercent)));
     m_comparison->setItem(row, CmpSettling, readOnly(fixedText(metrics.settlingTime, 2)));
     m_comparison->setItem(row, CmpSteadyState, readOnly(fixedText(metrics.steadyStateError, 4)));
+    m_comparison->setItem(row, CmpWindow, readOnly(window));
     m_comparison->setItem(row, CmpAgainst, readOnly(against));
 }
 

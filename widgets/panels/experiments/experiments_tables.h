@@ -19,6 +19,7 @@ enum ComparisonColumn {
     CmpOvershoot,
     CmpSettling,
     CmpSteadyState,
+    CmpWindow,
     CmpAgainst,
     CmpCount
 };
