@@ -85,12 +85,13 @@ ExperimentsPanel::ExperimentsPanel(QWidget* parent) : QWidget(parent)
 
     m_comparison = new QTableWidget(0, CmpCount, splitter);
     m_comparison->setHorizontalHeaderLabels(
-        {tr("Experiment"), tr("k_p"), tr("Source"), tr("Fit [%]"), tr("RMSE [m]"),
-         tr("Overshoot [%]"),
+        // Two-line headers: every column fits beside the plot at 1280 px.
+        {tr("Experiment"), tr("k_p"), tr("Source"), tr("Fit\n[%]"), tr("RMSE\n[m]"),
+         tr("Overshoot\n[%]"),
          // The band says which settling time: Height control's is the 2 % one.
-         tr("Settling %1 % band [s]")
+         tr("Settling\n%1 % band [s]")
              .arg(numberText(100.0 * experiment::kDefaultSettlingThreshold)),
-         tr("SS error [m]"), tr("Metrics over [s]"), tr("Compared with")});
+         tr("SS error\n[m]"), tr("Metrics\nover [s]"), tr("Compared\nwith")});
     m_comparison->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     m_comparison->horizontalHeader()->setStretchLastSection(true);
     m_comparison->verticalHeader()->setVisible(false);
