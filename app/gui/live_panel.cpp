@@ -135,24 +135,19 @@ LivePanel::LivePanel(QWidget* parent) : QWidget(parent)
     m_heightPlot->setObjectName(QStringLiteral("liveHeightPlot"));
     m_heightPlot->setTitle(tr("Height"));
     m_heightPlot->setExportName(QStringLiteral("live-flight-height"));
-    m_heightPlot->setAxisLabels({tr("Time t"), QStringLiteral("s")},
-                                {tr("Height h"), QStringLiteral("m")});
     m_heightPlot->addSeries(namedSeries(tr("h (navdata)")));
     m_heightPlot->addSeries(namedSeries(tr("h_ref"), Qt::DashLine));
     m_attitudePlot = new widgets::PlotWidget;
     m_attitudePlot->setTitle(tr("Attitude"));
     m_attitudePlot->setExportName(QStringLiteral("live-flight-attitude"));
-    m_attitudePlot->setAxisLabels({tr("Time t"), QStringLiteral("s")},
-                                  {tr("Angle"), QStringLiteral("deg")});
     for (const QString& name : {tr("roll phi"), tr("pitch theta"), tr("yaw psi")})
         m_attitudePlot->addSeries(namedSeries(name));
     m_velocityPlot = new widgets::PlotWidget;
     m_velocityPlot->setTitle(tr("Velocities"));
     m_velocityPlot->setExportName(QStringLiteral("live-flight-velocities"));
-    m_velocityPlot->setAxisLabels({tr("Time t"), QStringLiteral("s")},
-                                  {tr("Velocity"), QStringLiteral("m/s")});
     for (const QString& name : {tr("vx"), tr("vy"), tr("vz")})
         m_velocityPlot->addSeries(namedSeries(name));
+    labelAxes(tr("Time t"));
 
     auto* plots = new QVBoxLayout;
     m_timing = new QLabel(tr("Last flight timing: no flight yet."));
@@ -495,7 +490,13 @@ void LivePanel::connectToDrone()
     m_session = std::make_unique<link::FlightSession>(config);
     connect(m_session.get(), &link::FlightSession::sampleReceived, this, &LivePanel::onSample);
     connect(m_session.get(), &link::FlightSession::controlStep, this,
-            [this](const flight::ControlRecord& record) { m_reference = record.reference; });
+            [this](const flight::ControlRecord& record) {
+                if (m_originPending) {
+                    m_originPending = false;
+                    setTimeOrigin(record.engineTime - record.time, true);
+                }
+                m_reference = record.reference;
+            });
     connect(m_session.get(), &link::FlightSession::stateChanged, this, &LivePanel::onStateChanged);
     // The engine's "aborted: ..." is said again, with what to do, when the outcome arrives.
     // Each message comes with the state it speaks of: the Flight box is refreshed with it.
@@ -514,6 +515,8 @@ void LivePanel::connectToDrone()
             &LivePanel::onExperimentFinished);
     m_trace.clear();
     m_reference = std::numeric_limits<double>::quiet_NaN();
+    setTimeOrigin(0.0, false);
+    m_originPending = false;
     if (!m_session->open()) {
         const QString error = m_session->openError();
         disconnectFromDrone();
@@ -613,6 +616,7 @@ void LivePanel::runExperiment()
     }
     m_experimentActive = true;
     m_run->setEnabled(false);
+    m_originPending = true;
     m_session->startExperiment(plan); // a bad plan comes back as experimentRejected
 }
 
@@ -625,6 +629,7 @@ void LivePanel::endExperiment()
 
 void LivePanel::onExperimentRejected(const QString& reason)
 {
+    m_originPending = false;
     endExperiment();
     showMessage(tr("Experiment not started: %1").arg(reason), true);
 }
@@ -660,9 +665,26 @@ void LivePanel::onExperimentFinished(const flight::FlightOutcome& outcome)
         emit recordingFinished(QString::fromStdString(outcome.recordedFile));
 }
 
+void LivePanel::setTimeOrigin(double origin, bool experiment)
+{
+    for (double& t : m_trace.time)
+        t -= origin - m_timeOrigin;
+    m_timeOrigin = origin;
+    labelAxes(experiment ? tr("Time since the experiment's start") : tr("Time t"));
+}
+
+void LivePanel::labelAxes(const QString& time)
+{
+    m_heightPlot->setAxisLabels({time, QStringLiteral("s")}, {tr("Height h"), QStringLiteral("m")});
+    m_attitudePlot->setAxisLabels({time, QStringLiteral("s")},
+                                  {tr("Angle"), QStringLiteral("deg")});
+    m_velocityPlot->setAxisLabels({time, QStringLiteral("s")},
+                                  {tr("Velocity"), QStringLiteral("m/s")});
+}
+
 void LivePanel::onSample(const flight::NavdataSample& sample)
 {
-    m_trace.time.push_back(sample.receiveTime);
+    m_trace.time.push_back(sample.receiveTime - m_timeOrigin);
     const protocol::NavdataDemo demo = sample.demo.value_or(protocol::NavdataDemo{});
     m_trace.height.push_back(demo.altitudeM());
     m_trace.phi.push_back(demo.phiRad() * kDegreesPerRadian);

@@ -129,6 +129,14 @@ private:
     } m_trace;
     double m_reference = std::numeric_limits<double>::quiet_NaN(); ///< the running experiment's
                                                                    ///< h_ref, NaN when none [m]
+    /// The engine time the plots' t = 0 is at: Connect, then each experiment's first tick (its
+    /// steps then sit at their own times, 5 s and 15 s, as in the recording) [s].
+    double m_timeOrigin = 0.0;
+    bool m_originPending = false; ///< the next controller tick starts an experiment's clock
+    /// Moves the plots' t = 0 to `origin` (the samples so far with it) and names it.
+    void setTimeOrigin(double origin, bool experiment);
+    /// The three plots' axis labels, the time axis named `time`.
+    void labelAxes(const QString& time);
     QTimer* m_plotTimer = nullptr;
 };
 

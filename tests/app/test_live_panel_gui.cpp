@@ -234,6 +234,17 @@ private slots:
         QVERIFY2(shown.contains(recorded.fileName() + " in " +
                                 QDir::toNativeSeparators(recorded.absolutePath())),
                  qPrintable(shown));
+        // The plots count from the experiment's start: h_ref steps to 0.8 m at the plan's 0.5 s
+        // (the first navdata after that tick), not at the time since Connect.
+        auto* heightPlot = child<widgets::PlotWidget>(panel, "liveHeightPlot");
+        QVERIFY(QTest::qWaitFor([&] { return heightPlot->series(1).x.size() > 10; }));
+        const widgets::Series& reference = heightPlot->series(1);
+        double stepShownAt = NAN;
+        for (std::size_t i = 0; i < reference.x.size() && std::isnan(stepShownAt); ++i)
+            if (std::abs(reference.y[i] - 0.8) < 1e-9)
+                stepShownAt = reference.x[i];
+        QVERIFY2(stepShownAt >= 0.5 && stepShownAt <= 0.5 + 2.0 * kTs,
+                 qPrintable(QString::number(stepShownAt)));
         const auto expectedSamples = std::size_t(std::floor(kExperimentSeconds / kTs + 1e-9)) + 1;
         const std::size_t skipped = outcome.timing.controller.skipped;
         qInfo("recording: %zu samples (%zu periods, %zu skipped)", record.time.size(),
