@@ -33,6 +33,7 @@
 #include <QStandardPaths>
 #include <QStatusBar>
 #include <QTabWidget>
+#include <QTableWidget>
 #include <QTemporaryDir>
 #include <QWheelEvent>
 #include <QtTest>
@@ -127,6 +128,7 @@ private slots:
     void courseFlightsHaveAHome();
     void identificationWindowPicksByDragOnly();
     void searchProgressInViewOnASmallScreen();
+    void outOfDateResultsKeepEveryFlightInView();
 
 private:
     std::unique_ptr<MainWindow> newWindow(QSize size)
@@ -445,6 +447,34 @@ void TestSidePanelsGui::searchProgressInViewOnASmallScreen()
     identification->cancel(); // no proposal dialog
     QVERIFY(finished.wait(kLoadTimeoutMs));
     QVERIFY2(inView, "the running search's progress bar is out of view");
+}
+
+// At 1280x720 results marked out of date still show every flight's row (the banner above the
+// tables pushed the k_p 3.2 row out of view).
+void TestSidePanelsGui::outOfDateResultsKeepEveryFlightInView()
+{
+    ARDRONE_REQUIRE_REAL_FLIGHTS();
+    const auto window = newWindow(QSize(1280, 720));
+    widgets::IdentificationPanel* identification = window->identificationPanel();
+    QStringList paths;
+    for (const char* file : testutils::kRealFlightFiles)
+        paths << QString::fromStdString(testutils::realFlightPath(file));
+    QVERIFY(window->experimentsPanel()->loadFlights(paths));
+    window->tabs()->setCurrentWidget(identification);
+    QVERIFY(QTest::qWaitForWindowExposed(window.get()));
+    QSignalSpy finished(identification, &widgets::IdentificationPanel::runFinished);
+    identification->run();
+    QVERIFY(finished.wait(kLoadTimeoutMs));
+    identification->setFlightChecked(QFileInfo(paths[1]).absoluteFilePath(), false);
+    QApplication::processEvents();
+    QVERIFY(!identification->outOfDateText().isEmpty());
+    const QTableWidget* flights = identification->flightTable();
+    QCOMPARE(flights->rowCount(), 4);
+    const QRect last = flights->visualRect(flights->model()->index(3, 0));
+    QVERIFY2(last.bottom() <= flights->viewport()->height(),
+             qPrintable(QStringLiteral("row 4 ends at %1 of %2 px")
+                            .arg(last.bottom())
+                            .arg(flights->viewport()->height())));
 }
 
 QTEST_MAIN(TestSidePanelsGui)

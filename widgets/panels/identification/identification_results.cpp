@@ -21,6 +21,7 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QScrollArea>
+#include <QScrollBar>
 #include <QTableWidget>
 #include <QVBoxLayout>
 
@@ -151,11 +152,6 @@ IdentificationResultTables::IdentificationResultTables(QWidget* parent) : QTabWi
     auto* resultsPage = new QWidget(this);
     auto* resultsLayout = new QVBoxLayout(resultsPage);
     resultsLayout->setContentsMargins(2, 2, 2, 2);
-    m_outOfDate = new MessageLabel(resultsPage);
-    m_outOfDate->setObjectName(QStringLiteral("identificationOutOfDate"));
-    m_outOfDate->setToolTip(tr("The flights, windows or settings differ from those these results "
-                               "were computed from"));
-    resultsLayout->addWidget(m_outOfDate);
     auto* tables = new QHBoxLayout;
     m_parameters = makeTable(
         {tr("Flight"), tr("Parameter"), tr("Value"), tr("Std dev"), tr("Unit")}, resultsPage);
@@ -171,11 +167,17 @@ IdentificationResultTables::IdentificationResultTables(QWidget* parent) : QTabWi
     tables->addWidget(m_parameters, 2);
     tables->addWidget(m_flightResults, 3);
     resultsLayout->addLayout(tables, 1);
-    // The summary and the warnings (ten of them for tf:2,1,delay on four flights) must not
-    // squeeze the tables to one row: they scroll in a few lines of their own.
+    // The out-of-date banner, the summary and the warnings (ten of them for tf:2,1,delay on four
+    // flights) must not squeeze the tables (the k_p 3.2 row went out of view): they scroll in a
+    // few lines of their own, the banner first.
     auto* notes = new QWidget;
     auto* notesLayout = new QVBoxLayout(notes);
     notesLayout->setContentsMargins(0, 0, 0, 0);
+    m_outOfDate = new MessageLabel(notes);
+    m_outOfDate->setObjectName(QStringLiteral("identificationOutOfDate"));
+    m_outOfDate->setToolTip(tr("The flights, windows or settings differ from those these results "
+                               "were computed from"));
+    notesLayout->addWidget(m_outOfDate);
     m_summary = new QLabel(notes);
     m_summary->setWordWrap(true);
     m_summary->setTextInteractionFlags(Qt::TextSelectableByMouse);
@@ -243,8 +245,10 @@ void IdentificationResultTables::setOutOfDate(const QString& text)
 {
     if (text.isEmpty())
         m_outOfDate->setLines({});
-    else
+    else {
         m_outOfDate->setMessages(MessageKind::Warning, {text});
+        m_warningsArea->verticalScrollBar()->setValue(0); // the banner is the first note
+    }
 }
 
 QString IdentificationResultTables::outOfDateText() const
