@@ -110,6 +110,15 @@ QColor seriesColorNamed(const widgets::PlotWidget* plot, const QString& part)
     return {};
 }
 
+/// The course's four flights, as files.
+QStringList courseFlightPaths()
+{
+    QStringList paths;
+    for (const char* file : testutils::kRealFlightFiles)
+        paths << QString::fromStdString(testutils::realFlightPath(file));
+    return paths;
+}
+
 } // namespace
 
 class TestSidePanelsGui : public QObject {
@@ -131,6 +140,18 @@ private slots:
     void outOfDateResultsKeepEveryFlightInView();
 
 private:
+    /// A window of `size` on the Identification panel with the course's four flights loaded;
+    /// null when they did not load.
+    std::unique_ptr<MainWindow> identificationWithCourseFlights(QSize size)
+    {
+        auto window = newWindow(size);
+        if (!window->experimentsPanel()->loadFlights(courseFlightPaths()))
+            return nullptr;
+        window->tabs()->setCurrentWidget(window->identificationPanel());
+        if (!QTest::qWaitForWindowExposed(window.get()))
+            return nullptr;
+        return window;
+    }
     std::unique_ptr<MainWindow> newWindow(QSize size)
     {
         auto window = std::make_unique<MainWindow>();
@@ -418,14 +439,9 @@ void TestSidePanelsGui::identificationWindowPicksByDragOnly()
 void TestSidePanelsGui::searchProgressInViewOnASmallScreen()
 {
     ARDRONE_REQUIRE_REAL_FLIGHTS();
-    const auto window = newWindow(QSize(1024, 640));
+    const auto window = identificationWithCourseFlights(QSize(1024, 640));
+    QVERIFY(window);
     widgets::IdentificationPanel* identification = window->identificationPanel();
-    QStringList paths;
-    for (const char* file : testutils::kRealFlightFiles)
-        paths << QString::fromStdString(testutils::realFlightPath(file));
-    QVERIFY(window->experimentsPanel()->loadFlights(paths));
-    window->tabs()->setCurrentWidget(identification);
-    QVERIFY(QTest::qWaitForWindowExposed(window.get()));
     auto* progress = identification->findChild<QProgressBar*>();
     QVERIFY(progress);
     auto* column = qobject_cast<QScrollArea*>(progress->parentWidget()->parentWidget());
@@ -454,18 +470,13 @@ void TestSidePanelsGui::searchProgressInViewOnASmallScreen()
 void TestSidePanelsGui::outOfDateResultsKeepEveryFlightInView()
 {
     ARDRONE_REQUIRE_REAL_FLIGHTS();
-    const auto window = newWindow(QSize(1280, 720));
+    const auto window = identificationWithCourseFlights(QSize(1280, 720));
+    QVERIFY(window);
     widgets::IdentificationPanel* identification = window->identificationPanel();
-    QStringList paths;
-    for (const char* file : testutils::kRealFlightFiles)
-        paths << QString::fromStdString(testutils::realFlightPath(file));
-    QVERIFY(window->experimentsPanel()->loadFlights(paths));
-    window->tabs()->setCurrentWidget(identification);
-    QVERIFY(QTest::qWaitForWindowExposed(window.get()));
     QSignalSpy finished(identification, &widgets::IdentificationPanel::runFinished);
     identification->run();
     QVERIFY(finished.wait(kLoadTimeoutMs));
-    identification->setFlightChecked(QFileInfo(paths[1]).absoluteFilePath(), false);
+    identification->setFlightChecked(QFileInfo(courseFlightPaths()[1]).absoluteFilePath(), false);
     QApplication::processEvents();
     QVERIFY(!identification->outOfDateText().isEmpty());
     const QTableWidget* flights = identification->flightTable();
