@@ -38,6 +38,9 @@ public:
 
     /// The current flight session (null when disconnected).
     link::FlightSession* flightSession() const { return m_session.get(); }
+    /// The plan Run experiment flies, from the experiment box (InputError on bad steps); a
+    /// Table 1 experiment's recording is named as the course's flights ("height_step_..-live-").
+    flight::ExperimentPlan experimentPlan() const;
 
 signals:
     /// A recording was finalized (MAT file path): open it in Experiments / Identification.
@@ -61,8 +64,6 @@ private:
     /// the scrolled settings, in view at any window size down to 1024x640.
     QWidget* buildCommandBar();
     void runExperiment();
-    /// The plan from the experiment box (InputError on bad steps).
-    flight::ExperimentPlan experimentPlan() const;
     void onSample(const flight::NavdataSample& sample);
     void onStateChanged(flight::LinkState state);
     void onExperimentFinished(const flight::FlightOutcome& outcome);

@@ -3,6 +3,7 @@
 #include "core/common/error.h"
 #include "core/common/format.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -141,6 +142,8 @@ std::optional<InferredExperiment> inferFromFileName(const std::string& path)
         parts.push_back(part);
     if (parts.size() != 4)
         return std::nullopt;
+    // A suffix after the last number: "0-live-20261223-213627".
+    parts[3] = parts[3].substr(0, parts[3].find('-'));
     const auto kp = toNumber(parts[0] + "." + parts[1]);
     const auto step2 = toNumber(parts[2] + "." + parts[3]);
     if (!kp || !step2 || *kp <= 0.0)
@@ -149,6 +152,19 @@ std::optional<InferredExperiment> inferFromFileName(const std::string& path)
     inferred.kp = *kp;
     inferred.steps = {{kFirstStepTime, 1.0}, {kSecondStepTime, *step2}};
     return inferred;
+}
+
+std::string handoutFileStem(double kp, double secondStep)
+{
+    // '_' as the decimal point, a whole number with "_0" (1 -> "1_0", as height_step_1_0_0_5).
+    const auto part = [](double value) {
+        std::string text = formatNumber(value);
+        if (text.find('.') == std::string::npos)
+            text += ".0";
+        std::replace(text.begin(), text.end(), '.', '_');
+        return text;
+    };
+    return "height_step_" + part(kp) + "_" + part(secondStep);
 }
 
 SaturationCheck checkSaturation(double kp, const std::vector<sim::HoverStep>& steps, double limit)

@@ -43,12 +43,16 @@ std::vector<sim::HoverStep> parseSteps(const std::string& text,
 std::string formatSteps(const std::vector<sim::HoverStep>& steps);
 
 /// Gain and steps read from a flight file's name "height_step_<kp>_<step2>.mat" with '_' as the
-/// decimal point: height_step_2_4_0_25.mat -> k_p 2.4, steps 5:1, 15:0.25.
+/// decimal point: height_step_2_4_0_25.mat -> k_p 2.4, steps 5:1, 15:0.25. A suffix after a '-'
+/// is allowed (height_step_0_5_1_0-live-20261223-213627.mat, a live recording).
 struct InferredExperiment {
     double kp = 0.0;
     std::vector<sim::HoverStep> steps;
 };
 std::optional<InferredExperiment> inferFromFileName(const std::string& path);
+/// The handout's name of a Table 1 flight, without extension: (2.4, 0.25) ->
+/// "height_step_2_4_0_25" (inferFromFileName reads it back).
+std::string handoutFileStem(double kp, double secondStep);
 
 /// Would a step saturate the command? At a step from rest the error jumps by the step, so the
 /// controller asks for k_p |step| (more if the previous step has not settled).

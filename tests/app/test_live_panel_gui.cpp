@@ -8,6 +8,7 @@
 #include "app/gui/live_panel.h"
 #include "app/gui/main_window.h"
 #include "app/link/flight_session.h"
+#include "core/experiment/step_experiments.h"
 #include "core/flightdata/flight_file.h"
 #include "emulator_process.h"
 #include "testutils.h"
@@ -99,6 +100,28 @@ void printTiming(const char* what, const flight::TickTimingSummary& t)
 class TestLivePanelGui : public QObject {
     Q_OBJECT
 private slots:
+    // A Table 1 recording gets the course's name, so Experiments and Identification read its
+    // gain and steps from it (it was "(gain unknown)"); other plans keep the plain name.
+    void table1RecordingsAreNamedAsTheCourses()
+    {
+        app::LivePanel panel;
+        QTemporaryDir recordings;
+        child<QLineEdit>(panel, "liveRecordingFolder")->setText(recordings.path());
+        child<QDoubleSpinBox>(panel, "liveKp")->setValue(2.4);
+        child<QLineEdit>(panel, "liveSteps")->setText(QStringLiteral("5:1,15:0.25"));
+        const QString base =
+            QFileInfo(QString::fromStdString(panel.experimentPlan().recordingBase)).fileName();
+        QVERIFY2(base.startsWith(QStringLiteral("height_step_2_4_0_25-live-")), qPrintable(base));
+        const auto inferred = experiment::inferFromFileName(base.toStdString() + ".mat");
+        QVERIFY(inferred.has_value());
+        ARDRONE_COMPARE_NEAR(inferred->kp, 2.4, 1e-12);
+        ARDRONE_COMPARE_NEAR(inferred->steps[1].amplitude, 0.25, 1e-12);
+        child<QLineEdit>(panel, "liveSteps")->setText(QStringLiteral("0.5:0.8"));
+        const QString other =
+            QFileInfo(QString::fromStdString(panel.experimentPlan().recordingBase)).fileName();
+        QVERIFY2(other.startsWith(QStringLiteral("live_")), qPrintable(other));
+    }
+
     void fliesAStepOnTheBuiltInEmulator()
     {
         app::LivePanel panel;

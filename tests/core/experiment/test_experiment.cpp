@@ -102,6 +102,20 @@ private slots:
         QVERIFY(!inferFromFileName("flight.mat").has_value());
         QVERIFY(!inferFromFileName("height_step_2_4.mat").has_value());
         QVERIFY(!inferFromFileName("height_step_a_4_0_25.mat").has_value());
+        // A live recording's name: the handout's, then '-' and its own suffix.
+        const auto live = inferFromFileName("height_step_3_2_0_2-live-20261223-213627.mat");
+        QVERIFY(live.has_value());
+        ARDRONE_COMPARE_NEAR(live->kp, 3.2, 1e-15);
+        ARDRONE_COMPARE_NEAR(live->steps[1].amplitude, 0.2, 1e-15);
+    }
+
+    // The handout's four names, written from their gains and second steps.
+    void handoutFileStemsAreTheCourses()
+    {
+        QCOMPARE(handoutFileStem(0.5, 1.0), std::string("height_step_0_5_1_0"));
+        QCOMPARE(handoutFileStem(1.0, 0.5), std::string("height_step_1_0_0_5"));
+        QCOMPARE(handoutFileStem(2.4, 0.25), std::string("height_step_2_4_0_25"));
+        QCOMPARE(handoutFileStem(3.2, 0.2), std::string("height_step_3_2_0_2"));
     }
 
     void saturationCheckSaysByHowMuch()
