@@ -32,9 +32,11 @@ int coveredPointsOf(const QCPAbstractPlottable* plottable, const QCPDataContaine
     return covered;
 }
 
-/// Data points of `plot` inside `area` [px]; `names` gets the covered plottables' names with
+/// Data points of `plot` inside `area` [px] (with `markersOnly`, only those drawn as markers:
+/// poles and zeros, not a locus' vertices); `names` gets the covered plottables' names with
 /// their counts.
-inline int coveredPoints(QCustomPlot* plot, const QRectF& area, QStringList* names = nullptr)
+inline int coveredPoints(QCustomPlot* plot, const QRectF& area, QStringList* names = nullptr,
+                         bool markersOnly = false)
 {
     int total = 0;
     for (int i = 0; i < plot->plottableCount(); ++i) {
@@ -46,11 +48,13 @@ inline int coveredPoints(QCustomPlot* plot, const QRectF& area, QStringList* nam
         if (auto* graph = qobject_cast<QCPGraph*>(plottable)) {
             const double half =
                 graph->scatterStyle().isNone() ? 0.0 : graph->scatterStyle().size() / 2;
-            covered = coveredPointsOf(graph, *graph->data(), area, half);
+            if (half > 0.0 || !markersOnly)
+                covered = coveredPointsOf(graph, *graph->data(), area, half);
         } else if (auto* curve = qobject_cast<QCPCurve*>(plottable)) {
             const double half =
                 curve->scatterStyle().isNone() ? 0.0 : curve->scatterStyle().size() / 2;
-            covered = coveredPointsOf(curve, *curve->data(), area, half);
+            if (half > 0.0 || !markersOnly)
+                covered = coveredPointsOf(curve, *curve->data(), area, half);
         }
         if (covered > 0 && names)
             *names << QStringLiteral("%1: %2").arg(plottable->name()).arg(covered);
@@ -67,25 +71,46 @@ inline int coveredByLegend(QCustomPlot* plot, QStringList* names = nullptr)
     return coveredPoints(plot, plot->legend->outerRect(), names);
 }
 
-/// Data points under the s-plane grid's labels of `plot` (the texts that are plain numbers:
-/// damping ratios and natural frequencies); `names` gets each covering label.
-inline int coveredByGridLabels(QCustomPlot* plot, QStringList* names = nullptr)
+/// Points under the texts of `plot` that `counts` picks (markers only when `markersOnly`);
+/// `names` gets each covering text.
+template <typename Pick>
+int coveredByTexts(QCustomPlot* plot, Pick counts, bool markersOnly, QStringList* names)
 {
     int total = 0;
     for (int i = 0; i < plot->itemCount(); ++i) {
         auto* text = qobject_cast<QCPItemText*>(plot->item(i));
-        bool number = false;
-        if (!text || !text->visible() || (text->text().toDouble(&number), !number))
+        if (!text || !text->visible() || !counts(text->text()))
             continue;
         const QRectF box = ardrone::widgets::anchoredBox(
             QFontMetricsF(text->font()).boundingRect(text->text()), text->position->pixelPosition(),
             text->positionAlignment());
-        const int covered = coveredPoints(plot, box);
+        const int covered = coveredPoints(plot, box, nullptr, markersOnly);
         if (covered > 0 && names)
-            *names << QStringLiteral("grid label %1: %2").arg(text->text()).arg(covered);
+            *names << QStringLiteral("label '%1': %2").arg(text->text()).arg(covered);
         total += covered;
     }
     return total;
+}
+
+/// Data points under the s-plane grid's labels of `plot` (the texts that are plain numbers:
+/// damping ratios and natural frequencies).
+inline int coveredByGridLabels(QCustomPlot* plot, QStringList* names = nullptr)
+{
+    const auto number = [](const QString& text) {
+        bool ok = false;
+        text.toDouble(&ok);
+        return ok;
+    };
+    return coveredByTexts(plot, number, false, names);
+}
+
+/// Poles and zeros under the labels of the marks outside the view ("↑ × −15.11 ± 30.91j").
+inline int coveredByEdgeLabels(QCustomPlot* plot, QStringList* names = nullptr)
+{
+    const auto edge = [](const QString& text) {
+        return !text.isEmpty() && QStringLiteral("←→↑↓").contains(text.front());
+    };
+    return coveredByTexts(plot, edge, true, names);
 }
 
 } // namespace testutils

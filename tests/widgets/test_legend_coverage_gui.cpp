@@ -2,8 +2,9 @@
 // (the course's four flights, Table 1, identifications with tf:2,1,delay and inner-loop, the
 // root locus with the exact delay at k_p 4.489), at two window sizes, counts the data points
 // under its legend: zero, with the legends as shown and with every legend switched on; the
-// s-plane grid's labels cover none either. And a click on a legend entry hides its curve, a
-// second click shows it again.
+// s-plane grid's labels cover none either, nor do the labels of the marks outside the view
+// cover a pole or zero. And a click on a legend entry hides its curve, a second click shows it
+// again.
 #include "core/workspace/workspace_identification.h"
 #include "testutils.h"
 #include "widgets/legend_coverage.h"
@@ -62,8 +63,9 @@ int coveredIn(QWidget* panel, const QString& label, QStringList* where)
         if (!plot->isVisibleTo(panel))
             continue;
         QStringList names;
-        const int covered =
-            testutils::coveredByLegend(plot, &names) + testutils::coveredByGridLabels(plot, &names);
+        const int covered = testutils::coveredByLegend(plot, &names) +
+                            testutils::coveredByGridLabels(plot, &names) +
+                            testutils::coveredByEdgeLabels(plot, &names);
         if (covered > 0) {
             auto* owner = qobject_cast<PlotWidget*>(plot->parentWidget());
             *where << QStringLiteral("%1 '%2' (%3x%4): %5")

@@ -470,6 +470,11 @@ std::vector<RootLocusPlot::EdgeLabel> RootLocusPlot::edgeLabels(const QCPRange& 
                         box.moveTop(other.bottom() + 1.0);
                         moved = true;
                     }
+                // Nor over a pole or zero in view (its value would be unreadable).
+                if (const std::optional<double> below = markersUnder(box); !moved && below) {
+                    box.moveTop(*below + 1.0);
+                    moved = true;
+                }
             }
             if (static_cast<int>(placed.size()) >= kMaxEdgeMarks || box.width() > area.width() ||
                 box.top() < area.top() || box.bottom() + box.height() > area.bottom()) {
@@ -504,6 +509,25 @@ std::vector<RootLocusPlot::EdgeLabel> RootLocusPlot::edgeLabels(const QCPRange& 
                  QRectF(area.left() + kEdgeInsetPx, top, box.width(), box.height())});
     }
     return labels;
+}
+
+std::optional<double> RootLocusPlot::markersUnder(const QRectF& box) const
+{
+    std::optional<double> lowest;
+    const QRectF area = customPlot()->axisRect()->rect();
+    for (int i = 0; i < seriesCount(); ++i) {
+        const Series& s = series(i);
+        if (!seriesVisible(i) || s.style == SeriesStyle::Line)
+            continue;
+        const double half = 0.5 * s.markerSize;
+        for (std::size_t k = 0; k < std::min(s.x.size(), s.y.size()); ++k) {
+            const QPointF pixel = coordToPixel(s.x[k], s.y[k]);
+            const QRectF mark(pixel.x() - half, pixel.y() - half, 2.0 * half, 2.0 * half);
+            if (area.contains(pixel) && mark.intersects(box))
+                lowest = std::max(lowest.value_or(mark.bottom()), mark.bottom());
+        }
+    }
+    return lowest;
 }
 
 bool RootLocusPlot::handleMousePress(QPointF pixel, Qt::MouseButton button)

@@ -90,6 +90,8 @@ private:
     /// Every pole, zero or point outside the view: a mark at the edge with its value (placed
     /// first, so that the grid's labels give way to them; drawn last, over the grid).
     std::vector<EdgeLabel> edgeLabels(const QCPRange& xr, const QCPRange& yr);
+    /// The lowest edge [px] of the markers in view that `box` touches, nullopt when none.
+    std::optional<double> markersUnder(const QRectF& box) const;
     std::vector<int> m_branchSeries;
     int m_markerSeries = -1;
     std::optional<double> m_centroid;
