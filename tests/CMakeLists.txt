@@ -59,6 +59,7 @@ endfunction()
 set(ARDRONE_TESTS_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 set(ARDRONE_TESTS_BINARY_DIR ${CMAKE_CURRENT_BINARY_DIR})
 
+add_subdirectory(core/common)
 add_subdirectory(core/emulator)
 add_subdirectory(core/experiment)
 add_subdirectory(core/flightdata)

@@ -595,16 +595,12 @@ flight::ExperimentPlan LivePanel::experimentPlan() const
         QDir().mkpath(folder);
         const QString stamp =
             QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss"));
-        // A Table 1 experiment (1 m at 5 s, then a step at 15 s) is named as the course's
-        // flights, so Experiments and Identification know its gain and steps.
-        const std::vector<sim::HoverStep>& steps = plan.controller.steps;
-        const bool table1 = steps.size() == 2 && steps[0].time == experiment::kFirstStepTime &&
-                            steps[0].amplitude == 1.0 &&
-                            steps[1].time == experiment::kSecondStepTime;
-        const QString name = table1 ? QString::fromStdString(experiment::handoutFileStem(
-                                          plan.controller.kp, steps[1].amplitude)) +
-                                          QStringLiteral("-live-") + stamp
-                                    : QStringLiteral("live_%1_kp%2").arg(stamp).arg(m_kp->value());
+        // A Table 1 experiment is named as the course's flights, so Experiments and
+        // Identification know its gain and steps.
+        const auto handout = experiment::handoutFileStem(plan.controller.kp, plan.controller.steps);
+        const QString name =
+            handout ? QString::fromStdString(*handout) + QStringLiteral("-live-") + stamp
+                    : QStringLiteral("live_%1_kp%2").arg(stamp).arg(m_kp->value());
         plan.recordingBase = QDir(folder).filePath(name).toStdString();
     }
     return plan;
@@ -668,6 +664,7 @@ void LivePanel::onExperimentFinished(const flight::FlightOutcome& outcome)
     for (const std::string& error : outcome.recordingErrors)
         text += QLatin1Char(' ') + tr("Recording: %1.").arg(QString::fromStdString(error));
     showMessage(text, outcome.aborted || !outcome.recordingErrors.empty());
+    refreshPlots(); // the whole flight at once, not at the plot timer's next tick
     if (!outcome.recordedFile.empty())
         emit recordingFinished(QString::fromStdString(outcome.recordedFile));
 }

@@ -180,10 +180,6 @@ constexpr const char* kPreamble = R"(\documentclass[a4paper,10pt]{article}
   teaching staff)}\par{\color{orange!30!black}#1}\par}
 )";
 
-} // namespace
-
-namespace {
-
 /// The exponent after a caret at `at`: "(...)" to its closing parenthesis, else a run of
 /// letters, digits, '.', '+' and '-' ("2" of s^2, "-1" of L^-1, "T" of R^T); empty if none.
 std::u32string exponentAt(const std::u32string& text, std::size_t at)

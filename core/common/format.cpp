@@ -34,6 +34,22 @@ std::string formatNumber(double value, int significantDigits)
     return buffer;
 }
 
+double roundToSignificant(double value, int significantDigits)
+{
+    if (value == 0.0 || !std::isfinite(value))
+        return value;
+    return roundToDecimals(value,
+                           significantDigits - 1 - int(std::floor(std::log10(std::abs(value)))));
+}
+
+double roundToDecimals(double value, int decimals)
+{
+    if (!std::isfinite(value))
+        return value;
+    const double scale = std::pow(10.0, decimals);
+    return std::round(value * scale) / scale;
+}
+
 std::string formatFixed(double value, int decimals)
 {
     if (!std::isfinite(value))

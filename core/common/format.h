@@ -12,6 +12,15 @@ std::string formatNumber(double value, int significantDigits = 6);
 /// "-0.0"); NaN and infinities as formatNumber.
 std::string formatFixed(double value, int decimals);
 
+/// `value` rounded to `significantDigits` significant digits, the number formatNumber writes
+/// (a gain picked with the mouse: 4.4110275689223055 -> 4.411 at 4 digits); 0, NaN and
+/// infinities unchanged.
+double roundToSignificant(double value, int significantDigits);
+
+/// `value` rounded to `decimals` digits after the point, the number formatFixed writes (a sample
+/// time 37.434999999999995 -> 37.435 at 3 decimals); NaN and infinities unchanged.
+double roundToDecimals(double value, int decimals);
+
 /// Digits after the point of a percentage (overshoot, fit): "16.3 %".
 constexpr int kPercentDecimals = 1;
 

@@ -154,8 +154,13 @@ std::optional<InferredExperiment> inferFromFileName(const std::string& path)
     return inferred;
 }
 
-std::string handoutFileStem(double kp, double secondStep)
+std::optional<std::string> handoutFileStem(double kp, const std::vector<sim::HoverStep>& steps)
 {
+    // The steps inferFromFileName gives a name: 1 m at kFirstStepTime, then one at
+    // kSecondStepTime.
+    if (steps.size() != 2 || steps[0].time != kFirstStepTime || steps[0].amplitude != 1.0 ||
+        steps[1].time != kSecondStepTime)
+        return std::nullopt;
     // '_' as the decimal point, a whole number with "_0" (1 -> "1_0", as height_step_1_0_0_5).
     const auto part = [](double value) {
         std::string text = formatNumber(value);
@@ -164,7 +169,7 @@ std::string handoutFileStem(double kp, double secondStep)
         std::replace(text.begin(), text.end(), '.', '_');
         return text;
     };
-    return "height_step_" + part(kp) + "_" + part(secondStep);
+    return "height_step_" + part(kp) + "_" + part(steps[1].amplitude);
 }
 
 SaturationCheck checkSaturation(double kp, const std::vector<sim::HoverStep>& steps, double limit)

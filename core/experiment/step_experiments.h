@@ -50,9 +50,10 @@ struct InferredExperiment {
     std::vector<sim::HoverStep> steps;
 };
 std::optional<InferredExperiment> inferFromFileName(const std::string& path);
-/// The handout's name of a Table 1 flight, without extension: (2.4, 0.25) ->
-/// "height_step_2_4_0_25" (inferFromFileName reads it back).
-std::string handoutFileStem(double kp, double secondStep);
+/// The handout's name, without extension, of a flight with the Table 1 steps (1 m at 5 s, a
+/// second step at 15 s): (2.4, 5:1,15:0.25) -> "height_step_2_4_0_25" (inferFromFileName reads
+/// it back); empty for other steps, which the name cannot say.
+std::optional<std::string> handoutFileStem(double kp, const std::vector<sim::HoverStep>& steps);
 
 /// Would a step saturate the command? At a step from rest the error jumps by the step, so the
 /// controller asks for k_p |step| (more if the previous step has not settled).

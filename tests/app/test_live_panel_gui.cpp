@@ -258,10 +258,11 @@ private slots:
                                 QDir::toNativeSeparators(recorded.absolutePath())),
                  qPrintable(shown));
         // The plots count from the experiment's start: h_ref steps to 0.8 m at the plan's 0.5 s
-        // (the first navdata after that tick), not at the time since Connect.
+        // (the first navdata after that tick), not at the time since Connect. The plots show
+        // the whole flight when its outcome arrives.
         auto* heightPlot = child<widgets::PlotWidget>(panel, "liveHeightPlot");
-        QVERIFY(QTest::qWaitFor([&] { return heightPlot->series(1).x.size() > 10; }));
         const widgets::Series& reference = heightPlot->series(1);
+        QVERIFY(reference.x.size() > 10);
         double stepShownAt = NAN;
         for (std::size_t i = 0; i < reference.x.size() && std::isnan(stepShownAt); ++i)
             if (std::abs(reference.y[i] - 0.8) < 1e-9)

@@ -444,7 +444,7 @@ void TestSidePanelsGui::searchProgressInViewOnASmallScreen()
     widgets::IdentificationPanel* identification = window->identificationPanel();
     auto* progress = identification->findChild<QProgressBar*>();
     QVERIFY(progress);
-    auto* column = qobject_cast<QScrollArea*>(progress->parentWidget()->parentWidget());
+    QScrollArea* column = nullptr;
     for (QWidget* w = progress->parentWidget(); w && !column; w = w->parentWidget())
         column = qobject_cast<QScrollArea*>(w);
     QVERIFY(column);

@@ -109,13 +109,18 @@ private slots:
         ARDRONE_COMPARE_NEAR(live->steps[1].amplitude, 0.2, 1e-15);
     }
 
-    // The handout's four names, written from their gains and second steps.
+    // The handout's four names, written from their gains and steps; other steps have none.
     void handoutFileStemsAreTheCourses()
     {
-        QCOMPARE(handoutFileStem(0.5, 1.0), std::string("height_step_0_5_1_0"));
-        QCOMPARE(handoutFileStem(1.0, 0.5), std::string("height_step_1_0_0_5"));
-        QCOMPARE(handoutFileStem(2.4, 0.25), std::string("height_step_2_4_0_25"));
-        QCOMPARE(handoutFileStem(3.2, 0.2), std::string("height_step_3_2_0_2"));
+        const auto stem = [](double kp, double second) {
+            return handoutFileStem(kp, {{5.0, 1.0}, {15.0, second}}).value_or("");
+        };
+        QCOMPARE(stem(0.5, 1.0), std::string("height_step_0_5_1_0"));
+        QCOMPARE(stem(1.0, 0.5), std::string("height_step_1_0_0_5"));
+        QCOMPARE(stem(2.4, 0.25), std::string("height_step_2_4_0_25"));
+        QCOMPARE(stem(3.2, 0.2), std::string("height_step_3_2_0_2"));
+        QVERIFY(!handoutFileStem(1.0, {{0.5, 0.8}}).has_value());
+        QVERIFY(!handoutFileStem(1.0, {{5.0, 2.0}, {15.0, 0.5}}).has_value());
     }
 
     void saturationCheckSaysByHowMuch()

@@ -67,11 +67,11 @@ IdentificationPanel::IdentificationPanel(QWidget* parent) : QWidget(parent)
     outer->setContentsMargins(4, 4, 4, 4);
     auto* splitter = new QSplitter(Qt::Vertical, this);
     m_windowPlot = new WindowPickPlot(splitter); // before the controls: the window box draws on it
-    QScrollArea* scroll = sidePanelScrollArea(buildControls(), this);
+    m_controlsScroll = sidePanelScrollArea(buildControls(), this);
     styleErrorLabels();
-    scroll->setMinimumWidth(360);
-    scroll->setMaximumWidth(420);
-    outer->addWidget(scroll);
+    m_controlsScroll->setMinimumWidth(360);
+    m_controlsScroll->setMaximumWidth(420);
+    outer->addWidget(m_controlsScroll);
 
     m_windowPlot->setTitle(tr("Flight and identification window"), tr("drag to pick"));
     m_windowPlot->setAxisLabels({tr("Time t"), QStringLiteral("s")},
@@ -467,12 +467,8 @@ void IdentificationPanel::run(bool searchStructures)
     // The progress, Cancel and the status in view: on a small screen the column scrolls, and a
     // search with no visible progress looks like a hang. Once the column is laid out again with
     // the new status (a queued call, after the layout's own).
-    for (QWidget* w = m_status->parentWidget(); w; w = w->parentWidget())
-        if (auto* area = qobject_cast<QScrollArea*>(w)) {
-            QTimer::singleShot(0, area,
-                               [area, status = m_status] { area->ensureWidgetVisible(status); });
-            break;
-        }
+    QTimer::singleShot(0, m_controlsScroll,
+                       [this] { m_controlsScroll->ensureWidgetVisible(m_status); });
     if (!searchStructures)
         m_pending = std::move(pending);
     m_runner->start(std::move(state));

@@ -20,6 +20,7 @@ class QLabel;
 class QListWidget;
 class QProgressBar;
 class QPushButton;
+class QScrollArea;
 class QTableWidget;
 class QTimer;
 
@@ -148,6 +149,7 @@ private:
     MessageLabel* m_status = nullptr;
     FlightLoadBar* m_flightLoad = nullptr; ///< Open…, the course's flights, the outcome
     WindowPickPlot* m_windowPlot = nullptr;
+    QScrollArea* m_controlsScroll = nullptr; ///< the left column (scrolls on a small screen)
     IdentificationResultTables* m_resultTables = nullptr;
     IdentificationResultPlots* m_resultPlots = nullptr;
     IdentificationRunner* m_runner = nullptr;

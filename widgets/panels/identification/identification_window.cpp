@@ -1,4 +1,5 @@
 // core headers before any Qt header (see flight_files.h).
+#include "core/common/format.h"
 #include "core/flightdata/flight_file.h"
 #include "core/flightdata/flight_window.h"
 #include "core/workspace/workspace_identification.h"
@@ -39,8 +40,7 @@ constexpr double kClickPixels = 4.0;
 /// sample time's binary noise (37.434999999999995).
 double shownBound(double t)
 {
-    const double scale = std::pow(10.0, kWindowDecimals);
-    return std::round(t * scale) / scale;
+    return roundToDecimals(t, kWindowDecimals);
 }
 } // namespace
 

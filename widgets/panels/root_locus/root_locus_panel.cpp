@@ -1,5 +1,6 @@
 #include "widgets/panels/root_locus/root_locus_panel.h"
 
+#include "core/common/format.h"
 #include "core/lti/step_info.h"
 #include "core/rlocus/delay_locus.h"
 #include "widgets/common/gain_colors.h"
@@ -32,12 +33,6 @@ constexpr double kMinPickedKp = 1e-3;
 /// A picked gain's significant digits: a pixel's worth of locus, not 4.4110275689223055.
 constexpr int kPickedKpDigits = 4;
 
-/// `value` rounded to `digits` significant digits.
-double roundedToDigits(double value, int digits)
-{
-    const double scale = std::pow(10.0, digits - 1 - std::floor(std::log10(std::abs(value))));
-    return std::round(value * scale) / scale;
-}
 /// The step plot's window [s]: 1.5 settling times within these bounds.
 constexpr double kMinStepDuration = 2.0;
 constexpr double kMaxStepDuration = 600.0;
@@ -365,7 +360,7 @@ void RootLocusPanel::pickPoint(std::complex<double> s, bool finished)
     const rlocus::GainAtPoint gain = rlocus::gainAt(m_locus, s);
     if (gain.branch < 0 || !(gain.nearestK > 0.0))
         return;
-    setKpValue(std::max(kMinPickedKp, roundedToDigits(gain.nearestK, kPickedKpDigits)));
+    setKpValue(std::max(kMinPickedKp, roundToSignificant(gain.nearestK, kPickedKpDigits)));
     edited();
 }
 
