@@ -16,6 +16,7 @@
 #include <QDir>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
+#include <QEventLoop>
 #include <QKeyEvent>
 #include <QLineEdit>
 #include <QPushButton>
@@ -26,8 +27,6 @@
 
 namespace {
 
-/// Longest wait for the background identification [ms].
-constexpr int kIdentificationTimeoutMs = 60000;
 /// The Live drone panel flies Table 1 row 1 on the built-in emulator for this long before the
 /// screenshots [ms] (the experiment lasts 30 s, so it is still flying when they are taken).
 constexpr int kLiveFlightMs = 9000;
@@ -59,14 +58,15 @@ void startLiveFlight(ardrone::app::MainWindow& window, const QString& recordings
     waitFor(kLiveFlightMs);
 }
 
-/// Identifies in the background and waits for the result (at most kIdentificationTimeoutMs).
+/// Identifies in the background and waits for its end (the panel's signal, not a clock).
 void runIdentification(ardrone::widgets::IdentificationPanel& identification)
 {
+    QEventLoop finished;
+    QObject::connect(&identification, &ardrone::widgets::IdentificationPanel::runFinished,
+                     &finished, &QEventLoop::quit);
     identification.run();
-    QElapsedTimer waited;
-    waited.start();
-    while (identification.isRunning() && waited.elapsed() < kIdentificationTimeoutMs)
-        QApplication::processEvents(QEventLoop::AllEvents, 50);
+    if (identification.isRunning())
+        finished.exec();
 }
 
 void prepareLabSession(ardrone::app::MainWindow& window)
