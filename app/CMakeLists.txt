@@ -12,6 +12,7 @@ set(ARDRONE_APP_SOURCES
   emulator/emulator_dynamics.cpp emulator/emulator_dynamics.h
   emulator/emulator_server.cpp emulator/emulator_server.h
   gui/lab_report_dialog.cpp gui/lab_report_dialog.h gui/live_panel.cpp gui/live_panel.h
+  gui/live_trace.cpp gui/live_trace.h
   gui/script_export.cpp gui/script_export.h
   gui/main_window.cpp gui/main_window.h gui/preferences_dialog.cpp gui/preferences_dialog.h
   gui/screen_fit.h gui/screenshots.cpp gui/screenshots.h gui/start_here.cpp gui/start_here.h

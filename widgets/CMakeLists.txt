@@ -38,7 +38,8 @@ set(ARDRONE_WIDGETS_SOURCES
   plot/drawing_export.cpp plot/drawing_export.h plot/export_dialog.cpp plot/export_dialog.h
   plot/plot_export.cpp plot/plot_interaction.cpp plot/plot_legend.cpp plot/plot_theme.cpp
   plot/plot_theme.h plot/plot_types.h plot/plot_widget.cpp plot/plot_widget.h
-  plot/plot_widget_private.h plot/root_locus_plot.cpp plot/root_locus_plot.h)
+  plot/plot_widget_private.h plot/root_locus_plot.cpp plot/root_locus_plot.h
+  plot/aligned_plots.cpp plot/aligned_plots.h)
 add_library(ardrone_widgets STATIC ${ARDRONE_WIDGETS_SOURCES})
 ardrone_layer_include_dirs(ardrone_widgets widgets)
 target_link_libraries(ardrone_widgets PUBLIC ardrone_core Qt6::Widgets Qt6::PrintSupport Qt6::Svg

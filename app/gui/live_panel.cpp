@@ -8,6 +8,7 @@
 #include "core/protocol/drone_defaults.h"
 #include "widgets/common/message_colors.h"
 #include "widgets/common/wheel_guard.h"
+#include "widgets/plot/aligned_plots.h"
 #include "widgets/plot/plot_widget.h"
 
 #include <QComboBox>
@@ -44,7 +45,6 @@ constexpr int kControlsWidth = 360;         ///< the column of controls left of 
 constexpr int kMessageLines = 8;            ///< the message box's height at most [lines]
 constexpr int kMessageMinimumLines = 6;     ///< ... and at least [lines]
 constexpr std::size_t kHistoryMessages = 3; ///< earlier messages kept below the newest
-constexpr double kDegreesPerRadian = 180.0 / M_PI;
 
 enum Target { RealDrone, BuiltInEmulator, ExternalEmulator };
 
@@ -93,21 +93,6 @@ QString styleFor(bool alert, const QPalette& palette)
 }
 } // namespace
 
-void LivePanel::Trace::clear()
-{
-    for (auto* v : {&time, &height, &reference, &phi, &theta, &psi, &vx, &vy, &vz})
-        v->clear();
-}
-
-void LivePanel::Trace::trimBefore(double t)
-{
-    const auto first = std::lower_bound(time.begin(), time.end(), t) - time.begin();
-    if (first == 0)
-        return;
-    for (auto* v : {&time, &height, &reference, &phi, &theta, &psi, &vx, &vy, &vz})
-        v->erase(v->begin(), v->begin() + first);
-}
-
 LivePanel::LivePanel(QWidget* parent) : QWidget(parent)
 {
     auto* controls = new QVBoxLayout;
@@ -131,23 +116,30 @@ LivePanel::LivePanel(QWidget* parent) : QWidget(parent)
     columnWidget->setFixedWidth(kControlsWidth +
                                 controlsScroll->verticalScrollBar()->sizeHint().width());
 
-    m_heightPlot = new widgets::PlotWidget;
-    m_heightPlot->setObjectName(QStringLiteral("liveHeightPlot"));
-    m_heightPlot->setTitle(tr("Height"));
-    m_heightPlot->setExportName(QStringLiteral("live-flight-height"));
-    m_heightPlot->addSeries(namedSeries(tr("h (navdata)")));
-    m_heightPlot->addSeries(namedSeries(tr("h_ref"), Qt::DashLine));
-    m_attitudePlot = new widgets::PlotWidget;
-    m_attitudePlot->setTitle(tr("Attitude"));
-    m_attitudePlot->setExportName(QStringLiteral("live-flight-attitude"));
-    for (const QString& name : {tr("roll phi"), tr("pitch theta"), tr("yaw psi")})
-        m_attitudePlot->addSeries(namedSeries(name));
-    m_velocityPlot = new widgets::PlotWidget;
-    m_velocityPlot->setTitle(tr("Velocities"));
-    m_velocityPlot->setExportName(QStringLiteral("live-flight-velocities"));
-    for (const QString& name : {tr("vx"), tr("vy"), tr("vz")})
-        m_velocityPlot->addSeries(namedSeries(name));
+    // The plot `name` ("live<name>Plot", exported as "live-flight-<name>") of `series`.
+    const auto makePlot = [](const QString& name, const QString& title,
+                             const std::vector<widgets::Series>& series) {
+        auto* plot = new widgets::PlotWidget;
+        plot->setObjectName(QStringLiteral("live%1Plot").arg(name));
+        plot->setTitle(title);
+        plot->setExportName(QStringLiteral("live-flight-%1").arg(name.toLower()));
+        for (const widgets::Series& s : series)
+            plot->addSeries(s);
+        return plot;
+    };
+    m_heightPlot =
+        makePlot(QStringLiteral("Height"), tr("Height"),
+                 {namedSeries(tr("h (navdata)")), namedSeries(tr("h_ref"), Qt::DashLine)});
+    m_attitudePlot = makePlot(
+        QStringLiteral("Attitude"), tr("Attitude"),
+        {namedSeries(tr("roll phi")), namedSeries(tr("pitch theta")), namedSeries(tr("yaw psi"))});
+    m_velocityPlot =
+        makePlot(QStringLiteral("Velocities"), tr("Velocities"),
+                 {namedSeries(tr("vx")), namedSeries(tr("vy")), namedSeries(tr("vz"))});
     labelAxes(tr("Time t"));
+    // One time axis for the three.
+    m_alignedPlots =
+        new widgets::AlignedPlots({m_heightPlot, m_attitudePlot, m_velocityPlot}, this);
 
     auto* plots = new QVBoxLayout;
     m_timing = new QLabel(tr("Last flight timing: no flight yet."));
@@ -514,6 +506,7 @@ void LivePanel::connectToDrone()
     connect(m_session.get(), &link::FlightSession::experimentFinished, this,
             &LivePanel::onExperimentFinished);
     m_trace.clear();
+    m_alignedPlots->reset(); // the new flight's labels decide again
     m_reference = std::numeric_limits<double>::quiet_NaN();
     setTimeOrigin(0.0, false);
     m_originPending = false;
@@ -671,8 +664,7 @@ void LivePanel::onExperimentFinished(const flight::FlightOutcome& outcome)
 
 void LivePanel::setTimeOrigin(double origin, bool experiment)
 {
-    for (double& t : m_trace.time)
-        t -= origin - m_timeOrigin;
+    m_trace.shiftTime(m_timeOrigin - origin);
     m_timeOrigin = origin;
     labelAxes(experiment ? tr("Time since the experiment's start") : tr("Time t"));
 }
@@ -688,16 +680,8 @@ void LivePanel::labelAxes(const QString& time)
 
 void LivePanel::onSample(const flight::NavdataSample& sample)
 {
-    m_trace.time.push_back(sample.receiveTime - m_timeOrigin);
-    const protocol::NavdataDemo demo = sample.demo.value_or(protocol::NavdataDemo{});
-    m_trace.height.push_back(demo.altitudeM());
-    m_trace.phi.push_back(demo.phiRad() * kDegreesPerRadian);
-    m_trace.theta.push_back(demo.thetaRad() * kDegreesPerRadian);
-    m_trace.psi.push_back(demo.psiRad() * kDegreesPerRadian);
-    m_trace.vx.push_back(demo.vxMps());
-    m_trace.vy.push_back(demo.vyMps());
-    m_trace.vz.push_back(demo.vzMps());
-    m_trace.reference.push_back(m_reference);
+    m_trace.append(sample.receiveTime - m_timeOrigin, sample.demo.value_or(protocol::NavdataDemo{}),
+                   m_reference);
 }
 
 void LivePanel::onStateChanged(flight::LinkState state)

@@ -7,6 +7,7 @@
 /// snapshots, so a busy window never holds the drone's commands. It sits in app/gui, not in
 /// widgets/panels, because it drives app/link and the built-in EmulatorServer (widgets/ may not
 /// include app/).
+#include "app/gui/live_trace.h"
 #include "app/link/flight_session.h"
 
 #include <QWidget>
@@ -24,7 +25,8 @@ class QTimer;
 
 namespace ardrone::widgets {
 class PlotWidget;
-}
+class AlignedPlots;
+} // namespace ardrone::widgets
 
 namespace ardrone::app {
 
@@ -122,12 +124,9 @@ private:
     widgets::PlotWidget* m_heightPlot = nullptr;
     widgets::PlotWidget* m_attitudePlot = nullptr;
     widgets::PlotWidget* m_velocityPlot = nullptr;
+    widgets::AlignedPlots* m_alignedPlots = nullptr;
 
-    struct Trace {
-        std::vector<double> time, height, reference, phi, theta, psi, vx, vy, vz;
-        void clear();
-        void trimBefore(double t);
-    } m_trace;
+    LiveTrace m_trace;
     double m_reference = std::numeric_limits<double>::quiet_NaN(); ///< the running experiment's
                                                                    ///< h_ref, NaN when none [m]
     /// The engine time the plots' t = 0 is at: Connect, then each experiment's first tick (its

@@ -140,19 +140,22 @@ SchemeComparison compareSchemes(double kp, double kd, double mass)
     c.equivalentScheme2Kp = kp * kd;
     c.scheme1CriticalKp = kd / (4.0 * mass);
     c.scheme2CriticalKp = kd * kd / (4.0 * mass);
+    // Prose: the 4 significant digits the panel's and the report's figures show beside it.
+    constexpr int kNoteDigits = 4;
     c.notes = {
         "both closed loops have DC gain 1 (no steady-state error to a step: the plant has an "
         "integrator)",
         "scheme 1 has no finite zero; scheme 2 has the zero s = -k_p/k_d = " +
-            formatNumber(c.scheme2Zero) + " rad/s, which adds overshoot and speeds up the rise",
+            formatNumber(c.scheme2Zero, kNoteDigits) +
+            " rad/s, which adds overshoot and speeds up the rise",
         "scheme 1 feeds back the measured vertical speed (inner loop of bandwidth k_d/m = " +
-            formatNumber(c.innerLoopBandwidth) +
+            formatNumber(c.innerLoopBandwidth, kNoteDigits) +
             " rad/s), so a step in h_ref is not differentiated; scheme 2 differentiates the error "
             "(a step in h_ref gives an impulse in the command)",
         "scheme 1: w_n = sqrt(k_p k_d/m), zeta = (1/2) sqrt(k_d/(m k_p)): raising k_p speeds the "
         "loop up and lowers the damping; scheme 2: w_n = sqrt(k_p/m), zeta = k_d/(2 sqrt(m k_p))",
         "the characteristic polynomials coincide for k_p(scheme 2) = k_p k_d(scheme 1) = " +
-            formatNumber(c.equivalentScheme2Kp),
+            formatNumber(c.equivalentScheme2Kp, kNoteDigits),
     };
     return c;
 }

@@ -14,6 +14,8 @@
 #include "testutils.h"
 #include "widgets/plot/plot_widget.h"
 
+#include <qcustomplot.h>
+
 #include <QScrollArea>
 #include <QTabWidget>
 
@@ -43,6 +45,8 @@ namespace {
 constexpr int kRealDrone = 0;
 constexpr int kBuiltInEmulator = 1;
 constexpr int kStreamingTimeoutMs = 5000;
+/// The plots line up after a layout or two (each a queued replot).
+constexpr int kAlignTimeoutMs = 2000;
 /// The steps below last 4 s of flight; take-off and landing add a few.
 constexpr int kExperimentTimeoutMs = 30000;
 constexpr double kStepHeight = 0.8;        ///< [m]
@@ -176,6 +180,16 @@ private slots:
         const std::vector<double>& shown = heightPlot->series(0).y;
         QVERIFY(!shown.empty());
         ARDRONE_COMPARE_NEAR(*std::max_element(shown.begin(), shown.end()), kStepHeight, 0.15);
+        // One time axis for the three plots: their axes start and end at the same x.
+        const auto axesSpan = [&panel](const char* name) {
+            const QCustomPlot* plot = child<widgets::PlotWidget>(panel, name)->customPlot();
+            const QRect axes = plot->axisRect()->rect();
+            return std::make_pair(plot->mapTo(&panel, axes.topLeft()).x(),
+                                  plot->mapTo(&panel, axes.topRight()).x());
+        };
+        QTRY_VERIFY_WITH_TIMEOUT(axesSpan("liveAttitudePlot") == axesSpan("liveHeightPlot") &&
+                                     axesSpan("liveVelocitiesPlot") == axesSpan("liveHeightPlot"),
+                                 kAlignTimeoutMs);
         const QString timing = child<QLabel>(panel, "liveTiming")->text();
         QVERIFY2(timing.contains(QStringLiteral("controller ticks")) &&
                      timing.contains(QStringLiteral("longest gap")),

@@ -42,6 +42,9 @@ bool legendBelow(QSize legend, QSize figure, bool equalAspect)
     return belowSide >= besideSide;
 }
 
+/// Space between a legend outside the axes and the figure's edge [px].
+constexpr int kLegendEdgeGapPx = 4;
+
 /// Tick labels keep this much space between them [px]; at most this many ticks per axis.
 constexpr double kTickLabelGapPx = 12.0;
 constexpr int kMaxTickCount = 5;
@@ -187,6 +190,29 @@ void PlotWidget::setLegendAutoPlacement(bool automatic)
     m_plot->replot(QCustomPlot::rpQueuedReplot);
 }
 
+void PlotWidget::setLegendColumnWidth(int width)
+{
+    m_legendColumnWidth = std::max(0, width);
+    ++m_layoutRevision;
+    m_plot->replot(QCustomPlot::rpQueuedReplot);
+}
+
+int PlotWidget::legendWidthHint() const
+{
+    return m_plot->legend->minimumOuterSizeHint().width();
+}
+
+void PlotWidget::setMinimumAxesLeftMargin(int px)
+{
+    m_plot->axisRect()->setMinimumMargins(QMargins(std::max(0, px), 0, 0, 0));
+    m_plot->replot(QCustomPlot::rpQueuedReplot);
+}
+
+int PlotWidget::axesLeftMargin() const
+{
+    return m_plot->axisRect()->margins().left();
+}
+
 Qt::Alignment PlotWidget::legendAlignment() const
 {
     return m_plot->axisRect()->insetLayout()->insetAlignment(0);
@@ -234,11 +260,16 @@ void PlotWidget::moveLegendOutside(LegendPlace place)
             }
     m_plot->axisRect()->insetLayout()->take(legend);
     m_legendSlot = new QCPLayoutGrid;
+    // QCPLegend draws its frame one pixel beyond its outer rect: at the figure's edge that line
+    // would fall outside the picture.
+    m_legendSlot->setMargins(place == LegendPlace::Right ? QMargins(0, 0, kLegendEdgeGapPx, 0)
+                                                         : QMargins(0, 0, 0, kLegendEdgeGapPx));
     // Empty elements take the free space, so the legend keeps its own size.
     if (place == LegendPlace::Right) {
         m_legendSlot->addElement(0, 0, legend);
         m_legendSlot->addElement(1, 0, new QCPLayoutElement(m_plot));
         m_legendSlot->setRowStretchFactor(0, 0.001);
+        m_legendSlot->setMinimumSize(m_legendColumnWidth, 0);
         grid->addElement(axisRow, axisColumn + 1, m_legendSlot);
         grid->setColumnStretchFactor(axisColumn + 1, 0.001);
     } else {
@@ -323,11 +354,16 @@ void PlotWidget::placeLegend()
         }
         fitTickCounts(); // the axis rect as it will be drawn, before the legend is tried on it
         if (m_autoLegend && legend->visible() && legend->itemCount() > 0) {
-            if (!freeLegendCorner()) {
-                moveLegendOutside(legendBelow(legend->outerRect().size(), m_plot->viewport().size(),
-                                              m_equalAspect)
-                                      ? LegendPlace::Below
-                                      : LegendPlace::Right);
+            std::optional<LegendPlace> outside;
+            if (m_legendColumnWidth > 0)
+                outside = LegendPlace::Right;
+            else if (!freeLegendCorner())
+                outside = legendBelow(legend->outerRect().size(), m_plot->viewport().size(),
+                                      m_equalAspect)
+                              ? LegendPlace::Below
+                              : LegendPlace::Right;
+            if (outside) {
+                moveLegendOutside(*outside);
                 relayoutForLegend(before);
                 fitTickCounts();
             }
@@ -345,6 +381,7 @@ void PlotWidget::placeLegend()
         fitTickCounts();
     }
     m_placingLegend = false;
+    emit laidOut();
 }
 
 void PlotWidget::fitTickCounts()

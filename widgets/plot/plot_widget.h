@@ -96,6 +96,17 @@ public:
     /// legend('Location','eastoutside')). The same rule runs at every export size.
     void setLegendAlignment(Qt::Alignment alignment);
     void setLegendAutoPlacement(bool automatic);
+    /// `width` > 0: the legend always beside the axes, in a column at least `width` px wide, so
+    /// plots stacked over one time axis with this same width keep their axes equally wide
+    /// whatever their legends say; 0: the automatic placement above.
+    void setLegendColumnWidth(int width);
+    /// The width [px] the legend with its present entries needs.
+    int legendWidthHint() const;
+    /// The axes start at least `px` from the figure's left edge (0: where their labels need);
+    /// with axesLeftMargin and laidOut, plots stacked over one time axis line up.
+    void setMinimumAxesLeftMargin(int px);
+    /// The space [px] left of the axes after the last layout.
+    int axesLeftMargin() const;
     /// The corner the legend is drawn in after the last layout (inside the axes).
     Qt::Alignment legendAlignment() const;
     /// True when the last layout put the legend outside the axes (beside or below them).
@@ -160,6 +171,8 @@ signals:
     void legendEntriesToggled();
     /// The hidden entries changed (by the user or setHiddenEntries, e.g. from a workspace).
     void hiddenEntriesChanged();
+    /// The figure was laid out (axes and legend placed), before it is drawn.
+    void laidOut();
 
 protected:
     void changeEvent(QEvent* event) override;
@@ -277,6 +290,7 @@ private:
     bool m_viewIsHome = true; ///< the view is resetView()'s (not panned or zoomed since)
     Qt::Alignment m_preferredLegendCorner = Qt::AlignTop | Qt::AlignRight;
     bool m_autoLegend = true;
+    int m_legendColumnWidth = 0;           ///< setLegendColumnWidth
     QCPLayoutGrid* m_legendSlot = nullptr; ///< holds the legend outside the axes, else null
     LegendPlace m_legendPlace = LegendPlace::Inside;
     std::optional<LegendKey> m_legendKey;
