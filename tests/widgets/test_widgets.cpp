@@ -76,6 +76,8 @@ private slots:
     void exportDialogSuffixAndSuggestedName();
     void plotResetViewShowsAllData();
     void plotLegendMovesOffTheData();
+    void shortPlotKeepsAScaleOnBothAxes();
+    void legendColumnKeepsItsFrameInsideTheFigure();
     void matrixTableLabelsSymbolsAndTsv();
     void parameterFormShowsInlineErrors();
     void modelPanelBadMassKeepsPreviousModel();
@@ -328,6 +330,53 @@ void TestWidgets::plotResetViewShowsAllData()
     plot.resetView();
     ARDRONE_COMPARE_NEAR(plot.customPlot()->xAxis->range().upper, 30.0, 1e-12);
     ARDRONE_COMPARE_NEAR(plot.customPlot()->yAxis->range().lower, -0.5, 1e-12);
+}
+
+void TestWidgets::shortPlotKeepsAScaleOnBothAxes()
+{
+    // The Live panel's height plot at 1024x640: axes about 90 px high. One label alone ("0")
+    // gives no scale; at least two of the data's range must show.
+    PlotWidget plot;
+    plot.resize(480, 150);
+    Series height;
+    height.name = QStringLiteral("h");
+    for (int i = 0; i <= 100; ++i) {
+        height.x.push_back(0.1 * i);
+        height.y.push_back(1.5 * std::min(1.0, 0.02 * i));
+    }
+    plot.addSeries(height);
+    plot.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&plot));
+    plot.resetView();
+    plot.customPlot()->replot();
+    QVERIFY2(plot.customPlot()->axisRect()->rect().height() < 110,
+             qPrintable(QString::number(plot.customPlot()->axisRect()->rect().height())));
+    for (const QCPAxis* axis : {plot.customPlot()->xAxis, plot.customPlot()->yAxis}) {
+        int shown = 0;
+        for (double tick : axis->tickVector())
+            shown += axis->range().contains(tick) ? 1 : 0;
+        QVERIFY2(shown >= 2, qPrintable(axis->label()));
+    }
+}
+
+void TestWidgets::legendColumnKeepsItsFrameInsideTheFigure()
+{
+    // A legend beside the axes (here in a column wider than it needs) ends inside the picture,
+    // its frame's right line included.
+    PlotWidget plot;
+    fillExamplePlot(plot);
+    plot.resize(640, 300);
+    plot.setLegendColumnWidth(plot.legendWidthHint() + 10);
+    plot.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&plot));
+    plot.customPlot()->replot();
+    QVERIFY(plot.legendOutside());
+    const QRect legend = plot.customPlot()->legend->outerRect();
+    QVERIFY2(legend.right() + 1 < plot.customPlot()->viewport().right(),
+             qPrintable(QStringLiteral("%1 of %2")
+                            .arg(legend.right())
+                            .arg(plot.customPlot()->viewport().right())));
+    QVERIFY(legend.width() >= plot.legendWidthHint());
 }
 
 void TestWidgets::plotLegendMovesOffTheData()

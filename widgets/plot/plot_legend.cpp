@@ -138,8 +138,10 @@ int fittingTickCount(const QCPAxis* axis)
             widest = std::max(widest, metrics.horizontalAdvance(label));
     const QRect rect = axis->axisRect()->rect();
     const double length = axis->orientation() == Qt::Horizontal ? rect.width() : rect.height();
-    // The ticker may place up to twice the ticks asked for (it rounds the step to 1, 2, 5).
-    return std::clamp(static_cast<int>(length / (2.0 * (widest + kTickLabelGapPx))), 1,
+    // The ticker may place up to twice the ticks asked for (it rounds the step to 1, 2, 5). At
+    // least two: one label alone gives no scale (a short height axis read "0" and nothing else);
+    // fitTickCounts drops to one only where two would touch.
+    return std::clamp(static_cast<int>(length / (2.0 * (widest + kTickLabelGapPx))), 2,
                       kMaxTickCount);
 }
 

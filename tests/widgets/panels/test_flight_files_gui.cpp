@@ -1,10 +1,13 @@
 // Flights are read off the GUI thread: a damaged 50 MB MAT file loaded through the Experiments
 // panel (what its Open, Recent and drop do) while a 10 ms timer measures the longest gap between
 // its ticks, i.e. the longest stall of the event loop. The panel says "loading NAME ..." at
-// once and then the error naming the file and its fault.
+// once and then the error naming the file and its fault. A flight reached through a link is
+// the one flight the library holds, whichever spelling names it.
+#include "core/flightdata/flight_file.h"
 #include "widgets/panels/experiments/experiments_panel.h"
 #include "widgets/panels/shared/flight_files.h"
 
+#include <QDir>
 #include <QElapsedTimer>
 #include <QFile>
 #include <QLabel>
@@ -17,7 +20,9 @@
 #include <random>
 
 using ardrone::widgets::ExperimentsPanel;
+using ardrone::widgets::flightKey;
 using ardrone::widgets::FlightLibrary;
+namespace io = ardrone::io;
 
 namespace {
 
@@ -88,6 +93,7 @@ class TestFlightFilesGui : public QObject {
     Q_OBJECT
 private slots:
     void damagedFileLoadsWithoutStallingTheWindow();
+    void flightThroughALinkIsTheSameFlight();
 };
 
 void TestFlightFilesGui::damagedFileLoadsWithoutStallingTheWindow()
@@ -132,6 +138,44 @@ void TestFlightFilesGui::damagedFileLoadsWithoutStallingTheWindow()
     QVERIFY2(status->text().contains(name) && status->text().contains(QStringLiteral("damaged")),
              qPrintable(status->text()));
     QVERIFY(FlightLibrary::instance().flights().empty());
+}
+
+void TestFlightFilesGui::flightThroughALinkIsTheSameFlight()
+{
+    // A home folder reached through a link (/home -> /data/home on many university machines):
+    // the flight loaded through the link is found, picked and removed by either spelling.
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    QVERIFY(QDir(dir.path()).mkdir(QStringLiteral("real")));
+    io::FlightRecord record;
+    for (int k = 0; k <= 400; ++k) {
+        record.time.push_back(0.065 * k);
+        record.height.push_back(record.time.back() < 5.0 ? 0.0 : 1.0);
+    }
+    // The lab layout: nine columns, the height in the ninth.
+    record.channels = Eigen::MatrixXd::Zero(Eigen::Index(record.time.size()), 9);
+    for (std::size_t k = 0; k < record.height.size(); ++k)
+        record.channels(Eigen::Index(k), 8) = record.height[k];
+    const QString real = dir.filePath(QStringLiteral("real/height_step_1_0_0_5.mat"));
+    io::writeFlightFile(real.toStdString(), record);
+    QVERIFY(
+        QFile::link(dir.filePath(QStringLiteral("real")), dir.filePath(QStringLiteral("link"))));
+    const QString linked = dir.filePath(QStringLiteral("link/height_step_1_0_0_5.mat"));
+    QCOMPARE(flightKey(linked), flightKey(real));
+
+    FlightLibrary& library = FlightLibrary::instance();
+    library.clear();
+    ExperimentsPanel panel;
+    QVERIFY(panel.loadFlights({linked}));
+    const auto byLink = library.find(linked);
+    QVERIFY(byLink);
+    QVERIFY(library.find(real) == byLink);
+    QSignalSpy changed(&library, &FlightLibrary::windowChanged);
+    library.setWindow(linked, 6.0, 20.0);
+    QCOMPARE(changed.count(), 1);
+    QVERIFY(library.find(real)->windowPicked);
+    library.remove(linked);
+    QVERIFY(!library.find(real));
 }
 
 QTEST_MAIN(TestFlightFilesGui)

@@ -41,6 +41,12 @@ bool isFlightFile(const QString& path)
 }
 } // namespace
 
+QString flightKey(const QString& path)
+{
+    const QString canonical = QFileInfo(path).canonicalFilePath();
+    return canonical.isEmpty() ? QFileInfo(path).absoluteFilePath() : canonical;
+}
+
 std::shared_ptr<const LoadedFlight> loadFlightFile(const QString& path, QString* error)
 {
     try {
@@ -49,9 +55,7 @@ std::shared_ptr<const LoadedFlight> loadFlightFile(const QString& path, QString*
             QFileInfo(path).suffix().toLower() == QLatin1String("csv") ? io::readFlightCsv(file)
                                                                        : io::readFlightFile(file));
         auto flight = std::make_shared<LoadedFlight>();
-        // One spelling per file (a link or "../" loads the same flight once, not twice).
-        const QString canonical = QFileInfo(path).canonicalFilePath();
-        flight->path = canonical.isEmpty() ? QFileInfo(path).absoluteFilePath() : canonical;
+        flight->path = flightKey(path);
         flight->name = QFileInfo(path).fileName();
         flight->time = record->time;
         flight->height = record->height;
@@ -188,8 +192,9 @@ void FlightLibrary::add(std::shared_ptr<const LoadedFlight> flight)
 void FlightLibrary::remove(const QString& path)
 {
     const auto before = m_flights.size();
+    const QString key = flightKey(path);
     m_flights.erase(std::remove_if(m_flights.begin(), m_flights.end(),
-                                   [&](const auto& f) { return f->path == path; }),
+                                   [&](const auto& f) { return f->path == key; }),
                     m_flights.end());
     if (m_flights.size() != before)
         emit flightsChanged();
@@ -205,23 +210,25 @@ void FlightLibrary::clear()
 
 std::shared_ptr<const LoadedFlight> FlightLibrary::find(const QString& path) const
 {
+    const QString key = flightKey(path);
     for (const auto& flight : m_flights)
-        if (flight->path == path)
+        if (flight->path == key)
             return flight;
     return nullptr;
 }
 
 void FlightLibrary::setWindow(const QString& path, double start, double end)
 {
+    const QString key = flightKey(path);
     for (auto& flight : m_flights) {
-        if (flight->path != path)
+        if (flight->path != key)
             continue;
         auto copy = std::make_shared<LoadedFlight>(*flight);
         copy->windowStart = start;
         copy->windowEnd = end;
         copy->windowPicked = true;
         flight = copy;
-        emit windowChanged(path);
+        emit windowChanged(key);
         return;
     }
 }

@@ -42,6 +42,9 @@ struct LoadedFlight {
     QStringList notes;                 ///< loader warnings and window notes
 };
 
+/// The one spelling of a flight file's path the library keys it by (canonical: a link or "../"
+/// names the same flight, loaded once), its absolute path where it does not exist.
+QString flightKey(const QString& path);
 /// Reads `path` (MAT or CSV) and detects its identification window. On failure: nullptr and
 /// `error` (the core's message naming the file).
 std::shared_ptr<const LoadedFlight> loadFlightFile(const QString& path, QString* error);
