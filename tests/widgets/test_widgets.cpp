@@ -30,6 +30,8 @@
 
 #include <qcustomplot.h>
 
+#include <functional>
+
 using namespace ardrone::widgets;
 
 namespace {
@@ -59,6 +61,19 @@ void fillExamplePlot(PlotWidget& plot)
     curve.y = {-1.0, 0.25};
     curve.parametric = true;
     plot.addSeries(curve);
+}
+
+/// `name` at x = i dx, y = value(i) for i = 0..last.
+Series sampledSeries(const QString& name, int last, double dx,
+                     const std::function<double(int)>& value)
+{
+    Series series;
+    series.name = name;
+    for (int i = 0; i <= last; ++i) {
+        series.x.push_back(dx * i);
+        series.y.push_back(value(i));
+    }
+    return series;
 }
 
 } // namespace
@@ -338,13 +353,8 @@ void TestWidgets::shortPlotKeepsAScaleOnBothAxes()
     // gives no scale; at least two of the data's range must show.
     PlotWidget plot;
     plot.resize(480, 150);
-    Series height;
-    height.name = QStringLiteral("h");
-    for (int i = 0; i <= 100; ++i) {
-        height.x.push_back(0.1 * i);
-        height.y.push_back(1.5 * std::min(1.0, 0.02 * i));
-    }
-    plot.addSeries(height);
+    plot.addSeries(sampledSeries(QStringLiteral("h"), 100, 0.1,
+                                 [](int i) { return 1.5 * std::min(1.0, 0.02 * i); }));
     plot.show();
     QVERIFY(QTest::qWaitForWindowExposed(&plot));
     plot.resetView();
@@ -384,12 +394,8 @@ void TestWidgets::plotLegendMovesOffTheData()
     // A rising step fills the top right and the bottom left; two poles sit in the top left.
     PlotWidget plot;
     plot.resize(640, 400);
-    Series step;
-    step.name = QStringLiteral("step");
-    for (int i = 0; i <= 200; ++i) {
-        step.x.push_back(0.05 * i);
-        step.y.push_back(i < 100 ? 0.0 : 1.0);
-    }
+    const Series step =
+        sampledSeries(QStringLiteral("step"), 200, 0.05, [](int i) { return i < 100 ? 0.0 : 1.0; });
     plot.addSeries(step);
     Series poles;
     poles.name = QStringLiteral("poles");
