@@ -5,6 +5,7 @@
 // the one flight the library holds, whichever spelling names it.
 #include "core/flightdata/flight_file.h"
 #include "widgets/panels/experiments/experiments_panel.h"
+#include "widgets/panels/identification/identification_panel.h"
 #include "widgets/panels/shared/flight_files.h"
 
 #include <QDir>
@@ -22,6 +23,7 @@
 using ardrone::widgets::ExperimentsPanel;
 using ardrone::widgets::flightKey;
 using ardrone::widgets::FlightLibrary;
+using ardrone::widgets::IdentificationPanel;
 namespace io = ardrone::io;
 
 namespace {
@@ -87,6 +89,20 @@ bool writeDamagedMat5(const QString& path)
     return out.open(QIODevice::WriteOnly) && out.write(file) == file.size();
 }
 
+/// A 26 s flight in the lab layout (nine columns, the height in the ninth): 1 m from 5 s.
+void writeStepFlight(const QString& path)
+{
+    io::FlightRecord record;
+    for (int k = 0; k <= 400; ++k) {
+        record.time.push_back(0.065 * k);
+        record.height.push_back(record.time.back() < 5.0 ? 0.0 : 1.0);
+    }
+    record.channels = Eigen::MatrixXd::Zero(Eigen::Index(record.time.size()), 9);
+    for (std::size_t k = 0; k < record.height.size(); ++k)
+        record.channels(Eigen::Index(k), 8) = record.height[k];
+    io::writeFlightFile(path.toStdString(), record);
+}
+
 } // namespace
 
 class TestFlightFilesGui : public QObject {
@@ -94,6 +110,7 @@ class TestFlightFilesGui : public QObject {
 private slots:
     void damagedFileLoadsWithoutStallingTheWindow();
     void flightThroughALinkIsTheSameFlight();
+    void workspaceThroughALinkRestoresTheIdentificationChoices();
 };
 
 void TestFlightFilesGui::damagedFileLoadsWithoutStallingTheWindow()
@@ -147,17 +164,8 @@ void TestFlightFilesGui::flightThroughALinkIsTheSameFlight()
     QTemporaryDir dir;
     QVERIFY(dir.isValid());
     QVERIFY(QDir(dir.path()).mkdir(QStringLiteral("real")));
-    io::FlightRecord record;
-    for (int k = 0; k <= 400; ++k) {
-        record.time.push_back(0.065 * k);
-        record.height.push_back(record.time.back() < 5.0 ? 0.0 : 1.0);
-    }
-    // The lab layout: nine columns, the height in the ninth.
-    record.channels = Eigen::MatrixXd::Zero(Eigen::Index(record.time.size()), 9);
-    for (std::size_t k = 0; k < record.height.size(); ++k)
-        record.channels(Eigen::Index(k), 8) = record.height[k];
     const QString real = dir.filePath(QStringLiteral("real/height_step_1_0_0_5.mat"));
-    io::writeFlightFile(real.toStdString(), record);
+    writeStepFlight(real);
     QVERIFY(
         QFile::link(dir.filePath(QStringLiteral("real")), dir.filePath(QStringLiteral("link"))));
     const QString linked = dir.filePath(QStringLiteral("link/height_step_1_0_0_5.mat"));
@@ -176,6 +184,36 @@ void TestFlightFilesGui::flightThroughALinkIsTheSameFlight()
     QVERIFY(library.find(real)->windowPicked);
     library.remove(linked);
     QVERIFY(!library.find(real));
+}
+
+void TestFlightFilesGui::workspaceThroughALinkRestoresTheIdentificationChoices()
+{
+    // A workspace's flights resolved against its folder opened through a link: the flights left
+    // out of the fit and the flight whose window is shown come back as saved.
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    QVERIFY(QDir(dir.path()).mkdir(QStringLiteral("real")));
+    const QStringList names{QStringLiteral("height_step_0_5_1_0.mat"),
+                            QStringLiteral("height_step_1_0_0_5.mat")};
+    for (const QString& name : names)
+        writeStepFlight(dir.filePath(QStringLiteral("real/") + name));
+    QVERIFY(
+        QFile::link(dir.filePath(QStringLiteral("real")), dir.filePath(QStringLiteral("link"))));
+    const QString first = dir.filePath(QStringLiteral("link/") + names[0]);
+    const QString second = dir.filePath(QStringLiteral("link/") + names[1]);
+
+    FlightLibrary::instance().clear();
+    ExperimentsPanel experiments;
+    QVERIFY(experiments.loadFlights({first, second}));
+    IdentificationPanel identification;
+    io::IdentificationWorkspace saved = identification.workspaceState();
+    saved.uncheckedFlights = {first.toStdString()};
+    saved.windowFlight = second.toStdString();
+    identification.restoreWorkspaceState(saved);
+    const io::IdentificationWorkspace restored = identification.workspaceState();
+    QCOMPARE(restored.uncheckedFlights, std::vector<std::string>{flightKey(first).toStdString()});
+    QCOMPARE(restored.windowFlight, flightKey(second).toStdString());
+    FlightLibrary::instance().clear();
 }
 
 QTEST_MAIN(TestFlightFilesGui)

@@ -255,8 +255,9 @@ void IdentificationPanel::setCrossValidation(bool on)
 
 void IdentificationPanel::setFlightChecked(const QString& path, bool checked)
 {
+    const QString key = flightKey(path);
     for (int i = 0; i < m_flights->count(); ++i)
-        if (m_flights->item(i)->data(Qt::UserRole).toString() == path)
+        if (m_flights->item(i)->data(Qt::UserRole).toString() == key)
             m_flights->item(i)->setCheckState(checked ? Qt::Checked : Qt::Unchecked);
 }
 
@@ -377,13 +378,15 @@ void IdentificationPanel::restoreWorkspaceState(const io::IdentificationWorkspac
     m_restoring = true;
     setStructure(QString::fromStdString(state.structure));
     setCrossValidation(state.crossValidation);
-    for (int i = 0; i < m_flights->count(); ++i) {
-        const std::string path = m_flights->item(i)->data(Qt::UserRole).toString().toStdString();
-        const bool unchecked =
-            std::find(state.uncheckedFlights.begin(), state.uncheckedFlights.end(), path) !=
-            state.uncheckedFlights.end();
-        m_flights->item(i)->setCheckState(unchecked ? Qt::Unchecked : Qt::Checked);
-    }
+    // The saved paths in the library's spelling (a folder opened through a link names the same
+    // flights).
+    QStringList unchecked;
+    for (const std::string& path : state.uncheckedFlights)
+        unchecked << flightKey(QString::fromStdString(path));
+    for (int i = 0; i < m_flights->count(); ++i)
+        m_flights->item(i)->setCheckState(
+            unchecked.contains(m_flights->item(i)->data(Qt::UserRole).toString()) ? Qt::Unchecked
+                                                                                  : Qt::Checked);
     if (!state.windowFlight.empty())
         setWindowFlight(QString::fromStdString(state.windowFlight));
     m_restoring = false;

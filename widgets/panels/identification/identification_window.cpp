@@ -128,7 +128,7 @@ QString IdentificationWindowBox::flightPath() const
 
 void IdentificationWindowBox::setFlightPath(const QString& path)
 {
-    const int index = m_flight->findData(path);
+    const int index = m_flight->findData(flightKey(path));
     if (index < 0 || index == m_flight->currentIndex())
         return;
     m_syncing = true;
