@@ -262,8 +262,8 @@ void PlotWidget::moveLegendOutside(LegendPlace place)
             }
     m_plot->axisRect()->insetLayout()->take(legend);
     m_legendSlot = new QCPLayoutGrid;
-    // QCPLegend draws its frame one pixel beyond its outer rect: at the figure's edge that line
-    // would fall outside the picture.
+    // A gap at the figure's edge: there the frame's right (or bottom) line fell outside the
+    // picture.
     m_legendSlot->setMargins(place == LegendPlace::Right ? QMargins(0, 0, kLegendEdgeGapPx, 0)
                                                          : QMargins(0, 0, 0, kLegendEdgeGapPx));
     // Empty elements take the free space, so the legend keeps its own size.

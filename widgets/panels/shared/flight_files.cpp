@@ -160,10 +160,9 @@ QStringList FlightLibrary::addLoaded(const std::vector<FlightLoad>& loads)
             continue;
         }
         loaded << flight->path;
-        const auto same = std::find_if(m_flights.begin(), m_flights.end(),
-                                       [&](const auto& f) { return f->path == flight->path; });
-        if (same != m_flights.end())
-            *same = flight;
+        const std::size_t same = indexOf(flight->path);
+        if (same < m_flights.size())
+            m_flights[same] = flight;
         else
             m_flights.push_back(flight);
     }
@@ -189,15 +188,25 @@ void FlightLibrary::add(std::shared_ptr<const LoadedFlight> flight)
     emit flightsChanged();
 }
 
+std::size_t FlightLibrary::indexOf(const QString& path) const
+{
+    // The library's own spelling first: no file-system call (a window drag asks on every move).
+    const auto named = [this](const QString& key) {
+        return std::size_t(std::find_if(m_flights.begin(), m_flights.end(),
+                                        [&](const auto& f) { return f->path == key; }) -
+                           m_flights.begin());
+    };
+    const std::size_t exact = named(path);
+    return exact < m_flights.size() ? exact : named(flightKey(path));
+}
+
 void FlightLibrary::remove(const QString& path)
 {
-    const auto before = m_flights.size();
-    const QString key = flightKey(path);
-    m_flights.erase(std::remove_if(m_flights.begin(), m_flights.end(),
-                                   [&](const auto& f) { return f->path == key; }),
-                    m_flights.end());
-    if (m_flights.size() != before)
-        emit flightsChanged();
+    const std::size_t i = indexOf(path);
+    if (i == m_flights.size())
+        return;
+    m_flights.erase(m_flights.begin() + std::ptrdiff_t(i));
+    emit flightsChanged();
 }
 
 void FlightLibrary::clear()
@@ -210,27 +219,21 @@ void FlightLibrary::clear()
 
 std::shared_ptr<const LoadedFlight> FlightLibrary::find(const QString& path) const
 {
-    const QString key = flightKey(path);
-    for (const auto& flight : m_flights)
-        if (flight->path == key)
-            return flight;
-    return nullptr;
+    const std::size_t i = indexOf(path);
+    return i < m_flights.size() ? m_flights[i] : nullptr;
 }
 
 void FlightLibrary::setWindow(const QString& path, double start, double end)
 {
-    const QString key = flightKey(path);
-    for (auto& flight : m_flights) {
-        if (flight->path != key)
-            continue;
-        auto copy = std::make_shared<LoadedFlight>(*flight);
-        copy->windowStart = start;
-        copy->windowEnd = end;
-        copy->windowPicked = true;
-        flight = copy;
-        emit windowChanged(key);
+    const std::size_t i = indexOf(path);
+    if (i == m_flights.size())
         return;
-    }
+    auto copy = std::make_shared<LoadedFlight>(*m_flights[i]);
+    copy->windowStart = start;
+    copy->windowEnd = end;
+    copy->windowPicked = true;
+    m_flights[i] = copy;
+    emit windowChanged(copy->path);
 }
 
 namespace flightfiles {

@@ -103,6 +103,9 @@ signals:
     void loadFinished(const QStringList& errors);
 
 private:
+    /// The flight `path` names (in any spelling, see flightKey), or m_flights.size().
+    std::size_t indexOf(const QString& path) const;
+
     std::vector<std::shared_ptr<const LoadedFlight>> m_flights;
     int m_pendingLoads = 0;
 };
