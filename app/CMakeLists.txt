@@ -63,4 +63,5 @@ include(GNUInstallDirs)
 install(TARGETS ardrone-lab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES ${CMAKE_SOURCE_DIR}/data/ardrone2-indoor-hull.json
               ${CMAKE_SOURCE_DIR}/data/inner-loop-osc.json
+              ${CMAKE_SOURCE_DIR}/data/inner-loop-osc-mode2.json
         DESTINATION ${CMAKE_INSTALL_DATADIR}/ardrone-lab)

@@ -25,6 +25,7 @@ set(ARDRONE_CORE_SOURCES
   ident/levenberg_marquardt.h ident/residual_analysis.cpp ident/residual_analysis.h
   ident/tf_estimation.cpp ident/tf_estimation.h
   ident/greybox_plant.cpp ident/greybox_structures.cpp ident/greybox_structures.h
+  ident/identified_plant.cpp ident/identified_plant.h
   ident/navdata_repeats.cpp ident/navdata_repeats.h ident/parallel_work.cpp ident/parallel_work.h
   flightdata/flight_csv.cpp flightdata/flight_file.cpp flightdata/flight_file.h
   flightdata/flight_plausibility.cpp
@@ -51,7 +52,6 @@ set(ARDRONE_CORE_SOURCES
   rlocus/root_locus.cpp rlocus/root_locus.h
   sim/hover_simulation.cpp sim/hover_simulation.h sim/nonlinear_plant.cpp sim/nonlinear_plant.h
   sim/limited_plant.cpp sim/limited_plant.h sim/sampled_loop.cpp sim/sampled_loop.h
-  sim/identified_plant.cpp sim/identified_plant.h
   workspace/workspace.cpp workspace/workspace.h workspace/workspace_identification.cpp
   workspace/workspace_identification.h workspace/workspace_identification_changes.cpp
   workspace/workspace_section.cpp workspace/workspace_section.h workspace/workspace_views.cpp

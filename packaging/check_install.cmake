@@ -17,6 +17,7 @@ set(expected
     bin/ardrone-mat-copy
     share/ardrone-lab/ardrone2-indoor-hull.json
     share/ardrone-lab/inner-loop-osc.json
+    share/ardrone-lab/inner-loop-osc-mode2.json
     share/applications/${APP_ID}.desktop
     share/metainfo/${APP_ID}.metainfo.xml
     share/mime/packages/${APP_ID}.xml

@@ -106,8 +106,9 @@ const Command emulateCommand = {
     {valueOption("bind", "ADDR", "address to listen on (default 127.0.0.1)"),
      valueOption("dynamics", "kit|FILE.json",
                  "vertical model: 'kit' (the development kit's ssH) or an identified model "
-                 "(identify --save-model; default data/inner-loop-osc.json, identified from the "
-                 "course's flights, with its altimeter noise and stale navdata)"),
+                 "(identify --save-model; default data/inner-loop-osc-mode2.json, identified from "
+                 "the course's flights, with its altimeter noise and stale navdata; "
+                 "data/inner-loop-osc.json: the one-resonance model)"),
      numberOption("navdata-port", "P", "navdata UDP port (default 5554)", domains::port()),
      numberOption("at-port", "P", "AT command UDP port (default 5556)", domains::port()),
      numberOption("loss", "PCT", "drop this percentage of navdata packets", domains::percent()),

@@ -44,8 +44,8 @@ void applyDynamics(const std::string& choice, emulator::EmulatorConfig& drone)
         drone.identifiedPlant.reset();
         return;
     }
-    const sim::IdentifiedPlant plant =
-        sim::readIdentifiedPlant(choice.empty() ? defaultDynamicsFile() : choice);
+    const ident::IdentifiedPlant plant =
+        ident::readIdentifiedPlant(choice.empty() ? defaultDynamicsFile() : choice);
     const emulator::AltimeterConfig fromFile = emulator::altimeterOf(plant, drone.altimeter.seed);
     drone.altimeter.noise = fromFile.noise;
     drone.altimeter.resolution = fromFile.resolution;
@@ -58,12 +58,11 @@ std::string dynamicsDescription(const emulator::EmulatorConfig& drone)
 {
     if (!drone.identifiedPlant)
         return "flying the kit's vertical model ssH";
-    const sim::IdentifiedPlant& p = *drone.identifiedPlant;
-    return "flying " + p.structure + " from " + p.source + " (K " + formatNumber(p.gain) +
-           " m/s, wn " + formatNumber(p.naturalFrequency) + " rad/s, zeta " +
-           formatNumber(p.dampingRatio) + ", latency " + formatNumber(p.latency) +
-           " s; altimeter noise " + formatNumber(drone.altimeter.noise * 1000.0) + " mm, stale " +
-           formatNumber(drone.altimeter.staleFraction * 100.0) + " %)";
+    const ident::IdentifiedPlant& p = *drone.identifiedPlant;
+    return "flying " + p.model.structure + " from " + p.source + " (" +
+           ident::parameterSummary(p, kShownDigits) + "; altimeter noise " +
+           formatNumber(drone.altimeter.noise * 1000.0, kShownDigits) + " mm, stale " +
+           formatNumber(drone.altimeter.staleFraction * 100.0, kShownDigits) + " %)";
 }
 
 } // namespace ardrone::app

@@ -1,7 +1,10 @@
 #pragma once
 /// \file What the emulator flies (`emulate --dynamics`, the built-in emulator): the kit's ssH
-/// ("kit"), or an identified inner-loop:osc model (core/sim/identified_plant.h) from a file,
-/// by default data/inner-loop-osc.json, the model identified from the course's four flights,
+/// ("kit"), or an identified inner-loop:osc model (core/ident/identified_plant.h) from a file,
+/// by default data/inner-loop-osc-mode2.json, the two-resonance model identified from the
+/// course's four flights (the one that flies all four Table 1 rows like them; the one-resonance
+/// data/inner-loop-osc.json predicts a flight left out of its fit better, but rings slow at
+/// k_p 3.2),
 /// found where the program is installed (share/ardrone-lab/ beside its bin/) or in the source
 /// tree it was built from. The model's file also gives the altimeter (noise, resolution, stale
 /// packets).
@@ -15,7 +18,7 @@ namespace ardrone::app {
 /// The `--dynamics` choice that flies the kit's ssH.
 inline constexpr const char* kKitDynamics = "kit";
 /// The default model's file name.
-inline constexpr const char* kDefaultDynamicsFile = "inner-loop-osc.json";
+inline constexpr const char* kDefaultDynamicsFile = "inner-loop-osc-mode2.json";
 
 /// Where the default model is looked for, in order.
 std::vector<std::string> defaultDynamicsCandidates();

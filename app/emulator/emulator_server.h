@@ -34,7 +34,7 @@ struct EmulatorServerConfig {
     int navdataPeriodMs = 65;    ///< demo navdata rate, about 15 Hz [ms]
     unsigned seed = 1; ///< loss, corruption and altimeter draws (fixed: reproducible runs)
     /// What the drone flies (app/emulator/emulator_dynamics.h): "" the default identified
-    /// model data/inner-loop-osc.json, "kit" the kit's ssH, or an identified model's file.
+    /// model data/inner-loop-osc-mode2.json, "kit" the kit's ssH, or an identified model's file.
     std::string dynamics;
     emulator::EmulatorConfig drone; ///< its plant and altimeter noise are set from `dynamics`
 };

@@ -199,7 +199,7 @@ QWidget* LivePanel::buildConnectionBox()
     m_target->setToolTip(
         tr("What to connect to. The built-in emulator flies, inside the workbench, "
            "the vertical dynamics identified from the course's four flights "
-           "(inner-loop:osc, data/inner-loop-osc.json) with the drone's "
+           "(inner-loop:osc,mode2, data/inner-loop-osc-mode2.json) with the drone's "
            "altimeter noise."));
     m_address = new QLineEdit(QString::fromLatin1(protocol::kDefaultDroneAddress));
     m_address->setObjectName(QStringLiteral("liveAddress"));

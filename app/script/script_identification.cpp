@@ -253,6 +253,14 @@ void writeIdentification(ScriptText& out, const IdentificationExport& input)
     ident::IdentificationResult result;
     try {
         request.structure = ident::parseStructure(input.structure);
+        if (request.structure.kind == ident::StructureKind::GreyBox &&
+            request.structure.greyBoxStructure().secondMode) {
+            out.comment("not refitted here: " + input.structure +
+                        "'s cost has several minima (the workbench's fit starts from 12\n"
+                        "points, this script's fminsearch from one); export inner-loop:osc to "
+                        "refit it in Octave or MATLAB");
+            return;
+        }
         request.mass = input.mass;
         request.maxDelay = input.maxDelay;
         request.progress = input.progress;

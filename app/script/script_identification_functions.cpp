@@ -97,8 +97,8 @@ end
 
 constexpr const char* kGreyboxModel = R"m(function model = ardrone_lab_greybox_model(theta, spec)
 %ARDRONE_LAB_GREYBOX_MODEL The physical parameters of THETA (see ardrone_lab_greybox_spec), one
-%   field per parameter of the structure (the workbench's names: K, tau, wn, zeta, zero_inverse,
-%   velocity_limit, tau2, kd_over_m, delay): exp(log_NAME), the others as they are.
+%   field per parameter of the structure (the workbench's names: K, tau, wn, zeta, K2, w2, zeta2,
+%   zero_inverse, velocity_limit, tau2, kd_over_m, delay): exp(log_NAME), the others as they are.
 model = struct('structure', spec.structure);
 for j = 1:numel(spec.names)
   name = spec.names{j};
@@ -118,6 +118,7 @@ constexpr const char* kGreyboxPlant = R"m(function plant = ardrone_lab_greybox_p
 %   kd_over_m a:     h/u = a / (s (s + a)),                          gain 1   (scheme1)
 %   tau [, tau2]:    h/u = 1 / (s (tau s + 1) [(tau2 s + 1)]),        gain K   (inner-loop)
 %   wn, zeta:        h/u = wn^2 / (s (s^2 + 2 zeta wn s + wn^2)),     gain K   (inner-loop:osc)
+%   K2, w2, zeta2:   plus (K2/K) w2^2 / (s (s^2 + 2 zeta2 w2 s + w2^2))           (osc,mode2)
 %   times (zero_inverse s + 1) with a zero, velocity_limit v_max on K w with a limit; the
 %   controllable companion form of num/den (the output does not depend on the realization).
 if isfield(model, 'kd_over_m')
@@ -127,7 +128,13 @@ if isfield(model, 'kd_over_m')
 else
   if isfield(model, 'wn')
     num = model.wn^2;
-    den = conv([1, 2 * model.zeta * model.wn, model.wn^2], [1, 0]);
+    den = [1, 2 * model.zeta * model.wn, model.wn^2];
+    if isfield(model, 'K2')
+      second = [1, 2 * model.zeta2 * model.w2, model.w2^2];
+      num = conv(num, second) + model.K2 / model.K * model.w2^2 * den;
+      den = conv(den, second);
+    end
+    den = conv(den, [1, 0]);
   else
     num = 1;
     den = [model.tau, 1, 0];

@@ -17,7 +17,7 @@ void requireNonNegative(double value, const char* field)
 }
 } // namespace
 
-AltimeterConfig altimeterOf(const sim::IdentifiedPlant& plant, std::uint32_t seed)
+AltimeterConfig altimeterOf(const ident::IdentifiedPlant& plant, std::uint32_t seed)
 {
     AltimeterConfig config;
     config.noise = plant.altimeterNoise;

@@ -1,6 +1,6 @@
 #pragma once
 /// \file What the emulated drone's navdata say of its height, as the course's flights show the
-/// real one's ultrasound altimeter (core/sim/identified_plant.h reads the figures):
+/// real one's ultrasound altimeter (core/ident/identified_plant.h reads the figures):
 ///
 ///   shown_k = round((h(t_k) + n_k) / resolution) resolution,   n_k ~ N(0, noise^2),
 ///
@@ -8,7 +8,7 @@
 /// and climb rate (stale navdata), and during the freeze [freezeAt, freezeAt + freezeFor) every
 /// packet repeats the last one before it (the k_p 1.0 flight's 3.4 s freeze). All draws come
 /// from one generator seeded with `seed`: a run is repeatable.
-#include "core/sim/identified_plant.h"
+#include "core/ident/identified_plant.h"
 
 #include <cstdint>
 #include <random>
@@ -25,7 +25,7 @@ struct AltimeterConfig {
 };
 
 /// The altimeter an identified plant file describes (noise, resolution, stale fraction).
-AltimeterConfig altimeterOf(const sim::IdentifiedPlant& plant, std::uint32_t seed);
+AltimeterConfig altimeterOf(const ident::IdentifiedPlant& plant, std::uint32_t seed);
 
 /// InputError naming the field for a negative or non-finite value, a stale fraction outside
 /// [0, 1) or a freeze of negative length.

@@ -47,7 +47,7 @@ struct EmulatorConfig {
     double lowBatteryLevel = 20.0;     ///< below this: low-battery bit, no take-off [%]
     double batteryLandingLevel = 10.0; ///< at or below this the drone lands by itself [%]
     double gravity = 9.81;             ///< free fall after an emergency cut [m/s^2]
-    std::optional<sim::IdentifiedPlant> identifiedPlant; ///< unset: the kit's ssH
+    std::optional<ident::IdentifiedPlant> identifiedPlant; ///< unset: the kit's ssH
     /// Latency the emulator's surroundings add to the loop (its tick, its network) [s]: the
     /// identified plant's own latency is shortened by it.
     double ownLatency = 0.0;

@@ -44,21 +44,22 @@ std::unique_ptr<VerticalPlant> KitVerticalPlant::clone() const
 }
 
 namespace {
-sim::IdentifiedPlant withoutOwnLatency(sim::IdentifiedPlant plant, double step, double ownLatency)
+ident::IdentifiedPlant withoutOwnLatency(ident::IdentifiedPlant plant, double step,
+                                         double ownLatency)
 {
     if (!(ownLatency >= 0.0) || !std::isfinite(ownLatency))
         throw InputError("emulator: its own latency must be >= 0 s (got " +
                          formatNumber(ownLatency) + ")");
-    if (ownLatency > plant.latency + 0.5 * step)
-        throw InputError(plant.source + ": the model's latency " + formatNumber(plant.latency) +
+    if (ownLatency > plant.model.delay + 0.5 * step)
+        throw InputError(plant.source + ": the model's latency " + formatNumber(plant.model.delay) +
                          " s is shorter than the emulator's own " + formatNumber(ownLatency) +
                          " s");
-    plant.latency = std::max(0.0, plant.latency - ownLatency);
+    plant.model.delay = std::max(0.0, plant.model.delay - ownLatency);
     return plant;
 }
 } // namespace
 
-IdentifiedVerticalPlant::IdentifiedVerticalPlant(const sim::IdentifiedPlant& plant, double step,
+IdentifiedVerticalPlant::IdentifiedVerticalPlant(const ident::IdentifiedPlant& plant, double step,
                                                  double ownLatency)
     : m_drone(withoutOwnLatency(plant, step, ownLatency), step)
 {
@@ -83,7 +84,7 @@ std::unique_ptr<VerticalPlant> IdentifiedVerticalPlant::clone() const
     return std::make_unique<IdentifiedVerticalPlant>(*this);
 }
 
-std::unique_ptr<VerticalPlant> makeVerticalPlant(const std::optional<sim::IdentifiedPlant>& plant,
+std::unique_ptr<VerticalPlant> makeVerticalPlant(const std::optional<ident::IdentifiedPlant>& plant,
                                                  double step, double ownLatency)
 {
     if (plant)

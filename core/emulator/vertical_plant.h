@@ -5,9 +5,9 @@
 ///  - KitVerticalPlant: the kit's identified ssH (devkit.md), from gaz, the onboard
 ///    vertical-speed reference, to the height, x' = A x + B u, h = C x, u = gaz in [-1, 1];
 ///  - IdentifiedVerticalPlant: the inner-loop:osc model identified from the course's flights
-///    (core/sim/identified_plant.h), with its latency less the emulator's own.
+///    (core/ident/identified_plant.h), with its latency less the emulator's own.
 /// Both advance exactly (zero-order hold) in fixed steps.
-#include "core/sim/identified_plant.h"
+#include "core/ident/identified_plant.h"
 
 #include <Eigen/Dense>
 
@@ -57,7 +57,7 @@ public:
     /// The plant's latency L less `ownLatency`, the emulator's own (its tick, its network) [s],
     /// on the grid of `step`. InputError when the emulator's own latency exceeds L by more than
     /// half a step (the model could not be flown as identified).
-    IdentifiedVerticalPlant(const sim::IdentifiedPlant& plant, double step, double ownLatency);
+    IdentifiedVerticalPlant(const ident::IdentifiedPlant& plant, double step, double ownLatency);
 
     void reset() override;
     /// `h` must be the constructor's step (InputError otherwise).
@@ -68,12 +68,12 @@ public:
     std::unique_ptr<VerticalPlant> clone() const override;
 
 private:
-    sim::IdentifiedDrone m_drone;
+    ident::IdentifiedDrone m_drone;
     double m_climbRate = 0.0;
 };
 
 /// The identified plant, or the kit's ssH when unset.
-std::unique_ptr<VerticalPlant> makeVerticalPlant(const std::optional<sim::IdentifiedPlant>& plant,
+std::unique_ptr<VerticalPlant> makeVerticalPlant(const std::optional<ident::IdentifiedPlant>& plant,
                                                  double step, double ownLatency);
 
 /// A VerticalPlant held by value: copies clone it (DroneEmulator is copied for snapshots).

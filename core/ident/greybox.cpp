@@ -337,6 +337,28 @@ Eigen::VectorXd startAndBounds(const GreyBoxRequest& request, const Layout& layo
     return start;
 }
 
+/// The start (in the fitted coordinates) and, unless the request gives its own, every
+/// combination with the table's other starts of the parameters that have them.
+std::vector<Eigen::VectorXd> startsOf(const GreyBoxRequest& request, const Layout& layout,
+                                      const Eigen::VectorXd& start)
+{
+    std::vector<Eigen::VectorXd> starts = {start};
+    if (request.start)
+        return starts;
+    const std::vector<PlantParameter>& parameters = layout.structure->parameters;
+    for (std::size_t i = 0; i < parameters.size(); ++i) {
+        const PlantParameter& p = parameters[i];
+        const std::size_t before = starts.size();
+        for (double value : p.otherStarts)
+            for (std::size_t k = 0; k < before; ++k) {
+                Eigen::VectorXd other = starts[k];
+                other(Eigen::Index(i)) = p.logarithmic ? std::log(value) : value;
+                starts.push_back(other);
+            }
+    }
+    return starts;
+}
+
 /// Second-pass weights: 1 / (residual RMS of each flight) from the first pass's residual.
 void reweightByResidual(const GreyBoxRequest& request, const LmResult& pass,
                         std::vector<double>& weights)
@@ -444,39 +466,48 @@ GreyBoxResult fitGreyBox(const GreyBoxRequest& request)
         }
         return r.allFinite();
     };
-    Eigen::VectorXd start = startAndBounds(request, layout, problem);
+    const std::vector<Eigen::VectorXd> starts =
+        startsOf(request, layout, startAndBounds(request, layout, problem));
     LmOptions options = request.lm;
     const int scanCount =
         layout.delay >= 0 ? int(std::floor(request.maxDelay / kDelayScanStep)) + 1 : 1;
-    const int totalWork = scanCount + 2 * options.maxIterations;
+    const int startCount = int(starts.size());
+    const int totalWork = startCount * (scanCount + options.maxIterations) + options.maxIterations;
     int done = 0;
     auto report = [&]() {
         if (request.progress && !request.progress(done, totalWork))
             throw Cancelled{};
     };
-    if (layout.delay >= 0) { // scan the delay on a grid for the start
-        Eigen::VectorXd r;
-        double bestCost = std::numeric_limits<double>::infinity();
-        double bestDelay = request.delay;
-        for (int i = 0; i < scanCount; ++i) {
-            report();
-            Eigen::VectorXd p = start;
-            p(layout.delay) = std::min(i * kDelayScanStep, request.maxDelay);
-            if (problem.residual(p, r) && r.squaredNorm() < bestCost) {
-                bestCost = r.squaredNorm();
-                bestDelay = p(layout.delay);
-            }
-            ++done;
-        }
-        start(layout.delay) = bestDelay;
-    }
     auto lmProgress = [&](int iteration, int) {
         if (!request.progress)
             return true;
         return request.progress(done + iteration, totalWork);
     };
-    LmResult pass = levenbergMarquardt(problem, start, options, lmProgress);
-    done += options.maxIterations;
+    // The first pass from every start (the delay's start from a scan on a grid); the lowest
+    // cost goes on.
+    LmResult pass;
+    for (Eigen::VectorXd start : starts) {
+        if (layout.delay >= 0) {
+            Eigen::VectorXd r;
+            double bestCost = std::numeric_limits<double>::infinity();
+            double bestDelay = request.delay;
+            for (int i = 0; i < scanCount; ++i) {
+                report();
+                Eigen::VectorXd p = start;
+                p(layout.delay) = std::min(i * kDelayScanStep, request.maxDelay);
+                if (problem.residual(p, r) && r.squaredNorm() < bestCost) {
+                    bestCost = r.squaredNorm();
+                    bestDelay = p(layout.delay);
+                }
+                ++done;
+            }
+            start(layout.delay) = bestDelay;
+        }
+        LmResult candidate = levenbergMarquardt(problem, start, options, lmProgress);
+        done += options.maxIterations;
+        if (pass.params.size() == 0 || candidate.cost < pass.cost)
+            pass = std::move(candidate);
+    }
     reweightByResidual(request, pass, weights);
     pass = levenbergMarquardt(problem, pass.params, options, lmProgress);
     done += options.maxIterations;

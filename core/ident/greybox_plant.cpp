@@ -61,6 +61,12 @@ VelocityLoop velocityLoop(const GreyBoxModel& m)
         const double wn = m.value("wn"), zeta = m.value("zeta");
         loop.num = Polynomial({wn * wn});
         loop.den = Polynomial({1.0, 2.0 * zeta * wn, wn * wn});
+        if (s.secondMode) { // V/K = wn^2/D1 + (K2/K) w2^2/D2 = (wn^2 D2 + (K2/K) w2^2 D1)/(D1 D2)
+            const double w2 = m.value("w2"), zeta2 = m.value("zeta2");
+            const Polynomial second({1.0, 2.0 * zeta2 * w2, w2 * w2});
+            loop.num = loop.num * second + loop.den * (m.value("K2") / m.value("K") * w2 * w2);
+            loop.den = loop.den * second;
+        }
         break;
     }
     }

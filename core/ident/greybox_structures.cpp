@@ -41,6 +41,23 @@ const PlantParameter kNaturalFrequency = {
     "wn", "ωn", "rad/s", "natural frequency of the velocity loop", 4.0, 1e-2, 1e3, true};
 const PlantParameter kDampingRatio = {"zeta", "ζ",  "-", "damping ratio of the velocity loop",
                                       0.7,    1e-3, 1e2, true};
+/// The second mode of inner-loop:osc,mode2: its fit has several minima (two modes can share
+/// the gain or one can shape the other's resonance), so the fit starts from 12 combinations.
+const PlantParameter kSecondModeGain = {"K2",
+                                        "K₂",
+                                        "m/s per unit command",
+                                        "climb speed per unit command of the second mode",
+                                        -0.1,
+                                        -1e2,
+                                        1e2,
+                                        false,
+                                        0.1,
+                                        {0.1}};
+const PlantParameter kSecondModeFrequency = {
+    "w2", "ω₂", "rad/s",   "natural frequency of the second mode", 3.0, 1e-2, 1e3,
+    true, 1.0,  {2.5, 3.5}};
+const PlantParameter kSecondModeDamping = {
+    "zeta2", "ζ₂", "-", "damping ratio of the second mode", 0.15, 1e-3, 1e2, true, 1.0, {0.05}};
 const PlantParameter kDelay = {"delay",   "d",   "s", "transport delay", 0.26, 0.0,
                                kInfinity, false, 1.0};
 
@@ -58,6 +75,7 @@ std::vector<GreyBoxStructure> makeTable()
                               std::string title, std::string formula, std::string transferFunction,
                               std::string words, std::vector<PlantParameter> parameters) {
         GreyBoxStructure s;
+        s.secondMode = name.find("mode2") != std::string::npos;
         s.name = std::move(name);
         s.shape = shape;
         s.zero = zero;
@@ -108,6 +126,12 @@ std::vector<GreyBoxStructure> makeTable()
         "Inner loop with a resonance, zero and speed limit", oscZero + kLimitFormula,
         std::string(kOscZeroTf) + kLimitWords, oscWords + ", a zero, a speed limit, delay",
         {kGain, kNaturalFrequency, kDampingRatio, kZero, kLimit});
+    row("inner-loop:osc,mode2", P::Resonance, false, false, false, "Inner loop with two resonances",
+        "(K ωn²/(s²+2ζωn s+ωn²) + K₂ω₂²/(s²+2ζ₂ω₂ s+ω₂²))/s e^(−s·delay)",
+        "(K wn^2 / (s^2 + 2 zeta wn s + wn^2) + K2 w2^2 / (s^2 + 2 zeta2 w2 s + w2^2)) / s",
+        oscWords + ", a second resonant mode K2 w2^2/(s^2 + 2 zeta2 w2 s + w2^2), delay",
+        {kGain, kNaturalFrequency, kDampingRatio, kSecondModeGain, kSecondModeFrequency,
+         kSecondModeDamping});
     row("scheme1", P::Scheme1, false, false, false, "Scheme 1",
         "a/(s(s+a)) e^(−s·delay), a = k_d/m", "a / (s (s + a)), a = k_d/m",
         "scheme 1: velocity loop a/(s (s + a)) with delay", {kRate});
@@ -171,7 +195,7 @@ const PlantParameter& delayParameter()
 
 const std::vector<std::string>& innerLoopOptions()
 {
-    static const std::vector<std::string> options = {"osc", "zero", "limit", "lag2"};
+    static const std::vector<std::string> options = {"osc", "zero", "limit", "lag2", "mode2"};
     return options;
 }
 
@@ -180,8 +204,9 @@ const std::string& structureGrammar()
     static const std::string grammar =
         "tf:NP,NZ | tf:NP,NZ,delay | scheme1 | inner-loop[:OPTIONS] with OPTIONS a "
         "comma-separated list of osc (a resonance: K wn^2/(s (s^2 + 2 zeta wn s + wn^2)) for "
-        "K/(s (tau s + 1))), zero, limit, lag2 (lag2 excludes limit and osc), e.g. "
-        "inner-loop:osc or inner-loop:zero,limit";
+        "K/(s (tau s + 1))), zero, limit, lag2 (lag2 excludes limit and osc), mode2 (a second "
+        "resonance in parallel: only as inner-loop:osc,mode2), e.g. inner-loop:osc or "
+        "inner-loop:zero,limit";
     return grammar;
 }
 

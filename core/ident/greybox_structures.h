@@ -13,9 +13,13 @@
 ///   scheme1           V = a / (s + a)                              (u = w: the handout's Fig. 2)
 ///   inner-loop        V = K / (tau s + 1)                           the kit's ssH is of this form
 ///   inner-loop:osc    V = K wn^2 / (s^2 + 2 zeta wn s + wn^2)       an underdamped onboard loop
+///   inner-loop:osc,mode2
+///                     V = K wn^2 / (s^2 + 2 zeta wn s + wn^2) + K2 w2^2 / (s^2 + 2 zeta2 w2 s +
+///                     w2^2)
 ///
 /// with the options `zero` (times s/z + 1, parameter 1/z [s]), `limit` (v_max [m/s]) and `lag2`
-/// (times 1/(tau2 s + 1), not with limit or osc). The delay d [s] is every structure's last
+/// (times 1/(tau2 s + 1), not with limit or osc); `mode2` (a second resonant mode in parallel,
+/// its own gain K2 of either sign) only with osc alone. The delay d [s] is every structure's last
 /// parameter. The kit-like structures keep the kit's Simulink timing (its rate transition adds
 /// one controller period to d, as in the hover simulation of 3.1); inner-loop:osc is the real
 /// drone's loop, without that artefact: d is the whole latency from the controller's sample to
@@ -43,14 +47,18 @@ struct PlantParameter {
     double upper = 0.0;
     bool logarithmic = true;   ///< positive, fitted as ln(value); false: fitted as it is
     double typicalScale = 1.0; ///< of the fitted coordinate (linear ones)
+    /// Further start values the fit also tries (every combination with the other parameters'),
+    /// for a parameter whose fit has several minima.
+    std::vector<double> otherStarts = {};
 };
 
 struct GreyBoxStructure {
     std::string name; ///< parseStructure's canonical text: "inner-loop:osc,zero"
     PlantShape shape = PlantShape::Lag;
-    bool zero = false;      ///< times (s/z + 1)
-    bool limit = false;     ///< |K w| <= v_max
-    bool secondLag = false; ///< times 1/(tau2 s + 1)
+    bool zero = false;       ///< times (s/z + 1)
+    bool limit = false;      ///< |K w| <= v_max
+    bool secondLag = false;  ///< times 1/(tau2 s + 1)
+    bool secondMode = false; ///< plus K2 w2^2 / (s^2 + 2 zeta2 w2 s + w2^2)
     /// The kit's rate transition (one controller period) precedes the delay d; false: d is the
     /// loop's whole latency.
     bool rateTransition = true;

@@ -140,14 +140,20 @@ private slots:
             QStringLiteral(ARDRONE_TEST_FIXTURES_DIR "/emulator/inner-loop-osc.json");
         for (const auto& [dynamics, expected] : std::vector<std::pair<QString, QString>>{
                  {fixture, QStringLiteral("flying inner-loop:osc from ") + fixture +
-                               QStringLiteral(" (K 0.72 m/s, wn 3.4 rad/s, zeta 0.55, latency "
-                                              "0.03 s; altimeter noise 4 mm, stale 3 %)")},
+                               QStringLiteral(" (K 0.72 m/s per unit command, wn 3.4 rad/s, "
+                                              "zeta 0.55, latency 0.03 s; altimeter noise 4 mm, "
+                                              "stale 3 %)")},
+                 // the default: the two-resonance model identified from the course's flights
+                 {QString(), QStringLiteral("flying inner-loop:osc,mode2 from ")},
+                 {QString(), QStringLiteral("/inner-loop-osc-mode2.json (K ")},
                  {QStringLiteral("kit"), QStringLiteral("flying the kit's vertical model ssH")}}) {
             testemulator::EmulatorProcess emulator;
-            QVERIFY2(
-                emulator.startOnFreePorts({QStringLiteral("--dynamics"), dynamics,
+            QVERIFY2(emulator.startOnFreePorts(
+                         dynamics.isEmpty()
+                             ? QStringList{QStringLiteral("--duration"), QStringLiteral("30")}
+                             : QStringList{QStringLiteral("--dynamics"), dynamics,
                                            QStringLiteral("--duration"), QStringLiteral("30")}),
-                qPrintable(emulator.failure()));
+                     qPrintable(emulator.failure()));
             // The line follows "emulated AR.Drone on"; stop only once the signal handler is in
             // place ("press Ctrl-C"), or SIGTERM would end the child before it is written.
             QVERIFY2(emulator.waitForOutput(QStringLiteral("press Ctrl-C")),

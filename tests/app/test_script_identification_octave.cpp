@@ -167,6 +167,20 @@ private slots:
         QCOMPARE(out.checks(), 0);
     }
 
+    void theTwoResonanceLoopIsSaidNotRefitted()
+    {
+        IdentificationExport input;
+        input.structure = "inner-loop:osc,mode2";
+        input.flights.resize(1);
+        input.flights[0].relativePath = "flight.mat";
+        ScriptText out;
+        writeIdentification(out, input);
+        QVERIFY2(out.text().find("% not refitted here: inner-loop:osc,mode2") != std::string::npos,
+                 out.text().c_str());
+        QVERIFY(out.text().find("load(") == std::string::npos);
+        QCOMPARE(out.checks(), 0);
+    }
+
     void everyFunctionFileHasItsHelp()
     {
         for (const FunctionFile& f : identificationFunctionFiles()) {

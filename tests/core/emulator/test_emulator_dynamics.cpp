@@ -21,29 +21,27 @@ constexpr double kCommandPeriod = 0.03;  ///< the link's AT period [s]
 constexpr double kNavdataPeriod = 0.065; ///< [s]
 
 /// Issue 24's values (the test copy tests/fixtures/emulator/inner-loop-osc.json holds them).
-sim::IdentifiedPlant issuePlant()
+ident::IdentifiedPlant issuePlant()
 {
-    sim::IdentifiedPlant p;
-    p.structure = "inner-loop:osc";
-    p.gain = 0.72;
-    p.naturalFrequency = 3.4;
-    p.dampingRatio = 0.55;
-    p.latency = 0.03;
+    ident::IdentifiedPlant p;
+    p.model =
+        ident::makeGreyBoxModel("inner-loop:osc", {{"K", 0.72}, {"wn", 3.4}, {"zeta", 0.55}}, 0.03);
     p.source = "test";
     return p;
 }
 
 /// h(t) of K wn^2 / (s^2 (s^2 + 2 zeta wn s + wn^2)) for a unit command held from t = 0:
 /// K [t - 2 zeta/wn + e^(-zeta wn t) ((2 zeta/wn) cos wd t + ((2 zeta^2 - 1)/wd) sin wd t)].
-double rampOfSecondOrder(const sim::IdentifiedPlant& p, double t)
+double rampOfSecondOrder(const ident::IdentifiedPlant& p, double t)
 {
     if (t <= 0.0)
         return 0.0;
-    const double z = p.dampingRatio, wn = p.naturalFrequency;
+    const double z = p.model.value("zeta"), wn = p.model.value("wn");
     const double wd = wn * std::sqrt(1.0 - z * z);
-    return p.gain * (t - 2.0 * z / wn +
-                     std::exp(-z * wn * t) * (2.0 * z / wn * std::cos(wd * t) +
-                                              (2.0 * z * z - 1.0) / wd * std::sin(wd * t)));
+    return p.model.value("K") *
+           (t - 2.0 * z / wn +
+            std::exp(-z * wn * t) *
+                (2.0 * z / wn * std::cos(wd * t) + (2.0 * z * z - 1.0) / wd * std::sin(wd * t)));
 }
 
 void keepSending(DroneEmulator& drone, double from, double to,
@@ -100,10 +98,10 @@ class TestEmulatorDynamics : public QObject {
 private slots:
     void identifiedPlantFollowsTheAnalyticStepAfterItsLatency()
     {
-        const sim::IdentifiedPlant plant = issuePlant();
+        const ident::IdentifiedPlant plant = issuePlant();
         for (const double ownLatency : {0.0, 0.01}) {
             emulator::IdentifiedVerticalPlant vertical(plant, kStep, ownLatency);
-            const double delay = plant.latency - ownLatency; // 6 and 4 steps
+            const double delay = plant.model.delay - ownLatency; // 6 and 4 steps
             for (int k = 1; k <= 600; ++k) {
                 vertical.advance(0.4, kStep);
                 const double t = k * kStep;
@@ -111,7 +109,7 @@ private slots:
                                      1e-9);
             }
             // After 3 s the climb rate has settled at K gaz (e^(-zeta wn 3) = 4e-3 of it left).
-            ARDRONE_COMPARE_NEAR(vertical.climbRate(), 0.4 * plant.gain, 0.01);
+            ARDRONE_COMPARE_NEAR(vertical.climbRate(), 0.4 * plant.model.value("K"), 0.01);
         }
     }
 

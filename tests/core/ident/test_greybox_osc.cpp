@@ -28,15 +28,23 @@ constexpr double kTwoSigmas = 2.0;
 
 struct OscTruth {
     double K = 0.72, wn = 3.4, zeta = 0.55, delay = 0.03;
+    double K2 = 0.0, w2 = 1.0, zeta2 = 1.0; ///< a second mode (inner-loop:osc,mode2), K2 = 0: none
 };
 
-/// One flight of the real drone's loop written out here: h''' = wn^2 (K w(t - d) - h') -
-/// 2 zeta wn h'' by RK4 at 1 ms, the P controller every 65 ms on the height (held where
-/// `stale`), its saturated output held; the record at the controller samples with Gaussian
-/// noise of 3 mm rounded to the altimeter's millimetre, and every channel of a stale sample a
-/// copy of the one before (as the course's files repeat a stale navdata row).
-/// `noiseInTheLoop`: the controller sees the recorded (noisy) height, as on the drone; else the
-/// drone's true height.
+/// The emulator's model as the course's flights gave it (data/inner-loop-osc-mode2.json),
+/// rounded, with a latency: a second, lightly damped mode below the first.
+OscTruth twoResonanceTruth()
+{
+    return OscTruth{0.76, 3.1, 0.48, 0.03, -0.05, 2.67, 0.15}; // K wn zeta delay K2 w2 zeta2
+}
+
+/// One flight of the real drone's loop written out here: h' = v1 + v2, v1'' = wn^2 (K w(t - d) -
+/// v1) - 2 zeta wn v1', v2'' = w2^2 (K2 w(t - d) - v2) - 2 zeta2 w2 v2' by RK4 at 1 ms, the P
+/// controller every 65 ms on the height (held where `stale`), its saturated output held; the record
+/// at the controller samples with Gaussian noise of 3 mm rounded to the altimeter's millimetre, and
+/// every channel of a stale sample a copy of the one before (as the course's files repeat a stale
+/// navdata row). `noiseInTheLoop`: the controller sees the recorded (noisy) height, as on the
+/// drone; else the drone's true height.
 io::FlightRecord oscFlight(const OscTruth& truth, double kp, double step2,
                            const std::vector<bool>& stale, unsigned seed,
                            bool noiseInTheLoop = false)
@@ -52,13 +60,15 @@ io::FlightRecord oscFlight(const OscTruth& truth, double kp, double step2,
     record.signalUnits = io::labSignalUnits();
     record.heightColumn = io::kLabHeightColumn;
     record.channels = Eigen::MatrixXd::Zero(Eigen::Index(samples), 9);
-    double x[3] = {1.0, 0.0, 0.0}; // h, h', h'' at rest at 1 m
+    double x[5] = {1.0, 0.0, 0.0, 0.0, 0.0}; // h, v1, v1', v2, v2' at rest at 1 m
     std::vector<double> commands(samples * perSample + std::size_t(delaySteps) + 1, 0.0);
     double measured = 1.0, command = 0.0;
     const auto derivative = [&](const double* s, double w, double* d) {
-        d[0] = s[1];
+        d[0] = s[1] + s[3];
         d[1] = s[2];
         d[2] = truth.wn * truth.wn * (truth.K * w - s[1]) - 2.0 * truth.zeta * truth.wn * s[2];
+        d[3] = s[4];
+        d[4] = truth.w2 * truth.w2 * (truth.K2 * w - s[3]) - 2.0 * truth.zeta2 * truth.w2 * s[4];
     };
     for (std::size_t n = 0; n < samples * perSample; ++n) {
         if (n % perSample == 0) {
@@ -84,18 +94,18 @@ io::FlightRecord oscFlight(const OscTruth& truth, double kp, double step2,
         }
         commands[n] = command;
         const double w = n >= std::size_t(delaySteps) ? commands[n - std::size_t(delaySteps)] : 0.0;
-        double k1[3], k2[3], k3[3], k4[3], s[3];
+        double k1[5], k2[5], k3[5], k4[5], s[5];
         derivative(x, w, k1);
-        for (int i = 0; i < 3; ++i)
+        for (int i = 0; i < 5; ++i)
             s[i] = x[i] + 0.5 * dt * k1[i];
         derivative(s, w, k2);
-        for (int i = 0; i < 3; ++i)
+        for (int i = 0; i < 5; ++i)
             s[i] = x[i] + 0.5 * dt * k2[i];
         derivative(s, w, k3);
-        for (int i = 0; i < 3; ++i)
+        for (int i = 0; i < 5; ++i)
             s[i] = x[i] + dt * k3[i];
         derivative(s, w, k4);
-        for (int i = 0; i < 3; ++i)
+        for (int i = 0; i < 5; ++i)
             x[i] += dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
     }
     return record;
@@ -144,22 +154,24 @@ double truthOf(const std::string& name)
                             : truth.delay;
 }
 
-/// The Table 1 gains flown on the synthetic drone (seeds `seed` on), 4 % stale samples and the
-/// course's 52-sample freeze at k_p 1.0, fitted jointly with inner-loop:osc.
-ident::GreyBoxResult fitSyntheticTable1(bool noiseInTheLoop, unsigned seed = 1000)
+/// The Table 1 gains flown on the synthetic drone `truth` (seeds `seed` on), 4 % stale samples
+/// and the course's 52-sample freeze at k_p 1.0, fitted jointly with `structure`.
+ident::GreyBoxResult fitSyntheticTable1(bool noiseInTheLoop, unsigned seed = 1000,
+                                        const OscTruth& truth = {},
+                                        const std::string& structure = "inner-loop:osc")
 {
     std::vector<ident::FlightData> flights;
     for (const experiment::Table1Row& row : experiment::table1()) {
         const std::vector<bool> stale = staleMask(462, seed, row.kp == 1.0);
         const io::FlightRecord record =
-            oscFlight(OscTruth{}, row.kp, row.secondStep, stale, seed++, noiseInTheLoop);
+            oscFlight(truth, row.kp, row.secondStep, stale, seed++, noiseInTheLoop);
         flights.push_back(
             ident::prepareFlight(record, row.kp, {{15.0, row.secondStep}}, 14.8, 30.0));
     }
     if (flights[1].navdata.longestRun != 52 || flights[1].navdata.freezes != 1)
         throw std::runtime_error("the synthetic k_p 1.0 flight lost its freeze");
     ident::GreyBoxRequest request;
-    request.structure = "inner-loop:osc";
+    request.structure = structure;
     request.flights = flights;
     return ident::fitGreyBox(request);
 }
@@ -246,6 +258,59 @@ private slots:
             ident::makeGreyBoxModel("inner-loop:osc",
                                     {{"K", 1.0}, {"wn", 3.0}, {"zeta", 0.5}, {"tau", 0.1}}, 0.0));
         QVERIFY_THROWS_EXCEPTION(InputError, ident::startModel("inner-loop:osc").value("tau"));
+    }
+
+    // V = K wn^2/D1 + K2 w2^2/D2: h/w = (K wn^2 D2 + K2 w2^2 D1) / (s D1 D2), D = s^2 + 2 zeta w s
+    // + w^2; not among the search's default candidates (asked for by name).
+    void twoResonancePlantIsItsTransferFunction()
+    {
+        const ident::GreyBoxModel m = ident::makeGreyBoxModel(
+            "inner-loop:mode2,osc",
+            {{"K", 0.8}, {"wn", 3.0}, {"zeta", 0.5}, {"K2", -0.1}, {"w2", 2.0}, {"zeta2", 0.2}},
+            0.0);
+        QCOMPARE(m.structure, std::string("inner-loop:osc,mode2"));
+        const lti::TransferFunction tf = ident::plantTransferFunction(m);
+        const lti::Polynomial d1({1.0, 3.0, 9.0}), d2({1.0, 0.8, 4.0});
+        const lti::Polynomial num = d2 * (0.8 * 9.0) + d1 * (-0.1 * 4.0);
+        const lti::Polynomial den = d1 * d2 * lti::Polynomial({1.0, 0.0});
+        QVERIFY(tf.num.isApprox(num, 1e-14));
+        QVERIFY(tf.den.isApprox(den, 1e-14));
+        const sim::LimitedLinearPlant plant = ident::plantOf(m);
+        const lti::TransferFunction realized = lti::toTransferFunction(
+            lti::StateSpace{plant.linear.a, Eigen::MatrixXd(plant.linear.b * plant.gain),
+                            Eigen::MatrixXd(plant.linear.c), Eigen::MatrixXd::Zero(1, 1)});
+        QVERIFY(realized.num.isApprox(num, 1e-12, 1e-12));
+        QVERIFY(realized.den.isApprox(den, 1e-12, 1e-12));
+        const std::vector<ident::StructureSpec> candidates = ident::defaultSearchCandidates();
+        QVERIFY(std::none_of(candidates.begin(), candidates.end(), [](const auto& c) {
+            return ident::structureName(c) == "inner-loop:osc,mode2";
+        }));
+        for (const char* refused : {"inner-loop:mode2", "inner-loop:osc,mode2,zero"})
+            QVERIFY_THROWS_EXCEPTION(InputError, ident::parseStructure(refused));
+    }
+
+    // The fit's 12 starts find the second mode of synthetic flights of the course's model: in 5
+    // noise realizations every estimate within 3 sigma, and within 2 sigma in 4 of the 5 (one
+    // realization of 7 parameters strays past 2 sigma about once in 3).
+    void syntheticTwoResonanceFlightsGiveTheTruthBack()
+    {
+        const OscTruth truth = twoResonanceTruth();
+        const std::map<std::string, double> values = {
+            {"K", truth.K},   {"wn", truth.wn},       {"zeta", truth.zeta},  {"K2", truth.K2},
+            {"w2", truth.w2}, {"zeta2", truth.zeta2}, {"delay", truth.delay}};
+        std::map<std::string, int> within2;
+        for (unsigned seed = 1000; seed <= 5000; seed += 1000) {
+            const ident::GreyBoxResult fit =
+                fitSyntheticTable1(false, seed, truth, "inner-loop:osc,mode2");
+            for (const auto& [name, value] : values) {
+                verifyWithin(fit, name, value, 3.0);
+                const ident::NamedParameter& p = param(fit, name);
+                within2[name] += std::abs(p.value - value) <= kTwoSigmas * p.std ? 1 : 0;
+            }
+        }
+        for (const auto& [name, count] : within2)
+            QVERIFY2(count >= 4,
+                     (name + ": within 2 sigma in " + std::to_string(count) + " of 5").c_str());
     }
 
     void staleNavdataIsFoundInEveryChannelButTheIntegratedOnes()

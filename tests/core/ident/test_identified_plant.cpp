@@ -2,7 +2,7 @@
 // emulator: its parameters, the drone flown on a fixed tick with the latency, the climb speed
 // K w at rest, the files refused naming the field.
 #include "core/common/error.h"
-#include "core/sim/identified_plant.h"
+#include "core/ident/identified_plant.h"
 #include "testutils.h"
 
 #include <QTemporaryDir>
@@ -13,7 +13,7 @@
 #include <nlohmann/json.hpp>
 
 using namespace ardrone;
-using namespace ardrone::sim;
+using namespace ardrone::ident;
 
 namespace {
 
@@ -44,16 +44,16 @@ private slots:
     {
         const IdentifiedPlant p = readIdentifiedPlant(kShipped);
         const nlohmann::json j = shipped();
-        QCOMPARE(p.structure, std::string("inner-loop:osc"));
-        ARDRONE_COMPARE_NEAR(p.gain, j["parameters"]["K"]["value"].get<double>(), 0.0);
-        ARDRONE_COMPARE_NEAR(p.naturalFrequency, j["parameters"]["wn"]["value"].get<double>(), 0.0);
-        ARDRONE_COMPARE_NEAR(p.dampingRatio, j["parameters"]["zeta"]["value"].get<double>(), 0.0);
-        ARDRONE_COMPARE_NEAR(p.latency, j["parameters"]["delay"]["value"].get<double>(), 0.0);
+        QCOMPARE(p.model.structure, std::string("inner-loop:osc"));
+        for (const char* name : {"K", "wn", "zeta"})
+            ARDRONE_COMPARE_NEAR(p.model.value(name), j["parameters"][name]["value"].get<double>(),
+                                 0.0);
+        ARDRONE_COMPARE_NEAR(p.model.delay, j["parameters"]["delay"]["value"].get<double>(), 0.0);
         // What the course's flights show: K ~ 0.72 (m/s)/unit, an underdamped loop near 3.3 rad/s,
         // millimetre heights with a few millimetres of noise, 3-6 % stale samples, one freeze.
-        QVERIFY(p.gain > 0.6 && p.gain < 0.85);
-        QVERIFY(p.naturalFrequency > 2.5 && p.naturalFrequency < 4.5);
-        QVERIFY(p.dampingRatio > 0.3 && p.dampingRatio < 0.8);
+        QVERIFY(p.model.value("K") > 0.6 && p.model.value("K") < 0.85);
+        QVERIFY(p.model.value("wn") > 2.5 && p.model.value("wn") < 4.5);
+        QVERIFY(p.model.value("zeta") > 0.3 && p.model.value("zeta") < 0.8);
         ARDRONE_COMPARE_NEAR(p.altimeterResolution, 0.001, 0.0);
         QVERIFY(p.altimeterNoise > 0.001 && p.altimeterNoise < 0.01);
         QVERIFY(p.staleFraction > 0.01 && p.staleFraction < 0.1);
@@ -63,10 +63,29 @@ private slots:
                 0);
     }
 
+    // The emulator's default: two resonances, V(0) = K + K2, the climb speed per unit command.
+    void twoResonanceFileClimbsAtBothGains()
+    {
+        IdentifiedPlant p =
+            readIdentifiedPlant(std::string(ARDRONE_DATA_DIR) + "/inner-loop-osc-mode2.json");
+        QCOMPARE(p.model.structure, std::string("inner-loop:osc,mode2"));
+        const double speed = p.model.value("K") + p.model.value("K2");
+        QVERIFY(speed > 0.6 && speed < 0.85);
+        p.model.delay = 0.0;
+        IdentifiedDrone drone(p, 0.005);
+        drone.reset(1.0);
+        for (int i = 0; i < 8000; ++i) // 40 s: both modes settled (decays >= 0.4 /s)
+            drone.advance(0.5, 0.005);
+        const double before = drone.height();
+        for (int i = 0; i < 200; ++i)
+            drone.advance(0.5, 0.005);
+        ARDRONE_COMPARE_NEAR(drone.height() - before, speed * 0.5, 1e-6);
+    }
+
     void droneClimbsAtTheGainAfterItsLatency()
     {
         IdentifiedPlant p = readIdentifiedPlant(kShipped);
-        p.latency = 0.03; // 6 ticks of 5 ms
+        p.model.delay = 0.03; // 6 ticks of 5 ms
         IdentifiedDrone drone(p, 0.005);
         drone.reset(1.0);
         ARDRONE_COMPARE_NEAR(drone.height(), 1.0, 1e-15);
@@ -80,9 +99,9 @@ private slots:
         const double before = drone.height();
         for (int i = 0; i < 200; ++i) // 1 s more
             drone.advance(0.5, 0.005);
-        ARDRONE_COMPARE_NEAR(drone.height() - before, p.gain * 0.5, 1e-6);
+        ARDRONE_COMPARE_NEAR(drone.height() - before, p.model.value("K") * 0.5, 1e-6);
         QVERIFY_THROWS_EXCEPTION(InputError, drone.advance(0.5, 0.01));
-        const std::unique_ptr<SteppedPlant> copy = drone.clone();
+        const std::unique_ptr<sim::SteppedPlant> copy = drone.clone();
         ARDRONE_COMPARE_NEAR(copy->height(), drone.height(), 0.0);
     }
 
@@ -97,6 +116,15 @@ private slots:
         j = shipped();
         j["parameters"].erase("zeta");
         QVERIFY(refusal(j).contains(QStringLiteral("'parameters.zeta.value' is missing")));
+        j = shipped();
+        j["parameters"]["K"]["value"] = "fast";
+        QVERIFY(refusal(j).startsWith(QStringLiteral("plant.json: field 'parameters.K.value'")));
+        j = shipped();
+        j["structure"] = "inner-loop:osc,mode2"; // its second mode's parameters are absent
+        QVERIFY(refusal(j).contains(QStringLiteral("'parameters.K2.value' is missing")));
+        j = shipped();
+        j["structure"] = "inner-loop:lag2,osc";
+        QVERIFY(refusal(j).contains(QStringLiteral("'inner-loop:lag2,osc' is unknown")));
         j = shipped();
         j["parameters"]["K"]["value"] = "fast";
         QVERIFY(refusal(j).startsWith(QStringLiteral("plant.json: field 'parameters.K.value'")));

@@ -1,4 +1,4 @@
-#include "core/sim/identified_plant.h"
+#include "core/ident/identified_plant.h"
 
 #include "core/common/error.h"
 #include "core/common/format.h"
@@ -8,7 +8,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
-namespace ardrone::sim {
+namespace ardrone::ident {
 
 namespace {
 
@@ -58,20 +58,26 @@ IdentifiedPlant identifiedPlantFromJson(const json& document, const std::string&
         throw InputError(source + ": field 'structure' must be the identified structure's name");
     IdentifiedPlant p;
     p.source = source;
-    p.structure = document["structure"].get<std::string>();
-    if (p.structure.rfind("inner-loop:osc", 0) != 0)
-        throw InputError(source + ": structure '" + p.structure +
-                         "' has no resonance (the emulator flies inner-loop:osc models)");
-    p.gain = positive(document, "parameters.K.value", source);
-    p.naturalFrequency = positive(document, "parameters.wn.value", source);
-    p.dampingRatio = positive(document, "parameters.zeta.value", source);
-    p.zeroInverse = number(document, "parameters.zero_inverse.value", source, false);
-    if (document["parameters"].contains("velocity_limit"))
-        p.velocityLimit = positive(document, "parameters.velocity_limit.value", source);
-    p.latency = number(document, "parameters.delay.value", source, true);
-    if (p.latency < 0.0)
+    const std::string name = document["structure"].get<std::string>();
+    const GreyBoxStructure* structure = findGreyBoxStructure(name);
+    if (!structure)
+        throw InputError(source + ": structure '" + name +
+                         "' is unknown (the emulator flies inner-loop:osc and its options)");
+    if (structure->rateTransition)
+        throw InputError(source + ": structure '" + name +
+                         "' has no resonance (the emulator flies the inner-loop:osc structures)");
+    std::vector<std::pair<std::string, double>> values;
+    for (const PlantParameter& parameter : structure->parameters) {
+        const std::string field = "parameters." + parameter.name + ".value";
+        values.emplace_back(parameter.name, parameter.logarithmic
+                                                ? positive(document, field, source)
+                                                : number(document, field, source, true));
+    }
+    const double latency = number(document, "parameters.delay.value", source, true);
+    if (latency < 0.0)
         throw InputError(source + ": field 'parameters.delay.value' must be >= 0 s (got " +
-                         formatNumber(p.latency) + ")");
+                         formatNumber(latency) + ")");
+    p.model = makeGreyBoxModel(structure->name, values, latency);
     p.altimeterNoise = number(document, "altimeter.noise_std", source, false);
     p.altimeterResolution = number(document, "altimeter.resolution", source, false);
     p.staleFraction = number(document, "navdata.stale_fraction", source, false);
@@ -87,19 +93,21 @@ IdentifiedPlant readIdentifiedPlant(const std::string& path)
                                    path);
 }
 
-LimitedLinearPlant identifiedPlantDynamics(const IdentifiedPlant& p)
+std::string parameterSummary(const IdentifiedPlant& plant, int digits)
 {
-    const double wn = p.naturalFrequency;
-    lti::Polynomial num({wn * wn});
-    if (p.zeroInverse != 0.0)
-        num *= lti::Polynomial({p.zeroInverse, 1.0});
-    return integratedVelocityLoop(num, lti::Polynomial({1.0, 2.0 * p.dampingRatio * wn, wn * wn}),
-                                  p.gain, p.velocityLimit);
+    const GreyBoxStructure& structure = greyBoxStructure(plant.model.structure);
+    std::string text;
+    for (std::size_t i = 0; i < structure.parameters.size(); ++i) {
+        const PlantParameter& p = structure.parameters[i];
+        text += p.name + " " + formatNumber(plant.model.values[i], digits) +
+                (p.unit == "-" ? "" : " " + p.unit) + ", ";
+    }
+    return text + "latency " + formatNumber(plant.model.delay, digits) + " s";
 }
 
 IdentifiedDrone::IdentifiedDrone(const IdentifiedPlant& plant, double step)
-    : m_dynamics(identifiedPlantDynamics(plant)), m_step(step),
-      m_delaySteps(std::size_t(std::lround(plant.latency / step)))
+    : m_dynamics(plantOf(plant.model)), m_step(step),
+      m_delaySteps(std::size_t(std::lround(plant.model.delay / step)))
 {
     if (!(step > 0.0) || !std::isfinite(step))
         throw InputError("identified drone: step must be > 0 s (got " + formatNumber(step) + ")");
@@ -127,9 +135,9 @@ void IdentifiedDrone::advance(double command, double step)
     m_dynamics.advance(applied, step);
 }
 
-std::unique_ptr<SteppedPlant> IdentifiedDrone::clone() const
+std::unique_ptr<sim::SteppedPlant> IdentifiedDrone::clone() const
 {
     return std::make_unique<IdentifiedDrone>(*this);
 }
 
-} // namespace ardrone::sim
+} // namespace ardrone::ident
