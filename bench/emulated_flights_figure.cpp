@@ -61,6 +61,10 @@ void drawPair(QCPAxisRect* rect, QCustomPlot& plot, const emulator::FlightLikene
     rect->axis(QCPAxis::atLeft)->setLabel(QStringLiteral("h - h before 15 s [m]"));
     real->rescaleAxes();
     emulated->rescaleAxes(true);
+    // 4 % of the span above and below: a peak on the range's edge is drawn whole
+    QCPAxis* heights = rect->axis(QCPAxis::atLeft);
+    const double margin = 0.04 * heights->range().size();
+    heights->setRange(heights->range().lower - margin, heights->range().upper + margin);
     auto* legend = new QCPLegend;
     rect->insetLayout()->addElement(legend, Qt::AlignRight | Qt::AlignBottom);
     legend->setLayer(QStringLiteral("legend"));

@@ -297,7 +297,7 @@ std::vector<double> flightWeights(const GreyBoxRequest& request)
 /// The start point (the table's values, or request.start, in the fitted coordinates), the
 /// coordinates' typical scales and their bounds.
 Eigen::VectorXd startAndBounds(const GreyBoxRequest& request, const Layout& layout,
-                               LmProblem& problem)
+                               const std::optional<GreyBoxModel>& nestedStart, LmProblem& problem)
 {
     const std::vector<PlantParameter>& parameters = layout.structure->parameters;
     problem.typicalScale = Eigen::VectorXd::Ones(layout.count);
@@ -310,7 +310,9 @@ Eigen::VectorXd startAndBounds(const GreyBoxRequest& request, const Layout& layo
     for (std::size_t i = 0; i < parameters.size(); ++i) {
         const PlantParameter& p = parameters[i];
         const Eigen::Index j = Eigen::Index(i);
-        const double value = request.start ? request.start->value(p.name) : p.start;
+        const double value = request.start ? request.start->value(p.name)
+                             : nestedStart && nestedStart->has(p.name) ? nestedStart->value(p.name)
+                                                                       : p.start;
         if (p.logarithmic) {
             if (!(value > 0.0) || !std::isfinite(value))
                 throw InputError("grey-box fit: start value of " + p.name + " must be > 0 (got " +
@@ -337,12 +339,11 @@ Eigen::VectorXd startAndBounds(const GreyBoxRequest& request, const Layout& layo
     return start;
 }
 
-/// The start (in the fitted coordinates) and, unless the request gives its own, every
-/// combination with the table's other starts of the parameters that have them.
+/// The starts (in the fitted coordinates) and, unless the request gives its own, every
+/// combination of each with the table's other starts of the parameters that have them.
 std::vector<Eigen::VectorXd> startsOf(const GreyBoxRequest& request, const Layout& layout,
-                                      const Eigen::VectorXd& start)
+                                      std::vector<Eigen::VectorXd> starts)
 {
-    std::vector<Eigen::VectorXd> starts = {start};
     if (request.start)
         return starts;
     const std::vector<PlantParameter>& parameters = layout.structure->parameters;
@@ -439,6 +440,23 @@ GreyBoxResult fitGreyBox(const GreyBoxRequest& request)
 {
     checkRequest(request);
     const Layout layout = layoutOf(request);
+    // A structure that extends a simpler one also starts from that one's fit (the first half
+    // of the progress).
+    std::optional<GreyBoxModel> nestedStart;
+    const bool nested = !request.start && !layout.structure->startsFrom.empty();
+    const auto progressAt = [&](int done, int total) {
+        return !request.progress ||
+               (nested ? request.progress(total + done, 2 * total) : request.progress(done, total));
+    };
+    if (nested) {
+        GreyBoxRequest simpler = request;
+        simpler.structure = layout.structure->startsFrom;
+        if (request.progress)
+            simpler.progress = [&](int done, int total) {
+                return request.progress(done, 2 * total);
+            };
+        nestedStart = fitGreyBox(simpler).model;
+    }
     const std::size_t flightCount = request.flights.size();
     std::vector<double> weights = flightWeights(request);
     Eigen::Index total = 0;
@@ -467,7 +485,10 @@ GreyBoxResult fitGreyBox(const GreyBoxRequest& request)
         return r.allFinite();
     };
     const std::vector<Eigen::VectorXd> starts =
-        startsOf(request, layout, startAndBounds(request, layout, problem));
+        startsOf(request, layout,
+                 nestedStart ? std::vector{startAndBounds(request, layout, std::nullopt, problem),
+                                           startAndBounds(request, layout, nestedStart, problem)}
+                             : std::vector{startAndBounds(request, layout, std::nullopt, problem)});
     LmOptions options = request.lm;
     const int scanCount =
         layout.delay >= 0 ? int(std::floor(request.maxDelay / kDelayScanStep)) + 1 : 1;
@@ -475,14 +496,10 @@ GreyBoxResult fitGreyBox(const GreyBoxRequest& request)
     const int totalWork = startCount * (scanCount + options.maxIterations) + options.maxIterations;
     int done = 0;
     auto report = [&]() {
-        if (request.progress && !request.progress(done, totalWork))
+        if (!progressAt(done, totalWork))
             throw Cancelled{};
     };
-    auto lmProgress = [&](int iteration, int) {
-        if (!request.progress)
-            return true;
-        return request.progress(done + iteration, totalWork);
-    };
+    auto lmProgress = [&](int iteration, int) { return progressAt(done + iteration, totalWork); };
     // The first pass from every start (the delay's start from a scan on a grid); the lowest
     // cost goes on.
     LmResult pass;

@@ -42,7 +42,8 @@ const PlantParameter kNaturalFrequency = {
 const PlantParameter kDampingRatio = {"zeta", "ζ",  "-", "damping ratio of the velocity loop",
                                       0.7,    1e-3, 1e2, true};
 /// The second mode of inner-loop:osc,mode2: its fit has several minima (two modes can share
-/// the gain or one can shape the other's resonance), so the fit starts from 12 combinations.
+/// the gain or one can shape the other's resonance), so the fit starts from 12 combinations,
+/// beside inner-loop:osc's estimate.
 const PlantParameter kSecondModeGain = {"K2",
                                         "K₂",
                                         "m/s per unit command",
@@ -76,6 +77,8 @@ std::vector<GreyBoxStructure> makeTable()
                               std::string words, std::vector<PlantParameter> parameters) {
         GreyBoxStructure s;
         s.secondMode = name.find("mode2") != std::string::npos;
+        if (s.secondMode) // a second mode beside the one-resonance loop's estimate
+            s.startsFrom = "inner-loop:osc";
         s.name = std::move(name);
         s.shape = shape;
         s.zero = zero;

@@ -59,6 +59,9 @@ struct GreyBoxStructure {
     bool limit = false;      ///< |K w| <= v_max
     bool secondLag = false;  ///< times 1/(tau2 s + 1)
     bool secondMode = false; ///< plus K2 w2^2 / (s^2 + 2 zeta2 w2 s + w2^2)
+    /// A simpler structure fitted first (no start given): its estimates start the parameters
+    /// of the same name, the table's starts the others ("" for none).
+    std::string startsFrom;
     /// The kit's rate transition (one controller period) precedes the delay d; false: d is the
     /// loop's whole latency.
     bool rateTransition = true;

@@ -66,8 +66,8 @@ private slots:
         QTest::addColumn<double>("issueFit");
         QTest::addColumn<double>("defaultSeedFit");
         // Issue 24's bar: 85 % for k_p 0.5, 1.0, 2.4; 80 % for 3.2, met by the median over
-        // altimeter seeds 1-9. The default seed 1 flies k_p 2.4 at 84.7 %: its noise and stale
-        // samples fall where the ringing is (seeds 1-10: 84.5-88.1 %), a regression bar there.
+        // altimeter seeds 1-9. The default seed 1 flies k_p 2.4 at 84.92 %, the lowest of the
+        // nine (84.92-88.03 %): a regression bar there, under the issue's 85.
         QTest::newRow("kp 0.5") << 0 << 85.0 << 85.0;
         QTest::newRow("kp 1.0") << 1 << 85.0 << 85.0;
         QTest::newRow("kp 2.4") << 2 << 85.0 << 84.5;
@@ -100,8 +100,8 @@ private slots:
             flyRow(table1Row, end + 0.5, {}, dir.filePath(QStringLiteral("kit")));
         const double kitFit = emulator::secondStepLikeness(real, kit, 15.0).fitPercent;
         // The kit's ssH flown the same way, for the report's before/after (not asserted).
-        qInfo("k_p %.1f: emulated (%s) seed 1 %.1f %%, seeds 1-9 median %.1f %% (%.1f-%.1f), kit "
-              "ssH %.1f %% over [15, %.2f] s",
+        qInfo("k_p %.1f: emulated (%s) seed 1 %.2f %%, seeds 1-9 median %.2f %% (%.2f-%.2f), kit "
+              "ssH %.2f %% over [15, %.2f] s",
               table1Row.kp, modelFile().c_str(), fit, median, sorted.front(), sorted.back(), kitFit,
               end);
         QVERIFY2(fit >= defaultSeedFit, qPrintable(QString::number(fit)));

@@ -182,19 +182,21 @@ const nlohmann::json& oscReference()
     return reference;
 }
 
-/// The joint fit of `request` has K, wn and zeta within one of its standard deviations of
-/// Octave's, and each flight's fit % within 0.2 points.
+/// The joint fit of `request` has every parameter but the delay (at its bound 0 in both) within
+/// `sigmas` of its standard deviations of Octave's, and each flight's fit % within 0.2 points.
 void verifyAgreesWithOctave(const ident::IdentificationRequest& request,
-                            const nlohmann::json& octave)
+                            const nlohmann::json& octave, double sigmas = 1.0)
 {
     const ident::IdentificationResult r = ident::identify(request);
-    for (const char* name : {"K", "wn", "zeta"}) {
-        const ident::NamedParameter& p = param(*r.greyBox, name);
+    for (const ident::NamedParameter& p : r.greyBox->params) {
+        if (p.name == "delay")
+            continue;
+        const char* name = p.name.c_str();
         const double reference = octave[name].get<double>();
         qInfo("%s = %.6f +- %.6f, Octave %.6f (%.2f sigma)", name, p.value, p.std, reference,
               std::abs(p.value - reference) / p.std);
-        QVERIFY2(std::abs(p.value - reference) <= p.std,
-                 testutils::describe(p.value, reference, p.std, 0.0).c_str());
+        QVERIFY2(std::abs(p.value - reference) <= sigmas * p.std,
+                 testutils::describe(p.value, reference, sigmas * p.std, 0.0).c_str());
     }
     for (std::size_t i = 0; i < r.flights.size(); ++i)
         ARDRONE_COMPARE_NEAR(r.flights[i].fitPercent,
@@ -408,13 +410,30 @@ private slots:
         verifyAgreesWithOctave(identtest::realFlightRequest("inner-loop:osc"), oscReference());
     }
 
+    void courseJointFitOnTheProposedWindowsAgreesWithOctave_data()
+    {
+        QTest::addColumn<QString>("structure");
+        QTest::addColumn<QString>("fixture");
+        QTest::addColumn<double>("sigmas");
+        QTest::newRow("inner-loop:osc") << "inner-loop:osc"
+                                        << "auto_windows" << 1.0;
+        // The emulator's model, data/inner-loop-osc-mode2.json. K and K2 trade along a valley of
+        // the cost (their sum 0.717 here, 0.715 in Octave; both optimizers stop on it): 1.5
+        // sigma (measured: K 1.14, K2 1.16, w2 1.2 sigma from Octave's).
+        QTest::newRow("inner-loop:osc,mode2") << "inner-loop:osc,mode2"
+                                              << "mode2_auto_windows" << 1.5;
+    }
+
     void courseJointFitOnTheProposedWindowsAgreesWithOctave()
     {
         // The windows `identify` proposes by itself (--window auto), as Octave fitted them.
         ARDRONE_REQUIRE_REAL_FLIGHTS();
-        const nlohmann::json& octave = oscReference()["auto_windows"];
+        QFETCH(QString, structure);
+        QFETCH(QString, fixture);
+        QFETCH(double, sigmas);
+        const nlohmann::json& octave = oscReference()[fixture.toStdString()];
         ident::IdentificationRequest request;
-        request.structure = ident::parseStructure("inner-loop:osc");
+        request.structure = ident::parseStructure(structure.toStdString());
         for (std::size_t i = 0; i < std::size(testutils::kRealFlightFiles); ++i) {
             const std::string path = testutils::realFlightPath(testutils::kRealFlightFiles[i]);
             const auto inferred = experiment::inferFromFileName(path);
@@ -426,7 +445,7 @@ private slots:
             ARDRONE_COMPARE_NEAR(request.flights.back().time.back(),
                                  octave["flights"][i]["window_end"].get<double>(), 1e-9);
         }
-        verifyAgreesWithOctave(request, octave);
+        verifyAgreesWithOctave(request, octave, sigmas);
     }
 
     void resultsDoNotDependOnTheThreadCount()
