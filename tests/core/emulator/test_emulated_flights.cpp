@@ -66,8 +66,9 @@ private slots:
         QTest::addColumn<double>("issueFit");
         QTest::addColumn<double>("defaultSeedFit");
         // Issue 24's bar: 85 % for k_p 0.5, 1.0, 2.4; 80 % for 3.2, met by the median over
-        // altimeter seeds 1-9. The default seed 1 flies k_p 2.4 at 84.92 %, the lowest of the
-        // nine (84.92-88.03 %): a regression bar there, under the issue's 85.
+        // altimeter seeds 1-9 and without the altimeter's noise and stale packets. The default seed
+        // 1 flies k_p 2.4 at 84.92 %, the lowest of the nine (84.92-88.03 %): a regression bar
+        // there, under the issue's 85.
         QTest::newRow("kp 0.5") << 0 << 85.0 << 85.0;
         QTest::newRow("kp 1.0") << 1 << 85.0 << 85.0;
         QTest::newRow("kp 2.4") << 2 << 85.0 << 84.5;
@@ -92,6 +93,15 @@ private slots:
                        dir.filePath(QStringLiteral("identified%1").arg(seed)));
             fits.push_back(emulator::secondStepLikeness(real, emulated, 15.0).fitPercent);
         }
+        // The same drone without altimeter noise and stale packets: what the dynamics give.
+        emulator::EmulatorConfig quiet = identifiedDrone();
+        quiet.altimeter.noise = 0.0;
+        quiet.altimeter.staleFraction = 0.0;
+        const double quietFit =
+            emulator::secondStepLikeness(
+                real, flyRow(table1Row, end + 0.5, quiet, dir.filePath(QStringLiteral("quiet"))),
+                15.0)
+                .fitPercent;
         const double fit = fits.front();
         std::vector<double> sorted = fits;
         std::sort(sorted.begin(), sorted.end());
@@ -100,12 +110,13 @@ private slots:
             flyRow(table1Row, end + 0.5, {}, dir.filePath(QStringLiteral("kit")));
         const double kitFit = emulator::secondStepLikeness(real, kit, 15.0).fitPercent;
         // The kit's ssH flown the same way, for the report's before/after (not asserted).
-        qInfo("k_p %.1f: emulated (%s) seed 1 %.2f %%, seeds 1-9 median %.2f %% (%.2f-%.2f), kit "
-              "ssH %.2f %% over [15, %.2f] s",
-              table1Row.kp, modelFile().c_str(), fit, median, sorted.front(), sorted.back(), kitFit,
-              end);
+        qInfo("k_p %.1f: emulated (%s) seed 1 %.2f %%, seeds 1-9 median %.2f %% (%.2f-%.2f), "
+              "without noise %.2f %%, kit ssH %.2f %% over [15, %.2f] s",
+              table1Row.kp, modelFile().c_str(), fit, median, sorted.front(), sorted.back(),
+              quietFit, kitFit, end);
         QVERIFY2(fit >= defaultSeedFit, qPrintable(QString::number(fit)));
         QVERIFY2(median >= issueFit, qPrintable(QString::number(median)));
+        QVERIFY2(quietFit >= issueFit, qPrintable(QString::number(quietFit)));
     }
 
     // The whole path (flight engine, link, station, emulated drone) flies the identified plant
