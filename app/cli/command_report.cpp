@@ -6,6 +6,7 @@
 #include "app/report/report_builder.h"
 #include "core/common/error.h"
 #include "core/common/format.h"
+#include "core/ident/greybox_structures.h"
 
 #include <QApplication>
 
@@ -101,8 +102,7 @@ const Command reportCommand = {
     "[--no-ident] [--authors TEXT] [--discussion] [--cover FILE.pdf]",
     reportSettingOptions(
         "output folder (report.pdf, report.tex, figures/, tables/, report.json)",
-        "identification structure of 3.3: inner-loop[:zero][,limit], "
-        "scheme1, tf:NP,NZ[,delay] (default inner-loop)",
+        "identification structure of 3.3 (default inner-loop): " + ident::structureGrammar(),
         {flagOption("no-ident", "leave out the identification of 3.3 (faster)"),
          valueOption("authors", "TEXT", "group and student names for the title block"),
          flagOption("discussion", "add the workbench's own discussion under each discussion "

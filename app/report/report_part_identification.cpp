@@ -5,6 +5,7 @@
 #include "core/common/error.h"
 #include "core/common/format.h"
 #include "core/flightdata/flight_window.h"
+#include "core/ident/greybox_structures.h"
 #include "core/ident/identification.h"
 #include "core/ident/parameter_equality.h"
 #include "core/ident/structure_search.h"
@@ -103,7 +104,12 @@ private:
                 const std::string& structureName, const std::string& command) const
     {
         const ProseFields structure = {{"structure", structureName}};
-        std::string text = m_prose.text(id.greyBox ? "3.3 grey box" : "3.3 per flight", structure);
+        const bool rateTransition =
+            id.greyBox && ident::greyBoxStructure(id.greyBox->model.structure).rateTransition;
+        std::string text = m_prose.text(!id.greyBox      ? "3.3 per flight"
+                                        : rateTransition ? "3.3 grey box"
+                                                         : "3.3 grey box without rate transition",
+                                        structure);
         if (id.innerLoop)
             // The parameters' digits (the table's): one number, one rounding.
             text += " " + m_prose.text("3.3 inner loop",
