@@ -2,7 +2,7 @@
 /// \file What the emulator flies (`emulate --dynamics`, the built-in emulator): the kit's ssH
 /// ("kit"), or an identified inner-loop:osc model (core/ident/identified_plant.h) from a file,
 /// by default data/inner-loop-osc-mode2.json, the two-resonance model identified from the
-/// course's four flights (the one that flies all four Table 1 rows like them; the one-resonance
+/// course's four flights (it follows the k_p 3.2 flight's ringing; the one-resonance
 /// data/inner-loop-osc.json predicts a flight left out of its fit better, but rings slow at
 /// k_p 3.2),
 /// found where the program is installed (share/ardrone-lab/ beside its bin/) or in the source

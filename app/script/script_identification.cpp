@@ -254,10 +254,10 @@ void writeIdentification(ScriptText& out, const IdentificationExport& input)
     try {
         request.structure = ident::parseStructure(input.structure);
         if (request.structure.kind == ident::StructureKind::GreyBox &&
-            request.structure.greyBoxStructure().secondMode) {
+            ident::fitsFromSeveralStarts(request.structure.greyBoxStructure())) {
             out.comment("not refitted here: " + input.structure +
-                        "'s cost has several minima (the workbench's fit starts from 12\n"
-                        "points, this script's fminsearch from one); export inner-loop:osc to "
+                        "'s cost has several minima (the workbench's fit runs from several\n"
+                        "starts, this script's fminsearch from one); export inner-loop:osc to "
                         "refit it in Octave or MATLAB");
             return;
         }

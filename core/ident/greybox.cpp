@@ -484,11 +484,10 @@ GreyBoxResult fitGreyBox(const GreyBoxRequest& request)
         }
         return r.allFinite();
     };
-    const std::vector<Eigen::VectorXd> starts =
-        startsOf(request, layout,
-                 nestedStart ? std::vector{startAndBounds(request, layout, std::nullopt, problem),
-                                           startAndBounds(request, layout, nestedStart, problem)}
-                             : std::vector{startAndBounds(request, layout, std::nullopt, problem)});
+    std::vector<Eigen::VectorXd> bases = {startAndBounds(request, layout, std::nullopt, problem)};
+    if (nestedStart)
+        bases.push_back(startAndBounds(request, layout, nestedStart, problem));
+    const std::vector<Eigen::VectorXd> starts = startsOf(request, layout, std::move(bases));
     LmOptions options = request.lm;
     const int scanCount =
         layout.delay >= 0 ? int(std::floor(request.maxDelay / kDelayScanStep)) + 1 : 1;

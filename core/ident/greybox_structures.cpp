@@ -42,8 +42,8 @@ const PlantParameter kNaturalFrequency = {
 const PlantParameter kDampingRatio = {"zeta", "ζ",  "-", "damping ratio of the velocity loop",
                                       0.7,    1e-3, 1e2, true};
 /// The second mode of inner-loop:osc,mode2: its fit has several minima (two modes can share
-/// the gain or one can shape the other's resonance), so the fit starts from 12 combinations,
-/// beside inner-loop:osc's estimate.
+/// the gain or one can shape the other's resonance), so the fit tries 12 combinations, each
+/// beside the table's start and beside inner-loop:osc's estimate (24 starts).
 const PlantParameter kSecondModeGain = {"K2",
                                         "K₂",
                                         "m/s per unit command",
@@ -76,9 +76,6 @@ std::vector<GreyBoxStructure> makeTable()
                               std::string title, std::string formula, std::string transferFunction,
                               std::string words, std::vector<PlantParameter> parameters) {
         GreyBoxStructure s;
-        s.secondMode = name.find("mode2") != std::string::npos;
-        if (s.secondMode) // a second mode beside the one-resonance loop's estimate
-            s.startsFrom = "inner-loop:osc";
         s.name = std::move(name);
         s.shape = shape;
         s.zero = zero;
@@ -135,6 +132,8 @@ std::vector<GreyBoxStructure> makeTable()
         oscWords + ", a second resonant mode K2 w2^2/(s^2 + 2 zeta2 w2 s + w2^2), delay",
         {kGain, kNaturalFrequency, kDampingRatio, kSecondModeGain, kSecondModeFrequency,
          kSecondModeDamping});
+    table.back().secondMode = true;
+    table.back().startsFrom = "inner-loop:osc"; // the second mode beside the first's estimate
     row("scheme1", P::Scheme1, false, false, false, "Scheme 1",
         "a/(s(s+a)) e^(−s·delay), a = k_d/m", "a / (s (s + a)), a = k_d/m",
         "scheme 1: velocity loop a/(s (s + a)) with delay", {kRate});
@@ -194,6 +193,13 @@ const GreyBoxStructure& greyBoxStructure(const std::string& name)
 const PlantParameter& delayParameter()
 {
     return kDelay;
+}
+
+bool fitsFromSeveralStarts(const GreyBoxStructure& structure)
+{
+    return !structure.startsFrom.empty() ||
+           std::any_of(structure.parameters.begin(), structure.parameters.end(),
+                       [](const PlantParameter& p) { return !p.otherStarts.empty(); });
 }
 
 const std::vector<std::string>& innerLoopOptions()

@@ -82,6 +82,9 @@ const GreyBoxStructure* findGreyBoxStructure(const std::string& name);
 const GreyBoxStructure& greyBoxStructure(const std::string& name);
 /// The transport delay d [s] (search range [0, max delay], set by the request).
 const PlantParameter& delayParameter();
+/// Whether the fit of `structure` runs from more than its table start (a parameter with
+/// otherStarts, or startsFrom): a cost with several minima.
+bool fitsFromSeveralStarts(const GreyBoxStructure& structure);
 /// The options of `inner-loop[:OPTIONS]` in the order structureName writes them.
 const std::vector<std::string>& innerLoopOptions();
 

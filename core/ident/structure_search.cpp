@@ -212,11 +212,11 @@ std::vector<StructureSpec> defaultSearchCandidates()
                 s.estimateDelay = delay;
                 list.push_back(s);
             }
-    // scheme1 first, then the inner loops in the table's order; not the two-resonance loop,
-    // whose 12 starts would double the search's time (it is asked for by name)
+    // scheme1 first, then the inner loops in the table's order; not those fitted from several
+    // starts (the two-resonance loop's 24 would double the search's time: asked for by name)
     list.push_back(parseStructure("scheme1"));
     for (const GreyBoxStructure& grey : greyBoxStructures())
-        if (grey.shape != PlantShape::Scheme1 && !grey.secondMode)
+        if (grey.shape != PlantShape::Scheme1 && !fitsFromSeveralStarts(grey))
             list.push_back(parseStructure(grey.name));
     return list;
 }

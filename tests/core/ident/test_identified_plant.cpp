@@ -1,4 +1,5 @@
-// The shipped identified plant (data/inner-loop-osc.json, `identify --save-model`) read for the
+// The shipped identified plants (data/inner-loop-osc.json, data/inner-loop-osc-mode2.json,
+// `identify --save-model`) read for the
 // emulator: its parameters, the drone flown on a fixed tick with the latency, the climb speed
 // K w at rest, the files refused naming the field.
 #include "core/common/error.h"
