@@ -1,7 +1,6 @@
 // The shipped identified plants (data/inner-loop-osc.json, data/inner-loop-osc-mode2.json,
-// `identify --save-model`) read for the
-// emulator: its parameters, the drone flown on a fixed tick with the latency, the climb speed
-// K w at rest, the files refused naming the field.
+// `identify --save-model`) read for the emulator: their parameters, the drone flown on a fixed
+// tick with the latency, the climb speed at rest, the files refused naming the field.
 #include "core/common/error.h"
 #include "core/ident/identified_plant.h"
 #include "testutils.h"
