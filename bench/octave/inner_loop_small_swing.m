@@ -12,6 +12,8 @@
 %              rounded to the navdata's 1 mm (an int32 in mm), with the true height's unknown
 %              sub-mm offset d from the 1 mm grid; d is fixed in each start and kept from the
 %              start with the lowest training cost (the cost does not vary smoothly with it)
+% and, not a small-swing element but a nonlinearity none of the other scripts tries:
+%   asymmetric the drone climbs at K u and descends at a K u (u < 0), a > 0
 % Same procedure as inner_loop_extra_dynamics.m and inner_loop_acceleration_limit.m: the CLI's
 % auto windows (14.8 s to 0.2 s before the landing), the P loop at Ts = 0.065 s with ZOH,
 % |u| <= 1, the controller's measurement held on stale navdata, 5 ms plant steps (the same
@@ -89,6 +91,8 @@ function H = simulate(kind, P, W)
     u = max(-1, min(1, kp .* (R(k, :) - seen)));
     if strcmp(kind, 'u-deadzone')
       u = sign(u) .* max(0, abs(u) - P(4, set));
+    elseif strcmp(kind, 'asymmetric')
+      u = u .* (1 + (P(4, set) - 1) .* (u < 0));  % K u climbing, a K u descending
     end
     y1 = C(1, :) .* x1 + C(4, :) .* x2 + C(7, :) .* x3 + C(10, :) .* u;
     y2 = C(2, :) .* x1 + C(5, :) .* x2 + C(8, :) .* x3 + C(11, :) .* u;
@@ -168,7 +172,9 @@ candidates = {
   'u-deadzone', 'u-deadzone', @(q) [exp(q(1:3, :)); q(4, :)], 'K wn zeta u_dz', ...
       [repmat(osc0, 1, 8); [udz -udz]], [1 1 1 1], 1e-6
   '1mm-height', '1mm-height', @(q) [exp(q(1:3, :)); q(4, :)], 'K wn zeta d', ...
-      [repmat(osc0, 1, 4); offsets], [1 1 1 0], fd};
+      [repmat(osc0, 1, 4); offsets], [1 1 1 0], fd
+  'asymmetric', 'asymmetric', @(q) exp(q), 'K wn zeta a', ...
+      [repmat(osc0, 1, 3); log([0.8 1 1.25])], [1 1 1 1], 1e-6};
 % what the mechanisms do where the free fit does not go: the new parameter held at each value
 % (K wn zeta fitted), one probe per value, same joint and leave-one-out procedure
 for v = vdz

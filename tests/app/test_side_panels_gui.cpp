@@ -140,6 +140,7 @@ private slots:
     void identificationWindowPicksByDragOnly();
     void searchProgressInViewOnASmallScreen();
     void outOfDateResultsKeepEveryRowAndColumnInView();
+    void sevenParametersAllInViewAtSmallSize();
 
 private:
     /// A window of `size` on the Identification panel with the course's four flights loaded;
@@ -511,6 +512,31 @@ void TestSidePanelsGui::outOfDateResultsKeepEveryRowAndColumnInView()
         qInfo("%s: axes %d px tall", qPrintable(plot->objectName()), axesHeight);
         QVERIFY2(axesHeight >= kResidualAxesMinimumPx, qPrintable(plot->objectName()));
     }
+}
+
+// inner-loop:osc,mode2's joint fit has seven parameters; at 1280x720 the table showed four
+// of them and scrolled (delay, the last, out of view).
+void TestSidePanelsGui::sevenParametersAllInViewAtSmallSize()
+{
+    ARDRONE_REQUIRE_REAL_FLIGHTS();
+    const auto window = identificationWithCourseFlights(QSize(1280, 720));
+    QVERIFY(window);
+    widgets::IdentificationPanel* identification = window->identificationPanel();
+    identification->setStructure(QStringLiteral("inner-loop:osc,mode2"));
+    identification->setCrossValidation(false);
+    QSignalSpy finished(identification, &widgets::IdentificationPanel::runFinished);
+    identification->run();
+    QVERIFY(finished.wait(kLoadTimeoutMs));
+    QApplication::processEvents();
+    const QTableWidget* parameters = identification->parameterTable();
+    QCOMPARE(parameters->rowCount(), 7);
+    QCOMPARE(parameters->item(6, 1)->text(), QStringLiteral("delay"));
+    const QRect last = parameters->visualRect(parameters->model()->index(6, 1));
+    QVERIFY2(last.bottom() <= parameters->viewport()->height() &&
+                 !parameters->verticalScrollBar()->isVisible(),
+             qPrintable(QStringLiteral("row 7 ends at %1 of %2 px")
+                            .arg(last.bottom())
+                            .arg(parameters->viewport()->height())));
 }
 
 QTEST_MAIN(TestSidePanelsGui)

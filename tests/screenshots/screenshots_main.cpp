@@ -125,7 +125,8 @@ void exportOnlyKp24(ardrone::app::MainWindow& window, const QString& folder)
 
 /// The states issue 23 is about, one picture each in `folder` (light theme): the root locus at
 /// k_p = 5.6431 (Pade 3) and with a typed 3.25, scheme 1 with the shared k_d, Height control's
-/// scheme 2 after the switch, tf:2,1,delay's warnings, the Preferences.
+/// scheme 2 after the switch, tf:2,1,delay's warnings, inner-loop:osc,mode2's seven parameters,
+/// the Preferences.
 void saveIssueStates(ardrone::app::MainWindow& window, const QString& folder)
 {
     QDir().mkpath(folder);
@@ -166,6 +167,10 @@ void saveIssueStates(ardrone::app::MainWindow& window, const QString& folder)
     identification->setCrossValidation(false);
     runIdentification(*identification);
     grab(4, QStringLiteral("identification-tf21delay.png"));
+    identification->setStructure(QStringLiteral("inner-loop:osc,mode2"));
+    identification->setCrossValidation(true);
+    runIdentification(*identification);
+    grab(4, QStringLiteral("identification-osc-mode2.png"));
     auto* preferences = new ardrone::app::PreferencesDialog(&window);
     preferences->show();
     waitFor(500);

@@ -64,6 +64,7 @@ private slots:
     void tinyOvershootFormatsAsZero();
     void narrowPlotFoldsToolsAndElidesTitle();
     void elidedCellShowsFullTextInToolTip();
+    void fileNamesKeepTheirEndWordsTheirStart();
     void reportTableKeepsFileNamesWhole();
     void hiddenCurvesLeaveTheFigure();
     void exportOverAnExistingFileAsks();
@@ -334,6 +335,18 @@ void TestPlotExports::elidedCellShowsFullTextInToolTip()
     QCOMPARE(cellToolTip(&table, table.model()->index(1, 0)), QStringLiteral("its own"));
     table.setColumnWidth(0, 280);
     QVERIFY(cellToolTip(&table, table.model()->index(0, 0)).isEmpty());
+}
+
+void TestPlotExports::fileNamesKeepTheirEndWordsTheirStart()
+{
+    // The course's four flights differ only after "height_step_": cut at the start, the end
+    // ("…_2_4_0_25.mat") tells them apart.
+    QCOMPARE(elideModeFor(QStringLiteral("height_step_2_4_0_25.mat")), Qt::ElideLeft);
+    QCOMPARE(elideModeFor(QStringLiteral("flight-2026-12-24.csv")), Qt::ElideLeft);
+    QCOMPARE(elideModeFor(QStringLiteral("inner-loop:osc,mode2")), Qt::ElideMiddle);
+    QCOMPARE(elideModeFor(QStringLiteral("0.80035")), Qt::ElideMiddle);
+    QCOMPARE(elideModeFor(QStringLiteral("m/s per unit command")), Qt::ElideRight);
+    QCOMPARE(elideModeFor(QStringLiteral("my flight.mat")), Qt::ElideRight);
 }
 
 void TestPlotExports::reportTableKeepsFileNamesWhole()

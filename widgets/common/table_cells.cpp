@@ -4,6 +4,7 @@
 #include <QApplication>
 #include <QHeaderView>
 #include <QHelpEvent>
+#include <QRegularExpression>
 #include <QStyledItemDelegate>
 #include <QTableView>
 #include <QToolTip>
@@ -17,8 +18,8 @@ namespace {
 /// Space above and below a compact row's line [px].
 constexpr int kRowAirPx = 6;
 
-/// Draws as the standard delegate, eliding a name in the middle and words at the end, and gives
-/// an elided cell its full text as tooltip.
+/// Draws as the standard delegate, eliding as elideModeFor says, and gives an elided cell its
+/// full text as tooltip.
 class ElidingCellDelegate : public QStyledItemDelegate {
 public:
     using QStyledItemDelegate::QStyledItemDelegate;
@@ -26,8 +27,7 @@ public:
     void initStyleOption(QStyleOptionViewItem* option, const QModelIndex& index) const override
     {
         QStyledItemDelegate::initStyleOption(option, index);
-        // A name (no spaces) keeps both ends; words are cut at the end.
-        option->textElideMode = option->text.contains(' ') ? Qt::ElideRight : Qt::ElideMiddle;
+        option->textElideMode = elideModeFor(option->text);
     }
 
     /// The cell's full text when it is wider than the cell's text area in `option`, else empty.
@@ -67,6 +67,14 @@ public:
 };
 
 } // namespace
+
+Qt::TextElideMode elideModeFor(const QString& text)
+{
+    static const QRegularExpression fileName(QStringLiteral("^\\S+\\.[A-Za-z]{2,4}$"));
+    if (text.contains(' '))
+        return Qt::ElideRight;
+    return fileName.match(text).hasMatch() ? Qt::ElideLeft : Qt::ElideMiddle;
+}
 
 void elideCellsWithToolTips(QAbstractItemView* view)
 {

@@ -1,8 +1,9 @@
 #pragma once
-/// \file Table rows one line high; table cells too narrow for their text: a name elided in the
-/// middle ("height_s…_0_25.mat" keeps both ends of a file name), words at the end, the full text in
-/// the cell's tooltip.
+/// \file Table rows one line high; table cells too narrow for their text: a file name elided at
+/// its start ("…_2_4_0_25.mat": the course's flights differ only after "height_step_"), another
+/// name in the middle, words at the end, the full text in the cell's tooltip.
 #include <QString>
+#include <Qt>
 
 class QAbstractItemView;
 class QModelIndex;
@@ -10,9 +11,13 @@ class QTableView;
 
 namespace ardrone::widgets {
 
-/// Makes every cell of `view` that is too narrow for its text show it on one line, elided (a
-/// name without spaces in the middle, words at the end), with the full text as its tooltip (a
-/// tooltip the cell has of its own wins).
+/// Where a cell too narrow for `text` cuts it: words (text with a space) at the end, a file name
+/// (no spaces, ending in a dot and 2-4 letters) at its start, another name in the middle.
+Qt::TextElideMode elideModeFor(const QString& text);
+
+/// Makes every cell of `view` that is too narrow for its text show it on one line, elided as
+/// elideModeFor says, with the full text as its tooltip (a tooltip the cell has of its own
+/// wins).
 /// Replaces the view's item delegate; one call per table.
 void elideCellsWithToolTips(QAbstractItemView* view);
 

@@ -360,6 +360,15 @@ void IdentificationResultTables::fillParameters(const ident::IdentificationResul
         if (ident::parseStructure(ident::structureName(result.structure)).estimateDelay)
             addParam(name, tr("delay"), tf.model.delay, tf.delayStd, QStringLiteral("s"));
     }
+    // A joint fit's parameters all in view (inner-loop:osc,mode2 has seven; the panel's splitter
+    // gives the room); per-flight fits (up to 28 rows) scroll.
+    const int shownRows = result.greyBox ? m_parameters->rowCount() : 0;
+    m_parameters->setMinimumHeight(
+        shownRows == 0 ? 0
+                       : m_parameters->horizontalHeader()->sizeHint().height() +
+                             shownRows * m_parameters->verticalHeader()->defaultSectionSize() +
+                             m_parameters->horizontalScrollBar()->sizeHint().height() +
+                             2 * m_parameters->frameWidth());
 }
 
 void IdentificationResultTables::fillFlights(const io::IdentificationResultsWorkspace& results)
