@@ -130,9 +130,9 @@ LivePanel::LivePanel(QWidget* parent) : QWidget(parent)
     m_heightPlot =
         makePlot(QStringLiteral("Height"), tr("Height"),
                  {namedSeries(tr("h (navdata)")), namedSeries(tr("h_ref"), Qt::DashLine)});
-    m_attitudePlot = makePlot(
-        QStringLiteral("Attitude"), tr("Attitude"),
-        {namedSeries(tr("roll phi")), namedSeries(tr("pitch theta")), namedSeries(tr("yaw psi"))});
+    m_attitudePlot =
+        makePlot(QStringLiteral("Attitude"), tr("Attitude"),
+                 {namedSeries(tr("roll φ")), namedSeries(tr("pitch θ")), namedSeries(tr("yaw ψ"))});
     m_velocityPlot =
         makePlot(QStringLiteral("Velocities"), tr("Velocities"),
                  {namedSeries(tr("vx")), namedSeries(tr("vy")), namedSeries(tr("vz"))});

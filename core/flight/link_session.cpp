@@ -249,6 +249,28 @@ void LinkSession::sendCycle(double now)
         requestNavdata(now);
 }
 
+double LinkSession::packetRate(double now) const
+{
+    // While packets keep coming, (n - 1) / (newest - oldest) over the last second: a 65 ms
+    // stream reads 15.4/s (a count alone reads 15 or 16). Once none has come for two of their
+    // intervals, the count n / 1 s, which falls to 0 as the silence goes on.
+    const std::size_t stored = std::min(m_recentCount, m_recentTimes.size());
+    int inWindow = 0;
+    double oldest = now, newest = -1e300;
+    for (std::size_t i = 0; i < stored; ++i)
+        if (now - m_recentTimes[i] <= kRateWindow) {
+            ++inWindow;
+            oldest = std::min(oldest, m_recentTimes[i]);
+            newest = std::max(newest, m_recentTimes[i]);
+        }
+    if (inWindow >= 2 && newest > oldest) {
+        const double interval = (newest - oldest) / double(inWindow - 1);
+        if (now - newest <= 2.0 * interval)
+            return 1.0 / interval;
+    }
+    return inWindow / kRateWindow;
+}
+
 LinkStatistics LinkSession::statistics(double now) const
 {
     LinkStatistics stats;
@@ -257,12 +279,7 @@ LinkStatistics LinkSession::statistics(double now) const
     stats.rejected = m_receiver.rejectedTotal();
     for (std::size_t i = 0; i < protocol::kNavdataRejectCount; ++i)
         stats.rejectedBy[i] = m_receiver.rejected(protocol::NavdataReject(i));
-    const std::size_t stored = std::min(m_recentCount, m_recentTimes.size());
-    int inWindow = 0;
-    for (std::size_t i = 0; i < stored; ++i)
-        if (now - m_recentTimes[i] <= kRateWindow)
-            ++inWindow;
-    stats.packetRate = inWindow / kRateWindow;
+    stats.packetRate = packetRate(now);
     const double all = double(stats.accepted + stats.missed + stats.rejected);
     stats.lossPercent = all > 0.0 ? 100.0 * double(stats.missed + stats.rejected) / all : 0.0;
     stats.latencyMs = m_latencyMs;

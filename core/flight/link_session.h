@@ -78,6 +78,7 @@ private:
     void requestNavdata(double now);
     void checkLoss(double now);
     void setState(LinkState state);
+    double packetRate(double now) const; ///< accepted packets per second [1/s]
 
     LinkConfig m_config;
     DatagramSink& m_sink;

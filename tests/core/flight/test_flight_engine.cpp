@@ -130,10 +130,22 @@ private slots:
         const flight::LinkStatistics stats = flight.engine().link().statistics(flight.now());
         QCOMPARE(stats.demoRequests, std::uint64_t(1));
         QCOMPARE(stats.rejected, std::uint64_t(0));
-        // Navdata every 65 ms from the first ping: 15 or 16 packets in one second.
-        flight.runUntil(flight.now() + 1.0);
-        const double rate = flight.engine().link().statistics(flight.now()).packetRate;
-        QVERIFY2(rate >= 15.0 && rate <= 16.0, qPrintable(QString::number(rate)));
+        // Navdata every 65 ms from the first ping: 1/0.065 = 15.385 packets/s, at any instant
+        // between two packets (a count over one second reads 15 or 16).
+        for (double later : {1.0, 1.02, 1.04, 1.06}) {
+            flight.runUntil(flight.now() + later);
+            const double rate = flight.engine().link().statistics(flight.now()).packetRate;
+            ARDRONE_COMPARE_NEAR(rate, 1.0 / 0.065, 1e-6);
+        }
+        // Silent: after 0.5 s without a packet the rate is the count of the last second's
+        // (about 7 of them), after 1.1 s zero.
+        flight.station().setSilent(true);
+        flight.runUntil(flight.now() + 0.5);
+        const double halfSilent = flight.engine().link().statistics(flight.now()).packetRate;
+        QVERIFY2(halfSilent >= 7.0 && halfSilent <= 8.0, qPrintable(QString::number(halfSilent)));
+        flight.runUntil(flight.now() + 0.6);
+        ARDRONE_COMPARE_NEAR(flight.engine().link().statistics(flight.now()).packetRate, 0.0,
+                             1e-12);
     }
 
     void fliesTable1Row3AndTheRecordingIdentifiesTheEmulator()
