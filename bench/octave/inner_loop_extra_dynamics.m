@@ -9,6 +9,10 @@
 %   par-mode   a second resonant mode in parallel, v = osc(u) + K2 w2^2/(s^2 + 2 zeta2 w2 s + w2^2) u
 %              (two closed-loop pairs at k_p 3.2 and a faster ring in its small tail suggest a
 %              second, weakly excited and lightly damped mode that the loop barely moves)
+%   osc-zero   the speed through a zero, h' = v + c v' (inner-loop:osc,zero: the onboard PI
+%              speed loop's zero; the real drone starts climbing faster after a step than osc)
+%   par-mode-zero  par-mode with both speeds through the same zero
+% CANDIDATES='[1 6 7]' in the environment runs only those rows of the table below.
 % Same procedure as inner_loop_acceleration_limit.m: the CLI's auto windows (14.8 s to 0.2 s
 % before the landing), the P loop at Ts = 0.065 s with ZOH, |u| <= 1, the controller's
 % measurement held on stale navdata, 5 ms plant steps (the same semi-implicit Euler steps, here
@@ -58,6 +62,24 @@ function x = parallelModeStep(x, u, p)
   x(1) = x(1) + dt * x(4);
 end
 
+function x = oscZeroStep(x, u, p)
+  % inner-loop:osc,zero: the speed through (1 + c s), h' = v + c v', p(4) = c
+  dt = 0.005;
+  x(3) = x(3) + dt * (p(2)^2 * (p(1) * u - x(2)) - 2 * p(3) * p(2) * x(3));
+  x(2) = x(2) + dt * x(3);
+  x(1) = x(1) + dt * (x(2) + p(4) * x(3));
+end
+
+function x = parallelModeZeroStep(x, u, p)
+  % the parallel mode with both speeds through (1 + c s), p(7) = c
+  dt = 0.005;
+  x(5) = x(5) + dt * (p(5)^2 * (p(4) * u - x(4)) - 2 * p(6) * p(5) * x(5));
+  x(4) = x(4) + dt * x(5);
+  x(3) = x(3) + dt * (p(2)^2 * (p(1) * u - x(2)) - 2 * p(3) * p(2) * x(3));
+  x(2) = x(2) + dt * x(3);
+  x(1) = x(1) + dt * (x(2) + x(4) + p(7) * (x(3) + x(5)));
+end
+
 function [step, n, seen] = plant(name, p)
   % the 5 ms step, the state size and the row giving the height the controller sees
   switch name
@@ -78,6 +100,10 @@ function [step, n, seen] = plant(name, p)
       seen = [ago(1) 0 0 ago(2:end)];
     case 'par-mode'
       step = @(x, u) parallelModeStep(x, u, p); n = 5; seen = [1 0 0 0 0];
+    case 'osc-zero'
+      step = @(x, u) oscZeroStep(x, u, p); n = 3; seen = [1 0 0];
+    case 'par-mode-zero'
+      step = @(x, u) parallelModeZeroStep(x, u, p); n = 5; seen = [1 0 0 0 0];
   end
 end
 
@@ -137,8 +163,16 @@ candidates = {
   'fwd-lag', @(q) exp(q'), 'K wn zeta tau', [repmat(osc0, 1, 4); taus]
   'meas-delay', @(q) exp(q'), 'K wn zeta d', [repmat(osc0, 1, 4); taus]
   'par-mode', @(q) [exp(q(1:3)') q(4) exp(q(5:6)')], 'K wn zeta K2 w2 zeta2', ...
-      [repmat(osc0, 1, numel(K2)); K2(:)'; w2(:)'; z2(:)']};
-for c = 1:rows(candidates)
+      [repmat(osc0, 1, numel(K2)); K2(:)'; w2(:)'; z2(:)']
+  'osc-zero', @(q) [exp(q(1:3)') q(4)], 'K wn zeta c', [repmat(osc0, 1, 3); [0 0.05 0.1]]
+  'par-mode-zero', @(q) [exp(q(1:3)') q(4) exp(q(5:6)') q(7)], 'K wn zeta K2 w2 zeta2 c', ...
+      [repmat(osc0, 1, 2 * numel(K2)); repmat([K2(:)'; w2(:)'; z2(:)'], 1, 2); ...
+       kron([0 0.05], ones(1, numel(K2)))]};
+only = str2num(getenv('CANDIDATES'));
+if isempty(only)
+  only = 1:rows(candidates);
+end
+for c = only
   [name, model, labels, starts] = candidates{c, :};
   tic;
   [minima, costs] = distinctMinima(columnwise(@(q) residuals(name, model(q), windows, 1:4)), starts);
