@@ -65,6 +65,7 @@ private slots:
     void narrowPlotFoldsToolsAndElidesTitle();
     void elidedCellShowsFullTextInToolTip();
     void fileNamesKeepTheirEndWordsTheirStart();
+    void axisLabelsShortenToTheirAxis();
     void reportTableKeepsFileNamesWhole();
     void hiddenCurvesLeaveTheFigure();
     void exportOverAnExistingFileAsks();
@@ -347,6 +348,35 @@ void TestPlotExports::fileNamesKeepTheirEndWordsTheirStart()
     QCOMPARE(elideModeFor(QStringLiteral("0.80035")), Qt::ElideMiddle);
     QCOMPARE(elideModeFor(QStringLiteral("m/s per unit command")), Qt::ElideRight);
     QCOMPARE(elideModeFor(QStringLiteral("my flight.mat")), Qt::ElideRight);
+}
+
+void TestPlotExports::axisLabelsShortenToTheirAxis()
+{
+    const QFontMetrics metrics(QApplication::font());
+    const AxisLabel label{QStringLiteral("Imaginary axis"), QStringLiteral("rad/s")};
+    const int full = metrics.horizontalAdvance(label.text());
+    QCOMPARE(fittedAxisLabel(label, metrics, full), label.text());
+    const QString shorter = fittedAxisLabel(label, metrics, full - 10);
+    QVERIFY2(shorter.endsWith(QStringLiteral("… [rad/s]")) && shorter.startsWith('I') &&
+                 metrics.horizontalAdvance(shorter) <= full - 10,
+             qPrintable(shorter));
+    QCOMPARE(fittedAxisLabel(label, metrics, metrics.horizontalAdvance(QStringLiteral("[rad/s]"))),
+             QStringLiteral("[rad/s]"));
+    // A short plot: the y label no longer than its axis (it ran into the title); tall, whole.
+    PlotWidget plot;
+    plot.setTitle(QStringLiteral("Closed-loop poles"));
+    plot.setAxisLabels({QStringLiteral("Real axis"), QStringLiteral("1/s")}, label);
+    plot.resize(320, 130);
+    plot.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&plot));
+    plot.customPlot()->replot();
+    QCPAxis* y = plot.customPlot()->yAxis;
+    const int side = plot.customPlot()->axisRect()->height();
+    QVERIFY2(QFontMetrics(y->labelFont()).horizontalAdvance(y->label()) <= side &&
+                 y->label() != label.text(),
+             qPrintable(QStringLiteral("%1 on %2 px").arg(y->label()).arg(side)));
+    plot.resize(320, 500);
+    QTRY_COMPARE(y->label(), label.text());
 }
 
 void TestPlotExports::reportTableKeepsFileNamesWhole()

@@ -74,6 +74,7 @@ PlotWidget::PlotWidget(QWidget* parent) : QWidget(parent), m_plot(new QCustomPlo
     m_plot->legend->setVisible(true);
     m_plot->axisRect()->insetLayout()->setInsetAlignment(0, m_preferredLegendCorner);
     connect(m_plot, &QCustomPlot::afterLayout, this, &PlotWidget::placeLegend);
+    connect(m_plot, &QCustomPlot::afterLayout, this, &PlotWidget::fitAxisLabels);
     m_plot->xAxis2->setVisible(true);
     m_plot->yAxis2->setVisible(true);
     m_plot->xAxis2->setTickLabels(false);
@@ -283,6 +284,35 @@ void PlotWidget::fitTitle(int width)
         element->setText(text);
         ++m_layoutRevision;
     }
+}
+
+QString fittedAxisLabel(const AxisLabel& label, const QFontMetrics& metrics, int length)
+{
+    const QString full = label.text();
+    if (length <= 0 || metrics.horizontalAdvance(full) <= length)
+        return full;
+    if (label.unit.isEmpty())
+        return metrics.elidedText(label.quantity, Qt::ElideRight, length);
+    // The unit stays whole: "Imagin… [rad/s]", else "[rad/s]" alone.
+    const QString unit = QStringLiteral("[") + label.unit + QStringLiteral("]");
+    const QString quantity =
+        metrics.elidedText(label.quantity, Qt::ElideRight,
+                           length - metrics.horizontalAdvance(QLatin1Char(' ') + unit));
+    return quantity.isEmpty() || quantity == QStringLiteral("…") ? unit : quantity + ' ' + unit;
+}
+
+void PlotWidget::fitAxisLabels()
+{
+    // A label longer than its axis ran into the title (a 60 px pole-zero map's "Imaginary axis
+    // [rad/s]"): shortened to the axis rect's side, the full text back when it fits.
+    const QCPAxisRect* rect = m_plot->axisRect();
+    const auto fit = [](QCPAxis* axis, const AxisLabel& label, int length) {
+        const QString text = fittedAxisLabel(label, QFontMetrics(axis->labelFont()), length);
+        if (axis->label() != text)
+            axis->setLabel(text);
+    };
+    fit(m_plot->xAxis, m_xLabel, rect->width());
+    fit(m_plot->yAxis, m_yLabel, rect->height());
 }
 
 void PlotWidget::setAxisLabels(const AxisLabel& x, const AxisLabel& y)

@@ -19,12 +19,17 @@ class QCPLayoutGrid;
 class QCPRange;
 class QCPAbstractPlottable;
 class QCPLayerable;
+class QFontMetrics;
 class QLabel;
 class QToolBar;
 class QToolButton;
 class QMenu;
 
 namespace ardrone::widgets {
+
+/// `label` as it fits in `length` px: whole, else its quantity elided before the whole unit
+/// ("Imagin… [rad/s]"), else the unit alone.
+QString fittedAxisLabel(const AxisLabel& label, const QFontMetrics& metrics, int length);
 
 /// A plot with zoom (wheel; Shift: x only, Ctrl: y only), pan (drag), reset view (button,
 /// R / Ctrl+0, double click), legend, axis labels with units, a theme that follows the
@@ -204,6 +209,8 @@ private:
     void fitToolButtons();
     /// The title fitted to `width` [px] as m_titleFit says.
     void fitTitle(int width);
+    /// Each axis label shortened to its axis' length (fittedAxisLabel), once laid out.
+    void fitAxisLabels();
     /// The title with its hint in brackets.
     QString windowTitleText() const;
     /// The export dialog with the figure (or with `csv`, the data) chosen; writes the file.
