@@ -9,11 +9,13 @@ set(CMAKE_AUTOMOC ON)
 # The core tests alone (.ci/run builds them with the sanitizers).
 add_custom_target(ardrone-core-tests)
 
-# ardrone_add_qtest(name SOURCES ... [LIBS ...] [LABELS ...]): labels "core" (tests/core/) or
-# "gui" (tests/widgets/, tests/app/, which link ardrone_app), "real-data" when a source reads
-# the course's flights, plus LABELS (e.g. slow). Each test runs in its own TMPDIR.
+# ardrone_add_qtest(name SOURCES ... [LIBS ...] [LABELS ...] [LONG_FUNCTIONS]): labels "core"
+# (tests/core/) or "gui" (tests/widgets/, tests/app/, which link ardrone_app), "real-data" when a
+# source reads the course's flights, plus LABELS (e.g. slow). Each test runs in its own TMPDIR.
+# LONG_FUNCTIONS: a test function may take longer than Qt Test's 300 s per function (under the
+# sanitizers' -O0 build on a loaded machine), 900 s allowed; CTest starts such a test first.
 function(ardrone_add_qtest name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "LONG_FUNCTIONS" "" "SOURCES;LIBS;LABELS" ${ARGN})
   file(RELATIVE_PATH area ${ARDRONE_TESTS_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
   if(area MATCHES "^core(/|$)")
     set(family core)
@@ -52,9 +54,15 @@ function(ardrone_add_qtest name)
   set(tmpdir ${ARDRONE_TESTS_BINARY_DIR}/tmp/${name})
   file(MAKE_DIRECTORY ${tmpdir})
   add_test(NAME ${name} COMMAND ${name})
+  set(environment "QT_QPA_PLATFORM=offscreen;TMPDIR=${tmpdir}")
+  set(timeout 600)
+  if(ARG_LONG_FUNCTIONS)
+    list(APPEND environment "QTEST_FUNCTION_TIMEOUT=900000")
+    set(timeout 1200)
+    set_tests_properties(${name} PROPERTIES COST 1000)
+  endif()
   set_tests_properties(${name} PROPERTIES
-    ENVIRONMENT "QT_QPA_PLATFORM=offscreen;TMPDIR=${tmpdir}"
-    LABELS "${labels}" TIMEOUT 600)
+    ENVIRONMENT "${environment}" LABELS "${labels}" TIMEOUT ${timeout})
 endfunction()
 set(ARDRONE_TESTS_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 set(ARDRONE_TESTS_BINARY_DIR ${CMAKE_CURRENT_BINARY_DIR})
