@@ -362,7 +362,8 @@ void TestPlotExports::axisLabelsShortenToTheirAxis()
              qPrintable(shorter));
     QCOMPARE(fittedAxisLabel(label, metrics, metrics.horizontalAdvance(QStringLiteral("[rad/s]"))),
              QStringLiteral("[rad/s]"));
-    // A short plot: the y label no longer than its axis (it ran into the title); tall, whole.
+    // A short plot: the y label, centred on its axis, stays below the title (the whole one
+    // ran into it); tall, whole.
     PlotWidget plot;
     plot.setTitle(QStringLiteral("Closed-loop poles"));
     plot.setAxisLabels({QStringLiteral("Real axis"), QStringLiteral("1/s")}, label);
@@ -371,10 +372,20 @@ void TestPlotExports::axisLabelsShortenToTheirAxis()
     QVERIFY(QTest::qWaitForWindowExposed(&plot));
     plot.customPlot()->replot();
     QCPAxis* y = plot.customPlot()->yAxis;
-    const int side = plot.customPlot()->axisRect()->height();
-    QVERIFY2(QFontMetrics(y->labelFont()).horizontalAdvance(y->label()) <= side &&
-                 y->label() != label.text(),
-             qPrintable(QStringLiteral("%1 on %2 px").arg(y->label()).arg(side)));
+    const QRect axes = plot.customPlot()->axisRect()->rect();
+    const auto* title =
+        qobject_cast<QCPTextElement*>(plot.customPlot()->plotLayout()->element(0, 0));
+    QVERIFY(title);
+    const int labelTop =
+        axes.center().y() - QFontMetrics(y->labelFont()).horizontalAdvance(y->label()) / 2;
+    QVERIFY2(labelTop > title->rect().bottom() && y->label() != label.text(),
+             qPrintable(QStringLiteral("%1 from y = %2, the title down to %3")
+                            .arg(y->label())
+                            .arg(labelTop)
+                            .arg(title->rect().bottom())));
+    const int wholeTop =
+        axes.center().y() - QFontMetrics(y->labelFont()).horizontalAdvance(label.text()) / 2;
+    QVERIFY2(wholeTop <= title->rect().bottom(), "the whole label would have fitted");
     plot.resize(320, 500);
     QTRY_COMPARE(y->label(), label.text());
 }

@@ -304,15 +304,24 @@ QString fittedAxisLabel(const AxisLabel& label, const QFontMetrics& metrics, int
 void PlotWidget::fitAxisLabels()
 {
     // A label longer than its axis ran into the title (a 60 px pole-zero map's "Imaginary axis
-    // [rad/s]"): shortened to the axis rect's side, the full text back when it fits.
-    const QCPAxisRect* rect = m_plot->axisRect();
+    // [rad/s]"). Centred on its axis, it may reach beyond the axis as far as the room on its
+    // shorter side allows: the y label up to the title and down to the plot's bottom (beside
+    // the x axis' tick labels), the x label to the plot's sides; the full text comes back when
+    // it fits.
+    const QRect inner = m_plot->axisRect()->rect();
+    int top = 0;
+    if (m_plot->plotLayout()->rowCount() > 1)
+        if (const auto* title = qobject_cast<QCPTextElement*>(m_plot->plotLayout()->element(0, 0)))
+            top = title->rect().bottom() + 1;
     const auto fit = [](QCPAxis* axis, const AxisLabel& label, int length) {
         const QString text = fittedAxisLabel(label, QFontMetrics(axis->labelFont()), length);
         if (axis->label() != text)
             axis->setLabel(text);
     };
-    fit(m_plot->xAxis, m_xLabel, rect->width());
-    fit(m_plot->yAxis, m_yLabel, rect->height());
+    fit(m_plot->xAxis, m_xLabel,
+        inner.width() + 2 * std::min(inner.left(), m_plot->width() - 1 - inner.right()));
+    fit(m_plot->yAxis, m_yLabel,
+        inner.height() + 2 * std::min(inner.top() - top, m_plot->height() - 1 - inner.bottom()));
 }
 
 void PlotWidget::setAxisLabels(const AxisLabel& x, const AxisLabel& y)
