@@ -386,6 +386,22 @@ void TestPlotExports::axisLabelsShortenToTheirAxis()
     const int wholeTop =
         axes.center().y() - QFontMetrics(y->labelFont()).horizontalAdvance(label.text()) / 2;
     QVERIFY2(wholeTop <= title->rect().bottom(), "the whole label would have fitted");
+    // Exported at 1000x620 from the short plot: the whole label in the figure, the short one
+    // back in the window.
+    const QString shortLabel = y->label();
+    QTemporaryDir dir;
+    ExportOptions options;
+    options.width = 1000;
+    options.height = 620;
+    QString error;
+    QVERIFY2(plot.exportImage(dir.filePath(QStringLiteral("poles.svg")), options, &error),
+             qPrintable(error));
+    QFile svg(dir.filePath(QStringLiteral("poles.svg")));
+    QVERIFY(svg.open(QIODevice::ReadOnly));
+    const QByteArray figure = svg.readAll();
+    QVERIFY2(figure.contains("Imaginary axis [rad/s]"), "the exported figure's y label is cut");
+    plot.customPlot()->replot();
+    QCOMPARE(y->label(), shortLabel);
     plot.resize(320, 500);
     QTRY_COMPARE(y->label(), label.text());
 }

@@ -318,10 +318,12 @@ void PlotWidget::fitAxisLabels()
         if (axis->label() != text)
             axis->setLabel(text);
     };
+    const QRect area = m_plot->viewport(); // the export's size while exporting
     fit(m_plot->xAxis, m_xLabel,
-        inner.width() + 2 * std::min(inner.left(), m_plot->width() - 1 - inner.right()));
+        inner.width() + 2 * std::min(inner.left() - area.left(), area.right() - inner.right()));
     fit(m_plot->yAxis, m_yLabel,
-        inner.height() + 2 * std::min(inner.top() - top, m_plot->height() - 1 - inner.bottom()));
+        inner.height() +
+            2 * std::min(inner.top() - std::max(top, area.top()), area.bottom() - inner.bottom()));
 }
 
 void PlotWidget::setAxisLabels(const AxisLabel& x, const AxisLabel& y)
