@@ -4,6 +4,10 @@
 % landing, the second step at 15 s), each flight's weighted residuals, Levenberg-Marquardt on
 % residual columns, the best fit and the distinct minima over several starts. A script loads them with
 %   source(fullfile(fileparts(mfilename('fullpath')), 'inner_loop_fitting.m'));
+% STALE=height in the environment takes every repeated height as stale (the controller held
+% it), STALE=moving also a height alone repeating while it moves (>= 4 mm over the samples
+% around it: every flight repeats its height at 15.405 and 16.185 s with the other channels
+% fresh); by default a row is stale when every channel repeats.
 1;
 
 function windows = courseWindows(folder)
@@ -17,7 +21,16 @@ function windows = courseWindows(folder)
   windows = cell(1, 4);
   for i = 1:4
     d = dlmread(fullfile(folder, [names{i} '.csv']), ',', 1, 0);
-    stale = [false; all(diff(d(:, [2:6 10])) == 0, 2)];
+    if strcmp(getenv('STALE'), 'height')
+      stale = [false; diff(d(:, 10)) == 0];   % the height alone repeats the previous sample's
+    elseif strcmp(getenv('STALE'), 'moving')
+      % also the height alone repeating while it moves (>= 4 mm over the two samples around)
+      h = d(:, 10);
+      moving = [false; diff(h) == 0] & abs([h(2:end); h(end)] - [h(1); h(1:end - 1)]) >= 0.004;
+      stale = [false; all(diff(d(:, [2:6 10])) == 0, 2)] | moving;
+    else
+      stale = [false; all(diff(d(:, [2:6 10])) == 0, 2)];
+    end
     in = d(:, 1) >= 14.8 & d(:, 1) <= windowEnds(i);
     t = d(in, 1); y = d(in, 10); s = stale(in); s(1) = false;
     windows{i} = struct('t', t, 'y', y - y(1), 'r', secondSteps(i) * (t >= 15.0), 'stale', s, ...
