@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace ardrone::flight {
 
@@ -256,14 +257,16 @@ double LinkSession::packetRate(double now) const
     // intervals, the count n / 1 s, which falls to 0 as the silence goes on.
     const std::size_t stored = std::min(m_recentCount, m_recentTimes.size());
     int inWindow = 0;
-    double oldest = now, newest = -1e300;
+    double oldest = std::numeric_limits<double>::infinity();
+    double newest = -oldest;
     for (std::size_t i = 0; i < stored; ++i)
         if (now - m_recentTimes[i] <= kRateWindow) {
             ++inWindow;
             oldest = std::min(oldest, m_recentTimes[i]);
             newest = std::max(newest, m_recentTimes[i]);
         }
-    if (inWindow >= 2 && newest > oldest) {
+    // Three packets at least: two of a start-up burst 1 ms apart would read 1000/s.
+    if (inWindow >= 3 && newest > oldest) {
         const double interval = (newest - oldest) / double(inWindow - 1);
         if (now - newest <= 2.0 * interval)
             return 1.0 / interval;

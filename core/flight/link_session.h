@@ -89,7 +89,7 @@ private:
     bool m_stateChanged = false;
     double m_openedAt = 0.0;
     std::optional<NavdataSample> m_lastSample;
-    std::array<double, 64> m_recentTimes{};
+    std::array<double, 256> m_recentTimes{}; ///< receive times: one second of full navdata (200 Hz)
     std::size_t m_recentCount = 0;
     bool m_refTakeOff = false;
     int m_emergencyCycles = 0; ///< cycles left with the emergency bit set (rising edge)

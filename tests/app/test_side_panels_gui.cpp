@@ -532,7 +532,7 @@ void TestSidePanelsGui::sevenParametersAllInViewAtSmallSize()
     QCOMPARE(parameters->rowCount(), 7);
     QCOMPARE(parameters->item(6, 1)->text(), QStringLiteral("delay"));
     const QRect last = parameters->visualRect(parameters->model()->index(6, 1));
-    QVERIFY2(last.bottom() <= parameters->viewport()->height() &&
+    QVERIFY2(last.bottom() < parameters->viewport()->height() &&
                  !parameters->verticalScrollBar()->isVisible(),
              qPrintable(QStringLiteral("row 7 ends at %1 of %2 px")
                             .arg(last.bottom())

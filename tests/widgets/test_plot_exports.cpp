@@ -347,7 +347,7 @@ void TestPlotExports::fileNamesKeepTheirEndWordsTheirStart()
     QCOMPARE(elideModeFor(QStringLiteral("inner-loop:osc,mode2")), Qt::ElideMiddle);
     QCOMPARE(elideModeFor(QStringLiteral("0.80035")), Qt::ElideMiddle);
     QCOMPARE(elideModeFor(QStringLiteral("m/s per unit command")), Qt::ElideRight);
-    QCOMPARE(elideModeFor(QStringLiteral("my flight.mat")), Qt::ElideRight);
+    QCOMPARE(elideModeFor(QStringLiteral("my flight 12-24.mat")), Qt::ElideLeft);
 }
 
 void TestPlotExports::axisLabelsShortenToTheirAxis()
@@ -362,6 +362,8 @@ void TestPlotExports::axisLabelsShortenToTheirAxis()
              qPrintable(shorter));
     QCOMPARE(fittedAxisLabel(label, metrics, metrics.horizontalAdvance(QStringLiteral("[rad/s]"))),
              QStringLiteral("[rad/s]"));
+    // Without a unit, never empty (an empty label gives up its margin).
+    QCOMPARE(fittedAxisLabel({QStringLiteral("Lag"), QString()}, metrics, 2), QStringLiteral("…"));
     // A short plot: the y label, centred on its axis, stays below the title (the whole one
     // ran into it); tall, whole.
     PlotWidget plot;

@@ -70,10 +70,10 @@ public:
 
 Qt::TextElideMode elideModeFor(const QString& text)
 {
-    static const QRegularExpression fileName(QStringLiteral("^\\S+\\.[A-Za-z]{2,4}$"));
-    if (text.contains(' '))
-        return Qt::ElideRight;
-    return fileName.match(text).hasMatch() ? Qt::ElideLeft : Qt::ElideMiddle;
+    static const QRegularExpression fileName(QStringLiteral("^\\S.*\\.[A-Za-z]{2,4}$"));
+    if (fileName.match(text).hasMatch())
+        return Qt::ElideLeft;
+    return text.contains(' ') ? Qt::ElideRight : Qt::ElideMiddle;
 }
 
 void elideCellsWithToolTips(QAbstractItemView* view)
@@ -97,6 +97,12 @@ QString cellToolTip(const QAbstractItemView* view, const QModelIndex& index)
     option.rect = view->visualRect(index);
     option.widget = view;
     return delegate->elidedFullText(option, index);
+}
+
+int rowsHeight(const QTableView* table, int rows)
+{
+    return table->horizontalHeader()->sizeHint().height() +
+           rows * table->verticalHeader()->defaultSectionSize() + 2 * table->frameWidth();
 }
 
 void setCompactRows(QTableView* table)

@@ -11,9 +11,12 @@ class QTableView;
 
 namespace ardrone::widgets {
 
-/// Where a cell too narrow for `text` cuts it: words (text with a space) at the end, a file name
-/// (no spaces, ending in a dot and 2-4 letters) at its start, another name in the middle.
+/// Where a cell too narrow for `text` cuts it: a file name (ending in a dot and 2-4 letters) at
+/// its start, words (text with a space) at the end, another name in the middle.
 Qt::TextElideMode elideModeFor(const QString& text);
+
+/// The height of `table` showing its header and `rows` rows of the default height [px].
+int rowsHeight(const QTableView* table, int rows);
 
 /// Makes every cell of `view` that is too narrow for its text show it on one line, elided as
 /// elideModeFor says, with the full text as its tooltip (a tooltip the cell has of its own

@@ -291,14 +291,22 @@ QString fittedAxisLabel(const AxisLabel& label, const QFontMetrics& metrics, int
     const QString full = label.text();
     if (length <= 0 || metrics.horizontalAdvance(full) <= length)
         return full;
-    if (label.unit.isEmpty())
-        return metrics.elidedText(label.quantity, Qt::ElideRight, length);
+    // Only the ellipsis left (Qt's "…", or "..." in a font without it): no part of the name.
+    const auto nothingLeft = [](const QString& elided) {
+        return std::none_of(elided.begin(), elided.end(),
+                            [](QChar c) { return c.isLetterOrNumber(); });
+    };
+    if (label.unit.isEmpty()) {
+        // Never empty: an empty label gives up its margin and the axes would jump each layout.
+        const QString elided = metrics.elidedText(label.quantity, Qt::ElideRight, length);
+        return nothingLeft(elided) ? QStringLiteral("…") : elided;
+    }
     // The unit stays whole: "Imagin… [rad/s]", else "[rad/s]" alone.
     const QString unit = QStringLiteral("[") + label.unit + QStringLiteral("]");
     const QString quantity =
         metrics.elidedText(label.quantity, Qt::ElideRight,
                            length - metrics.horizontalAdvance(QLatin1Char(' ') + unit));
-    return quantity.isEmpty() || quantity == QStringLiteral("…") ? unit : quantity + ' ' + unit;
+    return nothingLeft(quantity) ? unit : quantity + ' ' + unit;
 }
 
 void PlotWidget::fitAxisLabels()

@@ -132,8 +132,9 @@ private slots:
         QCOMPARE(stats.rejected, std::uint64_t(0));
         // Navdata every 65 ms from the first ping: 1/0.065 = 15.385 packets/s, at any instant
         // between two packets (a count over one second reads 15 or 16).
-        for (double later : {1.0, 1.02, 1.04, 1.06}) {
-            flight.runUntil(flight.now() + later);
+        const double start = flight.now();
+        for (double offset : {0.0, 0.02, 0.04, 0.06}) {
+            flight.runUntil(start + 1.0 + offset);
             const double rate = flight.engine().link().statistics(flight.now()).packetRate;
             ARDRONE_COMPARE_NEAR(rate, 1.0 / 0.065, 1e-6);
         }
@@ -146,6 +147,23 @@ private slots:
         flight.runUntil(flight.now() + 0.6);
         ARDRONE_COMPARE_NEAR(flight.engine().link().statistics(flight.now()).packetRate, 0.0,
                              1e-12);
+    }
+
+    void packetRateReadsAFastStreamWhole()
+    {
+        // 200 packets/s (full navdata's rate): one second of them is 200 receive times, which
+        // a 64-entry store read as at most 64/s once they stopped.
+        emulator::StationFaults faults;
+        faults.navdataPeriod = 0.005;
+        SimulatedFlight flight(faults);
+        connectToDrone(flight);
+        flight.runUntil(flight.now() + 1.5);
+        ARDRONE_COMPARE_NEAR(flight.engine().link().statistics(flight.now()).packetRate, 200.0,
+                             1e-6);
+        flight.station().setSilent(true);
+        flight.runUntil(flight.now() + 0.5); // the count: the half second before the silence
+        const double counted = flight.engine().link().statistics(flight.now()).packetRate;
+        QVERIFY2(counted >= 99.0 && counted <= 101.0, qPrintable(QString::number(counted)));
     }
 
     void fliesTable1Row3AndTheRecordingIdentifiesTheEmulator()

@@ -653,9 +653,7 @@ void HeightControlPanel::showResponse()
         fillRow(1, r.otherStep.info);
     m_stepTable->setRowHidden(1, !r.config.withOther);
     const int rows = r.config.withOther ? 2 : 1;
-    m_stepTable->setFixedHeight(m_stepTable->horizontalHeader()->sizeHint().height() +
-                                rows * m_stepTable->verticalHeader()->defaultSectionSize() +
-                                2 * m_stepTable->frameWidth());
+    m_stepTable->setFixedHeight(rowsHeight(m_stepTable, rows));
 
     // Plot: new series only when the scheme or the overlay changed (names, legend).
     if (scheme != m_seriesScheme || r.config.withOther != m_seriesWithOther)

@@ -259,6 +259,7 @@ void IdentificationResultTables::clear()
 {
     for (QTableWidget* table : {m_parameters, m_flightResults, m_crossValidation})
         table->setRowCount(0);
+    m_parameters->setMinimumHeight(0);
     m_crossValidationHint->show();
     m_summary->clear();
     m_warnings->setLines({});
@@ -365,10 +366,8 @@ void IdentificationResultTables::fillParameters(const ident::IdentificationResul
     const int shownRows = result.greyBox ? m_parameters->rowCount() : 0;
     m_parameters->setMinimumHeight(
         shownRows == 0 ? 0
-                       : m_parameters->horizontalHeader()->sizeHint().height() +
-                             shownRows * m_parameters->verticalHeader()->defaultSectionSize() +
-                             m_parameters->horizontalScrollBar()->sizeHint().height() +
-                             2 * m_parameters->frameWidth());
+                       : rowsHeight(m_parameters, shownRows) +
+                             m_parameters->horizontalScrollBar()->sizeHint().height());
 }
 
 void IdentificationResultTables::fillFlights(const io::IdentificationResultsWorkspace& results)
