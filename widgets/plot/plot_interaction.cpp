@@ -229,9 +229,7 @@ bool PlotWidget::eventFilter(QObject* watched, QEvent* event)
     case QEvent::ToolTip: {
         // Over an elided title: the whole title.
         auto* help = static_cast<QHelpEvent*>(event);
-        const auto* title = m_plot->plotLayout()->rowCount() > 1
-                                ? qobject_cast<QCPTextElement*>(m_plot->plotLayout()->element(0, 0))
-                                : nullptr;
+        const QCPTextElement* title = titleElement();
         if (title && !titleToolTip().isEmpty() && title->outerRect().contains(help->pos())) {
             QToolTip::showText(help->globalPos(), titleToolTip(), m_plot, title->outerRect());
             return true;

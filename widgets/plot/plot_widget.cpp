@@ -199,9 +199,7 @@ void PlotWidget::setTitle(const QString& title, const QString& windowHint)
 {
     m_title = title;
     m_titleHint = title.isEmpty() ? QString() : windowHint;
-    QCPTextElement* element = nullptr;
-    if (m_plot->plotLayout()->rowCount() > 1)
-        element = qobject_cast<QCPTextElement*>(m_plot->plotLayout()->element(0, 0));
+    QCPTextElement* element = titleElement();
     if (title.isEmpty()) {
         if (element) {
             m_plot->plotLayout()->remove(element);
@@ -224,11 +222,17 @@ QString PlotWidget::windowTitleText() const
     return m_titleHint.isEmpty() ? m_title : tr("%1 (%2)").arg(m_title, m_titleHint);
 }
 
+QCPTextElement* PlotWidget::titleElement() const
+{
+    // The title is the layout's first row, there only while the plot has a title.
+    if (m_plot->plotLayout()->rowCount() < 2)
+        return nullptr;
+    return qobject_cast<QCPTextElement*>(m_plot->plotLayout()->element(0, 0));
+}
+
 QString PlotWidget::shownTitle() const
 {
-    if (m_plot->plotLayout()->rowCount() < 2)
-        return {};
-    const auto* element = qobject_cast<QCPTextElement*>(m_plot->plotLayout()->element(0, 0));
+    const QCPTextElement* element = titleElement();
     return element ? element->text() : QString();
 }
 
@@ -250,9 +254,7 @@ QString PlotWidget::exportName() const
 void PlotWidget::fitTitle(int width)
 {
     m_titleElided = false;
-    if (m_title.isEmpty() || m_plot->plotLayout()->rowCount() < 2)
-        return;
-    auto* element = qobject_cast<QCPTextElement*>(m_plot->plotLayout()->element(0, 0));
+    QCPTextElement* element = m_title.isEmpty() ? nullptr : titleElement();
     if (!element)
         return;
     const QFontMetrics metrics(element->font());
@@ -317,10 +319,8 @@ void PlotWidget::fitAxisLabels()
     // the x axis' tick labels), the x label to the plot's sides; the full text comes back when
     // it fits.
     const QRect inner = m_plot->axisRect()->rect();
-    int top = 0;
-    if (m_plot->plotLayout()->rowCount() > 1)
-        if (const auto* title = qobject_cast<QCPTextElement*>(m_plot->plotLayout()->element(0, 0)))
-            top = title->rect().bottom() + 1;
+    const QCPTextElement* title = titleElement();
+    const int top = title ? title->rect().bottom() + 1 : 0;
     const auto fit = [](QCPAxis* axis, const AxisLabel& label, int length) {
         const QString text = fittedAxisLabel(label, QFontMetrics(axis->labelFont()), length);
         if (axis->label() != text)
@@ -598,9 +598,8 @@ void PlotWidget::applyTheme(const PlotTheme& theme)
     m_plot->legend->setBrush(QBrush(theme.legendBackground));
     m_plot->legend->setBorderPen(QPen(theme.legendBorder));
     m_plot->legend->setTextColor(theme.text);
-    if (m_plot->plotLayout()->rowCount() > 1)
-        if (auto* title = qobject_cast<QCPTextElement*>(m_plot->plotLayout()->element(0, 0)))
-            title->setTextColor(theme.text);
+    if (QCPTextElement* title = titleElement())
+        title->setTextColor(theme.text);
     for (SeriesEntry& entry : m_series)
         styleSeries(entry);
     for (OverlayEntry& entry : m_overlays)

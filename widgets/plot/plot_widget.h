@@ -19,6 +19,7 @@ class QCPLayoutGrid;
 class QCPRange;
 class QCPAbstractPlottable;
 class QCPLayerable;
+class QCPTextElement;
 class QFontMetrics;
 class QLabel;
 class QToolBar;
@@ -209,8 +210,10 @@ private:
     void fitToolButtons();
     /// The title fitted to `width` [px] as m_titleFit says.
     void fitTitle(int width);
-    /// Each axis label shortened to its axis' length (fittedAxisLabel), once laid out.
+    /// Each axis label fitted (fittedAxisLabel) to the room around its axis, once laid out.
     void fitAxisLabels();
+    /// The title's text element, null without a title.
+    QCPTextElement* titleElement() const;
     /// The title with its hint in brackets.
     QString windowTitleText() const;
     /// The export dialog with the figure (or with `csv`, the data) chosen; writes the file.

@@ -362,12 +362,12 @@ void IdentificationResultTables::fillParameters(const ident::IdentificationResul
             addParam(name, tr("delay"), tf.model.delay, tf.delayStd, QStringLiteral("s"));
     }
     // A joint fit's parameters all in view (inner-loop:osc,mode2 has seven; the panel's splitter
-    // gives the room); per-flight fits (up to 28 rows) scroll.
-    const int shownRows = result.greyBox ? m_parameters->rowCount() : 0;
+    // gives the room), with room for the scroll bar a narrow window adds below them; per-flight
+    // fits (up to 28 rows) scroll.
     m_parameters->setMinimumHeight(
-        shownRows == 0 ? 0
-                       : rowsHeight(m_parameters, shownRows) +
-                             m_parameters->horizontalScrollBar()->sizeHint().height());
+        result.greyBox ? rowsHeight(m_parameters, m_parameters->rowCount()) +
+                             m_parameters->horizontalScrollBar()->sizeHint().height()
+                       : 0);
 }
 
 void IdentificationResultTables::fillFlights(const io::IdentificationResultsWorkspace& results)
