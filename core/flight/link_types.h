@@ -47,7 +47,7 @@ struct LinkStatistics {
     std::uint64_t rejected = 0; ///< all reasons
     std::array<std::uint64_t, protocol::kNavdataRejectCount> rejectedBy{};
     std::uint64_t missed = 0; ///< sequence gaps
-    double packetRate = 0.0;  ///< accepted packets per second, from the last second's [1/s]
+    double packetRate = 0.0;  ///< accepted packets per second, from the last second of them [1/s]
     double lossPercent = 0.0; ///< (missed + rejected) / (accepted + missed + rejected) [%]
     double latencyMs = 0.0;   ///< CONFIG -> acknowledgement round trip [ms], 0 if unknown
     std::uint64_t commandsSent = 0;
