@@ -83,7 +83,8 @@ struct LoadedFlight {
     std::optional<ident::FlightData> heldOutStep;
     std::string path;
     std::vector<sim::HoverStep> steps;
-    ident::NavdataRepeats airborne; ///< from take-off to touch-down
+    ident::NavdataRepeats airborne;  ///< from take-off to touch-down
+    ident::HeldHeights airborneHeld; ///< the heights held while moving, the same span
 };
 
 /// A flight file: the lab's MAT layout, or a CSV recording (`fly` writes those) by extension.
@@ -132,19 +133,29 @@ LoadedFlight loadFlight(const DataSpec& spec, const std::string& windowText, boo
         start = w.identificationStart;
         end = w.identificationEnd;
     }
-    LoadedFlight loaded{
-        ident::prepareFlight(record, kp, steps, start, end), std::nullopt, spec.path, steps, {}};
+    LoadedFlight loaded{ident::prepareFlight(record, kp, steps, start, end),
+                        std::nullopt,
+                        spec.path,
+                        steps,
+                        {},
+                        {}};
     if (withHeldOutStep)
         loaded.heldOutStep = ident::heldOutStep(record, kp, steps, start);
     const io::FlightWindow airborne = io::detectFlightWindow(record, steps.back().time);
     const auto [first, last] =
         io::windowIndices(record, airborne.airborneStart, airborne.touchdownTime);
     const std::vector<bool> stale = ident::staleSamples(record);
-    loaded.airborne = ident::navdataRepeats(
-        std::vector<bool>(stale.begin() + long(first), stale.begin() + long(last) + 1),
-        std::vector<double>(record.time.begin() + long(first),
-                            record.time.begin() + long(last) + 1),
-        ident::staleSamplesDetectable(record));
+    const std::vector<bool> airborneStale(stale.begin() + long(first),
+                                          stale.begin() + long(last) + 1);
+    loaded.airborne =
+        ident::navdataRepeats(airborneStale,
+                              std::vector<double>(record.time.begin() + long(first),
+                                                  record.time.begin() + long(last) + 1),
+                              ident::staleSamplesDetectable(record));
+    loaded.airborneHeld =
+        ident::heldHeights(std::vector<double>(record.height.begin() + long(first),
+                                               record.height.begin() + long(last) + 1),
+                           airborneStale);
     return loaded;
 }
 
@@ -506,9 +517,17 @@ std::string utcNow()
 /// freezes, the freezes per second of flight (an emulator draws the two apart).
 ordered_json pooledNavdata(const std::vector<LoadedFlight>& loaded)
 {
-    int samples = 0, repeats = 0, freezes = 0, frozen = 0, longest = 0;
+    int samples = 0, repeats = 0, freezes = 0, frozen = 0, longest = 0, moving = 0, held = 0;
+    int runs = 0, shortestGap = 0, longestHeld = 0;
     double seconds = 0.0;
     for (const LoadedFlight& f : loaded) {
+        moving += f.airborneHeld.movingSamples;
+        held += f.airborneHeld.heldSamples;
+        runs += f.airborneHeld.runs;
+        longestHeld = std::max(longestHeld, f.airborneHeld.longestRun);
+        const int gap = f.airborneHeld.shortestGap;
+        if (gap > 0 && (shortestGap == 0 || gap < shortestGap))
+            shortestGap = gap;
         samples += f.airborne.samples;
         repeats += f.airborne.repeats;
         freezes += f.airborne.freezes;
@@ -521,6 +540,19 @@ ordered_json pooledNavdata(const std::vector<LoadedFlight>& loaded)
                      "take-off to touch-down of the flights above; stale_fraction leaves the "
                      "freezes' samples out"},
             {"stale_fraction", share(repeats - frozen, samples - frozen)},
+            {"stale_height_fraction", share(held, moving)},
+            {"stale_height_run_mean", runs > 0 ? double(held) / runs : 1.0},
+            {"stale_height_longest_run", std::max(longestHeld, 1)},
+            {"stale_height_min_gap", std::max(shortestGap, 1)},
+            {"stale_height_what",
+             "heights held (equal to the sample before) while every other navdata channel is "
+             "fresh, as a share of the samples where the drone moves " +
+                 formatNumber(ident::kMovingHeightStep * 1000.0) +
+                 " mm or more per sample: " + std::to_string(held) + " of " +
+                 std::to_string(moving) + ", in " + std::to_string(runs) +
+                 " runs of stale_height_run_mean samples on average, stale_height_longest_run at "
+                 "most; stale_height_min_gap: the fewest samples from the start of one run to the "
+                 "start of the next"},
             {"stale_fraction_with_freezes", share(repeats, samples)},
             {"freezes_per_second", seconds > 0.0 ? freezes / seconds : 0.0},
             {"freeze_min_samples", ident::kFreezeSamples},
@@ -555,6 +587,7 @@ void saveModel(const CliArgs& args, const ident::IdentificationRequest& request,
             {"fit_percent", f.fitPercent},
             {"residual_rms", noise.rms},
             {"altimeter_noise", noise.white},
+            {"held_heights_in_window", noise.heldHeights},
             {"navdata_window", navdataJson(f.navdata)},
             {"navdata_airborne", navdataJson(loaded[i].airborne)}};
         if (f.validationFitPercent)
@@ -582,7 +615,8 @@ void saveModel(const CliArgs& args, const ident::IdentificationRequest& request,
          {{"resolution", 0.001},
           {"noise_std", noise},
           {"what", "the white part of the fit's residuals, sqrt(mean(diff(r)^2)/2) "
-                   "over consecutive fresh samples, averaged over the flights"}}},
+                   "over consecutive fresh samples (the heights held while the drone moves "
+                   "left out: navdata.stale_height_fraction), averaged over the flights"}}},
         {"navdata", pooledNavdata(loaded)},
         {"flights", flights},
         {"provenance",

@@ -50,6 +50,10 @@ void applyDynamics(const std::string& choice, emulator::EmulatorConfig& drone)
     drone.altimeter.noise = fromFile.noise;
     drone.altimeter.resolution = fromFile.resolution;
     drone.altimeter.staleFraction = fromFile.staleFraction;
+    drone.altimeter.staleHeightFraction = fromFile.staleHeightFraction;
+    drone.altimeter.heldRunMean = fromFile.heldRunMean;
+    drone.altimeter.heldRunLongest = fromFile.heldRunLongest;
+    drone.altimeter.heldHeightMinGap = fromFile.heldHeightMinGap;
     emulator::validate(drone.altimeter);
     drone.identifiedPlant = plant;
 }
@@ -59,10 +63,19 @@ std::string dynamicsDescription(const emulator::EmulatorConfig& drone)
     if (!drone.identifiedPlant)
         return "flying the kit's vertical model ssH";
     const ident::IdentifiedPlant& p = *drone.identifiedPlant;
+    const emulator::AltimeterConfig& a = drone.altimeter;
+    const std::string held = a.staleHeightFraction > 0.0
+                                 ? ", the height alone held in " +
+                                       formatNumber(a.staleHeightFraction * 100.0, kShownDigits) +
+                                       " % (runs of " + formatNumber(a.heldRunMean, kShownDigits) +
+                                       " packets, " + std::to_string(a.heldRunLongest) +
+                                       " at most, " + std::to_string(a.heldHeightMinGap) +
+                                       " or more apart)"
+                                 : "";
     return "flying " + p.model.structure + " from " + p.source + " (" +
            ident::parameterSummary(p, kShownDigits) + "; altimeter noise " +
-           formatNumber(drone.altimeter.noise * 1000.0, kShownDigits) + " mm, stale " +
-           formatNumber(drone.altimeter.staleFraction * 100.0, kShownDigits) + " %)";
+           formatNumber(a.noise * 1000.0, kShownDigits) + " mm, stale " +
+           formatNumber(a.staleFraction * 100.0, kShownDigits) + " %" + held + ")";
 }
 
 } // namespace ardrone::app

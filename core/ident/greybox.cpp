@@ -244,7 +244,11 @@ GreyBoxFlight flightOf(const FlightData& flight, const FlightSimulation& s, int 
 ResidualNoise residualNoise(const GreyBoxFlight& flight)
 {
     ResidualNoise noise;
-    const auto fresh = [&](std::size_t k) { return flight.stale.empty() || !flight.stale[k]; };
+    const HeldHeights held = heldHeights(flight.measured, flight.stale);
+    noise.heldHeights = held.heldSamples;
+    const auto fresh = [&](std::size_t k) {
+        return (flight.stale.empty() || !flight.stale[k]) && !held.held[k];
+    };
     double squares = 0.0, differences = 0.0;
     int count = 0;
     for (std::size_t k = 0; k < flight.residuals.size(); ++k) {

@@ -125,10 +125,13 @@ GreyBoxResult fitGreyBox(const GreyBoxRequest& request);
 /// The noise left in one flight's residuals: their RMS over the fresh samples, and the white
 /// part sqrt(mean (r_k - r_(k-1))^2 / 2) over consecutive fresh samples, in which a slowly
 /// varying model error cancels (the altimeter's own noise, its millimetre steps included).
+/// A height held while the drone moves (heldHeights) is no fresh sample here: its step to the
+/// next reading (20-30 mm in a climb) is a stale reading catching up, not Gaussian noise.
 struct ResidualNoise {
-    double rms = 0.0;   ///< m
-    double white = 0.0; ///< m
-    int pairs = 0;      ///< consecutive fresh samples behind `white`
+    double rms = 0.0;    ///< m
+    double white = 0.0;  ///< m
+    int pairs = 0;       ///< consecutive fresh samples behind `white`
+    int heldHeights = 0; ///< heights held while moving, left out
 };
 ResidualNoise residualNoise(const GreyBoxFlight& flight);
 

@@ -16,6 +16,9 @@ using nlohmann::json;
 
 /// Largest identified-plant file read [bytes] (ours are about 5 kB).
 constexpr std::uintmax_t kMaxPlantFileBytes = 1u << 20;
+/// Largest navdata.stale_height_min_gap or stale_height_longest_run read [samples] (the
+/// course's flights: 3 and 4).
+constexpr double kMaxHeldHeightSamples = 1000.0;
 
 /// A number at `path` in the document ("parameters.K.value"); `required`: refused when absent.
 double number(const json& document, const std::string& path, const std::string& source,
@@ -38,6 +41,17 @@ double number(const json& document, const std::string& path, const std::string& 
         throw InputError(source + ": field '" + path + "' must be a number (got " + at->dump() +
                          ")");
     return at->get<double>();
+}
+
+/// A whole number of samples from 1 to kMaxHeldHeightSamples at `path`, 1 when absent.
+int heldHeightSamples(const json& document, const std::string& path, const std::string& source)
+{
+    const double value = number(document, path, source, false, 1.0);
+    if (!(value >= 1.0 && value <= kMaxHeldHeightSamples && value == std::floor(value)))
+        throw InputError(
+            source + ": field '" + path + "' must be a whole number of samples from 1 to " +
+            formatNumber(kMaxHeldHeightSamples) + " (got " + formatNumber(value) + ")");
+    return int(value);
 }
 
 double positive(const json& document, const std::string& path, const std::string& source)
@@ -81,6 +95,16 @@ IdentifiedPlant identifiedPlantFromJson(const json& document, const std::string&
     p.altimeterNoise = number(document, "altimeter.noise_std", source, false);
     p.altimeterResolution = number(document, "altimeter.resolution", source, false);
     p.staleFraction = number(document, "navdata.stale_fraction", source, false);
+    p.staleHeightFraction = number(document, "navdata.stale_height_fraction", source, false);
+    p.staleHeightRunMean = number(document, "navdata.stale_height_run_mean", source, false, 1.0);
+    if (!(p.staleHeightRunMean >= 1.0))
+        throw InputError(source +
+                         ": field 'navdata.stale_height_run_mean' must be >= 1 sample "
+                         "(got " +
+                         formatNumber(p.staleHeightRunMean) + ")");
+    p.staleHeightLongestRun =
+        heldHeightSamples(document, "navdata.stale_height_longest_run", source);
+    p.staleHeightMinGap = heldHeightSamples(document, "navdata.stale_height_min_gap", source);
     p.freezesPerSecond = number(document, "navdata.freezes_per_second", source, false);
     p.longestFreezeSamples = int(number(document, "navdata.longest_freeze_samples", source, false));
     return p;

@@ -3,6 +3,7 @@
 #include "core/common/format.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace ardrone::ident {
 
@@ -51,6 +52,58 @@ std::vector<bool> staleSamples(const io::FlightRecord& record)
         stale[k] = same;
     }
     return stale;
+}
+
+namespace {
+/// Heights are millimetres held in doubles: 1.211 - 1.201 may fall a hair under 0.010.
+constexpr double kHeightTolerance = 1e-9;
+} // namespace
+
+HeldHeights heldHeights(const std::vector<double>& height, const std::vector<bool>& stale)
+{
+    HeldHeights h;
+    const std::size_t n = height.size();
+    h.held.assign(n, false);
+    const auto isStale = [&](std::size_t k) { return k < stale.size() && stale[k]; };
+    const auto freshBetween = [&](std::size_t first, std::size_t last) {
+        for (std::size_t k = first; k <= last; ++k)
+            if (isStale(k))
+                return false;
+        return true;
+    };
+    const auto moved = [&](std::size_t before, std::size_t after) {
+        return std::abs(height[after] - height[before]) >=
+               kMovingHeightStep * double(after - before) - kHeightTolerance;
+    };
+    std::size_t lastStart = 0; // 0: no run yet (sample 0 never starts one)
+    std::size_t k = 1;
+    while (k + 1 < n) {
+        if (height[k] != height[k - 1]) {
+            if (freshBetween(k - 1, k + 1) && moved(k - 1, k + 1))
+                ++h.movingSamples;
+            ++k;
+            continue;
+        }
+        std::size_t end = k; // the run k..end repeats h(k-1); end + 1 reads anew
+        while (end + 1 < n && height[end + 1] == height[k])
+            ++end;
+        if (end + 1 >= n)
+            break; // held to the record's end: no catch-up to tell it by
+        if (freshBetween(k - 1, end + 1) && moved(k - 1, end + 1)) {
+            const int length = int(end - k + 1);
+            for (std::size_t i = k; i <= end; ++i)
+                h.held[i] = true;
+            h.heldSamples += length;
+            h.movingSamples += length;
+            ++h.runs;
+            h.longestRun = std::max(h.longestRun, length);
+            if (lastStart > 0 && (h.shortestGap == 0 || int(k - lastStart) < h.shortestGap))
+                h.shortestGap = int(k - lastStart);
+            lastStart = k;
+        }
+        k = end + 1;
+    }
+    return h;
 }
 
 NavdataRepeats navdataRepeats(const std::vector<bool>& stale, const std::vector<double>& time,

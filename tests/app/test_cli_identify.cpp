@@ -10,6 +10,7 @@
 #include <QtTest/QtTest>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -209,6 +210,29 @@ private slots:
                     "--structure inner-loop:osc --crossval") != std::string::npos);
         QVERIFY(saved["altimeter"]["noise_std"].get<double>() > 0.001);
         QVERIFY(saved["navdata"]["stale_fraction"].get<double>() > 0.01);
+        // The heights held while the drone moves, counted by Octave from take-off to touch-down
+        // (tests/fixtures/octave/generate_flight_facts.m: 44 of 535 samples in 33 runs, 4 at
+        // most, two starting 3 samples apart), pooled as the file pools them.
+        int moving = 0, held = 0, runs = 0, longest = 0, shortestGap = 1 << 30;
+        const nlohmann::json facts = testutils::readFixture("flight_facts.json");
+        QCOMPARE(facts.at("flights").size(), std::size_t(4));
+        for (const auto& f : facts.at("flights")) {
+            const auto& h = f.at("held_heights");
+            moving += h.at("moving").get<int>();
+            held += h.at("held").get<int>();
+            runs += h.at("runs").get<int>();
+            longest = std::max(longest, h.at("longest_run").get<int>());
+            const std::vector<double> starts = h.at("start_times").get<std::vector<double>>();
+            for (std::size_t k = 1; k < starts.size(); ++k)
+                shortestGap =
+                    std::min(shortestGap, int(std::lround((starts[k] - starts[k - 1]) / 0.065)));
+        }
+        ARDRONE_COMPARE_NEAR(saved["navdata"]["stale_height_fraction"].get<double>(),
+                             double(held) / moving, 1e-15);
+        ARDRONE_COMPARE_NEAR(saved["navdata"]["stale_height_run_mean"].get<double>(),
+                             double(held) / runs, 1e-15);
+        QCOMPARE(saved["navdata"]["stale_height_longest_run"].get<int>(), longest);
+        QCOMPARE(saved["navdata"]["stale_height_min_gap"].get<int>(), shortestGap);
         verifyOneLineError(
             identify({"--data", flight(kFiles[0]), "--structure", "tf:2,0", "--save-model", model}),
             "--save-model");

@@ -1,7 +1,9 @@
 // Issue 24's measure of the emulator: each Table 1 row flown by the flight engine against the
-// emulated drone (the identified inner-loop:osc,mode2 model with its altimeter noise and stale
-// navdata, seeded), in simulated time (tests/core/flight/simulated_flight.h), follows the real
-// flight of that gain over the second step: the fit of the height change after 15 s.
+// emulated drone (the identified inner-loop:osc,mode2 model with its altimeter noise, stale
+// navdata and held heights, seeded), in simulated time (tests/core/flight/simulated_flight.h),
+// follows the real flight of that gain over the second step: the fit of the height change after
+// 15 s. The altimeter's draws make each seed another flight, so the rows are measured over
+// seeds 1-99 (about 10 s in all).
 #include "../flight/simulated_flight.h"
 #include "core/emulator/flight_likeness.h"
 #include "core/experiment/step_experiments.h"
@@ -55,6 +57,15 @@ io::FlightRecord flyRow(const experiment::Table1Row& row, double duration,
     return io::readFlightFile(outcome->recordedFile);
 }
 
+/// Altimeter seeds flown per row: the default, 1, and 98 more.
+constexpr std::uint32_t kSeeds = 99;
+
+/// The value a share `q` of `sorted` lies at or under (nearest rank).
+double quantile(const std::vector<double>& sorted, double q)
+{
+    return sorted[std::size_t(q * double(sorted.size() - 1) + 0.5)];
+}
+
 } // namespace
 
 class TestEmulatedFlights : public QObject {
@@ -66,12 +77,12 @@ private slots:
         QTest::addColumn<double>("issueFit");
         QTest::addColumn<double>("defaultSeedFit");
         // Issue 24's bar: 85 % for k_p 0.5, 1.0, 2.4; 80 % for 3.2, met by the median over
-        // altimeter seeds 1-9 and without the altimeter's noise and stale packets. The default seed
-        // 1 flies k_p 2.4 at 84.92 %, the lowest of the nine (84.92-88.03 %): a regression bar
-        // there, under the issue's 85.
+        // altimeter seeds 1-99 and without the altimeter's noise, stale packets and held heights.
+        // The default seed 1 flies k_p 2.4 at 81.10 % (of the 99: 10 % under 82.6 %, median
+        // 85.6 %, 61 % at 85 or more): a regression bar there, under the issue's 85.
         QTest::newRow("kp 0.5") << 0 << 85.0 << 85.0;
         QTest::newRow("kp 1.0") << 1 << 85.0 << 85.0;
-        QTest::newRow("kp 2.4") << 2 << 85.0 << 84.5;
+        QTest::newRow("kp 2.4") << 2 << 85.0 << 80.5;
         QTest::newRow("kp 3.2") << 3 << 80.0 << 80.0;
     }
 
@@ -87,16 +98,18 @@ private slots:
         const double end = io::detectFlightWindow(real).identificationEnd;
         QTemporaryDir dir;
         std::vector<double> fits;
-        for (std::uint32_t seed = 1; seed <= 9; ++seed) {
+        for (std::uint32_t seed = 1; seed <= kSeeds; ++seed) {
             const io::FlightRecord emulated =
                 flyRow(table1Row, end + 0.5, identifiedDrone(seed),
                        dir.filePath(QStringLiteral("identified%1").arg(seed)));
             fits.push_back(emulator::secondStepLikeness(real, emulated, 15.0).fitPercent);
         }
-        // The same drone without altimeter noise and stale packets: what the dynamics give.
+        // The same drone without altimeter noise, stale packets and held heights: what the
+        // dynamics give.
         emulator::EmulatorConfig quiet = identifiedDrone();
         quiet.altimeter.noise = 0.0;
         quiet.altimeter.staleFraction = 0.0;
+        quiet.altimeter.staleHeightFraction = 0.0;
         const double quietFit =
             emulator::secondStepLikeness(
                 real, flyRow(table1Row, end + 0.5, quiet, dir.filePath(QStringLiteral("quiet"))),
@@ -105,15 +118,21 @@ private slots:
         const double fit = fits.front();
         std::vector<double> sorted = fits;
         std::sort(sorted.begin(), sorted.end());
-        const double median = sorted[sorted.size() / 2];
+        const double median = quantile(sorted, 0.5);
+        const double atOrOverBar = 100.0 *
+                                   double(std::count_if(sorted.begin(), sorted.end(),
+                                                        [&](double f) { return f >= issueFit; })) /
+                                   double(sorted.size());
         const io::FlightRecord kit =
             flyRow(table1Row, end + 0.5, {}, dir.filePath(QStringLiteral("kit")));
         const double kitFit = emulator::secondStepLikeness(real, kit, 15.0).fitPercent;
         // The kit's ssH flown the same way, for the report's before/after (not asserted).
-        qInfo("k_p %.1f: emulated (%s) seed 1 %.2f %%, seeds 1-9 median %.2f %% (%.2f-%.2f), "
-              "without noise %.2f %%, kit ssH %.2f %% over [15, %.2f] s",
-              table1Row.kp, modelFile().c_str(), fit, median, sorted.front(), sorted.back(),
-              quietFit, kitFit, end);
+        qInfo("k_p %.1f: emulated (%s) seed 1 %.2f %%, seeds 1-%u median %.2f %% (10-90 %%: "
+              "%.2f-%.2f, all %.2f-%.2f; %.0f %% of them >= %.0f), without noise %.2f %%, kit ssH "
+              "%.2f %% over [15, %.2f] s",
+              table1Row.kp, modelFile().c_str(), fit, kSeeds, median, quantile(sorted, 0.1),
+              quantile(sorted, 0.9), sorted.front(), sorted.back(), atOrOverBar, issueFit, quietFit,
+              kitFit, end);
         QVERIFY2(fit >= defaultSeedFit, qPrintable(QString::number(fit)));
         QVERIFY2(median >= issueFit, qPrintable(QString::number(median)));
         QVERIFY2(quietFit >= issueFit, qPrintable(QString::number(quietFit)));

@@ -91,6 +91,62 @@ std::vector<std::pair<double, double>> hoverPackets(DroneEmulator& drone,
     return shown;
 }
 
+/// An altimeter with millimetre resolution and `staleFraction` (nothing else), drawing from
+/// `seed`.
+emulator::AltimeterConfig millimetreAltimeter(std::uint32_t seed, double staleFraction = 0.0)
+{
+    emulator::AltimeterConfig config;
+    config.resolution = 0.001;
+    config.staleFraction = staleFraction;
+    config.seed = seed;
+    return config;
+}
+
+/// Flies `n` packets of a climb of 10 mm per packet, the climb rate new in every packet,
+/// through an altimeter of `config`: the stale packets (height and climb rate repeated), the
+/// runs of held heights (the height repeated, the climb rate new; a stale packet ends a run),
+/// their lengths and the packets between their starts, and what the altimeter counted.
+struct HeldRuns {
+    std::vector<int> lengths, gaps;
+    int held = 0;
+    int stale = 0;
+    std::uint64_t countedRepeated = 0, countedHeld = 0, countedRuns = 0;
+};
+HeldRuns heldRunsOf(const emulator::AltimeterConfig& config, int n)
+{
+    emulator::Altimeter altimeter(config);
+    HeldRuns runs;
+    int run = 0, sinceStart = -1;
+    emulator::AltimeterReading previous = altimeter.read(0.0, 1.0, 0.0, true);
+    for (int k = 1; k < n; ++k) {
+        const emulator::AltimeterReading r =
+            altimeter.read(k * kNavdataPeriod, 1.0 + 0.01 * k, 0.001 * k, true);
+        const bool sameHeight = std::abs(r.height - previous.height) < 1e-12;
+        const bool stale = sameHeight && r.climbRate == previous.climbRate;
+        const bool held = sameHeight && !stale;
+        runs.stale += stale ? 1 : 0;
+        if (sinceStart >= 0)
+            ++sinceStart;
+        if (held && run == 0) {
+            if (sinceStart > 0)
+                runs.gaps.push_back(sinceStart);
+            sinceStart = 0;
+        }
+        if (held) {
+            ++run;
+            ++runs.held;
+        } else if (run > 0) {
+            runs.lengths.push_back(run);
+            run = 0;
+        }
+        previous = r;
+    }
+    runs.countedRepeated = altimeter.repeatedPackets();
+    runs.countedHeld = altimeter.heldHeights();
+    runs.countedRuns = altimeter.heldRuns();
+    return runs;
+}
+
 } // namespace
 
 class TestEmulatorDynamics : public QObject {
@@ -174,23 +230,10 @@ private slots:
 
     void stalePacketsRepeatAtTheirRate()
     {
-        emulator::AltimeterConfig config;
-        config.noise = 0.004;
-        config.resolution = 0.001;
-        config.staleFraction = 0.03;
-        config.seed = 11;
-        emulator::Altimeter altimeter(config);
         const int n = 20000;
-        int repeats = 0;
-        emulator::AltimeterReading previous = altimeter.read(0.0, 1.0, 0.1, true);
-        for (int k = 1; k < n; ++k) {
-            // A climbing drone: a fresh reading never equals the previous one exactly.
-            const double t = k * kNavdataPeriod;
-            const emulator::AltimeterReading r = altimeter.read(t, 1.0 + 0.1 * t, 0.1 + t, true);
-            repeats += (r.height == previous.height && r.climbRate == previous.climbRate) ? 1 : 0;
-            previous = r;
-        }
-        QCOMPARE(std::uint64_t(repeats), altimeter.repeatedPackets());
+        const HeldRuns packets = heldRunsOf(millimetreAltimeter(11, 0.03), n);
+        const int repeats = packets.stale;
+        QCOMPARE(std::uint64_t(repeats), packets.countedRepeated);
         // Binomial: mean n p = 600, std sqrt(n p (1 - p)) = 24.1; 4 std.
         const double expected = (n - 1) * 0.03;
         const double spread = std::sqrt((n - 1) * 0.03 * 0.97);
@@ -233,14 +276,94 @@ private slots:
         QCOMPARE(drone.altimeter().repeatedPackets(), std::uint64_t(0));
     }
 
+    void heldHeightsComeAtTheirShareNeverWithinTheGap()
+    {
+        // Runs of one packet, 6 or more apart: a renewal with gaps 5 + Geometric(p), p = f / (1 -
+        // 5 f) = 0.1030 for f = 0.068; mean gap 1/f = 14.7 packets, gap variance (1 - p) / p^2 =
+        // 84.5; the count's std over n packets sqrt(n var / mean^3) = 32.6 around n f = 2720.
+        emulator::AltimeterConfig config = millimetreAltimeter(5);
+        config.staleHeightFraction = 0.068;
+        config.heldHeightMinGap = 6;
+        const int n = 40000;
+        const HeldRuns ones = heldRunsOf(config, n);
+        QCOMPARE(ones.stale, 0);
+        QCOMPARE(ones.countedRepeated, std::uint64_t(0));
+        QCOMPARE(std::uint64_t(ones.held), ones.countedHeld);
+        QCOMPARE(ones.countedRuns, ones.countedHeld);
+        QCOMPARE(*std::max_element(ones.lengths.begin(), ones.lengths.end()), 1);
+        QVERIFY(*std::min_element(ones.gaps.begin(), ones.gaps.end()) >= 6);
+        const double f = 0.068, p = f / (1.0 - 5.0 * f);
+        const double mean = 5.0 + 1.0 / p, variance = (1.0 - p) / (p * p);
+        const double spread = std::sqrt(n * variance / (mean * mean * mean));
+        QVERIFY2(
+            std::abs(ones.held - n / mean) <= 4.0 * spread,
+            qPrintable(
+                QString("%1 held, expected %2 +- %3").arg(ones.held).arg(n / mean).arg(spread)));
+
+        // Runs of 1.5 packets on average (geometric: goes on with q = 1/3, length variance 0.75),
+        // starting 3 or more packets apart, 9 % of the packets: runs start at r = 0.06 per packet,
+        // p = r / (1 - 2 r) = 0.0682 once the gap has passed, and a run of L >= 3 delays the next
+        // start to L + 1, so a start follows the last after E[max(3, L + 1)] - 1 + 1/p = 2 + 1/6 +
+        // 14.667 = 16.83 packets: the share is 1.5 / 16.83 = 0.0891. Over 200000 packets the
+        // run count (cycle variance ~ (1 - p) / p^2 = 200) is known to 0.8 % and the mean length to
+        // 0.5 % (one std), the share to 0.95 %.
+        config.staleHeightFraction = 0.09;
+        config.heldRunMean = 1.5;
+        config.heldRunLongest = 1000; // geometric, not cut
+        config.heldHeightMinGap = 3;
+        const int manyPackets = 200000;
+        const HeldRuns longer = heldRunsOf(config, manyPackets);
+        double lengthSum = 0.0;
+        for (int length : longer.lengths)
+            lengthSum += length;
+        const double meanLength = lengthSum / double(longer.lengths.size());
+        QVERIFY2(std::abs(meanLength - 1.5) <= 4.0 * std::sqrt(0.75 / longer.lengths.size()),
+                 qPrintable(QString::number(meanLength)));
+        QCOMPARE(longer.stale, 0);
+        QVERIFY(*std::max_element(longer.lengths.begin(), longer.lengths.end()) >= 4);
+        QVERIFY(*std::min_element(longer.gaps.begin(), longer.gaps.end()) >= 3);
+        const double share = double(longer.held) / manyPackets;
+        const double expectedShare = 1.5 / (2.0 + 1.0 / 6.0 + (1.0 - 2.0 * 0.06) / 0.06);
+        QVERIFY2(std::abs(share - expectedShare) <= 4.0 * 0.0095 * expectedShare,
+                 qPrintable(QString::number(share)));
+
+        // Cut at 2 packets: no longer run; a stale packet ends a run (no plateau of both).
+        config.heldRunLongest = 2;
+        config.staleFraction = 0.05;
+        const HeldRuns shorter = heldRunsOf(config, 20000);
+        QCOMPARE(*std::max_element(shorter.lengths.begin(), shorter.lengths.end()), 2);
+        QVERIFY(std::count(shorter.lengths.begin(), shorter.lengths.end(), 2) > 100);
+        QCOMPARE(std::uint64_t(shorter.stale), shorter.countedRepeated);
+        QCOMPARE(std::uint64_t(shorter.held), shorter.countedHeld);
+        qInfo("runs of one: %d held (expected %.0f +- %.1f); runs of 1.5: mean %.3f over %zu runs, "
+              "share %.4f",
+              ones.held, n / mean, spread, meanLength, longer.lengths.size(), share);
+        QVERIFY2(share > 0.09 * 0.95 && share < 0.09 * 1.01, qPrintable(QString::number(share)));
+    }
+
     void badAltimeterSettingsAreRefusedNamingTheField()
     {
-        for (const auto& [field, config] :
-             std::vector<std::pair<std::string, emulator::AltimeterConfig>>{
-                 {"noise", {-0.001, 0.0, 0.0, -1.0, 0.0, 1}},
-                 {"resolution", {0.0, std::nan(""), 0.0, -1.0, 0.0, 1}},
-                 {"staleFraction", {0.0, 0.0, 1.0, -1.0, 0.0, 1}},
-                 {"freezeFor", {0.0, 0.0, 0.0, 1.0, -2.0, 1}}}) {
+        const auto with = [](auto change) {
+            emulator::AltimeterConfig config;
+            change(config);
+            return config;
+        };
+        using Config = emulator::AltimeterConfig;
+        for (const auto& [field, config] : std::vector<std::pair<std::string, Config>>{
+                 {"noise", with([](Config& c) { c.noise = -0.001; })},
+                 {"resolution", with([](Config& c) { c.resolution = std::nan(""); })},
+                 {"staleFraction", with([](Config& c) { c.staleFraction = 1.0; })},
+                 {"staleHeightFraction", with([](Config& c) { c.staleHeightFraction = -0.1; })},
+                 {"heldRunMean", with([](Config& c) { c.heldRunMean = 0.5; })},
+                 {"heldHeightMinGap", with([](Config& c) { c.heldHeightMinGap = 0; })},
+                 {"heldHeightMinGap", with([](Config& c) {
+                      c.staleHeightFraction = 0.25;
+                      c.heldHeightMinGap = 5; // a run at most every 5: a quarter cannot be held
+                  })},
+                 {"freezeFor", with([](Config& c) {
+                      c.freezeAt = 1.0;
+                      c.freezeFor = -2.0;
+                  })}}) {
             try {
                 emulator::Altimeter altimeter(config);
                 QFAIL(("accepted a bad " + field).c_str());

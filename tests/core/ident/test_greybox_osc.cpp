@@ -124,6 +124,64 @@ private slots:
             QVERIFY(!s);
     }
 
+    void heightsHeldWhileMovingAreFoundAndLeftOutOfTheNoise()
+    {
+        // 100 samples of hover at 1 m, then a climb of 20 mm per sample; 1.5 mm Gaussian noise
+        // rounded to the millimetre; the height held (the previous reading repeated) at four
+        // samples of the climb, and the navdata stale in every channel at one more.
+        const double sigma = 0.0015;
+        std::mt19937 generator(41);
+        std::normal_distribution<double> noise(0.0, sigma);
+        const std::size_t n = 400;
+        const std::vector<std::size_t> heldAt = {150, 162, 220, 300};
+        std::vector<bool> stale(n, false);
+        stale[260] = true;
+        ident::GreyBoxFlight flight;
+        for (std::size_t k = 0; k < n; ++k) {
+            const double truth = 1.0 + (k < 100 ? 0.0 : 0.02 * double(k - 100));
+            const bool held =
+                std::find(heldAt.begin(), heldAt.end(), k) != heldAt.end() || stale[k];
+            flight.time.push_back(0.065 * double(k));
+            flight.simulated.push_back(truth);
+            flight.measured.push_back(held ? flight.measured.back()
+                                           : std::round((truth + noise(generator)) * 1000.0) /
+                                                 1000.0);
+            flight.residuals.push_back(flight.measured.back() - truth);
+        }
+        flight.stale = stale;
+        const ident::HeldHeights held = ident::heldHeights(flight.measured, stale);
+        std::vector<std::size_t> found;
+        for (std::size_t k = 0; k < n; ++k)
+            if (held.held[k])
+                found.push_back(k);
+        QVERIFY(found == heldAt); // not the hover's equal readings, not the stale sample
+        QCOMPARE(held.heldSamples, 4);
+        QCOMPARE(held.shortestGap, 12);
+        // Moving: samples 100..398 but 259, 260, 261 (the stale one and its neighbours).
+        QCOMPARE(held.movingSamples, 299 - 3);
+        // The white part over the rest is the altimeter's: sigma^2 + (1 mm)^2 / 12 under the
+        // rounding, 1.527 mm; about 390 pairs give it to ~5 % (one std).
+        const ident::ResidualNoise estimate = ident::residualNoise(flight);
+        QCOMPARE(estimate.heldHeights, 4);
+        const double expected = std::sqrt(sigma * sigma + 1e-6 / 12.0);
+        QVERIFY2(std::abs(estimate.white - expected) <= 0.15 * expected,
+                 qPrintable(QString::number(estimate.white * 1000.0)));
+        // Counted as fresh, the holds' 20 mm catch-ups would read as noise: 4 * 2 * 20^2 mm^2
+        // over ~390 pairs adds ~4 mm^2 to 2.3 mm^2, sqrt(6.3) = 2.5 mm.
+        double squares = 0.0;
+        int pairs = 0;
+        for (std::size_t k = 1; k < n; ++k)
+            if (!stale[k] && !stale[k - 1]) {
+                const double d = flight.residuals[k] - flight.residuals[k - 1];
+                squares += d * d;
+                ++pairs;
+            }
+        const double counted = std::sqrt(squares / pairs / 2.0);
+        qInfo("white part %.3f mm (expected %.3f); %.3f mm counting the holds",
+              1000 * estimate.white, 1000 * expected, 1000 * counted);
+        QVERIFY(counted > 1.5 * estimate.white);
+    }
+
     void syntheticFlightsWithStaleNavdataAndAFreezeGiveTheTruthBack()
     {
         const ident::GreyBoxResult fit = fitSyntheticTable1(false);

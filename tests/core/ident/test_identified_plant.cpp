@@ -57,6 +57,9 @@ private slots:
         ARDRONE_COMPARE_NEAR(p.altimeterResolution, 0.001, 0.0);
         QVERIFY(p.altimeterNoise > 0.001 && p.altimeterNoise < 0.01);
         QVERIFY(p.staleFraction > 0.01 && p.staleFraction < 0.1);
+        ARDRONE_COMPARE_NEAR(p.staleHeightFraction,
+                             j["navdata"]["stale_height_fraction"].get<double>(), 0.0);
+        QCOMPARE(p.staleHeightMinGap, j["navdata"]["stale_height_min_gap"].get<int>());
         QCOMPARE(p.longestFreezeSamples, 52);
         QCOMPARE(j["flights"].size(), std::size_t(4));
         QVERIFY(j["provenance"]["command"].get<std::string>().rfind("ardrone-lab identify", 0) ==
@@ -128,6 +131,20 @@ private slots:
         j = shipped();
         j["parameters"]["K"]["value"] = "fast";
         QVERIFY(refusal(j).startsWith(QStringLiteral("plant.json: field 'parameters.K.value'")));
+        for (const double gap : {0.0, 2.5, 1e6}) {
+            j = shipped();
+            j["navdata"]["stale_height_min_gap"] = gap;
+            QVERIFY2(refusal(j).contains(QStringLiteral(
+                         "'navdata.stale_height_min_gap' must be a whole number of samples")),
+                     qPrintable(refusal(j)));
+        }
+        // A file written before the held heights were counted: none, any gap.
+        j = shipped();
+        j["navdata"].erase("stale_height_fraction");
+        j["navdata"].erase("stale_height_min_gap");
+        const IdentifiedPlant older = identifiedPlantFromJson(j, "older.json");
+        ARDRONE_COMPARE_NEAR(older.staleHeightFraction, 0.0, 0.0);
+        QCOMPARE(older.staleHeightMinGap, 1);
         QVERIFY_THROWS_EXCEPTION(InputError, readIdentifiedPlant("/nonexistent/plant.json"));
     }
 };
