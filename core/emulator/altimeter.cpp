@@ -23,6 +23,42 @@ void requireFraction(double value, const char* field)
         throw InputError(std::string("altimeter: ") + field + " must be < 1 (got " +
                          formatNumber(value) + ")");
 }
+
+struct HeldRunDraws {
+    double goesOn = 0.0; ///< per packet of a run
+    double starts = 0.0; ///< per packet free to start one
+};
+
+/// The draws that give the runs of held heights the config's share f and mean length m. A run
+/// goes on with q = q' / (1 - s), q' = 1 - 1/m (a stale packet, share s, ends it too), so its
+/// length L is geometric in q' cut at the longest: E[L] = sum_(k=1..Lmax) q'^(k-1), and runs
+/// start at r = f / E[L] per packet. After a start max(G - 1, L) packets cannot start one (the
+/// gap; the run and the packet that ends it), E[max(a, L)] = a + sum_(k>a) P(L >= k); then each
+/// packet not stale starts one with p: 1/r = E[max(G - 1, L)] + 1 / ((1 - s) p).
+HeldRunDraws heldRunDraws(const AltimeterConfig& c)
+{
+    if (!(c.staleHeightFraction > 0.0))
+        return {};
+    const double s = c.staleFraction;
+    const double shown = 1.0 - 1.0 / c.heldRunMean;
+    const int gapBlocks = c.heldHeightMinGap - 1;
+    double meanLength = 0.0, meanBlocked = gapBlocks;
+    for (int k = 1; k <= c.heldRunLongest; ++k) {
+        const double atLeast = std::pow(shown, k - 1); // P(L >= k)
+        meanLength += atLeast;
+        if (k > gapBlocks)
+            meanBlocked += atLeast;
+    }
+    const double wait = meanLength / c.staleHeightFraction - meanBlocked;
+    if (!(shown < 1.0 - s) || !(wait * (1.0 - s) >= 1.0))
+        throw InputError(
+            "altimeter: staleHeightFraction " + formatNumber(c.staleHeightFraction) +
+            " in runs of " + formatNumber(c.heldRunMean) + " (" + std::to_string(c.heldRunLongest) +
+            " at most) cannot be held with heldHeightMinGap " + std::to_string(c.heldHeightMinGap) +
+            " and staleFraction " + formatNumber(s) + ": a run must be able to start every " +
+            formatNumber(meanLength / c.staleHeightFraction) + " packets");
+    return {shown / (1.0 - s), 1.0 / ((1.0 - s) * wait)};
+}
 } // namespace
 
 AltimeterConfig altimeterOf(const ident::IdentifiedPlant& plant, std::uint32_t seed)
@@ -55,13 +91,7 @@ void validate(const AltimeterConfig& config)
     if (config.heldHeightMinGap < 1)
         throw InputError("altimeter: heldHeightMinGap must be >= 1 packet (got " +
                          std::to_string(config.heldHeightMinGap) + ")");
-    if (!((config.heldHeightMinGap - 1) * config.staleHeightFraction / config.heldRunMean < 1.0))
-        throw InputError(
-            "altimeter: staleHeightFraction " + formatNumber(config.staleHeightFraction) +
-            " in runs of " + formatNumber(config.heldRunMean) + " cannot start one run in " +
-            formatNumber(config.heldRunMean / config.staleHeightFraction) +
-            " packets with heldHeightMinGap " + std::to_string(config.heldHeightMinGap) +
-            " (needs (gap - 1) fraction / run mean < 1)");
+    heldRunDraws(config); // refuses a share the runs cannot reach
     if (!std::isfinite(config.freezeAt))
         throw InputError("altimeter: freezeAt must be a finite number of seconds");
     requireNonNegative(config.freezeFor, "freezeFor");
@@ -71,13 +101,9 @@ Altimeter::Altimeter(const AltimeterConfig& config)
     : m_config(config), m_random(config.seed), m_packetsSinceRunStart(config.heldHeightMinGap)
 {
     validate(config);
-    // A run goes on with q = 1 - 1/m (geometric, mean m; cut at the longest run, 4 for the
-    // course's flights, the mean falls by q^4 + q^5 + ... = 0.005 there). Runs start at r = f/m per
-    // packet: after a start G - 1 packets cannot start one, then each starts one with p, so
-    // the mean gap (G - 1) + 1/p is 1/r (a run longer than G - 1 delays the next a little).
-    const double runs = config.staleHeightFraction / config.heldRunMean;
-    m_runGoesOnProbability = 1.0 - 1.0 / config.heldRunMean;
-    m_runStartProbability = runs > 0.0 ? runs / (1.0 - (config.heldHeightMinGap - 1) * runs) : 0.0;
+    const HeldRunDraws draws = heldRunDraws(config);
+    m_runGoesOnProbability = draws.goesOn;
+    m_runStartProbability = draws.starts;
 }
 
 bool Altimeter::frozenAt(double time) const

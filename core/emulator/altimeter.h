@@ -36,9 +36,8 @@ struct AltimeterConfig {
 AltimeterConfig altimeterOf(const ident::IdentifiedPlant& plant, std::uint32_t seed);
 
 /// InputError naming the field for a negative or non-finite value, a stale fraction outside
-/// [0, 1), a mean run under 1 or over the longest, a longest run or a gap under 1, a gap the
-/// runs cannot keep ((gap - 1) fraction /
-/// run mean >= 1), or a freeze of negative length.
+/// [0, 1), a mean run under 1 or over the longest, a longest run or a gap under 1, a held share
+/// the runs cannot reach with that gap and stale fraction, or a freeze of negative length.
 void validate(const AltimeterConfig& config);
 
 /// One navdata reading of the height and climb rate.

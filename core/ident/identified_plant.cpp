@@ -96,14 +96,20 @@ IdentifiedPlant identifiedPlantFromJson(const json& document, const std::string&
     p.altimeterResolution = number(document, "altimeter.resolution", source, false);
     p.staleFraction = number(document, "navdata.stale_fraction", source, false);
     p.staleHeightFraction = number(document, "navdata.stale_height_fraction", source, false);
-    p.staleHeightRunMean = number(document, "navdata.stale_height_run_mean", source, false, 1.0);
-    if (!(p.staleHeightRunMean >= 1.0))
+    if (!(p.staleHeightFraction >= 0.0 && p.staleHeightFraction < 1.0))
         throw InputError(source +
-                         ": field 'navdata.stale_height_run_mean' must be >= 1 sample "
-                         "(got " +
-                         formatNumber(p.staleHeightRunMean) + ")");
+                         ": field 'navdata.stale_height_fraction' must be a share in "
+                         "[0, 1) (got " +
+                         formatNumber(p.staleHeightFraction) + ")");
     p.staleHeightLongestRun =
         heldHeightSamples(document, "navdata.stale_height_longest_run", source);
+    p.staleHeightRunMean = number(document, "navdata.stale_height_run_mean", source, false, 1.0);
+    if (!(p.staleHeightRunMean >= 1.0 && p.staleHeightRunMean <= p.staleHeightLongestRun))
+        throw InputError(source +
+                         ": field 'navdata.stale_height_run_mean' must be from 1 to "
+                         "navdata.stale_height_longest_run, " +
+                         std::to_string(p.staleHeightLongestRun) + " samples (got " +
+                         formatNumber(p.staleHeightRunMean) + ")");
     p.staleHeightMinGap = heldHeightSamples(document, "navdata.stale_height_min_gap", source);
     p.freezesPerSecond = number(document, "navdata.freezes_per_second", source, false);
     p.longestFreezeSamples = int(number(document, "navdata.longest_freeze_samples", source, false));

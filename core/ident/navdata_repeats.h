@@ -35,19 +35,19 @@ struct NavdataRepeats {
 };
 
 /// The drone moves when its height changes by at least this per sample [m]: there a fresh
-/// reading (the altimeter's ~1.5 mm noise, 1 mm steps) equals the previous one in under 1 % of
-/// the samples.
+/// reading (the altimeter's 1.4 mm noise, 1 mm steps) equals the previous one in 0.8 % of the
+/// samples.
 constexpr double kMovingHeightStep = 0.005;
 
 /// The heights the altimeter did not update while the other navdata channels were fresh: runs
 /// of a height equal to the sample before, after which the reading catches up. The course's
 /// flights (take-off to touch-down) hold 44 of their 535 samples where the drone moves, in 33
-/// runs (26 of one sample, at most 4), all four at 15.405 and 16.185 s in the climb after the
-/// step; runs start 3 samples apart or more, and 3 of the 29 gaps are 6 samples or fewer where
-/// independent starts at that rate would give ~9. In hover a held height cannot be told from an
-/// equal reading, so they are counted where the drone moves: a run of r held samples k..k+r-1
-/// when |h(k+r) - h(k-1)| >= kMovingHeightStep (r + 1), none of k-1..k+r stale (counted again
-/// in Octave: tests/fixtures/octave/generate_flight_facts.m).
+/// runs (26 of one sample, at most 4), all four at 15.405 s in the climb after the step and
+/// again 0.78-0.85 s later; runs start 3 samples apart or more, and 3 of the 29 gaps are 6 samples
+/// or fewer where independent starts at that rate would give ~9. In hover a held height cannot be
+/// told from an equal reading, so they are counted where the drone moves: a run of r held samples
+/// k..k+r-1 when |h(k+r) - h(k-1)| >= kMovingHeightStep (r + 1), none of k-1..k+r stale (counted
+/// again in Octave: tests/fixtures/octave/generate_flight_facts.m).
 struct HeldHeights {
     std::vector<bool> held; ///< per sample: in a held run
     int movingSamples = 0;  ///< the held samples, and the fresh ones (neither neighbour stale)

@@ -78,11 +78,11 @@ private slots:
         QTest::addColumn<double>("defaultSeedFit");
         // Issue 24's bar: 85 % for k_p 0.5, 1.0, 2.4; 80 % for 3.2, met by the median over
         // altimeter seeds 1-99 and without the altimeter's noise, stale packets and held heights.
-        // The default seed 1 flies k_p 2.4 at 81.10 % (of the 99: 10 % under 82.6 %, median
-        // 85.6 %, 61 % at 85 or more): a regression bar there, under the issue's 85.
+        // The default seed 1 flies k_p 2.4 at 80.72 % (of the 99: 10 % under 82.6 %, median
+        // 85.5 %, 59 % at 85 or more): a regression bar there, under the issue's 85.
         QTest::newRow("kp 0.5") << 0 << 85.0 << 85.0;
         QTest::newRow("kp 1.0") << 1 << 85.0 << 85.0;
-        QTest::newRow("kp 2.4") << 2 << 85.0 << 80.5;
+        QTest::newRow("kp 2.4") << 2 << 85.0 << 80.0;
         QTest::newRow("kp 3.2") << 3 << 80.0 << 80.0;
     }
 

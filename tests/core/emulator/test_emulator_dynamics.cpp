@@ -301,12 +301,8 @@ private slots:
                 QString("%1 held, expected %2 +- %3").arg(ones.held).arg(n / mean).arg(spread)));
 
         // Runs of 1.5 packets on average (geometric: goes on with q = 1/3, length variance 0.75),
-        // starting 3 or more packets apart, 9 % of the packets: runs start at r = 0.06 per packet,
-        // p = r / (1 - 2 r) = 0.0682 once the gap has passed, and a run of L >= 3 delays the next
-        // start to L + 1, so a start follows the last after E[max(3, L + 1)] - 1 + 1/p = 2 + 1/6 +
-        // 14.667 = 16.83 packets: the share is 1.5 / 16.83 = 0.0891. Over 200000 packets the
-        // run count (cycle variance ~ (1 - p) / p^2 = 200) is known to 0.8 % and the mean length to
-        // 0.5 % (one std), the share to 0.95 %.
+        // starting 3 or more packets apart, 9 % of the packets. Over 200000 packets (~12000 runs)
+        // the share scatters by 1.05 % (one std, measured over seeds 1-20: mean 0.09010).
         config.staleHeightFraction = 0.09;
         config.heldRunMean = 1.5;
         config.heldRunLongest = 1000; // geometric, not cut
@@ -323,9 +319,21 @@ private slots:
         QVERIFY(*std::max_element(longer.lengths.begin(), longer.lengths.end()) >= 4);
         QVERIFY(*std::min_element(longer.gaps.begin(), longer.gaps.end()) >= 3);
         const double share = double(longer.held) / manyPackets;
-        const double expectedShare = 1.5 / (2.0 + 1.0 / 6.0 + (1.0 - 2.0 * 0.06) / 0.06);
-        QVERIFY2(std::abs(share - expectedShare) <= 4.0 * 0.0095 * expectedShare,
-                 qPrintable(QString::number(share)));
+        QVERIFY2(std::abs(share - 0.09) <= 4.0 * 0.0105 * 0.09, qPrintable(QString::number(share)));
+
+        // The course's: 8.22 % held in runs of 1.33 cut at 4, 3 or more apart, beside 2.44 % stale
+        // packets (which end a run and cannot start one): the share is kept; over 200000 packets
+        // it scatters by 1.0 % (one std; seeds 1-20: mean 0.08224).
+        emulator::AltimeterConfig course = millimetreAltimeter(7, 0.0244);
+        course.staleHeightFraction = 0.0822;
+        course.heldRunMean = 4.0 / 3.0;
+        course.heldRunLongest = 4;
+        course.heldHeightMinGap = 3;
+        const HeldRuns courseRuns = heldRunsOf(course, manyPackets);
+        const double courseShare = double(courseRuns.held) / manyPackets;
+        QVERIFY2(std::abs(courseShare - 0.0822) <= 4.0 * 0.01 * 0.0822,
+                 qPrintable(QString::number(courseShare)));
+        QVERIFY(*std::max_element(courseRuns.lengths.begin(), courseRuns.lengths.end()) <= 4);
 
         // Cut at 2 packets: no longer run; a stale packet ends a run (no plateau of both).
         config.heldRunLongest = 2;
@@ -336,9 +344,8 @@ private slots:
         QCOMPARE(std::uint64_t(shorter.stale), shorter.countedRepeated);
         QCOMPARE(std::uint64_t(shorter.held), shorter.countedHeld);
         qInfo("runs of one: %d held (expected %.0f +- %.1f); runs of 1.5: mean %.3f over %zu runs, "
-              "share %.4f",
-              ones.held, n / mean, spread, meanLength, longer.lengths.size(), share);
-        QVERIFY2(share > 0.09 * 0.95 && share < 0.09 * 1.01, qPrintable(QString::number(share)));
+              "share %.4f (0.09); the course's: share %.4f (0.0822)",
+              ones.held, n / mean, spread, meanLength, longer.lengths.size(), share, courseShare);
     }
 
     void badAltimeterSettingsAreRefusedNamingTheField()
@@ -355,6 +362,10 @@ private slots:
                  {"staleFraction", with([](Config& c) { c.staleFraction = 1.0; })},
                  {"staleHeightFraction", with([](Config& c) { c.staleHeightFraction = -0.1; })},
                  {"heldRunMean", with([](Config& c) { c.heldRunMean = 0.5; })},
+                 {"heldRunLongest", with([](Config& c) {
+                      c.heldRunMean = 2.0;
+                      c.heldRunLongest = 1;
+                  })},
                  {"heldHeightMinGap", with([](Config& c) { c.heldHeightMinGap = 0; })},
                  {"heldHeightMinGap", with([](Config& c) {
                       c.staleHeightFraction = 0.25;

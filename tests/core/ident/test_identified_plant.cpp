@@ -138,6 +138,20 @@ private slots:
                          "'navdata.stale_height_min_gap' must be a whole number of samples")),
                      qPrintable(refusal(j)));
         }
+        j = shipped();
+        j["navdata"]["stale_height_longest_run"] = 7.5;
+        QVERIFY(refusal(j).contains(
+            QStringLiteral("'navdata.stale_height_longest_run' must be a whole number")));
+        j = shipped();
+        j["navdata"]["stale_height_fraction"] = 1.5;
+        QVERIFY2(refusal(j).contains(
+                     QStringLiteral("'navdata.stale_height_fraction' must be a share in [0, 1)")),
+                 qPrintable(refusal(j)));
+        j = shipped();
+        j["navdata"]["stale_height_run_mean"] = 6.0; // over the longest run, 4
+        QVERIFY2(refusal(j).contains(
+                     QStringLiteral("'navdata.stale_height_run_mean' must be from 1 to")),
+                 qPrintable(refusal(j)));
         // A file written before the held heights were counted: none, any gap.
         j = shipped();
         j["navdata"].erase("stale_height_fraction");
