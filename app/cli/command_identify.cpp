@@ -518,16 +518,14 @@ std::string utcNow()
 ordered_json pooledNavdata(const std::vector<LoadedFlight>& loaded)
 {
     int samples = 0, repeats = 0, freezes = 0, frozen = 0, longest = 0, moving = 0, held = 0;
-    int runs = 0, shortestGap = 0, longestHeld = 0;
+    int runs = 0;
     double seconds = 0.0;
+    std::vector<ident::HeldHeights> heldPerFlight;
     for (const LoadedFlight& f : loaded) {
+        heldPerFlight.push_back(f.airborneHeld);
         moving += f.airborneHeld.movingSamples;
         held += f.airborneHeld.heldSamples;
         runs += f.airborneHeld.runs;
-        longestHeld = std::max(longestHeld, f.airborneHeld.longestRun);
-        const int gap = f.airborneHeld.shortestGap;
-        if (gap > 0 && (shortestGap == 0 || gap < shortestGap))
-            shortestGap = gap;
         samples += f.airborne.samples;
         repeats += f.airborne.repeats;
         freezes += f.airborne.freezes;
@@ -536,14 +534,15 @@ ordered_json pooledNavdata(const std::vector<LoadedFlight>& loaded)
         seconds += f.airborne.samples * f.window.sampleTime;
     }
     const auto share = [](int part, int whole) { return whole > 0 ? double(part) / whole : 0.0; };
+    const ident::HeldRunStatistics pooled = ident::pooledHeldRuns(heldPerFlight);
     return {{"what", "stale samples (every navdata channel equal to the previous sample's) from "
                      "take-off to touch-down of the flights above; stale_fraction leaves the "
                      "freezes' samples out"},
             {"stale_fraction", share(repeats - frozen, samples - frozen)},
-            {"stale_height_fraction", share(held, moving)},
-            {"stale_height_run_mean", runs > 0 ? double(held) / runs : 1.0},
-            {"stale_height_longest_run", std::max(longestHeld, 1)},
-            {"stale_height_min_gap", std::max(shortestGap, 1)},
+            {"stale_height_fraction", pooled.share},
+            {"stale_height_run_mean", pooled.meanRun},
+            {"stale_height_longest_run", pooled.longestRun},
+            {"stale_height_min_gap", pooled.minGap},
             {"stale_height_what",
              "heights held (equal to the sample before) while every other navdata channel is "
              "fresh, as a share of the samples where the drone moves " +

@@ -46,15 +46,12 @@ void applyDynamics(const std::string& choice, emulator::EmulatorConfig& drone)
     }
     const ident::IdentifiedPlant plant =
         ident::readIdentifiedPlant(choice.empty() ? defaultDynamicsFile() : choice);
-    const emulator::AltimeterConfig fromFile = emulator::altimeterOf(plant, drone.altimeter.seed);
-    drone.altimeter.noise = fromFile.noise;
-    drone.altimeter.resolution = fromFile.resolution;
-    drone.altimeter.staleFraction = fromFile.staleFraction;
-    drone.altimeter.staleHeightFraction = fromFile.staleHeightFraction;
-    drone.altimeter.heldRunMean = fromFile.heldRunMean;
-    drone.altimeter.heldRunLongest = fromFile.heldRunLongest;
-    drone.altimeter.heldHeightMinGap = fromFile.heldHeightMinGap;
-    emulator::validate(drone.altimeter);
+    // The file's altimeter; the seed and the freeze are the command line's.
+    emulator::AltimeterConfig altimeter = emulator::altimeterOf(plant, drone.altimeter.seed);
+    altimeter.freezeAt = drone.altimeter.freezeAt;
+    altimeter.freezeFor = drone.altimeter.freezeFor;
+    emulator::validate(altimeter);
+    drone.altimeter = altimeter;
     drone.identifiedPlant = plant;
 }
 

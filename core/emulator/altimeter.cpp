@@ -67,10 +67,10 @@ AltimeterConfig altimeterOf(const ident::IdentifiedPlant& plant, std::uint32_t s
     config.noise = plant.altimeterNoise;
     config.resolution = plant.altimeterResolution;
     config.staleFraction = plant.staleFraction;
-    config.staleHeightFraction = plant.staleHeightFraction;
-    config.heldRunMean = plant.staleHeightRunMean;
-    config.heldRunLongest = plant.staleHeightLongestRun;
-    config.heldHeightMinGap = plant.staleHeightMinGap;
+    config.staleHeightFraction = plant.heldHeights.share;
+    config.heldRunMean = plant.heldHeights.meanRun;
+    config.heldRunLongest = plant.heldHeights.longestRun;
+    config.heldHeightMinGap = plant.heldHeights.minGap;
     config.seed = seed;
     return config;
 }
@@ -124,8 +124,9 @@ AltimeterReading Altimeter::read(double time, double height, double climbRate, b
         m_holding = false;
         return m_last;
     }
-    const bool goesOn =
-        m_holding && heldDraw < m_runGoesOnProbability && m_runLength < m_config.heldRunLongest;
+    // A run is unbroken (a stale packet ends it): it has held m_packetsSinceRunStart packets.
+    const bool goesOn = m_holding && heldDraw < m_runGoesOnProbability &&
+                        m_packetsSinceRunStart < m_config.heldRunLongest;
     const bool starts = !m_holding && heldDraw < m_runStartProbability &&
                         m_packetsSinceRunStart >= m_config.heldHeightMinGap;
     m_holding = m_haveLast && airborne && (goesOn || starts);
@@ -135,9 +136,7 @@ AltimeterReading Altimeter::read(double time, double height, double climbRate, b
         if (starts) {
             ++m_heldRuns;
             m_packetsSinceRunStart = 0;
-            m_runLength = 0;
         }
-        ++m_runLength;
         reading.height = m_last.height;
     } else if (airborne) {
         reading.height += noise;

@@ -75,7 +75,6 @@ private:
     double m_runGoesOnProbability = 0.0;
     long m_packetsSinceRunStart = 0;
     bool m_holding = false; ///< the last packet held the height
-    int m_runLength = 0;    ///< packets of the current run
 };
 
 } // namespace ardrone::emulator

@@ -95,22 +95,22 @@ IdentifiedPlant identifiedPlantFromJson(const json& document, const std::string&
     p.altimeterNoise = number(document, "altimeter.noise_std", source, false);
     p.altimeterResolution = number(document, "altimeter.resolution", source, false);
     p.staleFraction = number(document, "navdata.stale_fraction", source, false);
-    p.staleHeightFraction = number(document, "navdata.stale_height_fraction", source, false);
-    if (!(p.staleHeightFraction >= 0.0 && p.staleHeightFraction < 1.0))
+    HeldRunStatistics& held = p.heldHeights;
+    held.share = number(document, "navdata.stale_height_fraction", source, false);
+    if (!(held.share >= 0.0 && held.share < 1.0))
         throw InputError(source +
                          ": field 'navdata.stale_height_fraction' must be a share in "
                          "[0, 1) (got " +
-                         formatNumber(p.staleHeightFraction) + ")");
-    p.staleHeightLongestRun =
-        heldHeightSamples(document, "navdata.stale_height_longest_run", source);
-    p.staleHeightRunMean = number(document, "navdata.stale_height_run_mean", source, false, 1.0);
-    if (!(p.staleHeightRunMean >= 1.0 && p.staleHeightRunMean <= p.staleHeightLongestRun))
+                         formatNumber(held.share) + ")");
+    held.longestRun = heldHeightSamples(document, "navdata.stale_height_longest_run", source);
+    held.meanRun = number(document, "navdata.stale_height_run_mean", source, false, 1.0);
+    if (!(held.meanRun >= 1.0 && held.meanRun <= held.longestRun))
         throw InputError(source +
                          ": field 'navdata.stale_height_run_mean' must be from 1 to "
                          "navdata.stale_height_longest_run, " +
-                         std::to_string(p.staleHeightLongestRun) + " samples (got " +
-                         formatNumber(p.staleHeightRunMean) + ")");
-    p.staleHeightMinGap = heldHeightSamples(document, "navdata.stale_height_min_gap", source);
+                         std::to_string(held.longestRun) + " samples (got " +
+                         formatNumber(held.meanRun) + ")");
+    held.minGap = heldHeightSamples(document, "navdata.stale_height_min_gap", source);
     p.freezesPerSecond = number(document, "navdata.freezes_per_second", source, false);
     p.longestFreezeSamples = int(number(document, "navdata.longest_freeze_samples", source, false));
     return p;

@@ -28,10 +28,7 @@ struct IdentifiedPlant {
     double altimeterNoise = 0.0;      ///< white noise std [m]
     double altimeterResolution = 0.0; ///< [m]
     double staleFraction = 0.0;       ///< share of samples repeating the previous navdata
-    double staleHeightFraction = 0.0; ///< share repeating the height alone (0: files before it)
-    double staleHeightRunMean = 1.0;  ///< samples per run of them, on average
-    int staleHeightLongestRun = 1;    ///< the longest run seen [samples]
-    int staleHeightMinGap = 1;        ///< samples from one run's start to the next's, at least
+    HeldRunStatistics heldHeights;    ///< the height alone repeated (share 0: files before it)
     double freezesPerSecond = 0.0;    ///< navdata freezes (>= 4 samples) per second of flight
     int longestFreezeSamples = 0;     ///< the longest one seen in the flights
     std::string source;               ///< the file, for messages

@@ -57,6 +57,12 @@ std::vector<bool> staleSamples(const io::FlightRecord& record)
 namespace {
 /// Heights are millimetres held in doubles: 1.211 - 1.201 may fall a hair under 0.010.
 constexpr double kHeightTolerance = 1e-9;
+
+/// The shorter of two gaps, 0 meaning none.
+int shorterGap(int a, int b)
+{
+    return a == 0 ? b : b == 0 ? a : std::min(a, b);
+}
 } // namespace
 
 HeldHeights heldHeights(const std::vector<double>& height, const std::vector<bool>& stale)
@@ -97,13 +103,31 @@ HeldHeights heldHeights(const std::vector<double>& height, const std::vector<boo
             h.movingSamples += length;
             ++h.runs;
             h.longestRun = std::max(h.longestRun, length);
-            if (lastStart > 0 && (h.shortestGap == 0 || int(k - lastStart) < h.shortestGap))
-                h.shortestGap = int(k - lastStart);
+            if (lastStart > 0)
+                h.shortestGap = shorterGap(h.shortestGap, int(k - lastStart));
             lastStart = k;
         }
         k = end + 1;
     }
     return h;
+}
+
+HeldRunStatistics pooledHeldRuns(const std::vector<HeldHeights>& flights)
+{
+    int moving = 0, held = 0, runs = 0, longest = 1, gap = 0;
+    for (const HeldHeights& f : flights) {
+        moving += f.movingSamples;
+        held += f.heldSamples;
+        runs += f.runs;
+        longest = std::max(longest, f.longestRun);
+        gap = shorterGap(gap, f.shortestGap);
+    }
+    HeldRunStatistics s;
+    s.share = moving > 0 ? double(held) / moving : 0.0;
+    s.meanRun = runs > 0 ? double(held) / runs : 1.0;
+    s.longestRun = longest;
+    s.minGap = std::max(gap, 1);
+    return s;
 }
 
 NavdataRepeats navdataRepeats(const std::vector<bool>& stale, const std::vector<double>& time,

@@ -61,6 +61,16 @@ struct HeldHeights {
 /// `stale`: the samples stale in every channel (staleSamples; empty: none), left out.
 HeldHeights heldHeights(const std::vector<double>& height, const std::vector<bool>& stale);
 
+/// The held heights of several flights pooled, as an emulator draws them.
+struct HeldRunStatistics {
+    double share = 0.0;   ///< held samples per sample where the drone moves, [0, 1)
+    double meanRun = 1.0; ///< samples per run, on average
+    int longestRun = 1;   ///< [samples]
+    int minGap = 1;       ///< samples from the start of one run to the next's, at least
+};
+/// No runs at all: share 0 and the 1s above.
+HeldRunStatistics pooledHeldRuns(const std::vector<HeldHeights>& flights);
+
 /// Per sample of `record`: true where it repeats the previous sample in every navdata channel
 /// (the first sample never is). All false when only the height is recorded.
 std::vector<bool> staleSamples(const io::FlightRecord& record);

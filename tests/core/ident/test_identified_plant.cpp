@@ -57,9 +57,9 @@ private slots:
         ARDRONE_COMPARE_NEAR(p.altimeterResolution, 0.001, 0.0);
         QVERIFY(p.altimeterNoise > 0.001 && p.altimeterNoise < 0.01);
         QVERIFY(p.staleFraction > 0.01 && p.staleFraction < 0.1);
-        ARDRONE_COMPARE_NEAR(p.staleHeightFraction,
+        ARDRONE_COMPARE_NEAR(p.heldHeights.share,
                              j["navdata"]["stale_height_fraction"].get<double>(), 0.0);
-        QCOMPARE(p.staleHeightMinGap, j["navdata"]["stale_height_min_gap"].get<int>());
+        QCOMPARE(p.heldHeights.minGap, j["navdata"]["stale_height_min_gap"].get<int>());
         QCOMPARE(p.longestFreezeSamples, 52);
         QCOMPARE(j["flights"].size(), std::size_t(4));
         QVERIFY(j["provenance"]["command"].get<std::string>().rfind("ardrone-lab identify", 0) ==
@@ -157,8 +157,8 @@ private slots:
         j["navdata"].erase("stale_height_fraction");
         j["navdata"].erase("stale_height_min_gap");
         const IdentifiedPlant older = identifiedPlantFromJson(j, "older.json");
-        ARDRONE_COMPARE_NEAR(older.staleHeightFraction, 0.0, 0.0);
-        QCOMPARE(older.staleHeightMinGap, 1);
+        ARDRONE_COMPARE_NEAR(older.heldHeights.share, 0.0, 0.0);
+        QCOMPARE(older.heldHeights.minGap, 1);
         QVERIFY_THROWS_EXCEPTION(InputError, readIdentifiedPlant("/nonexistent/plant.json"));
     }
 };
