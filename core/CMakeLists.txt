@@ -26,6 +26,7 @@ set(ARDRONE_CORE_SOURCES
   ident/tf_estimation.cpp ident/tf_estimation.h
   ident/greybox_plant.cpp ident/greybox_structures.cpp ident/greybox_structures.h
   ident/identified_plant.cpp ident/identified_plant.h
+  ident/altimeter_dead_band.cpp ident/altimeter_dead_band.h
   ident/navdata_repeats.cpp ident/navdata_repeats.h ident/parallel_work.cpp ident/parallel_work.h
   flightdata/flight_csv.cpp flightdata/flight_file.cpp flightdata/flight_file.h
   flightdata/flight_plausibility.cpp

@@ -107,7 +107,7 @@ const Command emulateCommand = {
      valueOption("dynamics", "kit|FILE.json",
                  "vertical model: 'kit' (the development kit's ssH) or an identified model "
                  "(identify --save-model; default data/inner-loop-osc-mode2.json, identified from "
-                 "the course's flights, with its altimeter noise, stale navdata and held heights; "
+                 "the course's flights, with its altimeter noise, stale navdata and dead bands; "
                  "data/inner-loop-osc.json: the one-resonance model)"),
      numberOption("navdata-port", "P", "navdata UDP port (default 5554)", domains::port()),
      numberOption("at-port", "P", "AT command UDP port (default 5556)", domains::port()),

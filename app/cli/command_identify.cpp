@@ -7,6 +7,7 @@
 #include "core/experiment/step_experiments.h"
 #include "core/flightdata/flight_file.h"
 #include "core/flightdata/flight_window.h"
+#include "core/ident/altimeter_dead_band.h"
 #include "core/ident/identification.h"
 #include "core/ident/parameter_equality.h"
 #include "core/ident/structure_search.h"
@@ -83,8 +84,10 @@ struct LoadedFlight {
     std::optional<ident::FlightData> heldOutStep;
     std::string path;
     std::vector<sim::HoverStep> steps;
-    ident::NavdataRepeats airborne;  ///< from take-off to touch-down
-    ident::HeldHeights airborneHeld; ///< the heights held while moving, the same span
+    ident::NavdataRepeats airborne;      ///< from take-off to touch-down
+    ident::HeldHeights airborneHeld;     ///< the heights held while moving, the same span
+    std::vector<double> airborneHeights; ///< [m] the same span
+    std::vector<bool> airborneStale;     ///< per sample of it (staleSamples)
 };
 
 /// A flight file: the lab's MAT layout, or a CSV recording (`fly` writes those) by extension.
@@ -138,6 +141,8 @@ LoadedFlight loadFlight(const DataSpec& spec, const std::string& windowText, boo
                         spec.path,
                         steps,
                         {},
+                        {},
+                        {},
                         {}};
     if (withHeldOutStep)
         loaded.heldOutStep = ident::heldOutStep(record, kp, steps, start);
@@ -152,10 +157,10 @@ LoadedFlight loadFlight(const DataSpec& spec, const std::string& windowText, boo
                               std::vector<double>(record.time.begin() + long(first),
                                                   record.time.begin() + long(last) + 1),
                               ident::staleSamplesDetectable(record));
-    loaded.airborneHeld =
-        ident::heldHeights(std::vector<double>(record.height.begin() + long(first),
-                                               record.height.begin() + long(last) + 1),
-                           airborneStale);
+    loaded.airborneHeights.assign(record.height.begin() + long(first),
+                                  record.height.begin() + long(last) + 1);
+    loaded.airborneStale = airborneStale;
+    loaded.airborneHeld = ident::heldHeights(loaded.airborneHeights, airborneStale);
     return loaded;
 }
 
@@ -551,13 +556,52 @@ ordered_json pooledNavdata(const std::vector<LoadedFlight>& loaded)
                  std::to_string(moving) + ", in " + std::to_string(runs) +
                  " runs of stale_height_run_mean samples on average, stale_height_longest_run at "
                  "most; stale_height_min_gap: the fewest samples from the start of one run to the "
-                 "start of the next"},
+                 "start of the next (a description of the flights: the emulator holds a height by "
+                 "the altimeter's dead bands)"},
             {"stale_fraction_with_freezes", share(repeats, samples)},
             {"freezes_per_second", seconds > 0.0 ? freezes / seconds : 0.0},
             {"freeze_min_samples", ident::kFreezeSamples},
             {"freezes", freezes},
             {"longest_freeze_samples", longest},
             {"airborne_seconds", seconds}};
+}
+
+/// The altimeter of the flights: its resolution, the fit's noise and the dead bands.
+ordered_json altimeterJson(const std::vector<LoadedFlight>& loaded, double noise)
+{
+    constexpr double kResolution = 0.001; // navdata's altitude: whole millimetres
+    std::vector<std::vector<double>> heights;
+    std::vector<std::vector<bool>> stale;
+    for (const LoadedFlight& f : loaded) {
+        heights.push_back(f.airborneHeights);
+        stale.push_back(f.airborneStale);
+    }
+    const ident::DeadBandSearch search = ident::findAltimeterDeadBand(heights, stale, kResolution);
+    ordered_json altimeter = {
+        {"resolution", kResolution},
+        {"noise_std", noise},
+        {"what", "the white part of the fit's residuals, sqrt(mean(diff(r)^2)/2) "
+                 "over consecutive fresh samples (the heights held while the drone moves "
+                 "left out: navdata.stale_height_fraction), averaged over the flights"}};
+    if (search.band.present()) {
+        altimeter["dead_band_period"] = search.band.period;
+        altimeter["dead_band_start"] = search.band.start;
+        altimeter["dead_band_width"] = search.band.width;
+    }
+    altimeter["dead_band_what"] =
+        "heights never shown: h with (h - dead_band_start) mod dead_band_period < "
+        "dead_band_width [m] (absent: none found); while the drone is there the navdata "
+        "repeat the last height shown. Found by folding the " +
+        std::to_string(search.shownHeights) +
+        " distinct fresh heights from take-off to touch-down modulo each period from " +
+        formatNumber(ident::kDeadBandShortestPeriod * 1000.0) + " to " +
+        formatNumber(ident::kDeadBandLongestPeriod * 1000.0) +
+        " mm: the widest stretch never shown is " + formatNumber(100.0 * search.emptyShare, 3) +
+        " % of " + formatNumber(search.bestPeriod * 1000.0, 4) +
+        " mm (the widest empty arc: " + formatNumber(100.0 * search.medianArcShare, 3) +
+        " % of the period, median over the periods); " + std::to_string(search.heldRunsAtBand) +
+        " of the " + std::to_string(search.heldRuns) + " held-height runs straddle a band";
+    return altimeter;
 }
 
 /// --save-model: the joint grey-box model with what it was made from (the emulator's
@@ -610,12 +654,7 @@ void saveModel(const CliArgs& args, const ident::IdentificationRequest& request,
                                 : "the loop's whole latency from the controller's sample to "
                                   "the drone's response"}}},
         {"parameters", parameters},
-        {"altimeter",
-         {{"resolution", 0.001},
-          {"noise_std", noise},
-          {"what", "the white part of the fit's residuals, sqrt(mean(diff(r)^2)/2) "
-                   "over consecutive fresh samples (the heights held while the drone moves "
-                   "left out: navdata.stale_height_fraction), averaged over the flights"}}},
+        {"altimeter", altimeterJson(loaded, noise)},
         {"navdata", pooledNavdata(loaded)},
         {"flights", flights},
         {"provenance",

@@ -61,14 +61,12 @@ std::string dynamicsDescription(const emulator::EmulatorConfig& drone)
         return "flying the kit's vertical model ssH";
     const ident::IdentifiedPlant& p = *drone.identifiedPlant;
     const emulator::AltimeterConfig& a = drone.altimeter;
-    const std::string held = a.staleHeightFraction > 0.0
-                                 ? ", the height alone held in " +
-                                       formatNumber(a.staleHeightFraction * 100.0, kShownDigits) +
-                                       " % (runs of " + formatNumber(a.heldRunMean, kShownDigits) +
-                                       " packets, " + std::to_string(a.heldRunLongest) +
-                                       " at most, " + std::to_string(a.heldHeightMinGap) +
-                                       " or more apart)"
-                                 : "";
+    const std::string held =
+        a.deadBand.present()
+            ? ", heights held in dead bands of " +
+                  formatNumber(a.deadBand.width * 1000.0, kShownDigits) + " mm every " +
+                  formatNumber(a.deadBand.period * 1000.0, kShownDigits) + " mm"
+            : "";
     return "flying " + p.model.structure + " from " + p.source + " (" +
            ident::parameterSummary(p, kShownDigits) + "; altimeter noise " +
            formatNumber(a.noise * 1000.0, kShownDigits) + " mm, stale " +

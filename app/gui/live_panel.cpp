@@ -200,7 +200,7 @@ QWidget* LivePanel::buildConnectionBox()
         tr("What to connect to. The built-in emulator flies, inside the workbench, "
            "the vertical dynamics identified from the course's four flights "
            "(inner-loop:osc,mode2, data/inner-loop-osc-mode2.json) with the drone's "
-           "altimeter noise, stale navdata and held heights."));
+           "altimeter noise, stale navdata and dead bands (heights it never shows)."));
     m_address = new QLineEdit(QString::fromLatin1(protocol::kDefaultDroneAddress));
     m_address->setObjectName(QStringLiteral("liveAddress"));
     m_address->setToolTip(tr("The drone's IP address (192.168.1.1 on its own Wi-Fi)"));

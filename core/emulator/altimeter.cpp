@@ -24,41 +24,6 @@ void requireFraction(double value, const char* field)
                          formatNumber(value) + ")");
 }
 
-struct HeldRunDraws {
-    double goesOn = 0.0; ///< per packet of a run
-    double starts = 0.0; ///< per packet free to start one
-};
-
-/// The draws that give the runs of held heights the config's share f and mean length m. A run
-/// goes on with q = q' / (1 - s), q' = 1 - 1/m (a stale packet, share s, ends it too), so its
-/// length L is geometric in q' cut at the longest: E[L] = sum_(k=1..Lmax) q'^(k-1), and runs
-/// start at r = f / E[L] per packet. After a start max(G - 1, L) packets cannot start one (the
-/// gap; the run and the packet that ends it), E[max(a, L)] = a + sum_(k>a) P(L >= k); then each
-/// packet not stale starts one with p: 1/r = E[max(G - 1, L)] + 1 / ((1 - s) p).
-HeldRunDraws heldRunDraws(const AltimeterConfig& c)
-{
-    if (!(c.staleHeightFraction > 0.0))
-        return {};
-    const double s = c.staleFraction;
-    const double shown = 1.0 - 1.0 / c.heldRunMean;
-    const int gapBlocks = c.heldHeightMinGap - 1;
-    double meanLength = 0.0, meanBlocked = gapBlocks;
-    for (int k = 1; k <= c.heldRunLongest; ++k) {
-        const double atLeast = std::pow(shown, k - 1); // P(L >= k)
-        meanLength += atLeast;
-        if (k > gapBlocks)
-            meanBlocked += atLeast;
-    }
-    const double wait = meanLength / c.staleHeightFraction - meanBlocked;
-    if (!(shown < 1.0 - s) || !(wait * (1.0 - s) >= 1.0))
-        throw InputError(
-            "altimeter: staleHeightFraction " + formatNumber(c.staleHeightFraction) +
-            " in runs of " + formatNumber(c.heldRunMean) + " (" + std::to_string(c.heldRunLongest) +
-            " at most) cannot be held with heldHeightMinGap " + std::to_string(c.heldHeightMinGap) +
-            " and staleFraction " + formatNumber(s) + ": a run must be able to start every " +
-            formatNumber(meanLength / c.staleHeightFraction) + " packets");
-    return {shown / (1.0 - s), 1.0 / ((1.0 - s) * wait)};
-}
 } // namespace
 
 AltimeterConfig altimeterOf(const ident::IdentifiedPlant& plant, std::uint32_t seed)
@@ -67,10 +32,7 @@ AltimeterConfig altimeterOf(const ident::IdentifiedPlant& plant, std::uint32_t s
     config.noise = plant.altimeterNoise;
     config.resolution = plant.altimeterResolution;
     config.staleFraction = plant.staleFraction;
-    config.staleHeightFraction = plant.heldHeights.share;
-    config.heldRunMean = plant.heldHeights.meanRun;
-    config.heldRunLongest = plant.heldHeights.longestRun;
-    config.heldHeightMinGap = plant.heldHeights.minGap;
+    config.deadBand = plant.altimeterDeadBand;
     config.seed = seed;
     return config;
 }
@@ -80,30 +42,24 @@ void validate(const AltimeterConfig& config)
     requireNonNegative(config.noise, "noise");
     requireNonNegative(config.resolution, "resolution");
     requireFraction(config.staleFraction, "staleFraction");
-    requireFraction(config.staleHeightFraction, "staleHeightFraction");
-    if (!(config.heldRunMean >= 1.0) || !std::isfinite(config.heldRunMean))
-        throw InputError("altimeter: heldRunMean must be a number >= 1 packet (got " +
-                         formatNumber(config.heldRunMean) + ")");
-    if (config.heldRunLongest < 1 || config.heldRunMean > config.heldRunLongest)
-        throw InputError("altimeter: heldRunLongest must be >= 1 packet and >= heldRunMean " +
-                         formatNumber(config.heldRunMean) + " (got " +
-                         std::to_string(config.heldRunLongest) + ")");
-    if (config.heldHeightMinGap < 1)
-        throw InputError("altimeter: heldHeightMinGap must be >= 1 packet (got " +
-                         std::to_string(config.heldHeightMinGap) + ")");
-    heldRunDraws(config); // refuses a share the runs cannot reach
+    const ident::AltimeterDeadBand& band = config.deadBand;
+    requireNonNegative(band.period, "deadBand.period");
+    requireNonNegative(band.width, "deadBand.width");
+    requireNonNegative(band.start, "deadBand.start");
+    if (band.period > 0.0 && !(band.start < band.period))
+        throw InputError("altimeter: deadBand.start must be under deadBand.period " +
+                         formatNumber(band.period) + " m (got " + formatNumber(band.start) + ")");
+    if (band.period > 0.0 && !(band.width < band.period))
+        throw InputError("altimeter: deadBand.width must be under deadBand.period " +
+                         formatNumber(band.period) + " m (got " + formatNumber(band.width) + ")");
     if (!std::isfinite(config.freezeAt))
         throw InputError("altimeter: freezeAt must be a finite number of seconds");
     requireNonNegative(config.freezeFor, "freezeFor");
 }
 
-Altimeter::Altimeter(const AltimeterConfig& config)
-    : m_config(config), m_random(config.seed), m_packetsSinceRunStart(config.heldHeightMinGap)
+Altimeter::Altimeter(const AltimeterConfig& config) : m_config(config), m_random(config.seed)
 {
     validate(config);
-    const HeldRunDraws draws = heldRunDraws(config);
-    m_runGoesOnProbability = draws.goesOn;
-    m_runStartProbability = draws.starts;
 }
 
 bool Altimeter::frozenAt(double time) const
@@ -116,33 +72,27 @@ AltimeterReading Altimeter::read(double time, double height, double climbRate, b
 {
     // One draw per packet whatever the outcome, so the sequence does not depend on the flight.
     const bool staleDraw = m_uniform(m_random) < m_config.staleFraction;
-    const double heldDraw = m_uniform(m_random);
     const double noise = m_config.noise * m_noise(m_random);
-    ++m_packetsSinceRunStart;
     if (m_haveLast && (frozenAt(time) || (airborne && staleDraw))) {
         ++m_repeated;
         m_holding = false;
         return m_last;
     }
-    // A run is unbroken (a stale packet ends it): it has held m_packetsSinceRunStart packets.
-    const bool goesOn = m_holding && heldDraw < m_runGoesOnProbability &&
-                        m_packetsSinceRunStart < m_config.heldRunLongest;
-    const bool starts = !m_holding && heldDraw < m_runStartProbability &&
-                        m_packetsSinceRunStart >= m_config.heldHeightMinGap;
-    m_holding = m_haveLast && airborne && (goesOn || starts);
     AltimeterReading reading{height, climbRate};
-    if (m_holding) {
-        ++m_heldHeights;
-        if (starts) {
-            ++m_heldRuns;
-            m_packetsSinceRunStart = 0;
-        }
-        reading.height = m_last.height;
-    } else if (airborne) {
+    if (airborne) {
         reading.height += noise;
         if (m_config.resolution > 0.0)
             reading.height = std::round(reading.height / m_config.resolution) * m_config.resolution;
     }
+    const bool holds =
+        m_haveLast && airborne && ident::inDeadBand(reading.height, m_config.deadBand);
+    if (holds) {
+        ++m_heldHeights;
+        if (!m_holding)
+            ++m_heldRuns;
+        reading.height = m_last.height;
+    }
+    m_holding = holds;
     m_last = reading;
     m_haveLast = true;
     return reading;

@@ -4,14 +4,13 @@
 ///
 ///   shown_k = round((h(t_k) + n_k) / resolution) resolution,   n_k ~ N(0, noise^2),
 ///
-/// except that with probability `staleFraction` a packet repeats the previous packet's height
-/// and climb rate (stale navdata), that a share `staleHeightFraction` of the packets repeat the
-/// height alone (the altimeter not updated, the climb rate fresh) in runs of geometric length,
-/// `heldRunMean` packets on average cut at `heldRunLongest`, starting `heldHeightMinGap` packets
-/// apart or more (a stale packet ends a run: the flights show no plateau of both in flight),
-/// and that during the freeze [freezeAt, freezeAt + freezeFor) every
-/// packet repeats the last one before it (the k_p 1.0 flight's 3.4 s freeze). All draws come
-/// from one generator seeded with `seed`: a run is repeatable.
+/// except that a shown height in a dead band (core/ident/altimeter_dead_band.h: the course's
+/// drone never shows 256 n to 256 n + 15 mm) repeats the previous packet's height, the climb rate
+/// fresh; that with probability `staleFraction` a packet repeats the previous packet's height
+/// and climb rate (stale navdata); and that during the freeze [freezeAt, freezeAt + freezeFor)
+/// every packet repeats the last one before it (the k_p 1.0 flight's 3.4 s freeze). All draws
+/// come from one generator seeded with `seed`: a run is repeatable.
+#include "core/ident/altimeter_dead_band.h"
 #include "core/ident/identified_plant.h"
 
 #include <cstdint>
@@ -20,24 +19,22 @@
 namespace ardrone::emulator {
 
 struct AltimeterConfig {
-    double noise = 0.0;               ///< white noise std [m] (0: none)
-    double resolution = 0.0;          ///< the shown height's step [m] (0: none beyond navdata's mm)
-    double staleFraction = 0.0;       ///< share of packets repeating the previous one [0, 1)
-    double staleHeightFraction = 0.0; ///< share of packets repeating the height alone [0, 1)
-    double heldRunMean = 1.0;         ///< packets per run of them, on average (>= 1)
-    int heldRunLongest = 1;           ///< packets per run, at most
-    int heldHeightMinGap = 1;         ///< packets from the start of one run to the next, at least
-    double freezeAt = -1.0;           ///< emulator time the freeze starts [s] (< 0: never)
-    double freezeFor = 0.0;           ///< its length [s]
+    double noise = 0.0;         ///< white noise std [m] (0: none)
+    double resolution = 0.0;    ///< the shown height's step [m] (0: none beyond navdata's mm)
+    double staleFraction = 0.0; ///< share of packets repeating the previous one [0, 1)
+    ident::AltimeterDeadBand deadBand; ///< heights never shown (none: every height shown)
+    double freezeAt = -1.0;            ///< emulator time the freeze starts [s] (< 0: never)
+    double freezeFor = 0.0;            ///< its length [s]
     std::uint32_t seed = 1;
 };
 
-/// The altimeter an identified plant file describes (noise, resolution, stale fraction).
+/// The altimeter an identified plant file describes (noise, resolution, stale fraction, dead
+/// band).
 AltimeterConfig altimeterOf(const ident::IdentifiedPlant& plant, std::uint32_t seed);
 
 /// InputError naming the field for a negative or non-finite value, a stale fraction outside
-/// [0, 1), a mean run under 1 or over the longest, a longest run or a gap under 1, a held share
-/// the runs cannot reach with that gap and stale fraction, or a freeze of negative length.
+/// [0, 1), a dead band whose start is outside [0, period) or whose width is not under the
+/// period, or a freeze of negative length.
 void validate(const AltimeterConfig& config);
 
 /// One navdata reading of the height and climb rate.
@@ -57,7 +54,7 @@ public:
     bool frozenAt(double time) const;
     /// Packets that repeated the previous one (stale draws and freeze).
     std::uint64_t repeatedPackets() const { return m_repeated; }
-    /// Packets that repeated the previous height alone, and the runs of them.
+    /// Packets that repeated the previous height alone (a dead band), and the runs of them.
     std::uint64_t heldHeights() const { return m_heldHeights; }
     std::uint64_t heldRuns() const { return m_heldRuns; }
 
@@ -68,13 +65,10 @@ private:
     std::uniform_real_distribution<double> m_uniform{0.0, 1.0};
     AltimeterReading m_last;
     bool m_haveLast = false;
+    bool m_holding = false; ///< the last packet held the height
     std::uint64_t m_repeated = 0;
     std::uint64_t m_heldHeights = 0;
     std::uint64_t m_heldRuns = 0;
-    double m_runStartProbability = 0.0; ///< per packet once the gap has passed
-    double m_runGoesOnProbability = 0.0;
-    long m_packetsSinceRunStart = 0;
-    bool m_holding = false; ///< the last packet held the height
 };
 
 } // namespace ardrone::emulator

@@ -16,10 +16,6 @@ using nlohmann::json;
 
 /// Largest identified-plant file read [bytes] (ours are about 5 kB).
 constexpr std::uintmax_t kMaxPlantFileBytes = 1u << 20;
-/// Largest navdata.stale_height_min_gap or stale_height_longest_run read [samples] (the
-/// course's flights: 3 and 4).
-constexpr double kMaxHeldHeightSamples = 1000.0;
-
 /// A number at `path` in the document ("parameters.K.value"); `required`: refused when absent.
 double number(const json& document, const std::string& path, const std::string& source,
               bool required, double fallback = 0.0)
@@ -43,17 +39,6 @@ double number(const json& document, const std::string& path, const std::string& 
     return at->get<double>();
 }
 
-/// A whole number of samples from 1 to kMaxHeldHeightSamples at `path`, 1 when absent.
-int heldHeightSamples(const json& document, const std::string& path, const std::string& source)
-{
-    const double value = number(document, path, source, false, 1.0);
-    if (!(value >= 1.0 && value <= kMaxHeldHeightSamples && value == std::floor(value)))
-        throw InputError(
-            source + ": field '" + path + "' must be a whole number of samples from 1 to " +
-            formatNumber(kMaxHeldHeightSamples) + " (got " + formatNumber(value) + ")");
-    return int(value);
-}
-
 double positive(const json& document, const std::string& path, const std::string& source)
 {
     const double value = number(document, path, source, true);
@@ -61,6 +46,38 @@ double positive(const json& document, const std::string& path, const std::string
         throw InputError(source + ": field '" + path + "' must be > 0 (got " + formatNumber(value) +
                          ")");
     return value;
+}
+
+/// altimeter.dead_band_period, _start, _width [m]: none when all three are absent or the period
+/// is 0; a start or width without a period is refused.
+AltimeterDeadBand deadBand(const json& document, const std::string& source)
+{
+    AltimeterDeadBand band;
+    band.period = number(document, "altimeter.dead_band_period", source, false);
+    const auto present = [&](const char* key) {
+        return document.contains("altimeter") && document["altimeter"].is_object() &&
+               document["altimeter"].contains(key);
+    };
+    if (band.period == 0.0) {
+        for (const char* key : {"dead_band_start", "dead_band_width"})
+            if (present(key))
+                throw InputError(source + ": field 'altimeter." + key +
+                                 "' needs 'altimeter.dead_band_period' > 0");
+        return band;
+    }
+    const auto refuse = [&](const std::string& field, const std::string& rule, double value) {
+        throw InputError(source + ": field 'altimeter." + field + "' must be " + rule + " (got " +
+                         formatNumber(value) + " m)");
+    };
+    if (!(band.period > 0.0))
+        refuse("dead_band_period", "> 0 (0 or absent: no dead band)", band.period);
+    band.start = number(document, "altimeter.dead_band_start", source, true);
+    band.width = number(document, "altimeter.dead_band_width", source, true);
+    if (!(band.start >= 0.0 && band.start < band.period))
+        refuse("dead_band_start", "in [0, altimeter.dead_band_period)", band.start);
+    if (!(band.width > 0.0 && band.width < band.period))
+        refuse("dead_band_width", "> 0 and under altimeter.dead_band_period", band.width);
+    return band;
 }
 
 } // namespace
@@ -95,22 +112,7 @@ IdentifiedPlant identifiedPlantFromJson(const json& document, const std::string&
     p.altimeterNoise = number(document, "altimeter.noise_std", source, false);
     p.altimeterResolution = number(document, "altimeter.resolution", source, false);
     p.staleFraction = number(document, "navdata.stale_fraction", source, false);
-    HeldRunStatistics& held = p.heldHeights;
-    held.share = number(document, "navdata.stale_height_fraction", source, false);
-    if (!(held.share >= 0.0 && held.share < 1.0))
-        throw InputError(source +
-                         ": field 'navdata.stale_height_fraction' must be a share in "
-                         "[0, 1) (got " +
-                         formatNumber(held.share) + ")");
-    held.longestRun = heldHeightSamples(document, "navdata.stale_height_longest_run", source);
-    held.meanRun = number(document, "navdata.stale_height_run_mean", source, false, 1.0);
-    if (!(held.meanRun >= 1.0 && held.meanRun <= held.longestRun))
-        throw InputError(source +
-                         ": field 'navdata.stale_height_run_mean' must be from 1 to "
-                         "navdata.stale_height_longest_run, " +
-                         std::to_string(held.longestRun) + " samples (got " +
-                         formatNumber(held.meanRun) + ")");
-    held.minGap = heldHeightSamples(document, "navdata.stale_height_min_gap", source);
+    p.altimeterDeadBand = deadBand(document, source);
     p.freezesPerSecond = number(document, "navdata.freezes_per_second", source, false);
     p.longestFreezeSamples = int(number(document, "navdata.longest_freeze_samples", source, false));
     return p;

@@ -10,7 +10,9 @@
 /// a limit, or two resonances). L is the loop's whole latency from the controller's sample to the
 /// drone's response (the resonant structures carry no kit rate transition); an emulator that adds
 /// latency of its own (its network, its tick) subtracts it. The file also says what the altimeter
-/// shows: its noise and millimetre resolution, and how often the navdata repeat (stale) or freeze.
+/// shows: its noise, millimetre resolution and dead bands, and how often the navdata repeat (stale)
+/// or freeze.
+#include "core/ident/altimeter_dead_band.h"
 #include "core/ident/greybox.h"
 #include "core/sim/limited_plant.h"
 
@@ -25,13 +27,13 @@ struct IdentifiedPlant {
     /// The structure (one without the kit's rate transition: inner-loop:osc and its options),
     /// its parameters and its delay, the latency L [s].
     GreyBoxModel model;
-    double altimeterNoise = 0.0;      ///< white noise std [m]
-    double altimeterResolution = 0.0; ///< [m]
-    double staleFraction = 0.0;       ///< share of samples repeating the previous navdata
-    HeldRunStatistics heldHeights;    ///< the height alone repeated (share 0: files before it)
-    double freezesPerSecond = 0.0;    ///< navdata freezes (>= 4 samples) per second of flight
-    int longestFreezeSamples = 0;     ///< the longest one seen in the flights
-    std::string source;               ///< the file, for messages
+    double altimeterNoise = 0.0;         ///< white noise std [m]
+    double altimeterResolution = 0.0;    ///< [m]
+    double staleFraction = 0.0;          ///< share of samples repeating the previous navdata
+    AltimeterDeadBand altimeterDeadBand; ///< heights never shown (none: files before it)
+    double freezesPerSecond = 0.0;       ///< navdata freezes (>= 4 samples) per second of flight
+    int longestFreezeSamples = 0;        ///< the longest one seen in the flights
+    std::string source;                  ///< the file, for messages
 };
 
 /// Reads the --save-model file; InputError naming the file and the field (a structure with the

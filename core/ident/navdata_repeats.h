@@ -43,8 +43,8 @@ constexpr double kMovingHeightStep = 0.005;
 /// of a height equal to the sample before, after which the reading catches up. The course's
 /// flights (take-off to touch-down) hold 44 of their 535 samples where the drone moves, in 33
 /// runs (26 of one sample, at most 4), all four at 15.405 s in the climb after the step and
-/// again 0.78-0.85 s later; runs start 3 samples apart or more, and 3 of the 29 gaps are 6 samples
-/// or fewer where independent starts at that rate would give ~9. In hover a held height cannot be
+/// again 0.78-0.85 s later: 30 of the 33 straddle one of the altimeter's dead bands
+/// (altimeter_dead_band.h), heights it never shows. In hover a held height cannot be
 /// told from an equal reading, so they are counted where the drone moves: a run of r held samples
 /// k..k+r-1 when |h(k+r) - h(k-1)| >= kMovingHeightStep (r + 1), none of k-1..k+r stale (counted
 /// again in Octave: tests/fixtures/octave/generate_flight_facts.m).
@@ -61,7 +61,7 @@ struct HeldHeights {
 /// `stale`: the samples stale in every channel (staleSamples; empty: none), left out.
 HeldHeights heldHeights(const std::vector<double>& height, const std::vector<bool>& stale);
 
-/// The held heights of several flights pooled, as an emulator draws them.
+/// The held heights of several flights pooled (the plant file's navdata.stale_height_*).
 struct HeldRunStatistics {
     double share = 0.0;   ///< held samples per sample where the drone moves, [0, 1)
     double meanRun = 1.0; ///< samples per run, on average

@@ -233,6 +233,26 @@ private slots:
                              double(held) / runs, 1e-15);
         QCOMPARE(saved["navdata"]["stale_height_longest_run"].get<int>(), longest);
         QCOMPARE(saved["navdata"]["stale_height_min_gap"].get<int>(), shortestGap);
+        // The altimeter's dead band, folded again by Octave: 256 n to 256 n + 15 mm never shown,
+        // 30 of the 33 held runs straddling one.
+        const auto& band = facts.at("dead_band");
+        ARDRONE_COMPARE_NEAR(saved["altimeter"]["dead_band_period"].get<double>(),
+                             band.at("period_mm").get<double>() / 1000.0, 1e-9);
+        ARDRONE_COMPARE_NEAR(saved["altimeter"]["dead_band_start"].get<double>(),
+                             band.at("start_mm").get<double>() / 1000.0, 1e-9);
+        ARDRONE_COMPARE_NEAR(saved["altimeter"]["dead_band_width"].get<double>(),
+                             band.at("width_mm").get<double>() / 1000.0, 1e-9);
+        const std::string what = saved["altimeter"]["dead_band_what"].get<std::string>();
+        const auto percent = [](double share) {
+            return QString::number(100.0 * share, 'g', 3).toStdString() + " %";
+        };
+        for (const std::string& figure :
+             {std::to_string(band.at("shown_heights").get<int>()) + " distinct fresh heights",
+              percent(band.at("empty_share").get<double>()) + " of 256 mm",
+              percent(band.at("median_arc_share").get<double>()) + " of the period",
+              std::to_string(band.at("held_runs_at_band").get<int>()) + " of the " +
+                  std::to_string(band.at("held_runs").get<int>()) + " held-height runs"})
+            QVERIFY2(what.find(figure) != std::string::npos, what.c_str());
         verifyOneLineError(
             identify({"--data", flight(kFiles[0]), "--structure", "tf:2,0", "--save-model", model}),
             "--save-model");

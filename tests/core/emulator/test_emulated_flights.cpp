@@ -1,6 +1,6 @@
 // Issue 24's measure of the emulator: each Table 1 row flown by the flight engine against the
 // emulated drone (the identified inner-loop:osc,mode2 model with its altimeter noise, stale
-// navdata and held heights, seeded), in simulated time (tests/core/flight/simulated_flight.h),
+// navdata and dead bands, seeded), in simulated time (tests/core/flight/simulated_flight.h),
 // follows the real flight of that gain over the second step: the fit of the height change after
 // 15 s. The altimeter's draws make each seed another flight, so the rows are measured over
 // seeds 1-99 (about 10 s in all).
@@ -9,6 +9,7 @@
 #include "core/experiment/step_experiments.h"
 #include "core/flightdata/flight_file.h"
 #include "core/flightdata/flight_window.h"
+#include "core/ident/navdata_repeats.h"
 #include "core/sim/sampled_loop.h"
 #include "testutils.h"
 
@@ -57,6 +58,20 @@ io::FlightRecord flyRow(const experiment::Table1Row& row, double duration,
     return io::readFlightFile(outcome->recordedFile);
 }
 
+/// The times [s] in 15-20 s where a run of held heights (ident::heldHeights) starts in
+/// `record`; `staleKnown`: the record's navdata channels tell the stale samples (a real flight;
+/// the emulated record's attitude channels are all 0).
+std::vector<double> heldRunStarts(const io::FlightRecord& record, bool staleKnown)
+{
+    const std::vector<bool> stale = staleKnown ? ident::staleSamples(record) : std::vector<bool>{};
+    const ident::HeldHeights held = ident::heldHeights(record.height, stale);
+    std::vector<double> starts;
+    for (std::size_t k = 1; k < held.held.size(); ++k)
+        if (held.held[k] && !held.held[k - 1] && record.time[k] >= 15.0 && record.time[k] <= 20.0)
+            starts.push_back(record.time[k]);
+    return starts;
+}
+
 /// Altimeter seeds flown per row: the default, 1, and 98 more.
 constexpr std::uint32_t kSeeds = 99;
 
@@ -77,12 +92,12 @@ private slots:
         QTest::addColumn<double>("issueFit");
         QTest::addColumn<double>("defaultSeedFit");
         // Issue 24's bar: 85 % for k_p 0.5, 1.0, 2.4; 80 % for 3.2, met by the median over
-        // altimeter seeds 1-99 and without the altimeter's noise, stale packets and held heights.
-        // The default seed 1 flies k_p 2.4 at 80.72 % (of the 99: 10 % under 82.6 %, median
-        // 85.5 %, 59 % at 85 or more): a regression bar there, under the issue's 85.
+        // altimeter seeds 1-99 and without the altimeter's noise, stale packets and dead bands.
+        // The default seed 1 flies k_p 2.4 at 84.9999 % (of the 99: 10 % under 84.8 %, median
+        // 85.9 %, 84 % at 85 or more): a regression bar there, under the issue's 85.
         QTest::newRow("kp 0.5") << 0 << 85.0 << 85.0;
         QTest::newRow("kp 1.0") << 1 << 85.0 << 85.0;
-        QTest::newRow("kp 2.4") << 2 << 85.0 << 80.0;
+        QTest::newRow("kp 2.4") << 2 << 85.0 << 84.5;
         QTest::newRow("kp 3.2") << 3 << 80.0 << 80.0;
     }
 
@@ -98,18 +113,32 @@ private slots:
         const double end = io::detectFlightWindow(real).identificationEnd;
         QTemporaryDir dir;
         std::vector<double> fits;
+        io::FlightRecord defaultSeed;
         for (std::uint32_t seed = 1; seed <= kSeeds; ++seed) {
             const io::FlightRecord emulated =
                 flyRow(table1Row, end + 0.5, identifiedDrone(seed),
                        dir.filePath(QStringLiteral("identified%1").arg(seed)));
             fits.push_back(emulator::secondStepLikeness(real, emulated, 15.0).fitPercent);
+            if (seed == 1)
+                defaultSeed = emulated;
         }
-        // The same drone without altimeter noise, stale packets and held heights: what the
-        // dynamics give.
+        // The real flight's held heights over 15-20 s (every flight holds at 15.405 s, crossing
+        // the 1024-1039 mm band, and again near 1.28 m) come at the same packets in the
+        // emulated one, within a sample (it may hold more: its record cannot tell a stale
+        // packet from a held height).
+        const std::vector<double> realHolds = heldRunStarts(real, true);
+        const std::vector<double> emulatedHolds = heldRunStarts(defaultSeed, false);
+        QVERIFY(realHolds.size() >= 2);
+        for (double t : realHolds)
+            QVERIFY2(std::any_of(emulatedHolds.begin(), emulatedHolds.end(),
+                                 [t](double e) { return std::abs(e - t) <= 0.066; }),
+                     qPrintable(QString("no emulated hold near the real one at %1 s").arg(t)));
+        // The same drone without altimeter noise, stale packets and dead bands: what the dynamics
+        // give.
         emulator::EmulatorConfig quiet = identifiedDrone();
         quiet.altimeter.noise = 0.0;
         quiet.altimeter.staleFraction = 0.0;
-        quiet.altimeter.staleHeightFraction = 0.0;
+        quiet.altimeter.deadBand = {};
         const double quietFit =
             emulator::secondStepLikeness(
                 real, flyRow(table1Row, end + 0.5, quiet, dir.filePath(QStringLiteral("quiet"))),
@@ -127,7 +156,7 @@ private slots:
             flyRow(table1Row, end + 0.5, {}, dir.filePath(QStringLiteral("kit")));
         const double kitFit = emulator::secondStepLikeness(real, kit, 15.0).fitPercent;
         // The kit's ssH flown the same way, for the report's before/after (not asserted).
-        qInfo("k_p %.1f: emulated (%s) seed 1 %.2f %%, seeds 1-%u median %.2f %% (10-90 %%: "
+        qInfo("k_p %.1f: emulated (%s) seed 1 %.5f %%, seeds 1-%u median %.2f %% (10-90 %%: "
               "%.2f-%.2f, all %.2f-%.2f; %.0f %% of them >= %.0f), without noise %.2f %%, kit ssH "
               "%.2f %% over [15, %.2f] s",
               table1Row.kp, modelFile().c_str(), fit, kSeeds, median, quantile(sorted, 0.1),

@@ -102,36 +102,39 @@ emulator::AltimeterConfig millimetreAltimeter(std::uint32_t seed, double staleFr
     return config;
 }
 
-/// Flies `n` packets of a climb of 10 mm per packet, the climb rate new in every packet,
-/// through an altimeter of `config`: the stale packets (height and climb rate repeated), the
-/// runs of held heights (the height repeated, the climb rate new; a stale packet ends a run),
-/// their lengths and the packets between their starts, and what the altimeter counted.
+/// Flies `n` packets of a climb of `climbPerPacket` [m] from `from` [m], the climb rate new in
+/// every packet, through an altimeter of `config`: the shown heights, which packets repeated
+/// the height and climb rate (stale) and which the height alone (held, the climb rate new), the
+/// lengths of the held runs, and what the altimeter counted.
 struct HeldRuns {
-    std::vector<int> lengths, gaps;
+    std::vector<double> shown, truth;
+    std::vector<bool> heldAt;
+    std::vector<int> lengths;
     int held = 0;
     int stale = 0;
     std::uint64_t countedRepeated = 0, countedHeld = 0, countedRuns = 0;
 };
-HeldRuns heldRunsOf(const emulator::AltimeterConfig& config, int n)
+HeldRuns heldRunsOf(const emulator::AltimeterConfig& config, int n, double climbPerPacket = 0.01,
+                    double from = 1.0)
 {
     emulator::Altimeter altimeter(config);
     HeldRuns runs;
-    int run = 0, sinceStart = -1;
-    emulator::AltimeterReading previous = altimeter.read(0.0, 1.0, 0.0, true);
+    int run = 0;
+    emulator::AltimeterReading previous = altimeter.read(0.0, from, 0.0, true);
+    runs.shown.push_back(previous.height);
+    runs.truth.push_back(from);
+    runs.heldAt.push_back(false);
     for (int k = 1; k < n; ++k) {
+        const double truth = from + climbPerPacket * k;
         const emulator::AltimeterReading r =
-            altimeter.read(k * kNavdataPeriod, 1.0 + 0.01 * k, 0.001 * k, true);
+            altimeter.read(k * kNavdataPeriod, truth, 0.001 * k, true);
         const bool sameHeight = std::abs(r.height - previous.height) < 1e-12;
         const bool stale = sameHeight && r.climbRate == previous.climbRate;
         const bool held = sameHeight && !stale;
+        runs.shown.push_back(r.height);
+        runs.truth.push_back(truth);
+        runs.heldAt.push_back(held);
         runs.stale += stale ? 1 : 0;
-        if (sinceStart >= 0)
-            ++sinceStart;
-        if (held && run == 0) {
-            if (sinceStart > 0)
-                runs.gaps.push_back(sinceStart);
-            sinceStart = 0;
-        }
         if (held) {
             ++run;
             ++runs.held;
@@ -145,6 +148,18 @@ HeldRuns heldRunsOf(const emulator::AltimeterConfig& config, int n)
     runs.countedHeld = altimeter.heldHeights();
     runs.countedRuns = altimeter.heldRuns();
     return runs;
+}
+
+/// The course's dead bands (data/inner-loop-osc.json): 256 n to 256 n + 15 mm never shown.
+ident::AltimeterDeadBand courseDeadBand()
+{
+    return {0.256, 0.2555, 0.016};
+}
+
+/// Whether a whole number of millimetres lies in the course's bands (integer arithmetic).
+bool inCourseBand(long millimetres)
+{
+    return ((millimetres % 256) + 256) % 256 < 16;
 }
 
 } // namespace
@@ -276,76 +291,59 @@ private slots:
         QCOMPARE(drone.altimeter().repeatedPackets(), std::uint64_t(0));
     }
 
-    void heldHeightsComeAtTheirShareNeverWithinTheGap()
+    void heightsInADeadBandAreHeldAndNeverShown()
     {
-        // Runs of one packet, 6 or more apart: a renewal with gaps 5 + Geometric(p), p = f / (1 -
-        // 5 f) = 0.1030 for f = 0.068; mean gap 1/f = 14.7 packets, gap variance (1 - p) / p^2 =
-        // 84.5; the count's std over n packets sqrt(n var / mean^3) = 32.6 around n f = 2720.
-        emulator::AltimeterConfig config = millimetreAltimeter(5);
-        config.staleHeightFraction = 0.068;
-        config.heldHeightMinGap = 6;
-        const int n = 40000;
-        const HeldRuns ones = heldRunsOf(config, n);
-        QCOMPARE(ones.stale, 0);
-        QCOMPARE(ones.countedRepeated, std::uint64_t(0));
-        QCOMPARE(std::uint64_t(ones.held), ones.countedHeld);
-        QCOMPARE(ones.countedRuns, ones.countedHeld);
-        QCOMPARE(*std::max_element(ones.lengths.begin(), ones.lengths.end()), 1);
-        QVERIFY(*std::min_element(ones.gaps.begin(), ones.gaps.end()) >= 6);
-        const double f = 0.068, p = f / (1.0 - 5.0 * f);
-        const double mean = 5.0 + 1.0 / p, variance = (1.0 - p) / (p * p);
-        const double spread = std::sqrt(n * variance / (mean * mean * mean));
-        QVERIFY2(
-            std::abs(ones.held - n / mean) <= 4.0 * spread,
-            qPrintable(
-                QString("%1 held, expected %2 +- %3").arg(ones.held).arg(n / mean).arg(spread)));
+        // Without noise a packet holds exactly when its true height, in whole millimetres, lies in
+        // a band; climbing from 0.9 m to about 2.1 m crosses 1024, 1280, 1536, 1792 and 2048 mm (to
+        // 2.05 m at 50 mm per packet) and holds the packets there, 1 or 2 in a row at 10 mm per
+        // packet (16 mm of band).
+        emulator::AltimeterConfig config = millimetreAltimeter(3);
+        config.deadBand = courseDeadBand();
+        for (const double climb : {0.003, 0.010, 0.023, 0.050}) {
+            const int n = int(1.2 / climb);
+            const HeldRuns runs = heldRunsOf(config, n, climb, 0.9);
+            int expectedHeld = 0;
+            for (int k = 1; k < n; ++k) {
+                const bool band = inCourseBand(std::lround(runs.truth[std::size_t(k)] * 1000.0));
+                expectedHeld += band ? 1 : 0;
+                QVERIFY2(runs.heldAt[std::size_t(k)] == band,
+                         qPrintable(QString("climb %1 m, packet %2").arg(climb).arg(k)));
+                QVERIFY(!inCourseBand(std::lround(runs.shown[std::size_t(k)] * 1000.0)));
+            }
+            QCOMPARE(runs.held, expectedHeld);
+            QCOMPARE(runs.countedHeld, std::uint64_t(expectedHeld));
+            QCOMPARE(runs.countedRuns, std::uint64_t(runs.lengths.size()));
+            // At most 5 crossings; at 50 mm per packet some are jumped without a packet inside.
+            QVERIFY(runs.lengths.size() >= 2 && runs.lengths.size() <= 5);
+            const int longest = *std::max_element(runs.lengths.begin(), runs.lengths.end());
+            QCOMPARE(longest, int(std::ceil(0.016 / climb - 1e-9)));
+        }
 
-        // Runs of 1.5 packets on average (geometric: goes on with q = 1/3, length variance 0.75),
-        // starting 3 or more packets apart, 9 % of the packets. Over 200000 packets (~12000 runs)
-        // the share scatters by 1.05 % (one std, measured over seeds 1-20: mean 0.09010).
-        config.staleHeightFraction = 0.09;
-        config.heldRunMean = 1.5;
-        config.heldRunLongest = 1000; // geometric, not cut
-        config.heldHeightMinGap = 3;
-        const int manyPackets = 200000;
-        const HeldRuns longer = heldRunsOf(config, manyPackets);
-        double lengthSum = 0.0;
-        for (int length : longer.lengths)
-            lengthSum += length;
-        const double meanLength = lengthSum / double(longer.lengths.size());
-        QVERIFY2(std::abs(meanLength - 1.5) <= 4.0 * std::sqrt(0.75 / longer.lengths.size()),
-                 qPrintable(QString::number(meanLength)));
-        QCOMPARE(longer.stale, 0);
-        QVERIFY(*std::max_element(longer.lengths.begin(), longer.lengths.end()) >= 4);
-        QVERIFY(*std::min_element(longer.gaps.begin(), longer.gaps.end()) >= 3);
-        const double share = double(longer.held) / manyPackets;
-        QVERIFY2(std::abs(share - 0.09) <= 4.0 * 0.0105 * 0.09, qPrintable(QString::number(share)));
-
-        // The course's: 8.22 % held in runs of 1.33 cut at 4, 3 or more apart, beside 2.44 % stale
-        // packets (which end a run and cannot start one): the share is kept; over 200000 packets
-        // it scatters by 1.0 % (one std; seeds 1-20: mean 0.08224).
-        emulator::AltimeterConfig course = millimetreAltimeter(7, 0.0244);
-        course.staleHeightFraction = 0.0822;
-        course.heldRunMean = 4.0 / 3.0;
-        course.heldRunLongest = 4;
-        course.heldHeightMinGap = 3;
-        const HeldRuns courseRuns = heldRunsOf(course, manyPackets);
-        const double courseShare = double(courseRuns.held) / manyPackets;
-        QVERIFY2(std::abs(courseShare - 0.0822) <= 4.0 * 0.01 * 0.0822,
-                 qPrintable(QString::number(courseShare)));
-        QVERIFY(*std::max_element(courseRuns.lengths.begin(), courseRuns.lengths.end()) <= 4);
-
-        // Cut at 2 packets: no longer run; a stale packet ends a run (no plateau of both).
-        config.heldRunLongest = 2;
-        config.staleFraction = 0.05;
-        const HeldRuns shorter = heldRunsOf(config, 20000);
-        QCOMPARE(*std::max_element(shorter.lengths.begin(), shorter.lengths.end()), 2);
-        QVERIFY(std::count(shorter.lengths.begin(), shorter.lengths.end(), 2) > 100);
-        QCOMPARE(std::uint64_t(shorter.stale), shorter.countedRepeated);
-        QCOMPARE(std::uint64_t(shorter.held), shorter.countedHeld);
-        qInfo("runs of one: %d held (expected %.0f +- %.1f); runs of 1.5: mean %.3f over %zu runs, "
-              "share %.4f (0.09); the course's: share %.4f (0.0822)",
-              ones.held, n / mean, spread, meanLength, longer.lengths.size(), share, courseShare);
+        // With the course's noise (1.39 mm) and stale packets (2.44 %) no height in a band is
+        // ever shown, a stale packet still repeats both, and the holds stay where the true height
+        // is within a few noise std of a band.
+        config.noise = 0.00139;
+        config.staleFraction = 0.0244;
+        // 13 mm per packet: fresh readings always differ, and the true heights' millimetres run
+        // through every residue modulo 256 (13 and 256 coprime).
+        const HeldRuns noisy = heldRunsOf(config, 40000, 0.013, 0.9);
+        QCOMPARE(std::uint64_t(noisy.stale), noisy.countedRepeated);
+        QVERIFY(noisy.stale > 800 && noisy.stale < 1150); // binomial 976 +- 31
+        QCOMPARE(std::uint64_t(noisy.held), noisy.countedHeld);
+        int farFromBand = 0;
+        for (std::size_t k = 0; k < noisy.shown.size(); ++k) {
+            QVERIFY(!inCourseBand(std::lround(noisy.shown[k] * 1000.0)));
+            const double phase = std::fmod(noisy.truth[k] * 1000.0 - 255.5, 256.0);
+            if (noisy.heldAt[k] && phase > 16.0 + 6.0 && phase < 256.0 - 6.0)
+                ++farFromBand;
+        }
+        QCOMPARE(farFromBand, 0);
+        // In a band the shown height is held: 16 of every 256 residues (6.25 %), of the packets
+        // not stale (97.56 %): 6.10 %.
+        const double share = double(noisy.held) / double(noisy.shown.size());
+        QVERIFY2(share > 0.055 && share < 0.07, qPrintable(QString::number(share)));
+        qInfo("dead band: %d of %zu packets held (%.4f), %d stale", noisy.held, noisy.shown.size(),
+              share, noisy.stale);
     }
 
     void badAltimeterSettingsAreRefusedNamingTheField()
@@ -360,16 +358,14 @@ private slots:
                  {"noise", with([](Config& c) { c.noise = -0.001; })},
                  {"resolution", with([](Config& c) { c.resolution = std::nan(""); })},
                  {"staleFraction", with([](Config& c) { c.staleFraction = 1.0; })},
-                 {"staleHeightFraction", with([](Config& c) { c.staleHeightFraction = -0.1; })},
-                 {"heldRunMean", with([](Config& c) { c.heldRunMean = 0.5; })},
-                 {"heldRunLongest", with([](Config& c) {
-                      c.heldRunMean = 2.0;
-                      c.heldRunLongest = 1;
+                 {"deadBand.period", with([](Config& c) { c.deadBand.period = -0.256; })},
+                 {"deadBand.start", with([](Config& c) {
+                      c.deadBand = courseDeadBand();
+                      c.deadBand.start = 0.3;
                   })},
-                 {"heldHeightMinGap", with([](Config& c) { c.heldHeightMinGap = 0; })},
-                 {"heldHeightMinGap", with([](Config& c) {
-                      c.staleHeightFraction = 0.25;
-                      c.heldHeightMinGap = 5; // a run at most every 5: a quarter cannot be held
+                 {"deadBand.width", with([](Config& c) {
+                      c.deadBand = courseDeadBand();
+                      c.deadBand.width = 0.256;
                   })},
                  {"freezeFor", with([](Config& c) {
                       c.freezeAt = 1.0;

@@ -57,9 +57,10 @@ private slots:
         ARDRONE_COMPARE_NEAR(p.altimeterResolution, 0.001, 0.0);
         QVERIFY(p.altimeterNoise > 0.001 && p.altimeterNoise < 0.01);
         QVERIFY(p.staleFraction > 0.01 && p.staleFraction < 0.1);
-        ARDRONE_COMPARE_NEAR(p.heldHeights.share,
-                             j["navdata"]["stale_height_fraction"].get<double>(), 0.0);
-        QCOMPARE(p.heldHeights.minGap, j["navdata"]["stale_height_min_gap"].get<int>());
+        // Its dead bands: 256 n to 256 n + 15 mm never shown.
+        ARDRONE_COMPARE_NEAR(p.altimeterDeadBand.period, 0.256, 1e-12);
+        ARDRONE_COMPARE_NEAR(p.altimeterDeadBand.start, 0.2555, 1e-12);
+        ARDRONE_COMPARE_NEAR(p.altimeterDeadBand.width, 0.016, 1e-12);
         QCOMPARE(p.longestFreezeSamples, 52);
         QCOMPARE(j["flights"].size(), std::size_t(4));
         QVERIFY(j["provenance"]["command"].get<std::string>().rfind("ardrone-lab identify", 0) ==
@@ -131,34 +132,32 @@ private slots:
         j = shipped();
         j["parameters"]["K"]["value"] = "fast";
         QVERIFY(refusal(j).startsWith(QStringLiteral("plant.json: field 'parameters.K.value'")));
-        for (const double gap : {0.0, 2.5, 1e6}) {
-            j = shipped();
-            j["navdata"]["stale_height_min_gap"] = gap;
-            QVERIFY2(refusal(j).contains(QStringLiteral(
-                         "'navdata.stale_height_min_gap' must be a whole number of samples")),
-                     qPrintable(refusal(j)));
-        }
         j = shipped();
-        j["navdata"]["stale_height_longest_run"] = 7.5;
+        j["altimeter"]["dead_band_start"] = 0.3; // beyond the period
+        QVERIFY2(refusal(j).contains(QStringLiteral(
+                     "'altimeter.dead_band_start' must be in [0, altimeter.dead_band_period) "
+                     "(got 0.3 m)")),
+                 qPrintable(refusal(j)));
+        j = shipped();
+        j["altimeter"]["dead_band_width"] = -0.016;
+        QVERIFY(refusal(j).contains(QStringLiteral("'altimeter.dead_band_width' must be > 0")));
+        j = shipped();
+        j["altimeter"]["dead_band_period"] = -0.256;
         QVERIFY(refusal(j).contains(
-            QStringLiteral("'navdata.stale_height_longest_run' must be a whole number")));
+            QStringLiteral("'altimeter.dead_band_period' must be > 0 (0 or absent: no dead band) "
+                           "(got -0.256 m)")));
         j = shipped();
-        j["navdata"]["stale_height_fraction"] = 1.5;
-        QVERIFY2(refusal(j).contains(
-                     QStringLiteral("'navdata.stale_height_fraction' must be a share in [0, 1)")),
-                 qPrintable(refusal(j)));
+        j["altimeter"].erase("dead_band_width");
+        QVERIFY(refusal(j).contains(QStringLiteral("'altimeter.dead_band_width' is missing")));
         j = shipped();
-        j["navdata"]["stale_height_run_mean"] = 6.0; // over the longest run, 4
-        QVERIFY2(refusal(j).contains(
-                     QStringLiteral("'navdata.stale_height_run_mean' must be from 1 to")),
-                 qPrintable(refusal(j)));
-        // A file written before the held heights were counted: none, any gap.
+        j["altimeter"].erase("dead_band_period"); // a start and width without a period
+        QVERIFY(refusal(j).contains(
+            QStringLiteral("'altimeter.dead_band_start' needs 'altimeter.dead_band_period' > 0")));
+        // A file written before the dead bands were found: none.
         j = shipped();
-        j["navdata"].erase("stale_height_fraction");
-        j["navdata"].erase("stale_height_min_gap");
-        const IdentifiedPlant older = identifiedPlantFromJson(j, "older.json");
-        ARDRONE_COMPARE_NEAR(older.heldHeights.share, 0.0, 0.0);
-        QCOMPARE(older.heldHeights.minGap, 1);
+        for (const char* key : {"dead_band_period", "dead_band_start", "dead_band_width"})
+            j["altimeter"].erase(key);
+        QVERIFY(!identifiedPlantFromJson(j, "older.json").altimeterDeadBand.present());
         QVERIFY_THROWS_EXCEPTION(InputError, readIdentifiedPlant("/nonexistent/plant.json"));
     }
 };
