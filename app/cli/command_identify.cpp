@@ -85,7 +85,6 @@ struct LoadedFlight {
     std::string path;
     std::vector<sim::HoverStep> steps;
     ident::NavdataRepeats airborne;      ///< from take-off to touch-down
-    ident::HeldHeights airborneHeld;     ///< the heights held while moving, the same span
     std::vector<double> airborneHeights; ///< [m] the same span
     std::vector<bool> airborneStale;     ///< per sample of it (staleSamples)
 };
@@ -142,7 +141,6 @@ LoadedFlight loadFlight(const DataSpec& spec, const std::string& windowText, boo
                         steps,
                         {},
                         {},
-                        {},
                         {}};
     if (withHeldOutStep)
         loaded.heldOutStep = ident::heldOutStep(record, kp, steps, start);
@@ -160,7 +158,6 @@ LoadedFlight loadFlight(const DataSpec& spec, const std::string& windowText, boo
     loaded.airborneHeights.assign(record.height.begin() + long(first),
                                   record.height.begin() + long(last) + 1);
     loaded.airborneStale = airborneStale;
-    loaded.airborneHeld = ident::heldHeights(loaded.airborneHeights, airborneStale);
     return loaded;
 }
 
@@ -527,10 +524,10 @@ ordered_json pooledNavdata(const std::vector<LoadedFlight>& loaded)
     double seconds = 0.0;
     std::vector<ident::HeldHeights> heldPerFlight;
     for (const LoadedFlight& f : loaded) {
-        heldPerFlight.push_back(f.airborneHeld);
-        moving += f.airborneHeld.movingSamples;
-        held += f.airborneHeld.heldSamples;
-        runs += f.airborneHeld.runs;
+        heldPerFlight.push_back(ident::heldHeights(f.airborneHeights, f.airborneStale));
+        moving += heldPerFlight.back().movingSamples;
+        held += heldPerFlight.back().heldSamples;
+        runs += heldPerFlight.back().runs;
         samples += f.airborne.samples;
         repeats += f.airborne.repeats;
         freezes += f.airborne.freezes;

@@ -46,12 +46,10 @@ void validate(const AltimeterConfig& config)
     requireNonNegative(band.period, "deadBand.period");
     requireNonNegative(band.width, "deadBand.width");
     requireNonNegative(band.start, "deadBand.start");
-    if (band.period > 0.0 && !(band.start < band.period))
-        throw InputError("altimeter: deadBand.start must be under deadBand.period " +
-                         formatNumber(band.period) + " m (got " + formatNumber(band.start) + ")");
-    if (band.period > 0.0 && !(band.width < band.period))
-        throw InputError("altimeter: deadBand.width must be under deadBand.period " +
-                         formatNumber(band.period) + " m (got " + formatNumber(band.width) + ")");
+    if (band.period > 0.0)
+        if (const auto fault = ident::deadBandFault(band, "deadBand.period"))
+            throw InputError("altimeter: deadBand." + fault->part + " must be " + fault->rule +
+                             " (got " + formatNumber(fault->value) + " m)");
     if (!std::isfinite(config.freezeAt))
         throw InputError("altimeter: freezeAt must be a finite number of seconds");
     requireNonNegative(config.freezeFor, "freezeFor");

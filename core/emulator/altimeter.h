@@ -33,8 +33,8 @@ struct AltimeterConfig {
 AltimeterConfig altimeterOf(const ident::IdentifiedPlant& plant, std::uint32_t seed);
 
 /// InputError naming the field for a negative or non-finite value, a stale fraction outside
-/// [0, 1), a dead band whose start is outside [0, period) or whose width is not under the
-/// period, or a freeze of negative length.
+/// [0, 1), a dead band (period > 0) whose start is outside [0, period) or whose width is not in
+/// (0, period) (ident::deadBandFault), or a freeze of negative length.
 void validate(const AltimeterConfig& config);
 
 /// One navdata reading of the height and climb rate.

@@ -41,6 +41,16 @@ EmptyArc widestEmptyArc(const std::vector<double>& values, double period,
 }
 } // namespace
 
+std::optional<DeadBandFault> deadBandFault(const AltimeterDeadBand& band,
+                                           const std::string& periodName)
+{
+    if (!(band.start >= 0.0 && band.start < band.period))
+        return DeadBandFault{"start", "in [0, " + periodName + ")", band.start};
+    if (!(band.width > 0.0 && band.width < band.period))
+        return DeadBandFault{"width", "> 0 and under " + periodName, band.width};
+    return std::nullopt;
+}
+
 bool inDeadBand(double height, const AltimeterDeadBand& band)
 {
     return band.present() && folded(height - band.start, band.period) < band.width;

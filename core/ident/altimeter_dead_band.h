@@ -12,6 +12,8 @@
 /// never shown, a share (b - a - resolution) / p of the period, and the period with the largest
 /// share wins. The band is [a + resolution / 2, b - resolution / 2) + n p. Counted again in
 /// Octave: tests/fixtures/octave/generate_flight_facts.m.
+#include <optional>
+#include <string>
 #include <vector>
 
 namespace ardrone::ident {
@@ -22,6 +24,16 @@ struct AltimeterDeadBand {
     double width = 0.0;  ///< [m]
     bool present() const { return period > 0.0 && width > 0.0; }
 };
+
+/// What is wrong with a band of period > 0: its start outside [0, period) or its width not in
+/// (0, period), named "start" or "width", with the rule (`periodName` naming the period in it).
+struct DeadBandFault {
+    std::string part;
+    std::string rule;
+    double value = 0.0;
+};
+std::optional<DeadBandFault> deadBandFault(const AltimeterDeadBand& band,
+                                           const std::string& periodName);
 
 /// Whether the altimeter cannot show `height` [m] (false without a band).
 bool inDeadBand(double height, const AltimeterDeadBand& band);

@@ -73,10 +73,8 @@ AltimeterDeadBand deadBand(const json& document, const std::string& source)
         refuse("dead_band_period", "> 0 (0 or absent: no dead band)", band.period);
     band.start = number(document, "altimeter.dead_band_start", source, true);
     band.width = number(document, "altimeter.dead_band_width", source, true);
-    if (!(band.start >= 0.0 && band.start < band.period))
-        refuse("dead_band_start", "in [0, altimeter.dead_band_period)", band.start);
-    if (!(band.width > 0.0 && band.width < band.period))
-        refuse("dead_band_width", "> 0 and under altimeter.dead_band_period", band.width);
+    if (const auto fault = deadBandFault(band, "altimeter.dead_band_period"))
+        refuse("dead_band_" + fault->part, fault->rule, fault->value);
     return band;
 }
 
