@@ -7,6 +7,7 @@
 //
 // The gain of each pair is read from the real flight's name (height_step_<kp>_<step2>.mat).
 #include "core/common/error.h"
+#include "core/common/format.h"
 #include "core/emulator/flight_likeness.h"
 #include "core/flightdata/flight_file.h"
 #include "widgets/common/gain_colors.h"
@@ -25,6 +26,12 @@ using namespace ardrone;
 namespace {
 
 constexpr double kStepTime = 15.0; ///< the second step of every Table 1 row [s]
+
+/// Issue 24's bar for the row of gain `kp` [%]: 85 for k_p 0.5, 1.0 and 2.4, 80 for 3.2.
+double issueBar(double kp)
+{
+    return kp > 3.0 ? 80.0 : 85.0;
+}
 
 /// k_p from "height_step_2_4_0_25.mat" (2.4); InputError otherwise.
 double gainOfName(const QString& path)
@@ -82,8 +89,9 @@ int run(int argc, char** argv)
     plot.setAutoAddPlottableToLegend(false); // each panel has a legend of its own
     plot.plotLayout()->clear();
     const int pairs = (argc - 2) / 2;
-    std::printf("| k_p | fit emulated vs real, height change after 15 s [%%] | window [s] |\n");
-    std::printf("|---|---|---|\n");
+    std::printf("| k_p | fit emulated vs real, height change after 15 s [%%] | issue 24's bar [%%] "
+                "| at or over it | window [s] |\n");
+    std::printf("|---|---|---|---|---|\n");
     for (int i = 0; i < pairs; ++i) {
         const QString realPath = QString::fromLocal8Bit(argv[2 + 2 * i]);
         const double kp = gainOfName(realPath);
@@ -91,13 +99,17 @@ int run(int argc, char** argv)
         const io::FlightRecord emulated = io::readFlightFile(argv[3 + 2 * i]);
         const emulator::FlightLikeness likeness =
             emulator::secondStepLikeness(real, emulated, kStepTime);
-        std::printf("| %.1f | %.1f | %.2f-%.2f |\n", kp, likeness.fitPercent, likeness.start,
-                    likeness.end);
-        auto* title = new QCPTextElement(&plot,
-                                         QStringLiteral("k_p %1: fit %2 %")
-                                             .arg(kp, 0, 'f', 1)
-                                             .arg(likeness.fitPercent, 0, 'f', 1),
-                                         QFont(QStringLiteral("Sans"), 10, QFont::Bold));
+        // Three decimals and the verdict of the unrounded fit: 84.99988 % is under 85.
+        std::printf("| %.1f | %s | %s | %s | %s-%s |\n", kp,
+                    formatFixed(likeness.fitPercent, 3).c_str(), formatNumber(issueBar(kp)).c_str(),
+                    likeness.fitPercent >= issueBar(kp) ? "yes" : "no",
+                    formatFixed(likeness.start, 2).c_str(), formatFixed(likeness.end, 2).c_str());
+        auto* title = new QCPTextElement(
+            &plot,
+            QStringLiteral("k_p %1: fit %2 %")
+                .arg(kp, 0, 'f', 1)
+                .arg(QString::fromStdString(formatFixed(likeness.fitPercent, 2))),
+            QFont(QStringLiteral("Sans"), 10, QFont::Bold));
         auto* rect = new QCPAxisRect(&plot);
         plot.plotLayout()->addElement(2 * (i / 2), i % 2, title);
         plot.plotLayout()->addElement(2 * (i / 2) + 1, i % 2, rect);

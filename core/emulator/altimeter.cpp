@@ -60,6 +60,16 @@ Altimeter::Altimeter(const AltimeterConfig& config) : m_config(config), m_random
     validate(config);
 }
 
+void Altimeter::startFlight(std::uint64_t flight)
+{
+    std::seed_seq seeds{std::uint32_t(m_config.seed), std::uint32_t(flight),
+                        std::uint32_t(flight >> 32)};
+    m_random.seed(seeds);
+    m_noise.reset(); // a normal distribution may hold a second value of the last draw
+    m_uniform.reset();
+    m_holding = false;
+}
+
 bool Altimeter::frozenAt(double time) const
 {
     return m_config.freezeAt >= 0.0 && time >= m_config.freezeAt &&

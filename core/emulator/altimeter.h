@@ -9,7 +9,9 @@
 /// fresh; that with probability `staleFraction` a packet repeats the previous packet's height
 /// and climb rate (stale navdata); and that during the freeze [freezeAt, freezeAt + freezeFor)
 /// every packet repeats the last one before it (the k_p 1.0 flight's 3.4 s freeze). All draws
-/// come from one generator seeded with `seed`: a run is repeatable.
+/// come from one generator seeded with `seed`, restarted at every take-off from (seed, the
+/// take-off's number): a flight is repeatable whatever the packets sent while it stood on the
+/// ground (their number depends on the client's timing over real sockets).
 #include "core/ident/altimeter_dead_band.h"
 #include "core/ident/identified_plant.h"
 
@@ -50,6 +52,9 @@ public:
     /// The reading of the packet produced at `time` [s] for the drone's true height and climb
     /// rate; `airborne` false: the drone stands on the ground and reads exactly 0 (no noise).
     AltimeterReading read(double time, double height, double climbRate, bool airborne);
+    /// The draws of the `flight`-th take-off (0: the first) from now on: the generator seeded
+    /// with (seed, flight), nothing carried over from the packets before.
+    void startFlight(std::uint64_t flight);
     /// Whether the packet at `time` falls in the freeze.
     bool frozenAt(double time) const;
     /// Packets that repeated the previous one (stale draws and freeze).

@@ -154,8 +154,10 @@ void DroneEmulator::apply(const AtCommand& command)
                     m_phase = FlightPhase::Emergency; // cut the motors
                 }
             } else if (bits & protocol::kRefTakeOffBit) {
-                if (m_phase == FlightPhase::Landed && m_battery > m_config.lowBatteryLevel)
+                if (m_phase == FlightPhase::Landed && m_battery > m_config.lowBatteryLevel) {
                     m_phase = FlightPhase::TakingOff;
+                    m_altimeter.startFlight(m_takeoffs++);
+                }
             } else if (m_phase == FlightPhase::Flying || m_phase == FlightPhase::TakingOff) {
                 m_phase = FlightPhase::Landing;
             }

@@ -5,7 +5,9 @@
 ///
 /// Vertical dynamics: a VerticalPlant (core/emulator/vertical_plant.h: the kit's ssH, or the
 /// identified plant of `identifiedPlant`, from the PCMD gaz command) in fixed plant steps; the
-/// navdata show its height through the Altimeter (noise, resolution, stale packets, freeze). The
+/// navdata show its height through the Altimeter (noise, resolution, stale packets, freeze),
+/// whose draws restart at every take-off (Altimeter::startFlight: the n-th take-off since
+/// construction draws the same sequence however long the drone stood on the ground). The
 /// drone sits on the ground (h = 0) while landed, climbs to `takeoffHeight` on take-off, descends
 /// on land and falls freely when the motors are cut (emergency).
 ///
@@ -149,6 +151,7 @@ private:
     bool m_lastRefEmergency = false;
     std::uint32_t m_lastAtSequence = 0;
     std::uint32_t m_navdataSequence = 0;
+    std::uint64_t m_takeoffs = 0; ///< since construction, reboots included
     std::vector<std::pair<std::string, std::string>> m_configValues;
     EmulatorCounters m_counters;
 };

@@ -90,15 +90,14 @@ private slots:
     {
         QTest::addColumn<int>("row");
         QTest::addColumn<double>("issueFit");
-        QTest::addColumn<double>("defaultSeedFit");
-        // Issue 24's bar: 85 % for k_p 0.5, 1.0, 2.4; 80 % for 3.2, met by the median over
-        // altimeter seeds 1-99 and without the altimeter's noise, stale packets and dead bands.
-        // The default seed 1 flies k_p 2.4 at 84.9999 % (of the 99: 10 % under 84.8 %, median
-        // 85.9 %, 84 % at 85 or more): a regression bar there, under the issue's 85.
-        QTest::newRow("kp 0.5") << 0 << 85.0 << 85.0;
-        QTest::newRow("kp 1.0") << 1 << 85.0 << 85.0;
-        QTest::newRow("kp 2.4") << 2 << 85.0 << 84.5;
-        QTest::newRow("kp 3.2") << 3 << 80.0 << 80.0;
+        // Issue 24's bar: 85 % for k_p 0.5, 1.0, 2.4; 80 % for 3.2, met by the default seed 1
+        // (the flight `emulate` flies by default), by the median over altimeter seeds 1-99 and
+        // without the altimeter's noise, stale packets and dead bands. The default flight is one
+        // draw: at k_p 2.4, 89 % of the 99 seeds reach 85 % (10 % are under 84.95 %).
+        QTest::newRow("kp 0.5") << 0 << 85.0;
+        QTest::newRow("kp 1.0") << 1 << 85.0;
+        QTest::newRow("kp 2.4") << 2 << 85.0;
+        QTest::newRow("kp 3.2") << 3 << 80.0;
     }
 
     void table1RowsFollowTheRealFlightsOverTheSecondStep()
@@ -106,7 +105,6 @@ private slots:
         ARDRONE_REQUIRE_REAL_FLIGHTS();
         QFETCH(int, row);
         QFETCH(double, issueFit);
-        QFETCH(double, defaultSeedFit);
         const experiment::Table1Row table1Row = experiment::table1()[std::size_t(row)];
         const io::FlightRecord real =
             io::readFlightFile(testutils::realFlightPath(table1Row.flightFile));
@@ -162,7 +160,7 @@ private slots:
               table1Row.kp, modelFile().c_str(), fit, kSeeds, median, quantile(sorted, 0.1),
               quantile(sorted, 0.9), sorted.front(), sorted.back(), atOrOverBar, issueFit, quietFit,
               kitFit, end);
-        QVERIFY2(fit >= defaultSeedFit, qPrintable(QString::number(fit)));
+        QVERIFY2(fit >= issueFit, qPrintable(QString::number(fit)));
         QVERIFY2(median >= issueFit, qPrintable(QString::number(median)));
         QVERIFY2(quietFit >= issueFit, qPrintable(QString::number(quietFit)));
     }

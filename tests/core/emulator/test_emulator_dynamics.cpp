@@ -91,6 +91,19 @@ std::vector<std::pair<double, double>> hoverPackets(DroneEmulator& drone,
     return shown;
 }
 
+/// The issue's plant behind an altimeter of 4 mm noise, millimetre resolution and
+/// `staleFraction`, drawing from seed 7.
+emulator::EmulatorConfig noisyIssueDrone(double staleFraction = 0.0)
+{
+    emulator::EmulatorConfig config;
+    config.identifiedPlant = issuePlant();
+    config.altimeter.noise = 0.004;
+    config.altimeter.resolution = 0.001;
+    config.altimeter.staleFraction = staleFraction;
+    config.altimeter.seed = 7;
+    return config;
+}
+
 /// An altimeter with millimetre resolution and `staleFraction` (nothing else), drawing from
 /// `seed`.
 emulator::AltimeterConfig millimetreAltimeter(std::uint32_t seed, double staleFraction = 0.0)
@@ -210,12 +223,7 @@ private slots:
 
     void altimeterNoiseAndResolutionFromALongHover()
     {
-        emulator::EmulatorConfig config;
-        config.identifiedPlant = issuePlant();
-        config.altimeter.noise = 0.004;
-        config.altimeter.resolution = 0.001;
-        config.altimeter.seed = 7;
-        DroneEmulator drone(config);
+        DroneEmulator drone(noisyIssueDrone());
         protocol::AtCommandEncoder encoder;
         const double t0 = takeOffAndHover(drone, encoder, 4.0);
         const auto shown = hoverPackets(drone, encoder, t0, 4000);
@@ -241,6 +249,49 @@ private slots:
             const double h = altimeter.read(k * kNavdataPeriod, 1.0 + 0.001 * k, 0.0, true).height;
             ARDRONE_COMPARE_NEAR(h / 0.01, std::round(h / 0.01), 1e-9);
         }
+    }
+
+    // Over real sockets the client's handshake takes a varying number of navdata packets before
+    // the take-off; the flight's draws must not depend on it.
+    void aFlightsAltimeterDrawsStartAtItsTakeOff()
+    {
+        const emulator::EmulatorConfig config = noisyIssueDrone(0.1);
+        // The noise (shown - true height) of 300 packets from 5 s after the take-off, after
+        // `groundPackets` packets on the ground.
+        const auto flightNoise = [&](DroneEmulator& drone, int groundPackets, double from) {
+            protocol::AtCommandEncoder encoder;
+            drone.navdataRequested();
+            drone.receiveAtDatagram(encoder.config("general:navdata_demo", "TRUE"), from);
+            for (int k = 0; k < groundPackets; ++k) {
+                drone.advanceTo(from + k * kNavdataPeriod);
+                drone.nextNavdataPacket();
+            }
+            const double takeOff = from + groundPackets * kNavdataPeriod;
+            keepSending(drone, takeOff, takeOff + 5.0,
+                        [&] { return encoder.ref(protocol::RefAction::TakeOff); });
+            std::vector<double> noise;
+            for (const auto& [shown, truth] : hoverPackets(drone, encoder, takeOff + 5.0, 300))
+                noise.push_back(shown - truth);
+            return noise;
+        };
+        DroneEmulator early(config), late(config);
+        const std::vector<double> afterThree = flightNoise(early, 3, 0.0);
+        const std::vector<double> afterFifty = flightNoise(late, 50, 0.0);
+        QCOMPARE(afterThree.size(), afterFifty.size());
+        for (std::size_t k = 0; k < afterThree.size(); ++k) // the same draws, the same heights
+            ARDRONE_COMPARE_NEAR(afterFifty[k], afterThree[k], 1e-9);
+        // A second flight of the same session draws a sequence of its own.
+        protocol::AtCommandEncoder encoder;
+        keepSending(early, early.time(), early.time() + 8.0,
+                    [&] { return encoder.ref(protocol::RefAction::Land); });
+        QCOMPARE(early.phase(), emulator::FlightPhase::Landed);
+        const std::vector<double> secondFlight = flightNoise(early, 3, early.time());
+        int same = 0;
+        for (std::size_t k = 0; k < secondFlight.size(); ++k)
+            same += std::abs(secondFlight[k] - afterThree[k]) < 1e-9 ? 1 : 0;
+        // Two independent sequences of 4 mm noise on a 1 mm grid agree at about 1 packet in 10
+        // (and at the stale repeats of both); all 300 would mean the same draws.
+        QVERIFY2(same < 100, qPrintable(QString::number(same)));
     }
 
     void stalePacketsRepeatAtTheirRate()
