@@ -68,6 +68,8 @@ void Altimeter::startFlight(std::uint64_t flight)
     m_noise.reset(); // a normal distribution may hold a second value of the last draw
     m_uniform.reset();
     m_holding = false;
+    m_last = {}; // the ground's reading: a stale first packet repeats 0 m, as after a landing
+    m_haveLast = true;
 }
 
 bool Altimeter::frozenAt(double time) const

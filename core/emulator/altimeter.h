@@ -10,8 +10,9 @@
 /// and climb rate (stale navdata); and that during the freeze [freezeAt, freezeAt + freezeFor)
 /// every packet repeats the last one before it (the k_p 1.0 flight's 3.4 s freeze). All draws
 /// come from one generator seeded with `seed`, restarted at every take-off from (seed, the
-/// take-off's number): a flight is repeatable whatever the packets sent while it stood on the
-/// ground (their number depends on the client's timing over real sockets).
+/// take-off's number): a flight's draws do not depend on the packets sent while it stood on
+/// the ground (their number depends on the client's timing over real sockets). The freeze is
+/// set in emulator time, not from the take-off.
 #include "core/ident/altimeter_dead_band.h"
 #include "core/ident/identified_plant.h"
 
@@ -53,7 +54,8 @@ public:
     /// rate; `airborne` false: the drone stands on the ground and reads exactly 0 (no noise).
     AltimeterReading read(double time, double height, double climbRate, bool airborne);
     /// The draws of the `flight`-th take-off (0: the first) from now on: the generator seeded
-    /// with (seed, flight), nothing carried over from the packets before.
+    /// with (seed, flight) and the last reading the ground's (0 m), nothing carried over from
+    /// the packets before.
     void startFlight(std::uint64_t flight);
     /// Whether the packet at `time` falls in the freeze.
     bool frozenAt(double time) const;

@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <functional>
+#include <stdexcept>
 
 using namespace ardrone;
 using emulator::DroneEmulator;
@@ -280,17 +281,25 @@ private slots:
         QCOMPARE(afterThree.size(), afterFifty.size());
         for (std::size_t k = 0; k < afterThree.size(); ++k) // the same draws, the same heights
             ARDRONE_COMPARE_NEAR(afterFifty[k], afterThree[k], 1e-9);
-        // A second flight of the same session draws a sequence of its own.
-        protocol::AtCommandEncoder encoder;
-        keepSending(early, early.time(), early.time() + 8.0,
-                    [&] { return encoder.ref(protocol::RefAction::Land); });
-        QCOMPARE(early.phase(), emulator::FlightPhase::Landed);
-        const std::vector<double> secondFlight = flightNoise(early, 3, early.time());
+        // A second flight of the same session draws a sequence of its own, the same after 3 or
+        // 10 packets on the ground.
+        const auto landAndFlyAgain = [&](DroneEmulator& drone, int groundPackets) {
+            protocol::AtCommandEncoder encoder;
+            keepSending(drone, drone.time(), drone.time() + 8.0,
+                        [&] { return encoder.ref(protocol::RefAction::Land); });
+            if (drone.phase() != emulator::FlightPhase::Landed)
+                throw std::runtime_error("the drone did not land");
+            return flightNoise(drone, groundPackets, drone.time());
+        };
+        const std::vector<double> secondFlight = landAndFlyAgain(early, 3);
+        const std::vector<double> secondFlightLater = landAndFlyAgain(late, 10);
         int same = 0;
-        for (std::size_t k = 0; k < secondFlight.size(); ++k)
+        for (std::size_t k = 0; k < secondFlight.size(); ++k) {
+            ARDRONE_COMPARE_NEAR(secondFlightLater[k], secondFlight[k], 1e-9);
             same += std::abs(secondFlight[k] - afterThree[k]) < 1e-9 ? 1 : 0;
-        // Two independent sequences of 4 mm noise on a 1 mm grid agree at about 1 packet in 10
-        // (and at the stale repeats of both); all 300 would mean the same draws.
+        }
+        // Two independent sequences of 4 mm noise on a 1 mm grid agree at about 7 % of the
+        // packets (21 of 300, std 4.4); all 300 would mean the first flight's draws again.
         QVERIFY2(same < 100, qPrintable(QString::number(same)));
     }
 
