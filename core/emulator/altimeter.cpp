@@ -60,8 +60,9 @@ Altimeter::Altimeter(const AltimeterConfig& config) : m_config(config), m_random
     validate(config);
 }
 
-void Altimeter::startFlight(std::uint64_t flight)
+void Altimeter::startFlight()
 {
+    const std::uint64_t flight = m_flights++;
     std::seed_seq seeds{std::uint32_t(m_config.seed), std::uint32_t(flight),
                         std::uint32_t(flight >> 32)};
     m_random.seed(seeds);

@@ -53,10 +53,10 @@ public:
     /// The reading of the packet produced at `time` [s] for the drone's true height and climb
     /// rate; `airborne` false: the drone stands on the ground and reads exactly 0 (no noise).
     AltimeterReading read(double time, double height, double climbRate, bool airborne);
-    /// The draws of the `flight`-th take-off (0: the first) from now on: the generator seeded
-    /// with (seed, flight) and the last reading the ground's (0 m), nothing carried over from
-    /// the packets before.
-    void startFlight(std::uint64_t flight);
+    /// The draws of the next take-off from now on: the generator seeded with (seed, the
+    /// take-off's number since construction, 0 the first) and the last reading the ground's
+    /// (0 m), nothing carried over from the packets before.
+    void startFlight();
     /// Whether the packet at `time` falls in the freeze.
     bool frozenAt(double time) const;
     /// Packets that repeated the previous one (stale draws and freeze).
@@ -76,6 +76,7 @@ private:
     std::uint64_t m_repeated = 0;
     std::uint64_t m_heldHeights = 0;
     std::uint64_t m_heldRuns = 0;
+    std::uint64_t m_flights = 0; ///< take-offs so started
 };
 
 } // namespace ardrone::emulator

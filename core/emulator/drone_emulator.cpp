@@ -156,7 +156,7 @@ void DroneEmulator::apply(const AtCommand& command)
             } else if (bits & protocol::kRefTakeOffBit) {
                 if (m_phase == FlightPhase::Landed && m_battery > m_config.lowBatteryLevel) {
                     m_phase = FlightPhase::TakingOff;
-                    m_altimeter.startFlight(m_takeoffs++);
+                    m_altimeter.startFlight();
                 }
             } else if (m_phase == FlightPhase::Flying || m_phase == FlightPhase::TakingOff) {
                 m_phase = FlightPhase::Landing;

@@ -151,7 +151,6 @@ private:
     bool m_lastRefEmergency = false;
     std::uint32_t m_lastAtSequence = 0;
     std::uint32_t m_navdataSequence = 0;
-    std::uint64_t m_takeoffs = 0; ///< since construction, reboots included
     std::vector<std::pair<std::string, std::string>> m_configValues;
     EmulatorCounters m_counters;
 };
