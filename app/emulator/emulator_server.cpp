@@ -148,7 +148,7 @@ void EmulatorWorker::close()
 void EmulatorWorker::readNavdataPort()
 {
     takeNavdataPings();
-    service(); // the first packet answers the ping at once
+    service(); // the first packet is due at the drone's next plant step
 }
 
 void EmulatorWorker::readAtPort()

@@ -16,6 +16,7 @@ namespace {
 constexpr double kGroundLevel = 0.0;      ///< [m]
 constexpr double kLandedThreshold = 0.01; ///< landing ends below this height [m]
 constexpr double kTimeEpsilon = 1e-12;    ///< [s]
+constexpr double kStepFraction = 1e-9;    ///< a time this close to a step is on it [steps]
 
 void requireLevel(double level, const char* field)
 {
@@ -244,11 +245,20 @@ void DroneEmulator::step(double h)
     }
 }
 
+double DroneEmulator::nextStepAtOrAfter(double time) const
+{
+    const double steps = std::ceil(time / m_config.plantStep - kStepFraction);
+    return std::max(m_time, steps * m_config.plantStep);
+}
+
 void DroneEmulator::advanceTo(double now)
 {
-    while (m_time + m_config.plantStep <= now + kTimeEpsilon) {
+    // The time is a whole number of steps (not a running sum): a time on the step grid, such
+    // as a navdata period (EmulatorStation), is reached exactly.
+    while (double(m_steps + 1) * m_config.plantStep <= now + kTimeEpsilon) {
         step(m_config.plantStep);
-        m_time += m_config.plantStep;
+        ++m_steps;
+        m_time = double(m_steps) * m_config.plantStep;
     }
 }
 

@@ -100,6 +100,8 @@ public:
 
     /// Integrates up to `now` [s] in plant steps (time never goes back).
     void advanceTo(double now);
+    /// The first plant step at or after `time` (and not before time()) [s].
+    double nextStepAtOrAfter(double time) const;
 
     /// The next navdata packet: header and state only in bootstrap mode, with the demo option
     /// once `general:navdata_demo` was set; always with the checksum option.
@@ -137,7 +139,8 @@ private:
     CommandSenders m_senders;
 
     FlightPhase m_phase = FlightPhase::Landed;
-    double m_time = 0.0;
+    long long m_steps = 0; ///< plant steps taken since construction
+    double m_time = 0.0;   ///< m_steps * plantStep [s]
     double m_height = 0.0;
     double m_climbRate = 0.0;
     double m_battery = 100.0;

@@ -55,10 +55,14 @@ void EmulatorStation::navdataPing(double now)
     produceUpTo(now);
     m_drone.navdataRequested();
     if (m_nextNavdata < 0.0) {
-        // The drone answers the first ping at once, then every period: t0 + n * period.
-        m_scheduleStart = now;
+        // The drone's control loop produces the navdata: the first packet at its next plant step
+        // after the ping, then every period, t0 + n * period (on the steps when the period is a
+        // whole number of them: 65 ms = 13 steps of 5 ms). So a packet shows the height of its
+        // own instant, and a command that follows it within a step acts from that step, at
+        // whatever instant the client pinged.
+        m_scheduleStart = m_drone.nextStepAtOrAfter(now);
         m_periodIndex = 0;
-        m_nextNavdata = now;
+        m_nextNavdata = m_scheduleStart;
     }
 }
 

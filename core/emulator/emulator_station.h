@@ -37,11 +37,12 @@ struct OutgoingPacket {
     std::vector<std::uint8_t> bytes;
 };
 
-/// Navdata is produced at t0 + n * navdataPeriod from the first ping t0 on (absolute times: no
-/// drift). A period that falls in a silence (silentAfter, setSilent) produces nothing (the
-/// sequence number does not advance); a lost packet is produced and dropped; a corrupted one
-/// has a byte of its checksum value flipped. rebootAfter power-cycles the drone once; from
-/// deafAfter on the AT datagrams are dropped unread (counted in ignoredDatagrams()).
+/// Navdata is produced at t0 + n * navdataPeriod from t0, the drone's first plant step at or
+/// after the first ping (absolute times: no drift). A period that falls in a silence (silentAfter,
+/// setSilent) produces nothing (the sequence number does not advance); a lost packet is produced
+/// and dropped; a corrupted one has a byte of its checksum value flipped. rebootAfter power-cycles
+/// the drone once; from deafAfter on the AT datagrams are dropped unread (counted in
+/// ignoredDatagrams()).
 class EmulatorStation {
 public:
     EmulatorStation(const StationFaults& faults, const EmulatorConfig& drone);

@@ -6,6 +6,7 @@
 #include "core/protocol/navdata.h"
 #include "testutils.h"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 
@@ -54,6 +55,37 @@ void takeOff(EmulatorStation& station, protocol::AtCommandEncoder& encoder, doub
         std::string text = encoder.ref(protocol::RefAction::TakeOff);
         return text + encoder.hover();
     });
+}
+
+/// The heights [mm] in the first `packets` demo packets after a ping at `pingAt` [s], each
+/// packet answered 2 ms after its production (as the flight engine's ticks follow the navdata)
+/// by take-off and, once flying, gaz = 1.5 (0.8 m - shown height): a client's closed loop.
+std::vector<int> closedLoopHeights(double pingAt, std::size_t packets,
+                                   std::vector<double>& productionTimes)
+{
+    constexpr double kReplyAfter = 0.002; ///< [s]
+    EmulatorStation station(StationFaults{}, {});
+    protocol::AtCommandEncoder encoder;
+    station.atDatagram(encoder.config(protocol::configkey::kNavdataDemo, "TRUE"), pingAt - 0.01);
+    station.navdataPing(pingAt);
+    std::vector<int> heights;
+    while (heights.size() < packets) {
+        const double now = station.nextDeadline();
+        for (const OutgoingPacket& packet : station.runDue(now)) {
+            const protocol::NavdataPacket decoded =
+                protocol::decodeNavdata(packet.bytes.data(), packet.bytes.size());
+            if (!decoded.demo)
+                continue;
+            heights.push_back(decoded.demo->altitudeMm);
+            productionTimes.push_back(packet.productionTime);
+            const bool flying = decoded.state.flying() && decoded.demo->altitudeMm > 250;
+            const float gaz = float(std::clamp(1.5 * (0.8 - decoded.demo->altitudeM()), -1.0, 1.0));
+            std::string reply = encoder.ref(protocol::RefAction::TakeOff);
+            reply += flying ? encoder.pcmd(true, 0.0f, 0.0f, gaz, 0.0f) : encoder.hover();
+            station.atDatagram(reply, packet.productionTime + kReplyAfter);
+        }
+    }
+    return heights;
 }
 
 } // namespace
@@ -173,6 +205,29 @@ private slots:
         QVERIFY(flyingBefore > 50);
         QVERIFY(bootstrapAfter > 20);
         QCOMPARE(station.drone().configValue(protocol::configkey::kNavdataDemo), std::string());
+    }
+
+    void aClientsLoopDoesNotDependOnWhenItPinged()
+    {
+        // The navdata are produced on the drone's plant steps (5 ms), however the ping falls
+        // between them; had the first packet answered the ping at once, a reply 2 ms after a
+        // packet would land a step later for a ping 3.1 or 4.9 ms into a step than for one on it.
+        constexpr std::size_t kPackets = 150; // 9.75 s: take-off, climb to 0.8 m, hold
+        std::vector<double> onStepTimes;
+        const std::vector<int> onStep = closedLoopHeights(1.0, kPackets, onStepTimes);
+        QVERIFY(*std::max_element(onStep.begin(), onStep.end()) > 700); // the loop flew
+        std::vector<double> productionTimes;
+        for (const double intoStep : {0.0012, 0.0031, 0.0049}) {
+            std::vector<double> times;
+            QCOMPARE(closedLoopHeights(1.0 + intoStep, kPackets, times), onStep);
+            qInfo("ping %.1f ms into a step: first packet %.1f ms after it", intoStep * 1e3,
+                  (times.front() - 1.0 - intoStep) * 1e3);
+            productionTimes.insert(productionTimes.end(), times.begin(), times.end());
+        }
+        for (const double time : productionTimes) {
+            const double steps = time / 0.005;
+            ARDRONE_COMPARE_NEAR(steps, std::round(steps), 1e-6);
+        }
     }
 
     void navdataScheduleDoesNotDriftOverTenMinutes()
