@@ -244,6 +244,23 @@ private slots:
         QVERIFY(100.0 - flying.battery() > 5.0 * idleDrain);
     }
 
+    void aTimeOnTheStepGridIsReachedExactly()
+    {
+        // The drone's time counts whole steps: at every navdata period k * 65 ms (13 steps of
+        // 5 ms) up to 10 minutes it has taken exactly 13 k steps. A running sum of the step
+        // fell a step short at 47 of the first 616 periods (0-40 s), the first at 15.405 s.
+        DroneEmulator drone;
+        for (long k = 1; k <= 9230; ++k) {
+            const double period = double(k) * 0.065;
+            drone.advanceTo(period);
+            if (std::abs(drone.time() - period) > 1e-9)
+                QFAIL(qPrintable(QString("at %1 s the drone's time is %2 s")
+                                     .arg(period, 0, 'f', 3)
+                                     .arg(drone.time(), 0, 'f', 6)));
+        }
+        ARDRONE_COMPARE_NEAR(drone.time(), 9230 * 0.065, 1e-9);
+    }
+
     void liveControllerReferenceAndCommand()
     {
         live::LiveExperimentConfig config;
