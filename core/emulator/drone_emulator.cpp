@@ -15,8 +15,13 @@ using protocol::DroneState;
 namespace {
 constexpr double kGroundLevel = 0.0;      ///< [m]
 constexpr double kLandedThreshold = 0.01; ///< landing ends below this height [m]
-constexpr double kTimeEpsilon = 1e-12;    ///< [s]
-constexpr double kStepFraction = 1e-9;    ///< a time this close to a step is on it [steps]
+
+/// A time this close to a step is on it [steps]: 1e-9 of a step, and 1e-12 of the time, for the
+/// rounding of a time of hours (t0 + n * period) that grows with it.
+double stepTolerance(double steps)
+{
+    return 1e-9 + 1e-12 * std::abs(steps);
+}
 
 void requireLevel(double level, const char* field)
 {
@@ -247,15 +252,17 @@ void DroneEmulator::step(double h)
 
 double DroneEmulator::nextStepAtOrAfter(double time) const
 {
-    const double steps = std::ceil(time / m_config.plantStep - kStepFraction);
-    return std::max(m_time, steps * m_config.plantStep);
+    const double steps = time / m_config.plantStep;
+    return std::max(m_time, std::ceil(steps - stepTolerance(steps)) * m_config.plantStep);
 }
 
 void DroneEmulator::advanceTo(double now)
 {
-    // The time is a whole number of steps (not a running sum): a time on the step grid, such
-    // as a navdata period (EmulatorStation), is reached exactly.
-    while (double(m_steps + 1) * m_config.plantStep <= now + kTimeEpsilon) {
+    // The time is a whole number of steps (not a running sum), compared in steps with a
+    // tolerance that grows with the time: a time on the step grid, such as a navdata period
+    // (EmulatorStation), is reached exactly, however long the run.
+    const double steps = now / m_config.plantStep;
+    while (double(m_steps + 1) <= steps + stepTolerance(steps)) {
         step(m_config.plantStep);
         ++m_steps;
         m_time = double(m_steps) * m_config.plantStep;

@@ -90,7 +90,7 @@ private:
     std::uniform_real_distribution<double> m_uniform{0.0, 100.0};
     std::deque<OutgoingPacket> m_inFlight; ///< produced, waiting for their latency
     double m_nextNavdata = -1.0;           ///< < 0: no client yet
-    double m_scheduleStart = 0.0;          ///< t0, the first ping [s]
+    double m_scheduleStart = 0.0;          ///< t0, the first plant step at or after the ping [s]
     std::uint64_t m_periodIndex = 0;       ///< n of m_nextNavdata
     bool m_silent = false;
     bool m_rebooted = false;

@@ -91,9 +91,10 @@ private slots:
         QTest::addColumn<int>("row");
         QTest::addColumn<double>("issueFit");
         // Issue 24's bar: 85 % for k_p 0.5, 1.0, 2.4; 80 % for 3.2, met by the default seed 1
-        // (the flight `emulate` gives over sockets too), by the median over altimeter seeds
-        // 1-99 and without the altimeter's noise, stale packets and dead bands. Another seed is
-        // another draw: at k_p 2.4, 88 % of the 99 seeds reach 85 % (10 % are under 84.95 %).
+        // (which `emulate` flies over sockets too, to a few hundredths), by the median over
+        // altimeter seeds 1-99 and without the altimeter's noise, stale packets and dead bands.
+        // Another seed is another draw: at k_p 2.4, 88 % of the 99 seeds reach 85 % (10 % are
+        // under 84.95 %).
         QTest::newRow("kp 0.5") << 0 << 85.0;
         QTest::newRow("kp 1.0") << 1 << 85.0;
         QTest::newRow("kp 2.4") << 2 << 85.0;

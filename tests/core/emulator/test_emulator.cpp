@@ -249,16 +249,24 @@ private slots:
         // The drone's time counts whole steps: at every navdata period k * 65 ms (13 steps of
         // 5 ms) up to 10 minutes it has taken exactly 13 k steps. A running sum of the step
         // fell a step short at 47 of the first 616 periods (0-40 s), the first at 15.405 s.
+        const auto reaches = [](DroneEmulator& drone, double time) {
+            drone.advanceTo(time);
+            if (std::abs(drone.time() - time) <= 1e-6)
+                return true;
+            qWarning("at %.6f s the drone's time is %.6f s", time, drone.time());
+            return false;
+        };
         DroneEmulator drone;
-        for (long k = 1; k <= 9230; ++k) {
-            const double period = double(k) * 0.065;
-            drone.advanceTo(period);
-            if (std::abs(drone.time() - period) > 1e-9)
-                QFAIL(qPrintable(QString("at %1 s the drone's time is %2 s")
-                                     .arg(period, 0, 'f', 3)
-                                     .arg(drone.time(), 0, 'f', 6)));
-        }
-        ARDRONE_COMPARE_NEAR(drone.time(), 9230 * 0.065, 1e-9);
+        for (long k = 1; k <= 9230; ++k)
+            if (!reaches(drone, double(k) * 0.065))
+                QFAIL("a navdata period was not reached");
+        // After hours a tolerance in seconds falls under a double's spacing (3.6e-12 s at
+        // 16384 s): 546136 * 0.03 s rounds to under its step, 16384.08 s.
+        DroneEmulator longRun;
+        longRun.advanceTo(16384.0);
+        for (long k = 546134; k <= 546140; ++k)
+            if (!reaches(longRun, double(k) * 0.03))
+                QFAIL("a period after 4.5 h was not reached");
     }
 
     void liveControllerReferenceAndCommand()

@@ -216,7 +216,7 @@ private slots:
         std::vector<double> onStepTimes;
         const std::vector<int> onStep = closedLoopHeights(1.0, kPackets, onStepTimes);
         QVERIFY(*std::max_element(onStep.begin(), onStep.end()) > 700); // the loop flew
-        std::vector<double> productionTimes;
+        std::vector<double> productionTimes = onStepTimes;
         for (const double intoStep : {0.0012, 0.0031, 0.0049}) {
             std::vector<double> times;
             QCOMPARE(closedLoopHeights(1.0 + intoStep, kPackets, times), onStep);
