@@ -106,7 +106,7 @@ void DroneEmulator::receiveAtDatagram(std::string_view datagram, double now,
     m_counters.malformedCommands += parsed.malformed;
     // Every well-formed command counts for its sender, stale or not: a second program whose
     // commands the drone ignores is still commanding it.
-    m_senders.note(sender, parsed.commands.size(), m_time);
+    m_senders.note(sender, parsed.commands.size(), time());
     for (const AtCommand& command : parsed.commands) {
         // The drone ignores commands that are not newer; sequence 1 restarts the count.
         if (m_sequenceKnown && command.sequence != 1 && command.sequence <= m_lastAtSequence) {
@@ -116,7 +116,7 @@ void DroneEmulator::receiveAtDatagram(std::string_view datagram, double now,
         m_sequenceKnown = true;
         m_lastAtSequence = command.sequence;
         ++m_counters.atCommands;
-        m_lastCommandTime = m_time;
+        m_lastCommandTime = time();
         m_watchdogFired = false;
         apply(command);
     }
@@ -220,7 +220,7 @@ void DroneEmulator::step(double h)
                           m_phase == FlightPhase::Landing;
     m_battery = std::max(
         0.0, m_battery - h * (motorsOn ? m_config.batteryDrainFlying : m_config.batteryDrainIdle));
-    if (!m_watchdogFired && m_time - m_lastCommandTime >= m_config.watchdogTimeout) {
+    if (!m_watchdogFired && time() - m_lastCommandTime >= m_config.watchdogTimeout) {
         m_watchdogFired = true; // bit 30; the drone hovers (see plantCommand)
         m_gaz = 0.0;
     }
@@ -250,10 +250,10 @@ void DroneEmulator::step(double h)
     }
 }
 
-double DroneEmulator::nextStepAtOrAfter(double time) const
+double DroneEmulator::nextStepAtOrAfter(double instant) const
 {
-    const double steps = time / m_config.plantStep;
-    return std::max(m_time, std::ceil(steps - stepTolerance(steps)) * m_config.plantStep);
+    const double steps = instant / m_config.plantStep;
+    return std::max(double(m_steps), std::ceil(steps - stepTolerance(steps))) * m_config.plantStep;
 }
 
 void DroneEmulator::advanceTo(double now)
@@ -265,7 +265,6 @@ void DroneEmulator::advanceTo(double now)
     while (double(m_steps + 1) <= steps + stepTolerance(steps)) {
         step(m_config.plantStep);
         ++m_steps;
-        m_time = double(m_steps) * m_config.plantStep;
     }
 }
 
@@ -313,11 +312,11 @@ std::vector<std::uint8_t> DroneEmulator::nextNavdataPacket()
         values.ctrlState = static_cast<std::uint16_t>(control);
         values.batteryPercent = static_cast<std::uint32_t>(std::lround(m_battery));
         const bool airborne = m_phase != FlightPhase::Landed && m_height > kGroundLevel;
-        const AltimeterReading shown = m_altimeter.read(m_time, m_height, m_climbRate, airborne);
+        const AltimeterReading shown = m_altimeter.read(time(), m_height, m_climbRate, airborne);
         values.altitudeMm = static_cast<std::int32_t>(std::lround(shown.height * 1000.0));
         values.vzMmPerS = static_cast<float>(shown.climbRate * 1000.0);
         frame.demo = values;
-        frame.senders = m_senders.navdataOption(m_time);
+        frame.senders = m_senders.navdataOption(time());
     }
     return protocol::encodeNavdata(frame);
 }

@@ -100,18 +100,18 @@ public:
 
     /// Integrates up to `now` [s] in plant steps (time never goes back).
     void advanceTo(double now);
-    /// The first plant step at or after `time` (and not before time()) [s].
-    double nextStepAtOrAfter(double time) const;
+    /// The first plant step at or after `instant` (and not before time()) [s].
+    double nextStepAtOrAfter(double instant) const;
 
     /// The next navdata packet: header and state only in bootstrap mode, with the demo option
     /// once `general:navdata_demo` was set; always with the checksum option.
     std::vector<std::uint8_t> nextNavdataPacket();
 
-    double time() const { return m_time; }               ///< [s]
-    double height() const { return m_height; }           ///< [m]
-    double verticalSpeed() const { return m_climbRate; } ///< dh/dt [m/s]
-    double battery() const { return m_battery; }         ///< [%]
-    double lastGaz() const { return m_gaz; }             ///< last progressive gaz [-1, 1]
+    double time() const { return double(m_steps) * m_config.plantStep; } ///< [s]
+    double height() const { return m_height; }                           ///< [m]
+    double verticalSpeed() const { return m_climbRate; }                 ///< dh/dt [m/s]
+    double battery() const { return m_battery; }                         ///< [%]
+    double lastGaz() const { return m_gaz; } ///< last progressive gaz [-1, 1]
     bool comWatchdogFired() const { return m_watchdogFired; }
     FlightPhase phase() const { return m_phase; }
     protocol::DroneState droneState() const;
@@ -139,8 +139,7 @@ private:
     CommandSenders m_senders;
 
     FlightPhase m_phase = FlightPhase::Landed;
-    long long m_steps = 0; ///< plant steps taken since construction
-    double m_time = 0.0;   ///< m_steps * plantStep [s]
+    long long m_steps = 0; ///< plant steps taken since construction: the time is a whole number
     double m_height = 0.0;
     double m_climbRate = 0.0;
     double m_battery = 100.0;
